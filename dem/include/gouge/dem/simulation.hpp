@@ -1,0 +1,149 @@
+// SPDX-License-Identifier: MIT
+// Simulation: wires particles, walls, neighbour lists, contact store and integrator, and steps them.
+#pragma once
+
+#include <gouge/dem/contact.hpp>
+#include <gouge/dem/errors.hpp>
+#include <gouge/dem/scene.hpp>
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <cstdint>
+#include <iosfwd>
+#include <memory>
+#include <span>
+#include <type_traits>
+#include <vector>
+
+namespace gouge::dem {
+
+/// Hand-placed initial grains (tests, restarts from external data). All vectors have the same length;
+/// angular_velocity and velocity may be empty (= zero).
+struct GrainState {
+    std::vector<Eigen::Vector3d> position;
+    std::vector<Eigen::Vector3d> velocity;
+    std::vector<Eigen::Vector3d> angular_velocity;
+    std::vector<double> radius;
+};
+
+/// One entry of the contact store (a pair in the neighbour list with its tangential history).
+struct ContactRecord {
+    std::size_t i = 0;                                 ///< particle index (i < j)
+    std::size_t j = 0;                                 ///< particle index
+    Eigen::Vector3d delta = Eigen::Vector3d::Zero();   ///< tangential spring displacement
+    bool touching = false;                             ///< overlap > 0 at the last force evaluation
+};
+
+/// Phase of a simulation.
+enum class Phase : std::uint8_t {
+    Created = 0,     ///< after construction (loose grains)
+    Compressing = 1, ///< inside prepare()
+    Shearing = 2,    ///< after prepare(): top wall moves at wall_velocity()
+};
+
+/// A DEM shear cell. Particle storage (every per-particle span below): indices [0, grains()) are gouge
+/// grains, then bottom-wall grains, then top-wall grains (wall_grains() in total). Wall grains have
+/// infinite mass, zero angular velocity and the velocity of their wall.
+/// Deterministic: the same scene and thread count give bit-identical trajectories (and in fact the force
+/// loop is independent of the thread count: per-pair forces then a fixed-order per-particle gather).
+/// Move-only. Threads: the caller chooses omp_set_num_threads; the library only uses OpenMP.
+class Simulation {
+public:
+    /// Build walls (if scene.walls) and insert grain_count(scene) grains at random without overlaps
+    /// (std::mt19937_64 seeded with scene.seed), at scene.insert_packing_fraction. Validates the scene.
+    explicit Simulation(const Scene& scene);
+    /// Build walls (if scene.walls) and take the given grains as they are (no insertion, no prepare needed).
+    /// With walls, the bottom wall centre plane is z = 0 and the top one is placed 1 d above the highest grain
+    /// top. Throws InvalidParameter if the grains are inconsistent.
+    Simulation(const Scene& scene, const GrainState& grains);
+
+    Simulation(Simulation&&) noexcept;
+    Simulation& operator=(Simulation&&) noexcept;
+    Simulation(const Simulation&) = delete;
+    Simulation& operator=(const Simulation&) = delete;
+    ~Simulation();
+
+    /// Compress to P (top wall free in z, x velocity 0, z speed capped at compress_speed_max) until settled
+    /// (settle_* criteria over settle_time) or prepare_max_time, then start shearing: set the wall x velocity
+    /// to scene.V and reset slip() to 0. Returns true if the settle criteria were met. Requires walls.
+    bool prepare();
+
+    /// Advance n time steps (velocity Verlet). Throws PhysicsFailure on NaN or excessive overlap.
+    void step(std::int64_t n = 1);
+
+    /// Advance n steps calling observer(const Simulation&) after every `every` steps. If the observer
+    /// returns bool, false stops the run early. Returns the number of steps taken.
+    template <class Observer>
+    std::int64_t run(std::int64_t n, Observer&& observer, std::int64_t every = 1) {
+        if (every < 1) every = 1;
+        std::int64_t done = 0;
+        while (done < n) {
+            const std::int64_t chunk = (n - done < every) ? (n - done) : every;
+            step(chunk);
+            done += chunk;
+            if constexpr (std::is_same_v<std::invoke_result_t<Observer&, const Simulation&>, bool>) {
+                if (!observer(static_cast<const Simulation&>(*this))) break;
+            } else {
+                observer(static_cast<const Simulation&>(*this));
+            }
+        }
+        return done;
+    }
+
+    // --- time ----------------------------------------------------------------------------------------
+    [[nodiscard]] double time() const noexcept;          ///< simulated time since construction
+    [[nodiscard]] std::int64_t steps() const noexcept;   ///< steps since construction
+    [[nodiscard]] Phase phase() const noexcept;
+
+    // --- top wall ------------------------------------------------------------------------------------
+    [[nodiscard]] double slip() const noexcept;          ///< top-wall x displacement since shear start
+    [[nodiscard]] double wall_velocity() const noexcept; ///< imposed top-wall x velocity
+    void set_wall_velocity(double V);                    ///< change it (velocity steps); must be finite
+    [[nodiscard]] double wall_velocity_z() const noexcept; ///< top-wall z velocity (dH/dt)
+    /// Force the grains exert on the top wall, x component (negative while shearing at V > 0).
+    [[nodiscard]] double wall_force_x() const noexcept;
+    /// Force the grains exert on the top wall, z component (positive = pushing the wall up; ≈ P L^2 settled).
+    [[nodiscard]] double wall_force_z() const noexcept;
+    /// Friction coefficient mu = -F_x/(P L^2), positive when the grains resist the +x motion of the wall.
+    [[nodiscard]] double mu() const noexcept;
+    /// Gouge thickness H = Z_top - Z_bottom - d, with Z the centre planes of the wall grains: the distance
+    /// between the planes through the inner surfaces (bottom tops, top bottoms) of the wall grains.
+    [[nodiscard]] double thickness() const noexcept;
+    [[nodiscard]] double top_wall_z() const noexcept;    ///< Z_top, centre plane of the top wall grains
+    [[nodiscard]] double bottom_wall_z() const noexcept; ///< Z_bottom (= 0)
+
+    // --- particles -----------------------------------------------------------------------------------
+    [[nodiscard]] std::size_t grains() const noexcept;       ///< gouge grains
+    [[nodiscard]] std::size_t wall_grains() const noexcept;  ///< bottom + top wall grains
+    [[nodiscard]] std::size_t bottom_wall_grains() const noexcept;
+    [[nodiscard]] std::span<const Eigen::Vector3d> positions() const noexcept;  ///< x, y wrapped to [0, L)
+    [[nodiscard]] std::span<const Eigen::Vector3d> velocities() const noexcept;
+    [[nodiscard]] std::span<const Eigen::Vector3d> angular_velocities() const noexcept;
+    [[nodiscard]] std::span<const double> radii() const noexcept;
+    [[nodiscard]] std::span<const Eigen::Vector3d> forces() const noexcept;   ///< total force at the last evaluation
+    [[nodiscard]] std::span<const Eigen::Vector3d> torques() const noexcept;  ///< total torque at the last evaluation
+    [[nodiscard]] double kinetic_energy() const noexcept;   ///< translational + rotational, gouge grains only
+
+    // --- contacts ------------------------------------------------------------------------------------
+    /// Mean number of touching contacts per gouge grain (2 × grain-grain + grain-wall contacts) / grains().
+    [[nodiscard]] double contacts_per_particle() const noexcept;
+    [[nodiscard]] std::vector<ContactRecord> contacts() const;  ///< copy of the contact store (not for hot use)
+    void rebuild_neighbours();                                    ///< force a neighbour-list rebuild now
+    [[nodiscard]] std::int64_t neighbour_rebuilds() const noexcept;
+
+    // --- checkpoint ----------------------------------------------------------------------------------
+    /// Binary, versioned, complete (scene, all particle state, walls, contact store, counters). A loaded
+    /// simulation continues bit-identically to the uninterrupted one (same thread count; in practice any).
+    void save(std::ostream& out) const;
+    /// Throws CheckpointError on a bad stream.
+    [[nodiscard]] static Simulation load(std::istream& in);
+
+    [[nodiscard]] const Scene& scene() const noexcept;
+
+private:
+    struct Impl;
+    explicit Simulation(std::unique_ptr<Impl> impl);
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace gouge::dem

@@ -1,0 +1,22 @@
+# SPDX-License-Identifier: MIT
+# The `gouge` executable: thin subcommands over the libraries (one file per subcommand).
+add_library(gouge_cli_support STATIC config.cpp output.cpp)
+target_compile_features(gouge_cli_support PUBLIC cxx_std_20)
+target_include_directories(gouge_cli_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(gouge_cli_support PUBLIC toml11::toml11 nlohmann_json::nlohmann_json CLI11::CLI11 PRIVATE gouge_warnings)
+add_dependencies(gouge_cli_support gouge_version_header)
+
+add_executable(gouge main.cpp)
+target_link_libraries(gouge PRIVATE gouge_cli_support gouge_warnings)
+
+# Subcommands join as their modules land.
+if(TARGET gouge_slider AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/slider_cmd.cpp)
+  target_sources(gouge PRIVATE slider_cmd.cpp)
+  target_link_libraries(gouge PRIVATE gouge::slider)
+  target_compile_definitions(gouge PRIVATE GOUGE_HAVE_SLIDER_COMMAND)
+endif()
+if(TARGET gouge_dem AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dem_cmd.cpp)
+  target_sources(gouge PRIVATE dem_cmd.cpp)
+  target_link_libraries(gouge PRIVATE gouge::dem)
+  target_compile_definitions(gouge PRIVATE GOUGE_HAVE_DEM_COMMAND)
+endif()

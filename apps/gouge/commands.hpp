@@ -1,0 +1,14 @@
+// SPDX-License-Identifier: MIT
+// Each subcommand lives in its own file and registers itself on the top-level CLI11 app.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace gouge::cli {
+
+// `gouge slider`: apps/gouge/slider_cmd.cpp
+void add_slider_command(CLI::App& app);
+// `gouge dem run|...`: apps/gouge/dem_cmd.cpp
+void add_dem_command(CLI::App& app);
+
+}  // namespace gouge::cli

@@ -1,0 +1,270 @@
+// SPDX-License-Identifier: MIT
+// Scene reading: TOML flattening, overrides, typed and range-checked access, unknown-key rejection.
+#include "config.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include <toml.hpp>
+
+#include "errors.hpp"
+
+namespace gouge::cli {
+
+namespace {
+
+std::string shown_of(const toml::value& v) {
+  std::ostringstream os;
+  os << v;
+  std::string s = os.str();
+  while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+  return s;
+}
+
+std::string format_number(double v) {
+  std::ostringstream os;
+  os.precision(17);
+  os << v;
+  return os.str();
+}
+
+}  // namespace
+
+bool Range::contains(double v) const {
+  if (!std::isfinite(v)) return false;
+  const bool above = lo_open ? v > lo : v >= lo;
+  const bool below = hi_open ? v < hi : v <= hi;
+  return above && below;
+}
+
+std::string Range::text() const {
+  const bool has_lo = lo > -1e307, has_hi = hi < 1e307;
+  if (has_lo && has_hi)
+    return std::string(lo_open ? "(" : "[") + format_number(lo) + ", " + format_number(hi) + (hi_open ? ")" : "]");
+  if (has_lo) return std::string(lo_open ? "> " : ">= ") + format_number(lo);
+  if (has_hi) return std::string(hi_open ? "< " : "<= ") + format_number(hi);
+  return "any finite number";
+}
+
+Config Config::load(const std::optional<std::filesystem::path>& file, const std::vector<std::string>& overrides) {
+  Config cfg;
+  auto add = [&cfg](auto&& self, const std::string& prefix, const toml::value& v) -> void {
+    if (v.is_table()) {
+      for (const auto& [k, sub] : v.as_table()) self(self, prefix.empty() ? k : prefix + "." + k, sub);
+      return;
+    }
+    Leaf leaf;
+    leaf.shown = shown_of(v);
+    if (v.is_floating()) {
+      leaf.kind = "number";
+      leaf.number = v.as_floating();
+    } else if (v.is_integer()) {
+      leaf.kind = "integer";
+      leaf.integer = v.as_integer();
+      leaf.number = static_cast<double>(leaf.integer);
+    } else if (v.is_string()) {
+      leaf.kind = "string";
+      leaf.text = v.as_string().str;
+      leaf.shown = "\"" + leaf.text + "\"";
+    } else if (v.is_boolean()) {
+      leaf.kind = "boolean";
+      leaf.boolean = v.as_boolean();
+    } else {
+      leaf.kind = "other";
+    }
+    cfg.leaves_[prefix] = leaf;
+  };
+  if (file) {
+    cfg.source_ = file->string();
+    if (!std::filesystem::exists(*file)) throw InputError("scene file '" + file->string() + "' does not exist");
+    try {
+      const toml::value doc = toml::parse(file->string());
+      add(add, "", doc);
+    } catch (const toml::exception& e) {
+      throw InputError("scene file '" + file->string() + "' is not valid TOML: " + e.what());
+    } catch (const std::runtime_error& e) {
+      throw InputError("scene file '" + file->string() + "' cannot be read: " + e.what());
+    }
+  }
+  for (const auto& o : overrides) {
+    const auto eq = o.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw InputError("--set '" + o + "' is not of the form KEY=VALUE (e.g. --set slider.C=0.5)");
+    const std::string key = o.substr(0, eq);
+    const std::string text = o.substr(eq + 1);
+    toml::value parsed;
+    bool ok = false;
+    try {
+      std::istringstream is("v = " + text);
+      const toml::value doc = toml::parse(is, "--set");
+      parsed = toml::find(doc, "v");
+      ok = true;
+    } catch (const std::exception&) {
+      ok = false;
+    }
+    if (!ok) parsed = toml::value(text);  // a bare word: a string
+    // An override replaces the key and anything below it.
+    for (auto it = cfg.leaves_.lower_bound(key + "."); it != cfg.leaves_.end() && it->first.rfind(key + ".", 0) == 0;)
+      it = cfg.leaves_.erase(it);
+    add(add, key, parsed);
+  }
+  return cfg;
+}
+
+bool Config::has(const std::string& key) const {
+  if (leaves_.count(key)) return true;
+  auto it = leaves_.lower_bound(key + ".");
+  return it != leaves_.end() && it->first.rfind(key + ".", 0) == 0;
+}
+
+const Config::Leaf* Config::find(const std::string& key) {
+  auto it = leaves_.find(key);
+  if (it == leaves_.end()) {
+    if (has(key)) throw InputError("key '" + key + "' is a table here, but a single value is expected");
+    return nullptr;
+  }
+  read_.insert(key);
+  return &it->second;
+}
+
+void Config::wrong_type(const std::string& key, const Leaf& leaf, const std::string& expected) const {
+  throw InputError("key '" + key + "' = " + leaf.shown + " has the wrong type: expected " + expected);
+}
+
+void Config::check(const std::string& key, double v, const Range& range, const std::string& shown) const {
+  if (!range.contains(v)) throw InputError("key '" + key + "' = " + shown + " is out of range: allowed " + range.text());
+}
+
+void Config::record(const std::string& key, const nlohmann::json& value) { set_dotted(used_, key, value); }
+
+std::optional<double> Config::number(const std::string& key, Range range) {
+  const Leaf* leaf = find(key);
+  if (!leaf) return std::nullopt;
+  if (leaf->kind != "number" && leaf->kind != "integer") wrong_type(key, *leaf, "a number");
+  check(key, leaf->number, range, leaf->shown);
+  record(key, leaf->number);
+  return leaf->number;
+}
+
+double Config::number(const std::string& key, double fallback, Range range) {
+  if (auto v = number(key, range)) return *v;
+  record(key, fallback);
+  return fallback;
+}
+
+std::optional<std::int64_t> Config::integer(const std::string& key, Range range) {
+  const Leaf* leaf = find(key);
+  if (!leaf) return std::nullopt;
+  if (leaf->kind != "integer") wrong_type(key, *leaf, "an integer");
+  check(key, leaf->number, range, leaf->shown);
+  record(key, leaf->integer);
+  return leaf->integer;
+}
+
+std::int64_t Config::integer(const std::string& key, std::int64_t fallback, Range range) {
+  if (auto v = integer(key, range)) return *v;
+  record(key, fallback);
+  return fallback;
+}
+
+std::optional<std::string> Config::string(const std::string& key) {
+  const Leaf* leaf = find(key);
+  if (!leaf) return std::nullopt;
+  if (leaf->kind != "string") wrong_type(key, *leaf, "a string");
+  record(key, leaf->text);
+  return leaf->text;
+}
+
+std::string Config::string(const std::string& key, const std::string& fallback) {
+  if (auto v = string(key)) return *v;
+  record(key, fallback);
+  return fallback;
+}
+
+std::string Config::choice(const std::string& key, const std::string& fallback, const std::vector<std::string>& choices) {
+  const std::string v = string(key, fallback);
+  for (const auto& c : choices)
+    if (c == v) return v;
+  std::string allowed;
+  for (const auto& c : choices) allowed += (allowed.empty() ? "" : ", ") + ("\"" + c + "\"");
+  throw InputError("key '" + key + "' = \"" + v + "\" is not allowed: expected one of " + allowed);
+}
+
+std::optional<bool> Config::boolean(const std::string& key) {
+  const Leaf* leaf = find(key);
+  if (!leaf) return std::nullopt;
+  if (leaf->kind != "boolean") wrong_type(key, *leaf, "true or false");
+  record(key, leaf->boolean);
+  return leaf->boolean;
+}
+
+bool Config::boolean(const std::string& key, bool fallback) {
+  if (auto v = boolean(key)) return *v;
+  record(key, fallback);
+  return fallback;
+}
+
+std::optional<double> Config::quantity(const std::string& key, const std::map<std::string, double>& units, Range range) {
+  std::string allowed;
+  for (const auto& [u, f] : units) allowed += (allowed.empty() ? "" : ", ") + ("\"" + u + "\"");
+  double value = 0.0;
+  std::string unit, shown;
+  if (leaves_.count(key)) {
+    const Leaf* leaf = find(key);
+    if (leaf->kind != "string")
+      throw InputError("key '" + key + "' = " + leaf->shown + " has no unit: write it as \"<number> <unit>\" with unit one of " +
+                       allowed + " (or as {value = ..., unit = \"...\"})");
+    std::istringstream is(leaf->text);
+    std::string rest;
+    if (!(is >> value) || !(is >> unit) || (is >> rest))
+      throw InputError("key '" + key + "' = " + leaf->shown + " is not \"<number> <unit>\" with unit one of " + allowed);
+    shown = leaf->shown;
+  } else if (has(key)) {
+    const auto v = number(key + ".value");
+    const auto u = string(key + ".unit");
+    for (auto it = leaves_.lower_bound(key + "."); it != leaves_.end() && it->first.rfind(key + ".", 0) == 0; ++it)
+      if (it->first != key + ".value" && it->first != key + ".unit")
+        throw InputError("key '" + it->first + "' is not allowed: a quantity has only 'value' and 'unit'");
+    if (!v) throw InputError("key '" + key + ".value' is missing: a quantity needs a value and a unit");
+    if (!u) throw InputError("key '" + key + ".unit' is missing: allowed units are " + allowed);
+    value = *v;
+    unit = *u;
+    shown = format_number(value) + " " + unit;
+  } else {
+    return std::nullopt;
+  }
+  const auto it = units.find(unit);
+  if (it == units.end())
+    throw InputError("key '" + key + "' has unit \"" + unit + "\", which is not allowed: expected one of " + allowed);
+  const double si = value * it->second;
+  check(key, si, range, shown);
+  record(key, nlohmann::json{{"value", value}, {"unit", unit}, {"si", si}});
+  return si;
+}
+
+void Config::accept(const std::string& key) {
+  for (auto it = leaves_.lower_bound(key); it != leaves_.end() && it->first.rfind(key, 0) == 0; ++it)
+    if (it->first == key || it->first[key.size()] == '.') read_.insert(it->first);
+}
+
+void Config::reject_unknown() const {
+  for (const auto& [key, leaf] : leaves_)
+    if (!read_.count(key))
+      throw InputError("key '" + key + "' = " + leaf.shown + " is not a known key here (see --help for the keys)");
+}
+
+void set_dotted(nlohmann::json& object, const std::string& key, const nlohmann::json& value) {
+  nlohmann::json* node = &object;
+  std::size_t start = 0;
+  for (;;) {
+    const auto dot = key.find('.', start);
+    if (dot == std::string::npos) {
+      (*node)[key.substr(start)] = value;
+      return;
+    }
+    node = &(*node)[key.substr(start, dot - start)];
+    start = dot + 1;
+  }
+}
+
+}  // namespace gouge::cli

@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: MIT
+// The gouge command line: parse, dispatch to a subcommand, map failures to exit codes 2 and 3.
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.hpp"
+#include "errors.hpp"
+#include "gouge_version.hpp"
+
+int main(int argc, char** argv) {
+  using namespace gouge::cli;
+  CLI::App app{
+      "gouge: friction of granular fault gouge (Hatano 2009).\n"
+      "Spring-block solvers on the length-free evolution law, and a DEM of sheared granular layers.\n"
+      "Exit codes: 0 success, 2 bad input (the message names the key, the value and what is allowed),\n"
+      "3 solver or physics failure (the message says where and why)."};
+  app.require_subcommand(0, 1);
+  app.set_version_flag("--version", std::string(gouge::version) + " (git " + gouge::git_revision + ")");
+#ifdef GOUGE_HAVE_SLIDER_COMMAND
+  add_slider_command(app);
+#endif
+#ifdef GOUGE_HAVE_DEM_COMMAND
+  add_dem_command(app);
+#endif
+  try {
+    app.parse(argc, argv);
+    if (app.get_subcommands().empty()) {
+      std::cout << app.help();
+      return 0;
+    }
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : exit_bad_input;
+  } catch (const InputError& e) {
+    std::cerr << "gouge: error: " << e.what() << "\n";
+    return exit_bad_input;
+  } catch (const RunFailure& e) {
+    std::cerr << "gouge: failure: " << e.what() << "\n";
+    return exit_failure;
+  }
+  return 0;
+}

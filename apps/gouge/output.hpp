@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: MIT
+// Output files that appear only when complete: written under a temporary name, renamed at commit.
+#pragma once
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace gouge::cli {
+
+// Writes text to path atomically: a temporary file beside it, flushed with fsync, then renamed over
+// path (and the directory fsynced), so a reader or a killed run never sees a partial file.
+void atomic_write(const std::filesystem::path& path, const std::string& text);
+
+// The set of files one command writes into its output directory. Files are streamed to
+// "DIR/.NAME.partial" and renamed to "DIR/NAME" only by commit(); if the command fails (an
+// exception unwinds past the OutputSet), the partial files are removed and nothing is left that
+// looks complete. The directory is created on the first open().
+class OutputSet {
+ public:
+  explicit OutputSet(std::filesystem::path dir);
+  OutputSet(const OutputSet&) = delete;
+  OutputSet& operator=(const OutputSet&) = delete;
+  ~OutputSet();
+
+  std::ofstream& open(const std::string& name);
+  void write_json(const std::string& name, const nlohmann::json& value);
+  // Flushes, fsyncs and renames every open file into place.
+  void commit();
+  [[nodiscard]] const std::filesystem::path& dir() const { return dir_; }
+  [[nodiscard]] std::filesystem::path final_path(const std::string& name) const { return dir_ / name; }
+
+ private:
+  std::filesystem::path dir_;
+  std::map<std::string, std::unique_ptr<std::ofstream>> files_;
+  bool committed_ = false;
+};
+
+}  // namespace gouge::cli

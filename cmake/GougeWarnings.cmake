@@ -1,0 +1,8 @@
+# SPDX-License-Identifier: MIT
+# Warnings (and optional sanitizers) through one interface target that every gouge target links PRIVATE.
+add_library(gouge_warnings INTERFACE)
+target_compile_options(gouge_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${GOUGE_WERROR}>:-Werror>)
+if(GOUGE_SANITIZE)
+  target_compile_options(gouge_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(gouge_warnings INTERFACE -fsanitize=address,undefined)
+endif()

@@ -1,0 +1,7 @@
+// SPDX-License-Identifier: MIT
+// Umbrella header for gouge::friction.
+#pragma once
+
+#include "gouge/friction/evolution.hpp"
+#include "gouge/friction/granular.hpp"
+#include "gouge/friction/steady.hpp"

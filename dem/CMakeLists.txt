@@ -1,0 +1,15 @@
+# SPDX-License-Identifier: MIT
+# gouge::dem — DEM engine for sheared granular gouge (Hatano 2009 model).
+add_library(gouge_dem
+  src/scene.cpp
+  src/simulation.cpp
+)
+add_library(gouge::dem ALIAS gouge_dem)
+target_compile_features(gouge_dem PUBLIC cxx_std_20)
+target_include_directories(gouge_dem PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(gouge_dem PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+if(TARGET gouge_warnings)
+  target_link_libraries(gouge_dem PRIVATE gouge_warnings)
+endif()

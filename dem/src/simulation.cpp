@@ -1,0 +1,658 @@
+// SPDX-License-Identifier: MIT
+// Simulation engine: particles (one contiguous array per quantity), walls, cell + Verlet neighbour list,
+// contact store with history carried across rebuilds, per-pair force loop with a fixed-order gather,
+// velocity-Verlet integrator, pressure-controlled top wall, blow-up checks and checkpoints.
+#include <gouge/dem/box.hpp>
+#include <gouge/dem/simulation.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <istream>
+#include <limits>
+#include <numbers>
+#include <numeric>
+#include <ostream>
+#include <random>
+#include <sstream>
+#include <string>
+
+namespace gouge::dem {
+
+using Eigen::Vector3d;
+using index_t = std::uint32_t;
+
+namespace {
+constexpr double wall_radius = 0.5;  // wall grains have diameter d = 1
+}
+
+struct Simulation::Impl {
+    Scene scene;
+    PeriodicBox box;
+    ContactLaw law;
+
+    std::size_t n_grain = 0, n_bottom = 0, n_top = 0, n_total = 0;
+
+    // Particles: one array per quantity, grains first, then bottom-wall, then top-wall grains.
+    std::vector<Vector3d> x, v, w, f, tq;
+    std::vector<double> rad, inv_inertia;
+    std::vector<Vector3d> wall_local;  // wall grains: (x, y, dz) relative to their wall frame
+
+    // Walls. Bottom frame fixed at z = 0. Top frame at (top_X, ., top_Z) moving at (V_x, 0, top_Vz).
+    double top_X = 0.0, top_Z = 0.0, top_Vz = 0.0, V_x = 0.0, slip_origin = 0.0;
+    double F_x = 0.0, F_z = 0.0;
+
+    Phase phase = Phase::Created;
+    std::int64_t step_count = 0;
+    double t = 0.0;
+
+    // Half neighbour list in CSR form, row i holds partners j > i sorted ascending: pair k = (pi[k], pj[k]).
+    std::vector<index_t> row_start, pi, pj;
+    std::vector<Vector3d> delta;          // contact store: tangential spring per pair
+    std::vector<Vector3d> pf, pc;         // per-pair force on i and c = -n x F_t (torques R_i c, R_j c)
+    std::vector<std::uint8_t> touching;
+    std::vector<index_t> col_start, col_pair;  // per-particle list of pairs in which it is j
+    std::vector<Vector3d> x_build;        // positions at the last rebuild
+    double top_X_build = 0.0, top_Z_build = 0.0;
+    std::int64_t rebuilds = 0;
+
+    // Scratch (not state): cells and previous list for merging history.
+    std::vector<index_t> cell_start, cell_items, cell_of, counts;
+    std::vector<index_t> old_row_start, old_pj;
+    std::vector<Vector3d> old_delta;
+
+    explicit Impl(const Scene& s) : scene(s) {
+        validate(scene);
+        box.L = scene.L;
+        law.normal = HookeanNormal{scene.k, scene.zeta};
+        law.tangential = CundallStrack{scene.k_t, scene.mu_e};
+    }
+
+    [[nodiscard]] bool is_wall(std::size_t p) const noexcept { return p >= n_grain; }
+    [[nodiscard]] bool is_top(std::size_t p) const noexcept { return p >= n_grain + n_bottom; }
+
+    // ---------------------------------------------------------------------------------------- setup ----
+    void build_walls(std::mt19937_64& rng, double top_z) {
+        if (!scene.walls) return;
+        // Rough wall: square lattice of d = 1 spheres, spacing a = L/floor(L) in [1, 1.5) (touching for
+        // integer L), each displaced in z by uniform ±wall_jitter. Small grains (0.7) cannot pass through a
+        // lattice hole for a < 1.2 (diagonal gap a*sqrt(2) - 1 < 0.7); validate() keeps L >= 3 so a <= 1.33,
+        // and the jitter plus the hollows give the roughness.
+        const auto nw = static_cast<std::size_t>(std::floor(scene.L));
+        const double a = scene.L / static_cast<double>(nw);
+        std::uniform_real_distribution<double> jit(-scene.wall_jitter, scene.wall_jitter);
+        for (int wall = 0; wall < 2; ++wall)
+            for (std::size_t iy = 0; iy < nw; ++iy)
+                for (std::size_t ix = 0; ix < nw; ++ix)
+                    wall_local.emplace_back((ix + 0.5) * a, (iy + 0.5) * a, scene.wall_jitter > 0 ? jit(rng) : 0.0);
+        n_bottom = n_top = nw * nw;
+        top_Z = top_z;
+    }
+
+    void allocate() {
+        n_total = n_grain + n_bottom + n_top;
+        v.resize(n_total, Vector3d::Zero());
+        w.resize(n_total, Vector3d::Zero());
+        f.assign(n_total, Vector3d::Zero());
+        tq.assign(n_total, Vector3d::Zero());
+        x.resize(n_total, Vector3d::Zero());
+        rad.resize(n_total, wall_radius);
+        inv_inertia.assign(n_total, 0.0);
+        for (std::size_t p = 0; p < n_grain; ++p) inv_inertia[p] = 1.0 / (0.4 * scene.m * rad[p] * rad[p]);
+        place_walls();
+    }
+
+    void place_walls() noexcept {
+        for (std::size_t q = 0; q < n_bottom; ++q) {
+            const Vector3d& l = wall_local[q];
+            x[n_grain + q] = Vector3d(l.x(), l.y(), l.z());
+            v[n_grain + q].setZero();
+        }
+        for (std::size_t q = 0; q < n_top; ++q) {
+            const Vector3d& l = wall_local[n_bottom + q];
+            const std::size_t p = n_grain + n_bottom + q;
+            x[p] = Vector3d(box.wrap(l.x() + top_X), l.y(), top_Z + l.z());
+            v[p] = Vector3d(V_x, 0.0, top_Vz);
+        }
+    }
+
+    void insert_grains(std::mt19937_64& rng) {
+        n_grain = static_cast<std::size_t>(grain_count(scene));
+        const double L = scene.L;
+        const double v_mean = std::numbers::pi / 6.0 * (0.343 + 1.0) / 2.0;
+        const double h_ins = static_cast<double>(n_grain) * v_mean / (L * L * scene.insert_packing_fraction);
+        const double z_lo = scene.walls ? wall_radius + scene.wall_jitter : 0.0;  // bottom surface (max)
+        const double z_hi = z_lo + h_ins;
+        rad.resize(n_grain);
+        for (std::size_t p = 0; p < n_grain; ++p) rad[p] = p < n_grain / 2 ? 0.5 : 0.35;  // large first
+        x.resize(n_grain);
+        // Random sequential insertion with overlap checks through a cell grid (cell >= 1 = max diameter).
+        const auto nc = static_cast<std::size_t>(std::max(1.0, std::floor(L)));
+        const auto nz = static_cast<std::size_t>(std::max(1.0, std::floor(h_ins)));
+        const double cxy = L / static_cast<double>(nc), cz = h_ins / static_cast<double>(nz);
+        std::vector<std::vector<index_t>> grid(nc * nc * nz);
+        auto cell = [&](const Vector3d& r, std::size_t& ix, std::size_t& iy, std::size_t& iz) {
+            ix = std::min(nc - 1, static_cast<std::size_t>(r.x() / cxy));
+            iy = std::min(nc - 1, static_cast<std::size_t>(r.y() / cxy));
+            iz = std::min(nz - 1, static_cast<std::size_t>(std::max(0.0, r.z() - z_lo) / cz));
+        };
+        std::uniform_real_distribution<double> u01(0.0, 1.0);
+        for (std::size_t p = 0; p < n_grain; ++p) {
+            const double R = rad[p];
+            bool placed = false;
+            for (int attempt = 0; attempt < 100000 && !placed; ++attempt) {
+                const Vector3d r(u01(rng) * L, u01(rng) * L, z_lo + R + u01(rng) * (h_ins - 2 * R));
+                std::size_t ix, iy, iz;
+                cell(r, ix, iy, iz);
+                bool ok = true;
+                for (int dz = -1; dz <= 1 && ok; ++dz) {
+                    const auto jz = static_cast<std::ptrdiff_t>(iz) + dz;
+                    if (jz < 0 || jz >= static_cast<std::ptrdiff_t>(nz)) continue;
+                    for (int dy = -1; dy <= 1 && ok; ++dy)
+                        for (int dx = -1; dx <= 1 && ok; ++dx) {
+                            const std::size_t jx = (ix + nc + dx) % nc, jy = (iy + nc + dy) % nc;
+                            for (index_t q : grid[(static_cast<std::size_t>(jz) * nc + jy) * nc + jx]) {
+                                const double s = R + rad[q];
+                                if (box.minimum_image(r - x[q]).squaredNorm() < s * s) { ok = false; break; }
+                            }
+                        }
+                }
+                if (ok) {
+                    x[p] = r;
+                    grid[(iz * nc + iy) * nc + ix].push_back(static_cast<index_t>(p));
+                    placed = true;
+                }
+            }
+            if (!placed)
+                throw InvalidParameter("Scene.insert_packing_fraction = " + std::to_string(scene.insert_packing_fraction) +
+                                       ": random insertion failed to place grain " + std::to_string(p) +
+                                       "; allowed: a looser insert_packing_fraction (e.g. <= 0.3)");
+        }
+        // Spatial order (z, y, x cells) for cache locality of the force loop; radii travel with positions.
+        std::vector<std::size_t> order(n_grain);
+        std::iota(order.begin(), order.end(), 0);
+        std::vector<std::size_t> key(n_grain);
+        for (std::size_t p = 0; p < n_grain; ++p) {
+            std::size_t ix, iy, iz;
+            cell(x[p], ix, iy, iz);
+            key[p] = (iz * nc + iy) * nc + ix;
+        }
+        std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
+        std::vector<Vector3d> xs(n_grain);
+        std::vector<double> rs(n_grain);
+        for (std::size_t p = 0; p < n_grain; ++p) { xs[p] = x[order[p]]; rs[p] = rad[order[p]]; }
+        x = std::move(xs);
+        rad = std::move(rs);
+        build_walls(rng, z_hi + wall_radius + scene.wall_jitter);
+        allocate();
+    }
+
+    void take_grains(const GrainState& g) {
+        const std::size_t n = g.position.size();
+        auto bad = [](const std::string& what) {
+            throw InvalidParameter("GrainState." + what);
+        };
+        if (n == 0) bad("position is empty; allowed: at least one grain");
+        if (g.radius.size() != n) bad("radius has " + std::to_string(g.radius.size()) + " entries; allowed: " + std::to_string(n));
+        if (!g.velocity.empty() && g.velocity.size() != n) bad("velocity size mismatch; allowed: 0 or " + std::to_string(n));
+        if (!g.angular_velocity.empty() && g.angular_velocity.size() != n)
+            bad("angular_velocity size mismatch; allowed: 0 or " + std::to_string(n));
+        for (double r : g.radius)
+            if (!(r > 0.0 && r <= 0.5)) bad("radius = " + std::to_string(r) + "; allowed: 0 < radius <= 0.5 d");
+        n_grain = n;
+        x.resize(n);
+        rad = g.radius;
+        double z_max = -std::numeric_limits<double>::infinity();
+        for (std::size_t p = 0; p < n; ++p) {
+            x[p] = box.wrap(g.position[p]);
+            z_max = std::max(z_max, x[p].z() + rad[p]);
+        }
+        std::mt19937_64 rng(scene.seed);
+        build_walls(rng, z_max + wall_radius + scene.wall_jitter);
+        allocate();
+        for (std::size_t p = 0; p < n; ++p) {
+            if (!g.velocity.empty()) v[p] = g.velocity[p];
+            if (!g.angular_velocity.empty()) w[p] = g.angular_velocity[p];
+        }
+    }
+
+    // ------------------------------------------------------------------------------ neighbour list ----
+    void rebuild() {
+        const double cut_min = 2.0 * wall_radius + scene.skin;  // largest R_i + R_j + skin
+        const double L = scene.L;
+        const auto ncx = static_cast<std::size_t>(std::max(1.0, std::floor(L / cut_min)));
+        double z_min = std::numeric_limits<double>::infinity(), z_max = -z_min;
+        for (std::size_t p = 0; p < n_total; ++p) { z_min = std::min(z_min, x[p].z()); z_max = std::max(z_max, x[p].z()); }
+        if (!std::isfinite(z_min) || !std::isfinite(z_max))
+            throw PhysicsFailure("step " + std::to_string(step_count) +
+                                 ": non-finite particle position; likely cause: time step dt too large for k/m");
+        const double z_span = z_max - z_min;
+        if (z_span > 1e7)
+            throw PhysicsFailure("step " + std::to_string(step_count) + ": grains spread over " + std::to_string(z_span) +
+                                 " d in z; likely cause: blow-up (dt too large for k/m, or P/V too high)");
+        const auto ncz = static_cast<std::size_t>(std::max(1.0, std::floor(z_span / cut_min)));
+        const double cx = L / static_cast<double>(ncx), cz = std::max(z_span, 1e-12) / static_cast<double>(ncz);
+        const std::size_t ncell = ncx * ncx * ncz;
+        cell_of.resize(n_total);
+        cell_start.assign(ncell + 1, 0);
+        for (std::size_t p = 0; p < n_total; ++p) {
+            const auto ix = std::min(ncx - 1, static_cast<std::size_t>(x[p].x() / cx));
+            const auto iy = std::min(ncx - 1, static_cast<std::size_t>(x[p].y() / cx));
+            const auto iz = std::min(ncz - 1, static_cast<std::size_t>((x[p].z() - z_min) / cz));
+            cell_of[p] = static_cast<index_t>((iz * ncx + iy) * ncx + ix);
+            ++cell_start[cell_of[p] + 1];
+        }
+        for (std::size_t c = 0; c < ncell; ++c) cell_start[c + 1] += cell_start[c];
+        cell_items.resize(n_total);
+        {
+            std::vector<index_t>& fill = counts;
+            fill.assign(cell_start.begin(), cell_start.end() - 1);
+            for (std::size_t p = 0; p < n_total; ++p) cell_items[fill[cell_of[p]]++] = static_cast<index_t>(p);
+        }
+        // Keep the old list for merging history.
+        old_row_start.swap(row_start);
+        old_pj.swap(pj);
+        old_delta.swap(delta);
+        const bool have_old = old_row_start.size() == n_total + 1;
+
+        row_start.assign(n_total + 1, 0);
+        const double skin = scene.skin;
+        // Visit the (deduplicated, for grids narrower than 3 cells) stencil of cell c, calling fn(q).
+        auto for_stencil = [&](std::size_t p, auto&& fn) {
+            const std::size_t c = cell_of[p];
+            const std::size_t ix = c % ncx, iy = (c / ncx) % ncx, iz = c / (ncx * ncx);
+            std::size_t xs[3], ys[3];
+            std::size_t nxs = 0, nys = 0;
+            for (int d = -1; d <= 1; ++d) {
+                const std::size_t jx = (ix + ncx + d) % ncx, jy = (iy + ncx + d) % ncx;
+                if (std::find(xs, xs + nxs, jx) == xs + nxs) xs[nxs++] = jx;
+                if (std::find(ys, ys + nys, jy) == ys + nys) ys[nys++] = jy;
+            }
+            for (int dz = -1; dz <= 1; ++dz) {
+                const auto jz = static_cast<std::ptrdiff_t>(iz) + dz;
+                if (jz < 0 || jz >= static_cast<std::ptrdiff_t>(ncz)) continue;
+                for (std::size_t a = 0; a < nys; ++a)
+                    for (std::size_t b = 0; b < nxs; ++b) {
+                        const std::size_t cc = (static_cast<std::size_t>(jz) * ncx + ys[a]) * ncx + xs[b];
+                        for (index_t k = cell_start[cc]; k < cell_start[cc + 1]; ++k) fn(cell_items[k]);
+                    }
+            }
+        };
+        auto within = [&](std::size_t p, std::size_t q) {
+            if (q <= p || (is_wall(p) && is_wall(q))) return false;  // half list; walls do not touch walls
+            const double s = rad[p] + rad[q] + skin;
+            return box.minimum_image(x[p] - x[q]).squaredNorm() < s * s;
+        };
+        const auto n = static_cast<std::ptrdiff_t>(n_total);
+#pragma omp parallel for schedule(static)
+        for (std::ptrdiff_t ip = 0; ip < n; ++ip) {
+            const auto p = static_cast<std::size_t>(ip);
+            index_t cnt = 0;
+            for_stencil(p, [&](index_t q) { cnt += within(p, q) ? 1 : 0; });
+            row_start[p + 1] = cnt;
+        }
+        for (std::size_t p = 0; p < n_total; ++p) row_start[p + 1] += row_start[p];
+        const std::size_t n_pairs = row_start[n_total];
+        pi.resize(n_pairs);
+        pj.resize(n_pairs);
+        delta.resize(n_pairs);
+        pf.resize(n_pairs);
+        pc.resize(n_pairs);
+        touching.resize(n_pairs);
+#pragma omp parallel for schedule(static)
+        for (std::ptrdiff_t ip = 0; ip < n; ++ip) {
+            const auto p = static_cast<std::size_t>(ip);
+            index_t k = row_start[p];
+            for_stencil(p, [&](index_t q) {
+                if (within(p, q)) pj[k++] = q;
+            });
+            std::sort(pj.begin() + row_start[p], pj.begin() + row_start[p + 1]);
+            // Merge the history of row p (both rows sorted by j).
+            index_t o = have_old ? old_row_start[p] : 0;
+            const index_t o_end = have_old ? old_row_start[p + 1] : 0;
+            for (index_t kk = row_start[p]; kk < row_start[p + 1]; ++kk) {
+                pi[kk] = static_cast<index_t>(p);
+                while (o < o_end && old_pj[o] < pj[kk]) ++o;
+                delta[kk] = (o < o_end && old_pj[o] == pj[kk]) ? old_delta[o] : Vector3d::Zero();
+            }
+        }
+        build_columns();
+        x_build = x;
+        top_X_build = top_X;
+        top_Z_build = top_Z;
+        ++rebuilds;
+    }
+
+    // Per-particle list of the pairs in which it is the j partner (counting sort, fixed order).
+    void build_columns() {
+        col_start.assign(n_total + 1, 0);
+        for (index_t q : pj) ++col_start[q + 1];
+        for (std::size_t p = 0; p < n_total; ++p) col_start[p + 1] += col_start[p];
+        col_pair.resize(pj.size());
+        counts.assign(col_start.begin(), col_start.end() - 1);
+        for (std::size_t k = 0; k < pj.size(); ++k) col_pair[counts[pj[k]]++] = static_cast<index_t>(k);
+    }
+
+    [[nodiscard]] bool needs_rebuild() const {
+        const double lim2 = 0.25 * scene.skin * scene.skin;  // (skin/2)^2
+        const auto n = static_cast<std::ptrdiff_t>(n_grain);
+        double m2 = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : m2)
+        for (std::ptrdiff_t p = 0; p < n; ++p)
+            m2 = std::max(m2, box.minimum_image(x[p] - x_build[p]).squaredNorm());
+        const double dX = top_X - top_X_build, dZ = top_Z - top_Z_build;
+        m2 = std::max(m2, dX * dX + dZ * dZ);
+        return !(m2 <= lim2);  // NaN also triggers a rebuild, which reports it
+    }
+
+    // ------------------------------------------------------------------------------------- forces ----
+    void compute_forces() {
+        const auto n_pairs = static_cast<std::ptrdiff_t>(pj.size());
+        const double dt = scene.dt;
+        double h_max = 0.0;
+        const ContactLaw lawc = law;
+        const PeriodicBox b = box;
+#pragma omp parallel for schedule(static) reduction(max : h_max)
+        for (std::ptrdiff_t kk = 0; kk < n_pairs; ++kk) {
+            const auto k = static_cast<std::size_t>(kk);
+            const index_t i = pi[k], j = pj[k];
+            const Vector3d r = b.minimum_image(x[i] - x[j]);
+            const double R = rad[i] + rad[j];
+            const double r2 = r.squaredNorm();
+            if (!(r2 < R * R)) {  // not touching: history is lost when the contact opens
+                delta[k].setZero();
+                pf[k].setZero();
+                pc[k].setZero();
+                touching[k] = 0;
+                continue;
+            }
+            const ContactGeometry g = make_geometry(r, v[i] - v[j], w[i], w[j], rad[i], rad[j]);
+            const PairResult res = lawc(g, delta[k], dt);
+            h_max = std::max(h_max, g.overlap);
+            delta[k] = res.delta;
+            pf[k] = res.force;
+            pc[k] = res.arm_cross;
+            touching[k] = 1;
+        }
+        const auto n = static_cast<std::ptrdiff_t>(n_total);
+        bool finite = true;
+#pragma omp parallel for schedule(static) reduction(&& : finite)
+        for (std::ptrdiff_t ip = 0; ip < n; ++ip) {
+            const auto p = static_cast<std::size_t>(ip);
+            Vector3d fs = Vector3d::Zero(), cs = Vector3d::Zero();
+            for (index_t k = row_start[p]; k < row_start[p + 1]; ++k) { fs += pf[k]; cs += pc[k]; }
+            for (index_t e = col_start[p]; e < col_start[p + 1]; ++e) {
+                const index_t k = col_pair[e];
+                fs -= pf[k];
+                cs += pc[k];
+            }
+            f[p] = fs;
+            tq[p] = rad[p] * cs;
+            finite = finite && std::isfinite(fs.x() + fs.y() + fs.z());
+        }
+        F_x = F_z = 0.0;
+        for (std::size_t p = n_grain + n_bottom; p < n_total; ++p) { F_x += f[p].x(); F_z += f[p].z(); }
+        if (!finite || !std::isfinite(h_max))
+            throw PhysicsFailure("step " + std::to_string(step_count) +
+                                 ": non-finite force; likely cause: time step dt = " + std::to_string(scene.dt) +
+                                 " too large for k/m, or pressure P too high");
+        if (h_max > scene.max_overlap) {
+            std::ostringstream os;
+            os << "step " << step_count << ": overlap h = " << h_max << " d exceeds max_overlap = " << scene.max_overlap
+               << " d; likely cause: time step dt = " << scene.dt << " too large for k/m, or pressure P = " << scene.P
+               << " / wall velocity V = " << V_x << " too high for k = " << scene.k;
+            throw PhysicsFailure(os.str());
+        }
+    }
+
+    // ---------------------------------------------------------------------------------- integrate ----
+    void kick_wall(double h) {
+        if (!scene.walls) return;
+        top_Vz += h * (F_z - scene.P * scene.L * scene.L) / scene.wall_mass;
+        if (phase == Phase::Compressing) {  // capped speed while compressing: avoids ramming the loose pack
+            top_Vz = std::clamp(top_Vz, -scene.compress_speed_max, scene.compress_speed_max);
+        }
+    }
+
+    void step_once() {
+        const double dt = scene.dt, h = 0.5 * dt, inv_m = 1.0 / scene.m;
+        const auto n = static_cast<std::ptrdiff_t>(n_grain);
+        // Velocity Verlet: half kick, drift, forces at the new positions (velocity-dependent terms use the
+        // half-step velocities), half kick.
+#pragma omp parallel for schedule(static)
+        for (std::ptrdiff_t ip = 0; ip < n; ++ip) {
+            const auto p = static_cast<std::size_t>(ip);
+            v[p] += (h * inv_m) * f[p];
+            w[p] += (h * inv_inertia[p]) * tq[p];
+            Vector3d r = x[p] + dt * v[p];
+            r.x() = box.wrap(r.x());
+            r.y() = box.wrap(r.y());
+            x[p] = r;
+        }
+        kick_wall(h);
+        top_X += dt * V_x;
+        top_Z += dt * top_Vz;
+        place_walls();
+        if (needs_rebuild()) rebuild();
+        ++step_count;
+        t += dt;
+        compute_forces();
+#pragma omp parallel for schedule(static)
+        for (std::ptrdiff_t ip = 0; ip < n; ++ip) {
+            const auto p = static_cast<std::size_t>(ip);
+            v[p] += (h * inv_m) * f[p];
+            w[p] += (h * inv_inertia[p]) * tq[p];
+        }
+        kick_wall(h);
+        for (std::size_t p = n_grain + n_bottom; p < n_total; ++p) v[p] = Vector3d(V_x, 0.0, top_Vz);
+    }
+
+    void initialise_forces() {
+        rebuild();
+        compute_forces();
+    }
+
+    [[nodiscard]] double kinetic_energy() const noexcept {
+        double e = 0.0;
+        for (std::size_t p = 0; p < n_grain; ++p)
+            e += 0.5 * scene.m * v[p].squaredNorm() + 0.5 * w[p].squaredNorm() / inv_inertia[p];
+        return e;
+    }
+};
+
+// ------------------------------------------------------------------------------------ Simulation ----
+Simulation::Simulation(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+
+Simulation::Simulation(const Scene& scene) : impl_(std::make_unique<Impl>(scene)) {
+    std::mt19937_64 rng(scene.seed);
+    impl_->insert_grains(rng);
+    impl_->initialise_forces();
+}
+
+Simulation::Simulation(const Scene& scene, const GrainState& grains) : impl_(std::make_unique<Impl>(scene)) {
+    impl_->take_grains(grains);
+    impl_->initialise_forces();
+}
+
+Simulation::Simulation(Simulation&&) noexcept = default;
+Simulation& Simulation::operator=(Simulation&&) noexcept = default;
+Simulation::~Simulation() = default;
+
+bool Simulation::prepare() {
+    Impl& s = *impl_;
+    if (!s.scene.walls) throw InvalidParameter("Scene.walls = false: prepare() needs walls; allowed: true");
+    s.phase = Phase::Compressing;
+    s.V_x = 0.0;
+    const double PL2 = s.scene.P * s.scene.L * s.scene.L;
+    const auto window = std::max<std::int64_t>(1, std::llround(10.0 / s.scene.dt));  // 10 time units
+    const auto needed = static_cast<std::int64_t>(std::ceil(s.scene.settle_time / (10.0)));
+    std::int64_t good_windows = 0;
+    bool settled = false;
+    const double t_end = s.t + s.scene.prepare_max_time;
+    while (s.t < t_end) {
+        double fz_sum = 0.0;
+        for (std::int64_t k = 0; k < window; ++k) {
+            s.step_once();
+            fz_sum += s.F_z;
+        }
+        const double fz_mean = fz_sum / static_cast<double>(window);
+        const double ke = s.kinetic_energy() / static_cast<double>(s.n_grain);
+        const bool ok = std::abs(fz_mean - PL2) < s.scene.settle_pressure_tol * PL2 &&
+                        ke < s.scene.settle_kinetic_energy * s.scene.P;
+        good_windows = ok ? good_windows + 1 : 0;
+        if (good_windows > needed) { settled = true; break; }
+    }
+    s.phase = Phase::Shearing;
+    s.V_x = s.scene.V;
+    s.slip_origin = s.top_X;
+    for (std::size_t p = s.n_grain + s.n_bottom; p < s.n_total; ++p) s.v[p].x() = s.V_x;
+    return settled;
+}
+
+void Simulation::step(std::int64_t n) {
+    for (std::int64_t k = 0; k < n; ++k) impl_->step_once();
+}
+
+double Simulation::time() const noexcept { return impl_->t; }
+std::int64_t Simulation::steps() const noexcept { return impl_->step_count; }
+Phase Simulation::phase() const noexcept { return impl_->phase; }
+double Simulation::slip() const noexcept { return impl_->top_X - impl_->slip_origin; }
+double Simulation::wall_velocity() const noexcept { return impl_->V_x; }
+void Simulation::set_wall_velocity(double V) {
+    if (!std::isfinite(V)) throw InvalidParameter("wall velocity V = " + std::to_string(V) + " is invalid; allowed: finite");
+    impl_->V_x = V;
+    for (std::size_t p = impl_->n_grain + impl_->n_bottom; p < impl_->n_total; ++p) impl_->v[p].x() = V;
+}
+double Simulation::wall_velocity_z() const noexcept { return impl_->top_Vz; }
+double Simulation::wall_force_x() const noexcept { return impl_->F_x; }
+double Simulation::wall_force_z() const noexcept { return impl_->F_z; }
+double Simulation::mu() const noexcept {
+    return -impl_->F_x / (impl_->scene.P * impl_->scene.L * impl_->scene.L);
+}
+double Simulation::thickness() const noexcept { return impl_->top_Z - 1.0; }
+double Simulation::top_wall_z() const noexcept { return impl_->top_Z; }
+double Simulation::bottom_wall_z() const noexcept { return 0.0; }
+std::size_t Simulation::grains() const noexcept { return impl_->n_grain; }
+std::size_t Simulation::wall_grains() const noexcept { return impl_->n_bottom + impl_->n_top; }
+std::size_t Simulation::bottom_wall_grains() const noexcept { return impl_->n_bottom; }
+std::span<const Vector3d> Simulation::positions() const noexcept { return impl_->x; }
+std::span<const Vector3d> Simulation::velocities() const noexcept { return impl_->v; }
+std::span<const Vector3d> Simulation::angular_velocities() const noexcept { return impl_->w; }
+std::span<const double> Simulation::radii() const noexcept { return impl_->rad; }
+std::span<const Vector3d> Simulation::forces() const noexcept { return impl_->f; }
+std::span<const Vector3d> Simulation::torques() const noexcept { return impl_->tq; }
+double Simulation::kinetic_energy() const noexcept { return impl_->kinetic_energy(); }
+const Scene& Simulation::scene() const noexcept { return impl_->scene; }
+std::int64_t Simulation::neighbour_rebuilds() const noexcept { return impl_->rebuilds; }
+
+double Simulation::contacts_per_particle() const noexcept {
+    const Impl& s = *impl_;
+    std::size_t c = 0;
+    for (std::size_t k = 0; k < s.pj.size(); ++k)
+        if (s.touching[k]) c += s.is_wall(s.pj[k]) ? 1 : 2;  // pi < pj, so only pj can be a wall grain
+    return s.n_grain ? static_cast<double>(c) / static_cast<double>(s.n_grain) : 0.0;
+}
+
+std::vector<ContactRecord> Simulation::contacts() const {
+    const Impl& s = *impl_;
+    std::vector<ContactRecord> out(s.pj.size());
+    for (std::size_t k = 0; k < s.pj.size(); ++k) out[k] = ContactRecord{s.pi[k], s.pj[k], s.delta[k], s.touching[k] != 0};
+    return out;
+}
+
+void Simulation::rebuild_neighbours() { impl_->rebuild(); }
+
+// ------------------------------------------------------------------------------------ checkpoint ----
+namespace {
+constexpr char magic[8] = {'G', 'O', 'U', 'G', 'E', 'D', 'E', 'M'};
+constexpr std::uint32_t checkpoint_version = 1;
+
+template <class T>
+void put(std::ostream& o, const T& v) {
+    o.write(reinterpret_cast<const char*>(&v), sizeof(T));
+}
+template <class T>
+void put_vec(std::ostream& o, const std::vector<T>& v) {
+    put<std::uint64_t>(o, v.size());
+    o.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size() * sizeof(T)));
+}
+template <class T>
+void get(std::istream& in, T& v) {
+    in.read(reinterpret_cast<char*>(&v), sizeof(T));
+    if (!in) throw CheckpointError("checkpoint truncated");
+}
+template <class T>
+void get_vec(std::istream& in, std::vector<T>& v) {
+    std::uint64_t n = 0;
+    get(in, n);
+    if (n > (std::uint64_t{1} << 34)) throw CheckpointError("checkpoint corrupt: array size " + std::to_string(n));
+    v.resize(n);
+    in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
+    if (!in) throw CheckpointError("checkpoint truncated");
+}
+
+template <class Io, class S>
+void scene_fields(Io&& io, S& s) {
+    io(s.L); io(s.H); io(s.n_grains); io(s.packing_fraction); io(s.walls); io(s.P); io(s.V); io(s.wall_mass);
+    io(s.k); io(s.k_t); io(s.mu_e); io(s.zeta); io(s.m); io(s.dt); io(s.skin); io(s.seed); io(s.max_overlap);
+    io(s.wall_jitter); io(s.insert_packing_fraction); io(s.prepare_max_time); io(s.settle_time);
+    io(s.settle_pressure_tol); io(s.settle_kinetic_energy); io(s.compress_speed_max);
+}
+}  // namespace
+
+void Simulation::save(std::ostream& o) const {
+    const Impl& s = *impl_;
+    o.write(magic, sizeof magic);
+    put(o, checkpoint_version);
+    scene_fields([&](const auto& f) { put(o, f); }, s.scene);
+    put<std::uint64_t>(o, s.n_grain); put<std::uint64_t>(o, s.n_bottom); put<std::uint64_t>(o, s.n_top);
+    put(o, s.top_X); put(o, s.top_Z); put(o, s.top_Vz); put(o, s.V_x); put(o, s.slip_origin);
+    put(o, s.F_x); put(o, s.F_z); put(o, static_cast<std::uint8_t>(s.phase)); put(o, s.step_count); put(o, s.t);
+    put(o, s.top_X_build); put(o, s.top_Z_build); put(o, s.rebuilds);
+    put_vec(o, s.x); put_vec(o, s.v); put_vec(o, s.w); put_vec(o, s.f); put_vec(o, s.tq);
+    put_vec(o, s.rad); put_vec(o, s.wall_local);
+    put_vec(o, s.row_start); put_vec(o, s.pi); put_vec(o, s.pj); put_vec(o, s.delta);
+    put_vec(o, s.pf); put_vec(o, s.pc); put_vec(o, s.touching); put_vec(o, s.x_build);
+    if (!o) throw CheckpointError("checkpoint write failed");
+}
+
+Simulation Simulation::load(std::istream& in) {
+    char m[8] = {};
+    in.read(m, sizeof m);
+    if (!in || std::memcmp(m, magic, sizeof m) != 0) throw CheckpointError("not a gouge DEM checkpoint (bad magic)");
+    std::uint32_t version = 0;
+    get(in, version);
+    if (version != checkpoint_version)
+        throw CheckpointError("unsupported checkpoint version " + std::to_string(version) + "; supported: 1");
+    Scene scene;
+    scene_fields([&](auto& f) { get(in, f); }, scene);
+    auto impl = std::make_unique<Impl>(scene);
+    Impl& s = *impl;
+    std::uint64_t ng = 0, nb = 0, nt = 0;
+    get(in, ng); get(in, nb); get(in, nt);
+    s.n_grain = ng; s.n_bottom = nb; s.n_top = nt; s.n_total = ng + nb + nt;
+    std::uint8_t phase = 0;
+    get(in, s.top_X); get(in, s.top_Z); get(in, s.top_Vz); get(in, s.V_x); get(in, s.slip_origin);
+    get(in, s.F_x); get(in, s.F_z); get(in, phase); get(in, s.step_count); get(in, s.t);
+    get(in, s.top_X_build); get(in, s.top_Z_build); get(in, s.rebuilds);
+    if (phase > 2) throw CheckpointError("checkpoint corrupt: phase " + std::to_string(phase));
+    s.phase = static_cast<Phase>(phase);
+    get_vec(in, s.x); get_vec(in, s.v); get_vec(in, s.w); get_vec(in, s.f); get_vec(in, s.tq);
+    get_vec(in, s.rad); get_vec(in, s.wall_local);
+    get_vec(in, s.row_start); get_vec(in, s.pi); get_vec(in, s.pj); get_vec(in, s.delta);
+    get_vec(in, s.pf); get_vec(in, s.pc); get_vec(in, s.touching); get_vec(in, s.x_build);
+    const std::size_t np = s.pj.size();
+    if (s.x.size() != s.n_total || s.v.size() != s.n_total || s.w.size() != s.n_total || s.f.size() != s.n_total ||
+        s.tq.size() != s.n_total || s.rad.size() != s.n_total || s.wall_local.size() != nb + nt ||
+        s.row_start.size() != s.n_total + 1 || s.pi.size() != np || s.delta.size() != np || s.pf.size() != np ||
+        s.pc.size() != np || s.touching.size() != np || s.x_build.size() != s.n_total || s.row_start.back() != np)
+        throw CheckpointError("checkpoint corrupt: inconsistent array sizes");
+    for (index_t q : s.pj)
+        if (q >= s.n_total) throw CheckpointError("checkpoint corrupt: pair index out of range");
+    s.inv_inertia.assign(s.n_total, 0.0);
+    for (std::size_t p = 0; p < s.n_grain; ++p) s.inv_inertia[p] = 1.0 / (0.4 * s.scene.m * s.rad[p] * s.rad[p]);
+    s.build_columns();
+    return Simulation(std::move(impl));
+}
+
+}  // namespace gouge::dem

@@ -29,6 +29,7 @@ include(GougeWarnings)
 include(GougeVersion)
 
 add_subdirectory(friction)
+add_subdirectory(analysis)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/slider/CMakeLists.txt)
   add_subdirectory(slider)
 endif()

@@ -1,0 +1,9 @@
+# SPDX-License-Identifier: MIT
+# gouge::analysis — fits that turn measured series into parameters (GSL behind our own functions).
+add_library(gouge_analysis src/fits.cpp)
+add_library(gouge::analysis ALIAS gouge_analysis)
+target_compile_features(gouge_analysis PUBLIC cxx_std_20)
+target_include_directories(gouge_analysis PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(gouge_analysis PRIVATE GSL::gsl gouge_warnings)

@@ -1,0 +1,288 @@
+// SPDX-License-Identifier: MIT
+// Fits on GSL: gsl_multifit_nlinear (trust-region Levenberg-Marquardt) and gsl_fit_wlinear.
+#include "gouge/analysis/fits.hpp"
+
+#include <gsl/gsl_blas.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_fit.h>
+#include <gsl/gsl_matrix.h>
+#include <gsl/gsl_multifit_nlinear.h>
+#include <gsl/gsl_vector.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <memory>
+#include <numeric>
+
+namespace gouge::analysis {
+
+namespace {
+
+void check_sizes(std::span<const double> x, std::span<const double> y, std::span<const double> sigma, std::size_t p,
+                 const char* what) {
+  if (x.size() != y.size()) throw FitError(std::string(what) + ": x and y have different lengths");
+  if (!sigma.empty() && sigma.size() != y.size()) throw FitError(std::string(what) + ": sigma has the wrong length");
+  if (x.size() <= p) throw FitError(std::string(what) + ": needs more than " + std::to_string(p) + " points, got " +
+                                    std::to_string(x.size()));
+  for (double s : sigma)
+    if (!(s > 0.0) || !std::isfinite(s)) throw FitError(std::string(what) + ": every sigma must be positive and finite");
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (!std::isfinite(x[i]) || !std::isfinite(y[i])) throw FitError(std::string(what) + ": data contain NaN or inf");
+}
+
+double r_squared(std::span<const double> y, const std::vector<double>& model) {
+  const double mean = std::accumulate(y.begin(), y.end(), 0.0) / static_cast<double>(y.size());
+  double ss_res = 0.0, ss_tot = 0.0;
+  for (std::size_t i = 0; i < y.size(); ++i) {
+    ss_res += (y[i] - model[i]) * (y[i] - model[i]);
+    ss_tot += (y[i] - mean) * (y[i] - mean);
+  }
+  return ss_tot > 0.0 ? 1.0 - ss_res / ss_tot : 1.0;
+}
+
+struct WorkspaceDeleter {
+  void operator()(gsl_multifit_nlinear_workspace* w) const { gsl_multifit_nlinear_free(w); }
+};
+struct MatrixDeleter {
+  void operator()(gsl_matrix* m) const { gsl_matrix_free(m); }
+};
+
+// A model y = f(x; p) with its gradient df/dp, for P parameters.
+template <std::size_t P>
+struct Model {
+  virtual ~Model() = default;
+  virtual double value(double x, const std::array<double, P>& p) const = 0;
+  virtual std::array<double, P> gradient(double x, const std::array<double, P>& p) const = 0;
+};
+
+template <std::size_t P>
+struct Problem {
+  std::span<const double> x, y;
+  const Model<P>* model;
+};
+
+template <std::size_t P>
+int residual_f(const gsl_vector* params, void* data, gsl_vector* f) {
+  const auto* pr = static_cast<const Problem<P>*>(data);
+  std::array<double, P> p;
+  for (std::size_t k = 0; k < P; ++k) p[k] = gsl_vector_get(params, k);
+  for (std::size_t i = 0; i < pr->x.size(); ++i) {
+    const double v = pr->model->value(pr->x[i], p);
+    if (!std::isfinite(v)) return GSL_EDOM;
+    gsl_vector_set(f, i, v - pr->y[i]);
+  }
+  return GSL_SUCCESS;
+}
+
+template <std::size_t P>
+int residual_df(const gsl_vector* params, void* data, gsl_matrix* J) {
+  const auto* pr = static_cast<const Problem<P>*>(data);
+  std::array<double, P> p;
+  for (std::size_t k = 0; k < P; ++k) p[k] = gsl_vector_get(params, k);
+  for (std::size_t i = 0; i < pr->x.size(); ++i) {
+    const auto g = pr->model->gradient(pr->x[i], p);
+    for (std::size_t k = 0; k < P; ++k) {
+      if (!std::isfinite(g[k])) return GSL_EDOM;
+      gsl_matrix_set(J, i, k, g[k]);
+    }
+  }
+  return GSL_SUCCESS;
+}
+
+template <std::size_t P>
+struct NonlinearResult {
+  std::array<double, P> p{};
+  std::array<double, P> err{};
+  FitQuality quality;
+};
+
+// Weighted nonlinear least squares from p0. Errors: sqrt(diag((J^T W J)^-1)), scaled by chi2/dof
+// when no sigmas are given.
+template <std::size_t P>
+NonlinearResult<P> nonlinear_fit(std::span<const double> x, std::span<const double> y, std::span<const double> sigma,
+                                 const Model<P>& model, std::array<double, P> p0, const char* what) {
+  const std::size_t n = x.size();
+  Problem<P> problem{x, y, &model};
+  gsl_multifit_nlinear_fdf fdf{};
+  fdf.f = residual_f<P>;
+  fdf.df = residual_df<P>;
+  fdf.fvv = nullptr;
+  fdf.n = n;
+  fdf.p = P;
+  fdf.params = &problem;
+  gsl_multifit_nlinear_parameters params = gsl_multifit_nlinear_default_parameters();
+  std::unique_ptr<gsl_multifit_nlinear_workspace, WorkspaceDeleter> w(
+      gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &params, n, P));
+  if (!w) throw FitError(std::string(what) + ": cannot allocate the GSL workspace");
+  gsl_vector_view p_view = gsl_vector_view_array(p0.data(), P);
+  std::vector<double> weights(n, 1.0);
+  if (!sigma.empty())
+    for (std::size_t i = 0; i < n; ++i) weights[i] = 1.0 / (sigma[i] * sigma[i]);
+  gsl_vector_view w_view = gsl_vector_view_array(weights.data(), n);
+
+  gsl_error_handler_t* old_handler = gsl_set_error_handler_off();
+  int status = gsl_multifit_nlinear_winit(&p_view.vector, &w_view.vector, &fdf, w.get());
+  int info = 0;
+  if (status == GSL_SUCCESS) status = gsl_multifit_nlinear_driver(500, 1e-12, 1e-12, 1e-12, nullptr, nullptr, &info, w.get());
+  gsl_set_error_handler(old_handler);
+  if (status != GSL_SUCCESS)
+    throw FitError(std::string(what) + ": the nonlinear fit did not converge (" + gsl_strerror(status) + ")");
+
+  NonlinearResult<P> out;
+  const gsl_vector* best = gsl_multifit_nlinear_position(w.get());
+  for (std::size_t k = 0; k < P; ++k) out.p[k] = gsl_vector_get(best, k);
+  const gsl_vector* f = gsl_multifit_nlinear_residual(w.get());  // already weighted: sqrt(w_i) r_i
+  double chi2 = 0.0;
+  gsl_blas_ddot(f, f, &chi2);
+  out.quality.chi2 = chi2;
+  out.quality.dof = static_cast<int>(n - P);
+  out.quality.iterations = static_cast<int>(gsl_multifit_nlinear_niter(w.get()));
+  std::unique_ptr<gsl_matrix, MatrixDeleter> covar(gsl_matrix_alloc(P, P));
+  gsl_multifit_nlinear_covar(gsl_multifit_nlinear_jac(w.get()), 0.0, covar.get());
+  const double scale = sigma.empty() ? chi2 / out.quality.dof : 1.0;
+  for (std::size_t k = 0; k < P; ++k) out.err[k] = std::sqrt(scale * gsl_matrix_get(covar.get(), k, k));
+  std::vector<double> fitted(n);
+  for (std::size_t i = 0; i < n; ++i) fitted[i] = model.value(x[i], out.p);
+  out.quality.r_squared = r_squared(y, fitted);
+  return out;
+}
+
+struct Relaxation final : Model<3> {  // p = {y0, y_inf, D_c}
+  double value(double x, const std::array<double, 3>& p) const override {
+    return p[1] + (p[0] - p[1]) * std::exp(-x / p[2]);
+  }
+  std::array<double, 3> gradient(double x, const std::array<double, 3>& p) const override {
+    const double e = std::exp(-x / p[2]);
+    return {e, 1.0 - e, (p[0] - p[1]) * e * x / (p[2] * p[2])};
+  }
+};
+
+struct OffsetPower final : Model<3> {  // p = {mu0, s, phi}
+  double value(double I, const std::array<double, 3>& p) const override { return p[0] + p[1] * std::pow(I, p[2]); }
+  std::array<double, 3> gradient(double I, const std::array<double, 3>& p) const override {
+    const double v = std::pow(I, p[2]);
+    return {1.0, v, p[1] * v * std::log(I)};
+  }
+};
+
+struct MidiModel final : Model<3> {  // p = {mu_1, mu_2, I0}
+  double value(double I, const std::array<double, 3>& p) const override { return p[0] + (p[1] - p[0]) * I / (I + p[2]); }
+  std::array<double, 3> gradient(double I, const std::array<double, 3>& p) const override {
+    const double q = I / (I + p[2]);
+    return {1.0 - q, q, -(p[1] - p[0]) * I / ((I + p[2]) * (I + p[2]))};
+  }
+};
+
+}  // namespace
+
+RelaxationFit fit_relaxation(std::span<const double> x, std::span<const double> y, std::span<const double> sigma) {
+  check_sizes(x, y, sigma, 3, "fit_relaxation");
+  // Start: y0 from the first points, y_inf from the last tenth, D_c from where the curve has covered
+  // 1 - 1/e of the way.
+  const std::size_t n = x.size(), tail = std::max<std::size_t>(1, n / 10);
+  const double y0 = y[0];
+  const double y_inf = std::accumulate(y.end() - static_cast<std::ptrdiff_t>(tail), y.end(), 0.0) / static_cast<double>(tail);
+  double D_c = (x[n - 1] - x[0]) / 5.0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (std::abs(y[i] - y_inf) < std::abs(y0 - y_inf) / std::exp(1.0)) {
+      D_c = std::max(x[i] - x[0], (x[n - 1] - x[0]) / static_cast<double>(n));
+      break;
+    }
+  const auto r = nonlinear_fit<3>(x, y, sigma, Relaxation{}, {y0, y_inf, D_c}, "fit_relaxation");
+  if (!(r.p[2] > 0.0)) throw FitError("fit_relaxation: the fitted D_c is not positive (no relaxation in the data)");
+  return {r.p[0], r.err[0], r.p[1], r.err[1], r.p[2], r.err[2], r.quality};
+}
+
+PowerLawFit fit_power_law(std::span<const double> x, std::span<const double> y, std::span<const double> sigma) {
+  check_sizes(x, y, sigma, 2, "fit_power_law");
+  const std::size_t n = x.size();
+  std::vector<double> lx(n), ly(n), w(n, 1.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!(x[i] > 0.0) || !(y[i] > 0.0)) throw FitError("fit_power_law: x and y must be positive for a log-log fit");
+    lx[i] = std::log(x[i]);
+    ly[i] = std::log(y[i]);
+    if (!sigma.empty()) w[i] = (y[i] * y[i]) / (sigma[i] * sigma[i]);  // sigma of log y = sigma / y
+  }
+  double c0, c1, cov00, cov01, cov11, chi2;
+  gsl_fit_wlinear(lx.data(), 1, w.data(), 1, ly.data(), 1, n, &c0, &c1, &cov00, &cov01, &cov11, &chi2);
+  PowerLawFit out;
+  out.quality.chi2 = chi2;
+  out.quality.dof = static_cast<int>(n - 2);
+  const double scale = sigma.empty() ? chi2 / out.quality.dof : 1.0;
+  out.a = c1;
+  out.a_err = std::sqrt(scale * cov11);
+  out.A = std::exp(c0);
+  out.A_err = out.A * std::sqrt(scale * cov00);
+  std::vector<double> fitted(n);
+  for (std::size_t i = 0; i < n; ++i) fitted[i] = c0 + c1 * lx[i];
+  out.quality.r_squared = r_squared(ly, fitted);
+  return out;
+}
+
+ProportionalFit fit_proportional(std::span<const double> x, std::span<const double> y, std::span<const double> sigma) {
+  check_sizes(x, y, sigma, 1, "fit_proportional");
+  const std::size_t n = x.size();
+  std::vector<double> w(n, 1.0);
+  if (!sigma.empty())
+    for (std::size_t i = 0; i < n; ++i) w[i] = 1.0 / (sigma[i] * sigma[i]);
+  double c1, cov11, sumsq;
+  gsl_fit_wmul(x.data(), 1, w.data(), 1, y.data(), 1, n, &c1, &cov11, &sumsq);
+  ProportionalFit out;
+  out.A = c1;
+  out.quality.chi2 = sumsq;
+  out.quality.dof = static_cast<int>(n - 1);
+  out.A_err = std::sqrt((sigma.empty() ? sumsq / out.quality.dof : 1.0) * cov11);
+  std::vector<double> fitted(n);
+  for (std::size_t i = 0; i < n; ++i) fitted[i] = c1 * x[i];
+  out.quality.r_squared = r_squared(y, fitted);
+  return out;
+}
+
+OffsetPowerFit fit_offset_power(std::span<const double> I, std::span<const double> mu, std::span<const double> sigma) {
+  check_sizes(I, mu, sigma, 3, "fit_offset_power");
+  for (double v : I)
+    if (!(v > 0.0)) throw FitError("fit_offset_power: every inertial number must be positive");
+  // Start from phi = 0.3 (Hatano 2007) and a straight line in I^0.3.
+  std::vector<double> ip(I.size());
+  for (std::size_t i = 0; i < I.size(); ++i) ip[i] = std::pow(I[i], 0.3);
+  double c0, c1, cov00, cov01, cov11, sumsq;
+  gsl_fit_linear(ip.data(), 1, mu.data(), 1, I.size(), &c0, &c1, &cov00, &cov01, &cov11, &sumsq);
+  const auto r = nonlinear_fit<3>(I, mu, sigma, OffsetPower{}, {c0, c1, 0.3}, "fit_offset_power");
+  return {r.p[0], r.err[0], r.p[1], r.err[1], r.p[2], r.err[2], r.quality};
+}
+
+MidiFit fit_midi(std::span<const double> I, std::span<const double> mu, std::span<const double> sigma) {
+  check_sizes(I, mu, sigma, 3, "fit_midi");
+  const auto [lo, hi] = std::minmax_element(mu.begin(), mu.end());
+  const auto [ilo, ihi] = std::minmax_element(I.begin(), I.end());
+  const double I0 = std::sqrt(std::max(*ilo, 1e-12) * *ihi);
+  const auto r = nonlinear_fit<3>(I, mu, sigma, MidiModel{}, {*lo, *hi + 0.1 * (*hi - *lo), I0}, "fit_midi");
+  return {r.p[0], r.err[0], r.p[1], r.err[1], r.p[2], r.err[2], r.quality};
+}
+
+MeanEstimate batch_mean(std::span<const double> series, int n_batches) {
+  if (n_batches < 2) throw FitError("batch_mean: needs at least 2 batches");
+  if (series.size() < static_cast<std::size_t>(n_batches))
+    throw FitError("batch_mean: fewer samples (" + std::to_string(series.size()) + ") than batches");
+  const std::size_t per = series.size() / static_cast<std::size_t>(n_batches);
+  MeanEstimate out;
+  out.batches = n_batches;
+  std::vector<double> means(static_cast<std::size_t>(n_batches));
+  for (int b = 0; b < n_batches; ++b) {
+    const auto first = series.begin() + static_cast<std::ptrdiff_t>(b * per);
+    means[static_cast<std::size_t>(b)] = std::accumulate(first, first + static_cast<std::ptrdiff_t>(per), 0.0) / static_cast<double>(per);
+  }
+  const double n = static_cast<double>(series.size());
+  out.mean = std::accumulate(series.begin(), series.end(), 0.0) / n;
+  double var = 0.0;
+  for (double v : series) var += (v - out.mean) * (v - out.mean);
+  out.std_dev = std::sqrt(var / (n - 1.0));
+  const double bm = std::accumulate(means.begin(), means.end(), 0.0) / n_batches;
+  double bvar = 0.0;
+  for (double m : means) bvar += (m - bm) * (m - bm);
+  out.std_error = std::sqrt(bvar / (n_batches - 1.0) / n_batches);
+  return out;
+}
+
+}  // namespace gouge::analysis

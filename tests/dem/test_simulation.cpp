@@ -1,0 +1,329 @@
+// SPDX-License-Identifier: MIT
+// Whole-engine tests on tiny systems: restitution, periodic images, momentum, neighbour list against
+// brute force, history across rebuilds, checkpoint bit-identity, pressure balance, sheared friction, errors.
+#include <gouge/dem/box.hpp>
+#include <gouge/dem/simulation.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+#include <sstream>
+
+using namespace gouge::dem;
+using Eigen::Vector3d;
+
+namespace {
+
+Scene open_scene() {
+    Scene s;
+    s.walls = false;
+    return s;
+}
+
+// Restitution coefficient of a head-on collision of two equal spheres with the repulsive-only clamp:
+// h(t) = (v0/w) e^{-g t} sin(w t) until the force k h + zeta h' first vanishes at w t* = pi - atan2(zeta w,
+// k - zeta g); after that the grains fly apart freely, so e = -h'(t*)/v0.
+double clamped_restitution(double k, double zeta, double m_eff) {
+    const double g = zeta / (2.0 * m_eff);
+    const double w = std::sqrt(k / m_eff - g * g);
+    const double ts = (std::acos(-1.0) - std::atan2(zeta * w, k - zeta * g)) / w;
+    return -std::exp(-g * ts) * (std::cos(w * ts) - g / w * std::sin(w * ts));
+}
+
+double collide(double zeta, double dt) {
+    Scene s = open_scene();
+    s.zeta = zeta;
+    s.dt = dt;
+    const double v0 = 0.05;
+    GrainState g;
+    g.position = {Vector3d(4.0, 5.0, 5.0), Vector3d(5.2, 5.0, 5.0)};
+    g.velocity = {Vector3d(v0, 0, 0), Vector3d(-v0, 0, 0)};
+    g.radius = {0.5, 0.5};
+    Simulation sim(s, g);
+    sim.step(static_cast<std::int64_t>(std::ceil(15.0 / dt)));  // approach (2 time units), contact (< 3), leave
+    const auto v = sim.velocities();
+    REQUIRE(PeriodicBox{s.L}.minimum_image(sim.positions()[1] - sim.positions()[0]).x() > 1.0);
+    return (v[1].x() - v[0].x()) / (2.0 * v0);
+}
+
+// Brute-force O(N^2) forces and torques from the public kernels and a fresh contact history.
+void brute_force(const Simulation& sim, std::vector<Vector3d>& f, std::vector<Vector3d>& tq) {
+    const Scene& s = sim.scene();
+    const ContactLaw law{HookeanNormal{s.k, s.zeta}, CundallStrack{s.k_t, s.mu_e}};
+    const PeriodicBox box{s.L};
+    const auto x = sim.positions();
+    const auto v = sim.velocities();
+    const auto w = sim.angular_velocities();
+    const auto r = sim.radii();
+    const std::size_t n = x.size(), ng = sim.grains();
+    f.assign(n, Vector3d::Zero());
+    tq.assign(n, Vector3d::Zero());
+    for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = i + 1; j < n; ++j) {
+            if (i >= ng && j >= ng) continue;
+            const Vector3d d = box.minimum_image(x[i] - x[j]);
+            if (d.norm() >= r[i] + r[j]) continue;
+            const PairResult p = law(make_geometry(d, v[i] - v[j], w[i], w[j], r[i], r[j]), Vector3d::Zero(), s.dt);
+            f[i] += p.force;
+            f[j] -= p.force;
+            tq[i] += r[i] * p.arm_cross;
+            tq[j] += r[j] * p.arm_cross;
+        }
+}
+
+// A small settled packing (shared by several tests; deterministic).
+Scene small_scene() {
+    Scene s;
+    s.L = 4.0;
+    s.H = 4.0;
+    s.seed = 42;
+    return s;
+}
+
+const Simulation& settled_small() {
+    static Simulation sim = [] {
+        Simulation s(small_scene());
+        s.prepare();
+        return s;
+    }();
+    return sim;
+}
+
+GrainState grains_of(const Simulation& sim, std::uint64_t seed, double vel) {
+    GrainState g;
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(-vel, vel);
+    for (std::size_t p = 0; p < sim.grains(); ++p) {
+        g.position.push_back(sim.positions()[p]);
+        g.radius.push_back(sim.radii()[p]);
+        g.velocity.emplace_back(u(rng), u(rng), u(rng));
+        g.angular_velocity.emplace_back(u(rng), u(rng), u(rng));
+    }
+    return g;
+}
+
+}  // namespace
+
+TEST_CASE("head-on collision: restitution equals the clamped damped-oscillator value", "[simulation]") {
+    // Paper parameters: m_eff = 1/2, gamma = 1, omega = 1, k - zeta*gamma = 0 -> e = exp(-pi/2).
+    CHECK(clamped_restitution(1.0, 1.0, 0.5) == Approx(std::exp(-std::acos(-1.0) / 2.0)).epsilon(1e-12));
+    for (double zeta : {1.0, 0.3}) {
+        const double e_exact = clamped_restitution(1.0, zeta, 0.5);
+        const double e_unclamped = std::exp(-(zeta / 1.0) * std::acos(-1.0) / std::sqrt(2.0 - zeta * zeta));
+        const double e1 = collide(zeta, 0.002);
+        const double e2 = collide(zeta, 0.001);
+        INFO("zeta " << zeta << " exact " << e_exact << " e(dt=0.002) " << e1 << " e(dt=0.001) " << e2);
+        CHECK(e2 == Approx(e_exact).epsilon(1e-3));
+        CHECK(std::abs(e2 - e_exact) < std::abs(e1 - e_exact) + 1e-9);  // converges with dt
+        CHECK(std::abs(e2 - e_unclamped) > 20.0 * std::abs(e2 - e_exact));  // the clamp matters
+    }
+}
+
+TEST_CASE("pair forces across each periodic face and corner equal the in-box forces", "[simulation]") {
+    const Scene s = open_scene();
+    auto forces = [&](const Vector3d& a, const Vector3d& b) {
+        GrainState g;
+        g.position = {a, b};
+        g.radius = {0.5, 0.35};
+        g.velocity = {Vector3d(0.01, -0.02, 0.003), Vector3d::Zero()};
+        g.angular_velocity = {Vector3d(0.0, 0.02, -0.01), Vector3d(0.01, 0.0, 0.0)};
+        Simulation sim(s, g);
+        return std::pair{Vector3d(sim.forces()[0]), Vector3d(sim.torques()[1])};
+    };
+    for (int sx = -1; sx <= 1; ++sx)
+        for (int sy = -1; sy <= 1; ++sy) {
+            if (sx == 0 && sy == 0) continue;
+            // Grain 0 near the face/corner (sx, sy); grain 1 displaced outward by (0.6, 0.4) per crossed axis,
+            // i.e. stored wrapped on the opposite side. |r_01| = 0.748 < 0.85.
+            const Vector3d a(sx == 0 ? 5.0 : (sx > 0 ? 9.9 : 0.1), sy == 0 ? 5.0 : (sy > 0 ? 9.9 : 0.1), 5.0);
+            const Vector3d sep(sx == 0 ? 0.6 : 0.6 * sx, sy == 0 ? 0.4 : 0.4 * sy, 0.2);
+            const auto [f, t] = forces(a, a + sep);                             // crosses the boundary
+            const auto [f_in, t_in] = forces(Vector3d(5, 5, 5), Vector3d(5, 5, 5) + sep);  // same pair inside
+            INFO("face/corner " << sx << "," << sy);
+            REQUIRE(f_in.norm() > 1e-2);
+            CHECK((f - f_in).norm() < 1e-14);
+            CHECK((t - t_in).norm() < 1e-14);
+            CHECK(f_in.dot(sep) < 0.0);  // repulsive: grain 0 pushed away from grain 1
+        }
+}
+
+TEST_CASE("momentum is conserved in a periodic box without walls", "[simulation]") {
+    Scene s = open_scene();
+    s.L = 5.0;
+    s.n_grains = 120;
+    s.insert_packing_fraction = 0.35;
+    Simulation loose(s);
+    Simulation sim(s, grains_of(loose, 3, 0.05));
+    auto momentum = [&] {
+        Vector3d p = Vector3d::Zero();
+        for (std::size_t i = 0; i < sim.grains(); ++i) p += s.m * sim.velocities()[i];
+        return p;
+    };
+    const Vector3d p0 = momentum();
+    double scale = 0.0;
+    for (std::size_t i = 0; i < sim.grains(); ++i) scale += s.m * sim.velocities()[i].norm();
+    sim.step(1000);
+    REQUIRE(sim.contacts().size() > 0);
+    CHECK((momentum() - p0).norm() < 1e-13 * scale);
+    CHECK(sim.kinetic_energy() < 0.5 * s.m * 0.05 * 0.05 * 3 * 120);  // collisions dissipate
+}
+
+TEST_CASE("neighbour-list forces equal brute-force O(N^2) forces, storage order shuffled", "[simulation]") {
+    const Simulation& base = settled_small();
+    const Scene s = base.scene();
+    const GrainState g = grains_of(base, 11, 0.01);
+    Simulation a(s, g);
+    std::vector<Vector3d> f, tq;
+    brute_force(a, f, tq);
+    double fmax = 0.0;
+    for (const auto& q : f) fmax = std::max(fmax, q.norm());
+    REQUIRE(fmax > 1e-4);
+    for (std::size_t p = 0; p < f.size(); ++p) {
+        CHECK((a.forces()[p] - f[p]).norm() < 1e-12 * fmax);
+        CHECK((a.torques()[p] - tq[p]).norm() < 1e-12 * fmax);
+    }
+    // Shuffled storage order.
+    std::vector<std::size_t> perm(g.position.size());
+    std::iota(perm.begin(), perm.end(), 0);
+    std::shuffle(perm.begin(), perm.end(), std::mt19937_64(5));
+    GrainState h;
+    for (std::size_t q : perm) {
+        h.position.push_back(g.position[q]);
+        h.velocity.push_back(g.velocity[q]);
+        h.angular_velocity.push_back(g.angular_velocity[q]);
+        h.radius.push_back(g.radius[q]);
+    }
+    Simulation b(s, h);
+    for (std::size_t p = 0; p < perm.size(); ++p) {
+        CHECK((b.forces()[p] - a.forces()[perm[p]]).norm() < 1e-12 * fmax);
+        CHECK((b.torques()[p] - a.torques()[perm[p]]).norm() < 1e-12 * fmax);
+    }
+}
+
+TEST_CASE("contact history survives neighbour-list rebuilds", "[simulation]") {
+    Simulation sim(small_scene());
+    sim.prepare();
+    sim.set_wall_velocity(0.02);
+    sim.step(200);
+    const auto before = sim.contacts();
+    std::size_t loaded = 0;
+    for (const auto& c : before) loaded += c.touching && c.delta.norm() > 0 ? 1 : 0;
+    REQUIRE(loaded > 10);
+    sim.rebuild_neighbours();
+    const auto after = sim.contacts();
+    for (const auto& c : before) {
+        if (!c.touching) continue;
+        const auto it = std::find_if(after.begin(), after.end(), [&](const ContactRecord& r) { return r.i == c.i && r.j == c.j; });
+        REQUIRE(it != after.end());
+        CHECK(it->delta == c.delta);
+    }
+    // Rebuilding changes nothing physical: the trajectory with an extra rebuild is bit-identical.
+    Simulation ref(small_scene());
+    ref.prepare();
+    ref.set_wall_velocity(0.02);
+    ref.step(400);
+    sim.step(200);
+    for (std::size_t p = 0; p < sim.grains(); ++p) REQUIRE(sim.positions()[p] == ref.positions()[p]);
+    CHECK(sim.top_wall_z() == ref.top_wall_z());
+}
+
+TEST_CASE("checkpoint: a loaded simulation continues bit-identically", "[simulation]") {
+    Scene s = small_scene();
+    Simulation a(s);
+    a.prepare();
+    a.set_wall_velocity(0.02);
+    a.step(150);
+    std::stringstream buf(std::ios::in | std::ios::out | std::ios::binary);
+    a.save(buf);
+    Simulation b = Simulation::load(buf);
+    CHECK(b.steps() == a.steps());
+    CHECK(b.slip() == a.slip());
+    a.step(300);
+    b.step(300);
+    for (std::size_t p = 0; p < a.positions().size(); ++p) {
+        REQUIRE(a.positions()[p] == b.positions()[p]);
+        REQUIRE(a.velocities()[p] == b.velocities()[p]);
+        REQUIRE(a.angular_velocities()[p] == b.angular_velocities()[p]);
+    }
+    CHECK(a.top_wall_z() == b.top_wall_z());
+    CHECK(a.wall_force_x() == b.wall_force_x());
+    CHECK(a.neighbour_rebuilds() == b.neighbour_rebuilds());
+    CHECK(b.scene().seed == s.seed);
+    std::stringstream junk("not a checkpoint");
+    CHECK_THROWS_AS(Simulation::load(junk), CheckpointError);
+}
+
+TEST_CASE("the top wall balances P in a static packing", "[simulation]") {
+    Simulation sim(small_scene());
+    const Scene& s = sim.scene();
+    REQUIRE(sim.prepare());
+    double fz = 0.0;
+    const int n = 2000;
+    sim.set_wall_velocity(0.0);
+    for (int k = 0; k < n; ++k) {
+        sim.step(1);
+        fz += sim.wall_force_z();
+    }
+    CHECK(fz / n / (s.L * s.L) == Approx(s.P).epsilon(0.01));
+    CHECK(std::abs(sim.wall_velocity_z()) < 1e-3);
+    CHECK(sim.thickness() == Approx(s.H).epsilon(0.15));  // H target reached with packing ~0.6
+}
+
+TEST_CASE("a short sheared run gives a plausible friction coefficient", "[simulation]") {
+    Simulation sim(small_scene());
+    REQUIRE(sim.prepare());
+    sim.set_wall_velocity(0.02);
+    sim.step(4000);  // strain ~ 1 to reach steady flow
+    double mu = 0.0;
+    const std::int64_t n = sim.run(4000, [&](const Simulation& s) { mu += s.mu(); }, 1);
+    mu /= static_cast<double>(n);
+    INFO("mean mu " << mu << " slip " << sim.slip());
+    CHECK(mu > 0.2);
+    CHECK(mu < 0.6);
+    CHECK(sim.slip() == Approx(0.02 * 8000 * sim.scene().dt).epsilon(1e-9));
+}
+
+TEST_CASE("invalid parameters throw InvalidParameter naming the field and range", "[scene]") {
+    auto message = [](auto mutate) {
+        Scene s;
+        mutate(s);
+        try {
+            validate(s);
+        } catch (const InvalidParameter& e) {
+            return std::string(e.what());
+        }
+        return std::string("no throw");
+    };
+    CHECK_THAT(message([](Scene& s) { s.dt = 0.0; }), Catch::Contains("Scene.dt = 0") && Catch::Contains("0 < dt"));
+    CHECK_THAT(message([](Scene& s) { s.L = 2.5; }), Catch::Contains("Scene.L = 2.5") && Catch::Contains("L >= 3"));
+    CHECK_THAT(message([](Scene& s) { s.mu_e = -0.1; }), Catch::Contains("mu_e"));
+    CHECK_THAT(message([](Scene& s) { s.P = 0.0; }), Catch::Contains("Scene.P = 0"));
+    CHECK_THAT(message([](Scene& s) { s.skin = 5.0; }), Catch::Contains("skin"));
+    CHECK_THAT(message([](Scene& s) { s.k = std::nan(""); }), Catch::Contains("Scene.k"));
+    CHECK(message([](Scene&) {}) == "no throw");
+    Scene bad;
+    bad.dt = -1.0;
+    CHECK_THROWS_AS(Simulation(bad), InvalidParameter);
+    CHECK_THROWS_AS(validate(bad), std::invalid_argument);
+    CHECK(grain_count(Scene{}) == 2048);
+}
+
+TEST_CASE("a blow-up throws PhysicsFailure naming the step and the cause", "[simulation]") {
+    Scene s = open_scene();
+    s.dt = 0.2;
+    s.k = 1.0;
+    GrainState g;
+    g.position = {Vector3d(4.0, 5.0, 5.0), Vector3d(5.1, 5.0, 5.0)};
+    g.velocity = {Vector3d(2.0, 0, 0), Vector3d(-2.0, 0, 0)};  // far too fast for k/m: deep overlap
+    g.radius = {0.5, 0.5};
+    Simulation sim(s, g);
+    try {
+        sim.step(10);
+        FAIL("no PhysicsFailure");
+    } catch (const PhysicsFailure& e) {
+        CHECK_THAT(std::string(e.what()), Catch::Contains("step ") && Catch::Contains("time step"));
+    }
+}

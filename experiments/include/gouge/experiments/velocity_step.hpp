@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: MIT
+// The velocity-step experiment of Hatano (2009), Fig. 1: a steady layer sheared at V1, the top wall
+// switched to V2 at once, mu(x) and H(x) recorded against the slip x after the switch, averaged over
+// realizations and fitted with mu(x) = mu2 + (mu1 - mu2) exp(-x / D_c) (eqs. 1-2); tau = D_c / V2 (eq. 3).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "gouge/analysis/fits.hpp"
+#include "gouge/dem/simulation.hpp"
+
+namespace gouge::experiments {
+
+// Plain parameters, DEM units (d = k = m = 1). Validated by validate().
+struct StepOptions {
+  double V1 = 1e-5;              // velocity before the step [d sqrt(k/m)], > 0 (the paper's V1)
+  double V2 = 3e-3;              // velocity after the step, > 0, != V1
+  // Preparation (documented faster route than shearing at V1 from the start; see docs/velocity-step.md):
+  // shear at V_prepare for prepare_strain, then drop to V1 and wait wait_tau estimated relaxation times.
+  double V_prepare = 1e-3;       // > 0
+  double prepare_strain = 1.0;   // shear strain (slip / H) at V_prepare, >= 0
+  double wait_tau = 5.0;         // waiting time at V1 before each step, in units of tau_guess, >= 0
+  double tau_coefficient = 1.0;  // c in the estimate tau_guess = c H sqrt(m/(P d)) (paper: 1.0 +- 0.1), > 0
+  // Recording after the switch:
+  double record_tau = 6.0;       // record for this many tau_guess (slip = record_tau * tau_guess * V2), > 0
+  int samples = 120;             // samples per realization, uniform in slip (x = 0 is the switch), >= 10
+  int realizations = 4;          // >= 1; successive steps on one layer (time origins) or fresh seeds
+  bool independent_seeds = false;  // true: every realization prepares a new layer from seed + r
+  int profile_bins = 0;          // > 0: record the layer-resolved mean v_x at each sample (Fig. 1c)
+};
+
+void validate(const StepOptions& options);  // throws dem::InvalidParameter naming field, value, range
+
+// One recorded step: samples at slip x[k] after the switch.
+struct StepRecord {
+  std::vector<double> x, mu, H;
+  double mu_before = 0.0, H_before = 0.0;  // means over the last wait window at V1
+  std::vector<std::vector<double>> profile;  // [sample][bin] mean v_x / V2, if profile_bins > 0
+};
+
+// The ensemble average with its standard error per sample (over realizations).
+struct StepCurve {
+  std::vector<double> x, mu, mu_err, H, H_err;
+  std::vector<std::vector<double>> profile;  // averaged, if recorded
+  std::vector<double> profile_z;             // bin centres as a fraction of H, if recorded
+  int realizations = 0;
+  double mu_before = 0.0, H_before = 0.0;
+};
+
+struct StepFit {
+  analysis::RelaxationFit mu, H;
+  double tau_mu = 0.0, tau_mu_err = 0.0;  // D_c(mu) / V2
+  double tau_H = 0.0, tau_H_err = 0.0;    // D_c(H) / V2
+  double tau_guess = 0.0;                 // the estimate used to size the run
+};
+
+// Called after every realization (for progress and checkpoints): the realization index, the record,
+// and the simulation as it stands (at V1, ready for the next step).
+using RealizationObserver = std::function<void(int, const StepRecord&, const dem::Simulation&)>;
+
+// tau_guess = c H sqrt(m/(P d)) from the layer's current thickness.
+[[nodiscard]] double tau_guess(const dem::Simulation& sim, const StepOptions& options);
+
+// Prepare the steady state at V1 on a new layer: dem::Simulation::prepare(), shear at V_prepare for
+// prepare_strain, drop to V1 and wait wait_tau * tau_guess.
+[[nodiscard]] dem::Simulation prepare_steady(const dem::Scene& scene, const StepOptions& options);
+
+// Starting from a steady layer at V1: wait wait_tau * tau_guess at V1 (measuring mu_before, H_before),
+// switch to V2, record, switch back to V1. profile_bins > 0 also records velocity profiles.
+[[nodiscard]] StepRecord record_step(dem::Simulation& sim, const StepOptions& options);
+
+// Ensemble average of records sampled on the same grid.
+[[nodiscard]] StepCurve average(const std::vector<StepRecord>& records, int profile_bins);
+
+// Fits of mu(x) and H(x), weighted by the ensemble spread (unweighted if one realization).
+[[nodiscard]] StepFit fit_step(const StepCurve& curve, double V2, double tau_guess);
+
+}  // namespace gouge::experiments

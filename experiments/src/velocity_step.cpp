@@ -1,0 +1,177 @@
+// SPDX-License-Identifier: MIT
+// Velocity step: preparation, recording, ensemble average and exponential fits.
+#include "gouge/experiments/velocity_step.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "gouge/dem/errors.hpp"
+
+namespace gouge::experiments {
+
+namespace {
+
+void require(bool ok, const char* field, double value, const char* allowed) {
+  if (ok) return;
+  std::ostringstream os;
+  os << "step option '" << field << "' = " << value << " is out of range: allowed " << allowed;
+  throw dem::InvalidParameter(os.str());
+}
+
+std::int64_t steps_for_time(double time, double dt) {
+  return std::max<std::int64_t>(0, static_cast<std::int64_t>(std::llround(time / dt)));
+}
+
+// Layer-resolved mean v_x of the gouge grains, bins across the current gouge thickness, in units of V.
+std::vector<double> velocity_profile(const dem::Simulation& sim, int bins, double V) {
+  std::vector<double> sum(static_cast<std::size_t>(bins), 0.0), count(static_cast<std::size_t>(bins), 0.0);
+  const auto pos = sim.positions();
+  const auto vel = sim.velocities();
+  const double z0 = sim.bottom_wall_z() + 0.5, H = sim.thickness();
+  for (std::size_t i = 0; i < sim.grains(); ++i) {
+    const double f = (pos[i].z() - z0) / H;
+    const int b = std::clamp(static_cast<int>(f * bins), 0, bins - 1);
+    sum[static_cast<std::size_t>(b)] += vel[i].x();
+    count[static_cast<std::size_t>(b)] += 1.0;
+  }
+  for (std::size_t b = 0; b < sum.size(); ++b) sum[b] = count[b] > 0 ? sum[b] / count[b] / V : 0.0;
+  return sum;
+}
+
+}  // namespace
+
+void validate(const StepOptions& o) {
+  require(o.V1 > 0 && std::isfinite(o.V1), "V1", o.V1, "> 0");
+  require(o.V2 > 0 && std::isfinite(o.V2), "V2", o.V2, "> 0");
+  require(o.V2 != o.V1, "V2", o.V2, "!= V1");
+  require(o.V_prepare > 0 && std::isfinite(o.V_prepare), "V_prepare", o.V_prepare, "> 0");
+  require(o.prepare_strain >= 0 && std::isfinite(o.prepare_strain), "prepare_strain", o.prepare_strain, ">= 0");
+  require(o.wait_tau >= 0 && std::isfinite(o.wait_tau), "wait_tau", o.wait_tau, ">= 0");
+  require(o.tau_coefficient > 0 && std::isfinite(o.tau_coefficient), "tau_coefficient", o.tau_coefficient, "> 0");
+  require(o.record_tau > 0 && std::isfinite(o.record_tau), "record_tau", o.record_tau, "> 0");
+  require(o.samples >= 10, "samples", o.samples, ">= 10");
+  require(o.realizations >= 1, "realizations", o.realizations, ">= 1");
+  require(o.profile_bins >= 0 && o.profile_bins <= 1000, "profile_bins", o.profile_bins, "in [0, 1000]");
+}
+
+double tau_guess(const dem::Simulation& sim, const StepOptions& o) {
+  const auto& s = sim.scene();
+  return o.tau_coefficient * sim.thickness() * std::sqrt(s.m / s.P);
+}
+
+dem::Simulation prepare_steady(const dem::Scene& scene, const StepOptions& o) {
+  validate(o);
+  dem::Simulation sim(scene);
+  sim.prepare();
+  sim.set_wall_velocity(o.V_prepare);
+  const double slip = o.prepare_strain * sim.thickness();
+  sim.step(steps_for_time(slip / o.V_prepare, scene.dt));
+  sim.set_wall_velocity(o.V1);
+  sim.step(steps_for_time(o.wait_tau * tau_guess(sim, o), scene.dt));
+  return sim;
+}
+
+StepRecord record_step(dem::Simulation& sim, const StepOptions& o) {
+  validate(o);
+  const double dt = sim.scene().dt;
+  StepRecord rec;
+  // Wait at V1; mu_before and H_before are means over the last tau_guess of the wait.
+  const double tau = tau_guess(sim, o);
+  const std::int64_t wait = steps_for_time(o.wait_tau * tau, dt);
+  const std::int64_t window = std::min<std::int64_t>(wait, std::max<std::int64_t>(1, steps_for_time(tau, dt)));
+  sim.set_wall_velocity(o.V1);
+  sim.step(wait - window);
+  double mu_sum = 0.0, H_sum = 0.0;
+  for (std::int64_t n = 0; n < window; ++n) {
+    sim.step(1);
+    mu_sum += sim.mu();
+    H_sum += sim.thickness();
+  }
+  rec.mu_before = window > 0 ? mu_sum / static_cast<double>(window) : sim.mu();
+  rec.H_before = window > 0 ? H_sum / static_cast<double>(window) : sim.thickness();
+
+  // Switch and record: sample k is the mean over the k-th slip interval, placed at its midpoint.
+  sim.set_wall_velocity(o.V2);
+  const double record_slip = o.record_tau * tau * o.V2;
+  const std::int64_t per_sample = std::max<std::int64_t>(1, steps_for_time(record_slip / o.samples / o.V2, dt));
+  const double x0 = sim.slip();
+  rec.x.reserve(static_cast<std::size_t>(o.samples));
+  for (int k = 0; k < o.samples; ++k) {
+    const double start = sim.slip() - x0;
+    mu_sum = H_sum = 0.0;
+    for (std::int64_t n = 0; n < per_sample; ++n) {
+      sim.step(1);
+      mu_sum += sim.mu();
+      H_sum += sim.thickness();
+    }
+    rec.x.push_back(0.5 * (start + sim.slip() - x0));
+    rec.mu.push_back(mu_sum / static_cast<double>(per_sample));
+    rec.H.push_back(H_sum / static_cast<double>(per_sample));
+    if (o.profile_bins > 0) rec.profile.push_back(velocity_profile(sim, o.profile_bins, o.V2));
+  }
+  sim.set_wall_velocity(o.V1);
+  return rec;
+}
+
+StepCurve average(const std::vector<StepRecord>& records, int profile_bins) {
+  StepCurve c;
+  if (records.empty()) return c;
+  const std::size_t n = records.front().x.size();
+  const double r = static_cast<double>(records.size());
+  c.realizations = static_cast<int>(records.size());
+  c.x.assign(n, 0.0);
+  c.mu.assign(n, 0.0);
+  c.mu_err.assign(n, 0.0);
+  c.H.assign(n, 0.0);
+  c.H_err.assign(n, 0.0);
+  for (const auto& rec : records) {
+    if (rec.x.size() != n) throw dem::InvalidParameter("average: records have different sample counts");
+    for (std::size_t k = 0; k < n; ++k) {
+      c.x[k] += rec.x[k] / r;
+      c.mu[k] += rec.mu[k] / r;
+      c.H[k] += rec.H[k] / r;
+    }
+    c.mu_before += rec.mu_before / r;
+    c.H_before += rec.H_before / r;
+  }
+  if (records.size() > 1) {
+    for (const auto& rec : records)
+      for (std::size_t k = 0; k < n; ++k) {
+        c.mu_err[k] += (rec.mu[k] - c.mu[k]) * (rec.mu[k] - c.mu[k]);
+        c.H_err[k] += (rec.H[k] - c.H[k]) * (rec.H[k] - c.H[k]);
+      }
+    for (std::size_t k = 0; k < n; ++k) {
+      c.mu_err[k] = std::sqrt(c.mu_err[k] / (r - 1.0) / r);
+      c.H_err[k] = std::sqrt(c.H_err[k] / (r - 1.0) / r);
+    }
+  }
+  if (profile_bins > 0 && !records.front().profile.empty()) {
+    c.profile.assign(n, std::vector<double>(static_cast<std::size_t>(profile_bins), 0.0));
+    for (const auto& rec : records)
+      for (std::size_t k = 0; k < n; ++k)
+        for (int b = 0; b < profile_bins; ++b) c.profile[k][static_cast<std::size_t>(b)] += rec.profile[k][static_cast<std::size_t>(b)] / r;
+    for (int b = 0; b < profile_bins; ++b) c.profile_z.push_back((b + 0.5) / profile_bins);
+  }
+  return c;
+}
+
+StepFit fit_step(const StepCurve& curve, double V2, double tau_guess) {
+  StepFit f;
+  f.tau_guess = tau_guess;
+  // Weighted by the ensemble spread; with one realization (no spread) the fit is unweighted and its
+  // errors come from the residual variance. A zero spread at some sample (impossible with real noise)
+  // would make the weights infinite, so it falls back to unweighted as well.
+  const bool weighted = curve.realizations > 1 &&
+                        std::all_of(curve.mu_err.begin(), curve.mu_err.end(), [](double e) { return e > 0; }) &&
+                        std::all_of(curve.H_err.begin(), curve.H_err.end(), [](double e) { return e > 0; });
+  f.mu = analysis::fit_relaxation(curve.x, curve.mu, weighted ? std::span<const double>(curve.mu_err) : std::span<const double>{});
+  f.H = analysis::fit_relaxation(curve.x, curve.H, weighted ? std::span<const double>(curve.H_err) : std::span<const double>{});
+  f.tau_mu = f.mu.D_c / V2;
+  f.tau_mu_err = f.mu.D_c_err / V2;
+  f.tau_H = f.H.D_c / V2;
+  f.tau_H_err = f.H.D_c_err / V2;
+  return f;
+}
+
+}  // namespace gouge::experiments

@@ -1,0 +1,88 @@
+// SPDX-License-Identifier: MIT
+// Velocity step: ensemble averaging and fitting on synthetic records; a tiny real step on the DEM.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+
+#include "gouge/dem/errors.hpp"
+#include "gouge/experiments/velocity_step.hpp"
+
+using namespace gouge;
+using namespace gouge::experiments;
+
+TEST_CASE("step options are validated with the field named", "[experiments]") {
+  StepOptions o;
+  o.V2 = o.V1;
+  CHECK_THROWS_WITH(validate(o), Catch::Contains("'V2'"));
+  o = StepOptions{};
+  o.samples = 3;
+  CHECK_THROWS_WITH(validate(o), Catch::Contains("'samples'") && Catch::Contains(">= 10"));
+  o = StepOptions{};
+  o.realizations = 0;
+  CHECK_THROWS_AS(validate(o), dem::InvalidParameter);
+}
+
+TEST_CASE("ensemble of synthetic steps: average, standard error, and the fitted tau", "[experiments]") {
+  // Records of mu(x) = 0.5 + 0.1 exp(-x / D_c) + noise, H(x) = 12 - 0.2 exp(-x / D_c) + noise.
+  const double V2 = 3e-3, tau = 400.0, D_c = tau * V2, noise_mu = 0.02, noise_H = 0.01;
+  std::mt19937_64 rng(2024);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::vector<StepRecord> records(16);
+  for (auto& r : records) {
+    for (int k = 0; k < 100; ++k) {
+      const double x = (k + 0.5) * 6 * D_c / 100;
+      r.x.push_back(x);
+      r.mu.push_back(0.5 + 0.1 * std::exp(-x / D_c) + noise_mu * g(rng));
+      r.H.push_back(12.0 - 0.2 * std::exp(-x / D_c) + noise_H * g(rng));
+    }
+    r.mu_before = 0.45;
+    r.H_before = 11.8;
+  }
+  const StepCurve c = average(records, 0);
+  REQUIRE(c.realizations == 16);
+  REQUIRE(c.x.size() == 100);
+  // The standard error of the mean of 16 realizations is noise / 4 (to sampling accuracy).
+  double mean_err = 0.0;
+  for (double e : c.mu_err) mean_err += e / 100;
+  CHECK(mean_err == Approx(noise_mu / 4).epsilon(0.1));
+  CHECK(c.mu_before == Approx(0.45));
+  const StepFit f = fit_step(c, V2, tau);
+  CHECK(std::abs(f.tau_mu - tau) < 4 * f.tau_mu_err);
+  CHECK(std::abs(f.tau_H - tau) < 4 * f.tau_H_err);
+  CHECK(f.tau_mu_err < 0.25 * tau);
+  CHECK(f.mu.y_inf == Approx(0.5).margin(4 * f.mu.y_inf_err));
+  CHECK(f.H.y_inf == Approx(12.0).margin(4 * f.H.y_inf_err));
+}
+
+TEST_CASE("a tiny real velocity step records a uniform slip grid and finite curves", "[experiments][dem]") {
+  dem::Scene scene;
+  scene.L = 4.0;
+  scene.H = 3.0;
+  scene.P = 1e-2;
+  scene.prepare_max_time = 600.0;
+  scene.settle_time = 10.0;
+  StepOptions o;
+  o.V1 = 1e-3;
+  o.V2 = 1e-2;
+  o.V_prepare = 1e-2;
+  o.prepare_strain = 0.2;
+  o.wait_tau = 0.5;
+  o.record_tau = 1.0;
+  o.samples = 10;
+  o.realizations = 1;
+  o.profile_bins = 4;
+  dem::Simulation sim = prepare_steady(scene, o);
+  CHECK(sim.wall_velocity() == o.V1);
+  const StepRecord r = record_step(sim, o);
+  REQUIRE(r.x.size() == 10);
+  REQUIRE(r.profile.size() == 10);
+  const double dx = r.x[1] - r.x[0];
+  for (std::size_t k = 1; k < r.x.size(); ++k) CHECK(r.x[k] - r.x[k - 1] == Approx(dx).epsilon(1e-6));
+  CHECK(r.x[0] == Approx(dx / 2).epsilon(1e-6));
+  for (double m : r.mu) CHECK(std::isfinite(m));
+  for (double h : r.H) CHECK(h > 1.0);
+  CHECK(sim.wall_velocity() == o.V1);  // back at V1, ready for the next realization
+  // The grains near the moving wall move faster than those near the fixed one.
+  CHECK(r.profile.back().back() > r.profile.back().front());
+}

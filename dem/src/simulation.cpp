@@ -284,7 +284,7 @@ struct Simulation::Impl {
             return box.minimum_image(x[p] - x[q]).squaredNorm() < s * s;
         };
         const auto n = static_cast<std::ptrdiff_t>(n_total);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
         for (std::ptrdiff_t ip = 0; ip < n; ++ip) {
             const auto p = static_cast<std::size_t>(ip);
             index_t cnt = 0;
@@ -299,7 +299,7 @@ struct Simulation::Impl {
         pf.resize(n_pairs);
         pc.resize(n_pairs);
         touching.resize(n_pairs);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
         for (std::ptrdiff_t ip = 0; ip < n; ++ip) {
             const auto p = static_cast<std::size_t>(ip);
             index_t k = row_start[p];
@@ -333,65 +333,81 @@ struct Simulation::Impl {
         for (std::size_t k = 0; k < pj.size(); ++k) col_pair[counts[pj[k]]++] = static_cast<index_t>(k);
     }
 
-    [[nodiscard]] bool needs_rebuild() const {
-        const double lim2 = 0.25 * scene.skin * scene.skin;  // (skin/2)^2
-        const auto n = static_cast<std::ptrdiff_t>(n_grain);
-        double m2 = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : m2)
-        for (std::ptrdiff_t p = 0; p < n; ++p)
-            m2 = std::max(m2, box.minimum_image(x[p] - x_build[p]).squaredNorm());
+    // Below these sizes a loop runs on one thread: fork/join and barrier costs exceed the work (and a
+    // spinning OpenMP barrier on a shared, oversubscribed machine can cost a whole scheduler time slice).
+    static constexpr std::ptrdiff_t parallel_min_particles = 1024;
+    static constexpr std::ptrdiff_t parallel_min_pairs = 4096;
+
+    [[nodiscard]] double wall_displacement2() const noexcept {
         const double dX = top_X - top_X_build, dZ = top_Z - top_Z_build;
-        m2 = std::max(m2, dX * dX + dZ * dZ);
-        return !(m2 <= lim2);  // NaN also triggers a rebuild, which reports it
+        return dX * dX + dZ * dZ;
     }
 
-    // ------------------------------------------------------------------------------------- forces ----
-    void compute_forces() {
+    // Pair forces, then per-particle gather in a fixed order (row pairs, then column pairs: the result does
+    // not depend on the thread count). With kick = true the second velocity-Verlet half kick of the grains is
+    // fused into the gather loop.
+    void compute_forces(bool kick) {
         const auto n_pairs = static_cast<std::ptrdiff_t>(pj.size());
-        const double dt = scene.dt;
+        const auto n = static_cast<std::ptrdiff_t>(n_total);
+        const auto ng = static_cast<std::ptrdiff_t>(n_grain);
+        const double dt = scene.dt, h = 0.5 * dt, inv_m = 1.0 / scene.m;
         double h_max = 0.0;
+        bool finite = true;
         const ContactLaw lawc = law;
         const PeriodicBox b = box;
-#pragma omp parallel for schedule(static) reduction(max : h_max)
-        for (std::ptrdiff_t kk = 0; kk < n_pairs; ++kk) {
-            const auto k = static_cast<std::size_t>(kk);
-            const index_t i = pi[k], j = pj[k];
-            const Vector3d r = b.minimum_image(x[i] - x[j]);
-            const double R = rad[i] + rad[j];
-            const double r2 = r.squaredNorm();
-            if (!(r2 < R * R)) {  // not touching: history is lost when the contact opens
-                delta[k].setZero();
-                pf[k].setZero();
-                pc[k].setZero();
-                touching[k] = 0;
-                continue;
+        const bool par = n_pairs >= parallel_min_pairs;
+#pragma omp parallel if (par)
+        {
+#pragma omp for schedule(static) reduction(max : h_max)
+            for (std::ptrdiff_t kk = 0; kk < n_pairs; ++kk) {
+                const auto k = static_cast<std::size_t>(kk);
+                const index_t i = pi[k], j = pj[k];
+                const Vector3d r = b.minimum_image(x[i] - x[j]);
+                const double R = rad[i] + rad[j];
+                const double r2 = r.squaredNorm();
+                if (!(r2 < R * R)) {  // not touching: the history is dropped when a contact opens
+                    delta[k].setZero();
+                    pf[k].setZero();
+                    pc[k].setZero();
+                    touching[k] = 0;
+                    continue;
+                }
+                const ContactGeometry g = make_geometry(r, v[i] - v[j], w[i], w[j], rad[i], rad[j]);
+                const PairResult res = lawc(g, delta[k], dt);
+                h_max = std::max(h_max, g.overlap);
+                delta[k] = res.delta;
+                pf[k] = res.force;
+                pc[k] = res.arm_cross;
+                touching[k] = 1;
             }
-            const ContactGeometry g = make_geometry(r, v[i] - v[j], w[i], w[j], rad[i], rad[j]);
-            const PairResult res = lawc(g, delta[k], dt);
-            h_max = std::max(h_max, g.overlap);
-            delta[k] = res.delta;
-            pf[k] = res.force;
-            pc[k] = res.arm_cross;
-            touching[k] = 1;
-        }
-        const auto n = static_cast<std::ptrdiff_t>(n_total);
-        bool finite = true;
-#pragma omp parallel for schedule(static) reduction(&& : finite)
-        for (std::ptrdiff_t ip = 0; ip < n; ++ip) {
-            const auto p = static_cast<std::size_t>(ip);
-            Vector3d fs = Vector3d::Zero(), cs = Vector3d::Zero();
-            for (index_t k = row_start[p]; k < row_start[p + 1]; ++k) { fs += pf[k]; cs += pc[k]; }
-            for (index_t e = col_start[p]; e < col_start[p + 1]; ++e) {
-                const index_t k = col_pair[e];
-                fs -= pf[k];
-                cs += pc[k];
+#pragma omp for schedule(static) reduction(&& : finite)
+            for (std::ptrdiff_t ip = 0; ip < n; ++ip) {
+                const auto p = static_cast<std::size_t>(ip);
+                Vector3d fs = Vector3d::Zero(), cs = Vector3d::Zero();
+                for (index_t k = row_start[p]; k < row_start[p + 1]; ++k) {
+                    fs += pf[k];
+                    cs += pc[k];
+                }
+                for (index_t e = col_start[p]; e < col_start[p + 1]; ++e) {
+                    const index_t k = col_pair[e];
+                    fs -= pf[k];
+                    cs += pc[k];
+                }
+                const Vector3d ts = rad[p] * cs;
+                f[p] = fs;
+                tq[p] = ts;
+                finite = finite && std::isfinite(fs.x() + fs.y() + fs.z());
+                if (kick && ip < ng) {
+                    v[p] += (h * inv_m) * fs;
+                    w[p] += (h * inv_inertia[p]) * ts;
+                }
             }
-            f[p] = fs;
-            tq[p] = rad[p] * cs;
-            finite = finite && std::isfinite(fs.x() + fs.y() + fs.z());
         }
         F_x = F_z = 0.0;
-        for (std::size_t p = n_grain + n_bottom; p < n_total; ++p) { F_x += f[p].x(); F_z += f[p].z(); }
+        for (std::size_t p = n_grain + n_bottom; p < n_total; ++p) {
+            F_x += f[p].x();
+            F_z += f[p].z();
+        }
         if (!finite || !std::isfinite(h_max))
             throw PhysicsFailure("step " + std::to_string(step_count) +
                                  ": non-finite force; likely cause: time step dt = " + std::to_string(scene.dt) +
@@ -414,12 +430,14 @@ struct Simulation::Impl {
         }
     }
 
+    // Velocity Verlet: half kick, drift, forces at the new positions (the velocity-dependent damping and
+    // tangential increment use the half-step velocities, as in LAMMPS), half kick. Second order for the
+    // conservative part; the top wall's z degree of freedom is integrated by the same scheme.
     void step_once() {
         const double dt = scene.dt, h = 0.5 * dt, inv_m = 1.0 / scene.m;
         const auto n = static_cast<std::ptrdiff_t>(n_grain);
-        // Velocity Verlet: half kick, drift, forces at the new positions (velocity-dependent terms use the
-        // half-step velocities), half kick.
-#pragma omp parallel for schedule(static)
+        double m2 = 0.0;  // max squared displacement since the last rebuild
+#pragma omp parallel for schedule(static) reduction(max : m2) if (n >= parallel_min_particles)
         for (std::ptrdiff_t ip = 0; ip < n; ++ip) {
             const auto p = static_cast<std::size_t>(ip);
             v[p] += (h * inv_m) * f[p];
@@ -428,28 +446,26 @@ struct Simulation::Impl {
             r.x() = box.wrap(r.x());
             r.y() = box.wrap(r.y());
             x[p] = r;
+            m2 = std::max(m2, box.minimum_image(r - x_build[p]).squaredNorm());
         }
         kick_wall(h);
         top_X += dt * V_x;
         top_Z += dt * top_Vz;
         place_walls();
-        if (needs_rebuild()) rebuild();
+        m2 = std::max(m2, wall_displacement2());
+        // Rebuild when anything moved more than skin/2 (two particles then approach by at most one skin).
+        // A NaN also fails the test and the rebuild reports it.
+        if (!(m2 <= 0.25 * scene.skin * scene.skin)) rebuild();
         ++step_count;
         t += dt;
-        compute_forces();
-#pragma omp parallel for schedule(static)
-        for (std::ptrdiff_t ip = 0; ip < n; ++ip) {
-            const auto p = static_cast<std::size_t>(ip);
-            v[p] += (h * inv_m) * f[p];
-            w[p] += (h * inv_inertia[p]) * tq[p];
-        }
+        compute_forces(true);
         kick_wall(h);
         for (std::size_t p = n_grain + n_bottom; p < n_total; ++p) v[p] = Vector3d(V_x, 0.0, top_Vz);
     }
 
     void initialise_forces() {
         rebuild();
-        compute_forces();
+        compute_forces(false);
     }
 
     [[nodiscard]] double kinetic_energy() const noexcept {

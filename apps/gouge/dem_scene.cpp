@@ -1,0 +1,232 @@
+// SPDX-License-Identifier: MIT
+// `gouge dem run` scene keys: one table gives the key, the engine field, the range and the help text.
+#include "dem_scene.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+#include <gouge/dem/errors.hpp>
+
+#include "errors.hpp"
+
+namespace gouge::cli {
+
+namespace {
+
+// A floating-point engine field exposed as a scene key. The ranges repeat dem::validate's where they
+// depend on nothing else and print exactly (upper bounds like 0.74 are left to dem::validate, whose
+// message is mapped to the key name); dem::validate still checks them all.
+struct NumberKey {
+  const char* key;
+  double dem::Scene::*field;
+  Range range;
+  const char* meaning;
+};
+
+const std::vector<NumberKey>& number_keys() {
+  static const std::vector<NumberKey> keys = {
+      {"geometry.L", &dem::Scene::L, Range::at_least(3.0), "box edge in x and y (periodic) [d]"},
+      {"geometry.H", &dem::Scene::H, Range::positive(), "target gouge thickness, sets the grain count if n_grains = 0 [d]"},
+      {"geometry.packing_fraction", &dem::Scene::packing_fraction, Range::positive(),
+       "packing fraction used to derive the grain count from H, also <= 0.74"},
+      {"loading.P", &dem::Scene::P, Range::positive(), "normal pressure on the top wall [k/d]"},
+      {"loading.V", &dem::Scene::V, Range::any(), "x velocity of the top wall during shear [d sqrt(k/m)]"},
+      {"loading.wall_mass", &dem::Scene::wall_mass, Range::positive(), "mass M of the top wall, M H'' = F_z - P L^2 [m]"},
+      {"contact.k", &dem::Scene::k, Range::positive(), "normal spring stiffness [k]"},
+      {"contact.k_t", &dem::Scene::k_t, Range::non_negative(), "tangential spring stiffness [k]"},
+      {"contact.mu_e", &dem::Scene::mu_e, Range::non_negative(), "grain-grain and grain-wall Coulomb coefficient"},
+      {"contact.zeta", &dem::Scene::zeta, Range::non_negative(), "normal viscous damping [sqrt(k m)]"},
+      {"contact.m", &dem::Scene::m, Range::positive(), "mass of every grain [m]"},
+      {"numerics.dt", &dem::Scene::dt, Range::positive(), "time step, also <= 0.2 (collision time ~2.2) [sqrt(m/k)]"},
+      {"numerics.skin", &dem::Scene::skin, Range::positive(), "Verlet-list skin, also < L/2 - 1 [d]"},
+      {"numerics.max_overlap", &dem::Scene::max_overlap, Range::open(0.0, 1.0),
+       "blow-up threshold: an overlap beyond this fraction of d stops the run (exit 3)"},
+      {"numerics.wall_jitter", &dem::Scene::wall_jitter, {0.0, 0.5, false, true}, "random z offset of wall grains [d]"},
+      {"preparation.insert_packing_fraction", &dem::Scene::insert_packing_fraction, Range::positive(),
+       "packing fraction of the loose random insertion, also <= 0.4"},
+      {"preparation.max_time", &dem::Scene::prepare_max_time, Range::positive(),
+       "give up compressing after this time [sqrt(m/k)]"},
+      {"preparation.settle_time", &dem::Scene::settle_time, Range::non_negative(),
+       "settled = criteria hold continuously this long [sqrt(m/k)]"},
+      {"preparation.settle_pressure_tol", &dem::Scene::settle_pressure_tol, Range::positive(),
+       "settled needs |F_z/L^2 - P| < tol P"},
+      {"preparation.settle_kinetic_energy", &dem::Scene::settle_kinetic_energy, Range::positive(),
+       "settled needs kinetic energy per grain < this P d^3"},
+      {"preparation.compress_speed_max", &dem::Scene::compress_speed_max, Range::positive(),
+       "cap on the top-wall z speed while compressing [d sqrt(k/m)]"},
+  };
+  return keys;
+}
+
+// Engine field name (as dem::validate spells it) -> scene key.
+std::string key_of_field(const std::string& field) {
+  if (field == "n_grains") return "geometry.n_grains";
+  if (field == "seed") return "numerics.seed";
+  if (field == "walls") return "(walls)";
+  if (field == "prepare_max_time") return "preparation.max_time";
+  for (const auto& k : number_keys()) {
+    const std::string key = k.key;
+    const auto dot = key.find('.');
+    const std::string leaf = key.substr(dot + 1);
+    if (leaf == field) return key;
+  }
+  return field;
+}
+
+std::string format_default(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+// "Scene.L = 2 is invalid; allowed: L >= 3 (d)" -> "key 'geometry.L' = 2 is out of range: allowed L >= 3 (d)".
+std::string map_invalid(const std::string& what) {
+  const std::string prefix = "Scene.";
+  if (what.rfind(prefix, 0) != 0) return what;
+  const auto eq = what.find(" = ");
+  if (eq == std::string::npos) return what;
+  const std::string field = what.substr(prefix.size(), eq - prefix.size());
+  std::string rest = what.substr(eq);
+  const std::string marker = " is invalid; allowed: ";
+  const auto m = rest.find(marker);
+  if (m != std::string::npos) rest = rest.substr(0, m) + " is out of range: allowed " + rest.substr(m + marker.size());
+  return "key '" + key_of_field(field) + "'" + rest;
+}
+
+}  // namespace
+
+DemRunSpec read_dem_scene(Config& cfg) {
+  DemRunSpec spec;
+  dem::Scene& s = spec.scene;
+  for (const auto& k : number_keys()) s.*k.field = cfg.number(k.key, s.*k.field, k.range);
+  s.n_grains = cfg.integer("geometry.n_grains", s.n_grains, Range::non_negative());
+  s.seed = static_cast<std::uint64_t>(
+      cfg.integer("numerics.seed", static_cast<std::int64_t>(s.seed), Range::non_negative()));
+  s.walls = true;  // a shear run needs both walls
+
+  // [run]: exactly one length.
+  const bool has_strain = cfg.has("run.strain"), has_slip = cfg.has("run.slip"), has_steps = cfg.has("run.steps");
+  const int lengths = int(has_strain) + int(has_slip) + int(has_steps);
+  if (lengths != 1)
+    throw InputError(std::string("[run] needs exactly one of strain (shear strain slip/H0), slip [d] or steps; ") +
+                     (lengths == 0 ? "none is given" : "more than one is given"));
+  if (has_strain) {
+    spec.length_kind = RunLength::strain;
+    spec.length = *cfg.number("run.strain", Range::positive());
+  } else if (has_slip) {
+    spec.length_kind = RunLength::slip;
+    spec.length = *cfg.number("run.slip", Range::positive());
+  } else {
+    spec.length_kind = RunLength::steps;
+    spec.length = static_cast<double>(*cfg.integer("run.steps", Range::at_least(1)));
+  }
+  if (spec.length_kind != RunLength::steps && s.V == 0.0)
+    throw InputError("key 'loading.V' = 0 cannot reach a run length given as run." +
+                     std::string(has_strain ? "strain" : "slip") + ": give run.steps instead, or V != 0");
+  if (cfg.has("run.sample_every") && cfg.has("run.sample_interval"))
+    throw InputError("[run] takes one of sample_every (steps) or sample_interval (time), not both");
+  if (cfg.has("run.sample_interval")) {
+    const double interval = *cfg.number("run.sample_interval", Range::positive());
+    spec.sample_every = std::max<std::int64_t>(1, std::llround(interval / s.dt));
+  } else {
+    spec.sample_every = cfg.integer("run.sample_every", spec.sample_every, Range::at_least(1));
+  }
+  spec.transient_strain = cfg.number("run.transient_strain", spec.transient_strain, Range::non_negative());
+
+  // [output]
+  spec.series = cfg.boolean("output.series", true);
+  spec.profile = cfg.boolean("output.profile", false);
+  if (spec.profile) {
+    spec.profile_bins = cfg.integer("output.profile_bins", spec.profile_bins, Range::closed(1, 10000));
+    spec.profile_every = cfg.integer("output.profile_every", spec.sample_every, Range::at_least(1));
+  } else {
+    cfg.accept("output.profile_bins");
+    cfg.accept("output.profile_every");
+  }
+  spec.snapshots = cfg.boolean("output.snapshots", false);
+  if (spec.snapshots) {
+    spec.snapshot_every = cfg.integer("output.snapshot_every", 10 * spec.sample_every, Range::at_least(1));
+    spec.snapshot_walls = cfg.boolean("output.snapshot_walls", true);
+  } else {
+    cfg.accept("output.snapshot_every");
+    cfg.accept("output.snapshot_walls");
+  }
+
+  try {
+    dem::validate(s);
+  } catch (const dem::InvalidParameter& e) {
+    throw InputError(map_invalid(e.what()));
+  }
+  cfg.reject_unknown();
+  return spec;
+}
+
+std::int64_t shear_steps(const DemRunSpec& spec, double H0) {
+  const double dt = spec.scene.dt, V = std::abs(spec.scene.V);
+  switch (spec.length_kind) {
+    case RunLength::steps: return static_cast<std::int64_t>(spec.length);
+    case RunLength::slip: return std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(spec.length / (V * dt))));
+    case RunLength::strain:
+      return std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(spec.length * H0 / (V * dt))));
+  }
+  return 0;
+}
+
+nlohmann::json scene_json(const dem::Scene& s) {
+  nlohmann::json j;
+  for (const auto& k : number_keys()) set_dotted(j, k.key, s.*k.field);
+  set_dotted(j, "geometry.n_grains", s.n_grains);
+  set_dotted(j, "geometry.n_grains_resolved", dem::grain_count(s));
+  set_dotted(j, "numerics.seed", s.seed);
+  return j;
+}
+
+nlohmann::json spec_json(const DemRunSpec& spec) {
+  nlohmann::json j = scene_json(spec.scene);
+  const char* kind = spec.length_kind == RunLength::strain ? "strain" : spec.length_kind == RunLength::slip ? "slip" : "steps";
+  j["run"] = {{kind, spec.length},
+              {"sample_every", spec.sample_every},
+              {"sample_interval", static_cast<double>(spec.sample_every) * spec.scene.dt},
+              {"transient_strain", spec.transient_strain}};
+  j["output"] = {{"series", spec.series}, {"profile", spec.profile}, {"snapshots", spec.snapshots}};
+  if (spec.profile) {
+    j["output"]["profile_bins"] = spec.profile_bins;
+    j["output"]["profile_every"] = spec.profile_every;
+  }
+  if (spec.snapshots) {
+    j["output"]["snapshot_every"] = spec.snapshot_every;
+    j["output"]["snapshot_walls"] = spec.snapshot_walls;
+  }
+  return j;
+}
+
+std::string dem_keys_help() {
+  const dem::Scene s;
+  std::ostringstream os;
+  os << "Scene keys (TOML tables; --set table.key=value overrides; units: d = k = m = 1):\n";
+  for (const auto& k : number_keys()) {
+    os << "  " << k.key << " = " << format_default(s.*k.field) << "    " << k.meaning << "; allowed " << k.range.text()
+       << "\n";
+    if (std::string(k.key) == "geometry.packing_fraction")
+      os << "  geometry.n_grains = 0    number of gouge grains (half 0.7 d, half 1 d); 0 = derive from H; allowed >= 0\n";
+  }
+  os << "  numerics.seed = 1    RNG seed (insertion, wall grains); allowed >= 0\n"
+        "  run.strain | run.slip | run.steps    run length of the shear phase (exactly one): shear strain slip/H0\n"
+        "      (H0 = thickness after preparation), slip [d], or time steps; the preparation always runs first\n"
+        "  run.sample_every = 100    series row every this many steps (or run.sample_interval in time units)\n"
+        "  run.transient_strain = 0    steady-state averages (mu_mean, H_mean, ...) skip slip/H0 below this\n"
+        "  output.series = true    write series.csv\n"
+        "  output.profile = false    write profile.csv (layer-resolved mean v_x); with output.profile_bins = 10,\n"
+        "      output.profile_every = run.sample_every (steps)\n"
+        "  output.snapshots = false    write snapshots/snap_NNNNNN.vtk (legacy VTK, OVITO/ParaView); with\n"
+        "      output.snapshot_every = 10*run.sample_every (steps), output.snapshot_walls = true\n"
+        "Outputs in DIR: scene.toml + run.json (the inputs, for --resume), series.csv (t,slip,V,mu,H,...; streamed),\n"
+        "  profile.csv, snapshots/, checkpoint.bin (with --checkpoint-every), summary.json.\n"
+        "  summary.json is written last and atomically: its presence means the run is complete.\n"
+        "Exit codes: 0 done, 2 bad input (nothing written), 3 blow-up or physics failure (the message names the step).\n"
+        "Full reference: docs/dem-cli.md\n";
+  return os.str();
+}
+
+}  // namespace gouge::cli

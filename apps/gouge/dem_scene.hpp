@@ -1,0 +1,49 @@
+// SPDX-License-Identifier: MIT
+// `gouge dem run` scenes: TOML keys -> dem::Scene + run/output options, checked before any output exists.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include <gouge/dem/scene.hpp>
+#include <nlohmann/json.hpp>
+
+#include "config.hpp"
+
+namespace gouge::cli {
+
+// How long the shear phase lasts: exactly one of [run] strain, slip, steps.
+enum class RunLength { strain, slip, steps };
+
+// Everything a `gouge dem run` needs besides the engine scene. Step counts are shear steps (after
+// the preparation), counted from the start of shear.
+struct DemRunSpec {
+  dem::Scene scene;
+  RunLength length_kind = RunLength::steps;
+  double length = 0.0;             // strain (slip/H0), slip [d] or steps, per length_kind
+  std::int64_t sample_every = 100; // series row every this many shear steps
+  double transient_strain = 0.0;   // steady-state averages use samples with slip/H0 >= this
+  bool series = true;
+  bool profile = false;
+  std::int64_t profile_bins = 10;
+  std::int64_t profile_every = 0;  // shear steps; 0 until resolved (= sample_every)
+  bool snapshots = false;
+  std::int64_t snapshot_every = 0; // shear steps; 0 until resolved (= 10·sample_every)
+  bool snapshot_walls = true;
+};
+
+// Reads every key (types, ranges), applies dem::validate (mapped to key names) and rejects unknown
+// keys. Throws InputError with one message; touches no file besides the scene.
+DemRunSpec read_dem_scene(Config& cfg);
+
+// Shear steps of the run given the thickness H0 at the start of shear (used only for a strain length).
+std::int64_t shear_steps(const DemRunSpec& spec, double H0);
+
+// The full resolved scene as JSON (every engine field).
+nlohmann::json scene_json(const dem::Scene& scene);
+nlohmann::json spec_json(const DemRunSpec& spec);
+
+// The key reference printed by `gouge dem run --help`.
+std::string dem_keys_help();
+
+}  // namespace gouge::cli

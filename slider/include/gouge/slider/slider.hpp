@@ -1,0 +1,7 @@
+// SPDX-License-Identifier: MIT
+// Umbrella header for gouge::slider.
+#pragma once
+
+#include "gouge/slider/errors.hpp"
+#include "gouge/slider/solve.hpp"
+#include "gouge/slider/spring_block.hpp"

@@ -1,0 +1,173 @@
+// SPDX-License-Identifier: MIT
+// One entry point for every method: solve(block, method, tolerances[, observer, samples]) -> Result.
+#pragma once
+
+#include <array>
+#include <concepts>
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <vector>
+
+#include "gouge/friction/steady.hpp"
+#include "gouge/slider/errors.hpp"
+#include "gouge/slider/spring_block.hpp"
+
+namespace gouge::slider {
+
+enum class Method { analytic, cvode_bdf, cvode_adams, gsl_rk8pd, gsl_rkf45, gsl_msbdf };
+
+inline constexpr std::array<Method, 6> all_methods{Method::analytic,  Method::cvode_bdf, Method::cvode_adams,
+                                                   Method::gsl_rk8pd, Method::gsl_rkf45, Method::gsl_msbdf};
+
+// The name used on the command line and in summaries ("cvode-bdf", ...).
+[[nodiscard]] std::string_view name(Method m);
+// The method of that name, or nullopt.
+[[nodiscard]] std::optional<Method> parse_method(std::string_view text);
+// Whether a method can integrate a law: the closed form exists only for the constant law (eqs. 11-12).
+template <friction::SteadyLaw Law>
+[[nodiscard]] constexpr bool supports(Method m) {
+  return m != Method::analytic || std::same_as<Law, friction::Constant>;
+}
+
+// Tolerances and limits of the numerical methods. The error weight of component i is
+// rtol |y_i| + atol for every backend (CVODE's and GSL's "y" control agree on that).
+struct Tolerances {
+  double rtol = 1e-8;           // relative tolerance [-], > 0
+  double atol = 1e-12;          // absolute tolerance [-], > 0 (x, v, mu, w are all O(mu_s) or smaller)
+  long max_steps = 1'000'000;   // accepted steps allowed in one solve, >= 1
+  double max_time = 1e3;        // give up if the block has not stopped by s = max_time, > 0
+  double jacobian_I_eps = 1e-6; // the Jacobian's slope dmu_ss/dI is taken at max(I, I_eps) for I > 0, >= 0
+  void validate() const;
+};
+
+// One point of the trajectory handed to an observer.
+struct Sample {
+  double t, x, v, mu, mu_ss, w;
+};
+
+enum class Status {
+  stopped,  // slipped and stopped again: the normal outcome
+  no_slip   // mu_s <= mu_ss(0): the spring cannot overcome the friction at rest; nothing moves
+};
+
+struct Result {
+  Status status = Status::stopped;
+  std::string method;
+  double x0 = 0;           // x(0) = -mu_s
+  double stop_time = 0;    // s at the first return of v to 0 after the start (root of v)
+  double x_stop = 0, mu_stop = 0;
+  double slip = 0;         // x(stop) - x(0)
+  double v_max = 0, t_v_max = 0;    // at the root of v' = -x - mu (event, refined; not the sample grid)
+  double mu_min = 0, t_mu_min = 0;  // min of mu at the roots of mu' and at the stop
+  double work = 0;                  // frictional work int mu v ds (state w at the stop)
+  double energy_released = 0;       // (x0^2 - x_stop^2) / 2; equals work exactly
+  long steps = 0, failed_steps = 0; // accepted steps and rejected attempts (error test or convergence)
+  long rhs_evals = 0, jac_evals = 0;// every rhs call (incl. event functions and refinement), Jacobian calls
+  double wall_seconds = 0;          // of the solve proper (not of the sampling pass)
+};
+
+namespace detail {
+
+// The block as the backends see it: function pointers and a context. The thunks are instantiated
+// per law at compile time, so a rhs call is one indirect call into fully inlined law code.
+struct System {
+  const void* ctx;
+  void (*rhs)(const void* ctx, const double* y, double* dy);
+  void (*jac)(const void* ctx, const double* y, double* J, double I_eps);
+  State y0;
+};
+
+template <class Block>
+System make_system(const Block& b) {
+  return {&b, [](const void* c, const double* y, double* dy) { static_cast<const Block*>(c)->rhs(y, dy); },
+          [](const void* c, const double* y, double* J, double e) { static_cast<const Block*>(c)->jacobian(y, J, e); },
+          b.initial()};
+}
+
+// Receives (t, y) at each requested output time.
+struct Sink {
+  void* ctx = nullptr;
+  void (*fn)(void* ctx, double t, const double* y) = nullptr;
+};
+
+// Solve proper: events, no output.
+Result run_cvode(const System& sys, Method m, const Tolerances& tol);
+Result run_gsl(const System& sys, Method m, const Tolerances& tol);
+Result run_analytic(const SpringBlock<friction::Constant>& b);
+// Sampling pass: the state at each of times (increasing, all before the stop found by the solve).
+void sample_cvode(const System& sys, Method m, const Tolerances& tol, const std::vector<double>& times, Sink sink);
+void sample_gsl(const System& sys, Method m, const Tolerances& tol, const std::vector<double>& times, Sink sink);
+State analytic_state(const SpringBlock<friction::Constant>& b, double s);
+
+[[nodiscard]] bool is_cvode(Method m);
+Result no_slip_result(Method m, const State& y0, double mu_ss0);
+
+}  // namespace detail
+
+// Integrates the block from the start until it stops. Throws InvalidParameter (bad block, bad
+// tolerances, or a method that cannot do the law) and SolverFailure.
+template <friction::SteadyLaw Law>
+Result solve(const SpringBlock<Law>& block, Method method, const Tolerances& tol) {
+  block.validate();
+  tol.validate();
+  if (!supports<Law>(method))
+    throw InvalidParameter("solver.method", "\"analytic\"",
+                           "with friction.law = \"constant\" only (the closed form, eqs. 11-12, needs a constant mu_d)");
+  if (!block.slips()) return detail::no_slip_result(method, block.initial(), block.law.mu_ss(0.0));
+  if constexpr (std::same_as<Law, friction::Constant>) {
+    if (method == Method::analytic) return detail::run_analytic(block);
+  }
+  const detail::System sys = detail::make_system(block);
+  return detail::is_cvode(method) ? detail::run_cvode(sys, method, tol) : detail::run_gsl(sys, method, tol);
+}
+
+// As above, then hands the observer `samples` (>= 2) points on the uniform grid s_k = k stop / (samples - 1),
+// the last being the stop itself (the solve's refined stop state). The grid is integrated in a second
+// pass of the same method and tolerances, through dense output (CVODE) or by stepping to the grid
+// times (GSL); the Result's counts are of the first pass. Observer: callable with (const Sample&).
+template <friction::SteadyLaw Law, class Observer>
+  requires std::invocable<Observer&, const Sample&>
+Result solve(const SpringBlock<Law>& block, Method method, const Tolerances& tol, Observer&& observer,
+             std::size_t samples) {
+  if (samples < 2) throw InvalidParameter("output.samples", std::to_string(samples), ">= 2");
+  Result r = solve(block, method, tol);
+  auto emit = [&](double t, const double* y) {
+    observer(Sample{t, y[ix], y[iv], y[imu], block.mu_ss(y), y[iw]});
+  };
+  const State y0 = block.initial();
+  if (r.status == Status::no_slip) {
+    emit(0.0, y0.data());
+    return r;
+  }
+  std::vector<double> times;
+  for (std::size_t k = 1; k + 1 < samples; ++k)
+    times.push_back(r.stop_time * static_cast<double>(k) / static_cast<double>(samples - 1));
+  emit(0.0, y0.data());
+  auto sink_fn = [](void* c, double t, const double* y) { (*static_cast<decltype(emit)*>(c))(t, y); };
+  const detail::Sink sink{&emit, sink_fn};
+  bool done = false;
+  if constexpr (std::same_as<Law, friction::Constant>) {
+    if (method == Method::analytic) {
+      for (double t : times) {
+        const State y = detail::analytic_state(block, t);
+        emit(t, y.data());
+      }
+      done = true;
+    }
+  }
+  if (!done) {
+    const detail::System sys = detail::make_system(block);
+    if (detail::is_cvode(method))
+      detail::sample_cvode(sys, method, tol, times, sink);
+    else
+      detail::sample_gsl(sys, method, tol, times, sink);
+  }
+  const State ys{r.x_stop, 0.0, r.mu_stop, r.work};
+  emit(r.stop_time, ys.data());
+  return r;
+}
+
+}  // namespace gouge::slider

@@ -1,0 +1,177 @@
+// SPDX-License-Identifier: MIT
+// GSL odeiv2 backend: rk8pd, rkf45 or msbdf stepped one accepted step at a time
+// (gsl_odeiv2_evolve_apply); an event is bracketed by a sign change of its function across a step and
+// refined by root finding in that step, each trial point re-integrated from the step's start with a
+// second driver of the same method and tolerances (GSL's explicit steppers have no dense output).
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_odeiv2.h>
+
+#include "events.hpp"
+#include "gouge/slider/solve.hpp"
+#include "roots.hpp"
+
+namespace gouge::slider::detail {
+
+namespace {
+
+struct Data {
+  const System* sys;
+  double I_eps;
+  long rhs_evals = 0;
+  long jac_evals = 0;
+};
+
+int rhs_fn(double /*t*/, const double y[], double dy[], void* p) {
+  auto* d = static_cast<Data*>(p);
+  d->sys->rhs(d->sys->ctx, y, dy);
+  ++d->rhs_evals;
+  return GSL_SUCCESS;
+}
+
+int jac_fn(double /*t*/, const double y[], double* dfdy, double dfdt[], void* p) {
+  auto* d = static_cast<Data*>(p);
+  d->sys->jac(d->sys->ctx, y, dfdy, d->I_eps);  // GSL wants row-major dfdy[i * dim + j] = df_i/dy_j
+  for (std::size_t i = 0; i < state_size; ++i) dfdt[i] = 0.0;  // autonomous
+  ++d->jac_evals;
+  return GSL_SUCCESS;
+}
+
+const gsl_odeiv2_step_type* step_type(Method m) {
+  switch (m) {
+    case Method::gsl_rk8pd: return gsl_odeiv2_step_rk8pd;
+    case Method::gsl_rkf45: return gsl_odeiv2_step_rkf45;
+    default: return gsl_odeiv2_step_msbdf;
+  }
+}
+
+struct DriverDeleter {
+  void operator()(gsl_odeiv2_driver* d) const { gsl_odeiv2_driver_free(d); }
+};
+using Driver = std::unique_ptr<gsl_odeiv2_driver, DriverDeleter>;
+
+// GSL's default error handler aborts the process; its return codes are checked here instead.
+// (Process-wide and idempotent; set once.)
+void quiet_gsl() {
+  static std::once_flag once;
+  std::call_once(once, [] { gsl_set_error_handler_off(); });
+}
+
+class Gsl {
+ public:
+  Gsl(const System& sys, Method m, const Tolerances& tol)
+      : method_(name(m)), data_{&sys, tol.jacobian_I_eps, 0, 0}, tol_(tol) {
+    quiet_gsl();
+    sys_ = gsl_odeiv2_system{rhs_fn, jac_fn, state_size, &data_};
+    main_ = make_driver();
+    refiner_ = make_driver();
+  }
+
+  // One accepted step from (t, y) towards t1 (never past it).
+  void step(double& t, double t1, double* y) {
+    if (++steps_ > tol_.max_steps)
+      fail(t, "the step budget solver.max_steps = " + std::to_string(tol_.max_steps) + " is used up");
+    const int status = gsl_odeiv2_evolve_apply(main_->e, main_->c, main_->s, &sys_, &t, t1, &h_, y);
+    if (status != GSL_SUCCESS) fail(t, std::string("gsl_odeiv2_evolve_apply: ") + gsl_strerror(status));
+  }
+
+  // State at t1 > t0 integrated from (t0, y0) with the refiner driver.
+  State integrate(double t0, const double* y0, double t1) {
+    State y;
+    for (std::size_t i = 0; i < state_size; ++i) y[i] = y0[i];
+    if (int s = gsl_odeiv2_driver_reset_hstart(refiner_.get(), t1 - t0); s != GSL_SUCCESS)
+      fail(t0, std::string("gsl_odeiv2_driver_reset_hstart: ") + gsl_strerror(s));
+    double t = t0;
+    const int status = gsl_odeiv2_driver_apply(refiner_.get(), &t, t1, y.data());
+    if (status != GSL_SUCCESS) fail(t, std::string("gsl_odeiv2_driver_apply: ") + gsl_strerror(status));
+    return y;
+  }
+
+  void fill_counts(Result& r) const {
+    r.steps = steps_;
+    r.failed_steps = static_cast<long>(main_->e->failed_steps);
+    r.rhs_evals = data_.rhs_evals;
+    r.jac_evals = data_.jac_evals;
+  }
+  Data& data() { return data_; }
+  [[noreturn]] void fail(double t, const std::string& msg) const { throw SolverFailure(method_, t, msg); }
+
+ private:
+  Driver make_driver() {
+    Driver d(gsl_odeiv2_driver_alloc_y_new(&sys_, step_type(method()), 1e-6, tol_.atol, tol_.rtol));
+    if (!d) fail(0.0, "gsl_odeiv2_driver_alloc_y_new failed");
+    return d;
+  }
+  [[nodiscard]] Method method() const { return *parse_method(method_); }
+
+  std::string method_;
+  Data data_;
+  Tolerances tol_;
+  gsl_odeiv2_system sys_{};
+  Driver main_, refiner_;
+  double h_ = 1e-6;  // initial trial step; the control adapts it from the first step on
+  long steps_ = 0;
+};
+
+bool crosses(int dir, double before, double after) {
+  return dir < 0 ? (before > 0.0 && after <= 0.0) : (before < 0.0 && after >= 0.0);
+}
+
+}  // namespace
+
+Result run_gsl(const System& sys, Method m, const Tolerances& tol) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Result r = start_result(m, sys);
+  Gsl g(sys, m, tol);
+  State y = sys.y0;
+  double t = 0.0;
+  auto ev = event_values(sys, y.data(), g.data().rhs_evals);
+  for (;;) {
+    if (t >= tol.max_time)
+      g.fail(t, "the block had not stopped by s = solver.max_time = " + std::to_string(tol.max_time));
+    const State y_prev = y;
+    const double t_prev = t;
+    const auto ev_prev = ev;
+    g.step(t, tol.max_time, y.data());
+    ev = event_values(sys, y.data(), g.data().rhs_evals);
+    bool stopped = false;
+    for (int i = 0; i < n_events; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      if (!crosses(event_direction[k], ev_prev[k], ev[k])) continue;
+      auto f = [&](double tau) {
+        const State yt = g.integrate(t_prev, y_prev.data(), tau);
+        return event_values(sys, yt.data(), g.data().rhs_evals)[k];
+      };
+      const double te = refine_root(f, t_prev, t, ev_prev[k], ev[k]);
+      if (stopped && te > r.stop_time) continue;  // after the stop: not part of the slip
+      const State ye = te == t ? y : g.integrate(t_prev, y_prev.data(), te);
+      if (i == 0) {
+        record_stop(r, te, ye.data());
+        stopped = true;
+      } else {
+        record_event(r, i, te, ye.data());
+      }
+    }
+    if (stopped) break;
+  }
+  g.fill_counts(r);
+  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+void sample_gsl(const System& sys, Method m, const Tolerances& tol, const std::vector<double>& times, Sink sink) {
+  Gsl g(sys, m, tol);
+  State y = sys.y0;
+  double t = 0.0;
+  for (double tout : times) {
+    while (t < tout) g.step(t, tout, y.data());  // evolve_apply never steps past tout
+    sink.fn(sink.ctx, t, y.data());
+  }
+}
+
+}  // namespace gouge::slider::detail

@@ -6,8 +6,8 @@ target_include_directories(gouge_cli_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} 
 target_link_libraries(gouge_cli_support PUBLIC toml11::toml11 nlohmann_json::nlohmann_json CLI11::CLI11 PRIVATE gouge_warnings)
 add_dependencies(gouge_cli_support gouge_version_header)
 
-add_executable(gouge main.cpp)
-target_link_libraries(gouge PRIVATE gouge_cli_support gouge_warnings)
+add_executable(gouge main.cpp fit_cmd.cpp)
+target_link_libraries(gouge PRIVATE gouge_cli_support gouge::analysis gouge_warnings)
 
 # Subcommands join as their modules land.
 if(TARGET gouge_slider AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/slider_cmd.cpp)
@@ -21,7 +21,7 @@ if(TARGET gouge_dem AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dem_cmd.cpp)
   target_compile_definitions(gouge PRIVATE GOUGE_HAVE_DEM_COMMAND)
 endif()
 if(TARGET gouge_experiments AND TARGET gouge_dem AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dem_cmd.cpp)
-  target_sources(gouge PRIVATE dem_step_cmd.cpp)
+  target_sources(gouge PRIVATE dem_step_cmd.cpp dem_sweep_cmd.cpp)
   target_link_libraries(gouge PRIVATE gouge::experiments)
   target_compile_definitions(gouge PRIVATE GOUGE_HAVE_DEM_EXPERIMENTS)
 endif()

@@ -10,5 +10,11 @@ namespace gouge::cli {
 void add_slider_command(CLI::App& app);
 // `gouge dem run|...`: apps/gouge/dem_cmd.cpp
 void add_dem_command(CLI::App& app);
+// `gouge dem step`: apps/gouge/dem_step_cmd.cpp (added under the `dem` subcommand)
+void add_dem_step_command(CLI::App& dem);
+// `gouge dem sweep`: apps/gouge/dem_sweep_cmd.cpp
+void add_dem_sweep_command(CLI::App& dem);
+// `gouge fit`: apps/gouge/fit_cmd.cpp
+void add_fit_command(CLI::App& app);
 
 }  // namespace gouge::cli

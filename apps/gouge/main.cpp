@@ -23,6 +23,11 @@ int main(int argc, char** argv) {
 #ifdef GOUGE_HAVE_DEM_COMMAND
   add_dem_command(app);
 #endif
+#ifdef GOUGE_HAVE_DEM_EXPERIMENTS
+  add_dem_step_command(*app.get_subcommand("dem"));
+  add_dem_sweep_command(*app.get_subcommand("dem"));
+#endif
+  add_fit_command(app);
   try {
     app.parse(argc, argv);
     if (app.get_subcommands().empty()) {

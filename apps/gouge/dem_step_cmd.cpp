@@ -1,0 +1,320 @@
+// SPDX-License-Identifier: MIT
+// `gouge dem step`: the velocity-step experiment (Hatano 2009 Fig. 1) with ensemble average and fits;
+// checkpointed after the preparation and after every realization, resumable with --resume DIR.
+#include <omp.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <gouge/analysis/fits.hpp>
+#include <gouge/dem/errors.hpp>
+#include <gouge/dem/simulation.hpp>
+#include <gouge/experiments/velocity_step.hpp>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "config.hpp"
+#include "dem_scene.hpp"
+#include "errors.hpp"
+#include "gouge_version.hpp"
+#include "output.hpp"
+
+namespace gouge::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+constexpr char step_magic[] = "GOUGE-DEM-STEP-CKPT-1\n";
+
+struct StepCliOptions {
+  std::string scene;
+  std::vector<std::string> overrides;
+  std::string out = "out/step";
+  std::optional<int> threads;
+  std::string resume;
+};
+
+const char* step_keys_help =
+    "Velocity-step keys (besides every `gouge dem run` scene key; [run] and [output] keys are not used):\n"
+    "  step.V1               velocity before the step            default 1e-5, > 0\n"
+    "  step.V2               velocity after the step             default 3e-3, > 0, != V1\n"
+    "  step.V_prepare        preparation shear velocity          default 1e-3, > 0\n"
+    "  step.prepare_strain   preparation shear strain            default 1.0, >= 0\n"
+    "  step.wait_tau         wait at V1 before each step [tau]   default 5, >= 0\n"
+    "  step.tau_coefficient  c of tau_guess = c H sqrt(m/(P d))  default 1.0, > 0\n"
+    "  step.record_tau       recording after the switch [tau]    default 6, > 0\n"
+    "  step.samples          samples per realization             default 120, >= 10\n"
+    "  step.realizations     ensemble size                       default 4, >= 1\n"
+    "  step.independent_seeds  fresh layer (seed + r) per realization instead of successive\n"
+    "                        steps on one layer                  default false\n"
+    "  step.profile_bins     velocity-profile bins (0 = none)    default 0, in [0, 1000]\n"
+    "Outputs: DIR/step.csv (x,mu,mu_err,H,H_err: ensemble means and standard errors against the slip\n"
+    "after the switch), DIR/fit.json (D_c and tau from mu and from H with standard errors, the fits'\n"
+    "chi2), DIR/profile.csv (x,z,vx_over_V2) when step.profile_bins > 0. DIR/fit.json appears last: its\n"
+    "presence means the run is complete. DIR/step.checkpoint is written atomically after the\n"
+    "preparation and after every realization; `gouge dem step --resume DIR` continues from it.\n";
+
+experiments::StepOptions read_step_options(Config& cfg) {
+  experiments::StepOptions o;
+  o.V1 = cfg.number("step.V1", o.V1, Range::positive());
+  o.V2 = cfg.number("step.V2", o.V2, Range::positive());
+  if (o.V2 == o.V1) throw InputError("key 'step.V2' = " + std::to_string(o.V2) + " equals step.V1: a step needs V2 != V1");
+  o.V_prepare = cfg.number("step.V_prepare", o.V_prepare, Range::positive());
+  o.prepare_strain = cfg.number("step.prepare_strain", o.prepare_strain, Range::non_negative());
+  o.wait_tau = cfg.number("step.wait_tau", o.wait_tau, Range::non_negative());
+  o.tau_coefficient = cfg.number("step.tau_coefficient", o.tau_coefficient, Range::positive());
+  o.record_tau = cfg.number("step.record_tau", o.record_tau, Range::positive());
+  o.samples = static_cast<int>(cfg.integer("step.samples", o.samples, Range::closed(10, 1e6)));
+  o.realizations = static_cast<int>(cfg.integer("step.realizations", o.realizations, Range::closed(1, 1e5)));
+  o.independent_seeds = cfg.boolean("step.independent_seeds", o.independent_seeds);
+  o.profile_bins = static_cast<int>(cfg.integer("step.profile_bins", o.profile_bins, Range::closed(0, 1000)));
+  return o;
+}
+
+json record_to_json(const experiments::StepRecord& r) {
+  return {{"x", r.x}, {"mu", r.mu}, {"H", r.H}, {"mu_before", r.mu_before}, {"H_before", r.H_before}, {"profile", r.profile}};
+}
+experiments::StepRecord record_from_json(const json& j) {
+  experiments::StepRecord r;
+  r.x = j.at("x").get<std::vector<double>>();
+  r.mu = j.at("mu").get<std::vector<double>>();
+  r.H = j.at("H").get<std::vector<double>>();
+  r.mu_before = j.at("mu_before").get<double>();
+  r.H_before = j.at("H_before").get<double>();
+  r.profile = j.at("profile").get<std::vector<std::vector<double>>>();
+  return r;
+}
+
+// Checkpoint: magic, JSON length, JSON (records, seconds so far), then the engine's own checkpoint.
+void save_checkpoint(const fs::path& dir, const json& state, const dem::Simulation* sim) {
+  std::ostringstream os(std::ios::binary);
+  const std::string text = state.dump();
+  os << step_magic << text.size() << "\n" << text;
+  if (sim) sim->save(os);
+  atomic_write(dir / "step.checkpoint", os.str());
+}
+
+struct Loaded {
+  json state;
+  std::optional<dem::Simulation> sim;
+};
+
+Loaded load_checkpoint(const fs::path& dir) {
+  std::ifstream is(dir / "step.checkpoint", std::ios::binary);
+  if (!is) throw InputError("--resume '" + dir.string() + "': no step.checkpoint in it (nothing to resume)");
+  std::string magic(sizeof(step_magic) - 1, '\0');
+  is.read(magic.data(), static_cast<std::streamsize>(magic.size()));
+  if (magic != step_magic) throw InputError("--resume '" + dir.string() + "': step.checkpoint is not a gouge step checkpoint");
+  std::size_t n = 0;
+  is >> n;
+  is.get();
+  std::string text(n, '\0');
+  is.read(text.data(), static_cast<std::streamsize>(n));
+  Loaded out;
+  out.state = json::parse(text);
+  if (out.state.value("has_sim", false)) {
+    try {
+      out.sim.emplace(dem::Simulation::load(is));
+    } catch (const dem::CheckpointError& e) {
+      throw InputError("--resume '" + dir.string() + "': " + e.what());
+    }
+  }
+  return out;
+}
+
+// Standard error over realizations of a per-realization scalar (0 for one realization).
+double before_err(const std::vector<experiments::StepRecord>& records, double experiments::StepRecord::*field) {
+  const double n = static_cast<double>(records.size());
+  if (records.size() < 2) return 0.0;
+  double mean = 0.0, var = 0.0;
+  for (const auto& r : records) mean += r.*field / n;
+  for (const auto& r : records) var += (r.*field - mean) * (r.*field - mean) / (n - 1.0);
+  return std::sqrt(var / n);
+}
+
+bool progress_enabled() { return ::isatty(STDERR_FILENO) && std::getenv("CI") == nullptr; }
+
+void run_step(const StepCliOptions& cli) {
+  fs::path dir = cli.out;
+  std::vector<std::string> overrides = cli.overrides;
+  std::optional<fs::path> scene_file;
+  json request;
+  if (!cli.resume.empty()) {
+    dir = cli.resume;
+    std::ifstream rq(dir / "request.json");
+    if (!rq) throw InputError("--resume '" + dir.string() + "': no request.json in it (not a gouge dem step directory)");
+    request = json::parse(rq);
+    overrides = request.at("overrides").get<std::vector<std::string>>();
+    scene_file = dir / "scene.toml";
+    if (!fs::exists(*scene_file)) scene_file.reset();
+  } else if (!cli.scene.empty()) {
+    scene_file = cli.scene;
+  }
+  Config cfg = Config::load(scene_file, overrides);
+  experiments::StepOptions options = read_step_options(cfg);
+  DemRunSpec spec = read_dem_scene(cfg);  // also rejects unknown keys
+  try {
+    experiments::validate(options);
+  } catch (const dem::InvalidParameter& e) {
+    throw InputError(e.what());
+  }
+  if (cli.threads) omp_set_num_threads(*cli.threads);
+  const int threads = cli.threads ? *cli.threads : omp_get_max_threads();
+
+  if (cli.resume.empty()) {
+    if (fs::exists(dir / "fit.json") || fs::exists(dir / "step.checkpoint"))
+      throw InputError("--out '" + dir.string() + "' already holds a step run (fit.json or step.checkpoint): use --resume " +
+                       dir.string() + " or another --out");
+    fs::create_directories(dir);
+    if (scene_file) fs::copy_file(*scene_file, dir / "scene.toml", fs::copy_options::overwrite_existing);
+    atomic_write(dir / "request.json", json{{"scene", cli.scene}, {"overrides", overrides}}.dump(2) + "\n");
+  }
+
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<experiments::StepRecord> records;
+  std::optional<dem::Simulation> sim;
+  double seconds_before = 0.0, tau_guess = 0.0;
+  if (!cli.resume.empty() && fs::exists(dir / "step.checkpoint")) {
+    Loaded l = load_checkpoint(dir);
+    for (const auto& r : l.state.at("records")) records.push_back(record_from_json(r));
+    seconds_before = l.state.value("wall_seconds", 0.0);
+    tau_guess = l.state.value("tau_guess", 0.0);
+    if (l.sim) sim.emplace(std::move(*l.sim));
+  }
+  auto elapsed = [&] { return seconds_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  auto checkpoint = [&](const dem::Simulation* s) {
+    json state{{"records", json::array()}, {"wall_seconds", elapsed()}, {"tau_guess", tau_guess}, {"has_sim", s != nullptr}};
+    for (const auto& r : records) state["records"].push_back(record_to_json(r));
+    save_checkpoint(dir, state, s);
+  };
+  const bool show = progress_enabled();
+  auto progress = [&](const std::string& what) {
+    if (!show) return;
+    const double t = elapsed();
+    const int done = static_cast<int>(records.size());
+    std::cerr << "\r\033[K[gouge dem step] " << what << "  realizations " << done << "/" << options.realizations
+              << "  elapsed " << static_cast<long>(t) << " s";
+    if (done > 0) std::cerr << "  ETA " << static_cast<long>(t / done * (options.realizations - done)) << " s";
+    std::cerr << std::flush;
+  };
+
+  try {
+    while (static_cast<int>(records.size()) < options.realizations) {
+      const int r = static_cast<int>(records.size());
+      if (!sim) {  // a new layer: the first one, or every one with independent seeds
+        progress("preparing");
+        dem::Scene scene = spec.scene;
+        if (options.independent_seeds) scene.seed = spec.scene.seed + static_cast<std::uint64_t>(r);
+        sim.emplace(experiments::prepare_steady(scene, options));
+        tau_guess = experiments::tau_guess(*sim, options);
+        checkpoint(&*sim);
+      }
+      progress("recording");
+      records.push_back(experiments::record_step(*sim, options));
+      if (options.independent_seeds) sim.reset();
+      checkpoint(sim ? &*sim : nullptr);
+    }
+  } catch (const dem::PhysicsFailure& e) {
+    if (show) std::cerr << "\n";
+    throw RunFailure(std::string("velocity step, realization ") + std::to_string(records.size() + 1) + ": " + e.what() +
+                     " (completed realizations are kept in " + (dir / "step.checkpoint").string() + ")");
+  }
+  if (show) std::cerr << "\r\033[K";
+
+  const experiments::StepCurve curve = experiments::average(records, options.profile_bins);
+  OutputSet out(dir);
+  auto& csv = out.open("step.csv");
+  csv << "x,mu,mu_err,H,H_err\n";
+  for (std::size_t k = 0; k < curve.x.size(); ++k)
+    csv << curve.x[k] << ',' << curve.mu[k] << ',' << curve.mu_err[k] << ',' << curve.H[k] << ',' << curve.H_err[k] << '\n';
+  if (options.profile_bins > 0) {
+    auto& prof = out.open("profile.csv");
+    prof << "x,z,vx_over_V2\n";
+    for (std::size_t k = 0; k < curve.profile.size(); ++k)
+      for (std::size_t b = 0; b < curve.profile_z.size(); ++b)
+        prof << curve.x[k] << ',' << curve.profile_z[b] << ',' << curve.profile[k][b] << '\n';
+  }
+  experiments::StepFit fit;
+  try {
+    fit = experiments::fit_step(curve, options.V2, tau_guess);
+  } catch (const analysis::FitError& e) {
+    out.commit();  // the averaged curves are complete data; only the fit failed
+    throw RunFailure(std::string("velocity step fit: ") + e.what() + " (step.csv is written; fit.json is not)");
+  }
+  const double H2 = fit.H.y_inf, P = spec.scene.P, m = spec.scene.m;
+  json j{{"V1", options.V1},
+         {"V2", options.V2},
+         {"P", P},
+         {"H", H2},
+         {"Dc_mu", fit.mu.D_c},
+         {"Dc_mu_err", fit.mu.D_c_err},
+         {"Dc_H", fit.H.D_c},
+         {"Dc_H_err", fit.H.D_c_err},
+         {"tau", fit.tau_mu},
+         {"tau_err", fit.tau_mu_err},
+         {"tau_H", fit.tau_H},
+         {"tau_H_err", fit.tau_H_err},
+         {"tau_guess", fit.tau_guess},
+         {"mu1", fit.mu.y0},
+         {"mu1_err", fit.mu.y0_err},
+         {"mu2", fit.mu.y_inf},
+         {"mu2_err", fit.mu.y_inf_err},
+         {"H1", fit.H.y0},
+         {"H1_err", fit.H.y0_err},
+         {"H2", fit.H.y_inf},
+         {"H2_err", fit.H.y_inf_err},
+         {"mu_before", curve.mu_before},
+         {"mu_before_err", before_err(records, &experiments::StepRecord::mu_before)},
+         {"H_before_err", before_err(records, &experiments::StepRecord::H_before)},
+         {"H_before", curve.H_before},
+         {"I1", options.V1 / curve.H_before * std::sqrt(m / P)},
+         {"I2", options.V2 / H2 * std::sqrt(m / P)},
+         {"realizations", curve.realizations},
+         {"fit_mu", {{"chi2", fit.mu.quality.chi2}, {"dof", fit.mu.quality.dof}, {"r_squared", fit.mu.quality.r_squared}}},
+         {"fit_H", {{"chi2", fit.H.quality.chi2}, {"dof", fit.H.quality.dof}, {"r_squared", fit.H.quality.r_squared}}},
+         {"weighted", curve.realizations > 1},
+         {"wall_seconds", elapsed()},
+         {"threads", threads},
+         {"seed", spec.scene.seed},
+         {"scene", scene_json(spec.scene)},
+         {"parameters", cfg.used()},
+         {"scene_file", cli.resume.empty() ? cli.scene : request.value("scene", std::string())},
+         {"overrides", overrides},
+         {"gouge_version", gouge::version},
+         {"git_revision", gouge::git_revision}};
+  out.write_json("fit.json", j);
+  out.commit();
+  std::error_code ec;
+  fs::remove(dir / "step.checkpoint", ec);
+  std::cout << "velocity step " << options.V1 << " -> " << options.V2 << ": D_c(mu) = " << fit.mu.D_c << " +- " << fit.mu.D_c_err
+            << ", D_c(H) = " << fit.H.D_c << " +- " << fit.H.D_c_err << ", tau = " << fit.tau_mu << " +- " << fit.tau_mu_err
+            << " (" << curve.realizations << " realizations) -> " << (dir / "fit.json").string() << "\n";
+}
+
+}  // namespace
+
+void add_dem_step_command(CLI::App& dem) {
+  auto opts = std::make_shared<StepCliOptions>();
+  CLI::App* cmd = dem.add_subcommand("step", "Velocity step V1 -> V2: mu(x) and H(x) after the switch, averaged and fitted");
+  cmd->add_option("scene", opts->scene, "Scene TOML (dem run keys plus [step] keys)");
+  cmd->add_option("--set", opts->overrides, "Override a scene key: KEY=VALUE (repeatable)");
+  cmd->add_option("--out", opts->out, "Output directory (default out/step)");
+  cmd->add_option("--threads", opts->threads, "OpenMP threads (default: all)")->check(CLI::Range(1, 1024));
+  cmd->add_option("--resume", opts->resume, "Continue the interrupted run in DIR");
+  cmd->footer(std::string(step_keys_help) + "\n" + dem_keys_help());
+  cmd->callback([opts] { run_step(*opts); });
+}
+
+}  // namespace gouge::cli

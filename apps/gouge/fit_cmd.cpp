@@ -1,0 +1,276 @@
+// SPDX-License-Identifier: MIT
+// `gouge fit DIR`: the scaling laws of Hatano (2009) from a sweep table — D_c ∝ V2^a, tau ∝ P^b,
+// tau ∝ H^h, tau = c (H/d) sqrt(m/(P d)) — and the steady law mu_ss(I), written to params.json.
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <gouge/analysis/fits.hpp>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "errors.hpp"
+#include "gouge_version.hpp"
+#include "output.hpp"
+
+namespace gouge::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct FitCliOptions {
+  std::string dir;
+  std::string out;
+};
+
+struct Row {
+  std::string id;
+  std::map<std::string, double> v;
+  double at(const std::string& k) const {
+    const auto it = v.find(k);
+    return it == v.end() ? NAN : it->second;
+  }
+};
+
+std::vector<Row> read_table(const fs::path& file) {
+  std::ifstream is(file);
+  if (!is) throw InputError("'" + file.string() + "' does not exist: run `gouge dem sweep` (or --collect) first");
+  std::string line;
+  std::getline(is, line);
+  std::vector<std::string> header;
+  std::stringstream hs(line);
+  for (std::string c; std::getline(hs, c, ',');) header.push_back(c);
+  if (header.empty() || header[0] != "case") throw InputError("'" + file.string() + "' is not a gouge sweep table (no 'case' column)");
+  std::vector<Row> rows;
+  while (std::getline(is, line)) {
+    if (line.empty()) continue;
+    std::stringstream ls(line);
+    Row r;
+    std::string cell;
+    for (std::size_t k = 0; std::getline(ls, cell, ','); ++k) {
+      if (k == 0)
+        r.id = cell;
+      else if (k < header.size() && !cell.empty())
+        r.v[header[k]] = std::stod(cell);
+    }
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+// Inverse-variance weighted mean of group estimates.
+std::pair<double, double> combine(const std::vector<std::pair<double, double>>& est) {
+  double w = 0.0, s = 0.0;
+  for (const auto& [v, e] : est) {
+    const double wi = e > 0 ? 1.0 / (e * e) : 0.0;
+    w += wi;
+    s += wi * v;
+  }
+  if (w == 0.0) {
+    double mean = 0.0;
+    for (const auto& [v, e] : est) mean += v / static_cast<double>(est.size());
+    return {mean, NAN};
+  }
+  return {s / w, std::sqrt(1.0 / w)};
+}
+
+json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+// Exponent of y ∝ x^e within each group (rows sharing the group key), combined over groups.
+json exponent(const std::vector<Row>& rows, const std::string& group_by_a, const std::string& group_by_b, const std::string& x_col,
+              const std::string& y_col, const std::string& err_col, double& value, double& error) {
+  std::map<std::pair<double, double>, std::vector<const Row*>> groups;
+  for (const auto& r : rows)
+    if (std::isfinite(r.at(y_col)) && r.at(y_col) > 0) groups[{r.at(group_by_a), r.at(group_by_b)}].push_back(&r);
+  json detail = json::array();
+  std::vector<std::pair<double, double>> est;
+  for (const auto& [key, members] : groups) {
+    std::vector<double> x, y, s;
+    std::set<double> distinct;
+    for (const Row* r : members) {
+      x.push_back(r->at(x_col));
+      y.push_back(r->at(y_col));
+      s.push_back(r->at(err_col));
+      distinct.insert(r->at(x_col));
+    }
+    if (distinct.size() < 2) continue;
+    const bool weighted = std::all_of(s.begin(), s.end(), [](double e) { return std::isfinite(e) && e > 0; });
+    try {
+      const auto f = analysis::fit_power_law(x, y, weighted ? std::span<const double>(s) : std::span<const double>{});
+      // With only two points an unweighted fit has no residual: its error is undefined.
+      const double err = (x.size() > 2 || weighted) ? f.a_err : NAN;
+      est.emplace_back(f.a, err);
+      detail.push_back({{group_by_a, key.first}, {group_by_b, key.second}, {"exponent", f.a}, {"exponent_err", number_or_null(err)},
+                        {"prefactor", f.A}, {"points", x.size()}, {"chi2", f.quality.chi2}, {"dof", f.quality.dof}});
+    } catch (const analysis::FitError& e) {
+      detail.push_back({{group_by_a, key.first}, {group_by_b, key.second}, {"error", e.what()}});
+    }
+  }
+  if (est.empty()) {
+    value = error = NAN;
+  } else {
+    std::tie(value, error) = combine(est);
+  }
+  return detail;
+}
+
+void run_fit(const FitCliOptions& o) {
+  const fs::path dir = o.dir;
+  const std::vector<Row> rows = read_table(dir / "sweep.csv");
+  if (rows.empty()) throw InputError("'" + (dir / "sweep.csv").string() + "' has no finished cases");
+  json params;
+  // Per-case tau = D_c / V2 and its error are columns already. Group means of tau over V2 for b, h.
+  struct Key {
+    double P, Ht;
+    bool operator<(const Key& o) const { return std::tie(P, Ht) < std::tie(o.P, o.Ht); }
+  };
+  std::map<Key, std::vector<const Row*>> by_state;
+  for (const auto& r : rows) by_state[{r.at("P"), r.at("H_target")}].push_back(&r);
+  std::vector<Row> state_rows;  // one per (P, H_target): tau averaged over V2 and seeds
+  for (const auto& [k, members] : by_state) {
+    std::vector<std::pair<double, double>> t, hh;
+    for (const Row* r : members) {
+      t.emplace_back(r->at("tau"), r->at("tau_err"));
+      hh.emplace_back(r->at("H2"), r->at("H2_err"));
+    }
+    Row s;
+    s.id = "P=" + std::to_string(k.P) + ",H_target=" + std::to_string(k.Ht);
+    std::tie(s.v["tau"], s.v["tau_err"]) = combine(t);
+    std::tie(s.v["H2"], s.v["H2_err"]) = combine(hh);
+    s.v["P"] = k.P;
+    s.v["H_target"] = k.Ht;
+    s.v["one"] = 1.0;
+    state_rows.push_back(s);
+  }
+  double a, a_err, b, b_err, h, h_err;
+  params["a_groups"] = exponent(rows, "P", "H_target", "V2", "Dc_mu", "Dc_mu_err", a, a_err);
+  params["b_groups"] = exponent(state_rows, "H_target", "one", "P", "tau", "tau_err", b, b_err);
+  params["h_groups"] = exponent(state_rows, "P", "one", "H2", "tau", "tau_err", h, h_err);
+  params["a"] = number_or_null(a);
+  params["a_err"] = number_or_null(a_err);
+  params["b"] = number_or_null(b);
+  params["b_err"] = number_or_null(b_err);
+  params["h"] = number_or_null(h);
+  params["h_err"] = number_or_null(h_err);
+  params["a_meaning"] = "D_c ∝ V2^a within each (P, H) group, inverse-variance mean over groups (paper: a = 1)";
+  params["b_meaning"] = "tau ∝ P^b within each H group, tau averaged over V2 (paper: b = -1/2)";
+  params["h_meaning"] = "tau ∝ H^h within each P group, H = fitted steady thickness H2 (paper: h = 1)";
+
+  // c: tau = c (H/d) sqrt(m/(P d)) in DEM units (d = m = 1), H = H2 of each case.
+  {
+    std::vector<double> x, y, s;
+    for (const auto& r : rows)
+      if (std::isfinite(r.at("tau"))) {
+        x.push_back(r.at("H2") * std::sqrt(1.0 / r.at("P")));
+        y.push_back(r.at("tau"));
+        s.push_back(r.at("tau_err"));
+      }
+    try {
+      const bool weighted = std::all_of(s.begin(), s.end(), [](double e) { return std::isfinite(e) && e > 0; });
+      const auto f = analysis::fit_proportional(x, y, weighted ? std::span<const double>(s) : std::span<const double>{});
+      params["c"] = f.A;
+      params["c_err"] = f.A_err;
+      params["c_fit"] = {{"chi2", f.quality.chi2}, {"dof", f.quality.dof}, {"weighted", weighted}};
+    } catch (const analysis::FitError& e) {
+      params["c"] = params["c_err"] = nullptr;
+      params["c_fit"] = {{"error", e.what()}};
+    }
+  }
+  // mu_ss(I) from the steady segments: after the step (I2, mu2) and before it (I1, mu_before).
+  {
+    std::vector<double> I, mu, s;
+    for (const auto& r : rows) {
+      if (std::isfinite(r.at("I2")) && r.at("I2") > 0) {
+        I.push_back(r.at("I2"));
+        mu.push_back(r.at("mu2"));
+        s.push_back(r.at("mu2_err"));
+      }
+      if (std::isfinite(r.at("I1")) && r.at("I1") > 0) {
+        I.push_back(r.at("I1"));
+        mu.push_back(r.at("mu_before"));
+        s.push_back(r.at("mu_before_err"));
+      }
+    }
+    const bool weighted = std::all_of(s.begin(), s.end(), [](double e) { return std::isfinite(e) && e > 0; });
+    const std::span<const double> w = weighted ? std::span<const double>(s) : std::span<const double>{};
+    json points = json::array();
+    for (std::size_t k = 0; k < I.size(); ++k) points.push_back({{"I", I[k]}, {"mu", mu[k]}, {"mu_err", s[k]}});
+    params["mu_ss_points"] = points;
+    try {
+      const auto f = analysis::fit_offset_power(I, mu, w);
+      params["mu0"] = f.mu0;
+      params["mu0_err"] = f.mu0_err;
+      params["s"] = f.s;
+      params["s_err"] = f.s_err;
+      params["phi"] = f.phi;
+      params["phi_err"] = f.phi_err;
+      params["power_fit"] = {{"chi2", f.quality.chi2}, {"dof", f.quality.dof}, {"rms_residual", std::sqrt(f.quality.chi2 / std::max(1, f.quality.dof))},
+                             {"weighted", weighted}};
+    } catch (const analysis::FitError& e) {
+      for (const char* k : {"mu0", "mu0_err", "s", "s_err", "phi", "phi_err"}) params[k] = nullptr;
+      params["power_fit"] = {{"error", e.what()}};
+    }
+    try {
+      const auto f = analysis::fit_midi(I, mu, w);
+      params["midi"] = {{"mu_1", f.mu_1}, {"mu_1_err", f.mu_1_err}, {"mu_2", f.mu_2}, {"mu_2_err", f.mu_2_err},
+                        {"I0", f.I0},     {"I0_err", f.I0_err},     {"chi2", f.quality.chi2}, {"dof", f.quality.dof},
+                        {"weighted", weighted}};
+    } catch (const analysis::FitError& e) {
+      params["midi"] = {{"error", e.what()}};
+    }
+  }
+  // Provenance of every run behind the numbers.
+  json runs = json::array();
+  for (const auto& r : rows) {
+    json run{{"case", r.id}};
+    std::ifstream is(dir / "cases" / r.id / "fit.json");
+    if (is) {
+      const json j = json::parse(is);
+      for (const char* k : {"scene_file", "overrides", "seed", "git_revision", "gouge_version", "realizations", "wall_seconds"})
+        if (j.contains(k)) run[k] = j[k];
+    }
+    runs.push_back(run);
+  }
+  const std::time_t now = std::time(nullptr);
+  char date[32];
+  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  params["provenance"] = {{"sweep_table", (dir / "sweep.csv").string()}, {"runs", runs}, {"date", date},
+                          {"git_revision", gouge::git_revision}, {"gouge_version", gouge::version},
+                          {"units", "DEM units d = k = m = 1 (c uses d = m = 1)"}};
+  const fs::path out = o.out.empty() ? dir / "params.json" : fs::path(o.out);
+  atomic_write(out, params.dump(2) + "\n");
+  auto show = [&](const char* k) { return params[k].is_null() ? std::string("n/a") : std::to_string(params[k].get<double>()); };
+  std::cout << "c = " << show("c") << " +- " << show("c_err") << ", a = " << show("a") << " +- " << show("a_err") << ", b = " << show("b")
+            << " +- " << show("b_err") << ", h = " << show("h") << " +- " << show("h_err") << ", mu0 = " << show("mu0") << ", s = " << show("s")
+            << ", phi = " << show("phi") << " -> " << out.string() << "\n";
+}
+
+}  // namespace
+
+void add_fit_command(CLI::App& app) {
+  auto opts = std::make_shared<FitCliOptions>();
+  CLI::App* cmd = app.add_subcommand("fit", "Fit the scaling laws and mu_ss(I) from a sweep directory into params.json");
+  cmd->add_option("dir", opts->dir, "Sweep output directory (holding sweep.csv and cases/)")->required();
+  cmd->add_option("--out", opts->out, "Parameter file to write (default DIR/params.json)");
+  cmd->footer(
+      "params.json keys: c, c_err (tau = c (H/d) sqrt(m/(P d))), a, a_err (D_c ∝ V2^a), b, b_err (tau ∝ P^b),\n"
+      "h, h_err (tau ∝ H^h), mu0, mu0_err, s, s_err, phi, phi_err (mu_ss = mu0 + s I^phi), midi (the GDR MiDi\n"
+      "form for comparison), the per-group fits, the mu_ss(I) points, and provenance (every case's scene,\n"
+      "overrides, seed and git revision; the date). An exponent needs two distinct values of its variable\n"
+      "in some group; otherwise it is null.");
+  cmd->callback([opts] { run_fit(*opts); });
+}
+
+}  // namespace gouge::cli

@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: MIT
 // CVODE backend (SUNDIALS 6): BDF or Adams, Newton with a dense direct solver and the analytic
-// Jacobian, the stop and the extrema located by CVODE's root finding (CVodeRootInit).
+// Jacobian. The stop is located by CVODE's root finding (CVodeRootInit on g = v, falling); the extrema
+// (v' = 0, mu' = 0) by bracketing a sign change across a step and refining on CVODE's own interpolant
+// (CVodeGetDky). They are not handed to CVODE's root finder because v' = -(x + mu) is a difference of
+// two O(mu_s) numbers: for large C it is exactly 0 in floating point over an interval wider than
+// CVODE's "very near" test, which CVODE then rejects (CV_CLOSE_ROOTS) although nothing is wrong.
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -14,6 +18,7 @@
 
 #include "events.hpp"
 #include "gouge/slider/solve.hpp"
+#include "roots.hpp"
 
 namespace gouge::slider::detail {
 
@@ -51,10 +56,9 @@ int rhs_fn(realtype /*t*/, N_Vector y, N_Vector dy, void* user) {
   return 0;
 }
 
-int root_fn(realtype /*t*/, N_Vector y, realtype* g, void* user) {
-  auto* u = static_cast<UserData*>(user);
-  const auto e = event_values(*u->sys, N_VGetArrayPointer(y), u->rhs_evals);
-  for (int i = 0; i < n_events; ++i) g[i] = e[static_cast<std::size_t>(i)];
+// g = v, the stop. v is a state component, so it has no cancellation.
+int root_fn(realtype /*t*/, N_Vector y, realtype* g, void* /*user*/) {
+  g[0] = N_VGetArrayPointer(y)[iv];
   return 0;
 }
 
@@ -99,22 +103,22 @@ class Cvode {
     check(CVodeSetJacFn(mem, jac_fn), "CVodeSetJacFn");
     check(CVodeSetStopTime(mem, tol.max_time), "CVodeSetStopTime");
     if (roots) {
-      check(CVodeRootInit(mem, n_events, root_fn), "CVodeRootInit");
-      int dir[n_events];
-      for (int i = 0; i < n_events; ++i) dir[i] = event_direction[static_cast<std::size_t>(i)];
+      check(CVodeRootInit(mem, 1, root_fn), "CVodeRootInit");
+      int dir[1] = {event_direction[0]};
       check(CVodeSetRootDirection(mem, dir), "CVodeSetRootDirection");
-      // v and v' are exactly 0 at the start; CVODE deactivates them until they move off 0, as wanted.
+      // v is exactly 0 at the start; CVODE deactivates it until it moves off 0, as wanted.
       check(CVodeSetNoInactiveRootWarn(mem), "CVodeSetNoInactiveRootWarn");
     }
     max_steps_ = tol.max_steps;
   }
 
-  // Advances towards tout; returns CVODE's flag (CV_SUCCESS, CV_ROOT_RETURN or CV_TSTOP_RETURN).
-  int advance(double tout, double& t) {
+  // Advances towards tout (one step if one_step); returns CVODE's flag (CV_SUCCESS, CV_ROOT_RETURN or
+  // CV_TSTOP_RETURN).
+  int advance(double tout, double& t, bool one_step = false) {
     const long remaining = max_steps_ - steps();
     if (remaining <= 0) fail(time(), "the step budget solver.max_steps = " + std::to_string(max_steps_) + " is used up");
     check(CVodeSetMaxNumSteps(mem_.get(), remaining), "CVodeSetMaxNumSteps");
-    const int flag = CVode(mem_.get(), tout, y_.get(), &t, CV_NORMAL);
+    const int flag = CVode(mem_.get(), tout, y_.get(), &t, one_step ? CV_ONE_STEP : CV_NORMAL);
     if (flag < 0) {
       std::string msg = data_.last_message.empty() ? CVodeGetReturnFlagName(flag) : data_.last_message;
       if (flag == CV_TOO_MUCH_WORK) msg += " (solver.max_steps = " + std::to_string(max_steps_) + ")";
@@ -134,10 +138,19 @@ class Cvode {
     check(CVodeGetNumErrTestFails(mem_.get(), &etf), "CVodeGetNumErrTestFails");
     check(CVodeGetNumNonlinSolvConvFails(mem_.get(), &ncf), "CVodeGetNumNonlinSolvConvFails");
     r.failed_steps = etf + ncf;
-    r.rhs_evals = data_.rhs_evals;
+    check(CVodeGetNumNonlinSolvIters(mem_.get(), &r.newton_iters), "CVodeGetNumNonlinSolvIters");
+    r.rhs_evals += data_.rhs_evals;
     r.jac_evals = data_.jac_evals;
   }
-  void root_info(int* info) const { check(CVodeGetRootInfo(mem_.get(), info), "CVodeGetRootInfo"); }
+  // The interpolated state at t within the last step.
+  State dense(double t) const {
+    State y{};
+    N_Vector v = N_VMake_Serial(static_cast<sunindextype>(state_size), y.data(), ctx_.get());
+    if (!v) fail(t, "N_VMake_Serial failed");
+    const std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter> owner(v);
+    check(CVodeGetDky(mem_.get(), t, 0, v), "CVodeGetDky");
+    return y;
+  }
   [[noreturn]] void fail(double t, const std::string& msg) const { throw SolverFailure(method_, t, msg); }
 
  private:
@@ -169,21 +182,33 @@ Result run_cvode(const System& sys, Method m, const Tolerances& tol) {
   const auto t0 = std::chrono::steady_clock::now();
   Result r = start_result(m, sys);
   Cvode cv(sys, m, tol, true);
-  double t = 0.0;
+  double t = 0.0, t_prev = 0.0;
+  auto g_prev = event_values(sys, sys.y0.data(), r.rhs_evals);
   for (;;) {
-    const int flag = cv.advance(tol.max_time, t);
-    if (flag == CV_ROOT_RETURN) {
-      int info[n_events] = {};
-      cv.root_info(info);
-      if (info[0] != 0) {
-        record_stop(r, t, cv.y());
-        break;
-      }
-      for (int i = 1; i < n_events; ++i)
-        if (info[i] != 0) record_event(r, i, t, cv.y());
-      continue;
+    const int flag = cv.advance(tol.max_time, t, true);
+    const State y{cv.y()[0], cv.y()[1], cv.y()[2], cv.y()[3]};
+    const auto g = event_values(sys, y.data(), r.rhs_evals);
+    auto state_at = [&](double tau) { return tau == t ? y : cv.dense(tau); };
+    // CVODE's root finder reports a fall of v between step ends; a dip between two positive ends is
+    // caught here (see stop_in_step) on CVODE's interpolant.
+    double ts = flag == CV_ROOT_RETURN ? t : stop_in_step(sys, t_prev, t, g_prev, g, state_at, r.rhs_evals);
+    const bool stopped = ts <= t;
+    for (int i = 1; i < sys.n_events; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      if (!crosses(event_direction[k], g_prev[k], g[k])) continue;
+      auto f = [&](double tau) { return event_values(sys, state_at(tau).data(), r.rhs_evals)[k]; };
+      const double te = refine_root(f, t_prev, t, g_prev[k], g[k]);
+      if (stopped && te > ts) continue;
+      record_event(r, i, te, state_at(te).data());
     }
-    cv.fail(t, "the block had not stopped by s = solver.max_time = " + std::to_string(tol.max_time));
+    if (stopped) {
+      record_stop(r, ts, state_at(ts).data());
+      break;
+    }
+    if (flag == CV_TSTOP_RETURN)
+      cv.fail(t, "the block had not stopped by s = solver.max_time = " + std::to_string(tol.max_time));
+    t_prev = t;
+    g_prev = g;
   }
   cv.fill_counts(r);
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -22,6 +22,31 @@ inline std::array<double, n_events> event_values(const System& sys, const double
   return {y[iv], dy[iv], dy[imu]};
 }
 
+// A crossing in the event's direction between two step ends. "Before" must be strictly on the far side,
+// so the start (v = v' = 0 exactly) and a run of exact zeros count once, not again.
+inline bool crosses(int dir, double before, double after) {
+  return dir < 0 ? (before > 0.0 && after <= 0.0) : (before < 0.0 && after >= 0.0);
+}
+
+// The stop inside one step [t0, t1], or a value > t1 if there is none. Besides a plain fall of v
+// through 0 between the step ends, it catches a dip of v below 0 between two positive ends (which a
+// long step can hide when C is large and v only grazes 0): a minimum of v (v' rising through 0) is
+// located, and if v <= 0 there the stop is refined between t0 and that minimum. state_at(tau) gives
+// the state inside the step; e0, e1 are the event values at the ends.
+template <class StateAt>
+double stop_in_step(const System& sys, double t0, double t1, const std::array<double, n_events>& e0,
+                    const std::array<double, n_events>& e1, StateAt&& state_at, long& rhs_evals) {
+  auto v_at = [&](double tau) { return state_at(tau)[iv]; };
+  if (crosses(-1, e0[0], e1[0])) return refine_root(v_at, t0, t1, e0[0], e1[0]);
+  if (e0[0] > 0.0 && e1[0] > 0.0 && e0[1] < 0.0 && e1[1] >= 0.0) {
+    auto a_at = [&](double tau) { return event_values(sys, state_at(tau).data(), rhs_evals)[1]; };
+    const double tm = refine_root(a_at, t0, t1, e0[1], e1[1]);
+    const double vm = v_at(tm);
+    if (vm <= 0.0) return refine_root(v_at, t0, tm, e0[0], vm);
+  }
+  return t1 + 1.0 + std::abs(t1);
+}
+
 // Records a located non-terminal event into the result.
 inline void record_event(Result& r, int which, double t, const double* y) {
   if (which == 1 && y[iv] > r.v_max) {

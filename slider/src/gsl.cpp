@@ -118,10 +118,6 @@ class Gsl {
   long steps_ = 0;
 };
 
-bool crosses(int dir, double before, double after) {
-  return dir < 0 ? (before > 0.0 && after <= 0.0) : (before < 0.0 && after >= 0.0);
-}
-
 }  // namespace
 
 Result run_gsl(const System& sys, Method m, const Tolerances& tol) {
@@ -139,24 +135,18 @@ Result run_gsl(const System& sys, Method m, const Tolerances& tol) {
     const auto ev_prev = ev;
     g.step(t, tol.max_time, y.data());
     ev = event_values(sys, y.data(), g.data().rhs_evals);
-    bool stopped = false;
-    for (int i = 0; i < n_events; ++i) {
+    auto state_at = [&](double tau) { return tau == t ? y : g.integrate(t_prev, y_prev.data(), tau); };
+    const double ts = stop_in_step(sys, t_prev, t, ev_prev, ev, state_at, g.data().rhs_evals);
+    const bool stopped = ts <= t;
+    for (int i = 1; i < sys.n_events; ++i) {
       const auto k = static_cast<std::size_t>(i);
       if (!crosses(event_direction[k], ev_prev[k], ev[k])) continue;
-      auto f = [&](double tau) {
-        const State yt = g.integrate(t_prev, y_prev.data(), tau);
-        return event_values(sys, yt.data(), g.data().rhs_evals)[k];
-      };
+      auto f = [&](double tau) { return event_values(sys, state_at(tau).data(), g.data().rhs_evals)[k]; };
       const double te = refine_root(f, t_prev, t, ev_prev[k], ev[k]);
-      if (stopped && te > r.stop_time) continue;  // after the stop: not part of the slip
-      const State ye = te == t ? y : g.integrate(t_prev, y_prev.data(), te);
-      if (i == 0) {
-        record_stop(r, te, ye.data());
-        stopped = true;
-      } else {
-        record_event(r, i, te, ye.data());
-      }
+      if (stopped && te > ts) continue;  // after the stop: not part of the slip
+      record_event(r, i, te, state_at(te).data());
     }
+    if (stopped) record_stop(r, ts, state_at(ts).data());
     if (stopped) break;
   }
   g.fill_counts(r);

@@ -66,6 +66,7 @@ struct Result {
   double energy_released = 0;       // (x0^2 - x_stop^2) / 2; equals work exactly
   long steps = 0, failed_steps = 0; // accepted steps and rejected attempts (error test or convergence)
   long rhs_evals = 0, jac_evals = 0;// every rhs call (incl. event functions and refinement), Jacobian calls
+  long newton_iters = 0;            // CVODE's nonlinear (Newton) iterations; 0 for GSL, which does not count them
   double wall_seconds = 0;          // of the solve proper (not of the sampling pass)
 };
 
@@ -78,13 +79,17 @@ struct System {
   void (*rhs)(const void* ctx, const double* y, double* dy);
   void (*jac)(const void* ctx, const double* y, double* J, double I_eps);
   State y0;
+  // 3 events (stop, v maximum, mu minimum), or 2 for the constant law, whose mu falls monotonically to
+  // mu_d and whose mu' = -(mu - mu_d)/C can be exactly 0 in floating point once mu has reached mu_d
+  // (for small C), which CVODE rightly rejects as a root "at and very near" t.
+  int n_events;
 };
 
 template <class Block>
 System make_system(const Block& b) {
   return {&b, [](const void* c, const double* y, double* dy) { static_cast<const Block*>(c)->rhs(y, dy); },
           [](const void* c, const double* y, double* J, double e) { static_cast<const Block*>(c)->jacobian(y, J, e); },
-          b.initial()};
+          b.initial(), std::same_as<typename Block::law_type, friction::Constant> ? 2 : 3};
 }
 
 // Receives (t, y) at each requested output time.

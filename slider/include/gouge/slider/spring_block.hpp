@@ -60,6 +60,7 @@ struct SpringBlock {
   double kappa = 1.0;  // I = kappa v, kappa = sqrt(N m / d) / (M Omega) [-], > 0
   Law law{};
 
+  using law_type = Law;
   static constexpr std::size_t size = state_size;
 
   void validate() const {

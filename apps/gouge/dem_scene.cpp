@@ -2,7 +2,10 @@
 // `gouge dem run` scene keys: one table gives the key, the engine field, the range and the help text.
 #include "dem_scene.hpp"
 
+#include <charconv>
 #include <cmath>
+#include <cstdlib>
+#include <set>
 #include <sstream>
 #include <vector>
 
@@ -90,13 +93,46 @@ std::string map_invalid(const std::string& what) {
   std::string rest = what.substr(eq);
   const std::string marker = " is invalid; allowed: ";
   const auto m = rest.find(marker);
-  if (m != std::string::npos) rest = rest.substr(0, m) + " is out of range: allowed " + rest.substr(m + marker.size());
+  if (m != std::string::npos) {
+    // The engine prints 17 digits (0.29999999999999999); show the shortest text of the same double.
+    std::string value = rest.substr(3, m - 3);
+    char* end = nullptr;
+    const double v = std::strtod(value.c_str(), &end);
+    if (end != value.c_str() && *end == '\0') {
+      char buf[64];
+      const auto r = std::to_chars(buf, buf + sizeof buf, v);
+      value.assign(buf, r.ptr);
+    }
+    rest = " = " + value + " is out of range: allowed " + rest.substr(m + marker.size());
+  }
   return "key '" + key_of_field(field) + "'" + rest;
+}
+
+// Among alternative keys present in cfg, the one overridden on the command line (if exactly one is)
+// wins: the others are marked read and returned as superseded, so `--set run.steps=100` shortens a
+// scene that gives run.strain.
+std::set<std::string> supersede(Config& cfg, const std::vector<std::string>& alternatives,
+                                const std::vector<std::string>& overrides) {
+  std::vector<std::string> overridden;
+  for (const auto& key : alternatives)
+    for (const auto& o : overrides)
+      if (o.rfind(key + "=", 0) == 0) {
+        overridden.push_back(key);
+        break;
+      }
+  std::set<std::string> gone;
+  if (overridden.size() != 1) return gone;
+  for (const auto& key : alternatives)
+    if (key != overridden.front() && cfg.has(key)) {
+      cfg.accept(key);
+      gone.insert(key);
+    }
+  return gone;
 }
 
 }  // namespace
 
-DemRunSpec read_dem_scene(Config& cfg) {
+DemRunSpec read_dem_scene(Config& cfg, bool with_run, const std::vector<std::string>& overrides) {
   DemRunSpec spec;
   dem::Scene& s = spec.scene;
   for (const auto& k : number_keys()) s.*k.field = cfg.number(k.key, s.*k.field, k.range);
@@ -105,8 +141,20 @@ DemRunSpec read_dem_scene(Config& cfg) {
       cfg.integer("numerics.seed", static_cast<std::int64_t>(s.seed), Range::non_negative()));
   s.walls = true;  // a shear run needs both walls
 
+  if (!with_run) {  // engine keys only (gouge dem step): [run] and [output] keys are unknown here
+    try {
+      dem::validate(s);
+    } catch (const dem::InvalidParameter& e) {
+      throw InputError(map_invalid(e.what()));
+    }
+    cfg.reject_unknown();
+    return spec;
+  }
+  std::set<std::string> superseded = supersede(cfg, {"run.strain", "run.slip", "run.steps"}, overrides);
+  superseded.merge(supersede(cfg, {"run.sample_every", "run.sample_interval"}, overrides));
+  auto given = [&](const std::string& key) { return cfg.has(key) && !superseded.count(key); };
   // [run]: exactly one length.
-  const bool has_strain = cfg.has("run.strain"), has_slip = cfg.has("run.slip"), has_steps = cfg.has("run.steps");
+  const bool has_strain = given("run.strain"), has_slip = given("run.slip"), has_steps = given("run.steps");
   const int lengths = int(has_strain) + int(has_slip) + int(has_steps);
   if (lengths != 1)
     throw InputError(std::string("[run] needs exactly one of strain (shear strain slip/H0), slip [d] or steps; ") +
@@ -124,9 +172,9 @@ DemRunSpec read_dem_scene(Config& cfg) {
   if (spec.length_kind != RunLength::steps && s.V == 0.0)
     throw InputError("key 'loading.V' = 0 cannot reach a run length given as run." +
                      std::string(has_strain ? "strain" : "slip") + ": give run.steps instead, or V != 0");
-  if (cfg.has("run.sample_every") && cfg.has("run.sample_interval"))
+  if (given("run.sample_every") && given("run.sample_interval"))
     throw InputError("[run] takes one of sample_every (steps) or sample_interval (time), not both");
-  if (cfg.has("run.sample_interval")) {
+  if (given("run.sample_interval")) {
     const double interval = *cfg.number("run.sample_interval", Range::positive());
     spec.sample_every = std::max<std::int64_t>(1, std::llround(interval / s.dt));
   } else {
@@ -185,7 +233,8 @@ nlohmann::json scene_json(const dem::Scene& s) {
 nlohmann::json spec_json(const DemRunSpec& spec) {
   nlohmann::json j = scene_json(spec.scene);
   const char* kind = spec.length_kind == RunLength::strain ? "strain" : spec.length_kind == RunLength::slip ? "slip" : "steps";
-  j["run"] = {{kind, spec.length},
+  j["run"] = {{kind, spec.length_kind == RunLength::steps ? nlohmann::json(static_cast<std::int64_t>(spec.length))
+                                                         : nlohmann::json(spec.length)},
               {"sample_every", spec.sample_every},
               {"sample_interval", static_cast<double>(spec.sample_every) * spec.scene.dt},
               {"transient_strain", spec.transient_strain}};

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <gouge/dem/scene.hpp>
 #include <nlohmann/json.hpp>
@@ -34,7 +35,11 @@ struct DemRunSpec {
 
 // Reads every key (types, ranges), applies dem::validate (mapped to key names) and rejects unknown
 // keys. Throws InputError with one message; touches no file besides the scene.
-DemRunSpec read_dem_scene(Config& cfg);
+// with_run = false reads the engine keys only ([run] and [output] are then unknown keys), for
+// commands that drive the shear themselves (gouge dem step).
+// overrides are the --set KEY=VALUE texts: an overridden run length (run.strain|slip|steps) or sampling
+// key (run.sample_every|sample_interval) supersedes the scene file's alternative instead of clashing.
+DemRunSpec read_dem_scene(Config& cfg, bool with_run = true, const std::vector<std::string>& overrides = {});
 
 // Shear steps of the run given the thickness H0 at the start of shear (used only for a strain length).
 std::int64_t shear_steps(const DemRunSpec& spec, double H0);

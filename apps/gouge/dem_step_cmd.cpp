@@ -47,7 +47,7 @@ struct StepCliOptions {
 };
 
 const char* step_keys_help =
-    "Velocity-step keys (besides every `gouge dem run` scene key; [run] and [output] keys are not used):\n"
+    "Velocity-step keys (besides the `gouge dem run` scene keys below, except [run] and [output]):\n"
     "  step.V1               velocity before the step            default 1e-5, > 0\n"
     "  step.V2               velocity after the step             default 3e-3, > 0, != V1\n"
     "  step.V_prepare        preparation shear velocity          default 1e-3, > 0\n"
@@ -144,6 +144,12 @@ double before_err(const std::vector<experiments::StepRecord>& records, double ex
   return std::sqrt(var / n);
 }
 
+// A relaxation is resolved when D_c lies inside the recorded slip and is known to better than 100%:
+// otherwise the data show a trend or noise, not an exponential, and D_c means nothing.
+bool resolved(const analysis::RelaxationFit& f, const experiments::StepCurve& c) {
+  return !c.x.empty() && f.D_c < c.x.back() && f.D_c_err < f.D_c;
+}
+
 bool progress_enabled() { return ::isatty(STDERR_FILENO) && std::getenv("CI") == nullptr; }
 
 void run_step(const StepCliOptions& cli) {
@@ -164,7 +170,7 @@ void run_step(const StepCliOptions& cli) {
   }
   Config cfg = Config::load(scene_file, overrides);
   experiments::StepOptions options = read_step_options(cfg);
-  DemRunSpec spec = read_dem_scene(cfg);  // also rejects unknown keys
+  DemRunSpec spec = read_dem_scene(cfg, /*with_run=*/false);  // also rejects unknown keys
   try {
     experiments::validate(options);
   } catch (const dem::InvalidParameter& e) {
@@ -282,8 +288,10 @@ void run_step(const StepCliOptions& cli) {
          {"I1", options.V1 / curve.H_before * std::sqrt(m / P)},
          {"I2", options.V2 / H2 * std::sqrt(m / P)},
          {"realizations", curve.realizations},
-         {"fit_mu", {{"chi2", fit.mu.quality.chi2}, {"dof", fit.mu.quality.dof}, {"r_squared", fit.mu.quality.r_squared}}},
-         {"fit_H", {{"chi2", fit.H.quality.chi2}, {"dof", fit.H.quality.dof}, {"r_squared", fit.H.quality.r_squared}}},
+         {"fit_mu", {{"chi2", fit.mu.quality.chi2}, {"dof", fit.mu.quality.dof}, {"r_squared", fit.mu.quality.r_squared},
+                     {"resolved", resolved(fit.mu, curve)}}},
+         {"fit_H", {{"chi2", fit.H.quality.chi2}, {"dof", fit.H.quality.dof}, {"r_squared", fit.H.quality.r_squared},
+                    {"resolved", resolved(fit.H, curve)}}},
          {"weighted", curve.realizations > 1},
          {"wall_seconds", elapsed()},
          {"threads", threads},

@@ -1,0 +1,11 @@
+# SPDX-License-Identifier: MIT
+# Benchmarks and peer comparisons. Programs to run by hand; not part of CTest (no timed tests).
+if(TARGET gouge_dem)
+  # dem_bench: prepares a shared packing (gouge checkpoint + LAMMPS data file) and shears it with gouge,
+  # timing the shear loop only. Driven by bench/dem_vs_lammps/run.
+  add_executable(dem_bench dem_vs_lammps/dem_bench.cpp)
+  target_link_libraries(dem_bench PRIVATE gouge::dem)
+  if(TARGET gouge_warnings)
+    target_link_libraries(dem_bench PRIVATE gouge_warnings)
+  endif()
+endif()

@@ -1,0 +1,276 @@
+// SPDX-License-Identifier: MIT
+// dem_bench: the gouge side of bench/dem_vs_lammps.
+//
+//   dem_bench prepare --out DIR [--set KEY=VALUE ...]
+//       Build the scene, compress it to P (Simulation::prepare) and write, of exactly the same state:
+//         DIR/prepared.chk   gouge checkpoint (Simulation::save)
+//         DIR/lammps.data    LAMMPS data file (atom_style sphere; type 1 gouge, 2 bottom wall, 3 top wall)
+//         DIR/prepared.json  counts, wall geometry, timings (for the driver and the LAMMPS deck variables)
+//   dem_bench shear --checkpoint FILE --steps N [--threads T] [--sample S] [--block B] [--dt DT]
+//                   [--series FILE]
+//       Load the checkpoint (optionally with the time step replaced by DT), shear N steps on T OpenMP
+//       threads, sampling mu and H every S steps and writing one CSV row per B steps (block means).
+//       Prints a JSON summary: particle-steps per second of the shear loop only, contacts per particle.
+//
+// Particle-steps are counted with the gouge grains only (wall grains excluded), identically for LAMMPS.
+#include <gouge/dem/simulation.hpp>
+
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace {
+
+using gouge::dem::Scene;
+using gouge::dem::Simulation;
+
+[[noreturn]] void usage(const std::string& msg) {
+    std::cerr << "dem_bench: " << msg << "\n"
+              << "usage: dem_bench prepare --out DIR [--set KEY=VALUE ...]\n"
+              << "       dem_bench shear --checkpoint FILE --steps N [--threads T] [--sample S] [--block B]"
+                 " [--dt DT] [--series FILE]\n";
+    std::exit(2);
+}
+
+double to_double(const std::string& key, const std::string& v) {
+    try {
+        std::size_t pos = 0;
+        const double d = std::stod(v, &pos);
+        if (pos != v.size()) throw std::invalid_argument("trailing characters");
+        return d;
+    } catch (const std::exception&) {
+        usage(key + " = '" + v + "' is not a number");
+    }
+}
+
+void set_scene_key(Scene& s, const std::string& key, const std::string& value) {
+    const std::map<std::string, double*> dbl = {
+        {"L", &s.L}, {"H", &s.H}, {"packing_fraction", &s.packing_fraction}, {"P", &s.P}, {"V", &s.V},
+        {"wall_mass", &s.wall_mass}, {"k", &s.k}, {"k_t", &s.k_t}, {"mu_e", &s.mu_e}, {"zeta", &s.zeta},
+        {"m", &s.m}, {"dt", &s.dt}, {"skin", &s.skin}, {"max_overlap", &s.max_overlap},
+        {"wall_jitter", &s.wall_jitter}, {"insert_packing_fraction", &s.insert_packing_fraction},
+        {"prepare_max_time", &s.prepare_max_time}, {"settle_time", &s.settle_time},
+        {"settle_pressure_tol", &s.settle_pressure_tol}, {"settle_kinetic_energy", &s.settle_kinetic_energy},
+        {"compress_speed_max", &s.compress_speed_max}};
+    if (auto it = dbl.find(key); it != dbl.end()) { *it->second = to_double(key, value); return; }
+    if (key == "n_grains") { s.n_grains = static_cast<std::int64_t>(to_double(key, value)); return; }
+    if (key == "seed") { s.seed = static_cast<std::uint64_t>(to_double(key, value)); return; }
+    usage("unknown scene key '" + key + "'");
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// ------------------------------------------------------------------------------------------ prepare ----
+int cmd_prepare(const std::vector<std::string>& args) {
+    Scene scene;
+    std::string out;
+    int threads = 0;
+    for (std::size_t a = 0; a < args.size(); ++a) {
+        auto next = [&]() -> const std::string& {
+            if (a + 1 >= args.size()) usage(args[a] + " needs a value");
+            return args[++a];
+        };
+        if (args[a] == "--out") out = next();
+        else if (args[a] == "--threads") threads = static_cast<int>(to_double("--threads", next()));
+        else if (args[a] == "--set") {
+            const std::string& kv = next();
+            const auto eq = kv.find('=');
+            if (eq == std::string::npos) usage("--set needs KEY=VALUE, got '" + kv + "'");
+            set_scene_key(scene, kv.substr(0, eq), kv.substr(eq + 1));
+        } else usage("unknown option '" + args[a] + "'");
+    }
+    if (out.empty()) usage("prepare needs --out DIR");
+    if (threads > 0) omp_set_num_threads(threads);
+
+    const auto t0 = std::chrono::steady_clock::now();
+    Simulation sim(scene);
+    const bool settled = sim.prepare();
+    const double t_prepare = seconds_since(t0);
+
+    {
+        std::ofstream chk(out + "/prepared.chk", std::ios::binary);
+        sim.save(chk);
+        if (!chk) throw std::runtime_error("cannot write " + out + "/prepared.chk");
+    }
+
+    const auto x = sim.positions();
+    const auto v = sim.velocities();
+    const auto w = sim.angular_velocities();
+    const auto r = sim.radii();
+    const std::size_t ng = sim.grains(), nb = sim.bottom_wall_grains(), nw = sim.wall_grains();
+    const std::size_t nt = nw - nb, n = ng + nw;
+    const Scene& s = sim.scene();
+    // Masses: grains m; bottom-wall grains are never integrated (any mass); top-wall grains M/N_top each, so
+    // that fix aveforce (same z force on every top grain) moves the wall rigidly under M Z'' = F_z - P L^2.
+    const double m_top = s.wall_mass / static_cast<double>(nt);
+    double z_lo = 1e300, z_hi = -1e300, z_top_mean = 0.0;
+    for (std::size_t p = 0; p < n; ++p) {
+        z_lo = std::min(z_lo, x[p].z() - r[p]);
+        z_hi = std::max(z_hi, x[p].z() + r[p]);
+    }
+    for (std::size_t p = ng + nb; p < n; ++p) z_top_mean += x[p].z();
+    z_top_mean /= static_cast<double>(nt);
+    {
+        std::ofstream d(out + "/lammps.data");
+        d.precision(17);
+        d << "gouge prepared packing (dem_bench prepare): types 1 gouge grain, 2 bottom wall, 3 top wall\n\n"
+          << n << " atoms\n3 atom types\n\n"
+          << "0 " << s.L << " xlo xhi\n0 " << s.L << " ylo yhi\n"
+          << z_lo - 1.0 << " " << z_hi + 1.0 << " zlo zhi\n\nAtoms # sphere\n\n";
+        for (std::size_t p = 0; p < n; ++p) {
+            const int type = p < ng ? 1 : (p < ng + nb ? 2 : 3);
+            const double diam = 2.0 * r[p];
+            const double mass = type == 3 ? m_top : s.m;
+            const double density = mass / (std::numbers::pi / 6.0 * diam * diam * diam);
+            d << p + 1 << ' ' << type << ' ' << diam << ' ' << density << ' ' << x[p].x() << ' ' << x[p].y() << ' '
+              << x[p].z() << '\n';
+        }
+        d << "\nVelocities\n\n";
+        for (std::size_t p = 0; p < n; ++p)
+            d << p + 1 << ' ' << v[p].x() << ' ' << v[p].y() << ' ' << v[p].z() << ' ' << w[p].x() << ' ' << w[p].y()
+              << ' ' << w[p].z() << '\n';
+        if (!d) throw std::runtime_error("cannot write " + out + "/lammps.data");
+    }
+    std::ofstream j(out + "/prepared.json");
+    j.precision(17);
+    j << "{\n  \"settled\": " << (settled ? "true" : "false") << ",\n  \"prepare_seconds\": " << t_prepare
+      << ",\n  \"prepare_steps\": " << sim.steps() << ",\n  \"threads\": " << omp_get_max_threads()
+      << ",\n  \"grains\": " << ng << ",\n  \"bottom_wall_grains\": " << nb << ",\n  \"top_wall_grains\": " << nt
+      << ",\n  \"top_grain_mass\": " << m_top << ",\n  \"L\": " << s.L << ",\n  \"P\": " << s.P << ",\n  \"V\": " << s.V
+      << ",\n  \"dt\": " << s.dt << ",\n  \"skin\": " << s.skin << ",\n  \"k\": " << s.k << ",\n  \"k_t\": " << s.k_t
+      << ",\n  \"mu_e\": " << s.mu_e << ",\n  \"zeta\": " << s.zeta << ",\n  \"wall_mass\": " << s.wall_mass
+      << ",\n  \"seed\": " << s.seed << ",\n  \"H0\": " << sim.thickness() << ",\n  \"top_wall_z\": " << sim.top_wall_z()
+      << ",\n  \"top_grain_mean_z\": " << z_top_mean
+      << ",\n  \"H_offset_from_top_mean_z\": " << sim.thickness() - z_top_mean << ",\n  \"mu0\": " << sim.mu()
+      << ",\n  \"contacts_per_particle0\": " << sim.contacts_per_particle() << "\n}\n";
+    std::cout << "prepared " << ng << " grains + " << nw << " wall grains in " << t_prepare << " s ("
+              << sim.steps() << " steps, settled=" << settled << "), H0 = " << sim.thickness() << "\n";
+    return 0;
+}
+
+// -------------------------------------------------------------------------------------------- shear ----
+// Load a checkpoint, optionally replacing the time step. The engine has no set_time_step(); the scene is
+// serialised at a fixed place (magic, version, L, H, n_grains, packing_fraction, walls, P, V, wall_mass,
+// k, k_t, mu_e, zeta, m, dt). We patch dt there and verify it through scene() after loading, so a change
+// of the checkpoint layout fails loudly instead of silently running the wrong dt.
+Simulation load_checkpoint(const std::string& path, double dt_new) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw std::runtime_error("cannot open checkpoint " + path);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (dt_new > 0.0) {
+        constexpr std::size_t off = 8 + 4 + 4 * 8 + 1 + 8 * 8;
+        std::istringstream probe(bytes, std::ios::binary);
+        const double dt_old = Simulation::load(probe).scene().dt;
+        double at = 0.0;
+        if (bytes.size() < off + 8) throw std::runtime_error("checkpoint too short to patch dt");
+        std::memcpy(&at, bytes.data() + off, 8);
+        if (at != dt_old) throw std::runtime_error("checkpoint layout changed: cannot patch dt (bench needs update)");
+        std::memcpy(bytes.data() + off, &dt_new, 8);
+    }
+    std::istringstream s(bytes, std::ios::binary);
+    Simulation sim = Simulation::load(s);
+    if (dt_new > 0.0 && sim.scene().dt != dt_new) throw std::runtime_error("dt patch did not take effect");
+    return sim;
+}
+
+int cmd_shear(const std::vector<std::string>& args) {
+    std::string checkpoint, series;
+    std::int64_t steps = 0, sample = 10, block = 1000;
+    int threads = 1;
+    double dt = 0.0;
+    for (std::size_t a = 0; a < args.size(); ++a) {
+        auto next = [&]() -> const std::string& {
+            if (a + 1 >= args.size()) usage(args[a] + " needs a value");
+            return args[++a];
+        };
+        if (args[a] == "--checkpoint") checkpoint = next();
+        else if (args[a] == "--steps") steps = static_cast<std::int64_t>(to_double("--steps", next()));
+        else if (args[a] == "--threads") threads = static_cast<int>(to_double("--threads", next()));
+        else if (args[a] == "--sample") sample = static_cast<std::int64_t>(to_double("--sample", next()));
+        else if (args[a] == "--block") block = static_cast<std::int64_t>(to_double("--block", next()));
+        else if (args[a] == "--dt") dt = to_double("--dt", next());
+        else if (args[a] == "--series") series = next();
+        else usage("unknown option '" + args[a] + "'");
+    }
+    if (checkpoint.empty() || steps <= 0) usage("shear needs --checkpoint FILE and --steps N > 0");
+    if (sample < 1 || block < sample || block % sample != 0) usage("need 1 <= sample, block a multiple of sample");
+    omp_set_num_threads(threads);
+
+    Simulation sim = load_checkpoint(checkpoint, dt);
+    const double P = sim.scene().P, L = sim.scene().L;
+    std::ofstream csv;
+    if (!series.empty()) {
+        csv.open(series);
+        csv.precision(10);
+        csv << "step,slip,mu,H,contacts_per_particle\n";
+    }
+    double mu_sum = 0.0, h_sum = 0.0, cpa_sum = 0.0;
+    std::int64_t n_samp = 0, n_rows = 0, since_row = 0;
+    const std::int64_t step0 = sim.steps();
+    auto observe = [&](const Simulation& s) {
+        mu_sum += -s.wall_force_x() / (P * L * L);
+        h_sum += s.thickness();
+        ++n_samp;
+        since_row += sample;
+        if (since_row >= block) {
+            const double cpa = s.contacts_per_particle();
+            cpa_sum += cpa;
+            ++n_rows;
+            if (csv.is_open())
+                csv << s.steps() - step0 << ',' << s.slip() << ',' << mu_sum / static_cast<double>(n_samp) << ','
+                    << h_sum / static_cast<double>(n_samp) << ',' << cpa << '\n';
+            mu_sum = h_sum = 0.0;
+            n_samp = 0;
+            since_row = 0;
+        }
+    };
+    const std::int64_t rebuilds0 = sim.neighbour_rebuilds();
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::int64_t done = sim.run(steps, observe, sample);
+    const double wall = seconds_since(t0);
+    const double ps = static_cast<double>(sim.grains()) * static_cast<double>(done) / wall;
+    std::cout.precision(10);
+    std::cout << "{\"code\": \"gouge\", \"threads\": " << threads << ", \"steps\": " << done
+              << ", \"dt\": " << sim.scene().dt << ", \"grains\": " << sim.grains()
+              << ", \"wall_grains\": " << sim.wall_grains() << ", \"loop_seconds\": " << wall
+              << ", \"particle_steps_per_second\": " << ps
+              << ", \"contacts_per_particle\": " << (n_rows ? cpa_sum / static_cast<double>(n_rows) : sim.contacts_per_particle())
+              << ", \"neighbour_rebuilds\": " << sim.neighbour_rebuilds() - rebuilds0 << ", \"slip\": " << sim.slip()
+              << ", \"final_H\": " << sim.thickness() << "}\n";
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    if (argc < 2) usage("missing command");
+    const std::string cmd = argv[1];
+    const std::vector<std::string> args(argv + 2, argv + argc);
+    try {
+        if (cmd == "prepare") return cmd_prepare(args);
+        if (cmd == "shear") return cmd_shear(args);
+        usage("unknown command '" + cmd + "'");
+    } catch (const gouge::dem::PhysicsFailure& e) {
+        std::cerr << "dem_bench: physics failure: " << e.what() << "\n";
+        return 3;
+    } catch (const std::exception& e) {
+        std::cerr << "dem_bench: " << e.what() << "\n";
+        return 2;
+    }
+}

@@ -338,7 +338,7 @@ void run_fresh(const DemRunOptions& o) {
   std::optional<fs::path> file;
   if (!o.scene.empty()) file = o.scene;
   Config cfg = Config::load(file, o.overrides);
-  DemRunSpec spec = read_dem_scene(cfg);
+  DemRunSpec spec = read_dem_scene(cfg, true, o.overrides);
   const fs::path dir = o.out;
   if (fs::exists(dir / "run.json") && !o.overwrite)
     throw InputError("output directory '" + dir.string() +
@@ -388,8 +388,9 @@ void run_resume(const DemRunOptions& o) {
   }
   std::optional<fs::path> file;
   if (info.value("has_scene_text", false)) file = dir / "scene.toml";
-  Config cfg = Config::load(file, info.value("overrides", std::vector<std::string>{}));
-  DemRunSpec spec = read_dem_scene(cfg);
+  const auto overrides = info.value("overrides", std::vector<std::string>{});
+  Config cfg = Config::load(file, overrides);
+  DemRunSpec spec = read_dem_scene(cfg, true, overrides);
   const int threads = o.threads.value_or(info.value("threads", 0));
   set_threads(threads);
   info["threads"] = omp_get_max_threads();

@@ -7,7 +7,8 @@ check_bad() {  # check_bad TEXT ARGS...: exit 2, stderr names TEXT, nothing writ
   rm -rf out
   expect_rc 2 "$GOUGE" dem run "$@" --out out --threads 1
   stderr_has "$text"
-  [ "$(wc -l < "$WORK/stderr")" -eq 1 ] || { cat "$WORK/stderr" >&2; fail "more than one line of message"; }
+  head -1 "$WORK/stderr" | grep -q '^gouge: error: ' || { cat "$WORK/stderr" >&2; fail "message not 'gouge: error: ...'"; }
+  [ "$(grep -c '^gouge: ' "$WORK/stderr")" -eq 1 ] || { cat "$WORK/stderr" >&2; fail "more than one message"; }
   [ ! -e out ] || fail "output written for bad input: $*"
 }
 
@@ -24,7 +25,12 @@ check_bad "wrong type"                 "$TINY" --set 'loading.P="high"'
 check_bad "wrong type"                 "$TINY" --set run.steps=1.5
 check_bad "geometry.HH"                "$TINY" --set geometry.HH=3
 check_bad "not a known key"            "$TINY" --set bogus.key=1
-check_bad "exactly one of"             "$TINY" --set run.slip=1
+printf '[run]\nsteps = 100\nslip = 1.0\n' > two_lengths.toml
+check_bad "exactly one of"             two_lengths.toml
+printf '[geometry]\nL = 4.0\nH = 3.0\n' > no_length.toml
+check_bad "exactly one of"             no_length.toml
+check_bad "not both"                   "$TINY" --set run.sample_interval=5.0 --set run.sample_every=10
+check_bad "loading.V"                  "$TINY" --set loading.V=0 --set run.slip=1.0
 check_bad "does not exist"             no-such-scene.toml
 printf '[geometry\nL = 4\n' > broken.toml
 check_bad "not valid TOML"             broken.toml

@@ -1,0 +1,337 @@
+// SPDX-License-Identifier: MIT
+// `gouge slider`: one slip of the spring-block (Hatano 2009 eq. 14) from a scene; trajectory.csv and summary.json.
+#include <algorithm>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "config.hpp"
+#include "errors.hpp"
+#include "gouge/friction/granular.hpp"
+#include "gouge/slider/slider.hpp"
+#include "gouge_version.hpp"
+#include "output.hpp"
+
+namespace gouge::cli {
+
+namespace {
+
+namespace fr = gouge::friction;
+namespace sl = gouge::slider;
+using Law = std::variant<fr::Constant, fr::Power, fr::Midi>;
+
+// The key table of `gouge slider --help` (CLI11 footer). Keep in step with read_scene() and docs/slider.md.
+constexpr const char* key_help = R"(Scene keys (TOML tables; each can also be given as --set KEY=VALUE):
+  slider.C               Omega*tau, relaxation time over the spring's time 1/Omega   default 1      > 0
+  slider.mu_s            static friction = mu(0); the spring starts at x = -mu_s   default 0.6    >= 0
+  friction.law           "constant" | "power" | "midi"                              default "constant"
+  friction.mu_d          constant law: mu_ss = mu_d                                 default 0.3    >= 0
+  friction.mu0           power law mu_ss = mu0 + s I^phi (eq. 15): mu0              default 0.3    >= 0
+  friction.s             power law: prefactor s                                     default 0.2    >= 0
+  friction.phi           power law: exponent phi                                    default 0.3    > 0
+  friction.mu_1          midi law mu_1 + (mu_2 - mu_1) I/(I + I0): mu_1             default 0.38   >= 0
+  friction.mu_2          midi law: mu_2                                             default 0.64   >= mu_1
+  friction.I0            midi law: I0                                               default 0.279  > 0
+  friction.kappa         I = kappa v, kappa = sqrt(N m/d)/(M Omega)                 default 1      > 0
+  solver.method          "analytic" (constant law only, eqs. 11-12) | "cvode-bdf" | "cvode-adams" |
+                         "gsl-rk8pd" | "gsl-rkf45" | "gsl-msbdf"                    default "cvode-bdf"
+  solver.rtol            relative tolerance                                         default 1e-8   in (0, 1)
+  solver.atol            absolute tolerance                                         default 1e-12  > 0
+  solver.max_steps       accepted steps allowed (else exit 3)                       default 1000000 >= 1
+  solver.max_time        give up (exit 3) if not stopped by s = max_time            default 1000   > 0
+  solver.jacobian_I_eps  Jacobian takes dmu_ss/dI at max(I, I_eps): bounds I^phi's
+                         infinite slope at I = 0 (the rhs stays exact)              default 1e-6   >= 0
+  output.trajectory      write DIR/trajectory.csv (t,x,v,mu,mu_ss)                  default true
+  output.summary         write DIR/summary.json                                     default true
+  output.samples         trajectory rows, uniform in s from 0 to the stop          default 2001   >= 2
+Physical scene (instead of slider.C and friction.kappa; SI units written out, e.g. M = "2 kg"):
+  block.M                block mass                        "kg" "g"                               > 0
+  block.stiffness        spring stiffness M Omega^2        "N/m" "kN/m" "MN/m"   (or block.Omega)  > 0
+  block.Omega            spring angular frequency          "rad/s" "1/s"         (or block.stiffness) > 0
+  block.N                normal load                       "N" "kN" "MN"                          > 0
+  layer.d                grain diameter                    "m" "mm" "um"                          > 0
+  layer.m                grain mass                        "kg" "g" "mg"                          > 0
+  layer.tau              relaxation time                   "s" "ms" "us"   (or layer.H and layer.P) > 0
+  layer.H                layer thickness (tau = c (H/d) sqrt(m/(P d)), eq. 7)  "m" "cm" "mm" "um"  > 0
+  layer.P                pressure on the layer             "Pa" "kPa" "MPa" "GPa"                 > 0
+  layer.c                the number c of eq. 7 (plain number)              default 1 (paper: 1.0 +- 0.1) > 0
+  C = Omega tau and kappa = sqrt(N m/d)/(M Omega) are derived and reported in summary.json.
+Outputs appear only when complete (written as DIR/.NAME.partial, renamed at the end).
+Exit codes: 0 done, 2 bad input (key, value, allowed range), 3 solver failure (time reached, method's message).)";
+
+struct Scene {
+  sl::SpringBlock<fr::Constant> block;  // C, mu_s, kappa (law filled from `law`)
+  Law law;
+  sl::Method method = sl::Method::cvode_bdf;
+  sl::Tolerances tol;
+  bool trajectory = true, summary = true;
+  std::size_t samples = 2001;
+  nlohmann::json physical;  // empty unless the scene is physical
+};
+
+const std::map<std::string, std::vector<std::string>> law_keys{
+    {"constant", {"mu_d"}}, {"power", {"mu0", "s", "phi"}}, {"midi", {"mu_1", "mu_2", "I0"}}};
+
+double required(Config& cfg, const std::string& key, const std::map<std::string, double>& units, const char* what) {
+  const auto v = cfg.quantity(key, units, Range::positive());
+  if (!v) {
+    std::string allowed;
+    for (const auto& [u, f] : units) allowed += (allowed.empty() ? "\"" : ", \"") + u + "\"";
+    throw InputError("key '" + key + "' is missing: a physical scene needs the " + what + " (units " + allowed + ")");
+  }
+  return *v;
+}
+
+void forbid_with_physical(const Config& cfg, const std::string& key) {
+  if (cfg.has(key))
+    throw InputError("key '" + key + "' cannot be given in a physical scene (block.* / layer.*): it is derived there");
+}
+
+void read_physical(Config& cfg, Scene& sc) {
+  forbid_with_physical(cfg, "slider.C");
+  forbid_with_physical(cfg, "friction.kappa");
+  const std::map<std::string, double> kg{{"kg", 1.0}, {"g", 1e-3}}, grain_kg{{"kg", 1.0}, {"g", 1e-3}, {"mg", 1e-6}},
+      newton{{"N", 1.0}, {"kN", 1e3}, {"MN", 1e6}}, stiff{{"N/m", 1.0}, {"kN/m", 1e3}, {"MN/m", 1e6}},
+      omega{{"rad/s", 1.0}, {"1/s", 1.0}}, metre{{"m", 1.0}, {"cm", 1e-2}, {"mm", 1e-3}, {"um", 1e-6}},
+      second{{"s", 1.0}, {"ms", 1e-3}, {"us", 1e-6}}, pascal{{"Pa", 1.0}, {"kPa", 1e3}, {"MPa", 1e6}, {"GPa", 1e9}};
+  const double M = required(cfg, "block.M", kg, "block mass");
+  const auto k = cfg.quantity("block.stiffness", stiff, Range::positive());
+  const auto W = cfg.quantity("block.Omega", omega, Range::positive());
+  if (k && W) throw InputError("keys 'block.stiffness' and 'block.Omega' are both given: give one (Omega = sqrt(stiffness / M))");
+  if (!k && !W)
+    throw InputError("key 'block.stiffness' (e.g. \"1e4 N/m\") or 'block.Omega' (e.g. \"70 rad/s\") is missing: a physical scene needs one");
+  const double Omega = W ? *W : std::sqrt(*k / M);
+  const double N = required(cfg, "block.N", newton, "normal load");
+  const double d = required(cfg, "layer.d", metre, "grain diameter");
+  const double m = required(cfg, "layer.m", grain_kg, "grain mass");
+  const auto tau_given = cfg.quantity("layer.tau", second, Range::positive());
+  double tau = 0.0;
+  nlohmann::json layer;
+  if (tau_given) {
+    for (const char* key : {"layer.H", "layer.P", "layer.c"})
+      if (cfg.has(key))
+        throw InputError(std::string("key '") + key + "' cannot be given with 'layer.tau': tau is given directly");
+    tau = *tau_given;
+    layer["tau_source"] = "layer.tau";
+  } else {
+    const double H = required(cfg, "layer.H", metre, "layer thickness (or layer.tau)");
+    const double P = required(cfg, "layer.P", pascal, "pressure on the layer (or layer.tau)");
+    const double c = cfg.number("layer.c", 1.0, Range::positive());
+    tau = fr::relaxation_time(c, H, d, m, P);
+    layer["tau_source"] = "eq. 7: tau = c (H/d) sqrt(m/(P d))";
+  }
+  const fr::SliderNumbers n = fr::slider_numbers(M, Omega, N, tau, m, d);
+  sc.block.C = n.C;
+  sc.block.kappa = n.kappa;
+  sc.physical = {{"M_kg", M},
+                 {"Omega_rad_per_s", Omega},
+                 {"stiffness_N_per_m", M * Omega * Omega},
+                 {"N_N", N},
+                 {"d_m", d},
+                 {"m_kg", m},
+                 {"tau_s", tau},
+                 {"tau_source", layer["tau_source"]},
+                 {"C", n.C},
+                 {"kappa", n.kappa},
+                 {"length_unit_m", n.length_unit},
+                 {"time_unit_s", n.time_unit}};
+}
+
+Scene read_scene(Config& cfg) {
+  Scene sc;
+  const bool physical = cfg.has("block") || cfg.has("layer");
+  if (physical) {
+    read_physical(cfg, sc);
+  } else {
+    sc.block.C = cfg.number("slider.C", 1.0, Range::positive());
+    sc.block.kappa = cfg.number("friction.kappa", 1.0, Range::positive());
+  }
+  sc.block.mu_s = cfg.number("slider.mu_s", 0.6, Range::non_negative());
+  const std::string law = cfg.choice("friction.law", "constant", {"constant", "power", "midi"});
+  for (const auto& [other, keys] : law_keys) {
+    if (other == law) continue;
+    for (const auto& k : keys) {
+      const auto& own = law_keys.at(law);
+      if (std::find(own.begin(), own.end(), k) == own.end() && cfg.has("friction." + k))
+        throw InputError("key 'friction." + k + "' is not a parameter of friction.law = \"" + law + "\" (it belongs to \"" +
+                         other + "\")");
+    }
+  }
+  if (law == "constant") {
+    sc.law = fr::Constant{cfg.number("friction.mu_d", 0.3, Range::non_negative())};
+  } else if (law == "power") {
+    fr::Power p;
+    p.mu0 = cfg.number("friction.mu0", 0.3, Range::non_negative());
+    p.s = cfg.number("friction.s", 0.2, Range::non_negative());
+    p.phi = cfg.number("friction.phi", 0.3, Range::positive());
+    sc.law = p;
+  } else {
+    fr::Midi p;
+    p.mu_1 = cfg.number("friction.mu_1", 0.38, Range::non_negative());
+    p.mu_2 = cfg.number("friction.mu_2", 0.64, Range::at_least(p.mu_1));
+    p.I0 = cfg.number("friction.I0", 0.279, Range::positive());
+    sc.law = p;
+  }
+  std::vector<std::string> names;
+  for (auto m : sl::all_methods) names.emplace_back(sl::name(m));
+  const std::string method = cfg.choice("solver.method", "cvode-bdf", names);
+  sc.method = *sl::parse_method(method);
+  if (sc.method == sl::Method::analytic && law != "constant")
+    throw InputError("key 'solver.method' = \"analytic\" is not allowed with friction.law = \"" + law +
+                     "\": the closed form (eqs. 11-12) needs friction.law = \"constant\"; use one of the numerical methods "
+                     "(\"cvode-bdf\", \"cvode-adams\", \"gsl-rk8pd\", \"gsl-rkf45\", \"gsl-msbdf\")");
+  sc.tol.rtol = cfg.number("solver.rtol", 1e-8, Range::open(0.0, 1.0));
+  sc.tol.atol = cfg.number("solver.atol", 1e-12, Range::positive());
+  sc.tol.max_steps = cfg.integer("solver.max_steps", 1'000'000, Range::at_least(1));
+  sc.tol.max_time = cfg.number("solver.max_time", 1e3, Range::positive());
+  sc.tol.jacobian_I_eps = cfg.number("solver.jacobian_I_eps", 1e-6, Range::non_negative());
+  sc.trajectory = cfg.boolean("output.trajectory", true);
+  sc.summary = cfg.boolean("output.summary", true);
+  sc.samples = static_cast<std::size_t>(cfg.integer("output.samples", 2001, Range::closed(2, 1e8)));
+  cfg.reject_unknown();
+  return sc;
+}
+
+nlohmann::json law_json(const Law& law) {
+  return std::visit(
+      [](const auto& l) -> nlohmann::json {
+        using L = std::decay_t<decltype(l)>;
+        nlohmann::json j{{"name", std::string(L::name)}};
+        if constexpr (std::is_same_v<L, fr::Constant>) j["mu_d"] = l.mu_d;
+        if constexpr (std::is_same_v<L, fr::Power>) j.update({{"mu0", l.mu0}, {"s", l.s}, {"phi", l.phi}});
+        if constexpr (std::is_same_v<L, fr::Midi>) j.update({{"mu_1", l.mu_1}, {"mu_2", l.mu_2}, {"I0", l.I0}});
+        return j;
+      },
+      law);
+}
+
+// The shortest decimal that reads back to the same double.
+std::string shortest(double v) {
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
+}
+
+struct Options {
+  std::string scene;
+  std::vector<std::string> sets;
+  std::string out = "out/slider";
+};
+
+void run(const Options& o) {
+  Config cfg = Config::load(o.scene.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.scene), o.sets);
+  Scene sc = read_scene(cfg);
+
+  std::vector<sl::Sample> samples;
+  sl::Result r;
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    std::visit(
+        [&](const auto& law) {
+          const sl::SpringBlock<std::decay_t<decltype(law)>> block{sc.block.C, sc.block.mu_s, sc.block.kappa, law};
+          if (sc.trajectory) {
+            samples.reserve(sc.samples);
+            r = sl::solve(block, sc.method, sc.tol, [&](const sl::Sample& s) { samples.push_back(s); }, sc.samples);
+          } else {
+            r = sl::solve(block, sc.method, sc.tol);
+          }
+        },
+        sc.law);
+  } catch (const sl::InvalidParameter& e) {
+    throw InputError(std::string("key ") + e.what());
+  } catch (const sl::SolverFailure& e) {
+    throw RunFailure(e.what());
+  }
+  const double wall_total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  OutputSet out(o.out);
+  if (sc.trajectory) {
+    auto& os = out.open("trajectory.csv");
+    os << "t,x,v,mu,mu_ss\n";
+    for (const auto& s : samples)
+      os << shortest(s.t) << ',' << shortest(s.x) << ',' << shortest(s.v) << ',' << shortest(s.mu) << ','
+         << shortest(s.mu_ss) << '\n';
+  }
+  if (sc.summary) {
+    nlohmann::json j;
+    j["status"] = r.status == sl::Status::stopped ? "stopped" : "no_slip";
+    if (r.status == sl::Status::no_slip)
+      j["status_reason"] = "mu_s <= mu_ss(0): the spring force at rest does not exceed the friction at rest";
+    j["stop_time"] = r.stop_time;
+    j["slip"] = r.slip;
+    j["v_max"] = r.v_max;
+    j["t_v_max"] = r.t_v_max;
+    j["v_max_source"] = "root of v' = -x - mu (refined event), not the sample grid";
+    j["mu_stop"] = r.mu_stop;
+    j["mu_min"] = r.mu_min;
+    j["t_mu_min"] = r.t_mu_min;
+    j["x0"] = r.x0;
+    j["x_stop"] = r.x_stop;
+    j["work"] = r.work;
+    j["energy_released"] = r.energy_released;
+    j["steps"] = r.steps;
+    j["failed_steps"] = r.failed_steps;
+    j["rhs_evals"] = r.rhs_evals;
+    j["jac_evals"] = r.jac_evals;
+    j["newton_iters"] = r.newton_iters;
+    j["wall_seconds"] = r.wall_seconds;
+    j["wall_seconds_with_sampling"] = wall_total;
+    j["C"] = sc.block.C;
+    j["mu_s"] = sc.block.mu_s;
+    j["kappa"] = sc.block.kappa;
+    j["law"] = law_json(sc.law);
+    j["method"] = std::string(sl::name(sc.method));
+    j["rtol"] = sc.tol.rtol;
+    j["atol"] = sc.tol.atol;
+    j["max_steps"] = sc.tol.max_steps;
+    j["max_time"] = sc.tol.max_time;
+    j["jacobian_I_eps"] = sc.tol.jacobian_I_eps;
+    j["samples"] = sc.trajectory ? static_cast<long>(samples.size()) : 0L;
+    j["units"] = "dimensionless: time s = Omega t, length in N/(M Omega^2), v in N/(M Omega)";
+    if (!sc.physical.is_null()) {
+      nlohmann::json p = sc.physical;
+      const double L = p["length_unit_m"], T = p["time_unit_s"];
+      p["stop_time_s"] = r.stop_time * T;
+      p["slip_m"] = r.slip * L;
+      p["v_max_m_per_s"] = r.v_max * L / T;
+      j["physical"] = p;
+    }
+    j["scene"] = o.scene.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.scene);
+    j["overrides"] = o.sets;
+    j["parameters"] = cfg.used();
+    j["gouge_version"] = gouge::version;
+    j["git_revision"] = gouge::git_revision;
+    out.write_json("summary.json", j);
+  }
+  out.commit();
+}
+
+}  // namespace
+
+void add_slider_command(CLI::App& app) {
+  auto opts = std::make_shared<Options>();
+  CLI::App* sub = app.add_subcommand(
+      "slider",
+      "One slip of the spring-block on the length-free law (Hatano 2009 eq. 14): x'' = -x - mu, "
+      "mu' = -(mu - mu_ss(kappa x'))/C, from x = -mu_s at rest until the block stops. Writes DIR/trajectory.csv "
+      "and DIR/summary.json.");
+  sub->add_option("scene", opts->scene, "scene file (TOML); without it every key takes its default")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--set", opts->sets, "override a scene key, KEY=VALUE (VALUE in TOML syntax), repeatable")
+      ->allow_extra_args(false);
+  sub->add_option("--out", opts->out, "output directory (created if missing)")->capture_default_str();
+  sub->footer(key_help);
+  sub->callback([opts] { run(*opts); });
+}
+
+}  // namespace gouge::cli

@@ -1,0 +1,70 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: MIT
+"""Draws Hatano 2009 Fig. 4 from a `gouge slider` run: (a) mu against v during the slip, (b) v against t.
+
+Usage: /usr/bin/python3 examples/plot_fig4.py DIR   (reads DIR/trajectory.csv and DIR/summary.json,
+writes DIR/fig4.png). Needs Debian's python3-matplotlib, hence /usr/bin/python3.
+"""
+import csv
+import json
+import sys
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def main(argv):
+    if len(argv) != 2:
+        print(__doc__.strip(), file=sys.stderr)
+        return 2
+    out = Path(argv[1])
+    try:
+        with open(out / "trajectory.csv", newline="") as f:
+            rows = list(csv.DictReader(f))
+        summary = json.loads((out / "summary.json").read_text())
+    except OSError as e:
+        print(f"plot_fig4: {e} (run `gouge slider ... --out {out}` first)", file=sys.stderr)
+        return 2
+    if not rows or list(rows[0].keys()) != ["t", "x", "v", "mu", "mu_ss"]:
+        print(f"plot_fig4: {out / 'trajectory.csv'} has not the header t,x,v,mu,mu_ss", file=sys.stderr)
+        return 2
+    t = [float(r["t"]) for r in rows]
+    v = [float(r["v"]) for r in rows]
+    mu = [float(r["mu"]) for r in rows]
+    mu_ss = [float(r["mu_ss"]) for r in rows]
+
+    law = summary["law"]
+    params = ", ".join(f"{k} = {law[k]:g}" for k in law if k != "name")
+    title = (f"{law['name']} law ({params}), C = {summary['C']:g}, mu_s = {summary['mu_s']:g}, "
+             f"kappa = {summary['kappa']:g}, {summary['method']}")
+
+    fig, (ax_a, ax_b) = plt.subplots(1, 2, figsize=(10, 4.2))
+    ax_a.plot(v, mu, color="C0", label=r"$\mu$ (transient)")
+    ax_a.plot(v, mu_ss, color="C1", ls="--", label=r"$\mu_{ss}(\kappa v)$ (steady)")
+    ax_a.set_xlabel(r"$v = dx/ds$  [$N/(M\Omega)$]")
+    ax_a.set_ylabel(r"$\mu$")
+    ax_a.set_title("(a) friction against slip velocity")
+    ax_a.legend(loc="best")
+
+    ax_b.plot(t, v, color="C0")
+    ax_b.axvline(summary["stop_time"], color="0.6", ls=":", lw=1)
+    ax_b.plot([summary["t_v_max"]], [summary["v_max"]], "o", color="C3", ms=4,
+              label=f"v_max = {summary['v_max']:.6g} at s = {summary['t_v_max']:.6g}")
+    ax_b.set_xlabel(r"$s = \Omega t$")
+    ax_b.set_ylabel(r"$v$")
+    ax_b.set_title(f"(b) velocity; stop at s = {summary['stop_time']:.6g}, slip = {summary['slip']:.6g}")
+    ax_b.legend(loc="best", fontsize=8)
+
+    fig.suptitle(title, fontsize=9)
+    fig.tight_layout()
+    png = out / "fig4.png"
+    fig.savefig(png, dpi=150)
+    print(png)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))

@@ -124,7 +124,7 @@ NonlinearResult<P> nonlinear_fit(std::span<const double> x, std::span<const doub
   gsl_error_handler_t* old_handler = gsl_set_error_handler_off();
   int status = gsl_multifit_nlinear_winit(&p_view.vector, &w_view.vector, &fdf, w.get());
   int info = 0;
-  if (status == GSL_SUCCESS) status = gsl_multifit_nlinear_driver(500, 1e-12, 1e-12, 1e-12, nullptr, nullptr, &info, w.get());
+  if (status == GSL_SUCCESS) status = gsl_multifit_nlinear_driver(2000, 1e-12, 1e-12, 1e-12, nullptr, nullptr, &info, w.get());
   gsl_set_error_handler(old_handler);
   if (status != GSL_SUCCESS)
     throw FitError(std::string(what) + ": the nonlinear fit did not converge (" + gsl_strerror(status) + ")");
@@ -178,17 +178,46 @@ struct MidiModel final : Model<3> {  // p = {mu_1, mu_2, I0}
 
 RelaxationFit fit_relaxation(std::span<const double> x, std::span<const double> y, std::span<const double> sigma) {
   check_sizes(x, y, sigma, 3, "fit_relaxation");
-  // Start: y0 from the first points, y_inf from the last tenth, D_c from where the curve has covered
-  // 1 - 1/e of the way.
-  const std::size_t n = x.size(), tail = std::max<std::size_t>(1, n / 10);
-  const double y0 = y[0];
-  const double y_inf = std::accumulate(y.end() - static_cast<std::ptrdiff_t>(tail), y.end(), 0.0) / static_cast<double>(tail);
-  double D_c = (x[n - 1] - x[0]) / 5.0;
-  for (std::size_t i = 0; i < n; ++i)
-    if (std::abs(y[i] - y_inf) < std::abs(y0 - y_inf) / std::exp(1.0)) {
-      D_c = std::max(x[i] - x[0], (x[n - 1] - x[0]) / static_cast<double>(n));
-      break;
+  // Start by variable projection: for a fixed D_c the model is linear in (y_inf, y0 - y_inf), so the
+  // best chi2(D_c) is a closed-form weighted linear fit; scan log D_c from a tenth of the smallest
+  // spacing to ten times the range and start Levenberg-Marquardt from the minimum. This finds the
+  // global minimum even when the relaxation is much faster or slower than the data's spacing suggests.
+  const std::size_t n = x.size();
+  const auto [xmin_it, xmax_it] = std::minmax_element(x.begin(), x.end());
+  const double range = *xmax_it - *xmin_it;
+  double spacing = range;
+  {
+    std::vector<double> xs(x.begin(), x.end());
+    std::sort(xs.begin(), xs.end());
+    for (std::size_t i = 1; i < n; ++i)
+      if (xs[i] > xs[i - 1]) spacing = std::min(spacing, xs[i] - xs[i - 1]);
+  }
+  if (!(range > 0.0)) throw FitError("fit_relaxation: all x are equal");
+  auto profile = [&](double D, double& a, double& b) {
+    double sw = 0, se = 0, see = 0, sy = 0, sey = 0, syy = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double w = sigma.empty() ? 1.0 : 1.0 / (sigma[i] * sigma[i]);
+      const double e = std::exp(-x[i] / D);
+      sw += w, se += w * e, see += w * e * e, sy += w * y[i], sey += w * e * y[i], syy += w * y[i] * y[i];
     }
+    const double det = sw * see - se * se;
+    if (!(std::abs(det) > 1e-300)) {
+      a = sy / sw, b = 0.0;
+    } else {
+      a = (see * sy - se * sey) / det;
+      b = (sw * sey - se * sy) / det;
+    }
+    return syy - 2 * a * sy - 2 * b * sey + a * a * sw + 2 * a * b * se + b * b * see;  // chi2
+  };
+  const double lo = std::log(0.1 * spacing), hi = std::log(10.0 * range);
+  double best_D = std::exp(lo), best_chi2 = 1e308, y_inf = 0, amp = 0;
+  for (int k = 0; k <= 400; ++k) {
+    const double D = std::exp(lo + (hi - lo) * k / 400.0);
+    double a, b;
+    const double c2 = profile(D, a, b);
+    if (c2 < best_chi2) best_chi2 = c2, best_D = D, y_inf = a, amp = b;
+  }
+  const double D_c = best_D, y0 = y_inf + amp;
   const auto r = nonlinear_fit<3>(x, y, sigma, Relaxation{}, {y0, y_inf, D_c}, "fit_relaxation");
   if (!(r.p[2] > 0.0)) throw FitError("fit_relaxation: the fitted D_c is not positive (no relaxation in the data)");
   return {r.p[0], r.err[0], r.p[1], r.err[1], r.p[2], r.err[2], r.quality};

@@ -125,26 +125,36 @@ StepCurve average(const std::vector<StepRecord>& records, int profile_bins) {
   c.mu_err.assign(n, 0.0);
   c.H.assign(n, 0.0);
   c.H_err.assign(n, 0.0);
+  // Each realization is referenced to its own pre-step mean (mu_before, H_before): a layer's thickness
+  // differs from one realization to the next by more than it changes in the step, and that offset is
+  // common to the whole record. The curve is mean(y_r(x) - y_before_r) + mean(y_before); its standard
+  // error is that of the referenced records.
   for (const auto& rec : records) {
     if (rec.x.size() != n) throw dem::InvalidParameter("average: records have different sample counts");
-    for (std::size_t k = 0; k < n; ++k) {
-      c.x[k] += rec.x[k] / r;
-      c.mu[k] += rec.mu[k] / r;
-      c.H[k] += rec.H[k] / r;
-    }
     c.mu_before += rec.mu_before / r;
     c.H_before += rec.H_before / r;
   }
+  for (const auto& rec : records)
+    for (std::size_t k = 0; k < n; ++k) {
+      c.x[k] += rec.x[k] / r;
+      c.mu[k] += (rec.mu[k] - rec.mu_before) / r;
+      c.H[k] += (rec.H[k] - rec.H_before) / r;
+    }
   if (records.size() > 1) {
     for (const auto& rec : records)
       for (std::size_t k = 0; k < n; ++k) {
-        c.mu_err[k] += (rec.mu[k] - c.mu[k]) * (rec.mu[k] - c.mu[k]);
-        c.H_err[k] += (rec.H[k] - c.H[k]) * (rec.H[k] - c.H[k]);
+        const double dm = rec.mu[k] - rec.mu_before - c.mu[k], dh = rec.H[k] - rec.H_before - c.H[k];
+        c.mu_err[k] += dm * dm;
+        c.H_err[k] += dh * dh;
       }
     for (std::size_t k = 0; k < n; ++k) {
       c.mu_err[k] = std::sqrt(c.mu_err[k] / (r - 1.0) / r);
       c.H_err[k] = std::sqrt(c.H_err[k] / (r - 1.0) / r);
     }
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    c.mu[k] += c.mu_before;
+    c.H[k] += c.H_before;
   }
   if (profile_bins > 0 && !records.front().profile.empty()) {
     c.profile.assign(n, std::vector<double>(static_cast<std::size_t>(profile_bins), 0.0));

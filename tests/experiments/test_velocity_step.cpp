@@ -55,6 +55,29 @@ TEST_CASE("ensemble of synthetic steps: average, standard error, and the fitted 
   CHECK(f.H.y_inf == Approx(12.0).margin(4 * f.H.y_inf_err));
 }
 
+TEST_CASE("per-realization offsets common to a record do not enter the ensemble error", "[experiments]") {
+  // Every realization has its own thickness offset (here +-0.5 d, far above the 0.01 d noise); its
+  // pre-step mean carries the same offset, so referencing removes it.
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::vector<StepRecord> records(10);
+  for (auto& r : records) {
+    const double offset = 0.5 * g(rng);
+    r.H_before = 12.0 + offset;
+    r.mu_before = 0.4;
+    for (int k = 0; k < 50; ++k) {
+      r.x.push_back(0.1 * (k + 0.5));
+      r.H.push_back(12.0 + offset + 0.1 * (1 - std::exp(-r.x.back())) + 0.01 * g(rng));
+      r.mu.push_back(0.45 + 0.01 * g(rng));
+    }
+  }
+  const StepCurve c = average(records, 0);
+  for (double e : c.H_err) CHECK(e < 0.01);  // 0.01 / sqrt(10) expected; an offset would give ~0.16
+  const StepFit f = fit_step(c, 1.0, 1.0);
+  CHECK(f.H.D_c == Approx(1.0).margin(4 * f.H.D_c_err));
+  CHECK(f.H.y_inf - f.H.y0 == Approx(0.1).margin(4 * (f.H.y_inf_err + f.H.y0_err)));
+}
+
 TEST_CASE("a tiny real velocity step records a uniform slip grid and finite curves", "[experiments][dem]") {
   dem::Scene scene;
   scene.L = 4.0;

@@ -259,6 +259,9 @@ class DemRun {
     progress.finish();
     if (series_.is_open()) series_.sync();
     if (profile_.is_open()) profile_.sync();
+    if (state_.mu.n == 0)
+      std::cerr << "gouge dem run: warning: no sample reached run.transient_strain = " << spec_.transient_strain
+                << " (final strain " << strain(sim) << "); the steady-state averages in summary.json are null\n";
     write_summary(sim);
     std::error_code ec;
     fs::remove(dir_ / "checkpoint.bin", ec);  // the run is complete; summary.json says so

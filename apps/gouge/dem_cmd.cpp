@@ -265,6 +265,7 @@ class DemRun {
     write_summary(sim);
     std::error_code ec;
     fs::remove(dir_ / "checkpoint.bin", ec);  // the run is complete; summary.json says so
+    fs::remove(dir_ / ".checkpoint.bin.partial", ec);  // left by a kill during a checkpoint write
   }
 
   void write_summary(const dem::Simulation& sim) {

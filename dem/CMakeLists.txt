@@ -13,3 +13,6 @@ target_link_libraries(gouge_dem PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 if(TARGET gouge_warnings)
   target_link_libraries(gouge_dem PRIVATE gouge_warnings)
 endif()
+# Eigen at -O0 is ~100x slower than optimised code, which makes Debug runs of the physics tests take
+# minutes. The engine's own sources are therefore compiled with -O1 in Debug (still -g, assertions on).
+target_compile_options(gouge_dem PRIVATE $<$<CONFIG:Debug>:-O1>)

@@ -50,6 +50,7 @@ void validate(const Scene& s) {
     require(s.settle_kinetic_energy > 0.0, "settle_kinetic_energy", s.settle_kinetic_energy,
             "settle_kinetic_energy > 0");
     require(s.compress_speed_max > 0.0, "compress_speed_max", s.compress_speed_max, "compress_speed_max > 0");
+    require(s.compress_wall_mass > 0.0, "compress_wall_mass", s.compress_wall_mass, "compress_wall_mass > 0 (m)");
     if (grain_count(s) > 100'000'000)
         fail("n_grains", static_cast<double>(grain_count(s)), "at most 1e8 grains (32-bit pair indices)");
 }

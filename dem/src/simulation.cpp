@@ -424,10 +424,12 @@ struct Simulation::Impl {
     // ---------------------------------------------------------------------------------- integrate ----
     void kick_wall(double h) {
         if (!scene.walls) return;
-        top_Vz += h * (F_z - scene.P * scene.L * scene.L) / scene.wall_mass;
-        if (phase == Phase::Compressing) {  // capped speed while compressing: avoids ramming the loose pack
-            top_Vz = std::clamp(top_Vz, -scene.compress_speed_max, scene.compress_speed_max);
-        }
+        // While compressing, a light wall (compress_wall_mass) and a speed cap: the loose pack is not rammed,
+        // and the wall-on-packing oscillation is fast enough for the contact damping to kill it quickly.
+        // The settled packing is static, so the preparation wall mass does not matter afterwards.
+        const bool compressing = phase == Phase::Compressing;
+        top_Vz += h * (F_z - scene.P * scene.L * scene.L) / (compressing ? scene.compress_wall_mass : scene.wall_mass);
+        if (compressing) top_Vz = std::clamp(top_Vz, -scene.compress_speed_max, scene.compress_speed_max);
     }
 
     // Velocity Verlet: half kick, drift, forces at the new positions (the velocity-dependent damping and
@@ -612,7 +614,7 @@ void scene_fields(Io&& io, S& s) {
     io(s.L); io(s.H); io(s.n_grains); io(s.packing_fraction); io(s.walls); io(s.P); io(s.V); io(s.wall_mass);
     io(s.k); io(s.k_t); io(s.mu_e); io(s.zeta); io(s.m); io(s.dt); io(s.skin); io(s.seed); io(s.max_overlap);
     io(s.wall_jitter); io(s.insert_packing_fraction); io(s.prepare_max_time); io(s.settle_time);
-    io(s.settle_pressure_tol); io(s.settle_kinetic_energy); io(s.compress_speed_max);
+    io(s.settle_pressure_tol); io(s.settle_kinetic_energy); io(s.compress_speed_max); io(s.compress_wall_mass);
 }
 }  // namespace
 

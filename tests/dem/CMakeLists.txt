@@ -12,3 +12,6 @@ if(TARGET gouge_warnings)
 endif()
 include(Catch)
 catch_discover_tests(test_dem)
+# Same reason as in dem/CMakeLists.txt: the tests instantiate the inline Eigen kernels too, and the linker
+# may keep the test's copies for the engine's hot loop, so the tests are compiled with -O1 in Debug as well.
+target_compile_options(test_dem PRIVATE $<$<CONFIG:Debug>:-O1>)

@@ -5,12 +5,14 @@
 #include <gouge/dem/simulation.hpp>
 
 #include <catch2/catch.hpp>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <random>
 #include <sstream>
+#include <string>
 
 using namespace gouge::dem;
 using Eigen::Vector3d;
@@ -74,22 +76,29 @@ void brute_force(const Simulation& sim, std::vector<Vector3d>& f, std::vector<Ve
         }
 }
 
-// A small settled packing (shared by several tests; deterministic).
+// A small settled packing, prepared once and handed out as fresh copies through a checkpoint.
+// P = 0.01 (not 1e-3) so that compression and shear take ~sqrt(10) fewer steps at the same inertial number.
 Scene small_scene() {
     Scene s;
     s.L = 4.0;
     s.H = 4.0;
+    s.P = 0.01;
     s.seed = 42;
+    s.settle_time = 20.0;
+    s.settle_kinetic_energy = 1e-3;
     return s;
 }
 
-const Simulation& settled_small() {
-    static Simulation sim = [] {
+Simulation prepared() {
+    static const std::string packing = [] {
         Simulation s(small_scene());
-        s.prepare();
-        return s;
+        REQUIRE(s.prepare());
+        std::ostringstream out(std::ios::binary);
+        s.save(out);
+        return out.str();
     }();
-    return sim;
+    std::istringstream in(packing, std::ios::binary);
+    return Simulation::load(in);
 }
 
 GrainState grains_of(const Simulation& sim, std::uint64_t seed, double vel) {
@@ -172,7 +181,7 @@ TEST_CASE("momentum is conserved in a periodic box without walls", "[simulation]
 }
 
 TEST_CASE("neighbour-list forces equal brute-force O(N^2) forces, storage order shuffled", "[simulation]") {
-    const Simulation& base = settled_small();
+    const Simulation base = prepared();
     const Scene s = base.scene();
     const GrainState g = grains_of(base, 11, 0.01);
     Simulation a(s, g);
@@ -204,9 +213,8 @@ TEST_CASE("neighbour-list forces equal brute-force O(N^2) forces, storage order 
 }
 
 TEST_CASE("contact history survives neighbour-list rebuilds", "[simulation]") {
-    Simulation sim(small_scene());
-    sim.prepare();
-    sim.set_wall_velocity(0.02);
+    Simulation sim = prepared();
+    sim.set_wall_velocity(0.06);
     sim.step(200);
     const auto before = sim.contacts();
     std::size_t loaded = 0;
@@ -221,9 +229,8 @@ TEST_CASE("contact history survives neighbour-list rebuilds", "[simulation]") {
         CHECK(it->delta == c.delta);
     }
     // Rebuilding changes nothing physical: the trajectory with an extra rebuild is bit-identical.
-    Simulation ref(small_scene());
-    ref.prepare();
-    ref.set_wall_velocity(0.02);
+    Simulation ref = prepared();
+    ref.set_wall_velocity(0.06);
     ref.step(400);
     sim.step(200);
     for (std::size_t p = 0; p < sim.grains(); ++p) REQUIRE(sim.positions()[p] == ref.positions()[p]);
@@ -231,10 +238,9 @@ TEST_CASE("contact history survives neighbour-list rebuilds", "[simulation]") {
 }
 
 TEST_CASE("checkpoint: a loaded simulation continues bit-identically", "[simulation]") {
-    Scene s = small_scene();
-    Simulation a(s);
-    a.prepare();
-    a.set_wall_velocity(0.02);
+    const Scene s = small_scene();
+    Simulation a = prepared();
+    a.set_wall_velocity(0.06);
     a.step(150);
     std::stringstream buf(std::ios::in | std::ios::out | std::ios::binary);
     a.save(buf);
@@ -257,33 +263,52 @@ TEST_CASE("checkpoint: a loaded simulation continues bit-identically", "[simulat
 }
 
 TEST_CASE("the top wall balances P in a static packing", "[simulation]") {
-    Simulation sim(small_scene());
+    Simulation sim = prepared();
     const Scene& s = sim.scene();
-    REQUIRE(sim.prepare());
-    double fz = 0.0;
-    const int n = 2000;
+    REQUIRE(sim.phase() == Phase::Shearing);
     sim.set_wall_velocity(0.0);
-    for (int k = 0; k < n; ++k) {
-        sim.step(1);
-        fz += sim.wall_force_z();
-    }
-    CHECK(fz / n / (s.L * s.L) == Approx(s.P).epsilon(0.01));
+    double fz = 0.0;
+    const std::int64_t n = sim.run(1000, [&](const Simulation& q) { fz += q.wall_force_z(); });
+    CHECK(fz / static_cast<double>(n) / (s.L * s.L) == Approx(s.P).epsilon(0.01));
     CHECK(std::abs(sim.wall_velocity_z()) < 1e-3);
-    CHECK(sim.thickness() == Approx(s.H).epsilon(0.15));  // H target reached with packing ~0.6
+    CHECK(sim.kinetic_energy() / static_cast<double>(sim.grains()) < 1e-3 * s.P);
+    CHECK(sim.thickness() == Approx(s.H).epsilon(0.1));  // target H reached with packing ~0.6
+    CHECK(sim.contacts_per_particle() > 3.0);
 }
 
 TEST_CASE("a short sheared run gives a plausible friction coefficient", "[simulation]") {
-    Simulation sim(small_scene());
-    REQUIRE(sim.prepare());
-    sim.set_wall_velocity(0.02);
-    sim.step(4000);  // strain ~ 1 to reach steady flow
+    Simulation sim = prepared();
+    const double V = 0.06;  // inertial number I = (V/H) d sqrt(m/P) ~ 0.15
+    sim.set_wall_velocity(V);
+    sim.step(1000);  // shear strain ~0.75: past the start-up peak
     double mu = 0.0;
-    const std::int64_t n = sim.run(4000, [&](const Simulation& s) { mu += s.mu(); }, 1);
+    const std::int64_t n = sim.run(3000, [&](const Simulation& s) { mu += s.mu(); });
     mu /= static_cast<double>(n);
-    INFO("mean mu " << mu << " slip " << sim.slip());
+    INFO("mean mu " << mu << " slip " << sim.slip() << " H " << sim.thickness());
     CHECK(mu > 0.2);
     CHECK(mu < 0.6);
-    CHECK(sim.slip() == Approx(0.02 * 8000 * sim.scene().dt).epsilon(1e-9));
+    CHECK(sim.slip() == Approx(V * 4000 * sim.scene().dt).epsilon(1e-9));
+    CHECK(sim.thickness() > 4.0);  // dilatancy: the sheared layer is thicker than the settled one
+}
+
+TEST_CASE("trajectories do not depend on the number of OpenMP threads", "[simulation]") {
+    Scene s;
+    s.L = 8.0;
+    s.n_grains = 1400;  // above the sizes at which loops run in parallel
+    Simulation loose(s);
+    const GrainState g = grains_of(loose, 9, 0.05);
+    auto run_with = [&](int threads) {
+        omp_set_num_threads(threads);
+        Simulation sim(s, g);
+        sim.set_wall_velocity(0.1);
+        sim.step(100);
+        return std::vector<Vector3d>(sim.positions().begin(), sim.positions().end());
+    };
+    const int old = omp_get_max_threads();
+    const auto one = run_with(1);
+    const auto two = run_with(2);
+    omp_set_num_threads(old);
+    for (std::size_t p = 0; p < one.size(); ++p) REQUIRE(one[p] == two[p]);
 }
 
 TEST_CASE("invalid parameters throw InvalidParameter naming the field and range", "[scene]") {

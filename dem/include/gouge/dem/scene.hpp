@@ -43,6 +43,7 @@ struct Scene {
     double settle_pressure_tol = 0.02;      ///< settled needs |F_z/L^2 - P| < tol·P (window mean); > 0
     double settle_kinetic_energy = 1e-4;    ///< settled needs kinetic energy per grain < this·P·d^3; > 0
     double compress_speed_max = 0.05;       ///< cap on the top-wall z speed while compressing, [d sqrt(k/m)]; > 0
+    double compress_wall_mass = 1.0;        ///< top-wall mass used while compressing (settles faster), [m]; > 0
 };
 
 /// Check every field of a scene. Throws InvalidParameter naming the field, its value and the allowed range.

@@ -2,6 +2,7 @@
 // Typed errors of gouge::slider: a bad parameter (before solving) and a solver failure (during).
 #pragma once
 
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -25,13 +26,19 @@ class InvalidParameter : public std::invalid_argument {
 class SolverFailure : public std::runtime_error {
  public:
   SolverFailure(std::string method, double t_reached, std::string backend_message)
-      : std::runtime_error(method + " failed at s = " + std::to_string(t_reached) + ": " + backend_message),
+      : std::runtime_error(method + " failed at s = " + format_time(t_reached) + ": " + backend_message),
         method_(std::move(method)), t_reached_(t_reached), backend_message_(std::move(backend_message)) {}
   [[nodiscard]] const std::string& method() const { return method_; }
   [[nodiscard]] double t_reached() const { return t_reached_; }
   [[nodiscard]] const std::string& backend_message() const { return backend_message_; }
 
  private:
+  static std::string format_time(double t) {
+    std::ostringstream os;
+    os.precision(10);
+    os << t;
+    return os.str();
+  }
   std::string method_;
   double t_reached_;
   std::string backend_message_;

@@ -1,0 +1,76 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# End-to-end checks of `gouge slider`. Usage: slider_check.sh GOUGE SOURCE_DIR WORK_DIR CASE [ARGS...]
+#   ok SCENE                  runs the scene; needs exit 0, trajectory.csv (header t,x,v,mu,mu_ss) and summary.json
+#   bad EXPECT_RC WORDS -- ARGS  runs `gouge slider ARGS --out DIR`; needs exit EXPECT_RC, every comma-separated
+#                             word of WORDS in the message, and no trajectory.csv / summary.json (nor partial files)
+#   no_trajectory SCENE       output.trajectory = false writes summary.json only
+#   help                      `gouge slider --help` names every key
+#   plot                      fig4 scene, then examples/plot_fig4.py writes fig4.png (skips if no matplotlib)
+set -u
+gouge=$1 src=$2 work=$3 case=$4
+shift 4
+fail() { echo "FAIL: $*" >&2; exit 1; }
+out="$work/$case-$$"
+rm -rf "$out"
+
+case $case in
+ok)
+  scene=$1
+  "$gouge" slider "$src/$scene" --out "$out" || fail "exit $? for $scene"
+  [ -f "$out/trajectory.csv" ] || fail "no trajectory.csv"
+  [ -f "$out/summary.json" ] || fail "no summary.json"
+  [ "$(head -1 "$out/trajectory.csv")" = "t,x,v,mu,mu_ss" ] || fail "bad header: $(head -1 "$out/trajectory.csv")"
+  rows=$(($(wc -l < "$out/trajectory.csv") - 1))
+  [ "$rows" -ge 1000 ] || fail "only $rows rows"
+  for key in stop_time slip v_max t_v_max mu_stop mu_min steps rhs_evals wall_seconds C mu_s kappa law method rtol atol \
+             git_revision gouge_version parameters scene; do
+    grep -q "\"$key\":" "$out/summary.json" || fail "summary.json lacks $key"
+  done
+  ls -A "$out" | grep -q partial && fail "partial files left"
+  ;;
+bad)
+  rc_want=$1 words=$2
+  shift 3  # rc, words, --
+  msg=$("$gouge" slider "$@" --out "$out" 2>&1)
+  rc=$?
+  [ "$rc" = "$rc_want" ] || fail "exit $rc, expected $rc_want; message: $msg"
+  IFS=, read -ra ws <<< "$words"
+  for w in "${ws[@]}"; do
+    grep -qF -- "$w" <<< "$msg" || fail "message lacks '$w': $msg"
+  done
+  [ "$(grep -c . <<< "$msg")" -le 3 ] || fail "more than a short message: $msg"
+  if [ -d "$out" ]; then
+    [ -z "$(ls -A "$out")" ] || fail "files left behind: $(ls -A "$out")"
+  fi
+  echo "$msg"
+  ;;
+no_trajectory)
+  "$gouge" slider "$src/$1" --set output.trajectory=false --out "$out" || fail "exit $?"
+  [ -f "$out/summary.json" ] || fail "no summary.json"
+  [ -e "$out/trajectory.csv" ] && fail "trajectory.csv written although output.trajectory = false"
+  [ "$(ls -A "$out")" = "summary.json" ] || fail "unexpected files: $(ls -A "$out")"
+  ;;
+help)
+  h=$("$gouge" slider --help) || fail "--help exit $?"
+  for key in slider.C slider.mu_s friction.law friction.mu_d friction.mu0 friction.s friction.phi friction.kappa \
+             friction.mu_1 friction.mu_2 friction.I0 solver.method solver.rtol solver.atol solver.max_steps \
+             solver.max_time solver.jacobian_I_eps output.trajectory output.summary output.samples block.M \
+             block.stiffness block.Omega block.N layer.d layer.m layer.tau layer.H layer.P layer.c --set --out; do
+    grep -qF -- "$key" <<< "$h" || fail "--help does not explain $key"
+  done
+  "$gouge" --help | grep -q slider || fail "gouge --help does not list slider"
+  ;;
+plot)
+  "$gouge" slider "$src/examples/scenes/fig4.toml" --out "$out" || fail "exit $?"
+  if ! /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
+    echo "matplotlib missing for /usr/bin/python3: skipped"
+    exit 77
+  fi
+  /usr/bin/python3 "$src/examples/plot_fig4.py" "$out" || fail "plot exit $?"
+  [ -s "$out/fig4.png" ] || fail "no fig4.png"
+  ;;
+*) fail "unknown case $case" ;;
+esac
+rm -rf "$out"
+echo "ok"

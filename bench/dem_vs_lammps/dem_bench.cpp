@@ -16,6 +16,7 @@
 #include <gouge/dem/simulation.hpp>
 
 #include <omp.h>
+#include <time.h>
 
 #include <chrono>
 #include <cmath>
@@ -70,6 +71,12 @@ void set_scene_key(Scene& s, const std::string& key, const std::string& value) {
     if (key == "n_grains") { s.n_grains = static_cast<std::int64_t>(to_double(key, value)); return; }
     if (key == "seed") { s.seed = static_cast<std::uint64_t>(to_double(key, value)); return; }
     usage("unknown scene key '" + key + "'");
+}
+
+double process_cpu_seconds() {
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -241,14 +248,16 @@ int cmd_shear(const std::vector<std::string>& args) {
         }
     };
     const std::int64_t rebuilds0 = sim.neighbour_rebuilds();
+    const double cpu0 = process_cpu_seconds();
     const auto t0 = std::chrono::steady_clock::now();
     const std::int64_t done = sim.run(steps, observe, sample);
     const double wall = seconds_since(t0);
+    const double cpu = process_cpu_seconds() - cpu0;
     const double ps = static_cast<double>(sim.grains()) * static_cast<double>(done) / wall;
     std::cout.precision(10);
     std::cout << "{\"code\": \"gouge\", \"threads\": " << threads << ", \"steps\": " << done
               << ", \"dt\": " << sim.scene().dt << ", \"grains\": " << sim.grains()
-              << ", \"wall_grains\": " << sim.wall_grains() << ", \"loop_seconds\": " << wall
+              << ", \"wall_grains\": " << sim.wall_grains() << ", \"loop_seconds\": " << wall << ", \"cpu_seconds\": " << cpu
               << ", \"particle_steps_per_second\": " << ps
               << ", \"contacts_per_particle\": " << (n_rows ? cpa_sum / static_cast<double>(n_rows) : sim.contacts_per_particle())
               << ", \"neighbour_rebuilds\": " << sim.neighbour_rebuilds() - rebuilds0 << ", \"slip\": " << sim.slip()

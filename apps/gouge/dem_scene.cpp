@@ -58,6 +58,8 @@ const std::vector<NumberKey>& number_keys() {
        "settled needs kinetic energy per grain < this P d^3"},
       {"preparation.compress_speed_max", &dem::Scene::compress_speed_max, Range::positive(),
        "cap on the top-wall z speed while compressing [d sqrt(k/m)]"},
+      {"preparation.compress_wall_mass", &dem::Scene::compress_wall_mass, Range::positive(),
+       "top-wall mass while compressing (a light wall settles faster) [m]"},
   };
   return keys;
 }

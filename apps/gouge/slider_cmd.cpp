@@ -324,7 +324,7 @@ void add_slider_command(CLI::App& app) {
       "slider",
       "One slip of the spring-block on the length-free law (Hatano 2009 eq. 14): x'' = -x - mu, "
       "mu' = -(mu - mu_ss(kappa x'))/C, from x = -mu_s at rest until the block stops. Writes DIR/trajectory.csv "
-      "and DIR/summary.json.");
+      "and DIR/summary.json (`gouge slider --help` lists every scene key).");
   sub->add_option("scene", opts->scene, "scene file (TOML); without it every key takes its default")
       ->check(CLI::ExistingFile);
   sub->add_option("--set", opts->sets, "override a scene key, KEY=VALUE (VALUE in TOML syntax), repeatable")

@@ -13,6 +13,7 @@ foreach(scene analytic fig4 physical)
 endforeach()
 add_test(NAME "cli: slider output.trajectory = false" COMMAND ${_chk} no_trajectory examples/scenes/fig4.toml)
 add_test(NAME "cli: slider --help explains every key" COMMAND ${_chk} help)
+add_test(NAME "cli: slider mu_s = mu_ss(0) does not slip" COMMAND ${_chk} no_slip)
 add_test(NAME "cli: slider fig4 plot" COMMAND ${_chk} plot)
 set_tests_properties("cli: slider fig4 plot" PROPERTIES SKIP_RETURN_CODE 77)
 

@@ -5,6 +5,7 @@
 #   bad EXPECT_RC WORDS -- ARGS  runs `gouge slider ARGS --out DIR`; needs exit EXPECT_RC, every comma-separated
 #                             word of WORDS in the message, and no trajectory.csv / summary.json (nor partial files)
 #   no_trajectory SCENE       output.trajectory = false writes summary.json only
+#   no_slip                   mu_s = mu_ss(0): the block never starts; exit 0, status no_slip, zero slip
 #   help                      `gouge slider --help` names every key
 #   plot                      fig4 scene, then examples/plot_fig4.py writes fig4.png (skips if no matplotlib)
 set -u
@@ -50,6 +51,12 @@ no_trajectory)
   [ -f "$out/summary.json" ] || fail "no summary.json"
   [ -e "$out/trajectory.csv" ] && fail "trajectory.csv written although output.trajectory = false"
   [ "$(ls -A "$out")" = "summary.json" ] || fail "unexpected files: $(ls -A "$out")"
+  ;;
+no_slip)
+  "$gouge" slider "$src/examples/scenes/fig4.toml" --set slider.mu_s=0.3 --out "$out" || fail "exit $?"
+  grep -q '"status": "no_slip"' "$out/summary.json" || fail "status is not no_slip"
+  grep -q '"slip": 0.0' "$out/summary.json" || fail "slip is not 0"
+  [ "$(wc -l < "$out/trajectory.csv")" = 2 ] || fail "trajectory should hold the header and the rest state"
   ;;
 help)
   h=$("$gouge" slider --help) || fail "--help exit $?"

@@ -408,6 +408,9 @@ void run_resume(const DemRunOptions& o) {
     return;
   }
   auto [state, sim] = load_checkpoint(dir / "checkpoint.bin");
+  if (scene_json(sim.scene()) != scene_json(spec.scene))
+    throw InputError("--resume '" + dir.string() + "': the scene in scene.toml + run.json differs from the checkpoint's "
+                     "(edited since the run started?); restore it or start a new run");
   DemRun run(dir, std::move(spec), std::move(cfg), info, every);
   run.resume(std::move(state), std::move(sim));
 }

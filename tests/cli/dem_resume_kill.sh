@@ -24,6 +24,13 @@ wait "$pid" 2>/dev/null
 lines=$(wc -l < B/series.csv)
 echo "killed after $lines series lines"
 
+# A scene edited after the checkpoint is refused (exit 2), the directory left as it was.
+cp -r B edited
+sed -i 's/^P = 1e-3/P = 2e-3/' edited/scene.toml
+expect_rc 2 "$GOUGE" dem run --resume edited
+stderr_has "differs from the checkpoint"
+[ ! -e edited/summary.json ] || fail "summary.json written for a refused resume"
+
 expect_rc 0 "$GOUGE" dem run --resume B
 [ -f B/summary.json ] || fail "no summary.json after resume"
 grep -q '"resumes": 1' B/summary.json || fail "summary does not record the resume"

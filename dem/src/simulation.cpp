@@ -60,6 +60,7 @@ struct Simulation::Impl {
     std::vector<index_t> cell_start, cell_items, cell_of, counts;
     std::vector<index_t> old_row_start, old_pj;
     std::vector<Vector3d> old_delta;
+    std::vector<std::uint8_t> old_touching;
 
     explicit Impl(const Scene& s) : scene(s) {
         validate(scene);
@@ -253,6 +254,7 @@ struct Simulation::Impl {
         old_row_start.swap(row_start);
         old_pj.swap(pj);
         old_delta.swap(delta);
+        old_touching.swap(touching);
         const bool have_old = old_row_start.size() == n_total + 1;
 
         row_start.assign(n_total + 1, 0);
@@ -313,7 +315,12 @@ struct Simulation::Impl {
             for (index_t kk = row_start[p]; kk < row_start[p + 1]; ++kk) {
                 pi[kk] = static_cast<index_t>(p);
                 while (o < o_end && old_pj[o] < pj[kk]) ++o;
-                delta[kk] = (o < o_end && old_pj[o] == pj[kk]) ? old_delta[o] : Vector3d::Zero();
+                const bool found = o < o_end && old_pj[o] == pj[kk];
+                delta[kk] = found ? old_delta[o] : Vector3d::Zero();
+                // Invariant used by the force loop: a pair marked not touching has zero delta, pf and pc.
+                touching[kk] = found ? old_touching[o] : 0;
+                pf[kk].setZero();
+                pc[kk].setZero();
             }
         }
         build_columns();
@@ -356,50 +363,72 @@ struct Simulation::Impl {
         const ContactLaw lawc = law;
         const PeriodicBox b = box;
         const bool par = n_pairs >= parallel_min_pairs;
+        // Raw pointers: lets the compiler keep them in registers (the stores through delta/pf/pc could
+        // otherwise alias the vector objects).
+        const Vector3d* __restrict xs = x.data();
+        const Vector3d* __restrict vs = v.data();
+        const Vector3d* __restrict ws = w.data();
+        const double* __restrict rs = rad.data();
+        const index_t* __restrict is = pi.data();
+        const index_t* __restrict js = pj.data();
+        Vector3d* __restrict ds = delta.data();
+        Vector3d* __restrict fs_pair = pf.data();
+        Vector3d* __restrict cs_pair = pc.data();
+        std::uint8_t* __restrict touch = touching.data();
+        const index_t* __restrict rows = row_start.data();
+        const index_t* __restrict cols = col_start.data();
+        const index_t* __restrict colp = col_pair.data();
+        Vector3d* __restrict fo = f.data();
+        Vector3d* __restrict to = tq.data();
+        Vector3d* __restrict vo = v.data();
+        Vector3d* __restrict wo = w.data();
+        const double* __restrict inv_I = inv_inertia.data();
 #pragma omp parallel if (par)
         {
 #pragma omp for schedule(static) reduction(max : h_max)
             for (std::ptrdiff_t kk = 0; kk < n_pairs; ++kk) {
                 const auto k = static_cast<std::size_t>(kk);
-                const index_t i = pi[k], j = pj[k];
-                const Vector3d r = b.minimum_image(x[i] - x[j]);
-                const double R = rad[i] + rad[j];
+                const index_t i = is[k], j = js[k];
+                const Vector3d r = b.minimum_image(xs[i] - xs[j]);
+                const double R = rs[i] + rs[j];
                 const double r2 = r.squaredNorm();
                 if (!(r2 < R * R)) {  // not touching: the history is dropped when a contact opens
-                    delta[k].setZero();
-                    pf[k].setZero();
-                    pc[k].setZero();
-                    touching[k] = 0;
+                    if (touch[k]) {
+                        ds[k].setZero();
+                        fs_pair[k].setZero();
+                        cs_pair[k].setZero();
+                        touch[k] = 0;
+                    }
                     continue;
                 }
-                const ContactGeometry g = make_geometry(r, v[i] - v[j], w[i], w[j], rad[i], rad[j]);
-                const PairResult res = lawc(g, delta[k], dt);
+                const ContactGeometry g = make_geometry(r, vs[i] - vs[j], ws[i], ws[j], rs[i], rs[j]);
+                const PairResult res = lawc(g, ds[k], dt);
                 h_max = std::max(h_max, g.overlap);
-                delta[k] = res.delta;
-                pf[k] = res.force;
-                pc[k] = res.arm_cross;
-                touching[k] = 1;
+                ds[k] = res.delta;
+                fs_pair[k] = res.force;
+                cs_pair[k] = res.arm_cross;
+                touch[k] = 1;
             }
 #pragma omp for schedule(static) reduction(&& : finite)
             for (std::ptrdiff_t ip = 0; ip < n; ++ip) {
                 const auto p = static_cast<std::size_t>(ip);
-                Vector3d fs = Vector3d::Zero(), cs = Vector3d::Zero();
-                for (index_t k = row_start[p]; k < row_start[p + 1]; ++k) {
-                    fs += pf[k];
-                    cs += pc[k];
+                Vector3d fsum = Vector3d::Zero(), csum = Vector3d::Zero();
+                for (index_t k = rows[p]; k < rows[p + 1]; ++k) {
+                    fsum += fs_pair[k];
+                    csum += cs_pair[k];
                 }
-                for (index_t e = col_start[p]; e < col_start[p + 1]; ++e) {
-                    const index_t k = col_pair[e];
-                    fs -= pf[k];
-                    cs += pc[k];
+                for (index_t e = cols[p]; e < cols[p + 1]; ++e) {
+                    const index_t k = colp[e];
+                    fsum -= fs_pair[k];
+                    csum += cs_pair[k];
                 }
-                const Vector3d ts = rad[p] * cs;
-                f[p] = fs;
-                tq[p] = ts;
-                finite = finite && std::isfinite(fs.x() + fs.y() + fs.z());
+                const Vector3d ts = rs[p] * csum;
+                fo[p] = fsum;
+                to[p] = ts;
+                finite = finite && std::isfinite(fsum.x() + fsum.y() + fsum.z());
                 if (kick && ip < ng) {
-                    v[p] += (h * inv_m) * fs;
-                    w[p] += (h * inv_inertia[p]) * ts;
+                    vo[p] += (h * inv_m) * fsum;
+                    wo[p] += (h * inv_I[p]) * ts;
                 }
             }
         }
@@ -445,8 +474,8 @@ struct Simulation::Impl {
             v[p] += (h * inv_m) * f[p];
             w[p] += (h * inv_inertia[p]) * tq[p];
             Vector3d r = x[p] + dt * v[p];
-            r.x() = box.wrap(r.x());
-            r.y() = box.wrap(r.y());
+            r.x() = box.wrap_near(r.x());
+            r.y() = box.wrap_near(r.y());
             x[p] = r;
             m2 = std::max(m2, box.minimum_image(r - x_build[p]).squaredNorm());
         }
@@ -521,6 +550,9 @@ bool Simulation::prepare() {
         if (good_windows > needed) { settled = true; break; }
     }
     s.phase = Phase::Shearing;
+    // The light preparation wall rattles at ~1e-3 d sqrt(k/m); carried over to the real wall mass that
+    // momentum would be wall_mass/compress_wall_mass times larger and start a slow wall oscillation.
+    s.top_Vz = 0.0;
     s.V_x = s.scene.V;
     s.slip_origin = s.top_X;
     for (std::size_t p = s.n_grain + s.n_bottom; p < s.n_total; ++p) s.v[p].x() = s.V_x;

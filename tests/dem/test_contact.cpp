@@ -119,7 +119,7 @@ TEST_CASE("a sphere rolling without slip on a wall grain has v_t = 0 and the spr
         // Rolling in +x on a surface below it (n = +z): contact point velocity v + w x (-R n) = 0
         // requires w = (0, u/R, 0).
         const ContactGeometry g = stacked(0.005, Vector3d(u, 0, 0), Vector3d(0, u / R_i, 0), R_i, 0.5);
-        CHECK(g.v_t.norm() < 1e-16);
+        CHECK(g.v_t.norm() < 1e-17);  // zero up to the rounding of n
         Vector3d delta = Vector3d::Zero();
         double work = 0.0;
         for (int s = 0; s < 1000; ++s) {
@@ -127,8 +127,8 @@ TEST_CASE("a sphere rolling without slip on a wall grain has v_t = 0 and the spr
             work += (r.force - r.f_n * g.n).dot(g.v_t) * 0.05;
             delta = r.delta;
         }
-        CHECK(delta.norm() == 0.0);
-        CHECK(work == 0.0);
+        CHECK(delta.norm() < 1e-16);       // 1000 steps at rounding-level v_t; sliding would give 0.5
+        CHECK(std::abs(work) < 1e-30);
         // The formula as printed in the paper, r'_ij - n(n·r'_ij) + (R_i w_i + R_j w_j)/(R_i + R_j) × r_ij,
         // does not vanish for rolling: it reports a slip of 2u (checked to make sure the test can tell).
         const Vector3d r_ij(0, 0, R_i + 0.5 - 0.005);

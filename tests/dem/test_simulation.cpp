@@ -267,10 +267,21 @@ TEST_CASE("the top wall balances P in a static packing", "[simulation]") {
     const Scene& s = sim.scene();
     REQUIRE(sim.phase() == Phase::Shearing);
     sim.set_wall_velocity(0.0);
-    double fz = 0.0;
-    const std::int64_t n = sim.run(1000, [&](const Simulation& q) { fz += q.wall_force_z(); });
-    CHECK(fz / static_cast<double>(n) / (s.L * s.L) == Approx(s.P).epsilon(0.01));
+    const double PL2 = s.P * s.L * s.L;
+    const double vz0 = sim.wall_velocity_z(), z0 = sim.top_wall_z();
+    double f_prev = sim.wall_force_z(), trapezoid = 0.0, fz = 0.0;
+    const std::int64_t n = sim.run(2000, [&](const Simulation& q) {
+        trapezoid += 0.5 * (f_prev + q.wall_force_z()) - PL2;
+        f_prev = q.wall_force_z();
+        fz += q.wall_force_z();
+    });
+    // Exact: the wall's velocity-Verlet momentum balance M dV = dt * sum of trapezoidal (F_z - P L^2).
+    CHECK(s.wall_mass * (sim.wall_velocity_z() - vz0) == Approx(s.dt * trapezoid).margin(1e-12 * PL2 * n * s.dt));
+    // Physical: the settled packing carries P (the residual is a slow, small wall oscillation of this
+    // 110-grain packing), the wall stays put and the grains are nearly at rest.
+    CHECK(fz / static_cast<double>(n) / (s.L * s.L) == Approx(s.P).epsilon(0.03));
     CHECK(std::abs(sim.wall_velocity_z()) < 1e-3);
+    CHECK(std::abs(sim.top_wall_z() - z0) < 0.02);
     CHECK(sim.kinetic_energy() / static_cast<double>(sim.grains()) < 1e-3 * s.P);
     CHECK(sim.thickness() == Approx(s.H).epsilon(0.1));  // target H reached with packing ~0.6
     CHECK(sim.contacts_per_particle() > 3.0);

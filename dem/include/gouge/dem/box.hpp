@@ -26,6 +26,13 @@ struct PeriodicBox {
         return c >= L ? 0.0 : c;  // floor rounding can leave c == L for tiny negative inputs
     }
 
+    /// Map a coordinate that is at most one box length outside [0, L) back into it (after a time step).
+    [[nodiscard]] double wrap_near(double c) const noexcept {
+        if (c >= L) c -= L;
+        else if (c < 0.0) c += L;
+        return c >= L ? 0.0 : c;  // c = -tiny + L rounds to L
+    }
+
     [[nodiscard]] Eigen::Vector3d wrap(Eigen::Vector3d r) const noexcept {
         r.x() = wrap(r.x());
         r.y() = wrap(r.y());

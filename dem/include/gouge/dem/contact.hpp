@@ -38,7 +38,7 @@ struct ContactGeometry {
                                                    double R_i, double R_j) noexcept {
     ContactGeometry g;
     const double dist = r_ij.norm();
-    g.n = r_ij / dist;
+    g.n = r_ij * (1.0 / dist);  // one division instead of three
     g.overlap = R_i + R_j - dist;
     g.v_n = g.n.dot(v_ij);
     g.v_t = v_ij - g.v_n * g.n - (R_i * w_i + R_j * w_j).cross(g.n);

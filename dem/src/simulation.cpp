@@ -231,7 +231,9 @@ struct Simulation::Impl {
         if (z_span > 1e7)
             throw PhysicsFailure("step " + std::to_string(step_count) + ": grains spread over " + std::to_string(z_span) +
                                  " d in z; likely cause: blow-up (dt too large for k/m, or P/V too high)");
-        const auto ncz = static_cast<std::size_t>(std::max(1.0, std::floor(z_span / cut_min)));
+        // Cells at least cut_min tall; at most ~one cell per particle in z (an open system whose grains fly
+        // apart would otherwise allocate a huge empty grid; taller cells are still correct).
+        const auto ncz = std::min(n_total + 1, static_cast<std::size_t>(std::max(1.0, std::floor(z_span / cut_min))));
         const double cx = L / static_cast<double>(ncx), cz = std::max(z_span, 1e-12) / static_cast<double>(ncz);
         const std::size_t ncell = ncx * ncx * ncz;
         cell_of.resize(n_total);
@@ -579,7 +581,7 @@ double Simulation::wall_force_z() const noexcept { return impl_->F_z; }
 double Simulation::mu() const noexcept {
     return -impl_->F_x / (impl_->scene.P * impl_->scene.L * impl_->scene.L);
 }
-double Simulation::thickness() const noexcept { return impl_->top_Z - 1.0; }
+double Simulation::thickness() const noexcept { return impl_->scene.walls ? impl_->top_Z - 1.0 : 0.0; }
 double Simulation::top_wall_z() const noexcept { return impl_->top_Z; }
 double Simulation::bottom_wall_z() const noexcept { return 0.0; }
 std::size_t Simulation::grains() const noexcept { return impl_->n_grain; }

@@ -107,7 +107,7 @@ public:
     /// Friction coefficient mu = -F_x/(P L^2), positive when the grains resist the +x motion of the wall.
     [[nodiscard]] double mu() const noexcept;
     /// Gouge thickness H = Z_top - Z_bottom - d, with Z the centre planes of the wall grains: the distance
-    /// between the planes through the inner surfaces (bottom tops, top bottoms) of the wall grains.
+    /// between the planes through the inner surfaces (bottom tops, top bottoms) of the wall grains. 0 without walls.
     [[nodiscard]] double thickness() const noexcept;
     [[nodiscard]] double top_wall_z() const noexcept;    ///< Z_top, centre plane of the top wall grains
     [[nodiscard]] double bottom_wall_z() const noexcept; ///< Z_bottom (= 0)

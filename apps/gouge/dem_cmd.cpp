@@ -291,6 +291,10 @@ class DemRun {
     j["prepare_seconds"] = state_.prepare_seconds;
     j["particle_steps_per_second"] = num(grains * static_cast<double>(steps) / wall);
     j["particle_steps_per_second_with_walls"] = num(all * static_cast<double>(steps) / wall);
+    const double shear_wall = wall - state_.prepare_seconds;
+    j["shear_seconds"] = shear_wall;
+    j["shear_particle_steps_per_second"] =
+        num(grains * static_cast<double>(steps - state_.shear_start_step) / shear_wall);
     j["contacts_per_particle"] = num(state_.contacts.n > 0 ? state_.contacts.mean : std::nan(""));
     j["mu_mean"] = num(mu_mean);
     j["mu_std"] = num(state_.mu.stddev());

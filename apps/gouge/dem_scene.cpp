@@ -171,6 +171,13 @@ DemRunSpec read_dem_scene(Config& cfg, bool with_run, const std::vector<std::str
     spec.length_kind = RunLength::steps;
     spec.length = static_cast<double>(*cfg.integer("run.steps", Range::at_least(1)));
   }
+  if (spec.length_kind != RunLength::steps && s.V != 0.0) {
+    // Estimated with the target H (H0 is known only after the preparation); keeps the step count an integer.
+    const double estimate = spec.length * (has_strain ? s.H : 1.0) / (std::abs(s.V) * s.dt);
+    if (!(estimate < 1e12))
+      throw InputError("key 'run." + std::string(has_strain ? "strain" : "slip") + "' needs about " +
+                       format_default(estimate) + " steps at loading.V and numerics.dt; allowed: fewer than 1e12");
+  }
   if (spec.length_kind != RunLength::steps && s.V == 0.0)
     throw InputError("key 'loading.V' = 0 cannot reach a run length given as run." +
                      std::string(has_strain ? "strain" : "slip") + ": give run.steps instead, or V != 0");

@@ -31,6 +31,7 @@ printf '[geometry]\nL = 4.0\nH = 3.0\n' > no_length.toml
 check_bad "exactly one of"             no_length.toml
 check_bad "not both"                   "$TINY" --set run.sample_interval=5.0 --set run.sample_every=10
 check_bad "loading.V"                  "$TINY" --set loading.V=0 --set run.slip=1.0
+check_bad "run.strain"                 "$TINY" --set run.strain=1e30
 check_bad "does not exist"             no-such-scene.toml
 printf '[geometry\nL = 4\n' > broken.toml
 check_bad "not valid TOML"             broken.toml

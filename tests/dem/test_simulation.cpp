@@ -305,14 +305,15 @@ TEST_CASE("a short sheared run gives a plausible friction coefficient", "[simula
 TEST_CASE("trajectories do not depend on the number of OpenMP threads", "[simulation]") {
     Scene s;
     s.L = 8.0;
-    s.n_grains = 1400;  // above the sizes at which loops run in parallel
+    s.n_grains = 3000;  // above the sizes at which loops run in parallel (1024 particles, 4096 pairs)
     Simulation loose(s);
     const GrainState g = grains_of(loose, 9, 0.05);
     auto run_with = [&](int threads) {
         omp_set_num_threads(threads);
         Simulation sim(s, g);
         sim.set_wall_velocity(0.1);
-        sim.step(100);
+        sim.step(40);
+        REQUIRE(sim.contacts().size() >= 4096);
         return std::vector<Vector3d>(sim.positions().begin(), sim.positions().end());
     };
     const int old = omp_get_max_threads();

@@ -34,4 +34,6 @@ TEST_CASE("wrapping maps into [0, L)", "[box]") {
     CHECK(r.x() == Approx(9.0));
     CHECK(r.y() == Approx(3.0));
     CHECK(r.z() == -7.0);
+    for (double c : {-3.25, -1e-18, 0.0, 4.5, 9.999, 10.0, 12.5})
+        CHECK(box.wrap_near(c) == box.wrap(c));
 }

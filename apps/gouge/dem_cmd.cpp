@@ -203,8 +203,12 @@ class DemRun {
     if (spec_.profile && s % spec_.profile_every == 0) profile_.write(profile_rows(sim, t, spec_.profile_bins));
     if (spec_.snapshots && s % spec_.snapshot_every == 0) {
       char name[48];
-      std::snprintf(name, sizeof name, "snap_%06lld.vtk", static_cast<long long>(state_.snapshots));
-      write_vtk_snapshot(dir_ / "snapshots" / name, sim, t, spec_.snapshot_walls);
+      const bool xyz = spec_.snapshot_format == "xyz";
+      std::snprintf(name, sizeof name, "snap_%06lld.%s", static_cast<long long>(state_.snapshots), xyz ? "xyz" : "vtk");
+      if (xyz)
+        write_xyz_snapshot(dir_ / "snapshots" / name, sim, t, spec_.snapshot_walls);
+      else
+        write_vtk_snapshot(dir_ / "snapshots" / name, sim, t, spec_.snapshot_walls);
       ++state_.snapshots;
     }
     state_.done = s;

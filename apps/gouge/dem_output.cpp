@@ -182,6 +182,27 @@ void write_vtk_snapshot(const std::filesystem::path& path, const dem::Simulation
   atomic_write(path, os.str());
 }
 
+void write_xyz_snapshot(const std::filesystem::path& path, const dem::Simulation& sim, double t, bool walls) {
+  const std::size_t n = walls ? sim.grains() + sim.wall_grains() : sim.grains();
+  const auto x = sim.positions();
+  const auto v = sim.velocities();
+  const auto w = sim.angular_velocities();
+  const auto r = sim.radii();
+  const std::size_t bottom_end = sim.grains() + sim.bottom_wall_grains();
+  const double L = sim.scene().L;
+  const double Lz = sim.top_wall_z() + 1.0;  // the cell spans the walls: a visual box, not periodic in z
+  std::ostringstream os;
+  os.precision(9);
+  os << n << "\nLattice=\"" << L << " 0 0 0 " << L << " 0 0 0 " << Lz << "\" pbc=\"T T F\" "
+     << "Properties=species:S:1:pos:R:3:velo:R:3:omega:R:3:radius:R:1 Time=" << fmt(t) << " slip=" << fmt(sim.slip())
+     << " H=" << fmt(sim.thickness()) << "\n";
+  for (std::size_t p = 0; p < n; ++p)
+    os << (p < sim.grains() ? 'G' : p < bottom_end ? 'B' : 'T') << ' ' << x[p].x() << ' ' << x[p].y() << ' '
+       << x[p].z() << ' ' << v[p].x() << ' ' << v[p].y() << ' ' << v[p].z() << ' ' << w[p].x() << ' ' << w[p].y()
+       << ' ' << w[p].z() << ' ' << r[p] << '\n';
+  atomic_write(path, os.str());
+}
+
 // --------------------------------------------------------------------------------------- progress ----
 Progress::Progress(std::int64_t total_steps, std::int64_t first_step) : total_(total_steps), first_(first_step) {
   const char* ci = std::getenv("CI");

@@ -63,6 +63,9 @@ std::string profile_rows(const dem::Simulation& sim, double t, std::int64_t bins
 // Legacy VTK POLYDATA: points with radius, velocity, angular_velocity and type (0 gouge, 1 bottom wall,
 // 2 top wall) point data; written atomically.
 void write_vtk_snapshot(const std::filesystem::path& path, const dem::Simulation& sim, double t, bool walls);
+// Extended XYZ (OVITO's native particle format; ASE): Lattice = the box (z edge = top wall plane + 1 d),
+// Properties species (G gouge, B bottom wall, T top wall), pos, velo, omega, radius; written atomically.
+void write_xyz_snapshot(const std::filesystem::path& path, const dem::Simulation& sim, double t, bool walls);
 
 // A single updating line on stderr, only when stderr is a terminal and CI is unset, at most 4 times a second.
 class Progress {

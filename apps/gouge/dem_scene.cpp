@@ -205,9 +205,11 @@ DemRunSpec read_dem_scene(Config& cfg, bool with_run, const std::vector<std::str
   if (spec.snapshots) {
     spec.snapshot_every = cfg.integer("output.snapshot_every", 10 * spec.sample_every, Range::at_least(1));
     spec.snapshot_walls = cfg.boolean("output.snapshot_walls", true);
+    spec.snapshot_format = cfg.choice("output.snapshot_format", "vtk", {"vtk", "xyz"});
   } else {
     cfg.accept("output.snapshot_every");
     cfg.accept("output.snapshot_walls");
+    cfg.accept("output.snapshot_format");
   }
 
   try {
@@ -255,6 +257,7 @@ nlohmann::json spec_json(const DemRunSpec& spec) {
   if (spec.snapshots) {
     j["output"]["snapshot_every"] = spec.snapshot_every;
     j["output"]["snapshot_walls"] = spec.snapshot_walls;
+    j["output"]["snapshot_format"] = spec.snapshot_format;
   }
   return j;
 }
@@ -278,7 +281,8 @@ std::string dem_keys_help() {
         "  output.profile = false    write profile.csv (layer-resolved mean v_x); with output.profile_bins = 10,\n"
         "      output.profile_every = run.sample_every (steps)\n"
         "  output.snapshots = false    write snapshots/snap_NNNNNN.vtk (legacy VTK, OVITO/ParaView); with\n"
-        "      output.snapshot_every = 10*run.sample_every (steps), output.snapshot_walls = true\n"
+        "      output.snapshot_every = 10*run.sample_every (steps), output.snapshot_walls = true,\n"
+        "      output.snapshot_format = \"vtk\" (or \"xyz\": extended XYZ, snap_NNNNNN.xyz)\n"
         "Outputs in DIR: scene.toml + run.json (the inputs, for --resume), series.csv (t,slip,V,mu,H,...; streamed),\n"
         "  profile.csv, snapshots/, checkpoint.bin (with --checkpoint-every), summary.json.\n"
         "  summary.json is written last and atomically: its presence means the run is complete.\n"

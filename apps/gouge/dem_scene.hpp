@@ -31,6 +31,7 @@ struct DemRunSpec {
   bool snapshots = false;
   std::int64_t snapshot_every = 0; // shear steps; 0 until resolved (= 10·sample_every)
   bool snapshot_walls = true;
+  std::string snapshot_format = "vtk";  // "vtk" (legacy VTK) or "xyz" (extended XYZ)
 };
 
 // Reads every key (types, ranges), applies dem::validate (mapped to key names) and rejects unknown

@@ -23,6 +23,19 @@ done
 grep -q '"threads": 1' out/summary.json || fail "summary threads != 1"
 grep -q '"steps": 3000' out/summary.json || fail "summary lacks the overridden run.steps = 3000"
 
+# Extended XYZ snapshots: count line, Lattice and Properties, one line per particle.
+expect_rc 0 "$GOUGE" dem run "$TINY" --out xyz --threads 1 --set run.steps=2000 --set output.snapshot_format=xyz
+f=xyz/snapshots/snap_000001.xyz
+[ -f "$f" ] || fail "missing $f"
+n=$(head -1 "$f")
+sed -n 2p "$f" | grep -q 'Lattice=.*Properties=species:S:1:pos:R:3' || fail "xyz comment line: $(sed -n 2p "$f")"
+[ "$(($(wc -l < "$f") - 2))" -eq "$n" ] || fail "xyz particle lines != $n"
+check_vtk_points() {
+  n=$(grep '^POINTS' "$1" | awk '{print $2}')
+  [ "$(grep -c '^1 ' "$1")" -ge "$n" ] || fail "$1: VERTICES do not cover $n points"
+}
+check_vtk_points out/snapshots/snap_000001.vtk
+
 # A scene without profile or snapshots gets neither.
 expect_rc 0 "$GOUGE" dem run "$TINY" --out plain --threads 1 --set run.steps=500 --set output.profile=false \
   --set output.snapshots=false

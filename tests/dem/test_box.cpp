@@ -24,7 +24,7 @@ TEST_CASE("minimum image across each periodic face and corner", "[box]") {
     CHECK(box.minimum_image(Vector3d(0.0, 0.0, 8.0)).z() == 8.0);
 }
 
-TEST_CASE("wrapping maps into [0, L)", "[box]") {
+TEST_CASE("wrapping maps into the interval from 0 to L", "[box]") {
     const PeriodicBox box{10.0};
     CHECK(box.wrap(-0.25) == Approx(9.75));
     CHECK(box.wrap(10.25) == Approx(0.25));

@@ -19,7 +19,7 @@ ContactGeometry stacked(double h, const Vector3d& v_i, const Vector3d& w_i, doub
 }
 }  // namespace
 
-TEST_CASE("geometry: normal from j to i, overlap, approach velocity", "[contact]") {
+TEST_CASE("geometry: normal from j to i with overlap and approach velocity", "[contact]") {
     const ContactGeometry g = make_geometry(Vector3d(0.9, 0.0, 0.0), Vector3d(-0.2, 0.0, 0.0), Vector3d::Zero(),
                                             Vector3d::Zero(), 0.5, 0.5);
     CHECK(g.n.isApprox(Vector3d::UnitX()));
@@ -48,7 +48,7 @@ TEST_CASE("tangential velocity equals the relative velocity of the two contact p
     }
 }
 
-TEST_CASE("normal force: Hookean plus damping, clamped repulsive", "[contact]") {
+TEST_CASE("normal force: Hookean plus damping and clamped repulsive", "[contact]") {
     const HookeanNormal law{1.0, 1.0};
     // Approaching: damping adds to the spring.
     CHECK(law.magnitude(stacked(0.01, Vector3d(0, 0, -0.02), Vector3d::Zero())) == Approx(0.01 + 0.02));
@@ -67,7 +67,7 @@ TEST_CASE("projection onto the tangent plane keeps the magnitude", "[contact]") 
     CHECK(project_to_tangent_plane(Vector3d::Zero(), n).norm() == 0.0);
 }
 
-TEST_CASE("oblique contact: stick then slip at exactly mu_e |F_n|, then re-stick on reversal", "[contact]") {
+TEST_CASE("oblique contact: stick then slip at exactly mu_e |F_n| and re-stick on reversal", "[contact]") {
     const double k = 1.0, k_t = 0.2, mu_e = 0.6, dt = 0.05, h = 0.01, u = 1e-3;
     const ContactLaw law{HookeanNormal{k, 1.0}, CundallStrack{k_t, mu_e}};
     const ContactGeometry g = stacked(h, Vector3d(u, 0.0, 0.0), Vector3d::Zero());  // v_n = 0: F_n = k h
@@ -139,7 +139,7 @@ TEST_CASE("a sphere rolling without slip on a wall grain has v_t = 0 and the spr
     }
 }
 
-TEST_CASE("torque on i is (-R_i n) x F_t, and R_j/R_i times that on j", "[contact]") {
+TEST_CASE("torque on i is (-R_i n) x F_t and on j R_j/R_i times that", "[contact]") {
     const ContactLaw law{HookeanNormal{1.0, 0.0}, CundallStrack{0.2, 0.6}};
     const ContactGeometry g = stacked(0.01, Vector3d(1e-3, 0, 0), Vector3d::Zero(), 0.35, 0.5);
     const PairResult r = law(g, Vector3d::Zero(), 0.05);

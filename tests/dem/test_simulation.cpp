@@ -180,7 +180,7 @@ TEST_CASE("momentum is conserved in a periodic box without walls", "[simulation]
     CHECK(sim.kinetic_energy() < 0.5 * s.m * 0.05 * 0.05 * 3 * 120);  // collisions dissipate
 }
 
-TEST_CASE("neighbour-list forces equal brute-force O(N^2) forces, storage order shuffled", "[simulation]") {
+TEST_CASE("neighbour-list forces equal brute-force O(N^2) forces with storage order shuffled", "[simulation]") {
     const Simulation base = prepared();
     const Scene s = base.scene();
     const GrainState g = grains_of(base, 11, 0.01);

@@ -53,8 +53,10 @@ public:
     /// (std::mt19937_64 seeded with scene.seed), at scene.insert_packing_fraction. Validates the scene.
     explicit Simulation(const Scene& scene);
     /// Build walls (if scene.walls) and take the given grains as they are (no insertion, no prepare needed).
-    /// With walls, the bottom wall centre plane is z = 0 and the top one is placed 1 d above the highest grain
-    /// top. Throws InvalidParameter if the grains are inconsistent.
+    /// With walls, the bottom wall centre plane is z = 0 (grains should start above z = 0.5 + wall_jitter + R)
+    /// and the top one is placed at the highest grain top + d/2 + wall_jitter (no initial wall overlap).
+    /// x, y are wrapped into [0, L). Throws InvalidParameter if the grains are inconsistent (sizes, radii
+    /// outside (0, 0.5]); PhysicsFailure if they overlap by more than max_overlap.
     Simulation(const Scene& scene, const GrainState& grains);
 
     Simulation(Simulation&&) noexcept;

@@ -364,14 +364,13 @@ struct Simulation::Impl {
         bool finite = true;
         const ContactLaw lawc = law;
         const PeriodicBox b = box;
-        const bool par = n_pairs >= parallel_min_pairs;
+        const bool par = n_pairs >= parallel_min_pairs && n >= parallel_min_particles;
         // Raw pointers: lets the compiler keep them in registers (the stores through delta/pf/pc could
         // otherwise alias the vector objects).
         const Vector3d* __restrict xs = x.data();
         const Vector3d* __restrict vs = v.data();
         const Vector3d* __restrict ws = w.data();
         const double* __restrict rs = rad.data();
-        const index_t* __restrict is = pi.data();
         const index_t* __restrict js = pj.data();
         Vector3d* __restrict ds = delta.data();
         Vector3d* __restrict fs_pair = pf.data();
@@ -387,38 +386,46 @@ struct Simulation::Impl {
         const double* __restrict inv_I = inv_inertia.data();
 #pragma omp parallel if (par)
         {
-#pragma omp for schedule(static) reduction(max : h_max)
-            for (std::ptrdiff_t kk = 0; kk < n_pairs; ++kk) {
-                const auto k = static_cast<std::size_t>(kk);
-                const index_t i = is[k], j = js[k];
-                const Vector3d r = b.minimum_image(xs[i] - xs[j]);
-                const double R = rs[i] + rs[j];
-                const double r2 = r.squaredNorm();
-                if (!(r2 < R * R)) {  // not touching: the history is dropped when a contact opens
-                    if (touch[k]) {
-                        ds[k].setZero();
-                        fs_pair[k].setZero();
-                        cs_pair[k].setZero();
-                        touch[k] = 0;
+            // Loop 1, by rows: the pairs (p, j > p) of particle p are evaluated and their sum is kept in f[p],
+            // tq[p] (so row pairs are not read back). Loop 2 subtracts the pairs in which p is the j partner.
+            // Both loops use the same static schedule, so a particle stays on one thread (cache-local); the
+            // summation order per particle is fixed (row pairs ascending, then column pairs), independent of
+            // the thread count.
+#pragma omp for schedule(static, 64) reduction(max : h_max)
+            for (std::ptrdiff_t ip = 0; ip < n; ++ip) {
+                const auto i = static_cast<std::size_t>(ip);
+                Vector3d fsum = Vector3d::Zero(), csum = Vector3d::Zero();
+                for (index_t k = rows[i]; k < rows[i + 1]; ++k) {
+                    const index_t j = js[k];
+                    const Vector3d r = b.minimum_image(xs[i] - xs[j]);
+                    const double R = rs[i] + rs[j];
+                    const double r2 = r.squaredNorm();
+                    if (!(r2 < R * R)) {  // not touching: the history is dropped when a contact opens
+                        if (touch[k]) {
+                            ds[k].setZero();
+                            fs_pair[k].setZero();
+                            cs_pair[k].setZero();
+                            touch[k] = 0;
+                        }
+                        continue;
                     }
-                    continue;
+                    const ContactGeometry g = make_geometry(r, vs[i] - vs[j], ws[i], ws[j], rs[i], rs[j]);
+                    const PairResult res = lawc(g, ds[k], dt);
+                    h_max = std::max(h_max, g.overlap);
+                    ds[k] = res.delta;
+                    fs_pair[k] = res.force;
+                    cs_pair[k] = res.arm_cross;
+                    touch[k] = 1;
+                    fsum += res.force;
+                    csum += res.arm_cross;
                 }
-                const ContactGeometry g = make_geometry(r, vs[i] - vs[j], ws[i], ws[j], rs[i], rs[j]);
-                const PairResult res = lawc(g, ds[k], dt);
-                h_max = std::max(h_max, g.overlap);
-                ds[k] = res.delta;
-                fs_pair[k] = res.force;
-                cs_pair[k] = res.arm_cross;
-                touch[k] = 1;
+                fo[i] = fsum;
+                to[i] = csum;
             }
-#pragma omp for schedule(static) reduction(&& : finite)
+#pragma omp for schedule(static, 64) reduction(&& : finite)
             for (std::ptrdiff_t ip = 0; ip < n; ++ip) {
                 const auto p = static_cast<std::size_t>(ip);
-                Vector3d fsum = Vector3d::Zero(), csum = Vector3d::Zero();
-                for (index_t k = rows[p]; k < rows[p + 1]; ++k) {
-                    fsum += fs_pair[k];
-                    csum += cs_pair[k];
-                }
+                Vector3d fsum = fo[p], csum = to[p];
                 for (index_t e = cols[p]; e < cols[p + 1]; ++e) {
                     const index_t k = colp[e];
                     fsum -= fs_pair[k];

@@ -5,6 +5,8 @@
 #include <gsl/gsl_blas.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_fit.h>
+#include <gsl/gsl_linalg.h>
+#include <gsl/gsl_permutation.h>
 #include <gsl/gsl_matrix.h>
 #include <gsl/gsl_multifit_nlinear.h>
 #include <gsl/gsl_vector.h>
@@ -12,6 +14,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <numeric>
 
@@ -23,8 +26,8 @@ void check_sizes(std::span<const double> x, std::span<const double> y, std::span
                  const char* what) {
   if (x.size() != y.size()) throw FitError(std::string(what) + ": x and y have different lengths");
   if (!sigma.empty() && sigma.size() != y.size()) throw FitError(std::string(what) + ": sigma has the wrong length");
-  if (x.size() <= p) throw FitError(std::string(what) + ": needs more than " + std::to_string(p) + " points, got " +
-                                    std::to_string(x.size()));
+  if (x.size() < p) throw FitError(std::string(what) + ": needs at least " + std::to_string(p) + " points, got " +
+                                   std::to_string(x.size()));
   for (double s : sigma)
     if (!(s > 0.0) || !std::isfinite(s)) throw FitError(std::string(what) + ": every sigma must be positive and finite");
   for (std::size_t i = 0; i < x.size(); ++i)
@@ -148,16 +151,6 @@ NonlinearResult<P> nonlinear_fit(std::span<const double> x, std::span<const doub
   return out;
 }
 
-struct Relaxation final : Model<3> {  // p = {y0, y_inf, D_c}
-  double value(double x, const std::array<double, 3>& p) const override {
-    return p[1] + (p[0] - p[1]) * std::exp(-x / p[2]);
-  }
-  std::array<double, 3> gradient(double x, const std::array<double, 3>& p) const override {
-    const double e = std::exp(-x / p[2]);
-    return {e, 1.0 - e, (p[0] - p[1]) * e * x / (p[2] * p[2])};
-  }
-};
-
 struct OffsetPower final : Model<3> {  // p = {mu0, s, phi}
   double value(double I, const std::array<double, 3>& p) const override { return p[0] + p[1] * std::pow(I, p[2]); }
   std::array<double, 3> gradient(double I, const std::array<double, 3>& p) const override {
@@ -177,7 +170,7 @@ struct MidiModel final : Model<3> {  // p = {mu_1, mu_2, I0}
 }  // namespace
 
 RelaxationFit fit_relaxation(std::span<const double> x, std::span<const double> y, std::span<const double> sigma) {
-  check_sizes(x, y, sigma, 3, "fit_relaxation");
+  check_sizes(x, y, sigma, 4, "fit_relaxation");
   // Start by variable projection: for a fixed D_c the model is linear in (y_inf, y0 - y_inf), so the
   // best chi2(D_c) is a closed-form weighted linear fit; scan log D_c from a tenth of the smallest
   // spacing to ten times the range and start Levenberg-Marquardt from the minimum. This finds the
@@ -194,11 +187,11 @@ RelaxationFit fit_relaxation(std::span<const double> x, std::span<const double> 
   }
   if (!(range > 0.0)) throw FitError("fit_relaxation: all x are equal");
   auto profile = [&](double D, double& a, double& b) {
-    double sw = 0, se = 0, see = 0, sy = 0, sey = 0, syy = 0;
+    double sw = 0, se = 0, see = 0, sy = 0, sey = 0;
     for (std::size_t i = 0; i < n; ++i) {
       const double w = sigma.empty() ? 1.0 : 1.0 / (sigma[i] * sigma[i]);
       const double e = std::exp(-x[i] / D);
-      sw += w, se += w * e, see += w * e * e, sy += w * y[i], sey += w * e * y[i], syy += w * y[i] * y[i];
+      sw += w, se += w * e, see += w * e * e, sy += w * y[i], sey += w * e * y[i];
     }
     const double det = sw * see - se * se;
     if (!(std::abs(det) > 1e-300)) {
@@ -207,20 +200,119 @@ RelaxationFit fit_relaxation(std::span<const double> x, std::span<const double> 
       a = (see * sy - se * sey) / det;
       b = (sw * sey - se * sy) / det;
     }
-    return syy - 2 * a * sy - 2 * b * sey + a * a * sw + 2 * a * b * se + b * b * see;  // chi2
+    double chi2 = 0.0;  // summed directly: the expanded quadratic form cancels catastrophically
+    for (std::size_t i = 0; i < n; ++i) {
+      const double w = sigma.empty() ? 1.0 : 1.0 / (sigma[i] * sigma[i]);
+      const double r = a + b * std::exp(-x[i] / D) - y[i];
+      chi2 += w * r * r;
+    }
+    return chi2;
   };
   const double lo = std::log(0.1 * spacing), hi = std::log(10.0 * range);
-  double best_D = std::exp(lo), best_chi2 = 1e308, y_inf = 0, amp = 0;
-  for (int k = 0; k <= 400; ++k) {
-    const double D = std::exp(lo + (hi - lo) * k / 400.0);
+  const int grid = 400;
+  int best_k = 0;
+  double best_chi2 = 1e308;
+  for (int k = 0; k <= grid; ++k) {
     double a, b;
-    const double c2 = profile(D, a, b);
-    if (c2 < best_chi2) best_chi2 = c2, best_D = D, y_inf = a, amp = b;
+    const double c2 = profile(std::exp(lo + (hi - lo) * k / grid), a, b);
+    if (c2 < best_chi2) best_chi2 = c2, best_k = k;
   }
-  const double D_c = best_D, y0 = y_inf + amp;
-  const auto r = nonlinear_fit<3>(x, y, sigma, Relaxation{}, {y0, y_inf, D_c}, "fit_relaxation");
-  if (!(r.p[2] > 0.0)) throw FitError("fit_relaxation: the fitted D_c is not positive (no relaxation in the data)");
-  return {r.p[0], r.err[0], r.p[1], r.err[1], r.p[2], r.err[2], r.quality};
+  // Golden-section refinement of log D_c between the grid neighbours of the best point. The profiled
+  // chi2 is then the exact least-squares optimum: no iteration can run away when the data hold no
+  // relaxation (the optimum then sits at a bound and the error bar says so).
+  double u0 = lo + (hi - lo) * std::max(0, best_k - 1) / grid, u1 = lo + (hi - lo) * std::min(grid, best_k + 1) / grid;
+  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+  double a_tmp, b_tmp;
+  double c = u1 - g * (u1 - u0), d = u0 + g * (u1 - u0);
+  double fc = profile(std::exp(c), a_tmp, b_tmp), fd = profile(std::exp(d), a_tmp, b_tmp);
+  for (int it = 0; it < 200 && (u1 - u0) > 1e-12; ++it) {
+    if (fc < fd) {
+      u1 = d, d = c, fd = fc, c = u1 - g * (u1 - u0), fc = profile(std::exp(c), a_tmp, b_tmp);
+    } else {
+      u0 = c, c = d, fc = fd, d = u0 + g * (u1 - u0), fd = profile(std::exp(d), a_tmp, b_tmp);
+    }
+  }
+  double D_c = std::exp(0.5 * (u0 + u1));
+  double y_inf = 0, amp = 0;
+  double chi2 = profile(D_c, y_inf, amp);
+  // The golden section locates the minimum of a flat (quadratic) valley only to ~sqrt(machine eps);
+  // Gauss-Newton steps on (y_inf, amp, D_c) from there polish it to full precision. A step is kept
+  // only if it lowers chi2 and stays inside the scanned interval, so the polish cannot run away.
+  auto chi2_at = [&](double yi, double am, double D) {
+    double c2 = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double w = sigma.empty() ? 1.0 : 1.0 / (sigma[i] * sigma[i]);
+      const double r = yi + am * std::exp(-x[i] / D) - y[i];
+      c2 += w * r * r;
+    }
+    return c2;
+  };
+  for (int it = 0; it < 30; ++it) {
+    double A[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}, g[3] = {0, 0, 0};
+    for (std::size_t i = 0; i < n; ++i) {
+      const double w = sigma.empty() ? 1.0 : 1.0 / (sigma[i] * sigma[i]);
+      const double e = std::exp(-x[i] / D_c);
+      const double J[3] = {1.0, e, amp * e * x[i] / (D_c * D_c)};
+      const double r = y_inf + amp * e - y[i];
+      for (int a = 0; a < 3; ++a) {
+        g[a] += w * J[a] * r;
+        for (int b = 0; b < 3; ++b) A[a][b] += w * J[a] * J[b];
+      }
+    }
+    gsl_matrix_view Av = gsl_matrix_view_array(&A[0][0], 3, 3);
+    double delta[3];
+    gsl_vector_view gv = gsl_vector_view_array(g, 3), dv = gsl_vector_view_array(delta, 3);
+    gsl_permutation* pm = gsl_permutation_alloc(3);
+    int sg = 0;
+    gsl_error_handler_t* h = gsl_set_error_handler_off();
+    int st = gsl_linalg_LU_decomp(&Av.matrix, pm, &sg);
+    if (st == GSL_SUCCESS) st = gsl_linalg_LU_solve(&Av.matrix, pm, &gv.vector, &dv.vector);
+    gsl_set_error_handler(h);
+    gsl_permutation_free(pm);
+    if (st != GSL_SUCCESS || !std::isfinite(delta[0] + delta[1] + delta[2])) break;
+    const double yi = y_inf - delta[0], am = amp - delta[1], D = D_c - delta[2];
+    if (!(D > std::exp(lo) && D < std::exp(hi))) break;
+    const double c2 = chi2_at(yi, am, D);
+    if (!(c2 <= chi2)) break;
+    const bool small = std::abs(delta[2]) <= 1e-15 * D;
+    y_inf = yi, amp = am, D_c = D, chi2 = c2;
+    if (small) break;
+  }
+  const double y0 = y_inf + amp;
+
+  // Covariance (J^T W J)^-1 of (y0, y_inf, D_c) at the optimum, scaled by chi2/dof without sigmas.
+  double JWJ[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+  std::vector<double> fitted(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double w = sigma.empty() ? 1.0 : 1.0 / (sigma[i] * sigma[i]);
+    const double e = std::exp(-x[i] / D_c);
+    const double J[3] = {e, 1.0 - e, amp * e * x[i] / (D_c * D_c)};
+    for (int r = 0; r < 3; ++r)
+      for (int q = 0; q < 3; ++q) JWJ[r][q] += w * J[r] * J[q];
+    fitted[i] = y_inf + amp * e;
+  }
+  std::unique_ptr<gsl_matrix, MatrixDeleter> m(gsl_matrix_alloc(3, 3)), inv(gsl_matrix_alloc(3, 3));
+  for (int r = 0; r < 3; ++r)
+    for (int q = 0; q < 3; ++q) gsl_matrix_set(m.get(), r, q, JWJ[r][q]);
+  gsl_permutation* perm = gsl_permutation_alloc(3);
+  int signum = 0;
+  gsl_error_handler_t* old_handler = gsl_set_error_handler_off();
+  int status = gsl_linalg_LU_decomp(m.get(), perm, &signum);
+  if (status == GSL_SUCCESS) status = gsl_linalg_LU_invert(m.get(), perm, inv.get());
+  gsl_set_error_handler(old_handler);
+  gsl_permutation_free(perm);
+  RelaxationFit out;
+  out.y0 = y0, out.y_inf = y_inf, out.D_c = D_c;
+  out.quality.chi2 = chi2;
+  out.quality.dof = static_cast<int>(n - 3);
+  out.quality.r_squared = r_squared(y, fitted);
+  const double scale = sigma.empty() ? chi2 / out.quality.dof : 1.0;
+  auto err = [&](int k) {
+    const double v = status == GSL_SUCCESS ? scale * gsl_matrix_get(inv.get(), k, k) : NAN;
+    return v >= 0 && std::isfinite(v) ? std::sqrt(v) : std::numeric_limits<double>::infinity();
+  };
+  out.y0_err = err(0), out.y_inf_err = err(1), out.D_c_err = err(2);
+  return out;
 }
 
 PowerLawFit fit_power_law(std::span<const double> x, std::span<const double> y, std::span<const double> sigma) {
@@ -269,7 +361,7 @@ ProportionalFit fit_proportional(std::span<const double> x, std::span<const doub
 }
 
 OffsetPowerFit fit_offset_power(std::span<const double> I, std::span<const double> mu, std::span<const double> sigma) {
-  check_sizes(I, mu, sigma, 3, "fit_offset_power");
+  check_sizes(I, mu, sigma, 4, "fit_offset_power");
   for (double v : I)
     if (!(v > 0.0)) throw FitError("fit_offset_power: every inertial number must be positive");
   // Start from phi = 0.3 (Hatano 2007) and a straight line in I^0.3.
@@ -282,7 +374,7 @@ OffsetPowerFit fit_offset_power(std::span<const double> I, std::span<const doubl
 }
 
 MidiFit fit_midi(std::span<const double> I, std::span<const double> mu, std::span<const double> sigma) {
-  check_sizes(I, mu, sigma, 3, "fit_midi");
+  check_sizes(I, mu, sigma, 4, "fit_midi");
   const auto [lo, hi] = std::minmax_element(mu.begin(), mu.end());
   const auto [ilo, ihi] = std::minmax_element(I.begin(), I.end());
   const double I0 = std::sqrt(std::max(*ilo, 1e-12) * *ihi);

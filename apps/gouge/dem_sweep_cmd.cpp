@@ -206,7 +206,7 @@ std::size_t collect(const fs::path& dir) {
       os << ",";
       if (j.contains(c) && j[c].is_number()) os << j[c].get<double>();
     }
-    os << "," << j.at("scene").value("H", 0.0) << "\n";
+    os << "," << j.at("scene").at("geometry").value("H", 0.0) << "\n";
   }
   atomic_write(dir / "sweep.csv", os.str());
   return done.size();

@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# gouge dem step end to end: outputs and keys, bad input (exit 2, nothing written), resume after kill -9.
+set -u
+gouge=$1 work=$2 src=$3
+scene=$src/tests/cli/experiments_tiny.toml
+rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+fail() { echo "FAIL: $*"; exit 1; }
+
+# 1. A complete run with a velocity profile.
+"$gouge" dem step "$scene" --set step.profile_bins=3 --out a --threads 1 > a.log 2>&1 || { cat a.log; fail "step run"; }
+for f in step.csv fit.json profile.csv; do [ -s a/$f ] || fail "a/$f missing"; done
+[ ! -e a/step.checkpoint ] || fail "checkpoint left after a complete run"
+[ "$(head -1 a/step.csv)" = "x,mu,mu_err,H,H_err" ] || fail "step.csv header: $(head -1 a/step.csv)"
+[ "$(wc -l < a/step.csv)" -eq 13 ] || fail "step.csv rows: $(wc -l < a/step.csv)"
+[ "$(head -1 a/profile.csv)" = "x,z,vx_over_V2" ] || fail "profile.csv header"
+/usr/bin/python3 - a/fit.json <<'PY' || fail "fit.json keys"
+import json, math, sys
+j = json.load(open(sys.argv[1]))
+need = "V1 V2 P H Dc_mu Dc_mu_err Dc_H Dc_H_err tau tau_err mu1 mu2 H1 H2 realizations".split()
+missing = [k for k in need if k not in j]
+assert not missing, missing
+assert j["realizations"] == 2 and j["V2"] == 1e-2 and j["V1"] == 1e-4
+assert all(math.isfinite(j[k]) for k in need if k != "realizations")
+assert abs(j["tau"] - j["Dc_mu"] / j["V2"]) < 1e-9 * j["tau"]
+assert j["git_revision"] and j["parameters"]["step"]["samples"] == 12
+PY
+
+# 2. Bad input: one message naming the key, exit 2, nothing written.
+check_bad() {  # expected-substring, args...
+  local want=$1; shift
+  rm -rf bad
+  "$gouge" dem step "$scene" --out bad "$@" > bad.log 2>&1
+  local rc=$?
+  [ $rc -eq 2 ] || { cat bad.log; fail "exit $rc (want 2) for $*"; }
+  grep -q -- "$want" bad.log || { cat bad.log; fail "message lacks '$want' for $*"; }
+  [ ! -e bad/fit.json ] && [ ! -e bad/step.csv ] || fail "output left behind for $*"
+}
+check_bad "step.V2" --set step.V2=-1
+check_bad "step.V2" --set step.V2=1e-4
+check_bad "step.samples" --set step.samples=3
+check_bad "step.realizations" --set step.realizations=0
+check_bad "step.bogus" --set step.bogus=1
+check_bad "run.steps" --set run.steps=10
+check_bad "loading.P" --set loading.P=0
+check_bad "step.V1" --set step.V1=fast
+
+# 3. Resume after kill -9: identical averaged curves and fit to an uninterrupted run (same threads).
+"$gouge" dem step "$scene" --set step.realizations=3 --out full --threads 1 > full.log 2>&1 || fail "full run"
+"$gouge" dem step "$scene" --set step.realizations=3 --out cut --threads 1 > cut.log 2>&1 &
+pid=$!
+for _ in $(seq 1 600); do
+  [ -e cut/step.checkpoint ] && break
+  kill -0 $pid 2>/dev/null || break
+  sleep 0.05
+done
+kill -9 $pid 2>/dev/null; wait $pid 2>/dev/null
+[ -e cut/step.checkpoint ] || fail "no checkpoint before the kill"
+[ ! -e cut/fit.json ] || echo "note: the run finished before the kill; resume is then a no-op check"
+if [ ! -e cut/fit.json ]; then
+  "$gouge" dem step --resume cut --threads 1 > resume.log 2>&1 || { cat resume.log; fail "resume"; }
+fi
+cmp full/step.csv cut/step.csv || fail "resumed step.csv differs from the uninterrupted one"
+/usr/bin/python3 - full/fit.json cut/fit.json <<'PY' || fail "resumed fit differs"
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:3])
+for k in ("Dc_mu", "Dc_H", "tau", "mu1", "mu2", "H1", "H2"):
+    assert a[k] == b[k], (k, a[k], b[k])
+PY
+# A finished directory refuses a second start.
+"$gouge" dem step "$scene" --out full --threads 1 > again.log 2>&1
+[ $? -eq 2 ] || fail "starting over a finished run should be refused with exit 2"
+echo "experiments_step: all checks passed"

@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# gouge dem sweep + gouge fit end to end: grid, skip of finished cases, shards, collect, params.json keys.
+set -u
+gouge=$1 work=$2 src=$3
+rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+fail() { echo "FAIL: $*"; exit 1; }
+cp "$src/tests/cli/experiments_tiny.toml" scene.toml
+cat > sweep.toml <<'TOML'
+scene = "scene.toml"
+[set]
+"step.realizations" = 2
+[grid]
+"step.V2" = [5e-3, 1e-2]
+"loading.P" = [1e-2, 2e-2]
+TOML
+"$gouge" dem sweep sweep.toml --jobs 2 --out s > s.log 2>&1 || { cat s.log; cat s/cases/*/log.txt; fail "sweep"; }
+[ "$(ls s/cases | wc -l)" -eq 4 ] || fail "expected 4 cases, got $(ls s/cases)"
+[ -s s/sweep.csv ] || fail "sweep.csv missing"
+[ "$(wc -l < s/sweep.csv)" -eq 5 ] || fail "sweep.csv rows"
+head -1 s/sweep.csv | grep -q '^case,V1,V2,P,H,Dc_mu,Dc_mu_err' || fail "sweep.csv header: $(head -1 s/sweep.csv)"
+# Rerun: every case is skipped (fit.json exists), nothing recomputed.
+before=$(stat -c %Y s/cases/*/fit.json | sort | tr '\n' ' ')
+"$gouge" dem sweep sweep.toml --jobs 2 --out s > s2.log 2>&1 || fail "rerun"
+after=$(stat -c %Y s/cases/*/fit.json | sort | tr '\n' ' ')
+[ "$before" = "$after" ] || fail "finished cases were recomputed"
+grep -q "done 4/4" s2.log || { cat s2.log; fail "rerun did not report 4/4 done"; }
+# Shards: 0/2 and 1/2 together cover the grid; --collect gathers them.
+"$gouge" dem sweep sweep.toml --shard 0/2 --out t > t0.log 2>&1 || fail "shard 0/2"
+[ "$(ls t/cases | wc -l)" -eq 2 ] || fail "shard 0/2 ran $(ls t/cases | wc -l) cases"
+[ ! -e t/sweep.csv ] || fail "a shard must not write sweep.csv"
+"$gouge" dem sweep sweep.toml --shard 1/2 --out t > t1.log 2>&1 || fail "shard 1/2"
+"$gouge" dem sweep --collect t > tc.log 2>&1 || fail "collect"
+[ "$(wc -l < t/sweep.csv)" -eq 5 ] || fail "collected sweep.csv rows"
+# Bad input.
+"$gouge" dem sweep sweep.toml --shard 2/2 --out u > u.log 2>&1; [ $? -eq 2 ] || fail "--shard 2/2 must be exit 2"
+printf 'scene = "scene.toml"\n[grid]\n"step.V2" = [-1.0]\n' > bad.toml
+"$gouge" dem sweep bad.toml --out b > b.log 2>&1; [ $? -eq 2 ] || { cat b.log; fail "a bad case value must be exit 2"; }
+grep -q "step.V2" b.log || fail "bad case message must name the key"
+# The fit.
+"$gouge" fit s > fit.log 2>&1 || { cat fit.log; fail "gouge fit"; }
+/usr/bin/python3 - s/params.json <<'PY' || fail "params.json"
+import json, sys
+p = json.load(open(sys.argv[1]))
+for k in "c c_err a a_err b b_err h h_err mu0 mu0_err s s_err phi phi_err provenance".split():
+    assert k in p, k
+assert p["a"] is not None and p["b"] is not None  # two V2 and two P values
+assert p["h"] is None                              # one thickness only: no exponent, said so
+assert p["c"] > 0
+assert len(p["provenance"]["runs"]) == 4 and p["provenance"]["git_revision"]
+PY
+"$gouge" fit nowhere > nf.log 2>&1; [ $? -eq 2 ] || fail "gouge fit on a missing directory must be exit 2"
+echo "experiments_sweep: all checks passed"

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string(gouge::version) + " (git " + gouge::git_revision + ")");
 #ifdef GOUGE_HAVE_SLIDER_COMMAND
   add_slider_command(app);
+  add_bench_command(app);
 #endif
 #ifdef GOUGE_HAVE_DEM_COMMAND
   add_dem_command(app);

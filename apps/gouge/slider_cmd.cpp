@@ -21,6 +21,7 @@
 #include "gouge/slider/slider.hpp"
 #include "gouge_version.hpp"
 #include "output.hpp"
+#include "slider_vstep.hpp"
 
 namespace gouge::cli {
 
@@ -34,6 +35,9 @@ using Law = std::variant<fr::Constant, fr::Power, fr::Midi>;
 constexpr const char* key_help = R"(Scene keys (TOML tables; each can also be given as --set KEY=VALUE):
   slider.C               Omega*tau, relaxation time over the spring's time 1/Omega   default 1      > 0
   slider.mu_s            static friction = mu(0); the spring starts at x = -mu_s   default 0.6    >= 0
+  slider.mode            "single" (one slip) | "cycles" (driven stick-slip)         default "single"
+  slider.v0              cycles: load-point velocity, x' = v - v0                   default 0.01   > 0
+  slider.events          cycles: slip events to run (DIR/events.csv)                default 10     >= 1
   friction.law           "constant" | "power" | "midi"                              default "constant"
   friction.mu_d          constant law: mu_ss = mu_d                                 default 0.3    >= 0
   friction.mu0           power law mu_ss = mu0 + s I^phi (eq. 15): mu0              default 0.3    >= 0
@@ -76,6 +80,9 @@ struct Scene {
   sl::Tolerances tol;
   bool trajectory = true, summary = true;
   std::size_t samples = 2001;
+  bool cycles = false;
+  double v0 = 0.0;
+  long events = 0;
   nlohmann::json physical;  // empty unless the scene is physical
 };
 
@@ -157,6 +164,14 @@ Scene read_scene(Config& cfg) {
     sc.block.kappa = cfg.number("friction.kappa", 1.0, Range::positive());
   }
   sc.block.mu_s = cfg.number("slider.mu_s", 0.6, Range::non_negative());
+  sc.cycles = cfg.choice("slider.mode", "single", {"single", "cycles"}) == "cycles";
+  if (sc.cycles) {
+    sc.v0 = cfg.number("slider.v0", 0.01, Range::positive());
+    sc.events = cfg.integer("slider.events", 10, Range::closed(1, 1e6));
+  } else {
+    for (const char* k : {"slider.v0", "slider.events"})
+      if (cfg.has(k)) throw InputError(std::string("key '") + k + "' needs slider.mode = \"cycles\"");
+  }
   const std::string law = cfg.choice("friction.law", "constant", {"constant", "power", "midi"});
   for (const auto& [other, keys] : law_keys) {
     if (other == law) continue;
@@ -190,6 +205,9 @@ Scene read_scene(Config& cfg) {
     throw InputError("key 'solver.method' = \"analytic\" is not allowed with friction.law = \"" + law +
                      "\": the closed form (eqs. 11-12) needs friction.law = \"constant\"; use one of the numerical methods "
                      "(\"cvode-bdf\", \"cvode-adams\", \"gsl-rk8pd\", \"gsl-rkf45\", \"gsl-msbdf\")");
+  if (sc.cycles && sc.method == sl::Method::analytic)
+    throw InputError("key 'solver.method' = \"analytic\" is not allowed with slider.mode = \"cycles\": the closed form "
+                     "(eqs. 11-12) has no load-point drive; use a numerical method (\"cvode-bdf\", ...)");
   sc.tol.rtol = cfg.number("solver.rtol", 1e-8, Range::open(0.0, 1.0));
   sc.tol.atol = cfg.number("solver.atol", 1e-12, Range::positive());
   sc.tol.max_steps = cfg.integer("solver.max_steps", 1'000'000, Range::at_least(1));
@@ -228,9 +246,122 @@ struct Options {
   std::string out = "out/slider";
 };
 
+// Driven stick-slip cycles: each slip runs from the static threshold (x = -mu_s, v = 0, mu = mu_s) under the
+// evolution law until v = 0 (root finding); the block then sticks while the load point reloads the spring,
+// x' = -v0, until -x = mu_s again (at rest the friction is reactive: mu = -x <= mu_s).
+void run_cycles(const Options& o, const Config& cfg, const Scene& sc) {
+  struct Event {
+    double t_start, t_end, slip, duration, v_max, stress_drop, mu_min;
+  };
+  std::vector<Event> events;
+  std::vector<std::pair<sl::Sample, bool>> rows;  // sample, slipping
+  const std::size_t per_event = std::max<std::size_t>(50, sc.samples / static_cast<std::size_t>(sc.events));
+  const double mu_s = sc.block.mu_s;
+  bool no_slip = false;
+  try {
+    std::visit(
+        [&](const auto& law) {
+          using L = std::decay_t<decltype(law)>;
+          const sl::DrivenBlock<L> d{{sc.block.C, mu_s, sc.block.kappa, law}, sc.v0};
+          double t0 = 0.0;
+          for (long k = 0; k < sc.events; ++k) {
+            const sl::Result r = sl::solve(d, sc.method, sc.tol);
+            if (r.status == sl::Status::no_slip) {
+              no_slip = true;
+              return;
+            }
+            if (r.x_stop <= -mu_s)
+              throw RunFailure("slider.v0 = " + shortest(sc.v0) + " is too fast for stick-slip: at the stop (s = " +
+                               shortest(r.stop_time) + ") the spring force " + shortest(-r.x_stop) +
+                               " is not below mu_s = " + shortest(mu_s) + ", so the block would re-slip at once");
+            if (r.x_stop >= mu_s)
+              throw RunFailure("slider.v0 = " + shortest(sc.v0) + " is too fast for stick-slip: at the stop (s = " +
+                               shortest(r.stop_time) + ") the overshoot leaves the spring pushing back with " +
+                               shortest(r.x_stop) + " >= mu_s = " + shortest(mu_s) +
+                               ", so the block would slip backwards (not modelled); lower slider.v0");
+            events.push_back({t0, t0 + r.stop_time, r.slip, r.stop_time, r.v_max, r.x_stop + mu_s, r.mu_min});
+            if (sc.trajectory) {
+              std::vector<double> times;
+              for (std::size_t j = 0; j + 1 < per_event; ++j)
+                times.push_back(r.stop_time * static_cast<double>(j) / static_cast<double>(per_event - 1));
+              sl::sample_at(d, sc.method, sc.tol, times, [&](const sl::Sample& s) {
+                sl::Sample a = s;
+                a.t += t0;
+                rows.emplace_back(a, true);
+              });
+              rows.emplace_back(sl::Sample{t0 + r.stop_time, r.x_stop, 0.0, -r.x_stop, law.mu_ss(0.0), r.work}, false);
+            }
+            t0 += r.stop_time + (r.x_stop + mu_s) / sc.v0;
+          }
+        },
+        sc.law);
+  } catch (const sl::InvalidParameter& e) {
+    throw InputError(std::string("key ") + e.what());
+  } catch (const sl::SolverFailure& e) {
+    throw RunFailure(e.what());
+  }
+  if (no_slip)
+    std::cerr << "gouge slider: the block never starts: mu_s = " << shortest(mu_s)
+              << " <= mu_ss(0), the friction at rest; zero slip, no events\n";
+  OutputSet out(o.out);
+  auto& ev = out.open("events.csv");
+  ev << "event,t_start,t_end,slip,duration,v_max,stress_drop,mu_min\n";
+  for (std::size_t k = 0; k < events.size(); ++k) {
+    const auto& e = events[k];
+    ev << k << ',' << shortest(e.t_start) << ',' << shortest(e.t_end) << ',' << shortest(e.slip) << ','
+       << shortest(e.duration) << ',' << shortest(e.v_max) << ',' << shortest(e.stress_drop) << ',' << shortest(e.mu_min)
+       << '\n';
+  }
+  if (sc.trajectory) {
+    auto& os = out.open("trajectory.csv");
+    os << "t,x,v,mu,mu_ss,slipping\n";
+    for (const auto& [s, slipping] : rows)
+      os << shortest(s.t) << ',' << shortest(s.x) << ',' << shortest(s.v) << ',' << shortest(s.mu) << ','
+         << shortest(s.mu_ss) << ',' << (slipping ? 1 : 0) << '\n';
+  }
+  if (sc.summary) {
+    nlohmann::json j;
+    j["mode"] = "cycles";
+    j["status"] = no_slip ? "no_slip" : "cycles";
+    if (no_slip) j["status_reason"] = "mu_s <= mu_ss(0): the spring force at rest does not exceed the friction at rest";
+    j["events"] = events.size();
+    j["v0"] = sc.v0;
+    if (!events.empty()) {
+      j["slip"] = events[0].slip;
+      j["duration"] = events[0].duration;
+      j["stress_drop"] = events[0].stress_drop;
+      j["recurrence"] = events.size() > 1 ? nlohmann::json(events[1].t_start - events[0].t_start) : nlohmann::json(nullptr);
+    } else {
+      j["slip"] = 0.0;
+    }
+    j["C"] = sc.block.C;
+    j["mu_s"] = sc.block.mu_s;
+    j["kappa"] = sc.block.kappa;
+    j["law"] = law_json(sc.law);
+    j["method"] = std::string(sl::name(sc.method));
+    j["rtol"] = sc.tol.rtol;
+    j["atol"] = sc.tol.atol;
+    j["stick_rule"] = "stick while -x < mu_s (x' = -v0, friction reactive mu = -x); re-slip at -x = mu_s with mu = mu_s";
+    j["units"] = "dimensionless: time s = Omega t, length in N/(M Omega^2), v in N/(M Omega)";
+    j["scene"] = o.scene.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.scene);
+    j["overrides"] = o.sets;
+    j["parameters"] = cfg.used();
+    j["gouge_version"] = gouge::version;
+    j["git_revision"] = gouge::git_revision;
+    out.write_json("summary.json", j);
+  }
+  out.commit();
+}
+
 void run(const Options& o) {
   Config cfg = Config::load(o.scene.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.scene), o.sets);
   Scene sc = read_scene(cfg);
+  if (sc.cycles) {
+    if (sc.physical.is_object())
+      throw InputError("slider.mode = \"cycles\" takes a dimensionless scene (slider.C, friction.kappa), not block.* / layer.*");
+    run_cycles(o, cfg, sc);
+    return;
+  }
 
   std::vector<sl::Sample> samples;
   sl::Result r;
@@ -253,6 +384,9 @@ void run(const Options& o) {
     throw RunFailure(e.what());
   }
   const double wall_total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (r.status == sl::Status::no_slip)
+    std::cerr << "gouge slider: the block never starts: mu_s = " << shortest(sc.block.mu_s)
+              << " <= mu_ss(0), the friction at rest; zero slip (summary.json status \"no_slip\")\n";
 
   OutputSet out(o.out);
   if (sc.trajectory) {
@@ -264,6 +398,7 @@ void run(const Options& o) {
   }
   if (sc.summary) {
     nlohmann::json j;
+    j["mode"] = "single";
     j["status"] = r.status == sl::Status::stopped ? "stopped" : "no_slip";
     if (r.status == sl::Status::no_slip)
       j["status_reason"] = "mu_s <= mu_ss(0): the spring force at rest does not exceed the friction at rest";
@@ -331,7 +466,10 @@ void add_slider_command(CLI::App& app) {
       ->allow_extra_args(false);
   sub->add_option("--out", opts->out, "output directory (created if missing)")->capture_default_str();
   sub->footer(key_help);
-  sub->callback([opts] { run(*opts); });
+  add_velocity_step_command(*sub);
+  sub->callback([opts, sub] {
+    if (sub->get_subcommands().empty()) run(*opts);
+  });
 }
 
 }  // namespace gouge::cli

@@ -77,6 +77,36 @@ plot)
   /usr/bin/python3 "$src/examples/plot_fig4.py" "$out" || fail "plot exit $?"
   [ -s "$out/fig4.png" ] || fail "no fig4.png"
   ;;
+cycles)
+  # constant mu_d, driven: exactly periodic events (same slip, duration, stress drop; constant recurrence)
+  "$gouge" slider "$src/examples/scenes/cycles.toml" --out "$out" || fail "exit $?"
+  [ "$(head -1 "$out/events.csv")" = "event,t_start,t_end,slip,duration,v_max,stress_drop,mu_min" ] || fail "bad events.csv header"
+  [ "$(head -1 "$out/trajectory.csv")" = "t,x,v,mu,mu_ss,slipping" ] || fail "bad trajectory header"
+  n=$(($(wc -l < "$out/events.csv") - 1))
+  [ "$n" = 5 ] || fail "$n events, expected 5"
+  [ "$(tail -n +2 "$out/events.csv" | cut -d, -f4,5,6,7,8 | sort -u | wc -l)" = 1 ] || fail "events differ: $(cat "$out/events.csv")"
+  awk -F, 'NR > 1 { if (NR > 2) { d = $2 - p; if (NR > 3 && (d - d0 > 1e-9 * d0 || d0 - d > 1e-9 * d0)) exit 1; d0 = d } p = $2 }' \
+    "$out/events.csv" || fail "recurrence not constant"
+  grep -q '"mode": "cycles"' "$out/summary.json" || fail "summary lacks mode"
+  ;;
+cycles_no_slip)
+  msg=$("$gouge" slider "$src/examples/scenes/cycles.toml" --set slider.mu_s=0.3 --out "$out" 2>&1) || fail "exit $?"
+  grep -q "never starts" <<< "$msg" || fail "no clear message: $msg"
+  [ "$(wc -l < "$out/events.csv")" = 1 ] || fail "events written although the block never starts"
+  ;;
+velocity_step)
+  "$gouge" slider velocity-step --compare --set step.points=3 --out "$out" || fail "exit $?"
+  [ "$(head -1 "$out/velocity_step.csv")" = "evolution,V1,V2,D_fit,D_fit_err,D_expected,D_fit_over_expected,r_squared" ] || fail "bad header"
+  # length-free: D_fit = tau V2 (ratio 1); slip law: D_fit = D_c (ratio 1); aging: a constant ratio
+  awk -F, '$1 == "length-free" || $1 == "slip" { if ($7 < 0.999 || $7 > 1.001) exit 1 }' "$out/velocity_step.csv" || fail "D_fit off: $(cat "$out/velocity_step.csv")"
+  [ "$(awk -F, '$1 == "aging" { printf "%.6f\n", $4 }' "$out/velocity_step.csv" | sort -u | wc -l)" = 1 ] || fail "aging D_fit depends on V2"
+  ;;
+bench)
+  "$gouge" bench slider --case const-C1 --repeat 1 --no-plot --out "$out" || fail "exit $?"
+  head -1 "$out/work_precision.csv" | grep -q '^case,method,rtol,atol,error,wall_seconds,steps,rhs_evals,jac_evals,status' || fail "bad header"
+  [ "$(($(wc -l < "$out/work_precision.csv") - 1))" = 60 ] || fail "expected 6 methods x 10 tolerances"
+  grep -q "cheapest method" "$out/work_precision.md" || fail "no targets table"
+  ;;
 *) fail "unknown case $case" ;;
 esac
 rm -rf "$out"

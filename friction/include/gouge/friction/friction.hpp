@@ -4,4 +4,5 @@
 
 #include "gouge/friction/evolution.hpp"
 #include "gouge/friction/granular.hpp"
+#include "gouge/friction/rate_state.hpp"
 #include "gouge/friction/steady.hpp"

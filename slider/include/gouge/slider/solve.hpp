@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <concepts>
 #include <cstddef>
 #include <optional>
@@ -110,6 +111,21 @@ State analytic_state(const SpringBlock<friction::Constant>& b, double s);
 [[nodiscard]] bool is_cvode(Method m);
 Result no_slip_result(Method m, const State& y0, double mu_ss0);
 
+// A slip whose velocity is below the tolerances' error unit is not resolved: every number of it would be
+// noise (e.g. C = 1e8 at rtol = 1e-8: v_max = 6e-9 = rtol |x0|, and the stop time comes out 1% off).
+// This turns that silently wrong answer into a SolverFailure that says what to tighten.
+inline constexpr double min_resolution = 10.0;  // v_max must exceed 10 (rtol |x0| + atol)
+inline void check_resolved(const Result& r, const Tolerances& tol) {
+  const double unit = tol.rtol * std::abs(r.x0) + tol.atol;
+  if (r.status == Status::stopped && !(r.v_max >= min_resolution * unit)) {
+    const double need = r.v_max / (min_resolution * (std::abs(r.x0) + tol.atol / tol.rtol));
+    throw SolverFailure(r.method, r.stop_time,
+                        "the slip is not resolved by the tolerances: v_max = " + show(r.v_max) +
+                            " is below 10 (rtol |x0| + atol) = " + show(min_resolution * unit) +
+                            "; tighten solver.rtol and solver.atol (rtol below about " + show(need) + ")");
+  }
+}
+
 }  // namespace detail
 
 // Integrates the block from the start until it stops. Throws InvalidParameter (bad block, bad
@@ -126,7 +142,9 @@ Result solve(const SpringBlock<Law>& block, Method method, const Tolerances& tol
     if (method == Method::analytic) return detail::run_analytic(block);
   }
   const detail::System sys = detail::make_system(block);
-  return detail::is_cvode(method) ? detail::run_cvode(sys, method, tol) : detail::run_gsl(sys, method, tol);
+  Result r = detail::is_cvode(method) ? detail::run_cvode(sys, method, tol) : detail::run_gsl(sys, method, tol);
+  detail::check_resolved(r, tol);
+  return r;
 }
 
 // As above, then hands the observer `samples` (>= 2) points on the uniform grid s_k = k stop / (samples - 1),
@@ -173,6 +191,69 @@ Result solve(const SpringBlock<Law>& block, Method method, const Tolerances& tol
   const State ys{r.x_stop, 0.0, r.mu_stop, r.work};
   emit(r.stop_time, ys.data());
   return r;
+}
+
+// One slip of the driven block (stick-slip cycles) from the static threshold to the stop. The closed
+// form is not offered (solver.method = "analytic" throws InvalidParameter). Result::slip is the
+// block's displacement, (x_stop - x0) + v0 stop_time; x0, x_stop are spring extensions.
+template <friction::SteadyLaw Law>
+Result solve(const DrivenBlock<Law>& driven, Method method, const Tolerances& tol) {
+  driven.validate();
+  tol.validate();
+  if (method == Method::analytic)
+    throw InvalidParameter("solver.method", "\"analytic\"",
+                           "a numerical method for driven cycles (the closed form of eqs. 11-12 has v0 = 0)");
+  if (!driven.slips()) return detail::no_slip_result(method, driven.initial(), driven.block.law.mu_ss(0.0));
+  const detail::System sys = detail::make_system(driven);
+  Result r = detail::is_cvode(method) ? detail::run_cvode(sys, method, tol) : detail::run_gsl(sys, method, tol);
+  detail::check_resolved(r, tol);
+  r.slip += driven.v0 * r.stop_time;
+  return r;
+}
+
+// The state at each of `times` (increasing, >= 0), integrated from the start by `method` without stop
+// detection: the ODE is continued past the stop if a time lies beyond it (the rest extension of the law
+// keeps it defined). For error measurements on a grid common to every method (gouge bench slider) and for
+// the trajectory of driven cycles. Block: SpringBlock or DrivenBlock; the analytic method (SpringBlock
+// of the constant law only) evaluates the closed form. Observer: callable with (const Sample&).
+template <class Block, class Observer>
+  requires std::invocable<Observer&, const Sample&>
+void sample_at(const Block& block, Method method, const Tolerances& tol, const std::vector<double>& times,
+               Observer&& observer) {
+  block.validate();
+  tol.validate();
+  constexpr bool closed_form = std::same_as<Block, SpringBlock<friction::Constant>>;
+  if (method == Method::analytic && !closed_form)
+    throw InvalidParameter("solver.method", "\"analytic\"",
+                           "with friction.law = \"constant\" and v0 = 0 only (the closed form, eqs. 11-12)");
+  auto emit = [&](double t, const double* y) {
+    observer(Sample{t, y[ix], y[iv], y[imu], block.mu_ss(y), y[iw]});
+  };
+  std::vector<double> inner;
+  const State y0 = block.initial();
+  for (double t : times) {
+    if (t <= 0.0 || !block.slips())
+      emit(t, y0.data());
+    else
+      inner.push_back(t);
+  }
+  if (inner.empty()) return;
+  if constexpr (closed_form) {
+    if (method == Method::analytic) {
+      for (double t : inner) {
+        const State y = detail::analytic_state(block, t);
+        emit(t, y.data());
+      }
+      return;
+    }
+  }
+  auto sink_fn = [](void* c, double t, const double* y) { (*static_cast<decltype(emit)*>(c))(t, y); };
+  const detail::Sink sink{&emit, sink_fn};
+  const detail::System sys = detail::make_system(block);
+  if (detail::is_cvode(method))
+    detail::sample_cvode(sys, method, tol, inner, sink);
+  else
+    detail::sample_gsl(sys, method, tol, inner, sink);
 }
 
 }  // namespace gouge::slider

@@ -103,4 +103,31 @@ struct SpringBlock {
   }
 };
 
+// The driven block of stick-slip cycles (Nasuno et al. 1998): the spring's far end moves at the load-point
+// velocity v0 > 0, so the extension obeys x' = v - v0 while the block slips (v is the block's velocity);
+// everything else is the SpringBlock's. One slip runs from the static threshold (x = -mu_s, v = 0,
+// mu = mu_s) to the stop v = 0; the stick between slips is handled by the caller (x falls at rate v0
+// until -x reaches mu_s again). With v0 = 0 it is the SpringBlock.
+template <friction::SteadyLaw Law>
+struct DrivenBlock {
+  SpringBlock<Law> block{};
+  double v0 = 0.0;  // load-point velocity in the slider's unit N / (M Omega) [-], >= 0
+
+  using law_type = Law;
+  static constexpr std::size_t size = state_size;
+
+  void validate() const {
+    block.validate();
+    detail::require(v0 >= 0.0 && std::isfinite(v0), "slider.v0", v0, ">= 0 (finite)");
+  }
+  [[nodiscard]] State initial() const { return block.initial(); }
+  [[nodiscard]] bool slips() const { return block.slips(); }
+  [[nodiscard]] double mu_ss(const double* y) const { return block.mu_ss(y); }
+  void rhs(const double* y, double* dy) const {
+    block.rhs(y, dy);
+    dy[ix] -= v0;
+  }
+  void jacobian(const double* y, double* J, double I_eps) const { block.jacobian(y, J, I_eps); }
+};
+
 }  // namespace gouge::slider

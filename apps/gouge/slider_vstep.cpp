@@ -1,0 +1,250 @@
+// SPDX-License-Identifier: MIT
+// `gouge slider velocity-step`: an imposed slip-rate step V1 -> V2 (no spring) on the length-free law or a
+// rate-and-state law (aging / slip), the relaxation distance fitted (gouge::analysis::fit_relaxation) for a
+// range of V2. The paper's contrast: the length-free law gives D_c = tau V2, the classical laws a fixed D_c.
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <gouge/analysis/fits.hpp>
+#include <nlohmann/json.hpp>
+
+#include "config.hpp"
+#include "errors.hpp"
+#include "gouge/friction/friction.hpp"
+#include "gouge_version.hpp"
+#include "output.hpp"
+#include "slider_vstep.hpp"
+
+#ifndef GOUGE_SOURCE_DIR
+#define GOUGE_SOURCE_DIR ""
+#endif
+
+namespace gouge::cli {
+
+namespace {
+
+namespace fr = gouge::friction;
+
+constexpr const char* vstep_help = R"(Scene keys (TOML tables, or --set KEY=VALUE):
+  friction.evolution  "length-free" | "aging" | "slip"                    default "length-free"
+  length-free: mu' = -(mu - mu_ss(kappa V))/tau with the power law mu_ss = mu0 + s I^phi
+  friction.tau        relaxation time                                      default 1      > 0
+  friction.mu0, friction.s, friction.phi, friction.kappa                   default 0.3, 0.2, 0.3, 1
+  aging / slip: mu = a asinh(V/(2 V*) exp((mu* + b ln(V* theta/D_c))/a)) (regularized rate-and-state)
+  friction.a          direct effect                                        default 0.01   > 0
+  friction.b          evolution effect                                     default 0.015  >= 0
+  friction.D_c        characteristic slip distance                         default 1      > 0
+  friction.V_star     reference slip rate V*                               default 1      > 0
+  friction.mu_star    mu at steady sliding at V*                           default 0.6
+  step.ratio          V2 / V1 (the step)                                   default 10     > 0, != 1
+  step.V2_min         smallest V2 of the sweep                             default 0.01   > 0
+  step.V2_max         largest V2 of the sweep                              default 100    >= V2_min
+  step.points         V2 values, log-spaced                                default 9      >= 1
+  step.samples        points of each relaxation curve fitted               default 400    >= 10
+--compare runs all three evolution laws (each with the keys above) into one table.
+Writes DIR/velocity_step.csv (evolution,V1,V2,D_fit,D_fit_err,D_expected,D_fit_over_expected,r_squared)
+and DIR/relaxation.csv (evolution,V2,slip,t,mu), DIR/velocity_step.png if --plot.)";
+
+struct LengthFreeStep {
+  fr::Power law{0.3, 0.2, 0.3};
+  double kappa = 1.0, tau = 1.0;
+};
+template <class E>
+struct RateStateStep {
+  E evolution{};
+  fr::RateStateParams p{0.01, 0.015, 1.0, 1.0, 0.6};
+};
+using Evolution = std::variant<LengthFreeStep, RateStateStep<fr::Aging>, RateStateStep<fr::Slip>>;
+
+struct Curve {
+  std::vector<double> slip, t, mu;
+};
+
+// RK4 on one scalar state from the steady state at V1, at V2 from t = 0 on. The time step is a fixed
+// fraction of the ODE's own time scale at V2 (tau for the length-free law, D_c / V2 for rate-and-state:
+// the inverse of the linearized rate), the curve spans 12 such times, sampled at `samples` points.
+Curve relax(const LengthFreeStep& s, double V1, double V2, int samples) {
+  const double T = s.tau, mu_ss2 = s.law.mu_ss(s.kappa * V2);
+  double mu = s.law.mu_ss(s.kappa * V1);
+  auto f = [&](double m) { return -(m - mu_ss2) / s.tau; };
+  Curve c;
+  const int sub = 50;
+  const double dt = 12.0 * T / (samples - 1) / sub;
+  for (int k = 0; k < samples; ++k) {
+    if (k > 0)
+      for (int j = 0; j < sub; ++j) {
+        const double k1 = f(mu), k2 = f(mu + 0.5 * dt * k1), k3 = f(mu + 0.5 * dt * k2), k4 = f(mu + dt * k3);
+        mu += dt / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
+      }
+    const double t = 12.0 * T * k / (samples - 1);
+    c.t.push_back(t);
+    c.slip.push_back(V2 * t);
+    c.mu.push_back(mu);
+  }
+  return c;
+}
+
+template <class E>
+Curve relax(const RateStateStep<E>& s, double V1, double V2, int samples) {
+  const double T = s.p.D_c / V2;
+  double lt = std::log(s.p.theta_ss(V1));  // ln theta: positive by construction, smooth in time
+  auto f = [&](double l) {
+    const double th = std::exp(l);
+    return s.evolution.rate(V2, th, s.p) / th;
+  };
+  Curve c;
+  const int sub = 50;
+  const double dt = 12.0 * T / (samples - 1) / sub;
+  for (int k = 0; k < samples; ++k) {
+    if (k > 0)
+      for (int j = 0; j < sub; ++j) {
+        const double k1 = f(lt), k2 = f(lt + 0.5 * dt * k1), k3 = f(lt + 0.5 * dt * k2), k4 = f(lt + dt * k3);
+        lt += dt / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
+      }
+    const double t = 12.0 * T * k / (samples - 1);
+    c.t.push_back(t);
+    c.slip.push_back(V2 * t);
+    c.mu.push_back(s.p.mu(V2, std::exp(lt)));
+  }
+  return c;
+}
+
+double expected(const LengthFreeStep& s, double V2) { return s.tau * V2; }
+template <class E>
+double expected(const RateStateStep<E>& s, double /*V2*/) {
+  return s.p.D_c;
+}
+std::string evo_name(const LengthFreeStep&) { return "length-free"; }
+template <class E>
+std::string evo_name(const RateStateStep<E>&) {
+  return std::string(E::name);
+}
+
+struct Sweep {
+  double ratio = 10, V2_min = 0.01, V2_max = 100;
+  int points = 9, samples = 400;
+};
+
+Evolution read_evolution(Config& cfg, const std::string& which) {
+  if (which == "length-free") {
+    LengthFreeStep s;
+    s.tau = cfg.number("friction.tau", 1.0, Range::positive());
+    s.law.mu0 = cfg.number("friction.mu0", 0.3, Range::non_negative());
+    s.law.s = cfg.number("friction.s", 0.2, Range::non_negative());
+    s.law.phi = cfg.number("friction.phi", 0.3, Range::positive());
+    s.kappa = cfg.number("friction.kappa", 1.0, Range::positive());
+    return s;
+  }
+  fr::RateStateParams p;
+  p.a = cfg.number("friction.a", 0.01, Range::positive());
+  p.b = cfg.number("friction.b", 0.015, Range::non_negative());
+  p.D_c = cfg.number("friction.D_c", 1.0, Range::positive());
+  p.V_star = cfg.number("friction.V_star", 1.0, Range::positive());
+  p.mu_star = cfg.number("friction.mu_star", 0.6);
+  if (which == "aging") return RateStateStep<fr::Aging>{{}, p};
+  return RateStateStep<fr::Slip>{{}, p};
+}
+
+struct VOptions {
+  std::string scene;
+  std::vector<std::string> sets;
+  std::string out = "out/velocity_step";
+  bool compare = false, plot = false;
+};
+
+void run_vstep(const VOptions& o) {
+  Config cfg = Config::load(o.scene.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.scene), o.sets);
+  const std::string chosen = cfg.choice("friction.evolution", "length-free", {"length-free", "aging", "slip"});
+  std::vector<std::string> names = o.compare ? std::vector<std::string>{"length-free", "aging", "slip"}
+                                             : std::vector<std::string>{chosen};
+  // Read every key any of the chosen laws uses (with --compare: all of them).
+  std::vector<Evolution> evos;
+  for (const auto& n : names) evos.push_back(read_evolution(cfg, n));
+  if (!o.compare) {  // keys of the other family are a mistake in a single-law run
+    const bool lf = chosen == "length-free";
+    for (const char* k : lf ? std::vector<const char*>{"friction.a", "friction.b", "friction.D_c", "friction.V_star",
+                                                       "friction.mu_star"}
+                            : std::vector<const char*>{"friction.tau", "friction.mu0", "friction.s", "friction.phi",
+                                                       "friction.kappa"})
+      if (cfg.has(k))
+        throw InputError(std::string("key '") + k + "' is not a parameter of friction.evolution = \"" + chosen + "\"");
+  }
+  Sweep sw;
+  sw.ratio = cfg.number("step.ratio", 10.0, Range::positive());
+  if (sw.ratio == 1.0) throw InputError("key 'step.ratio' = 1 is not allowed: allowed > 0 and != 1 (no step)");
+  sw.V2_min = cfg.number("step.V2_min", 0.01, Range::positive());
+  sw.V2_max = cfg.number("step.V2_max", 100.0, Range::at_least(sw.V2_min));
+  sw.points = static_cast<int>(cfg.integer("step.points", 9, Range::closed(1, 1000)));
+  sw.samples = static_cast<int>(cfg.integer("step.samples", 400, Range::closed(10, 1e6)));
+  cfg.reject_unknown();
+
+  OutputSet out(o.out);
+  auto& table = out.open("velocity_step.csv");
+  table << "evolution,V1,V2,D_fit,D_fit_err,D_expected,D_fit_over_expected,r_squared\n";
+  auto& curves = out.open("relaxation.csv");
+  curves << "evolution,V2,slip,t,mu\n";
+  table.precision(10);
+  curves.precision(10);
+  for (const auto& evo : evos) {
+    std::visit(
+        [&](const auto& s) {
+          for (int k = 0; k < sw.points; ++k) {
+            const double V2 = sw.points == 1 ? sw.V2_min
+                                             : sw.V2_min * std::pow(sw.V2_max / sw.V2_min, double(k) / (sw.points - 1));
+            const double V1 = V2 / sw.ratio;
+            const Curve c = relax(s, V1, V2, sw.samples);
+            analysis::RelaxationFit f;
+            try {
+              f = analysis::fit_relaxation(c.slip, c.mu);
+            } catch (const analysis::FitError& e) {
+              throw RunFailure(evo_name(s) + " at V2 = " + std::to_string(V2) + ": " + e.what());
+            }
+            const double D = expected(s, V2);
+            table << evo_name(s) << ',' << V1 << ',' << V2 << ',' << f.D_c << ',' << f.D_c_err << ',' << D << ','
+                  << f.D_c / D << ',' << f.quality.r_squared << '\n';
+            for (std::size_t i = 0; i < c.t.size(); i += 4)
+              curves << evo_name(s) << ',' << V2 << ',' << c.slip[i] << ',' << c.t[i] << ',' << c.mu[i] << '\n';
+          }
+        },
+        evo);
+  }
+  nlohmann::json j{{"command", "gouge slider velocity-step"},
+                   {"compare", o.compare},
+                   {"parameters", cfg.used()},
+                   {"gouge_version", gouge::version},
+                   {"git_revision", gouge::git_revision}};
+  out.write_json("velocity_step.json", j);
+  out.commit();
+  if (o.plot) {
+    const std::string script = std::string(GOUGE_SOURCE_DIR) + "/examples/plot_velocity_step.py";
+    const std::string cmd = "/usr/bin/python3 '" + script + "' '" + out.dir().string() + "'";
+    if (std::system(cmd.c_str()) != 0) std::cerr << "velocity-step: the plot failed (" << cmd << ")\n";
+  }
+}
+
+}  // namespace
+
+CLI::App* add_velocity_step_command(CLI::App& slider) {
+  auto opts = std::make_shared<VOptions>();
+  CLI::App* sub = slider.add_subcommand(
+      "velocity-step",
+      "Imposed slip-rate step V1 -> V2 (no spring): fits the relaxation distance of mu against slip for V2 over a "
+      "range; D_c = tau V2 for the length-free law, D_c fixed for the aging and slip laws.");
+  sub->add_option("scene", opts->scene, "scene file (TOML)")->check(CLI::ExistingFile);
+  sub->add_option("--set", opts->sets, "override a key, KEY=VALUE, repeatable")->allow_extra_args(false);
+  sub->add_option("--out", opts->out, "output directory")->capture_default_str();
+  sub->add_flag("--compare", opts->compare, "run the length-free, aging and slip laws into one table");
+  sub->add_flag("--plot", opts->plot, "draw DIR/velocity_step.png (examples/plot_velocity_step.py, needs matplotlib)");
+  sub->footer(vstep_help);
+  sub->callback([opts] { run_vstep(*opts); });
+  return sub;
+}
+
+}  // namespace gouge::cli

@@ -1,0 +1,65 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: MIT
+"""Work-precision panels from `gouge bench slider`: one panel per case, log error against log wall time,
+one line per method (points: rtol 1e-3 ... 1e-12; failed runs left out).
+
+Usage: /usr/bin/python3 examples/plot_work_precision.py DIR   (reads DIR/work_precision.csv, writes
+DIR/work_precision.png). Needs Debian's python3-matplotlib, hence /usr/bin/python3.
+"""
+import csv
+import math
+import os
+import sys
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def main(argv):
+    if len(argv) != 2:
+        print(__doc__.strip(), file=sys.stderr)
+        return 2
+    out = Path(argv[1])
+    try:
+        with open(out / "work_precision.csv", newline="") as f:
+            rows = list(csv.DictReader(f))
+    except OSError as e:
+        print(f"plot_work_precision: {e}", file=sys.stderr)
+        return 2
+    cases = list(dict.fromkeys(r["case"] for r in rows))
+    methods = list(dict.fromkeys(r["method"] for r in rows))
+    ncol = 3
+    nrow = math.ceil(len(cases) / ncol)
+    fig, axes = plt.subplots(nrow, ncol, figsize=(5 * ncol, 4 * nrow), squeeze=False)
+    markers = "os^vDx*"
+    for ax, case in zip(axes.flat, cases):
+        for k, m in enumerate(methods):
+            pts = [(float(r["wall_seconds"]), float(r["error"])) for r in rows
+                   if r["case"] == case and r["method"] == m and r["status"] == "ok"
+                   and float(r["error"]) > 0 and math.isfinite(float(r["error"]))]
+            if not pts:
+                continue
+            t, e = zip(*pts)
+            ax.loglog([x * 1e6 for x in t], [max(y, 1e-16) for y in e], marker=markers[k % len(markers)],
+                      ms=4, lw=1, label=m)
+        ax.axhline(1e-6, color="grey", lw=0.5, ls=":")
+        ax.set_title(case)
+        ax.set_xlabel("wall time per slip [us] (median)")
+        ax.set_ylabel("error")
+        ax.grid(True, which="major", lw=0.3)
+    for ax in list(axes.flat)[len(cases):]:
+        ax.axis("off")
+    axes.flat[0].legend(fontsize=7)
+    fig.suptitle("gouge bench slider: work-precision (error = max of stop-time, slip and trajectory errors)")
+    fig.tight_layout()
+    tmp = out / ".work_precision.png.partial"
+    fig.savefig(tmp, dpi=110, format="png")
+    os.replace(tmp, out / "work_precision.png")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))

@@ -1,0 +1,155 @@
+// SPDX-License-Identifier: MIT
+// The naive baseline: classical fixed-step Runge-Kutta 4, the integrator users write themselves.
+// Header-only; for the work-precision report (gouge bench slider), not for production runs.
+#pragma once
+
+#include <chrono>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "gouge/slider/errors.hpp"
+#include "gouge/slider/solve.hpp"
+
+namespace gouge::slider {
+
+namespace detail {
+
+template <class Block>
+State rk4_step(const Block& b, const State& y, double h, long& rhs_evals) {
+  State k1{}, k2{}, k3{}, k4{}, t{};
+  b.rhs(y.data(), k1.data());
+  for (std::size_t i = 0; i < state_size; ++i) t[i] = y[i] + 0.5 * h * k1[i];
+  b.rhs(t.data(), k2.data());
+  for (std::size_t i = 0; i < state_size; ++i) t[i] = y[i] + 0.5 * h * k2[i];
+  b.rhs(t.data(), k3.data());
+  for (std::size_t i = 0; i < state_size; ++i) t[i] = y[i] + h * k3[i];
+  b.rhs(t.data(), k4.data());
+  rhs_evals += 4;
+  State out{};
+  for (std::size_t i = 0; i < state_size; ++i) out[i] = y[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+  return out;
+}
+
+// |state| beyond this (or a NaN/inf) means the step is above RK4's stability limit.
+inline bool rk4_diverged(const State& y, double mu_s) {
+  for (double v : y)
+    if (!std::isfinite(v) || std::abs(v) > 1e6 * (1.0 + mu_s)) return true;
+  return false;
+}
+
+}  // namespace detail
+
+inline constexpr const char* rk4_name = "rk4-fixed";
+
+// Fixed step h (> 0) from the start until v falls through 0; the stop inside the last step is the root of
+// v(rk4_step(y_prev, h')) over h' in (0, h] (regula falsi, Illinois). v_max and mu_min are the extremes
+// over the step ends (no event location: the naive code). Fails (SolverFailure, method "rk4-fixed") when
+// the state diverges (h above the stability limit, about 2.8 C for the stiff mu equation), when
+// tol.max_steps or tol.max_time is exceeded. tol.rtol and tol.atol are not used.
+template <class Block>
+Result solve_rk4(const Block& b, double h, const Tolerances& tol) {
+  b.validate();
+  tol.validate();
+  detail::require(h > 0.0 && std::isfinite(h), "rk4.h", h, "> 0 (finite)");
+  const auto t0 = std::chrono::steady_clock::now();
+  Result r;
+  r.method = rk4_name;
+  State y = b.initial();
+  const double mu_s = -y[ix];
+  r.x0 = y[ix];
+  r.mu_min = y[imu];
+  if (!b.slips()) {
+    r.status = Status::no_slip;
+    r.x_stop = y[ix];
+    r.mu_stop = y[imu];
+    return r;
+  }
+  double t = 0.0;
+  for (;;) {
+    if (r.steps >= tol.max_steps)
+      throw SolverFailure(rk4_name, t, "the step budget solver.max_steps = " + std::to_string(tol.max_steps) + " is used up");
+    if (t >= tol.max_time)
+      throw SolverFailure(rk4_name, t, "the block had not stopped by s = solver.max_time = " + std::to_string(tol.max_time));
+    const State yp = y;
+    y = detail::rk4_step(b, yp, h, r.rhs_evals);
+    ++r.steps;
+    if (detail::rk4_diverged(y, mu_s))
+      throw SolverFailure(rk4_name, t + h,
+                          "diverged (non-finite or |y| > 1e6 (1 + mu_s)): the fixed step h = " + detail::show(h) +
+                              " is above RK4's stability limit (about 2.8 C for the mu equation)");
+    if (yp[iv] > 0.0 && y[iv] <= 0.0) {
+      // Regula falsi (Illinois) on g(h') = v after one step of size h'.
+      double a = 0.0, c = h, fa = yp[iv], fc = y[iv];
+      int side = 0;
+      State ys = y;
+      for (int it = 0; it < 100 && c - a > 4e-16 * (t + h); ++it) {
+        double m = (a * fc - c * fa) / (fc - fa);
+        if (!(m > a && m < c)) m = 0.5 * (a + c);
+        const State ym = detail::rk4_step(b, yp, m, r.rhs_evals);
+        const double fm = ym[iv];
+        ys = ym;
+        if (fm == 0.0) {
+          a = c = m;
+          break;
+        }
+        if (fm > 0.0) {
+          a = m;
+          fa = fm;
+          if (side == +1) fc *= 0.5;
+          side = +1;
+        } else {
+          c = m;
+          fc = fm;
+          if (side == -1) fa *= 0.5;
+          side = -1;
+        }
+      }
+      const double hs = 0.5 * (a + c);
+      ys = detail::rk4_step(b, yp, hs, r.rhs_evals);
+      r.stop_time = t + hs;
+      r.x_stop = ys[ix];
+      r.mu_stop = ys[imu];
+      r.slip = ys[ix] - r.x0;
+      r.work = ys[iw];
+      r.energy_released = 0.5 * (r.x0 * r.x0 - ys[ix] * ys[ix]);
+      if (ys[imu] < r.mu_min) {
+        r.mu_min = ys[imu];
+        r.t_mu_min = r.stop_time;
+      }
+      break;
+    }
+    t += h;
+    if (y[iv] > r.v_max) {
+      r.v_max = y[iv];
+      r.t_v_max = t;
+    }
+    if (y[imu] < r.mu_min) {
+      r.mu_min = y[imu];
+      r.t_mu_min = t;
+    }
+  }
+  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+// The RK4 state at each of `times` (increasing, >= 0): fixed steps h, each grid time reached by a partial
+// step from the last node (the node sequence is that of solve_rk4). Observer: callable with (const Sample&).
+template <class Block, class Observer>
+void sample_rk4(const Block& b, double h, const std::vector<double>& times, Observer&& observer) {
+  State y = b.initial();
+  double t = 0.0;
+  long n = 0;
+  const double mu_s = -y[ix];
+  for (double tout : times) {
+    while (t + h <= tout) {
+      y = detail::rk4_step(b, y, h, n);
+      t += h;
+      if (detail::rk4_diverged(y, mu_s)) throw SolverFailure(rk4_name, t, "diverged while sampling");
+    }
+    const State ys = tout > t ? detail::rk4_step(b, y, tout - t, n) : y;
+    observer(Sample{tout, ys[ix], ys[iv], ys[imu], b.mu_ss(ys.data()), ys[iw]});
+  }
+}
+
+}  // namespace gouge::slider

@@ -255,7 +255,7 @@ std::string loadavg() {
 
 struct Options {
   std::string out = "out/bench_slider";
-  int repeat = 5;
+  int repeat = 51;
   bool plot = true;
   std::string plot_script = std::string(GOUGE_SOURCE_DIR) + "/examples/plot_work_precision.py";
   std::vector<std::string> only;  // case names; empty: all

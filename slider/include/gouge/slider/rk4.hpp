@@ -76,7 +76,7 @@ Result solve_rk4(const Block& b, double h, const Tolerances& tol) {
     ++r.steps;
     if (detail::rk4_diverged(y, mu_s))
       throw SolverFailure(rk4_name, t + h,
-                          "diverged (non-finite or |y| > 1e6 (1 + mu_s)): the fixed step h = " + detail::show(h) +
+                          "diverged (non-finite or |y| > 1e6 (1 + mu_s)): the fixed step h = " + detail::show3(h) +
                               " is above RK4's stability limit (about 2.8 C for the mu equation)");
     if (yp[iv] > 0.0 && y[iv] <= 0.0) {
       // Regula falsi (Illinois) on g(h') = v after one step of size h'.

@@ -7,6 +7,7 @@
 #include <concepts>
 #include <cstddef>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -114,15 +115,21 @@ Result no_slip_result(Method m, const State& y0, double mu_ss0);
 // A slip whose velocity is below the tolerances' error unit is not resolved: every number of it would be
 // noise (e.g. C = 1e8 at rtol = 1e-8: v_max = 6e-9 = rtol |x0|, and the stop time comes out 1% off).
 // This turns that silently wrong answer into a SolverFailure that says what to tighten.
+inline std::string show3(double v) {
+  std::ostringstream os;
+  os.precision(3);
+  os << v;
+  return os.str();
+}
 inline constexpr double min_resolution = 10.0;  // v_max must exceed 10 (rtol |x0| + atol)
 inline void check_resolved(const Result& r, const Tolerances& tol) {
   const double unit = tol.rtol * std::abs(r.x0) + tol.atol;
   if (r.status == Status::stopped && !(r.v_max >= min_resolution * unit)) {
     const double need = r.v_max / (min_resolution * (std::abs(r.x0) + tol.atol / tol.rtol));
     throw SolverFailure(r.method, r.stop_time,
-                        "the slip is not resolved by the tolerances: v_max = " + show(r.v_max) +
-                            " is below 10 (rtol |x0| + atol) = " + show(min_resolution * unit) +
-                            "; tighten solver.rtol and solver.atol (rtol below about " + show(need) + ")");
+                        "the slip is not resolved by the tolerances: v_max = " + show3(r.v_max) +
+                            " is below 10 (rtol |x0| + atol) = " + show3(min_resolution * unit) +
+                            "; tighten solver.rtol and solver.atol (rtol below about " + show3(need) + ")");
   }
 }
 

@@ -35,6 +35,7 @@ def main(argv):
     nrow = math.ceil(len(cases) / ncol)
     fig, axes = plt.subplots(nrow, ncol, figsize=(5 * ncol, 4 * nrow), squeeze=False)
     markers = "os^vDx*"
+    handles = {}
     for ax, case in zip(axes.flat, cases):
         for k, m in enumerate(methods):
             pts = [(float(r["wall_seconds"]), float(r["error"])) for r in rows
@@ -43,8 +44,9 @@ def main(argv):
             if not pts:
                 continue
             t, e = zip(*pts)
-            ax.loglog([x * 1e6 for x in t], [max(y, 1e-16) for y in e], marker=markers[k % len(markers)],
-                      ms=4, lw=1, label=m)
+            (line,) = ax.loglog([x * 1e6 for x in t], [max(y, 1e-16) for y in e], marker=markers[k % len(markers)],
+                                ms=4, lw=1, color=f"C{k}", label=m)
+            handles.setdefault(m, line)
         ax.axhline(1e-6, color="grey", lw=0.5, ls=":")
         ax.set_title(case)
         ax.set_xlabel("wall time per slip [us] (median)")
@@ -52,9 +54,9 @@ def main(argv):
         ax.grid(True, which="major", lw=0.3)
     for ax in list(axes.flat)[len(cases):]:
         ax.axis("off")
-    axes.flat[0].legend(fontsize=7)
+    fig.legend(list(handles.values()), list(handles.keys()), loc="lower center", ncol=len(handles), fontsize=8)
     fig.suptitle("gouge bench slider: work-precision (error = max of stop-time, slip and trajectory errors)")
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.04, 1, 1))
     tmp = out / ".work_precision.png.partial"
     fig.savefig(tmp, dpi=110, format="png")
     os.replace(tmp, out / "work_precision.png")

@@ -17,6 +17,10 @@
 #include <sstream>
 #include <string>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 namespace gouge::dem {
 
 using Eigen::Vector3d;
@@ -24,7 +28,59 @@ using index_t = std::uint32_t;
 
 namespace {
 constexpr double wall_radius = 0.5;  // wall grains have diameter d = 1
+
+// One-thread pair loop with Newton's third law: each pair force goes straight into both particles (no
+// per-pair force store, no gather pass). Rows are visited in ascending i, so when row p starts, f[p] already
+// holds exactly its column pairs (subtracted in ascending pair index) and its row pairs are then added in
+// ascending j: the same order as the threaded gather. c = -n x F_t is accumulated in tq (times R later).
+// A free function with restrict parameters: GCC honours restrict on parameters, so loads are not repeated
+// after the stores to f, tq and delta. Returns the largest overlap.
+[[gnu::flatten, gnu::noinline]] double direct_pairs(std::ptrdiff_t n, const ContactLaw law, const PeriodicBox b,
+        const double dt, const Vector3d* __restrict xs, const Vector3d* __restrict vs,
+        const Vector3d* __restrict ws, const double* __restrict rs, const index_t* __restrict js,
+        const index_t* __restrict rows, Vector3d* __restrict ds, Vector3d* __restrict fs_pair,
+        Vector3d* __restrict cs_pair, std::uint8_t* __restrict touch, Vector3d* __restrict fo,
+        Vector3d* __restrict to) noexcept {
+    double h_max = 0.0;
+    for (std::ptrdiff_t ip = 0; ip < n; ++ip) {
+        fo[ip].setZero();
+        to[ip].setZero();
+    }
+    for (std::ptrdiff_t ip = 0; ip < n; ++ip) {
+        const auto i = static_cast<std::size_t>(ip);
+        Vector3d fsum = fo[i], csum = to[i];
+        const Vector3d xi = xs[i], vi = vs[i], wi = ws[i];
+        const double Ri = rs[i];
+        for (index_t k = rows[i]; k < rows[i + 1]; ++k) {
+            const index_t j = js[k];
+            const Vector3d r = b.minimum_image(xi - xs[j]);
+            const double R = Ri + rs[j];
+            const double r2 = r.squaredNorm();
+            if (!(r2 < R * R)) {  // not touching: the history is dropped when a contact opens
+                if (touch[k]) {
+                    ds[k].setZero();
+                    fs_pair[k].setZero();  // invariant: a pair not touching has zero delta, pf and pc
+                    cs_pair[k].setZero();
+                    touch[k] = 0;
+                }
+                continue;
+            }
+            const ContactGeometry g = make_geometry(r, vi - vs[j], wi, ws[j], Ri, rs[j]);
+            const PairResult res = law(g, ds[k], dt);
+            h_max = std::max(h_max, g.overlap);
+            ds[k] = res.delta;
+            touch[k] = 1;
+            fsum += res.force;
+            csum += res.arm_cross;
+            fo[j] -= res.force;
+            to[j] += res.arm_cross;
+        }
+        fo[i] = fsum;
+        to[i] = csum;
+    }
+    return h_max;
 }
+}  // namespace
 
 struct Simulation::Impl {
     Scene scene;
@@ -364,7 +420,12 @@ struct Simulation::Impl {
         bool finite = true;
         const ContactLaw lawc = law;
         const PeriodicBox b = box;
-        const bool par = n_pairs >= parallel_min_pairs && n >= parallel_min_particles;
+        bool par = n_pairs >= parallel_min_pairs && n >= parallel_min_particles;
+#ifdef _OPENMP
+        par = par && omp_get_max_threads() > 1;
+#else
+        par = false;
+#endif
         // Raw pointers: lets the compiler keep them in registers (the stores through delta/pf/pc could
         // otherwise alias the vector objects).
         const Vector3d* __restrict xs = x.data();
@@ -384,60 +445,82 @@ struct Simulation::Impl {
         Vector3d* __restrict vo = v.data();
         Vector3d* __restrict wo = w.data();
         const double* __restrict inv_I = inv_inertia.data();
-#pragma omp parallel if (par)
-        {
-            // Loop 1, by rows: the pairs (p, j > p) of particle p are evaluated and their sum is kept in f[p],
-            // tq[p] (so row pairs are not read back). Loop 2 subtracts the pairs in which p is the j partner.
-            // Both loops use the same static schedule, so a particle stays on one thread (cache-local); the
-            // summation order per particle is fixed (row pairs ascending, then column pairs), independent of
-            // the thread count.
-#pragma omp for schedule(static, 64) reduction(max : h_max)
-            for (std::ptrdiff_t ip = 0; ip < n; ++ip) {
-                const auto i = static_cast<std::size_t>(ip);
-                Vector3d fsum = Vector3d::Zero(), csum = Vector3d::Zero();
-                for (index_t k = rows[i]; k < rows[i + 1]; ++k) {
-                    const index_t j = js[k];
-                    const Vector3d r = b.minimum_image(xs[i] - xs[j]);
-                    const double R = rs[i] + rs[j];
-                    const double r2 = r.squaredNorm();
-                    if (!(r2 < R * R)) {  // not touching: the history is dropped when a contact opens
-                        if (touch[k]) {
-                            ds[k].setZero();
-                            fs_pair[k].setZero();
-                            cs_pair[k].setZero();
-                            touch[k] = 0;
-                        }
-                        continue;
-                    }
-                    const ContactGeometry g = make_geometry(r, vs[i] - vs[j], ws[i], ws[j], rs[i], rs[j]);
-                    const PairResult res = lawc(g, ds[k], dt);
-                    h_max = std::max(h_max, g.overlap);
-                    ds[k] = res.delta;
-                    fs_pair[k] = res.force;
-                    cs_pair[k] = res.arm_cross;
-                    touch[k] = 1;
-                    fsum += res.force;
-                    csum += res.arm_cross;
+        // Pair k = (i, j): force on i and c = -n x F_t into `res`; false if not touching (history dropped).
+        // Captures by value: the restrict pointers then stay in registers (by reference they are reloaded
+        // after every store).
+        auto pair = [=](std::size_t i, index_t j, index_t k, PairResult& res, double& hmax)
+                        __attribute__((always_inline)) -> bool {
+            const Vector3d r = b.minimum_image(xs[i] - xs[j]);
+            const double R = rs[i] + rs[j];
+            const double r2 = r.squaredNorm();
+            if (!(r2 < R * R)) {  // not touching: the history is dropped when a contact opens
+                if (touch[k]) {
+                    ds[k].setZero();
+                    fs_pair[k].setZero();  // invariant: a pair not touching has zero delta, pf and pc
+                    cs_pair[k].setZero();
+                    touch[k] = 0;
                 }
-                fo[i] = fsum;
-                to[i] = csum;
+                return false;
             }
-#pragma omp for schedule(static, 64) reduction(&& : finite)
+            const ContactGeometry g = make_geometry(r, vs[i] - vs[j], ws[i], ws[j], rs[i], rs[j]);
+            res = lawc(g, ds[k], dt);
+            hmax = std::max(hmax, g.overlap);
+            ds[k] = res.delta;
+            touch[k] = 1;
+            return true;
+        };
+        // Final per-particle step: torque from the summed c, finiteness, fused second half kick.
+        auto finish = [=](std::size_t p, const Vector3d& fsum, const Vector3d& csum, bool& fin)
+                          __attribute__((always_inline)) {
+            const Vector3d ts = rs[p] * csum;
+            fo[p] = fsum;
+            to[p] = ts;
+            fin = fin && std::isfinite(fsum.x() + fsum.y() + fsum.z());
+            if (kick && static_cast<std::ptrdiff_t>(p) < ng) {
+                vo[p] += (h * inv_m) * fsum;
+                wo[p] += (h * inv_I[p]) * ts;
+            }
+        };
+        // Summation order per particle p, identical on both paths (so trajectories do not depend on the thread
+        // count): start from zero, subtract the pairs in which p is the j partner (ascending pair index, i.e.
+        // ascending i), then add p's own row pairs (ascending j).
+        if (!par) {
+            // One thread: Newton's third law, straight into both particles (direct_pairs); tq holds c.
+            h_max = std::max(h_max, direct_pairs(n, lawc, b, dt, xs, vs, ws, rs, js, rows, ds, fs_pair, cs_pair, touch, fo, to));
             for (std::ptrdiff_t ip = 0; ip < n; ++ip) {
                 const auto p = static_cast<std::size_t>(ip);
-                Vector3d fsum = fo[p], csum = to[p];
-                for (index_t e = cols[p]; e < cols[p + 1]; ++e) {
-                    const index_t k = colp[e];
-                    fsum -= fs_pair[k];
-                    csum += cs_pair[k];
+                finish(p, fo[p], to[p], finite);
+            }
+        } else {
+#pragma omp parallel
+            {
+                // Loop 1, by rows: per-pair force and c stored. Loop 2, per particle in the fixed order above.
+                // Both loops use the same static schedule, so a particle stays on one thread (cache-local).
+#pragma omp for schedule(static, 64) reduction(max : h_max)
+                for (std::ptrdiff_t ip = 0; ip < n; ++ip) {
+                    const auto i = static_cast<std::size_t>(ip);
+                    for (index_t k = rows[i]; k < rows[i + 1]; ++k) {
+                        PairResult res;
+                        if (!pair(i, js[k], k, res, h_max)) continue;
+                        fs_pair[k] = res.force;
+                        cs_pair[k] = res.arm_cross;
+                    }
                 }
-                const Vector3d ts = rs[p] * csum;
-                fo[p] = fsum;
-                to[p] = ts;
-                finite = finite && std::isfinite(fsum.x() + fsum.y() + fsum.z());
-                if (kick && ip < ng) {
-                    vo[p] += (h * inv_m) * fsum;
-                    wo[p] += (h * inv_I[p]) * ts;
+#pragma omp for schedule(static, 64) reduction(&& : finite)
+                for (std::ptrdiff_t ip = 0; ip < n; ++ip) {
+                    const auto p = static_cast<std::size_t>(ip);
+                    Vector3d fsum = Vector3d::Zero(), csum = Vector3d::Zero();
+                    for (index_t e = cols[p]; e < cols[p + 1]; ++e) {
+                        const index_t k = colp[e];
+                        fsum -= fs_pair[k];
+                        csum += cs_pair[k];
+                    }
+                    // Pairs not touching hold zeros; adding +0 leaves any sum started at +0 unchanged.
+                    for (index_t k = rows[p]; k < rows[p + 1]; ++k) {
+                        fsum += fs_pair[k];
+                        csum += cs_pair[k];
+                    }
+                    finish(p, fsum, csum, finite);
                 }
             }
         }

@@ -316,11 +316,24 @@ TEST_CASE("trajectories do not depend on the number of OpenMP threads", "[simula
         REQUIRE(sim.contacts().size() >= 4096);
         return std::vector<Vector3d>(sim.positions().begin(), sim.positions().end());
     };
+    // Switching the thread count mid-run (one thread accumulates pair forces directly, more threads store
+    // per-pair forces and gather them): the per-pair store must stay consistent across the switch.
+    auto run_mixed = [&]() {
+        Simulation sim(s, g);
+        sim.set_wall_velocity(0.1);
+        for (int threads : {2, 1, 2, 1}) {
+            omp_set_num_threads(threads);
+            sim.step(10);
+        }
+        return std::vector<Vector3d>(sim.positions().begin(), sim.positions().end());
+    };
     const int old = omp_get_max_threads();
     const auto one = run_with(1);
     const auto two = run_with(2);
+    const auto mixed = run_mixed();
     omp_set_num_threads(old);
     for (std::size_t p = 0; p < one.size(); ++p) REQUIRE(one[p] == two[p]);
+    for (std::size_t p = 0; p < one.size(); ++p) REQUIRE(one[p] == mixed[p]);
 }
 
 TEST_CASE("invalid parameters throw InvalidParameter naming the field and range", "[scene]") {

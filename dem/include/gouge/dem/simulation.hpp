@@ -45,7 +45,8 @@ enum class Phase : std::uint8_t {
 /// grains, then bottom-wall grains, then top-wall grains (wall_grains() in total). Wall grains have
 /// infinite mass, zero angular velocity and the velocity of their wall.
 /// Deterministic: the same scene and thread count give bit-identical trajectories (and in fact the force
-/// loop is independent of the thread count: per-pair forces then a fixed-order per-particle gather).
+/// loop is independent of the thread count: one thread adds each pair force to both particles directly,
+/// several threads store per-pair forces and gather them per particle, in the same fixed order).
 /// Move-only. Threads: the caller chooses omp_set_num_threads; the library only uses OpenMP.
 class Simulation {
 public:

@@ -29,6 +29,97 @@ using index_t = std::uint32_t;
 namespace {
 constexpr double wall_radius = 0.5;  // wall grains have diameter d = 1
 
+// The contact law of contact.hpp (make_geometry, then ContactLaw) for pair k = (i, j), written out on scalars
+// operation for operation in the same order (bit-identical to the Eigen kernels, which the tests exercise
+// directly) without Eigen temporaries. Returns false if the pair does not touch (its history is then
+// dropped); otherwise out = force on i (3) and c = -n x F_t (3), delta[k], touching[k] and h_max updated.
+struct PairKernel {
+    double half_L, L, kn, zeta, kt, kt2, neg_kt, mue, dt;
+    PairKernel(const ContactLaw& law, const PeriodicBox& b, double dt_) noexcept
+        : half_L(0.5 * b.L), L(b.L), kn(law.normal.k), zeta(law.normal.zeta), kt(law.tangential.k_t),
+          kt2(law.tangential.k_t * law.tangential.k_t), neg_kt(-law.tangential.k_t), mue(law.tangential.mu_e),
+          dt(dt_) {}
+
+    [[gnu::always_inline]] inline bool operator()(const double* __restrict xi, const double* __restrict xj,
+            double Ri, double Rj, const double* __restrict vi, const double* __restrict vj,
+            const double* __restrict wi, const double* __restrict wj, double* __restrict d,
+            std::uint8_t& touch, double* __restrict pf, double* __restrict pc, double* __restrict out,
+            double& h_max) const noexcept {
+        double rx = xi[0] - xj[0], ry = xi[1] - xj[1];
+        const double rz = xi[2] - xj[2];
+        // PeriodicBox::minimum_image: d - (+-L) is exactly d -+ L, and d - 0 == d (also for -0).
+        rx -= rx > half_L ? L : (rx < -half_L ? -L : 0.0);
+        ry -= ry > half_L ? L : (ry < -half_L ? -L : 0.0);
+        const double R = Ri + Rj;
+        const double r2 = (rx * rx + ry * ry) + rz * rz;
+        if (!(r2 < R * R)) {  // not touching: the history is dropped when a contact opens
+            if (touch) {
+                d[0] = d[1] = d[2] = 0.0;
+                pf[0] = pf[1] = pf[2] = 0.0;  // invariant: a pair not touching has zero delta, pf and pc
+                pc[0] = pc[1] = pc[2] = 0.0;
+                touch = 0;
+            }
+            return false;
+        }
+        // make_geometry
+        const double dist = std::sqrt(r2);
+        const double inv = 1.0 / dist;
+        const double nx = rx * inv, ny = ry * inv, nz = rz * inv;
+        const double overlap = R - dist;
+        const double vx = vi[0] - vj[0], vy = vi[1] - vj[1], vz = vi[2] - vj[2];
+        const double vn = (nx * vx + ny * vy) + nz * vz;
+        const double ax = Ri * wi[0] + Rj * wj[0], ay = Ri * wi[1] + Rj * wj[1], az = Ri * wi[2] + Rj * wj[2];
+        const double tx = (vx - vn * nx) - (ay * nz - az * ny);
+        const double ty = (vy - vn * ny) - (az * nx - ax * nz);
+        const double tz = (vz - vn * nz) - (ax * ny - ay * nx);
+        // HookeanNormal::magnitude: std::max(0, x) (a NaN gives 0, as there)
+        const double fn_raw = kn * overlap - zeta * vn;
+        const double f_n = 0.0 < fn_raw ? fn_raw : 0.0;
+        // CundallStrack: project to the tangent plane, conditional increment, Coulomb test
+        const double ox = d[0], oy = d[1], oz = d[2];
+        const double nd = (nx * ox + ny * oy) + nz * oz;
+        double dx = ox - nd * nx, dy = oy - nd * ny, dz = oz - nd * nz;
+        const double p2 = (dx * dx + dy * dy) + dz * dz;
+        if (p2 > 0.0) {
+            const double sc = std::sqrt(((ox * ox + oy * oy) + oz * oz) / p2);
+            dx = dx * sc; dy = dy * sc; dz = dz * sc;
+        }
+        const double f_max = mue * f_n;
+        const double fmax2 = f_max * f_max;
+        if (kt2 * ((dx * dx + dy * dy) + dz * dz) < fmax2 || ((dx * tx + dy * ty) + dz * tz) < 0.0) {
+            dx = dx + dt * tx; dy = dy + dt * ty; dz = dz + dt * tz;
+        }
+        const double d2 = (dx * dx + dy * dy) + dz * dz;
+        double Fx, Fy, Fz;
+        if (kt2 * d2 <= fmax2) {
+            Fx = neg_kt * dx; Fy = neg_kt * dy; Fz = neg_kt * dz;
+        } else {  // sliding: along v_t, or along the spring if v_t = 0
+            const double s2 = (tx * tx + ty * ty) + tz * tz;
+            double sx, sy, sz;
+            if (s2 > 0.0) {
+                const double q = std::sqrt(s2);
+                sx = tx / q; sy = ty / q; sz = tz / q;
+            } else {
+                const double q = std::sqrt(d2);
+                sx = dx / q; sy = dy / q; sz = dz / q;
+            }
+            const double nf = -f_max, sd = f_max / kt;
+            Fx = nf * sx; Fy = nf * sy; Fz = nf * sz;
+            dx = sd * sx; dy = sd * sy; dz = sd * sz;
+        }
+        h_max = std::max(h_max, overlap);
+        d[0] = dx; d[1] = dy; d[2] = dz;
+        touch = 1;
+        out[0] = f_n * nx + Fx;
+        out[1] = f_n * ny + Fy;
+        out[2] = f_n * nz + Fz;
+        out[3] = -(ny * Fz - nz * Fy);
+        out[4] = -(nz * Fx - nx * Fz);
+        out[5] = -(nx * Fy - ny * Fx);
+        return true;
+    }
+};
+
 // One-thread pair loop with Newton's third law: each pair force goes straight into both particles (no
 // per-pair force store, no gather pass). Rows are visited in ascending i, so when row p starts, f[p] already
 // holds exactly its column pairs (subtracted in ascending pair index) and its row pairs are then added in
@@ -41,6 +132,7 @@ constexpr double wall_radius = 0.5;  // wall grains have diameter d = 1
         const index_t* __restrict rows, Vector3d* __restrict ds, Vector3d* __restrict fs_pair,
         Vector3d* __restrict cs_pair, std::uint8_t* __restrict touch, Vector3d* __restrict fo,
         Vector3d* __restrict to) noexcept {
+    const PairKernel kern(law, b, dt);
     double h_max = 0.0;
     for (std::ptrdiff_t ip = 0; ip < n; ++ip) {
         fo[ip].setZero();
@@ -48,35 +140,26 @@ constexpr double wall_radius = 0.5;  // wall grains have diameter d = 1
     }
     for (std::ptrdiff_t ip = 0; ip < n; ++ip) {
         const auto i = static_cast<std::size_t>(ip);
-        Vector3d fsum = fo[i], csum = to[i];
-        const Vector3d xi = xs[i], vi = vs[i], wi = ws[i];
+        double fsum[3] = {fo[i].x(), fo[i].y(), fo[i].z()}, csum[3] = {to[i].x(), to[i].y(), to[i].z()};
+        const double* xi = xs[i].data();
+        const double* vi = vs[i].data();
+        const double* wi = ws[i].data();
         const double Ri = rs[i];
         for (index_t k = rows[i]; k < rows[i + 1]; ++k) {
             const index_t j = js[k];
-            const Vector3d r = b.minimum_image(xi - xs[j]);
-            const double R = Ri + rs[j];
-            const double r2 = r.squaredNorm();
-            if (!(r2 < R * R)) {  // not touching: the history is dropped when a contact opens
-                if (touch[k]) {
-                    ds[k].setZero();
-                    fs_pair[k].setZero();  // invariant: a pair not touching has zero delta, pf and pc
-                    cs_pair[k].setZero();
-                    touch[k] = 0;
-                }
+            double o[6];
+            if (!kern(xi, xs[j].data(), Ri, rs[j], vi, vs[j].data(), wi, ws[j].data(), ds[k].data(), touch[k],
+                      fs_pair[k].data(), cs_pair[k].data(), o, h_max))
                 continue;
-            }
-            const ContactGeometry g = make_geometry(r, vi - vs[j], wi, ws[j], Ri, rs[j]);
-            const PairResult res = law(g, ds[k], dt);
-            h_max = std::max(h_max, g.overlap);
-            ds[k] = res.delta;
-            touch[k] = 1;
-            fsum += res.force;
-            csum += res.arm_cross;
-            fo[j] -= res.force;
-            to[j] += res.arm_cross;
+            fsum[0] += o[0]; fsum[1] += o[1]; fsum[2] += o[2];
+            csum[0] += o[3]; csum[1] += o[4]; csum[2] += o[5];
+            double* fj = fo[j].data();
+            double* cj = to[j].data();
+            fj[0] -= o[0]; fj[1] -= o[1]; fj[2] -= o[2];
+            cj[0] += o[3]; cj[1] += o[4]; cj[2] += o[5];
         }
-        fo[i] = fsum;
-        to[i] = csum;
+        fo[i] = Vector3d(fsum[0], fsum[1], fsum[2]);
+        to[i] = Vector3d(csum[0], csum[1], csum[2]);
     }
     return h_max;
 }
@@ -445,30 +528,7 @@ struct Simulation::Impl {
         Vector3d* __restrict vo = v.data();
         Vector3d* __restrict wo = w.data();
         const double* __restrict inv_I = inv_inertia.data();
-        // Pair k = (i, j): force on i and c = -n x F_t into `res`; false if not touching (history dropped).
-        // Captures by value: the restrict pointers then stay in registers (by reference they are reloaded
-        // after every store).
-        auto pair = [=](std::size_t i, index_t j, index_t k, PairResult& res, double& hmax)
-                        __attribute__((always_inline)) -> bool {
-            const Vector3d r = b.minimum_image(xs[i] - xs[j]);
-            const double R = rs[i] + rs[j];
-            const double r2 = r.squaredNorm();
-            if (!(r2 < R * R)) {  // not touching: the history is dropped when a contact opens
-                if (touch[k]) {
-                    ds[k].setZero();
-                    fs_pair[k].setZero();  // invariant: a pair not touching has zero delta, pf and pc
-                    cs_pair[k].setZero();
-                    touch[k] = 0;
-                }
-                return false;
-            }
-            const ContactGeometry g = make_geometry(r, vs[i] - vs[j], ws[i], ws[j], rs[i], rs[j]);
-            res = lawc(g, ds[k], dt);
-            hmax = std::max(hmax, g.overlap);
-            ds[k] = res.delta;
-            touch[k] = 1;
-            return true;
-        };
+        const PairKernel kern(lawc, b, dt);
         // Final per-particle step: torque from the summed c, finiteness, fused second half kick.
         auto finish = [=](std::size_t p, const Vector3d& fsum, const Vector3d& csum, bool& fin)
                           __attribute__((always_inline)) {
@@ -500,10 +560,13 @@ struct Simulation::Impl {
                 for (std::ptrdiff_t ip = 0; ip < n; ++ip) {
                     const auto i = static_cast<std::size_t>(ip);
                     for (index_t k = rows[i]; k < rows[i + 1]; ++k) {
-                        PairResult res;
-                        if (!pair(i, js[k], k, res, h_max)) continue;
-                        fs_pair[k] = res.force;
-                        cs_pair[k] = res.arm_cross;
+                        const index_t j = js[k];
+                        double o[6];
+                        if (!kern(xs[i].data(), xs[j].data(), rs[i], rs[j], vs[i].data(), vs[j].data(), ws[i].data(),
+                                  ws[j].data(), ds[k].data(), touch[k], fs_pair[k].data(), cs_pair[k].data(), o, h_max))
+                            continue;
+                        fs_pair[k] = Vector3d(o[0], o[1], o[2]);
+                        cs_pair[k] = Vector3d(o[3], o[4], o[5]);
                     }
                 }
 #pragma omp for schedule(static, 64) reduction(&& : finite)

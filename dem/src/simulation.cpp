@@ -121,11 +121,11 @@ struct PairKernel {
 };
 
 // One-thread pair loop with Newton's third law: each pair force goes straight into both particles (no
-// per-pair force store, no gather pass). Rows are visited in ascending i, so when row p starts, f[p] already
-// holds exactly its column pairs (subtracted in ascending pair index) and its row pairs are then added in
-// ascending j: the same order as the threaded gather. c = -n x F_t is accumulated in tq (times R later).
-// A free function with restrict parameters: GCC honours restrict on parameters, so loads are not repeated
-// after the stores to f, tq and delta. Returns the largest overlap.
+// per-pair force store, no gather pass). Rows are visited in descending i: row p's pairs are summed (ascending
+// j) from zero into f[p] before any pair in which p is the partner j, and those (rows i < p) are subtracted
+// later, in descending i: the same order as the threaded path. c = -n x F_t is accumulated in tq (times R
+// later). A free function with restrict parameters: GCC honours restrict on parameters, so loads are not
+// repeated after the stores to f, tq and delta. Returns the largest overlap.
 [[gnu::flatten, gnu::noinline]] double direct_pairs(std::ptrdiff_t n, const ContactLaw law, const PeriodicBox b,
         const double dt, const Vector3d* __restrict xs, const Vector3d* __restrict vs,
         const Vector3d* __restrict ws, const double* __restrict rs, const index_t* __restrict js,
@@ -134,13 +134,9 @@ struct PairKernel {
         Vector3d* __restrict to) noexcept {
     const PairKernel kern(law, b, dt);
     double h_max = 0.0;
-    for (std::ptrdiff_t ip = 0; ip < n; ++ip) {
-        fo[ip].setZero();
-        to[ip].setZero();
-    }
-    for (std::ptrdiff_t ip = 0; ip < n; ++ip) {
+    for (std::ptrdiff_t ip = n - 1; ip >= 0; --ip) {
         const auto i = static_cast<std::size_t>(ip);
-        double fsum[3] = {fo[i].x(), fo[i].y(), fo[i].z()}, csum[3] = {to[i].x(), to[i].y(), to[i].z()};
+        double fsum[3] = {0.0, 0.0, 0.0}, csum[3] = {0.0, 0.0, 0.0};
         const double* xi = xs[i].data();
         const double* vi = vs[i].data();
         const double* wi = ws[i].data();
@@ -542,8 +538,8 @@ struct Simulation::Impl {
             }
         };
         // Summation order per particle p, identical on both paths (so trajectories do not depend on the thread
-        // count): start from zero, subtract the pairs in which p is the j partner (ascending pair index, i.e.
-        // ascending i), then add p's own row pairs (ascending j).
+        // count): p's own row pairs (ascending j) from zero, then the pairs in which p is the partner j
+        // subtracted in descending i.
         if (!par) {
             // One thread: Newton's third law, straight into both particles (direct_pairs); tq holds c.
             h_max = std::max(h_max, direct_pairs(n, lawc, b, dt, xs, vs, ws, rs, js, rows, ds, fs_pair, cs_pair, touch, fo, to));
@@ -554,11 +550,13 @@ struct Simulation::Impl {
         } else {
 #pragma omp parallel
             {
-                // Loop 1, by rows: per-pair force and c stored. Loop 2, per particle in the fixed order above.
+                // Loop 1, by rows: row sums into f, tq (kept in registers); per-pair force and c stored for the
+                // partner. Loop 2 subtracts, per particle, its column pairs in descending order (as above).
                 // Both loops use the same static schedule, so a particle stays on one thread (cache-local).
 #pragma omp for schedule(static, 64) reduction(max : h_max)
                 for (std::ptrdiff_t ip = 0; ip < n; ++ip) {
                     const auto i = static_cast<std::size_t>(ip);
+                    double fsum[3] = {0.0, 0.0, 0.0}, csum[3] = {0.0, 0.0, 0.0};
                     for (index_t k = rows[i]; k < rows[i + 1]; ++k) {
                         const index_t j = js[k];
                         double o[6];
@@ -567,20 +565,20 @@ struct Simulation::Impl {
                             continue;
                         fs_pair[k] = Vector3d(o[0], o[1], o[2]);
                         cs_pair[k] = Vector3d(o[3], o[4], o[5]);
+                        fsum[0] += o[0]; fsum[1] += o[1]; fsum[2] += o[2];
+                        csum[0] += o[3]; csum[1] += o[4]; csum[2] += o[5];
                     }
+                    fo[i] = Vector3d(fsum[0], fsum[1], fsum[2]);
+                    to[i] = Vector3d(csum[0], csum[1], csum[2]);
                 }
 #pragma omp for schedule(static, 64) reduction(&& : finite)
                 for (std::ptrdiff_t ip = 0; ip < n; ++ip) {
                     const auto p = static_cast<std::size_t>(ip);
-                    Vector3d fsum = Vector3d::Zero(), csum = Vector3d::Zero();
-                    for (index_t e = cols[p]; e < cols[p + 1]; ++e) {
+                    Vector3d fsum = fo[p], csum = to[p];
+                    // Pairs not touching hold zeros (fsum - 0 == fsum).
+                    for (index_t e = cols[p + 1]; e-- > cols[p];) {
                         const index_t k = colp[e];
                         fsum -= fs_pair[k];
-                        csum += cs_pair[k];
-                    }
-                    // Pairs not touching hold zeros; adding +0 leaves any sum started at +0 unchanged.
-                    for (index_t k = rows[p]; k < rows[p + 1]; ++k) {
-                        fsum += fs_pair[k];
                         csum += cs_pair[k];
                     }
                     finish(p, fsum, csum, finite);

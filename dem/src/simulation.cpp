@@ -159,6 +159,39 @@ struct PairKernel {
     }
     return h_max;
 }
+// Threaded pair loop, rows [i0, i1): each row summed in registers into f, tq (c) and every touching pair's
+// force and c stored for the partner's gather. Same kernel and order as direct_pairs. Returns the largest overlap.
+[[gnu::flatten, gnu::noinline]] double stored_pairs(std::size_t i0, std::size_t i1, const PairKernel& kern_ref,
+        const Vector3d* __restrict xs, const Vector3d* __restrict vs, const Vector3d* __restrict ws,
+        const double* __restrict rs, const index_t* __restrict js, const index_t* __restrict rows,
+        Vector3d* __restrict ds, Vector3d* __restrict fs_pair, Vector3d* __restrict cs_pair,
+        std::uint8_t* __restrict touch, Vector3d* __restrict fo, Vector3d* __restrict to) noexcept {
+    const PairKernel kern = kern_ref;
+    double h_max = 0.0;
+    for (std::size_t i = i0; i < i1; ++i) {
+        double fsum[3] = {0.0, 0.0, 0.0}, csum[3] = {0.0, 0.0, 0.0};
+        const double* xi = xs[i].data();
+        const double* vi = vs[i].data();
+        const double* wi = ws[i].data();
+        const double Ri = rs[i];
+        for (index_t k = rows[i]; k < rows[i + 1]; ++k) {
+            const index_t j = js[k];
+            double* pf = fs_pair[k].data();
+            double* pc = cs_pair[k].data();
+            double o[6];
+            if (!kern(xi, xs[j].data(), Ri, rs[j], vi, vs[j].data(), wi, ws[j].data(), ds[k].data(), touch[k], pf, pc,
+                      o, h_max))
+                continue;
+            pf[0] = o[0]; pf[1] = o[1]; pf[2] = o[2];
+            pc[0] = o[3]; pc[1] = o[4]; pc[2] = o[5];
+            fsum[0] += o[0]; fsum[1] += o[1]; fsum[2] += o[2];
+            csum[0] += o[3]; csum[1] += o[4]; csum[2] += o[5];
+        }
+        fo[i] = Vector3d(fsum[0], fsum[1], fsum[2]);
+        to[i] = Vector3d(csum[0], csum[1], csum[2]);
+    }
+    return h_max;
+}
 }  // namespace
 
 struct Simulation::Impl {
@@ -553,23 +586,14 @@ struct Simulation::Impl {
                 // Loop 1, by rows: row sums into f, tq (kept in registers); per-pair force and c stored for the
                 // partner. Loop 2 subtracts, per particle, its column pairs in descending order (as above).
                 // Both loops use the same static schedule, so a particle stays on one thread (cache-local).
-#pragma omp for schedule(static, 64) reduction(max : h_max)
-                for (std::ptrdiff_t ip = 0; ip < n; ++ip) {
-                    const auto i = static_cast<std::size_t>(ip);
-                    double fsum[3] = {0.0, 0.0, 0.0}, csum[3] = {0.0, 0.0, 0.0};
-                    for (index_t k = rows[i]; k < rows[i + 1]; ++k) {
-                        const index_t j = js[k];
-                        double o[6];
-                        if (!kern(xs[i].data(), xs[j].data(), rs[i], rs[j], vs[i].data(), vs[j].data(), ws[i].data(),
-                                  ws[j].data(), ds[k].data(), touch[k], fs_pair[k].data(), cs_pair[k].data(), o, h_max))
-                            continue;
-                        fs_pair[k] = Vector3d(o[0], o[1], o[2]);
-                        cs_pair[k] = Vector3d(o[3], o[4], o[5]);
-                        fsum[0] += o[0]; fsum[1] += o[1]; fsum[2] += o[2];
-                        csum[0] += o[3]; csum[1] += o[4]; csum[2] += o[5];
-                    }
-                    fo[i] = Vector3d(fsum[0], fsum[1], fsum[2]);
-                    to[i] = Vector3d(csum[0], csum[1], csum[2]);
+                // Chunks of 64 rows, thread t gets chunks t, t + T, ...: the schedule(static, 64) of loop 2.
+                const std::ptrdiff_t n_chunks = (n + 63) / 64;
+#pragma omp for schedule(static, 1) reduction(max : h_max)
+                for (std::ptrdiff_t c = 0; c < n_chunks; ++c) {
+                    const auto i0 = static_cast<std::size_t>(c) * 64;
+                    const auto i1 = std::min(static_cast<std::size_t>(n), i0 + 64);
+                    h_max = std::max(h_max, stored_pairs(i0, i1, kern, xs, vs, ws, rs, js, rows, ds, fs_pair, cs_pair,
+                                                         touch, fo, to));
                 }
 #pragma omp for schedule(static, 64) reduction(&& : finite)
                 for (std::ptrdiff_t ip = 0; ip < n; ++ip) {

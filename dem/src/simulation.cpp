@@ -192,6 +192,24 @@ struct PairKernel {
     }
     return h_max;
 }
+// First half kick and drift of grains [i0, i1) (velocity Verlet), x and y wrapped into [0, L) as
+// PeriodicBox::wrap_near does. Returns the largest squared minimum-image displacement since the last rebuild.
+[[gnu::flatten, gnu::noinline]] double kick_drift(std::size_t i0, std::size_t i1, double h_inv_m, double h,
+        double dt, const PeriodicBox b, Vector3d* __restrict v, Vector3d* __restrict w,
+        const Vector3d* __restrict f, const Vector3d* __restrict tq, const double* __restrict inv_I,
+        Vector3d* __restrict x, const Vector3d* __restrict x_build) noexcept {
+    double m2 = 0.0;
+    for (std::size_t p = i0; p < i1; ++p) {
+        v[p] += h_inv_m * f[p];
+        w[p] += (h * inv_I[p]) * tq[p];
+        Vector3d r = x[p] + dt * v[p];
+        r.x() = b.wrap_near(r.x());
+        r.y() = b.wrap_near(r.y());
+        x[p] = r;
+        m2 = std::max(m2, b.minimum_image(r - x_build[p]).squaredNorm());
+    }
+    return m2;
+}
 }  // namespace
 
 struct Simulation::Impl {
@@ -645,16 +663,13 @@ struct Simulation::Impl {
         const double dt = scene.dt, h = 0.5 * dt, inv_m = 1.0 / scene.m;
         const auto n = static_cast<std::ptrdiff_t>(n_grain);
         double m2 = 0.0;  // max squared displacement since the last rebuild
+        const std::ptrdiff_t n_chunks = (n + 255) / 256;
 #pragma omp parallel for schedule(static) reduction(max : m2) if (n >= parallel_min_particles)
-        for (std::ptrdiff_t ip = 0; ip < n; ++ip) {
-            const auto p = static_cast<std::size_t>(ip);
-            v[p] += (h * inv_m) * f[p];
-            w[p] += (h * inv_inertia[p]) * tq[p];
-            Vector3d r = x[p] + dt * v[p];
-            r.x() = box.wrap_near(r.x());
-            r.y() = box.wrap_near(r.y());
-            x[p] = r;
-            m2 = std::max(m2, box.minimum_image(r - x_build[p]).squaredNorm());
+        for (std::ptrdiff_t c = 0; c < n_chunks; ++c) {
+            const auto i0 = static_cast<std::size_t>(c) * 256;
+            const auto i1 = std::min(static_cast<std::size_t>(n), i0 + 256);
+            m2 = std::max(m2, kick_drift(i0, i1, h * inv_m, h, dt, box, v.data(), w.data(), f.data(), tq.data(),
+                                         inv_inertia.data(), x.data(), x_build.data()));
         }
         kick_wall(h);
         top_X += dt * V_x;

@@ -158,6 +158,11 @@ void run_fit(const FitCliOptions& o) {
   params["a_groups"] = exponent(rows, "P", "H_target", "V2", "Dc_mu", "Dc_mu_err", a, a_err);
   params["b_groups"] = exponent(state_rows, "H_target", "one", "P", "tau", "tau_err", b, b_err);
   params["h_groups"] = exponent(state_rows, "P", "one", "H2", "tau", "tau_err", h, h_err);
+  // The same from the thickness relaxation (the paper finds D_c from mu and from H almost equal).
+  double aH, aH_err;
+  params["a_H_groups"] = exponent(rows, "P", "H_target", "V2", "Dc_H", "Dc_H_err", aH, aH_err);
+  params["a_H"] = number_or_null(aH);
+  params["a_H_err"] = number_or_null(aH_err);
   params["a"] = number_or_null(a);
   params["a_err"] = number_or_null(a_err);
   params["b"] = number_or_null(b);
@@ -168,26 +173,29 @@ void run_fit(const FitCliOptions& o) {
   params["b_meaning"] = "tau ∝ P^b within each H group, tau averaged over V2 (paper: b = -1/2)";
   params["h_meaning"] = "tau ∝ H^h within each P group, H = fitted steady thickness H2 (paper: h = 1)";
 
-  // c: tau = c (H/d) sqrt(m/(P d)) in DEM units (d = m = 1), H = H2 of each case.
-  {
+  // c: tau = c (H/d) sqrt(m/(P d)) in DEM units (d = m = 1), H = H2 of each case; from the mu
+  // relaxation (c, the paper's) and from the H relaxation (c_H).
+  auto fit_c = [&](const std::string& tau_col, const std::string& key) {
     std::vector<double> x, y, s;
     for (const auto& r : rows)
-      if (std::isfinite(r.at("tau"))) {
+      if (std::isfinite(r.at(tau_col)) && std::isfinite(r.at(tau_col + "_err"))) {
         x.push_back(r.at("H2") * std::sqrt(1.0 / r.at("P")));
-        y.push_back(r.at("tau"));
-        s.push_back(r.at("tau_err"));
+        y.push_back(r.at(tau_col));
+        s.push_back(r.at(tau_col + "_err"));
       }
     try {
       const bool weighted = std::all_of(s.begin(), s.end(), [](double e) { return std::isfinite(e) && e > 0; });
       const auto f = analysis::fit_proportional(x, y, weighted ? std::span<const double>(s) : std::span<const double>{});
-      params["c"] = f.A;
-      params["c_err"] = f.A_err;
-      params["c_fit"] = {{"chi2", f.quality.chi2}, {"dof", f.quality.dof}, {"weighted", weighted}};
+      params[key] = f.A;
+      params[key + "_err"] = number_or_null(f.A_err);
+      params[key + "_fit"] = {{"chi2", f.quality.chi2}, {"dof", f.quality.dof}, {"weighted", weighted}, {"points", x.size()}};
     } catch (const analysis::FitError& e) {
-      params["c"] = params["c_err"] = nullptr;
-      params["c_fit"] = {{"error", e.what()}};
+      params[key] = params[key + "_err"] = nullptr;
+      params[key + "_fit"] = {{"error", e.what()}};
     }
-  }
+  };
+  fit_c("tau", "c");
+  fit_c("tau_H", "c_H");
   // mu_ss(I) from the steady segments: after the step (I2, mu2) and before it (I1, mu_before).
   {
     std::vector<double> I, mu, s;
@@ -216,8 +224,11 @@ void run_fit(const FitCliOptions& o) {
       params["s_err"] = f.s_err;
       params["phi"] = f.phi;
       params["phi_err"] = f.phi_err;
+      // Well determined: every parameter known to better than 100 %. With few distinct I the three
+      // parameters trade off (phi -> 0 with s -> infinity is a logarithm), and the flag says so.
+      const bool well = std::abs(f.mu0_err) < std::abs(f.mu0) && std::abs(f.s_err) < std::abs(f.s) && std::abs(f.phi_err) < std::abs(f.phi);
       params["power_fit"] = {{"chi2", f.quality.chi2}, {"dof", f.quality.dof}, {"rms_residual", std::sqrt(f.quality.chi2 / std::max(1, f.quality.dof))},
-                             {"weighted", weighted}};
+                             {"weighted", weighted}, {"well_determined", well}};
     } catch (const analysis::FitError& e) {
       for (const char* k : {"mu0", "mu0_err", "s", "s_err", "phi", "phi_err"}) params[k] = nullptr;
       params["power_fit"] = {{"error", e.what()}};
@@ -252,7 +263,8 @@ void run_fit(const FitCliOptions& o) {
   const fs::path out = o.out.empty() ? dir / "params.json" : fs::path(o.out);
   atomic_write(out, params.dump(2) + "\n");
   auto show = [&](const char* k) { return params[k].is_null() ? std::string("n/a") : std::to_string(params[k].get<double>()); };
-  std::cout << "c = " << show("c") << " +- " << show("c_err") << ", a = " << show("a") << " +- " << show("a_err") << ", b = " << show("b")
+  std::cout << "c = " << show("c") << " +- " << show("c_err") << " (c_H = " << show("c_H") << " +- " << show("c_H_err")
+            << "), a = " << show("a") << " +- " << show("a_err") << ", b = " << show("b")
             << " +- " << show("b_err") << ", h = " << show("h") << " +- " << show("h_err") << ", mu0 = " << show("mu0") << ", s = " << show("s")
             << ", phi = " << show("phi") << " -> " << out.string() << "\n";
 }
@@ -266,6 +278,7 @@ void add_fit_command(CLI::App& app) {
   cmd->add_option("--out", opts->out, "Parameter file to write (default DIR/params.json)");
   cmd->footer(
       "params.json keys: c, c_err (tau = c (H/d) sqrt(m/(P d))), a, a_err (D_c ∝ V2^a), b, b_err (tau ∝ P^b),\n"
+      "c_H, c_H_err, a_H, a_H_err (the same from the relaxation of H instead of mu),\n"
       "h, h_err (tau ∝ H^h), mu0, mu0_err, s, s_err, phi, phi_err (mu_ss = mu0 + s I^phi), midi (the GDR MiDi\n"
       "form for comparison), the per-group fits, the mu_ss(I) points, and provenance (every case's scene,\n"
       "overrides, seed and git revision; the date). An exponent needs two distinct values of its variable\n"

@@ -306,6 +306,7 @@ TEST_CASE("trajectories do not depend on the number of OpenMP threads", "[simula
     Scene s;
     s.L = 8.0;
     s.n_grains = 3000;  // above the sizes at which loops run in parallel (1024 particles, 4096 pairs)
+    s.skin = 0.3;       // a longer list: keeps the pair count above 4096 in this loose packing
     Simulation loose(s);
     const GrainState g = grains_of(loose, 9, 0.05);
     auto run_with = [&](int threads) {

@@ -31,7 +31,10 @@ struct Scene {
 
     // --- numerics -----------------------------------------------------------------------------------
     double dt = 0.05;                ///< time step, [sqrt(m/k)]; 0 < dt <= 0.2 (collision time ~2.2)
-    double skin = 0.3;               ///< Verlet-list skin, [d]; 0 < skin and 1 + skin < L/2
+    /// Verlet-list skin, [d]; 0 < skin and 1 + skin < L/2. Default 0.1: shorter lists outweigh the more
+    /// frequent rebuilds at slow shear (L = 10, H = 12, V = 1e-3: -8 % instructions against 0.3). The list
+    /// holds every touching pair whatever the skin, so the trajectory does not depend on it.
+    double skin = 0.1;
     std::uint64_t seed = 1;          ///< seed of the std::mt19937_64 used for walls and insertion
     double max_overlap = 0.2;        ///< blow-up threshold: overlap h > max_overlap·d throws PhysicsFailure; (0, 1)
     double wall_jitter = 0.1;        ///< random z offset of wall grains, uniform in ±wall_jitter, [d]; [0, 0.5)

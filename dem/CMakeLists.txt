@@ -16,3 +16,5 @@ endif()
 # Eigen at -O0 is ~100x slower than optimised code, which makes Debug runs of the physics tests take
 # minutes. The engine's own sources are therefore compiled with -O1 in Debug (still -g, assertions on).
 target_compile_options(gouge_dem PRIVATE $<$<CONFIG:Debug>:-O1>)
+# sqrt without the errno branch (the engine never reads errno; results are bit-identical): -3 % instructions.
+target_compile_options(gouge_dem PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-fno-math-errno>)

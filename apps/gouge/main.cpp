@@ -1,5 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The gouge command line: parse, dispatch to a subcommand, map failures to exit codes 2 and 3.
+#include <unistd.h>
+
+#include <cstdlib>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
@@ -8,7 +11,22 @@
 #include "errors.hpp"
 #include "gouge_version.hpp"
 
+namespace {
+
+// OpenMP threads that spin while waiting for a descheduled partner make a 2-thread DEM run on a shared
+// machine slower than a 1-thread one (measured 3-25x, docs/bench-dem.md). libgomp reads
+// OMP_WAIT_POLICY when it is loaded, before main, so the only way to default it is to set it and
+// re-execute once. A user who sets OMP_WAIT_POLICY (e.g. ACTIVE on a dedicated node) keeps theirs.
+void default_to_passive_waits(char** argv) {
+  if (std::getenv("OMP_WAIT_POLICY") != nullptr) return;
+  ::setenv("OMP_WAIT_POLICY", "PASSIVE", 1);
+  ::execv("/proc/self/exe", argv);  // returns only on failure: then run on with the default policy
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  default_to_passive_waits(argv);
   using namespace gouge::cli;
   CLI::App app{
       "gouge: friction of granular fault gouge (Hatano 2009).\n"

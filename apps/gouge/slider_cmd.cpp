@@ -47,6 +47,15 @@ constexpr const char* key_help = R"(Scene keys (TOML tables; each can also be gi
   friction.mu_2          midi law: mu_2                                             default 0.64   >= mu_1
   friction.I0            midi law: I0                                               default 0.279  > 0
   friction.kappa         I = kappa v, kappa = sqrt(N m/d)/(M Omega)                 default 1      > 0
+  friction.evolution     "length-free" (the laws above) | "aging" | "slip"          default "length-free"
+  rate-and-state (aging: theta' = 1 - v theta/D_c; slip: theta' = -(v theta/D_c) ln(v theta/D_c)),
+  mu = a asinh(v/(2 V*) exp((mu* + b ln(V* theta/D_c))/a)); replaces slider.C, friction.law, friction.kappa:
+  friction.a             direct effect                                              default 0.01   > 0
+  friction.b             evolution effect                                           default 0.015  >= 0
+  friction.D_c           characteristic slip, unit N/(M Omega^2)                    default 1e-3   > 0
+  friction.V_star        reference velocity V*, unit N/(M Omega)                    default 1      > 0
+  friction.mu_star       mu at steady sliding at V*                                 default 0.6
+  slider.v_init          creep speed at the start (mu = mu_s there) and the stop    default 1e-3   > 0
   solver.method          "analytic" (constant law only, eqs. 11-12) | "cvode-bdf" | "cvode-adams" |
                          "gsl-rk8pd" | "gsl-rkf45" | "gsl-msbdf"                    default "cvode-bdf"
   solver.rtol            relative tolerance                                         default 1e-8   in (0, 1)
@@ -81,6 +90,9 @@ struct Scene {
   bool trajectory = true, summary = true;
   std::size_t samples = 2001;
   bool cycles = false;
+  std::string evolution = "length-free";
+  fr::RateStateParams rs{0.01, 0.015, 1e-3, 1.0, 0.6};
+  double v_init = 1e-3;
   double v0 = 0.0;
   long events = 0;
   nlohmann::json physical;  // empty unless the scene is physical
@@ -156,10 +168,29 @@ void read_physical(Config& cfg, Scene& sc) {
 
 Scene read_scene(Config& cfg) {
   Scene sc;
-  const bool physical = cfg.has("block") || cfg.has("layer");
+  sc.evolution = cfg.choice("friction.evolution", "length-free", {"length-free", "aging", "slip"});
+  const bool rs = sc.evolution != "length-free";
+  if (rs) {
+    for (const char* k : {"slider.C", "friction.kappa", "friction.law", "block", "layer", "solver.jacobian_I_eps"})
+      if (cfg.has(k))
+        throw InputError(std::string("key '") + k + "' is not a parameter of friction.evolution = \"" + sc.evolution +
+                         "\" (rate-and-state takes friction.a, friction.b, friction.D_c, friction.V_star, "
+                         "friction.mu_star and slider.v_init)");
+    sc.rs.a = cfg.number("friction.a", 0.01, Range::positive());
+    sc.rs.b = cfg.number("friction.b", 0.015, Range::non_negative());
+    sc.rs.D_c = cfg.number("friction.D_c", 1e-3, Range::positive());
+    sc.rs.V_star = cfg.number("friction.V_star", 1.0, Range::positive());
+    sc.rs.mu_star = cfg.number("friction.mu_star", 0.6);
+    sc.v_init = cfg.number("slider.v_init", 1e-3, Range::positive());
+  } else {
+    for (const char* k : {"friction.a", "friction.b", "friction.D_c", "friction.V_star", "friction.mu_star", "slider.v_init"})
+      if (cfg.has(k))
+        throw InputError(std::string("key '") + k + "' needs friction.evolution = \"aging\" or \"slip\"");
+  }
+  const bool physical = !rs && (cfg.has("block") || cfg.has("layer"));
   if (physical) {
     read_physical(cfg, sc);
-  } else {
+  } else if (!rs) {
     sc.block.C = cfg.number("slider.C", 1.0, Range::positive());
     sc.block.kappa = cfg.number("friction.kappa", 1.0, Range::positive());
   }
@@ -172,7 +203,7 @@ Scene read_scene(Config& cfg) {
     for (const char* k : {"slider.v0", "slider.events"})
       if (cfg.has(k)) throw InputError(std::string("key '") + k + "' needs slider.mode = \"cycles\"");
   }
-  const std::string law = cfg.choice("friction.law", "constant", {"constant", "power", "midi"});
+  const std::string law = rs ? std::string("constant") : cfg.choice("friction.law", "constant", {"constant", "power", "midi"});
   for (const auto& [other, keys] : law_keys) {
     if (other == law) continue;
     for (const auto& k : keys) {
@@ -182,7 +213,8 @@ Scene read_scene(Config& cfg) {
                          other + "\")");
     }
   }
-  if (law == "constant") {
+  if (rs) {
+  } else if (law == "constant") {
     sc.law = fr::Constant{cfg.number("friction.mu_d", 0.3, Range::non_negative())};
   } else if (law == "power") {
     fr::Power p;
@@ -201,6 +233,12 @@ Scene read_scene(Config& cfg) {
   for (auto m : sl::all_methods) names.emplace_back(sl::name(m));
   const std::string method = cfg.choice("solver.method", "cvode-bdf", names);
   sc.method = *sl::parse_method(method);
+  if (rs && sc.cycles)
+    throw InputError("key 'slider.mode' = \"cycles\" is not allowed with friction.evolution = \"" + sc.evolution +
+                     "\": driven cycles run on the length-free law only");
+  if (rs && sc.method == sl::Method::analytic)
+    throw InputError("key 'solver.method' = \"analytic\" is not allowed with friction.evolution = \"" + sc.evolution +
+                     "\": the closed form (eqs. 11-12) needs the length-free law with friction.law = \"constant\"");
   if (sc.method == sl::Method::analytic && law != "constant")
     throw InputError("key 'solver.method' = \"analytic\" is not allowed with friction.law = \"" + law +
                      "\": the closed form (eqs. 11-12) needs friction.law = \"constant\"; use one of the numerical methods "
@@ -367,6 +405,27 @@ void run(const Options& o) {
   sl::Result r;
   const auto t0 = std::chrono::steady_clock::now();
   try {
+    if (sc.evolution != "length-free") {
+      auto one = [&](auto evo) {
+        const sl::RateStateBlock<decltype(evo)> block{sc.rs, sc.block.mu_s, sc.v_init, evo};
+        r = sl::solve(block, sc.method, sc.tol);
+        if (sc.trajectory) {
+          const sl::State y0 = block.initial();
+          std::vector<double> times;
+          if (r.status == sl::Status::stopped)
+            for (std::size_t k = 1; k + 1 < sc.samples; ++k)
+              times.push_back(r.stop_time * static_cast<double>(k) / static_cast<double>(sc.samples - 1));
+          samples.push_back({0.0, y0[sl::ix], y0[sl::iv], block.friction(y0.data()), block.mu_ss(y0.data()), 0.0});
+          sl::sample_at(block, sc.method, sc.tol, times, [&](const sl::Sample& s) { samples.push_back(s); });
+          if (r.status == sl::Status::stopped)
+            samples.push_back({r.stop_time, r.x_stop, sc.v_init, r.mu_stop, sc.rs.mu_ss(sc.v_init), r.work});
+        }
+      };
+      if (sc.evolution == "aging")
+        one(fr::Aging{});
+      else
+        one(fr::Slip{});
+    } else
     std::visit(
         [&](const auto& law) {
           const sl::SpringBlock<std::decay_t<decltype(law)>> block{sc.block.C, sc.block.mu_s, sc.block.kappa, law};
@@ -384,9 +443,11 @@ void run(const Options& o) {
     throw RunFailure(e.what());
   }
   const double wall_total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const std::string at_rest = sc.evolution == "length-free" ? "mu_ss(0), the friction at rest"
+                                                             : "mu_ss(v_init), the steady friction at the creep speed";
   if (r.status == sl::Status::no_slip)
-    std::cerr << "gouge slider: the block never starts: mu_s = " << shortest(sc.block.mu_s)
-              << " <= mu_ss(0), the friction at rest; zero slip (summary.json status \"no_slip\")\n";
+    std::cerr << "gouge slider: the block never starts: mu_s = " << shortest(sc.block.mu_s) << " <= " << at_rest
+              << "; zero slip (summary.json status \"no_slip\")\n";
 
   OutputSet out(o.out);
   if (sc.trajectory) {
@@ -399,9 +460,10 @@ void run(const Options& o) {
   if (sc.summary) {
     nlohmann::json j;
     j["mode"] = "single";
+    j["evolution"] = sc.evolution;
     j["status"] = r.status == sl::Status::stopped ? "stopped" : "no_slip";
     if (r.status == sl::Status::no_slip)
-      j["status_reason"] = "mu_s <= mu_ss(0): the spring force at rest does not exceed the friction at rest";
+      j["status_reason"] = "mu_s <= " + at_rest + ": the spring force at the start does not exceed it";
     j["stop_time"] = r.stop_time;
     j["slip"] = r.slip;
     j["v_max"] = r.v_max;
@@ -424,7 +486,16 @@ void run(const Options& o) {
     j["C"] = sc.block.C;
     j["mu_s"] = sc.block.mu_s;
     j["kappa"] = sc.block.kappa;
-    j["law"] = law_json(sc.law);
+    if (sc.evolution == "length-free") {
+      j["law"] = law_json(sc.law);
+    } else {
+      j["law"] = {{"name", sc.evolution}, {"a", sc.rs.a}, {"b", sc.rs.b}, {"D_c", sc.rs.D_c}, {"V_star", sc.rs.V_star},
+                  {"mu_star", sc.rs.mu_star}, {"v_init", sc.v_init},
+                  {"form", "mu = a asinh(v/(2 V*) exp((mu* + b ln(V* theta/D_c))/a)); start: creep at v_init with "
+                           "mu = mu_s; stop: v falls through v_init"}};
+      j["C"] = nullptr;
+      j["kappa"] = nullptr;
+    }
     j["method"] = std::string(sl::name(sc.method));
     j["rtol"] = sc.tol.rtol;
     j["atol"] = sc.tol.atol;

@@ -70,7 +70,7 @@ Result run_analytic(const SpringBlock<friction::Constant>& b) {
   const double stop = first_fall([&](double s) { return c.v(s); }, 2.0 * std::numbers::pi, 4096);
   const double tv = first_fall([&](double s) { return c.a(s); }, stop, 4096);
   const State ys = analytic_state(b, stop);
-  record_stop(r, stop, ys.data());
+  record_stop(r, stop, ys.data(), ys[imu]);
   r.v_max = c.v(tv);
   r.t_v_max = tv;
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

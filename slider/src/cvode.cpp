@@ -57,8 +57,8 @@ int rhs_fn(realtype /*t*/, N_Vector y, N_Vector dy, void* user) {
 }
 
 // g = v, the stop. v is a state component, so it has no cancellation.
-int root_fn(realtype /*t*/, N_Vector y, realtype* g, void* /*user*/) {
-  g[0] = N_VGetArrayPointer(y)[iv];
+int root_fn(realtype /*t*/, N_Vector y, realtype* g, void* user) {
+  g[0] = N_VGetArrayPointer(y)[iv] - static_cast<UserData*>(user)->sys->v_stop;
   return 0;
 }
 
@@ -199,10 +199,12 @@ Result run_cvode(const System& sys, Method m, const Tolerances& tol) {
       auto f = [&](double tau) { return event_values(sys, state_at(tau).data(), r.rhs_evals)[k]; };
       const double te = refine_root(f, t_prev, t, g_prev[k], g[k]);
       if (stopped && te > ts) continue;
-      record_event(r, i, te, state_at(te).data());
+      const State ye = state_at(te);
+      record_event(r, i, te, ye.data(), sys.mu(sys.ctx, ye.data()));
     }
     if (stopped) {
-      record_stop(r, ts, state_at(ts).data());
+      const State ye = state_at(ts);
+      record_stop(r, ts, ye.data(), sys.mu(sys.ctx, ye.data()));
       break;
     }
     if (flag == CV_TSTOP_RETURN)

@@ -19,7 +19,7 @@ inline std::array<double, n_events> event_values(const System& sys, const double
   double dy[state_size];
   sys.rhs(sys.ctx, y, dy);
   ++rhs_evals;
-  return {y[iv], dy[iv], dy[imu]};
+  return {y[iv] - sys.v_stop, dy[iv], dy[imu]};
 }
 
 // A crossing in the event's direction between two step ends. "Before" must be strictly on the far side,
@@ -36,7 +36,7 @@ inline bool crosses(int dir, double before, double after) {
 template <class StateAt>
 double stop_in_step(const System& sys, double t0, double t1, const std::array<double, n_events>& e0,
                     const std::array<double, n_events>& e1, StateAt&& state_at, long& rhs_evals) {
-  auto v_at = [&](double tau) { return state_at(tau)[iv]; };
+  auto v_at = [&](double tau) { return state_at(tau)[iv] - sys.v_stop; };
   if (crosses(-1, e0[0], e1[0])) return refine_root(v_at, t0, t1, e0[0], e1[0]);
   if (e0[0] > 0.0 && e1[0] > 0.0 && e0[1] < 0.0 && e1[1] >= 0.0) {
     auto a_at = [&](double tau) { return event_values(sys, state_at(tau).data(), rhs_evals)[1]; };
@@ -48,27 +48,27 @@ double stop_in_step(const System& sys, double t0, double t1, const std::array<do
 }
 
 // Records a located non-terminal event into the result.
-inline void record_event(Result& r, int which, double t, const double* y) {
+inline void record_event(Result& r, int which, double t, const double* y, double mu) {
   if (which == 1 && y[iv] > r.v_max) {
     r.v_max = y[iv];
     r.t_v_max = t;
   }
-  if (which == 2 && y[imu] < r.mu_min) {
-    r.mu_min = y[imu];
+  if (which == 2 && mu < r.mu_min) {
+    r.mu_min = mu;
     r.t_mu_min = t;
   }
 }
 
 // Fills the stop fields; mu_min also considers the stop (mu falls monotonically for the constant law).
-inline void record_stop(Result& r, double t, const double* y) {
+inline void record_stop(Result& r, double t, const double* y, double mu) {
   r.stop_time = t;
   r.x_stop = y[ix];
-  r.mu_stop = y[imu];
+  r.mu_stop = mu;
   r.slip = y[ix] - r.x0;
   r.work = y[iw];
   r.energy_released = 0.5 * (r.x0 * r.x0 - y[ix] * y[ix]);
-  if (y[imu] < r.mu_min) {
-    r.mu_min = y[imu];
+  if (mu < r.mu_min) {
+    r.mu_min = mu;
     r.t_mu_min = t;
   }
 }
@@ -77,7 +77,7 @@ inline Result start_result(Method m, const System& sys) {
   Result r;
   r.method = std::string(name(m));
   r.x0 = sys.y0[ix];
-  r.mu_min = sys.y0[imu];
+  r.mu_min = sys.mu(sys.ctx, sys.y0.data());
   return r;
 }
 

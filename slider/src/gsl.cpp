@@ -144,9 +144,13 @@ Result run_gsl(const System& sys, Method m, const Tolerances& tol) {
       auto f = [&](double tau) { return event_values(sys, state_at(tau).data(), g.data().rhs_evals)[k]; };
       const double te = refine_root(f, t_prev, t, ev_prev[k], ev[k]);
       if (stopped && te > ts) continue;  // after the stop: not part of the slip
-      record_event(r, i, te, state_at(te).data());
+      const State ye = state_at(te);
+      record_event(r, i, te, ye.data(), sys.mu(sys.ctx, ye.data()));
     }
-    if (stopped) record_stop(r, ts, state_at(ts).data());
+    if (stopped) {
+      const State ye = state_at(ts);
+      record_stop(r, ts, ye.data(), sys.mu(sys.ctx, ye.data()));
+    }
     if (stopped) break;
   }
   g.fill_counts(r);

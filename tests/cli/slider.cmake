@@ -8,7 +8,7 @@ set(_chk bash ${CMAKE_CURRENT_SOURCE_DIR}/slider_check.sh $<TARGET_FILE:gouge> $
 set(_fig4 ${PROJECT_SOURCE_DIR}/examples/scenes/fig4.toml)
 set(_phys ${PROJECT_SOURCE_DIR}/examples/scenes/physical.toml)
 
-foreach(scene analytic fig4 physical)
+foreach(scene analytic fig4 physical aging)
   add_test(NAME "cli: slider ${scene} scene" COMMAND ${_chk} ok examples/scenes/${scene}.toml)
 endforeach()
 add_test(NAME "cli: slider output.trajectory = false" COMMAND ${_chk} no_trajectory examples/scenes/fig4.toml)
@@ -56,4 +56,8 @@ slider_bad("cycles: v0 = 0" 2 "slider.v0,0,> 0" ${PROJECT_SOURCE_DIR}/examples/s
 slider_bad("v0 without cycles" 2 "slider.v0,cycles" ${_fig4} --set slider.v0=0.1)
 slider_bad("cycles: v0 too fast" 3 "slider.v0,too fast" ${PROJECT_SOURCE_DIR}/examples/scenes/cycles.toml --set slider.v0=50)
 slider_bad("unresolved slip: C = 1e8" 3 "not resolved,solver.rtol" ${PROJECT_SOURCE_DIR}/examples/scenes/analytic.toml --set slider.C=1e8 --set solver.method=cvode-bdf)
+slider_bad("aging: slider.C given" 2 "slider.C,aging" ${PROJECT_SOURCE_DIR}/examples/scenes/aging.toml --set slider.C=1)
+slider_bad("aging: analytic" 2 "solver.method,analytic,aging" ${PROJECT_SOURCE_DIR}/examples/scenes/aging.toml --set solver.method=analytic)
+slider_bad("aging: D_c = 0" 2 "friction.D_c,0,> 0" ${PROJECT_SOURCE_DIR}/examples/scenes/aging.toml --set friction.D_c=0)
+slider_bad("a without rate-and-state" 2 "friction.a,aging" ${_fig4} --set friction.a=0.01)
 slider_bad("solver failure: max_time" 3 "failed at s =,max_time" ${_fig4} --set solver.max_time=1)

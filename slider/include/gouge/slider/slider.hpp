@@ -3,5 +3,6 @@
 #pragma once
 
 #include "gouge/slider/errors.hpp"
+#include "gouge/slider/rate_state_block.hpp"
 #include "gouge/slider/solve.hpp"
 #include "gouge/slider/spring_block.hpp"

@@ -81,6 +81,10 @@ struct System {
   void (*rhs)(const void* ctx, const double* y, double* dy);
   void (*jac)(const void* ctx, const double* y, double* J, double I_eps);
   State y0;
+  // The friction coefficient of a state: y[imu] for the length-free blocks, mu(v, theta) for rate-and-state.
+  double (*mu)(const void* ctx, const double* y);
+  // The stop is v falling through v_stop: 0, or the creep speed of a rate-and-state block.
+  double v_stop;
   // 3 events (stop, v maximum, mu minimum), or 2 for the constant law, whose mu falls monotonically to
   // mu_d and whose mu' = -(mu - mu_d)/C can be exactly 0 in floating point once mu has reached mu_d
   // (for small C), which CVODE rightly rejects as a root "at and very near" t.
@@ -88,10 +92,26 @@ struct System {
 };
 
 template <class Block>
+double mu_of(const Block& b, const double* y) {
+  if constexpr (requires { b.friction(y); })
+    return b.friction(y);
+  else
+    return y[imu];
+}
+
+template <class Block>
 System make_system(const Block& b) {
-  return {&b, [](const void* c, const double* y, double* dy) { static_cast<const Block*>(c)->rhs(y, dy); },
+  int events = std::same_as<typename Block::law_type, friction::Constant> ? 2 : 3;
+  if constexpr (requires { Block::n_events; }) events = Block::n_events;
+  double v_stop = 0.0;
+  if constexpr (requires { b.stop_speed(); }) v_stop = b.stop_speed();
+  return {&b,
+          [](const void* c, const double* y, double* dy) { static_cast<const Block*>(c)->rhs(y, dy); },
           [](const void* c, const double* y, double* J, double e) { static_cast<const Block*>(c)->jacobian(y, J, e); },
-          b.initial(), std::same_as<typename Block::law_type, friction::Constant> ? 2 : 3};
+          b.initial(),
+          [](const void* c, const double* y) { return mu_of(*static_cast<const Block*>(c), y); },
+          v_stop,
+          events};
 }
 
 // Receives (t, y) at each requested output time.
@@ -234,7 +254,7 @@ void sample_at(const Block& block, Method method, const Tolerances& tol, const s
     throw InvalidParameter("solver.method", "\"analytic\"",
                            "with friction.law = \"constant\" and v0 = 0 only (the closed form, eqs. 11-12)");
   auto emit = [&](double t, const double* y) {
-    observer(Sample{t, y[ix], y[iv], y[imu], block.mu_ss(y), y[iw]});
+    observer(Sample{t, y[ix], y[iv], detail::mu_of(block, y), block.mu_ss(y), y[iw]});
   };
   std::vector<double> inner;
   const State y0 = block.initial();

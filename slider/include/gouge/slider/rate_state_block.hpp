@@ -1,0 +1,114 @@
+// SPDX-License-Identifier: MIT
+// The spring-block on a classical rate-and-state law (Dieterich aging or Ruina slip evolution), beside the
+// length-free law: same variables (s = Omega t, x, v), same solvers, same Result.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+
+#include "gouge/friction/rate_state.hpp"
+#include "gouge/slider/errors.hpp"
+#include "gouge/slider/solve.hpp"
+#include "gouge/slider/spring_block.hpp"
+
+namespace gouge::slider {
+
+// x' = v,  v' = -x - mu(v, theta),  (ln theta)' = theta'(v, theta) / theta,  w' = mu v,
+// with the regularized mu = a asinh(v/(2V*) exp((mu* + b ln(V* theta/D_c))/a)) (friction/rate_state.hpp)
+// and V in the slider's velocity unit N/(M Omega), D_c in its length unit N/(M Omega^2). The state slot
+// imu holds ln theta (theta > 0 by construction; the friction is friction(y)).
+//
+// Rate-and-state has no true rest: at v = 0 the regularized friction is 0. A slip therefore starts from
+// creep at v = v_init with the spring at x = -mu_s and theta0 set so that mu(v_init, theta0) = mu_s (force
+// balance, v'(0) = 0), and it stops when v falls back through v_init (the same root finding as the
+// length-free stop, on v - v_init). It slips iff the start is above steady state, mu_s > mu_ss(v_init)
+// (theta0 > D_c / v_init, so theta falls, mu weakens and the block accelerates), and b > 0.
+template <friction::StateEvolution E>
+struct RateStateBlock {
+  friction::RateStateParams p{0.01, 0.015, 1e-3, 1.0, 0.6};
+  double mu_s = 0.7;     // spring force at the start, = mu at the start [-], >= 0
+  double v_init = 1e-3;  // creep speed at the start and the stop [N/(M Omega)], > 0
+  E evolution{};
+
+  using law_type = E;
+  static constexpr std::size_t size = state_size;
+  static constexpr int n_events = 2;  // the stop and the v maximum (mu is not a state component)
+
+  void validate() const {
+    detail::require(p.a > 0.0 && std::isfinite(p.a), "friction.a", p.a, "> 0 (finite)");
+    detail::require(p.b >= 0.0 && std::isfinite(p.b), "friction.b", p.b, ">= 0 (finite)");
+    detail::require(p.D_c > 0.0 && std::isfinite(p.D_c), "friction.D_c", p.D_c, "> 0 (finite)");
+    detail::require(p.V_star > 0.0 && std::isfinite(p.V_star), "friction.V_star", p.V_star, "> 0 (finite)");
+    detail::require(std::isfinite(p.mu_star), "friction.mu_star", p.mu_star, "finite");
+    detail::require(mu_s >= 0.0 && std::isfinite(mu_s), "slider.mu_s", mu_s, ">= 0 (finite)");
+    detail::require(v_init > 0.0 && std::isfinite(v_init), "slider.v_init", v_init, "> 0 (finite)");
+  }
+
+  // ln theta0 from mu(v_init, theta0) = mu_s: psi = a ln((2V*/v) sinh(mu_s/a)), theta = (D_c/V*) e^{(psi-mu*)/b}.
+  [[nodiscard]] double ln_theta0() const {
+    if (p.b == 0.0) return std::log(p.theta_ss(v_init));
+    const double z = mu_s / p.a;
+    const double ln_sinh = z > 20.0 ? z - std::log(2.0) : std::log(std::sinh(z));
+    const double psi = p.a * (std::log(2.0 * p.V_star / v_init) + ln_sinh);
+    return std::log(p.D_c / p.V_star) + (psi - p.mu_star) / p.b;
+  }
+  [[nodiscard]] double stop_speed() const { return v_init; }  // the stop: v falls through v_init
+  [[nodiscard]] State initial() const { return {-mu_s, v_init, ln_theta0(), 0.0}; }
+  // Compared in mu with a margin of 1e-12 mu_s, so that a start exactly at steady state (up to the rounding
+  // of the inversion for theta0) is no slip rather than an unstable equilibrium held until max_time.
+  [[nodiscard]] bool slips() const {
+    return p.b > 0.0 && mu_s > p.mu(v_init, p.theta_ss(v_init)) + 1e-12 * std::abs(mu_s);
+  }
+
+  [[nodiscard]] double friction(const double* y) const { return p.mu(y[iv], std::exp(y[imu])); }
+  // Steady state at the current speed (regularized; 0 at v <= 0 where the regularized law is 0).
+  [[nodiscard]] double mu_ss(const double* y) const {
+    const double v = y[iv];
+    return v > 0.0 ? p.mu(v, p.theta_ss(v)) : 0.0;
+  }
+
+  void rhs(const double* y, double* dy) const {
+    const double v = y[iv], th = std::exp(y[imu]);
+    const double mu = p.mu(v, th);
+    dy[ix] = v;
+    dy[iv] = -y[ix] - mu;
+    dy[imu] = evolution.rate(std::abs(v), th, p) / th;  // the laws take the slip rate |V|
+    dy[iw] = mu * v;
+  }
+
+  // Central differences of rhs (a 4 x 4 system: 8 rhs calls); the Jacobian only steers Newton.
+  void jacobian(const double* y, double* J, double /*I_eps*/) const {
+    double yp[state_size], ym[state_size], fp[state_size], fm[state_size];
+    for (std::size_t j = 0; j < size; ++j) {
+      for (std::size_t i = 0; i < size; ++i) yp[i] = ym[i] = y[i];
+      const double h = 1e-7 * (std::abs(y[j]) + (j == iv ? v_init : 1e-3));
+      yp[j] += h;
+      ym[j] -= h;
+      rhs(yp, fp);
+      rhs(ym, fm);
+      for (std::size_t i = 0; i < size; ++i) J[i * size + j] = (fp[i] - fm[i]) / (2.0 * h);
+    }
+  }
+};
+
+// One slip of the rate-and-state block from creep at v_init until v falls back through v_init. The closed
+// form does not exist (solver.method = "analytic" throws InvalidParameter).
+template <friction::StateEvolution E>
+Result solve(const RateStateBlock<E>& block, Method method, const Tolerances& tol) {
+  block.validate();
+  tol.validate();
+  if (method == Method::analytic)
+    throw InvalidParameter("solver.method", "\"analytic\"",
+                           "a numerical method for rate-and-state (the closed form of eqs. 11-12 is for a constant mu_d)");
+  if (!block.slips()) {
+    Result r = detail::no_slip_result(method, block.initial(), block.mu_s);
+    r.mu_stop = r.mu_min = block.mu_s;
+    return r;
+  }
+  const detail::System sys = detail::make_system(block);
+  Result r = detail::is_cvode(method) ? detail::run_cvode(sys, method, tol) : detail::run_gsl(sys, method, tol);
+  detail::check_resolved(r, tol);
+  return r;
+}
+
+}  // namespace gouge::slider

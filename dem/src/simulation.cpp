@@ -210,6 +210,37 @@ struct PairKernel {
     }
     return m2;
 }
+// Per-particle end of the force evaluation for particles [i0, i1): with Cols, subtract the column pairs
+// (descending i, see compute_forces) from the row sums in f, tq; then torque = R c, finiteness check and the
+// fused second half kick of the grains (p < ng). Returns false if a force is not finite.
+template <bool Cols>
+[[gnu::flatten, gnu::noinline]] bool finish_forces(std::size_t i0, std::size_t i1, std::size_t ng, bool kick,
+        double h_inv_m, double h, const double* __restrict rs, const index_t* __restrict cols,
+        const index_t* __restrict colp, const Vector3d* __restrict fs_pair, const Vector3d* __restrict cs_pair,
+        const double* __restrict inv_I, Vector3d* __restrict fo, Vector3d* __restrict to, Vector3d* __restrict vo,
+        Vector3d* __restrict wo) noexcept {
+    bool fin = true;
+    for (std::size_t p = i0; p < i1; ++p) {
+        Vector3d fsum = fo[p], csum = to[p];
+        if constexpr (Cols) {
+            // Pairs not touching hold zeros (fsum - 0 == fsum).
+            for (index_t e = cols[p + 1]; e-- > cols[p];) {
+                const index_t k = colp[e];
+                fsum -= fs_pair[k];
+                csum += cs_pair[k];
+            }
+        }
+        const Vector3d ts = rs[p] * csum;
+        fo[p] = fsum;
+        to[p] = ts;
+        fin = fin && std::isfinite(fsum.x() + fsum.y() + fsum.z());
+        if (kick && p < ng) {
+            vo[p] += h_inv_m * fsum;
+            wo[p] += (h * inv_I[p]) * ts;
+        }
+    }
+    return fin;
+}
 }  // namespace
 
 struct Simulation::Impl {
@@ -544,7 +575,6 @@ struct Simulation::Impl {
     void compute_forces(bool kick) {
         const auto n_pairs = static_cast<std::ptrdiff_t>(pj.size());
         const auto n = static_cast<std::ptrdiff_t>(n_total);
-        const auto ng = static_cast<std::ptrdiff_t>(n_grain);
         const double dt = scene.dt, h = 0.5 * dt, inv_m = 1.0 / scene.m;
         double h_max = 0.0;
         bool finite = true;
@@ -576,35 +606,21 @@ struct Simulation::Impl {
         Vector3d* __restrict wo = w.data();
         const double* __restrict inv_I = inv_inertia.data();
         const PairKernel kern(lawc, b, dt);
-        // Final per-particle step: torque from the summed c, finiteness, fused second half kick.
-        auto finish = [=](std::size_t p, const Vector3d& fsum, const Vector3d& csum, bool& fin)
-                          __attribute__((always_inline)) {
-            const Vector3d ts = rs[p] * csum;
-            fo[p] = fsum;
-            to[p] = ts;
-            fin = fin && std::isfinite(fsum.x() + fsum.y() + fsum.z());
-            if (kick && static_cast<std::ptrdiff_t>(p) < ng) {
-                vo[p] += (h * inv_m) * fsum;
-                wo[p] += (h * inv_I[p]) * ts;
-            }
-        };
         // Summation order per particle p, identical on both paths (so trajectories do not depend on the thread
         // count): p's own row pairs (ascending j) from zero, then the pairs in which p is the partner j
         // subtracted in descending i.
         if (!par) {
             // One thread: Newton's third law, straight into both particles (direct_pairs); tq holds c.
             h_max = std::max(h_max, direct_pairs(n, lawc, b, dt, xs, vs, ws, rs, js, rows, ds, fs_pair, cs_pair, touch, fo, to));
-            for (std::ptrdiff_t ip = 0; ip < n; ++ip) {
-                const auto p = static_cast<std::size_t>(ip);
-                finish(p, fo[p], to[p], finite);
-            }
+            finite = finish_forces<false>(0, static_cast<std::size_t>(n), n_grain, kick, h * inv_m, h, rs, cols, colp,
+                                          fs_pair, cs_pair, inv_I, fo, to, vo, wo);
         } else {
 #pragma omp parallel
             {
                 // Loop 1, by rows: row sums into f, tq (kept in registers); per-pair force and c stored for the
                 // partner. Loop 2 subtracts, per particle, its column pairs in descending order (as above).
                 // Both loops use the same static schedule, so a particle stays on one thread (cache-local).
-                // Chunks of 64 rows, thread t gets chunks t, t + T, ...: the schedule(static, 64) of loop 2.
+                // Chunks of 64 particles, thread t gets chunks t, t + T, ... in both loops.
                 const std::ptrdiff_t n_chunks = (n + 63) / 64;
 #pragma omp for schedule(static, 1) reduction(max : h_max)
                 for (std::ptrdiff_t c = 0; c < n_chunks; ++c) {
@@ -613,17 +629,12 @@ struct Simulation::Impl {
                     h_max = std::max(h_max, stored_pairs(i0, i1, kern, xs, vs, ws, rs, js, rows, ds, fs_pair, cs_pair,
                                                          touch, fo, to));
                 }
-#pragma omp for schedule(static, 64) reduction(&& : finite)
-                for (std::ptrdiff_t ip = 0; ip < n; ++ip) {
-                    const auto p = static_cast<std::size_t>(ip);
-                    Vector3d fsum = fo[p], csum = to[p];
-                    // Pairs not touching hold zeros (fsum - 0 == fsum).
-                    for (index_t e = cols[p + 1]; e-- > cols[p];) {
-                        const index_t k = colp[e];
-                        fsum -= fs_pair[k];
-                        csum += cs_pair[k];
-                    }
-                    finish(p, fsum, csum, finite);
+#pragma omp for schedule(static, 1) reduction(&& : finite)
+                for (std::ptrdiff_t c = 0; c < n_chunks; ++c) {
+                    const auto i0 = static_cast<std::size_t>(c) * 64;
+                    const auto i1 = std::min(static_cast<std::size_t>(n), i0 + 64);
+                    finite = finish_forces<true>(i0, i1, n_grain, kick, h * inv_m, h, rs, cols, colp, fs_pair, cs_pair,
+                                                 inv_I, fo, to, vo, wo) && finite;
                 }
             }
         }

@@ -48,15 +48,18 @@ def main(d):
         for p in sorted(by_p):
             rs = sorted(by_p[p], key=lambda r: r["V2"])
             ax.errorbar([r["V2"] for r in rs], [r["Dc_mu"] for r in rs], yerr=[r["Dc_mu_err"] for r in rs],
-                        fmt="o-", ms=4, label=f"P = {p:.0e}")
+                        fmt="o-", ms=4, label=rf"from $\mu$, P = {p:.0e}")
+            ax.errorbar([r["V2"] for r in rs], [r["Dc_H"] for r in rs], yerr=[r["Dc_H_err"] for r in rs],
+                        fmt="s--", ms=4, mfc="none", label=f"from H, P = {p:.0e}")
         vs = sorted({r["V2"] for r in by_h[h]})
         if len(vs) > 1:
-            ref = by_h[h][0]
-            ax.plot(vs, [ref["Dc_mu"] * v / ref["V2"] for v in vs], "k--", lw=0.8, label=r"$D_c \propto V_2$")
+            # D_c ∝ V2 through the geometric mean of the H-based points
+            g = math.exp(sum(math.log(r["Dc_H"] / r["V2"]) for r in by_h[h]) / len(by_h[h]))
+            ax.plot(vs, [g * v for v in vs], "k:", lw=0.8, label=r"$D_c \propto V_2$")
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xlabel(r"$V_2$")
-        ax.set_ylabel(r"$D_c$ (from $\mu$)")
+        ax.set_ylabel(r"$D_c$")
         ax.set_title(f"H ≈ {h:g} d", fontsize=10)
         ax.legend(fontsize=7)
     fig.tight_layout()

@@ -4,9 +4,11 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <variant>
 #include <vector>
@@ -282,7 +284,44 @@ struct Options {
   std::string scene;
   std::vector<std::string> sets;
   std::string out = "out/slider";
+  std::string params;  // --params params.json from `gouge fit`
 };
+
+// --params FILE: the fitted c, mu0, s, phi of `gouge fit` become layer.c and the power law. They are
+// refused if missing or ill-determined, and if the scene sets the same keys itself (one source only).
+std::vector<std::string> params_overrides(const Options& o) {
+  std::ifstream is(o.params);
+  if (!is) throw InputError("--params '" + o.params + "' cannot be read");
+  nlohmann::json p;
+  try {
+    p = nlohmann::json::parse(is);
+  } catch (const std::exception& e) {
+    throw InputError("--params '" + o.params + "' is not JSON: " + e.what());
+  }
+  for (const char* k : {"c", "mu0", "s", "phi"})
+    if (!p.contains(k) || !p[k].is_number())
+      throw InputError("--params '" + o.params + "': key '" + k + "' is missing or null (a gouge fit params.json has c, mu0, s, phi)");
+  if (p.contains("power_fit") && p["power_fit"].value("well_determined", true) == false)
+    throw InputError("--params '" + o.params + "': the mu_ss(I) power-law fit is not well determined (power_fit.well_determined = false: mu0 = " +
+                     std::to_string(p["mu0"].get<double>()) + ", s = " + std::to_string(p["s"].get<double>()) +
+                     ", phi = " + std::to_string(p["phi"].get<double>()) + "); give friction.* in the scene instead");
+  if (!(p["c"].get<double>() > 0.0) || !(p["phi"].get<double>() > 0.0))
+    throw InputError("--params '" + o.params + "': c = " + std::to_string(p["c"].get<double>()) + " and phi = " +
+                     std::to_string(p["phi"].get<double>()) + " must both be > 0");
+  Config scene = Config::load(o.scene.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.scene), {});
+  for (const char* k : {"layer.c", "friction.law", "friction.mu0", "friction.s", "friction.phi"})
+    if (scene.has(k)) throw InputError(std::string("key '") + k + "' is given both by the scene and by --params '" + o.params + "': keep one");
+  if (!scene.has("block.M") || !scene.has("layer.H"))
+    throw InputError("--params needs a physical scene (block.M, block.N, block.stiffness or block.Omega, layer.H, layer.P, layer.d, layer.m): c enters through tau = c (H/d) sqrt(m/(P d))");
+  auto num = [&](const char* k) {
+    std::ostringstream os;
+    os.precision(17);
+    os << p[k].get<double>();
+    return os.str();
+  };
+  return {std::string("layer.c=") + num("c"), "friction.law=\"power\"", std::string("friction.mu0=") + num("mu0"),
+          std::string("friction.s=") + num("s"), std::string("friction.phi=") + num("phi")};
+}
 
 // Driven stick-slip cycles: each slip runs from the static threshold (x = -mu_s, v = 0, mu = mu_s) under the
 // evolution law until v = 0 (root finding); the block then sticks while the load point reloads the spring,
@@ -383,6 +422,7 @@ void run_cycles(const Options& o, const Config& cfg, const Scene& sc) {
     j["units"] = "dimensionless: time s = Omega t, length in N/(M Omega^2), v in N/(M Omega)";
     j["scene"] = o.scene.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.scene);
     j["overrides"] = o.sets;
+    if (!o.params.empty()) j["params_file"] = o.params;
     j["parameters"] = cfg.used();
     j["gouge_version"] = gouge::version;
     j["git_revision"] = gouge::git_revision;
@@ -392,7 +432,9 @@ void run_cycles(const Options& o, const Config& cfg, const Scene& sc) {
 }
 
 void run(const Options& o) {
-  Config cfg = Config::load(o.scene.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.scene), o.sets);
+  std::vector<std::string> sets = o.params.empty() ? std::vector<std::string>{} : params_overrides(o);
+  sets.insert(sets.end(), o.sets.begin(), o.sets.end());
+  Config cfg = Config::load(o.scene.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.scene), sets);
   Scene sc = read_scene(cfg);
   if (sc.cycles) {
     if (sc.physical.is_object())
@@ -514,6 +556,7 @@ void run(const Options& o) {
     }
     j["scene"] = o.scene.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.scene);
     j["overrides"] = o.sets;
+    if (!o.params.empty()) j["params_file"] = o.params;
     j["parameters"] = cfg.used();
     j["gouge_version"] = gouge::version;
     j["git_revision"] = gouge::git_revision;
@@ -536,6 +579,10 @@ void add_slider_command(CLI::App& app) {
   sub->add_option("--set", opts->sets, "override a scene key, KEY=VALUE (VALUE in TOML syntax), repeatable")
       ->allow_extra_args(false);
   sub->add_option("--out", opts->out, "output directory (created if missing)")->capture_default_str();
+  sub->add_option("--params", opts->params,
+                  "params.json of `gouge fit`: takes c (into layer.c) and mu0, s, phi (the power law) from it; needs a "
+                  "physical scene that does not set these keys itself")
+      ->check(CLI::ExistingFile);
   sub->footer(key_help);
   add_velocity_step_command(*sub);
   sub->callback([opts, sub] {

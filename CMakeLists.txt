@@ -42,6 +42,8 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()
 
+include(GougeInstall)
+
 if(GOUGE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

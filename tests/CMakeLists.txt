@@ -7,6 +7,7 @@ target_compile_features(gouge_test_main PUBLIC cxx_std_20)
 
 add_subdirectory(friction)
 add_subdirectory(analysis)
+add_subdirectory(install)
 foreach(module slider dem experiments cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})

@@ -1,0 +1,34 @@
+# SPDX-License-Identifier: MIT
+# `cmake --install`: libraries, public headers (include/gouge/...), the gouge executable, and an exported
+# gougeConfig.cmake with its version file. Headers under src/ (the detail ones) are not installed.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+set(_gouge_export gouge_friction gouge_slider gouge_analysis gouge_warnings)
+set_target_properties(gouge_friction PROPERTIES EXPORT_NAME friction)
+set_target_properties(gouge_slider PROPERTIES EXPORT_NAME slider)
+set_target_properties(gouge_analysis PROPERTIES EXPORT_NAME analysis)
+set_target_properties(gouge_warnings PROPERTIES EXPORT_NAME warnings)  # link-only interface of the static libraries
+set(_gouge_headers friction slider analysis)
+if(TARGET gouge_dem)
+  list(APPEND _gouge_export gouge_dem gouge_experiments)
+  set_target_properties(gouge_dem PROPERTIES EXPORT_NAME dem)
+  set_target_properties(gouge_experiments PROPERTIES EXPORT_NAME experiments)
+  list(APPEND _gouge_headers dem experiments)
+endif()
+
+install(TARGETS ${_gouge_export} EXPORT gougeTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS gouge RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+foreach(module IN LISTS _gouge_headers)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/${module}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endforeach()
+install(EXPORT gougeTargets NAMESPACE gouge:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gouge)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/gougeConfig.cmake.in
+                              ${PROJECT_BINARY_DIR}/gougeConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gouge)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/gougeConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/gougeConfig.cmake ${PROJECT_BINARY_DIR}/gougeConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gouge)

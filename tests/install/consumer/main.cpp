@@ -1,0 +1,37 @@
+// SPDX-License-Identifier: MIT
+// Installed-package check: the Fig. 4 slip with cvode-bdf against gsl-rk8pd, a fit, and a DEM scene.
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include <gouge/analysis/fits.hpp>
+#include <gouge/friction/steady.hpp>
+#include <gouge/slider/slider.hpp>
+#ifdef HAVE_GOUGE_DEM
+#include <gouge/dem/scene.hpp>
+#endif
+
+int main() {
+  namespace gs = gouge::slider;
+  const gs::SpringBlock<gouge::friction::Power> block{1.0, 0.6, 1.0, {0.3, 0.2, 0.3}};
+  gs::Tolerances tol;
+  tol.rtol = 1e-10;
+  const gs::Result a = gs::solve(block, gs::Method::cvode_bdf, tol);
+  const gs::Result b = gs::solve(block, gs::Method::gsl_rk8pd, tol);
+  std::printf("Fig. 4: stop %.9f slip %.9f (cvode-bdf), stop %.9f (gsl-rk8pd)\n", a.stop_time, a.slip, b.stop_time);
+  if (std::abs(a.stop_time - 3.7600892) > 1e-6 || std::abs(a.stop_time - b.stop_time) > 1e-7) return 1;
+  std::vector<double> x, y;
+  for (int i = 0; i < 30; ++i) {
+    x.push_back(0.1 * i);
+    y.push_back(1.0 + 0.5 * std::exp(-x.back() / 0.7));
+  }
+  const auto f = gouge::analysis::fit_relaxation(x, y);
+  if (std::abs(f.D_c - 0.7) > 1e-8) return 1;
+#ifdef HAVE_GOUGE_DEM
+  gouge::dem::Scene scene;
+  gouge::dem::validate(scene);
+  std::printf("DEM default scene: %lld grains\n", static_cast<long long>(gouge::dem::grain_count(scene)));
+#endif
+  std::printf("consumer: ok\n");
+  return 0;
+}

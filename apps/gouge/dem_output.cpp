@@ -205,8 +205,7 @@ void write_xyz_snapshot(const std::filesystem::path& path, const dem::Simulation
 
 // --------------------------------------------------------------------------------------- progress ----
 Progress::Progress(std::int64_t total_steps, std::int64_t first_step) : total_(total_steps), first_(first_step) {
-  const char* ci = std::getenv("CI");
-  enabled_ = ::isatty(STDERR_FILENO) == 1 && (ci == nullptr || *ci == '\0');
+  enabled_ = progress_on_terminal();
   start_ = last_ = std::chrono::steady_clock::now();
 }
 

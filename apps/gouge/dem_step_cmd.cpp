@@ -150,8 +150,6 @@ bool resolved(const analysis::RelaxationFit& f, const experiments::StepCurve& c)
   return !c.x.empty() && f.D_c < c.x.back() && f.D_c_err < f.D_c;
 }
 
-bool progress_enabled() { return ::isatty(STDERR_FILENO) && std::getenv("CI") == nullptr; }
-
 void run_step(const StepCliOptions& cli) {
   fs::path dir = cli.out;
   std::vector<std::string> overrides = cli.overrides;
@@ -205,7 +203,7 @@ void run_step(const StepCliOptions& cli) {
     for (const auto& r : records) state["records"].push_back(record_to_json(r));
     save_checkpoint(dir, state, s);
   };
-  const bool show = progress_enabled();
+  const bool show = progress_on_terminal();
   auto progress = [&](const std::string& what) {
     if (!show) return;
     const double t = elapsed();

@@ -236,7 +236,7 @@ void run_sweep(const SweepCliOptions& o) {
       todo.push_back(&c);
   }
   const fs::path self = fs::read_symlink("/proc/self/exe");
-  const bool show = ::isatty(STDERR_FILENO) && std::getenv("CI") == nullptr;
+  const bool show = progress_on_terminal();
   std::map<pid_t, const Case*> running;
   std::size_t next = 0, finished = 0;
   std::vector<std::string> failed;

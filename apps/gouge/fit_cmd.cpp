@@ -86,6 +86,11 @@ std::pair<double, double> combine(const std::vector<std::pair<double, double>>& 
   return {s / w, std::sqrt(1.0 / w)};
 }
 
+// Every standard error usable as a weight (finite, > 0): otherwise the fit is unweighted.
+bool usable_errors(const std::vector<double>& s) {
+  return std::all_of(s.begin(), s.end(), [](double e) { return std::isfinite(e) && e > 0; });
+}
+
 json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 // Exponent of y ∝ x^e within each group (rows sharing the group key), combined over groups.
@@ -106,7 +111,7 @@ json exponent(const std::vector<Row>& rows, const std::string& group_by_a, const
       distinct.insert(r->at(x_col));
     }
     if (distinct.size() < 2) continue;
-    const bool weighted = std::all_of(s.begin(), s.end(), [](double e) { return std::isfinite(e) && e > 0; });
+    const bool weighted = usable_errors(s);
     try {
       const auto f = analysis::fit_power_law(x, y, weighted ? std::span<const double>(s) : std::span<const double>{});
       // With only two points an unweighted fit has no residual: its error is undefined.
@@ -184,7 +189,7 @@ void run_fit(const FitCliOptions& o) {
         s.push_back(r.at(tau_col + "_err"));
       }
     try {
-      const bool weighted = std::all_of(s.begin(), s.end(), [](double e) { return std::isfinite(e) && e > 0; });
+      const bool weighted = usable_errors(s);
       const auto f = analysis::fit_proportional(x, y, weighted ? std::span<const double>(s) : std::span<const double>{});
       params[key] = f.A;
       params[key + "_err"] = number_or_null(f.A_err);
@@ -211,7 +216,7 @@ void run_fit(const FitCliOptions& o) {
         s.push_back(r.at("mu_before_err"));
       }
     }
-    const bool weighted = std::all_of(s.begin(), s.end(), [](double e) { return std::isfinite(e) && e > 0; });
+    const bool weighted = usable_errors(s);
     const std::span<const double> w = weighted ? std::span<const double>(s) : std::span<const double>{};
     json points = json::array();
     for (std::size_t k = 0; k < I.size(); ++k) points.push_back({{"I", I[k]}, {"mu", mu[k]}, {"mu_err", s[k]}});

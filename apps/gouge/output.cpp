@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 
@@ -29,6 +30,11 @@ std::filesystem::path partial_name(const std::filesystem::path& path) {
 }
 
 }  // namespace
+
+bool progress_on_terminal() {
+  const char* ci = std::getenv("CI");
+  return ::isatty(STDERR_FILENO) == 1 && (ci == nullptr || *ci == '\0');
+}
 
 void atomic_write(const std::filesystem::path& path, const std::string& text) {
   const auto dir = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();

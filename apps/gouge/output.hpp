@@ -12,6 +12,9 @@
 
 namespace gouge::cli {
 
+// Whether a progress line belongs on stderr: it is a terminal and CI is unset or empty.
+[[nodiscard]] bool progress_on_terminal();
+
 // Writes text to path atomically: a temporary file beside it, flushed with fsync, then renamed over
 // path (and the directory fsynced), so a reader or a killed run never sees a partial file.
 void atomic_write(const std::filesystem::path& path, const std::string& text);

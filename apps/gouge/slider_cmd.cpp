@@ -287,6 +287,16 @@ struct Options {
   std::string params;  // --params params.json from `gouge fit`
 };
 
+// What every summary records of its inputs: scene, overrides, parameters file, every key used, version.
+void add_provenance(nlohmann::json& j, const Options& o, const Config& cfg) {
+  j["scene"] = o.scene.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.scene);
+  j["overrides"] = o.sets;
+  if (!o.params.empty()) j["params_file"] = o.params;
+  j["parameters"] = cfg.used();
+  j["gouge_version"] = gouge::version;
+  j["git_revision"] = gouge::git_revision;
+}
+
 // --params FILE: the fitted c, mu0, s, phi of `gouge fit` become layer.c and the power law. They are
 // refused if missing or ill-determined, and if the scene sets the same keys itself (one source only).
 std::vector<std::string> params_overrides(const Options& o) {
@@ -420,12 +430,7 @@ void run_cycles(const Options& o, const Config& cfg, const Scene& sc) {
     j["atol"] = sc.tol.atol;
     j["stick_rule"] = "stick while -x < mu_s (x' = -v0, friction reactive mu = -x); re-slip at -x = mu_s with mu = mu_s";
     j["units"] = "dimensionless: time s = Omega t, length in N/(M Omega^2), v in N/(M Omega)";
-    j["scene"] = o.scene.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.scene);
-    j["overrides"] = o.sets;
-    if (!o.params.empty()) j["params_file"] = o.params;
-    j["parameters"] = cfg.used();
-    j["gouge_version"] = gouge::version;
-    j["git_revision"] = gouge::git_revision;
+    add_provenance(j, o, cfg);
     out.write_json("summary.json", j);
   }
   out.commit();
@@ -554,12 +559,7 @@ void run(const Options& o) {
       p["v_max_m_per_s"] = r.v_max * L / T;
       j["physical"] = p;
     }
-    j["scene"] = o.scene.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.scene);
-    j["overrides"] = o.sets;
-    if (!o.params.empty()) j["params_file"] = o.params;
-    j["parameters"] = cfg.used();
-    j["gouge_version"] = gouge::version;
-    j["git_revision"] = gouge::git_revision;
+    add_provenance(j, o, cfg);
     out.write_json("summary.json", j);
   }
   out.commit();

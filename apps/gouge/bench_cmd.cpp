@@ -88,36 +88,57 @@ struct Reference {
 
 struct Errors {
   double stop = 0, slip = 0, traj = 0;
+  double at_ref_stop = 0;  // diagnostic, not part of total(): the state at the fixed time s = reference stop
   [[nodiscard]] double total() const { return std::max({stop, slip, traj}); }
 };
 
 double rel(double a, double ref) { return std::abs(a - ref) / std::max(std::abs(ref), 1e-300); }
 
-// Trajectory error: max over the grid and over x - x0, v, mu of |y - y_ref| scaled by the component's
-// largest reference magnitude on the grid.
-double traj_error(const Traj& a, const Traj& ref, double x0) {
-  double scale[3] = {0, 0, 0};
-  for (const auto& p : ref.s) {
-    scale[0] = std::max(scale[0], std::abs(p.x - x0));
-    scale[1] = std::max(scale[1], std::abs(p.v));
-    scale[2] = std::max(scale[2], std::abs(p.mu));
-  }
-  double e = 0.0;
-  if (a.s.size() != ref.s.size()) return std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k < ref.s.size(); ++k) {
-    const double d[3] = {std::abs(a.s[k].x - ref.s[k].x), std::abs(a.s[k].v - ref.s[k].v),
-                         std::abs(a.s[k].mu - ref.s[k].mu)};
-    for (int i = 0; i < 3; ++i) {
-      const double q = d[i] / std::max(scale[i], 1e-300);
-      if (!(q <= e)) e = std::isnan(q) ? std::numeric_limits<double>::infinity() : std::max(e, q);
-    }
+// Largest of |d_i| / scale_i over the components, NaN counted as infinite.
+double worst(const double (&d)[3], const double (&scale)[3], double e) {
+  for (int i = 0; i < 3; ++i) {
+    const double q = std::abs(d[i]) / std::max(scale[i], 1e-300);
+    if (!(q <= e)) e = std::isnan(q) ? std::numeric_limits<double>::infinity() : std::max(e, q);
   }
   return e;
 }
 
+// Trajectory error: the max over x - x0, v, mu of |y - y_ref| scaled by the component's largest reference
+// magnitude on the grid, taken (1) at the grid points s_k = k stop_ref / (N - 1) before the stop, k < N - 1,
+// at equal times, and (2) at the stop, state against state (x_stop, mu_stop; v = 0 at both stops by
+// definition), each at its own stop time. The stop is compared event to event, not at the fixed time
+// s = stop_ref, because there mu can move steeply: in the stiff power-law case (C = 1e-4) mu' = -(mu -
+// mu_ss)/C = -54 at the stop, so a fixed-time comparison there measures the stop-time error (its own
+// column) times |mu'| stop / max|mu| ~ 300 rather than the accuracy of the state. The fixed-time value is
+// still reported (Errors::at_ref_stop, CSV column err_at_ref_stop_time).
+void traj_error(const sl::Result& r, const Traj& a, const Reference& ref, Errors& e) {
+  double scale[3] = {0, 0, 0};
+  for (const auto& p : ref.traj.s) {
+    scale[0] = std::max(scale[0], std::abs(p.x - ref.r.x0));
+    scale[1] = std::max(scale[1], std::abs(p.v));
+    scale[2] = std::max(scale[2], std::abs(p.mu));
+  }
+  const auto& rs = ref.traj.s;
+  if (a.s.size() != rs.size() || rs.size() < 2) {
+    e.traj = e.at_ref_stop = std::numeric_limits<double>::infinity();
+    return;
+  }
+  double t = 0.0;
+  for (std::size_t k = 0; k + 1 < rs.size(); ++k) {
+    const double d[3] = {a.s[k].x - rs[k].x, a.s[k].v - rs[k].v, a.s[k].mu - rs[k].mu};
+    t = worst(d, scale, t);
+  }
+  const double ds[3] = {r.x_stop - ref.r.x_stop, 0.0, r.mu_stop - ref.r.mu_stop};
+  e.traj = worst(ds, scale, t);
+  const std::size_t n = rs.size() - 1;
+  const double dn[3] = {a.s[n].x - rs[n].x, a.s[n].v - rs[n].v, a.s[n].mu - rs[n].mu};
+  e.at_ref_stop = worst(dn, scale, 0.0);
+}
+
 Errors errors_of(const sl::Result& r, const Traj& t, const Reference& ref) {
-  Errors e{rel(r.stop_time, ref.r.stop_time), rel(r.slip, ref.r.slip), traj_error(t, ref.traj, ref.r.x0)};
-  for (double* v : {&e.stop, &e.slip, &e.traj})
+  Errors e{rel(r.stop_time, ref.r.stop_time), rel(r.slip, ref.r.slip), 0.0, 0.0};
+  traj_error(r, t, ref, e);
+  for (double* v : {&e.stop, &e.slip, &e.traj, &e.at_ref_stop})
     if (!std::isfinite(*v)) *v = std::numeric_limits<double>::infinity();
   return e;
 }
@@ -167,16 +188,23 @@ Reference reference(const Block& b) {
     ref.r = sl::solve(b, sl::Method::gsl_rk8pd, tight);
     const auto g = grid(ref.r.stop_time);
     ref.traj = sample_entry(b, Entry{sl::Method::gsl_rk8pd}, tight, g);
-    sl::Tolerances confirm;
-    confirm.rtol = 1e-12;
-    confirm.atol = 1e-16;
-    const sl::Result c = sl::solve(b, sl::Method::cvode_bdf, confirm);
-    const Traj ct = sample_entry(b, Entry{sl::Method::cvode_bdf}, confirm, g);
+    // Confirmation by a second family: CVODE's implicit multistep methods (BDF for the stiff case, where Adams
+    // would be step-bound, Adams otherwise) at the same tolerances, and the Runge-Kutta family's own
+    // convergence (rk8pd one decade looser).
+    const bool stiff = b.C < 1e-2;
+    const sl::Method second = stiff ? sl::Method::cvode_bdf : sl::Method::cvode_adams;
+    const sl::Result c = sl::solve(b, second, tight);
+    const Traj ct = sample_entry(b, Entry{second}, tight, g);
     ref.agreement = errors_of(c, ct, ref).total();
+    sl::Tolerances looser;
+    looser.rtol = 1e-12;
+    looser.atol = 1e-16;
+    const double self = errors_of(sl::solve(b, sl::Method::gsl_rk8pd, looser),
+                                  sample_entry(b, Entry{sl::Method::gsl_rk8pd}, looser, g), ref).total();
     std::ostringstream os;
-    os << "gsl-rk8pd at rtol = 1e-13, atol = 1e-17 (tightest run of the Runge-Kutta family); confirmed by cvode-bdf "
-          "(BDF family) at rtol = 1e-12, atol = 1e-16 to error "
-       << std::setprecision(2) << std::scientific << ref.agreement;
+    os << "gsl-rk8pd at rtol = 1e-13, atol = 1e-17 (tightest run of the Runge-Kutta family); confirmed by "
+       << sl::name(second) << " (linear multistep family) at rtol = 1e-13, atol = 1e-17 to error "
+       << std::setprecision(2) << std::scientific << ref.agreement << "; gsl-rk8pd at rtol = 1e-12 differs by " << self;
     ref.source = os.str();
   }
   return ref;
@@ -234,8 +262,10 @@ Row measure(const std::string& cname, const Block& b, const Entry& e, double rto
     row.ok = false;
     row.reason = ex.what();
   }
-  if (!row.ok) row.err = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
-                          std::numeric_limits<double>::infinity()};
+  if (!row.ok) {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    row.err = {inf, inf, inf, inf};
+  }
   return row;
 }
 
@@ -295,11 +325,12 @@ void run_bench(const Options& o, const std::string& command_line) {
   OutputSet out(o.out);
   auto& csv = out.open("work_precision.csv");
   csv << "case,method,rtol,atol,error,wall_seconds,steps,rhs_evals,jac_evals,status,err_stop_time,err_slip,"
-         "err_trajectory,reason\n";
+         "err_trajectory,err_at_ref_stop_time,reason\n";
   for (const auto& r : rows)
     csv << r.case_name << ',' << r.method << ',' << num(r.rtol) << ',' << num(r.atol) << ',' << num(r.err.total()) << ','
         << num(r.wall) << ',' << r.steps << ',' << r.rhs << ',' << r.jac << ',' << (r.ok ? "ok" : "failed") << ','
-        << num(r.err.stop) << ',' << num(r.err.slip) << ',' << num(r.err.traj) << ',' << clean(r.reason) << '\n';
+        << num(r.err.stop) << ',' << num(r.err.slip) << ',' << num(r.err.traj) << ',' << num(r.err.at_ref_stop) << ','
+        << clean(r.reason) << '\n';
 
   std::ostringstream md;
   md << std::setprecision(3);
@@ -311,26 +342,37 @@ void run_bench(const Options& o, const std::string& command_line) {
   md << "Timing: median of " << o.repeat << " solves (std::chrono::steady_clock, output off; runs over 0.25 s timed once); "
      << "atol = " << atol_over_rtol << " rtol; rk4-fixed uses the fixed step h = rtol^(1/4).  \n";
   md << "Error = max(relative error of the stop time, relative error of the slip, trajectory error); the trajectory "
-        "error is the max over " << grid_points << " points uniform on [0, reference stop] and over x - x0, v, mu of "
-        "|y - y_ref| / max|y_ref| (per component).\n\n";
+        "error is the max over x - x0, v, mu of |y - y_ref| / max|y_ref| (per component), at the first "
+        << grid_points - 1 << " of " << grid_points << " points uniform on [0, reference stop] (equal times) and at "
+        "the stop (x_stop, mu_stop at each run's own stop). The CSV column err_at_ref_stop_time is the same measure "
+        "at the fixed time s = reference stop, which the error does not include (it is the stop-time error times "
+        "|mu'| there; see docs/slider.md).\n\n";
   md << "## References\n\n";
   for (std::size_t k = 0; k < refs.size(); ++k) md << "* `" << refs[k].first << "` (" << whats[k] << "): " << refs[k].second << "\n";
   md << "\n## Targets\n\n";
-  md << "| case | cvode-bdf error at rtol 1e-10 | <= 1e-8? | cheapest method to error <= 1e-6 | its rtol | its wall time [us] |\n";
-  md << "|---|---|---|---|---|---|\n";
+  md << "| case | cvode-bdf error at rtol 1e-10 (stop time, slip, trajectory) | <= 1e-8? | largest rtol where cvode-bdf "
+        "reaches 1e-8 | cheapest method to error <= 1e-6 | its rtol | its wall time [us] |\n";
+  md << "|---|---|---|---|---|---|---|\n";
   std::string fig4_line = "no method reached error 1e-6 on fig4";
   for (const auto& [cname, src] : refs) {
     (void)src;
     double bdf = std::numeric_limits<double>::infinity();
+    Errors bdf_parts{};
+    double bdf_rtol8 = 0.0;  // largest rtol at which cvode-bdf reaches 1e-8 (0: none)
     const Row* best = nullptr;
     for (const auto& r : rows) {
       if (r.case_name != cname) continue;
-      if (r.method == "cvode-bdf" && std::abs(r.rtol - 1e-10) < 1e-22) bdf = r.err.total();
+      if (r.method == "cvode-bdf" && std::abs(r.rtol - 1e-10) < 1e-22) {
+        bdf = r.err.total();
+        bdf_parts = r.err;
+      }
+      if (r.method == "cvode-bdf" && r.ok && r.err.total() <= 1e-8) bdf_rtol8 = std::max(bdf_rtol8, r.rtol);
       if (r.ok && r.err.total() <= 1e-6 && (!best || r.wall < best->wall)) best = &r;
     }
-    md << "| " << cname << " | " << num(bdf) << " | " << (bdf <= 1e-8 ? "yes" : "**no**") << " | "
-       << (best ? best->method : "none") << " | " << (best ? num(best->rtol) : "-") << " | "
-       << (best ? num(best->wall * 1e6) : "-") << " |\n";
+    md << "| " << cname << " | " << num(bdf) << " (" << num(bdf_parts.stop) << ", " << num(bdf_parts.slip) << ", "
+       << num(bdf_parts.traj) << ") | " << (bdf <= 1e-8 ? "yes" : "**no**") << " | "
+       << (bdf_rtol8 > 0 ? num(bdf_rtol8) : "none") << " | " << (best ? best->method : "none") << " | "
+       << (best ? num(best->rtol) : "-") << " | " << (best ? num(best->wall * 1e6) : "-") << " |\n";
     if (cname == "fig4" && best) {
       std::ostringstream os;
       os << std::setprecision(3) << "One complete slip event of the Fig. 4 case at error <= 1e-6 costs " << best->wall * 1e6

@@ -11,7 +11,8 @@ namespace gouge::slider::detail {
 // g0 = v      falling through 0: the stop (terminal). At s = 0, v = 0 and v grows as s^2 / (2C) (mu_s -
 //             mu_ss(0)): the start is not a crossing because a crossing needs g > 0 before it.
 // g1 = v'     falling through 0: a maximum of v (v' = 0 at the start too, rising from there).
-// g2 = mu'    rising through 0: a minimum of mu (mu' < 0 at the start of every slip).
+// g2 = mu'    rising through 0: a minimum of mu (mu' < 0 at the start of every slip); mu' is dy[imu] for the
+//             length-free blocks and the chain rule through (v, ln theta) for rate-and-state.
 inline constexpr int n_events = 3;
 inline constexpr std::array<int, n_events> event_direction{-1, -1, +1};
 
@@ -19,7 +20,7 @@ inline std::array<double, n_events> event_values(const System& sys, const double
   double dy[state_size];
   sys.rhs(sys.ctx, y, dy);
   ++rhs_evals;
-  return {y[iv] - sys.v_stop, dy[iv], dy[imu]};
+  return {y[iv] - sys.v_stop, dy[iv], sys.mu_rate(sys.ctx, y, dy)};
 }
 
 // A crossing in the event's direction between two step ends. "Before" must be strictly on the far side,

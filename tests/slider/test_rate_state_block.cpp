@@ -3,7 +3,9 @@
 // balance, the start and the no-slip outcomes, bad parameters.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "helpers.hpp"
 
@@ -78,5 +80,33 @@ TEST_CASE("rate-and-state block: analytic refused, bad parameters named", "[slid
     FAIL("no throw");
   } catch (const InvalidParameter& e) {
     CHECK(e.field() == "slider.v_init");
+  }
+}
+
+TEST_CASE("rate-and-state block: mu_min is the minimum of mu over the slip, not the value at the stop",
+          "[slider][rate-state]") {
+  // Aging law with a short D_c and a slow creep speed: theta heals during the deceleration faster than the
+  // direct effect a ln v falls, so mu turns up before v reaches v_init: an interior minimum.
+  RateStateBlock<fr::Aging> b{};
+  b.p.D_c = 1e-5;
+  b.v_init = 1e-4;
+  REQUIRE(b.slips());
+  const Tolerances t = tol(1e-10, 1e-14);
+  const Result ref = solve(b, Method::gsl_rk8pd, t);
+  // The minimum over a dense sample of the same method (the sample's minimum is >= the true one, and within
+  // mu'' h^2 / 8 ~ 1e-12 of it on this grid).
+  std::vector<double> grid;
+  for (int k = 0; k <= 20000; ++k) grid.push_back(ref.stop_time * k / 20000.0);
+  double sampled = 1e300;
+  sample_at(b, Method::gsl_rk8pd, t, grid, [&](const Sample& s) { sampled = std::min(sampled, s.mu); });
+  CHECK(ref.mu_min < ref.mu_stop - 1e-3);
+  CHECK(ref.t_mu_min > 0.0);
+  CHECK(ref.t_mu_min < ref.stop_time);
+  CHECK(std::abs(ref.mu_min - sampled) <= 1e-9);
+  for (Method m : slider_test::numerical_methods()) {
+    INFO("method " << name(m));
+    const Result r = solve(b, m, t);
+    CHECK(std::abs(r.mu_min - ref.mu_min) <= 1e-8);
+    CHECK(std::abs(r.t_mu_min - ref.t_mu_min) <= 1e-3);
   }
 }

@@ -32,7 +32,7 @@ struct RateStateBlock {
 
   using law_type = E;
   static constexpr std::size_t size = state_size;
-  static constexpr int n_events = 2;  // the stop and the v maximum (mu is not a state component)
+  static constexpr int n_events = 3;  // the stop, the v maximum and the mu minimum (through friction_rate)
 
   void validate() const {
     detail::require(p.a > 0.0 && std::isfinite(p.a), "friction.a", p.a, "> 0 (finite)");
@@ -61,6 +61,15 @@ struct RateStateBlock {
   }
 
   [[nodiscard]] double friction(const double* y) const { return p.mu(y[iv], std::exp(y[imu])); }
+  // dmu/ds along the solution, given the state and its rhs dy: with z = v/(2V*) e^{psi/a}, mu = a asinh z,
+  // dz/dv = z/v and dz/d(ln theta) = z b/a, so dmu/ds = tanh(mu/a) (a v'/v + b (ln theta)') (v != 0), and
+  // (a/(2V*)) e^{psi/a} v' at v = 0. Used to locate the minimum of mu during a slip (Result::mu_min).
+  [[nodiscard]] double friction_rate(const double* y, const double* dy) const {
+    const double v = y[iv];
+    if (v == 0.0) return p.a / (2.0 * p.V_star) * std::exp(p.psi(std::exp(y[imu])) / p.a) * dy[iv];
+    const double mu = p.mu(v, std::exp(y[imu]));
+    return std::tanh(mu / p.a) * (p.a * dy[iv] / v + p.b * dy[imu]);
+  }
   // Steady state at the current speed (regularized; 0 at v <= 0 where the regularized law is 0).
   [[nodiscard]] double mu_ss(const double* y) const {
     const double v = y[iv];

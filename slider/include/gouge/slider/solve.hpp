@@ -83,6 +83,8 @@ struct System {
   State y0;
   // The friction coefficient of a state: y[imu] for the length-free blocks, mu(v, theta) for rate-and-state.
   double (*mu)(const void* ctx, const double* y);
+  // Its rate dmu/ds given the state and the rhs there: dy[imu], or the chain rule for rate-and-state.
+  double (*mu_rate)(const void* ctx, const double* y, const double* dy);
   // The stop is v falling through v_stop: 0, or the creep speed of a rate-and-state block.
   double v_stop;
   // 3 events (stop, v maximum, mu minimum), or 2 for the constant law, whose mu falls monotonically to
@@ -100,6 +102,14 @@ double mu_of(const Block& b, const double* y) {
 }
 
 template <class Block>
+double mu_rate_of(const Block& b, const double* y, const double* dy) {
+  if constexpr (requires { b.friction_rate(y, dy); })
+    return b.friction_rate(y, dy);
+  else
+    return dy[imu];
+}
+
+template <class Block>
 System make_system(const Block& b) {
   int events = std::same_as<typename Block::law_type, friction::Constant> ? 2 : 3;
   if constexpr (requires { Block::n_events; }) events = Block::n_events;
@@ -110,6 +120,7 @@ System make_system(const Block& b) {
           [](const void* c, const double* y, double* J, double e) { static_cast<const Block*>(c)->jacobian(y, J, e); },
           b.initial(),
           [](const void* c, const double* y) { return mu_of(*static_cast<const Block*>(c), y); },
+          [](const void* c, const double* y, const double* dy) { return mu_rate_of(*static_cast<const Block*>(c), y, dy); },
           v_stop,
           events};
 }

@@ -87,6 +87,14 @@ cycles)
   [ "$(tail -n +2 "$out/events.csv" | cut -d, -f4,5,6,7,8 | sort -u | wc -l)" = 1 ] || fail "events differ: $(cat "$out/events.csv")"
   awk -F, 'NR > 1 { if (NR > 2) { d = $2 - p; if (NR > 3 && (d - d0 > 1e-9 * d0 || d0 - d > 1e-9 * d0)) exit 1; d0 = d } p = $2 }' \
     "$out/events.csv" || fail "recurrence not constant"
+  # each event is the single-slip closed form with drive (C = 1, mu_s = 0.6, mu_d = 0.3, v0 = 0.01; stop u(s) = 0
+  # with u = v_single(s) + v0 (1 - cos s), slip D = dx_single(s) + v0 (s - sin s), stress drop D - v0 s,
+  # mu_min = mu_d + (mu_s - mu_d) e^{-s}; 40-digit mpmath): duration 4.0171796408820586, slip 0.55642031761697137,
+  # stress drop 0.51624852120815079, mu_min 0.30540110109...; to 1e-8 relative at rtol = 1e-10
+  awk -F, 'function off(a, b) { return (a > b ? a - b : b - a) > 1e-8 * b }
+    NR > 1 { if (off($5, 4.0171796408820586) || off($4, 0.55642031761697137) || off($7, 0.51624852120815079) ||
+                 off($8, 0.3 + 0.3 * exp(-4.0171796408820586))) exit 1 }' "$out/events.csv" ||
+    fail "events differ from the closed form: $(cat "$out/events.csv")"
   grep -q '"mode": "cycles"' "$out/summary.json" || fail "summary lacks mode"
   ;;
 cycles_no_slip)

@@ -1,5 +1,18 @@
 // SPDX-License-Identifier: MIT
 // One entry point for every method: solve(block, method, tolerances[, observer, samples]) -> Result.
+//
+// What it solves: one slip of a spring-block (Hatano 2009 eqs. 10-14, spring_block.hpp; the driven block of
+// stick-slip cycles; the rate-and-state block, rate_state_block.hpp) from the static threshold until the
+// block stops, by the closed form (eqs. 11-12, constant mu_d only) or a numerical method (CVODE BDF/Adams,
+// GSL rk8pd/rkf45/msbdf). Every quantity is dimensionless: time s = Omega t, spring extension x in units of
+// N / (M Omega^2), block velocity v = dx/ds in N / (M Omega) (for the driven block v is the block's velocity
+// and x' = v - v0). Signs: slip is positive, x(0) = -mu_s < 0 (the spring pulls forward with force mu_s N),
+// the slip starts with v rising from 0 and the stop is the first fall of v through 0 (through v_init for
+// rate-and-state), located by root finding; Result::slip = x_stop - x0 >= 0 (plus v0 stop_time for the
+// driven block: the block's displacement).
+//
+// The backends live in slider/src (one .cpp each); nothing of SUNDIALS or GSL appears here. The detail
+// namespace below is internal: the templates need its declarations, but they are not part of the API.
 #pragma once
 
 #include <array>

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 # `cmake --install`: libraries, public headers (include/gouge/...), the gouge executable, and an exported
-# gougeConfig.cmake with its version file. Headers under src/ (the detail ones) are not installed.
+# gougeConfig.cmake with its version file. Internal headers are not installed: those under src/, and any
+# include/gouge/<module>/detail/ (a module may keep internals there beside its public headers).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
@@ -23,7 +24,8 @@ install(TARGETS ${_gouge_export} EXPORT gougeTargets
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS gouge RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 foreach(module IN LISTS _gouge_headers)
-  install(DIRECTORY ${PROJECT_SOURCE_DIR}/${module}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/${module}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+          PATTERN detail EXCLUDE)
 endforeach()
 install(EXPORT gougeTargets NAMESPACE gouge:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gouge)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/gougeConfig.cmake.in

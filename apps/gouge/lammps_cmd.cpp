@@ -399,10 +399,15 @@ void run_import(const ImportOptions& o) {
       rows.push_back(std::move(v));
     }
   }
-  if (rows.empty() || row_steps.back() < steps)
+  // fix ave/time writes on multiples of sample_every only, so the last row is at the last such step (gouge dem
+  // run also writes the step N itself; up to sample_every - 1 steps of the end are not sampled here).
+  const auto every = e.at("sample_every").get<std::int64_t>();
+  const std::int64_t last_sample = steps / every * every;
+  if (rows.empty() || row_steps.back() < last_sample)
     throw InputError("'" + series_path.string() + "' ends at step " +
-                     std::to_string(row_steps.empty() ? 0 : row_steps.back()) + "; export.json expects shear_steps = " +
-                     std::to_string(steps) + " (the LAMMPS run did not finish: see " + (dir / "log.lammps").string() + ")");
+                     std::to_string(row_steps.empty() ? 0 : row_steps.back()) + "; export.json expects samples up to step " +
+                     std::to_string(last_sample) + " of shear_steps = " + std::to_string(steps) +
+                     " (the LAMMPS run did not finish: see " + (dir / "log.lammps").string() + ")");
   for (std::size_t r = 0; r < rows.size(); ++r)
     for (double v : rows[r])
       if (!std::isfinite(v))

@@ -11,10 +11,11 @@
 // Check: at rtol = 1e-10 the CVODE (BDF) stop time, slip and final mu agree with the closed form to 1e-7,
 // and on 50 samples along the slip x and mu differ by less than 1e-7.
 // Expected output:
-//     analytic : stop s = 3.6..., slip = 0.4...
-//     cvode-bdf: stop s = ..., slip = ...
-//     difference: stop ~1e-10, slip ~1e-10, max |x| on 50 samples ~1e-9
+//     analytic : stop s = 3.605570446806, slip = 0.568283843813, mu_stop = 0.300221494301
+//     cvode-bdf: stop s = 3.605570446770, slip = 0.568283843361, mu_stop = 0.300221494327 (304 steps)
+//     difference: stop 3.54e-11, slip 4.52e-10, mu_stop 2.59e-11, max |x| 4.52e-10 and |mu| 2.11e-10 on 50 samples
 //     analytic_vs_cvode: ok
+// (the differences' last digits vary with the platform; each must stay below 1e-7).
 // Arguments: none (--quick is accepted and changes nothing).
 #include <algorithm>
 #include <cmath>

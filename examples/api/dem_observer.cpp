@@ -11,8 +11,9 @@
 // after the transient, mu is in the range of dense granular shear (0.05 < mu < 0.8) and H stays within 10 %
 // of the prepared H0.
 // Expected output (the numbers depend on the seed only):
-//     prepared 82 grains, H0 = 3.05 ...
-//     40 observations: <mu> = 0.2..0.4, <H> = 3.0..., max |slip - V t| = ~1e-15
+//     prepared 82 grains, H0 = 3.0469 (settled: no)
+//     40 observations: <mu> = 0.1950, <H> = 3.0198, max |slip - V t| = 2.90e-14     (--quick)
+//     40 observations: <mu> = 0.3715, <H> = 3.0473, max |slip - V t| = 8.68e-13     (full)
 //     dem_observer: ok
 // Arguments: --quick runs 2000 shear steps instead of 20000.
 #include <algorithm>

@@ -12,8 +12,8 @@
 // Check: the fitted D_c is within 4 standard errors of tau V2 = 0.12, mu2 within 4 errors of 0.33, and
 // chi2/dof is in [0.5, 1.6] (the error bars given match the noise).
 // Expected output:
-//     D_c = 0.12.. +- 0.00.. (true 0.12), tau = D_c/V2 = 4.. +- .. (true 40), mu2 = 0.33.. +- ..
-//     chi2/dof = ~1
+//     D_c = 0.11740 +- 0.00661 (true 0.12000), tau = D_c/V2 = 39.13 +- 2.20 (true 40), mu2 = 0.32999 +- 0.00030
+//     chi2/dof = 1.238 (117 dof)
 //     fit_step: ok
 // Arguments: none (--quick is accepted and changes nothing).
 #include <cmath>

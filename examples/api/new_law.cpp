@@ -12,10 +12,11 @@
 //
 // Check: the linear law is the built-in Power law with phi = 1, so both must stop at the same time (to the
 // tolerances), and the frictional work must equal the released spring energy (x0^2 - x_stop^2)/2.
-// Expected output (numbers to about 8 digits):
-//     linear law (user type): stop s = 3.81..., slip = 1.13...
-//     power law, phi = 1:     stop s = 3.81..., |difference| < 1e-7
-//     energy balance: work - released = ...e-1x
+// Expected output (GCC 12, SUNDIALS 6.4; the last digits of the differences vary with the platform):
+//     linear law (user type): stop s = 3.858812041, slip = 0.459284407
+//     power law, phi = 1:     stop s = 3.858812041, |difference| = 0.00e+00   (must be < 1e-7)
+//     energy balance: work - released = -8.65e-11                             (must be < 1e-7)
+//     slip bracket: 0.169732 (mu_ss = 0.5) < 0.459284 < 0.509197 (mu_ss = 0.3)
 //     new_law: ok
 // Arguments: none (it runs in well under a second; --quick is accepted and changes nothing).
 #include <cmath>

@@ -12,7 +12,7 @@
 //     the paper says tau is "of the order of 1e-4 s" and, with a slip lasting seconds (Omega ~ 1/s),
 //     C of the order of 1e-4.
 //   laboratory: P = 10 MPa, d = 100 um, H = 1 mm (a gouge layer in a rotary shear apparatus).
-// Check: round(log10 tau) = -4 and round(log10 C) = -4 for the seismogenic case; tau scales as P^(-1/2) and
+// Check: round(log10 tau) = -4 and round(log10 C) = -4 for the seismogenic case (tau = 3.7e-5 s, log10 = -4.4); tau scales as P^(-1/2) and
 // as H (eqs. 4-5) to rounding; the lab tau is positive and below 1 ms.
 // Expected output:
 //     seismogenic: m = 1.39e-12 kg, tau = 3.72e-05 s, D_c(V = 1 m/s) = 3.72e-05 m, C = 3.72e-05, kappa = 3.72e-08, length unit = 1 m

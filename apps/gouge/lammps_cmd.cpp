@@ -298,7 +298,7 @@ void run_export(const ExportOptions& o) {
   out.open(data_name) << data_text(sim);
   out.open("run.sh") << run_sh_text(o.np);
   out.open("README") << readme_text(e, o.np);
-  out.write_json(export_name, e);  // last in name order is irrelevant: commit renames all together
+  out.write_json(export_name, e);  // commit() renames all five into place together
   std::error_code ec;
   for (const char* stale : {"series.csv", "summary.json", lammps_series_name}) fs::remove(dir / stale, ec);
   out.commit();

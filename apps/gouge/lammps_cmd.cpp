@@ -300,7 +300,7 @@ void run_export(const ExportOptions& o) {
   out.open("README") << readme_text(e, o.np);
   out.write_json(export_name, e);  // commit() renames all five into place together
   std::error_code ec;
-  for (const char* stale : {"series.csv", "summary.json", lammps_series_name}) fs::remove(dir / stale, ec);
+  for (const char* stale : {"series.csv", "summary.json", "log.lammps", lammps_series_name}) fs::remove(dir / stale, ec);
   out.commit();
   fs::permissions(dir / "run.sh", fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,
                   fs::perm_options::add, ec);

@@ -1,7 +1,9 @@
 # SPDX-License-Identifier: MIT
 # `cmake --install`: libraries, public headers (include/gouge/...), the gouge executable, and an exported
 # gougeConfig.cmake with its version file. Internal headers are not installed: those under src/, and any
-# include/gouge/<module>/detail/ (a module may keep internals there beside its public headers).
+# include/gouge/<module>/detail/ (a module may keep internals there beside its public headers). An installed
+# header must not include a detail/ header (install.consumer compiles each installed header alone and fails):
+# internals a public template needs at compile time stay in the public header or in an installed one.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 

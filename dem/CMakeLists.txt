@@ -3,6 +3,7 @@
 add_library(gouge_dem
   src/scene.cpp
   src/simulation.cpp
+  src/pair_forces.cpp
 )
 add_library(gouge::dem ALIAS gouge_dem)
 target_compile_features(gouge_dem PUBLIC cxx_std_20)
@@ -18,3 +19,6 @@ endif()
 target_compile_options(gouge_dem PRIVATE $<$<CONFIG:Debug>:-O1>)
 # sqrt without the errno branch (the engine never reads errno; results are bit-identical): -3 % instructions.
 target_compile_options(gouge_dem PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-fno-math-errno>)
+# No FMA contraction: the results must not depend on the instruction set a kernel clone is compiled for
+# (src/pair_forces.cpp; plain x86-64 has no FMA, so this changes nothing there).
+target_compile_options(gouge_dem PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-ffp-contract=off>)

@@ -5,6 +5,8 @@
 #include <gouge/dem/box.hpp>
 #include <gouge/dem/simulation.hpp>
 
+#include "pair_forces.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -24,189 +26,49 @@
 namespace gouge::dem {
 
 using Eigen::Vector3d;
-using index_t = std::uint32_t;
+using detail::index_t;
 
 namespace {
 constexpr double wall_radius = 0.5;  // wall grains have diameter d = 1
 
-// The contact law of contact.hpp (make_geometry, then ContactLaw) for pair k = (i, j), written out on scalars
-// operation for operation in the same order (bit-identical to the Eigen kernels, which the tests exercise
-// directly) without Eigen temporaries. Returns false if the pair does not touch (its history is then
-// dropped); otherwise out = force on i (3) and c = -n x F_t (3), delta[k], touching[k] and h_max updated.
-struct PairKernel {
-    double half_L, L, kn, zeta, kt, kt2, neg_kt, mue, dt;
-    PairKernel(const ContactLaw& law, const PeriodicBox& b, double dt_) noexcept
-        : half_L(0.5 * b.L), L(b.L), kn(law.normal.k), zeta(law.normal.zeta), kt(law.tangential.k_t),
-          kt2(law.tangential.k_t * law.tangential.k_t), neg_kt(-law.tangential.k_t), mue(law.tangential.mu_e),
-          dt(dt_) {}
-
-    [[gnu::always_inline]] inline bool operator()(const double* __restrict xi, const double* __restrict xj,
-            double Ri, double Rj, const double* __restrict vi, const double* __restrict vj,
-            const double* __restrict wi, const double* __restrict wj, double* __restrict d,
-            std::uint8_t& touch, double* __restrict pf, double* __restrict pc, double* __restrict out,
-            double& h_max) const noexcept {
-        double rx = xi[0] - xj[0], ry = xi[1] - xj[1];
-        const double rz = xi[2] - xj[2];
-        // PeriodicBox::minimum_image: d - (+-L) is exactly d -+ L, and d - 0 == d (also for -0).
-        rx -= rx > half_L ? L : (rx < -half_L ? -L : 0.0);
-        ry -= ry > half_L ? L : (ry < -half_L ? -L : 0.0);
-        const double R = Ri + Rj;
-        const double r2 = (rx * rx + ry * ry) + rz * rz;
-        if (!(r2 < R * R)) {  // not touching: the history is dropped when a contact opens
-            if (touch) {
-                d[0] = d[1] = d[2] = 0.0;
-                pf[0] = pf[1] = pf[2] = 0.0;  // invariant: a pair not touching has zero delta, pf and pc
-                pc[0] = pc[1] = pc[2] = 0.0;
-                touch = 0;
-            }
-            return false;
-        }
-        // make_geometry
-        const double dist = std::sqrt(r2);
-        const double inv = 1.0 / dist;
-        const double nx = rx * inv, ny = ry * inv, nz = rz * inv;
-        const double overlap = R - dist;
-        const double vx = vi[0] - vj[0], vy = vi[1] - vj[1], vz = vi[2] - vj[2];
-        const double vn = (nx * vx + ny * vy) + nz * vz;
-        const double ax = Ri * wi[0] + Rj * wj[0], ay = Ri * wi[1] + Rj * wj[1], az = Ri * wi[2] + Rj * wj[2];
-        const double tx = (vx - vn * nx) - (ay * nz - az * ny);
-        const double ty = (vy - vn * ny) - (az * nx - ax * nz);
-        const double tz = (vz - vn * nz) - (ax * ny - ay * nx);
-        // HookeanNormal::magnitude: std::max(0, x) (a NaN gives 0, as there)
-        const double fn_raw = kn * overlap - zeta * vn;
-        const double f_n = 0.0 < fn_raw ? fn_raw : 0.0;
-        // CundallStrack: project to the tangent plane, conditional increment, Coulomb test
-        const double ox = d[0], oy = d[1], oz = d[2];
-        const double nd = (nx * ox + ny * oy) + nz * oz;
-        double dx = ox - nd * nx, dy = oy - nd * ny, dz = oz - nd * nz;
-        const double p2 = (dx * dx + dy * dy) + dz * dz;
-        if (p2 > 0.0) {
-            const double sc = std::sqrt(((ox * ox + oy * oy) + oz * oz) / p2);
-            dx = dx * sc; dy = dy * sc; dz = dz * sc;
-        }
-        const double f_max = mue * f_n;
-        const double fmax2 = f_max * f_max;
-        if (kt2 * ((dx * dx + dy * dy) + dz * dz) < fmax2 || ((dx * tx + dy * ty) + dz * tz) < 0.0) {
-            dx = dx + dt * tx; dy = dy + dt * ty; dz = dz + dt * tz;
-        }
-        const double d2 = (dx * dx + dy * dy) + dz * dz;
-        double Fx, Fy, Fz;
-        if (kt2 * d2 <= fmax2) {
-            Fx = neg_kt * dx; Fy = neg_kt * dy; Fz = neg_kt * dz;
-        } else {  // sliding: along v_t, or along the spring if v_t = 0
-            const double s2 = (tx * tx + ty * ty) + tz * tz;
-            double sx, sy, sz;
-            if (s2 > 0.0) {
-                const double q = std::sqrt(s2);
-                sx = tx / q; sy = ty / q; sz = tz / q;
-            } else {
-                const double q = std::sqrt(d2);
-                sx = dx / q; sy = dy / q; sz = dz / q;
-            }
-            const double nf = -f_max, sd = f_max / kt;
-            Fx = nf * sx; Fy = nf * sy; Fz = nf * sz;
-            dx = sd * sx; dy = sd * sy; dz = sd * sz;
-        }
-        h_max = std::max(h_max, overlap);
-        d[0] = dx; d[1] = dy; d[2] = dz;
-        touch = 1;
-        out[0] = f_n * nx + Fx;
-        out[1] = f_n * ny + Fy;
-        out[2] = f_n * nz + Fz;
-        out[3] = -(ny * Fz - nz * Fy);
-        out[4] = -(nz * Fx - nx * Fz);
-        out[5] = -(nx * Fy - ny * Fx);
-        return true;
-    }
-};
-
-// One-thread pair loop with Newton's third law: each pair force goes straight into both particles (no
-// per-pair force store, no gather pass). Rows are visited in descending i: row p's pairs are summed (ascending
-// j) from zero into f[p] before any pair in which p is the partner j, and those (rows i < p) are subtracted
-// later, in descending i: the same order as the threaded path. c = -n x F_t is accumulated in tq (times R
-// later). A free function with restrict parameters: GCC honours restrict on parameters, so loads are not
-// repeated after the stores to f, tq and delta. Returns the largest overlap.
-[[gnu::flatten, gnu::noinline]] double direct_pairs(std::ptrdiff_t n, const ContactLaw law, const PeriodicBox b,
-        const double dt, const Vector3d* __restrict xs, const Vector3d* __restrict vs,
-        const Vector3d* __restrict ws, const double* __restrict rs, const index_t* __restrict js,
-        const index_t* __restrict rows, Vector3d* __restrict ds, Vector3d* __restrict fs_pair,
-        Vector3d* __restrict cs_pair, std::uint8_t* __restrict touch, Vector3d* __restrict fo,
-        Vector3d* __restrict to) noexcept {
-    const PairKernel kern(law, b, dt);
-    double h_max = 0.0;
-    for (std::ptrdiff_t ip = n - 1; ip >= 0; --ip) {
-        const auto i = static_cast<std::size_t>(ip);
-        double fsum[3] = {0.0, 0.0, 0.0}, csum[3] = {0.0, 0.0, 0.0};
-        const double* xi = xs[i].data();
-        const double* vi = vs[i].data();
-        const double* wi = ws[i].data();
-        const double Ri = rs[i];
-        for (index_t k = rows[i]; k < rows[i + 1]; ++k) {
-            const index_t j = js[k];
-            double o[6];
-            if (!kern(xi, xs[j].data(), Ri, rs[j], vi, vs[j].data(), wi, ws[j].data(), ds[k].data(), touch[k],
-                      fs_pair[k].data(), cs_pair[k].data(), o, h_max))
-                continue;
-            fsum[0] += o[0]; fsum[1] += o[1]; fsum[2] += o[2];
-            csum[0] += o[3]; csum[1] += o[4]; csum[2] += o[5];
-            double* fj = fo[j].data();
-            double* cj = to[j].data();
-            fj[0] -= o[0]; fj[1] -= o[1]; fj[2] -= o[2];
-            cj[0] += o[3]; cj[1] += o[4]; cj[2] += o[5];
-        }
-        fo[i] = Vector3d(fsum[0], fsum[1], fsum[2]);
-        to[i] = Vector3d(csum[0], csum[1], csum[2]);
-    }
-    return h_max;
-}
-// Threaded pair loop, rows [i0, i1): each row summed in registers into f, tq (c) and every touching pair's
-// force and c stored for the partner's gather. Same kernel and order as direct_pairs. Returns the largest overlap.
-[[gnu::flatten, gnu::noinline]] double stored_pairs(std::size_t i0, std::size_t i1, const PairKernel& kern_ref,
-        const Vector3d* __restrict xs, const Vector3d* __restrict vs, const Vector3d* __restrict ws,
-        const double* __restrict rs, const index_t* __restrict js, const index_t* __restrict rows,
-        Vector3d* __restrict ds, Vector3d* __restrict fs_pair, Vector3d* __restrict cs_pair,
-        std::uint8_t* __restrict touch, Vector3d* __restrict fo, Vector3d* __restrict to) noexcept {
-    const PairKernel kern = kern_ref;
-    double h_max = 0.0;
-    for (std::size_t i = i0; i < i1; ++i) {
-        double fsum[3] = {0.0, 0.0, 0.0}, csum[3] = {0.0, 0.0, 0.0};
-        const double* xi = xs[i].data();
-        const double* vi = vs[i].data();
-        const double* wi = ws[i].data();
-        const double Ri = rs[i];
-        for (index_t k = rows[i]; k < rows[i + 1]; ++k) {
-            const index_t j = js[k];
-            double* pf = fs_pair[k].data();
-            double* pc = cs_pair[k].data();
-            double o[6];
-            if (!kern(xi, xs[j].data(), Ri, rs[j], vi, vs[j].data(), wi, ws[j].data(), ds[k].data(), touch[k], pf, pc,
-                      o, h_max))
-                continue;
-            pf[0] = o[0]; pf[1] = o[1]; pf[2] = o[2];
-            pc[0] = o[3]; pc[1] = o[4]; pc[2] = o[5];
-            fsum[0] += o[0]; fsum[1] += o[1]; fsum[2] += o[2];
-            csum[0] += o[3]; csum[1] += o[4]; csum[2] += o[5];
-        }
-        fo[i] = Vector3d(fsum[0], fsum[1], fsum[2]);
-        to[i] = Vector3d(csum[0], csum[1], csum[2]);
-    }
-    return h_max;
-}
 // First half kick and drift of grains [i0, i1) (velocity Verlet), x and y wrapped into [0, L) as
 // PeriodicBox::wrap_near does. Returns the largest squared minimum-image displacement since the last rebuild.
-[[gnu::flatten, gnu::noinline]] double kick_drift(std::size_t i0, std::size_t i1, double h_inv_m, double h,
-        double dt, const PeriodicBox b, Vector3d* __restrict v, Vector3d* __restrict w,
-        const Vector3d* __restrict f, const Vector3d* __restrict tq, const double* __restrict inv_I,
-        Vector3d* __restrict x, const Vector3d* __restrict x_build) noexcept {
+// On plain doubles, branch-free, so that it vectorises (the Eigen form stored x, y separately and reloaded
+// them as a pair: a store-forwarding stall per grain). Same operations as v += (h/m) f, w += (h/I) tq,
+// x += dt v, PeriodicBox::wrap_near and minimum_image.
+GOUGE_DEM_CLONES double kick_drift(std::size_t i0, std::size_t i1, double h_inv_m, double h,
+        double dt, const PeriodicBox b, Vector3d* v_, Vector3d* w_, const Vector3d* f_, const Vector3d* tq_,
+        const double* __restrict inv_I, Vector3d* x_, const Vector3d* x_build_) noexcept {
+    double* __restrict v = v_[0].data();
+    double* __restrict w = w_[0].data();
+    const double* __restrict f = f_[0].data();
+    const double* __restrict tq = tq_[0].data();
+    double* __restrict x = x_[0].data();
+    const double* __restrict xb = x_build_[0].data();
+    const double L = b.L, half = 0.5 * b.L;
     double m2 = 0.0;
+#pragma omp simd reduction(max : m2)
     for (std::size_t p = i0; p < i1; ++p) {
-        v[p] += h_inv_m * f[p];
-        w[p] += (h * inv_I[p]) * tq[p];
-        Vector3d r = x[p] + dt * v[p];
-        r.x() = b.wrap_near(r.x());
-        r.y() = b.wrap_near(r.y());
-        x[p] = r;
-        m2 = std::max(m2, b.minimum_image(r - x_build[p]).squaredNorm());
+        const double vx = v[3 * p] + h_inv_m * f[3 * p];
+        const double vy = v[3 * p + 1] + h_inv_m * f[3 * p + 1];
+        const double vz = v[3 * p + 2] + h_inv_m * f[3 * p + 2];
+        v[3 * p] = vx; v[3 * p + 1] = vy; v[3 * p + 2] = vz;
+        const double hI = h * inv_I[p];
+        w[3 * p] += hI * tq[3 * p];
+        w[3 * p + 1] += hI * tq[3 * p + 1];
+        w[3 * p + 2] += hI * tq[3 * p + 2];
+        double rx = x[3 * p] + dt * vx, ry = x[3 * p + 1] + dt * vy;
+        const double rz = x[3 * p + 2] + dt * vz;
+        rx = rx >= L ? rx - L : (rx < 0.0 ? rx + L : rx);  // wrap_near
+        rx = rx >= L ? 0.0 : rx;
+        ry = ry >= L ? ry - L : (ry < 0.0 ? ry + L : ry);
+        ry = ry >= L ? 0.0 : ry;
+        x[3 * p] = rx; x[3 * p + 1] = ry; x[3 * p + 2] = rz;
+        double dx = rx - xb[3 * p], dy = ry - xb[3 * p + 1];  // minimum_image
+        const double dz = rz - xb[3 * p + 2];
+        dx = dx > half ? dx - L : (dx < -half ? dx + L : dx);
+        dy = dy > half ? dy - L : (dy < -half ? dy + L : dy);
+        m2 = std::max(m2, (dx * dx + dy * dy) + dz * dz);
     }
     return m2;
 }
@@ -269,6 +131,9 @@ struct Simulation::Impl {
     std::vector<Vector3d> pf, pc;         // per-pair force on i and c = -n x F_t (torques R_i c, R_j c)
     std::vector<std::uint8_t> touching;
     std::vector<index_t> col_start, col_pair;  // per-particle list of pairs in which it is j
+    std::vector<index_t> seq;             // pair visiting order of the force loop (detail::PairArrays::seq)
+    std::size_t max_chunk_pairs = 0;      // most listed pairs in one chunk of detail::chunk_rows rows
+    std::vector<detail::PairBuffer> buffers;  // per-thread scratch of the force loop
     std::vector<Vector3d> x_build;        // positions at the last rebuild
     double top_X_build = 0.0, top_Z_build = 0.0;
     std::int64_t rebuilds = 0;
@@ -557,6 +422,28 @@ struct Simulation::Impl {
         col_pair.resize(pj.size());
         counts.assign(col_start.begin(), col_start.end() - 1);
         for (std::size_t k = 0; k < pj.size(); ++k) col_pair[counts[pj[k]]++] = static_cast<index_t>(k);
+        // Visiting order of the force loop: chunk by chunk, rows descending, a row's pairs ascending. A chunk's
+        // pairs occupy the same index range in seq as in the list.
+        max_chunk_pairs = 0;
+        seq.resize(pj.size());
+        for (std::size_t i0 = 0; i0 < n_total; i0 += detail::chunk_rows) {
+            const std::size_t i1 = std::min(n_total, i0 + detail::chunk_rows);
+            max_chunk_pairs = std::max<std::size_t>(max_chunk_pairs, row_start[i1] - row_start[i0]);
+            index_t m = row_start[i0];
+            for (std::size_t i = i1; i-- > i0;)
+                for (index_t k = row_start[i]; k < row_start[i + 1]; ++k) seq[m++] = k;
+        }
+#ifdef _OPENMP
+        reserve_buffers(static_cast<std::size_t>(omp_get_max_threads()));
+#else
+        reserve_buffers(1);
+#endif
+    }
+
+    // Scratch of the force loop for `threads` threads: allocates only when the list or the thread count grew.
+    void reserve_buffers(std::size_t threads) {
+        if (buffers.size() < threads) buffers.resize(threads);
+        for (std::size_t t = 0; t < threads; ++t) buffers[t].reserve(max_chunk_pairs);
     }
 
     // Below these sizes a loop runs on one thread: fork/join and barrier costs exceed the work (and a
@@ -583,8 +470,10 @@ struct Simulation::Impl {
         bool par = n_pairs >= parallel_min_pairs && n >= parallel_min_particles;
 #ifdef _OPENMP
         par = par && omp_get_max_threads() > 1;
+        reserve_buffers(par ? static_cast<std::size_t>(omp_get_max_threads()) : 1);
 #else
         par = false;
+        reserve_buffers(1);
 #endif
         // Raw pointers: lets the compiler keep them in registers (the stores through delta/pf/pc could
         // otherwise alias the vector objects).
@@ -605,34 +494,45 @@ struct Simulation::Impl {
         Vector3d* __restrict vo = v.data();
         Vector3d* __restrict wo = w.data();
         const double* __restrict inv_I = inv_inertia.data();
-        const PairKernel kern(lawc, b, dt);
+        const detail::PairParams pp(lawc, b, dt);
+        const detail::PairArrays pa{xs, vs, ws, rs, rows, pi.data(), js, seq.data(), ds, touch, fs_pair, cs_pair, fo, to};
+        const std::ptrdiff_t n_chunks = (n + static_cast<std::ptrdiff_t>(detail::chunk_rows) - 1) /
+                                        static_cast<std::ptrdiff_t>(detail::chunk_rows);
+        auto chunk = [n](std::ptrdiff_t c, std::size_t& i0, std::size_t& i1) {
+            i0 = static_cast<std::size_t>(c) * detail::chunk_rows;
+            i1 = std::min(static_cast<std::size_t>(n), i0 + detail::chunk_rows);
+        };
         // Summation order per particle p, identical on both paths (so trajectories do not depend on the thread
         // count): p's own row pairs (ascending j) from zero, then the pairs in which p is the partner j
         // subtracted in descending i.
         if (!par) {
-            // One thread: Newton's third law, straight into both particles (direct_pairs); tq holds c.
-            h_max = std::max(h_max, direct_pairs(n, lawc, b, dt, xs, vs, ws, rs, js, rows, ds, fs_pair, cs_pair, touch, fo, to));
+            // One thread: Newton's third law, straight into both particles; chunks and rows in descending order.
+            detail::PairBuffer& buf = buffers[0];
+            for (std::ptrdiff_t c = n_chunks - 1; c >= 0; --c) {
+                std::size_t i0, i1;
+                chunk(c, i0, i1);
+                h_max = std::max(h_max, detail::pair_chunk_direct(pp, pa, i0, i1, buf));
+            }
             finite = finish_forces<false>(0, static_cast<std::size_t>(n), n_grain, kick, h * inv_m, h, rs, cols, colp,
                                           fs_pair, cs_pair, inv_I, fo, to, vo, wo);
         } else {
 #pragma omp parallel
             {
-                // Loop 1, by rows: row sums into f, tq (kept in registers); per-pair force and c stored for the
-                // partner. Loop 2 subtracts, per particle, its column pairs in descending order (as above).
-                // Both loops use the same static schedule, so a particle stays on one thread (cache-local).
-                // Chunks of 64 particles, thread t gets chunks t, t + T, ... in both loops.
-                const std::ptrdiff_t n_chunks = (n + 63) / 64;
+                // Loop 1, by chunks of rows: row sums into f, tq; per-pair force and c stored for the partner.
+                // Loop 2 subtracts, per particle, its column pairs in descending order (as above). Both loops
+                // use the same static schedule (thread t gets chunks t, t + T, ...), so a particle stays on one
+                // thread (cache-local).
+                detail::PairBuffer& buf = buffers[static_cast<std::size_t>(omp_get_thread_num())];
 #pragma omp for schedule(static, 1) reduction(max : h_max)
                 for (std::ptrdiff_t c = 0; c < n_chunks; ++c) {
-                    const auto i0 = static_cast<std::size_t>(c) * 64;
-                    const auto i1 = std::min(static_cast<std::size_t>(n), i0 + 64);
-                    h_max = std::max(h_max, stored_pairs(i0, i1, kern, xs, vs, ws, rs, js, rows, ds, fs_pair, cs_pair,
-                                                         touch, fo, to));
+                    std::size_t i0, i1;
+                    chunk(c, i0, i1);
+                    h_max = std::max(h_max, detail::pair_chunk_stored(pp, pa, i0, i1, buf));
                 }
 #pragma omp for schedule(static, 1) reduction(&& : finite)
                 for (std::ptrdiff_t c = 0; c < n_chunks; ++c) {
-                    const auto i0 = static_cast<std::size_t>(c) * 64;
-                    const auto i1 = std::min(static_cast<std::size_t>(n), i0 + 64);
+                    std::size_t i0, i1;
+                    chunk(c, i0, i1);
                     finite = finish_forces<true>(i0, i1, n_grain, kick, h * inv_m, h, rs, cols, colp, fs_pair, cs_pair,
                                                  inv_I, fo, to, vo, wo) && finite;
                 }

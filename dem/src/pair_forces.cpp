@@ -1,0 +1,231 @@
+// SPDX-License-Identifier: MIT
+// The engine's pair-force loop: gather (overlap test, pack the touching pairs), branch-free SIMD kernel,
+// scatter in a fixed order. See pair_forces.hpp.
+#include "pair_forces.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gouge::dem::detail {
+
+static_assert(sizeof(Eigen::Vector3d) == 3 * sizeof(double), "Vector3d arrays are read as packed doubles");
+
+void PairBuffer::reserve(std::size_t pairs) {
+    if (pairs > cap_) {
+        cap_ = (pairs + 7) / 8 * 8;  // whole cache lines per field
+        data_.assign(n_fields * cap_, 0.0);
+        k_.resize(cap_);
+        i_.resize(cap_);
+        j_.resize(cap_);
+    }
+}
+
+namespace {
+
+// Pass 1 for rows [i0, i1), descending i, ascending j within a row (the list order of a row). Every listed pair
+// gets its minimum-image separation and overlap test (as PairKernel did: PeriodicBox::minimum_image, where
+// d - (+-L) is exactly d -+ L and d - 0 == d); the touching ones are written to slot n of buf and n advances
+// by the test result (no branch). The contact store's spring is read, then cleared: a pair that does not touch
+// forgets its history (the scatter writes the new spring of the touching ones). With Stored, pf and pc of
+// every pair are cleared too (the gather relies on zeros for pairs not touching).
+template <bool Stored>
+std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1, PairBuffer& buf) noexcept {
+    const double* __restrict x = a.x[0].data();
+    const double* __restrict rad = a.rad;
+    const index_t* __restrict seq = a.seq;
+    const index_t* __restrict pi = a.pi;
+    const index_t* __restrict pj = a.pj;
+    double* __restrict ds = a.delta[0].data();
+    double* __restrict B_o = buf[PairBuffer::ox];
+    std::uint8_t* __restrict touch = a.touching;
+    index_t* __restrict B_k = buf.k();
+    index_t* __restrict B_i = buf.i();
+    index_t* __restrict B_j = buf.j();
+    const std::size_t cap = buf.capacity();
+    const double half_L = p.half_L, L = p.L;
+    std::size_t n = 0;
+    const index_t m_end = a.row_start[i1];
+    for (index_t m = a.row_start[i0]; m < m_end; ++m) {
+        const index_t k = seq[m];
+        const index_t i = pi[k], j = pj[k];
+        double rx = x[3 * i] - x[3 * j], ry = x[3 * i + 1] - x[3 * j + 1];
+        const double rz = x[3 * i + 2] - x[3 * j + 2];
+        rx -= rx > half_L ? L : (rx < -half_L ? -L : 0.0);
+        ry -= ry > half_L ? L : (ry < -half_L ? -L : 0.0);
+        const double R = rad[i] + rad[j];
+        const bool t = (rx * rx + ry * ry) + rz * rz < R * R;  // false for NaN too (then not touching)
+        B_k[n] = k;
+        B_i[n] = i;
+        B_j[n] = j;
+        // old spring (ox, oy, oz are consecutive fields), then cleared in the store
+        B_o[n] = ds[3 * k]; B_o[n + cap] = ds[3 * k + 1]; B_o[n + 2 * cap] = ds[3 * k + 2];
+        ds[3 * k] = ds[3 * k + 1] = ds[3 * k + 2] = 0.0;
+        if constexpr (Stored) {
+            double* pf = a.pf[k].data();
+            double* pc = a.pc[k].data();
+            pf[0] = pf[1] = pf[2] = 0.0;
+            pc[0] = pc[1] = pc[2] = 0.0;
+        }
+        touch[k] = t ? 1 : 0;
+        n += t ? 1 : 0;
+    }
+    return n;
+}
+
+}  // namespace
+
+// Pass 2: the contact law (make_geometry, HookeanNormal, CundallStrack, ContactLaw of contact.hpp) on n packed
+// pairs, operation for operation, every branch a select. Returns the largest overlap.
+GOUGE_DEM_CLONES double pair_kernel(const PairParams& p, const PairArrays& a, PairBuffer& buf, std::size_t n) noexcept {
+    const double* __restrict x = a.x[0].data();
+    const double* __restrict v = a.v[0].data();
+    const double* __restrict w = a.w[0].data();
+    const double* __restrict rad = a.rad;
+    const index_t* __restrict B_i = buf.i();
+    const index_t* __restrict B_j = buf.j();
+    const double* __restrict B_ox = buf[PairBuffer::ox];
+    const double* __restrict B_oy = buf[PairBuffer::oy];
+    const double* __restrict B_oz = buf[PairBuffer::oz];
+    double* __restrict B_Fx = buf[PairBuffer::Fx];
+    double* __restrict B_Fy = buf[PairBuffer::Fy];
+    double* __restrict B_Fz = buf[PairBuffer::Fz];
+    double* __restrict B_Cx = buf[PairBuffer::Cx];
+    double* __restrict B_Cy = buf[PairBuffer::Cy];
+    double* __restrict B_Cz = buf[PairBuffer::Cz];
+    double* __restrict B_dx = buf[PairBuffer::dx];
+    double* __restrict B_dy = buf[PairBuffer::dy];
+    double* __restrict B_dz = buf[PairBuffer::dz];
+    const double half_L = p.half_L, L = p.L;
+    const double kn = p.kn, zeta = p.zeta, kt = p.kt, kt2 = p.kt2, neg_kt = p.neg_kt, mue = p.mue, dt = p.dt;
+    double h_max = 0.0;
+#pragma omp simd reduction(max : h_max)
+    for (std::size_t c = 0; c < n; ++c) {
+        const std::size_t i = B_i[c], j = B_j[c];
+        // the separation exactly as in gather()
+        double rx = x[3 * i] - x[3 * j], ry = x[3 * i + 1] - x[3 * j + 1];
+        const double rz = x[3 * i + 2] - x[3 * j + 2];
+        rx -= rx > half_L ? L : (rx < -half_L ? -L : 0.0);
+        ry -= ry > half_L ? L : (ry < -half_L ? -L : 0.0);
+        const double Ri = rad[i], Rj = rad[j];
+        // make_geometry
+        const double dist = std::sqrt((rx * rx + ry * ry) + rz * rz);
+        const double inv = 1.0 / dist;
+        const double nx = rx * inv, ny = ry * inv, nz = rz * inv;
+        const double overlap = (Ri + Rj) - dist;
+        const double vx = v[3 * i] - v[3 * j], vy = v[3 * i + 1] - v[3 * j + 1], vz = v[3 * i + 2] - v[3 * j + 2];
+        const double vn = (nx * vx + ny * vy) + nz * vz;
+        const double ax = Ri * w[3 * i] + Rj * w[3 * j];
+        const double ay = Ri * w[3 * i + 1] + Rj * w[3 * j + 1];
+        const double az = Ri * w[3 * i + 2] + Rj * w[3 * j + 2];
+        const double tx = (vx - vn * nx) - (ay * nz - az * ny);
+        const double ty = (vy - vn * ny) - (az * nx - ax * nz);
+        const double tz = (vz - vn * nz) - (ax * ny - ay * nx);
+        // HookeanNormal::magnitude: std::max(0, x)
+        const double fn_raw = kn * overlap - zeta * vn;
+        const double f_n = 0.0 < fn_raw ? fn_raw : 0.0;
+        // CundallStrack step 1: project to the tangent plane and restore the length (if p2 > 0; x * 1.0 == x)
+        const double ox = B_ox[c], oy = B_oy[c], oz = B_oz[c];
+        const double nd = (nx * ox + ny * oy) + nz * oz;
+        const double px = ox - nd * nx, py = oy - nd * ny, pz = oz - nd * nz;
+        const double p2 = (px * px + py * py) + pz * pz;
+        const double sc_raw = std::sqrt(((ox * ox + oy * oy) + oz * oz) / p2);
+        const double sc = p2 > 0.0 ? sc_raw : 1.0;
+        double dx = px * sc, dy = py * sc, dz = pz * sc;
+        // step 2: increment while sticking (or unloading)
+        const double f_max = mue * f_n;
+        const double fmax2 = f_max * f_max;
+        const bool inc = (kt2 * ((dx * dx + dy * dy) + dz * dz) < fmax2) | (((dx * tx + dy * ty) + dz * tz) < 0.0);
+        dx = inc ? dx + dt * tx : dx;
+        dy = inc ? dy + dt * ty : dy;
+        dz = inc ? dz + dt * tz : dz;
+        // step 3: Coulomb test; sliding: along v_t, or along the spring if v_t = 0 (then d2 > 0)
+        const double d2 = (dx * dx + dy * dy) + dz * dz;
+        const bool stick = kt2 * d2 <= fmax2;
+        const double s2 = (tx * tx + ty * ty) + tz * tz;
+        const bool along_v = s2 > 0.0;
+        const double q = std::sqrt(along_v ? s2 : d2);
+        const double sx = (along_v ? tx : dx) / q, sy = (along_v ? ty : dy) / q, sz = (along_v ? tz : dz) / q;
+        const double nf = -f_max, sd = f_max / kt;
+        const double Fx = stick ? neg_kt * dx : nf * sx;
+        const double Fy = stick ? neg_kt * dy : nf * sy;
+        const double Fz = stick ? neg_kt * dz : nf * sz;
+        B_dx[c] = stick ? dx : sd * sx;
+        B_dy[c] = stick ? dy : sd * sy;
+        B_dz[c] = stick ? dz : sd * sz;
+        // ContactLaw: total force on i and c = -n x F_t
+        B_Fx[c] = f_n * nx + Fx;
+        B_Fy[c] = f_n * ny + Fy;
+        B_Fz[c] = f_n * nz + Fz;
+        B_Cx[c] = -(ny * Fz - nz * Fy);
+        B_Cy[c] = -(nz * Fx - nx * Fz);
+        B_Cz[c] = -(nx * Fy - ny * Fx);
+        h_max = std::max(h_max, overlap);
+    }
+    return h_max;
+}
+
+double pair_chunk_direct(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1, PairBuffer& buf) {
+    const std::size_t n = gather<false>(p, a, i0, i1, buf);
+    const double h_max = pair_kernel(p, a, buf, n);
+    const double* __restrict B_Fx = buf[PairBuffer::Fx];
+    const double* __restrict B_Fy = buf[PairBuffer::Fy];
+    const double* __restrict B_Fz = buf[PairBuffer::Fz];
+    const double* __restrict B_Cx = buf[PairBuffer::Cx];
+    const double* __restrict B_Cy = buf[PairBuffer::Cy];
+    const double* __restrict B_Cz = buf[PairBuffer::Cz];
+    const double* __restrict B_dx = buf[PairBuffer::dx];
+    const double* __restrict B_dy = buf[PairBuffer::dy];
+    const double* __restrict B_dz = buf[PairBuffer::dz];
+    const index_t* __restrict B_k = buf.k();
+    const index_t* __restrict B_j = buf.j();
+    const index_t* __restrict B_i = buf.i();
+    double* __restrict f = a.f[0].data();
+    double* __restrict tq = a.tq[0].data();
+    double* __restrict ds = a.delta[0].data();
+    // Rows start from zero (no earlier chunk reaches them: partners j > i); then the packed pairs in order.
+    for (std::size_t q = 3 * i0; q < 3 * i1; ++q) f[q] = tq[q] = 0.0;
+    for (std::size_t c = 0; c < n; ++c) {
+        const double Fx = B_Fx[c], Fy = B_Fy[c], Fz = B_Fz[c], Cx = B_Cx[c], Cy = B_Cy[c], Cz = B_Cz[c];
+        const std::size_t i = B_i[c], j = B_j[c], k = B_k[c];
+        f[3 * i] += Fx; f[3 * i + 1] += Fy; f[3 * i + 2] += Fz;
+        tq[3 * i] += Cx; tq[3 * i + 1] += Cy; tq[3 * i + 2] += Cz;
+        f[3 * j] -= Fx; f[3 * j + 1] -= Fy; f[3 * j + 2] -= Fz;
+        tq[3 * j] += Cx; tq[3 * j + 1] += Cy; tq[3 * j + 2] += Cz;
+        ds[3 * k] = B_dx[c]; ds[3 * k + 1] = B_dy[c]; ds[3 * k + 2] = B_dz[c];
+    }
+    return h_max;
+}
+
+double pair_chunk_stored(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1, PairBuffer& buf) {
+    const std::size_t n = gather<true>(p, a, i0, i1, buf);
+    const double h_max = pair_kernel(p, a, buf, n);
+    const double* __restrict B_Fx = buf[PairBuffer::Fx];
+    const double* __restrict B_Fy = buf[PairBuffer::Fy];
+    const double* __restrict B_Fz = buf[PairBuffer::Fz];
+    const double* __restrict B_Cx = buf[PairBuffer::Cx];
+    const double* __restrict B_Cy = buf[PairBuffer::Cy];
+    const double* __restrict B_Cz = buf[PairBuffer::Cz];
+    const double* __restrict B_dx = buf[PairBuffer::dx];
+    const double* __restrict B_dy = buf[PairBuffer::dy];
+    const double* __restrict B_dz = buf[PairBuffer::dz];
+    const index_t* __restrict B_k = buf.k();
+    const index_t* __restrict B_i = buf.i();
+    double* __restrict f = a.f[0].data();
+    double* __restrict tq = a.tq[0].data();
+    double* __restrict ds = a.delta[0].data();
+    double* __restrict pf = a.pf[0].data();
+    double* __restrict pc = a.pc[0].data();
+    for (std::size_t q = 3 * i0; q < 3 * i1; ++q) f[q] = tq[q] = 0.0;
+    for (std::size_t c = 0; c < n; ++c) {
+        const double Fx = B_Fx[c], Fy = B_Fy[c], Fz = B_Fz[c], Cx = B_Cx[c], Cy = B_Cy[c], Cz = B_Cz[c];
+        const std::size_t i = B_i[c], k = B_k[c];
+        f[3 * i] += Fx; f[3 * i + 1] += Fy; f[3 * i + 2] += Fz;
+        tq[3 * i] += Cx; tq[3 * i + 1] += Cy; tq[3 * i + 2] += Cz;
+        pf[3 * k] = Fx; pf[3 * k + 1] = Fy; pf[3 * k + 2] = Fz;
+        pc[3 * k] = Cx; pc[3 * k + 1] = Cy; pc[3 * k + 2] = Cz;
+        ds[3 * k] = B_dx[c]; ds[3 * k + 1] = B_dy[c]; ds[3 * k + 2] = B_dz[c];
+    }
+    return h_max;
+}
+
+}  // namespace gouge::dem::detail

@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: MIT
+// Internal to the engine (not installed): the pair-force loop in three passes over a chunk of neighbour-list
+// rows. (1) gather: minimum-image separation and overlap test of every listed pair; the touching ones are
+// packed (branch-free) into a structure-of-arrays buffer with their relative velocity, rotation term and old
+// spring. (2) kernel: the contact law of contact.hpp on the packed pairs, one SIMD-friendly loop without
+// branches (both sides of every test are computed and selected). (3) scatter: forces and torques into the
+// particles in the engine's fixed summation order, new springs back into the contact store.
+//
+// The operations are those of make_geometry + ContactLaw (contact.hpp) on scalars, in the same order, with
+// every `if` replaced by a select of identically computed values; no FMA contraction (the engine is compiled
+// with -ffp-contract=off). So the results are bit-identical to the scalar Eigen kernels that the tests check
+// directly, for every instruction set the kernel is compiled for (SSE2, AVX2, AVX-512: IEEE +, -, *, /, sqrt).
+#pragma once
+
+#include <gouge/dem/box.hpp>
+#include <gouge/dem/contact.hpp>
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+// The kernels (the pair kernel, the drift) are compiled for several instruction sets and picked at load time (GCC function multi-versioning
+// through an ifunc; x86-64 ELF only). The default clone is plain x86-64 (SSE2), so the binary stays portable;
+// the results are identical in every clone (see pair_forces.hpp). GOUGE_DEM_NO_CLONES switches it off.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__) && !defined(GOUGE_DEM_NO_CLONES)
+#define GOUGE_DEM_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define GOUGE_DEM_CLONES
+#endif
+
+namespace gouge::dem::detail {
+
+using index_t = std::uint32_t;
+
+/// Contact-law and box constants of the kernel (copied once per force evaluation).
+struct PairParams {
+    double half_L, L, kn, zeta, kt, kt2, neg_kt, mue, dt;
+    PairParams(const ContactLaw& law, const PeriodicBox& b, double dt_) noexcept
+        : half_L(0.5 * b.L), L(b.L), kn(law.normal.k), zeta(law.normal.zeta), kt(law.tangential.k_t),
+          kt2(law.tangential.k_t * law.tangential.k_t), neg_kt(-law.tangential.k_t), mue(law.tangential.mu_e),
+          dt(dt_) {}
+};
+
+/// Rows per chunk: the unit of work of the force loop (and of the thread schedule). A chunk's packed pairs
+/// (~4 touching pairs per row, 24 doubles each) stay in L1.
+inline constexpr std::size_t chunk_rows = 64;
+
+/// Structure-of-arrays scratch for the touching pairs of one chunk (one per thread).
+class PairBuffer {
+public:
+    enum Field : std::size_t {
+        ox, oy, oz,                                                // old spring (gather)
+        Fx, Fy, Fz, Cx, Cy, Cz, dx, dy, dz,                        // outputs (kernel)
+        n_fields
+    };
+    /// Make room for `pairs` packed pairs (allocates only when growing).
+    void reserve(std::size_t pairs);
+    [[nodiscard]] double* operator[](Field f) noexcept { return data_.data() + f * cap_; }
+    [[nodiscard]] index_t* k() noexcept { return k_.data(); }
+    [[nodiscard]] index_t* i() noexcept { return i_.data(); }
+    [[nodiscard]] index_t* j() noexcept { return j_.data(); }
+    [[nodiscard]] std::size_t capacity() const noexcept { return cap_; }
+
+private:
+    std::size_t cap_ = 0;
+    std::vector<double> data_;
+    std::vector<index_t> k_, i_, j_;
+};
+
+/// Particle and contact-store arrays the force loop reads and writes (raw pointers into the engine's vectors).
+struct PairArrays {
+    const Eigen::Vector3d* x;
+    const Eigen::Vector3d* v;
+    const Eigen::Vector3d* w;
+    const double* rad;
+    const index_t* row_start;
+    const index_t* pi;
+    const index_t* pj;
+    const index_t* seq;  ///< pair indices in visiting order: per chunk, rows descending, j ascending in a row
+    Eigen::Vector3d* delta;
+    std::uint8_t* touching;
+    Eigen::Vector3d* pf;  ///< per-pair force on i (stored mode only)
+    Eigen::Vector3d* pc;  ///< per-pair c = -n x F_t (stored mode only)
+    Eigen::Vector3d* f;   ///< per-particle force
+    Eigen::Vector3d* tq;  ///< per-particle c sum (torque / R until the engine's finish pass)
+};
+
+/// Rows [i0, i1) (visited in descending i), direct mode: row i's pair forces are summed in ascending j from
+/// zero into f[i], tq[i], and subtracted from / added to f[j], tq[j] (Newton's third law). Visiting the chunks
+/// in descending order gives every particle its row sum first, then its column pairs in descending i.
+/// Returns the largest overlap.
+double pair_chunk_direct(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1, PairBuffer& buf);
+
+/// Rows [i0, i1), stored mode (threads): f[i], tq[i] get the row sums; every pair's force and c go to pf, pc
+/// (zero for pairs not touching) for the per-particle column gather. Returns the largest overlap.
+double pair_chunk_stored(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1, PairBuffer& buf);
+
+}  // namespace gouge::dem::detail

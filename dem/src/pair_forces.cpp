@@ -4,9 +4,17 @@
 #include "pair_forces.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 namespace gouge::dem::detail {
+
+// PeriodicBox::minimum_image as a shift to subtract (d - (+-L) is exactly d -+ L, d - 0 == d), written as two
+// plain selects so that the loops using it vectorise.
+[[gnu::always_inline]] inline double min_image_shift(double d, double half_L, double L) noexcept {
+    const double low = d < -half_L ? -L : 0.0;
+    return d > half_L ? L : low;
+}
 
 static_assert(sizeof(Eigen::Vector3d) == 3 * sizeof(double), "Vector3d arrays are read as packed doubles");
 
@@ -20,54 +28,68 @@ void PairBuffer::reserve(std::size_t pairs) {
     }
 }
 
-namespace {
-
-// Pass 1 for rows [i0, i1), descending i, ascending j within a row (the list order of a row). Every listed pair
-// gets its minimum-image separation and overlap test (as PairKernel did: PeriodicBox::minimum_image, where
-// d - (+-L) is exactly d -+ L and d - 0 == d); the touching ones are written to slot n of buf and n advances
-// by the test result (no branch). The contact store's spring is read, then cleared: a pair that does not touch
-// forgets its history (the scatter writes the new spring of the touching ones). With Stored, pf and pc of
-// every pair are cleared too (the gather relies on zeros for pairs not touching).
-template <bool Stored>
-std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1, PairBuffer& buf) noexcept {
+// Pass 1a, SIMD: the overlap test of every listed pair of rows [i0, i1), in list order (as PairKernel did:
+// PeriodicBox::minimum_image, where d - (+-L) is exactly d -+ L and d - 0 == d). A pair that does not touch
+// forgets its history (spring cleared); the kernel reads the springs of the touching ones.
+// The flags go to flag[k - k0] (doubles: one element width in the loop); the packing stores them as touching.
+GOUGE_DEM_CLONES void touch_test(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1,
+                                 double* __restrict flag) noexcept {
     const double* __restrict x = a.x[0].data();
     const double* __restrict rad = a.rad;
-    const index_t* __restrict seq = a.seq;
     const index_t* __restrict pi = a.pi;
     const index_t* __restrict pj = a.pj;
     double* __restrict ds = a.delta[0].data();
-    double* __restrict B_o = buf[PairBuffer::ox];
+    const double half_L = p.half_L, L = p.L;
+    const std::size_t k0 = a.row_start[i0], k1 = a.row_start[i1];
+#pragma omp simd
+    for (std::size_t k = k0; k < k1; ++k) {
+        const std::size_t i = pi[k], j = pj[k];
+        double rx = x[3 * i] - x[3 * j], ry = x[3 * i + 1] - x[3 * j + 1];
+        const double rz = x[3 * i + 2] - x[3 * j + 2];
+        rx -= min_image_shift(rx, half_L, L);
+        ry -= min_image_shift(ry, half_L, L);
+        const double R = rad[i] + rad[j];
+        const bool t = (rx * rx + ry * ry) + rz * rz < R * R;  // false for NaN too (then not touching)
+        flag[k - k0] = t ? 1.0 : 0.0;
+        // ds = t ? ds : +0.0 as a bit mask: an unconditional store (a select is turned into a branch)
+        const std::uint64_t keep = t ? ~std::uint64_t{0} : std::uint64_t{0};
+        ds[3 * k] = std::bit_cast<double>(std::bit_cast<std::uint64_t>(ds[3 * k]) & keep);
+        ds[3 * k + 1] = std::bit_cast<double>(std::bit_cast<std::uint64_t>(ds[3 * k + 1]) & keep);
+        ds[3 * k + 2] = std::bit_cast<double>(std::bit_cast<std::uint64_t>(ds[3 * k + 2]) & keep);
+    }
+}
+
+namespace {
+
+// Pass 1: overlap test, then the touching pairs of rows [i0, i1) packed into buf in the visiting order (rows
+// descending, ascending j within a row; no branch). With Stored, pf and pc of every pair are cleared (the
+// column gather relies on zeros for pairs not touching; the scatter writes the touching ones).
+template <bool Stored>
+std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1, PairBuffer& buf) noexcept {
+    double* __restrict flag = buf[PairBuffer::Fx];  // scratch until the kernel writes Fx
+    touch_test(p, a, i0, i1, flag);
+    const index_t* __restrict seq = a.seq;
+    const index_t* __restrict pi = a.pi;
+    const index_t* __restrict pj = a.pj;
     std::uint8_t* __restrict touch = a.touching;
     index_t* __restrict B_k = buf.k();
     index_t* __restrict B_i = buf.i();
     index_t* __restrict B_j = buf.j();
-    const std::size_t cap = buf.capacity();
-    const double half_L = p.half_L, L = p.L;
     std::size_t n = 0;
-    const index_t m_end = a.row_start[i1];
-    for (index_t m = a.row_start[i0]; m < m_end; ++m) {
+    const index_t m0 = a.row_start[i0], m_end = a.row_start[i1];
+    for (index_t m = m0; m < m_end; ++m) {
         const index_t k = seq[m];
-        const index_t i = pi[k], j = pj[k];
-        double rx = x[3 * i] - x[3 * j], ry = x[3 * i + 1] - x[3 * j + 1];
-        const double rz = x[3 * i + 2] - x[3 * j + 2];
-        rx -= rx > half_L ? L : (rx < -half_L ? -L : 0.0);
-        ry -= ry > half_L ? L : (ry < -half_L ? -L : 0.0);
-        const double R = rad[i] + rad[j];
-        const bool t = (rx * rx + ry * ry) + rz * rz < R * R;  // false for NaN too (then not touching)
+        const bool t = flag[k - m0] != 0.0;
         B_k[n] = k;
-        B_i[n] = i;
-        B_j[n] = j;
-        // old spring (ox, oy, oz are consecutive fields), then cleared in the store
-        B_o[n] = ds[3 * k]; B_o[n + cap] = ds[3 * k + 1]; B_o[n + 2 * cap] = ds[3 * k + 2];
-        ds[3 * k] = ds[3 * k + 1] = ds[3 * k + 2] = 0.0;
-        if constexpr (Stored) {
-            double* pf = a.pf[k].data();
-            double* pc = a.pc[k].data();
-            pf[0] = pf[1] = pf[2] = 0.0;
-            pc[0] = pc[1] = pc[2] = 0.0;
-        }
+        B_i[n] = pi[k];
+        B_j[n] = pj[k];
         touch[k] = t ? 1 : 0;
         n += t ? 1 : 0;
+    }
+    if constexpr (Stored) {
+        double* __restrict pf = a.pf[0].data();
+        double* __restrict pc = a.pc[0].data();
+        for (std::size_t q = 3 * std::size_t{m0}; q < 3 * std::size_t{m_end}; ++q) pf[q] = pc[q] = 0.0;
     }
     return n;
 }
@@ -83,9 +105,8 @@ GOUGE_DEM_CLONES double pair_kernel(const PairParams& p, const PairArrays& a, Pa
     const double* __restrict rad = a.rad;
     const index_t* __restrict B_i = buf.i();
     const index_t* __restrict B_j = buf.j();
-    const double* __restrict B_ox = buf[PairBuffer::ox];
-    const double* __restrict B_oy = buf[PairBuffer::oy];
-    const double* __restrict B_oz = buf[PairBuffer::oz];
+    const index_t* __restrict B_k = buf.k();
+    const double* __restrict ds = a.delta[0].data();
     double* __restrict B_Fx = buf[PairBuffer::Fx];
     double* __restrict B_Fy = buf[PairBuffer::Fy];
     double* __restrict B_Fz = buf[PairBuffer::Fz];
@@ -104,8 +125,8 @@ GOUGE_DEM_CLONES double pair_kernel(const PairParams& p, const PairArrays& a, Pa
         // the separation exactly as in gather()
         double rx = x[3 * i] - x[3 * j], ry = x[3 * i + 1] - x[3 * j + 1];
         const double rz = x[3 * i + 2] - x[3 * j + 2];
-        rx -= rx > half_L ? L : (rx < -half_L ? -L : 0.0);
-        ry -= ry > half_L ? L : (ry < -half_L ? -L : 0.0);
+        rx -= min_image_shift(rx, half_L, L);
+        ry -= min_image_shift(ry, half_L, L);
         const double Ri = rad[i], Rj = rad[j];
         // make_geometry
         const double dist = std::sqrt((rx * rx + ry * ry) + rz * rz);
@@ -124,7 +145,8 @@ GOUGE_DEM_CLONES double pair_kernel(const PairParams& p, const PairArrays& a, Pa
         const double fn_raw = kn * overlap - zeta * vn;
         const double f_n = 0.0 < fn_raw ? fn_raw : 0.0;
         // CundallStrack step 1: project to the tangent plane and restore the length (if p2 > 0; x * 1.0 == x)
-        const double ox = B_ox[c], oy = B_oy[c], oz = B_oz[c];
+        const std::size_t k = B_k[c];
+        const double ox = ds[3 * k], oy = ds[3 * k + 1], oz = ds[3 * k + 2];
         const double nd = (nx * ox + ny * oy) + nz * oz;
         const double px = ox - nd * nx, py = oy - nd * ny, pz = oz - nd * nz;
         const double p2 = (px * px + py * py) + pz * pz;

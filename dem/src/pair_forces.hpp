@@ -50,7 +50,6 @@ inline constexpr std::size_t chunk_rows = 64;
 class PairBuffer {
 public:
     enum Field : std::size_t {
-        ox, oy, oz,                                                // old spring (gather)
         Fx, Fy, Fz, Cx, Cy, Cz, dx, dy, dz,                        // outputs (kernel)
         n_fields
     };

@@ -103,6 +103,36 @@ template <bool Cols>
     }
     return fin;
 }
+// The one-thread form of finish_forces<false> on plain doubles (vectorises): torque = R c, finiteness check,
+// second half kick of the grains. Same operations.
+GOUGE_DEM_CLONES bool finish_direct(std::size_t n, std::size_t ng, bool kick, double h_inv_m, double h,
+        const double* __restrict rs, const double* __restrict inv_I, Vector3d* fo_, Vector3d* to_, Vector3d* vo_,
+        Vector3d* wo_) noexcept {
+    const double* __restrict f = fo_[0].data();
+    double* __restrict tq = to_[0].data();
+    double* __restrict v = vo_[0].data();
+    double* __restrict w = wo_[0].data();
+    int bad = 0;
+    const std::size_t nk = kick ? std::min(n, ng) : 0;
+#pragma omp simd reduction(+ : bad)
+    for (std::size_t p = 0; p < nk; ++p) {
+        const double R = rs[p];
+        const double tx = R * tq[3 * p], ty = R * tq[3 * p + 1], tz = R * tq[3 * p + 2];
+        tq[3 * p] = tx; tq[3 * p + 1] = ty; tq[3 * p + 2] = tz;
+        const double fx = f[3 * p], fy = f[3 * p + 1], fz = f[3 * p + 2];
+        bad += std::isfinite(fx + fy + fz) ? 0 : 1;
+        v[3 * p] += h_inv_m * fx; v[3 * p + 1] += h_inv_m * fy; v[3 * p + 2] += h_inv_m * fz;
+        const double hI = h * inv_I[p];
+        w[3 * p] += hI * tx; w[3 * p + 1] += hI * ty; w[3 * p + 2] += hI * tz;
+    }
+#pragma omp simd reduction(+ : bad)
+    for (std::size_t p = nk; p < n; ++p) {
+        const double R = rs[p];
+        tq[3 * p] *= R; tq[3 * p + 1] *= R; tq[3 * p + 2] *= R;
+        bad += std::isfinite(f[3 * p] + f[3 * p + 1] + f[3 * p + 2]) ? 0 : 1;
+    }
+    return bad == 0;
+}
 }  // namespace
 
 struct Simulation::Impl {
@@ -513,8 +543,7 @@ struct Simulation::Impl {
                 chunk(c, i0, i1);
                 h_max = std::max(h_max, detail::pair_chunk_direct(pp, pa, i0, i1, buf));
             }
-            finite = finish_forces<false>(0, static_cast<std::size_t>(n), n_grain, kick, h * inv_m, h, rs, cols, colp,
-                                          fs_pair, cs_pair, inv_I, fo, to, vo, wo);
+            finite = finish_direct(static_cast<std::size_t>(n), n_grain, kick, h * inv_m, h, rs, inv_I, fo, to, vo, wo);
         } else {
 #pragma omp parallel
             {

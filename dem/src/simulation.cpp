@@ -75,35 +75,44 @@ GOUGE_DEM_CLONES double kick_drift(std::size_t i0, std::size_t i1, double h_inv_
 // Per-particle end of the force evaluation for particles [i0, i1): with Cols, subtract the column pairs
 // (descending i, see compute_forces) from the row sums in f, tq; then torque = R c, finiteness check and the
 // fused second half kick of the grains (p < ng). Returns false if a force is not finite.
-template <bool Cols>
-[[gnu::flatten, gnu::noinline]] bool finish_forces(std::size_t i0, std::size_t i1, std::size_t ng, bool kick,
+// Threaded end of the force evaluation for particles [i0, i1): subtract the column pairs (descending i, see
+// compute_forces) from the row sums in f, tq; then torque = R c, finiteness check and the fused second half
+// kick of the grains (p < ng). On plain doubles (no Eigen temporaries through memory). Returns false if a
+// force is not finite.
+[[gnu::noinline]] bool finish_forces(std::size_t i0, std::size_t i1, std::size_t ng, bool kick,
         double h_inv_m, double h, const double* __restrict rs, const index_t* __restrict cols,
-        const index_t* __restrict colp, const Vector3d* __restrict fs_pair, const Vector3d* __restrict cs_pair,
-        const double* __restrict inv_I, Vector3d* __restrict fo, Vector3d* __restrict to, Vector3d* __restrict vo,
-        Vector3d* __restrict wo) noexcept {
+        const index_t* __restrict colp, const Vector3d* fs_pair_, const Vector3d* cs_pair_,
+        const double* __restrict inv_I, Vector3d* fo_, Vector3d* to_, Vector3d* vo_, Vector3d* wo_) noexcept {
+    const double* __restrict pf = fs_pair_[0].data();
+    const double* __restrict pc = cs_pair_[0].data();
+    double* __restrict f = fo_[0].data();
+    double* __restrict tq = to_[0].data();
+    double* __restrict v = vo_[0].data();
+    double* __restrict w = wo_[0].data();
     bool fin = true;
     for (std::size_t p = i0; p < i1; ++p) {
-        Vector3d fsum = fo[p], csum = to[p];
-        if constexpr (Cols) {
-            // Pairs not touching hold zeros (fsum - 0 == fsum).
-            for (index_t e = cols[p + 1]; e-- > cols[p];) {
-                const index_t k = colp[e];
-                fsum -= fs_pair[k];
-                csum += cs_pair[k];
-            }
+        double fx = f[3 * p], fy = f[3 * p + 1], fz = f[3 * p + 2];
+        double cx = tq[3 * p], cy = tq[3 * p + 1], cz = tq[3 * p + 2];
+        // Pairs not touching hold zeros (fsum - 0 == fsum).
+        for (index_t e = cols[p + 1]; e-- > cols[p];) {
+            const std::size_t k = colp[e];
+            fx -= pf[3 * k]; fy -= pf[3 * k + 1]; fz -= pf[3 * k + 2];
+            cx += pc[3 * k]; cy += pc[3 * k + 1]; cz += pc[3 * k + 2];
         }
-        const Vector3d ts = rs[p] * csum;
-        fo[p] = fsum;
-        to[p] = ts;
-        fin = fin && std::isfinite(fsum.x() + fsum.y() + fsum.z());
+        const double R = rs[p];
+        const double tx = R * cx, ty = R * cy, tz = R * cz;
+        f[3 * p] = fx; f[3 * p + 1] = fy; f[3 * p + 2] = fz;
+        tq[3 * p] = tx; tq[3 * p + 1] = ty; tq[3 * p + 2] = tz;
+        fin = fin && std::isfinite(fx + fy + fz);
         if (kick && p < ng) {
-            vo[p] += h_inv_m * fsum;
-            wo[p] += (h * inv_I[p]) * ts;
+            v[3 * p] += h_inv_m * fx; v[3 * p + 1] += h_inv_m * fy; v[3 * p + 2] += h_inv_m * fz;
+            const double hI = h * inv_I[p];
+            w[3 * p] += hI * tx; w[3 * p + 1] += hI * ty; w[3 * p + 2] += hI * tz;
         }
     }
     return fin;
 }
-// The one-thread form of finish_forces<false> on plain doubles (vectorises): torque = R c, finiteness check,
+// The one-thread form of finish_forces (no column pairs) on plain doubles (vectorises): torque = R c, finiteness check,
 // second half kick of the grains. Same operations.
 GOUGE_DEM_CLONES bool finish_direct(std::size_t n, std::size_t ng, bool kick, double h_inv_m, double h,
         const double* __restrict rs, const double* __restrict inv_I, Vector3d* fo_, Vector3d* to_, Vector3d* vo_,
@@ -562,7 +571,7 @@ struct Simulation::Impl {
                 for (std::ptrdiff_t c = 0; c < n_chunks; ++c) {
                     std::size_t i0, i1;
                     chunk(c, i0, i1);
-                    finite = finish_forces<true>(i0, i1, n_grain, kick, h * inv_m, h, rs, cols, colp, fs_pair, cs_pair,
+                    finite = finish_forces(i0, i1, n_grain, kick, h * inv_m, h, rs, cols, colp, fs_pair, cs_pair,
                                                  inv_I, fo, to, vo, wo) && finite;
                 }
             }

@@ -22,3 +22,7 @@ target_compile_options(gouge_dem PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang,AppleClan
 # No FMA contraction: the results must not depend on the instruction set a kernel clone is compiled for
 # (src/pair_forces.cpp; plain x86-64 has no FMA, so this changes nothing there).
 target_compile_options(gouge_dem PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-ffp-contract=off>)
+# The engine never unmasks floating-point exceptions, so FP operations cannot trap. Telling GCC lets it turn the
+# kernels' selects (`stick ? a * b : c / d`) into vector blends on AVX2 and SSE2 (with -ftrapping-math it
+# vectorises them only with AVX-512 masks). Value-safe: no reassociation or other change of results.
+target_compile_options(gouge_dem PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-fno-trapping-math>)

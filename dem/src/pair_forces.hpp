@@ -24,7 +24,7 @@
 // through an ifunc; x86-64 ELF only). The default clone is plain x86-64 (SSE2), so the binary stays portable;
 // the results are identical in every clone (see pair_forces.hpp). GOUGE_DEM_NO_CLONES switches it off.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__) && !defined(GOUGE_DEM_NO_CLONES)
-#define GOUGE_DEM_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#define GOUGE_DEM_CLONES __attribute__((target_clones("avx2", "default")))
 #else
 #define GOUGE_DEM_CLONES
 #endif

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: MIT
-// Periodic box in x and y (edge L), open in z: minimum-image separation and wrapping.
+// Periodic box in x and y (edge L, in units of d), open in z: minimum-image separation and wrapping
+// (Hatano 2009, Model section: periodic boundary conditions along x and y; walls bound z).
+// Sign convention: separations are d = r_i - r_j, as everywhere in gouge::dem.
 #pragma once
 
 #include <Eigen/Core>

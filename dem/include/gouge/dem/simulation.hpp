@@ -1,5 +1,19 @@
 // SPDX-License-Identifier: MIT
 // Simulation: wires particles, walls, neighbour lists, contact store and integrator, and steps them.
+//
+// Model: Hatano (2009), GRL 36, L18304, section "Model" (no numbered equations there); corrections to the
+// printed formulas in dem/README.md. Dimensionless units d = k = m = 1: lengths in d (large-grain diameter),
+// time in sqrt(m/k), velocity in d sqrt(k/m), force in k d, pressure in k/d.
+//   Grains: spheres of diameter 0.7 d and 1.0 d (equal numbers, equal mass m, I = (2/5) m R^2); the contact law
+//   of contact.hpp between grains and between grains and wall grains.
+//   Box: periodic in x, y (edge L, box.hpp); two rough walls of d = 1 grains bound z. The bottom wall is fixed
+//   (centre plane z = 0); the top wall moves at x velocity V, is fixed in y and obeys
+//       M Z''_top = F_z - P L^2          (the paper's M H'' = F_z - P L^2; the bottom wall is fixed)
+//   with F_z the z force of the grains on the top-wall grains (> 0 pushes the wall up).
+//   Friction: mu = -F_x / (P L^2), F_x the x force of the grains on the top wall (< 0 while shearing at V > 0,
+//   so mu > 0; the paper prints mu = F_x/L^2/P, see dem/README.md correction 8). Thickness H = Z_top - Z_bottom - d.
+//   Integrator: velocity Verlet (half kick, drift, forces with the half-step velocities, half kick) for
+//   translation, rotation and the top wall's z.
 #pragma once
 
 #include <gouge/dem/contact.hpp>

@@ -13,6 +13,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -44,6 +45,8 @@ struct StepCliOptions {
   std::string out = "out/step";
   std::optional<int> threads;
   std::string resume;
+  std::string refit;
+  bool quick = false;
 };
 
 const char* step_keys_help =
@@ -53,9 +56,13 @@ const char* step_keys_help =
     "  step.V_prepare        preparation shear velocity          default 1e-3, > 0\n"
     "  step.prepare_strain   preparation shear strain            default 1.0, >= 0\n"
     "  step.wait_tau         wait at V1 before each step [tau]   default 5, >= 0\n"
+    "  step.wait_slip        and at least this slip at V1 [d]    default 0, >= 0 (wait = max of both)\n"
+    "  step.before_samples   means recorded over the wait        default 20, >= 2 (-> DIR/wait.csv)\n"
     "  step.tau_coefficient  c of tau_guess = c H sqrt(m/(P d))  default 1.0, > 0\n"
     "  step.record_tau       recording after the switch [tau]    default 6, > 0\n"
-    "  step.samples          samples per realization             default 120, >= 10\n"
+    "  step.samples          uniform samples per realization     default 120, >= 10\n"
+    "  step.log_samples      plus log-spaced sample edges        default 0, >= 0\n"
+    "  step.first_slip       first log-spaced sample width [d]   default 0.005, > 0\n"
     "  step.realizations     ensemble size                       default 4, >= 1\n"
     "  step.independent_seeds  fresh layer (seed + r) per realization instead of successive\n"
     "                        steps on one layer                  default false\n"
@@ -77,6 +84,10 @@ experiments::StepOptions read_step_options(Config& cfg) {
   o.tau_coefficient = cfg.number("step.tau_coefficient", o.tau_coefficient, Range::positive());
   o.record_tau = cfg.number("step.record_tau", o.record_tau, Range::positive());
   o.samples = static_cast<int>(cfg.integer("step.samples", o.samples, Range::closed(10, 1e6)));
+  o.wait_slip = cfg.number("step.wait_slip", o.wait_slip, Range::non_negative());
+  o.before_samples = static_cast<int>(cfg.integer("step.before_samples", o.before_samples, Range::closed(2, 1e6)));
+  o.log_samples = static_cast<int>(cfg.integer("step.log_samples", o.log_samples, Range::closed(0, 1e5)));
+  o.first_slip = cfg.number("step.first_slip", o.first_slip, Range::positive());
   o.realizations = static_cast<int>(cfg.integer("step.realizations", o.realizations, Range::closed(1, 1e5)));
   o.independent_seeds = cfg.boolean("step.independent_seeds", o.independent_seeds);
   o.profile_bins = static_cast<int>(cfg.integer("step.profile_bins", o.profile_bins, Range::closed(0, 1000)));
@@ -84,7 +95,9 @@ experiments::StepOptions read_step_options(Config& cfg) {
 }
 
 json record_to_json(const experiments::StepRecord& r) {
-  return {{"x", r.x}, {"mu", r.mu}, {"H", r.H}, {"mu_before", r.mu_before}, {"H_before", r.H_before}, {"profile", r.profile}};
+  return {{"x", r.x},           {"mu", r.mu},           {"H", r.H},          {"mu_before", r.mu_before},
+          {"H_before", r.H_before}, {"profile", r.profile}, {"wait_x", r.wait_x}, {"wait_mu", r.wait_mu},
+          {"wait_H", r.wait_H}};
 }
 experiments::StepRecord record_from_json(const json& j) {
   experiments::StepRecord r;
@@ -94,6 +107,9 @@ experiments::StepRecord record_from_json(const json& j) {
   r.mu_before = j.at("mu_before").get<double>();
   r.H_before = j.at("H_before").get<double>();
   r.profile = j.at("profile").get<std::vector<std::vector<double>>>();
+  r.wait_x = j.value("wait_x", std::vector<double>{});
+  r.wait_mu = j.value("wait_mu", std::vector<double>{});
+  r.wait_H = j.value("wait_H", std::vector<double>{});
   return r;
 }
 
@@ -144,6 +160,29 @@ double before_err(const std::vector<experiments::StepRecord>& records, double ex
   return std::sqrt(var / n);
 }
 
+// Stationarity of the wait at V1: per realization, the mean of the last quarter of the wait trace minus
+// that of the third quarter (the second half is what mu_before averages); mean and standard error over
+// realizations. A drift within its error says the layer had reached its V1 state before the switch.
+std::pair<double, double> wait_drift(const std::vector<experiments::StepRecord>& records,
+                                     std::vector<double> experiments::StepRecord::*field) {
+  std::vector<double> d;
+  for (const auto& r : records) {
+    const auto& w = r.*field;
+    const std::size_t n = w.size(), a = n / 2, b = (3 * n) / 4;
+    if (n < 4 || b <= a || n <= b) continue;
+    double q3 = 0.0, q4 = 0.0;
+    for (std::size_t k = a; k < b; ++k) q3 += w[k] / static_cast<double>(b - a);
+    for (std::size_t k = b; k < n; ++k) q4 += w[k] / static_cast<double>(n - b);
+    d.push_back(q4 - q3);
+  }
+  if (d.empty()) return {0.0, 0.0};
+  const double n = static_cast<double>(d.size());
+  double mean = 0.0, var = 0.0;
+  for (double v : d) mean += v / n;
+  for (double v : d) var += (v - mean) * (v - mean) / std::max(1.0, n - 1.0);
+  return {mean, d.size() > 1 ? std::sqrt(var / n) : 0.0};
+}
+
 // A relaxation is resolved when D_c lies inside the recorded slip and is known to better than 100%:
 // otherwise the data show a trend or noise, not an exponential, and D_c means nothing.
 bool resolved(const analysis::RelaxationFit& f, const experiments::StepCurve& c) {
@@ -155,10 +194,13 @@ void run_step(const StepCliOptions& cli) {
   std::vector<std::string> overrides = cli.overrides;
   std::optional<fs::path> scene_file;
   json request;
-  if (!cli.resume.empty()) {
-    dir = cli.resume;
+  const std::string& again = !cli.refit.empty() ? cli.refit : cli.resume;  // an existing run directory
+  if (!cli.resume.empty() && !cli.refit.empty()) throw InputError("--resume and --refit exclude each other");
+  if (!again.empty()) {
+    dir = again;
     std::ifstream rq(dir / "request.json");
-    if (!rq) throw InputError("--resume '" + dir.string() + "': no request.json in it (not a gouge dem step directory)");
+    if (!rq) throw InputError((cli.refit.empty() ? "--resume '" : "--refit '") + dir.string() +
+                              "': no request.json in it (not a gouge dem step directory)");
     request = json::parse(rq);
     overrides = request.at("overrides").get<std::vector<std::string>>();
     scene_file = dir / "scene.toml";
@@ -177,7 +219,7 @@ void run_step(const StepCliOptions& cli) {
   if (cli.threads) omp_set_num_threads(*cli.threads);
   const int threads = cli.threads ? *cli.threads : omp_get_max_threads();
 
-  if (cli.resume.empty()) {
+  if (again.empty()) {
     if (fs::exists(dir / "fit.json") || fs::exists(dir / "step.checkpoint"))
       throw InputError("--out '" + dir.string() + "' already holds a step run (fit.json or step.checkpoint): use --resume " +
                        dir.string() + " or another --out");
@@ -190,7 +232,17 @@ void run_step(const StepCliOptions& cli) {
   std::vector<experiments::StepRecord> records;
   std::optional<dem::Simulation> sim;
   double seconds_before = 0.0, tau_guess = 0.0;
-  if (!cli.resume.empty() && fs::exists(dir / "step.checkpoint")) {
+  if (!cli.refit.empty()) {  // the recorded realizations of a finished run: average and fit again
+    std::ifstream rj(dir / "records.json");
+    if (!rj) throw InputError("--refit '" + dir.string() + "': no records.json in it (a run finished by this version writes it)");
+    const json j = json::parse(rj);
+    for (const auto& r : j.at("records")) records.push_back(record_from_json(r));
+    seconds_before = j.value("wall_seconds", 0.0);
+    tau_guess = j.at("tau_guess").get<double>();
+    if (static_cast<int>(records.size()) != options.realizations)
+      throw InputError("--refit '" + dir.string() + "': records.json holds " + std::to_string(records.size()) +
+                       " realizations, the scene asks for " + std::to_string(options.realizations));
+  } else if (!cli.resume.empty() && fs::exists(dir / "step.checkpoint")) {
     Loaded l = load_checkpoint(dir);
     for (const auto& r : l.state.at("records")) records.push_back(record_from_json(r));
     seconds_before = l.state.value("wall_seconds", 0.0);
@@ -222,11 +274,11 @@ void run_step(const StepCliOptions& cli) {
         dem::Scene scene = spec.scene;
         if (options.independent_seeds) scene.seed = spec.scene.seed + static_cast<std::uint64_t>(r);
         sim.emplace(experiments::prepare_steady(scene, options));
-        tau_guess = experiments::tau_guess(*sim, options);
+        if (tau_guess == 0.0) tau_guess = experiments::tau_guess(*sim, options);  // one sample grid for the run
         checkpoint(&*sim);
       }
       progress("recording");
-      records.push_back(experiments::record_step(*sim, options));
+      records.push_back(experiments::record_step(*sim, options, tau_guess));
       if (options.independent_seeds) sim.reset();
       checkpoint(sim ? &*sim : nullptr);
     }
@@ -250,6 +302,16 @@ void run_step(const StepCliOptions& cli) {
       for (std::size_t b = 0; b < curve.profile_z.size(); ++b)
         prof << curve.x[k] << ',' << curve.profile_z[b] << ',' << curve.profile[k][b] << '\n';
   }
+  {
+    json rj{{"records", json::array()}, {"tau_guess", tau_guess}, {"wall_seconds", elapsed()}};
+    for (const auto& r : records) rj["records"].push_back(record_to_json(r));
+    out.write_json("records.json", rj);  // the raw realizations: `gouge dem step --refit DIR` fits them again
+  }
+  auto& wait_csv = out.open("wait.csv");
+  wait_csv << "x,mu,mu_err,H,H_err\n";
+  for (std::size_t k = 0; k < curve.wait_x.size(); ++k)
+    wait_csv << curve.wait_x[k] << ',' << curve.wait_mu[k] << ',' << curve.wait_mu_err[k] << ',' << curve.wait_H[k] << ','
+             << curve.wait_H_err[k] << '\n';
   experiments::StepFit fit;
   try {
     fit = experiments::fit_step(curve, options.V2, tau_guess);
@@ -258,6 +320,8 @@ void run_step(const StepCliOptions& cli) {
     throw RunFailure(std::string("velocity step fit: ") + e.what() + " (step.csv is written; fit.json is not)");
   }
   const double H2 = fit.H.y_inf, P = spec.scene.P, m = spec.scene.m;
+  const auto mu_drift = wait_drift(records, &experiments::StepRecord::wait_mu);
+  const auto H_drift = wait_drift(records, &experiments::StepRecord::wait_H);
   json j{{"V1", options.V1},
          {"V2", options.V2},
          {"P", P},
@@ -283,6 +347,11 @@ void run_step(const StepCliOptions& cli) {
          {"mu_before_err", before_err(records, &experiments::StepRecord::mu_before)},
          {"H_before_err", before_err(records, &experiments::StepRecord::H_before)},
          {"H_before", curve.H_before},
+         {"mu_wait_drift", mu_drift.first},
+         {"mu_wait_drift_err", mu_drift.second},
+         {"H_wait_drift", H_drift.first},
+         {"H_wait_drift_err", H_drift.second},
+         {"wait_slip", options.V1 * static_cast<double>(experiments::wait_steps(options, tau_guess, spec.scene.dt)) * spec.scene.dt},
          {"I1", options.V1 / curve.H_before * std::sqrt(m / P)},
          {"I2", options.V2 / H2 * std::sqrt(m / P)},
          {"realizations", curve.realizations},
@@ -296,7 +365,7 @@ void run_step(const StepCliOptions& cli) {
          {"seed", spec.scene.seed},
          {"scene", scene_json(spec.scene)},
          {"parameters", cfg.used()},
-         {"scene_file", cli.resume.empty() ? cli.scene : request.value("scene", std::string())},
+         {"scene_file", again.empty() ? cli.scene : request.value("scene", std::string())},
          {"overrides", overrides},
          {"gouge_version", gouge::version},
          {"git_revision", gouge::git_revision}};
@@ -319,6 +388,7 @@ void add_dem_step_command(CLI::App& dem) {
   cmd->add_option("--out", opts->out, "Output directory (default out/step)");
   cmd->add_option("--threads", opts->threads, "OpenMP threads (default: all)")->check(CLI::Range(1, 1024));
   cmd->add_option("--resume", opts->resume, "Continue the interrupted run in DIR");
+  cmd->add_option("--refit", opts->refit, "Average and fit the recorded realizations of the finished run in DIR again");
   cmd->footer(std::string(step_keys_help) + "\n" + dem_keys_help());
   cmd->callback([opts] { run_step(*opts); });
 }

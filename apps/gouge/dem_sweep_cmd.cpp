@@ -49,6 +49,8 @@ const char* sweep_help =
     "  [grid]                    one array per scene key to vary; the cases are their Cartesian product,\n"
     "    \"step.V2\" = [1e-3, 3e-3]   e.g. also \"loading.P\", \"geometry.H\", \"numerics.seed\"\n"
     "  [set]                     scene keys fixed for the whole sweep (optional)\n"
+    "  order = [\"geometry.H\", ...]  the grid keys from slowest- to fastest-varying (optional; cases run in\n"
+    "                            index order, so list the costly axis first to finish the cheap cases first)\n"
     "Each case runs `gouge dem step` in DIR/cases/<id>/ (log in log.txt); a case is done when its\n"
     "fit.json exists, so rerunning the sweep skips finished cases and resumes interrupted ones from their\n"
     "checkpoint. --shard i/n runs the cases with index % n == i (i from 0), e.g. one per array task of a\n"
@@ -92,6 +94,7 @@ Sweep read_sweep(const fs::path& file) {
   }
   Sweep s;
   std::vector<std::pair<std::string, std::vector<std::string>>> axes;
+  std::vector<std::string> order;
   for (const auto& [key, value] : doc.as_table()) {
     if (key == "scene") {
       if (!value.is_string()) throw InputError("key 'scene' = " + toml_text(value) + " must be a string (a scene path)");
@@ -109,12 +112,29 @@ Sweep read_sweep(const fs::path& file) {
     } else if (key == "set") {
       if (!value.is_table()) throw InputError("key 'set' must be a table of scene keys");
       for (const auto& [k, v] : value.as_table()) s.fixed.push_back(k + "=" + toml_text(v));
+    } else if (key == "order") {
+      if (!value.is_array()) throw InputError("key 'order' = " + toml_text(value) + " must be an array of grid keys");
+      for (const auto& v : value.as_array()) {
+        if (!v.is_string()) throw InputError("key 'order' = " + toml_text(value) + " must be an array of grid keys (strings)");
+        order.push_back(v.as_string().str);
+      }
     } else {
-      throw InputError("key '" + key + "' is not a known sweep key (allowed: scene, grid, set)");
+      throw InputError("key '" + key + "' is not a known sweep key (allowed: scene, grid, set, order)");
     }
   }
   if (s.scene.empty()) throw InputError("key 'scene' is missing: a sweep needs its base step scene");
   if (axes.empty()) throw InputError("key 'grid' is missing or empty: a sweep needs at least one axis");
+  if (!order.empty()) {  // the listed axes first (slowest-varying), the rest after them as read
+    std::vector<std::pair<std::string, std::vector<std::string>>> sorted;
+    for (const auto& k : order) {
+      const auto it = std::find_if(axes.begin(), axes.end(), [&k](const auto& a) { return a.first == k; });
+      if (it == axes.end()) throw InputError("key 'order' names '" + k + "', which is not a key of [grid] (or is listed twice)");
+      sorted.push_back(*it);
+      axes.erase(it);
+    }
+    for (auto& a : axes) sorted.push_back(a);
+    axes = sorted;
+  }
   std::size_t total = 1;
   for (const auto& a : axes) total *= a.second.size();
   for (std::size_t n = 0; n < total; ++n) {

@@ -51,6 +51,10 @@ void validate(const StepOptions& o) {
   require(o.tau_coefficient > 0 && std::isfinite(o.tau_coefficient), "tau_coefficient", o.tau_coefficient, "> 0");
   require(o.record_tau > 0 && std::isfinite(o.record_tau), "record_tau", o.record_tau, "> 0");
   require(o.samples >= 10, "samples", o.samples, ">= 10");
+  require(o.wait_slip >= 0 && std::isfinite(o.wait_slip), "wait_slip", o.wait_slip, ">= 0");
+  require(o.before_samples >= 2, "before_samples", o.before_samples, ">= 2");
+  require(o.log_samples >= 0 && o.log_samples <= 100000, "log_samples", o.log_samples, "in [0, 100000]");
+  require(o.first_slip > 0 && std::isfinite(o.first_slip), "first_slip", o.first_slip, "> 0");
   require(o.realizations >= 1, "realizations", o.realizations, ">= 1");
   require(o.profile_bins >= 0 && o.profile_bins <= 1000, "profile_bins", o.profile_bins, "in [0, 1000]");
 }
@@ -72,34 +76,68 @@ dem::Simulation prepare_steady(const dem::Scene& scene, const StepOptions& o) {
   return sim;
 }
 
-StepRecord record_step(dem::Simulation& sim, const StepOptions& o) {
+std::int64_t wait_steps(const StepOptions& o, double tau, double dt) {
+  return steps_for_time(std::max(o.wait_tau * tau, o.wait_slip / o.V1), dt);
+}
+
+std::vector<std::int64_t> sample_steps(const StepOptions& o, double tau, double dt) {
+  const double record_slip = o.record_tau * tau * o.V2, step_slip = o.V2 * dt;
+  // The uniform grid: every sample the same whole number of steps (as without log samples).
+  const std::int64_t per_sample = std::max<std::int64_t>(1, std::llround(record_slip / o.samples / step_slip));
+  const std::int64_t total = per_sample * o.samples;
+  std::vector<std::int64_t> edges;
+  for (int k = 1; k <= o.samples; ++k) edges.push_back(per_sample * k);
+  if (o.log_samples > 0 && o.first_slip < record_slip) {
+    const double ratio = record_slip / o.first_slip;
+    for (int j = 0; j < o.log_samples; ++j) {
+      const double e = o.first_slip * std::pow(ratio, o.log_samples > 1 ? double(j) / (o.log_samples - 1) : 0.0);
+      edges.push_back(std::clamp<std::int64_t>(std::llround(e / step_slip), 1, total));
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  std::vector<std::int64_t> lengths;
+  std::int64_t prev = 0;
+  for (std::int64_t e : edges) lengths.push_back(e - prev), prev = e;
+  return lengths;
+}
+
+StepRecord record_step(dem::Simulation& sim, const StepOptions& o, double tau) {
   validate(o);
   const double dt = sim.scene().dt;
   StepRecord rec;
-  // Wait at V1; mu_before and H_before are means over the last tau_guess of the wait.
-  const double tau = tau_guess(sim, o);
-  const std::int64_t wait = steps_for_time(o.wait_tau * tau, dt);
-  const std::int64_t window = std::min<std::int64_t>(wait, std::max<std::int64_t>(1, steps_for_time(tau, dt)));
+  // Wait at V1, recorded as before_samples equal-time means; mu_before and H_before are the means over
+  // the second half of the wait (the first half lets the layer re-load after the drop to V1).
+  const std::int64_t wait = wait_steps(o, tau, dt);
   sim.set_wall_velocity(o.V1);
-  sim.step(wait - window);
-  double mu_sum = 0.0, H_sum = 0.0;
-  for (std::int64_t n = 0; n < window; ++n) {
-    sim.step(1);
-    mu_sum += sim.mu();
-    H_sum += sim.thickness();
+  const double w0 = sim.slip();
+  double mu_half = 0.0, H_half = 0.0;
+  std::int64_t n_half = 0, done = 0;
+  for (int b = 0; b < o.before_samples; ++b) {
+    const std::int64_t n_b = wait * (b + 1) / o.before_samples - wait * b / o.before_samples;
+    const double start = sim.slip() - w0;
+    double mu_sum = 0.0, H_sum = 0.0;
+    for (std::int64_t n = 0; n < n_b; ++n, ++done) {
+      sim.step(1);
+      mu_sum += sim.mu();
+      H_sum += sim.thickness();
+      if (2 * done >= wait) mu_half += sim.mu(), H_half += sim.thickness(), ++n_half;
+    }
+    rec.wait_x.push_back(0.5 * (start + sim.slip() - w0));
+    rec.wait_mu.push_back(n_b > 0 ? mu_sum / static_cast<double>(n_b) : sim.mu());
+    rec.wait_H.push_back(n_b > 0 ? H_sum / static_cast<double>(n_b) : sim.thickness());
   }
-  rec.mu_before = window > 0 ? mu_sum / static_cast<double>(window) : sim.mu();
-  rec.H_before = window > 0 ? H_sum / static_cast<double>(window) : sim.thickness();
+  rec.mu_before = n_half > 0 ? mu_half / static_cast<double>(n_half) : sim.mu();
+  rec.H_before = n_half > 0 ? H_half / static_cast<double>(n_half) : sim.thickness();
 
   // Switch and record: sample k is the mean over the k-th slip interval, placed at its midpoint.
   sim.set_wall_velocity(o.V2);
-  const double record_slip = o.record_tau * tau * o.V2;
-  const std::int64_t per_sample = std::max<std::int64_t>(1, steps_for_time(record_slip / o.samples / o.V2, dt));
+  const std::vector<std::int64_t> lengths = sample_steps(o, tau, dt);
   const double x0 = sim.slip();
-  rec.x.reserve(static_cast<std::size_t>(o.samples));
-  for (int k = 0; k < o.samples; ++k) {
+  rec.x.reserve(lengths.size());
+  for (std::int64_t per_sample : lengths) {
     const double start = sim.slip() - x0;
-    mu_sum = H_sum = 0.0;
+    double mu_sum = 0.0, H_sum = 0.0;
     for (std::int64_t n = 0; n < per_sample; ++n) {
       sim.step(1);
       mu_sum += sim.mu();
@@ -155,6 +193,24 @@ StepCurve average(const std::vector<StepRecord>& records, int profile_bins) {
   for (std::size_t k = 0; k < n; ++k) {
     c.mu[k] += c.mu_before;
     c.H[k] += c.H_before;
+  }
+  // The wait traces: plain means and standard errors over realizations (not referenced: they are what
+  // shows whether mu and H are stationary before the switch).
+  const std::size_t nw = records.front().wait_x.size();
+  if (nw > 0 && std::all_of(records.begin(), records.end(), [nw](const StepRecord& rec) { return rec.wait_x.size() == nw; })) {
+    c.wait_x.assign(nw, 0.0), c.wait_mu.assign(nw, 0.0), c.wait_H.assign(nw, 0.0);
+    c.wait_mu_err.assign(nw, 0.0), c.wait_H_err.assign(nw, 0.0);
+    for (const auto& rec : records)
+      for (std::size_t k = 0; k < nw; ++k) c.wait_x[k] += rec.wait_x[k] / r, c.wait_mu[k] += rec.wait_mu[k] / r, c.wait_H[k] += rec.wait_H[k] / r;
+    if (records.size() > 1) {
+      for (const auto& rec : records)
+        for (std::size_t k = 0; k < nw; ++k) {
+          c.wait_mu_err[k] += (rec.wait_mu[k] - c.wait_mu[k]) * (rec.wait_mu[k] - c.wait_mu[k]);
+          c.wait_H_err[k] += (rec.wait_H[k] - c.wait_H[k]) * (rec.wait_H[k] - c.wait_H[k]);
+        }
+      for (std::size_t k = 0; k < nw; ++k)
+        c.wait_mu_err[k] = std::sqrt(c.wait_mu_err[k] / (r - 1.0) / r), c.wait_H_err[k] = std::sqrt(c.wait_H_err[k] / (r - 1.0) / r);
+    }
   }
   if (profile_bins > 0 && !records.front().profile.empty()) {
     c.profile.assign(n, std::vector<double>(static_cast<std::size_t>(profile_bins), 0.0));

@@ -36,6 +36,13 @@ grep -q "done 4/4" s2.log || { cat s2.log; fail "rerun did not report 4/4 done";
 printf 'scene = "scene.toml"\n[grid]\n"step.V2" = [-1.0]\n' > bad.toml
 "$gouge" dem sweep bad.toml --out b > b.log 2>&1; [ $? -eq 2 ] || { cat b.log; fail "a bad case value must be exit 2"; }
 grep -q "step.V2" b.log || fail "bad case message must name the key"
+# order: the first listed axis varies slowest (case index order); an unknown key is exit 2.
+printf 'scene = "scene.toml"\norder = ["loading.P", "step.V2"]\n[grid]\n"step.V2" = [5e-3, 1e-2]\n"loading.P" = [1e-2, 2e-2]\n' > ord.toml
+"$gouge" dem sweep ord.toml --shard 1/4 --out o > o.log 2>&1 || { cat o.log; fail "ordered sweep shard"; }
+ls o/cases | grep -q '^c0001_P=0.01_V2=0.01$' || fail "order: case 1 should be P=0.01, V2=0.01, got $(ls o/cases)"
+printf 'scene = "scene.toml"\norder = ["loading.Q"]\n[grid]\n"step.V2" = [5e-3]\n' > ordbad.toml
+"$gouge" dem sweep ordbad.toml --out ob > ob.log 2>&1; [ $? -eq 2 ] || fail "order naming a non-grid key must be exit 2"
+grep -q "loading.Q" ob.log || fail "order message must name the key"
 # The fit.
 "$gouge" fit s > fit.log 2>&1 || { cat fit.log; fail "gouge fit"; }
 /usr/bin/python3 - s/params.json <<'PY' || fail "params.json"

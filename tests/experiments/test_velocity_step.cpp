@@ -97,8 +97,10 @@ TEST_CASE("a tiny real velocity step records a uniform slip grid and finite curv
   o.profile_bins = 4;
   dem::Simulation sim = prepare_steady(scene, o);
   CHECK(sim.wall_velocity() == o.V1);
-  const StepRecord r = record_step(sim, o);
+  const StepRecord r = record_step(sim, o, tau_guess(sim, o));
   REQUIRE(r.x.size() == 10);
+  REQUIRE(r.wait_x.size() == static_cast<std::size_t>(o.before_samples));
+  for (double m : r.wait_mu) CHECK(std::isfinite(m));
   REQUIRE(r.profile.size() == 10);
   const double dx = r.x[1] - r.x[0];
   for (std::size_t k = 1; k < r.x.size(); ++k) CHECK(r.x[k] - r.x[k - 1] == Approx(dx).epsilon(1e-6));
@@ -108,4 +110,38 @@ TEST_CASE("a tiny real velocity step records a uniform slip grid and finite curv
   CHECK(sim.wall_velocity() == o.V1);  // back at V1, ready for the next realization
   // The grains near the moving wall move faster than those near the fixed one.
   CHECK(r.profile.back().back() > r.profile.back().front());
+}
+
+TEST_CASE("the wait at V1 is the longer of wait_tau taus and wait_slip of slip", "[experiments]") {
+  StepOptions o;
+  o.V1 = 1e-4;
+  o.wait_tau = 2.0;
+  o.wait_slip = 0.0;
+  CHECK(wait_steps(o, 100.0, 0.05) == 4000);
+  o.wait_slip = 0.5;  // 0.5 / 1e-4 = 5000 time units > 200
+  CHECK(wait_steps(o, 100.0, 0.05) == 100000);
+}
+
+TEST_CASE("sample grid: uniform, or uniform plus log-spaced edges from first_slip", "[experiments]") {
+  StepOptions o;
+  o.V2 = 1e-2;
+  o.record_tau = 5.0;
+  o.samples = 20;  // record slip = 5 * 100 * 1e-2 = 5 d = 10000 steps of 5e-4 d
+  std::vector<std::int64_t> u = sample_steps(o, 100.0, 0.05);
+  REQUIRE(u.size() == 20);
+  for (auto n : u) CHECK(n == 500);
+  o.log_samples = 30;
+  o.first_slip = 0.005;  // 10 steps
+  std::vector<std::int64_t> g = sample_steps(o, 100.0, 0.05);
+  std::int64_t total = 0;
+  for (auto n : g) {
+    CHECK(n >= 1);
+    total += n;
+  }
+  CHECK(total == 10000);  // the same record, cut finer
+  CHECK(g.front() == 10);
+  CHECK(g.size() > 30);
+  CHECK(g.size() < 51);
+  // Widths grow from the first (log part), and never exceed the uniform width.
+  for (auto n : g) CHECK(n <= 500);
 }

@@ -23,10 +23,18 @@ struct StepOptions {
   double V_prepare = 1e-3;       // > 0
   double prepare_strain = 1.0;   // shear strain (slip / H) at V_prepare, >= 0
   double wait_tau = 5.0;         // waiting time at V1 before each step, in units of tau_guess, >= 0
+  double wait_slip = 0.0;        // and at least this slip at V1 before each step [d], >= 0: the wait is
+                                 // max(wait_tau tau_guess, wait_slip / V1) (the stress relaxed by the
+                                 // drop to V1 is re-loaded only by slip, see docs/velocity-step.md)
+  int before_samples = 20;       // the wait at V1 is recorded as this many equal-time means, >= 2;
+                                 // mu_before, H_before are the means over its second half
   double tau_coefficient = 1.0;  // c in the estimate tau_guess = c H sqrt(m/(P d)) (paper: 1.0 +- 0.1), > 0
   // Recording after the switch:
   double record_tau = 6.0;       // record for this many tau_guess (slip = record_tau * tau_guess * V2), > 0
   int samples = 120;             // samples per realization, uniform in slip (x = 0 is the switch), >= 10
+  int log_samples = 0;           // plus this many log-spaced sample edges from first_slip to the end of
+                                 // the record (0 = uniform only), >= 0: resolves the fast transient
+  double first_slip = 0.005;     // width of the first log-spaced sample [d], > 0
   int realizations = 4;          // >= 1; successive steps on one layer (time origins) or fresh seeds
   bool independent_seeds = false;  // true: every realization prepares a new layer from seed + r
   int profile_bins = 0;          // > 0: record the layer-resolved mean v_x at each sample (Fig. 1c)
@@ -37,13 +45,15 @@ void validate(const StepOptions& options);  // throws dem::InvalidParameter nami
 // One recorded step: samples at slip x[k] after the switch.
 struct StepRecord {
   std::vector<double> x, mu, H;
-  double mu_before = 0.0, H_before = 0.0;  // means over the last wait window at V1
+  double mu_before = 0.0, H_before = 0.0;  // means over the second half of the wait at V1
+  std::vector<double> wait_x, wait_mu, wait_H;  // the wait at V1: slip since it began (bin midpoints), means
   std::vector<std::vector<double>> profile;  // [sample][bin] mean v_x / V2, if profile_bins > 0
 };
 
 // The ensemble average with its standard error per sample (over realizations).
 struct StepCurve {
   std::vector<double> x, mu, mu_err, H, H_err;
+  std::vector<double> wait_x, wait_mu, wait_mu_err, wait_H, wait_H_err;  // the wait at V1, averaged
   std::vector<std::vector<double>> profile;  // averaged, if recorded
   std::vector<double> profile_z;             // bin centres as a fraction of H, if recorded
   int realizations = 0;
@@ -68,9 +78,19 @@ using RealizationObserver = std::function<void(int, const StepRecord&, const dem
 // prepare_strain, drop to V1 and wait wait_tau * tau_guess.
 [[nodiscard]] dem::Simulation prepare_steady(const dem::Scene& scene, const StepOptions& options);
 
-// Starting from a steady layer at V1: wait wait_tau * tau_guess at V1 (measuring mu_before, H_before),
-// switch to V2, record, switch back to V1. profile_bins > 0 also records velocity profiles.
-[[nodiscard]] StepRecord record_step(dem::Simulation& sim, const StepOptions& options);
+// Time steps of the wait at V1 before each step: max(wait_tau tau, wait_slip / V1) / dt.
+[[nodiscard]] std::int64_t wait_steps(const StepOptions& options, double tau, double dt);
+
+// Time steps of each sample after the switch: the record (record_tau tau V2 of slip) cut at the union
+// of `samples` uniform edges and `log_samples` log-spaced edges from first_slip, each edge rounded to
+// a whole step; the same for every realization of a run (tau is the run's tau_guess).
+[[nodiscard]] std::vector<std::int64_t> sample_steps(const StepOptions& options, double tau, double dt);
+
+// Starting from a layer at V1: wait at V1 (wait_steps; the wait is recorded and mu_before, H_before
+// measured), switch to V2, record (sample_steps), switch back to V1. tau is the run's tau_guess (fixed
+// for the run so that every realization has the same sample grid). profile_bins > 0 also records
+// velocity profiles.
+[[nodiscard]] StepRecord record_step(dem::Simulation& sim, const StepOptions& options, double tau);
 
 // Ensemble average of records sampled on the same grid.
 [[nodiscard]] StepCurve average(const std::vector<StepRecord>& records, int profile_bins);

@@ -167,7 +167,119 @@ struct MidiModel final : Model<3> {  // p = {mu_1, mu_2, I0}
   }
 };
 
+struct TwoExponentials final : Model<5> {  // p = {y_inf, A_fast, D_fast, A_slow, D_slow}
+  double value(double x, const std::array<double, 5>& p) const override {
+    return p[0] + p[1] * std::exp(-x / p[2]) + p[3] * std::exp(-x / p[4]);
+  }
+  std::array<double, 5> gradient(double x, const std::array<double, 5>& p) const override {
+    const double e1 = std::exp(-x / p[2]), e2 = std::exp(-x / p[4]);
+    return {1.0, e1, p[1] * e1 * x / (p[2] * p[2]), e2, p[3] * e2 * x / (p[4] * p[4])};
+  }
+};
+
+double smallest_spacing(std::span<const double> x) {
+  std::vector<double> xs(x.begin(), x.end());
+  std::sort(xs.begin(), xs.end());
+  double spacing = xs.back() - xs.front();
+  for (std::size_t i = 1; i < xs.size(); ++i)
+    if (xs[i] > xs[i - 1]) spacing = std::min(spacing, xs[i] - xs[i - 1]);
+  return spacing;
+}
+
 }  // namespace
+
+TwoRelaxationFit fit_two_relaxations(std::span<const double> x, std::span<const double> y, std::span<const double> sigma) {
+  check_sizes(x, y, sigma, 6, "fit_two_relaxations");
+  const std::size_t n = x.size();
+  const auto [xmin_it, xmax_it] = std::minmax_element(x.begin(), x.end());
+  const double range = *xmax_it - *xmin_it;
+  if (!(range > 0.0)) throw FitError("fit_two_relaxations: all x are equal");
+  const double lo = std::log(0.1 * smallest_spacing(x)), hi = std::log(10.0 * range);
+  auto weight = [&](std::size_t i) { return sigma.empty() ? 1.0 : 1.0 / (sigma[i] * sigma[i]); };
+  // chi2 profiled over the linear parameters (y_inf, A_fast, A_slow) for fixed scales.
+  auto profile = [&](double D1, double D2, std::array<double, 3>& c) {
+    double A[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}, b[3] = {0, 0, 0};
+    for (std::size_t i = 0; i < n; ++i) {
+      const double f[3] = {1.0, std::exp(-x[i] / D1), std::exp(-x[i] / D2)}, w = weight(i);
+      for (int r = 0; r < 3; ++r) {
+        b[r] += w * f[r] * y[i];
+        for (int q = 0; q < 3; ++q) A[r][q] += w * f[r] * f[q];
+      }
+    }
+    gsl_matrix_view Av = gsl_matrix_view_array(&A[0][0], 3, 3);
+    gsl_vector_view bv = gsl_vector_view_array(b, 3), cv = gsl_vector_view_array(c.data(), 3);
+    gsl_permutation* pm = gsl_permutation_alloc(3);
+    int sg = 0;
+    gsl_error_handler_t* h = gsl_set_error_handler_off();
+    int st = gsl_linalg_LU_decomp(&Av.matrix, pm, &sg);
+    if (st == GSL_SUCCESS) st = gsl_linalg_LU_solve(&Av.matrix, pm, &bv.vector, &cv.vector);
+    gsl_set_error_handler(h);
+    gsl_permutation_free(pm);
+    if (st != GSL_SUCCESS || !std::isfinite(c[0] + c[1] + c[2])) return std::numeric_limits<double>::infinity();
+    double chi2 = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double r = c[0] + c[1] * std::exp(-x[i] / D1) + c[2] * std::exp(-x[i] / D2) - y[i];
+      chi2 += weight(i) * r * r;
+    }
+    return chi2;
+  };
+  const int grid = 60;
+  double best = std::numeric_limits<double>::infinity(), best_D1 = 0, best_D2 = 0;
+  std::array<double, 3> best_c{}, c{};
+  // D2 at least 1.5 D1: two distinct scales (closer ones are one exponential, and the matrix degenerates).
+  for (int i = 0; i <= grid; ++i)
+    for (int j = i + 1; j <= grid; ++j) {
+      const double D1 = std::exp(lo + (hi - lo) * i / grid), D2 = std::exp(lo + (hi - lo) * j / grid);
+      if (D2 < 1.5 * D1) continue;
+      const double c2 = profile(D1, D2, c);
+      if (c2 < best) best = c2, best_D1 = D1, best_D2 = D2, best_c = c;
+    }
+  if (!std::isfinite(best)) throw FitError("fit_two_relaxations: no pair of scales fits the data");
+  TwoRelaxationFit out;
+  std::array<double, 5> p{best_c[0], best_c[1], best_D1, best_c[2], best_D2};
+  double chi2 = best;
+  try {  // polish; kept only if it lowers chi2 and the scales stay inside the scanned range
+    const auto r = nonlinear_fit<5>(x, y, sigma, TwoExponentials{}, p, "fit_two_relaxations");
+    const bool inside = r.p[2] > std::exp(lo) && r.p[4] > std::exp(lo) && r.p[2] < std::exp(hi) && r.p[4] < std::exp(hi);
+    if (inside && r.quality.chi2 <= chi2) p = r.p, chi2 = r.quality.chi2;
+  } catch (const FitError&) {
+    // the grid optimum stands
+  }
+  // Covariance (J^T W J)^-1 at the optimum, scaled by chi2/dof without sigmas.
+  const TwoExponentials model;
+  std::unique_ptr<gsl_matrix, MatrixDeleter> m(gsl_matrix_alloc(5, 5)), inv(gsl_matrix_alloc(5, 5));
+  gsl_matrix_set_zero(m.get());
+  std::vector<double> fitted(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto g = model.gradient(x[i], p);
+    for (int r = 0; r < 5; ++r)
+      for (int k = 0; k < 5; ++k) *gsl_matrix_ptr(m.get(), r, k) += weight(i) * g[r] * g[k];
+    fitted[i] = model.value(x[i], p);
+  }
+  gsl_permutation* perm = gsl_permutation_alloc(5);
+  int signum = 0;
+  gsl_error_handler_t* old_handler = gsl_set_error_handler_off();
+  int status = gsl_linalg_LU_decomp(m.get(), perm, &signum);
+  if (status == GSL_SUCCESS) status = gsl_linalg_LU_invert(m.get(), perm, inv.get());
+  gsl_set_error_handler(old_handler);
+  gsl_permutation_free(perm);
+  FitQuality q;
+  q.chi2 = chi2;
+  q.dof = static_cast<int>(n - 5);
+  q.r_squared = r_squared(y, fitted);
+  const double scale = sigma.empty() ? chi2 / q.dof : 1.0;
+  std::array<double, 5> err{};
+  for (int k = 0; k < 5; ++k) {
+    const double v = status == GSL_SUCCESS ? scale * gsl_matrix_get(inv.get(), k, k) : NAN;
+    err[k] = v >= 0 && std::isfinite(v) ? std::sqrt(v) : std::numeric_limits<double>::infinity();
+  }
+  if (p[2] > p[4]) std::swap(p[1], p[3]), std::swap(p[2], p[4]), std::swap(err[1], err[3]), std::swap(err[2], err[4]);
+  out.y_inf = p[0], out.y_inf_err = err[0];
+  out.A_fast = p[1], out.A_fast_err = err[1], out.D_fast = p[2], out.D_fast_err = err[2];
+  out.A_slow = p[3], out.A_slow_err = err[3], out.D_slow = p[4], out.D_slow_err = err[4];
+  out.quality = q;
+  return out;
+}
 
 RelaxationFit fit_relaxation(std::span<const double> x, std::span<const double> y, std::span<const double> sigma) {
   check_sizes(x, y, sigma, 4, "fit_relaxation");

@@ -56,6 +56,7 @@ const char* step_keys_help =
     "  step.V_prepare        preparation shear velocity          default 1e-3, > 0\n"
     "  step.prepare_strain   preparation shear strain            default 1.0, >= 0\n"
     "  step.wait_tau         wait at V1 before each step [tau]   default 5, >= 0\n"
+    "  step.ramp_tau         drops to V1 as log ramps [tau]      default 0 (a jump), >= 0\n"
     "  step.wait_slip        and at least this slip at V1 [d]    default 0, >= 0 (wait = max of both)\n"
     "  step.before_samples   means recorded over the wait        default 20, >= 2 (-> DIR/wait.csv)\n"
     "  step.tau_coefficient  c of tau_guess = c H sqrt(m/(P d))  default 1.0, > 0\n"
@@ -84,6 +85,7 @@ experiments::StepOptions read_step_options(Config& cfg) {
   o.tau_coefficient = cfg.number("step.tau_coefficient", o.tau_coefficient, Range::positive());
   o.record_tau = cfg.number("step.record_tau", o.record_tau, Range::positive());
   o.samples = static_cast<int>(cfg.integer("step.samples", o.samples, Range::closed(10, 1e6)));
+  o.ramp_tau = cfg.number("step.ramp_tau", o.ramp_tau, Range::non_negative());
   o.wait_slip = cfg.number("step.wait_slip", o.wait_slip, Range::non_negative());
   o.before_samples = static_cast<int>(cfg.integer("step.before_samples", o.before_samples, Range::closed(2, 1e6)));
   o.log_samples = static_cast<int>(cfg.integer("step.log_samples", o.log_samples, Range::closed(0, 1e5)));
@@ -187,6 +189,23 @@ std::pair<double, double> wait_drift(const std::vector<experiments::StepRecord>&
 // otherwise the data show a trend or noise, not an exponential, and D_c means nothing.
 bool resolved(const analysis::RelaxationFit& f, const experiments::StepCurve& c) {
   return !c.x.empty() && f.D_c < c.x.back() && f.D_c_err < f.D_c;
+}
+
+// The two-relaxation fit of mu: every parameter, chi2, and whether each scale is resolved (inside the
+// record, error below 100%, amplitude distinct from zero by 2 sigma).
+json two_json(const experiments::StepFit& f, const experiments::StepCurve& c) {
+  if (!f.mu_two_ok) return nullptr;
+  const auto& t = f.mu_two;
+  auto ok = [&](double D, double D_err, double A, double A_err) {
+    return !c.x.empty() && D < c.x.back() && D_err < D && std::abs(A) > 2 * A_err;
+  };
+  return {{"mu2", t.y_inf},           {"mu2_err", t.y_inf_err},    {"A_fast", t.A_fast},
+          {"A_fast_err", t.A_fast_err}, {"D_fast", t.D_fast},       {"D_fast_err", t.D_fast_err},
+          {"A_slow", t.A_slow},         {"A_slow_err", t.A_slow_err}, {"D_slow", t.D_slow},
+          {"D_slow_err", t.D_slow_err}, {"chi2", t.quality.chi2},    {"dof", t.quality.dof},
+          {"r_squared", t.quality.r_squared},
+          {"fast_resolved", ok(t.D_fast, t.D_fast_err, t.A_fast, t.A_fast_err)},
+          {"slow_resolved", ok(t.D_slow, t.D_slow_err, t.A_slow, t.A_slow_err)}};
 }
 
 void run_step(const StepCliOptions& cli) {
@@ -359,6 +378,13 @@ void run_step(const StepCliOptions& cli) {
                      {"resolved", resolved(fit.mu, curve)}}},
          {"fit_H", {{"chi2", fit.H.quality.chi2}, {"dof", fit.H.quality.dof}, {"r_squared", fit.H.quality.r_squared},
                     {"resolved", resolved(fit.H, curve)}}},
+         {"fit_mu_two", two_json(fit, curve)},
+         {"Dc_mu_slow", fit.mu_two_ok ? json(fit.mu_two.D_slow) : json(nullptr)},
+         {"Dc_mu_slow_err", fit.mu_two_ok ? json(fit.mu_two.D_slow_err) : json(nullptr)},
+         {"Dc_mu_fast", fit.mu_two_ok ? json(fit.mu_two.D_fast) : json(nullptr)},
+         {"Dc_mu_fast_err", fit.mu_two_ok ? json(fit.mu_two.D_fast_err) : json(nullptr)},
+         {"tau_slow", fit.mu_two_ok ? json(fit.tau_mu_slow) : json(nullptr)},
+         {"tau_slow_err", fit.mu_two_ok ? json(fit.tau_mu_slow_err) : json(nullptr)},
          {"weighted", curve.realizations > 1},
          {"wall_seconds", elapsed()},
          {"threads", threads},

@@ -39,6 +39,21 @@ std::vector<double> velocity_profile(const dem::Simulation& sim, int bins, doubl
   return sum;
 }
 
+// Brings the wall from its current velocity to V: at once, or (ramp_steps > 0) log-linearly in time
+// over ramp_steps steps, the velocity updated every step. A jump down relaxes the layer's stress, which
+// only slip at the new velocity re-loads; a ramp slow against tau lets the layer follow.
+void drop_to(dem::Simulation& sim, double V, std::int64_t ramp_steps) {
+  const double V0 = sim.wall_velocity();
+  if (ramp_steps > 0 && V0 > 0.0 && V > 0.0 && V0 != V) {
+    const double rate = std::log(V / V0) / static_cast<double>(ramp_steps);
+    for (std::int64_t n = 1; n <= ramp_steps; ++n) {
+      sim.set_wall_velocity(V0 * std::exp(rate * static_cast<double>(n)));
+      sim.step(1);
+    }
+  }
+  sim.set_wall_velocity(V);
+}
+
 }  // namespace
 
 void validate(const StepOptions& o) {
@@ -51,6 +66,7 @@ void validate(const StepOptions& o) {
   require(o.tau_coefficient > 0 && std::isfinite(o.tau_coefficient), "tau_coefficient", o.tau_coefficient, "> 0");
   require(o.record_tau > 0 && std::isfinite(o.record_tau), "record_tau", o.record_tau, "> 0");
   require(o.samples >= 10, "samples", o.samples, ">= 10");
+  require(o.ramp_tau >= 0 && std::isfinite(o.ramp_tau), "ramp_tau", o.ramp_tau, ">= 0");
   require(o.wait_slip >= 0 && std::isfinite(o.wait_slip), "wait_slip", o.wait_slip, ">= 0");
   require(o.before_samples >= 2, "before_samples", o.before_samples, ">= 2");
   require(o.log_samples >= 0 && o.log_samples <= 100000, "log_samples", o.log_samples, "in [0, 100000]");
@@ -71,8 +87,9 @@ dem::Simulation prepare_steady(const dem::Scene& scene, const StepOptions& o) {
   sim.set_wall_velocity(o.V_prepare);
   const double slip = o.prepare_strain * sim.thickness();
   sim.step(steps_for_time(slip / o.V_prepare, scene.dt));
-  sim.set_wall_velocity(o.V1);
-  sim.step(steps_for_time(o.wait_tau * tau_guess(sim, o), scene.dt));
+  const double tau = tau_guess(sim, o);
+  drop_to(sim, o.V1, steps_for_time(o.ramp_tau * tau, scene.dt));
+  sim.step(steps_for_time(o.wait_tau * tau, scene.dt));
   return sim;
 }
 
@@ -148,7 +165,7 @@ StepRecord record_step(dem::Simulation& sim, const StepOptions& o, double tau) {
     rec.H.push_back(H_sum / static_cast<double>(per_sample));
     if (o.profile_bins > 0) rec.profile.push_back(velocity_profile(sim, o.profile_bins, o.V2));
   }
-  sim.set_wall_velocity(o.V1);
+  drop_to(sim, o.V1, steps_for_time(o.ramp_tau * tau, dt));
   return rec;
 }
 
@@ -233,6 +250,15 @@ StepFit fit_step(const StepCurve& curve, double V2, double tau_guess) {
                         std::all_of(curve.H_err.begin(), curve.H_err.end(), [](double e) { return e > 0; });
   f.mu = analysis::fit_relaxation(curve.x, curve.mu, weighted ? std::span<const double>(curve.mu_err) : std::span<const double>{});
   f.H = analysis::fit_relaxation(curve.x, curve.H, weighted ? std::span<const double>(curve.H_err) : std::span<const double>{});
+  try {
+    f.mu_two = analysis::fit_two_relaxations(curve.x, curve.mu,
+                                             weighted ? std::span<const double>(curve.mu_err) : std::span<const double>{});
+    f.mu_two_ok = true;
+    f.tau_mu_slow = f.mu_two.D_slow / V2;
+    f.tau_mu_slow_err = f.mu_two.D_slow_err / V2;
+  } catch (const analysis::FitError&) {
+    f.mu_two_ok = false;  // reported as null; the single-exponential fits stand
+  }
   f.tau_mu = f.mu.D_c / V2;
   f.tau_mu_err = f.mu.D_c_err / V2;
   f.tau_H = f.H.D_c / V2;

@@ -2,6 +2,7 @@
 // The fitters recover known parameters from noisy synthetic data, with error bars that are right.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -144,4 +145,64 @@ TEST_CASE("batch means give the standard error of a white-noise mean", "[analysi
   CHECK(m.std_dev == Approx(0.1).epsilon(0.03));
   CHECK(m.std_error == Approx(0.1 / std::sqrt(20000.0)).epsilon(0.4));
   CHECK(std::abs(m.mean - 0.5) < 4 * m.std_error);
+}
+
+namespace {
+// A step-like grid: log-spaced from 0.005 to X, plus uniform; y = y_inf + A_f e^(-x/D_f) + A_s e^(-x/D_s).
+Synthetic two_relaxation_data(std::mt19937_64& rng, double noise) {
+  std::normal_distribution<double> gauss(0.0, noise);
+  Synthetic s;
+  const double X = 8.0;
+  std::vector<double> xs;
+  for (int j = 0; j < 30; ++j) xs.push_back(0.005 * std::pow(X / 0.005, j / 29.0));
+  for (int k = 1; k <= 60; ++k) xs.push_back(X * (k - 0.5) / 60);
+  std::sort(xs.begin(), xs.end());
+  for (double x : xs) {
+    s.x.push_back(x);
+    s.y.push_back(0.40 + 0.30 * std::exp(-x / 0.1) - 0.06 * std::exp(-x / 1.5) + gauss(rng));
+    s.sigma.push_back(noise);
+  }
+  return s;
+}
+}  // namespace
+
+TEST_CASE("two-relaxation fit recovers both scales from noiseless data", "[analysis]") {
+  std::mt19937_64 rng(1);
+  const auto s = two_relaxation_data(rng, 0.0);
+  std::vector<double> sigma(s.x.size(), 1e-3);
+  const auto f = fit_two_relaxations(s.x, s.y, sigma);
+  CHECK(f.D_fast == Approx(0.1).epsilon(1e-5));
+  CHECK(f.D_slow == Approx(1.5).epsilon(1e-5));
+  CHECK(f.A_fast == Approx(0.30).epsilon(1e-5));
+  CHECK(f.A_slow == Approx(-0.06).epsilon(1e-4));
+  CHECK(f.y_inf == Approx(0.40).epsilon(1e-6));
+}
+
+TEST_CASE("two-relaxation fit: the slow scale's error bar is its true spread", "[analysis]") {
+  std::mt19937_64 rng(99);
+  const int trials = 200;
+  const double noise = 0.01;
+  std::vector<double> slow, slow_err, fast, fast_err;
+  int within = 0, within_fast = 0;
+  for (int t = 0; t < trials; ++t) {
+    const auto s = two_relaxation_data(rng, noise);
+    const auto f = fit_two_relaxations(s.x, s.y, s.sigma);
+    slow.push_back(f.D_slow), slow_err.push_back(f.D_slow_err);
+    fast.push_back(f.D_fast), fast_err.push_back(f.D_fast_err);
+    if (std::abs(f.D_slow - 1.5) < f.D_slow_err) ++within;
+    if (std::abs(f.D_fast - 0.1) < f.D_fast_err) ++within_fast;
+  }
+  auto spread = [](const std::vector<double>& v) {
+    double m = 0, s2 = 0;
+    for (double e : v) m += e / v.size();
+    for (double e : v) s2 += (e - m) * (e - m) / (v.size() - 1);
+    return std::pair{m, std::sqrt(s2)};
+  };
+  const auto [m_slow, s_slow] = spread(slow);
+  const auto [m_err, s_err] = spread(slow_err);
+  (void)s_err;
+  CHECK(std::abs(m_slow - 1.5) < 4 * s_slow / std::sqrt(trials));  // unbiased
+  CHECK(m_err == Approx(s_slow).epsilon(0.2));                      // error bar = spread
+  CHECK(within / double(trials) == Approx(0.683).margin(0.09));      // 1-sigma coverage
+  CHECK(within_fast / double(trials) == Approx(0.683).margin(0.09));
 }

@@ -38,6 +38,21 @@ struct RelaxationFit {
 // from the data; D_c must come out positive.
 RelaxationFit fit_relaxation(std::span<const double> x, std::span<const double> y, std::span<const double> sigma = {});
 
+// y(x) = y_inf + A_fast exp(-x / D_fast) + A_slow exp(-x / D_slow), D_fast < D_slow: a relaxation with
+// two slip scales (after a velocity step mu jumps and drops within a few tenths of d, then relaxes with
+// H over the slow D_c). Variable projection: for fixed (D_fast, D_slow) the model is linear in
+// (y_inf, A_fast, A_slow); a log-log grid of the two scales from a tenth of the smallest spacing to
+// ten times the range finds the global minimum, Levenberg-Marquardt polishes it; errors from
+// (J^T W J)^-1 as for fit_relaxation.
+struct TwoRelaxationFit {
+  double y_inf = 0.0, y_inf_err = 0.0;
+  double A_fast = 0.0, A_fast_err = 0.0, D_fast = 0.0, D_fast_err = 0.0;
+  double A_slow = 0.0, A_slow_err = 0.0, D_slow = 0.0, D_slow_err = 0.0;
+  FitQuality quality;
+};
+TwoRelaxationFit fit_two_relaxations(std::span<const double> x, std::span<const double> y,
+                                     std::span<const double> sigma = {});
+
 // y = A x^a, fitted as a straight line in log-log (weights from relative errors sigma/y).
 struct PowerLawFit {
   double A = 0.0, A_err = 0.0;

@@ -23,6 +23,8 @@ struct StepOptions {
   double V_prepare = 1e-3;       // > 0
   double prepare_strain = 1.0;   // shear strain (slip / H) at V_prepare, >= 0
   double wait_tau = 5.0;         // waiting time at V1 before each step, in units of tau_guess, >= 0
+  double ramp_tau = 0.0;         // > 0: every drop to V1 (after the preparation, after each record) is a
+                                 // log-linear ramp over ramp_tau tau_guess instead of a jump, >= 0
   double wait_slip = 0.0;        // and at least this slip at V1 before each step [d], >= 0: the wait is
                                  // max(wait_tau tau_guess, wait_slip / V1) (the stress relaxed by the
                                  // drop to V1 is re-loaded only by slip, see docs/velocity-step.md)
@@ -61,7 +63,11 @@ struct StepCurve {
 };
 
 struct StepFit {
-  analysis::RelaxationFit mu, H;
+  analysis::RelaxationFit mu, H;  // the paper's single exponentials (eqs. 1-2)
+  // mu with two relaxations: the fast drop after the jump at the switch and the slow one (tracking H).
+  analysis::TwoRelaxationFit mu_two;
+  bool mu_two_ok = false;                 // false if that fit could not be done (too few points, ...)
+  double tau_mu_slow = 0.0, tau_mu_slow_err = 0.0;  // D_slow(mu) / V2
   double tau_mu = 0.0, tau_mu_err = 0.0;  // D_c(mu) / V2
   double tau_H = 0.0, tau_H_err = 0.0;    // D_c(H) / V2
   double tau_guess = 0.0;                 // the estimate used to size the run

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // `gouge fit DIR`: the scaling laws of Hatano (2009) from a sweep table — D_c ∝ V2^a, tau ∝ P^b,
 // tau ∝ H^h, tau = c (H/d) sqrt(m/(P d)) — and the steady law mu_ss(I), written to params.json.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -33,7 +34,17 @@ using nlohmann::json;
 struct FitCliOptions {
   std::string dir;
   std::string out;
+  std::string tau = "mu_slow";
 };
+
+// Where tau and D_c come from: the columns of sweep.csv for each relaxation that is fitted.
+struct TauSource {
+  std::string name, dc, tau, meaning;
+};
+const std::vector<TauSource> tau_sources{
+    {"mu_slow", "Dc_mu_slow", "tau_slow", "the slow relaxation of mu (two-relaxation fit; the fast drop after the jump at the switch is separate)"},
+    {"H", "Dc_H", "tau_H", "the relaxation of the layer thickness H (single exponential, paper eq. 2)"},
+    {"mu", "Dc_mu", "tau", "a single exponential fitted to mu (paper eq. 1), fast drop included"}};
 
 struct Row {
   std::string id;
@@ -136,71 +147,84 @@ void run_fit(const FitCliOptions& o) {
   const std::vector<Row> rows = read_table(dir / "sweep.csv");
   if (rows.empty()) throw InputError("'" + (dir / "sweep.csv").string() + "' has no finished cases");
   json params;
-  // Per-case tau = D_c / V2 and its error are columns already. Group means of tau over V2 for b, h.
+  const auto src_it = std::find_if(tau_sources.begin(), tau_sources.end(), [&](const TauSource& t) { return t.name == o.tau; });
+  if (src_it == tau_sources.end()) throw InputError("--tau '" + o.tau + "' is not a tau source (allowed: mu_slow, H, mu)");
+  // For every tau source: a (D_c ∝ V2^a per (P, H) group), b (tau ∝ P^b per H group, tau averaged over
+  // V2), h (tau ∝ H^h per P group, H = fitted steady thickness H2), c (tau = c (H/d) sqrt(m/(P d))).
+  // The chosen source (--tau) gives the top-level a, b, h, c; every source is under "by_source".
   struct Key {
     double P, Ht;
     bool operator<(const Key& o) const { return std::tie(P, Ht) < std::tie(o.P, o.Ht); }
   };
   std::map<Key, std::vector<const Row*>> by_state;
   for (const auto& r : rows) by_state[{r.at("P"), r.at("H_target")}].push_back(&r);
-  std::vector<Row> state_rows;  // one per (P, H_target): tau averaged over V2 and seeds
-  for (const auto& [k, members] : by_state) {
-    std::vector<std::pair<double, double>> t, hh;
-    for (const Row* r : members) {
-      t.emplace_back(r->at("tau"), r->at("tau_err"));
-      hh.emplace_back(r->at("H2"), r->at("H2_err"));
+  json by_source = json::object();
+  for (const TauSource& src : tau_sources) {
+    json p;
+    std::vector<Row> state_rows;  // one per (P, H_target): tau averaged over V2 and seeds
+    for (const auto& [k, members] : by_state) {
+      std::vector<std::pair<double, double>> t, hh;
+      for (const Row* r : members) {
+        if (std::isfinite(r->at(src.tau)) && std::isfinite(r->at(src.tau + "_err"))) t.emplace_back(r->at(src.tau), r->at(src.tau + "_err"));
+        hh.emplace_back(r->at("H2"), r->at("H2_err"));
+      }
+      if (t.empty()) continue;
+      Row s;
+      s.id = "P=" + std::to_string(k.P) + ",H_target=" + std::to_string(k.Ht);
+      std::tie(s.v["tau"], s.v["tau_err"]) = combine(t);
+      std::tie(s.v["H2"], s.v["H2_err"]) = combine(hh);
+      s.v["P"] = k.P;
+      s.v["H_target"] = k.Ht;
+      s.v["one"] = 1.0;
+      state_rows.push_back(s);
     }
-    Row s;
-    s.id = "P=" + std::to_string(k.P) + ",H_target=" + std::to_string(k.Ht);
-    std::tie(s.v["tau"], s.v["tau_err"]) = combine(t);
-    std::tie(s.v["H2"], s.v["H2_err"]) = combine(hh);
-    s.v["P"] = k.P;
-    s.v["H_target"] = k.Ht;
-    s.v["one"] = 1.0;
-    state_rows.push_back(s);
-  }
-  double a, a_err, b, b_err, h, h_err;
-  params["a_groups"] = exponent(rows, "P", "H_target", "V2", "Dc_mu", "Dc_mu_err", a, a_err);
-  params["b_groups"] = exponent(state_rows, "H_target", "one", "P", "tau", "tau_err", b, b_err);
-  params["h_groups"] = exponent(state_rows, "P", "one", "H2", "tau", "tau_err", h, h_err);
-  // The same from the thickness relaxation (the paper finds D_c from mu and from H almost equal).
-  double aH, aH_err;
-  params["a_H_groups"] = exponent(rows, "P", "H_target", "V2", "Dc_H", "Dc_H_err", aH, aH_err);
-  params["a_H"] = number_or_null(aH);
-  params["a_H_err"] = number_or_null(aH_err);
-  params["a"] = number_or_null(a);
-  params["a_err"] = number_or_null(a_err);
-  params["b"] = number_or_null(b);
-  params["b_err"] = number_or_null(b_err);
-  params["h"] = number_or_null(h);
-  params["h_err"] = number_or_null(h_err);
-  params["a_meaning"] = "D_c ∝ V2^a within each (P, H) group, inverse-variance mean over groups (paper: a = 1)";
-  params["b_meaning"] = "tau ∝ P^b within each H group, tau averaged over V2 (paper: b = -1/2)";
-  params["h_meaning"] = "tau ∝ H^h within each P group, H = fitted steady thickness H2 (paper: h = 1)";
-
-  // c: tau = c (H/d) sqrt(m/(P d)) in DEM units (d = m = 1), H = H2 of each case; from the mu
-  // relaxation (c, the paper's) and from the H relaxation (c_H).
-  auto fit_c = [&](const std::string& tau_col, const std::string& key) {
+    double a, a_err, b, b_err, h, h_err;
+    p["a_groups"] = exponent(rows, "P", "H_target", "V2", src.dc, src.dc + "_err", a, a_err);
+    p["b_groups"] = exponent(state_rows, "H_target", "one", "P", "tau", "tau_err", b, b_err);
+    p["h_groups"] = exponent(state_rows, "P", "one", "H2", "tau", "tau_err", h, h_err);
+    p["a"] = number_or_null(a);
+    p["a_err"] = number_or_null(a_err);
+    p["b"] = number_or_null(b);
+    p["b_err"] = number_or_null(b_err);
+    p["h"] = number_or_null(h);
+    p["h_err"] = number_or_null(h_err);
+    // c in DEM units (d = m = 1), H = H2 of each case.
     std::vector<double> x, y, s;
     for (const auto& r : rows)
-      if (std::isfinite(r.at(tau_col)) && std::isfinite(r.at(tau_col + "_err"))) {
+      if (std::isfinite(r.at(src.tau)) && std::isfinite(r.at(src.tau + "_err"))) {
         x.push_back(r.at("H2") * std::sqrt(1.0 / r.at("P")));
-        y.push_back(r.at(tau_col));
-        s.push_back(r.at(tau_col + "_err"));
+        y.push_back(r.at(src.tau));
+        s.push_back(r.at(src.tau + "_err"));
       }
     try {
       const bool weighted = usable_errors(s);
       const auto f = analysis::fit_proportional(x, y, weighted ? std::span<const double>(s) : std::span<const double>{});
-      params[key] = f.A;
-      params[key + "_err"] = number_or_null(f.A_err);
-      params[key + "_fit"] = {{"chi2", f.quality.chi2}, {"dof", f.quality.dof}, {"weighted", weighted}, {"points", x.size()}};
+      p["c"] = f.A;
+      p["c_err"] = number_or_null(f.A_err);
+      p["c_fit"] = {{"chi2", f.quality.chi2}, {"dof", f.quality.dof}, {"weighted", weighted}, {"points", x.size()}};
     } catch (const analysis::FitError& e) {
-      params[key] = params[key + "_err"] = nullptr;
-      params[key + "_fit"] = {{"error", e.what()}};
+      p["c"] = p["c_err"] = nullptr;
+      p["c_fit"] = {{"error", e.what()}};
     }
-  };
-  fit_c("tau", "c");
-  fit_c("tau_H", "c_H");
+    p["meaning"] = src.meaning;
+    by_source[src.name] = p;
+  }
+  const json& chosen = by_source[src_it->name];
+  for (const char* k : {"a", "a_err", "b", "b_err", "h", "h_err", "c", "c_err", "a_groups", "b_groups", "h_groups", "c_fit"})
+    params[k] = chosen[k];
+  params["tau_source"] = src_it->name;
+  params["tau_source_meaning"] = src_it->meaning;
+  params["by_source"] = by_source;
+  // Kept for readers of earlier params.json: the same from the relaxation of H.
+  params["a_H"] = by_source["H"]["a"];
+  params["a_H_err"] = by_source["H"]["a_err"];
+  params["c_H"] = by_source["H"]["c"];
+  params["c_H_err"] = by_source["H"]["c_err"];
+  params["a_meaning"] = "D_c ∝ V2^a within each (P, H) group, inverse-variance mean over groups (paper: a = 1)";
+  params["b_meaning"] = "tau ∝ P^b within each H group, tau averaged over V2 (paper: b = -1/2)";
+  params["h_meaning"] = "tau ∝ H^h within each P group, H = fitted steady thickness H2 (paper: h = 1)";
+  params["c_meaning"] = "tau = c (H/d) sqrt(m/(P d)), weighted proportional fit over cases (paper: c = 1.0 +- 0.1)";
+
   // mu_ss(I) from the steady segments: after the step (I2, mu2) and before it (I1, mu_before).
   {
     std::vector<double> I, mu, s;
@@ -281,9 +305,11 @@ void add_fit_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("fit", "Fit the scaling laws and mu_ss(I) from a sweep directory into params.json");
   cmd->add_option("dir", opts->dir, "Sweep output directory (holding sweep.csv and cases/)")->required();
   cmd->add_option("--out", opts->out, "Parameter file to write (default DIR/params.json)");
+  cmd->add_option("--tau", opts->tau, "Relaxation behind a, b, h, c: mu_slow (default), H or mu");
   cmd->footer(
       "params.json keys: c, c_err (tau = c (H/d) sqrt(m/(P d))), a, a_err (D_c ∝ V2^a), b, b_err (tau ∝ P^b),\n"
-      "c_H, c_H_err, a_H, a_H_err (the same from the relaxation of H instead of mu),\n"
+      "from the relaxation named by --tau (tau_source); by_source holds a, b, h, c from each of mu_slow, H, mu;\n"
+      "c_H, c_H_err, a_H, a_H_err (the same from the relaxation of H),\n"
       "h, h_err (tau ∝ H^h), mu0, mu0_err, s, s_err, phi, phi_err (mu_ss = mu0 + s I^phi), midi (the GDR MiDi\n"
       "form for comparison), the per-group fits, the mu_ss(I) points, and provenance (every case's scene,\n"
       "overrides, seed and git revision; the date). An exponent needs two distinct values of its variable\n"

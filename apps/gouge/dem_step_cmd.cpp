@@ -74,6 +74,15 @@ const char* step_keys_help =
     "presence means the run is complete. DIR/step.checkpoint is written atomically after the\n"
     "preparation and after every realization; `gouge dem step --resume DIR` continues from it.\n";
 
+// --quick: a small layer and a short protocol that shows a velocity step within minutes on a laptop
+// (L = 6 d, H ≈ 6 d, P = 1e-2, tau_guess ~ 60; V1 = 1e-3 -> V2 = 1e-2, 4 realizations). These keys
+// take precedence over a scene file's; --set takes precedence over them.
+const std::vector<std::string> quick_overrides{
+    "geometry.L=6",        "geometry.H=6",        "loading.P=1e-2",      "preparation.max_time=3000",
+    "step.V1=1e-3",        "step.V2=1e-2",        "step.V_prepare=1e-2", "step.prepare_strain=0.3",
+    "step.wait_tau=4",     "step.wait_slip=0.3",  "step.record_tau=6",   "step.samples=40",
+    "step.log_samples=20", "step.realizations=4", "step.profile_bins=6"};
+
 experiments::StepOptions read_step_options(Config& cfg) {
   experiments::StepOptions o;
   o.V1 = cfg.number("step.V1", o.V1, Range::positive());
@@ -227,6 +236,7 @@ void run_step(const StepCliOptions& cli) {
   } else if (!cli.scene.empty()) {
     scene_file = cli.scene;
   }
+  if (cli.quick && again.empty()) overrides.insert(overrides.begin(), quick_overrides.begin(), quick_overrides.end());
   Config cfg = Config::load(scene_file, overrides);
   experiments::StepOptions options = read_step_options(cfg);
   DemRunSpec spec = read_dem_scene(cfg, /*with_run=*/false);  // also rejects unknown keys
@@ -414,9 +424,15 @@ void add_dem_step_command(CLI::App& dem) {
   cmd->add_option("--out", opts->out, "Output directory (default out/step)");
   cmd->add_option("--threads", opts->threads, "OpenMP threads (default: all)")->check(CLI::Range(1, 1024));
   cmd->add_option("--resume", opts->resume, "Continue the interrupted run in DIR");
+  cmd->add_flag("--quick", opts->quick,
+                 "A small layer and short protocol that show a velocity step in minutes (scene optional, "
+                 "--set overrides it); default --out out/step_quick");
   cmd->add_option("--refit", opts->refit, "Average and fit the recorded realizations of the finished run in DIR again");
   cmd->footer(std::string(step_keys_help) + "\n" + dem_keys_help());
-  cmd->callback([opts] { run_step(*opts); });
+  cmd->callback([opts, cmd] {
+    if (opts->quick && cmd->count("--out") == 0) opts->out = "out/step_quick";
+    run_step(*opts);
+  });
 }
 
 }  // namespace gouge::cli

@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: MIT
-"""Hatano (2009) Fig. 1 from a `gouge dem step` directory: (a) mu and (b) H against the slip after the
-velocity switch with the fitted exponentials, (c) the velocity profile relaxing (if recorded).
+"""Hatano (2009) Fig. 1 from a `gouge dem step` directory: mu and H against the slip after the velocity
+switch with the fitted exponentials (the paper's single exponential and, for mu, the two-relaxation fit),
+mu on a logarithmic slip axis (the fast drop after the jump), the velocity profile relaxing (if
+recorded), and the wait at V1 before the switch (whether mu and H were stationary).
 
 usage: /usr/bin/python3 examples/plot_step.py DIR   -> DIR/fig1.png
 """
@@ -20,44 +22,88 @@ import matplotlib.pyplot as plt
 def read_csv(path):
     with open(path) as f:
         rows = list(csv.DictReader(f))
-    return {k: [float(r[k]) for r in rows] for k in rows[0]}
+    return {k: [float(r[k]) for r in rows] for k in rows[0]} if rows else {}
+
+
+def single(x, y1, y2, dc):
+    return [y2 + (y1 - y2) * math.exp(-v / dc) for v in x]
 
 
 def main(d):
     d = Path(d)
     s = read_csv(d / "step.csv")
     fit = json.loads((d / "fit.json").read_text())
-    has_profile = (d / "profile.csv").exists()
-    fig, axes = plt.subplots(1, 3 if has_profile else 2, figsize=(13 if has_profile else 9, 3.8))
+    two = fit.get("fit_mu_two")
+    profile = read_csv(d / "profile.csv") if (d / "profile.csv").exists() else None
+    wait = read_csv(d / "wait.csv") if (d / "wait.csv").exists() else None
+    fig, ax = plt.subplots(2, 3, figsize=(14, 7.5))
     x = s["x"]
-    xs = [max(x) * i / 400 for i in range(401)]
-    for ax, key, y1, y2, dc, label in (
-        (axes[0], "mu", fit["mu1"], fit["mu2"], fit["Dc_mu"], r"$\mu$"),
-        (axes[1], "H", fit["H1"], fit["H2"], fit["Dc_H"], r"$H/d$"),
-    ):
-        ax.errorbar(x, s[key], yerr=s[key + "_err"], fmt="o", ms=3, lw=0.8, label="DEM (mean ± s.e.)")
-        ax.plot(xs, [y2 + (y1 - y2) * math.exp(-v / dc) for v in xs], "r-", label=rf"fit, $D_c$ = {dc:.3g}")
-        ax.set_xlabel("slip after the switch $x/d$")
-        ax.set_ylabel(label)
-        ax.legend(fontsize=8)
-    axes[0].set_title(
-        f"V: {fit['V1']:.0e} → {fit['V2']:.0e}, P = {fit['P']:.0e}, {fit['realizations']} realizations", fontsize=9
-    )
-    axes[1].set_title(rf"$\tau = D_c/V_2$ = {fit['tau']:.3g} ± {fit['tau_err']:.2g}", fontsize=9)
-    if has_profile:
-        p = read_csv(d / "profile.csv")
-        xs_all = sorted(set(p["x"]))
-        pick = [xs_all[i] for i in sorted({0, len(xs_all) // 8, len(xs_all) // 4, len(xs_all) // 2, len(xs_all) - 1})]
-        for xv in pick:
-            zs = [z for z, xx in zip(p["z"], p["x"]) if xx == xv]
-            vs = [v for v, xx in zip(p["vx_over_V2"], p["x"]) if xx == xv]
-            axes[2].plot(vs, zs, "-o", ms=2, label=f"x = {xv:.2g}")
-        axes[2].set_xlabel(r"$\langle v_x\rangle / V_2$")
-        axes[2].set_ylabel("height / H")
-        axes[2].set_title("velocity profile relaxing", fontsize=9)
-        axes[2].legend(fontsize=7)
+    xmax = max(x)
+    xs = [xmax * i / 600 for i in range(601)]
+    xl = [min(x) * (xmax / min(x)) ** (i / 300) for i in range(301)]
+
+    def two_curve(xv):
+        return [two["mu2"] + two["A_fast"] * math.exp(-v / two["D_fast"]) + two["A_slow"] * math.exp(-v / two["D_slow"]) for v in xv]
+
+    for a, xv, logx in ((ax[0, 0], xs, False), (ax[0, 1], xl, True)):
+        a.errorbar(x, s["mu"], yerr=s["mu_err"], fmt="o", ms=2.5, lw=0.7, label="DEM (mean ± s.e.)")
+        a.plot(xv, single(xv, fit["mu1"], fit["mu2"], fit["Dc_mu"]), "r-", lw=1,
+               label=rf"one exponential, $D_c$ = {fit['Dc_mu']:.3g} ± {fit['Dc_mu_err']:.2g}")
+        if two:
+            a.plot(xv, two_curve(xv), "k--", lw=1.2,
+                   label=(rf"two: $D_{{fast}}$ = {two['D_fast']:.2g} ± {two['D_fast_err']:.1g}, "
+                          rf"$D_{{slow}}$ = {two['D_slow']:.3g} ± {two['D_slow_err']:.2g}"))
+        if logx:
+            a.set_xscale("log")
+        a.set_xlabel("slip after the switch $x/d$")
+        a.set_ylabel(r"$\mu$")
+        a.legend(fontsize=7)
+    ax[0, 0].set_title(
+        f"(a) V: {fit['V1']:.0e} → {fit['V2']:.0e}, P = {fit['P']:.0e}, H ≈ {fit['H']:.3g}, "
+        f"{fit['realizations']} realizations", fontsize=9)
+    ax[0, 1].set_title("(a') the same, logarithmic slip: the jump and the fast drop", fontsize=9)
+    a = ax[0, 2]
+    a.errorbar(x, s["H"], yerr=s["H_err"], fmt="o", ms=2.5, lw=0.7, label="DEM (mean ± s.e.)")
+    a.plot(xs, single(xs, fit["H1"], fit["H2"], fit["Dc_H"]), "r-", lw=1,
+           label=rf"fit, $D_c$ = {fit['Dc_H']:.3g} ± {fit['Dc_H_err']:.2g}")
+    a.set_xlabel("slip after the switch $x/d$")
+    a.set_ylabel("$H/d$")
+    a.set_title(rf"(b) $\tau_H = D_c/V_2$ = {fit['tau_H']:.3g} ± {fit['tau_H_err']:.2g} "
+                rf"($\tau_{{guess}}$ = {fit['tau_guess']:.3g})", fontsize=9)
+    a.legend(fontsize=7)
+
+    a = ax[1, 0]
+    if profile:
+        xs_all = sorted(set(profile["x"]))
+        n = len(xs_all)
+        for i in sorted({0, 3, n // 16, n // 6, n // 3, n - 1}):
+            if i >= n:
+                continue
+            xv = xs_all[i]
+            zs = [z for z, xx in zip(profile["z"], profile["x"]) if xx == xv]
+            vs = [v for v, xx in zip(profile["vx_over_V2"], profile["x"]) if xx == xv]
+            a.plot(vs, zs, "-o", ms=2, label=f"x = {xv:.2g} d")
+        a.set_xlabel(r"$\langle v_x\rangle / V_2$")
+        a.set_ylabel("height / H")
+        a.legend(fontsize=7)
+    a.set_title("(c) velocity profile relaxing", fontsize=9)
+    for a, key, label in ((ax[1, 1], "mu", r"$\mu$"), (ax[1, 2], "H", "$H/d$")):
+        if wait:
+            a.errorbar(wait["x"], wait[key], yerr=wait[key + "_err"], fmt="o-", ms=2.5, lw=0.7,
+                       label="mean ± s.e. over realizations")
+            half = wait["x"][len(wait["x"]) // 2] - 0.5 * (wait["x"][1] - wait["x"][0])
+            a.axvline(half, color="grey", ls=":", lw=0.8)
+            before = fit["mu_before"] if key == "mu" else fit["H_before"]
+            a.axhline(before, color="r", lw=0.8, label=f"{key}_before = {before:.4g} (second half)")
+            drift, derr = fit.get(key + "_wait_drift"), fit.get(key + "_wait_drift_err")
+            if drift is not None:
+                a.set_title(f"(d) wait at V1 = {fit['V1']:.0e}: {key} drift in the last half "
+                            f"{drift:+.2g} ± {derr:.2g}", fontsize=8)
+            a.legend(fontsize=7)
+        a.set_xlabel("slip at V1 since the wait began $x/d$")
+        a.set_ylabel(label)
     fig.tight_layout()
-    fig.savefig(d / "fig1.png", dpi=130)
+    fig.savefig(d / "fig1.png", dpi=120)
     print(d / "fig1.png")
 
 

@@ -56,6 +56,9 @@ const char* step_keys_help =
     "  step.V_prepare        preparation shear velocity          default 1e-3, > 0\n"
     "  step.prepare_strain   preparation shear strain            default 1.0, >= 0\n"
     "  step.wait_tau         wait at V1 before each step [tau]   default 5, >= 0\n"
+    "  step.settle_slip      after the preparation, slip at V1 [d] default 0, >= 0\n"
+    "  step.branch           each step on a copy; the layer stays at V1 (time origins on one V1 run)\n"
+    "                                                            default false\n"
     "  step.ramp_tau         drops to V1 as log ramps [tau]      default 0 (a jump), >= 0\n"
     "  step.wait_slip        and at least this slip at V1 [d]    default 0, >= 0 (wait = max of both)\n"
     "  step.before_samples   means recorded over the wait        default 20, >= 2 (-> DIR/wait.csv)\n"
@@ -94,6 +97,8 @@ experiments::StepOptions read_step_options(Config& cfg) {
   o.tau_coefficient = cfg.number("step.tau_coefficient", o.tau_coefficient, Range::positive());
   o.record_tau = cfg.number("step.record_tau", o.record_tau, Range::positive());
   o.samples = static_cast<int>(cfg.integer("step.samples", o.samples, Range::closed(10, 1e6)));
+  o.settle_slip = cfg.number("step.settle_slip", o.settle_slip, Range::non_negative());
+  o.branch = cfg.boolean("step.branch", o.branch);
   o.ramp_tau = cfg.number("step.ramp_tau", o.ramp_tau, Range::non_negative());
   o.wait_slip = cfg.number("step.wait_slip", o.wait_slip, Range::non_negative());
   o.before_samples = static_cast<int>(cfg.integer("step.before_samples", o.before_samples, Range::closed(2, 1e6)));

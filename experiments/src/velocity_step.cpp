@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "gouge/dem/errors.hpp"
@@ -54,6 +55,9 @@ void drop_to(dem::Simulation& sim, double V, std::int64_t ramp_steps) {
   sim.set_wall_velocity(V);
 }
 
+// The record after the switch on `sim` (the layer or its copy): V2, then the samples.
+void recording(dem::Simulation& sim, const StepOptions& o, double tau, StepRecord& rec);
+
 }  // namespace
 
 void validate(const StepOptions& o) {
@@ -66,6 +70,7 @@ void validate(const StepOptions& o) {
   require(o.tau_coefficient > 0 && std::isfinite(o.tau_coefficient), "tau_coefficient", o.tau_coefficient, "> 0");
   require(o.record_tau > 0 && std::isfinite(o.record_tau), "record_tau", o.record_tau, "> 0");
   require(o.samples >= 10, "samples", o.samples, ">= 10");
+  require(o.settle_slip >= 0 && std::isfinite(o.settle_slip), "settle_slip", o.settle_slip, ">= 0");
   require(o.ramp_tau >= 0 && std::isfinite(o.ramp_tau), "ramp_tau", o.ramp_tau, ">= 0");
   require(o.wait_slip >= 0 && std::isfinite(o.wait_slip), "wait_slip", o.wait_slip, ">= 0");
   require(o.before_samples >= 2, "before_samples", o.before_samples, ">= 2");
@@ -89,7 +94,7 @@ dem::Simulation prepare_steady(const dem::Scene& scene, const StepOptions& o) {
   sim.step(steps_for_time(slip / o.V_prepare, scene.dt));
   const double tau = tau_guess(sim, o);
   drop_to(sim, o.V1, steps_for_time(o.ramp_tau * tau, scene.dt));
-  sim.step(steps_for_time(o.wait_tau * tau, scene.dt));
+  sim.step(steps_for_time(std::max(o.wait_tau * tau, o.settle_slip / o.V1), scene.dt));
   return sim;
 }
 
@@ -147,7 +152,24 @@ StepRecord record_step(dem::Simulation& sim, const StepOptions& o, double tau) {
   rec.mu_before = n_half > 0 ? mu_half / static_cast<double>(n_half) : sim.mu();
   rec.H_before = n_half > 0 ? H_half / static_cast<double>(n_half) : sim.thickness();
 
-  // Switch and record: sample k is the mean over the k-th slip interval, placed at its midpoint.
+  // Switch and record: sample k is the mean over the k-th slip interval, placed at its midpoint. With
+  // branch, on a copy (the engine's checkpoint, which continues bit-identically), and the layer itself
+  // stays at V1.
+  std::optional<dem::Simulation> copy;
+  if (o.branch) {
+    std::stringstream state(std::ios::in | std::ios::out | std::ios::binary);
+    sim.save(state);
+    copy.emplace(dem::Simulation::load(state));
+  }
+  dem::Simulation& run = copy ? *copy : sim;
+  recording(run, o, tau, rec);
+  if (!o.branch) drop_to(sim, o.V1, steps_for_time(o.ramp_tau * tau, dt));
+  return rec;
+}
+
+namespace {
+void recording(dem::Simulation& sim, const StepOptions& o, double tau, StepRecord& rec) {
+  const double dt = sim.scene().dt;
   sim.set_wall_velocity(o.V2);
   const std::vector<std::int64_t> lengths = sample_steps(o, tau, dt);
   const double x0 = sim.slip();
@@ -165,9 +187,8 @@ StepRecord record_step(dem::Simulation& sim, const StepOptions& o, double tau) {
     rec.H.push_back(H_sum / static_cast<double>(per_sample));
     if (o.profile_bins > 0) rec.profile.push_back(velocity_profile(sim, o.profile_bins, o.V2));
   }
-  drop_to(sim, o.V1, steps_for_time(o.ramp_tau * tau, dt));
-  return rec;
 }
+}  // namespace
 
 StepCurve average(const std::vector<StepRecord>& records, int profile_bins) {
   StepCurve c;

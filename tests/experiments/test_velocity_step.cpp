@@ -145,3 +145,30 @@ TEST_CASE("sample grid: uniform, or uniform plus log-spaced edges from first_sli
   // Widths grow from the first (log part), and never exceed the uniform width.
   for (auto n : g) CHECK(n <= 500);
 }
+
+TEST_CASE("branch: the step runs on a copy and the layer stays on its V1 run", "[experiments][dem]") {
+  dem::Scene scene;
+  scene.L = 4.0;
+  scene.H = 3.0;
+  scene.P = 1e-2;
+  scene.prepare_max_time = 600.0;
+  scene.settle_time = 10.0;
+  StepOptions o;
+  o.V1 = 1e-3;
+  o.V2 = 1e-2;
+  o.V_prepare = 1e-2;
+  o.prepare_strain = 0.2;
+  o.wait_tau = 0.5;
+  o.record_tau = 1.0;
+  o.samples = 10;
+  o.branch = true;
+  dem::Simulation sim = prepare_steady(scene, o);
+  const double tau = tau_guess(sim, o);
+  const double slip0 = sim.slip();
+  const StepRecord r = record_step(sim, o, tau);
+  REQUIRE(r.x.size() == 10);
+  CHECK(sim.wall_velocity() == o.V1);
+  // Only the wait moved the layer: slip = V1 * wait; the record (slip ~ tau V2) happened on the copy.
+  CHECK(sim.slip() - slip0 == Approx(o.V1 * static_cast<double>(wait_steps(o, tau, scene.dt)) * scene.dt).epsilon(1e-9));
+  CHECK(r.x.back() > 5 * (sim.slip() - slip0));
+}

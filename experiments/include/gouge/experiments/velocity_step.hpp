@@ -23,6 +23,10 @@ struct StepOptions {
   double V_prepare = 1e-3;       // > 0
   double prepare_strain = 1.0;   // shear strain (slip / H) at V_prepare, >= 0
   double wait_tau = 5.0;         // waiting time at V1 before each step, in units of tau_guess, >= 0
+  double settle_slip = 0.0;      // after the preparation, shear at V1 for at least this slip [d], >= 0
+  bool branch = false;           // true: each step runs on a copy of the layer, which stays at V1: the
+                                 // realizations are time origins on one continuous run at V1, so every
+                                 // step starts from the V1 steady state (no drop back from V2 to V1)
   double ramp_tau = 0.0;         // > 0: every drop to V1 (after the preparation, after each record) is a
                                  // log-linear ramp over ramp_tau tau_guess instead of a jump, >= 0
   double wait_slip = 0.0;        // and at least this slip at V1 before each step [d], >= 0: the wait is

@@ -35,7 +35,54 @@ struct FitCliOptions {
   std::string dir;
   std::string out;
   std::string tau = "mu_slow";
+  std::vector<std::string> steady;  // `gouge dem run` directories: steady shear at one V each
 };
+
+// A steady shear run (`gouge dem run`): mu_ss at I = V/H sqrt(m/(P d)) from summary.json; its error is the
+// batch-means standard error (10 batches) of mu over the steady part of series.csv (strain >=
+// transient_strain), because successive samples are correlated.
+struct SteadyPoint {
+  double I = 0.0, mu = 0.0, mu_err = 0.0;
+  json provenance;
+};
+SteadyPoint read_steady(const fs::path& dir) {
+  std::ifstream is(dir / "summary.json");
+  if (!is) throw InputError("--steady '" + dir.string() + "': no summary.json in it (a finished `gouge dem run` directory)");
+  const json j = json::parse(is);
+  if (!j.value("complete", false)) throw InputError("--steady '" + dir.string() + "': the run is not complete");
+  SteadyPoint p;
+  p.I = j.at("inertial_number").get<double>();
+  p.mu = j.at("mu_mean").get<double>();
+  const double transient = j.value("transient_strain", 0.0);
+  std::ifstream cs(dir / "series.csv");
+  std::string line;
+  std::getline(cs, line);
+  std::vector<std::string> header;
+  std::stringstream hs(line);
+  for (std::string c; std::getline(hs, c, ',');) header.push_back(c);
+  const auto col = [&](const char* name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end()) throw InputError("--steady '" + dir.string() + "': series.csv has no '" + name + "' column");
+    return static_cast<std::size_t>(it - header.begin());
+  };
+  const std::size_t i_mu = col("mu"), i_strain = col("strain");
+  std::vector<double> mu;
+  while (std::getline(cs, line)) {
+    std::vector<double> v;
+    std::stringstream ls(line);
+    for (std::string c; std::getline(ls, c, ',');) v.push_back(std::stod(c));
+    if (v.size() > std::max(i_mu, i_strain) && v[i_strain] >= transient) mu.push_back(v[i_mu]);
+  }
+  try {
+    p.mu_err = analysis::batch_mean(mu, 10).std_error;
+  } catch (const analysis::FitError& e) {
+    throw InputError("--steady '" + dir.string() + "': " + e.what());
+  }
+  p.provenance = {{"dir", dir.string()}, {"I", p.I}, {"mu", p.mu}, {"mu_err", p.mu_err}};
+  for (const char* k : {"scene_file", "overrides", "seed", "git_revision", "gouge_version", "slip"})
+    if (j.contains(k)) p.provenance[k] = j[k];
+  return p;
+}
 
 // Where tau and D_c come from: the columns of sweep.csv for each relaxation that is fitted.
 struct TauSource {
@@ -225,16 +272,29 @@ void run_fit(const FitCliOptions& o) {
   params["h_meaning"] = "tau ∝ H^h within each P group, H = fitted steady thickness H2 (paper: h = 1)";
   params["c_meaning"] = "tau = c (H/d) sqrt(m/(P d)), weighted proportional fit over cases (paper: c = 1.0 +- 0.1)";
 
-  // mu_ss(I) from the steady segments: after the step (I2, mu2) and before it (I1, mu_before).
+  // mu_ss(I) from the steady segments: after the step (I2, mu2) and before it (I1, mu_before), and
+  // from steady shear runs (--steady).
+  json steady_runs = json::array();
   {
     std::vector<double> I, mu, s;
+    std::vector<std::string> source;
+    for (const auto& d : o.steady) {
+      const SteadyPoint p = read_steady(d);
+      source.push_back("steady run " + d);
+      I.push_back(p.I);
+      mu.push_back(p.mu);
+      s.push_back(p.mu_err);
+      steady_runs.push_back(p.provenance);
+    }
     for (const auto& r : rows) {
       if (std::isfinite(r.at("I2")) && r.at("I2") > 0) {
+        source.push_back(r.id + " after the step");
         I.push_back(r.at("I2"));
         mu.push_back(r.at("mu2"));
         s.push_back(r.at("mu2_err"));
       }
       if (std::isfinite(r.at("I1")) && r.at("I1") > 0) {
+        source.push_back(r.id + " before the step");
         I.push_back(r.at("I1"));
         mu.push_back(r.at("mu_before"));
         s.push_back(r.at("mu_before_err"));
@@ -243,7 +303,7 @@ void run_fit(const FitCliOptions& o) {
     const bool weighted = usable_errors(s);
     const std::span<const double> w = weighted ? std::span<const double>(s) : std::span<const double>{};
     json points = json::array();
-    for (std::size_t k = 0; k < I.size(); ++k) points.push_back({{"I", I[k]}, {"mu", mu[k]}, {"mu_err", s[k]}});
+    for (std::size_t k = 0; k < I.size(); ++k) points.push_back({{"I", I[k]}, {"mu", mu[k]}, {"mu_err", s[k]}, {"source", source[k]}});
     params["mu_ss_points"] = points;
     try {
       const auto f = analysis::fit_offset_power(I, mu, w);
@@ -286,7 +346,7 @@ void run_fit(const FitCliOptions& o) {
   const std::time_t now = std::time(nullptr);
   char date[32];
   std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-  params["provenance"] = {{"sweep_table", (dir / "sweep.csv").string()}, {"runs", runs}, {"date", date},
+  params["provenance"] = {{"sweep_table", (dir / "sweep.csv").string()}, {"runs", runs}, {"steady_runs", steady_runs}, {"date", date},
                           {"git_revision", gouge::git_revision}, {"gouge_version", gouge::version},
                           {"units", "DEM units d = k = m = 1 (c uses d = m = 1)"}};
   const fs::path out = o.out.empty() ? dir / "params.json" : fs::path(o.out);
@@ -305,6 +365,7 @@ void add_fit_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("fit", "Fit the scaling laws and mu_ss(I) from a sweep directory into params.json");
   cmd->add_option("dir", opts->dir, "Sweep output directory (holding sweep.csv and cases/)")->required();
   cmd->add_option("--out", opts->out, "Parameter file to write (default DIR/params.json)");
+  cmd->add_option("--steady", opts->steady, "A `gouge dem run` directory (steady shear at one V) adding a mu_ss(I) point; repeatable");
   cmd->add_option("--tau", opts->tau, "Relaxation behind a, b, h, c: mu_slow (default), H or mu");
   cmd->footer(
       "params.json keys: c, c_err (tau = c (H/d) sqrt(m/(P d))), a, a_err (D_c ∝ V2^a), b, b_err (tau ∝ P^b),\n"

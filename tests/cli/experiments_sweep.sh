@@ -55,5 +55,17 @@ assert p["h"] is None                              # one thickness only: no expo
 assert p["c"] > 0
 assert len(p["provenance"]["runs"]) == 4 and p["provenance"]["git_revision"]
 PY
+# --steady: a `gouge dem run` directory adds a mu_ss(I) point with a batch-means error.
+grep -v -E '^(\[step\]|V1|V2|V_prepare|prepare_strain|wait_tau|record_tau|samples|realizations) *' scene.toml > run.toml
+"$gouge" dem run run.toml --set loading.V=1e-2 --set run.slip=1 --set run.sample_every=20 --out st > st.log 2>&1 || { cat st.log; fail "dem run for --steady"; }
+"$gouge" fit s --steady st --out s/params_steady.json > fs.log 2>&1 || { cat fs.log; fail "gouge fit --steady"; }
+/usr/bin/python3 - s/params_steady.json <<'PY' || fail "params.json with --steady"
+import json, sys
+p = json.load(open(sys.argv[1]))
+pts = [q for q in p["mu_ss_points"] if q["source"].startswith("steady run")]
+assert len(pts) == 1 and pts[0]["mu_err"] > 0, pts
+assert len(p["provenance"]["steady_runs"]) == 1
+PY
+"$gouge" fit s --steady nowhere > fn.log 2>&1; [ $? -eq 2 ] || fail "--steady on a missing run must be exit 2"
 "$gouge" fit nowhere > nf.log 2>&1; [ $? -eq 2 ] || fail "gouge fit on a missing directory must be exit 2"
 echo "experiments_sweep: all checks passed"

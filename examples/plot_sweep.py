@@ -30,10 +30,22 @@ def rows_of(path):
         return out
 
 
+SOURCES = {"mu_slow": ("Dc_mu_slow", "tau_slow", r"$\mu$ (slow)"), "H": ("Dc_H", "tau_H", "H"),
+           "mu": ("Dc_mu", "tau", r"$\mu$ (one exp.)")}
+
+
+def val(r, k):
+    v = r.get(k)
+    return v if isinstance(v, float) and math.isfinite(v) else float("nan")
+
+
 def main(d):
     d = Path(d)
     rows = rows_of(d / "sweep.csv")
     params = json.loads((d / "params.json").read_text()) if (d / "params.json").exists() else {}
+    src = params.get("tau_source", "mu_slow")
+    DC, TAU, LABEL = SOURCES[src]
+    ok = lambda r, k: math.isfinite(val(r, k)) and math.isfinite(val(r, k + "_err"))
     by_h = defaultdict(list)
     for r in rows:
         by_h[r["H_target"]].append(r)
@@ -47,15 +59,17 @@ def main(d):
             by_p[r["P"]].append(r)
         for p in sorted(by_p):
             rs = sorted(by_p[p], key=lambda r: r["V2"])
-            ax.errorbar([r["V2"] for r in rs], [r["Dc_mu"] for r in rs], yerr=[r["Dc_mu_err"] for r in rs],
-                        fmt="o-", ms=4, label=rf"from $\mu$, P = {p:.0e}")
-            ax.errorbar([r["V2"] for r in rs], [r["Dc_H"] for r in rs], yerr=[r["Dc_H_err"] for r in rs],
-                        fmt="s--", ms=4, mfc="none", label=f"from H, P = {p:.0e}")
+            for key, fmt, lab in ((DC, "o-", LABEL), ("Dc_H", "s--", "H")) if DC != "Dc_H" else ((DC, "o-", LABEL),):
+                q = [r for r in rs if ok(r, key)]
+                ax.errorbar([r["V2"] for r in q], [r[key] for r in q], yerr=[r[key + "_err"] for r in q], fmt=fmt, ms=4,
+                            mfc=None if fmt == "o-" else "none", label=f"from {lab}, P = {p:.0e}")
         vs = sorted({r["V2"] for r in by_h[h]})
         if len(vs) > 1:
             # D_c ∝ V2 through the geometric mean of the H-based points
-            g = math.exp(sum(math.log(r["Dc_H"] / r["V2"]) for r in by_h[h]) / len(by_h[h]))
-            ax.plot(vs, [g * v for v in vs], "k:", lw=0.8, label=r"$D_c \propto V_2$")
+            q = [r for r in by_h[h] if ok(r, DC) and r[DC] > 0]
+            if q:
+                g = math.exp(sum(math.log(r[DC] / r["V2"]) for r in q) / len(q))
+                ax.plot(vs, [g * v for v in vs], "k:", lw=0.8, label=r"$D_c \propto V_2$")
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xlabel(r"$V_2$")
@@ -73,8 +87,8 @@ def main(d):
             by_p[r["P"]].append(r)
         ps, taus, errs = [], [], []
         for p in sorted(by_p):
-            w = [1 / r["tau_err"] ** 2 for r in by_p[p] if r["tau_err"] > 0]
-            t = [r["tau"] for r in by_p[p] if r["tau_err"] > 0]
+            w = [1 / r[TAU + "_err"] ** 2 for r in by_p[p] if ok(r, TAU) and r[TAU + "_err"] > 0]
+            t = [r[TAU] for r in by_p[p] if ok(r, TAU) and r[TAU + "_err"] > 0]
             if not w:
                 continue
             ps.append(p)
@@ -88,7 +102,7 @@ def main(d):
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("P")
-    ax.set_ylabel(r"$\tau = D_c / V_2$")
+    ax.set_ylabel(rf"$\tau = D_c / V_2$ (from {LABEL})")
     ax.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(d / "fig3a.png", dpi=130)
@@ -96,9 +110,10 @@ def main(d):
     # Fig. 3b: D_c / H against V2 sqrt(m/(P d^3))
     fig, ax = plt.subplots(figsize=(4.6, 3.8))
     for h in hs:
-        xs = [r["V2"] / math.sqrt(r["P"]) for r in by_h[h]]
-        ys = [r["Dc_mu"] / r["H2"] for r in by_h[h]]
-        es = [r["Dc_mu_err"] / r["H2"] for r in by_h[h]]
+        q = [r for r in by_h[h] if ok(r, DC)]
+        xs = [r["V2"] / math.sqrt(r["P"]) for r in q]
+        ys = [r[DC] / r["H2"] for r in q]
+        es = [r[DC + "_err"] / r["H2"] for r in q]
         ax.errorbar(xs, ys, yerr=es, fmt="o", ms=4, label=f"H ≈ {h:g}")
     allx = [r["V2"] / math.sqrt(r["P"]) for r in rows]
     c = params.get("c") or 1.0
@@ -107,7 +122,7 @@ def main(d):
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel(r"$V_2 \sqrt{m/(P d^3)}$")
-    ax.set_ylabel(r"$D_c / H$")
+    ax.set_ylabel(rf"$D_c / H$ (from {LABEL})")
     ax.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(d / "fig3b.png", dpi=130)
@@ -116,8 +131,12 @@ def main(d):
     fig, ax = plt.subplots(figsize=(4.6, 3.8))
     pts = params.get("mu_ss_points", [])
     if pts:
-        ax.errorbar([p["I"] for p in pts], [p["mu"] for p in pts], yerr=[p["mu_err"] for p in pts], fmt="o", ms=4,
-                    label="DEM steady segments")
+        groups = (("steady run", "s", "steady shear runs"), ("after the step", "o", "after the steps (μ2)"),
+                  ("before the step", "^", "before the steps (at V1)"))
+        for tag, fmt, lab in groups:
+            q = [p for p in pts if p.get("source", "after the step").endswith(tag) or p.get("source", "").startswith(tag)]
+            if q:
+                ax.errorbar([p["I"] for p in q], [p["mu"] for p in q], yerr=[p["mu_err"] for p in q], fmt=fmt, ms=4, label=lab)
         lo, hi = min(p["I"] for p in pts), max(p["I"] for p in pts)
         Is = [lo * (hi / lo) ** (i / 200) for i in range(201)]
         if params.get("mu0") is not None:
@@ -126,6 +145,8 @@ def main(d):
         m = params.get("midi", {})
         if "mu_1" in m:
             ax.plot(Is, [m["mu_1"] + (m["mu_2"] - m["mu_1"]) / (1 + m["I0"] / I) for I in Is], "g--", label="GDR MiDi fit")
+    if params.get("power_fit", {}).get("well_determined") is False:
+        ax.set_title("power-law fit NOT well determined", fontsize=8)
     ax.set_xscale("log")
     ax.set_xlabel("I")
     ax.set_ylabel(r"$\mu_{ss}$")

@@ -30,7 +30,7 @@ def rows_of(path):
         return out
 
 
-SOURCES = {"mu_slow": ("Dc_mu_slow", "tau_slow", r"$\mu$ (slow)"), "H": ("Dc_H", "tau_H", "H"),
+SOURCES = {"mu_peak": ("Dc_mu_peak", "tau_peak", r"$\mu$ (from the peak)"), "mu_slow": ("Dc_mu_slow", "tau_slow", r"$\mu$ (slow)"), "H": ("Dc_H", "tau_H", "H"),
            "mu": ("Dc_mu", "tau", r"$\mu$ (one exp.)")}
 
 
@@ -43,7 +43,7 @@ def main(d):
     d = Path(d)
     rows = rows_of(d / "sweep.csv")
     params = json.loads((d / "params.json").read_text()) if (d / "params.json").exists() else {}
-    src = params.get("tau_source", "mu_slow")
+    src = params.get("tau_source", "mu_peak")
     DC, TAU, LABEL = SOURCES[src]
     ok = lambda r, k: math.isfinite(val(r, k)) and math.isfinite(val(r, k + "_err"))
     by_h = defaultdict(list)

@@ -205,7 +205,8 @@ const std::vector<std::string> table_columns{
     "V1", "V2", "P", "H", "Dc_mu", "Dc_mu_err", "Dc_H", "Dc_H_err", "tau", "tau_err", "tau_H", "tau_H_err",
     "tau_guess", "mu1", "mu2", "mu2_err", "H1", "H2", "H2_err", "mu_before", "mu_before_err", "H_before", "I1", "I2",
     "realizations", "seed", "wall_seconds", "Dc_mu_slow", "Dc_mu_slow_err", "tau_slow", "tau_slow_err", "Dc_mu_fast",
-    "Dc_mu_fast_err", "H_before_err", "mu_wait_drift", "mu_wait_drift_err", "H_wait_drift", "H_wait_drift_err", "wait_slip"};
+    "Dc_mu_fast_err", "H_before_err", "mu_wait_drift", "mu_wait_drift_err", "H_wait_drift", "H_wait_drift_err", "wait_slip", "x_peak", "Dc_mu_peak", "Dc_mu_peak_err",
+    "tau_peak", "tau_peak_err"};
 
 // Writes DIR/sweep.csv from every finished case; returns the number of cases in it.
 std::size_t collect(const fs::path& dir) {

@@ -34,7 +34,7 @@ using nlohmann::json;
 struct FitCliOptions {
   std::string dir;
   std::string out;
-  std::string tau = "mu_slow";
+  std::string tau = "mu_peak";
   std::vector<std::string> steady;  // `gouge dem run` directories: steady shear at one V each
 };
 
@@ -89,7 +89,8 @@ struct TauSource {
   std::string name, dc, tau, meaning;
 };
 const std::vector<TauSource> tau_sources{
-    {"mu_slow", "Dc_mu_slow", "tau_slow", "the slow relaxation of mu (two-relaxation fit; the fast drop after the jump at the switch is separate)"},
+    {"mu_peak", "Dc_mu_peak", "tau_peak", "mu relaxing from its peak after the switch (single exponential, paper eq. 1, the elastic rise before the peak excluded)"},
+    {"mu_slow", "Dc_mu_slow", "tau_slow", "the slower of two relaxations fitted to mu from its peak on"},
     {"H", "Dc_H", "tau_H", "the relaxation of the layer thickness H (single exponential, paper eq. 2)"},
     {"mu", "Dc_mu", "tau", "a single exponential fitted to mu (paper eq. 1), fast drop included"}};
 
@@ -195,7 +196,7 @@ void run_fit(const FitCliOptions& o) {
   if (rows.empty()) throw InputError("'" + (dir / "sweep.csv").string() + "' has no finished cases");
   json params;
   const auto src_it = std::find_if(tau_sources.begin(), tau_sources.end(), [&](const TauSource& t) { return t.name == o.tau; });
-  if (src_it == tau_sources.end()) throw InputError("--tau '" + o.tau + "' is not a tau source (allowed: mu_slow, H, mu)");
+  if (src_it == tau_sources.end()) throw InputError("--tau '" + o.tau + "' is not a tau source (allowed: mu_peak, mu_slow, H, mu)");
   // For every tau source: a (D_c ∝ V2^a per (P, H) group), b (tau ∝ P^b per H group, tau averaged over
   // V2), h (tau ∝ H^h per P group, H = fitted steady thickness H2), c (tau = c (H/d) sqrt(m/(P d))).
   // The chosen source (--tau) gives the top-level a, b, h, c; every source is under "by_source".
@@ -366,10 +367,10 @@ void add_fit_command(CLI::App& app) {
   cmd->add_option("dir", opts->dir, "Sweep output directory (holding sweep.csv and cases/)")->required();
   cmd->add_option("--out", opts->out, "Parameter file to write (default DIR/params.json)");
   cmd->add_option("--steady", opts->steady, "A `gouge dem run` directory (steady shear at one V) adding a mu_ss(I) point; repeatable");
-  cmd->add_option("--tau", opts->tau, "Relaxation behind a, b, h, c: mu_slow (default), H or mu");
+  cmd->add_option("--tau", opts->tau, "Relaxation behind a, b, h, c: mu_peak (default), mu_slow, H or mu");
   cmd->footer(
       "params.json keys: c, c_err (tau = c (H/d) sqrt(m/(P d))), a, a_err (D_c ∝ V2^a), b, b_err (tau ∝ P^b),\n"
-      "from the relaxation named by --tau (tau_source); by_source holds a, b, h, c from each of mu_slow, H, mu;\n"
+      "from the relaxation named by --tau (tau_source); by_source holds a, b, h, c from each of mu_peak, mu_slow, H, mu;\n"
       "c_H, c_H_err, a_H, a_H_err (the same from the relaxation of H),\n"
       "h, h_err (tau ∝ H^h), mu0, mu0_err, s, s_err, phi, phi_err (mu_ss = mu0 + s I^phi), midi (the GDR MiDi\n"
       "form for comparison), the per-group fits, the mu_ss(I) points, and provenance (every case's scene,\n"

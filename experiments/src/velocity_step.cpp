@@ -271,9 +271,19 @@ StepFit fit_step(const StepCurve& curve, double V2, double tau_guess) {
                         std::all_of(curve.H_err.begin(), curve.H_err.end(), [](double e) { return e > 0; });
   f.mu = analysis::fit_relaxation(curve.x, curve.mu, weighted ? std::span<const double>(curve.mu_err) : std::span<const double>{});
   f.H = analysis::fit_relaxation(curve.x, curve.H, weighted ? std::span<const double>(curve.H_err) : std::span<const double>{});
+  // The peak of mu within the first fifth of the record: the end of the elastic loading after the switch.
+  std::size_t k_peak = 0;
+  const double x_end = curve.x.empty() ? 0.0 : curve.x.back();
+  for (std::size_t k = 0; k < curve.x.size() && curve.x[k] <= 0.2 * x_end; ++k)
+    if (curve.mu[k] > curve.mu[k_peak]) k_peak = k;
+  f.x_peak = curve.x.empty() ? 0.0 : curve.x[k_peak];
+  const auto from_peak = [&](const std::vector<double>& v) { return std::span<const double>(v).subspan(k_peak); };
+  const std::span<const double> mu_err_peak = weighted ? from_peak(curve.mu_err) : std::span<const double>{};
+  f.mu_peak = analysis::fit_relaxation(from_peak(curve.x), from_peak(curve.mu), mu_err_peak);
+  f.tau_mu_peak = f.mu_peak.D_c / V2;
+  f.tau_mu_peak_err = f.mu_peak.D_c_err / V2;
   try {
-    f.mu_two = analysis::fit_two_relaxations(curve.x, curve.mu,
-                                             weighted ? std::span<const double>(curve.mu_err) : std::span<const double>{});
+    f.mu_two = analysis::fit_two_relaxations(from_peak(curve.x), from_peak(curve.mu), mu_err_peak);
     f.mu_two_ok = true;
     f.tau_mu_slow = f.mu_two.D_slow / V2;
     f.tau_mu_slow_err = f.mu_two.D_slow_err / V2;

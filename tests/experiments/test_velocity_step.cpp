@@ -2,6 +2,7 @@
 // Velocity step: ensemble averaging and fitting on synthetic records; a tiny real step on the DEM.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -171,4 +172,32 @@ TEST_CASE("branch: the step runs on a copy and the layer stays on its V1 run", "
   // Only the wait moved the layer: slip = V1 * wait; the record (slip ~ tau V2) happened on the copy.
   CHECK(sim.slip() - slip0 == Approx(o.V1 * static_cast<double>(wait_steps(o, tau, scene.dt)) * scene.dt).epsilon(1e-9));
   CHECK(r.x.back() > 5 * (sim.slip() - slip0));
+}
+
+TEST_CASE("mu from the peak: the elastic rise after the switch is left out of the relaxation fit", "[experiments]") {
+  // mu rises linearly from 0.40 to 0.60 over x < 0.02, then relaxes to 0.45 with D_c = 0.3 (noise 0.01).
+  const double D_c = 0.3, x_rise = 0.02;
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::vector<StepRecord> records(12);
+  std::vector<double> xs;
+  for (int j = 0; j < 20; ++j) xs.push_back(0.002 * std::pow(3.0 / 0.002, j / 19.0));
+  for (int k = 1; k <= 60; ++k) xs.push_back(3.0 * (k - 0.5) / 60);
+  std::sort(xs.begin(), xs.end());
+  for (auto& r : records) {
+    for (double x : xs) {
+      const double m = x < x_rise ? 0.40 + 0.20 * x / x_rise : 0.45 + 0.15 * std::exp(-(x - x_rise) / D_c);
+      r.x.push_back(x);
+      r.mu.push_back(m + 0.01 * g(rng));
+      r.H.push_back(6.0 + 0.05 * (1 - std::exp(-x / 1.0)) + 0.005 * g(rng));
+    }
+    r.mu_before = 0.40;
+    r.H_before = 6.0;
+  }
+  const StepCurve c = average(records, 0);
+  const StepFit f = fit_step(c, 1e-2, 100.0);
+  CHECK(f.x_peak == Approx(x_rise).margin(0.01));
+  CHECK(std::abs(f.mu_peak.D_c - D_c) < 3 * f.mu_peak.D_c_err);
+  CHECK(f.mu_peak.D_c_err < 0.15 * D_c);
+  CHECK(f.tau_mu_peak == Approx(f.mu_peak.D_c / 1e-2));
 }

@@ -68,7 +68,13 @@ struct StepCurve {
 
 struct StepFit {
   analysis::RelaxationFit mu, H;  // the paper's single exponentials (eqs. 1-2)
-  // mu with two relaxations: the fast drop after the jump at the switch and the slow one (tracking H).
+  // After the switch mu first rises (the elastic loading of the contacts near the wall, over ~0.01 d)
+  // to a peak at x_peak, then relaxes. mu_peak: the single exponential fitted from the peak on (what
+  // the paper's eq. 1 describes: the relaxation from the "sharp increase"). mu_two: two relaxations
+  // fitted from the peak on (a fast one and a slow one, which may track H).
+  double x_peak = 0.0;
+  analysis::RelaxationFit mu_peak;
+  double tau_mu_peak = 0.0, tau_mu_peak_err = 0.0;  // D_c(mu from the peak) / V2
   analysis::TwoRelaxationFit mu_two;
   bool mu_two_ok = false;                 // false if that fit could not be done (too few points, ...)
   double tau_mu_slow = 0.0, tau_mu_slow_err = 0.0;  // D_slow(mu) / V2

@@ -354,6 +354,15 @@ void run_step(const StepCliOptions& cli) {
     throw RunFailure(std::string("velocity step fit: ") + e.what() + " (step.csv is written; fit.json is not)");
   }
   const double H2 = fit.H.y_inf, P = spec.scene.P, m = spec.scene.m;
+  // The revision that ran the DEM (a refit keeps it; git_revision is the one that fitted).
+  std::string run_revision = gouge::git_revision;
+  if (!cli.refit.empty()) {
+    std::ifstream old(dir / "fit.json");
+    if (old) {
+      const json o = json::parse(old);
+      run_revision = o.value("run_git_revision", o.value("git_revision", run_revision));
+    }
+  }
   const auto mu_drift = wait_drift(records, &experiments::StepRecord::wait_mu);
   const auto H_drift = wait_drift(records, &experiments::StepRecord::wait_H);
   json j{{"V1", options.V1},
@@ -418,7 +427,8 @@ void run_step(const StepCliOptions& cli) {
          {"scene_file", again.empty() ? cli.scene : request.value("scene", std::string())},
          {"overrides", overrides},
          {"gouge_version", gouge::version},
-         {"git_revision", gouge::git_revision}};
+         {"git_revision", gouge::git_revision},
+         {"run_git_revision", run_revision}};
   out.write_json("fit.json", j);
   out.commit();
   std::error_code ec;

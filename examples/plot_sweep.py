@@ -43,7 +43,7 @@ def main(d):
     d = Path(d)
     rows = rows_of(d / "sweep.csv")
     params = json.loads((d / "params.json").read_text()) if (d / "params.json").exists() else {}
-    src = params.get("tau_source", "mu_peak")
+    src = params.get("tau_source", "mu_slow")
     DC, TAU, LABEL = SOURCES[src]
     ok = lambda r, k: math.isfinite(val(r, k)) and math.isfinite(val(r, k + "_err"))
     by_h = defaultdict(list)

@@ -34,7 +34,7 @@ using nlohmann::json;
 struct FitCliOptions {
   std::string dir;
   std::string out;
-  std::string tau = "mu_peak";
+  std::string tau = "mu_slow";
   std::vector<std::string> steady;  // `gouge dem run` directories: steady shear at one V each
 };
 
@@ -367,7 +367,7 @@ void add_fit_command(CLI::App& app) {
   cmd->add_option("dir", opts->dir, "Sweep output directory (holding sweep.csv and cases/)")->required();
   cmd->add_option("--out", opts->out, "Parameter file to write (default DIR/params.json)");
   cmd->add_option("--steady", opts->steady, "A `gouge dem run` directory (steady shear at one V) adding a mu_ss(I) point; repeatable");
-  cmd->add_option("--tau", opts->tau, "Relaxation behind a, b, h, c: mu_peak (default), mu_slow, H or mu");
+  cmd->add_option("--tau", opts->tau, "Relaxation behind a, b, h, c: mu_slow (default), mu_peak, H or mu");
   cmd->footer(
       "params.json keys: c, c_err (tau = c (H/d) sqrt(m/(P d))), a, a_err (D_c ∝ V2^a), b, b_err (tau ∝ P^b),\n"
       "from the relaxation named by --tau (tau_source); by_source holds a, b, h, c from each of mu_peak, mu_slow, H, mu;\n"

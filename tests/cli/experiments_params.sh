@@ -39,4 +39,16 @@ check_bad "not JSON" broken.json
 check_bad "given both" good.json "$src/examples/scenes/physical.toml"
 printf '[slider]\nC = 1.0\nmu_s = 0.6\n' > dimensionless.toml
 check_bad "physical scene" good.json dimensionless.toml
+# End to end: the committed docs/results/params.json (a well-determined fit) drives from_params.toml.
+if [ -e "$src/docs/results/params.json" ]; then
+  "$gouge" slider "$src/examples/scenes/from_params.toml" --params "$src/docs/results/params.json" --out main > main.log 2>&1 \
+    || { cat main.log; fail "slider from the committed params.json"; }
+  /usr/bin/python3 - main/summary.json "$src/docs/results/params.json" <<'PY' || fail "summary does not use the committed params"
+import json, sys
+j, p = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+f = j["parameters"]["friction"]
+assert (f["mu0"], f["s"], f["phi"]) == (p["mu0"], p["s"], p["phi"]), (f, p)
+assert j["parameters"]["layer"]["c"] == p["c"]
+PY
+fi
 echo "experiments_params: all checks passed"

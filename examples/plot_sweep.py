@@ -94,11 +94,12 @@ def main(d):
             ps.append(p)
             taus.append(sum(a * b for a, b in zip(w, t)) / sum(w))
             errs.append(1 / math.sqrt(sum(w)))
-        ax.errorbar(ps, taus, yerr=errs, fmt="o", ms=4, label=f"H ≈ {h:g}")
+        eb = ax.errorbar(ps, taus, yerr=errs, fmt="o", ms=4, label=f"H ≈ {h:g}")
+        color = eb[0].get_color()
         if ps:
             k = sum(t * math.sqrt(p) for t, p in zip(taus, ps)) / len(ps)
             pl = [min(ps) / 2, max(ps) * 2]
-            ax.plot(pl, [k / math.sqrt(p) for p in pl], "--", lw=0.8, label=rf"$\tau P^{{1/2}}$ = {k:.3g}")
+            ax.plot(pl, [k / math.sqrt(p) for p in pl], "--", lw=0.8, color=color, label=rf"$\tau P^{{1/2}}$ = {k:.3g} (H ≈ {h:g})")
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("P")

@@ -279,6 +279,12 @@ void run_sweep(const SweepCliOptions& o) {
   while (next < todo.size() || !running.empty()) {
     while (next < todo.size() && static_cast<int>(running.size()) < o.jobs) {
       const Case* c = todo[next++];
+      // Another process (a shard, a second sweep on the same DIR) may have finished it meanwhile:
+      // starting it again would meet its fit.json and fail as bad input.
+      if (fs::exists(out / "cases" / c->id / "fit.json")) {
+        ++finished;
+        continue;
+      }
       running[spawn_case(self, sweep, *c, out / "cases" / c->id, o.threads)] = c;
     }
     int status = 0;

@@ -13,6 +13,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -44,6 +45,8 @@ struct StepCliOptions {
   std::string out = "out/step";
   std::optional<int> threads;
   std::string resume;
+  std::string refit;
+  bool quick = false;
 };
 
 const char* step_keys_help =
@@ -53,9 +56,17 @@ const char* step_keys_help =
     "  step.V_prepare        preparation shear velocity          default 1e-3, > 0\n"
     "  step.prepare_strain   preparation shear strain            default 1.0, >= 0\n"
     "  step.wait_tau         wait at V1 before each step [tau]   default 5, >= 0\n"
+    "  step.settle_slip      after the preparation, slip at V1 [d] default 0, >= 0\n"
+    "  step.branch           each step on a copy; the layer stays at V1 (time origins on one V1 run)\n"
+    "                                                            default false\n"
+    "  step.ramp_tau         drops to V1 as log ramps [tau]      default 0 (a jump), >= 0\n"
+    "  step.wait_slip        and at least this slip at V1 [d]    default 0, >= 0 (wait = max of both)\n"
+    "  step.before_samples   means recorded over the wait        default 20, >= 2 (-> DIR/wait.csv)\n"
     "  step.tau_coefficient  c of tau_guess = c H sqrt(m/(P d))  default 1.0, > 0\n"
     "  step.record_tau       recording after the switch [tau]    default 6, > 0\n"
-    "  step.samples          samples per realization             default 120, >= 10\n"
+    "  step.samples          uniform samples per realization     default 120, >= 10\n"
+    "  step.log_samples      plus log-spaced sample edges        default 0, >= 0\n"
+    "  step.first_slip       first log-spaced sample width [d]   default 0.005, > 0\n"
     "  step.realizations     ensemble size                       default 4, >= 1\n"
     "  step.independent_seeds  fresh layer (seed + r) per realization instead of successive\n"
     "                        steps on one layer                  default false\n"
@@ -65,6 +76,15 @@ const char* step_keys_help =
     "chi2), DIR/profile.csv (x,z,vx_over_V2) when step.profile_bins > 0. DIR/fit.json appears last: its\n"
     "presence means the run is complete. DIR/step.checkpoint is written atomically after the\n"
     "preparation and after every realization; `gouge dem step --resume DIR` continues from it.\n";
+
+// --quick: a small layer and a short protocol that shows a velocity step within minutes on a laptop
+// (L = 6 d, H ≈ 6 d, P = 1e-2, tau_guess ~ 60; V1 = 1e-3 -> V2 = 1e-2, 4 realizations). These keys
+// take precedence over a scene file's; --set takes precedence over them.
+const std::vector<std::string> quick_overrides{
+    "geometry.L=6",        "geometry.H=6",        "loading.P=1e-2",      "preparation.max_time=3000",
+    "step.V1=1e-3",        "step.V2=1e-2",        "step.V_prepare=1e-2", "step.prepare_strain=0.3",
+    "step.wait_tau=4",     "step.wait_slip=0.3",  "step.record_tau=6",   "step.samples=40",
+    "step.log_samples=20", "step.realizations=4", "step.profile_bins=6"};
 
 experiments::StepOptions read_step_options(Config& cfg) {
   experiments::StepOptions o;
@@ -77,6 +97,13 @@ experiments::StepOptions read_step_options(Config& cfg) {
   o.tau_coefficient = cfg.number("step.tau_coefficient", o.tau_coefficient, Range::positive());
   o.record_tau = cfg.number("step.record_tau", o.record_tau, Range::positive());
   o.samples = static_cast<int>(cfg.integer("step.samples", o.samples, Range::closed(10, 1e6)));
+  o.settle_slip = cfg.number("step.settle_slip", o.settle_slip, Range::non_negative());
+  o.branch = cfg.boolean("step.branch", o.branch);
+  o.ramp_tau = cfg.number("step.ramp_tau", o.ramp_tau, Range::non_negative());
+  o.wait_slip = cfg.number("step.wait_slip", o.wait_slip, Range::non_negative());
+  o.before_samples = static_cast<int>(cfg.integer("step.before_samples", o.before_samples, Range::closed(2, 1e6)));
+  o.log_samples = static_cast<int>(cfg.integer("step.log_samples", o.log_samples, Range::closed(0, 1e5)));
+  o.first_slip = cfg.number("step.first_slip", o.first_slip, Range::positive());
   o.realizations = static_cast<int>(cfg.integer("step.realizations", o.realizations, Range::closed(1, 1e5)));
   o.independent_seeds = cfg.boolean("step.independent_seeds", o.independent_seeds);
   o.profile_bins = static_cast<int>(cfg.integer("step.profile_bins", o.profile_bins, Range::closed(0, 1000)));
@@ -84,7 +111,9 @@ experiments::StepOptions read_step_options(Config& cfg) {
 }
 
 json record_to_json(const experiments::StepRecord& r) {
-  return {{"x", r.x}, {"mu", r.mu}, {"H", r.H}, {"mu_before", r.mu_before}, {"H_before", r.H_before}, {"profile", r.profile}};
+  return {{"x", r.x},           {"mu", r.mu},           {"H", r.H},          {"mu_before", r.mu_before},
+          {"H_before", r.H_before}, {"profile", r.profile}, {"wait_x", r.wait_x}, {"wait_mu", r.wait_mu},
+          {"wait_H", r.wait_H}};
 }
 experiments::StepRecord record_from_json(const json& j) {
   experiments::StepRecord r;
@@ -94,6 +123,9 @@ experiments::StepRecord record_from_json(const json& j) {
   r.mu_before = j.at("mu_before").get<double>();
   r.H_before = j.at("H_before").get<double>();
   r.profile = j.at("profile").get<std::vector<std::vector<double>>>();
+  r.wait_x = j.value("wait_x", std::vector<double>{});
+  r.wait_mu = j.value("wait_mu", std::vector<double>{});
+  r.wait_H = j.value("wait_H", std::vector<double>{});
   return r;
 }
 
@@ -144,10 +176,50 @@ double before_err(const std::vector<experiments::StepRecord>& records, double ex
   return std::sqrt(var / n);
 }
 
+// Stationarity of the wait at V1: per realization, the mean of the last quarter of the wait trace minus
+// that of the third quarter (the second half is what mu_before averages); mean and standard error over
+// realizations. A drift within its error says the layer had reached its V1 state before the switch.
+std::pair<double, double> wait_drift(const std::vector<experiments::StepRecord>& records,
+                                     std::vector<double> experiments::StepRecord::*field) {
+  std::vector<double> d;
+  for (const auto& r : records) {
+    const auto& w = r.*field;
+    const std::size_t n = w.size(), a = n / 2, b = (3 * n) / 4;
+    if (n < 4 || b <= a || n <= b) continue;
+    double q3 = 0.0, q4 = 0.0;
+    for (std::size_t k = a; k < b; ++k) q3 += w[k] / static_cast<double>(b - a);
+    for (std::size_t k = b; k < n; ++k) q4 += w[k] / static_cast<double>(n - b);
+    d.push_back(q4 - q3);
+  }
+  if (d.empty()) return {0.0, 0.0};
+  const double n = static_cast<double>(d.size());
+  double mean = 0.0, var = 0.0;
+  for (double v : d) mean += v / n;
+  for (double v : d) var += (v - mean) * (v - mean) / std::max(1.0, n - 1.0);
+  return {mean, d.size() > 1 ? std::sqrt(var / n) : 0.0};
+}
+
 // A relaxation is resolved when D_c lies inside the recorded slip and is known to better than 100%:
 // otherwise the data show a trend or noise, not an exponential, and D_c means nothing.
 bool resolved(const analysis::RelaxationFit& f, const experiments::StepCurve& c) {
   return !c.x.empty() && f.D_c < c.x.back() && f.D_c_err < f.D_c;
+}
+
+// The two-relaxation fit of mu: every parameter, chi2, and whether each scale is resolved (inside the
+// record, error below 100%, amplitude distinct from zero by 2 sigma).
+json two_json(const experiments::StepFit& f, const experiments::StepCurve& c) {
+  if (!f.mu_two_ok) return nullptr;
+  const auto& t = f.mu_two;
+  auto ok = [&](double D, double D_err, double A, double A_err) {
+    return !c.x.empty() && D < c.x.back() && D_err < D && std::abs(A) > 2 * A_err;
+  };
+  return {{"mu2", t.y_inf},           {"mu2_err", t.y_inf_err},    {"A_fast", t.A_fast},
+          {"A_fast_err", t.A_fast_err}, {"D_fast", t.D_fast},       {"D_fast_err", t.D_fast_err},
+          {"A_slow", t.A_slow},         {"A_slow_err", t.A_slow_err}, {"D_slow", t.D_slow},
+          {"D_slow_err", t.D_slow_err}, {"chi2", t.quality.chi2},    {"dof", t.quality.dof},
+          {"r_squared", t.quality.r_squared},
+          {"fast_resolved", ok(t.D_fast, t.D_fast_err, t.A_fast, t.A_fast_err)},
+          {"slow_resolved", ok(t.D_slow, t.D_slow_err, t.A_slow, t.A_slow_err)}};
 }
 
 void run_step(const StepCliOptions& cli) {
@@ -155,10 +227,13 @@ void run_step(const StepCliOptions& cli) {
   std::vector<std::string> overrides = cli.overrides;
   std::optional<fs::path> scene_file;
   json request;
-  if (!cli.resume.empty()) {
-    dir = cli.resume;
+  const std::string& again = !cli.refit.empty() ? cli.refit : cli.resume;  // an existing run directory
+  if (!cli.resume.empty() && !cli.refit.empty()) throw InputError("--resume and --refit exclude each other");
+  if (!again.empty()) {
+    dir = again;
     std::ifstream rq(dir / "request.json");
-    if (!rq) throw InputError("--resume '" + dir.string() + "': no request.json in it (not a gouge dem step directory)");
+    if (!rq) throw InputError((cli.refit.empty() ? "--resume '" : "--refit '") + dir.string() +
+                              "': no request.json in it (not a gouge dem step directory)");
     request = json::parse(rq);
     overrides = request.at("overrides").get<std::vector<std::string>>();
     scene_file = dir / "scene.toml";
@@ -166,6 +241,7 @@ void run_step(const StepCliOptions& cli) {
   } else if (!cli.scene.empty()) {
     scene_file = cli.scene;
   }
+  if (cli.quick && again.empty()) overrides.insert(overrides.begin(), quick_overrides.begin(), quick_overrides.end());
   Config cfg = Config::load(scene_file, overrides);
   experiments::StepOptions options = read_step_options(cfg);
   DemRunSpec spec = read_dem_scene(cfg, /*with_run=*/false);  // also rejects unknown keys
@@ -177,7 +253,7 @@ void run_step(const StepCliOptions& cli) {
   if (cli.threads) omp_set_num_threads(*cli.threads);
   const int threads = cli.threads ? *cli.threads : omp_get_max_threads();
 
-  if (cli.resume.empty()) {
+  if (again.empty()) {
     if (fs::exists(dir / "fit.json") || fs::exists(dir / "step.checkpoint"))
       throw InputError("--out '" + dir.string() + "' already holds a step run (fit.json or step.checkpoint): use --resume " +
                        dir.string() + " or another --out");
@@ -190,7 +266,17 @@ void run_step(const StepCliOptions& cli) {
   std::vector<experiments::StepRecord> records;
   std::optional<dem::Simulation> sim;
   double seconds_before = 0.0, tau_guess = 0.0;
-  if (!cli.resume.empty() && fs::exists(dir / "step.checkpoint")) {
+  if (!cli.refit.empty()) {  // the recorded realizations of a finished run: average and fit again
+    std::ifstream rj(dir / "records.json");
+    if (!rj) throw InputError("--refit '" + dir.string() + "': no records.json in it (a run finished by this version writes it)");
+    const json j = json::parse(rj);
+    for (const auto& r : j.at("records")) records.push_back(record_from_json(r));
+    seconds_before = j.value("wall_seconds", 0.0);
+    tau_guess = j.at("tau_guess").get<double>();
+    if (static_cast<int>(records.size()) != options.realizations)
+      throw InputError("--refit '" + dir.string() + "': records.json holds " + std::to_string(records.size()) +
+                       " realizations, the scene asks for " + std::to_string(options.realizations));
+  } else if (!cli.resume.empty() && fs::exists(dir / "step.checkpoint")) {
     Loaded l = load_checkpoint(dir);
     for (const auto& r : l.state.at("records")) records.push_back(record_from_json(r));
     seconds_before = l.state.value("wall_seconds", 0.0);
@@ -222,11 +308,11 @@ void run_step(const StepCliOptions& cli) {
         dem::Scene scene = spec.scene;
         if (options.independent_seeds) scene.seed = spec.scene.seed + static_cast<std::uint64_t>(r);
         sim.emplace(experiments::prepare_steady(scene, options));
-        tau_guess = experiments::tau_guess(*sim, options);
+        if (tau_guess == 0.0) tau_guess = experiments::tau_guess(*sim, options);  // one sample grid for the run
         checkpoint(&*sim);
       }
       progress("recording");
-      records.push_back(experiments::record_step(*sim, options));
+      records.push_back(experiments::record_step(*sim, options, tau_guess));
       if (options.independent_seeds) sim.reset();
       checkpoint(sim ? &*sim : nullptr);
     }
@@ -250,6 +336,16 @@ void run_step(const StepCliOptions& cli) {
       for (std::size_t b = 0; b < curve.profile_z.size(); ++b)
         prof << curve.x[k] << ',' << curve.profile_z[b] << ',' << curve.profile[k][b] << '\n';
   }
+  {
+    json rj{{"records", json::array()}, {"tau_guess", tau_guess}, {"wall_seconds", elapsed()}};
+    for (const auto& r : records) rj["records"].push_back(record_to_json(r));
+    out.write_json("records.json", rj);  // the raw realizations: `gouge dem step --refit DIR` fits them again
+  }
+  auto& wait_csv = out.open("wait.csv");
+  wait_csv << "x,mu,mu_err,H,H_err\n";
+  for (std::size_t k = 0; k < curve.wait_x.size(); ++k)
+    wait_csv << curve.wait_x[k] << ',' << curve.wait_mu[k] << ',' << curve.wait_mu_err[k] << ',' << curve.wait_H[k] << ','
+             << curve.wait_H_err[k] << '\n';
   experiments::StepFit fit;
   try {
     fit = experiments::fit_step(curve, options.V2, tau_guess);
@@ -258,6 +354,17 @@ void run_step(const StepCliOptions& cli) {
     throw RunFailure(std::string("velocity step fit: ") + e.what() + " (step.csv is written; fit.json is not)");
   }
   const double H2 = fit.H.y_inf, P = spec.scene.P, m = spec.scene.m;
+  // The revision that ran the DEM (a refit keeps it; git_revision is the one that fitted).
+  std::string run_revision = gouge::git_revision;
+  if (!cli.refit.empty()) {
+    std::ifstream old(dir / "fit.json");
+    if (old) {
+      const json o = json::parse(old);
+      run_revision = o.value("run_git_revision", o.value("git_revision", run_revision));
+    }
+  }
+  const auto mu_drift = wait_drift(records, &experiments::StepRecord::wait_mu);
+  const auto H_drift = wait_drift(records, &experiments::StepRecord::wait_H);
   json j{{"V1", options.V1},
          {"V2", options.V2},
          {"P", P},
@@ -283,6 +390,11 @@ void run_step(const StepCliOptions& cli) {
          {"mu_before_err", before_err(records, &experiments::StepRecord::mu_before)},
          {"H_before_err", before_err(records, &experiments::StepRecord::H_before)},
          {"H_before", curve.H_before},
+         {"mu_wait_drift", mu_drift.first},
+         {"mu_wait_drift_err", mu_drift.second},
+         {"H_wait_drift", H_drift.first},
+         {"H_wait_drift_err", H_drift.second},
+         {"wait_slip", options.V1 * static_cast<double>(experiments::wait_steps(options, tau_guess, spec.scene.dt)) * spec.scene.dt},
          {"I1", options.V1 / curve.H_before * std::sqrt(m / P)},
          {"I2", options.V2 / H2 * std::sqrt(m / P)},
          {"realizations", curve.realizations},
@@ -290,16 +402,33 @@ void run_step(const StepCliOptions& cli) {
                      {"resolved", resolved(fit.mu, curve)}}},
          {"fit_H", {{"chi2", fit.H.quality.chi2}, {"dof", fit.H.quality.dof}, {"r_squared", fit.H.quality.r_squared},
                     {"resolved", resolved(fit.H, curve)}}},
+         {"x_peak", fit.x_peak},
+         {"Dc_mu_peak", fit.mu_peak.D_c},
+         {"Dc_mu_peak_err", fit.mu_peak.D_c_err},
+         {"tau_peak", fit.tau_mu_peak},
+         {"tau_peak_err", fit.tau_mu_peak_err},
+         {"mu_peak", fit.mu_peak.y0},
+         {"fit_mu_peak", {{"chi2", fit.mu_peak.quality.chi2}, {"dof", fit.mu_peak.quality.dof}, {"r_squared", fit.mu_peak.quality.r_squared},
+                          {"mu1", fit.mu_peak.y0}, {"mu2", fit.mu_peak.y_inf}, {"mu2_err", fit.mu_peak.y_inf_err},
+                          {"resolved", resolved(fit.mu_peak, curve)}}},
+         {"fit_mu_two", two_json(fit, curve)},
+         {"Dc_mu_slow", fit.mu_two_ok ? json(fit.mu_two.D_slow) : json(nullptr)},
+         {"Dc_mu_slow_err", fit.mu_two_ok ? json(fit.mu_two.D_slow_err) : json(nullptr)},
+         {"Dc_mu_fast", fit.mu_two_ok ? json(fit.mu_two.D_fast) : json(nullptr)},
+         {"Dc_mu_fast_err", fit.mu_two_ok ? json(fit.mu_two.D_fast_err) : json(nullptr)},
+         {"tau_slow", fit.mu_two_ok ? json(fit.tau_mu_slow) : json(nullptr)},
+         {"tau_slow_err", fit.mu_two_ok ? json(fit.tau_mu_slow_err) : json(nullptr)},
          {"weighted", curve.realizations > 1},
          {"wall_seconds", elapsed()},
          {"threads", threads},
          {"seed", spec.scene.seed},
          {"scene", scene_json(spec.scene)},
          {"parameters", cfg.used()},
-         {"scene_file", cli.resume.empty() ? cli.scene : request.value("scene", std::string())},
+         {"scene_file", again.empty() ? cli.scene : request.value("scene", std::string())},
          {"overrides", overrides},
          {"gouge_version", gouge::version},
-         {"git_revision", gouge::git_revision}};
+         {"git_revision", gouge::git_revision},
+         {"run_git_revision", run_revision}};
   out.write_json("fit.json", j);
   out.commit();
   std::error_code ec;
@@ -319,8 +448,15 @@ void add_dem_step_command(CLI::App& dem) {
   cmd->add_option("--out", opts->out, "Output directory (default out/step)");
   cmd->add_option("--threads", opts->threads, "OpenMP threads (default: all)")->check(CLI::Range(1, 1024));
   cmd->add_option("--resume", opts->resume, "Continue the interrupted run in DIR");
+  cmd->add_flag("--quick", opts->quick,
+                 "A small layer and short protocol that show a velocity step in minutes (scene optional, "
+                 "--set overrides it); default --out out/step_quick");
+  cmd->add_option("--refit", opts->refit, "Average and fit the recorded realizations of the finished run in DIR again");
   cmd->footer(std::string(step_keys_help) + "\n" + dem_keys_help());
-  cmd->callback([opts] { run_step(*opts); });
+  cmd->callback([opts, cmd] {
+    if (opts->quick && cmd->count("--out") == 0) opts->out = "out/step_quick";
+    run_step(*opts);
+  });
 }
 
 }  // namespace gouge::cli

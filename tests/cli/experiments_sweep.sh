@@ -36,6 +36,13 @@ grep -q "done 4/4" s2.log || { cat s2.log; fail "rerun did not report 4/4 done";
 printf 'scene = "scene.toml"\n[grid]\n"step.V2" = [-1.0]\n' > bad.toml
 "$gouge" dem sweep bad.toml --out b > b.log 2>&1; [ $? -eq 2 ] || { cat b.log; fail "a bad case value must be exit 2"; }
 grep -q "step.V2" b.log || fail "bad case message must name the key"
+# order: the first listed axis varies slowest (case index order); an unknown key is exit 2.
+printf 'scene = "scene.toml"\norder = ["loading.P", "step.V2"]\n[grid]\n"step.V2" = [5e-3, 1e-2]\n"loading.P" = [1e-2, 2e-2]\n' > ord.toml
+"$gouge" dem sweep ord.toml --shard 1/4 --out o > o.log 2>&1 || { cat o.log; fail "ordered sweep shard"; }
+ls o/cases | grep -q '^c0001_P=0.01_V2=0.01$' || fail "order: case 1 should be P=0.01, V2=0.01, got $(ls o/cases)"
+printf 'scene = "scene.toml"\norder = ["loading.Q"]\n[grid]\n"step.V2" = [5e-3]\n' > ordbad.toml
+"$gouge" dem sweep ordbad.toml --out ob > ob.log 2>&1; [ $? -eq 2 ] || fail "order naming a non-grid key must be exit 2"
+grep -q "loading.Q" ob.log || fail "order message must name the key"
 # The fit.
 "$gouge" fit s > fit.log 2>&1 || { cat fit.log; fail "gouge fit"; }
 /usr/bin/python3 - s/params.json <<'PY' || fail "params.json"
@@ -48,5 +55,17 @@ assert p["h"] is None                              # one thickness only: no expo
 assert p["c"] > 0
 assert len(p["provenance"]["runs"]) == 4 and p["provenance"]["git_revision"]
 PY
+# --steady: a `gouge dem run` directory adds a mu_ss(I) point with a batch-means error.
+grep -v -E '^(\[step\]|V1|V2|V_prepare|prepare_strain|wait_tau|record_tau|samples|realizations) *' scene.toml > run.toml
+"$gouge" dem run run.toml --set loading.V=1e-2 --set run.slip=1 --set run.sample_every=20 --out st > st.log 2>&1 || { cat st.log; fail "dem run for --steady"; }
+"$gouge" fit s --steady st --out s/params_steady.json > fs.log 2>&1 || { cat fs.log; fail "gouge fit --steady"; }
+/usr/bin/python3 - s/params_steady.json <<'PY' || fail "params.json with --steady"
+import json, sys
+p = json.load(open(sys.argv[1]))
+pts = [q for q in p["mu_ss_points"] if q["source"].startswith("steady run")]
+assert len(pts) == 1 and pts[0]["mu_err"] > 0, pts
+assert len(p["provenance"]["steady_runs"]) == 1
+PY
+"$gouge" fit s --steady nowhere > fn.log 2>&1; [ $? -eq 2 ] || fail "--steady on a missing run must be exit 2"
 "$gouge" fit nowhere > nf.log 2>&1; [ $? -eq 2 ] || fail "gouge fit on a missing directory must be exit 2"
 echo "experiments_sweep: all checks passed"

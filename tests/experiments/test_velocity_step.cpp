@@ -2,6 +2,7 @@
 // Velocity step: ensemble averaging and fitting on synthetic records; a tiny real step on the DEM.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -97,8 +98,10 @@ TEST_CASE("a tiny real velocity step records a uniform slip grid and finite curv
   o.profile_bins = 4;
   dem::Simulation sim = prepare_steady(scene, o);
   CHECK(sim.wall_velocity() == o.V1);
-  const StepRecord r = record_step(sim, o);
+  const StepRecord r = record_step(sim, o, tau_guess(sim, o));
   REQUIRE(r.x.size() == 10);
+  REQUIRE(r.wait_x.size() == static_cast<std::size_t>(o.before_samples));
+  for (double m : r.wait_mu) CHECK(std::isfinite(m));
   REQUIRE(r.profile.size() == 10);
   const double dx = r.x[1] - r.x[0];
   for (std::size_t k = 1; k < r.x.size(); ++k) CHECK(r.x[k] - r.x[k - 1] == Approx(dx).epsilon(1e-6));
@@ -108,4 +111,93 @@ TEST_CASE("a tiny real velocity step records a uniform slip grid and finite curv
   CHECK(sim.wall_velocity() == o.V1);  // back at V1, ready for the next realization
   // The grains near the moving wall move faster than those near the fixed one.
   CHECK(r.profile.back().back() > r.profile.back().front());
+}
+
+TEST_CASE("the wait at V1 is the longer of wait_tau taus and wait_slip of slip", "[experiments]") {
+  StepOptions o;
+  o.V1 = 1e-4;
+  o.wait_tau = 2.0;
+  o.wait_slip = 0.0;
+  CHECK(wait_steps(o, 100.0, 0.05) == 4000);
+  o.wait_slip = 0.5;  // 0.5 / 1e-4 = 5000 time units > 200
+  CHECK(wait_steps(o, 100.0, 0.05) == 100000);
+}
+
+TEST_CASE("sample grid: uniform, or uniform plus log-spaced edges from first_slip", "[experiments]") {
+  StepOptions o;
+  o.V2 = 1e-2;
+  o.record_tau = 5.0;
+  o.samples = 20;  // record slip = 5 * 100 * 1e-2 = 5 d = 10000 steps of 5e-4 d
+  std::vector<std::int64_t> u = sample_steps(o, 100.0, 0.05);
+  REQUIRE(u.size() == 20);
+  for (auto n : u) CHECK(n == 500);
+  o.log_samples = 30;
+  o.first_slip = 0.005;  // 10 steps
+  std::vector<std::int64_t> g = sample_steps(o, 100.0, 0.05);
+  std::int64_t total = 0;
+  for (auto n : g) {
+    CHECK(n >= 1);
+    total += n;
+  }
+  CHECK(total == 10000);  // the same record, cut finer
+  CHECK(g.front() == 10);
+  CHECK(g.size() > 30);
+  CHECK(g.size() < 51);
+  // Widths grow from the first (log part), and never exceed the uniform width.
+  for (auto n : g) CHECK(n <= 500);
+}
+
+TEST_CASE("branch: the step runs on a copy and the layer stays on its V1 run", "[experiments][dem]") {
+  dem::Scene scene;
+  scene.L = 4.0;
+  scene.H = 3.0;
+  scene.P = 1e-2;
+  scene.prepare_max_time = 600.0;
+  scene.settle_time = 10.0;
+  StepOptions o;
+  o.V1 = 1e-3;
+  o.V2 = 1e-2;
+  o.V_prepare = 1e-2;
+  o.prepare_strain = 0.2;
+  o.wait_tau = 0.5;
+  o.record_tau = 1.0;
+  o.samples = 10;
+  o.branch = true;
+  dem::Simulation sim = prepare_steady(scene, o);
+  const double tau = tau_guess(sim, o);
+  const double slip0 = sim.slip();
+  const StepRecord r = record_step(sim, o, tau);
+  REQUIRE(r.x.size() == 10);
+  CHECK(sim.wall_velocity() == o.V1);
+  // Only the wait moved the layer: slip = V1 * wait; the record (slip ~ tau V2) happened on the copy.
+  CHECK(sim.slip() - slip0 == Approx(o.V1 * static_cast<double>(wait_steps(o, tau, scene.dt)) * scene.dt).epsilon(1e-9));
+  CHECK(r.x.back() > 5 * (sim.slip() - slip0));
+}
+
+TEST_CASE("mu from the peak: the elastic rise after the switch is left out of the relaxation fit", "[experiments]") {
+  // mu rises linearly from 0.40 to 0.60 over x < 0.02, then relaxes to 0.45 with D_c = 0.3 (noise 0.01).
+  const double D_c = 0.3, x_rise = 0.02;
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::vector<StepRecord> records(12);
+  std::vector<double> xs;
+  for (int j = 0; j < 20; ++j) xs.push_back(0.002 * std::pow(3.0 / 0.002, j / 19.0));
+  for (int k = 1; k <= 60; ++k) xs.push_back(3.0 * (k - 0.5) / 60);
+  std::sort(xs.begin(), xs.end());
+  for (auto& r : records) {
+    for (double x : xs) {
+      const double m = x < x_rise ? 0.40 + 0.20 * x / x_rise : 0.45 + 0.15 * std::exp(-(x - x_rise) / D_c);
+      r.x.push_back(x);
+      r.mu.push_back(m + 0.01 * g(rng));
+      r.H.push_back(6.0 + 0.05 * (1 - std::exp(-x / 1.0)) + 0.005 * g(rng));
+    }
+    r.mu_before = 0.40;
+    r.H_before = 6.0;
+  }
+  const StepCurve c = average(records, 0);
+  const StepFit f = fit_step(c, 1e-2, 100.0);
+  CHECK(f.x_peak == Approx(x_rise).margin(0.01));
+  CHECK(std::abs(f.mu_peak.D_c - D_c) < 3 * f.mu_peak.D_c_err);
+  CHECK(f.mu_peak.D_c_err < 0.15 * D_c);
+  CHECK(f.tau_mu_peak == Approx(f.mu_peak.D_c / 1e-2));
 }

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <cstdlib>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -342,8 +343,20 @@ dem::Simulation build(const DemRunSpec& spec) {
   }
 }
 
+}  // namespace
+
+int select_dem_threads(std::optional<int> requested) {
+  int threads = 1;
+  if (requested) threads = *requested;
+  else if (const char* env = std::getenv("OMP_NUM_THREADS"); env != nullptr && *env != '\0') threads = omp_get_max_threads();
+  omp_set_num_threads(threads);
+  return threads;
+}
+
+namespace {
+
 void set_threads(int threads) {
-  if (threads > 0) omp_set_num_threads(threads);
+  select_dem_threads(threads > 0 ? std::optional<int>(threads) : std::nullopt);
 }
 
 void run_fresh(const DemRunOptions& o) {
@@ -437,7 +450,7 @@ void add_dem_command(CLI::App& app) {
   run->add_option("--set", opts->overrides, "override a scene key, KEY=VALUE (repeatable), e.g. --set loading.P=1e-4")
       ->allow_extra_args(false);
   run->add_option("--out", opts->out, "output directory")->capture_default_str();
-  run->add_option("--threads", opts->threads, "OpenMP threads (default: OMP_NUM_THREADS or all cores)")
+  run->add_option("--threads", opts->threads, "OpenMP threads (default: OMP_NUM_THREADS, else 1; see docs/bench-dem.md)")
       ->check(CLI::PositiveNumber);
   run->add_option("--checkpoint-every", opts->checkpoint_every,
                   "write DIR/checkpoint.bin atomically every N shear steps (and after the preparation)")

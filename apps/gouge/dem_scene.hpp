@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -51,5 +52,11 @@ nlohmann::json spec_json(const DemRunSpec& spec);
 
 // The key reference printed by `gouge dem run --help`.
 std::string dem_keys_help();
+
+// OpenMP threads of one DEM run: --threads when given, else OMP_NUM_THREADS when set, else 1. One thread by
+// default because on the 2-core reference host two threads were slower than one for the 2 048-grain bench
+// scene (speed-up 0.81 with spinning waits, 0.30 with the passive waits gouge uses; docs/bench-dem.md).
+// Sets the OpenMP thread count and returns it.
+int select_dem_threads(std::optional<int> requested);
 
 }  // namespace gouge::cli

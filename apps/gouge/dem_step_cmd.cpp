@@ -250,8 +250,7 @@ void run_step(const StepCliOptions& cli) {
   } catch (const dem::InvalidParameter& e) {
     throw InputError(e.what());
   }
-  if (cli.threads) omp_set_num_threads(*cli.threads);
-  const int threads = cli.threads ? *cli.threads : omp_get_max_threads();
+  const int threads = select_dem_threads(cli.threads);
 
   if (again.empty()) {
     if (fs::exists(dir / "fit.json") || fs::exists(dir / "step.checkpoint"))
@@ -446,7 +445,7 @@ void add_dem_step_command(CLI::App& dem) {
   cmd->add_option("scene", opts->scene, "Scene TOML (dem run keys plus [step] keys)");
   cmd->add_option("--set", opts->overrides, "Override a scene key: KEY=VALUE (repeatable)");
   cmd->add_option("--out", opts->out, "Output directory (default out/step)");
-  cmd->add_option("--threads", opts->threads, "OpenMP threads (default: all)")->check(CLI::Range(1, 1024));
+  cmd->add_option("--threads", opts->threads, "OpenMP threads (default: OMP_NUM_THREADS, else 1; see docs/bench-dem.md)")->check(CLI::Range(1, 1024));
   cmd->add_option("--resume", opts->resume, "Continue the interrupted run in DIR");
   cmd->add_flag("--quick", opts->quick,
                  "A small layer and short protocol that show a velocity step in minutes (scene optional, "

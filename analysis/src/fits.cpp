@@ -186,6 +186,30 @@ double smallest_spacing(std::span<const double> x) {
   return spacing;
 }
 
+// LU solve / inverse of a small dense system with GSL's error handler off for the call (a singular
+// matrix is a status the caller handles, not an abort). Returns GSL's status.
+int lu_solve(gsl_matrix* A, const gsl_vector* b, gsl_vector* x) {
+  gsl_permutation* pm = gsl_permutation_alloc(A->size1);
+  int sg = 0;
+  gsl_error_handler_t* h = gsl_set_error_handler_off();
+  int st = gsl_linalg_LU_decomp(A, pm, &sg);
+  if (st == GSL_SUCCESS) st = gsl_linalg_LU_solve(A, pm, b, x);
+  gsl_set_error_handler(h);
+  gsl_permutation_free(pm);
+  return st;
+}
+
+int lu_invert(gsl_matrix* A, gsl_matrix* inv) {
+  gsl_permutation* pm = gsl_permutation_alloc(A->size1);
+  int sg = 0;
+  gsl_error_handler_t* h = gsl_set_error_handler_off();
+  int st = gsl_linalg_LU_decomp(A, pm, &sg);
+  if (st == GSL_SUCCESS) st = gsl_linalg_LU_invert(A, pm, inv);
+  gsl_set_error_handler(h);
+  gsl_permutation_free(pm);
+  return st;
+}
+
 }  // namespace
 
 TwoRelaxationFit fit_two_relaxations(std::span<const double> x, std::span<const double> y, std::span<const double> sigma) {
@@ -208,13 +232,7 @@ TwoRelaxationFit fit_two_relaxations(std::span<const double> x, std::span<const 
     }
     gsl_matrix_view Av = gsl_matrix_view_array(&A[0][0], 3, 3);
     gsl_vector_view bv = gsl_vector_view_array(b, 3), cv = gsl_vector_view_array(c.data(), 3);
-    gsl_permutation* pm = gsl_permutation_alloc(3);
-    int sg = 0;
-    gsl_error_handler_t* h = gsl_set_error_handler_off();
-    int st = gsl_linalg_LU_decomp(&Av.matrix, pm, &sg);
-    if (st == GSL_SUCCESS) st = gsl_linalg_LU_solve(&Av.matrix, pm, &bv.vector, &cv.vector);
-    gsl_set_error_handler(h);
-    gsl_permutation_free(pm);
+    const int st = lu_solve(&Av.matrix, &bv.vector, &cv.vector);
     if (st != GSL_SUCCESS || !std::isfinite(c[0] + c[1] + c[2])) return std::numeric_limits<double>::infinity();
     double chi2 = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
@@ -256,13 +274,7 @@ TwoRelaxationFit fit_two_relaxations(std::span<const double> x, std::span<const 
       for (int k = 0; k < 5; ++k) *gsl_matrix_ptr(m.get(), r, k) += weight(i) * g[r] * g[k];
     fitted[i] = model.value(x[i], p);
   }
-  gsl_permutation* perm = gsl_permutation_alloc(5);
-  int signum = 0;
-  gsl_error_handler_t* old_handler = gsl_set_error_handler_off();
-  int status = gsl_linalg_LU_decomp(m.get(), perm, &signum);
-  if (status == GSL_SUCCESS) status = gsl_linalg_LU_invert(m.get(), perm, inv.get());
-  gsl_set_error_handler(old_handler);
-  gsl_permutation_free(perm);
+  const int status = lu_invert(m.get(), inv.get());
   FitQuality q;
   q.chi2 = chi2;
   q.dof = static_cast<int>(n - 5);
@@ -374,13 +386,7 @@ RelaxationFit fit_relaxation(std::span<const double> x, std::span<const double> 
     gsl_matrix_view Av = gsl_matrix_view_array(&A[0][0], 3, 3);
     double delta[3];
     gsl_vector_view gv = gsl_vector_view_array(g, 3), dv = gsl_vector_view_array(delta, 3);
-    gsl_permutation* pm = gsl_permutation_alloc(3);
-    int sg = 0;
-    gsl_error_handler_t* h = gsl_set_error_handler_off();
-    int st = gsl_linalg_LU_decomp(&Av.matrix, pm, &sg);
-    if (st == GSL_SUCCESS) st = gsl_linalg_LU_solve(&Av.matrix, pm, &gv.vector, &dv.vector);
-    gsl_set_error_handler(h);
-    gsl_permutation_free(pm);
+    const int st = lu_solve(&Av.matrix, &gv.vector, &dv.vector);
     if (st != GSL_SUCCESS || !std::isfinite(delta[0] + delta[1] + delta[2])) break;
     const double yi = y_inf - delta[0], am = amp - delta[1], D = D_c - delta[2];
     if (!(D > std::exp(lo) && D < std::exp(hi))) break;
@@ -406,13 +412,7 @@ RelaxationFit fit_relaxation(std::span<const double> x, std::span<const double> 
   std::unique_ptr<gsl_matrix, MatrixDeleter> m(gsl_matrix_alloc(3, 3)), inv(gsl_matrix_alloc(3, 3));
   for (int r = 0; r < 3; ++r)
     for (int q = 0; q < 3; ++q) gsl_matrix_set(m.get(), r, q, JWJ[r][q]);
-  gsl_permutation* perm = gsl_permutation_alloc(3);
-  int signum = 0;
-  gsl_error_handler_t* old_handler = gsl_set_error_handler_off();
-  int status = gsl_linalg_LU_decomp(m.get(), perm, &signum);
-  if (status == GSL_SUCCESS) status = gsl_linalg_LU_invert(m.get(), perm, inv.get());
-  gsl_set_error_handler(old_handler);
-  gsl_permutation_free(perm);
+  const int status = lu_invert(m.get(), inv.get());
   RelaxationFit out;
   out.y0 = y0, out.y_inf = y_inf, out.D_c = D_c;
   out.quality.chi2 = chi2;

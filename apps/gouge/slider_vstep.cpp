@@ -70,50 +70,41 @@ struct Curve {
 // RK4 on one scalar state from the steady state at V1, at V2 from t = 0 on. The time step is a fixed
 // fraction of the ODE's own time scale at V2 (tau for the length-free law, D_c / V2 for rate-and-state:
 // the inverse of the linearized rate), the curve spans 12 such times, sampled at `samples` points.
-Curve relax(const LengthFreeStep& s, double V1, double V2, int samples) {
-  const double T = s.tau, mu_ss2 = s.law.mu_ss(s.kappa * V2);
-  double mu = s.law.mu_ss(s.kappa * V1);
-  auto f = [&](double m) { return -(m - mu_ss2) / s.tau; };
+// Integrates y' = f(y) from y0 over 12 T with 50 RK4 substeps per sample; mu_of(y) is the friction.
+template <class F, class Mu>
+Curve rk4_curve(F f, double y, double T, double V2, int samples, Mu mu_of) {
   Curve c;
   const int sub = 50;
   const double dt = 12.0 * T / (samples - 1) / sub;
   for (int k = 0; k < samples; ++k) {
     if (k > 0)
       for (int j = 0; j < sub; ++j) {
-        const double k1 = f(mu), k2 = f(mu + 0.5 * dt * k1), k3 = f(mu + 0.5 * dt * k2), k4 = f(mu + dt * k3);
-        mu += dt / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
+        const double k1 = f(y), k2 = f(y + 0.5 * dt * k1), k3 = f(y + 0.5 * dt * k2), k4 = f(y + dt * k3);
+        y += dt / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
       }
     const double t = 12.0 * T * k / (samples - 1);
     c.t.push_back(t);
     c.slip.push_back(V2 * t);
-    c.mu.push_back(mu);
+    c.mu.push_back(mu_of(y));
   }
   return c;
 }
 
+Curve relax(const LengthFreeStep& s, double V1, double V2, int samples) {
+  const double mu_ss2 = s.law.mu_ss(s.kappa * V2);
+  auto f = [&](double m) { return -(m - mu_ss2) / s.tau; };
+  return rk4_curve(f, s.law.mu_ss(s.kappa * V1), s.tau, V2, samples, [](double m) { return m; });
+}
+
 template <class E>
 Curve relax(const RateStateStep<E>& s, double V1, double V2, int samples) {
-  const double T = s.p.D_c / V2;
-  double lt = std::log(s.p.theta_ss(V1));  // ln theta: positive by construction, smooth in time
+  // ln theta: positive by construction, smooth in time
   auto f = [&](double l) {
     const double th = std::exp(l);
     return s.evolution.rate(V2, th, s.p) / th;
   };
-  Curve c;
-  const int sub = 50;
-  const double dt = 12.0 * T / (samples - 1) / sub;
-  for (int k = 0; k < samples; ++k) {
-    if (k > 0)
-      for (int j = 0; j < sub; ++j) {
-        const double k1 = f(lt), k2 = f(lt + 0.5 * dt * k1), k3 = f(lt + 0.5 * dt * k2), k4 = f(lt + dt * k3);
-        lt += dt / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
-      }
-    const double t = 12.0 * T * k / (samples - 1);
-    c.t.push_back(t);
-    c.slip.push_back(V2 * t);
-    c.mu.push_back(s.p.mu(V2, std::exp(lt)));
-  }
-  return c;
+  return rk4_curve(f, std::log(s.p.theta_ss(V1)), s.p.D_c / V2, V2, samples,
+                   [&](double l) { return s.p.mu(V2, std::exp(l)); });
 }
 
 double expected(const LengthFreeStep& s, double V2) { return s.tau * V2; }

@@ -5,32 +5,17 @@
 Usage: /usr/bin/python3 examples/plot_fig4.py DIR   (reads DIR/trajectory.csv and DIR/summary.json,
 writes DIR/fig4.png). Needs Debian's python3-matplotlib, hence /usr/bin/python3.
 """
-import csv
-import json
 import sys
-from pathlib import Path
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+from plotting import InputError, plt, read_csv, read_json, run
 
 
-def main(argv):
-    if len(argv) != 2:
-        print(__doc__.strip(), file=sys.stderr)
-        return 2
-    out = Path(argv[1])
+def main(out):
     try:
-        with open(out / "trajectory.csv", newline="") as f:
-            rows = list(csv.DictReader(f))
-        summary = json.loads((out / "summary.json").read_text())
-    except OSError as e:
-        print(f"plot_fig4: {e} (run `gouge slider ... --out {out}` first)", file=sys.stderr)
-        return 2
-    if not rows or list(rows[0].keys()) != ["t", "x", "v", "mu", "mu_ss"]:
-        print(f"plot_fig4: {out / 'trajectory.csv'} has not the header t,x,v,mu,mu_ss", file=sys.stderr)
-        return 2
+        rows = read_csv(out / "trajectory.csv", header=["t", "x", "v", "mu", "mu_ss"])
+        summary = read_json(out / "summary.json")
+    except InputError as e:
+        raise InputError(f"{e} (run `gouge slider ... --out {out}` first)") from e
     t = [float(r["t"]) for r in rows]
     v = [float(r["v"]) for r in rows]
     mu = [float(r["mu"]) for r in rows]
@@ -67,4 +52,4 @@ def main(argv):
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv))
+    sys.exit(run("plot_fig4", main, sys.argv, __doc__))

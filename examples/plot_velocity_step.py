@@ -6,30 +6,15 @@ against V2 for each evolution law, (b) the relaxation curves mu(slip) at the sma
 Usage: /usr/bin/python3 examples/plot_velocity_step.py DIR   (reads DIR/velocity_step.csv and
 DIR/relaxation.csv, writes DIR/velocity_step.png). Needs python3-matplotlib.
 """
-import csv
 import os
 import sys
-from pathlib import Path
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+from plotting import plt, read_csv, run
 
 
-def main(argv):
-    if len(argv) != 2:
-        print(__doc__.strip(), file=sys.stderr)
-        return 2
-    out = Path(argv[1])
-    try:
-        with open(out / "velocity_step.csv", newline="") as f:
-            table = list(csv.DictReader(f))
-        with open(out / "relaxation.csv", newline="") as f:
-            curves = list(csv.DictReader(f))
-    except OSError as e:
-        print(f"plot_velocity_step: {e}", file=sys.stderr)
-        return 2
+def main(out):
+    table = read_csv(out / "velocity_step.csv")
+    curves = read_csv(out / "relaxation.csv")
     laws = list(dict.fromkeys(r["evolution"] for r in table))
     fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.2))
     for law in laws:
@@ -62,4 +47,4 @@ def main(argv):
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv))
+    sys.exit(run("plot_velocity_step", main, sys.argv, __doc__))

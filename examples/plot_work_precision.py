@@ -6,29 +6,15 @@ one line per method (points: rtol 1e-3 ... 1e-12; failed runs left out).
 Usage: /usr/bin/python3 examples/plot_work_precision.py DIR   (reads DIR/work_precision.csv, writes
 DIR/work_precision.png). Needs Debian's python3-matplotlib, hence /usr/bin/python3.
 """
-import csv
 import math
 import os
 import sys
-from pathlib import Path
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+from plotting import plt, read_csv, run
 
 
-def main(argv):
-    if len(argv) != 2:
-        print(__doc__.strip(), file=sys.stderr)
-        return 2
-    out = Path(argv[1])
-    try:
-        with open(out / "work_precision.csv", newline="") as f:
-            rows = list(csv.DictReader(f))
-    except OSError as e:
-        print(f"plot_work_precision: {e}", file=sys.stderr)
-        return 2
+def main(out):
+    rows = read_csv(out / "work_precision.csv")
     cases = list(dict.fromkeys(r["case"] for r in rows))
     methods = list(dict.fromkeys(r["method"] for r in rows))
     ncol = 3
@@ -64,4 +50,4 @@ def main(argv):
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv))
+    sys.exit(run("plot_work_precision", main, sys.argv, __doc__))

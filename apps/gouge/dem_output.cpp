@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
+#include <span>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -156,13 +157,29 @@ std::string profile_rows(const dem::Simulation& sim, double t, std::int64_t bins
 }
 
 // -------------------------------------------------------------------------------------- snapshots ----
+namespace {
+// The particles both snapshot formats write (grains, then bottom and top wall grains when asked), and the
+// kind of each: 0 grain, 1 bottom wall, 2 top wall.
+struct SnapshotView {
+  SnapshotView(const dem::Simulation& sim, bool walls)
+      : n(walls ? sim.grains() + sim.wall_grains() : sim.grains()), x(sim.positions()), v(sim.velocities()),
+        w(sim.angular_velocities()), r(sim.radii()), grains_(sim.grains()),
+        bottom_end_(sim.grains() + sim.bottom_wall_grains()) {}
+  [[nodiscard]] int kind(std::size_t p) const noexcept { return p < grains_ ? 0 : p < bottom_end_ ? 1 : 2; }
+  std::size_t n;
+  std::span<const Eigen::Vector3d> x, v, w;
+  std::span<const double> r;
+
+ private:
+  std::size_t grains_, bottom_end_;
+};
+}  // namespace
+
 void write_vtk_snapshot(const std::filesystem::path& path, const dem::Simulation& sim, double t, bool walls) {
-  const std::size_t n = walls ? sim.grains() + sim.wall_grains() : sim.grains();
-  const auto x = sim.positions();
-  const auto v = sim.velocities();
-  const auto w = sim.angular_velocities();
-  const auto r = sim.radii();
-  const std::size_t bottom_end = sim.grains() + sim.bottom_wall_grains();
+  const SnapshotView s(sim, walls);
+  const std::size_t n = s.n;
+  const auto &x = s.x, &v = s.v, &w = s.w;
+  const auto& r = s.r;
   std::ostringstream os;
   os.precision(9);
   os << "# vtk DataFile Version 3.0\n"
@@ -174,7 +191,7 @@ void write_vtk_snapshot(const std::filesystem::path& path, const dem::Simulation
   os << "POINT_DATA " << n << "\nSCALARS radius double 1\nLOOKUP_TABLE default\n";
   for (std::size_t p = 0; p < n; ++p) os << r[p] << '\n';
   os << "SCALARS type int 1\nLOOKUP_TABLE default\n";
-  for (std::size_t p = 0; p < n; ++p) os << (p < sim.grains() ? 0 : p < bottom_end ? 1 : 2) << '\n';
+  for (std::size_t p = 0; p < n; ++p) os << s.kind(p) << '\n';
   os << "VECTORS velocity double\n";
   for (std::size_t p = 0; p < n; ++p) os << v[p].x() << ' ' << v[p].y() << ' ' << v[p].z() << '\n';
   os << "VECTORS angular_velocity double\n";
@@ -183,12 +200,10 @@ void write_vtk_snapshot(const std::filesystem::path& path, const dem::Simulation
 }
 
 void write_xyz_snapshot(const std::filesystem::path& path, const dem::Simulation& sim, double t, bool walls) {
-  const std::size_t n = walls ? sim.grains() + sim.wall_grains() : sim.grains();
-  const auto x = sim.positions();
-  const auto v = sim.velocities();
-  const auto w = sim.angular_velocities();
-  const auto r = sim.radii();
-  const std::size_t bottom_end = sim.grains() + sim.bottom_wall_grains();
+  const SnapshotView s(sim, walls);
+  const std::size_t n = s.n;
+  const auto &x = s.x, &v = s.v, &w = s.w;
+  const auto& r = s.r;
   const double L = sim.scene().L;
   const double Lz = sim.top_wall_z() + 1.0;  // the cell spans the walls: a visual box, not periodic in z
   std::ostringstream os;
@@ -197,7 +212,7 @@ void write_xyz_snapshot(const std::filesystem::path& path, const dem::Simulation
      << "Properties=species:S:1:pos:R:3:velo:R:3:omega:R:3:radius:R:1 Time=" << fmt(t) << " slip=" << fmt(sim.slip())
      << " H=" << fmt(sim.thickness()) << "\n";
   for (std::size_t p = 0; p < n; ++p)
-    os << (p < sim.grains() ? 'G' : p < bottom_end ? 'B' : 'T') << ' ' << x[p].x() << ' ' << x[p].y() << ' '
+    os << "GBT"[s.kind(p)] << ' ' << x[p].x() << ' ' << x[p].y() << ' '
        << x[p].z() << ' ' << v[p].x() << ' ' << v[p].y() << ' ' << v[p].z() << ' ' << w[p].x() << ' ' << w[p].y()
        << ' ' << w[p].z() << ' ' << r[p] << '\n';
   atomic_write(path, os.str());

@@ -4,6 +4,7 @@ add_library(gouge_dem
   src/scene.cpp
   src/simulation.cpp
   src/pair_forces.cpp
+  src/lammps_data.cpp
 )
 add_library(gouge::dem ALIAS gouge_dem)
 target_compile_features(gouge_dem PUBLIC cxx_std_20)

@@ -16,7 +16,6 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
-#include <numbers>
 #include <optional>
 #include <regex>
 #include <sstream>
@@ -26,6 +25,7 @@
 #include <CLI/CLI.hpp>
 #include <gouge/analysis/fits.hpp>
 #include <gouge/dem/errors.hpp>
+#include <gouge/dem/lammps_data.hpp>
 #include <gouge/dem/simulation.hpp>
 #include <nlohmann/json.hpp>
 
@@ -148,44 +148,6 @@ std::string deck_text(const dem::Scene& s, const json& e) {
   return d.str();
 }
 
-// The prepared packing as a LAMMPS data file (atom_style sphere: id type diameter density x y z).
-std::string data_text(const dem::Simulation& sim) {
-  const auto x = sim.positions();
-  const auto v = sim.velocities();
-  const auto w = sim.angular_velocities();
-  const auto r = sim.radii();
-  const std::size_t ng = sim.grains(), nb = sim.bottom_wall_grains(), nw = sim.wall_grains();
-  const std::size_t nt = nw - nb, n = ng + nw;
-  const dem::Scene& s = sim.scene();
-  // Masses: grains m (both sizes: the density differs); bottom-wall grains are never integrated (any
-  // mass); top-wall grains M/ntop each, so that fix aveforce moves the wall rigidly under M Z'' = F_z - P L^2.
-  const double m_top = s.wall_mass / static_cast<double>(nt);
-  double z_lo = 1e300, z_hi = -1e300;
-  for (std::size_t p = 0; p < n; ++p) {
-    z_lo = std::min(z_lo, x[p].z() - r[p]);
-    z_hi = std::max(z_hi, x[p].z() + r[p]);
-  }
-  std::ostringstream d;
-  d.precision(17);
-  d << "gouge dem export-lammps: prepared packing; types 1 gouge grain, 2 bottom wall, 3 top wall\n\n"
-    << n << " atoms\n3 atom types\n\n"
-    << "0 " << s.L << " xlo xhi\n0 " << s.L << " ylo yhi\n"
-    << z_lo - 1.0 << " " << z_hi + 1.0 << " zlo zhi\n\nAtoms # sphere\n\n";
-  for (std::size_t p = 0; p < n; ++p) {
-    const int type = p < ng ? 1 : (p < ng + nb ? 2 : 3);
-    const double diam = 2.0 * r[p];
-    const double mass = type == 3 ? m_top : s.m;
-    const double density = mass / (std::numbers::pi / 6.0 * diam * diam * diam);
-    d << p + 1 << ' ' << type << ' ' << diam << ' ' << density << ' ' << x[p].x() << ' ' << x[p].y() << ' '
-      << x[p].z() << '\n';
-  }
-  d << "\nVelocities\n\n";
-  for (std::size_t p = 0; p < n; ++p)
-    d << p + 1 << ' ' << v[p].x() << ' ' << v[p].y() << ' ' << v[p].z() << ' ' << w[p].x() << ' ' << w[p].y() << ' '
-      << w[p].z() << '\n';
-  return d.str();
-}
-
 std::string run_sh_text(int np) {
   std::ostringstream r;
   r << "#!/bin/sh\n"
@@ -295,7 +257,8 @@ void run_export(const ExportOptions& o) {
 
   OutputSet out(dir);
   out.open(deck_name) << deck_text(spec.scene, e);
-  out.open(data_name) << data_text(sim);
+  dem::write_lammps_data(out.open(data_name), sim,
+                         "gouge dem export-lammps: prepared packing; types 1 gouge grain, 2 bottom wall, 3 top wall");
   out.open("run.sh") << run_sh_text(o.np);
   out.open("README") << readme_text(e, o.np);
   out.write_json(export_name, e);  // commit() renames all five into place together

@@ -13,6 +13,7 @@
 //       Prints a JSON summary: particle-steps per second of the shear loop only, contacts per particle.
 //
 // Particle-steps are counted with the gouge grains only (wall grains excluded), identically for LAMMPS.
+#include <gouge/dem/lammps_data.hpp>
 #include <gouge/dem/simulation.hpp>
 
 #include <omp.h>
@@ -28,7 +29,6 @@
 #include <functional>
 #include <iostream>
 #include <map>
-#include <numbers>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -117,41 +117,17 @@ int cmd_prepare(const std::vector<std::string>& args) {
     }
 
     const auto x = sim.positions();
-    const auto v = sim.velocities();
-    const auto w = sim.angular_velocities();
-    const auto r = sim.radii();
     const std::size_t ng = sim.grains(), nb = sim.bottom_wall_grains(), nw = sim.wall_grains();
     const std::size_t nt = nw - nb, n = ng + nw;
     const Scene& s = sim.scene();
-    // Masses: grains m; bottom-wall grains are never integrated (any mass); top-wall grains M/N_top each, so
-    // that fix aveforce (same z force on every top grain) moves the wall rigidly under M Z'' = F_z - P L^2.
-    const double m_top = s.wall_mass / static_cast<double>(nt);
-    double z_lo = 1e300, z_hi = -1e300, z_top_mean = 0.0;
-    for (std::size_t p = 0; p < n; ++p) {
-        z_lo = std::min(z_lo, x[p].z() - r[p]);
-        z_hi = std::max(z_hi, x[p].z() + r[p]);
-    }
+    const double m_top = s.wall_mass / static_cast<double>(nt);  // as write_lammps_data gives each top grain
+    double z_top_mean = 0.0;
     for (std::size_t p = ng + nb; p < n; ++p) z_top_mean += x[p].z();
     z_top_mean /= static_cast<double>(nt);
     {
         std::ofstream d(out + "/lammps.data");
-        d.precision(17);
-        d << "gouge prepared packing (dem_bench prepare): types 1 gouge grain, 2 bottom wall, 3 top wall\n\n"
-          << n << " atoms\n3 atom types\n\n"
-          << "0 " << s.L << " xlo xhi\n0 " << s.L << " ylo yhi\n"
-          << z_lo - 1.0 << " " << z_hi + 1.0 << " zlo zhi\n\nAtoms # sphere\n\n";
-        for (std::size_t p = 0; p < n; ++p) {
-            const int type = p < ng ? 1 : (p < ng + nb ? 2 : 3);
-            const double diam = 2.0 * r[p];
-            const double mass = type == 3 ? m_top : s.m;
-            const double density = mass / (std::numbers::pi / 6.0 * diam * diam * diam);
-            d << p + 1 << ' ' << type << ' ' << diam << ' ' << density << ' ' << x[p].x() << ' ' << x[p].y() << ' '
-              << x[p].z() << '\n';
-        }
-        d << "\nVelocities\n\n";
-        for (std::size_t p = 0; p < n; ++p)
-            d << p + 1 << ' ' << v[p].x() << ' ' << v[p].y() << ' ' << v[p].z() << ' ' << w[p].x() << ' ' << w[p].y()
-              << ' ' << w[p].z() << '\n';
+        gouge::dem::write_lammps_data(
+            d, sim, "gouge prepared packing (dem_bench prepare): types 1 gouge grain, 2 bottom wall, 3 top wall");
         if (!d) throw std::runtime_error("cannot write " + out + "/lammps.data");
     }
     std::ofstream j(out + "/prepared.json");

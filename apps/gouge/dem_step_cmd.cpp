@@ -26,6 +26,7 @@
 #include "commands.hpp"
 #include "config.hpp"
 #include "dem_scene.hpp"
+#include "dem_step_options.hpp"
 #include "errors.hpp"
 #include "gouge_version.hpp"
 #include "output.hpp"
@@ -85,30 +86,6 @@ const std::vector<std::string> quick_overrides{
     "step.V1=1e-3",        "step.V2=1e-2",        "step.V_prepare=1e-2", "step.prepare_strain=0.3",
     "step.wait_tau=4",     "step.wait_slip=0.3",  "step.record_tau=6",   "step.samples=40",
     "step.log_samples=20", "step.realizations=4", "step.profile_bins=6"};
-
-experiments::StepOptions read_step_options(Config& cfg) {
-  experiments::StepOptions o;
-  o.V1 = cfg.number("step.V1", o.V1, Range::positive());
-  o.V2 = cfg.number("step.V2", o.V2, Range::positive());
-  if (o.V2 == o.V1) throw InputError("key 'step.V2' = " + std::to_string(o.V2) + " equals step.V1: a step needs V2 != V1");
-  o.V_prepare = cfg.number("step.V_prepare", o.V_prepare, Range::positive());
-  o.prepare_strain = cfg.number("step.prepare_strain", o.prepare_strain, Range::non_negative());
-  o.wait_tau = cfg.number("step.wait_tau", o.wait_tau, Range::non_negative());
-  o.tau_coefficient = cfg.number("step.tau_coefficient", o.tau_coefficient, Range::positive());
-  o.record_tau = cfg.number("step.record_tau", o.record_tau, Range::positive());
-  o.samples = static_cast<int>(cfg.integer("step.samples", o.samples, Range::closed(10, 1e6)));
-  o.settle_slip = cfg.number("step.settle_slip", o.settle_slip, Range::non_negative());
-  o.branch = cfg.boolean("step.branch", o.branch);
-  o.ramp_tau = cfg.number("step.ramp_tau", o.ramp_tau, Range::non_negative());
-  o.wait_slip = cfg.number("step.wait_slip", o.wait_slip, Range::non_negative());
-  o.before_samples = static_cast<int>(cfg.integer("step.before_samples", o.before_samples, Range::closed(2, 1e6)));
-  o.log_samples = static_cast<int>(cfg.integer("step.log_samples", o.log_samples, Range::closed(0, 1e5)));
-  o.first_slip = cfg.number("step.first_slip", o.first_slip, Range::positive());
-  o.realizations = static_cast<int>(cfg.integer("step.realizations", o.realizations, Range::closed(1, 1e5)));
-  o.independent_seeds = cfg.boolean("step.independent_seeds", o.independent_seeds);
-  o.profile_bins = static_cast<int>(cfg.integer("step.profile_bins", o.profile_bins, Range::closed(0, 1000)));
-  return o;
-}
 
 json record_to_json(const experiments::StepRecord& r) {
   return {{"x", r.x},           {"mu", r.mu},           {"H", r.H},          {"mu_before", r.mu_before},
@@ -438,6 +415,30 @@ void run_step(const StepCliOptions& cli) {
 }
 
 }  // namespace
+
+experiments::StepOptions read_step_options(Config& cfg) {
+  experiments::StepOptions o;
+  o.V1 = cfg.number("step.V1", o.V1, Range::positive());
+  o.V2 = cfg.number("step.V2", o.V2, Range::positive());
+  if (o.V2 == o.V1) throw InputError("key 'step.V2' = " + std::to_string(o.V2) + " equals step.V1: a step needs V2 != V1");
+  o.V_prepare = cfg.number("step.V_prepare", o.V_prepare, Range::positive());
+  o.prepare_strain = cfg.number("step.prepare_strain", o.prepare_strain, Range::non_negative());
+  o.wait_tau = cfg.number("step.wait_tau", o.wait_tau, Range::non_negative());
+  o.tau_coefficient = cfg.number("step.tau_coefficient", o.tau_coefficient, Range::positive());
+  o.record_tau = cfg.number("step.record_tau", o.record_tau, Range::positive());
+  o.samples = static_cast<int>(cfg.integer("step.samples", o.samples, Range::closed(10, 1e6)));
+  o.settle_slip = cfg.number("step.settle_slip", o.settle_slip, Range::non_negative());
+  o.branch = cfg.boolean("step.branch", o.branch);
+  o.ramp_tau = cfg.number("step.ramp_tau", o.ramp_tau, Range::non_negative());
+  o.wait_slip = cfg.number("step.wait_slip", o.wait_slip, Range::non_negative());
+  o.before_samples = static_cast<int>(cfg.integer("step.before_samples", o.before_samples, Range::closed(2, 1e6)));
+  o.log_samples = static_cast<int>(cfg.integer("step.log_samples", o.log_samples, Range::closed(0, 1e5)));
+  o.first_slip = cfg.number("step.first_slip", o.first_slip, Range::positive());
+  o.realizations = static_cast<int>(cfg.integer("step.realizations", o.realizations, Range::closed(1, 1e5)));
+  o.independent_seeds = cfg.boolean("step.independent_seeds", o.independent_seeds);
+  o.profile_bins = static_cast<int>(cfg.integer("step.profile_bins", o.profile_bins, Range::closed(0, 1000)));
+  return o;
+}
 
 void add_dem_step_command(CLI::App& dem) {
   auto opts = std::make_shared<StepCliOptions>();

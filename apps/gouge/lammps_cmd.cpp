@@ -27,12 +27,14 @@
 #include <gouge/dem/errors.hpp>
 #include <gouge/dem/lammps_data.hpp>
 #include <gouge/dem/simulation.hpp>
+#include <gouge/experiments/velocity_step.hpp>
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 #include "config.hpp"
 #include "dem_output.hpp"
 #include "dem_scene.hpp"
+#include "dem_step_options.hpp"
 #include "errors.hpp"
 #include "gouge_version.hpp"
 #include "output.hpp"
@@ -69,15 +71,19 @@ struct ImportOptions {
 // Shortest text that reads back as the same double (LAMMPS reads it with strtod).
 std::string num(double v) { return fmt(v); }
 
+std::string read_all(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
 // ----------------------------------------------------------------------------------------- export ----
-std::string deck_text(const dem::Scene& s, const json& e) {
+std::string deck_header(const char* what) {
   std::ostringstream d;
   d << "# LAMMPS input deck written by `gouge dem export-lammps` (gouge " << gouge::version << ", git "
     << gouge::git_revision << ").\n"
-    << "# Shears the packing gouge prepared (" << data_name
-    << ": type 1 gouge grains, 2 bottom wall, 3 top wall, velocities included)\n"
-    << "# with gouge's contact model; writes " << lammps_series_name
-    << " (one row per sample), read back by `gouge dem import-lammps DIR`.\n"
+    << "# " << what << "\n"
     << "# Units: LAMMPS lj = gouge's d = k = m = 1. Any variable below can be overridden: lmp -var NAME VALUE.\n"
     << "#\n"
     << "# Contact law: hooke normal (kn = k) with `damping velocity` (F_damp = -zeta v_n, a constant coefficient,\n"
@@ -87,10 +93,14 @@ std::string deck_text(const dem::Scene& s, const json& e) {
     << "# of the prepared contacts is not carried over (a data file has no place for it): D = 0 at the start.\n"
     << "# Top wall: fix setforce zeroes the x, y force of the top grains (they keep vx = V, vy = 0 from the data\n"
     << "# file) and fix aveforce gives each the same z force (F_z - P L^2)/ntop; with equal masses M/ntop the wall\n"
-    << "# moves rigidly with M Z'' = F_z - P L^2. Bottom-wall grains are not integrated (they stay at rest).\n\n"
-    << "variable        data index " << data_name << "\n"
-    << "variable        steps index " << e.at("shear_steps").get<std::int64_t>() << "            # shear steps\n"
-    << "variable        sample index " << e.at("sample_every").get<std::int64_t>() << "           # sample every\n"
+    << "# moves rigidly with M Z'' = F_z - P L^2. Bottom-wall grains are not integrated (they stay at rest).\n\n";
+  return d.str();
+}
+
+// The model's parameters as deck variables.
+std::string model_variables(const dem::Scene& s, const json& e) {
+  std::ostringstream d;
+  d << "variable        data index " << data_name << "\n"
     << "variable        thermo_every index " << e.at("thermo_every").get<std::int64_t>() << "\n"
     << "variable        dt index " << num(s.dt) << "\n"
     << "variable        skin index " << num(s.skin) << "\n"
@@ -103,8 +113,14 @@ std::string deck_text(const dem::Scene& s, const json& e) {
     << "variable        ntop index " << e.at("top_wall_grains").get<std::int64_t>() << "\n"
     << "variable        H0 index " << num(e.at("H0").get<double>()) << "               # thickness at the start of shear\n"
     << "variable        hoff index " << num(e.at("H_offset").get<double>())
-    << "   # H = <z of top grains> + hoff (gouge's H)\n\n"
-    << "units           lj\n"
+    << "   # H = <z of top grains> + hoff (gouge's H)\n\n";
+  return d.str();
+}
+
+// The system: box, the prepared packing, the contact law.
+std::string system_text() {
+  std::ostringstream d;
+  d << "units           lj\n"
     << "atom_style      sphere\n"
     << "dimension       3\n"
     << "boundary        p p m\n"
@@ -116,8 +132,14 @@ std::string deck_text(const dem::Scene& s, const json& e) {
     << "group           top type 3\n\n"
     << "pair_style      granular\n"
     << "pair_coeff      * * hooke ${k} ${zeta} tangential linear_history ${kt} 0.0 ${mue} damping velocity "
-       "limit_damping\n"
-    << "neighbor        ${skin} bin\n"
+       "limit_damping\n";
+  return d.str();
+}
+
+// Neighbour lists, integration, the walls and the sampled quantities; slip is counted from v_x0.
+std::string walls_text() {
+  std::ostringstream d;
+  d << "neighbor        ${skin} bin\n"
     << "neigh_modify    delay 0 every 1 check yes exclude type 2 2 exclude type 3 3 exclude type 2 3\n"
     << "timestep        ${dt}\n\n"
     << "fix             integrate_grains grains nve/sphere\n"
@@ -125,10 +147,8 @@ std::string deck_text(const dem::Scene& s, const json& e) {
     << "variable        fext equal -${P}*${L}*${L}/${ntop}\n"
     << "fix             wallxy top setforce 0.0 0.0 NULL\n"
     << "fix             wallz top aveforce NULL NULL v_fext\n\n"
-    << "# Samples, gouge's series.csv columns: t slip V mu H strain contacts_per_particle kinetic_energy\n"
-    << "variable        x0 equal $(xcm(top,x):%.17g)\n"
     << "variable        t equal time\n"
-    << "variable        slip equal xcm(top,x)-${x0}\n"
+    << "variable        slip equal xcm(top,x)-v_x0\n"
     << "variable        V equal vcm(top,x)\n"
     << "variable        mu equal -f_wallxy[1]/(${P}*${L}*${L})\n"
     << "variable        H equal xcm(top,z)+${hoff}\n"
@@ -139,20 +159,89 @@ std::string deck_text(const dem::Scene& s, const json& e) {
     << "compute         ke grains ke\n"
     << "compute         erot grains erotate/sphere\n"
     << "variable        ke equal c_ke+c_erot\n"
-    << "fix             series all ave/time ${sample} 1 ${sample} v_t v_slip v_V v_mu v_H v_strain v_cpa v_ke file "
-    << lammps_series_name << " format \" %.17g\"\n"
     << "thermo_style    custom step time v_mu v_H v_cpa cpu\n"
     << "thermo          ${thermo_every}\n"
-    << "thermo_modify   norm no flush yes\n\n"
+    << "thermo_modify   norm no flush yes\n";
+  return d.str();
+}
+
+std::string deck_text(const dem::Scene& s, const json& e) {
+  std::ostringstream d;
+  d << deck_header("Shears the packing gouge prepared (data.gouge: type 1 gouge grains, 2 bottom wall, 3 top wall,\n"
+                   "# velocities included) with gouge's contact model; writes series.lammps (one row per sample),\n"
+                   "# read back by `gouge dem import-lammps DIR`.")
+    << "variable        steps index " << e.at("shear_steps").get<std::int64_t>() << "            # shear steps\n"
+    << "variable        sample index " << e.at("sample_every").get<std::int64_t>() << "           # sample every\n"
+    << model_variables(s, e) << system_text() << "\n"
+    << "variable        x0 equal $(xcm(top,x):%.17g)\n"
+    << walls_text() << "\n"
+    << "# Samples, gouge's series.csv columns: t slip V mu H strain contacts_per_particle kinetic_energy\n"
+    << "fix             series all ave/time ${sample} 1 ${sample} v_t v_slip v_V v_mu v_H v_strain v_cpa v_ke file "
+    << lammps_series_name << " format \" %.17g\"\n\n"
     << "run             ${steps}\n";
   return d.str();
 }
 
-std::string run_sh_text(int np) {
+// The velocity step (gouge dem step's protocol with step.branch = false, docs/velocity-step.md): shear at
+// V_prepare, then at V1; then per realization a wait at V1 and a record after the switch to V2, each phase
+// written every step (step slip mu H) to wait_R.lammps and record_R.lammps, and the switch back to V1.
+std::string step_deck_text(const dem::Scene& s, const json& e) {
+  const json& st = e.at("step");
+  std::ostringstream d;
+  d << deck_header("A velocity step on the packing gouge prepared (data.gouge: type 1 gouge grains, 2 bottom wall,\n"
+                   "# 3 top wall): gouge dem step's protocol; writes wait_R.lammps and record_R.lammps (R = 1 .. the\n"
+                   "# realizations; one row per step), read back by `gouge dem import-lammps DIR`.")
+    << "variable        Vprep index " << num(st.at("V_prepare").get<double>()) << "\n"
+    << "variable        V1 index " << num(st.at("V1").get<double>()) << "\n"
+    << "variable        V2 index " << num(st.at("V2").get<double>()) << "\n"
+    << "variable        prep_steps index " << st.at("prepare_steps").get<std::int64_t>()
+    << "     # at V_prepare: prepare_strain H0 / V_prepare\n"
+    << "variable        settle_steps index " << st.at("settle_steps").get<std::int64_t>()
+    << "   # then at V1: max(wait_tau tau_guess, settle_slip / V1)\n"
+    << "variable        wait_steps index " << st.at("wait_steps").get<std::int64_t>()
+    << "     # at V1 before each switch (recorded)\n"
+    << "variable        record_steps index " << st.at("record_steps").get<std::int64_t>()
+    << "   # at V2 after each switch (recorded)\n"
+    << "variable        realizations index " << st.at("realizations").get<std::int64_t>() << "\n"
+    << model_variables(s, e) << system_text() << "\n"
+    << "variable        x0 equal 0.0\n"
+    << walls_text() << "\n"
+    << "# 1. Preparation: shear at V_prepare, then at V1.\n"
+    << "velocity        top set ${Vprep} 0.0 NULL units box\n"
+    << "run             ${prep_steps}\n"
+    << "velocity        top set ${V1} 0.0 NULL units box\n"
+    << "run             ${settle_steps}\n\n"
+    << "# 2. Realizations, successive steps on the one layer: wait at V1, switch to V2 and record, back to V1.\n"
+    << "variable        r loop ${realizations}\n"
+    << "label           realization\n"
+    << "variable        x0 equal $(xcm(top,x):%.17g)\n"
+    << "fix             phase all ave/time 1 1 1 v_slip v_mu v_H file wait_${r}.lammps format \" %.17g\"\n"
+    << "run             ${wait_steps}\n"
+    << "unfix           phase\n"
+    << "velocity        top set ${V2} 0.0 NULL units box\n"
+    << "variable        x0 equal $(xcm(top,x):%.17g)\n"
+    << "fix             phase all ave/time 1 1 1 v_slip v_mu v_H file record_${r}.lammps format \" %.17g\"\n"
+    << "run             ${record_steps}\n"
+    << "unfix           phase\n"
+    << "velocity        top set ${V1} 0.0 NULL units box\n"
+    << "next            r\n"
+    << "jump            SELF realization\n"
+    << "print           \"gouge: velocity step complete\"\n";
+  return d.str();
+}
+
+// What to run after LAMMPS: the import, and for a velocity step the refit that averages and fits.
+std::string then_text(const json& e, const std::string& dir) {
+  if (e.value("kind", "shear") == "velocity-step")
+    return "gouge dem import-lammps " + dir + " && gouge dem step --refit " + dir + "   # records.json -> step.csv, fit.json";
+  return "gouge dem import-lammps " + dir + "   # series.csv (t,slip,V,mu,H,...), summary.json";
+}
+
+std::string run_sh_text(const json& e, int np) {
   std::ostringstream r;
   r << "#!/bin/sh\n"
     << "# Run the exported scene in LAMMPS: NP MPI ranks (default " << np << "), LMP the executable (default lmp).\n"
-    << "# Then: gouge dem import-lammps \"$(dirname \"$0\")\"  -> series.csv, summary.json\n"
+    << "# Then: " << then_text(e, "\"$(dirname \"$0\")\"") << "\n"
     << "set -e\n"
     << "cd \"$(dirname \"$0\")\"\n"
     << "NP=${NP:-" << np << "}\n"
@@ -166,39 +255,90 @@ std::string run_sh_text(int np) {
 }
 
 std::string readme_text(const json& e, int np) {
+  const bool step = e.value("kind", "shear") == "velocity-step";
   std::ostringstream r;
   r << "LAMMPS deck for a gouge scene, written by `gouge dem export-lammps` (gouge " << gouge::version << ", git "
     << gouge::git_revision << ").\n\n"
     << "Scene: " << e.at("grains").get<std::int64_t>() << " gouge grains + " << e.at("wall_grains").get<std::int64_t>()
     << " wall grains, prepared by gouge to H0 = " << num(e.at("H0").get<double>()) << " (settled: "
-    << (e.at("prepared_settled").get<bool>() ? "yes" : "no") << "), " << e.at("shear_steps").get<std::int64_t>()
-    << " shear steps, a sample every " << e.at("sample_every").get<std::int64_t>() << " steps.\n\n"
-    << "Run (from this directory):\n\n"
+    << (e.at("prepared_settled").get<bool>() ? "yes" : "no") << "), ";
+  if (step) {
+    const json& st = e.at("step");
+    r << "a velocity step V1 = " << num(st.at("V1").get<double>()) << " -> V2 = " << num(st.at("V2").get<double>()) << ", "
+      << st.at("realizations").get<std::int64_t>() << " realizations (successive steps on one layer).\n\n";
+  } else {
+    r << e.at("shear_steps").get<std::int64_t>() << " shear steps, a sample every " << e.at("sample_every").get<std::int64_t>()
+      << " steps.\n\n";
+  }
+  r << "Run (from this directory):\n\n"
     << "    mpirun -np " << np << " lmp -in " << deck_name << " -log log.lammps -screen none\n\n"
-    << "or ./run.sh (NP=8 LMP=/path/to/lmp ./run.sh). Override a deck variable with -var, e.g. -var steps 1000.\n"
+    << "or ./run.sh (NP=8 LMP=/path/to/lmp ./run.sh). Override a deck variable with -var"
+    << (step ? " (the step counts must then match export.json, which import-lammps checks).\n"
+             : ", e.g. -var steps 1000.\n")
     << "Then read the result back:\n\n"
-    << "    gouge dem import-lammps .        # series.csv (t,slip,V,mu,H,...), summary.json\n\n"
-    << "Files: " << deck_name << " (the deck), " << data_name << " (prepared packing), " << export_name
-    << " (scene, counts, provenance; import-lammps reads it), run.sh.\n"
+    << "    " << then_text(e, ".") << "\n\n"
+    << "Files: " << deck_name << " (the deck), " << data_name << " (prepared packing), " << export_name << " (scene, counts, provenance; import-lammps reads it), run.sh.\n"
     << "Contact-model differences from gouge's engine: docs/lammps.md.\n";
   return r.str();
+}
+
+// A velocity-step scene has a [step] section; the deck then runs gouge dem step's protocol.
+bool is_step_scene(const Config& cfg, const std::vector<std::string>& overrides) {
+  for (const char* key : {"V1", "V2", "V_prepare", "prepare_strain", "wait_tau", "tau_coefficient", "record_tau", "samples",
+                          "settle_slip", "branch", "ramp_tau", "wait_slip", "before_samples", "log_samples", "first_slip",
+                          "realizations", "independent_seeds", "profile_bins"})
+    if (cfg.has(std::string("step.") + key)) return true;
+  return std::any_of(overrides.begin(), overrides.end(), [](const std::string& kv) { return kv.rfind("step.", 0) == 0; });
+}
+
+std::int64_t steps_for(double time, double dt) { return std::max<std::int64_t>(0, std::llround(time / dt)); }
+
+// The parts of gouge dem step's protocol a LAMMPS deck does not do are refused, each by its key.
+void check_exportable(const experiments::StepOptions& st) {
+  // A branch needs a copy of the layer with its contact history. LAMMPS's copy is a restart file, and
+  // LAMMPS 29 Sep 2021 (Debian 12) does not restore the granular history from it: measured on the tiny
+  // scene, mu at the first step after read_restart is 0.292 against 0.334 continuing without it (docs/lammps.md).
+  if (st.branch)
+    throw InputError("key 'step.branch' = true is not exported to LAMMPS: allowed false (a branch needs a copy of "
+                     "the layer with its contact history, which LAMMPS's write_restart/read_restart does not keep; the "
+                     "deck runs the realizations as successive steps on one layer: --set step.branch=false)");
+  if (st.ramp_tau != 0.0)
+    throw InputError("key 'step.ramp_tau' = " + num(st.ramp_tau) +
+                     " is not exported to LAMMPS: allowed 0 (the deck switches the wall velocity at once)");
+  if (st.independent_seeds)
+    throw InputError("key 'step.independent_seeds' = true is not exported to LAMMPS: allowed false (the deck shears "
+                     "one prepared layer; export one scene per seed instead)");
 }
 
 void run_export(const ExportOptions& o) {
   std::optional<fs::path> file;
   if (!o.scene.empty()) file = o.scene;
   Config cfg = Config::load(file, o.overrides);
-  DemRunSpec spec = read_dem_scene(cfg, true, o.overrides);
+  const bool step = is_step_scene(cfg, o.overrides);
+  std::optional<experiments::StepOptions> st;
+  if (step) {
+    st = read_step_options(cfg);
+    try {
+      experiments::validate(*st);
+    } catch (const dem::InvalidParameter& e) {
+      throw InputError(e.what());
+    }
+  }
+  DemRunSpec spec = read_dem_scene(cfg, !step, o.overrides);  // a step scene has no [run] or [output]
+  if (st) check_exportable(*st);
   const fs::path dir = o.out;
   if (fs::exists(dir) && !fs::is_directory(dir))
     throw InputError("--out '" + dir.string() + "' exists and is not a directory");
   if (fs::exists(dir / export_name) && !o.overwrite)
     throw InputError("output directory '" + dir.string() + "' already holds an export: pass --overwrite or choose another --out");
   if (o.np < 1) throw InputError("--np = " + std::to_string(o.np) + " is out of range: allowed >= 1");
-  if (spec.profile || spec.snapshots)
+  if (!step && (spec.profile || spec.snapshots))
     std::cerr << "gouge dem export-lammps: note: output.profile and output.snapshots are not exported (the deck writes "
                  "the series only; add a LAMMPS dump to "
               << deck_name << " for snapshots)\n";
+  if (st && st->profile_bins > 0)
+    std::cerr << "gouge dem export-lammps: note: step.profile_bins is not exported (the deck records mu and H only); "
+                 "the imported run has no velocity profiles\n";
   if (o.threads && *o.threads > 0) omp_set_num_threads(*o.threads);
   dem::Simulation sim = [&] {
     try {
@@ -224,16 +364,16 @@ void run_export(const ExportOptions& o) {
   for (std::size_t p = ng + nb; p < ng + nw; ++p) z_top_mean += x[p].z();
   z_top_mean /= static_cast<double>(nw - nb);
   const double H0 = sim.thickness();
-  const std::int64_t steps = shear_steps(spec, H0);
 
   json e;
   e["format"] = "gouge-lammps-export-1";
+  e["kind"] = step ? "velocity-step" : "shear";
   e["gouge_version"] = gouge::version;
   e["git_revision"] = gouge::git_revision;
   e["scene_file"] = o.scene;
   e["overrides"] = o.overrides;
   e["parameters"] = cfg.used();
-  e["resolved"] = spec_json(spec);
+  e["resolved"] = step ? json{{"scene", scene_json(spec.scene)}} : spec_json(spec);
   e["grains"] = ng;
   e["bottom_wall_grains"] = nb;
   e["top_wall_grains"] = nw - nb;
@@ -243,48 +383,75 @@ void run_export(const ExportOptions& o) {
   e["H0"] = H0;
   e["H_offset"] = H0 - z_top_mean;
   e["mu0"] = sim.mu();
-  e["shear_steps"] = steps;
-  e["sample_every"] = spec.sample_every;
-  e["thermo_every"] = std::max<std::int64_t>(spec.sample_every, steps / 100 / spec.sample_every * spec.sample_every);
-  e["transient_strain"] = spec.transient_strain;
   e["dt"] = spec.scene.dt;
   e["P"] = spec.scene.P;
   e["V"] = spec.scene.V;
   e["m"] = spec.scene.m;
   e["L"] = spec.scene.L;
-  e["series_columns"] = std::vector<std::string>(std::begin(series_columns), std::end(series_columns));
+  std::int64_t total_steps = 0;
+  if (st) {
+    // gouge dem step sizes the run with tau_guess from the thickness after its preparation shear; the deck
+    // is written before that shear, so tau_guess comes from H0 (the thickness after compression).
+    const double tau = experiments::tau_guess(sim, *st), dt = spec.scene.dt;
+    const std::int64_t wait = experiments::wait_steps(*st, tau, dt);
+    std::int64_t record = 0;
+    for (std::int64_t l : experiments::sample_steps(*st, tau, dt)) record += l;
+    const std::int64_t prep = steps_for(st->prepare_strain * H0 / st->V_prepare, dt);
+    const std::int64_t settle = steps_for(std::max(st->wait_tau * tau, st->settle_slip / st->V1), dt);
+    e["step"] = {{"V1", st->V1},           {"V2", st->V2},           {"V_prepare", st->V_prepare},
+                 {"branch", false},        {"tau_guess", tau},       {"prepare_steps", prep},
+                 {"settle_steps", settle}, {"wait_steps", wait},     {"record_steps", record},
+                 {"realizations", st->realizations}};
+    total_steps = prep + settle + st->realizations * (wait + record);
+    e["thermo_every"] = std::max<std::int64_t>(100, total_steps / 200);
+  } else {
+    const std::int64_t steps = shear_steps(spec, H0);
+    total_steps = steps;
+    e["shear_steps"] = steps;
+    e["sample_every"] = spec.sample_every;
+    e["thermo_every"] = std::max<std::int64_t>(spec.sample_every, steps / 100 / spec.sample_every * spec.sample_every);
+    e["transient_strain"] = spec.transient_strain;
+    e["series_columns"] = std::vector<std::string>(std::begin(series_columns), std::end(series_columns));
+  }
   e["lammps_command"] = "mpirun -np " + std::to_string(o.np) + " lmp -in " + deck_name + " -log log.lammps -screen none";
 
   OutputSet out(dir);
-  out.open(deck_name) << deck_text(spec.scene, e);
+  if (st) {
+    out.open(deck_name) << step_deck_text(spec.scene, e);
+    // `gouge dem step --refit` reads the scene from here after the import.
+    if (file) out.open("scene.toml") << read_all(*file);
+  } else {
+    out.open(deck_name) << deck_text(spec.scene, e);
+  }
   dem::write_lammps_data(out.open(data_name), sim,
                          "gouge dem export-lammps: prepared packing; types 1 gouge grain, 2 bottom wall, 3 top wall");
-  out.open("run.sh") << run_sh_text(o.np);
+  out.open("run.sh") << run_sh_text(e, o.np);
   out.open("README") << readme_text(e, o.np);
-  out.write_json(export_name, e);  // commit() renames all five into place together
+  out.write_json(export_name, e);  // commit() renames them all into place together
   std::error_code ec;
-  for (const char* stale : {"series.csv", "summary.json", "log.lammps", lammps_series_name}) fs::remove(dir / stale, ec);
+  for (const char* stale : {"series.csv", "summary.json", "log.lammps", lammps_series_name, "records.json", "request.json",
+                            "fit.json", "step.csv", "wait.csv"})
+    fs::remove(dir / stale, ec);
+  for (int r = 1; fs::exists(dir / ("wait_" + std::to_string(r) + ".lammps")); ++r)
+    for (const char* phase : {"wait_", "record_"}) fs::remove(dir / (phase + std::to_string(r) + ".lammps"), ec);
   out.commit();
   fs::permissions(dir / "run.sh", fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,
                   fs::perm_options::add, ec);
-  std::cout << "gouge dem export-lammps: " << ng << " grains + " << nw << " wall grains, H0 = " << H0 << ", " << steps
-            << " shear steps -> " << dir.string() << "\n  run: (cd " << dir.string() << " && " << e["lammps_command"].get<std::string>()
-            << ")\n  then: gouge dem import-lammps " << dir.string() << "\n";
+  std::cout << "gouge dem export-lammps: " << ng << " grains + " << nw << " wall grains, H0 = " << H0 << ", "
+            << total_steps << (step ? " steps (velocity step, " + std::to_string(st->realizations) + " realizations)"
+                                    : std::string(" shear steps"))
+            << " -> " << dir.string() << "\n  run: (cd " << dir.string() << " && " << e["lammps_command"].get<std::string>()
+            << ")\n  then: " << then_text(e, dir.string()) << "\n";
 }
 
 // ----------------------------------------------------------------------------------------- import ----
-std::string read_all(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
-
 struct LammpsLog {
   std::string version;        // "7 Jan 2022"
   double loop_seconds = NAN;  // "Loop time of X on N procs for S steps with A atoms"
   int procs = 0;
   std::int64_t loop_steps = 0;
+  double total_seconds = 0.0;  // every run of the deck (a velocity step has many)
+  std::int64_t total_steps = 0;
 };
 
 LammpsLog read_log(const fs::path& p) {
@@ -300,9 +467,123 @@ LammpsLog read_log(const fs::path& p) {
       log.loop_seconds = std::stod(m[1]);
       log.procs = std::stoi(m[2]);
       log.loop_steps = std::stoll(m[3]);
+      log.total_seconds += log.loop_seconds;
+      log.total_steps += log.loop_steps;
     }
   }
   return log;
+}
+
+// One phase of a realization as the step deck writes it: "step slip mu H" per row, the first row at the
+// phase's start (fix ave/time writes the setup step), then one per step.
+experiments::StepSeries read_phase(const fs::path& path, std::int64_t steps) {
+  if (!fs::exists(path))
+    throw InputError("'" + path.string() + "' does not exist: the LAMMPS run did not finish (see log.lammps)");
+  std::ifstream in(path);
+  std::string line;
+  std::vector<std::int64_t> step_of;
+  experiments::StepSeries s;
+  std::size_t line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ls(line);
+    std::int64_t step = 0;
+    double slip = NAN, mu = NAN, H = NAN;
+    std::string extra;
+    if (!(ls >> step >> slip >> mu >> H) || (ls >> extra))
+      throw InputError("'" + path.string() + "' line " + std::to_string(line_no) +
+                       " is not 'step slip mu H' (4 numbers); allowed: the rows the exported deck writes");
+    if (!std::isfinite(slip) || !std::isfinite(mu) || !std::isfinite(H))
+      throw RunFailure("the LAMMPS run has a non-finite value at step " + std::to_string(step) + " ('" + path.string() +
+                       "'): the run blew up");
+    step_of.push_back(step);
+    s.slip.push_back(slip);
+    s.mu.push_back(mu);
+    s.H.push_back(H);
+  }
+  const auto want = static_cast<std::size_t>(steps) + 1;
+  if (step_of.size() != want)
+    throw InputError("'" + path.string() + "' has " + std::to_string(step_of.size()) + " rows; export.json expects " +
+                     std::to_string(want) + " (the start and " + std::to_string(steps) +
+                     " steps): the LAMMPS run did not finish, or the deck's step counts were overridden");
+  for (std::size_t i = 1; i < step_of.size(); ++i)
+    if (step_of[i] != step_of[0] + static_cast<std::int64_t>(i))
+      throw InputError("'" + path.string() + "': row " + std::to_string(i + 1) + " is step " + std::to_string(step_of[i]) +
+                       ", allowed " + std::to_string(step_of[0] + static_cast<std::int64_t>(i)) + " (one row per step)");
+  return s;
+}
+
+// A velocity step run by LAMMPS: every realization binned as gouge dem step bins its own
+// (experiments::record_from_steps), written as gouge dem step's records.json, request.json and scene.toml,
+// so that `gouge dem step --refit OUT` averages and fits it (step.csv, wait.csv, fit.json).
+void run_import_step(const fs::path& dir, const fs::path& out_dir, const json& e) {
+  const json& st = e.at("step");
+  // The step options and dt from the scene as the refit will read it (the export's scene file and overrides).
+  const auto overrides = e.at("overrides").get<std::vector<std::string>>();
+  std::optional<fs::path> scene_file;
+  if (fs::exists(dir / "scene.toml")) scene_file = dir / "scene.toml";
+  Config cfg = Config::load(scene_file, overrides);
+  const experiments::StepOptions options = read_step_options(cfg);
+  const DemRunSpec spec = read_dem_scene(cfg, false, overrides);
+  const double tau = st.at("tau_guess").get<double>(), dt = spec.scene.dt;
+  std::int64_t record_steps = 0;
+  for (std::int64_t l : experiments::sample_steps(options, tau, dt)) record_steps += l;
+  const std::int64_t wait_steps = experiments::wait_steps(options, tau, dt);
+  if (wait_steps != st.at("wait_steps").get<std::int64_t>() || record_steps != st.at("record_steps").get<std::int64_t>() ||
+      options.realizations != st.at("realizations").get<int>())
+    throw InputError("'" + (dir / "scene.toml").string() + "' with the export's overrides gives " +
+                     std::to_string(options.realizations) + " realizations of " + std::to_string(wait_steps) + " + " +
+                     std::to_string(record_steps) + " steps; export.json has " + st.at("realizations").dump() + " of " +
+                     st.at("wait_steps").dump() + " + " + st.at("record_steps").dump() +
+                     " (the scene was edited after the export): restore it or export again");
+
+  std::vector<experiments::StepRecord> records;
+  for (int r = 1; r <= options.realizations; ++r) {
+    const auto wait = read_phase(dir / ("wait_" + std::to_string(r) + ".lammps"), wait_steps);
+    const auto after = read_phase(dir / ("record_" + std::to_string(r) + ".lammps"), record_steps);
+    records.push_back(experiments::record_from_steps(options, tau, dt, wait, after));
+  }
+  const LammpsLog log = read_log(dir / "log.lammps");
+
+  // records.json as gouge dem step writes it (records, tau_guess, wall_seconds), plus where it came from.
+  json rj{{"records", json::array()},
+          {"tau_guess", tau},
+          {"wall_seconds", log.total_seconds},
+          {"engine", "lammps"},
+          {"lammps_version", log.version},
+          {"mpi_ranks", log.procs},
+          {"lammps_steps", log.total_steps},
+          {"export_git_revision", e.at("git_revision")},
+          {"import_git_revision", gouge::git_revision},
+          {"H0", e.at("H0")},
+          {"prepared_settled", e.at("prepared_settled")}};
+  for (const auto& rec : records)
+    rj["records"].push_back({{"x", rec.x},
+                             {"mu", rec.mu},
+                             {"H", rec.H},
+                             {"mu_before", rec.mu_before},
+                             {"H_before", rec.H_before},
+                             {"profile", rec.profile},
+                             {"wait_x", rec.wait_x},
+                             {"wait_mu", rec.wait_mu},
+                             {"wait_H", rec.wait_H}});
+  // The refit reads the scene and these overrides again; no velocity profiles were recorded.
+  std::vector<std::string> refit_overrides = overrides;
+  if (options.profile_bins > 0) refit_overrides.push_back("step.profile_bins=0");
+
+  OutputSet out(out_dir);
+  out.write_json("records.json", rj);
+  out.write_json("request.json", json{{"scene", e.at("scene_file")}, {"overrides", refit_overrides}});
+  if (scene_file && fs::weakly_canonical(out_dir) != fs::weakly_canonical(dir))
+    out.open("scene.toml") << read_all(*scene_file);
+  std::error_code ec;
+  for (const char* stale : {"fit.json", "step.csv", "wait.csv", "profile.csv", "step.checkpoint"})
+    fs::remove(out_dir / stale, ec);  // they belong to another run: the refit writes them afresh
+  out.commit();
+  std::cout << "gouge dem import-lammps: " << records.size() << " realizations of the velocity step " << num(options.V1)
+            << " -> " << num(options.V2) << " -> " << (out_dir / "records.json").string()
+            << "\n  then: gouge dem step --refit " << out_dir.string() << "   # step.csv, fit.json\n";
 }
 
 void run_import(const ImportOptions& o) {
@@ -321,6 +602,7 @@ void run_import(const ImportOptions& o) {
   if (e.value("format", "") != "gouge-lammps-export-1")
     throw InputError("'" + (dir / export_name).string() + "': format = '" + e.value("format", "") +
                      "' is not known; allowed: gouge-lammps-export-1");
+  if (e.value("kind", "shear") == "velocity-step") return run_import_step(dir, out_dir, e);
   const fs::path series_path = dir / lammps_series_name;
   if (!fs::exists(series_path))
     throw InputError("'" + series_path.string() + "' does not exist: run the deck first (" + (dir / "run.sh").string() + ")");

@@ -41,9 +41,9 @@ int main(int argc, char** argv) {
 #endif
 #ifdef GOUGE_HAVE_DEM_COMMAND
   add_dem_command(app);
-  add_dem_lammps_commands(*app.get_subcommand("dem"));
 #endif
 #ifdef GOUGE_HAVE_DEM_EXPERIMENTS
+  add_dem_lammps_commands(*app.get_subcommand("dem"));
   add_dem_step_command(*app.get_subcommand("dem"));
   add_dem_sweep_command(*app.get_subcommand("dem"));
 #endif

@@ -190,6 +190,61 @@ void recording(dem::Simulation& sim, const StepOptions& o, double tau, StepRecor
 }
 }  // namespace
 
+StepRecord record_from_steps(const StepOptions& o, double tau, double dt, const StepSeries& wait, const StepSeries& after) {
+  validate(o);
+  const std::int64_t nw = wait_steps(o, tau, dt);
+  const std::vector<std::int64_t> lengths = sample_steps(o, tau, dt);
+  std::int64_t na = 0;
+  for (std::int64_t l : lengths) na += l;
+  auto check = [](const StepSeries& s, std::int64_t steps, const char* phase) {
+    const auto want = static_cast<std::size_t>(steps) + 1;
+    if (s.slip.size() != want || s.mu.size() != want || s.H.size() != want) {
+      std::ostringstream os;
+      os << "record_from_steps: the " << phase << " has " << s.slip.size() << " slip, " << s.mu.size() << " mu, "
+         << s.H.size() << " H values; allowed: " << want << " of each (the start and " << steps << " steps)";
+      throw dem::InvalidParameter(os.str());
+    }
+  };
+  check(wait, nw, "wait at V1");
+  check(after, na, "record after the switch");
+  StepRecord rec;
+  // The wait: before_samples equal-time means; mu_before, H_before over its second half (as record_step).
+  double mu_half = 0.0, H_half = 0.0;
+  std::int64_t n_half = 0;
+  for (int b = 0; b < o.before_samples; ++b) {
+    const std::int64_t a = nw * b / o.before_samples, e = nw * (b + 1) / o.before_samples;
+    double mu_sum = 0.0, H_sum = 0.0;
+    for (std::int64_t k = a; k < e; ++k) {
+      const auto i = static_cast<std::size_t>(k + 1);  // the state after step k + 1 of the wait
+      mu_sum += wait.mu[i];
+      H_sum += wait.H[i];
+      if (2 * k >= nw) mu_half += wait.mu[i], H_half += wait.H[i], ++n_half;
+    }
+    const auto ia = static_cast<std::size_t>(a), ie = static_cast<std::size_t>(e);
+    rec.wait_x.push_back(0.5 * (wait.slip[ia] + wait.slip[ie]));
+    rec.wait_mu.push_back(e > a ? mu_sum / static_cast<double>(e - a) : wait.mu[ie]);
+    rec.wait_H.push_back(e > a ? H_sum / static_cast<double>(e - a) : wait.H[ie]);
+  }
+  const auto iw = static_cast<std::size_t>(nw);
+  rec.mu_before = n_half > 0 ? mu_half / static_cast<double>(n_half) : wait.mu[iw];
+  rec.H_before = n_half > 0 ? H_half / static_cast<double>(n_half) : wait.H[iw];
+  // The record: sample k is the mean over the k-th slip interval, placed at its midpoint.
+  std::size_t i = 0;
+  for (std::int64_t per_sample : lengths) {
+    const std::size_t start = i;
+    double mu_sum = 0.0, H_sum = 0.0;
+    for (std::int64_t n = 0; n < per_sample; ++n) {
+      ++i;
+      mu_sum += after.mu[i];
+      H_sum += after.H[i];
+    }
+    rec.x.push_back(0.5 * (after.slip[start] + after.slip[i]));
+    rec.mu.push_back(mu_sum / static_cast<double>(per_sample));
+    rec.H.push_back(H_sum / static_cast<double>(per_sample));
+  }
+  return rec;
+}
+
 StepCurve average(const std::vector<StepRecord>& records, int profile_bins) {
   StepCurve c;
   if (records.empty()) return c;

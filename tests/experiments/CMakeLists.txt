@@ -1,4 +1,4 @@
 # SPDX-License-Identifier: MIT
-add_executable(test_experiments test_velocity_step.cpp)
+add_executable(test_experiments test_velocity_step.cpp test_record_from_steps.cpp)
 target_link_libraries(test_experiments PRIVATE gouge::experiments gouge_test_main gouge_warnings)
 catch_discover_tests(test_experiments TEST_PREFIX "experiments: ")

@@ -108,6 +108,20 @@ using RealizationObserver = std::function<void(int, const StepRecord&, const dem
 // velocity profiles.
 [[nodiscard]] StepRecord record_step(dem::Simulation& sim, const StepOptions& options, double tau);
 
+// One phase of a velocity step run by another engine (e.g. LAMMPS, `gouge dem import-lammps`): the
+// state at its start (index 0) and after each of its time steps (index n), as the slip since the phase
+// began and mu, H. All three have the same length.
+struct StepSeries {
+  std::vector<double> slip, mu, H;
+};
+
+// The realization record_step makes, built from such per-step values instead of a Simulation: wait is
+// the wait at V1 (wait_steps(options, tau, dt) steps), after is the record after the switch (the sum of
+// sample_steps(options, tau, dt) steps); binned and averaged exactly as record_step bins its own run (no
+// velocity profile). Throws dem::InvalidParameter naming the phase when a series has the wrong length.
+[[nodiscard]] StepRecord record_from_steps(const StepOptions& options, double tau, double dt, const StepSeries& wait,
+                                           const StepSeries& after);
+
 // Ensemble average of records sampled on the same grid.
 [[nodiscard]] StepCurve average(const std::vector<StepRecord>& records, int profile_bins);
 

@@ -242,12 +242,15 @@ void run_step(const StepCliOptions& cli) {
   std::vector<experiments::StepRecord> records;
   std::optional<dem::Simulation> sim;
   double seconds_before = 0.0, tau_guess = 0.0;
+  json records_extra = json::object();  // a refit keeps records.json's other keys (e.g. an import's engine)
   if (!cli.refit.empty()) {  // the recorded realizations of a finished run: average and fit again
     std::ifstream rj(dir / "records.json");
     if (!rj) throw InputError("--refit '" + dir.string() + "': no records.json in it (a run finished by this version writes it)");
     const json j = json::parse(rj);
     for (const auto& r : j.at("records")) records.push_back(record_from_json(r));
     seconds_before = j.value("wall_seconds", 0.0);
+    records_extra = j;
+    for (const char* own : {"records", "tau_guess", "wall_seconds"}) records_extra.erase(own);
     tau_guess = j.at("tau_guess").get<double>();
     if (static_cast<int>(records.size()) != options.realizations)
       throw InputError("--refit '" + dir.string() + "': records.json holds " + std::to_string(records.size()) +
@@ -313,7 +316,10 @@ void run_step(const StepCliOptions& cli) {
         prof << curve.x[k] << ',' << curve.profile_z[b] << ',' << curve.profile[k][b] << '\n';
   }
   {
-    json rj{{"records", json::array()}, {"tau_guess", tau_guess}, {"wall_seconds", elapsed()}};
+    json rj = records_extra;
+    rj["records"] = json::array();
+    rj["tau_guess"] = tau_guess;
+    rj["wall_seconds"] = elapsed();
     for (const auto& r : records) rj["records"].push_back(record_to_json(r));
     out.write_json("records.json", rj);  // the raw realizations: `gouge dem step --refit DIR` fits them again
   }
@@ -405,6 +411,7 @@ void run_step(const StepCliOptions& cli) {
          {"gouge_version", gouge::version},
          {"git_revision", gouge::git_revision},
          {"run_git_revision", run_revision}};
+  if (records_extra.contains("engine")) j["engine"] = records_extra["engine"];  // who ran the DEM (gouge dem import-lammps)
   out.write_json("fit.json", j);
   out.commit();
   std::error_code ec;

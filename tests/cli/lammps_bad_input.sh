@@ -25,4 +25,24 @@ check_bad "format"          import-lammps fake --out out
 echo '{' > fake/export.json
 check_bad "not valid JSON"  import-lammps fake --out out
 check_bad "not a directory" import-lammps no-such-dir --out out
+
+# velocity-step scenes: the parts of gouge dem step's protocol the deck does not do are refused by key
+STEP=$SRC/tests/cli/experiments_tiny.toml
+check_bad "step.branch"       export-lammps "$STEP" --set step.branch=true --out out
+check_bad "step.ramp_tau"     export-lammps "$STEP" --set step.ramp_tau=2 --out out
+check_bad "step.independent_seeds" export-lammps "$STEP" --set step.independent_seeds=true --out out
+check_bad "step.V2"           export-lammps "$STEP" --set step.V2=1e-4 --out out
+check_bad "step.samples"      export-lammps "$STEP" --set step.samples=3 --out out
+check_bad "run.steps"         export-lammps "$STEP" --set run.steps=10 --out out
+check_bad "step.bogus"        export-lammps "$STEP" --set step.bogus=1 --out out
+# importing a step export: missing, malformed or cut-short per-step records; a scene edited since the export
+expect_rc 0 "$GOUGE" dem export-lammps "$STEP" --out stepexp --threads 1
+check_bad "wait_1.lammps"     import-lammps stepexp --out out
+printf '# header\n0 0.0 0.3\n' > stepexp/wait_1.lammps
+check_bad "step slip mu H"    import-lammps stepexp --out out
+printf '0 0.0 0.3 3.0\n1 0.0 0.3 3.0\n' > stepexp/wait_1.lammps
+check_bad "did not finish"    import-lammps stepexp --out out
+cp "$STEP" stepexp/scene.toml && sed -i 's/^realizations = 2$/realizations = 3/' stepexp/scene.toml
+check_bad "edited"            import-lammps stepexp --out out
+[ ! -e stepexp/records.json ] && [ ! -e stepexp/request.json ] || fail "import wrote into the export for bad input"
 echo OK

@@ -474,43 +474,77 @@ LammpsLog read_log(const fs::path& p) {
   return log;
 }
 
-// One phase of a realization as the step deck writes it: "step slip mu H" per row, the first row at the
-// phase's start (fix ave/time writes the setup step), then one per step.
-experiments::StepSeries read_phase(const fs::path& path, std::int64_t steps) {
-  if (!fs::exists(path))
-    throw InputError("'" + path.string() + "' does not exist: the LAMMPS run did not finish (see log.lammps)");
+// A table LAMMPS's fix ave/time writes: "step v1 .. vn" per line, '#' comment lines. A value that is not a
+// number reads as NaN (LAMMPS writes "nan" or "inf" when a run blows up); the callers refuse those. When a
+// second run appended to the file (the step goes back), only the last run's rows are kept.
+struct LammpsTable {
+  std::vector<std::int64_t> step;
+  std::vector<std::vector<double>> rows;
+};
+
+LammpsTable read_lammps_table(const fs::path& path, std::size_t ncol, const std::string& columns) {
+  LammpsTable t;
   std::ifstream in(path);
   std::string line;
-  std::vector<std::int64_t> step_of;
-  experiments::StepSeries s;
   std::size_t line_no = 0;
   while (std::getline(in, line)) {
     ++line_no;
     if (line.empty() || line[0] == '#') continue;
     std::istringstream ls(line);
     std::int64_t step = 0;
-    double slip = NAN, mu = NAN, H = NAN;
-    std::string extra;
-    if (!(ls >> step >> slip >> mu >> H) || (ls >> extra))
-      throw InputError("'" + path.string() + "' line " + std::to_string(line_no) +
-                       " is not 'step slip mu H' (4 numbers); allowed: the rows the exported deck writes");
-    if (!std::isfinite(slip) || !std::isfinite(mu) || !std::isfinite(H))
-      throw RunFailure("the LAMMPS run has a non-finite value at step " + std::to_string(step) + " ('" + path.string() +
-                       "'): the run blew up");
-    step_of.push_back(step);
-    s.slip.push_back(slip);
-    s.mu.push_back(mu);
-    s.H.push_back(H);
+    std::vector<double> v;
+    std::string tok;
+    ls >> step;
+    while (ls >> tok) {
+      try {
+        v.push_back(std::stod(tok));
+      } catch (const std::exception&) {
+        v.push_back(NAN);
+      }
+    }
+    if (!ls.eof() || v.size() != ncol)
+      throw InputError("'" + path.string() + "' line " + std::to_string(line_no) + " has " + std::to_string(v.size()) +
+                       " values after the step; allowed: " + std::to_string(ncol) + " (" + columns + ")");
+    if (!t.step.empty() && step <= t.step.back()) {  // a second run appended to the file: keep the last
+      t.rows.clear();
+      t.step.clear();
+    }
+    t.step.push_back(step);
+    t.rows.push_back(std::move(v));
   }
+  return t;
+}
+
+// The first non-finite value of a table: the run blew up.
+void refuse_non_finite(const LammpsTable& t, const fs::path& path) {
+  for (std::size_t r = 0; r < t.rows.size(); ++r)
+    for (double v : t.rows[r])
+      if (!std::isfinite(v))
+        throw RunFailure("the LAMMPS series has a non-finite value at step " + std::to_string(t.step[r]) + " ('" +
+                         path.string() + "'): the run blew up");
+}
+
+// One phase of a realization as the step deck writes it: "step slip mu H" per row, the first row at the
+// phase's start (fix ave/time writes the setup step), then one per step.
+experiments::StepSeries read_phase(const fs::path& path, std::int64_t steps) {
+  if (!fs::exists(path))
+    throw InputError("'" + path.string() + "' does not exist: the LAMMPS run did not finish (see log.lammps)");
+  const LammpsTable t = read_lammps_table(path, 3, "slip mu H");
+  refuse_non_finite(t, path);
   const auto want = static_cast<std::size_t>(steps) + 1;
-  if (step_of.size() != want)
-    throw InputError("'" + path.string() + "' has " + std::to_string(step_of.size()) + " rows; export.json expects " +
+  if (t.step.size() != want)
+    throw InputError("'" + path.string() + "' has " + std::to_string(t.step.size()) + " rows; export.json expects " +
                      std::to_string(want) + " (the start and " + std::to_string(steps) +
                      " steps): the LAMMPS run did not finish, or the deck's step counts were overridden");
-  for (std::size_t i = 1; i < step_of.size(); ++i)
-    if (step_of[i] != step_of[0] + static_cast<std::int64_t>(i))
-      throw InputError("'" + path.string() + "': row " + std::to_string(i + 1) + " is step " + std::to_string(step_of[i]) +
-                       ", allowed " + std::to_string(step_of[0] + static_cast<std::int64_t>(i)) + " (one row per step)");
+  experiments::StepSeries s;
+  for (std::size_t i = 0; i < t.step.size(); ++i) {
+    if (t.step[i] != t.step[0] + static_cast<std::int64_t>(i))
+      throw InputError("'" + path.string() + "': row " + std::to_string(i + 1) + " is step " + std::to_string(t.step[i]) +
+                       ", allowed " + std::to_string(t.step[0] + static_cast<std::int64_t>(i)) + " (one row per step)");
+    s.slip.push_back(t.rows[i][0]);
+    s.mu.push_back(t.rows[i][1]);
+    s.H.push_back(t.rows[i][2]);
+  }
   return s;
 }
 
@@ -611,39 +645,10 @@ void run_import(const ImportOptions& o) {
   const auto steps = e.at("shear_steps").get<std::int64_t>();
   const double H0 = e.at("H0").get<double>();
   const double transient = e.at("transient_strain").get<double>();
-  std::vector<std::vector<double>> rows;
-  std::vector<std::int64_t> row_steps;
-  {
-    std::ifstream in(series_path);
-    std::string line;
-    std::size_t line_no = 0;
-    while (std::getline(in, line)) {
-      ++line_no;
-      if (line.empty() || line[0] == '#') continue;
-      std::istringstream ls(line);
-      std::int64_t step = 0;
-      std::vector<double> v;
-      std::string tok;
-      ls >> step;
-      while (ls >> tok) {
-        try {
-          v.push_back(std::stod(tok));
-        } catch (const std::exception&) {
-          v.push_back(NAN);
-        }
-      }
-      if (!ls.eof() || v.size() != ncol)
-        throw InputError("'" + series_path.string() + "' line " + std::to_string(line_no) + " has " +
-                         std::to_string(v.size()) + " values after the step; allowed: " + std::to_string(ncol) +
-                         " (t slip V mu H strain contacts_per_particle kinetic_energy)");
-      if (!row_steps.empty() && step <= row_steps.back()) {  // a second run appended to the file: keep the last
-        rows.clear();
-        row_steps.clear();
-      }
-      row_steps.push_back(step);
-      rows.push_back(std::move(v));
-    }
-  }
+  const LammpsTable table =
+      read_lammps_table(series_path, ncol, "t slip V mu H strain contacts_per_particle kinetic_energy");
+  const std::vector<std::vector<double>>& rows = table.rows;
+  const std::vector<std::int64_t>& row_steps = table.step;
   // fix ave/time writes on multiples of sample_every only, so the last row is at the last such step (gouge dem
   // run also writes the step N itself; up to sample_every - 1 steps of the end are not sampled here).
   const auto every = e.at("sample_every").get<std::int64_t>();
@@ -653,11 +658,7 @@ void run_import(const ImportOptions& o) {
                      std::to_string(row_steps.empty() ? 0 : row_steps.back()) + "; export.json expects samples up to step " +
                      std::to_string(last_sample) + " of shear_steps = " + std::to_string(steps) +
                      " (the LAMMPS run did not finish: see " + (dir / "log.lammps").string() + ")");
-  for (std::size_t r = 0; r < rows.size(); ++r)
-    for (double v : rows[r])
-      if (!std::isfinite(v))
-        throw RunFailure("the LAMMPS series has a non-finite value at step " + std::to_string(row_steps[r]) +
-                         " ('" + series_path.string() + "'): the run blew up");
+  refuse_non_finite(table, series_path);
 
   std::vector<double> mu, H, cpa;
   for (const auto& r : rows)

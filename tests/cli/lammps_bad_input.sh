@@ -39,7 +39,7 @@ check_bad "step.bogus"        export-lammps "$STEP" --set step.bogus=1 --out out
 expect_rc 0 "$GOUGE" dem export-lammps "$STEP" --out stepexp --threads 1
 check_bad "wait_1.lammps"     import-lammps stepexp --out out
 printf '# header\n0 0.0 0.3\n' > stepexp/wait_1.lammps
-check_bad "step slip mu H"    import-lammps stepexp --out out
+check_bad "values after the step" import-lammps stepexp --out out
 printf '0 0.0 0.3 3.0\n1 0.0 0.3 3.0\n' > stepexp/wait_1.lammps
 check_bad "did not finish"    import-lammps stepexp --out out
 cp "$STEP" stepexp/scene.toml && sed -i 's/^realizations = 2$/realizations = 3/' stepexp/scene.toml

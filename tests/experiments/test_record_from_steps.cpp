@@ -7,6 +7,7 @@
 
 #include "gouge/dem/errors.hpp"
 #include "gouge/experiments/velocity_step.hpp"
+#include "tiny_layer.hpp"
 
 using namespace gouge;
 using namespace gouge::experiments;
@@ -30,21 +31,9 @@ StepSeries run_phase(dem::Simulation& sim, double V, std::int64_t steps) {
 }  // namespace
 
 TEST_CASE("record_from_steps on the per-step values of a run is record_step's record", "[experiments][dem]") {
-  dem::Scene scene;
-  scene.L = 4.0;
-  scene.H = 3.0;
-  scene.P = 1e-2;
-  scene.prepare_max_time = 600.0;
-  scene.settle_time = 10.0;
-  StepOptions o;
-  o.V1 = 1e-3;
-  o.V2 = 1e-2;
-  o.V_prepare = 1e-2;
-  o.prepare_strain = 0.2;
-  o.wait_tau = 0.5;
+  const dem::Scene scene = test::tiny_scene();
+  StepOptions o = test::tiny_step();
   o.before_samples = 7;  // does not divide the wait: bins of unequal length
-  o.record_tau = 1.0;
-  o.samples = 10;
   o.log_samples = 8;
   o.first_slip = 0.002;
   o.branch = true;

@@ -8,6 +8,7 @@
 
 #include "gouge/dem/errors.hpp"
 #include "gouge/experiments/velocity_step.hpp"
+#include "tiny_layer.hpp"
 
 using namespace gouge;
 using namespace gouge::experiments;
@@ -80,20 +81,8 @@ TEST_CASE("per-realization offsets common to a record do not enter the ensemble 
 }
 
 TEST_CASE("a tiny real velocity step records a uniform slip grid and finite curves", "[experiments][dem]") {
-  dem::Scene scene;
-  scene.L = 4.0;
-  scene.H = 3.0;
-  scene.P = 1e-2;
-  scene.prepare_max_time = 600.0;
-  scene.settle_time = 10.0;
-  StepOptions o;
-  o.V1 = 1e-3;
-  o.V2 = 1e-2;
-  o.V_prepare = 1e-2;
-  o.prepare_strain = 0.2;
-  o.wait_tau = 0.5;
-  o.record_tau = 1.0;
-  o.samples = 10;
+  const dem::Scene scene = test::tiny_scene();
+  StepOptions o = test::tiny_step();
   o.realizations = 1;
   o.profile_bins = 4;
   dem::Simulation sim = prepare_steady(scene, o);
@@ -148,20 +137,8 @@ TEST_CASE("sample grid: uniform, or uniform plus log-spaced edges from first_sli
 }
 
 TEST_CASE("branch: the step runs on a copy and the layer stays on its V1 run", "[experiments][dem]") {
-  dem::Scene scene;
-  scene.L = 4.0;
-  scene.H = 3.0;
-  scene.P = 1e-2;
-  scene.prepare_max_time = 600.0;
-  scene.settle_time = 10.0;
-  StepOptions o;
-  o.V1 = 1e-3;
-  o.V2 = 1e-2;
-  o.V_prepare = 1e-2;
-  o.prepare_strain = 0.2;
-  o.wait_tau = 0.5;
-  o.record_tau = 1.0;
-  o.samples = 10;
+  const dem::Scene scene = test::tiny_scene();
+  StepOptions o = test::tiny_step();
   o.branch = true;
   dem::Simulation sim = prepare_steady(scene, o);
   const double tau = tau_guess(sim, o);

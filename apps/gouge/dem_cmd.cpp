@@ -446,9 +446,7 @@ void add_dem_command(CLI::App& app) {
       "run",
       "Prepare a layer (compress to P), shear it at V, write series.csv, summary.json and the outputs the scene asks "
       "for. The presence of DIR/summary.json means the run is complete.");
-  run->add_option("scene", opts->scene, "scene file (TOML); see the keys below");
-  run->add_option("--set", opts->overrides, "override a scene key, KEY=VALUE (repeatable), e.g. --set loading.P=1e-4")
-      ->allow_extra_args(false);
+  add_scene_options(*run, opts->scene, opts->overrides, "scene file (TOML); see the keys below");
   run->add_option("--out", opts->out, "output directory")->capture_default_str();
   run->add_option("--threads", opts->threads, "OpenMP threads (default: OMP_NUM_THREADS, else 1; see docs/bench-dem.md)")
       ->check(CLI::PositiveNumber);
@@ -461,22 +459,12 @@ void add_dem_command(CLI::App& app) {
   run->add_flag("--overwrite", opts->overwrite, "start afresh in a --out that already holds a run");
   run->footer(dem_keys_help());
   run->callback([opts] {
-    try {
+    with_dem_errors("dem run", [&] {
       if (!opts->resume.empty())
         run_resume(*opts);
       else
         run_fresh(*opts);
-    } catch (const InputError&) {
-      throw;
-    } catch (const RunFailure&) {
-      throw;
-    } catch (const dem::PhysicsFailure& e) {
-      throw RunFailure(e.what());
-    } catch (const dem::InvalidParameter& e) {
-      throw InputError(e.what());
-    } catch (const std::exception& e) {
-      throw RunFailure(std::string("dem run: ") + e.what());
-    }
+    });
   });
 }
 

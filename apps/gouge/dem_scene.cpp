@@ -291,4 +291,26 @@ std::string dem_keys_help() {
   return os.str();
 }
 
+void add_scene_options(CLI::App& cmd, std::string& scene, std::vector<std::string>& overrides, const std::string& scene_help) {
+  cmd.add_option("scene", scene, scene_help);
+  cmd.add_option("--set", overrides, "override a scene key, KEY=VALUE (repeatable), e.g. --set loading.P=1e-4")
+      ->allow_extra_args(false);
+}
+
+void with_dem_errors(const std::string& context, const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError&) {
+    throw;
+  } catch (const RunFailure&) {
+    throw;
+  } catch (const dem::PhysicsFailure& e) {
+    throw RunFailure(e.what());
+  } catch (const dem::InvalidParameter& e) {
+    throw InputError(e.what());
+  } catch (const std::exception& e) {
+    throw RunFailure(context + ": " + e.what());
+  }
+}
+
 }  // namespace gouge::cli

@@ -3,10 +3,12 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
 #include <gouge/dem/scene.hpp>
 #include <nlohmann/json.hpp>
 
@@ -58,5 +60,14 @@ std::string dem_keys_help();
 // scene (speed-up 0.81 with spinning waits, 0.30 with the passive waits gouge uses; docs/bench-dem.md).
 // Sets the OpenMP thread count and returns it.
 int select_dem_threads(std::optional<int> requested);
+
+// Shared by the dem subcommands that read a scene (run, export-lammps): the positional scene file and the
+// repeatable --set KEY=VALUE overrides.
+void add_scene_options(CLI::App& cmd, std::string& scene, std::vector<std::string>& overrides, const std::string& scene_help);
+
+// Runs f with the engine's exceptions mapped to the command line's: dem::InvalidParameter -> InputError,
+// dem::PhysicsFailure -> RunFailure, any other std::exception -> RunFailure prefixed by "context: ".
+// InputError and RunFailure pass through.
+void with_dem_errors(const std::string& context, const std::function<void()>& f);
 
 }  // namespace gouge::cli

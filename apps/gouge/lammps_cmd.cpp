@@ -738,23 +738,6 @@ void run_import(const ImportOptions& o) {
             << "; mu_mean = " << smu["mean"].dump() << ", H_mean = " << sH["mean"].dump() << "\n";
 }
 
-template <class F>
-void guarded(F&& f) {
-  try {
-    f();
-  } catch (const InputError&) {
-    throw;
-  } catch (const RunFailure&) {
-    throw;
-  } catch (const dem::PhysicsFailure& e) {
-    throw RunFailure(e.what());
-  } catch (const dem::InvalidParameter& e) {
-    throw InputError(e.what());
-  } catch (const std::exception& e) {
-    throw RunFailure(std::string("lammps: ") + e.what());
-  }
-}
-
 }  // namespace
 
 void add_dem_lammps_commands(CLI::App& dem) {
@@ -765,14 +748,14 @@ void add_dem_lammps_commands(CLI::App& dem) {
       "DIR/data.gouge (the prepared packing), DIR/run.sh and DIR/README (the mpirun line), DIR/export.json. "
       "For layers too large for one machine: LAMMPS decomposes the domain over MPI ranks. Contact-model "
       "differences: docs/lammps.md.");
-  ex->add_option("scene", eo->scene, "scene file (TOML), the keys of `gouge dem run --help` ([run] sets the shear "
-                                     "length and sampling; profile and snapshots are not exported)");
-  ex->add_option("--set", eo->overrides, "override a scene key, KEY=VALUE (repeatable)")->allow_extra_args(false);
+  add_scene_options(*ex, eo->scene, eo->overrides,
+                    "scene file (TOML), the keys of `gouge dem run --help` ([run] sets the shear length and sampling; "
+                    "profile and snapshots are not exported)");
   ex->add_option("--out", eo->out, "output directory")->required();
   ex->add_option("--threads", eo->threads, "OpenMP threads for gouge's preparation")->check(CLI::PositiveNumber);
   ex->add_option("--np", eo->np, "MPI ranks written into run.sh and README")->capture_default_str();
   ex->add_flag("--overwrite", eo->overwrite, "replace an export already in --out");
-  ex->callback([eo] { guarded([&] { run_export(*eo); }); });
+  ex->callback([eo] { with_dem_errors("lammps", [&] { run_export(*eo); }); });
 
   auto io = std::make_shared<ImportOptions>();
   auto* im = dem.add_subcommand(
@@ -782,7 +765,7 @@ void add_dem_lammps_commands(CLI::App& dem) {
       "(mu_mean, H_mean with std and batch-means errors after run.transient_strain).");
   im->add_option("dir", io->dir, "directory written by export-lammps, after the LAMMPS run")->required();
   im->add_option("--out", io->out, "where series.csv and summary.json go (default: DIR)");
-  im->callback([io] { guarded([&] { run_import(*io); }); });
+  im->callback([io] { with_dem_errors("lammps", [&] { run_import(*io); }); });
 }
 
 }  // namespace gouge::cli

@@ -746,11 +746,13 @@ void add_dem_lammps_commands(CLI::App& dem) {
       "export-lammps",
       "Prepare a scene with gouge (compress to P) and write a LAMMPS deck for its shear phase: DIR/in.gouge, "
       "DIR/data.gouge (the prepared packing), DIR/run.sh and DIR/README (the mpirun line), DIR/export.json. "
-      "For layers too large for one machine: LAMMPS decomposes the domain over MPI ranks. Contact-model "
-      "differences: docs/lammps.md.");
+      "For layers too large for one machine: LAMMPS decomposes the domain over MPI ranks. A velocity-step "
+      "scene ([step] keys) gets a deck that runs gouge dem step's protocol as successive steps on one layer "
+      "(step.branch, step.ramp_tau and step.independent_seeds are refused; step.profile_bins is not exported) "
+      "and records mu and H every step. Contact-model differences: docs/lammps.md.");
   add_scene_options(*ex, eo->scene, eo->overrides,
-                    "scene file (TOML), the keys of `gouge dem run --help` ([run] sets the shear length and sampling; "
-                    "profile and snapshots are not exported)");
+                    "scene file (TOML): a `gouge dem run` scene ([run] sets the shear length and sampling; profile "
+                    "and snapshots are not exported) or a `gouge dem step` scene ([step] keys)");
   ex->add_option("--out", eo->out, "output directory")->required();
   ex->add_option("--threads", eo->threads, "OpenMP threads for gouge's preparation")->check(CLI::PositiveNumber);
   ex->add_option("--np", eo->np, "MPI ranks written into run.sh and README")->capture_default_str();
@@ -762,9 +764,12 @@ void add_dem_lammps_commands(CLI::App& dem) {
       "import-lammps",
       "Read the output of an exported deck (DIR/series.lammps, DIR/log.lammps, DIR/export.json) into gouge's "
       "series.csv layout (t,slip,V,mu,H,strain,step,contacts_per_particle,kinetic_energy) and a summary.json "
-      "(mu_mean, H_mean with std and batch-means errors after run.transient_strain).");
+      "(mu_mean, H_mean with std and batch-means errors after run.transient_strain). For a velocity-step "
+      "export: DIR/wait_R.lammps and DIR/record_R.lammps, binned as gouge dem step bins its own, into "
+      "records.json, request.json and scene.toml (gouge dem step's layout): then `gouge dem step --refit DIR` "
+      "writes step.csv, wait.csv and fit.json.");
   im->add_option("dir", io->dir, "directory written by export-lammps, after the LAMMPS run")->required();
-  im->add_option("--out", io->out, "where series.csv and summary.json go (default: DIR)");
+  im->add_option("--out", io->out, "where the imported files go (default: DIR)");
   im->callback([io] { with_dem_errors("lammps", [&] { run_import(*io); }); });
 }
 

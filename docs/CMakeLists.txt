@@ -17,8 +17,15 @@ if(Python3_Interpreter_FOUND)
   endif()
 endif()
 
-find_package(Doxygen QUIET)
+find_package(Doxygen QUIET OPTIONAL_COMPONENTS dot)
 if(DOXYGEN_FOUND)
+  # Include and inheritance graphs need Graphviz's dot; without it Doxygen (whose Debian default is
+  # HAVE_DOT = YES) reports an error for every graph, so they are switched off.
+  if(TARGET Doxygen::dot)
+    set(GOUGE_DOXYGEN_HAVE_DOT YES)
+  else()
+    set(GOUGE_DOXYGEN_HAVE_DOT NO)
+  endif()
   set(GOUGE_DOXYGEN_INPUT "")
   foreach(module friction slider analysis dem experiments)
     if(EXISTS ${PROJECT_SOURCE_DIR}/${module}/include)

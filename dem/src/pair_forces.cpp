@@ -16,11 +16,13 @@ namespace gouge::dem::detail {
     return d > half_L ? L : low;
 }
 
+[[gnu::always_inline]] inline std::size_t padded(std::size_t n) noexcept { return (n + pad - 1) / pad * pad; }
+
 static_assert(sizeof(Eigen::Vector3d) == 3 * sizeof(double), "Vector3d arrays are read as packed doubles");
 
 void PairBuffer::reserve(std::size_t pairs) {
     if (pairs > cap_) {
-        cap_ = (pairs + 7) / 8 * 8;  // whole cache lines per field
+        cap_ = padded(pairs);  // whole vectors (and cache lines) per field
         data_.assign(n_fields * cap_, 0.0);
         k_.resize(cap_);
         i_.resize(cap_);
@@ -86,6 +88,14 @@ std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std
         touch[k] = t ? 1 : 0;
         n += t ? 1 : 0;
     }
+    // Pad to whole vectors with copies of the last touching pair (finite results, its own overlap again), so
+    // that the kernel has no scalar remainder loop; the scatter reads only the first n results. The buffer
+    // holds padded(listed pairs) >= padded(n) entries.
+    for (std::size_t c = n; n > 0 && c < padded(n); ++c) {
+        B_k[c] = B_k[n - 1];
+        B_i[c] = B_i[n - 1];
+        B_j[c] = B_j[n - 1];
+    }
     if constexpr (Stored) {
         double* __restrict pf = a.pf[0].data();
         double* __restrict pc = a.pc[0].data();
@@ -118,9 +128,10 @@ GOUGE_DEM_CLONES double pair_kernel(const PairParams& p, const PairArrays& a, Pa
     double* __restrict B_dz = buf[PairBuffer::dz];
     const double half_L = p.half_L, L = p.L;
     const double kn = p.kn, zeta = p.zeta, kt = p.kt, kt2 = p.kt2, neg_kt = p.neg_kt, mue = p.mue, dt = p.dt;
+    const std::size_t n_pad = padded(n);  // gather() filled the padding
     double h_max = 0.0;
 #pragma omp simd reduction(max : h_max)
-    for (std::size_t c = 0; c < n; ++c) {
+    for (std::size_t c = 0; c < n_pad; ++c) {
         const std::size_t i = B_i[c], j = B_j[c];
         // the separation exactly as in gather()
         double rx = x[3 * i] - x[3 * j], ry = x[3 * i + 1] - x[3 * j + 1];

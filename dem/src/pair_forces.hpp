@@ -46,6 +46,9 @@ struct PairParams {
 /// (~4 touching pairs per row, 24 doubles each) stay in L1.
 inline constexpr std::size_t chunk_rows = 64;
 
+/// The packed pairs are padded to a multiple of this (the widest vector of doubles, AVX-512).
+inline constexpr std::size_t pad = 8;
+
 /// Structure-of-arrays scratch for the touching pairs of one chunk (one per thread).
 class PairBuffer {
 public:

@@ -33,12 +33,13 @@ constexpr double wall_radius = 0.5;  // wall grains have diameter d = 1
 
 // First half kick and drift of grains [i0, i1) (velocity Verlet), x and y wrapped into [0, L) as
 // PeriodicBox::wrap_near does. Returns the largest squared minimum-image displacement since the last rebuild.
-// On plain doubles, branch-free, so that it vectorises (the Eigen form stored x, y separately and reloaded
-// them as a pair: a store-forwarding stall per grain). Same operations as v += (h/m) f, w += (h/I) tq,
-// x += dt v, PeriodicBox::wrap_near and minimum_image.
-GOUGE_DEM_CLONES double kick_drift(std::size_t i0, std::size_t i1, double h_inv_m, double h,
-        double dt, const PeriodicBox b, Vector3d* v_, Vector3d* w_, const Vector3d* f_, const Vector3d* tq_,
-        const double* __restrict inv_I, Vector3d* x_, const Vector3d* x_build_) noexcept {
+// On the arrays as flat doubles, branch-free, so that it vectorises without shuffles: the kick over all
+// components at once (h_inv_I3 holds (dt/2) / I of each grain once per component), the drift in blocks of
+// eight grains whose 24 components follow a fixed x, y, z pattern. Same operations as v += (h/m) f,
+// w += (h/I) tq, x += dt v, PeriodicBox::wrap_near and minimum_image.
+GOUGE_DEM_CLONES double kick_drift(std::size_t i0, std::size_t i1, double h_inv_m, double dt, const PeriodicBox b,
+        Vector3d* v_, Vector3d* w_, const Vector3d* f_, const Vector3d* tq_, const double* __restrict h_inv_I3,
+        Vector3d* x_, const Vector3d* x_build_) noexcept {
     double* __restrict v = v_[0].data();
     double* __restrict w = w_[0].data();
     const double* __restrict f = f_[0].data();
@@ -46,29 +47,41 @@ GOUGE_DEM_CLONES double kick_drift(std::size_t i0, std::size_t i1, double h_inv_
     double* __restrict x = x_[0].data();
     const double* __restrict xb = x_build_[0].data();
     const double L = b.L, half = 0.5 * b.L;
+#pragma omp simd
+    for (std::size_t q = 3 * i0; q < 3 * i1; ++q) {
+        v[q] += h_inv_m * f[q];
+        w[q] += h_inv_I3[q] * tq[q];
+    }
+    // One component: drift, wrap into [lo, hi) and minimum image (|d| <= hh); for z the bounds are infinite,
+    // so that neither ever applies there (for x, y: lo = 0, hi = L, hh = L/2).
+    const double inf = std::numeric_limits<double>::infinity();
+    const auto drift = [=](std::size_t q, double lo, double hi, double hh) noexcept {
+        double r = x[q] + dt * v[q];
+        r = r >= hi ? r - L : (r < lo ? r + L : r);  // wrap_near
+        r = r >= hi ? 0.0 : r;
+        x[q] = r;
+        double d = r - xb[q];  // minimum_image
+        d = d > hh ? d - L : (d < -hh ? d + L : d);
+        return d * d;
+    };
+    double lo[24], hi[24], hh[24];
+    for (std::size_t e = 0; e < 24; ++e) {
+        lo[e] = e % 3 == 2 ? -inf : 0.0;
+        hi[e] = e % 3 == 2 ? inf : L;
+        hh[e] = e % 3 == 2 ? inf : half;
+    }
     double m2 = 0.0;
-#pragma omp simd reduction(max : m2)
-    for (std::size_t p = i0; p < i1; ++p) {
-        const double vx = v[3 * p] + h_inv_m * f[3 * p];
-        const double vy = v[3 * p + 1] + h_inv_m * f[3 * p + 1];
-        const double vz = v[3 * p + 2] + h_inv_m * f[3 * p + 2];
-        v[3 * p] = vx; v[3 * p + 1] = vy; v[3 * p + 2] = vz;
-        const double hI = h * inv_I[p];
-        w[3 * p] += hI * tq[3 * p];
-        w[3 * p + 1] += hI * tq[3 * p + 1];
-        w[3 * p + 2] += hI * tq[3 * p + 2];
-        double rx = x[3 * p] + dt * vx, ry = x[3 * p + 1] + dt * vy;
-        const double rz = x[3 * p + 2] + dt * vz;
-        rx = rx >= L ? rx - L : (rx < 0.0 ? rx + L : rx);  // wrap_near
-        rx = rx >= L ? 0.0 : rx;
-        ry = ry >= L ? ry - L : (ry < 0.0 ? ry + L : ry);
-        ry = ry >= L ? 0.0 : ry;
-        x[3 * p] = rx; x[3 * p + 1] = ry; x[3 * p + 2] = rz;
-        double dx = rx - xb[3 * p], dy = ry - xb[3 * p + 1];  // minimum_image
-        const double dz = rz - xb[3 * p + 2];
-        dx = dx > half ? dx - L : (dx < -half ? dx + L : dx);
-        dy = dy > half ? dy - L : (dy < -half ? dy + L : dy);
-        m2 = std::max(m2, (dx * dx + dy * dy) + dz * dz);
+    std::size_t p = i0;
+    for (; p + 8 <= i1; p += 8) {
+        double d2[24];
+#pragma omp simd
+        for (std::size_t e = 0; e < 24; ++e) d2[e] = drift(3 * p + e, lo[e], hi[e], hh[e]);
+        for (std::size_t g = 0; g < 8; ++g) m2 = std::max(m2, (d2[3 * g] + d2[3 * g + 1]) + d2[3 * g + 2]);
+    }
+    for (; p < i1; ++p) {
+        const double dx2 = drift(3 * p, 0.0, L, half), dy2 = drift(3 * p + 1, 0.0, L, half);
+        const double dz2 = drift(3 * p + 2, -inf, inf, inf);
+        m2 = std::max(m2, (dx2 + dy2) + dz2);
     }
     return m2;
 }
@@ -112,34 +125,29 @@ GOUGE_DEM_CLONES double kick_drift(std::size_t i0, std::size_t i1, double h_inv_
     }
     return fin;
 }
-// The one-thread form of finish_forces (no column pairs) on plain doubles (vectorises): torque = R c, finiteness check,
-// second half kick of the grains. Same operations.
-GOUGE_DEM_CLONES bool finish_direct(std::size_t n, std::size_t ng, bool kick, double h_inv_m, double h,
-        const double* __restrict rs, const double* __restrict inv_I, Vector3d* fo_, Vector3d* to_, Vector3d* vo_,
+// The one-thread form of finish_forces (no column pairs) on flat doubles (vectorises without shuffles): torque
+// = R c, finiteness check, second half kick of the grains. rad3 and h_inv_I3 hold R and (dt/2) / I once per
+// component. Same operations.
+GOUGE_DEM_CLONES bool finish_direct(std::size_t n, std::size_t ng, bool kick, double h_inv_m,
+        const double* __restrict rad3, const double* __restrict h_inv_I3, Vector3d* fo_, Vector3d* to_, Vector3d* vo_,
         Vector3d* wo_) noexcept {
     const double* __restrict f = fo_[0].data();
     double* __restrict tq = to_[0].data();
     double* __restrict v = vo_[0].data();
     double* __restrict w = wo_[0].data();
-    int bad = 0;
     const std::size_t nk = kick ? std::min(n, ng) : 0;
-#pragma omp simd reduction(+ : bad)
-    for (std::size_t p = 0; p < nk; ++p) {
-        const double R = rs[p];
-        const double tx = R * tq[3 * p], ty = R * tq[3 * p + 1], tz = R * tq[3 * p + 2];
-        tq[3 * p] = tx; tq[3 * p + 1] = ty; tq[3 * p + 2] = tz;
-        const double fx = f[3 * p], fy = f[3 * p + 1], fz = f[3 * p + 2];
-        bad += std::isfinite(fx + fy + fz) ? 0 : 1;
-        v[3 * p] += h_inv_m * fx; v[3 * p + 1] += h_inv_m * fy; v[3 * p + 2] += h_inv_m * fz;
-        const double hI = h * inv_I[p];
-        w[3 * p] += hI * tx; w[3 * p + 1] += hI * ty; w[3 * p + 2] += hI * tz;
+#pragma omp simd
+    for (std::size_t q = 0; q < 3 * nk; ++q) {
+        const double t = rad3[q] * tq[q];
+        tq[q] = t;
+        v[q] += h_inv_m * f[q];
+        w[q] += h_inv_I3[q] * t;
     }
+#pragma omp simd
+    for (std::size_t q = 3 * nk; q < 3 * n; ++q) tq[q] *= rad3[q];
+    int bad = 0;
 #pragma omp simd reduction(+ : bad)
-    for (std::size_t p = nk; p < n; ++p) {
-        const double R = rs[p];
-        tq[3 * p] *= R; tq[3 * p + 1] *= R; tq[3 * p + 2] *= R;
-        bad += std::isfinite(f[3 * p] + f[3 * p + 1] + f[3 * p + 2]) ? 0 : 1;
-    }
+    for (std::size_t p = 0; p < n; ++p) bad += std::isfinite(f[3 * p] + f[3 * p + 1] + f[3 * p + 2]) ? 0 : 1;
     return bad == 0;
 }
 }  // namespace
@@ -154,6 +162,7 @@ struct Simulation::Impl {
     // Particles: one array per quantity, grains first, then bottom-wall, then top-wall grains.
     std::vector<Vector3d> x, v, w, f, tq;
     std::vector<double> rad, inv_inertia;
+    std::vector<double> rad3, h_inv_I3;  // R and (dt/2) / I once per component (flat loops of the integrator)
     std::vector<Vector3d> wall_local;  // wall grains: (x, y, dz) relative to their wall frame
 
     // Walls. Bottom frame fixed at z = 0. Top frame at (top_X, ., top_Z) moving at (V_x, 0, top_Vz).
@@ -219,9 +228,21 @@ struct Simulation::Impl {
         tq.assign(n_total, Vector3d::Zero());
         x.resize(n_total, Vector3d::Zero());
         rad.resize(n_total, wall_radius);
+        set_inertia();
+        place_walls();
+    }
+
+    // inv_inertia of the grains (zero for wall grains) and the per-component copies rad3, h_inv_I3.
+    void set_inertia() {
         inv_inertia.assign(n_total, 0.0);
         for (std::size_t p = 0; p < n_grain; ++p) inv_inertia[p] = 1.0 / (0.4 * scene.m * rad[p] * rad[p]);
-        place_walls();
+        const double h = 0.5 * scene.dt;
+        rad3.resize(3 * n_total);
+        h_inv_I3.resize(3 * n_total);
+        for (std::size_t q = 0; q < 3 * n_total; ++q) {
+            rad3[q] = rad[q / 3];
+            h_inv_I3[q] = h * inv_inertia[q / 3];
+        }
     }
 
     void place_walls() noexcept {
@@ -552,7 +573,8 @@ struct Simulation::Impl {
                 chunk(c, i0, i1);
                 h_max = std::max(h_max, detail::pair_chunk_direct(pp, pa, i0, i1, buf));
             }
-            finite = finish_direct(static_cast<std::size_t>(n), n_grain, kick, h * inv_m, h, rs, inv_I, fo, to, vo, wo);
+            finite = finish_direct(static_cast<std::size_t>(n), n_grain, kick, h * inv_m, rad3.data(), h_inv_I3.data(),
+                                   fo, to, vo, wo);
         } else {
 #pragma omp parallel
             {
@@ -617,8 +639,8 @@ struct Simulation::Impl {
         for (std::ptrdiff_t c = 0; c < n_chunks; ++c) {
             const auto i0 = static_cast<std::size_t>(c) * 256;
             const auto i1 = std::min(static_cast<std::size_t>(n), i0 + 256);
-            m2 = std::max(m2, kick_drift(i0, i1, h * inv_m, h, dt, box, v.data(), w.data(), f.data(), tq.data(),
-                                         inv_inertia.data(), x.data(), x_build.data()));
+            m2 = std::max(m2, kick_drift(i0, i1, h * inv_m, dt, box, v.data(), w.data(), f.data(), tq.data(),
+                                         h_inv_I3.data(), x.data(), x_build.data()));
         }
         kick_wall(h);
         top_X += dt * V_x;
@@ -840,8 +862,7 @@ Simulation Simulation::load(std::istream& in) {
         throw CheckpointError("checkpoint corrupt: inconsistent array sizes");
     for (index_t q : s.pj)
         if (q >= s.n_total) throw CheckpointError("checkpoint corrupt: pair index out of range");
-    s.inv_inertia.assign(s.n_total, 0.0);
-    for (std::size_t p = 0; p < s.n_grain; ++p) s.inv_inertia[p] = 1.0 / (0.4 * s.scene.m * s.rad[p] * s.rad[p]);
+    s.set_inertia();
     s.build_columns();
     return Simulation(std::move(impl));
 }

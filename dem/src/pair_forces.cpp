@@ -7,6 +7,10 @@
 #include <bit>
 #include <cmath>
 
+#if GOUGE_DEM_AVX2
+#include <immintrin.h>
+#endif
+
 namespace gouge::dem::detail {
 
 // PeriodicBox::minimum_image as a shift to subtract (d - (+-L) is exactly d -+ L, d - 0 == d), written as two
@@ -30,21 +34,20 @@ void PairBuffer::reserve(std::size_t pairs) {
     }
 }
 
-// Pass 1a, SIMD: the overlap test of every listed pair of rows [i0, i1), in list order (as PairKernel did:
-// PeriodicBox::minimum_image, where d - (+-L) is exactly d -+ L and d - 0 == d). A pair that does not touch
-// forgets its history (spring cleared); the kernel reads the springs of the touching ones.
+// Pass 1a, SIMD: the overlap test of the listed pairs [k0, k1) (k0 = the chunk's first pair), in list order
+// (as PairKernel did: PeriodicBox::minimum_image, where d - (+-L) is exactly d -+ L and d - 0 == d). A pair
+// that does not touch forgets its history (spring cleared); the kernel reads the springs of the touching ones.
 // The flags go to flag[k - k0] (doubles: one element width in the loop); the packing stores them as touching.
-GOUGE_DEM_CLONES void touch_test(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1,
-                                 double* __restrict flag) noexcept {
+GOUGE_DEM_CLONES void touch_test_plain(const PairParams& p, const PairArrays& a, std::size_t k0, std::size_t kb,
+                                       std::size_t k1, double* __restrict flag) noexcept {
     const double* __restrict x = a.x[0].data();
     const double* __restrict rad = a.rad;
     const index_t* __restrict pi = a.pi;
     const index_t* __restrict pj = a.pj;
     double* __restrict ds = a.delta[0].data();
     const double half_L = p.half_L, L = p.L;
-    const std::size_t k0 = a.row_start[i0], k1 = a.row_start[i1];
 #pragma omp simd
-    for (std::size_t k = k0; k < k1; ++k) {
+    for (std::size_t k = kb; k < k1; ++k) {
         const std::size_t i = pi[k], j = pj[k];
         double rx = x[3 * i] - x[3 * j], ry = x[3 * i + 1] - x[3 * j + 1];
         const double rz = x[3 * i + 2] - x[3 * j + 2];
@@ -59,6 +62,69 @@ GOUGE_DEM_CLONES void touch_test(const PairParams& p, const PairArrays& a, std::
         ds[3 * k + 1] = std::bit_cast<double>(std::bit_cast<std::uint64_t>(ds[3 * k + 1]) & keep);
         ds[3 * k + 2] = std::bit_cast<double>(std::bit_cast<std::uint64_t>(ds[3 * k + 2]) & keep);
     }
+}
+
+#if GOUGE_DEM_AVX2
+// The same test with AVX2, four pairs at a time: a particle's three coordinates come in as one masked
+// 256-bit load (the fourth lane is neither read nor faulted on) and four separations are transposed into
+// x, y, z vectors. The compiler turns touch_test_plain's indexed reads into one scalar load and insert per
+// double, the loop's bottleneck. Same IEEE operations, so the same flags and springs. Returns where the
+// plain loop takes over (the last k1 - k0 mod 4 pairs).
+// min_image_shift: low = d < -half_L ? -L : 0; shift = d > half_L ? L : low; d - shift
+[[gnu::target("avx2"), gnu::always_inline]] inline __m256d min_image_avx2(__m256d d, __m256d half_L, __m256d neg_half_L,
+                                                                          __m256d L, __m256d neg_L) noexcept {
+    const __m256d low = _mm256_and_pd(_mm256_cmp_pd(d, neg_half_L, _CMP_LT_OQ), neg_L);
+    return _mm256_sub_pd(d, _mm256_blendv_pd(low, L, _mm256_cmp_pd(d, half_L, _CMP_GT_OQ)));
+}
+
+[[gnu::target("avx2")]] std::size_t touch_test_avx2(const PairParams& p, const PairArrays& a, std::size_t k0,
+                                                    std::size_t k1, double* __restrict flag) noexcept {
+    const double* __restrict x = a.x[0].data();
+    const double* __restrict rad = a.rad;
+    const index_t* __restrict pi = a.pi;
+    const index_t* __restrict pj = a.pj;
+    double* __restrict ds = a.delta[0].data();
+    const __m256i m3 = _mm256_setr_epi64x(-1, -1, -1, 0);
+    const __m256d half_L = _mm256_set1_pd(p.half_L), neg_half_L = _mm256_set1_pd(-p.half_L);
+    const __m256d L = _mm256_set1_pd(p.L), neg_L = _mm256_set1_pd(-p.L), one = _mm256_set1_pd(1.0);
+    std::size_t k = k0;
+    for (; k + 4 <= k1; k += 4) {
+        const std::size_t i0 = pi[k], i1 = pi[k + 1], i2 = pi[k + 2], i3 = pi[k + 3];
+        const std::size_t j0 = pj[k], j1 = pj[k + 1], j2 = pj[k + 2], j3 = pj[k + 3];
+        const __m256d r0 = _mm256_sub_pd(_mm256_maskload_pd(x + 3 * i0, m3), _mm256_maskload_pd(x + 3 * j0, m3));
+        const __m256d r1 = _mm256_sub_pd(_mm256_maskload_pd(x + 3 * i1, m3), _mm256_maskload_pd(x + 3 * j1, m3));
+        const __m256d r2 = _mm256_sub_pd(_mm256_maskload_pd(x + 3 * i2, m3), _mm256_maskload_pd(x + 3 * j2, m3));
+        const __m256d r3 = _mm256_sub_pd(_mm256_maskload_pd(x + 3 * i3, m3), _mm256_maskload_pd(x + 3 * j3, m3));
+        const __m256d t0 = _mm256_unpacklo_pd(r0, r1);  // r0.x r1.x r0.z r1.z
+        const __m256d t1 = _mm256_unpackhi_pd(r0, r1);  // r0.y r1.y . .
+        const __m256d t2 = _mm256_unpacklo_pd(r2, r3);
+        const __m256d t3 = _mm256_unpackhi_pd(r2, r3);
+        const __m256d rx = min_image_avx2(_mm256_permute2f128_pd(t0, t2, 0x20), half_L, neg_half_L, L, neg_L);
+        const __m256d ry = min_image_avx2(_mm256_permute2f128_pd(t1, t3, 0x20), half_L, neg_half_L, L, neg_L);
+        const __m256d rz = _mm256_permute2f128_pd(t0, t2, 0x31);
+        const __m256d R = _mm256_setr_pd(rad[i0] + rad[j0], rad[i1] + rad[j1], rad[i2] + rad[j2], rad[i3] + rad[j3]);
+        const __m256d d2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(rx, rx), _mm256_mul_pd(ry, ry)), _mm256_mul_pd(rz, rz));
+        const __m256d t = _mm256_cmp_pd(d2, _mm256_mul_pd(R, R), _CMP_LT_OQ);  // false for NaN too
+        _mm256_storeu_pd(flag + (k - k0), _mm256_and_pd(t, one));
+        // The springs of the four pairs are 12 consecutive doubles: keep them where t, else +0.0.
+        double* d = ds + 3 * k;
+        _mm256_storeu_pd(d, _mm256_and_pd(_mm256_loadu_pd(d), _mm256_permute4x64_pd(t, 0x40)));      // 0 0 0 1
+        _mm256_storeu_pd(d + 4, _mm256_and_pd(_mm256_loadu_pd(d + 4), _mm256_permute4x64_pd(t, 0xA5)));  // 1 1 2 2
+        _mm256_storeu_pd(d + 8, _mm256_and_pd(_mm256_loadu_pd(d + 8), _mm256_permute4x64_pd(t, 0xFE)));  // 2 3 3 3
+    }
+    return k;
+}
+#endif
+
+// Pass 1a for the rows [i0, i1), picking the AVX2 form where the CPU has it.
+void touch_test(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1, double* flag) noexcept {
+    const std::size_t k0 = a.row_start[i0], k1 = a.row_start[i1];
+    std::size_t kb = k0;
+#if GOUGE_DEM_AVX2
+    static const bool avx2 = __builtin_cpu_supports("avx2");
+    if (avx2) kb = touch_test_avx2(p, a, k0, k1, flag);
+#endif
+    touch_test_plain(p, a, k0, kb, k1, flag);
 }
 
 namespace {

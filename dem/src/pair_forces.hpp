@@ -25,8 +25,10 @@
 // the results are identical in every clone (see pair_forces.hpp). GOUGE_DEM_NO_CLONES switches it off.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__) && !defined(GOUGE_DEM_NO_CLONES)
 #define GOUGE_DEM_CLONES __attribute__((target_clones("avx2", "default")))
+#define GOUGE_DEM_AVX2 1  // hand-written AVX2 forms of some loops, chosen at run time (pair_forces.cpp)
 #else
 #define GOUGE_DEM_CLONES
+#define GOUGE_DEM_AVX2 0
 #endif
 
 namespace gouge::dem::detail {

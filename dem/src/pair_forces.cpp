@@ -38,13 +38,9 @@ void PairBuffer::reserve(std::size_t pairs) {
 // (as PairKernel did: PeriodicBox::minimum_image, where d - (+-L) is exactly d -+ L and d - 0 == d). A pair
 // that does not touch forgets its history (spring cleared); the kernel reads the springs of the touching ones.
 // The flags go to flag[k - k0] (doubles: one element width in the loop); the packing stores them as touching.
-GOUGE_DEM_CLONES void touch_test_plain(const PairParams& p, const PairArrays& a, std::size_t k0, std::size_t kb,
-                                       std::size_t k1, double* __restrict flag) noexcept {
-    const double* __restrict x = a.x[0].data();
-    const double* __restrict rad = a.rad;
-    const index_t* __restrict pi = a.pi;
-    const index_t* __restrict pj = a.pj;
-    double* __restrict ds = a.delta[0].data();
+GOUGE_DEM_CLONES void touch_test_plain(const PairParams& p, const double* __restrict x, const double* __restrict rad,
+        const index_t* __restrict pi, const index_t* __restrict pj, double* __restrict ds, std::size_t k0,
+        std::size_t kb, std::size_t k1, double* __restrict flag) noexcept {
     const double half_L = p.half_L, L = p.L;
 #pragma omp simd
     for (std::size_t k = kb; k < k1; ++k) {
@@ -77,13 +73,9 @@ GOUGE_DEM_CLONES void touch_test_plain(const PairParams& p, const PairArrays& a,
     return _mm256_sub_pd(d, _mm256_blendv_pd(low, L, _mm256_cmp_pd(d, half_L, _CMP_GT_OQ)));
 }
 
-[[gnu::target("avx2")]] std::size_t touch_test_avx2(const PairParams& p, const PairArrays& a, std::size_t k0,
-                                                    std::size_t k1, double* __restrict flag) noexcept {
-    const double* __restrict x = a.x[0].data();
-    const double* __restrict rad = a.rad;
-    const index_t* __restrict pi = a.pi;
-    const index_t* __restrict pj = a.pj;
-    double* __restrict ds = a.delta[0].data();
+[[gnu::target("avx2")]] std::size_t touch_test_avx2(const PairParams& p, const double* __restrict x,
+        const double* __restrict rad, const index_t* __restrict pi, const index_t* __restrict pj,
+        double* __restrict ds, std::size_t k0, std::size_t k1, double* __restrict flag) noexcept {
     const __m256i m3 = _mm256_setr_epi64x(-1, -1, -1, 0);
     const __m256d half_L = _mm256_set1_pd(p.half_L), neg_half_L = _mm256_set1_pd(-p.half_L);
     const __m256d L = _mm256_set1_pd(p.L), neg_L = _mm256_set1_pd(-p.L), one = _mm256_set1_pd(1.0);
@@ -119,12 +111,14 @@ GOUGE_DEM_CLONES void touch_test_plain(const PairParams& p, const PairArrays& a,
 // Pass 1a for the rows [i0, i1), picking the AVX2 form where the CPU has it.
 void touch_test(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1, double* flag) noexcept {
     const std::size_t k0 = a.row_start[i0], k1 = a.row_start[i1];
+    const double* x = a.x[0].data();
+    double* ds = a.delta[0].data();
     std::size_t kb = k0;
 #if GOUGE_DEM_AVX2
     static const bool avx2 = __builtin_cpu_supports("avx2");
-    if (avx2) kb = touch_test_avx2(p, a, k0, k1, flag);
+    if (avx2) kb = touch_test_avx2(p, x, a.rad, a.pi, a.pj, ds, k0, k1, flag);
 #endif
-    touch_test_plain(p, a, k0, kb, k1, flag);
+    touch_test_plain(p, x, a.rad, a.pi, a.pj, ds, k0, kb, k1, flag);
 }
 
 namespace {

@@ -25,8 +25,10 @@
 // the results are identical in every clone (see pair_forces.hpp). GOUGE_DEM_NO_CLONES switches it off.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__) && !defined(GOUGE_DEM_NO_CLONES)
 #define GOUGE_DEM_CLONES __attribute__((target_clones("avx2", "default")))
+#define GOUGE_DEM_AVX2 1  // hand-written AVX2 forms of some loops, chosen at run time (pair_forces.cpp)
 #else
 #define GOUGE_DEM_CLONES
+#define GOUGE_DEM_AVX2 0
 #endif
 
 namespace gouge::dem::detail {
@@ -45,6 +47,9 @@ struct PairParams {
 /// Rows per chunk: the unit of work of the force loop (and of the thread schedule). A chunk's packed pairs
 /// (~4 touching pairs per row, 24 doubles each) stay in L1.
 inline constexpr std::size_t chunk_rows = 64;
+
+/// The packed pairs are padded to a multiple of this (the widest vector of doubles, AVX-512).
+inline constexpr std::size_t pad = 8;
 
 /// Structure-of-arrays scratch for the touching pairs of one chunk (one per thread).
 class PairBuffer {

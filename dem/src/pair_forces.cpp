@@ -62,9 +62,7 @@ GOUGE_DEM_CLONES void touch_test(const PairParams& p, const PairArrays& a, std::
 namespace {
 
 // Pass 1: overlap test, then the touching pairs of rows [i0, i1) packed into buf in the visiting order (rows
-// descending, ascending j within a row; no branch). With Stored, pf and pc of every pair are cleared (the
-// column gather relies on zeros for pairs not touching; the scatter writes the touching ones).
-template <bool Stored>
+// descending, ascending j within a row; no branch).
 std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1, PairBuffer& buf) noexcept {
     double* __restrict flag = buf[PairBuffer::Fx];  // scratch until the kernel writes Fx
     touch_test(p, a, i0, i1, flag);
@@ -85,11 +83,6 @@ std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std
         B_j[n] = pj[k];
         touch[k] = t ? 1 : 0;
         n += t ? 1 : 0;
-    }
-    if constexpr (Stored) {
-        double* __restrict pf = a.pf[0].data();
-        double* __restrict pc = a.pc[0].data();
-        for (std::size_t q = 3 * std::size_t{m0}; q < 3 * std::size_t{m_end}; ++q) pf[q] = pc[q] = 0.0;
     }
     return n;
 }
@@ -186,8 +179,10 @@ GOUGE_DEM_CLONES double pair_kernel(const PairParams& p, const PairArrays& a, Pa
     return h_max;
 }
 
-double pair_chunk_direct(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1, PairBuffer& buf) {
-    const std::size_t n = gather<false>(p, a, i0, i1, buf);
+template <bool Defer>
+double pair_chunk(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1, PairBuffer& buf,
+                  [[maybe_unused]] index_t j_end, [[maybe_unused]] DeferredPairs& deferred) {
+    const std::size_t n = gather(p, a, i0, i1, buf);
     const double h_max = pair_kernel(p, a, buf, n);
     const double* __restrict B_Fx = buf[PairBuffer::Fx];
     const double* __restrict B_Fy = buf[PairBuffer::Fy];
@@ -211,43 +206,23 @@ double pair_chunk_direct(const PairParams& p, const PairArrays& a, std::size_t i
         const std::size_t i = B_i[c], j = B_j[c], k = B_k[c];
         f[3 * i] += Fx; f[3 * i + 1] += Fy; f[3 * i + 2] += Fz;
         tq[3 * i] += Cx; tq[3 * i + 1] += Cy; tq[3 * i + 2] += Cz;
-        f[3 * j] -= Fx; f[3 * j + 1] -= Fy; f[3 * j + 2] -= Fz;
-        tq[3 * j] += Cx; tq[3 * j + 1] += Cy; tq[3 * j + 2] += Cz;
+        if (!Defer || j < j_end) {
+            f[3 * j] -= Fx; f[3 * j + 1] -= Fy; f[3 * j + 2] -= Fz;
+            tq[3 * j] += Cx; tq[3 * j + 1] += Cy; tq[3 * j + 2] += Cz;
+        } else {
+            DeferredPairs::Entry& e = *deferred.push();
+            e.F[0] = Fx; e.F[1] = Fy; e.F[2] = Fz;
+            e.C[0] = Cx; e.C[1] = Cy; e.C[2] = Cz;
+            e.j = static_cast<index_t>(j);
+        }
         ds[3 * k] = B_dx[c]; ds[3 * k + 1] = B_dy[c]; ds[3 * k + 2] = B_dz[c];
     }
     return h_max;
 }
 
-double pair_chunk_stored(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1, PairBuffer& buf) {
-    const std::size_t n = gather<true>(p, a, i0, i1, buf);
-    const double h_max = pair_kernel(p, a, buf, n);
-    const double* __restrict B_Fx = buf[PairBuffer::Fx];
-    const double* __restrict B_Fy = buf[PairBuffer::Fy];
-    const double* __restrict B_Fz = buf[PairBuffer::Fz];
-    const double* __restrict B_Cx = buf[PairBuffer::Cx];
-    const double* __restrict B_Cy = buf[PairBuffer::Cy];
-    const double* __restrict B_Cz = buf[PairBuffer::Cz];
-    const double* __restrict B_dx = buf[PairBuffer::dx];
-    const double* __restrict B_dy = buf[PairBuffer::dy];
-    const double* __restrict B_dz = buf[PairBuffer::dz];
-    const index_t* __restrict B_k = buf.k();
-    const index_t* __restrict B_i = buf.i();
-    double* __restrict f = a.f[0].data();
-    double* __restrict tq = a.tq[0].data();
-    double* __restrict ds = a.delta[0].data();
-    double* __restrict pf = a.pf[0].data();
-    double* __restrict pc = a.pc[0].data();
-    for (std::size_t q = 3 * i0; q < 3 * i1; ++q) f[q] = tq[q] = 0.0;
-    for (std::size_t c = 0; c < n; ++c) {
-        const double Fx = B_Fx[c], Fy = B_Fy[c], Fz = B_Fz[c], Cx = B_Cx[c], Cy = B_Cy[c], Cz = B_Cz[c];
-        const std::size_t i = B_i[c], k = B_k[c];
-        f[3 * i] += Fx; f[3 * i + 1] += Fy; f[3 * i + 2] += Fz;
-        tq[3 * i] += Cx; tq[3 * i + 1] += Cy; tq[3 * i + 2] += Cz;
-        pf[3 * k] = Fx; pf[3 * k + 1] = Fy; pf[3 * k + 2] = Fz;
-        pc[3 * k] = Cx; pc[3 * k + 1] = Cy; pc[3 * k + 2] = Cz;
-        ds[3 * k] = B_dx[c]; ds[3 * k + 1] = B_dy[c]; ds[3 * k + 2] = B_dz[c];
-    }
-    return h_max;
-}
+template double pair_chunk<false>(const PairParams&, const PairArrays&, std::size_t, std::size_t, PairBuffer&,
+                                  index_t, DeferredPairs&);
+template double pair_chunk<true>(const PairParams&, const PairArrays&, std::size_t, std::size_t, PairBuffer&,
+                                 index_t, DeferredPairs&);
 
 }  // namespace gouge::dem::detail

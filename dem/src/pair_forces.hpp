@@ -79,20 +79,38 @@ struct PairArrays {
     const index_t* seq;  ///< pair indices in visiting order: per chunk, rows descending, j ascending in a row
     Eigen::Vector3d* delta;
     std::uint8_t* touching;
-    Eigen::Vector3d* pf;  ///< per-pair force on i (stored mode only)
-    Eigen::Vector3d* pc;  ///< per-pair c = -n x F_t (stored mode only)
     Eigen::Vector3d* f;   ///< per-particle force
     Eigen::Vector3d* tq;  ///< per-particle c sum (torque / R until the engine's finish pass)
 };
 
-/// Rows [i0, i1) (visited in descending i), direct mode: row i's pair forces are summed in ascending j from
-/// zero into f[i], tq[i], and subtracted from / added to f[j], tq[j] (Newton's third law). Visiting the chunks
-/// in descending order gives every particle its row sum first, then its column pairs in descending i.
-/// Returns the largest overlap.
-double pair_chunk_direct(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1, PairBuffer& buf);
+/// Pair contributions to particles of another thread's block, kept in the order they were computed (rows
+/// descending, so for one partner j in descending i) and applied by the owner of j (several threads).
+class DeferredPairs {
+public:
+    struct Entry {
+        double F[3];  ///< force on i (j gets -F)
+        double C[3];  ///< c = -n x F_t (j gets +C)
+        index_t j;
+    };
+    /// Room for `pairs` entries (allocates only when growing): at least the listed pairs of the rows a thread owns.
+    void reserve(std::size_t pairs) { if (pairs > e_.size()) e_.resize(pairs); }
+    void clear() noexcept { n_ = 0; }
+    [[nodiscard]] Entry* push() noexcept { return &e_[n_++]; }
+    [[nodiscard]] const Entry* begin() const noexcept { return e_.data(); }
+    [[nodiscard]] const Entry* end() const noexcept { return e_.data() + n_; }
 
-/// Rows [i0, i1), stored mode (threads): f[i], tq[i] get the row sums; every pair's force and c go to pf, pc
-/// (zero for pairs not touching) for the per-particle column gather. Returns the largest overlap.
-double pair_chunk_stored(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1, PairBuffer& buf);
+private:
+    std::vector<Entry> e_;
+    std::size_t n_ = 0;
+};
+
+/// Rows [i0, i1) (visited in descending i): row i's pair forces are summed in ascending j from zero into f[i],
+/// tq[i], and subtracted from / added to f[j], tq[j] (Newton's third law), except that with Defer the pairs with
+/// j >= j_end (particles of later threads' blocks) go to `deferred` instead. Visiting the chunks in descending
+/// order gives every particle its row sum first, then its column pairs in descending i. Returns the largest
+/// overlap.
+template <bool Defer>
+double pair_chunk(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1, PairBuffer& buf,
+                  index_t j_end, DeferredPairs& deferred);
 
 }  // namespace gouge::dem::detail

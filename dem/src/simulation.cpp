@@ -6,12 +6,15 @@
 #include <gouge/dem/simulation.hpp>
 
 #include "pair_forces.hpp"
+#include "team.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <istream>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <numeric>
 #include <ostream>
@@ -72,49 +75,22 @@ GOUGE_DEM_CLONES double kick_drift(std::size_t i0, std::size_t i1, double h_inv_
     }
     return m2;
 }
-// Per-particle end of the force evaluation for particles [i0, i1): with Cols, subtract the column pairs
-// (descending i, see compute_forces) from the row sums in f, tq; then torque = R c, finiteness check and the
-// fused second half kick of the grains (p < ng). Returns false if a force is not finite.
-// Threaded end of the force evaluation for particles [i0, i1): subtract the column pairs (descending i, see
-// compute_forces) from the row sums in f, tq; then torque = R c, finiteness check and the fused second half
-// kick of the grains (p < ng). On plain doubles (no Eigen temporaries through memory). Returns false if a
-// force is not finite.
-[[gnu::noinline]] bool finish_forces(std::size_t i0, std::size_t i1, std::size_t ng, bool kick,
-        double h_inv_m, double h, const double* __restrict rs, const index_t* __restrict cols,
-        const index_t* __restrict colp, const Vector3d* fs_pair_, const Vector3d* cs_pair_,
-        const double* __restrict inv_I, Vector3d* fo_, Vector3d* to_, Vector3d* vo_, Vector3d* wo_) noexcept {
-    const double* __restrict pf = fs_pair_[0].data();
-    const double* __restrict pc = cs_pair_[0].data();
+// The contributions another thread deferred to the particles [j0, j1) of this thread's block (see
+// detail::DeferredPairs), in the order they were computed: f[j] -= F, tq[j] += c, as in the direct scatter.
+void apply_deferred(const detail::DeferredPairs& d, std::size_t j0, std::size_t j1, Vector3d* fo_,
+                    Vector3d* to_) noexcept {
     double* __restrict f = fo_[0].data();
     double* __restrict tq = to_[0].data();
-    double* __restrict v = vo_[0].data();
-    double* __restrict w = wo_[0].data();
-    bool fin = true;
-    for (std::size_t p = i0; p < i1; ++p) {
-        double fx = f[3 * p], fy = f[3 * p + 1], fz = f[3 * p + 2];
-        double cx = tq[3 * p], cy = tq[3 * p + 1], cz = tq[3 * p + 2];
-        // Pairs not touching hold zeros (fsum - 0 == fsum).
-        for (index_t e = cols[p + 1]; e-- > cols[p];) {
-            const std::size_t k = colp[e];
-            fx -= pf[3 * k]; fy -= pf[3 * k + 1]; fz -= pf[3 * k + 2];
-            cx += pc[3 * k]; cy += pc[3 * k + 1]; cz += pc[3 * k + 2];
-        }
-        const double R = rs[p];
-        const double tx = R * cx, ty = R * cy, tz = R * cz;
-        f[3 * p] = fx; f[3 * p + 1] = fy; f[3 * p + 2] = fz;
-        tq[3 * p] = tx; tq[3 * p + 1] = ty; tq[3 * p + 2] = tz;
-        fin = fin && std::isfinite(fx + fy + fz);
-        if (kick && p < ng) {
-            v[3 * p] += h_inv_m * fx; v[3 * p + 1] += h_inv_m * fy; v[3 * p + 2] += h_inv_m * fz;
-            const double hI = h * inv_I[p];
-            w[3 * p] += hI * tx; w[3 * p + 1] += hI * ty; w[3 * p + 2] += hI * tz;
-        }
+    for (const detail::DeferredPairs::Entry& e : d) {
+        const std::size_t j = e.j;
+        if (j < j0 || j >= j1) continue;
+        f[3 * j] -= e.F[0]; f[3 * j + 1] -= e.F[1]; f[3 * j + 2] -= e.F[2];
+        tq[3 * j] += e.C[0]; tq[3 * j + 1] += e.C[1]; tq[3 * j + 2] += e.C[2];
     }
-    return fin;
 }
-// The one-thread form of finish_forces (no column pairs) on plain doubles (vectorises): torque = R c, finiteness check,
-// second half kick of the grains. Same operations.
-GOUGE_DEM_CLONES bool finish_direct(std::size_t n, std::size_t ng, bool kick, double h_inv_m, double h,
+// End of the force evaluation for particles [i0, i1), on plain doubles (vectorises): torque = R c, finiteness
+// check, second half kick of the grains (p < ng). Returns false if a force is not finite.
+GOUGE_DEM_CLONES bool finish_direct(std::size_t i0, std::size_t i1, std::size_t ng, bool kick, double h_inv_m, double h,
         const double* __restrict rs, const double* __restrict inv_I, Vector3d* fo_, Vector3d* to_, Vector3d* vo_,
         Vector3d* wo_) noexcept {
     const double* __restrict f = fo_[0].data();
@@ -122,9 +98,9 @@ GOUGE_DEM_CLONES bool finish_direct(std::size_t n, std::size_t ng, bool kick, do
     double* __restrict v = vo_[0].data();
     double* __restrict w = wo_[0].data();
     int bad = 0;
-    const std::size_t nk = kick ? std::min(n, ng) : 0;
+    const std::size_t nk = kick ? std::max(i0, std::min(i1, ng)) : i0;
 #pragma omp simd reduction(+ : bad)
-    for (std::size_t p = 0; p < nk; ++p) {
+    for (std::size_t p = i0; p < nk; ++p) {
         const double R = rs[p];
         const double tx = R * tq[3 * p], ty = R * tq[3 * p + 1], tz = R * tq[3 * p + 2];
         tq[3 * p] = tx; tq[3 * p + 1] = ty; tq[3 * p + 2] = tz;
@@ -135,7 +111,7 @@ GOUGE_DEM_CLONES bool finish_direct(std::size_t n, std::size_t ng, bool kick, do
         w[3 * p] += hI * tx; w[3 * p + 1] += hI * ty; w[3 * p + 2] += hI * tz;
     }
 #pragma omp simd reduction(+ : bad)
-    for (std::size_t p = nk; p < n; ++p) {
+    for (std::size_t p = nk; p < i1; ++p) {
         const double R = rs[p];
         tq[3 * p] *= R; tq[3 * p + 1] *= R; tq[3 * p + 2] *= R;
         bad += std::isfinite(f[3 * p] + f[3 * p + 1] + f[3 * p + 2]) ? 0 : 1;
@@ -167,12 +143,26 @@ struct Simulation::Impl {
     // Half neighbour list in CSR form, row i holds partners j > i sorted ascending: pair k = (pi[k], pj[k]).
     std::vector<index_t> row_start, pi, pj;
     std::vector<Vector3d> delta;          // contact store: tangential spring per pair
-    std::vector<Vector3d> pf, pc;         // per-pair force on i and c = -n x F_t (torques R_i c, R_j c)
     std::vector<std::uint8_t> touching;
-    std::vector<index_t> col_start, col_pair;  // per-particle list of pairs in which it is j
     std::vector<index_t> seq;             // pair visiting order of the force loop (detail::PairArrays::seq)
     std::size_t max_chunk_pairs = 0;      // most listed pairs in one chunk of detail::chunk_rows rows
-    std::vector<detail::PairBuffer> buffers;  // per-thread scratch of the force loop
+
+    // The time-stepping team (see advance()): thread t owns the particles [split[t], split[t + 1]), a whole
+    // number of chunks; the last thread owns the wall grains and the walls' degrees of freedom.
+    // Per-thread results, double-buffered by the parity of the force-phase count: a value is read by the other
+    // threads after the next barrier, and the thread can write the next one before they have read it.
+    struct alignas(64) TeamSlot {
+        std::atomic<std::uint32_t> pairs_done{0};  // force phases whose pair loop this thread has finished
+        double m2[2] = {0.0, 0.0};                 // largest squared displacement since the rebuild (own grains)
+        double h_max[2] = {0.0, 0.0};              // largest overlap of a force phase (own rows)
+        bool finite[2] = {true, true};             // own forces of a force phase finite
+    };
+    std::vector<std::size_t> split;
+    std::unique_ptr<TeamSlot[]> slots;
+    std::size_t n_slots = 0;
+    detail::SpinBarrier barrier;
+    std::vector<detail::PairBuffer> buffers;        // per-thread scratch of the force loop
+    std::vector<detail::DeferredPairs> deferred;    // per-thread pair contributions to later blocks
     std::vector<Vector3d> x_build;        // positions at the last rebuild
     double top_X_build = 0.0, top_Z_build = 0.0;
     std::int64_t rebuilds = 0;
@@ -421,8 +411,6 @@ struct Simulation::Impl {
         pi.resize(n_pairs);
         pj.resize(n_pairs);
         delta.resize(n_pairs);
-        pf.resize(n_pairs);
-        pc.resize(n_pairs);
         touching.resize(n_pairs);
 #pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
         for (std::ptrdiff_t ip = 0; ip < n; ++ip) {
@@ -440,29 +428,20 @@ struct Simulation::Impl {
                 while (o < o_end && old_pj[o] < pj[kk]) ++o;
                 const bool found = o < o_end && old_pj[o] == pj[kk];
                 delta[kk] = found ? old_delta[o] : Vector3d::Zero();
-                // Invariant used by the force loop: a pair marked not touching has zero delta, pf and pc.
+                // Invariant: a pair marked not touching has zero delta.
                 touching[kk] = found ? old_touching[o] : 0;
-                pf[kk].setZero();
-                pc[kk].setZero();
             }
         }
-        build_columns();
+        build_visit_order();
         x_build = x;
         top_X_build = top_X;
         top_Z_build = top_Z;
         ++rebuilds;
     }
 
-    // Per-particle list of the pairs in which it is the j partner (counting sort, fixed order).
-    void build_columns() {
-        col_start.assign(n_total + 1, 0);
-        for (index_t q : pj) ++col_start[q + 1];
-        for (std::size_t p = 0; p < n_total; ++p) col_start[p + 1] += col_start[p];
-        col_pair.resize(pj.size());
-        counts.assign(col_start.begin(), col_start.end() - 1);
-        for (std::size_t k = 0; k < pj.size(); ++k) col_pair[counts[pj[k]]++] = static_cast<index_t>(k);
-        // Visiting order of the force loop: chunk by chunk, rows descending, a row's pairs ascending. A chunk's
-        // pairs occupy the same index range in seq as in the list.
+    // Visiting order of the force loop: chunk by chunk, rows descending, a row's pairs ascending. A chunk's
+    // pairs occupy the same index range in seq as in the list.
+    void build_visit_order() {
         max_chunk_pairs = 0;
         seq.resize(pj.size());
         for (std::size_t i0 = 0; i0 < n_total; i0 += detail::chunk_rows) {
@@ -472,17 +451,6 @@ struct Simulation::Impl {
             for (std::size_t i = i1; i-- > i0;)
                 for (index_t k = row_start[i]; k < row_start[i + 1]; ++k) seq[m++] = k;
         }
-#ifdef _OPENMP
-        reserve_buffers(static_cast<std::size_t>(omp_get_max_threads()));
-#else
-        reserve_buffers(1);
-#endif
-    }
-
-    // Scratch of the force loop for `threads` threads: allocates only when the list or the thread count grew.
-    void reserve_buffers(std::size_t threads) {
-        if (buffers.size() < threads) buffers.resize(threads);
-        for (std::size_t t = 0; t < threads; ++t) buffers[t].reserve(max_chunk_pairs);
     }
 
     // Below these sizes a loop runs on one thread: fork/join and barrier costs exceed the work (and a
@@ -495,91 +463,105 @@ struct Simulation::Impl {
         return dX * dX + dZ * dZ;
     }
 
-    // Pair forces, then per-particle gather in a fixed order (row pairs, then column pairs: the result does
-    // not depend on the thread count). With kick = true the second velocity-Verlet half kick of the grains is
-    // fused into the gather loop.
-    void compute_forces(bool kick) {
-        const auto n_pairs = static_cast<std::ptrdiff_t>(pj.size());
-        const auto n = static_cast<std::ptrdiff_t>(n_total);
-        const double dt = scene.dt, h = 0.5 * dt, inv_m = 1.0 / scene.m;
-        double h_max = 0.0;
-        bool finite = true;
-        const ContactLaw lawc = law;
-        const PeriodicBox b = box;
-        bool par = n_pairs >= parallel_min_pairs && n >= parallel_min_particles;
+    // ------------------------------------------------------------------------------------- forces ----
+    // Summation order of the forces on particle p (the same for every thread count, so trajectories do not
+    // depend on it): p's own row pairs (ascending j) from zero, then the pairs in which p is the partner j
+    // subtracted in descending i. One thread gets it by visiting chunks and rows in descending order with
+    // Newton's third law. With T threads, thread t visits its own block of rows the same way; its pairs whose
+    // partner j lies in a later block u > t are deferred (detail::DeferredPairs, in visiting order), and thread u
+    // applies the deferred lists of threads u - 1, ..., 0 in that order after its own rows: pairs of lower rows
+    // come later, each list is in descending i, so every particle sees exactly the one-thread sequence.
+
+    // Team size for the coming steps: one thread below the sizes at which a split pays (and at most one block
+    // per 4 chunks: smaller blocks are mostly boundary, whose pairs are deferred).
+    [[nodiscard]] std::size_t team_size() const noexcept {
 #ifdef _OPENMP
-        par = par && omp_get_max_threads() > 1;
-        reserve_buffers(par ? static_cast<std::size_t>(omp_get_max_threads()) : 1);
+        const bool big = static_cast<std::ptrdiff_t>(pj.size()) >= parallel_min_pairs &&
+                         static_cast<std::ptrdiff_t>(n_total) >= parallel_min_particles;
+        const std::size_t most = std::max<std::size_t>(1, n_grain / (4 * detail::chunk_rows));
+        return big ? std::min(most, static_cast<std::size_t>(std::max(1, omp_get_max_threads()))) : 1;
 #else
-        par = false;
-        reserve_buffers(1);
+        return 1;
 #endif
-        // Raw pointers: lets the compiler keep them in registers (the stores through delta/pf/pc could
-        // otherwise alias the vector objects).
-        const Vector3d* __restrict xs = x.data();
-        const Vector3d* __restrict vs = v.data();
-        const Vector3d* __restrict ws = w.data();
-        const double* __restrict rs = rad.data();
-        const index_t* __restrict js = pj.data();
-        Vector3d* __restrict ds = delta.data();
-        Vector3d* __restrict fs_pair = pf.data();
-        Vector3d* __restrict cs_pair = pc.data();
-        std::uint8_t* __restrict touch = touching.data();
-        const index_t* __restrict rows = row_start.data();
-        const index_t* __restrict cols = col_start.data();
-        const index_t* __restrict colp = col_pair.data();
-        Vector3d* __restrict fo = f.data();
-        Vector3d* __restrict to = tq.data();
-        Vector3d* __restrict vo = v.data();
-        Vector3d* __restrict wo = w.data();
-        const double* __restrict inv_I = inv_inertia.data();
-        const detail::PairParams pp(lawc, b, dt);
-        const detail::PairArrays pa{xs, vs, ws, rs, rows, pi.data(), js, seq.data(), ds, touch, fs_pair, cs_pair, fo, to};
-        const std::ptrdiff_t n_chunks = (n + static_cast<std::ptrdiff_t>(detail::chunk_rows) - 1) /
-                                        static_cast<std::ptrdiff_t>(detail::chunk_rows);
-        auto chunk = [n](std::ptrdiff_t c, std::size_t& i0, std::size_t& i1) {
-            i0 = static_cast<std::size_t>(c) * detail::chunk_rows;
-            i1 = std::min(static_cast<std::size_t>(n), i0 + detail::chunk_rows);
-        };
-        // Summation order per particle p, identical on both paths (so trajectories do not depend on the thread
-        // count): p's own row pairs (ascending j) from zero, then the pairs in which p is the partner j
-        // subtracted in descending i.
-        if (!par) {
-            // One thread: Newton's third law, straight into both particles; chunks and rows in descending order.
-            detail::PairBuffer& buf = buffers[0];
-            for (std::ptrdiff_t c = n_chunks - 1; c >= 0; --c) {
-                std::size_t i0, i1;
-                chunk(c, i0, i1);
-                h_max = std::max(h_max, detail::pair_chunk_direct(pp, pa, i0, i1, buf));
-            }
-            finite = finish_direct(static_cast<std::size_t>(n), n_grain, kick, h * inv_m, h, rs, inv_I, fo, to, vo, wo);
-        } else {
-#pragma omp parallel
-            {
-                // Loop 1, by chunks of rows: row sums into f, tq; per-pair force and c stored for the partner.
-                // Loop 2 subtracts, per particle, its column pairs in descending order (as above). Both loops
-                // use the same static schedule (thread t gets chunks t, t + T, ...), so a particle stays on one
-                // thread (cache-local).
-                detail::PairBuffer& buf = buffers[static_cast<std::size_t>(omp_get_thread_num())];
-#pragma omp for schedule(static, 1) reduction(max : h_max)
-                for (std::ptrdiff_t c = 0; c < n_chunks; ++c) {
-                    std::size_t i0, i1;
-                    chunk(c, i0, i1);
-                    h_max = std::max(h_max, detail::pair_chunk_stored(pp, pa, i0, i1, buf));
-                }
-#pragma omp for schedule(static, 1) reduction(&& : finite)
-                for (std::ptrdiff_t c = 0; c < n_chunks; ++c) {
-                    std::size_t i0, i1;
-                    chunk(c, i0, i1);
-                    finite = finish_forces(i0, i1, n_grain, kick, h * inv_m, h, rs, cols, colp, fs_pair, cs_pair,
-                                                 inv_I, fo, to, vo, wo) && finite;
-                }
+    }
+
+    // Blocks of whole chunks with about equal numbers of listed pairs (the wall grains, whose rows are empty,
+    // in the last block), scratch for T threads (allocates only when something grew) and fresh counters.
+    void layout(std::size_t T) {
+        split.assign(T + 1, 0);
+        split[T] = n_total;
+        const std::size_t pairs = row_start[n_total];
+        const std::size_t last_start = n_grain / detail::chunk_rows * detail::chunk_rows;
+        std::size_t b = 0;
+        for (std::size_t u = 1; u < T; ++u) {
+            const std::size_t target = pairs * u / T;
+            while (b < last_start && row_start[b] < target) b += detail::chunk_rows;
+            split[u] = b;
+        }
+        if (buffers.size() < T) buffers.resize(T);
+        if (deferred.size() < T) deferred.resize(T);
+        for (std::size_t u = 0; u < T; ++u) {
+            buffers[u].reserve(max_chunk_pairs);
+            deferred[u].reserve(row_start[split[u + 1]] - row_start[split[u]]);
+        }
+        if (n_slots < T) {
+            slots = std::make_unique<TeamSlot[]>(T);
+            n_slots = T;
+        }
+        for (std::size_t u = 0; u < T; ++u) {
+            slots[u].pairs_done.store(0, std::memory_order_relaxed);
+            for (int q = 0; q < 2; ++q) {
+                slots[u].m2[q] = slots[u].h_max[q] = 0.0;
+                slots[u].finite[q] = true;
             }
         }
+        barrier.reset(static_cast<unsigned>(T));
+    }
+
+    // Pair forces of thread tid's rows (chunks descending), deferring the pairs with j beyond its block. Returns
+    // the largest overlap.
+    double pair_rows(std::size_t tid, std::size_t T) noexcept {
+        const detail::PairParams pp(law, box, scene.dt);
+        const detail::PairArrays pa{x.data(), v.data(), w.data(), rad.data(), row_start.data(), pi.data(), pj.data(),
+                                    seq.data(), delta.data(), touching.data(), f.data(), tq.data()};
+        const std::size_t r0 = split[tid], r1 = split[tid + 1];
+        detail::PairBuffer& buf = buffers[tid];
+        detail::DeferredPairs& d = deferred[tid];
+        d.clear();
+        const auto j_end = static_cast<index_t>(r1);
+        double h_max = 0.0;
+        for (std::size_t i1 = r1; i1 > r0;) {
+            const std::size_t i0 = (i1 - 1) / detail::chunk_rows * detail::chunk_rows;
+            h_max = std::max(h_max, tid + 1 == T ? detail::pair_chunk<false>(pp, pa, i0, i1, buf, j_end, d)
+                                               : detail::pair_chunk<true>(pp, pa, i0, i1, buf, j_end, d));
+            i1 = i0;
+        }
+        return h_max;
+    }
+
+    // Thread tid's end of a force evaluation: torque, finiteness, second half kick of its grains (kick).
+    bool finish_rows(std::size_t tid, bool kick) noexcept {
+        const double h = 0.5 * scene.dt;
+        return finish_direct(split[tid], split[tid + 1], n_grain, kick, h / scene.m, h, rad.data(), inv_inertia.data(),
+                             f.data(), tq.data(), v.data(), w.data());
+    }
+
+    // Force on the top wall from its grains (the last thread's block).
+    void wall_forces() noexcept {
         F_x = F_z = 0.0;
         for (std::size_t p = n_grain + n_bottom; p < n_total; ++p) {
             F_x += f[p].x();
             F_z += f[p].z();
+        }
+    }
+
+    // Blow-up checks on the force evaluation of T threads stored at parity q: throws PhysicsFailure.
+    void check_forces(std::size_t T, std::uint32_t q) const {
+        double h_max = 0.0;
+        bool finite = true;
+        for (std::size_t u = 0; u < T; ++u) {
+            h_max = std::max(h_max, slots[u].h_max[q]);
+            finite = finite && slots[u].finite[q];
         }
         if (!finite || !std::isfinite(h_max))
             throw PhysicsFailure("step " + std::to_string(step_count) +
@@ -592,6 +574,11 @@ struct Simulation::Impl {
                << " / wall velocity V = " << V_x << " too high for k = " << scene.k;
             throw PhysicsFailure(os.str());
         }
+    }
+    [[nodiscard]] bool forces_ok(std::size_t T, std::uint32_t q) const noexcept {
+        for (std::size_t u = 0; u < T; ++u)
+            if (!slots[u].finite[q] || !(slots[u].h_max[q] <= scene.max_overlap)) return false;
+        return true;
     }
 
     // ---------------------------------------------------------------------------------- integrate ----
@@ -608,36 +595,124 @@ struct Simulation::Impl {
     // Velocity Verlet: half kick, drift, forces at the new positions (the velocity-dependent damping and
     // tangential increment use the half-step velocities, as in LAMMPS), half kick. Second order for the
     // conservative part; the top wall's z degree of freedom is integrated by the same scheme.
-    void step_once() {
+    //
+    // advance(n) runs n steps on a team of T threads inside one OpenMP parallel region (T = 1: no region). Per
+    // step, thread t: [drift of its grains; the last thread also moves the walls] -> barrier (all positions
+    // moved; every thread reads the displacements and the previous step's blow-up checks) -> pair loop of its
+    // rows -> "pairs done" -> waits for the pair loops of the threads before it, applies their deferred pairs ->
+    // finish of its particles (second half kick) [the last thread: wall force and wall kick]. One barrier and
+    // one point-to-point wait per step; a thread reads other blocks' positions and velocities only in its pair
+    // loop, and those are written only in drifts and kicks that the barrier and the waits order around it.
+    // A step that needs a neighbour-list rebuild leaves the region after its drift; rebuild() runs (itself in
+    // parallel) and the region is re-entered at that step's forces.
+    enum class TeamExit { Done, Rebuild, Failure };
+    struct TeamResult {
+        std::int64_t steps = 0;
+        TeamExit exit = TeamExit::Done;
+        std::uint32_t parity = 0;  // of the last force phase (where its checks are stored)
+    };
+
+    // One thread's part of `steps` steps. `forces_first`: the current step's drift and rebuild check are done.
+    // on_step() runs on the last thread after each step (the others may already be in the next one's drift).
+    template <class OnStep>
+    TeamResult team_steps(std::size_t tid, std::size_t T, std::int64_t steps, bool forces_first,
+                          OnStep& on_step) noexcept {
         const double dt = scene.dt, h = 0.5 * dt, inv_m = 1.0 / scene.m;
-        const auto n = static_cast<std::ptrdiff_t>(n_grain);
-        double m2 = 0.0;  // max squared displacement since the last rebuild
-        const std::ptrdiff_t n_chunks = (n + 255) / 256;
-#pragma omp parallel for schedule(static) reduction(max : m2) if (n >= parallel_min_particles)
-        for (std::ptrdiff_t c = 0; c < n_chunks; ++c) {
-            const auto i0 = static_cast<std::size_t>(c) * 256;
-            const auto i1 = std::min(static_cast<std::size_t>(n), i0 + 256);
-            m2 = std::max(m2, kick_drift(i0, i1, h * inv_m, h, dt, box, v.data(), w.data(), f.data(), tq.data(),
-                                         inv_inertia.data(), x.data(), x_build.data()));
+        const bool last = tid + 1 == T;
+        const std::size_t g0 = std::min(split[tid], n_grain), g1 = std::min(split[tid + 1], n_grain);
+        TeamSlot& me = slots[tid];
+        std::uint32_t phases = 0;  // force phases in this region (the same count on every thread)
+        for (std::int64_t k = 0;;) {
+            const std::uint32_t q = phases & 1;
+            if (!forces_first) {
+                if (k == steps) return {k, TeamExit::Done, q};
+                double m2 = kick_drift(g0, g1, h * inv_m, h, dt, box, v.data(), w.data(), f.data(), tq.data(),
+                                       inv_inertia.data(), x.data(), x_build.data());
+                if (last) {
+                    kick_wall(h);
+                    top_X += dt * V_x;
+                    top_Z += dt * top_Vz;
+                    place_walls();
+                    m2 = std::max(m2, wall_displacement2());
+                }
+                me.m2[q] = m2;
+                if (T > 1) {
+                    barrier.arrive_and_wait();
+                    if (!forces_ok(T, q)) return {k, TeamExit::Failure, q};  // the previous step's forces
+                    for (std::size_t u = 0; u < T; ++u) m2 = std::max(m2, slots[u].m2[q]);
+                }
+                // Rebuild when anything moved more than skin/2 (two particles then approach by at most one
+                // skin). A NaN also fails the test and the rebuild reports it.
+                if (!(m2 <= 0.25 * scene.skin * scene.skin)) return {k, TeamExit::Rebuild, q};
+                if (last) {
+                    ++step_count;
+                    t += dt;
+                }
+            }
+            forces_first = false;
+            ++phases;
+            const std::uint32_t qf = phases & 1;
+            me.h_max[qf] = pair_rows(tid, T);
+            if (T > 1) detail::publish(me.pairs_done, phases);
+            for (std::size_t u = tid; u-- > 0;) {
+                detail::wait_for(slots[u].pairs_done, phases);
+                apply_deferred(deferred[u], split[tid], split[tid + 1], f.data(), tq.data());
+            }
+            me.finite[qf] = finish_rows(tid, true);
+            ++k;
+            if (last) {
+                wall_forces();
+                kick_wall(h);
+                for (std::size_t p = n_grain + n_bottom; p < n_total; ++p) v[p] = Vector3d(V_x, 0.0, top_Vz);
+                on_step();
+            }
+            if (T == 1 && !forces_ok(1, qf)) return {k, TeamExit::Failure, qf};
         }
-        kick_wall(h);
-        top_X += dt * V_x;
-        top_Z += dt * top_Vz;
-        place_walls();
-        m2 = std::max(m2, wall_displacement2());
-        // Rebuild when anything moved more than skin/2 (two particles then approach by at most one skin).
-        // A NaN also fails the test and the rebuild reports it.
-        if (!(m2 <= 0.25 * scene.skin * scene.skin)) rebuild();
-        ++step_count;
-        t += dt;
-        compute_forces(true);
-        kick_wall(h);
-        for (std::size_t p = n_grain + n_bottom; p < n_total; ++p) v[p] = Vector3d(V_x, 0.0, top_Vz);
+    }
+
+    template <class OnStep>
+    void advance(std::int64_t n, OnStep&& on_step) {
+        bool forces_first = false;
+        for (std::int64_t done = 0; done < n;) {
+            std::size_t T = team_size();
+            layout(T);
+            TeamResult r;
+            if (T > 1) {
+                bool full_team = true;
+#pragma omp parallel num_threads(static_cast<int>(T))
+                {
+                    const auto tid = static_cast<std::size_t>(omp_get_thread_num());
+                    if (static_cast<std::size_t>(omp_get_num_threads()) != T) {
+                        if (tid == 0) full_team = false;  // fewer threads than asked: run on one below
+                    } else {
+                        const TeamResult mine = team_steps(tid, T, n - done, forces_first, on_step);
+                        if (tid == 0) r = mine;  // every thread ends with the same result
+                    }
+                }
+                if (!full_team) {
+                    T = 1;
+                    layout(1);
+                }
+            }
+            if (T == 1) r = team_steps(0, 1, n - done, forces_first, on_step);
+            done += r.steps;
+            if (r.exit == TeamExit::Failure || (r.exit == TeamExit::Done && r.steps > 0)) check_forces(T, r.parity);
+            forces_first = r.exit == TeamExit::Rebuild;
+            if (forces_first) {
+                rebuild();
+                ++step_count;
+                t += scene.dt;
+            }
+        }
     }
 
     void initialise_forces() {
         rebuild();
-        compute_forces(false);
+        layout(1);
+        slots[0].h_max[0] = pair_rows(0, 1);
+        slots[0].finite[0] = finish_rows(0, false);
+        wall_forces();
+        check_forces(1, 0);
     }
 
     [[nodiscard]] double kinetic_energy() const noexcept {
@@ -679,10 +754,7 @@ bool Simulation::prepare() {
     const double t_end = s.t + s.scene.prepare_max_time;
     while (s.t < t_end) {
         double fz_sum = 0.0;
-        for (std::int64_t k = 0; k < window; ++k) {
-            s.step_once();
-            fz_sum += s.F_z;
-        }
+        s.advance(window, [&]() noexcept { fz_sum += s.F_z; });
         const double fz_mean = fz_sum / static_cast<double>(window);
         const double ke = s.kinetic_energy() / static_cast<double>(s.n_grain);
         const bool ok = std::abs(fz_mean - PL2) < s.scene.settle_pressure_tol * PL2 &&
@@ -701,7 +773,7 @@ bool Simulation::prepare() {
 }
 
 void Simulation::step(std::int64_t n) {
-    for (std::int64_t k = 0; k < n; ++k) impl_->step_once();
+    impl_->advance(n, []() noexcept {});
 }
 
 double Simulation::time() const noexcept { return impl_->t; }
@@ -756,7 +828,9 @@ void Simulation::rebuild_neighbours() { impl_->rebuild(); }
 // ------------------------------------------------------------------------------------ checkpoint ----
 namespace {
 constexpr char magic[8] = {'G', 'O', 'U', 'G', 'E', 'D', 'E', 'M'};
-constexpr std::uint32_t checkpoint_version = 1;
+// Version 2 dropped the per-pair force store of version 1 (scratch of the old threaded force loop, not state);
+// version 1 files are still read.
+constexpr std::uint32_t checkpoint_version = 2;
 
 template <class T>
 void put(std::ostream& o, const T& v) {
@@ -803,7 +877,7 @@ void Simulation::save(std::ostream& o) const {
     put_vec(o, s.x); put_vec(o, s.v); put_vec(o, s.w); put_vec(o, s.f); put_vec(o, s.tq);
     put_vec(o, s.rad); put_vec(o, s.wall_local);
     put_vec(o, s.row_start); put_vec(o, s.pi); put_vec(o, s.pj); put_vec(o, s.delta);
-    put_vec(o, s.pf); put_vec(o, s.pc); put_vec(o, s.touching); put_vec(o, s.x_build);
+    put_vec(o, s.touching); put_vec(o, s.x_build);
     if (!o) throw CheckpointError("checkpoint write failed");
 }
 
@@ -813,8 +887,8 @@ Simulation Simulation::load(std::istream& in) {
     if (!in || std::memcmp(m, magic, sizeof m) != 0) throw CheckpointError("not a gouge DEM checkpoint (bad magic)");
     std::uint32_t version = 0;
     get(in, version);
-    if (version != checkpoint_version)
-        throw CheckpointError("unsupported checkpoint version " + std::to_string(version) + "; supported: 1");
+    if (version != 1 && version != checkpoint_version)
+        throw CheckpointError("unsupported checkpoint version " + std::to_string(version) + "; supported: 1, 2");
     Scene scene;
     scene_fields([&](auto& f) { get(in, f); }, scene);
     auto impl = std::make_unique<Impl>(scene);
@@ -831,18 +905,21 @@ Simulation Simulation::load(std::istream& in) {
     get_vec(in, s.x); get_vec(in, s.v); get_vec(in, s.w); get_vec(in, s.f); get_vec(in, s.tq);
     get_vec(in, s.rad); get_vec(in, s.wall_local);
     get_vec(in, s.row_start); get_vec(in, s.pi); get_vec(in, s.pj); get_vec(in, s.delta);
-    get_vec(in, s.pf); get_vec(in, s.pc); get_vec(in, s.touching); get_vec(in, s.x_build);
+    std::vector<Vector3d> pf, pc;  // version 1 only: read and dropped
+    if (version == 1) { get_vec(in, pf); get_vec(in, pc); }
+    get_vec(in, s.touching); get_vec(in, s.x_build);
     const std::size_t np = s.pj.size();
     if (s.x.size() != s.n_total || s.v.size() != s.n_total || s.w.size() != s.n_total || s.f.size() != s.n_total ||
         s.tq.size() != s.n_total || s.rad.size() != s.n_total || s.wall_local.size() != nb + nt ||
-        s.row_start.size() != s.n_total + 1 || s.pi.size() != np || s.delta.size() != np || s.pf.size() != np ||
-        s.pc.size() != np || s.touching.size() != np || s.x_build.size() != s.n_total || s.row_start.back() != np)
+        s.row_start.size() != s.n_total + 1 || s.pi.size() != np || s.delta.size() != np ||
+        (version == 1 && (pf.size() != np || pc.size() != np)) || s.touching.size() != np ||
+        s.x_build.size() != s.n_total || s.row_start.back() != np)
         throw CheckpointError("checkpoint corrupt: inconsistent array sizes");
     for (index_t q : s.pj)
         if (q >= s.n_total) throw CheckpointError("checkpoint corrupt: pair index out of range");
     s.inv_inertia.assign(s.n_total, 0.0);
     for (std::size_t p = 0; p < s.n_grain; ++p) s.inv_inertia[p] = 1.0 / (0.4 * s.scene.m * s.rad[p] * s.rad[p]);
-    s.build_columns();
+    s.build_visit_order();
     return Simulation(std::move(impl));
 }
 

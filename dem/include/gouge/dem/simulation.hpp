@@ -58,10 +58,11 @@ enum class Phase : std::uint8_t {
 /// A DEM shear cell. Particle storage (every per-particle span below): indices [0, grains()) are gouge
 /// grains, then bottom-wall grains, then top-wall grains (wall_grains() in total). Wall grains have
 /// infinite mass, zero angular velocity and the velocity of their wall.
-/// Deterministic: the same scene and thread count give bit-identical trajectories (and in fact the force
-/// loop is independent of the thread count: one thread adds each pair force to both particles directly,
-/// several threads store per-pair forces and gather them per particle, in the same fixed order).
-/// Move-only. Threads: the caller chooses omp_set_num_threads; the library only uses OpenMP.
+/// Deterministic: the same scene gives bit-identical trajectories for any thread count (each thread owns a
+/// block of particles and adds pair forces to both partners of a pair; a pair whose partner belongs to a later
+/// block is handed to that block's thread, which adds it in the one-thread order).
+/// Move-only. Threads: the caller chooses omp_set_num_threads; step() and run() then keep one OpenMP team
+/// for a whole call (its threads meet once or twice per time step; see dem/README.md, Threads).
 class Simulation {
 public:
     /// Build walls (if scene.walls) and insert grain_count(scene) grains at random without overlaps

@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: MIT
+// Internal to the engine (not installed): the synchronisation of the threads of one time-stepping team — a
+// point-to-point "done" counter and a barrier, both waiting by spinning for a bounded time, then sleeping.
+//
+// Why not OpenMP's barriers: a time step takes ~100 µs, so a wait has to cost well under a microsecond when both
+// threads are running. Spinning waits (OMP_WAIT_POLICY=ACTIVE) give that, but on a shared machine a waiter then
+// spins through a whole scheduler time slice whenever its partner is descheduled; sleeping waits (PASSIVE) cost a
+// futex wake-up per wait (tens of µs on a virtual machine). Here a waiter spins for at most spin_budget, which
+// covers the load imbalance of one phase, then sleeps in std::atomic::wait (a futex on Linux); a notifier makes
+// the system call only when someone sleeps (libstdc++ counts the sleepers).
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+
+namespace gouge::dem::detail {
+
+/// Longest a waiter spins before it sleeps. Long enough for the imbalance between the threads' phases (a few to
+/// tens of µs per step), short enough that a waiter whose partner was descheduled gives its core away quickly.
+inline constexpr std::chrono::microseconds spin_budget{50};
+
+[[gnu::always_inline]] inline void cpu_relax() noexcept {
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#endif
+}
+
+/// Wait until `cell` holds `want` (acquire): spin up to spin_budget, then sleep until a notify.
+inline void wait_for(const std::atomic<std::uint32_t>& cell, std::uint32_t want) noexcept {
+    std::uint32_t seen = cell.load(std::memory_order_acquire);
+    if (seen == want) return;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (unsigned spins = 1;; ++spins) {
+        cpu_relax();
+        seen = cell.load(std::memory_order_acquire);
+        if (seen == want) return;
+        // the clock is read every 64 spins (a pause is ~10-140 cycles depending on the CPU)
+        if (spins % 64 == 0 && std::chrono::steady_clock::now() - t0 > spin_budget) break;
+    }
+    while (seen != want) {
+        cell.wait(seen, std::memory_order_acquire);
+        seen = cell.load(std::memory_order_acquire);
+    }
+}
+
+/// Publish `value` in `cell` (release) and wake its sleepers, if any.
+inline void publish(std::atomic<std::uint32_t>& cell, std::uint32_t value) noexcept {
+    cell.store(value, std::memory_order_release);
+    cell.notify_all();
+}
+
+/// Barrier of a fixed number of threads (reusable; generation counting). Everything a thread wrote before
+/// arrive_and_wait() is visible to every thread after it.
+class SpinBarrier {
+public:
+    void reset(unsigned threads) noexcept {
+        threads_ = threads;
+        arrived_.store(0, std::memory_order_relaxed);
+        generation_.store(0, std::memory_order_relaxed);
+    }
+    void arrive_and_wait() noexcept {
+        const std::uint32_t gen = generation_.load(std::memory_order_relaxed);
+        if (arrived_.fetch_add(1, std::memory_order_acq_rel) + 1 == threads_) {
+            arrived_.store(0, std::memory_order_relaxed);  // ordered before the release below
+            publish(generation_, gen + 1);
+        } else {
+            wait_for(generation_, gen + 1);
+        }
+    }
+
+private:
+    alignas(64) std::atomic<std::uint32_t> arrived_{0};
+    alignas(64) std::atomic<std::uint32_t> generation_{0};
+    unsigned threads_ = 1;
+};
+
+}  // namespace gouge::dem::detail

@@ -302,39 +302,108 @@ TEST_CASE("a short sheared run gives a plausible friction coefficient", "[simula
     CHECK(sim.thickness() > 4.0);  // dilatancy: the sheared layer is thicker than the settled one
 }
 
-TEST_CASE("trajectories do not depend on the number of OpenMP threads", "[simulation]") {
+namespace {
+// The 3000-grain loose state of the thread tests: large enough for the engine to split the work (1024
+// particles, 4096 listed pairs; at most one thread per 256 grains).
+struct ThreadScene {
     Scene s;
-    s.L = 8.0;
-    s.n_grains = 3000;  // above the sizes at which loops run in parallel (1024 particles, 4096 pairs)
-    s.skin = 0.3;       // a longer list: keeps the pair count above 4096 in this loose packing
-    Simulation loose(s);
-    const GrainState g = grains_of(loose, 9, 0.05);
-    auto run_with = [&](int threads) {
-        omp_set_num_threads(threads);
-        Simulation sim(s, g);
-        sim.set_wall_velocity(0.1);
-        sim.step(40);
-        REQUIRE(sim.contacts().size() >= 4096);
-        return std::vector<Vector3d>(sim.positions().begin(), sim.positions().end());
+    GrainState g;
+    ThreadScene() {
+        s.L = 8.0;
+        s.n_grains = 3000;
+        s.skin = 0.3;  // a longer list: keeps the pair count above 4096 in this loose packing
+        Simulation loose(s);
+        g = grains_of(loose, 9, 0.05);
+    }
+};
+
+// Every per-particle array, bit for bit.
+void require_same_state(const Simulation& a, const Simulation& b) {
+    REQUIRE(a.steps() == b.steps());
+    auto same = [](auto x, auto y) {
+        REQUIRE(x.size() == y.size());
+        for (std::size_t p = 0; p < x.size(); ++p) REQUIRE(x[p] == y[p]);
     };
-    // Switching the thread count mid-run (one thread accumulates pair forces directly, more threads store
-    // per-pair forces and gather them): the per-pair store must stay consistent across the switch.
-    auto run_mixed = [&]() {
-        Simulation sim(s, g);
-        sim.set_wall_velocity(0.1);
-        for (int threads : {2, 1, 2, 1}) {
-            omp_set_num_threads(threads);
-            sim.step(10);
-        }
-        return std::vector<Vector3d>(sim.positions().begin(), sim.positions().end());
-    };
+    same(a.positions(), b.positions());
+    same(a.velocities(), b.velocities());
+    same(a.angular_velocities(), b.angular_velocities());
+    same(a.forces(), b.forces());
+    same(a.torques(), b.torques());
+    REQUIRE(a.wall_force_x() == b.wall_force_x());
+    REQUIRE(a.top_wall_z() == b.top_wall_z());
+}
+
+// Runs f with `threads` OpenMP threads, restoring the previous count.
+template <class F>
+auto with_threads(int threads, F&& f) {
     const int old = omp_get_max_threads();
-    const auto one = run_with(1);
-    const auto two = run_with(2);
-    const auto mixed = run_mixed();
+    omp_set_num_threads(threads);
+    auto r = f();
     omp_set_num_threads(old);
-    for (std::size_t p = 0; p < one.size(); ++p) REQUIRE(one[p] == two[p]);
-    for (std::size_t p = 0; p < one.size(); ++p) REQUIRE(one[p] == mixed[p]);
+    return r;
+}
+}  // namespace
+
+TEST_CASE("trajectories do not depend on the number of OpenMP threads", "[simulation]") {
+    const ThreadScene ts;
+    auto run_with = [&](int threads, std::int64_t chunk) {
+        return with_threads(threads, [&] {
+            Simulation sim(ts.s, ts.g);
+            sim.set_wall_velocity(0.1);
+            const std::int64_t r0 = sim.neighbour_rebuilds();
+            for (int k = 0; k < 40; k += static_cast<int>(chunk)) sim.step(chunk);
+            REQUIRE(sim.contacts().size() >= 4096);
+            REQUIRE(sim.neighbour_rebuilds() > r0);  // the team leaves and re-enters its region for a rebuild
+            return sim;
+        });
+    };
+    const Simulation one = run_with(1, 40);
+    SECTION("2 and 3 threads, in one call or step by step") {
+        require_same_state(one, run_with(2, 40));
+        require_same_state(one, run_with(3, 40));
+        require_same_state(one, run_with(2, 1));
+    }
+    SECTION("switching the thread count mid-run") {
+        Simulation sim(ts.s, ts.g);
+        sim.set_wall_velocity(0.1);
+        for (int threads : {2, 1, 3, 2}) with_threads(threads, [&] { sim.step(10); return 0; });
+        require_same_state(one, sim);
+    }
+    SECTION("checkpoint and resume on 2 threads") {
+        const Simulation resumed = with_threads(2, [&] {
+            Simulation sim(ts.s, ts.g);
+            sim.set_wall_velocity(0.1);
+            sim.step(17);
+            std::stringstream chk(std::ios::in | std::ios::out | std::ios::binary);
+            sim.save(chk);
+            Simulation back = Simulation::load(chk);
+            back.step(23);
+            return back;
+        });
+        require_same_state(one, resumed);
+    }
+}
+
+TEST_CASE("a blow-up on several threads names the same step and overlap as on one", "[simulation]") {
+    const ThreadScene ts;
+    auto failure = [&](int threads) {
+        return with_threads(threads, [&] {
+            Simulation sim(ts.s, ts.g);
+            sim.step(15);                // an ordinary start
+            sim.set_wall_velocity(20.0);  // then the top wall rams the grains (d/2 per step sideways)
+            try {
+                sim.step(200);
+            } catch (const PhysicsFailure& e) {
+                return std::string(e.what()) + " | steps() = " + std::to_string(sim.steps());
+            }
+            return std::string("no PhysicsFailure");
+        });
+    };
+    const std::string one = failure(1);
+    INFO(one);
+    CHECK_THAT(one, Catch::Contains("exceeds max_overlap"));
+    CHECK(failure(2) == one);
+    CHECK(failure(3) == one);
 }
 
 TEST_CASE("invalid parameters throw InvalidParameter naming the field and range", "[scene]") {

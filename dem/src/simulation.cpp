@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <istream>
@@ -132,8 +133,9 @@ struct Simulation::Impl {
     std::vector<double> rad, inv_inertia;
     std::vector<Vector3d> wall_local;  // wall grains: (x, y, dz) relative to their wall frame
 
-    // Walls. Bottom frame fixed at z = 0. Top frame at (top_X, ., top_Z) moving at (V_x, 0, top_Vz).
-    double top_X = 0.0, top_Z = 0.0, top_Vz = 0.0, V_x = 0.0, slip_origin = 0.0;
+    // Walls. Bottom frame fixed at z = 0. Top frame at (top_X, ., top_Z) moving at (V_x, 0, top_Vz). These and
+    // the counters below are written every step by the team's last thread: on cache lines of their own.
+    alignas(64) double top_X = 0.0, top_Z = 0.0, top_Vz = 0.0, V_x = 0.0, slip_origin = 0.0;
     double F_x = 0.0, F_z = 0.0;
 
     Phase phase = Phase::Created;
@@ -141,7 +143,8 @@ struct Simulation::Impl {
     double t = 0.0;
 
     // Half neighbour list in CSR form, row i holds partners j > i sorted ascending: pair k = (pi[k], pj[k]).
-    std::vector<index_t> row_start, pi, pj;
+    alignas(64) std::vector<index_t> row_start;
+    std::vector<index_t> pi, pj;
     std::vector<Vector3d> delta;          // contact store: tangential spring per pair
     std::vector<std::uint8_t> touching;
     std::vector<index_t> seq;             // pair visiting order of the force loop (detail::PairArrays::seq)
@@ -156,8 +159,10 @@ struct Simulation::Impl {
         double m2[2] = {0.0, 0.0};                 // largest squared displacement since the rebuild (own grains)
         double h_max[2] = {0.0, 0.0};              // largest overlap of a force phase (own rows)
         bool finite[2] = {true, true};             // own forces of a force phase finite
+        double pair_seconds = 0.0;                 // time in the pair loop since the last rebalance
     };
     std::vector<std::size_t> split;
+    std::int64_t balance_steps = 0;                 // steps timed since the last rebalance
     std::unique_ptr<TeamSlot[]> slots;
     std::size_t n_slots = 0;
     detail::SpinBarrier barrier;
@@ -211,15 +216,21 @@ struct Simulation::Impl {
         rad.resize(n_total, wall_radius);
         inv_inertia.assign(n_total, 0.0);
         for (std::size_t p = 0; p < n_grain; ++p) inv_inertia[p] = 1.0 / (0.4 * scene.m * rad[p] * rad[p]);
-        place_walls();
+        place_bottom_wall();
+        place_top_wall();
     }
 
-    void place_walls() noexcept {
+    // The bottom wall never moves: placed once (rewriting it every step would also make every other thread
+    // re-fetch the cache lines of its grains).
+    void place_bottom_wall() noexcept {
         for (std::size_t q = 0; q < n_bottom; ++q) {
             const Vector3d& l = wall_local[q];
             x[n_grain + q] = Vector3d(l.x(), l.y(), l.z());
             v[n_grain + q].setZero();
         }
+    }
+
+    void place_top_wall() noexcept {
         for (std::size_t q = 0; q < n_top; ++q) {
             const Vector3d& l = wall_local[n_bottom + q];
             const std::size_t p = n_grain + n_bottom + q;
@@ -485,18 +496,27 @@ struct Simulation::Impl {
 #endif
     }
 
-    // Blocks of whole chunks with about equal numbers of listed pairs (the wall grains, whose rows are empty,
-    // in the last block), scratch for T threads (allocates only when something grew) and fresh counters.
+    // First row of the last block at the latest: it must hold the wall grains (whose rows are empty).
+    [[nodiscard]] std::size_t last_block_start() const noexcept {
+        return n_grain / detail::chunk_rows * detail::chunk_rows;
+    }
+
+    // Blocks for T threads: kept from the last call (balanced by rebalance()) if T is the same, else whole
+    // chunks with about equal numbers of listed pairs. Scratch for T threads (allocates only when something
+    // grew) and fresh counters.
     void layout(std::size_t T) {
-        split.assign(T + 1, 0);
-        split[T] = n_total;
-        const std::size_t pairs = row_start[n_total];
-        const std::size_t last_start = n_grain / detail::chunk_rows * detail::chunk_rows;
-        std::size_t b = 0;
-        for (std::size_t u = 1; u < T; ++u) {
-            const std::size_t target = pairs * u / T;
-            while (b < last_start && row_start[b] < target) b += detail::chunk_rows;
-            split[u] = b;
+        if (split.size() != T + 1 || split[T] != n_total) {
+            split.assign(T + 1, 0);
+            split[T] = n_total;
+            const std::size_t pairs = row_start[n_total];
+            std::size_t b = 0;
+            for (std::size_t u = 1; u < T; ++u) {
+                const std::size_t target = pairs * u / T;
+                while (b < last_block_start() && row_start[b] < target) b += detail::chunk_rows;
+                split[u] = b;
+            }
+            balance_steps = 0;
+            for (std::size_t u = 0; u < n_slots; ++u) slots[u].pair_seconds = 0.0;
         }
         if (buffers.size() < T) buffers.resize(T);
         if (deferred.size() < T) deferred.resize(T);
@@ -507,6 +527,7 @@ struct Simulation::Impl {
         if (n_slots < T) {
             slots = std::make_unique<TeamSlot[]>(T);
             n_slots = T;
+            balance_steps = 0;
         }
         for (std::size_t u = 0; u < T; ++u) {
             slots[u].pairs_done.store(0, std::memory_order_relaxed);
@@ -632,7 +653,7 @@ struct Simulation::Impl {
                     kick_wall(h);
                     top_X += dt * V_x;
                     top_Z += dt * top_Vz;
-                    place_walls();
+                    place_top_wall();
                     m2 = std::max(m2, wall_displacement2());
                 }
                 me.m2[q] = m2;
@@ -652,8 +673,14 @@ struct Simulation::Impl {
             forces_first = false;
             ++phases;
             const std::uint32_t qf = phases & 1;
-            me.h_max[qf] = pair_rows(tid, T);
-            if (T > 1) detail::publish(me.pairs_done, phases);
+            if (T > 1) {
+                const auto t0 = std::chrono::steady_clock::now();
+                me.h_max[qf] = pair_rows(tid, T);
+                me.pair_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                detail::publish(me.pairs_done, phases);
+            } else {
+                me.h_max[qf] = pair_rows(tid, T);
+            }
             for (std::size_t u = tid; u-- > 0;) {
                 detail::wait_for(slots[u].pairs_done, phases);
                 apply_deferred(deferred[u], split[tid], split[tid + 1], f.data(), tq.data());
@@ -668,6 +695,31 @@ struct Simulation::Impl {
             }
             if (T == 1 && !forces_ok(1, qf)) return {k, TeamExit::Failure, qf};
         }
+    }
+
+    // Moves the block boundaries towards equal pair-loop times (measured since the last call): the last
+    // thread waits for all pair loops before its finish, so equal pair loops give the shortest step (the
+    // last thread's extra work, the deferred pairs and the walls, is small). The times include whatever
+    // slows one core (interrupts, a neighbour's job), which a split by pair counts cannot know. Results do
+    // not depend on the split.
+    static constexpr std::int64_t rebalance_steps = 100;  // ~10 ms of steps: long enough to average jitter
+    void rebalance(std::size_t T) noexcept {
+        constexpr std::ptrdiff_t max_shift = 2;  // chunks per call: a preempted thread's time is not trusted far
+        for (std::size_t u = 1; u < T; ++u) {
+            const double Pa = slots[u - 1].pair_seconds, Pb = slots[u].pair_seconds;
+            const double chunks = static_cast<double>(split[u + 1] - split[u - 1]) / detail::chunk_rows;
+            if (!(Pa + Pb > 0.0) || chunks < 2.0) continue;
+            const double per_chunk = (Pa + Pb) / chunks;
+            // moving one chunk across changes Pa - Pb by about 2 per_chunk
+            const auto shift = std::clamp<std::ptrdiff_t>(std::lround((Pa - Pb) / (2.0 * per_chunk)), -max_shift,
+                                                          max_shift);
+            const auto lo = static_cast<std::ptrdiff_t>(split[u - 1]);
+            const auto hi = static_cast<std::ptrdiff_t>(std::min(split[u + 1], last_block_start()));
+            const auto b = static_cast<std::ptrdiff_t>(split[u]) - shift * static_cast<std::ptrdiff_t>(detail::chunk_rows);
+            split[u] = static_cast<std::size_t>(std::clamp(b, lo, std::max(lo, hi)));
+        }
+        for (std::size_t u = 0; u < T; ++u) slots[u].pair_seconds = 0.0;
+        balance_steps = 0;
     }
 
     template <class OnStep>
@@ -697,6 +749,7 @@ struct Simulation::Impl {
             if (T == 1) r = team_steps(0, 1, n - done, forces_first, on_step);
             done += r.steps;
             if (r.exit == TeamExit::Failure || (r.exit == TeamExit::Done && r.steps > 0)) check_forces(T, r.parity);
+            if (T > 1 && (balance_steps += r.steps) >= rebalance_steps) rebalance(T);
             forces_first = r.exit == TeamExit::Rebuild;
             if (forces_first) {
                 rebuild();

@@ -369,6 +369,17 @@ TEST_CASE("trajectories do not depend on the number of OpenMP threads", "[simula
         for (int threads : {2, 1, 3, 2}) with_threads(threads, [&] { sim.step(10); return 0; });
         require_same_state(one, sim);
     }
+    SECTION("long enough for the engine to move the block boundaries (by measured times)") {
+        auto long_run = [&](int threads) {
+            return with_threads(threads, [&] {
+                Simulation sim(ts.s, ts.g);
+                sim.set_wall_velocity(0.1);
+                for (int k = 0; k < 6; ++k) sim.step(50);  // rebalancing every 100 steps, at the ends of calls
+                return sim;
+            });
+        };
+        require_same_state(long_run(1), long_run(2));
+    }
     SECTION("checkpoint and resume on 2 threads") {
         const Simulation resumed = with_threads(2, [&] {
             Simulation sim(ts.s, ts.g);

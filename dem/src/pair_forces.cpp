@@ -32,6 +32,22 @@ void PairBuffer::reserve(std::size_t pairs) {
 // PeriodicBox::minimum_image, where d - (+-L) is exactly d -+ L and d - 0 == d). A pair that does not touch
 // forgets its history (spring cleared); the kernel reads the springs of the touching ones.
 // The flags go to flag[k - k0] (doubles: one element width in the loop); the packing stores them as touching.
+[[gnu::always_inline]] inline bool touch_or_forget(const double* __restrict x, const double* __restrict rad,
+        double* __restrict ds, std::size_t i, std::size_t j, std::size_t k, double half_L, double L) noexcept {
+    double rx = x[3 * i] - x[3 * j], ry = x[3 * i + 1] - x[3 * j + 1];
+    const double rz = x[3 * i + 2] - x[3 * j + 2];
+    rx -= min_image_shift(rx, half_L, L);
+    ry -= min_image_shift(ry, half_L, L);
+    const double R = rad[i] + rad[j];
+    const bool t = (rx * rx + ry * ry) + rz * rz < R * R;  // false for NaN too (then not touching)
+    // ds = t ? ds : +0.0 as a bit mask: an unconditional store (a select is turned into a branch)
+    const std::uint64_t keep = t ? ~std::uint64_t{0} : std::uint64_t{0};
+    ds[3 * k] = std::bit_cast<double>(std::bit_cast<std::uint64_t>(ds[3 * k]) & keep);
+    ds[3 * k + 1] = std::bit_cast<double>(std::bit_cast<std::uint64_t>(ds[3 * k + 1]) & keep);
+    ds[3 * k + 2] = std::bit_cast<double>(std::bit_cast<std::uint64_t>(ds[3 * k + 2]) & keep);
+    return t;
+}
+
 GOUGE_DEM_CLONES void touch_test(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1,
                                  double* __restrict flag) noexcept {
     const double* __restrict x = a.x[0].data();
@@ -42,30 +58,40 @@ GOUGE_DEM_CLONES void touch_test(const PairParams& p, const PairArrays& a, std::
     const double half_L = p.half_L, L = p.L;
     const std::size_t k0 = a.row_start[i0], k1 = a.row_start[i1];
 #pragma omp simd
+    for (std::size_t k = k0; k < k1; ++k) flag[k - k0] = touch_or_forget(x, rad, ds, pi[k], pj[k], k, half_L, L) ? 1.0 : 0.0;
+}
+
+// touch_test for a thread's own pass over rows [i0, i1) (pair_chunk<true>): the cross pairs (j >= j_end), done
+// before by cross_pairs, get flag 0 and keep their spring, and their partner's position, which its owner may be
+// moving meanwhile, is not read (i stands in for j: distance 0, "touching", nothing cleared).
+GOUGE_DEM_CLONES void touch_test_own(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1,
+                                     double* __restrict flag, index_t j_end) noexcept {
+    const double* __restrict x = a.x[0].data();
+    const double* __restrict rad = a.rad;
+    const index_t* __restrict pi = a.pi;
+    const index_t* __restrict pj = a.pj;
+    double* __restrict ds = a.delta[0].data();
+    const double half_L = p.half_L, L = p.L;
+    const std::size_t k0 = a.row_start[i0], k1 = a.row_start[i1];
+#pragma omp simd
     for (std::size_t k = k0; k < k1; ++k) {
-        const std::size_t i = pi[k], j = pj[k];
-        double rx = x[3 * i] - x[3 * j], ry = x[3 * i + 1] - x[3 * j + 1];
-        const double rz = x[3 * i + 2] - x[3 * j + 2];
-        rx -= min_image_shift(rx, half_L, L);
-        ry -= min_image_shift(ry, half_L, L);
-        const double R = rad[i] + rad[j];
-        const bool t = (rx * rx + ry * ry) + rz * rz < R * R;  // false for NaN too (then not touching)
-        flag[k - k0] = t ? 1.0 : 0.0;
-        // ds = t ? ds : +0.0 as a bit mask: an unconditional store (a select is turned into a branch)
-        const std::uint64_t keep = t ? ~std::uint64_t{0} : std::uint64_t{0};
-        ds[3 * k] = std::bit_cast<double>(std::bit_cast<std::uint64_t>(ds[3 * k]) & keep);
-        ds[3 * k + 1] = std::bit_cast<double>(std::bit_cast<std::uint64_t>(ds[3 * k + 1]) & keep);
-        ds[3 * k + 2] = std::bit_cast<double>(std::bit_cast<std::uint64_t>(ds[3 * k + 2]) & keep);
+        const bool own = pj[k] < j_end;
+        const bool t = touch_or_forget(x, rad, ds, pi[k], own ? pj[k] : pi[k], k, half_L, L);
+        flag[k - k0] = own && t ? 1.0 : 0.0;
     }
 }
 
 namespace {
 
 // Pass 1: overlap test, then the touching pairs of rows [i0, i1) packed into buf in the visiting order (rows
-// descending, ascending j within a row; no branch).
-std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1, PairBuffer& buf) noexcept {
+// descending, ascending j within a row; no branch). With Defer, the pairs with j >= j_end are left alone (see
+// pair_chunk).
+template <bool Defer>
+std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1, PairBuffer& buf,
+                   [[maybe_unused]] index_t j_end) noexcept {
     double* __restrict flag = buf[PairBuffer::Fx];  // scratch until the kernel writes Fx
-    touch_test(p, a, i0, i1, flag);
+    if constexpr (Defer) touch_test_own(p, a, i0, i1, flag, j_end);
+    else touch_test(p, a, i0, i1, flag);
     const index_t* __restrict seq = a.seq;
     const index_t* __restrict pi = a.pi;
     const index_t* __restrict pj = a.pj;
@@ -81,7 +107,8 @@ std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std
         B_k[n] = k;
         B_i[n] = pi[k];
         B_j[n] = pj[k];
-        touch[k] = t ? 1 : 0;
+        if constexpr (Defer) touch[k] = pj[k] < j_end ? (t ? 1 : 0) : touch[k];  // cross pairs: set by cross_pairs
+        else touch[k] = t ? 1 : 0;
         n += t ? 1 : 0;
     }
     return n;
@@ -179,10 +206,53 @@ GOUGE_DEM_CLONES double pair_kernel(const PairParams& p, const PairArrays& a, Pa
     return h_max;
 }
 
+double cross_pairs(const PairParams& p, const PairArrays& a, const index_t* ks, std::size_t nk, PairBuffer& buf,
+                   DeferredPairs& out) {
+    const double* __restrict x = a.x[0].data();
+    const double* __restrict rad = a.rad;
+    const index_t* __restrict pi = a.pi;
+    const index_t* __restrict pj = a.pj;
+    std::uint8_t* __restrict touch = a.touching;
+    double* __restrict ds = a.delta[0].data();
+    index_t* __restrict B_k = buf.k();
+    index_t* __restrict B_i = buf.i();
+    index_t* __restrict B_j = buf.j();
+    out.clear();
+    double h_max = 0.0;
+    for (std::size_t b0 = 0; b0 < nk; b0 += buf.capacity()) {
+        const std::size_t b1 = std::min(nk, b0 + buf.capacity());
+        std::size_t n = 0;
+        for (std::size_t m = b0; m < b1; ++m) {
+            const index_t k = ks[m];
+            const bool t = touch_or_forget(x, rad, ds, pi[k], pj[k], k, p.half_L, p.L);
+            B_k[n] = k;
+            B_i[n] = pi[k];
+            B_j[n] = pj[k];
+            touch[k] = t ? 1 : 0;
+            n += t ? 1 : 0;
+        }
+        h_max = std::max(h_max, pair_kernel(p, a, buf, n));
+        const double* __restrict B_F[3] = {buf[PairBuffer::Fx], buf[PairBuffer::Fy], buf[PairBuffer::Fz]};
+        const double* __restrict B_C[3] = {buf[PairBuffer::Cx], buf[PairBuffer::Cy], buf[PairBuffer::Cz]};
+        const double* __restrict B_d[3] = {buf[PairBuffer::dx], buf[PairBuffer::dy], buf[PairBuffer::dz]};
+        for (std::size_t c = 0; c < n; ++c) {
+            DeferredPairs::Entry& e = *out.push();
+            for (int d = 0; d < 3; ++d) {
+                e.F[d] = B_F[d][c];
+                e.C[d] = B_C[d][c];
+                ds[3 * std::size_t{B_k[c]} + d] = B_d[d][c];
+            }
+            e.i = B_i[c];
+            e.j = B_j[c];
+        }
+    }
+    return h_max;
+}
+
 template <bool Defer>
 double pair_chunk(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1, PairBuffer& buf,
-                  [[maybe_unused]] index_t j_end, [[maybe_unused]] DeferredPairs& deferred) {
-    const std::size_t n = gather(p, a, i0, i1, buf);
+                  index_t j_end, [[maybe_unused]] const DeferredPairs& cross, [[maybe_unused]] std::size_t& cursor) {
+    const std::size_t n = gather<Defer>(p, a, i0, i1, buf, j_end);
     const double h_max = pair_kernel(p, a, buf, n);
     const double* __restrict B_Fx = buf[PairBuffer::Fx];
     const double* __restrict B_Fy = buf[PairBuffer::Fy];
@@ -199,30 +269,38 @@ double pair_chunk(const PairParams& p, const PairArrays& a, std::size_t i0, std:
     double* __restrict f = a.f[0].data();
     double* __restrict tq = a.tq[0].data();
     double* __restrict ds = a.delta[0].data();
+    [[maybe_unused]] const DeferredPairs::Entry* const E = cross.begin();
+    [[maybe_unused]] const std::size_t n_cross = cross.size();
+    // a cross pair's share of its row i: the same operations as for a packed pair
+    [[maybe_unused]] auto add_cross = [&](const DeferredPairs::Entry& e) {
+        const std::size_t i = e.i;
+        f[3 * i] += e.F[0]; f[3 * i + 1] += e.F[1]; f[3 * i + 2] += e.F[2];
+        tq[3 * i] += e.C[0]; tq[3 * i + 1] += e.C[1]; tq[3 * i + 2] += e.C[2];
+    };
     // Rows start from zero (no earlier chunk reaches them: partners j > i); then the packed pairs in order.
     for (std::size_t q = 3 * i0; q < 3 * i1; ++q) f[q] = tq[q] = 0.0;
     for (std::size_t c = 0; c < n; ++c) {
         const double Fx = B_Fx[c], Fy = B_Fy[c], Fz = B_Fz[c], Cx = B_Cx[c], Cy = B_Cy[c], Cz = B_Cz[c];
         const std::size_t i = B_i[c], j = B_j[c], k = B_k[c];
+        if constexpr (Defer) {
+            // cross pairs of the rows above row i (rows descending; in a row they follow the packed ones)
+            while (cursor < n_cross && E[cursor].i > i) add_cross(E[cursor++]);
+        }
         f[3 * i] += Fx; f[3 * i + 1] += Fy; f[3 * i + 2] += Fz;
         tq[3 * i] += Cx; tq[3 * i + 1] += Cy; tq[3 * i + 2] += Cz;
-        if (!Defer || j < j_end) {
-            f[3 * j] -= Fx; f[3 * j + 1] -= Fy; f[3 * j + 2] -= Fz;
-            tq[3 * j] += Cx; tq[3 * j + 1] += Cy; tq[3 * j + 2] += Cz;
-        } else {
-            DeferredPairs::Entry& e = *deferred.push();
-            e.F[0] = Fx; e.F[1] = Fy; e.F[2] = Fz;
-            e.C[0] = Cx; e.C[1] = Cy; e.C[2] = Cz;
-            e.j = static_cast<index_t>(j);
-        }
+        f[3 * j] -= Fx; f[3 * j + 1] -= Fy; f[3 * j + 2] -= Fz;
+        tq[3 * j] += Cx; tq[3 * j + 1] += Cy; tq[3 * j + 2] += Cz;
         ds[3 * k] = B_dx[c]; ds[3 * k + 1] = B_dy[c]; ds[3 * k + 2] = B_dz[c];
+    }
+    if constexpr (Defer) {
+        while (cursor < n_cross && E[cursor].i >= i0) add_cross(E[cursor++]);
     }
     return h_max;
 }
 
 template double pair_chunk<false>(const PairParams&, const PairArrays&, std::size_t, std::size_t, PairBuffer&,
-                                  index_t, DeferredPairs&);
+                                  index_t, const DeferredPairs&, std::size_t&);
 template double pair_chunk<true>(const PairParams&, const PairArrays&, std::size_t, std::size_t, PairBuffer&,
-                                 index_t, DeferredPairs&);
+                                 index_t, const DeferredPairs&, std::size_t&);
 
 }  // namespace gouge::dem::detail

@@ -83,34 +83,43 @@ struct PairArrays {
     Eigen::Vector3d* tq;  ///< per-particle c sum (torque / R until the engine's finish pass)
 };
 
-/// Pair contributions to particles of another thread's block, kept in the order they were computed (rows
-/// descending, so for one partner j in descending i) and applied by the owner of j (several threads).
+/// The pairs of a thread's rows whose partner j belongs to a later thread's block, with their force and c, in the
+/// visiting order (rows descending, j ascending; so for one partner j in descending i). The thread adds them to
+/// its particles i in its own pass (pair_chunk<true>) and the owner of j subtracts / adds them after its own.
 class DeferredPairs {
 public:
     struct Entry {
         double F[3];  ///< force on i (j gets -F)
-        double C[3];  ///< c = -n x F_t (j gets +C)
-        index_t j;
+        double C[3];  ///< c = -n x F_t (both get +C)
+        index_t i, j;
     };
-    /// Room for `pairs` entries (allocates only when growing): at least the listed pairs of the rows a thread owns.
+    /// Room for `pairs` entries (allocates only when growing): the listed cross pairs of a thread.
     void reserve(std::size_t pairs) { if (pairs > e_.size()) e_.resize(pairs); }
     void clear() noexcept { n_ = 0; }
     [[nodiscard]] Entry* push() noexcept { return &e_[n_++]; }
     [[nodiscard]] const Entry* begin() const noexcept { return e_.data(); }
     [[nodiscard]] const Entry* end() const noexcept { return e_.data() + n_; }
+    [[nodiscard]] std::size_t size() const noexcept { return n_; }
 
 private:
     std::vector<Entry> e_;
     std::size_t n_ = 0;
 };
 
+/// The listed pairs ks[0..nk) (pair indices in visiting order; a thread's cross pairs): overlap test, contact law
+/// and new springs as in pair_chunk, the touching ones' force and c into `out` (cleared first). Writes no
+/// particle force. Returns the largest overlap.
+double cross_pairs(const PairParams& p, const PairArrays& a, const index_t* ks, std::size_t nk, PairBuffer& buf,
+                   DeferredPairs& out);
+
 /// Rows [i0, i1) (visited in descending i): row i's pair forces are summed in ascending j from zero into f[i],
-/// tq[i], and subtracted from / added to f[j], tq[j] (Newton's third law), except that with Defer the pairs with
-/// j >= j_end (particles of later threads' blocks) go to `deferred` instead. Visiting the chunks in descending
-/// order gives every particle its row sum first, then its column pairs in descending i. Returns the largest
-/// overlap.
+/// tq[i], and subtracted from / added to f[j], tq[j] (Newton's third law). Visiting the chunks in descending order
+/// gives every particle its row sum first, then its column pairs in descending i. With Defer, the pairs with
+/// j >= j_end were computed beforehand by cross_pairs into `cross`: they are skipped here and their forces added
+/// to f[i], tq[i] at their place in row i (after the row's pairs with j < j_end, which are all smaller);
+/// `cursor` walks `cross` across the calls for the chunks of one pass. Returns the largest overlap.
 template <bool Defer>
 double pair_chunk(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1, PairBuffer& buf,
-                  index_t j_end, DeferredPairs& deferred);
+                  index_t j_end, const DeferredPairs& cross, std::size_t& cursor);
 
 }  // namespace gouge::dem::detail

@@ -159,7 +159,7 @@ struct Simulation::Impl {
         double m2[2] = {0.0, 0.0};                 // largest squared displacement since the rebuild (own grains)
         double h_max[2] = {0.0, 0.0};              // largest overlap of a force phase (own rows)
         bool finite[2] = {true, true};             // own forces of a force phase finite
-        double pair_seconds = 0.0;                 // time in the pair loop since the last rebalance
+        double busy_seconds = 0.0;                 // time not spent waiting, since the last rebalance
     };
     std::vector<std::size_t> split;
     std::int64_t balance_steps = 0;                 // steps timed since the last rebalance
@@ -167,7 +167,9 @@ struct Simulation::Impl {
     std::size_t n_slots = 0;
     detail::SpinBarrier barrier;
     std::vector<detail::PairBuffer> buffers;        // per-thread scratch of the force loop
-    std::vector<detail::DeferredPairs> deferred;    // per-thread pair contributions to later blocks
+    std::vector<detail::DeferredPairs> deferred;    // per-thread cross pairs' forces (detail::DeferredPairs)
+    std::vector<std::vector<index_t>> cross;        // per-thread cross pairs (pair indices in visiting order)
+    std::int64_t cross_rebuild = -1;                // list (rebuild count) the cross lists were made for
     std::vector<Vector3d> x_build;        // positions at the last rebuild
     double top_X_build = 0.0, top_Z_build = 0.0;
     std::int64_t rebuilds = 0;
@@ -516,13 +518,28 @@ struct Simulation::Impl {
                 split[u] = b;
             }
             balance_steps = 0;
-            for (std::size_t u = 0; u < n_slots; ++u) slots[u].pair_seconds = 0.0;
+            for (std::size_t u = 0; u < n_slots; ++u) slots[u].busy_seconds = 0.0;
+            cross_rebuild = -1;
         }
         if (buffers.size() < T) buffers.resize(T);
         if (deferred.size() < T) deferred.resize(T);
-        for (std::size_t u = 0; u < T; ++u) {
-            buffers[u].reserve(max_chunk_pairs);
-            deferred[u].reserve(row_start[split[u + 1]] - row_start[split[u]]);
+        if (cross.size() < T) cross.resize(T);
+        for (std::size_t u = 0; u < T; ++u) buffers[u].reserve(max_chunk_pairs);
+        // Thread u's cross pairs: its rows' pairs with j in a later block, in visiting order (chunks and rows
+        // descending, j ascending). Made again after a rebuild or a change of the blocks.
+        if (cross_rebuild != rebuilds) {
+            for (std::size_t u = 0; u < T; ++u) {
+                std::vector<index_t>& c = cross[u];
+                c.clear();
+                for (std::size_t i1 = split[u + 1]; u + 1 < T && i1 > split[u];) {
+                    const std::size_t i0 = (i1 - 1) / detail::chunk_rows * detail::chunk_rows;
+                    for (index_t m = row_start[i0]; m < row_start[i1]; ++m)
+                        if (pj[seq[m]] >= split[u + 1]) c.push_back(seq[m]);
+                    i1 = i0;
+                }
+                deferred[u].reserve(c.size());
+            }
+            cross_rebuild = rebuilds;
         }
         if (n_slots < T) {
             slots = std::make_unique<TeamSlot[]>(T);
@@ -539,22 +556,32 @@ struct Simulation::Impl {
         barrier.reset(static_cast<unsigned>(T));
     }
 
-    // Pair forces of thread tid's rows (chunks descending), deferring the pairs with j beyond its block. Returns
-    // the largest overlap.
+    [[nodiscard]] detail::PairArrays pair_arrays() noexcept {
+        return {x.data(), v.data(), w.data(), rad.data(), row_start.data(), pi.data(), pj.data(),
+                seq.data(), delta.data(), touching.data(), f.data(), tq.data()};
+    }
+
+    // Thread tid's cross pairs (not the last thread): their forces into deferred[tid]. Returns the largest overlap.
+    double cross_rows(std::size_t tid) noexcept {
+        const detail::PairParams pp(law, box, scene.dt);
+        return detail::cross_pairs(pp, pair_arrays(), cross[tid].data(), cross[tid].size(), buffers[tid], deferred[tid]);
+    }
+
+    // Pair forces of thread tid's rows (chunks descending); the cross pairs, done by cross_rows(), are added in
+    // their places. Returns the largest overlap.
     double pair_rows(std::size_t tid, std::size_t T) noexcept {
         const detail::PairParams pp(law, box, scene.dt);
-        const detail::PairArrays pa{x.data(), v.data(), w.data(), rad.data(), row_start.data(), pi.data(), pj.data(),
-                                    seq.data(), delta.data(), touching.data(), f.data(), tq.data()};
+        const detail::PairArrays pa = pair_arrays();
         const std::size_t r0 = split[tid], r1 = split[tid + 1];
         detail::PairBuffer& buf = buffers[tid];
-        detail::DeferredPairs& d = deferred[tid];
-        d.clear();
+        const detail::DeferredPairs& d = deferred[tid];
         const auto j_end = static_cast<index_t>(r1);
+        std::size_t cursor = 0;
         double h_max = 0.0;
         for (std::size_t i1 = r1; i1 > r0;) {
             const std::size_t i0 = (i1 - 1) / detail::chunk_rows * detail::chunk_rows;
-            h_max = std::max(h_max, tid + 1 == T ? detail::pair_chunk<false>(pp, pa, i0, i1, buf, j_end, d)
-                                               : detail::pair_chunk<true>(pp, pa, i0, i1, buf, j_end, d));
+            h_max = std::max(h_max, tid + 1 == T ? detail::pair_chunk<false>(pp, pa, i0, i1, buf, j_end, d, cursor)
+                                               : detail::pair_chunk<true>(pp, pa, i0, i1, buf, j_end, d, cursor));
             i1 = i0;
         }
         return h_max;
@@ -618,12 +645,14 @@ struct Simulation::Impl {
     // conservative part; the top wall's z degree of freedom is integrated by the same scheme.
     //
     // advance(n) runs n steps on a team of T threads inside one OpenMP parallel region (T = 1: no region). Per
-    // step, thread t: [drift of its grains; the last thread also moves the walls] -> barrier (all positions
-    // moved; every thread reads the displacements and the previous step's blow-up checks) -> pair loop of its
-    // rows -> "pairs done" -> waits for the pair loops of the threads before it, applies their deferred pairs ->
-    // finish of its particles (second half kick) [the last thread: wall force and wall kick]. One barrier and
-    // one point-to-point wait per step; a thread reads other blocks' positions and velocities only in its pair
-    // loop, and those are written only in drifts and kicks that the barrier and the waits order around it.
+    // step, thread t:
+    //   drift of its grains (the last thread also moves the top wall) -> barrier: all positions moved; every
+    //   thread reads the displacements (rebuild?) and the previous step's blow-up checks ->
+    //   its cross pairs (partner in a later block; ~7 % of the pairs), published at once -> its other pairs ->
+    //   the cross pairs of the threads before it (waiting for them: they were published early, so in practice
+    //   no wait) -> finish of its particles: torque, second half kick (the last thread: wall force, wall kick).
+    // One barrier per step. A thread reads other blocks' positions and velocities only in its pair loops, and
+    // they are written only in drifts and kicks that the barrier and the waits order around those loops.
     // A step that needs a neighbour-list rebuild leaves the region after its drift; rebuild() runs (itself in
     // parallel) and the region is re-entered at that step's forces.
     enum class TeamExit { Done, Rebuild, Failure };
@@ -638,15 +667,29 @@ struct Simulation::Impl {
     template <class OnStep>
     TeamResult team_steps(std::size_t tid, std::size_t T, std::int64_t steps, bool forces_first,
                           OnStep& on_step) noexcept {
+        using clock = std::chrono::steady_clock;
         const double dt = scene.dt, h = 0.5 * dt, inv_m = 1.0 / scene.m;
         const bool last = tid + 1 == T;
         const std::size_t g0 = std::min(split[tid], n_grain), g1 = std::min(split[tid + 1], n_grain);
         TeamSlot& me = slots[tid];
+        // Busy time for rebalance(): from leaving a barrier to arriving at the next, minus waits (T > 1 only).
+        clock::time_point mark = T > 1 ? clock::now() : clock::time_point{};
+        double waited = 0.0;
+        auto count_busy = [&] {
+            if (T == 1) return;
+            const clock::time_point now = clock::now();
+            me.busy_seconds += std::chrono::duration<double>(now - mark).count() - waited;
+            mark = now;
+            waited = 0.0;
+        };
         std::uint32_t phases = 0;  // force phases in this region (the same count on every thread)
         for (std::int64_t k = 0;;) {
             const std::uint32_t q = phases & 1;
             if (!forces_first) {
-                if (k == steps) return {k, TeamExit::Done, q};
+                if (k == steps) {
+                    count_busy();
+                    return {k, TeamExit::Done, q};
+                }
                 double m2 = kick_drift(g0, g1, h * inv_m, h, dt, box, v.data(), w.data(), f.data(), tq.data(),
                                        inv_inertia.data(), x.data(), x_build.data());
                 if (last) {
@@ -658,7 +701,9 @@ struct Simulation::Impl {
                 }
                 me.m2[q] = m2;
                 if (T > 1) {
+                    count_busy();
                     barrier.arrive_and_wait();
+                    mark = clock::now();
                     if (!forces_ok(T, q)) return {k, TeamExit::Failure, q};  // the previous step's forces
                     for (std::size_t u = 0; u < T; ++u) m2 = std::max(m2, slots[u].m2[q]);
                 }
@@ -673,16 +718,14 @@ struct Simulation::Impl {
             forces_first = false;
             ++phases;
             const std::uint32_t qf = phases & 1;
-            if (T > 1) {
-                const auto t0 = std::chrono::steady_clock::now();
-                me.h_max[qf] = pair_rows(tid, T);
-                me.pair_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            double h_max = 0.0;
+            if (!last) {
+                h_max = cross_rows(tid);
                 detail::publish(me.pairs_done, phases);
-            } else {
-                me.h_max[qf] = pair_rows(tid, T);
             }
+            me.h_max[qf] = std::max(h_max, pair_rows(tid, T));
             for (std::size_t u = tid; u-- > 0;) {
-                detail::wait_for(slots[u].pairs_done, phases);
+                waited += detail::wait_for(slots[u].pairs_done, phases);
                 apply_deferred(deferred[u], split[tid], split[tid + 1], f.data(), tq.data());
             }
             me.finite[qf] = finish_rows(tid, true);
@@ -697,16 +740,15 @@ struct Simulation::Impl {
         }
     }
 
-    // Moves the block boundaries towards equal pair-loop times (measured since the last call): the last
-    // thread waits for all pair loops before its finish, so equal pair loops give the shortest step (the
-    // last thread's extra work, the deferred pairs and the walls, is small). The times include whatever
-    // slows one core (interrupts, a neighbour's job), which a split by pair counts cannot know. Results do
-    // not depend on the split.
+    // Moves the block boundaries towards equal busy times of the threads (measured since the last call; one
+    // barrier per step, so the step lasts as long as the busiest thread). The times include whatever slows one
+    // core (interrupts, a neighbour's job) and the uneven extra work (cross pairs, walls), which a split by pair
+    // counts cannot know. Results do not depend on the split.
     static constexpr std::int64_t rebalance_steps = 100;  // ~10 ms of steps: long enough to average jitter
     void rebalance(std::size_t T) noexcept {
         constexpr std::ptrdiff_t max_shift = 2;  // chunks per call: a preempted thread's time is not trusted far
         for (std::size_t u = 1; u < T; ++u) {
-            const double Pa = slots[u - 1].pair_seconds, Pb = slots[u].pair_seconds;
+            const double Pa = slots[u - 1].busy_seconds, Pb = slots[u].busy_seconds;
             const double chunks = static_cast<double>(split[u + 1] - split[u - 1]) / detail::chunk_rows;
             if (!(Pa + Pb > 0.0) || chunks < 2.0) continue;
             const double per_chunk = (Pa + Pb) / chunks;
@@ -716,9 +758,11 @@ struct Simulation::Impl {
             const auto lo = static_cast<std::ptrdiff_t>(split[u - 1]);
             const auto hi = static_cast<std::ptrdiff_t>(std::min(split[u + 1], last_block_start()));
             const auto b = static_cast<std::ptrdiff_t>(split[u]) - shift * static_cast<std::ptrdiff_t>(detail::chunk_rows);
-            split[u] = static_cast<std::size_t>(std::clamp(b, lo, std::max(lo, hi)));
+            const auto moved = static_cast<std::size_t>(std::clamp(b, lo, std::max(lo, hi)));
+            if (moved != split[u]) cross_rebuild = -1;  // the cross lists follow the blocks
+            split[u] = moved;
         }
-        for (std::size_t u = 0; u < T; ++u) slots[u].pair_seconds = 0.0;
+        for (std::size_t u = 0; u < T; ++u) slots[u].busy_seconds = 0.0;
         balance_steps = 0;
     }
 
@@ -762,7 +806,7 @@ struct Simulation::Impl {
     void initialise_forces() {
         rebuild();
         layout(1);
-        slots[0].h_max[0] = pair_rows(0, 1);
+        slots[0].h_max[0] = pair_rows(0, 1);  // one block: no cross pairs
         slots[0].finite[0] = finish_rows(0, false);
         wall_forces();
         check_forces(1, 0);

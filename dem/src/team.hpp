@@ -26,15 +26,16 @@ inline constexpr std::chrono::microseconds spin_budget{50};
 #endif
 }
 
-/// Wait until `cell` holds `want` (acquire): spin up to spin_budget, then sleep until a notify.
-inline void wait_for(const std::atomic<std::uint32_t>& cell, std::uint32_t want) noexcept {
+/// Wait until `cell` holds `want` (acquire): spin up to spin_budget, then sleep until a notify. Returns the time
+/// waited in seconds (0 without reading the clock if `cell` already holds `want`).
+inline double wait_for(const std::atomic<std::uint32_t>& cell, std::uint32_t want) noexcept {
     std::uint32_t seen = cell.load(std::memory_order_acquire);
-    if (seen == want) return;
+    if (seen == want) return 0.0;
     const auto t0 = std::chrono::steady_clock::now();
     for (unsigned spins = 1;; ++spins) {
         cpu_relax();
         seen = cell.load(std::memory_order_acquire);
-        if (seen == want) return;
+        if (seen == want) break;
         // the clock is read every 64 spins (a pause is ~10-140 cycles depending on the CPU)
         if (spins % 64 == 0 && std::chrono::steady_clock::now() - t0 > spin_budget) break;
     }
@@ -42,6 +43,7 @@ inline void wait_for(const std::atomic<std::uint32_t>& cell, std::uint32_t want)
         cell.wait(seen, std::memory_order_acquire);
         seen = cell.load(std::memory_order_acquire);
     }
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 /// Publish `value` in `cell` (release) and wake its sleepers, if any.

@@ -48,24 +48,12 @@ void PairBuffer::reserve(std::size_t pairs) {
     return t;
 }
 
-GOUGE_DEM_CLONES void touch_test(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1,
-                                 double* __restrict flag) noexcept {
-    const double* __restrict x = a.x[0].data();
-    const double* __restrict rad = a.rad;
-    const index_t* __restrict pi = a.pi;
-    const index_t* __restrict pj = a.pj;
-    double* __restrict ds = a.delta[0].data();
-    const double half_L = p.half_L, L = p.L;
-    const std::size_t k0 = a.row_start[i0], k1 = a.row_start[i1];
-#pragma omp simd
-    for (std::size_t k = k0; k < k1; ++k) flag[k - k0] = touch_or_forget(x, rad, ds, pi[k], pj[k], k, half_L, L) ? 1.0 : 0.0;
-}
-
-// touch_test for a thread's own pass over rows [i0, i1) (pair_chunk<true>): the cross pairs (j >= j_end), done
-// before by cross_pairs, get flag 0 and keep their spring, and their partner's position, which its owner may be
-// moving meanwhile, is not read (i stands in for j: distance 0, "touching", nothing cleared).
-GOUGE_DEM_CLONES void touch_test_own(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1,
-                                     double* __restrict flag, index_t j_end) noexcept {
+// With Own, a thread's own pass over rows [i0, i1) (pair_chunk<true>): the cross pairs (j >= j_end), done before
+// by cross_pairs, get flag 0 and keep their spring, and their partner's position, which its owner may be moving
+// meanwhile, is not read (i stands in for j: distance 0, "touching", nothing cleared).
+template <bool Own>
+[[gnu::always_inline]] inline void touch_loop(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1,
+                                              double* __restrict flag, [[maybe_unused]] index_t j_end) noexcept {
     const double* __restrict x = a.x[0].data();
     const double* __restrict rad = a.rad;
     const index_t* __restrict pi = a.pi;
@@ -75,10 +63,24 @@ GOUGE_DEM_CLONES void touch_test_own(const PairParams& p, const PairArrays& a, s
     const std::size_t k0 = a.row_start[i0], k1 = a.row_start[i1];
 #pragma omp simd
     for (std::size_t k = k0; k < k1; ++k) {
-        const bool own = pj[k] < j_end;
-        const bool t = touch_or_forget(x, rad, ds, pi[k], own ? pj[k] : pi[k], k, half_L, L);
-        flag[k - k0] = own && t ? 1.0 : 0.0;
+        if constexpr (Own) {
+            const bool own = pj[k] < j_end;
+            const bool t = touch_or_forget(x, rad, ds, pi[k], own ? pj[k] : pi[k], k, half_L, L);
+            flag[k - k0] = own && t ? 1.0 : 0.0;
+        } else {
+            flag[k - k0] = touch_or_forget(x, rad, ds, pi[k], pj[k], k, half_L, L) ? 1.0 : 0.0;
+        }
     }
+}
+
+GOUGE_DEM_CLONES void touch_test(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1,
+                                 double* __restrict flag) noexcept {
+    touch_loop<false>(p, a, i0, i1, flag, 0);
+}
+
+GOUGE_DEM_CLONES void touch_test_own(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1,
+                                     double* __restrict flag, index_t j_end) noexcept {
+    touch_loop<true>(p, a, i0, i1, flag, j_end);
 }
 
 namespace {

@@ -13,20 +13,25 @@
 
 namespace {
 
-// OpenMP threads that spin while waiting for a descheduled partner make a 2-thread DEM run on a shared
-// machine slower than a 1-thread one (measured 3-25x, docs/bench-dem.md). libgomp reads
-// OMP_WAIT_POLICY when it is loaded, before main, so the only way to default it is to set it and
-// re-execute once. A user who sets OMP_WAIT_POLICY (e.g. ACTIVE on a dedicated node) keeps theirs.
-void default_to_passive_waits(char** argv) {
-  if (std::getenv("OMP_WAIT_POLICY") != nullptr) return;
-  ::setenv("OMP_WAIT_POLICY", "PASSIVE", 1);
+// The DEM engine synchronises its threads itself within a call (bounded spinning, then sleeping; dem/README.md,
+// Threads), so OpenMP's own waiting only matters between calls: the fork that starts a team after the caller's
+// observer or sampling (at every step in `gouge dem step`). libgomp's default spins ~300 000 pause
+// instructions (~8 ms here) before sleeping, which on a shared machine burns a core whenever the caller does
+// I/O; PASSIVE sleeps at once, so every fork pays a futex wake-up (measured on the bench scene, 2 threads
+// stepping one step per call: 0.85x one thread under PASSIVE, 1.1-1.5x with 10 000 spins). 10 000 spins
+// (~0.3 ms) keep the team awake across a short gap and give the core away soon after. libgomp reads GOMP_SPINCOUNT when it is loaded,
+// before main, so the only way to default it is to set it and re-execute once. A user who sets
+// OMP_WAIT_POLICY or GOMP_SPINCOUNT keeps theirs.
+void default_to_short_spinning(char** argv) {
+  if (std::getenv("OMP_WAIT_POLICY") != nullptr || std::getenv("GOMP_SPINCOUNT") != nullptr) return;
+  ::setenv("GOMP_SPINCOUNT", "10000", 1);
   ::execv("/proc/self/exe", argv);  // returns only on failure: then run on with the default policy
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  default_to_passive_waits(argv);
+  default_to_short_spinning(argv);
   using namespace gouge::cli;
   CLI::App app{
       "gouge: friction of granular fault gouge (Hatano 2009).\n"

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Simulation engine: particles (one contiguous array per quantity), walls, cell + Verlet neighbour list,
-// contact store with history carried across rebuilds, per-pair force loop with a fixed-order gather,
-// velocity-Verlet integrator, pressure-controlled top wall, blow-up checks and checkpoints.
+// contact store with history carried across rebuilds, pair-force loop with a fixed summation order (one thread or a
+// team of threads over blocks of particles, the same sums), velocity-Verlet integrator, pressure-controlled top wall,
+// blow-up checks and checkpoints.
 #include <gouge/dem/box.hpp>
 #include <gouge/dem/simulation.hpp>
 

@@ -1,17 +1,22 @@
 // SPDX-License-Identifier: MIT
 // Simulation engine: particles (one contiguous array per quantity), walls, cell + Verlet neighbour list,
-// contact store with history carried across rebuilds, per-pair force loop with a fixed-order gather,
-// velocity-Verlet integrator, pressure-controlled top wall, blow-up checks and checkpoints.
+// contact store with history carried across rebuilds, pair-force loop with a fixed summation order (one thread or a
+// team of threads over blocks of particles, the same sums), velocity-Verlet integrator, pressure-controlled top wall,
+// blow-up checks and checkpoints.
 #include <gouge/dem/box.hpp>
 #include <gouge/dem/simulation.hpp>
 
 #include "pair_forces.hpp"
+#include "team.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <istream>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <numeric>
 #include <ostream>
@@ -85,69 +90,42 @@ GOUGE_DEM_CLONES double kick_drift(std::size_t i0, std::size_t i1, double h_inv_
     }
     return m2;
 }
-// Per-particle end of the force evaluation for particles [i0, i1): with Cols, subtract the column pairs
-// (descending i, see compute_forces) from the row sums in f, tq; then torque = R c, finiteness check and the
-// fused second half kick of the grains (p < ng). Returns false if a force is not finite.
-// Threaded end of the force evaluation for particles [i0, i1): subtract the column pairs (descending i, see
-// compute_forces) from the row sums in f, tq; then torque = R c, finiteness check and the fused second half
-// kick of the grains (p < ng). On plain doubles (no Eigen temporaries through memory). Returns false if a
-// force is not finite.
-[[gnu::noinline]] bool finish_forces(std::size_t i0, std::size_t i1, std::size_t ng, bool kick,
-        double h_inv_m, double h, const double* __restrict rs, const index_t* __restrict cols,
-        const index_t* __restrict colp, const Vector3d* fs_pair_, const Vector3d* cs_pair_,
-        const double* __restrict inv_I, Vector3d* fo_, Vector3d* to_, Vector3d* vo_, Vector3d* wo_) noexcept {
-    const double* __restrict pf = fs_pair_[0].data();
-    const double* __restrict pc = cs_pair_[0].data();
+// The contributions another thread deferred to the particles [j0, j1) of this thread's block (see
+// detail::DeferredPairs), in the order they were computed: f[j] -= F, tq[j] += c, as in the direct scatter.
+void apply_deferred(const detail::DeferredPairs& d, std::size_t j0, std::size_t j1, Vector3d* fo_,
+                    Vector3d* to_) noexcept {
     double* __restrict f = fo_[0].data();
     double* __restrict tq = to_[0].data();
-    double* __restrict v = vo_[0].data();
-    double* __restrict w = wo_[0].data();
-    bool fin = true;
-    for (std::size_t p = i0; p < i1; ++p) {
-        double fx = f[3 * p], fy = f[3 * p + 1], fz = f[3 * p + 2];
-        double cx = tq[3 * p], cy = tq[3 * p + 1], cz = tq[3 * p + 2];
-        // Pairs not touching hold zeros (fsum - 0 == fsum).
-        for (index_t e = cols[p + 1]; e-- > cols[p];) {
-            const std::size_t k = colp[e];
-            fx -= pf[3 * k]; fy -= pf[3 * k + 1]; fz -= pf[3 * k + 2];
-            cx += pc[3 * k]; cy += pc[3 * k + 1]; cz += pc[3 * k + 2];
-        }
-        const double R = rs[p];
-        const double tx = R * cx, ty = R * cy, tz = R * cz;
-        f[3 * p] = fx; f[3 * p + 1] = fy; f[3 * p + 2] = fz;
-        tq[3 * p] = tx; tq[3 * p + 1] = ty; tq[3 * p + 2] = tz;
-        fin = fin && std::isfinite(fx + fy + fz);
-        if (kick && p < ng) {
-            v[3 * p] += h_inv_m * fx; v[3 * p + 1] += h_inv_m * fy; v[3 * p + 2] += h_inv_m * fz;
-            const double hI = h * inv_I[p];
-            w[3 * p] += hI * tx; w[3 * p + 1] += hI * ty; w[3 * p + 2] += hI * tz;
-        }
+    for (const detail::DeferredPairs::Entry& e : d) {
+        const std::size_t j = e.j;
+        if (j < j0 || j >= j1) continue;
+        f[3 * j] -= e.F[0]; f[3 * j + 1] -= e.F[1]; f[3 * j + 2] -= e.F[2];
+        tq[3 * j] += e.C[0]; tq[3 * j + 1] += e.C[1]; tq[3 * j + 2] += e.C[2];
     }
-    return fin;
 }
-// The one-thread form of finish_forces (no column pairs) on flat doubles (vectorises without shuffles): torque
-// = R c, finiteness check, second half kick of the grains. rad3 and h_inv_I3 hold R and (dt/2) / I once per
-// component. Same operations.
-GOUGE_DEM_CLONES bool finish_direct(std::size_t n, std::size_t ng, bool kick, double h_inv_m,
+// End of the force evaluation for particles [i0, i1), on the arrays as flat doubles (vectorises without
+// shuffles): torque = R c, finiteness check, second half kick of the grains (p < ng). rad3 and h_inv_I3 hold
+// R and (dt/2) / I once per component. Returns false if a force is not finite.
+GOUGE_DEM_CLONES bool finish_direct(std::size_t i0, std::size_t i1, std::size_t ng, bool kick, double h_inv_m,
         const double* __restrict rad3, const double* __restrict h_inv_I3, Vector3d* fo_, Vector3d* to_, Vector3d* vo_,
         Vector3d* wo_) noexcept {
     const double* __restrict f = fo_[0].data();
     double* __restrict tq = to_[0].data();
     double* __restrict v = vo_[0].data();
     double* __restrict w = wo_[0].data();
-    const std::size_t nk = kick ? std::min(n, ng) : 0;
+    const std::size_t nk = kick ? std::max(i0, std::min(i1, ng)) : i0;
 #pragma omp simd
-    for (std::size_t q = 0; q < 3 * nk; ++q) {
+    for (std::size_t q = 3 * i0; q < 3 * nk; ++q) {
         const double t = rad3[q] * tq[q];
         tq[q] = t;
         v[q] += h_inv_m * f[q];
         w[q] += h_inv_I3[q] * t;
     }
 #pragma omp simd
-    for (std::size_t q = 3 * nk; q < 3 * n; ++q) tq[q] *= rad3[q];
+    for (std::size_t q = 3 * nk; q < 3 * i1; ++q) tq[q] *= rad3[q];
     int bad = 0;
 #pragma omp simd reduction(+ : bad)
-    for (std::size_t p = 0; p < n; ++p) bad += std::isfinite(f[3 * p] + f[3 * p + 1] + f[3 * p + 2]) ? 0 : 1;
+    for (std::size_t p = i0; p < i1; ++p) bad += std::isfinite(f[3 * p] + f[3 * p + 1] + f[3 * p + 2]) ? 0 : 1;
     return bad == 0;
 }
 }  // namespace
@@ -165,8 +143,9 @@ struct Simulation::Impl {
     std::vector<double> rad3, h_inv_I3;  // R and (dt/2) / I once per component (flat loops of the integrator)
     std::vector<Vector3d> wall_local;  // wall grains: (x, y, dz) relative to their wall frame
 
-    // Walls. Bottom frame fixed at z = 0. Top frame at (top_X, ., top_Z) moving at (V_x, 0, top_Vz).
-    double top_X = 0.0, top_Z = 0.0, top_Vz = 0.0, V_x = 0.0, slip_origin = 0.0;
+    // Walls. Bottom frame fixed at z = 0. Top frame at (top_X, ., top_Z) moving at (V_x, 0, top_Vz). These and
+    // the counters below are written every step by the team's last thread: on cache lines of their own.
+    alignas(64) double top_X = 0.0, top_Z = 0.0, top_Vz = 0.0, V_x = 0.0, slip_origin = 0.0;
     double F_x = 0.0, F_z = 0.0;
 
     Phase phase = Phase::Created;
@@ -174,14 +153,33 @@ struct Simulation::Impl {
     double t = 0.0;
 
     // Half neighbour list in CSR form, row i holds partners j > i sorted ascending: pair k = (pi[k], pj[k]).
-    std::vector<index_t> row_start, pi, pj;
+    alignas(64) std::vector<index_t> row_start;
+    std::vector<index_t> pi, pj;
     std::vector<Vector3d> delta;          // contact store: tangential spring per pair
-    std::vector<Vector3d> pf, pc;         // per-pair force on i and c = -n x F_t (torques R_i c, R_j c)
     std::vector<std::uint8_t> touching;
-    std::vector<index_t> col_start, col_pair;  // per-particle list of pairs in which it is j
     std::vector<index_t> seq;             // pair visiting order of the force loop (detail::PairArrays::seq)
     std::size_t max_chunk_pairs = 0;      // most listed pairs in one chunk of detail::chunk_rows rows
-    std::vector<detail::PairBuffer> buffers;  // per-thread scratch of the force loop
+
+    // The time-stepping team (see advance()): thread t owns the particles [split[t], split[t + 1]), a whole
+    // number of chunks; the last thread owns the wall grains and the walls' degrees of freedom.
+    // Per-thread results, double-buffered by the parity of the force-phase count: a value is read by the other
+    // threads after the next barrier, and the thread can write the next one before they have read it.
+    struct alignas(64) TeamSlot {
+        std::atomic<std::uint32_t> pairs_done{0};  // force phases whose pair loop this thread has finished
+        double m2[2] = {0.0, 0.0};                 // largest squared displacement since the rebuild (own grains)
+        double h_max[2] = {0.0, 0.0};              // largest overlap of a force phase (own rows)
+        bool finite[2] = {true, true};             // own forces of a force phase finite
+        double busy_seconds = 0.0;                 // time not spent waiting, since the last rebalance
+    };
+    std::vector<std::size_t> split;
+    std::int64_t balance_steps = 0;                 // steps timed since the last rebalance
+    std::unique_ptr<TeamSlot[]> slots;
+    std::size_t n_slots = 0;
+    detail::SpinBarrier barrier;
+    std::vector<detail::PairBuffer> buffers;        // per-thread scratch of the force loop
+    std::vector<detail::DeferredPairs> deferred;    // per-thread cross pairs' forces (detail::DeferredPairs)
+    std::vector<std::vector<index_t>> cross;        // per-thread cross pairs (pair indices in visiting order)
+    std::int64_t cross_rebuild = -1;                // list (rebuild count) the cross lists were made for
     std::vector<Vector3d> x_build;        // positions at the last rebuild
     double top_X_build = 0.0, top_Z_build = 0.0;
     std::int64_t rebuilds = 0;
@@ -229,7 +227,8 @@ struct Simulation::Impl {
         x.resize(n_total, Vector3d::Zero());
         rad.resize(n_total, wall_radius);
         set_inertia();
-        place_walls();
+        place_bottom_wall();
+        place_top_wall();
     }
 
     // inv_inertia of the grains (zero for wall grains) and the per-component copies rad3, h_inv_I3.
@@ -245,12 +244,17 @@ struct Simulation::Impl {
         }
     }
 
-    void place_walls() noexcept {
+    // The bottom wall never moves: placed once (rewriting it every step would also make every other thread
+    // re-fetch the cache lines of its grains).
+    void place_bottom_wall() noexcept {
         for (std::size_t q = 0; q < n_bottom; ++q) {
             const Vector3d& l = wall_local[q];
             x[n_grain + q] = Vector3d(l.x(), l.y(), l.z());
             v[n_grain + q].setZero();
         }
+    }
+
+    void place_top_wall() noexcept {
         for (std::size_t q = 0; q < n_top; ++q) {
             const Vector3d& l = wall_local[n_bottom + q];
             const std::size_t p = n_grain + n_bottom + q;
@@ -442,8 +446,6 @@ struct Simulation::Impl {
         pi.resize(n_pairs);
         pj.resize(n_pairs);
         delta.resize(n_pairs);
-        pf.resize(n_pairs);
-        pc.resize(n_pairs);
         touching.resize(n_pairs);
 #pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
         for (std::ptrdiff_t ip = 0; ip < n; ++ip) {
@@ -461,29 +463,20 @@ struct Simulation::Impl {
                 while (o < o_end && old_pj[o] < pj[kk]) ++o;
                 const bool found = o < o_end && old_pj[o] == pj[kk];
                 delta[kk] = found ? old_delta[o] : Vector3d::Zero();
-                // Invariant used by the force loop: a pair marked not touching has zero delta, pf and pc.
+                // Invariant: a pair marked not touching has zero delta.
                 touching[kk] = found ? old_touching[o] : 0;
-                pf[kk].setZero();
-                pc[kk].setZero();
             }
         }
-        build_columns();
+        build_visit_order();
         x_build = x;
         top_X_build = top_X;
         top_Z_build = top_Z;
         ++rebuilds;
     }
 
-    // Per-particle list of the pairs in which it is the j partner (counting sort, fixed order).
-    void build_columns() {
-        col_start.assign(n_total + 1, 0);
-        for (index_t q : pj) ++col_start[q + 1];
-        for (std::size_t p = 0; p < n_total; ++p) col_start[p + 1] += col_start[p];
-        col_pair.resize(pj.size());
-        counts.assign(col_start.begin(), col_start.end() - 1);
-        for (std::size_t k = 0; k < pj.size(); ++k) col_pair[counts[pj[k]]++] = static_cast<index_t>(k);
-        // Visiting order of the force loop: chunk by chunk, rows descending, a row's pairs ascending. A chunk's
-        // pairs occupy the same index range in seq as in the list.
+    // Visiting order of the force loop: chunk by chunk, rows descending, a row's pairs ascending. A chunk's
+    // pairs occupy the same index range in seq as in the list.
+    void build_visit_order() {
         max_chunk_pairs = 0;
         seq.resize(pj.size());
         for (std::size_t i0 = 0; i0 < n_total; i0 += detail::chunk_rows) {
@@ -493,17 +486,6 @@ struct Simulation::Impl {
             for (std::size_t i = i1; i-- > i0;)
                 for (index_t k = row_start[i]; k < row_start[i + 1]; ++k) seq[m++] = k;
         }
-#ifdef _OPENMP
-        reserve_buffers(static_cast<std::size_t>(omp_get_max_threads()));
-#else
-        reserve_buffers(1);
-#endif
-    }
-
-    // Scratch of the force loop for `threads` threads: allocates only when the list or the thread count grew.
-    void reserve_buffers(std::size_t threads) {
-        if (buffers.size() < threads) buffers.resize(threads);
-        for (std::size_t t = 0; t < threads; ++t) buffers[t].reserve(max_chunk_pairs);
     }
 
     // Below these sizes a loop runs on one thread: fork/join and barrier costs exceed the work (and a
@@ -516,92 +498,140 @@ struct Simulation::Impl {
         return dX * dX + dZ * dZ;
     }
 
-    // Pair forces, then per-particle gather in a fixed order (row pairs, then column pairs: the result does
-    // not depend on the thread count). With kick = true the second velocity-Verlet half kick of the grains is
-    // fused into the gather loop.
-    void compute_forces(bool kick) {
-        const auto n_pairs = static_cast<std::ptrdiff_t>(pj.size());
-        const auto n = static_cast<std::ptrdiff_t>(n_total);
-        const double dt = scene.dt, h = 0.5 * dt, inv_m = 1.0 / scene.m;
-        double h_max = 0.0;
-        bool finite = true;
-        const ContactLaw lawc = law;
-        const PeriodicBox b = box;
-        bool par = n_pairs >= parallel_min_pairs && n >= parallel_min_particles;
+    // ------------------------------------------------------------------------------------- forces ----
+    // Summation order of the forces on particle p (the same for every thread count, so trajectories do not
+    // depend on it): p's own row pairs (ascending j) from zero, then the pairs in which p is the partner j
+    // subtracted in descending i. One thread gets it by visiting chunks and rows in descending order with
+    // Newton's third law. With T threads, thread t visits its own block of rows the same way; its pairs whose
+    // partner j lies in a later block u > t are deferred (detail::DeferredPairs, in visiting order), and thread u
+    // applies the deferred lists of threads u - 1, ..., 0 in that order after its own rows: pairs of lower rows
+    // come later, each list is in descending i, so every particle sees exactly the one-thread sequence.
+
+    // Team size for the coming steps: one thread below the sizes at which a split pays (and at most one block
+    // per 4 chunks: smaller blocks are mostly boundary, whose pairs are deferred).
+    [[nodiscard]] std::size_t team_size() const noexcept {
 #ifdef _OPENMP
-        par = par && omp_get_max_threads() > 1;
-        reserve_buffers(par ? static_cast<std::size_t>(omp_get_max_threads()) : 1);
+        const bool big = static_cast<std::ptrdiff_t>(pj.size()) >= parallel_min_pairs &&
+                         static_cast<std::ptrdiff_t>(n_total) >= parallel_min_particles;
+        const std::size_t most = std::max<std::size_t>(1, n_grain / (4 * detail::chunk_rows));
+        return big ? std::min(most, static_cast<std::size_t>(std::max(1, omp_get_max_threads()))) : 1;
 #else
-        par = false;
-        reserve_buffers(1);
+        return 1;
 #endif
-        // Raw pointers: lets the compiler keep them in registers (the stores through delta/pf/pc could
-        // otherwise alias the vector objects).
-        const Vector3d* __restrict xs = x.data();
-        const Vector3d* __restrict vs = v.data();
-        const Vector3d* __restrict ws = w.data();
-        const double* __restrict rs = rad.data();
-        const index_t* __restrict js = pj.data();
-        Vector3d* __restrict ds = delta.data();
-        Vector3d* __restrict fs_pair = pf.data();
-        Vector3d* __restrict cs_pair = pc.data();
-        std::uint8_t* __restrict touch = touching.data();
-        const index_t* __restrict rows = row_start.data();
-        const index_t* __restrict cols = col_start.data();
-        const index_t* __restrict colp = col_pair.data();
-        Vector3d* __restrict fo = f.data();
-        Vector3d* __restrict to = tq.data();
-        Vector3d* __restrict vo = v.data();
-        Vector3d* __restrict wo = w.data();
-        const double* __restrict inv_I = inv_inertia.data();
-        const detail::PairParams pp(lawc, b, dt);
-        const detail::PairArrays pa{xs, vs, ws, rs, rows, pi.data(), js, seq.data(), ds, touch, fs_pair, cs_pair, fo, to};
-        const std::ptrdiff_t n_chunks = (n + static_cast<std::ptrdiff_t>(detail::chunk_rows) - 1) /
-                                        static_cast<std::ptrdiff_t>(detail::chunk_rows);
-        auto chunk = [n](std::ptrdiff_t c, std::size_t& i0, std::size_t& i1) {
-            i0 = static_cast<std::size_t>(c) * detail::chunk_rows;
-            i1 = std::min(static_cast<std::size_t>(n), i0 + detail::chunk_rows);
-        };
-        // Summation order per particle p, identical on both paths (so trajectories do not depend on the thread
-        // count): p's own row pairs (ascending j) from zero, then the pairs in which p is the partner j
-        // subtracted in descending i.
-        if (!par) {
-            // One thread: Newton's third law, straight into both particles; chunks and rows in descending order.
-            detail::PairBuffer& buf = buffers[0];
-            for (std::ptrdiff_t c = n_chunks - 1; c >= 0; --c) {
-                std::size_t i0, i1;
-                chunk(c, i0, i1);
-                h_max = std::max(h_max, detail::pair_chunk_direct(pp, pa, i0, i1, buf));
+    }
+
+    // First row of the last block at the latest: it must hold the wall grains (whose rows are empty).
+    [[nodiscard]] std::size_t last_block_start() const noexcept {
+        return n_grain / detail::chunk_rows * detail::chunk_rows;
+    }
+
+    // Blocks for T threads: kept from the last call (balanced by rebalance()) if T is the same, else whole
+    // chunks with about equal numbers of listed pairs. Scratch for T threads (allocates only when something
+    // grew) and fresh counters.
+    void layout(std::size_t T) {
+        if (split.size() != T + 1 || split[T] != n_total) {
+            split.assign(T + 1, 0);
+            split[T] = n_total;
+            const std::size_t pairs = row_start[n_total];
+            std::size_t b = 0;
+            for (std::size_t u = 1; u < T; ++u) {
+                const std::size_t target = pairs * u / T;
+                while (b < last_block_start() && row_start[b] < target) b += detail::chunk_rows;
+                split[u] = b;
             }
-            finite = finish_direct(static_cast<std::size_t>(n), n_grain, kick, h * inv_m, rad3.data(), h_inv_I3.data(),
-                                   fo, to, vo, wo);
-        } else {
-#pragma omp parallel
-            {
-                // Loop 1, by chunks of rows: row sums into f, tq; per-pair force and c stored for the partner.
-                // Loop 2 subtracts, per particle, its column pairs in descending order (as above). Both loops
-                // use the same static schedule (thread t gets chunks t, t + T, ...), so a particle stays on one
-                // thread (cache-local).
-                detail::PairBuffer& buf = buffers[static_cast<std::size_t>(omp_get_thread_num())];
-#pragma omp for schedule(static, 1) reduction(max : h_max)
-                for (std::ptrdiff_t c = 0; c < n_chunks; ++c) {
-                    std::size_t i0, i1;
-                    chunk(c, i0, i1);
-                    h_max = std::max(h_max, detail::pair_chunk_stored(pp, pa, i0, i1, buf));
+            balance_steps = 0;
+            for (std::size_t u = 0; u < n_slots; ++u) slots[u].busy_seconds = 0.0;
+            cross_rebuild = -1;
+        }
+        if (buffers.size() < T) buffers.resize(T);
+        if (deferred.size() < T) deferred.resize(T);
+        if (cross.size() < T) cross.resize(T);
+        for (std::size_t u = 0; u < T; ++u) buffers[u].reserve(max_chunk_pairs);
+        // Thread u's cross pairs: its rows' pairs with j in a later block, in visiting order (chunks and rows
+        // descending, j ascending). Made again after a rebuild or a change of the blocks.
+        if (cross_rebuild != rebuilds) {
+            for (std::size_t u = 0; u < T; ++u) {
+                std::vector<index_t>& c = cross[u];
+                c.clear();
+                for (std::size_t i1 = split[u + 1]; u + 1 < T && i1 > split[u];) {
+                    const std::size_t i0 = (i1 - 1) / detail::chunk_rows * detail::chunk_rows;
+                    for (index_t m = row_start[i0]; m < row_start[i1]; ++m)
+                        if (pj[seq[m]] >= split[u + 1]) c.push_back(seq[m]);
+                    i1 = i0;
                 }
-#pragma omp for schedule(static, 1) reduction(&& : finite)
-                for (std::ptrdiff_t c = 0; c < n_chunks; ++c) {
-                    std::size_t i0, i1;
-                    chunk(c, i0, i1);
-                    finite = finish_forces(i0, i1, n_grain, kick, h * inv_m, h, rs, cols, colp, fs_pair, cs_pair,
-                                                 inv_I, fo, to, vo, wo) && finite;
-                }
+                deferred[u].reserve(c.size());
+            }
+            cross_rebuild = rebuilds;
+        }
+        if (n_slots < T) {
+            slots = std::make_unique<TeamSlot[]>(T);
+            n_slots = T;
+            balance_steps = 0;
+        }
+        for (std::size_t u = 0; u < T; ++u) {
+            slots[u].pairs_done.store(0, std::memory_order_relaxed);
+            for (int q = 0; q < 2; ++q) {
+                slots[u].m2[q] = slots[u].h_max[q] = 0.0;
+                slots[u].finite[q] = true;
             }
         }
+        barrier.reset(static_cast<unsigned>(T));
+    }
+
+    [[nodiscard]] detail::PairArrays pair_arrays() noexcept {
+        return {x.data(), v.data(), w.data(), rad.data(), row_start.data(), pi.data(), pj.data(),
+                seq.data(), delta.data(), touching.data(), f.data(), tq.data()};
+    }
+
+    // Thread tid's cross pairs (not the last thread): their forces into deferred[tid]. Returns the largest overlap.
+    double cross_rows(std::size_t tid) noexcept {
+        const detail::PairParams pp(law, box, scene.dt);
+        return detail::cross_pairs(pp, pair_arrays(), cross[tid].data(), cross[tid].size(), buffers[tid], deferred[tid]);
+    }
+
+    // Pair forces of thread tid's rows (chunks descending); the cross pairs, done by cross_rows(), are added in
+    // their places. Returns the largest overlap.
+    double pair_rows(std::size_t tid, std::size_t T) noexcept {
+        const detail::PairParams pp(law, box, scene.dt);
+        const detail::PairArrays pa = pair_arrays();
+        const std::size_t r0 = split[tid], r1 = split[tid + 1];
+        detail::PairBuffer& buf = buffers[tid];
+        const detail::DeferredPairs& d = deferred[tid];
+        const auto j_end = static_cast<index_t>(r1);
+        std::size_t cursor = 0;
+        double h_max = 0.0;
+        for (std::size_t i1 = r1; i1 > r0;) {
+            const std::size_t i0 = (i1 - 1) / detail::chunk_rows * detail::chunk_rows;
+            h_max = std::max(h_max, tid + 1 == T ? detail::pair_chunk<false>(pp, pa, i0, i1, buf, j_end, d, cursor)
+                                               : detail::pair_chunk<true>(pp, pa, i0, i1, buf, j_end, d, cursor));
+            i1 = i0;
+        }
+        return h_max;
+    }
+
+    // Thread tid's end of a force evaluation: torque, finiteness, second half kick of its grains (kick).
+    bool finish_rows(std::size_t tid, bool kick) noexcept {
+        const double h = 0.5 * scene.dt;
+        return finish_direct(split[tid], split[tid + 1], n_grain, kick, h * (1.0 / scene.m), rad3.data(), h_inv_I3.data(),
+                             f.data(), tq.data(), v.data(), w.data());
+    }
+
+    // Force on the top wall from its grains (the last thread's block).
+    void wall_forces() noexcept {
         F_x = F_z = 0.0;
         for (std::size_t p = n_grain + n_bottom; p < n_total; ++p) {
             F_x += f[p].x();
             F_z += f[p].z();
+        }
+    }
+
+    // Blow-up checks on the force evaluation of T threads stored at parity q: throws PhysicsFailure.
+    void check_forces(std::size_t T, std::uint32_t q) const {
+        double h_max = 0.0;
+        bool finite = true;
+        for (std::size_t u = 0; u < T; ++u) {
+            h_max = std::max(h_max, slots[u].h_max[q]);
+            finite = finite && slots[u].finite[q];
         }
         if (!finite || !std::isfinite(h_max))
             throw PhysicsFailure("step " + std::to_string(step_count) +
@@ -614,6 +644,11 @@ struct Simulation::Impl {
                << " / wall velocity V = " << V_x << " too high for k = " << scene.k;
             throw PhysicsFailure(os.str());
         }
+    }
+    [[nodiscard]] bool forces_ok(std::size_t T, std::uint32_t q) const noexcept {
+        for (std::size_t u = 0; u < T; ++u)
+            if (!slots[u].finite[q] || !(slots[u].h_max[q] <= scene.max_overlap)) return false;
+        return true;
     }
 
     // ---------------------------------------------------------------------------------- integrate ----
@@ -630,36 +665,173 @@ struct Simulation::Impl {
     // Velocity Verlet: half kick, drift, forces at the new positions (the velocity-dependent damping and
     // tangential increment use the half-step velocities, as in LAMMPS), half kick. Second order for the
     // conservative part; the top wall's z degree of freedom is integrated by the same scheme.
-    void step_once() {
+    //
+    // advance(n) runs n steps on a team of T threads inside one OpenMP parallel region (T = 1: no region). Per
+    // step, thread t:
+    //   drift of its grains (the last thread also moves the top wall) -> barrier: all positions moved; every
+    //   thread reads the displacements (rebuild?) and the previous step's blow-up checks ->
+    //   its cross pairs (partner in a later block; ~7 % of the pairs), published at once -> its other pairs ->
+    //   the cross pairs of the threads before it (waiting for them: they were published early, so in practice
+    //   no wait) -> finish of its particles: torque, second half kick (the last thread: wall force, wall kick).
+    // One barrier per step. A thread reads other blocks' positions and velocities only in its pair loops, and
+    // they are written only in drifts and kicks that the barrier and the waits order around those loops.
+    // A step that needs a neighbour-list rebuild leaves the region after its drift; rebuild() runs (itself in
+    // parallel) and the region is re-entered at that step's forces.
+    enum class TeamExit { Done, Rebuild, Failure };
+    struct TeamResult {
+        std::int64_t steps = 0;
+        TeamExit exit = TeamExit::Done;
+        std::uint32_t parity = 0;  // of the last force phase (where its checks are stored)
+    };
+
+    // One thread's part of `steps` steps. `forces_first`: the current step's drift and rebuild check are done.
+    // on_step() runs on the last thread after each step (the others may already be in the next one's drift).
+    template <class OnStep>
+    TeamResult team_steps(std::size_t tid, std::size_t T, std::int64_t steps, bool forces_first,
+                          OnStep& on_step) noexcept {
+        using clock = std::chrono::steady_clock;
         const double dt = scene.dt, h = 0.5 * dt, inv_m = 1.0 / scene.m;
-        const auto n = static_cast<std::ptrdiff_t>(n_grain);
-        double m2 = 0.0;  // max squared displacement since the last rebuild
-        const std::ptrdiff_t n_chunks = (n + 255) / 256;
-#pragma omp parallel for schedule(static) reduction(max : m2) if (n >= parallel_min_particles)
-        for (std::ptrdiff_t c = 0; c < n_chunks; ++c) {
-            const auto i0 = static_cast<std::size_t>(c) * 256;
-            const auto i1 = std::min(static_cast<std::size_t>(n), i0 + 256);
-            m2 = std::max(m2, kick_drift(i0, i1, h * inv_m, dt, box, v.data(), w.data(), f.data(), tq.data(),
-                                         h_inv_I3.data(), x.data(), x_build.data()));
+        const bool last = tid + 1 == T;
+        const std::size_t g0 = std::min(split[tid], n_grain), g1 = std::min(split[tid + 1], n_grain);
+        TeamSlot& me = slots[tid];
+        // Busy time for rebalance(): from leaving a barrier to arriving at the next, minus waits (T > 1 only).
+        clock::time_point mark = T > 1 ? clock::now() : clock::time_point{};
+        double waited = 0.0;
+        auto count_busy = [&] {
+            if (T == 1) return;
+            const clock::time_point now = clock::now();
+            me.busy_seconds += std::chrono::duration<double>(now - mark).count() - waited;
+            mark = now;
+            waited = 0.0;
+        };
+        std::uint32_t phases = 0;  // force phases in this region (the same count on every thread)
+        for (std::int64_t k = 0;;) {
+            const std::uint32_t q = phases & 1;
+            if (!forces_first) {
+                if (k == steps) {
+                    count_busy();
+                    return {k, TeamExit::Done, q};
+                }
+                double m2 = kick_drift(g0, g1, h * inv_m, dt, box, v.data(), w.data(), f.data(), tq.data(),
+                                       h_inv_I3.data(), x.data(), x_build.data());
+                if (last) {
+                    kick_wall(h);
+                    top_X += dt * V_x;
+                    top_Z += dt * top_Vz;
+                    place_top_wall();
+                    m2 = std::max(m2, wall_displacement2());
+                }
+                me.m2[q] = m2;
+                if (T > 1) {
+                    count_busy();
+                    barrier.arrive_and_wait();
+                    mark = clock::now();
+                    if (!forces_ok(T, q)) return {k, TeamExit::Failure, q};  // the previous step's forces
+                    for (std::size_t u = 0; u < T; ++u) m2 = std::max(m2, slots[u].m2[q]);
+                }
+                // Rebuild when anything moved more than skin/2 (two particles then approach by at most one
+                // skin). A NaN also fails the test and the rebuild reports it.
+                if (!(m2 <= 0.25 * scene.skin * scene.skin)) return {k, TeamExit::Rebuild, q};
+                if (last) {
+                    ++step_count;
+                    t += dt;
+                }
+            }
+            forces_first = false;
+            ++phases;
+            const std::uint32_t qf = phases & 1;
+            double h_max = 0.0;
+            if (!last) {
+                h_max = cross_rows(tid);
+                detail::publish(me.pairs_done, phases);
+            }
+            me.h_max[qf] = std::max(h_max, pair_rows(tid, T));
+            for (std::size_t u = tid; u-- > 0;) {
+                waited += detail::wait_for(slots[u].pairs_done, phases);
+                apply_deferred(deferred[u], split[tid], split[tid + 1], f.data(), tq.data());
+            }
+            me.finite[qf] = finish_rows(tid, true);
+            ++k;
+            if (last) {
+                wall_forces();
+                kick_wall(h);
+                for (std::size_t p = n_grain + n_bottom; p < n_total; ++p) v[p] = Vector3d(V_x, 0.0, top_Vz);
+                on_step();
+            }
+            if (T == 1 && !forces_ok(1, qf)) return {k, TeamExit::Failure, qf};
         }
-        kick_wall(h);
-        top_X += dt * V_x;
-        top_Z += dt * top_Vz;
-        place_walls();
-        m2 = std::max(m2, wall_displacement2());
-        // Rebuild when anything moved more than skin/2 (two particles then approach by at most one skin).
-        // A NaN also fails the test and the rebuild reports it.
-        if (!(m2 <= 0.25 * scene.skin * scene.skin)) rebuild();
-        ++step_count;
-        t += dt;
-        compute_forces(true);
-        kick_wall(h);
-        for (std::size_t p = n_grain + n_bottom; p < n_total; ++p) v[p] = Vector3d(V_x, 0.0, top_Vz);
+    }
+
+    // Moves the block boundaries towards equal busy times of the threads (measured since the last call; one
+    // barrier per step, so the step lasts as long as the busiest thread). The times include whatever slows one
+    // core (interrupts, a neighbour's job) and the uneven extra work (cross pairs, walls), which a split by pair
+    // counts cannot know. Results do not depend on the split.
+    static constexpr std::int64_t rebalance_steps = 100;  // ~10 ms of steps: long enough to average jitter
+    void rebalance(std::size_t T) noexcept {
+        constexpr std::ptrdiff_t max_shift = 2;  // chunks per call: a preempted thread's time is not trusted far
+        for (std::size_t u = 1; u < T; ++u) {
+            const double Pa = slots[u - 1].busy_seconds, Pb = slots[u].busy_seconds;
+            const double chunks = static_cast<double>(split[u + 1] - split[u - 1]) / detail::chunk_rows;
+            if (!(Pa + Pb > 0.0) || chunks < 2.0) continue;
+            const double per_chunk = (Pa + Pb) / chunks;
+            // moving one chunk across changes Pa - Pb by about 2 per_chunk
+            const auto shift = std::clamp<std::ptrdiff_t>(std::lround((Pa - Pb) / (2.0 * per_chunk)), -max_shift,
+                                                          max_shift);
+            const auto lo = static_cast<std::ptrdiff_t>(split[u - 1]);
+            const auto hi = static_cast<std::ptrdiff_t>(std::min(split[u + 1], last_block_start()));
+            const auto b = static_cast<std::ptrdiff_t>(split[u]) - shift * static_cast<std::ptrdiff_t>(detail::chunk_rows);
+            const auto moved = static_cast<std::size_t>(std::clamp(b, lo, std::max(lo, hi)));
+            if (moved != split[u]) cross_rebuild = -1;  // the cross lists follow the blocks
+            split[u] = moved;
+        }
+        for (std::size_t u = 0; u < T; ++u) slots[u].busy_seconds = 0.0;
+        balance_steps = 0;
+    }
+
+    template <class OnStep>
+    void advance(std::int64_t n, OnStep&& on_step) {
+        bool forces_first = false;
+        for (std::int64_t done = 0; done < n;) {
+            std::size_t T = team_size();
+            layout(T);
+            TeamResult r;
+            if (T > 1) {
+                bool full_team = true;
+#pragma omp parallel num_threads(static_cast<int>(T))
+                {
+                    const auto tid = static_cast<std::size_t>(omp_get_thread_num());
+                    if (static_cast<std::size_t>(omp_get_num_threads()) != T) {
+                        if (tid == 0) full_team = false;  // fewer threads than asked: run on one below
+                    } else {
+                        const TeamResult mine = team_steps(tid, T, n - done, forces_first, on_step);
+                        if (tid == 0) r = mine;  // every thread ends with the same result
+                    }
+                }
+                if (!full_team) {
+                    T = 1;
+                    layout(1);
+                }
+            }
+            if (T == 1) r = team_steps(0, 1, n - done, forces_first, on_step);
+            done += r.steps;
+            if (r.exit == TeamExit::Failure || (r.exit == TeamExit::Done && r.steps > 0)) check_forces(T, r.parity);
+            if (T > 1 && (balance_steps += r.steps) >= rebalance_steps) rebalance(T);
+            forces_first = r.exit == TeamExit::Rebuild;
+            if (forces_first) {
+                rebuild();
+                ++step_count;
+                t += scene.dt;
+            }
+        }
     }
 
     void initialise_forces() {
         rebuild();
-        compute_forces(false);
+        layout(1);
+        slots[0].h_max[0] = pair_rows(0, 1);  // one block: no cross pairs
+        slots[0].finite[0] = finish_rows(0, false);
+        wall_forces();
+        check_forces(1, 0);
     }
 
     [[nodiscard]] double kinetic_energy() const noexcept {
@@ -701,10 +873,7 @@ bool Simulation::prepare() {
     const double t_end = s.t + s.scene.prepare_max_time;
     while (s.t < t_end) {
         double fz_sum = 0.0;
-        for (std::int64_t k = 0; k < window; ++k) {
-            s.step_once();
-            fz_sum += s.F_z;
-        }
+        s.advance(window, [&]() noexcept { fz_sum += s.F_z; });
         const double fz_mean = fz_sum / static_cast<double>(window);
         const double ke = s.kinetic_energy() / static_cast<double>(s.n_grain);
         const bool ok = std::abs(fz_mean - PL2) < s.scene.settle_pressure_tol * PL2 &&
@@ -723,7 +892,7 @@ bool Simulation::prepare() {
 }
 
 void Simulation::step(std::int64_t n) {
-    for (std::int64_t k = 0; k < n; ++k) impl_->step_once();
+    impl_->advance(n, []() noexcept {});
 }
 
 double Simulation::time() const noexcept { return impl_->t; }
@@ -778,7 +947,9 @@ void Simulation::rebuild_neighbours() { impl_->rebuild(); }
 // ------------------------------------------------------------------------------------ checkpoint ----
 namespace {
 constexpr char magic[8] = {'G', 'O', 'U', 'G', 'E', 'D', 'E', 'M'};
-constexpr std::uint32_t checkpoint_version = 1;
+// Version 2 dropped the per-pair force store of version 1 (scratch of the old threaded force loop, not state);
+// version 1 files are still read.
+constexpr std::uint32_t checkpoint_version = 2;
 
 template <class T>
 void put(std::ostream& o, const T& v) {
@@ -825,7 +996,7 @@ void Simulation::save(std::ostream& o) const {
     put_vec(o, s.x); put_vec(o, s.v); put_vec(o, s.w); put_vec(o, s.f); put_vec(o, s.tq);
     put_vec(o, s.rad); put_vec(o, s.wall_local);
     put_vec(o, s.row_start); put_vec(o, s.pi); put_vec(o, s.pj); put_vec(o, s.delta);
-    put_vec(o, s.pf); put_vec(o, s.pc); put_vec(o, s.touching); put_vec(o, s.x_build);
+    put_vec(o, s.touching); put_vec(o, s.x_build);
     if (!o) throw CheckpointError("checkpoint write failed");
 }
 
@@ -835,8 +1006,8 @@ Simulation Simulation::load(std::istream& in) {
     if (!in || std::memcmp(m, magic, sizeof m) != 0) throw CheckpointError("not a gouge DEM checkpoint (bad magic)");
     std::uint32_t version = 0;
     get(in, version);
-    if (version != checkpoint_version)
-        throw CheckpointError("unsupported checkpoint version " + std::to_string(version) + "; supported: 1");
+    if (version != 1 && version != checkpoint_version)
+        throw CheckpointError("unsupported checkpoint version " + std::to_string(version) + "; supported: 1, 2");
     Scene scene;
     scene_fields([&](auto& f) { get(in, f); }, scene);
     auto impl = std::make_unique<Impl>(scene);
@@ -853,17 +1024,20 @@ Simulation Simulation::load(std::istream& in) {
     get_vec(in, s.x); get_vec(in, s.v); get_vec(in, s.w); get_vec(in, s.f); get_vec(in, s.tq);
     get_vec(in, s.rad); get_vec(in, s.wall_local);
     get_vec(in, s.row_start); get_vec(in, s.pi); get_vec(in, s.pj); get_vec(in, s.delta);
-    get_vec(in, s.pf); get_vec(in, s.pc); get_vec(in, s.touching); get_vec(in, s.x_build);
+    std::vector<Vector3d> pf, pc;  // version 1 only: read and dropped
+    if (version == 1) { get_vec(in, pf); get_vec(in, pc); }
+    get_vec(in, s.touching); get_vec(in, s.x_build);
     const std::size_t np = s.pj.size();
     if (s.x.size() != s.n_total || s.v.size() != s.n_total || s.w.size() != s.n_total || s.f.size() != s.n_total ||
         s.tq.size() != s.n_total || s.rad.size() != s.n_total || s.wall_local.size() != nb + nt ||
-        s.row_start.size() != s.n_total + 1 || s.pi.size() != np || s.delta.size() != np || s.pf.size() != np ||
-        s.pc.size() != np || s.touching.size() != np || s.x_build.size() != s.n_total || s.row_start.back() != np)
+        s.row_start.size() != s.n_total + 1 || s.pi.size() != np || s.delta.size() != np ||
+        (version == 1 && (pf.size() != np || pc.size() != np)) || s.touching.size() != np ||
+        s.x_build.size() != s.n_total || s.row_start.back() != np)
         throw CheckpointError("checkpoint corrupt: inconsistent array sizes");
     for (index_t q : s.pj)
         if (q >= s.n_total) throw CheckpointError("checkpoint corrupt: pair index out of range");
     s.set_inertia();
-    s.build_columns();
+    s.build_visit_order();
     return Simulation(std::move(impl));
 }
 

@@ -72,8 +72,9 @@ const char* step_keys_help =
     "                        steps on one layer                  default false\n"
     "  step.profile_bins     velocity-profile bins (0 = none)    default 0, in [0, 1000]\n"
     "Outputs: DIR/step.csv (x,mu,mu_err,H,H_err: ensemble means and standard errors against the slip\n"
-    "after the switch), DIR/fit.json (D_c and tau from mu and from H with standard errors, the fits'\n"
-    "chi2), DIR/profile.csv (x,z,vx_over_V2) when step.profile_bins > 0. DIR/fit.json appears last: its\n"
+    "after the switch; then mu_bottom,mu_bottom_err,v_mean,v_mean_err: the bottom-wall traction and the\n"
+    "grains' mean x velocity / V2, the layer's momentum balance), DIR/fit.json (D_c and tau from mu, from\n"
+    "H, from mu_bottom and from v_mean with standard errors, the fits' chi2), DIR/profile.csv (x,z,vx_over_V2) when step.profile_bins > 0. DIR/fit.json appears last: its\n"
     "presence means the run is complete. DIR/step.checkpoint is written atomically after the\n"
     "preparation and after every realization; `gouge dem step --resume DIR` continues from it.\n";
 
@@ -111,9 +112,16 @@ experiments::StepOptions read_step_options(Config& cfg) {
 }
 
 json record_to_json(const experiments::StepRecord& r) {
-  return {{"x", r.x},           {"mu", r.mu},           {"H", r.H},          {"mu_before", r.mu_before},
-          {"H_before", r.H_before}, {"profile", r.profile}, {"wait_x", r.wait_x}, {"wait_mu", r.wait_mu},
-          {"wait_H", r.wait_H}};
+  json j{{"x", r.x},           {"mu", r.mu},           {"H", r.H},          {"mu_before", r.mu_before},
+         {"H_before", r.H_before}, {"profile", r.profile}, {"wait_x", r.wait_x}, {"wait_mu", r.wait_mu},
+         {"wait_H", r.wait_H}};
+  if (!r.mu_bottom.empty()) {  // optional keys: records without them (older runs, imports) stay valid
+    j["mu_bottom"] = r.mu_bottom;
+    j["v_mean"] = r.v_mean;
+    j["mu_bottom_before"] = r.mu_bottom_before;
+    j["v_mean_before"] = r.v_mean_before;
+  }
+  return j;
 }
 experiments::StepRecord record_from_json(const json& j) {
   experiments::StepRecord r;
@@ -126,6 +134,10 @@ experiments::StepRecord record_from_json(const json& j) {
   r.wait_x = j.value("wait_x", std::vector<double>{});
   r.wait_mu = j.value("wait_mu", std::vector<double>{});
   r.wait_H = j.value("wait_H", std::vector<double>{});
+  r.mu_bottom = j.value("mu_bottom", std::vector<double>{});
+  r.v_mean = j.value("v_mean", std::vector<double>{});
+  r.mu_bottom_before = j.value("mu_bottom_before", 0.0);
+  r.v_mean_before = j.value("v_mean_before", 0.0);
   return r;
 }
 
@@ -203,6 +215,14 @@ std::pair<double, double> wait_drift(const std::vector<experiments::StepRecord>&
 // otherwise the data show a trend or noise, not an exponential, and D_c means nothing.
 bool resolved(const analysis::RelaxationFit& f, const experiments::StepCurve& c) {
   return !c.x.empty() && f.D_c < c.x.back() && f.D_c_err < f.D_c;
+}
+
+// One exponential with every parameter (y1, y2 named after the quantity: mu1, mu2 or v1, v2).
+json relaxation_json(const analysis::RelaxationFit& f, const experiments::StepCurve& c, const std::string& name) {
+  return {{name + "1", f.y0},         {name + "1_err", f.y0_err}, {name + "2", f.y_inf},
+          {name + "2_err", f.y_inf_err}, {"D_c", f.D_c},         {"D_c_err", f.D_c_err},
+          {"chi2", f.quality.chi2},    {"dof", f.quality.dof},   {"r_squared", f.quality.r_squared},
+          {"resolved", resolved(f, c)}};
 }
 
 // The two-relaxation fit of mu: every parameter, chi2, and whether each scale is resolved (inside the
@@ -325,9 +345,14 @@ void run_step(const StepCliOptions& cli) {
   const experiments::StepCurve curve = experiments::average(records, options.profile_bins);
   OutputSet out(dir);
   auto& csv = out.open("step.csv");
-  csv << "x,mu,mu_err,H,H_err\n";
-  for (std::size_t k = 0; k < curve.x.size(); ++k)
-    csv << curve.x[k] << ',' << curve.mu[k] << ',' << curve.mu_err[k] << ',' << curve.H[k] << ',' << curve.H_err[k] << '\n';
+  const bool momentum = !curve.mu_bottom.empty();  // extra columns only when measured
+  csv << "x,mu,mu_err,H,H_err" << (momentum ? ",mu_bottom,mu_bottom_err,v_mean,v_mean_err" : "") << "\n";
+  for (std::size_t k = 0; k < curve.x.size(); ++k) {
+    csv << curve.x[k] << ',' << curve.mu[k] << ',' << curve.mu_err[k] << ',' << curve.H[k] << ',' << curve.H_err[k];
+    if (momentum)
+      csv << ',' << curve.mu_bottom[k] << ',' << curve.mu_bottom_err[k] << ',' << curve.v_mean[k] << ',' << curve.v_mean_err[k];
+    csv << '\n';
+  }
   if (options.profile_bins > 0) {
     auto& prof = out.open("profile.csv");
     prof << "x,z,vx_over_V2\n";
@@ -417,6 +442,16 @@ void run_step(const StepCliOptions& cli) {
          {"Dc_mu_fast_err", fit.mu_two_ok ? json(fit.mu_two.D_fast_err) : json(nullptr)},
          {"tau_slow", fit.mu_two_ok ? json(fit.tau_mu_slow) : json(nullptr)},
          {"tau_slow_err", fit.mu_two_ok ? json(fit.tau_mu_slow_err) : json(nullptr)},
+         {"Dc_mu_bottom", fit.has_momentum ? json(fit.mu_bottom.D_c) : json(nullptr)},
+         {"Dc_mu_bottom_err", fit.has_momentum ? json(fit.mu_bottom.D_c_err) : json(nullptr)},
+         {"tau_mu_bottom", fit.has_momentum ? json(fit.mu_bottom.D_c / options.V2) : json(nullptr)},
+         {"tau_mu_bottom_err", fit.has_momentum ? json(fit.mu_bottom.D_c_err / options.V2) : json(nullptr)},
+         {"mu_bottom_before", momentum ? json(curve.mu_bottom_before) : json(nullptr)},
+         {"fit_mu_bottom", fit.has_momentum ? relaxation_json(fit.mu_bottom, curve, "mu") : json(nullptr)},
+         {"Dc_v", fit.has_momentum ? json(fit.v_mean.D_c) : json(nullptr)},
+         {"Dc_v_err", fit.has_momentum ? json(fit.v_mean.D_c_err) : json(nullptr)},
+         {"v_mean_before", momentum ? json(curve.v_mean_before) : json(nullptr)},
+         {"fit_v_mean", fit.has_momentum ? relaxation_json(fit.v_mean, curve, "v") : json(nullptr)},
          {"weighted", curve.realizations > 1},
          {"wall_seconds", elapsed()},
          {"threads", threads},

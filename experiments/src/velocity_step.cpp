@@ -60,6 +60,23 @@ void recording(dem::Simulation& sim, const StepOptions& o, double tau, StepRecor
 
 }  // namespace
 
+double bottom_wall_mu(const dem::Simulation& sim) {
+  const auto f = sim.forces();
+  const std::size_t b0 = sim.grains(), b1 = b0 + sim.bottom_wall_grains();
+  double fx = 0.0;
+  for (std::size_t p = b0; p < b1; ++p) fx += f[p].x();
+  const auto& s = sim.scene();
+  return fx / (s.P * s.L * s.L);
+}
+
+double mean_grain_velocity_x(const dem::Simulation& sim) {
+  const auto v = sim.velocities();
+  const std::size_t n = sim.grains();
+  double sum = 0.0;
+  for (std::size_t p = 0; p < n; ++p) sum += v[p].x();
+  return n > 0 ? sum / static_cast<double>(n) : 0.0;
+}
+
 void validate(const StepOptions& o) {
   require(o.V1 > 0 && std::isfinite(o.V1), "V1", o.V1, "> 0");
   require(o.V2 > 0 && std::isfinite(o.V2), "V2", o.V2, "> 0");
@@ -133,7 +150,7 @@ StepRecord record_step(dem::Simulation& sim, const StepOptions& o, double tau) {
   const std::int64_t wait = wait_steps(o, tau, dt);
   sim.set_wall_velocity(o.V1);
   const double w0 = sim.slip();
-  double mu_half = 0.0, H_half = 0.0;
+  double mu_half = 0.0, H_half = 0.0, mub_half = 0.0, v_half = 0.0;
   std::int64_t n_half = 0, done = 0;
   for (int b = 0; b < o.before_samples; ++b) {
     const std::int64_t n_b = wait * (b + 1) / o.before_samples - wait * b / o.before_samples;
@@ -143,7 +160,10 @@ StepRecord record_step(dem::Simulation& sim, const StepOptions& o, double tau) {
       sim.step(1);
       mu_sum += sim.mu();
       H_sum += sim.thickness();
-      if (2 * done >= wait) mu_half += sim.mu(), H_half += sim.thickness(), ++n_half;
+      if (2 * done >= wait) {
+        mu_half += sim.mu(), H_half += sim.thickness(), ++n_half;
+        mub_half += bottom_wall_mu(sim), v_half += mean_grain_velocity_x(sim);
+      }
     }
     rec.wait_x.push_back(0.5 * (start + sim.slip() - w0));
     rec.wait_mu.push_back(n_b > 0 ? mu_sum / static_cast<double>(n_b) : sim.mu());
@@ -151,6 +171,8 @@ StepRecord record_step(dem::Simulation& sim, const StepOptions& o, double tau) {
   }
   rec.mu_before = n_half > 0 ? mu_half / static_cast<double>(n_half) : sim.mu();
   rec.H_before = n_half > 0 ? H_half / static_cast<double>(n_half) : sim.thickness();
+  rec.mu_bottom_before = n_half > 0 ? mub_half / static_cast<double>(n_half) : bottom_wall_mu(sim);
+  rec.v_mean_before = (n_half > 0 ? v_half / static_cast<double>(n_half) : mean_grain_velocity_x(sim)) / o.V1;
 
   // Switch and record: sample k is the mean over the k-th slip interval, placed at its midpoint. With
   // branch, on a copy (the engine's checkpoint, which continues bit-identically), and the layer itself
@@ -176,15 +198,20 @@ void recording(dem::Simulation& sim, const StepOptions& o, double tau, StepRecor
   rec.x.reserve(lengths.size());
   for (std::int64_t per_sample : lengths) {
     const double start = sim.slip() - x0;
-    double mu_sum = 0.0, H_sum = 0.0;
+    double mu_sum = 0.0, H_sum = 0.0, mub_sum = 0.0, v_sum = 0.0;
     for (std::int64_t n = 0; n < per_sample; ++n) {
       sim.step(1);
       mu_sum += sim.mu();
       H_sum += sim.thickness();
+      mub_sum += bottom_wall_mu(sim);
+      v_sum += mean_grain_velocity_x(sim);
     }
+    const double n_s = static_cast<double>(per_sample);
     rec.x.push_back(0.5 * (start + sim.slip() - x0));
-    rec.mu.push_back(mu_sum / static_cast<double>(per_sample));
-    rec.H.push_back(H_sum / static_cast<double>(per_sample));
+    rec.mu.push_back(mu_sum / n_s);
+    rec.H.push_back(H_sum / n_s);
+    rec.mu_bottom.push_back(mub_sum / n_s);
+    rec.v_mean.push_back(v_sum / n_s / o.V2);
     if (o.profile_bins > 0) rec.profile.push_back(velocity_profile(sim, o.profile_bins, o.V2));
   }
 }
@@ -250,6 +277,29 @@ StepCurve average(const std::vector<StepRecord>& records, int profile_bins) {
         c.wait_mu_err[k] = std::sqrt(c.wait_mu_err[k] / (r - 1.0) / r), c.wait_H_err[k] = std::sqrt(c.wait_H_err[k] / (r - 1.0) / r);
     }
   }
+  // The momentum balance, if every record has it (records made before it was measured do not).
+  if (std::all_of(records.begin(), records.end(), [n](const StepRecord& rec) { return rec.mu_bottom.size() == n && rec.v_mean.size() == n; }) && n > 0) {
+    c.mu_bottom.assign(n, 0.0), c.mu_bottom_err.assign(n, 0.0), c.v_mean.assign(n, 0.0), c.v_mean_err.assign(n, 0.0);
+    for (const auto& rec : records) {
+      c.mu_bottom_before += rec.mu_bottom_before / r;
+      c.v_mean_before += rec.v_mean_before / r;
+      for (std::size_t k = 0; k < n; ++k)
+        c.mu_bottom[k] += (rec.mu_bottom[k] - rec.mu_bottom_before) / r, c.v_mean[k] += rec.v_mean[k] / r;
+    }
+    if (records.size() > 1) {
+      for (const auto& rec : records)
+        for (std::size_t k = 0; k < n; ++k) {
+          const double db = rec.mu_bottom[k] - rec.mu_bottom_before - c.mu_bottom[k], dv = rec.v_mean[k] - c.v_mean[k];
+          c.mu_bottom_err[k] += db * db;
+          c.v_mean_err[k] += dv * dv;
+        }
+      for (std::size_t k = 0; k < n; ++k) {
+        c.mu_bottom_err[k] = std::sqrt(c.mu_bottom_err[k] / (r - 1.0) / r);
+        c.v_mean_err[k] = std::sqrt(c.v_mean_err[k] / (r - 1.0) / r);
+      }
+    }
+    for (std::size_t k = 0; k < n; ++k) c.mu_bottom[k] += c.mu_bottom_before;
+  }
   if (profile_bins > 0 && !records.front().profile.empty()) {
     c.profile.assign(n, std::vector<double>(static_cast<std::size_t>(profile_bins), 0.0));
     for (const auto& rec : records)
@@ -289,6 +339,17 @@ StepFit fit_step(const StepCurve& curve, double V2, double tau_guess) {
     f.tau_mu_slow_err = f.mu_two.D_slow_err / V2;
   } catch (const analysis::FitError&) {
     f.mu_two_ok = false;  // reported as null; the single-exponential fits stand
+  }
+  if (!curve.mu_bottom.empty()) {
+    const bool w = weighted && std::all_of(curve.mu_bottom_err.begin(), curve.mu_bottom_err.end(), [](double e) { return e > 0; }) &&
+                   std::all_of(curve.v_mean_err.begin(), curve.v_mean_err.end(), [](double e) { return e > 0; });
+    try {
+      f.mu_bottom = analysis::fit_relaxation(curve.x, curve.mu_bottom, w ? std::span<const double>(curve.mu_bottom_err) : std::span<const double>{});
+      f.v_mean = analysis::fit_relaxation(curve.x, curve.v_mean, w ? std::span<const double>(curve.v_mean_err) : std::span<const double>{});
+      f.has_momentum = true;
+    } catch (const analysis::FitError&) {
+      f.has_momentum = false;  // reported as null; the fits of mu and H stand
+    }
   }
   f.tau_mu = f.mu.D_c / V2;
   f.tau_mu_err = f.mu.D_c_err / V2;

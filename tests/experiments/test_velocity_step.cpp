@@ -201,3 +201,79 @@ TEST_CASE("mu from the peak: the elastic rise after the switch is left out of th
   CHECK(f.mu_peak.D_c_err < 0.15 * D_c);
   CHECK(f.tau_mu_peak == Approx(f.mu_peak.D_c / 1e-2));
 }
+
+TEST_CASE("momentum balance: top- and bottom-wall tractions differ by the layer's acceleration", "[experiments][dem]") {
+  // The walls are the only external forces on the gouge grains, so over each velocity-Verlet step
+  // N m (<v_x>(t + dt) - <v_x>(t)) = (dt / 2) P L^2 [(mu - mu_bottom)(t) + (mu - mu_bottom)(t + dt)].
+  dem::Scene scene;
+  scene.L = 4.0;
+  scene.H = 3.0;
+  scene.P = 1e-2;
+  scene.prepare_max_time = 600.0;
+  scene.settle_time = 10.0;
+  StepOptions o;
+  o.V1 = 1e-3;
+  o.V_prepare = 1e-3;
+  o.prepare_strain = 0.1;
+  o.wait_tau = 0.2;
+  dem::Simulation sim = prepare_steady(scene, o);
+  const double PL2 = scene.P * scene.L * scene.L, N = static_cast<double>(sim.grains());
+  // The top wall alone: the sum of the forces on its grains is wall_force_x().
+  double f_top = 0.0;
+  for (std::size_t p = sim.grains() + sim.bottom_wall_grains(); p < sim.grains() + sim.wall_grains(); ++p) f_top += sim.forces()[p].x();
+  CHECK(f_top == Approx(sim.wall_force_x()).epsilon(1e-9));
+  sim.set_wall_velocity(3e-2);  // a step: the layer accelerates
+  const double v0 = mean_grain_velocity_x(sim);
+  double impulse = 0.0, g_prev = (sim.mu() - bottom_wall_mu(sim)) * PL2, scale = 0.0;
+  for (int k = 0; k < 400; ++k) {
+    sim.step(1);
+    const double g = (sim.mu() - bottom_wall_mu(sim)) * PL2;
+    impulse += 0.5 * scene.dt * (g_prev + g);
+    scale += 0.5 * scene.dt * (std::abs(g_prev) + std::abs(g));
+    g_prev = g;
+  }
+  const double dp = N * scene.m * (mean_grain_velocity_x(sim) - v0);
+  CHECK(dp > 0.0);
+  CHECK(impulse == Approx(dp).margin(1e-9 * scale));
+  // Sheared, the layer drags the bottom wall along +x.
+  CHECK(bottom_wall_mu(sim) > 0.0);
+}
+
+TEST_CASE("the momentum-balance curves: averaged and fitted when every record has them", "[experiments]") {
+  // mu_bottom(x) = 0.40 - 0.05 exp(-x / 2) (rises, as the layer's friction may), v_mean(x) = 0.5 - 0.4
+  // exp(-x / 0.8); each record offset by its own pre-step mean, which referencing removes.
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::vector<StepRecord> records(12);
+  for (auto& r : records) {
+    const double offset = 0.03 * g(rng);
+    r.mu_before = 0.35;
+    r.H_before = 12.0;
+    r.mu_bottom_before = 0.35 + offset;
+    r.v_mean_before = 0.5;
+    for (int k = 0; k < 80; ++k) {
+      const double x = 0.1 * (k + 0.5);
+      r.x.push_back(x);
+      r.mu.push_back(0.4 + 0.3 * std::exp(-x / 0.3) + 0.01 * g(rng));
+      r.H.push_back(12.0 + 0.1 * (1 - std::exp(-x / 2)) + 0.005 * g(rng));
+      r.mu_bottom.push_back(0.40 + offset - 0.05 * std::exp(-x / 2) + 0.01 * g(rng));
+      r.v_mean.push_back(0.5 - 0.4 * std::exp(-x / 0.8) + 0.01 * g(rng));
+    }
+  }
+  const StepCurve c = average(records, 0);
+  REQUIRE(c.mu_bottom.size() == 80);
+  CHECK(c.mu_bottom_before == Approx(0.35).margin(0.03));
+  for (double e : c.mu_bottom_err) CHECK(e < 0.01);  // 0.01 / sqrt(12): the offset is referenced away
+  const StepFit f = fit_step(c, 1.0, 1.0);
+  REQUIRE(f.has_momentum);
+  CHECK(f.mu_bottom.D_c == Approx(2.0).margin(4 * f.mu_bottom.D_c_err));
+  INFO("v_mean D_c " << f.v_mean.D_c << " +- " << f.v_mean.D_c_err << " chi2 " << f.v_mean.quality.chi2);
+  CHECK(f.v_mean.D_c == Approx(0.8).margin(4 * f.v_mean.D_c_err));
+  CHECK(f.v_mean.y_inf == Approx(0.5).margin(4 * f.v_mean.y_inf_err));
+  // One record without them (an older run, an import): no momentum curves, the rest unchanged.
+  records.back().mu_bottom.clear();
+  records.back().v_mean.clear();
+  const StepCurve c2 = average(records, 0);
+  CHECK(c2.mu_bottom.empty());
+  CHECK_FALSE(fit_step(c2, 1.0, 1.0).has_momentum);
+}

@@ -54,7 +54,18 @@ struct StepRecord {
   double mu_before = 0.0, H_before = 0.0;  // means over the second half of the wait at V1
   std::vector<double> wait_x, wait_mu, wait_H;  // the wait at V1: slip since it began (bin midpoints), means
   std::vector<std::vector<double>> profile;  // [sample][bin] mean v_x / V2, if profile_bins > 0
+  // The layer's momentum balance (empty in records made before they were measured): per sample, the
+  // mean over the sample of the bottom-wall traction mu_bottom = F_x(grains on the bottom wall)/(P L^2)
+  // and of the gouge grains' mean x velocity over V2 (v_mean). mu - mu_bottom = (N m / (P L^2)) d<v_x>/dt:
+  // the top-wall mu also pays for accelerating the layer, the bottom wall feels only the layer's stress.
+  std::vector<double> mu_bottom, v_mean;
+  double mu_bottom_before = 0.0, v_mean_before = 0.0;  // over the second half of the wait (v_mean over V1)
 };
+
+// The bottom-wall traction F_x/(P L^2) (F_x: the x force of the grains on the bottom wall's grains; > 0
+// when the layer drags the wall along +x) and the gouge grains' mean x velocity, from the public state.
+[[nodiscard]] double bottom_wall_mu(const dem::Simulation& sim);
+[[nodiscard]] double mean_grain_velocity_x(const dem::Simulation& sim);
 
 // The ensemble average with its standard error per sample (over realizations).
 struct StepCurve {
@@ -64,6 +75,10 @@ struct StepCurve {
   std::vector<double> profile_z;             // bin centres as a fraction of H, if recorded
   int realizations = 0;
   double mu_before = 0.0, H_before = 0.0;
+  // The momentum balance, if every record has it (else empty): mu_bottom referenced like mu; v_mean
+  // (mean grain x velocity / V2) a plain mean.
+  std::vector<double> mu_bottom, mu_bottom_err, v_mean, v_mean_err;
+  double mu_bottom_before = 0.0, v_mean_before = 0.0;
 };
 
 struct StepFit {
@@ -81,6 +96,11 @@ struct StepFit {
   double tau_mu = 0.0, tau_mu_err = 0.0;  // D_c(mu) / V2
   double tau_H = 0.0, tau_H_err = 0.0;    // D_c(H) / V2
   double tau_guess = 0.0;                 // the estimate used to size the run
+  // If the curve has the momentum balance: one exponential on the whole record for the bottom-wall
+  // traction (the layer's friction without the inertia of its acceleration) and for the mean grain
+  // velocity (the relaxation of the velocity profile, the paper's mechanism, as one number).
+  bool has_momentum = false;
+  analysis::RelaxationFit mu_bottom, v_mean;
 };
 
 // Called after every realization (for progress and checkpoints): the realization index, the record,

@@ -10,7 +10,7 @@ fail() { echo "FAIL: $*"; exit 1; }
 "$gouge" dem step "$scene" --set step.profile_bins=3 --out a --threads 1 > a.log 2>&1 || { cat a.log; fail "step run"; }
 for f in step.csv fit.json profile.csv; do [ -s a/$f ] || fail "a/$f missing"; done
 [ ! -e a/step.checkpoint ] || fail "checkpoint left after a complete run"
-[ "$(head -1 a/step.csv)" = "x,mu,mu_err,H,H_err" ] || fail "step.csv header: $(head -1 a/step.csv)"
+[ "$(head -1 a/step.csv)" = "x,mu,mu_err,H,H_err,mu_bottom,mu_bottom_err,v_mean,v_mean_err" ] || fail "step.csv header: $(head -1 a/step.csv)"
 [ "$(wc -l < a/step.csv)" -eq 13 ] || fail "step.csv rows: $(wc -l < a/step.csv)"
 [ "$(head -1 a/profile.csv)" = "x,z,vx_over_V2" ] || fail "profile.csv header"
 /usr/bin/python3 - a/fit.json <<'PY' || fail "fit.json keys"
@@ -23,7 +23,20 @@ assert j["realizations"] == 2 and j["V2"] == 1e-2 and j["V1"] == 1e-4
 assert all(math.isfinite(j[k]) for k in need if k != "realizations")
 assert abs(j["tau"] - j["Dc_mu"] / j["V2"]) < 1e-9 * j["tau"]
 assert j["git_revision"] and j["parameters"]["step"]["samples"] == 12
+assert math.isfinite(j["Dc_mu_bottom"]) and math.isfinite(j["Dc_v"]) and "v2" in j["fit_v_mean"]
 PY
+# --refit of records without the momentum balance (older runs, imports): the old step.csv, nulls.
+/usr/bin/python3 - a/records.json <<'PY' || fail "strip records.json"
+import json, sys
+j = json.load(open(sys.argv[1]))
+for r in j["records"]:
+    for k in ("mu_bottom", "v_mean", "mu_bottom_before", "v_mean_before"):
+        r.pop(k)
+json.dump(j, open(sys.argv[1], "w"))
+PY
+"$gouge" dem step --refit a > refit.log 2>&1 || { cat refit.log; fail "refit of records without mu_bottom"; }
+[ "$(head -1 a/step.csv)" = "x,mu,mu_err,H,H_err" ] || fail "refit step.csv header: $(head -1 a/step.csv)"
+/usr/bin/python3 -c "import json,sys; j=json.load(open(sys.argv[1])); assert j['Dc_mu_bottom'] is None and j['fit_v_mean'] is None" a/fit.json || fail "refit: momentum keys should be null"
 
 # 2. Bad input: one message naming the key, exit 2, nothing written.
 check_bad() {  # expected-substring, args...

@@ -182,12 +182,7 @@ TEST_CASE("mu from the peak: the elastic rise after the switch is left out of th
 TEST_CASE("momentum balance: top- and bottom-wall tractions differ by the layer's acceleration", "[experiments][dem]") {
   // The walls are the only external forces on the gouge grains, so over each velocity-Verlet step
   // N m (<v_x>(t + dt) - <v_x>(t)) = (dt / 2) P L^2 [(mu - mu_bottom)(t) + (mu - mu_bottom)(t + dt)].
-  dem::Scene scene;
-  scene.L = 4.0;
-  scene.H = 3.0;
-  scene.P = 1e-2;
-  scene.prepare_max_time = 600.0;
-  scene.settle_time = 10.0;
+  const dem::Scene scene = test::tiny_scene();
   StepOptions o;
   o.V1 = 1e-3;
   o.V_prepare = 1e-3;

@@ -272,88 +272,80 @@ StepRecord record_from_steps(const StepOptions& o, double tau, double dt, const 
   return rec;
 }
 
+namespace {
+
+// One averaged series of the records (n samples each, y(rec) their values): the mean of y_r(k) - ref(rec)
+// plus the mean of ref(rec), and the standard error of y_r(k) - ref(rec) (zero for a single record). With
+// ref = 0, the plain mean and standard error. Returns the mean of ref(rec).
+template <class Y, class Ref>
+double ensemble(const std::vector<StepRecord>& records, std::size_t n, Y y, Ref ref, std::vector<double>& mean,
+                std::vector<double>& err) {
+  const double r = static_cast<double>(records.size());
+  double ref_mean = 0.0;
+  for (const auto& rec : records) ref_mean += ref(rec) / r;
+  mean.assign(n, 0.0);
+  err.assign(n, 0.0);
+  for (const auto& rec : records) {
+    const std::vector<double>& v = y(rec);
+    const double o = ref(rec);
+    for (std::size_t k = 0; k < n; ++k) mean[k] += (v[k] - o) / r;
+  }
+  if (records.size() > 1) {
+    for (const auto& rec : records) {
+      const std::vector<double>& v = y(rec);
+      const double o = ref(rec);
+      for (std::size_t k = 0; k < n; ++k) {
+        const double d = v[k] - o - mean[k];
+        err[k] += d * d;
+      }
+    }
+    for (std::size_t k = 0; k < n; ++k) err[k] = std::sqrt(err[k] / (r - 1.0) / r);
+  }
+  for (std::size_t k = 0; k < n; ++k) mean[k] += ref_mean;
+  return ref_mean;
+}
+
+}  // namespace
+
 StepCurve average(const std::vector<StepRecord>& records, int profile_bins) {
   StepCurve c;
   if (records.empty()) return c;
   const std::size_t n = records.front().x.size();
   const double r = static_cast<double>(records.size());
   c.realizations = static_cast<int>(records.size());
+  for (const auto& rec : records)
+    if (rec.x.size() != n) throw dem::InvalidParameter("average: records have different sample counts");
   c.x.assign(n, 0.0);
-  c.mu.assign(n, 0.0);
-  c.mu_err.assign(n, 0.0);
-  c.H.assign(n, 0.0);
-  c.H_err.assign(n, 0.0);
+  for (const auto& rec : records)
+    for (std::size_t k = 0; k < n; ++k) c.x[k] += rec.x[k] / r;
   // Each realization is referenced to its own pre-step mean (mu_before, H_before): a layer's thickness
   // differs from one realization to the next by more than it changes in the step, and that offset is
   // common to the whole record. The curve is mean(y_r(x) - y_before_r) + mean(y_before); its standard
   // error is that of the referenced records.
-  for (const auto& rec : records) {
-    if (rec.x.size() != n) throw dem::InvalidParameter("average: records have different sample counts");
-    c.mu_before += rec.mu_before / r;
-    c.H_before += rec.H_before / r;
-  }
-  for (const auto& rec : records)
-    for (std::size_t k = 0; k < n; ++k) {
-      c.x[k] += rec.x[k] / r;
-      c.mu[k] += (rec.mu[k] - rec.mu_before) / r;
-      c.H[k] += (rec.H[k] - rec.H_before) / r;
-    }
-  if (records.size() > 1) {
-    for (const auto& rec : records)
-      for (std::size_t k = 0; k < n; ++k) {
-        const double dm = rec.mu[k] - rec.mu_before - c.mu[k], dh = rec.H[k] - rec.H_before - c.H[k];
-        c.mu_err[k] += dm * dm;
-        c.H_err[k] += dh * dh;
-      }
-    for (std::size_t k = 0; k < n; ++k) {
-      c.mu_err[k] = std::sqrt(c.mu_err[k] / (r - 1.0) / r);
-      c.H_err[k] = std::sqrt(c.H_err[k] / (r - 1.0) / r);
-    }
-  }
-  for (std::size_t k = 0; k < n; ++k) {
-    c.mu[k] += c.mu_before;
-    c.H[k] += c.H_before;
-  }
+  const auto none = [](const StepRecord&) { return 0.0; };
+  c.mu_before = ensemble(records, n, [](const StepRecord& rec) -> const std::vector<double>& { return rec.mu; },
+                         [](const StepRecord& rec) { return rec.mu_before; }, c.mu, c.mu_err);
+  c.H_before = ensemble(records, n, [](const StepRecord& rec) -> const std::vector<double>& { return rec.H; },
+                        [](const StepRecord& rec) { return rec.H_before; }, c.H, c.H_err);
   // The wait traces: plain means and standard errors over realizations (not referenced: they are what
   // shows whether mu and H are stationary before the switch).
   const std::size_t nw = records.front().wait_x.size();
   if (nw > 0 && std::all_of(records.begin(), records.end(), [nw](const StepRecord& rec) { return rec.wait_x.size() == nw; })) {
-    c.wait_x.assign(nw, 0.0), c.wait_mu.assign(nw, 0.0), c.wait_H.assign(nw, 0.0);
-    c.wait_mu_err.assign(nw, 0.0), c.wait_H_err.assign(nw, 0.0);
+    c.wait_x.assign(nw, 0.0);
     for (const auto& rec : records)
-      for (std::size_t k = 0; k < nw; ++k) c.wait_x[k] += rec.wait_x[k] / r, c.wait_mu[k] += rec.wait_mu[k] / r, c.wait_H[k] += rec.wait_H[k] / r;
-    if (records.size() > 1) {
-      for (const auto& rec : records)
-        for (std::size_t k = 0; k < nw; ++k) {
-          c.wait_mu_err[k] += (rec.wait_mu[k] - c.wait_mu[k]) * (rec.wait_mu[k] - c.wait_mu[k]);
-          c.wait_H_err[k] += (rec.wait_H[k] - c.wait_H[k]) * (rec.wait_H[k] - c.wait_H[k]);
-        }
-      for (std::size_t k = 0; k < nw; ++k)
-        c.wait_mu_err[k] = std::sqrt(c.wait_mu_err[k] / (r - 1.0) / r), c.wait_H_err[k] = std::sqrt(c.wait_H_err[k] / (r - 1.0) / r);
-    }
+      for (std::size_t k = 0; k < nw; ++k) c.wait_x[k] += rec.wait_x[k] / r;
+    ensemble(records, nw, [](const StepRecord& rec) -> const std::vector<double>& { return rec.wait_mu; }, none,
+             c.wait_mu, c.wait_mu_err);
+    ensemble(records, nw, [](const StepRecord& rec) -> const std::vector<double>& { return rec.wait_H; }, none,
+             c.wait_H, c.wait_H_err);
   }
   // The momentum balance, if every record has it (records made before it was measured do not).
   if (std::all_of(records.begin(), records.end(), [n](const StepRecord& rec) { return rec.mu_bottom.size() == n && rec.v_mean.size() == n; }) && n > 0) {
-    c.mu_bottom.assign(n, 0.0), c.mu_bottom_err.assign(n, 0.0), c.v_mean.assign(n, 0.0), c.v_mean_err.assign(n, 0.0);
-    for (const auto& rec : records) {
-      c.mu_bottom_before += rec.mu_bottom_before / r;
-      c.v_mean_before += rec.v_mean_before / r;
-      for (std::size_t k = 0; k < n; ++k)
-        c.mu_bottom[k] += (rec.mu_bottom[k] - rec.mu_bottom_before) / r, c.v_mean[k] += rec.v_mean[k] / r;
-    }
-    if (records.size() > 1) {
-      for (const auto& rec : records)
-        for (std::size_t k = 0; k < n; ++k) {
-          const double db = rec.mu_bottom[k] - rec.mu_bottom_before - c.mu_bottom[k], dv = rec.v_mean[k] - c.v_mean[k];
-          c.mu_bottom_err[k] += db * db;
-          c.v_mean_err[k] += dv * dv;
-        }
-      for (std::size_t k = 0; k < n; ++k) {
-        c.mu_bottom_err[k] = std::sqrt(c.mu_bottom_err[k] / (r - 1.0) / r);
-        c.v_mean_err[k] = std::sqrt(c.v_mean_err[k] / (r - 1.0) / r);
-      }
-    }
-    for (std::size_t k = 0; k < n; ++k) c.mu_bottom[k] += c.mu_bottom_before;
+    c.mu_bottom_before = ensemble(records, n, [](const StepRecord& rec) -> const std::vector<double>& { return rec.mu_bottom; },
+                                  [](const StepRecord& rec) { return rec.mu_bottom_before; }, c.mu_bottom, c.mu_bottom_err);
+    ensemble(records, n, [](const StepRecord& rec) -> const std::vector<double>& { return rec.v_mean; }, none, c.v_mean,
+             c.v_mean_err);
+    for (const auto& rec : records) c.v_mean_before += rec.v_mean_before / r;
   }
   if (profile_bins > 0 && !records.front().profile.empty()) {
     c.profile.assign(n, std::vector<double>(static_cast<std::size_t>(profile_bins), 0.0));

@@ -10,7 +10,8 @@
 //                   [--series FILE]
 //       Load the checkpoint (optionally with the time step replaced by DT), shear N steps on T OpenMP
 //       threads, sampling mu and H every S steps and writing one CSV row per B steps (block means).
-//       Prints a JSON summary: particle-steps per second of the shear loop only, contacts per particle.
+//       Prints a JSON summary: particle-steps per second of the shear loop only, contacts per particle, and a
+//       hash of the final particle state (state_hash: equal hashes = bit-identical trajectories).
 //
 // Particle-steps are counted with the gouge grains only (wall grains excluded), identically for LAMMPS.
 #include <gouge/dem/lammps_data.hpp>
@@ -22,6 +23,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <exception>
@@ -29,6 +31,7 @@
 #include <functional>
 #include <iostream>
 #include <map>
+#include <span>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -77,6 +80,22 @@ double process_cpu_seconds() {
     timespec ts{};
     clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
     return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// FNV-1a over the bytes of every per-particle array (positions, velocities, spins, forces, torques): equal
+// hashes after the same steps from the same checkpoint mean bit-identical trajectories (builds, ISAs, threads).
+std::uint64_t state_hash(const Simulation& sim) {
+    std::uint64_t h = 1469598103934665603ull;
+    auto add = [&h](std::span<const Eigen::Vector3d> a) {
+        const auto* b = reinterpret_cast<const unsigned char*>(a.data());
+        for (std::size_t q = 0; q < a.size() * sizeof(Eigen::Vector3d); ++q) h = (h ^ b[q]) * 1099511628211ull;
+    };
+    add(sim.positions());
+    add(sim.velocities());
+    add(sim.angular_velocities());
+    add(sim.forces());
+    add(sim.torques());
+    return h;
 }
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -237,7 +256,8 @@ int cmd_shear(const std::vector<std::string>& args) {
               << ", \"particle_steps_per_second\": " << ps
               << ", \"contacts_per_particle\": " << (n_rows ? cpa_sum / static_cast<double>(n_rows) : sim.contacts_per_particle())
               << ", \"neighbour_rebuilds\": " << sim.neighbour_rebuilds() - rebuilds0 << ", \"slip\": " << sim.slip()
-              << ", \"final_H\": " << sim.thickness() << "}\n";
+              << ", \"final_H\": " << sim.thickness() << ", \"state_hash\": \"" << std::hex << state_hash(sim)
+              << std::dec << "\"}\n";
     return 0;
 }
 

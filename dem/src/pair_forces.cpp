@@ -203,7 +203,8 @@ std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std
 
 // Pass 2: the contact law (make_geometry, HookeanNormal, CundallStrack, ContactLaw of contact.hpp) on n packed
 // pairs, operation for operation, every branch a select. Returns the largest overlap.
-GOUGE_DEM_CLONES double pair_kernel(const PairParams& p, const PairArrays& a, PairBuffer& buf, std::size_t n) noexcept {
+GOUGE_DEM_CLONES double pair_kernel_plain(const PairParams& p, const PairArrays& a, PairBuffer& buf,
+                                          std::size_t n) noexcept {
     const double* __restrict x = a.x[0].data();
     const double* __restrict v = a.v[0].data();
     const double* __restrict w = a.w[0].data();
@@ -290,6 +291,181 @@ GOUGE_DEM_CLONES double pair_kernel(const PairParams& p, const PairArrays& a, Pa
         h_max = std::max(h_max, overlap);
     }
     return h_max;
+}
+
+#if GOUGE_DEM_AVX2
+// Three consecutive doubles of a particle (or a spring) as one 256-bit vector; the fourth lane is neither read
+// nor faulted on.
+[[gnu::target("avx2"), gnu::always_inline]] inline __m256d load3(const double* q, __m256i m3) noexcept {
+    return _mm256_maskload_pd(q, m3);
+}
+// Four (x, y, z, .) vectors of four pairs into x, y, z vectors of the pairs.
+[[gnu::target("avx2"), gnu::always_inline]] inline void transpose3(__m256d r0, __m256d r1, __m256d r2, __m256d r3,
+                                                                   __m256d& X, __m256d& Y, __m256d& Z) noexcept {
+    const __m256d t0 = _mm256_unpacklo_pd(r0, r1);  // r0.x r1.x r0.z r1.z
+    const __m256d t1 = _mm256_unpackhi_pd(r0, r1);  // r0.y r1.y . .
+    const __m256d t2 = _mm256_unpacklo_pd(r2, r3);
+    const __m256d t3 = _mm256_unpackhi_pd(r2, r3);
+    X = _mm256_permute2f128_pd(t0, t2, 0x20);
+    Y = _mm256_permute2f128_pd(t1, t3, 0x20);
+    Z = _mm256_permute2f128_pd(t0, t2, 0x31);
+}
+
+[[gnu::target("avx2"), gnu::always_inline]] inline __m256d add(__m256d u, __m256d t) noexcept { return _mm256_add_pd(u, t); }
+[[gnu::target("avx2"), gnu::always_inline]] inline __m256d sub(__m256d u, __m256d t) noexcept { return _mm256_sub_pd(u, t); }
+[[gnu::target("avx2"), gnu::always_inline]] inline __m256d mul(__m256d u, __m256d t) noexcept { return _mm256_mul_pd(u, t); }
+// (ux tx + uy ty) + uz tz, as the plain loop's dot products
+[[gnu::target("avx2"), gnu::always_inline]] inline __m256d dot(__m256d ux, __m256d uy, __m256d uz, __m256d tx, __m256d ty,
+                                                               __m256d tz) noexcept {
+    return add(add(mul(ux, tx), mul(uy, ty)), mul(uz, tz));
+}
+// R_i w_i + R_j w_j of one pair as (x, y, z, 0)
+[[gnu::target("avx2"), gnu::always_inline]] inline __m256d arm(const double* __restrict rad, const double* __restrict w,
+                                                               std::size_t i, std::size_t j, __m256i m3) noexcept {
+    return add(mul(_mm256_set1_pd(rad[i]), load3(w + 3 * i, m3)), mul(_mm256_set1_pd(rad[j]), load3(w + 3 * j, m3)));
+}
+
+// pair_kernel_plain with AVX2 intrinsics, four pairs at a time: the particles' positions, velocities, spins and
+// the old springs come in as one masked 256-bit load per particle (pair) and are transposed, where the compiled
+// loop spends most of its time on one scalar load and insert per double. Every operation is the plain loop's,
+// in the same order (selects as blends or masks of identically computed values, negation as a sign flip), so the
+// results are bit-identical. The packed pairs are padded to a multiple of 8 (pad_packed): no remainder.
+[[gnu::target("avx2"), gnu::always_inline]] inline double pair_kernel_avx2_body(const PairParams& p,
+        const PairArrays& a, PairBuffer& buf, std::size_t n) noexcept {
+    const double* __restrict x = a.x[0].data();
+    const double* __restrict v = a.v[0].data();
+    const double* __restrict w = a.w[0].data();
+    const double* __restrict rad = a.rad;
+    const index_t* __restrict B_i = buf.i();
+    const index_t* __restrict B_j = buf.j();
+    const index_t* __restrict B_k = buf.k();
+    const double* __restrict ds = a.delta[0].data();
+    double* __restrict B_Fx = buf[PairBuffer::Fx];
+    double* __restrict B_Fy = buf[PairBuffer::Fy];
+    double* __restrict B_Fz = buf[PairBuffer::Fz];
+    double* __restrict B_Cx = buf[PairBuffer::Cx];
+    double* __restrict B_Cy = buf[PairBuffer::Cy];
+    double* __restrict B_Cz = buf[PairBuffer::Cz];
+    double* __restrict B_dx = buf[PairBuffer::dx];
+    double* __restrict B_dy = buf[PairBuffer::dy];
+    double* __restrict B_dz = buf[PairBuffer::dz];
+    const __m256i m3 = _mm256_setr_epi64x(-1, -1, -1, 0);
+    const __m256d half_L = _mm256_set1_pd(p.half_L), neg_half_L = _mm256_set1_pd(-p.half_L);
+    const __m256d L = _mm256_set1_pd(p.L), neg_L = _mm256_set1_pd(-p.L);
+    const __m256d kn = _mm256_set1_pd(p.kn), zeta = _mm256_set1_pd(p.zeta), kt = _mm256_set1_pd(p.kt);
+    const __m256d kt2 = _mm256_set1_pd(p.kt2), neg_kt = _mm256_set1_pd(p.neg_kt), mue = _mm256_set1_pd(p.mue);
+    const __m256d dt = _mm256_set1_pd(p.dt), zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0);
+    const __m256d sign = _mm256_set1_pd(-0.0);
+    const std::size_t n_pad = padded(n);  // the caller filled the padding (pad_packed)
+    __m256d h_max = zero;
+    for (std::size_t c = 0; c < n_pad; c += 4) {
+        const std::size_t i0 = B_i[c], i1 = B_i[c + 1], i2 = B_i[c + 2], i3 = B_i[c + 3];
+        const std::size_t j0 = B_j[c], j1 = B_j[c + 1], j2 = B_j[c + 2], j3 = B_j[c + 3];
+        const std::size_t k0 = B_k[c], k1 = B_k[c + 1], k2 = B_k[c + 2], k3 = B_k[c + 3];
+        __m256d rx, ry, rz, vx, vy, vz, ax, ay, az, ox, oy, oz;
+        transpose3(sub(load3(x + 3 * i0, m3), load3(x + 3 * j0, m3)), sub(load3(x + 3 * i1, m3), load3(x + 3 * j1, m3)),
+                   sub(load3(x + 3 * i2, m3), load3(x + 3 * j2, m3)), sub(load3(x + 3 * i3, m3), load3(x + 3 * j3, m3)),
+                   rx, ry, rz);
+        rx = min_image_avx2(rx, half_L, neg_half_L, L, neg_L);
+        ry = min_image_avx2(ry, half_L, neg_half_L, L, neg_L);
+        transpose3(sub(load3(v + 3 * i0, m3), load3(v + 3 * j0, m3)), sub(load3(v + 3 * i1, m3), load3(v + 3 * j1, m3)),
+                   sub(load3(v + 3 * i2, m3), load3(v + 3 * j2, m3)), sub(load3(v + 3 * i3, m3), load3(v + 3 * j3, m3)),
+                   vx, vy, vz);
+        transpose3(arm(rad, w, i0, j0, m3), arm(rad, w, i1, j1, m3), arm(rad, w, i2, j2, m3), arm(rad, w, i3, j3, m3),
+                   ax, ay, az);
+        transpose3(load3(ds + 3 * k0, m3), load3(ds + 3 * k1, m3), load3(ds + 3 * k2, m3), load3(ds + 3 * k3, m3), ox, oy, oz);
+        const __m256d Ri = _mm256_setr_pd(rad[i0], rad[i1], rad[i2], rad[i3]);
+        const __m256d Rj = _mm256_setr_pd(rad[j0], rad[j1], rad[j2], rad[j3]);
+        // make_geometry
+        const __m256d dist = _mm256_sqrt_pd(dot(rx, ry, rz, rx, ry, rz));
+        const __m256d inv = _mm256_div_pd(one, dist);
+        const __m256d nx = mul(rx, inv), ny = mul(ry, inv), nz = mul(rz, inv);
+        const __m256d overlap = sub(add(Ri, Rj), dist);
+        const __m256d vn = dot(nx, ny, nz, vx, vy, vz);
+        const __m256d tx = sub(sub(vx, mul(vn, nx)), sub(mul(ay, nz), mul(az, ny)));
+        const __m256d ty = sub(sub(vy, mul(vn, ny)), sub(mul(az, nx), mul(ax, nz)));
+        const __m256d tz = sub(sub(vz, mul(vn, nz)), sub(mul(ax, ny), mul(ay, nx)));
+        // HookeanNormal::magnitude: 0 < fn_raw ? fn_raw : +0.0
+        const __m256d fn_raw = sub(mul(kn, overlap), mul(zeta, vn));
+        const __m256d f_n = _mm256_and_pd(_mm256_cmp_pd(zero, fn_raw, _CMP_LT_OQ), fn_raw);
+        // CundallStrack step 1
+        const __m256d nd = dot(nx, ny, nz, ox, oy, oz);
+        const __m256d px = sub(ox, mul(nd, nx)), py = sub(oy, mul(nd, ny)), pz = sub(oz, mul(nd, nz));
+        const __m256d p2 = dot(px, py, pz, px, py, pz);
+        const __m256d sc_raw = _mm256_sqrt_pd(_mm256_div_pd(dot(ox, oy, oz, ox, oy, oz), p2));
+        const __m256d sc = _mm256_blendv_pd(one, sc_raw, _mm256_cmp_pd(p2, zero, _CMP_GT_OQ));
+        __m256d dx = mul(px, sc), dy = mul(py, sc), dz = mul(pz, sc);
+        // step 2
+        const __m256d f_max = mul(mue, f_n);
+        const __m256d fmax2 = mul(f_max, f_max);
+        const __m256d inc = _mm256_or_pd(_mm256_cmp_pd(mul(kt2, dot(dx, dy, dz, dx, dy, dz)), fmax2, _CMP_LT_OQ),
+                                         _mm256_cmp_pd(dot(dx, dy, dz, tx, ty, tz), zero, _CMP_LT_OQ));
+        dx = _mm256_blendv_pd(dx, add(dx, mul(dt, tx)), inc);
+        dy = _mm256_blendv_pd(dy, add(dy, mul(dt, ty)), inc);
+        dz = _mm256_blendv_pd(dz, add(dz, mul(dt, tz)), inc);
+        // step 3
+        const __m256d d2 = dot(dx, dy, dz, dx, dy, dz);
+        const __m256d stick = _mm256_cmp_pd(mul(kt2, d2), fmax2, _CMP_LE_OQ);
+        __m256d Fx = mul(neg_kt, dx), Fy = mul(neg_kt, dy), Fz = mul(neg_kt, dz);
+        if (_mm256_movemask_pd(stick) != 0xF) {
+            // Some of the four slide (or are NaN): the sliding side, one square root and four divisions, which
+            // the selects discard where the pair sticks. Skipped when all four stick: the selects would give
+            // exactly the sticking values computed above, so the results are the same either way.
+            const __m256d s2 = dot(tx, ty, tz, tx, ty, tz);
+            const __m256d along_v = _mm256_cmp_pd(s2, zero, _CMP_GT_OQ);
+            const __m256d q = _mm256_sqrt_pd(_mm256_blendv_pd(d2, s2, along_v));
+            const __m256d sx = _mm256_div_pd(_mm256_blendv_pd(dx, tx, along_v), q);
+            const __m256d sy = _mm256_div_pd(_mm256_blendv_pd(dy, ty, along_v), q);
+            const __m256d sz = _mm256_div_pd(_mm256_blendv_pd(dz, tz, along_v), q);
+            const __m256d nf = _mm256_xor_pd(f_max, sign), sd = _mm256_div_pd(f_max, kt);
+            Fx = _mm256_blendv_pd(mul(nf, sx), Fx, stick);
+            Fy = _mm256_blendv_pd(mul(nf, sy), Fy, stick);
+            Fz = _mm256_blendv_pd(mul(nf, sz), Fz, stick);
+            dx = _mm256_blendv_pd(mul(sd, sx), dx, stick);
+            dy = _mm256_blendv_pd(mul(sd, sy), dy, stick);
+            dz = _mm256_blendv_pd(mul(sd, sz), dz, stick);
+        }
+        _mm256_storeu_pd(B_dx + c, dx);
+        _mm256_storeu_pd(B_dy + c, dy);
+        _mm256_storeu_pd(B_dz + c, dz);
+        // ContactLaw: total force on i and c = -n x F_t
+        _mm256_storeu_pd(B_Fx + c, add(mul(f_n, nx), Fx));
+        _mm256_storeu_pd(B_Fy + c, add(mul(f_n, ny), Fy));
+        _mm256_storeu_pd(B_Fz + c, add(mul(f_n, nz), Fz));
+        _mm256_storeu_pd(B_Cx + c, _mm256_xor_pd(sub(mul(ny, Fz), mul(nz, Fy)), sign));
+        _mm256_storeu_pd(B_Cy + c, _mm256_xor_pd(sub(mul(nz, Fx), mul(nx, Fz)), sign));
+        _mm256_storeu_pd(B_Cz + c, _mm256_xor_pd(sub(mul(nx, Fy), mul(ny, Fx)), sign));
+        h_max = _mm256_max_pd(overlap, h_max);  // overlap > h_max ? overlap : h_max, as std::max(h_max, overlap)
+    }
+    alignas(32) double hm[4];
+    _mm256_store_pd(hm, h_max);
+    return std::max(std::max(hm[0], hm[1]), std::max(hm[2], hm[3]));
+}
+[[gnu::target("avx2")]] double pair_kernel_avx2(const PairParams& p, const PairArrays& a, PairBuffer& buf,
+                                               std::size_t n) noexcept {
+    return pair_kernel_avx2_body(p, a, buf, n);
+}
+// The same intrinsics compiled with AVX-512VL: 32 vector registers instead of 16 (the AVX2 form spills), same
+// 256-bit operations, so the same results.
+[[gnu::target("avx2,avx512f,avx512vl,avx512dq")]] double pair_kernel_avx512vl(const PairParams& p, const PairArrays& a,
+                                                                             PairBuffer& buf, std::size_t n) noexcept {
+    return pair_kernel_avx2_body(p, a, buf, n);
+}
+#endif
+
+// Pass 2, picking the AVX2 form where the CPU has it.
+double pair_kernel(const PairParams& p, const PairArrays& a, PairBuffer& buf, std::size_t n) noexcept {
+#if GOUGE_DEM_AVX2
+#ifndef GOUGE_DEM_NO_AVX512  // (to check the AVX2 form on an AVX-512 machine)
+    static const bool avx512vl = __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512dq");
+#else
+    constexpr bool avx512vl = false;
+#endif
+    static const bool avx2 = __builtin_cpu_supports("avx2");
+    if (avx512vl) return pair_kernel_avx512vl(p, a, buf, n);
+    if (avx2) return pair_kernel_avx2(p, a, buf, n);
+#endif
+    return pair_kernel_plain(p, a, buf, n);
 }
 
 double cross_pairs(const PairParams& p, const PairArrays& a, const index_t* ks, std::size_t nk, PairBuffer& buf,

@@ -176,24 +176,25 @@ std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std
     double* __restrict flag = buf[PairBuffer::Fx];  // scratch until the kernel writes Fx
     if constexpr (Defer) touch_test_own(p, a, i0, i1, flag, j_end);
     else touch_test(p, a, i0, i1, flag);
-    const index_t* __restrict seq = a.seq;
-    const index_t* __restrict pi = a.pi;
+    const index_t* __restrict row_start = a.row_start;
     const index_t* __restrict pj = a.pj;
     std::uint8_t* __restrict touch = a.touching;
     index_t* __restrict B_k = buf.k();
     index_t* __restrict B_i = buf.i();
     index_t* __restrict B_j = buf.j();
     std::size_t n = 0;
-    const index_t m0 = a.row_start[i0], m_end = a.row_start[i1];
-    for (index_t m = m0; m < m_end; ++m) {
-        const index_t k = seq[m];
-        const bool t = flag[k - m0] != 0.0;
-        B_k[n] = k;
-        B_i[n] = pi[k];
-        B_j[n] = pj[k];
-        if constexpr (Defer) touch[k] = pj[k] < j_end ? (t ? 1 : 0) : touch[k];  // cross pairs: set by cross_pairs
-        else touch[k] = t ? 1 : 0;
-        n += t ? 1 : 0;
+    const index_t m0 = row_start[i0];
+    // The visiting order (PairArrays::seq) row by row: rows descending, each row's pairs k in list order.
+    for (std::size_t i = i1; i-- > i0;) {
+        for (index_t k = row_start[i]; k < row_start[i + 1]; ++k) {
+            const bool t = flag[k - m0] != 0.0;
+            B_k[n] = k;
+            B_i[n] = static_cast<index_t>(i);
+            B_j[n] = pj[k];
+            if constexpr (Defer) touch[k] = pj[k] < j_end ? (t ? 1 : 0) : touch[k];  // cross pairs: set by cross_pairs
+            else touch[k] = t ? 1 : 0;
+            n += t ? 1 : 0;
+        }
     }
     pad_packed(buf, n);
     return n;
@@ -542,6 +543,14 @@ double pair_chunk(const PairParams& p, const PairArrays& a, std::size_t i0, std:
     };
     // Rows start from zero (no earlier chunk reaches them: partners j > i); then the packed pairs in order.
     for (std::size_t q = 3 * i0; q < 3 * i1; ++q) f[q] = tq[q] = 0.0;
+    // Row i's sums are carried in registers along its packed pairs (consecutive) and stored after each: the
+    // running sum starts from +0.0 at a row's first pair, which is what f[i], tq[i] hold then, so the
+    // operations are those of f[i] += F (and nothing else touches f[i] while its row is visited).
+    double sFx = 0.0, sFy = 0.0, sFz = 0.0, sCx = 0.0, sCy = 0.0, sCz = 0.0;
+    std::size_t prev = ~std::size_t{0};
+    const auto keep = [](double u, std::uint64_t m) noexcept {
+        return std::bit_cast<double>(std::bit_cast<std::uint64_t>(u) & m);
+    };
     for (std::size_t c = 0; c < n; ++c) {
         const double Fx = B_Fx[c], Fy = B_Fy[c], Fz = B_Fz[c], Cx = B_Cx[c], Cy = B_Cy[c], Cz = B_Cz[c];
         const std::size_t i = B_i[c], j = B_j[c], k = B_k[c];
@@ -549,8 +558,12 @@ double pair_chunk(const PairParams& p, const PairArrays& a, std::size_t i0, std:
             // cross pairs of the rows above row i (rows descending; in a row they follow the packed ones)
             while (cursor < n_cross && E[cursor].i > i) add_cross(E[cursor++]);
         }
-        f[3 * i] += Fx; f[3 * i + 1] += Fy; f[3 * i + 2] += Fz;
-        tq[3 * i] += Cx; tq[3 * i + 1] += Cy; tq[3 * i + 2] += Cz;
+        const std::uint64_t same = i == prev ? ~std::uint64_t{0} : std::uint64_t{0};  // else start from +0.0
+        prev = i;
+        sFx = keep(sFx, same) + Fx; sFy = keep(sFy, same) + Fy; sFz = keep(sFz, same) + Fz;
+        sCx = keep(sCx, same) + Cx; sCy = keep(sCy, same) + Cy; sCz = keep(sCz, same) + Cz;
+        f[3 * i] = sFx; f[3 * i + 1] = sFy; f[3 * i + 2] = sFz;
+        tq[3 * i] = sCx; tq[3 * i + 1] = sCy; tq[3 * i + 2] = sCz;
         f[3 * j] -= Fx; f[3 * j + 1] -= Fy; f[3 * j + 2] -= Fz;
         tq[3 * j] += Cx; tq[3 * j + 1] += Cy; tq[3 * j + 2] += Cz;
         ds[3 * k] = B_dx[c]; ds[3 * k + 1] = B_dy[c]; ds[3 * k + 2] = B_dz[c];

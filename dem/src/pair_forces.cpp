@@ -31,6 +31,7 @@ void PairBuffer::reserve(std::size_t pairs) {
         k_.resize(cap_);
         i_.resize(cap_);
         j_.resize(cap_);
+        s_.resize(cap_ + pad);
     }
 }
 
@@ -320,6 +321,10 @@ GOUGE_DEM_CLONES double pair_kernel_plain(const PairParams& p, const PairArrays&
                                                                __m256d tz) noexcept {
     return add(add(mul(ux, tx), mul(uy, ty)), mul(uz, tz));
 }
+// f[l[0..3]]
+[[gnu::target("avx2"), gnu::always_inline]] inline __m256d at(const double* __restrict f, const index_t* l) noexcept {
+    return _mm256_setr_pd(f[l[0]], f[l[1]], f[l[2]], f[l[3]]);
+}
 // R_i w_i + R_j w_j of one pair as (x, y, z, 0)
 [[gnu::target("avx2"), gnu::always_inline]] inline __m256d arm(const double* __restrict rad, const double* __restrict w,
                                                                std::size_t i, std::size_t j, __m256i m3) noexcept {
@@ -357,23 +362,36 @@ GOUGE_DEM_CLONES double pair_kernel_plain(const PairParams& p, const PairArrays&
     const __m256d kt2 = _mm256_set1_pd(p.kt2), neg_kt = _mm256_set1_pd(p.neg_kt), mue = _mm256_set1_pd(p.mue);
     const __m256d dt = _mm256_set1_pd(p.dt), zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0);
     const __m256d sign = _mm256_set1_pd(-0.0);
+    double* __restrict S_tx = buf[PairBuffer::Stx];
+    double* __restrict S_ty = buf[PairBuffer::Sty];
+    double* __restrict S_tz = buf[PairBuffer::Stz];
+    double* __restrict S_dx = buf[PairBuffer::Sdx];
+    double* __restrict S_dy = buf[PairBuffer::Sdy];
+    double* __restrict S_dz = buf[PairBuffer::Sdz];
+    double* __restrict S_fmax = buf[PairBuffer::Sfmax];
+    double* __restrict S_fnx = buf[PairBuffer::Sfnx];
+    double* __restrict S_fny = buf[PairBuffer::Sfny];
+    double* __restrict S_fnz = buf[PairBuffer::Sfnz];
+    double* __restrict S_nx = buf[PairBuffer::Snx];
+    double* __restrict S_ny = buf[PairBuffer::Sny];
+    double* __restrict S_nz = buf[PairBuffer::Snz];
+    double* __restrict S_ov = buf[PairBuffer::Sov];
+    index_t* __restrict S_list = buf.sliding();
+    std::size_t ns = 0;
     const std::size_t n_pad = padded(n);  // the caller filled the padding (pad_packed)
     __m256d h_max = zero;
+    // Pass A: make_geometry's normal and overlap and CundallStrack's step 1 (the chain of two square roots and
+    // two divisions), kept in the buffer. A short loop body: more pairs' chains overlap in the out-of-order window.
     for (std::size_t c = 0; c < n_pad; c += 4) {
         const std::size_t i0 = B_i[c], i1 = B_i[c + 1], i2 = B_i[c + 2], i3 = B_i[c + 3];
         const std::size_t j0 = B_j[c], j1 = B_j[c + 1], j2 = B_j[c + 2], j3 = B_j[c + 3];
         const std::size_t k0 = B_k[c], k1 = B_k[c + 1], k2 = B_k[c + 2], k3 = B_k[c + 3];
-        __m256d rx, ry, rz, vx, vy, vz, ax, ay, az, ox, oy, oz;
+        __m256d rx, ry, rz, ox, oy, oz;
         transpose3(sub(load3(x + 3 * i0, m3), load3(x + 3 * j0, m3)), sub(load3(x + 3 * i1, m3), load3(x + 3 * j1, m3)),
                    sub(load3(x + 3 * i2, m3), load3(x + 3 * j2, m3)), sub(load3(x + 3 * i3, m3), load3(x + 3 * j3, m3)),
                    rx, ry, rz);
         rx = min_image_avx2(rx, half_L, neg_half_L, L, neg_L);
         ry = min_image_avx2(ry, half_L, neg_half_L, L, neg_L);
-        transpose3(sub(load3(v + 3 * i0, m3), load3(v + 3 * j0, m3)), sub(load3(v + 3 * i1, m3), load3(v + 3 * j1, m3)),
-                   sub(load3(v + 3 * i2, m3), load3(v + 3 * j2, m3)), sub(load3(v + 3 * i3, m3), load3(v + 3 * j3, m3)),
-                   vx, vy, vz);
-        transpose3(arm(rad, w, i0, j0, m3), arm(rad, w, i1, j1, m3), arm(rad, w, i2, j2, m3), arm(rad, w, i3, j3, m3),
-                   ax, ay, az);
         transpose3(load3(ds + 3 * k0, m3), load3(ds + 3 * k1, m3), load3(ds + 3 * k2, m3), load3(ds + 3 * k3, m3), ox, oy, oz);
         const __m256d Ri = _mm256_setr_pd(rad[i0], rad[i1], rad[i2], rad[i3]);
         const __m256d Rj = _mm256_setr_pd(rad[j0], rad[j1], rad[j2], rad[j3]);
@@ -382,6 +400,31 @@ GOUGE_DEM_CLONES double pair_kernel_plain(const PairParams& p, const PairArrays&
         const __m256d inv = _mm256_div_pd(one, dist);
         const __m256d nx = mul(rx, inv), ny = mul(ry, inv), nz = mul(rz, inv);
         const __m256d overlap = sub(add(Ri, Rj), dist);
+        // CundallStrack step 1
+        const __m256d nd = dot(nx, ny, nz, ox, oy, oz);
+        const __m256d px = sub(ox, mul(nd, nx)), py = sub(oy, mul(nd, ny)), pz = sub(oz, mul(nd, nz));
+        const __m256d p2 = dot(px, py, pz, px, py, pz);
+        const __m256d sc_raw = _mm256_sqrt_pd(_mm256_div_pd(dot(ox, oy, oz, ox, oy, oz), p2));
+        const __m256d sc = _mm256_blendv_pd(one, sc_raw, _mm256_cmp_pd(p2, zero, _CMP_GT_OQ));
+        _mm256_storeu_pd(S_nx + c, nx); _mm256_storeu_pd(S_ny + c, ny); _mm256_storeu_pd(S_nz + c, nz);
+        _mm256_storeu_pd(S_ov + c, overlap);
+        _mm256_storeu_pd(B_dx + c, mul(px, sc)); _mm256_storeu_pd(B_dy + c, mul(py, sc));
+        _mm256_storeu_pd(B_dz + c, mul(pz, sc));
+        h_max = _mm256_max_pd(overlap, h_max);  // overlap > h_max ? overlap : h_max, as std::max(h_max, overlap)
+    }
+    // Pass B: the rest of make_geometry (tangential velocity), HookeanNormal, CundallStrack steps 2 and 3.
+    for (std::size_t c = 0; c < n_pad; c += 4) {
+        const std::size_t i0 = B_i[c], i1 = B_i[c + 1], i2 = B_i[c + 2], i3 = B_i[c + 3];
+        const std::size_t j0 = B_j[c], j1 = B_j[c + 1], j2 = B_j[c + 2], j3 = B_j[c + 3];
+        __m256d vx, vy, vz, ax, ay, az;
+        transpose3(sub(load3(v + 3 * i0, m3), load3(v + 3 * j0, m3)), sub(load3(v + 3 * i1, m3), load3(v + 3 * j1, m3)),
+                   sub(load3(v + 3 * i2, m3), load3(v + 3 * j2, m3)), sub(load3(v + 3 * i3, m3), load3(v + 3 * j3, m3)),
+                   vx, vy, vz);
+        transpose3(arm(rad, w, i0, j0, m3), arm(rad, w, i1, j1, m3), arm(rad, w, i2, j2, m3), arm(rad, w, i3, j3, m3),
+                   ax, ay, az);
+        const __m256d nx = _mm256_loadu_pd(S_nx + c), ny = _mm256_loadu_pd(S_ny + c), nz = _mm256_loadu_pd(S_nz + c);
+        const __m256d overlap = _mm256_loadu_pd(S_ov + c);
+        __m256d dx = _mm256_loadu_pd(B_dx + c), dy = _mm256_loadu_pd(B_dy + c), dz = _mm256_loadu_pd(B_dz + c);
         const __m256d vn = dot(nx, ny, nz, vx, vy, vz);
         const __m256d tx = sub(sub(vx, mul(vn, nx)), sub(mul(ay, nz), mul(az, ny)));
         const __m256d ty = sub(sub(vy, mul(vn, ny)), sub(mul(az, nx), mul(ax, nz)));
@@ -389,13 +432,6 @@ GOUGE_DEM_CLONES double pair_kernel_plain(const PairParams& p, const PairArrays&
         // HookeanNormal::magnitude: 0 < fn_raw ? fn_raw : +0.0
         const __m256d fn_raw = sub(mul(kn, overlap), mul(zeta, vn));
         const __m256d f_n = _mm256_and_pd(_mm256_cmp_pd(zero, fn_raw, _CMP_LT_OQ), fn_raw);
-        // CundallStrack step 1
-        const __m256d nd = dot(nx, ny, nz, ox, oy, oz);
-        const __m256d px = sub(ox, mul(nd, nx)), py = sub(oy, mul(nd, ny)), pz = sub(oz, mul(nd, nz));
-        const __m256d p2 = dot(px, py, pz, px, py, pz);
-        const __m256d sc_raw = _mm256_sqrt_pd(_mm256_div_pd(dot(ox, oy, oz, ox, oy, oz), p2));
-        const __m256d sc = _mm256_blendv_pd(one, sc_raw, _mm256_cmp_pd(p2, zero, _CMP_GT_OQ));
-        __m256d dx = mul(px, sc), dy = mul(py, sc), dz = mul(pz, sc);
         // step 2
         const __m256d f_max = mul(mue, f_n);
         const __m256d fmax2 = mul(f_max, f_max);
@@ -407,24 +443,17 @@ GOUGE_DEM_CLONES double pair_kernel_plain(const PairParams& p, const PairArrays&
         // step 3
         const __m256d d2 = dot(dx, dy, dz, dx, dy, dz);
         const __m256d stick = _mm256_cmp_pd(mul(kt2, d2), fmax2, _CMP_LE_OQ);
-        __m256d Fx = mul(neg_kt, dx), Fy = mul(neg_kt, dy), Fz = mul(neg_kt, dz);
-        if (_mm256_movemask_pd(stick) != 0xF) {
-            // Some of the four slide (or are NaN): the sliding side, one square root and four divisions, which
-            // the selects discard where the pair sticks. Skipped when all four stick: the selects would give
-            // exactly the sticking values computed above, so the results are the same either way.
-            const __m256d s2 = dot(tx, ty, tz, tx, ty, tz);
-            const __m256d along_v = _mm256_cmp_pd(s2, zero, _CMP_GT_OQ);
-            const __m256d q = _mm256_sqrt_pd(_mm256_blendv_pd(d2, s2, along_v));
-            const __m256d sx = _mm256_div_pd(_mm256_blendv_pd(dx, tx, along_v), q);
-            const __m256d sy = _mm256_div_pd(_mm256_blendv_pd(dy, ty, along_v), q);
-            const __m256d sz = _mm256_div_pd(_mm256_blendv_pd(dz, tz, along_v), q);
-            const __m256d nf = _mm256_xor_pd(f_max, sign), sd = _mm256_div_pd(f_max, kt);
-            Fx = _mm256_blendv_pd(mul(nf, sx), Fx, stick);
-            Fy = _mm256_blendv_pd(mul(nf, sy), Fy, stick);
-            Fz = _mm256_blendv_pd(mul(nf, sz), Fz, stick);
-            dx = _mm256_blendv_pd(mul(sd, sx), dx, stick);
-            dy = _mm256_blendv_pd(mul(sd, sy), dy, stick);
-            dz = _mm256_blendv_pd(mul(sd, sz), dz, stick);
+        // Sticking values for all four. The pairs that slide (or are NaN) are finished in a second pass: their
+        // inputs to the sliding side are kept and their places listed, and the results there overwritten.
+        const __m256d Fx = mul(neg_kt, dx), Fy = mul(neg_kt, dy), Fz = mul(neg_kt, dz);
+        if (const unsigned slide = ~static_cast<unsigned>(_mm256_movemask_pd(stick)) & 0xFu; slide != 0) {
+            _mm256_storeu_pd(S_tx + c, tx); _mm256_storeu_pd(S_ty + c, ty); _mm256_storeu_pd(S_tz + c, tz);
+            _mm256_storeu_pd(S_dx + c, dx); _mm256_storeu_pd(S_dy + c, dy); _mm256_storeu_pd(S_dz + c, dz);
+            _mm256_storeu_pd(S_fmax + c, f_max);
+            _mm256_storeu_pd(S_fnx + c, mul(f_n, nx));
+            _mm256_storeu_pd(S_fny + c, mul(f_n, ny));
+            _mm256_storeu_pd(S_fnz + c, mul(f_n, nz));
+            for (unsigned m = slide; m != 0; m &= m - 1) S_list[ns++] = static_cast<index_t>(c + std::countr_zero(m));
         }
         _mm256_storeu_pd(B_dx + c, dx);
         _mm256_storeu_pd(B_dy + c, dy);
@@ -436,7 +465,40 @@ GOUGE_DEM_CLONES double pair_kernel_plain(const PairParams& p, const PairArrays&
         _mm256_storeu_pd(B_Cx + c, _mm256_xor_pd(sub(mul(ny, Fz), mul(nz, Fy)), sign));
         _mm256_storeu_pd(B_Cy + c, _mm256_xor_pd(sub(mul(nz, Fx), mul(nx, Fz)), sign));
         _mm256_storeu_pd(B_Cz + c, _mm256_xor_pd(sub(mul(nx, Fy), mul(ny, Fx)), sign));
-        h_max = _mm256_max_pd(overlap, h_max);  // overlap > h_max ? overlap : h_max, as std::max(h_max, overlap)
+    }
+    // Pass over the sliding pairs, four at a time (padded with copies of the last): CundallStrack's sliding side
+    // and ContactLaw's sums, the plain loop's operations where its selects pick the sliding values.
+    for (std::size_t m = ns; ns > 0 && m % 4 != 0; ++m) S_list[m] = S_list[ns - 1];
+    for (std::size_t m = 0; m < ns; m += 4) {
+        const index_t* l = S_list + m;
+        const __m256d tx = at(S_tx, l), ty = at(S_ty, l), tz = at(S_tz, l);
+        const __m256d dx = at(S_dx, l), dy = at(S_dy, l), dz = at(S_dz, l), f_max = at(S_fmax, l);
+        const __m256d nx = at(S_nx, l), ny = at(S_ny, l), nz = at(S_nz, l);
+        const __m256d d2 = dot(dx, dy, dz, dx, dy, dz);
+        const __m256d s2 = dot(tx, ty, tz, tx, ty, tz);
+        const __m256d along_v = _mm256_cmp_pd(s2, zero, _CMP_GT_OQ);
+        const __m256d q = _mm256_sqrt_pd(_mm256_blendv_pd(d2, s2, along_v));
+        const __m256d sx = _mm256_div_pd(_mm256_blendv_pd(dx, tx, along_v), q);
+        const __m256d sy = _mm256_div_pd(_mm256_blendv_pd(dy, ty, along_v), q);
+        const __m256d sz = _mm256_div_pd(_mm256_blendv_pd(dz, tz, along_v), q);
+        const __m256d nf = _mm256_xor_pd(f_max, sign), sd = _mm256_div_pd(f_max, kt);
+        const __m256d Fx = mul(nf, sx), Fy = mul(nf, sy), Fz = mul(nf, sz);
+        alignas(32) double out[9][4];
+        _mm256_store_pd(out[0], mul(sd, sx));
+        _mm256_store_pd(out[1], mul(sd, sy));
+        _mm256_store_pd(out[2], mul(sd, sz));
+        _mm256_store_pd(out[3], add(at(S_fnx, l), Fx));
+        _mm256_store_pd(out[4], add(at(S_fny, l), Fy));
+        _mm256_store_pd(out[5], add(at(S_fnz, l), Fz));
+        _mm256_store_pd(out[6], _mm256_xor_pd(sub(mul(ny, Fz), mul(nz, Fy)), sign));
+        _mm256_store_pd(out[7], _mm256_xor_pd(sub(mul(nz, Fx), mul(nx, Fz)), sign));
+        _mm256_store_pd(out[8], _mm256_xor_pd(sub(mul(nx, Fy), mul(ny, Fx)), sign));
+        for (std::size_t e = 0; e < 4; ++e) {
+            const index_t c = l[e];
+            B_dx[c] = out[0][e]; B_dy[c] = out[1][e]; B_dz[c] = out[2][e];
+            B_Fx[c] = out[3][e]; B_Fy[c] = out[4][e]; B_Fz[c] = out[5][e];
+            B_Cx[c] = out[6][e]; B_Cy[c] = out[7][e]; B_Cz[c] = out[8][e];
+        }
     }
     alignas(32) double hm[4];
     _mm256_store_pd(hm, h_max);

@@ -56,6 +56,9 @@ class PairBuffer {
 public:
     enum Field : std::size_t {
         Fx, Fy, Fz, Cx, Cy, Cz, dx, dy, dz,                        // outputs (kernel)
+        // scratch of the AVX2 kernel (pair_forces.cpp): normal and overlap of every pair (from its first pass),
+        // inputs of the sliding pairs' last pass
+        Snx, Sny, Snz, Sov, Stx, Sty, Stz, Sdx, Sdy, Sdz, Sfmax, Sfnx, Sfny, Sfnz,
         n_fields
     };
     /// Make room for `pairs` packed pairs (allocates only when growing).
@@ -64,12 +67,13 @@ public:
     [[nodiscard]] index_t* k() noexcept { return k_.data(); }
     [[nodiscard]] index_t* i() noexcept { return i_.data(); }
     [[nodiscard]] index_t* j() noexcept { return j_.data(); }
+    [[nodiscard]] index_t* sliding() noexcept { return s_.data(); }  ///< room for capacity() + pad entries
     [[nodiscard]] std::size_t capacity() const noexcept { return cap_; }
 
 private:
     std::size_t cap_ = 0;
     std::vector<double> data_;
-    std::vector<index_t> k_, i_, j_;
+    std::vector<index_t> k_, i_, j_, s_;
 };
 
 /// Particle and contact-store arrays the force loop reads and writes (raw pointers into the engine's vectors).

@@ -72,10 +72,13 @@ const char* step_keys_help =
     "  step.independent_seeds  fresh layer (seed + r) per realization instead of successive\n"
     "                        steps on one layer                  default false\n"
     "  step.profile_bins     velocity-profile bins (0 = none)    default 0, in [0, 1000]\n"
+    "  step.momentum_balance also record the bottom-wall traction and the grains' mean x velocity\n"
+    "                        (the layer's momentum balance)      default false\n"
     "Outputs: DIR/step.csv (x,mu,mu_err,H,H_err: ensemble means and standard errors against the slip\n"
-    "after the switch; then mu_bottom,mu_bottom_err,v_mean,v_mean_err: the bottom-wall traction and the\n"
-    "grains' mean x velocity / V2, the layer's momentum balance), DIR/fit.json (D_c and tau from mu, from\n"
-    "H, from mu_bottom and from v_mean with standard errors, the fits' chi2), DIR/profile.csv (x,z,vx_over_V2) when step.profile_bins > 0. DIR/fit.json appears last: its\n"
+    "after the switch; with step.momentum_balance also mu_bottom,mu_bottom_err,v_mean,v_mean_err: the\n"
+    "bottom-wall traction and the grains' mean x velocity / V2), DIR/fit.json (D_c and tau from mu and\n"
+    "from H, and with step.momentum_balance from mu_bottom and v_mean, with standard errors, the fits'\n"
+    "chi2), DIR/profile.csv (x,z,vx_over_V2) when step.profile_bins > 0. DIR/fit.json appears last: its\n"
     "presence means the run is complete. DIR/step.checkpoint is written atomically after the\n"
     "preparation and after every realization; `gouge dem step --resume DIR` continues from it.\n";
 
@@ -425,16 +428,6 @@ void run_step(const StepCliOptions& cli) {
          {"Dc_mu_fast_err", fit.mu_two_ok ? json(fit.mu_two.D_fast_err) : json(nullptr)},
          {"tau_slow", fit.mu_two_ok ? json(fit.tau_mu_slow) : json(nullptr)},
          {"tau_slow_err", fit.mu_two_ok ? json(fit.tau_mu_slow_err) : json(nullptr)},
-         {"Dc_mu_bottom", fit.has_momentum ? json(fit.mu_bottom.D_c) : json(nullptr)},
-         {"Dc_mu_bottom_err", fit.has_momentum ? json(fit.mu_bottom.D_c_err) : json(nullptr)},
-         {"tau_mu_bottom", fit.has_momentum ? json(fit.mu_bottom.D_c / options.V2) : json(nullptr)},
-         {"tau_mu_bottom_err", fit.has_momentum ? json(fit.mu_bottom.D_c_err / options.V2) : json(nullptr)},
-         {"mu_bottom_before", momentum ? json(curve.mu_bottom_before) : json(nullptr)},
-         {"fit_mu_bottom", fit.has_momentum ? relaxation_json(fit.mu_bottom, curve, "mu") : json(nullptr)},
-         {"Dc_v", fit.has_momentum ? json(fit.v_mean.D_c) : json(nullptr)},
-         {"Dc_v_err", fit.has_momentum ? json(fit.v_mean.D_c_err) : json(nullptr)},
-         {"v_mean_before", momentum ? json(curve.v_mean_before) : json(nullptr)},
-         {"fit_v_mean", fit.has_momentum ? relaxation_json(fit.v_mean, curve, "v") : json(nullptr)},
          {"weighted", curve.realizations > 1},
          {"wall_seconds", elapsed()},
          {"threads", threads},
@@ -446,6 +439,21 @@ void run_step(const StepCliOptions& cli) {
          {"gouge_version", gouge::version},
          {"git_revision", gouge::git_revision},
          {"run_git_revision", run_revision}};
+  // The momentum balance (step.momentum_balance; on a refit, whenever the records have it): its keys
+  // only when measured.
+  if (momentum) {
+    const json mb{{"Dc_mu_bottom", fit.has_momentum ? json(fit.mu_bottom.D_c) : json(nullptr)},
+                  {"Dc_mu_bottom_err", fit.has_momentum ? json(fit.mu_bottom.D_c_err) : json(nullptr)},
+                  {"tau_mu_bottom", fit.has_momentum ? json(fit.mu_bottom.D_c / options.V2) : json(nullptr)},
+                  {"tau_mu_bottom_err", fit.has_momentum ? json(fit.mu_bottom.D_c_err / options.V2) : json(nullptr)},
+                  {"mu_bottom_before", curve.mu_bottom_before},
+                  {"fit_mu_bottom", fit.has_momentum ? relaxation_json(fit.mu_bottom, curve, "mu") : json(nullptr)},
+                  {"Dc_v", fit.has_momentum ? json(fit.v_mean.D_c) : json(nullptr)},
+                  {"Dc_v_err", fit.has_momentum ? json(fit.v_mean.D_c_err) : json(nullptr)},
+                  {"v_mean_before", curve.v_mean_before},
+                  {"fit_v_mean", fit.has_momentum ? relaxation_json(fit.v_mean, curve, "v") : json(nullptr)}};
+    j.update(mb);
+  }
   if (records_extra.contains("engine")) j["engine"] = records_extra["engine"];  // who ran the DEM (gouge dem import-lammps)
   out.write_json("fit.json", j);
   out.commit();
@@ -479,6 +487,7 @@ experiments::StepOptions read_step_options(Config& cfg) {
   o.realizations = static_cast<int>(cfg.integer("step.realizations", o.realizations, Range::closed(1, 1e5)));
   o.independent_seeds = cfg.boolean("step.independent_seeds", o.independent_seeds);
   o.profile_bins = static_cast<int>(cfg.integer("step.profile_bins", o.profile_bins, Range::closed(0, 1000)));
+  o.momentum_balance = cfg.boolean("step.momentum_balance", o.momentum_balance);
   return o;
 }
 

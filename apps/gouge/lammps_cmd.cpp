@@ -286,7 +286,7 @@ std::string readme_text(const json& e, int np) {
 bool is_step_scene(const Config& cfg, const std::vector<std::string>& overrides) {
   for (const char* key : {"V1", "V2", "V_prepare", "prepare_strain", "wait_tau", "tau_coefficient", "record_tau", "samples",
                           "settle_slip", "branch", "ramp_tau", "wait_slip", "before_samples", "log_samples", "first_slip",
-                          "realizations", "independent_seeds", "profile_bins"})
+                          "realizations", "independent_seeds", "profile_bins", "momentum_balance"})
     if (cfg.has(std::string("step.") + key)) return true;
   return std::any_of(overrides.begin(), overrides.end(), [](const std::string& kv) { return kv.rfind("step.", 0) == 0; });
 }
@@ -339,6 +339,9 @@ void run_export(const ExportOptions& o) {
   if (st && st->profile_bins > 0)
     std::cerr << "gouge dem export-lammps: note: step.profile_bins is not exported (the deck records mu and H only); "
                  "the imported run has no velocity profiles\n";
+  if (st && st->momentum_balance)
+    std::cerr << "gouge dem export-lammps: note: step.momentum_balance is not exported (the deck records mu and H "
+                 "only); the imported run has no mu_bottom or v_mean\n";
   if (o.threads && *o.threads > 0) omp_set_num_threads(*o.threads);
   dem::Simulation sim = [&] {
     try {

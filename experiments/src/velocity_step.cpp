@@ -162,7 +162,7 @@ StepRecord record_step(dem::Simulation& sim, const StepOptions& o, double tau) {
       H_sum += sim.thickness();
       if (2 * done >= wait) {
         mu_half += sim.mu(), H_half += sim.thickness(), ++n_half;
-        mub_half += bottom_wall_mu(sim), v_half += mean_grain_velocity_x(sim);
+        if (o.momentum_balance) mub_half += bottom_wall_mu(sim), v_half += mean_grain_velocity_x(sim);
       }
     }
     rec.wait_x.push_back(0.5 * (start + sim.slip() - w0));
@@ -171,8 +171,10 @@ StepRecord record_step(dem::Simulation& sim, const StepOptions& o, double tau) {
   }
   rec.mu_before = n_half > 0 ? mu_half / static_cast<double>(n_half) : sim.mu();
   rec.H_before = n_half > 0 ? H_half / static_cast<double>(n_half) : sim.thickness();
-  rec.mu_bottom_before = n_half > 0 ? mub_half / static_cast<double>(n_half) : bottom_wall_mu(sim);
-  rec.v_mean_before = (n_half > 0 ? v_half / static_cast<double>(n_half) : mean_grain_velocity_x(sim)) / o.V1;
+  if (o.momentum_balance) {
+    rec.mu_bottom_before = n_half > 0 ? mub_half / static_cast<double>(n_half) : bottom_wall_mu(sim);
+    rec.v_mean_before = (n_half > 0 ? v_half / static_cast<double>(n_half) : mean_grain_velocity_x(sim)) / o.V1;
+  }
 
   // Switch and record: sample k is the mean over the k-th slip interval, placed at its midpoint. With
   // branch, on a copy (the engine's checkpoint, which continues bit-identically), and the layer itself
@@ -203,15 +205,16 @@ void recording(dem::Simulation& sim, const StepOptions& o, double tau, StepRecor
       sim.step(1);
       mu_sum += sim.mu();
       H_sum += sim.thickness();
-      mub_sum += bottom_wall_mu(sim);
-      v_sum += mean_grain_velocity_x(sim);
+      if (o.momentum_balance) mub_sum += bottom_wall_mu(sim), v_sum += mean_grain_velocity_x(sim);
     }
     const double n_s = static_cast<double>(per_sample);
     rec.x.push_back(0.5 * (start + sim.slip() - x0));
     rec.mu.push_back(mu_sum / n_s);
     rec.H.push_back(H_sum / n_s);
-    rec.mu_bottom.push_back(mub_sum / n_s);
-    rec.v_mean.push_back(v_sum / n_s / o.V2);
+    if (o.momentum_balance) {
+      rec.mu_bottom.push_back(mub_sum / n_s);
+      rec.v_mean.push_back(v_sum / n_s / o.V2);
+    }
     if (o.profile_bins > 0) rec.profile.push_back(velocity_profile(sim, o.profile_bins, o.V2));
   }
 }

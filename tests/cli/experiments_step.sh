@@ -6,8 +6,8 @@ scene=$src/tests/cli/experiments_tiny.toml
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 fail() { echo "FAIL: $*"; exit 1; }
 
-# 1. A complete run with a velocity profile.
-"$gouge" dem step "$scene" --set step.profile_bins=3 --out a --threads 1 > a.log 2>&1 || { cat a.log; fail "step run"; }
+# 1. A complete run with a velocity profile and the momentum balance.
+"$gouge" dem step "$scene" --set step.profile_bins=3 --set step.momentum_balance=true --out a --threads 1 > a.log 2>&1 || { cat a.log; fail "step run"; }
 for f in step.csv fit.json profile.csv; do [ -s a/$f ] || fail "a/$f missing"; done
 [ ! -e a/step.checkpoint ] || fail "checkpoint left after a complete run"
 [ "$(head -1 a/step.csv)" = "x,mu,mu_err,H,H_err,mu_bottom,mu_bottom_err,v_mean,v_mean_err" ] || fail "step.csv header: $(head -1 a/step.csv)"
@@ -25,7 +25,11 @@ assert abs(j["tau"] - j["Dc_mu"] / j["V2"]) < 1e-9 * j["tau"]
 assert j["git_revision"] and j["parameters"]["step"]["samples"] == 12
 assert math.isfinite(j["Dc_mu_bottom"]) and math.isfinite(j["Dc_v"]) and "v2" in j["fit_v_mean"]
 PY
-# --refit of records without the momentum balance (older runs, imports): the old step.csv, nulls.
+# --refit of the records: the same step.csv and wait.csv, byte for byte (the columns come with the records).
+cp a/step.csv a_step.csv && cp a/wait.csv a_wait.csv
+"$gouge" dem step --refit a > refit0.log 2>&1 || { cat refit0.log; fail "refit"; }
+cmp a/step.csv a_step.csv && cmp a/wait.csv a_wait.csv || fail "refit changed step.csv or wait.csv"
+# --refit of records without the momentum balance (older runs, imports): the old step.csv, no momentum keys.
 /usr/bin/python3 - a/records.json <<'PY' || fail "strip records.json"
 import json, sys
 j = json.load(open(sys.argv[1]))
@@ -36,7 +40,7 @@ json.dump(j, open(sys.argv[1], "w"))
 PY
 "$gouge" dem step --refit a > refit.log 2>&1 || { cat refit.log; fail "refit of records without mu_bottom"; }
 [ "$(head -1 a/step.csv)" = "x,mu,mu_err,H,H_err" ] || fail "refit step.csv header: $(head -1 a/step.csv)"
-/usr/bin/python3 -c "import json,sys; j=json.load(open(sys.argv[1])); assert j['Dc_mu_bottom'] is None and j['fit_v_mean'] is None" a/fit.json || fail "refit: momentum keys should be null"
+/usr/bin/python3 -c "import json,sys; j=json.load(open(sys.argv[1])); assert not {'Dc_mu_bottom','fit_v_mean','Dc_v','mu_bottom_before'} & set(j)" a/fit.json || fail "refit: momentum keys should be absent"
 
 # 2. Bad input: one message naming the key, exit 2, nothing written.
 check_bad() {  # expected-substring, args...
@@ -73,6 +77,9 @@ if [ ! -e cut/fit.json ]; then
   "$gouge" dem step --resume cut --threads 1 > resume.log 2>&1 || { cat resume.log; fail "resume"; }
 fi
 cmp full/step.csv cut/step.csv || fail "resumed step.csv differs from the uninterrupted one"
+# Without step.momentum_balance (the default): neither the columns nor the keys.
+[ "$(head -1 full/step.csv)" = "x,mu,mu_err,H,H_err" ] || fail "default step.csv header: $(head -1 full/step.csv)"
+/usr/bin/python3 -c "import json,sys; j=json.load(open(sys.argv[1])); assert not {'Dc_mu_bottom','fit_v_mean','Dc_v','v_mean_before'} & set(j) and j['parameters']['step']['momentum_balance'] is False" full/fit.json || fail "default: momentum keys should be absent"
 /usr/bin/python3 - full/fit.json cut/fit.json <<'PY' || fail "resumed fit differs"
 import json, sys
 a, b = (json.load(open(p)) for p in sys.argv[1:3])

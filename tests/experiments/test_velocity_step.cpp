@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <sstream>
 
 #include "gouge/dem/errors.hpp"
 #include "gouge/experiments/velocity_step.hpp"
@@ -209,6 +210,31 @@ TEST_CASE("momentum balance: top- and bottom-wall tractions differ by the layer'
   CHECK(impulse == Approx(dp).margin(1e-9 * scale));
   // Sheared, the layer drags the bottom wall along +x.
   CHECK(bottom_wall_mu(sim) > 0.0);
+}
+
+TEST_CASE("step.momentum_balance: mu_bottom and v_mean only when asked, mu and H unchanged", "[experiments][dem]") {
+  const dem::Scene scene = test::tiny_scene();
+  StepOptions o = test::tiny_step();
+  o.realizations = 1;
+  dem::Simulation layer = prepare_steady(scene, o);
+  const double tau = tau_guess(layer, o);
+  std::stringstream state(std::ios::in | std::ios::out | std::ios::binary);
+  layer.save(state);
+  dem::Simulation copy = dem::Simulation::load(state);  // the engine's checkpoint continues bit-identically
+  const StepRecord off = record_step(layer, o, tau);  // the default: not recorded
+  CHECK(off.mu_bottom.empty());
+  CHECK(off.v_mean.empty());
+  CHECK(off.mu_bottom_before == 0.0);
+  CHECK(average({off}, 0).mu_bottom.empty());
+  o.momentum_balance = true;
+  const StepRecord on = record_step(copy, o, tau);
+  REQUIRE(on.mu_bottom.size() == on.x.size());
+  REQUIRE(on.v_mean.size() == on.x.size());
+  CHECK(on.v_mean_before > 0.0);
+  // Observing does not change the run: the same mu and H, bit for bit.
+  CHECK(on.mu == off.mu);
+  CHECK(on.H == off.H);
+  CHECK(on.mu_before == off.mu_before);
 }
 
 TEST_CASE("the momentum-balance curves: averaged and fitted when every record has them", "[experiments]") {

@@ -44,6 +44,8 @@ struct StepOptions {
   int realizations = 4;          // >= 1; successive steps on one layer (time origins) or fresh seeds
   bool independent_seeds = false;  // true: every realization prepares a new layer from seed + r
   int profile_bins = 0;          // > 0: record the layer-resolved mean v_x at each sample (Fig. 1c)
+  bool momentum_balance = false;  // true: also record, every step, the bottom-wall traction and the
+                                  // grains' mean x velocity (StepRecord::mu_bottom, v_mean)
 };
 
 void validate(const StepOptions& options);  // throws dem::InvalidParameter naming field, value, range
@@ -54,7 +56,8 @@ struct StepRecord {
   double mu_before = 0.0, H_before = 0.0;  // means over the second half of the wait at V1
   std::vector<double> wait_x, wait_mu, wait_H;  // the wait at V1: slip since it began (bin midpoints), means
   std::vector<std::vector<double>> profile;  // [sample][bin] mean v_x / V2, if profile_bins > 0
-  // The layer's momentum balance (empty in records made before they were measured): per sample, the
+  // The layer's momentum balance (empty unless options.momentum_balance, and in records made before it
+  // was measured): per sample, the
   // mean over the sample of the bottom-wall traction mu_bottom = F_x(grains on the bottom wall)/(P L^2)
   // and of the gouge grains' mean x velocity over V2 (v_mean). mu - mu_bottom = (N m / (P L^2)) d<v_x>/dt:
   // the top-wall mu also pays for accelerating the layer, the bottom wall feels only the layer's stress.
@@ -125,7 +128,7 @@ using RealizationObserver = std::function<void(int, const StepRecord&, const dem
 // Starting from a layer at V1: wait at V1 (wait_steps; the wait is recorded and mu_before, H_before
 // measured), switch to V2, record (sample_steps), switch back to V1. tau is the run's tau_guess (fixed
 // for the run so that every realization has the same sample grid). profile_bins > 0 also records
-// velocity profiles.
+// velocity profiles; momentum_balance also records mu_bottom and v_mean (else they stay empty).
 [[nodiscard]] StepRecord record_step(dem::Simulation& sim, const StepOptions& options, double tau);
 
 // One phase of a velocity step run by another engine (e.g. LAMMPS, `gouge dem import-lammps`): the

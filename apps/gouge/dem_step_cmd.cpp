@@ -454,6 +454,18 @@ void run_step(const StepCliOptions& cli) {
                   {"fit_v_mean", fit.has_momentum ? relaxation_json(fit.v_mean, curve, "v") : json(nullptr)}};
     j.update(mb);
   }
+  // Errors over realizations (delete-one jackknife): they include the correlation along each record and
+  // the spread between realizations that the fit's per-sample weights leave out.
+  const experiments::StepJackknife jk = experiments::jackknife_step(records, options.V2, tau_guess);
+  const auto opt = [](const std::optional<double>& e) { return e ? json(*e) : json(nullptr); };
+  j["jackknife"] = {{"realizations", jk.realizations},     {"Dc_mu_err", opt(jk.Dc_mu_err)},
+                    {"Dc_H_err", opt(jk.Dc_H_err)},         {"Dc_mu_peak_err", opt(jk.Dc_mu_peak_err)},
+                    {"Dc_mu_slow_err", opt(jk.Dc_mu_slow_err)}, {"mu2_err", opt(jk.mu2_err)},
+                    {"H2_err", opt(jk.H2_err)}};
+  if (momentum) {
+    j["jackknife"]["Dc_mu_bottom_err"] = opt(jk.Dc_mu_bottom_err);
+    j["jackknife"]["Dc_v_err"] = opt(jk.Dc_v_err);
+  }
   if (records_extra.contains("engine")) j["engine"] = records_extra["engine"];  // who ran the DEM (gouge dem import-lammps)
   out.write_json("fit.json", j);
   out.commit();
@@ -462,6 +474,9 @@ void run_step(const StepCliOptions& cli) {
   std::cout << "velocity step " << options.V1 << " -> " << options.V2 << ": D_c(mu) = " << fit.mu.D_c << " +- " << fit.mu.D_c_err
             << ", D_c(H) = " << fit.H.D_c << " +- " << fit.H.D_c_err << ", tau = " << fit.tau_mu << " +- " << fit.tau_mu_err
             << " (" << curve.realizations << " realizations) -> " << (dir / "fit.json").string() << "\n";
+  if (jk.Dc_mu_err && jk.Dc_H_err)
+    std::cout << "  errors over realizations (jackknife): D_c(mu) +- " << *jk.Dc_mu_err << ", D_c(H) +- " << *jk.Dc_H_err
+              << "\n";
 }
 
 }  // namespace

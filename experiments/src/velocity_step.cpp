@@ -408,4 +408,54 @@ StepFit fit_step(const StepCurve& curve, double V2, double tau_guess) {
   return f;
 }
 
+StepJackknife jackknife_step(const std::vector<StepRecord>& records, double V2, double tau_guess) {
+  StepJackknife jk;
+  const std::size_t n = records.size();
+  jk.realizations = static_cast<int>(n);
+  if (n < 3) return jk;
+  // Per quantity: the n leave-one-out values; a quantity missing from some subset's fit gets no error.
+  enum Q : std::size_t { mu, H, peak, slow, bottom, v, mu2, H2, n_q };
+  std::vector<std::vector<double>> theta(n_q);
+  std::vector<StepRecord> rest;
+  rest.reserve(n - 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    rest.clear();
+    for (std::size_t k = 0; k < n; ++k)
+      if (k != i) rest.push_back(records[k]);
+    StepFit f;
+    try {
+      f = fit_step(average(rest, 0), V2, tau_guess);
+    } catch (const analysis::FitError&) {
+      continue;  // this subset's fits of mu and H failed: every quantity stays short of n values
+    }
+    theta[mu].push_back(f.mu.D_c);
+    theta[H].push_back(f.H.D_c);
+    theta[peak].push_back(f.mu_peak.D_c);
+    theta[mu2].push_back(f.mu.y_inf);
+    theta[H2].push_back(f.H.y_inf);
+    if (f.mu_two_ok) theta[slow].push_back(f.mu_two.D_slow);
+    if (f.has_momentum) {
+      theta[bottom].push_back(f.mu_bottom.D_c);
+      theta[v].push_back(f.v_mean.D_c);
+    }
+  }
+  const auto error = [n](const std::vector<double>& t) -> std::optional<double> {
+    if (t.size() != n) return std::nullopt;
+    double mean = 0.0;
+    for (double x : t) mean += x / static_cast<double>(n);
+    double ss = 0.0;
+    for (double x : t) ss += (x - mean) * (x - mean);
+    return std::sqrt(static_cast<double>(n - 1) / static_cast<double>(n) * ss);
+  };
+  jk.Dc_mu_err = error(theta[mu]);
+  jk.Dc_H_err = error(theta[H]);
+  jk.Dc_mu_peak_err = error(theta[peak]);
+  jk.Dc_mu_slow_err = error(theta[slow]);
+  jk.Dc_mu_bottom_err = error(theta[bottom]);
+  jk.Dc_v_err = error(theta[v]);
+  jk.mu2_err = error(theta[mu2]);
+  jk.H2_err = error(theta[H2]);
+  return jk;
+}
+
 }  // namespace gouge::experiments

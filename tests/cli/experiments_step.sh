@@ -24,6 +24,7 @@ assert all(math.isfinite(j[k]) for k in need if k != "realizations")
 assert abs(j["tau"] - j["Dc_mu"] / j["V2"]) < 1e-9 * j["tau"]
 assert j["git_revision"] and j["parameters"]["step"]["samples"] == 12
 assert math.isfinite(j["Dc_mu_bottom"]) and math.isfinite(j["Dc_v"]) and "v2" in j["fit_v_mean"]
+assert j["jackknife"]["realizations"] == 2 and j["jackknife"]["Dc_mu_err"] is None  # needs >= 3
 PY
 # --refit of the records: the same step.csv and wait.csv, byte for byte (the columns come with the records).
 cp a/step.csv a_step.csv && cp a/wait.csv a_wait.csv
@@ -85,6 +86,9 @@ import json, sys
 a, b = (json.load(open(p)) for p in sys.argv[1:3])
 for k in ("Dc_mu", "Dc_H", "tau", "mu1", "mu2", "H1", "H2"):
     assert a[k] == b[k], (k, a[k], b[k])
+jk = a["jackknife"]
+assert jk["realizations"] == 3 and jk["Dc_mu_err"] > 0 and jk["Dc_H_err"] > 0 and "Dc_v_err" not in jk, jk
+assert jk == b["jackknife"], (jk, b["jackknife"])
 PY
 # A finished directory refuses a second start.
 "$gouge" dem step "$scene" --out full --threads 1 > again.log 2>&1

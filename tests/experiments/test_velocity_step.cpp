@@ -56,6 +56,62 @@ TEST_CASE("ensemble of synthetic steps: average, standard error, and the fitted 
   CHECK(f.tau_mu_err < 0.25 * tau);
   CHECK(f.mu.y_inf == Approx(0.5).margin(4 * f.mu.y_inf_err));
   CHECK(f.H.y_inf == Approx(12.0).margin(4 * f.H.y_inf_err));
+  // Independent noise per sample is what the fit's weights assume: the jackknife over the 16 realizations
+  // then agrees with the fit's own errors (to its sampling accuracy, ~1/sqrt(2 (n - 1)) = 18 %).
+  const StepJackknife jk = jackknife_step(records, V2, tau);
+  REQUIRE(jk.realizations == 16);
+  REQUIRE(jk.Dc_mu_err);
+  REQUIRE(jk.Dc_H_err);
+  INFO("jackknife " << *jk.Dc_mu_err << ", " << *jk.Dc_H_err << "; fit " << f.mu.D_c_err << ", " << f.H.D_c_err);
+  CHECK(*jk.Dc_mu_err / f.mu.D_c_err > 0.5);
+  CHECK(*jk.Dc_mu_err / f.mu.D_c_err < 1.6);
+  CHECK(*jk.Dc_H_err / f.H.D_c_err > 0.5);
+  CHECK(*jk.Dc_H_err / f.H.D_c_err < 1.6);
+  CHECK_FALSE(jk.Dc_mu_bottom_err);  // the momentum balance was not recorded
+}
+
+TEST_CASE("jackknife over realizations: the error includes the spread between realizations", "[experiments]") {
+  // Every realization relaxes over its own D_i = D (1 + 0.2 g), with per-sample noise 1e-4: the fit's
+  // per-sample weights see only that noise, so its error is far too small; the error of the ensemble's D_c
+  // is the standard error of the D_i, sd(D_i)/sqrt(n) (the ensemble fit responds to each D_i with weight
+  // ~1/n, up to terms of second order in the spread).
+  const std::size_t n = 12;
+  const double D = 1.0;
+  std::mt19937_64 rng(77);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::vector<StepRecord> records(n);
+  std::vector<double> Ds;
+  for (auto& r : records) {
+    const double Di = D * (1.0 + 0.2 * g(rng));
+    Ds.push_back(Di);
+    r.mu_before = 0.3;
+    r.H_before = 11.9;
+    for (int k = 0; k < 120; ++k) {
+      const double x = (k + 0.5) * 8 * D / 120;
+      r.x.push_back(x);
+      r.mu.push_back(0.4 + 0.2 * std::exp(-x / Di) + 1e-4 * g(rng));
+      r.H.push_back(12.0 - 0.1 * std::exp(-x / Di) + 1e-4 * g(rng));
+    }
+  }
+  double mean = 0.0, ss = 0.0;
+  for (double d : Ds) mean += d / static_cast<double>(n);
+  for (double d : Ds) ss += (d - mean) * (d - mean);
+  const double expected = std::sqrt(ss / static_cast<double>(n - 1) / static_cast<double>(n));
+  const StepFit f = fit_step(average(records, 0), 1.0, 1.0);
+  const StepJackknife jk = jackknife_step(records, 1.0, 1.0);
+  REQUIRE(jk.Dc_mu_err);
+  REQUIRE(jk.Dc_H_err);
+  INFO("sd(D_i)/sqrt(n) " << expected << "; jackknife " << *jk.Dc_mu_err << ", " << *jk.Dc_H_err << "; fit "
+                          << f.mu.D_c_err << ", " << f.H.D_c_err);
+  CHECK(*jk.Dc_mu_err == Approx(expected).epsilon(0.2));
+  CHECK(*jk.Dc_H_err == Approx(expected).epsilon(0.2));
+  CHECK(*jk.Dc_mu_err > 5 * f.mu.D_c_err);
+  CHECK(*jk.Dc_H_err > 5 * f.H.D_c_err);
+  // The ensemble's D_c is within a few of these errors of the mean D_i.
+  CHECK(std::abs(f.mu.D_c - mean) < 3 * *jk.Dc_mu_err);
+  // Fewer than three realizations: no jackknife.
+  records.resize(2);
+  CHECK_FALSE(jackknife_step(records, 1.0, 1.0).Dc_mu_err);
 }
 
 TEST_CASE("per-realization offsets common to a record do not enter the ensemble error", "[experiments]") {

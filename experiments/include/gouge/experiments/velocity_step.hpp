@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -150,5 +151,19 @@ struct StepSeries {
 
 // Fits of mu(x) and H(x), weighted by the ensemble spread (unweighted if one realization).
 [[nodiscard]] StepFit fit_step(const StepCurve& curve, double V2, double tau_guess);
+
+// Delete-one jackknife over the realizations of fit_step's results: each realization left out in turn, the
+// others averaged and fitted exactly as fit_step fits all of them; the error of a quantity theta is
+// sqrt((n - 1)/n * sum_i (theta_(i) - mean)^2). It contains what fit_step's per-sample weights leave out:
+// a realization's deviation is correlated along its record (a layer's H wanders slowly), and
+// realizations differ as wholes (layer to layer). Over time origins on one layer it still misses the
+// spread between layers. An error is empty (std::nullopt) when n < 3 or when the quantity's fit failed
+// for some subset (the two-exponential fit, the momentum balance where not recorded).
+struct StepJackknife {
+  int realizations = 0;
+  std::optional<double> Dc_mu_err, Dc_H_err, Dc_mu_peak_err, Dc_mu_slow_err, Dc_mu_bottom_err, Dc_v_err;
+  std::optional<double> mu2_err, H2_err;
+};
+[[nodiscard]] StepJackknife jackknife_step(const std::vector<StepRecord>& records, double V2, double tau_guess);
 
 }  // namespace gouge::experiments

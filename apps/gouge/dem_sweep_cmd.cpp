@@ -208,6 +208,9 @@ const std::vector<std::string> table_columns{
     "Dc_mu_fast_err", "H_before_err", "mu_wait_drift", "mu_wait_drift_err", "H_wait_drift", "H_wait_drift_err", "wait_slip", "x_peak", "Dc_mu_peak", "Dc_mu_peak_err",
     "tau_peak", "tau_peak_err"};
 
+// fit.json's jackknife errors, written as jk_<name> columns.
+const std::vector<std::string> jackknife_columns{"Dc_mu_err", "Dc_H_err", "Dc_mu_peak_err", "Dc_mu_slow_err", "H2_err"};
+
 // Writes DIR/sweep.csv from every finished case; returns the number of cases in it.
 std::size_t collect(const fs::path& dir) {
   if (!fs::exists(dir / "cases")) throw InputError("--collect '" + dir.string() + "': no cases/ directory in it");
@@ -219,7 +222,9 @@ std::size_t collect(const fs::path& dir) {
   os.precision(10);
   os << "case";
   for (const auto& c : table_columns) os << "," << c;
-  os << ",H_target\n";
+  os << ",H_target";
+  for (const auto& c : jackknife_columns) os << ",jk_" << c;
+  os << "\n";
   for (const auto& p : done) {
     std::ifstream is(p / "fit.json");
     const json j = json::parse(is);
@@ -228,7 +233,14 @@ std::size_t collect(const fs::path& dir) {
       os << ",";
       if (j.contains(c) && j[c].is_number()) os << j[c].get<double>();
     }
-    os << "," << j.at("scene").at("geometry").value("H", 0.0) << "\n";
+    os << "," << j.at("scene").at("geometry").value("H", 0.0);
+    // The jackknife errors over realizations (fit.json's "jackknife"; empty for cases fitted before it).
+    const json jk = j.value("jackknife", json::object());
+    for (const auto& c : jackknife_columns) {
+      os << ",";
+      if (jk.contains(c) && jk[c].is_number()) os << jk[c].get<double>();
+    }
+    os << "\n";
   }
   atomic_write(dir / "sweep.csv", os.str());
   return done.size();

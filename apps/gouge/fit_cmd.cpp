@@ -35,6 +35,7 @@ struct FitCliOptions {
   std::string dir;
   std::string out;
   std::string tau = "mu_slow";
+  std::string errors = "auto";
   std::vector<std::string> steady;  // `gouge dem run` directories: steady shear at one V each
 };
 
@@ -192,9 +193,33 @@ json exponent(const std::vector<Row>& rows, const std::string& group_by_a, const
 
 void run_fit(const FitCliOptions& o) {
   const fs::path dir = o.dir;
-  const std::vector<Row> rows = read_table(dir / "sweep.csv");
+  std::vector<Row> rows = read_table(dir / "sweep.csv");
   if (rows.empty()) throw InputError("'" + (dir / "sweep.csv").string() + "' has no finished cases");
   json params;
+  // Which errors weight the fits: the relaxation fits' own (per-sample weights, samples independent) or the
+  // jackknife over each case's realizations (fit.json "jackknife", sweep.csv jk_* columns), which also sees
+  // noise correlated along a record. auto: the jackknife when every case has it.
+  if (o.errors != "auto" && o.errors != "fit" && o.errors != "jackknife")
+    throw InputError("--errors '" + o.errors + "' is not allowed (allowed: auto, fit, jackknife)");
+  const bool all_jk = std::all_of(rows.begin(), rows.end(), [](const Row& r) { return std::isfinite(r.at("jk_Dc_H_err")); });
+  if (o.errors == "jackknife" && !all_jk)
+    throw InputError("--errors 'jackknife': some cases of '" + (dir / "sweep.csv").string() +
+                     "' have no jackknife errors (jk_Dc_H_err; refit them with `gouge dem step --refit` and --collect again)");
+  const bool jackknife = o.errors == "jackknife" || (o.errors == "auto" && all_jk);
+  json missing = json::object();
+  if (jackknife) {
+    for (auto& r : rows) {
+      for (const TauSource& src : tau_sources) {
+        const double e = r.at("jk_" + src.dc + "_err");  // NaN where a subset's fit failed: the case drops out of that source
+        if (!std::isfinite(e)) missing[src.name].push_back(r.id);
+        r.v[src.dc + "_err"] = e;
+        r.v[src.tau + "_err"] = e / r.at("V2");
+      }
+      r.v["H2_err"] = r.at("jk_H2_err");
+    }
+  }
+  params["errors"] = jackknife ? "jackknife" : "fit";
+  if (jackknife) params["errors_missing"] = missing;
   const auto src_it = std::find_if(tau_sources.begin(), tau_sources.end(), [&](const TauSource& t) { return t.name == o.tau; });
   if (src_it == tau_sources.end()) throw InputError("--tau '" + o.tau + "' is not a tau source (allowed: mu_peak, mu_slow, H, mu)");
   // For every tau source: a (D_c ∝ V2^a per (P, H) group), b (tau ∝ P^b per H group, tau averaged over
@@ -368,6 +393,9 @@ void add_fit_command(CLI::App& app) {
   cmd->add_option("--out", opts->out, "Parameter file to write (default DIR/params.json)");
   cmd->add_option("--steady", opts->steady, "A `gouge dem run` directory (steady shear at one V) adding a mu_ss(I) point; repeatable");
   cmd->add_option("--tau", opts->tau, "Relaxation behind a, b, h, c: mu_slow (default), mu_peak, H or mu");
+  cmd->add_option("--errors", opts->errors,
+                  "Errors weighting the fits: jackknife (over each case's realizations), fit (the relaxation fits' own) or "
+                  "auto (default: jackknife when every case has it)");
   cmd->footer(
       "params.json keys: c, c_err (tau = c (H/d) sqrt(m/(P d))), a, a_err (D_c ∝ V2^a), b, b_err (tau ∝ P^b),\n"
       "from the relaxation named by --tau (tau_source); by_source holds a, b, h, c from each of mu_peak, mu_slow, H, mu;\n"

@@ -54,6 +54,33 @@ assert p["a"] is not None and p["b"] is not None  # two V2 and two P values
 assert p["h"] is None                              # one thickness only: no exponent, said so
 assert p["c"] > 0
 assert len(p["provenance"]["runs"]) == 4 and p["provenance"]["git_revision"]
+assert p["errors"] == "fit"                        # 2 realizations per case: no jackknife errors
+PY
+# --errors: jackknife errors over realizations (sweep.csv jk_* columns) weight the fits when every case has them.
+head -1 s/sweep.csv | grep -q ',jk_Dc_mu_err,jk_Dc_H_err,' || fail "sweep.csv: no jk_ columns: $(head -1 s/sweep.csv)"
+"$gouge" fit s --errors jackknife --out s/p_jk.json > fj.log 2>&1; [ $? -eq 2 ] || fail "--errors jackknife without jackknife errors must be exit 2"
+grep -q "jk_Dc_H_err" fj.log || fail "--errors jackknife message must name the missing column: $(cat fj.log)"
+"$gouge" fit s --errors sometimes > fb.log 2>&1; [ $? -eq 2 ] || fail "--errors sometimes must be exit 2"
+# The same table with every jackknife error twice the fit's: the values are the same, the errors follow the weights.
+mkdir -p j && /usr/bin/python3 - s/sweep.csv j/sweep.csv <<'PY' || fail "make jk table"
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+for r in rows:
+    for k in ("Dc_mu", "Dc_H", "Dc_mu_peak", "Dc_mu_slow", "H2"):
+        r["jk_" + k + "_err"] = repr(2 * float(r[k + "_err"])) if r[k + "_err"] else ""
+w = csv.DictWriter(open(sys.argv[2], "w", newline=""), fieldnames=list(rows[0].keys()), lineterminator="\n")
+w.writeheader(); w.writerows(rows)
+PY
+cp -r s/cases j/cases
+"$gouge" fit j --out j/params.json > fjj.log 2>&1 || { cat fjj.log; fail "gouge fit with jackknife columns"; }
+/usr/bin/python3 - s/params.json j/params.json <<'PY' || fail "params.json with jackknife errors"
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:3])
+assert b["errors"] == "jackknife", b["errors"]
+for k in ("a", "b", "c"):
+    assert abs(a[k] - b[k]) <= 1e-12 * abs(a[k]), (k, a[k], b[k])  # uniform rescaling of the weights
+for k in ("a_err", "b_err", "c_err"):
+    assert abs(b[k] - 2 * a[k]) <= 1e-9 * a[k], (k, a[k], b[k])
 PY
 # --steady: a `gouge dem run` directory adds a mu_ss(I) point with a batch-means error.
 grep -v -E '^(\[step\]|V1|V2|V_prepare|prepare_strain|wait_tau|record_tau|samples|realizations) *' scene.toml > run.toml

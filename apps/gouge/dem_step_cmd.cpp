@@ -343,7 +343,7 @@ void run_step(const StepCliOptions& cli) {
       for (std::size_t b = 0; b < curve.profile_z.size(); ++b)
         prof << curve.x[k] << ',' << curve.profile_z[b] << ',' << curve.profile[k][b] << '\n';
   }
-  {
+  if (cli.refit.empty()) {  // a refit leaves the records (and their wall_seconds, the run's cost) as they are
     json rj = records_extra;
     rj["records"] = json::array();
     rj["tau_guess"] = tau_guess;
@@ -429,7 +429,7 @@ void run_step(const StepCliOptions& cli) {
          {"tau_slow", fit.mu_two_ok ? json(fit.tau_mu_slow) : json(nullptr)},
          {"tau_slow_err", fit.mu_two_ok ? json(fit.tau_mu_slow_err) : json(nullptr)},
          {"weighted", curve.realizations > 1},
-         {"wall_seconds", elapsed()},
+         {"wall_seconds", cli.refit.empty() ? elapsed() : seconds_before},  // the DEM run's cost, also after a refit
          {"threads", threads},
          {"seed", spec.scene.seed},
          {"scene", scene_json(spec.scene)},

@@ -27,9 +27,11 @@ assert math.isfinite(j["Dc_mu_bottom"]) and math.isfinite(j["Dc_v"]) and "v2" in
 assert j["jackknife"]["realizations"] == 2 and j["jackknife"]["Dc_mu_err"] is None  # needs >= 3
 PY
 # --refit of the records: the same step.csv and wait.csv, byte for byte (the columns come with the records).
-cp a/step.csv a_step.csv && cp a/wait.csv a_wait.csv
+cp a/step.csv a_step.csv && cp a/wait.csv a_wait.csv && cp a/records.json a_records.json
 "$gouge" dem step --refit a > refit0.log 2>&1 || { cat refit0.log; fail "refit"; }
 cmp a/step.csv a_step.csv && cmp a/wait.csv a_wait.csv || fail "refit changed step.csv or wait.csv"
+cmp a/records.json a_records.json || fail "refit rewrote records.json"
+/usr/bin/python3 -c "import json,sys; a=json.load(open(sys.argv[1])); b=json.load(open(sys.argv[2])); assert a['wall_seconds'] == b['wall_seconds']" a/fit.json a_records.json || fail "refit: fit.json wall_seconds must stay the run's"
 # --refit of records without the momentum balance (older runs, imports): the old step.csv, no momentum keys.
 /usr/bin/python3 - a/records.json <<'PY' || fail "strip records.json"
 import json, sys

@@ -146,6 +146,18 @@ std::pair<double, double> combine(const std::vector<std::pair<double, double>>& 
   return {s / w, std::sqrt(1.0 / w)};
 }
 
+// The PDG scale factor of a weighted mean or fit: sqrt(chi2/dof) when that exceeds 1 (the estimates scatter
+// more than their errors explain), else 1; NaN when there are no degrees of freedom.
+double scale_factor(double chi2, double dof) { return dof > 0 ? std::sqrt(std::max(1.0, chi2 / dof)) : NAN; }
+
+// chi2 of the group estimates about their weighted mean.
+double scatter_chi2(const std::vector<std::pair<double, double>>& est, double mean) {
+  double chi2 = 0.0;
+  for (const auto& [v, e] : est)
+    if (e > 0) chi2 += (v - mean) * (v - mean) / (e * e);
+  return chi2;
+}
+
 // Every standard error usable as a weight (finite, > 0): otherwise the fit is unweighted.
 bool usable_errors(const std::vector<double>& s) {
   return std::all_of(s.begin(), s.end(), [](double e) { return std::isfinite(e) && e > 0; });
@@ -155,7 +167,7 @@ json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr
 
 // Exponent of y ∝ x^e within each group (rows sharing the group key), combined over groups.
 json exponent(const std::vector<Row>& rows, const std::string& group_by_a, const std::string& group_by_b, const std::string& x_col,
-              const std::string& y_col, const std::string& err_col, double& value, double& error) {
+              const std::string& y_col, const std::string& err_col, double& value, double& error, double& scale) {
   std::map<std::pair<double, double>, std::vector<const Row*>> groups;
   for (const auto& r : rows)
     if (std::isfinite(r.at(y_col)) && r.at(y_col) > 0) groups[{r.at(group_by_a), r.at(group_by_b)}].push_back(&r);
@@ -184,9 +196,10 @@ json exponent(const std::vector<Row>& rows, const std::string& group_by_a, const
     }
   }
   if (est.empty()) {
-    value = error = NAN;
+    value = error = scale = NAN;
   } else {
     std::tie(value, error) = combine(est);
+    scale = scale_factor(scatter_chi2(est, value), static_cast<double>(est.size()) - 1.0);
   }
   return detail;
 }
@@ -251,10 +264,15 @@ void run_fit(const FitCliOptions& o) {
       s.v["one"] = 1.0;
       state_rows.push_back(s);
     }
-    double a, a_err, b, b_err, h, h_err;
-    p["a_groups"] = exponent(rows, "P", "H_target", "V2", src.dc, src.dc + "_err", a, a_err);
-    p["b_groups"] = exponent(state_rows, "H_target", "one", "P", "tau", "tau_err", b, b_err);
-    p["h_groups"] = exponent(state_rows, "P", "one", "H2", "tau", "tau_err", h, h_err);
+    double a, a_err, b, b_err, h, h_err, a_scale, b_scale, h_scale;
+    p["a_groups"] = exponent(rows, "P", "H_target", "V2", src.dc, src.dc + "_err", a, a_err, a_scale);
+    p["b_groups"] = exponent(state_rows, "H_target", "one", "P", "tau", "tau_err", b, b_err, b_scale);
+    p["h_groups"] = exponent(state_rows, "P", "one", "H2", "tau", "tau_err", h, h_err, h_scale);
+    // The same errors times the scale factor of the scatter between groups (PDG): what the quoted error
+    // becomes when the groups' disagreement is taken as unexplained noise.
+    p["a_err_scaled"] = number_or_null(a_err * a_scale);
+    p["b_err_scaled"] = number_or_null(b_err * b_scale);
+    p["h_err_scaled"] = number_or_null(h_err * h_scale);
     p["a"] = number_or_null(a);
     p["a_err"] = number_or_null(a_err);
     p["b"] = number_or_null(b);
@@ -274,16 +292,18 @@ void run_fit(const FitCliOptions& o) {
       const auto f = analysis::fit_proportional(x, y, weighted ? std::span<const double>(s) : std::span<const double>{});
       p["c"] = f.A;
       p["c_err"] = number_or_null(f.A_err);
+      p["c_err_scaled"] = number_or_null(f.A_err * scale_factor(f.quality.chi2, f.quality.dof));
       p["c_fit"] = {{"chi2", f.quality.chi2}, {"dof", f.quality.dof}, {"weighted", weighted}, {"points", x.size()}};
     } catch (const analysis::FitError& e) {
-      p["c"] = p["c_err"] = nullptr;
+      p["c"] = p["c_err"] = p["c_err_scaled"] = nullptr;
       p["c_fit"] = {{"error", e.what()}};
     }
     p["meaning"] = src.meaning;
     by_source[src.name] = p;
   }
   const json& chosen = by_source[src_it->name];
-  for (const char* k : {"a", "a_err", "b", "b_err", "h", "h_err", "c", "c_err", "a_groups", "b_groups", "h_groups", "c_fit"})
+  for (const char* k : {"a", "a_err", "b", "b_err", "h", "h_err", "c", "c_err", "a_err_scaled", "b_err_scaled", "h_err_scaled",
+                        "c_err_scaled", "a_groups", "b_groups", "h_groups", "c_fit"})
     params[k] = chosen[k];
   params["tau_source"] = src_it->name;
   params["tau_source_meaning"] = src_it->meaning;
@@ -297,6 +317,10 @@ void run_fit(const FitCliOptions& o) {
   params["b_meaning"] = "tau ∝ P^b within each H group, tau averaged over V2 (paper: b = -1/2)";
   params["h_meaning"] = "tau ∝ H^h within each P group, H = fitted steady thickness H2 (paper: h = 1)";
   params["c_meaning"] = "tau = c (H/d) sqrt(m/(P d)), weighted proportional fit over cases (paper: c = 1.0 +- 0.1)";
+  params["err_scaled_meaning"] =
+      "X_err times the PDG scale factor sqrt(chi2/dof) where that exceeds 1 (for a, b, h the chi2 of the group "
+      "exponents about their weighted mean, for c that of the proportional fit): the error when the scatter the "
+      "errors do not explain is taken as noise";
 
   // mu_ss(I) from the steady segments: after the step (I2, mu2) and before it (I1, mu_before), and
   // from steady shear runs (--steady).
@@ -399,7 +423,8 @@ void add_fit_command(CLI::App& app) {
   cmd->footer(
       "params.json keys: c, c_err (tau = c (H/d) sqrt(m/(P d))), a, a_err (D_c ∝ V2^a), b, b_err (tau ∝ P^b),\n"
       "from the relaxation named by --tau (tau_source); by_source holds a, b, h, c from each of mu_peak, mu_slow, H, mu;\n"
-      "c_H, c_H_err, a_H, a_H_err (the same from the relaxation of H),\n"
+      "c_H, c_H_err, a_H, a_H_err (the same from the relaxation of H), a_err_scaled .. c_err_scaled (the errors\n"
+      "times the PDG scale factor sqrt(chi2/dof) > 1), errors (jackknife or fit: what weighted the fits),\n"
       "h, h_err (tau ∝ H^h), mu0, mu0_err, s, s_err, phi, phi_err (mu_ss = mu0 + s I^phi), midi (the GDR MiDi\n"
       "form for comparison), the per-group fits, the mu_ss(I) points, and provenance (every case's scene,\n"
       "overrides, seed and git revision; the date). An exponent needs two distinct values of its variable\n"

@@ -55,6 +55,10 @@ assert p["h"] is None                              # one thickness only: no expo
 assert p["c"] > 0
 assert len(p["provenance"]["runs"]) == 4 and p["provenance"]["git_revision"]
 assert p["errors"] == "fit"                        # 2 realizations per case: no jackknife errors
+assert len(p["a_groups"]) == 2 and p["a_err_scaled"] >= p["a_err"] * (1 - 1e-12)  # two P groups: scaled only upwards
+assert len(p["b_groups"]) == 1 and p["b_err_scaled"] is None  # one H group: no scatter between groups to measure
+f = p["c_fit"]                                     # c: scaled by sqrt(chi2/dof), only upwards
+assert abs(p["c_err_scaled"] - p["c_err"] * max(1.0, f["chi2"] / f["dof"]) ** 0.5) <= 1e-12 * p["c_err_scaled"]
 PY
 # --errors: jackknife errors over realizations (sweep.csv jk_* columns) weight the fits when every case has them.
 head -1 s/sweep.csv | grep -q ',jk_Dc_mu_err,jk_Dc_H_err,' || fail "sweep.csv: no jk_ columns: $(head -1 s/sweep.csv)"

@@ -13,6 +13,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <istream>
 #include <limits>
@@ -23,6 +24,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -44,13 +46,14 @@ constexpr double wall_radius = 0.5;  // wall grains have diameter d = 1
 // w += (h/I) tq, x += dt v, PeriodicBox::wrap_near and minimum_image.
 GOUGE_DEM_CLONES double kick_drift(std::size_t i0, std::size_t i1, double h_inv_m, double dt, const PeriodicBox b,
         Vector3d* v_, Vector3d* w_, const Vector3d* f_, const Vector3d* tq_, const double* __restrict h_inv_I3,
-        Vector3d* x_, const Vector3d* x_build_) noexcept {
+        Vector3d* x_, const Vector3d* x_build_, const Vector3d* x_inner_, double& m2_inner) noexcept {
     double* __restrict v = v_[0].data();
     double* __restrict w = w_[0].data();
     const double* __restrict f = f_[0].data();
     const double* __restrict tq = tq_[0].data();
     double* __restrict x = x_[0].data();
     const double* __restrict xb = x_build_[0].data();
+    const double* __restrict xi = x_inner_[0].data();
     const double L = b.L, half = 0.5 * b.L;
 #pragma omp simd
     for (std::size_t q = 3 * i0; q < 3 * i1; ++q) {
@@ -67,7 +70,9 @@ GOUGE_DEM_CLONES double kick_drift(std::size_t i0, std::size_t i1, double h_inv_
         x[q] = r;
         double d = r - xb[q];  // minimum_image
         d = d > hh ? d - L : (d < -hh ? d + L : d);
-        return d * d;
+        double e = r - xi[q];  // the same since the inner list's build
+        e = e > hh ? e - L : (e < -hh ? e + L : e);
+        return std::pair<double, double>{d * d, e * e};
     };
     double lo[24], hi[24], hh[24];
     for (std::size_t e = 0; e < 24; ++e) {
@@ -75,19 +80,28 @@ GOUGE_DEM_CLONES double kick_drift(std::size_t i0, std::size_t i1, double h_inv_
         hi[e] = e % 3 == 2 ? inf : L;
         hh[e] = e % 3 == 2 ? inf : half;
     }
-    double m2 = 0.0;
+    double m2 = 0.0, mi = 0.0;
     std::size_t p = i0;
     for (; p + 8 <= i1; p += 8) {
-        double d2[24];
+        double d2[24], e2[24];
 #pragma omp simd
-        for (std::size_t e = 0; e < 24; ++e) d2[e] = drift(3 * p + e, lo[e], hi[e], hh[e]);
-        for (std::size_t g = 0; g < 8; ++g) m2 = std::max(m2, (d2[3 * g] + d2[3 * g + 1]) + d2[3 * g + 2]);
+        for (std::size_t e = 0; e < 24; ++e) {
+            const auto de = drift(3 * p + e, lo[e], hi[e], hh[e]);
+            d2[e] = de.first;
+            e2[e] = de.second;
+        }
+        for (std::size_t g = 0; g < 8; ++g) {
+            m2 = std::max(m2, (d2[3 * g] + d2[3 * g + 1]) + d2[3 * g + 2]);
+            mi = std::max(mi, (e2[3 * g] + e2[3 * g + 1]) + e2[3 * g + 2]);
+        }
     }
     for (; p < i1; ++p) {
-        const double dx2 = drift(3 * p, 0.0, L, half), dy2 = drift(3 * p + 1, 0.0, L, half);
-        const double dz2 = drift(3 * p + 2, -inf, inf, inf);
-        m2 = std::max(m2, (dx2 + dy2) + dz2);
+        const auto dx2 = drift(3 * p, 0.0, L, half), dy2 = drift(3 * p + 1, 0.0, L, half);
+        const auto dz2 = drift(3 * p + 2, -inf, inf, inf);
+        m2 = std::max(m2, (dx2.first + dy2.first) + dz2.first);
+        mi = std::max(mi, (dx2.second + dy2.second) + dz2.second);
     }
+    m2_inner = mi;
     return m2;
 }
 // The contributions another thread deferred to the particles [j0, j1) of this thread's block (see
@@ -157,8 +171,24 @@ struct Simulation::Impl {
     std::vector<index_t> pi, pj;
     std::vector<Vector3d> delta;          // contact store: tangential spring per pair
     std::vector<std::uint8_t> touching;
-    std::vector<index_t> seq;             // pair visiting order of the force loop (detail::PairArrays::seq)
-    std::size_t max_chunk_pairs = 0;      // most listed pairs in one chunk of detail::chunk_rows rows
+
+    // Inner list: the pairs of the list above within R_i + R_j + inner_skin at its build, in the same order and
+    // CSR form (row i: ascending j), derived by filtering it (no cell pass) after every rebuild and whenever
+    // anything moved more than inner_skin / 2 since (so a pair left out cannot touch before the next one). The
+    // force loop walks only this list; its pairs' springs and flags live in in_delta / in_touching while it
+    // stands (written back to delta / touching, in_k[m] being the list index of inner pair m, before it is
+    // rebuilt and read through it by contacts() and save()). A pair left out does not touch, so its spring is
+    // cleared at the build, exactly when the full overlap test would have cleared it. Not state: rebuilt on load.
+    alignas(64) std::vector<index_t> in_row_start;
+    std::vector<index_t> in_pi, in_pj, in_k;
+    std::vector<Vector3d> in_delta;
+    std::vector<std::uint8_t> in_touching;
+    std::vector<Vector3d> x_inner;        // positions at the inner list's build
+    double top_X_inner = 0.0, top_Z_inner = 0.0;
+    std::int64_t inner_builds = 0;
+    double inner_skin = 0.0;
+    std::vector<index_t> seq;             // pair visiting order of the force loop (detail::PairArrays::seq), inner list
+    std::size_t max_chunk_pairs = 0;      // most inner pairs in one chunk of detail::chunk_rows rows
 
     // The time-stepping team (see advance()): thread t owns the particles [split[t], split[t + 1]), a whole
     // number of chunks; the last thread owns the wall grains and the walls' degrees of freedom.
@@ -167,6 +197,7 @@ struct Simulation::Impl {
     struct alignas(64) TeamSlot {
         std::atomic<std::uint32_t> pairs_done{0};  // force phases whose pair loop this thread has finished
         double m2[2] = {0.0, 0.0};                 // largest squared displacement since the rebuild (own grains)
+        double m2i[2] = {0.0, 0.0};                // the same since the inner list's build
         double h_max[2] = {0.0, 0.0};              // largest overlap of a force phase (own rows)
         bool finite[2] = {true, true};             // own forces of a force phase finite
         double busy_seconds = 0.0;                 // time not spent waiting, since the last rebalance
@@ -179,7 +210,7 @@ struct Simulation::Impl {
     std::vector<detail::PairBuffer> buffers;        // per-thread scratch of the force loop
     std::vector<detail::DeferredPairs> deferred;    // per-thread cross pairs' forces (detail::DeferredPairs)
     std::vector<std::vector<index_t>> cross;        // per-thread cross pairs (pair indices in visiting order)
-    std::int64_t cross_rebuild = -1;                // list (rebuild count) the cross lists were made for
+    std::int64_t cross_rebuild = -1;                // inner list (build count) the cross lists were made for
     std::vector<Vector3d> x_build;        // positions at the last rebuild
     double top_X_build = 0.0, top_Z_build = 0.0;
     std::int64_t rebuilds = 0;
@@ -399,6 +430,7 @@ struct Simulation::Impl {
             for (std::size_t p = 0; p < n_total; ++p) cell_items[fill[cell_of[p]]++] = static_cast<index_t>(p);
         }
         // Keep the old list for merging history.
+        sync_inner();
         old_row_start.swap(row_start);
         old_pj.swap(pj);
         old_delta.swap(delta);
@@ -467,24 +499,75 @@ struct Simulation::Impl {
                 touching[kk] = found ? old_touching[o] : 0;
             }
         }
-        build_visit_order();
         x_build = x;
         top_X_build = top_X;
         top_Z_build = top_Z;
         ++rebuilds;
+        build_inner();
+    }
+
+    // The springs and flags of the inner pairs back into the list's store.
+    void sync_inner() noexcept {
+        if (in_k.size() != in_delta.size() || in_k.size() != in_touching.size()) return;
+        for (std::size_t m = 0; m < in_k.size(); ++m) {
+            delta[in_k[m]] = in_delta[m];
+            touching[in_k[m]] = in_touching[m];
+        }
+    }
+
+    // The inner list from the list (whose store is up to date) at the current positions; the pairs left out do
+    // not touch now and forget their history.
+    void build_inner() {
+        inner_skin = std::min(scene.skin, inner_skin_d);
+        const std::size_t np = pj.size();
+        in_row_start.assign(n_total + 1, 0);
+        in_pi.resize(np);
+        in_pj.resize(np);
+        in_k.resize(np);
+        in_delta.resize(np);
+        in_touching.resize(np);
+        std::size_t m = 0;
+        for (std::size_t p = 0; p < n_total; ++p) {
+            for (index_t k = row_start[p]; k < row_start[p + 1]; ++k) {
+                const std::size_t q = pj[k];
+                const double s = rad[p] + rad[q] + inner_skin;
+                if (box.minimum_image(x[p] - x[q]).squaredNorm() < s * s) {
+                    in_pi[m] = static_cast<index_t>(p);
+                    in_pj[m] = static_cast<index_t>(q);
+                    in_k[m] = k;
+                    in_delta[m] = delta[k];
+                    in_touching[m] = touching[k];
+                    ++m;
+                } else {
+                    delta[k] = Vector3d::Zero();
+                    touching[k] = 0;
+                }
+            }
+            in_row_start[p + 1] = static_cast<index_t>(m);
+        }
+        in_pi.resize(m);
+        in_pj.resize(m);
+        in_k.resize(m);
+        in_delta.resize(m);
+        in_touching.resize(m);
+        x_inner = x;
+        top_X_inner = top_X;
+        top_Z_inner = top_Z;
+        ++inner_builds;
+        build_visit_order();
     }
 
     // Visiting order of the force loop: chunk by chunk, rows descending, a row's pairs ascending. A chunk's
     // pairs occupy the same index range in seq as in the list.
     void build_visit_order() {
         max_chunk_pairs = 0;
-        seq.resize(pj.size());
+        seq.resize(in_pj.size());
         for (std::size_t i0 = 0; i0 < n_total; i0 += detail::chunk_rows) {
             const std::size_t i1 = std::min(n_total, i0 + detail::chunk_rows);
-            max_chunk_pairs = std::max<std::size_t>(max_chunk_pairs, row_start[i1] - row_start[i0]);
-            index_t m = row_start[i0];
+            max_chunk_pairs = std::max<std::size_t>(max_chunk_pairs, in_row_start[i1] - in_row_start[i0]);
+            index_t m = in_row_start[i0];
             for (std::size_t i = i1; i-- > i0;)
-                for (index_t k = row_start[i]; k < row_start[i + 1]; ++k) seq[m++] = k;
+                for (index_t k = in_row_start[i]; k < in_row_start[i + 1]; ++k) seq[m++] = k;
         }
     }
 
@@ -492,9 +575,19 @@ struct Simulation::Impl {
     // spinning OpenMP barrier on a shared, oversubscribed machine can cost a whole scheduler time slice).
     static constexpr std::ptrdiff_t parallel_min_particles = 1024;
     static constexpr std::ptrdiff_t parallel_min_pairs = 4096;
+    // Inner skin (d); the results do not depend on it.
+    static inline const double inner_skin_d = [] {
+        const char* e = std::getenv("GOUGE_DEM_INNER_SKIN");
+        return e ? std::atof(e) : 0.02;
+    }();
+    [[nodiscard]] double inner_limit2() const noexcept { return 0.249 * inner_skin * inner_skin; }
 
     [[nodiscard]] double wall_displacement2() const noexcept {
         const double dX = top_X - top_X_build, dZ = top_Z - top_Z_build;
+        return dX * dX + dZ * dZ;
+    }
+    [[nodiscard]] double wall_displacement2_inner() const noexcept {
+        const double dX = top_X - top_X_inner, dZ = top_Z - top_Z_inner;
         return dX * dX + dZ * dZ;
     }
 
@@ -532,11 +625,11 @@ struct Simulation::Impl {
         if (split.size() != T + 1 || split[T] != n_total) {
             split.assign(T + 1, 0);
             split[T] = n_total;
-            const std::size_t pairs = row_start[n_total];
+            const std::size_t pairs = in_row_start[n_total];
             std::size_t b = 0;
             for (std::size_t u = 1; u < T; ++u) {
                 const std::size_t target = pairs * u / T;
-                while (b < last_block_start() && row_start[b] < target) b += detail::chunk_rows;
+                while (b < last_block_start() && in_row_start[b] < target) b += detail::chunk_rows;
                 split[u] = b;
             }
             balance_steps = 0;
@@ -549,19 +642,19 @@ struct Simulation::Impl {
         for (std::size_t u = 0; u < T; ++u) buffers[u].reserve(max_chunk_pairs);
         // Thread u's cross pairs: its rows' pairs with j in a later block, in visiting order (chunks and rows
         // descending, j ascending). Made again after a rebuild or a change of the blocks.
-        if (cross_rebuild != rebuilds) {
+        if (cross_rebuild != inner_builds) {
             for (std::size_t u = 0; u < T; ++u) {
                 std::vector<index_t>& c = cross[u];
                 c.clear();
                 for (std::size_t i1 = split[u + 1]; u + 1 < T && i1 > split[u];) {
                     const std::size_t i0 = (i1 - 1) / detail::chunk_rows * detail::chunk_rows;
-                    for (index_t m = row_start[i0]; m < row_start[i1]; ++m)
-                        if (pj[seq[m]] >= split[u + 1]) c.push_back(seq[m]);
+                    for (index_t m = in_row_start[i0]; m < in_row_start[i1]; ++m)
+                        if (in_pj[seq[m]] >= split[u + 1]) c.push_back(seq[m]);
                     i1 = i0;
                 }
                 deferred[u].reserve(c.size());
             }
-            cross_rebuild = rebuilds;
+            cross_rebuild = inner_builds;
         }
         if (n_slots < T) {
             slots = std::make_unique<TeamSlot[]>(T);
@@ -571,7 +664,7 @@ struct Simulation::Impl {
         for (std::size_t u = 0; u < T; ++u) {
             slots[u].pairs_done.store(0, std::memory_order_relaxed);
             for (int q = 0; q < 2; ++q) {
-                slots[u].m2[q] = slots[u].h_max[q] = 0.0;
+                slots[u].m2[q] = slots[u].m2i[q] = slots[u].h_max[q] = 0.0;
                 slots[u].finite[q] = true;
             }
         }
@@ -579,8 +672,8 @@ struct Simulation::Impl {
     }
 
     [[nodiscard]] detail::PairArrays pair_arrays() noexcept {
-        return {x.data(), v.data(), w.data(), rad.data(), row_start.data(), pi.data(), pj.data(),
-                seq.data(), delta.data(), touching.data(), f.data(), tq.data()};
+        return {x.data(), v.data(), w.data(), rad.data(), in_row_start.data(), in_pi.data(), in_pj.data(),
+                seq.data(), in_delta.data(), in_touching.data(), f.data(), tq.data()};
     }
 
     // Thread tid's cross pairs (not the last thread): their forces into deferred[tid]. Returns the largest overlap.
@@ -677,7 +770,7 @@ struct Simulation::Impl {
     // they are written only in drifts and kicks that the barrier and the waits order around those loops.
     // A step that needs a neighbour-list rebuild leaves the region after its drift; rebuild() runs (itself in
     // parallel) and the region is re-entered at that step's forces.
-    enum class TeamExit { Done, Rebuild, Failure };
+    enum class TeamExit { Done, Rebuild, InnerRebuild, Failure };
     struct TeamResult {
         std::int64_t steps = 0;
         TeamExit exit = TeamExit::Done;
@@ -712,26 +805,34 @@ struct Simulation::Impl {
                     count_busy();
                     return {k, TeamExit::Done, q};
                 }
+                double m2i = 0.0;
                 double m2 = kick_drift(g0, g1, h * inv_m, dt, box, v.data(), w.data(), f.data(), tq.data(),
-                                       h_inv_I3.data(), x.data(), x_build.data());
+                                       h_inv_I3.data(), x.data(), x_build.data(), x_inner.data(), m2i);
                 if (last) {
                     kick_wall(h);
                     top_X += dt * V_x;
                     top_Z += dt * top_Vz;
                     place_top_wall();
                     m2 = std::max(m2, wall_displacement2());
+                    m2i = std::max(m2i, wall_displacement2_inner());
                 }
                 me.m2[q] = m2;
+                me.m2i[q] = m2i;
                 if (T > 1) {
                     count_busy();
                     barrier.arrive_and_wait();
                     mark = clock::now();
                     if (!forces_ok(T, q)) return {k, TeamExit::Failure, q};  // the previous step's forces
-                    for (std::size_t u = 0; u < T; ++u) m2 = std::max(m2, slots[u].m2[q]);
+                    for (std::size_t u = 0; u < T; ++u) {
+                        m2 = std::max(m2, slots[u].m2[q]);
+                        m2i = std::max(m2i, slots[u].m2i[q]);
+                    }
                 }
                 // Rebuild when anything moved more than skin/2 (two particles then approach by at most one
                 // skin). A NaN also fails the test and the rebuild reports it.
                 if (!(m2 <= 0.25 * scene.skin * scene.skin)) return {k, TeamExit::Rebuild, q};
+                // The inner list likewise (a margin below inner_skin / 2 against rounding; any margin is safe).
+                if (!(m2i <= inner_limit2())) return {k, TeamExit::InnerRebuild, q};
                 if (last) {
                     ++step_count;
                     t += dt;
@@ -816,9 +917,14 @@ struct Simulation::Impl {
             done += r.steps;
             if (r.exit == TeamExit::Failure || (r.exit == TeamExit::Done && r.steps > 0)) check_forces(T, r.parity);
             if (T > 1 && (balance_steps += r.steps) >= rebalance_steps) rebalance(T);
-            forces_first = r.exit == TeamExit::Rebuild;
+            forces_first = r.exit == TeamExit::Rebuild || r.exit == TeamExit::InnerRebuild;
             if (forces_first) {
-                rebuild();
+                if (r.exit == TeamExit::Rebuild) {
+                    rebuild();
+                } else {
+                    sync_inner();
+                    build_inner();
+                }
                 ++step_count;
                 t += scene.dt;
             }
@@ -930,8 +1036,8 @@ std::int64_t Simulation::neighbour_rebuilds() const noexcept { return impl_->reb
 double Simulation::contacts_per_particle() const noexcept {
     const Impl& s = *impl_;
     std::size_t c = 0;
-    for (std::size_t k = 0; k < s.pj.size(); ++k)
-        if (s.touching[k]) c += s.is_wall(s.pj[k]) ? 1 : 2;  // pi < pj, so only pj can be a wall grain
+    for (std::size_t m = 0; m < s.in_pj.size(); ++m)  // the pairs left out of the inner list do not touch
+        if (s.in_touching[m]) c += s.is_wall(s.in_pj[m]) ? 1 : 2;  // pi < pj, so only pj can be a wall grain
     return s.n_grain ? static_cast<double>(c) / static_cast<double>(s.n_grain) : 0.0;
 }
 
@@ -939,6 +1045,10 @@ std::vector<ContactRecord> Simulation::contacts() const {
     const Impl& s = *impl_;
     std::vector<ContactRecord> out(s.pj.size());
     for (std::size_t k = 0; k < s.pj.size(); ++k) out[k] = ContactRecord{s.pi[k], s.pj[k], s.delta[k], s.touching[k] != 0};
+    for (std::size_t m = 0; m < s.in_k.size(); ++m) {
+        out[s.in_k[m]].delta = s.in_delta[m];
+        out[s.in_k[m]].touching = s.in_touching[m] != 0;
+    }
     return out;
 }
 
@@ -995,8 +1105,15 @@ void Simulation::save(std::ostream& o) const {
     put(o, s.top_X_build); put(o, s.top_Z_build); put(o, s.rebuilds);
     put_vec(o, s.x); put_vec(o, s.v); put_vec(o, s.w); put_vec(o, s.f); put_vec(o, s.tq);
     put_vec(o, s.rad); put_vec(o, s.wall_local);
-    put_vec(o, s.row_start); put_vec(o, s.pi); put_vec(o, s.pj); put_vec(o, s.delta);
-    put_vec(o, s.touching); put_vec(o, s.x_build);
+    // the store with the inner pairs' springs and flags (the inner list is not saved)
+    std::vector<Vector3d> delta = s.delta;
+    std::vector<std::uint8_t> touching = s.touching;
+    for (std::size_t m = 0; m < s.in_k.size(); ++m) {
+        delta[s.in_k[m]] = s.in_delta[m];
+        touching[s.in_k[m]] = s.in_touching[m];
+    }
+    put_vec(o, s.row_start); put_vec(o, s.pi); put_vec(o, s.pj); put_vec(o, delta);
+    put_vec(o, touching); put_vec(o, s.x_build);
     if (!o) throw CheckpointError("checkpoint write failed");
 }
 
@@ -1037,7 +1154,7 @@ Simulation Simulation::load(std::istream& in) {
     for (index_t q : s.pj)
         if (q >= s.n_total) throw CheckpointError("checkpoint corrupt: pair index out of range");
     s.set_inertia();
-    s.build_visit_order();
+    s.build_inner();  // at the saved positions, where the force loop last ran: the pairs left out do not touch
     return Simulation(std::move(impl));
 }
 

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <cstdio>
 #include <istream>
 #include <limits>
 #include <memory>
@@ -46,14 +47,13 @@ constexpr double wall_radius = 0.5;  // wall grains have diameter d = 1
 // w += (h/I) tq, x += dt v, PeriodicBox::wrap_near and minimum_image.
 GOUGE_DEM_CLONES double kick_drift(std::size_t i0, std::size_t i1, double h_inv_m, double dt, const PeriodicBox b,
         Vector3d* v_, Vector3d* w_, const Vector3d* f_, const Vector3d* tq_, const double* __restrict h_inv_I3,
-        Vector3d* x_, const Vector3d* x_build_, const Vector3d* x_inner_, double& m2_inner) noexcept {
+        Vector3d* x_, const Vector3d* x_build_) noexcept {
     double* __restrict v = v_[0].data();
     double* __restrict w = w_[0].data();
     const double* __restrict f = f_[0].data();
     const double* __restrict tq = tq_[0].data();
     double* __restrict x = x_[0].data();
     const double* __restrict xb = x_build_[0].data();
-    const double* __restrict xi = x_inner_[0].data();
     const double L = b.L, half = 0.5 * b.L;
 #pragma omp simd
     for (std::size_t q = 3 * i0; q < 3 * i1; ++q) {
@@ -70,9 +70,7 @@ GOUGE_DEM_CLONES double kick_drift(std::size_t i0, std::size_t i1, double h_inv_
         x[q] = r;
         double d = r - xb[q];  // minimum_image
         d = d > hh ? d - L : (d < -hh ? d + L : d);
-        double e = r - xi[q];  // the same since the inner list's build
-        e = e > hh ? e - L : (e < -hh ? e + L : e);
-        return std::pair<double, double>{d * d, e * e};
+        return d * d;
     };
     double lo[24], hi[24], hh[24];
     for (std::size_t e = 0; e < 24; ++e) {
@@ -80,28 +78,19 @@ GOUGE_DEM_CLONES double kick_drift(std::size_t i0, std::size_t i1, double h_inv_
         hi[e] = e % 3 == 2 ? inf : L;
         hh[e] = e % 3 == 2 ? inf : half;
     }
-    double m2 = 0.0, mi = 0.0;
+    double m2 = 0.0;
     std::size_t p = i0;
     for (; p + 8 <= i1; p += 8) {
-        double d2[24], e2[24];
+        double d2[24];
 #pragma omp simd
-        for (std::size_t e = 0; e < 24; ++e) {
-            const auto de = drift(3 * p + e, lo[e], hi[e], hh[e]);
-            d2[e] = de.first;
-            e2[e] = de.second;
-        }
-        for (std::size_t g = 0; g < 8; ++g) {
-            m2 = std::max(m2, (d2[3 * g] + d2[3 * g + 1]) + d2[3 * g + 2]);
-            mi = std::max(mi, (e2[3 * g] + e2[3 * g + 1]) + e2[3 * g + 2]);
-        }
+        for (std::size_t e = 0; e < 24; ++e) d2[e] = drift(3 * p + e, lo[e], hi[e], hh[e]);
+        for (std::size_t g = 0; g < 8; ++g) m2 = std::max(m2, (d2[3 * g] + d2[3 * g + 1]) + d2[3 * g + 2]);
     }
     for (; p < i1; ++p) {
-        const auto dx2 = drift(3 * p, 0.0, L, half), dy2 = drift(3 * p + 1, 0.0, L, half);
-        const auto dz2 = drift(3 * p + 2, -inf, inf, inf);
-        m2 = std::max(m2, (dx2.first + dy2.first) + dz2.first);
-        mi = std::max(mi, (dx2.second + dy2.second) + dz2.second);
+        const double dx2 = drift(3 * p, 0.0, L, half), dy2 = drift(3 * p + 1, 0.0, L, half);
+        const double dz2 = drift(3 * p + 2, -inf, inf, inf);
+        m2 = std::max(m2, (dx2 + dy2) + dz2);
     }
-    m2_inner = mi;
     return m2;
 }
 // The contributions another thread deferred to the particles [j0, j1) of this thread's block (see
@@ -186,6 +175,7 @@ struct Simulation::Impl {
     std::vector<Vector3d> x_inner;        // positions at the inner list's build
     double top_X_inner = 0.0, top_Z_inner = 0.0;
     std::int64_t inner_builds = 0;
+    std::vector<std::uint8_t> inner_flag;  // scratch of build_inner
     double inner_skin = 0.0;
     std::vector<index_t> seq;             // pair visiting order of the force loop (detail::PairArrays::seq), inner list
     std::size_t max_chunk_pairs = 0;      // most inner pairs in one chunk of detail::chunk_rows rows
@@ -197,7 +187,6 @@ struct Simulation::Impl {
     struct alignas(64) TeamSlot {
         std::atomic<std::uint32_t> pairs_done{0};  // force phases whose pair loop this thread has finished
         double m2[2] = {0.0, 0.0};                 // largest squared displacement since the rebuild (own grains)
-        double m2i[2] = {0.0, 0.0};                // the same since the inner list's build
         double h_max[2] = {0.0, 0.0};              // largest overlap of a force phase (own rows)
         bool finite[2] = {true, true};             // own forces of a force phase finite
         double busy_seconds = 0.0;                 // time not spent waiting, since the last rebalance
@@ -526,19 +515,36 @@ struct Simulation::Impl {
         in_k.resize(np);
         in_delta.resize(np);
         in_touching.resize(np);
+        inner_flag.resize(np);
+        {
+            const double* __restrict xs = x[0].data();
+            const double* __restrict r = rad.data();
+            const index_t* __restrict a = pi.data();
+            const index_t* __restrict b = pj.data();
+            std::uint8_t* __restrict fl = inner_flag.data();
+            const double L = box.L, hL = 0.5 * box.L, s_in = inner_skin;
+#pragma omp simd
+            for (std::size_t k = 0; k < np; ++k) {
+                const std::size_t p = a[k], q = b[k];
+                double rx = xs[3 * p] - xs[3 * q], ry = xs[3 * p + 1] - xs[3 * q + 1];
+                const double rz = xs[3 * p + 2] - xs[3 * q + 2];
+                rx = rx > hL ? rx - L : (rx < -hL ? rx + L : rx);
+                ry = ry > hL ? ry - L : (ry < -hL ? ry + L : ry);
+                const double s = (r[p] + r[q]) + s_in;
+                fl[k] = (rx * rx + ry * ry) + rz * rz < s * s ? 1 : 0;
+            }
+        }
         std::size_t m = 0;
         for (std::size_t p = 0; p < n_total; ++p) {
             for (index_t k = row_start[p]; k < row_start[p + 1]; ++k) {
-                const std::size_t q = pj[k];
-                const double s = rad[p] + rad[q] + inner_skin;
-                if (box.minimum_image(x[p] - x[q]).squaredNorm() < s * s) {
-                    in_pi[m] = static_cast<index_t>(p);
-                    in_pj[m] = static_cast<index_t>(q);
-                    in_k[m] = k;
-                    in_delta[m] = delta[k];
-                    in_touching[m] = touching[k];
-                    ++m;
-                } else {
+                const bool in = inner_flag[k] != 0;
+                in_pi[m] = static_cast<index_t>(p);
+                in_pj[m] = pj[k];
+                in_k[m] = k;
+                in_delta[m] = delta[k];
+                in_touching[m] = touching[k];
+                m += in ? 1 : 0;
+                if (!in) {  // does not touch now (d > R_i + R_j): forgets its history, as the overlap test would
                     delta[k] = Vector3d::Zero();
                     touching[k] = 0;
                 }
@@ -554,6 +560,7 @@ struct Simulation::Impl {
         top_X_inner = top_X;
         top_Z_inner = top_Z;
         ++inner_builds;
+        if (std::getenv("GOUGE_DEM_INNER_STATS")) std::fprintf(stderr, "inner %lld step %lld outer %lld pairs %zu of %zu\n", (long long)inner_builds, (long long)step_count, (long long)rebuilds, m, np);
         build_visit_order();
     }
 
@@ -585,6 +592,12 @@ struct Simulation::Impl {
     [[nodiscard]] double wall_displacement2() const noexcept {
         const double dX = top_X - top_X_build, dZ = top_Z - top_Z_build;
         return dX * dX + dZ * dZ;
+    }
+    // Largest squared minimum-image displacement of a particle (or of the top wall) since the last rebuild.
+    [[nodiscard]] double outer_displacement2() const noexcept {
+        double m2 = wall_displacement2();
+        for (std::size_t p = 0; p < n_grain; ++p) m2 = std::max(m2, box.minimum_image(x[p] - x_build[p]).squaredNorm());
+        return m2;
     }
     [[nodiscard]] double wall_displacement2_inner() const noexcept {
         const double dX = top_X - top_X_inner, dZ = top_Z - top_Z_inner;
@@ -664,7 +677,7 @@ struct Simulation::Impl {
         for (std::size_t u = 0; u < T; ++u) {
             slots[u].pairs_done.store(0, std::memory_order_relaxed);
             for (int q = 0; q < 2; ++q) {
-                slots[u].m2[q] = slots[u].m2i[q] = slots[u].h_max[q] = 0.0;
+                slots[u].m2[q] = slots[u].h_max[q] = 0.0;
                 slots[u].finite[q] = true;
             }
         }
@@ -770,7 +783,7 @@ struct Simulation::Impl {
     // they are written only in drifts and kicks that the barrier and the waits order around those loops.
     // A step that needs a neighbour-list rebuild leaves the region after its drift; rebuild() runs (itself in
     // parallel) and the region is re-entered at that step's forces.
-    enum class TeamExit { Done, Rebuild, InnerRebuild, Failure };
+    enum class TeamExit { Done, InnerRebuild, Failure };
     struct TeamResult {
         std::int64_t steps = 0;
         TeamExit exit = TeamExit::Done;
@@ -805,34 +818,30 @@ struct Simulation::Impl {
                     count_busy();
                     return {k, TeamExit::Done, q};
                 }
-                double m2i = 0.0;
+                // (displacement since the inner list's build)
                 double m2 = kick_drift(g0, g1, h * inv_m, dt, box, v.data(), w.data(), f.data(), tq.data(),
-                                       h_inv_I3.data(), x.data(), x_build.data(), x_inner.data(), m2i);
+                                       h_inv_I3.data(), x.data(), x_inner.data());
                 if (last) {
                     kick_wall(h);
                     top_X += dt * V_x;
                     top_Z += dt * top_Vz;
                     place_top_wall();
-                    m2 = std::max(m2, wall_displacement2());
-                    m2i = std::max(m2i, wall_displacement2_inner());
+                    m2 = std::max(m2, wall_displacement2_inner());
                 }
                 me.m2[q] = m2;
-                me.m2i[q] = m2i;
                 if (T > 1) {
                     count_busy();
                     barrier.arrive_and_wait();
                     mark = clock::now();
                     if (!forces_ok(T, q)) return {k, TeamExit::Failure, q};  // the previous step's forces
-                    for (std::size_t u = 0; u < T; ++u) {
-                        m2 = std::max(m2, slots[u].m2[q]);
-                        m2i = std::max(m2i, slots[u].m2i[q]);
-                    }
+                    for (std::size_t u = 0; u < T; ++u) m2 = std::max(m2, slots[u].m2[q]);
                 }
-                // Rebuild when anything moved more than skin/2 (two particles then approach by at most one
-                // skin). A NaN also fails the test and the rebuild reports it.
-                if (!(m2 <= 0.25 * scene.skin * scene.skin)) return {k, TeamExit::Rebuild, q};
-                // The inner list likewise (a margin below inner_skin / 2 against rounding; any margin is safe).
-                if (!(m2i <= inner_limit2())) return {k, TeamExit::InnerRebuild, q};
+                // New inner list when anything moved more than inner_skin/2 since its build (two particles then
+                // approach by at most inner_skin; a margin against rounding, any margin is safe), and then a
+                // rebuild of the list if anything moved more than (skin - inner_skin)/2 since its build (so that
+                // by the next inner build nothing has moved more than skin/2). A NaN also fails the test and the
+                // rebuild reports it.
+                if (!(m2 <= inner_limit2())) return {k, TeamExit::InnerRebuild, q};
                 if (last) {
                     ++step_count;
                     t += dt;
@@ -917,9 +926,10 @@ struct Simulation::Impl {
             done += r.steps;
             if (r.exit == TeamExit::Failure || (r.exit == TeamExit::Done && r.steps > 0)) check_forces(T, r.parity);
             if (T > 1 && (balance_steps += r.steps) >= rebalance_steps) rebalance(T);
-            forces_first = r.exit == TeamExit::Rebuild || r.exit == TeamExit::InnerRebuild;
+            forces_first = r.exit == TeamExit::InnerRebuild;
             if (forces_first) {
-                if (r.exit == TeamExit::Rebuild) {
+                const double lim = 0.5 * (scene.skin - inner_skin);
+                if (!(outer_displacement2() <= lim * lim)) {
                     rebuild();
                 } else {
                     sync_inner();

@@ -13,9 +13,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <cstring>
-#include <cstdio>
 #include <istream>
 #include <limits>
 #include <memory>
@@ -25,7 +23,6 @@
 #include <random>
 #include <sstream>
 #include <string>
-#include <utility>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -560,7 +557,6 @@ struct Simulation::Impl {
         top_X_inner = top_X;
         top_Z_inner = top_Z;
         ++inner_builds;
-        if (std::getenv("GOUGE_DEM_INNER_STATS")) std::fprintf(stderr, "inner %lld step %lld outer %lld pairs %zu of %zu\n", (long long)inner_builds, (long long)step_count, (long long)rebuilds, m, np);
         build_visit_order();
     }
 
@@ -582,11 +578,10 @@ struct Simulation::Impl {
     // spinning OpenMP barrier on a shared, oversubscribed machine can cost a whole scheduler time slice).
     static constexpr std::ptrdiff_t parallel_min_particles = 1024;
     static constexpr std::ptrdiff_t parallel_min_pairs = 4096;
-    // Inner skin (d); the results do not depend on it.
-    static inline const double inner_skin_d = [] {
-        const char* e = std::getenv("GOUGE_DEM_INNER_SKIN");
-        return e ? std::atof(e) : 0.02;
-    }();
+    // Inner skin (d; at most the scene's skin). The results do not depend on it (only on which pairs touch).
+    // Measured on the bench scene (skin 0.1 d): 0.005 d keeps ~60 % of the listed pairs and builds the inner
+    // list every ~30 steps; 0.003, 0.007, 0.01, 0.02 were slower.
+    static constexpr double inner_skin_d = 0.005;
     [[nodiscard]] double inner_limit2() const noexcept { return 0.249 * inner_skin * inner_skin; }
 
     [[nodiscard]] double wall_displacement2() const noexcept {

@@ -172,6 +172,7 @@ struct Simulation::Impl {
     std::vector<Vector3d> x_inner;        // positions at the inner list's build
     double top_X_inner = 0.0, top_Z_inner = 0.0;
     std::int64_t inner_builds = 0;
+    double inner_D0 = 0.0;                 // largest displacement since the rebuild at the inner build
     std::vector<std::uint8_t> inner_flag;  // scratch of build_inner
     double inner_skin = 0.0;
     std::vector<index_t> seq;             // pair visiting order of the force loop (detail::PairArrays::seq), inner list
@@ -554,6 +555,7 @@ struct Simulation::Impl {
         in_delta.resize(m);
         in_touching.resize(m);
         x_inner = x;
+        inner_D0 = std::sqrt(outer_displacement2());
         top_X_inner = top_X;
         top_Z_inner = top_Z;
         ++inner_builds;
@@ -588,11 +590,31 @@ struct Simulation::Impl {
         const double dX = top_X - top_X_build, dZ = top_Z - top_Z_build;
         return dX * dX + dZ * dZ;
     }
-    // Largest squared minimum-image displacement of a particle (or of the top wall) since the last rebuild.
+    // Largest squared minimum-image displacement of a grain (or of the top wall) since the last rebuild: the
+    // operations of kick_drift's test.
     [[nodiscard]] double outer_displacement2() const noexcept {
-        double m2 = wall_displacement2();
-        for (std::size_t p = 0; p < n_grain; ++p) m2 = std::max(m2, box.minimum_image(x[p] - x_build[p]).squaredNorm());
-        return m2;
+        const double L = box.L, hh = 0.5 * box.L;
+        double m2 = 0.0;
+        for (std::size_t p = 0; p < n_grain; ++p) {
+            double d[3];
+            for (int c = 0; c < 3; ++c) {
+                double e = x[p][c] - x_build[p][c];
+                if (c < 2) e = e > hh ? e - L : (e < -hh ? e + L : e);
+                d[c] = e * e;
+            }
+            m2 = std::max(m2, (d[0] + d[1]) + d[2]);
+        }
+        return std::max(m2, wall_displacement2());
+    }
+    // The Verlet list is rebuilt exactly when, as before the inner list, anything moved more than skin/2 since
+    // its build. The drift measures the displacement since the inner build, m2; with D0 that of the inner build
+    // since the rebuild, D0 + sqrt(m2) bounds the displacement since the rebuild, and only when the bound exceeds
+    // skin/2 (less a margin against rounding) is the exact test made (outer_displacement2, outside the team).
+    [[nodiscard]] bool outer_may_exceed(double m2) const noexcept {
+        return !(inner_D0 + std::sqrt(m2) <= 0.5 * scene.skin * (1.0 - 1e-9));
+    }
+    [[nodiscard]] bool outer_exceeds() const noexcept {
+        return !(outer_displacement2() <= 0.25 * scene.skin * scene.skin);
     }
     [[nodiscard]] double wall_displacement2_inner() const noexcept {
         const double dX = top_X - top_X_inner, dZ = top_Z - top_Z_inner;
@@ -778,7 +800,7 @@ struct Simulation::Impl {
     // they are written only in drifts and kicks that the barrier and the waits order around those loops.
     // A step that needs a neighbour-list rebuild leaves the region after its drift; rebuild() runs (itself in
     // parallel) and the region is re-entered at that step's forces.
-    enum class TeamExit { Done, InnerRebuild, Failure };
+    enum class TeamExit { Done, InnerRebuild, OuterCheck, Failure };
     struct TeamResult {
         std::int64_t steps = 0;
         TeamExit exit = TeamExit::Done;
@@ -832,11 +854,11 @@ struct Simulation::Impl {
                     for (std::size_t u = 0; u < T; ++u) m2 = std::max(m2, slots[u].m2[q]);
                 }
                 // New inner list when anything moved more than inner_skin/2 since its build (two particles then
-                // approach by at most inner_skin; a margin against rounding, any margin is safe), and then a
-                // rebuild of the list if anything moved more than (skin - inner_skin)/2 since its build (so that
-                // by the next inner build nothing has moved more than skin/2). A NaN also fails the test and the
-                // rebuild reports it.
+                // approach by at most inner_skin; a margin against rounding, any margin is safe); the exact
+                // rebuild test (skin/2 since the rebuild) when the bound says it may fail. A NaN also fails the
+                // tests and the rebuild reports it.
                 if (!(m2 <= inner_limit2())) return {k, TeamExit::InnerRebuild, q};
+                if (outer_may_exceed(m2)) return {k, TeamExit::OuterCheck, q};
                 if (last) {
                     ++step_count;
                     t += dt;
@@ -921,12 +943,12 @@ struct Simulation::Impl {
             done += r.steps;
             if (r.exit == TeamExit::Failure || (r.exit == TeamExit::Done && r.steps > 0)) check_forces(T, r.parity);
             if (T > 1 && (balance_steps += r.steps) >= rebalance_steps) rebalance(T);
-            forces_first = r.exit == TeamExit::InnerRebuild;
+            forces_first = r.exit == TeamExit::InnerRebuild || r.exit == TeamExit::OuterCheck;
             if (forces_first) {
-                const double lim = 0.5 * (scene.skin - inner_skin);
-                if (!(outer_displacement2() <= lim * lim)) {
+                // Rebuild when anything moved more than skin/2 (two particles then approach by at most one skin).
+                if (outer_exceeds()) {
                     rebuild();
-                } else {
+                } else if (r.exit == TeamExit::InnerRebuild) {
                     sync_inner();
                     build_inner();
                 }

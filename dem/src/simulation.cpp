@@ -157,26 +157,8 @@ struct Simulation::Impl {
     std::vector<index_t> pi, pj;
     std::vector<Vector3d> delta;          // contact store: tangential spring per pair
     std::vector<std::uint8_t> touching;
-
-    // Inner list: the pairs of the list above within R_i + R_j + inner_skin at its build, in the same order and
-    // CSR form (row i: ascending j), derived by filtering it (no cell pass) after every rebuild and whenever
-    // anything moved more than inner_skin / 2 since (so a pair left out cannot touch before the next one). The
-    // force loop walks only this list; its pairs' springs and flags live in in_delta / in_touching while it
-    // stands (written back to delta / touching, in_k[m] being the list index of inner pair m, before it is
-    // rebuilt and read through it by contacts() and save()). A pair left out does not touch, so its spring is
-    // cleared at the build, exactly when the full overlap test would have cleared it. Not state: rebuilt on load.
-    alignas(64) std::vector<index_t> in_row_start;
-    std::vector<index_t> in_pi, in_pj, in_k;
-    std::vector<Vector3d> in_delta;
-    std::vector<std::uint8_t> in_touching;
-    std::vector<Vector3d> x_inner;        // positions at the inner list's build
-    double top_X_inner = 0.0, top_Z_inner = 0.0;
-    std::int64_t inner_builds = 0;
-    double inner_D0 = 0.0;                 // largest displacement since the rebuild at the inner build
-    std::vector<std::uint8_t> inner_flag;  // scratch of build_inner
-    double inner_skin = 0.0;
-    std::vector<index_t> seq;             // pair visiting order of the force loop (detail::PairArrays::seq), inner list
-    std::size_t max_chunk_pairs = 0;      // most inner pairs in one chunk of detail::chunk_rows rows
+    std::vector<index_t> seq;             // pair visiting order of the force loop (detail::PairArrays::seq)
+    std::size_t max_chunk_pairs = 0;      // most listed pairs in one chunk of detail::chunk_rows rows
 
     // The time-stepping team (see advance()): thread t owns the particles [split[t], split[t + 1]), a whole
     // number of chunks; the last thread owns the wall grains and the walls' degrees of freedom.
@@ -197,7 +179,7 @@ struct Simulation::Impl {
     std::vector<detail::PairBuffer> buffers;        // per-thread scratch of the force loop
     std::vector<detail::DeferredPairs> deferred;    // per-thread cross pairs' forces (detail::DeferredPairs)
     std::vector<std::vector<index_t>> cross;        // per-thread cross pairs (pair indices in visiting order)
-    std::int64_t cross_rebuild = -1;                // inner list (build count) the cross lists were made for
+    std::int64_t cross_rebuild = -1;                // list (rebuild count) the cross lists were made for
     std::vector<Vector3d> x_build;        // positions at the last rebuild
     double top_X_build = 0.0, top_Z_build = 0.0;
     std::int64_t rebuilds = 0;
@@ -417,7 +399,6 @@ struct Simulation::Impl {
             for (std::size_t p = 0; p < n_total; ++p) cell_items[fill[cell_of[p]]++] = static_cast<index_t>(p);
         }
         // Keep the old list for merging history.
-        sync_inner();
         old_row_start.swap(row_start);
         old_pj.swap(pj);
         old_delta.swap(delta);
@@ -486,93 +467,24 @@ struct Simulation::Impl {
                 touching[kk] = found ? old_touching[o] : 0;
             }
         }
+        build_visit_order();
         x_build = x;
         top_X_build = top_X;
         top_Z_build = top_Z;
         ++rebuilds;
-        build_inner();
-    }
-
-    // The springs and flags of the inner pairs back into the list's store.
-    void sync_inner() noexcept {
-        if (in_k.size() != in_delta.size() || in_k.size() != in_touching.size()) return;
-        for (std::size_t m = 0; m < in_k.size(); ++m) {
-            delta[in_k[m]] = in_delta[m];
-            touching[in_k[m]] = in_touching[m];
-        }
-    }
-
-    // The inner list from the list (whose store is up to date) at the current positions; the pairs left out do
-    // not touch now and forget their history.
-    void build_inner() {
-        inner_skin = std::min(scene.skin, inner_skin_d);
-        const std::size_t np = pj.size();
-        in_row_start.assign(n_total + 1, 0);
-        in_pi.resize(np);
-        in_pj.resize(np);
-        in_k.resize(np);
-        in_delta.resize(np);
-        in_touching.resize(np);
-        inner_flag.resize(np);
-        {
-            const double* __restrict xs = x[0].data();
-            const double* __restrict r = rad.data();
-            const index_t* __restrict a = pi.data();
-            const index_t* __restrict b = pj.data();
-            std::uint8_t* __restrict fl = inner_flag.data();
-            const double L = box.L, hL = 0.5 * box.L, s_in = inner_skin;
-#pragma omp simd
-            for (std::size_t k = 0; k < np; ++k) {
-                const std::size_t p = a[k], q = b[k];
-                double rx = xs[3 * p] - xs[3 * q], ry = xs[3 * p + 1] - xs[3 * q + 1];
-                const double rz = xs[3 * p + 2] - xs[3 * q + 2];
-                rx = rx > hL ? rx - L : (rx < -hL ? rx + L : rx);
-                ry = ry > hL ? ry - L : (ry < -hL ? ry + L : ry);
-                const double s = (r[p] + r[q]) + s_in;
-                fl[k] = (rx * rx + ry * ry) + rz * rz < s * s ? 1 : 0;
-            }
-        }
-        std::size_t m = 0;
-        for (std::size_t p = 0; p < n_total; ++p) {
-            for (index_t k = row_start[p]; k < row_start[p + 1]; ++k) {
-                const bool in = inner_flag[k] != 0;
-                in_pi[m] = static_cast<index_t>(p);
-                in_pj[m] = pj[k];
-                in_k[m] = k;
-                in_delta[m] = delta[k];
-                in_touching[m] = touching[k];
-                m += in ? 1 : 0;
-                if (!in) {  // does not touch now (d > R_i + R_j): forgets its history, as the overlap test would
-                    delta[k] = Vector3d::Zero();
-                    touching[k] = 0;
-                }
-            }
-            in_row_start[p + 1] = static_cast<index_t>(m);
-        }
-        in_pi.resize(m);
-        in_pj.resize(m);
-        in_k.resize(m);
-        in_delta.resize(m);
-        in_touching.resize(m);
-        x_inner = x;
-        inner_D0 = std::sqrt(outer_displacement2());
-        top_X_inner = top_X;
-        top_Z_inner = top_Z;
-        ++inner_builds;
-        build_visit_order();
     }
 
     // Visiting order of the force loop: chunk by chunk, rows descending, a row's pairs ascending. A chunk's
     // pairs occupy the same index range in seq as in the list.
     void build_visit_order() {
         max_chunk_pairs = 0;
-        seq.resize(in_pj.size());
+        seq.resize(pj.size());
         for (std::size_t i0 = 0; i0 < n_total; i0 += detail::chunk_rows) {
             const std::size_t i1 = std::min(n_total, i0 + detail::chunk_rows);
-            max_chunk_pairs = std::max<std::size_t>(max_chunk_pairs, in_row_start[i1] - in_row_start[i0]);
-            index_t m = in_row_start[i0];
+            max_chunk_pairs = std::max<std::size_t>(max_chunk_pairs, row_start[i1] - row_start[i0]);
+            index_t m = row_start[i0];
             for (std::size_t i = i1; i-- > i0;)
-                for (index_t k = in_row_start[i]; k < in_row_start[i + 1]; ++k) seq[m++] = k;
+                for (index_t k = row_start[i]; k < row_start[i + 1]; ++k) seq[m++] = k;
         }
     }
 
@@ -580,44 +492,9 @@ struct Simulation::Impl {
     // spinning OpenMP barrier on a shared, oversubscribed machine can cost a whole scheduler time slice).
     static constexpr std::ptrdiff_t parallel_min_particles = 1024;
     static constexpr std::ptrdiff_t parallel_min_pairs = 4096;
-    // Inner skin (d; at most the scene's skin). The results do not depend on it (only on which pairs touch).
-    // Measured on the bench scene (skin 0.1 d): 0.005 d keeps ~60 % of the listed pairs and builds the inner
-    // list every ~30 steps; 0.003, 0.007, 0.01, 0.02 were slower.
-    static constexpr double inner_skin_d = 0.005;
-    [[nodiscard]] double inner_limit2() const noexcept { return 0.249 * inner_skin * inner_skin; }
 
     [[nodiscard]] double wall_displacement2() const noexcept {
         const double dX = top_X - top_X_build, dZ = top_Z - top_Z_build;
-        return dX * dX + dZ * dZ;
-    }
-    // Largest squared minimum-image displacement of a grain (or of the top wall) since the last rebuild: the
-    // operations of kick_drift's test.
-    [[nodiscard]] double outer_displacement2() const noexcept {
-        const double L = box.L, hh = 0.5 * box.L;
-        double m2 = 0.0;
-        for (std::size_t p = 0; p < n_grain; ++p) {
-            double d[3];
-            for (int c = 0; c < 3; ++c) {
-                double e = x[p][c] - x_build[p][c];
-                if (c < 2) e = e > hh ? e - L : (e < -hh ? e + L : e);
-                d[c] = e * e;
-            }
-            m2 = std::max(m2, (d[0] + d[1]) + d[2]);
-        }
-        return std::max(m2, wall_displacement2());
-    }
-    // The Verlet list is rebuilt exactly when, as before the inner list, anything moved more than skin/2 since
-    // its build. The drift measures the displacement since the inner build, m2; with D0 that of the inner build
-    // since the rebuild, D0 + sqrt(m2) bounds the displacement since the rebuild, and only when the bound exceeds
-    // skin/2 (less a margin against rounding) is the exact test made (outer_displacement2, outside the team).
-    [[nodiscard]] bool outer_may_exceed(double m2) const noexcept {
-        return !(inner_D0 + std::sqrt(m2) <= 0.5 * scene.skin * (1.0 - 1e-9));
-    }
-    [[nodiscard]] bool outer_exceeds() const noexcept {
-        return !(outer_displacement2() <= 0.25 * scene.skin * scene.skin);
-    }
-    [[nodiscard]] double wall_displacement2_inner() const noexcept {
-        const double dX = top_X - top_X_inner, dZ = top_Z - top_Z_inner;
         return dX * dX + dZ * dZ;
     }
 
@@ -655,11 +532,11 @@ struct Simulation::Impl {
         if (split.size() != T + 1 || split[T] != n_total) {
             split.assign(T + 1, 0);
             split[T] = n_total;
-            const std::size_t pairs = in_row_start[n_total];
+            const std::size_t pairs = row_start[n_total];
             std::size_t b = 0;
             for (std::size_t u = 1; u < T; ++u) {
                 const std::size_t target = pairs * u / T;
-                while (b < last_block_start() && in_row_start[b] < target) b += detail::chunk_rows;
+                while (b < last_block_start() && row_start[b] < target) b += detail::chunk_rows;
                 split[u] = b;
             }
             balance_steps = 0;
@@ -672,19 +549,19 @@ struct Simulation::Impl {
         for (std::size_t u = 0; u < T; ++u) buffers[u].reserve(max_chunk_pairs);
         // Thread u's cross pairs: its rows' pairs with j in a later block, in visiting order (chunks and rows
         // descending, j ascending). Made again after a rebuild or a change of the blocks.
-        if (cross_rebuild != inner_builds) {
+        if (cross_rebuild != rebuilds) {
             for (std::size_t u = 0; u < T; ++u) {
                 std::vector<index_t>& c = cross[u];
                 c.clear();
                 for (std::size_t i1 = split[u + 1]; u + 1 < T && i1 > split[u];) {
                     const std::size_t i0 = (i1 - 1) / detail::chunk_rows * detail::chunk_rows;
-                    for (index_t m = in_row_start[i0]; m < in_row_start[i1]; ++m)
-                        if (in_pj[seq[m]] >= split[u + 1]) c.push_back(seq[m]);
+                    for (index_t m = row_start[i0]; m < row_start[i1]; ++m)
+                        if (pj[seq[m]] >= split[u + 1]) c.push_back(seq[m]);
                     i1 = i0;
                 }
                 deferred[u].reserve(c.size());
             }
-            cross_rebuild = inner_builds;
+            cross_rebuild = rebuilds;
         }
         if (n_slots < T) {
             slots = std::make_unique<TeamSlot[]>(T);
@@ -702,8 +579,8 @@ struct Simulation::Impl {
     }
 
     [[nodiscard]] detail::PairArrays pair_arrays() noexcept {
-        return {x.data(), v.data(), w.data(), rad.data(), in_row_start.data(), in_pi.data(), in_pj.data(),
-                seq.data(), in_delta.data(), in_touching.data(), f.data(), tq.data()};
+        return {x.data(), v.data(), w.data(), rad.data(), row_start.data(), pi.data(), pj.data(),
+                seq.data(), delta.data(), touching.data(), f.data(), tq.data()};
     }
 
     // Thread tid's cross pairs (not the last thread): their forces into deferred[tid]. Returns the largest overlap.
@@ -800,7 +677,7 @@ struct Simulation::Impl {
     // they are written only in drifts and kicks that the barrier and the waits order around those loops.
     // A step that needs a neighbour-list rebuild leaves the region after its drift; rebuild() runs (itself in
     // parallel) and the region is re-entered at that step's forces.
-    enum class TeamExit { Done, InnerRebuild, OuterCheck, Failure };
+    enum class TeamExit { Done, Rebuild, Failure };
     struct TeamResult {
         std::int64_t steps = 0;
         TeamExit exit = TeamExit::Done;
@@ -835,15 +712,14 @@ struct Simulation::Impl {
                     count_busy();
                     return {k, TeamExit::Done, q};
                 }
-                // (displacement since the inner list's build)
                 double m2 = kick_drift(g0, g1, h * inv_m, dt, box, v.data(), w.data(), f.data(), tq.data(),
-                                       h_inv_I3.data(), x.data(), x_inner.data());
+                                       h_inv_I3.data(), x.data(), x_build.data());
                 if (last) {
                     kick_wall(h);
                     top_X += dt * V_x;
                     top_Z += dt * top_Vz;
                     place_top_wall();
-                    m2 = std::max(m2, wall_displacement2_inner());
+                    m2 = std::max(m2, wall_displacement2());
                 }
                 me.m2[q] = m2;
                 if (T > 1) {
@@ -853,12 +729,9 @@ struct Simulation::Impl {
                     if (!forces_ok(T, q)) return {k, TeamExit::Failure, q};  // the previous step's forces
                     for (std::size_t u = 0; u < T; ++u) m2 = std::max(m2, slots[u].m2[q]);
                 }
-                // New inner list when anything moved more than inner_skin/2 since its build (two particles then
-                // approach by at most inner_skin; a margin against rounding, any margin is safe); the exact
-                // rebuild test (skin/2 since the rebuild) when the bound says it may fail. A NaN also fails the
-                // tests and the rebuild reports it.
-                if (!(m2 <= inner_limit2())) return {k, TeamExit::InnerRebuild, q};
-                if (outer_may_exceed(m2)) return {k, TeamExit::OuterCheck, q};
+                // Rebuild when anything moved more than skin/2 (two particles then approach by at most one
+                // skin). A NaN also fails the test and the rebuild reports it.
+                if (!(m2 <= 0.25 * scene.skin * scene.skin)) return {k, TeamExit::Rebuild, q};
                 if (last) {
                     ++step_count;
                     t += dt;
@@ -943,15 +816,9 @@ struct Simulation::Impl {
             done += r.steps;
             if (r.exit == TeamExit::Failure || (r.exit == TeamExit::Done && r.steps > 0)) check_forces(T, r.parity);
             if (T > 1 && (balance_steps += r.steps) >= rebalance_steps) rebalance(T);
-            forces_first = r.exit == TeamExit::InnerRebuild || r.exit == TeamExit::OuterCheck;
+            forces_first = r.exit == TeamExit::Rebuild;
             if (forces_first) {
-                // Rebuild when anything moved more than skin/2 (two particles then approach by at most one skin).
-                if (outer_exceeds()) {
-                    rebuild();
-                } else if (r.exit == TeamExit::InnerRebuild) {
-                    sync_inner();
-                    build_inner();
-                }
+                rebuild();
                 ++step_count;
                 t += scene.dt;
             }
@@ -1063,8 +930,8 @@ std::int64_t Simulation::neighbour_rebuilds() const noexcept { return impl_->reb
 double Simulation::contacts_per_particle() const noexcept {
     const Impl& s = *impl_;
     std::size_t c = 0;
-    for (std::size_t m = 0; m < s.in_pj.size(); ++m)  // the pairs left out of the inner list do not touch
-        if (s.in_touching[m]) c += s.is_wall(s.in_pj[m]) ? 1 : 2;  // pi < pj, so only pj can be a wall grain
+    for (std::size_t k = 0; k < s.pj.size(); ++k)
+        if (s.touching[k]) c += s.is_wall(s.pj[k]) ? 1 : 2;  // pi < pj, so only pj can be a wall grain
     return s.n_grain ? static_cast<double>(c) / static_cast<double>(s.n_grain) : 0.0;
 }
 
@@ -1072,10 +939,6 @@ std::vector<ContactRecord> Simulation::contacts() const {
     const Impl& s = *impl_;
     std::vector<ContactRecord> out(s.pj.size());
     for (std::size_t k = 0; k < s.pj.size(); ++k) out[k] = ContactRecord{s.pi[k], s.pj[k], s.delta[k], s.touching[k] != 0};
-    for (std::size_t m = 0; m < s.in_k.size(); ++m) {
-        out[s.in_k[m]].delta = s.in_delta[m];
-        out[s.in_k[m]].touching = s.in_touching[m] != 0;
-    }
     return out;
 }
 
@@ -1132,15 +995,8 @@ void Simulation::save(std::ostream& o) const {
     put(o, s.top_X_build); put(o, s.top_Z_build); put(o, s.rebuilds);
     put_vec(o, s.x); put_vec(o, s.v); put_vec(o, s.w); put_vec(o, s.f); put_vec(o, s.tq);
     put_vec(o, s.rad); put_vec(o, s.wall_local);
-    // the store with the inner pairs' springs and flags (the inner list is not saved)
-    std::vector<Vector3d> delta = s.delta;
-    std::vector<std::uint8_t> touching = s.touching;
-    for (std::size_t m = 0; m < s.in_k.size(); ++m) {
-        delta[s.in_k[m]] = s.in_delta[m];
-        touching[s.in_k[m]] = s.in_touching[m];
-    }
-    put_vec(o, s.row_start); put_vec(o, s.pi); put_vec(o, s.pj); put_vec(o, delta);
-    put_vec(o, touching); put_vec(o, s.x_build);
+    put_vec(o, s.row_start); put_vec(o, s.pi); put_vec(o, s.pj); put_vec(o, s.delta);
+    put_vec(o, s.touching); put_vec(o, s.x_build);
     if (!o) throw CheckpointError("checkpoint write failed");
 }
 
@@ -1181,7 +1037,7 @@ Simulation Simulation::load(std::istream& in) {
     for (index_t q : s.pj)
         if (q >= s.n_total) throw CheckpointError("checkpoint corrupt: pair index out of range");
     s.set_inertia();
-    s.build_inner();  // at the saved positions, where the force loop last ran: the pairs left out do not touch
+    s.build_visit_order();
     return Simulation(std::move(impl));
 }
 

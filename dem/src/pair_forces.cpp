@@ -543,6 +543,22 @@ double cross_pairs(const PairParams& p, const PairArrays& a, const index_t* ks, 
     index_t* __restrict B_i = buf.i();
     index_t* __restrict B_j = buf.j();
     out.clear();
+    // The partners j belong to a later thread's block, whose drift has just written their positions and
+    // velocities: their cache lines come from the other core. Ask for all of them at once, so that the misses
+    // overlap instead of stalling the overlap test one pair at a time.
+    {
+        const double* __restrict v = a.v[0].data();
+        const double* __restrict w = a.w[0].data();
+        for (std::size_t m = 0; m < nk; ++m) {
+            const std::size_t j3 = 3 * std::size_t{pj[ks[m]]};
+            __builtin_prefetch(x + j3);
+            __builtin_prefetch(x + j3 + 2);
+            __builtin_prefetch(v + j3);
+            __builtin_prefetch(v + j3 + 2);
+            __builtin_prefetch(w + j3);
+            __builtin_prefetch(w + j3 + 2);
+        }
+    }
     double h_max = 0.0;
     for (std::size_t b0 = 0; b0 < nk; b0 += buf.capacity()) {
         const std::size_t b1 = std::min(nk, b0 + buf.capacity());

@@ -99,16 +99,30 @@ GOUGE_DEM_CLONES void touch_test_plain(const PairParams& p, const PairArrays& a,
     return _mm256_sub_pd(d, _mm256_blendv_pd(low, L, _mm256_cmp_pd(d, half_L, _CMP_GT_OQ)));
 }
 
+// With Own, a thread's own pass as in touch_loop<true>: a cross pair (j >= j_end) reads i in place of j (distance 0,
+// "touching", its spring kept) and gets flag 0.
+template <bool Own>
 [[gnu::target("avx2")]] std::size_t touch_test_avx2(const PairParams& p, const double* __restrict x,
         const double* __restrict rad, const index_t* __restrict pi, const index_t* __restrict pj,
-        double* __restrict ds, std::size_t k0, std::size_t k1, double* __restrict flag) noexcept {
+        double* __restrict ds, std::size_t k0, std::size_t k1, double* __restrict flag,
+        [[maybe_unused]] index_t j_end = 0) noexcept {
     const __m256i m3 = _mm256_setr_epi64x(-1, -1, -1, 0);
     const __m256d half_L = _mm256_set1_pd(p.half_L), neg_half_L = _mm256_set1_pd(-p.half_L);
     const __m256d L = _mm256_set1_pd(p.L), neg_L = _mm256_set1_pd(-p.L), one = _mm256_set1_pd(1.0);
     std::size_t k = k0;
     for (; k + 4 <= k1; k += 4) {
         const std::size_t i0 = pi[k], i1 = pi[k + 1], i2 = pi[k + 2], i3 = pi[k + 3];
-        const std::size_t j0 = pj[k], j1 = pj[k + 1], j2 = pj[k + 2], j3 = pj[k + 3];
+        std::size_t j0 = pj[k], j1 = pj[k + 1], j2 = pj[k + 2], j3 = pj[k + 3];
+        [[maybe_unused]] __m256d own;
+        if constexpr (Own) {
+            const bool o0 = j0 < j_end, o1 = j1 < j_end, o2 = j2 < j_end, o3 = j3 < j_end;
+            own = _mm256_castsi256_pd(_mm256_setr_epi64x(-std::int64_t{o0}, -std::int64_t{o1}, -std::int64_t{o2},
+                                                         -std::int64_t{o3}));
+            j0 = o0 ? j0 : i0;
+            j1 = o1 ? j1 : i1;
+            j2 = o2 ? j2 : i2;
+            j3 = o3 ? j3 : i3;
+        }
         const __m256d r0 = _mm256_sub_pd(_mm256_maskload_pd(x + 3 * i0, m3), _mm256_maskload_pd(x + 3 * j0, m3));
         const __m256d r1 = _mm256_sub_pd(_mm256_maskload_pd(x + 3 * i1, m3), _mm256_maskload_pd(x + 3 * j1, m3));
         const __m256d r2 = _mm256_sub_pd(_mm256_maskload_pd(x + 3 * i2, m3), _mm256_maskload_pd(x + 3 * j2, m3));
@@ -123,7 +137,8 @@ GOUGE_DEM_CLONES void touch_test_plain(const PairParams& p, const PairArrays& a,
         const __m256d R = _mm256_setr_pd(rad[i0] + rad[j0], rad[i1] + rad[j1], rad[i2] + rad[j2], rad[i3] + rad[j3]);
         const __m256d d2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(rx, rx), _mm256_mul_pd(ry, ry)), _mm256_mul_pd(rz, rz));
         const __m256d t = _mm256_cmp_pd(d2, _mm256_mul_pd(R, R), _CMP_LT_OQ);  // false for NaN too
-        _mm256_storeu_pd(flag + (k - k0), _mm256_and_pd(t, one));
+        if constexpr (Own) _mm256_storeu_pd(flag + (k - k0), _mm256_and_pd(_mm256_and_pd(t, own), one));
+        else _mm256_storeu_pd(flag + (k - k0), _mm256_and_pd(t, one));
         // The springs of the four pairs are 12 consecutive doubles: keep them where t, else +0.0.
         double* d = ds + 3 * k;
         _mm256_storeu_pd(d, _mm256_and_pd(_mm256_loadu_pd(d), _mm256_permute4x64_pd(t, 0x40)));      // 0 0 0 1
@@ -140,16 +155,27 @@ void touch_test(const PairParams& p, const PairArrays& a, std::size_t i0, std::s
     std::size_t kb = k0;
 #if GOUGE_DEM_AVX2
     static const bool avx2 = __builtin_cpu_supports("avx2");
-    if (avx2) kb = touch_test_avx2(p, a.x[0].data(), a.rad, a.pi, a.pj, a.delta[0].data(), k0, k1, flag);
+    if (avx2) kb = touch_test_avx2<false>(p, a.x[0].data(), a.rad, a.pi, a.pj, a.delta[0].data(), k0, k1, flag);
 #endif
     touch_test_plain(p, a, k0, kb, k1, flag);
 }
 
-// A thread's own pass (pair_chunk<true>; see touch_loop), plain loop.
-GOUGE_DEM_CLONES void touch_test_own(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1,
-                                     double* __restrict flag, index_t j_end) noexcept {
-    const std::size_t k0 = a.row_start[i0];
-    touch_loop<true>(p, a, k0, k0, a.row_start[i1], flag, j_end);
+// A thread's own pass (pair_chunk<true>; see touch_loop), plain loop over the pairs [kb, k1) of a chunk at k0.
+GOUGE_DEM_CLONES void touch_test_own_plain(const PairParams& p, const PairArrays& a, std::size_t k0, std::size_t kb,
+                                           std::size_t k1, double* __restrict flag, index_t j_end) noexcept {
+    touch_loop<true>(p, a, k0, kb, k1, flag, j_end);
+}
+
+// A thread's own pass, picking the AVX2 form where the CPU has it.
+void touch_test_own(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1, double* __restrict flag,
+                    index_t j_end) noexcept {
+    const std::size_t k0 = a.row_start[i0], k1 = a.row_start[i1];
+    std::size_t kb = k0;
+#if GOUGE_DEM_AVX2
+    static const bool avx2 = __builtin_cpu_supports("avx2");
+    if (avx2) kb = touch_test_avx2<true>(p, a.x[0].data(), a.rad, a.pi, a.pj, a.delta[0].data(), k0, k1, flag, j_end);
+#endif
+    touch_test_own_plain(p, a, k0, kb, k1, flag, j_end);
 }
 
 namespace {

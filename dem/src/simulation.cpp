@@ -42,21 +42,14 @@ constexpr double wall_radius = 0.5;  // wall grains have diameter d = 1
 // components at once (h_inv_I3 holds (dt/2) / I of each grain once per component), the drift in blocks of
 // eight grains whose 24 components follow a fixed x, y, z pattern. Same operations as v += (h/m) f,
 // w += (h/I) tq, x += dt v, PeriodicBox::wrap_near and minimum_image.
-GOUGE_DEM_CLONES double kick_drift(std::size_t i0, std::size_t i1, double h_inv_m, double dt, const PeriodicBox b,
-        Vector3d* v_, Vector3d* w_, const Vector3d* f_, const Vector3d* tq_, const double* __restrict h_inv_I3,
-        Vector3d* x_, const Vector3d* x_build_) noexcept {
-    double* __restrict v = v_[0].data();
-    double* __restrict w = w_[0].data();
-    const double* __restrict f = f_[0].data();
-    const double* __restrict tq = tq_[0].data();
-    double* __restrict x = x_[0].data();
-    const double* __restrict xb = x_build_[0].data();
+// Drift of grains [i0, i1) (after their kick): x += dt v, x and y wrapped into [0, L) as PeriodicBox::wrap_near
+// does. Returns the largest squared minimum-image displacement since the last rebuild. The drift runs in blocks
+// of eight grains whose 24 components follow a fixed x, y, z pattern, so that it vectorises without shuffles;
+// `kick(q0, q1)` is called on each block's components [q0, q1) first (the fused end-of-step pass kicks there).
+template <class Kick>
+[[gnu::always_inline]] inline double drift_blocks(std::size_t i0, std::size_t i1, double dt, const PeriodicBox b,
+        double* __restrict v, double* __restrict x, const double* __restrict xb, Kick&& kick) noexcept {
     const double L = b.L, half = 0.5 * b.L;
-#pragma omp simd
-    for (std::size_t q = 3 * i0; q < 3 * i1; ++q) {
-        v[q] += h_inv_m * f[q];
-        w[q] += h_inv_I3[q] * tq[q];
-    }
     // One component: drift, wrap into [lo, hi) and minimum image (|d| <= hh); for z the bounds are infinite,
     // so that neither ever applies there (for x, y: lo = 0, hi = L, hh = L/2).
     const double inf = std::numeric_limits<double>::infinity();
@@ -78,11 +71,13 @@ GOUGE_DEM_CLONES double kick_drift(std::size_t i0, std::size_t i1, double h_inv_
     double m2 = 0.0;
     std::size_t p = i0;
     for (; p + 8 <= i1; p += 8) {
+        kick(3 * p, 3 * p + 24);
         double d2[24];
 #pragma omp simd
         for (std::size_t e = 0; e < 24; ++e) d2[e] = drift(3 * p + e, lo[e], hi[e], hh[e]);
         for (std::size_t g = 0; g < 8; ++g) m2 = std::max(m2, (d2[3 * g] + d2[3 * g + 1]) + d2[3 * g + 2]);
     }
+    kick(3 * p, 3 * i1);
     for (; p < i1; ++p) {
         const double dx2 = drift(3 * p, 0.0, L, half), dy2 = drift(3 * p + 1, 0.0, L, half);
         const double dz2 = drift(3 * p + 2, -inf, inf, inf);
@@ -90,6 +85,26 @@ GOUGE_DEM_CLONES double kick_drift(std::size_t i0, std::size_t i1, double h_inv_
     }
     return m2;
 }
+
+// First half kick and drift of grains [i0, i1) (velocity Verlet). Returns the largest squared minimum-image
+// displacement since the last rebuild. On the arrays as flat doubles, branch-free: the kick over all components
+// at once (h_inv_I3 holds (dt/2) / I of each grain once per component), then drift_blocks. Same operations as
+// v += (h/m) f, w += (h/I) tq, x += dt v, PeriodicBox::wrap_near and minimum_image.
+GOUGE_DEM_CLONES double kick_drift(std::size_t i0, std::size_t i1, double h_inv_m, double dt, const PeriodicBox b,
+        Vector3d* v_, Vector3d* w_, const Vector3d* f_, const Vector3d* tq_, const double* __restrict h_inv_I3,
+        Vector3d* x_, const Vector3d* x_build_) noexcept {
+    double* __restrict v = v_[0].data();
+    double* __restrict w = w_[0].data();
+    const double* __restrict f = f_[0].data();
+    const double* __restrict tq = tq_[0].data();
+#pragma omp simd
+    for (std::size_t q = 3 * i0; q < 3 * i1; ++q) {
+        v[q] += h_inv_m * f[q];
+        w[q] += h_inv_I3[q] * tq[q];
+    }
+    return drift_blocks(i0, i1, dt, b, v, x_[0].data(), x_build_[0].data(), [](std::size_t, std::size_t) noexcept {});
+}
+
 // The contributions another thread deferred to the particles [j0, j1) of this thread's block (see
 // detail::DeferredPairs), in the order they were computed: f[j] -= F, tq[j] += c, as in the direct scatter.
 void apply_deferred(const detail::DeferredPairs& d, std::size_t j0, std::size_t j1, Vector3d* fo_,
@@ -127,6 +142,38 @@ GOUGE_DEM_CLONES bool finish_direct(std::size_t i0, std::size_t i1, std::size_t 
 #pragma omp simd reduction(+ : bad)
     for (std::size_t p = i0; p < i1; ++p) bad += std::isfinite(f[3 * p] + f[3 * p + 1] + f[3 * p + 2]) ? 0 : 1;
     return bad == 0;
+}
+
+// finish_direct (with the kick) of particles [i0, i1) and, if the forces are finite, the next step's first half
+// kick and drift of its grains, in one pass over the grains (blocks of eight): t = R c, v += (h/m) f, w += (h/I) t
+// (second half kick), then v += (h/m) f, w += (h/I) t again (the next step's first half kick, with the same force)
+// and x += dt v. The operations of finish_direct followed by kick_drift, in the same order, so the same results.
+// Returns false if a force is not finite (then nothing is kicked or moved); m2 as kick_drift's result.
+GOUGE_DEM_CLONES bool finish_kick_drift(std::size_t i0, std::size_t i1, std::size_t ng, double h_inv_m, double dt,
+        const PeriodicBox b, const double* __restrict rad3, const double* __restrict h_inv_I3, const Vector3d* fo_,
+        Vector3d* to_, Vector3d* vo_, Vector3d* wo_, Vector3d* x_, const Vector3d* x_build_, double& m2) noexcept {
+    const double* __restrict f = fo_[0].data();
+    double* __restrict tq = to_[0].data();
+    double* __restrict v = vo_[0].data();
+    double* __restrict w = wo_[0].data();
+    int bad = 0;
+#pragma omp simd reduction(+ : bad)
+    for (std::size_t p = i0; p < i1; ++p) bad += std::isfinite(f[3 * p] + f[3 * p + 1] + f[3 * p + 2]) ? 0 : 1;
+    if (bad != 0) return false;
+    const std::size_t nk = std::max(i0, std::min(i1, ng));
+#pragma omp simd
+    for (std::size_t q = 3 * nk; q < 3 * i1; ++q) tq[q] *= rad3[q];
+    m2 = drift_blocks(i0, nk, dt, b, v, x_[0].data(), x_build_[0].data(), [&](std::size_t q0, std::size_t q1) noexcept {
+#pragma omp simd
+        for (std::size_t q = q0; q < q1; ++q) {
+            const double t = rad3[q] * tq[q];
+            tq[q] = t;
+            const double a = h_inv_m * f[q], al = h_inv_I3[q] * t;
+            v[q] = (v[q] + a) + a;
+            w[q] = (w[q] + al) + al;
+        }
+    });
+    return true;
 }
 }  // namespace
 
@@ -705,6 +752,8 @@ struct Simulation::Impl {
             waited = 0.0;
         };
         std::uint32_t phases = 0;  // force phases in this region (the same count on every thread)
+        bool drifted = false;      // this block's grains are kicked and moved for the coming step
+        double m2_drifted = 0.0;   // and their largest squared displacement since the last rebuild
         for (std::int64_t k = 0;;) {
             const std::uint32_t q = phases & 1;
             if (!forces_first) {
@@ -712,8 +761,11 @@ struct Simulation::Impl {
                     count_busy();
                     return {k, TeamExit::Done, q};
                 }
-                double m2 = kick_drift(g0, g1, h * inv_m, dt, box, v.data(), w.data(), f.data(), tq.data(),
-                                       h_inv_I3.data(), x.data(), x_build.data());
+                // the grains' kick and drift: done by the last step's fused end-of-step pass, if there was one
+                double m2 = drifted ? m2_drifted
+                                    : kick_drift(g0, g1, h * inv_m, dt, box, v.data(), w.data(), f.data(), tq.data(),
+                                                 h_inv_I3.data(), x.data(), x_build.data());
+                drifted = false;
                 if (last) {
                     kick_wall(h);
                     top_X += dt * V_x;
@@ -750,7 +802,16 @@ struct Simulation::Impl {
                 waited += detail::wait_for(slots[u].pairs_done, phases);
                 apply_deferred(deferred[u], split[tid], split[tid + 1], f.data(), tq.data());
             }
-            me.finite[qf] = finish_rows(tid, true);
+            // End of the step: torque, finiteness, second half kick; when another step follows in this call, fused
+            // with that step's first half kick and drift of this block's grains (the same operations, one pass).
+            if (k + 1 < steps) {
+                drifted = finish_kick_drift(split[tid], split[tid + 1], n_grain, h * inv_m, dt, box, rad3.data(),
+                                            h_inv_I3.data(), f.data(), tq.data(), v.data(), w.data(), x.data(),
+                                            x_build.data(), m2_drifted);
+                me.finite[qf] = drifted;
+            } else {
+                me.finite[qf] = finish_rows(tid, true);
+            }
             ++k;
             if (last) {
                 wall_forces();

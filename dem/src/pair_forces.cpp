@@ -33,6 +33,7 @@ void PairBuffer::reserve(std::size_t pairs) {
         j_.resize(cap_);
         s_.resize(cap_ + pad);
     }
+    use_own();
 }
 
 // Pass 1a, SIMD: the overlap test of every listed pair of rows [i0, i1), in list order (as PairKernel did:
@@ -194,9 +195,11 @@ void pad_packed(PairBuffer& buf, std::size_t n) noexcept {
     }
 }
 
-// Pass 1: overlap test, then the touching pairs of rows [i0, i1) packed into buf in the visiting order (rows
-// descending, ascending j within a row; no branch). With Defer, the pairs with j >= j_end are left alone (see
-// pair_chunk).
+// Pass 1: overlap test, then the touching pairs of the chunk [i0, i1) packed into its region of the persistent
+// packed lists (a.packed) in the visiting order (rows descending, ascending j within a row; no branch), which buf
+// then points to. If every flag is that of the chunk's last packing, the packed pairs there are the ones a
+// packing would write again (same pairs, same order) and the packing is skipped. With Defer, the pairs with
+// j >= j_end are left alone (see pair_chunk): their flag is always 0.
 template <bool Defer>
 std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1, PairBuffer& buf,
                    [[maybe_unused]] index_t j_end) noexcept {
@@ -204,13 +207,27 @@ std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std
     if constexpr (Defer) touch_test_own(p, a, i0, i1, flag, j_end);
     else touch_test(p, a, i0, i1, flag);
     const index_t* __restrict row_start = a.row_start;
+    const std::size_t c = i0 / chunk_rows;
+    const index_t m0 = row_start[i0], m1 = row_start[i1];
+    const std::size_t off = m0 + pad * c;
+    index_t* __restrict B_k = a.packed.k + off;
+    index_t* __restrict B_i = a.packed.i + off;
+    index_t* __restrict B_j = a.packed.j + off;
+    buf.use_packed(B_k, B_i, B_j);
+    double* __restrict last = a.packed.flag;
+    // the flags are exactly 1.0 or +0.0: compare their bits
+    std::uint64_t changed = a.packed.n[c] == PackedLists::invalid ? 1 : 0;
+    {
+        const double* __restrict prev = last + m0;
+        const std::size_t nl = m1 - m0;
+#pragma omp simd reduction(| : changed)
+        for (std::size_t q = 0; q < nl; ++q)
+            changed |= std::bit_cast<std::uint64_t>(flag[q]) ^ std::bit_cast<std::uint64_t>(prev[q]);
+    }
+    if (changed == 0) return a.packed.n[c];
     const index_t* __restrict pj = a.pj;
     std::uint8_t* __restrict touch = a.touching;
-    index_t* __restrict B_k = buf.k();
-    index_t* __restrict B_i = buf.i();
-    index_t* __restrict B_j = buf.j();
     std::size_t n = 0;
-    const index_t m0 = row_start[i0];
     // The visiting order (PairArrays::seq) row by row: rows descending, each row's pairs k in list order.
     for (std::size_t i = i1; i-- > i0;) {
         for (index_t k = row_start[i]; k < row_start[i + 1]; ++k) {
@@ -218,12 +235,14 @@ std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std
             B_k[n] = k;
             B_i[n] = static_cast<index_t>(i);
             B_j[n] = pj[k];
+            last[k] = flag[k - m0];
             if constexpr (Defer) touch[k] = pj[k] < j_end ? (t ? 1 : 0) : touch[k];  // cross pairs: set by cross_pairs
             else touch[k] = t ? 1 : 0;
             n += t ? 1 : 0;
         }
     }
     pad_packed(buf, n);
+    a.packed.n[c] = static_cast<index_t>(n);
     return n;
 }
 
@@ -559,6 +578,7 @@ double pair_kernel(const PairParams& p, const PairArrays& a, PairBuffer& buf, st
 
 double cross_pairs(const PairParams& p, const PairArrays& a, const index_t* ks, std::size_t nk, PairBuffer& buf,
                    DeferredPairs& out) {
+    buf.use_own();
     const double* __restrict x = a.x[0].data();
     const double* __restrict rad = a.rad;
     const index_t* __restrict pi = a.pi;

@@ -64,9 +64,13 @@ public:
     /// Make room for `pairs` packed pairs (allocates only when growing).
     void reserve(std::size_t pairs);
     [[nodiscard]] double* operator[](Field f) noexcept { return data_.data() + f * cap_; }
-    [[nodiscard]] index_t* k() noexcept { return k_.data(); }
-    [[nodiscard]] index_t* i() noexcept { return i_.data(); }
-    [[nodiscard]] index_t* j() noexcept { return j_.data(); }
+    /// The packed pairs' list indices k, rows i and partners j: the buffer's own arrays, or (use_packed) a chunk's
+    /// region of the engine's persistent packed lists (PackedLists).
+    [[nodiscard]] index_t* k() noexcept { return pk_; }
+    [[nodiscard]] index_t* i() noexcept { return pi_; }
+    [[nodiscard]] index_t* j() noexcept { return pj_; }
+    void use_packed(index_t* k, index_t* i, index_t* j) noexcept { pk_ = k; pi_ = i; pj_ = j; }
+    void use_own() noexcept { pk_ = k_.data(); pi_ = i_.data(); pj_ = j_.data(); }
     [[nodiscard]] index_t* sliding() noexcept { return s_.data(); }  ///< room for capacity() + pad entries
     [[nodiscard]] std::size_t capacity() const noexcept { return cap_; }
 
@@ -74,6 +78,23 @@ private:
     std::size_t cap_ = 0;
     std::vector<double> data_;
     std::vector<index_t> k_, i_, j_, s_;
+    index_t *pk_ = nullptr, *pi_ = nullptr, *pj_ = nullptr;
+};
+
+/// The packed touching pairs of every chunk, kept from one force evaluation to the next (owned by the engine,
+/// made at each neighbour-list rebuild). Contacts open and close rarely (about one change per step in the bench
+/// layer's ~4 000), so a chunk whose overlap flags are those of its last packing reuses its packed pairs: the
+/// packing is skipped and the kernel reads the same k, i, j as a fresh packing would write.
+/// Chunk c (rows [c chunk_rows, ...)) has the region [row_start[c chunk_rows] + pad c, ...) of k, i, j: room for
+/// its listed pairs plus the padding. flag[k] is pair k's flag at its chunk's last packing; n[c] the chunk's
+/// packed count, or `invalid` (to be packed).
+struct PackedLists {
+    static constexpr index_t invalid = ~index_t{0};
+    index_t* k;
+    index_t* i;
+    index_t* j;
+    double* flag;
+    index_t* n;
 };
 
 /// Particle and contact-store arrays the force loop reads and writes (raw pointers into the engine's vectors).
@@ -90,6 +111,7 @@ struct PairArrays {
     std::uint8_t* touching;
     Eigen::Vector3d* f;   ///< per-particle force
     Eigen::Vector3d* tq;  ///< per-particle c sum (torque / R until the engine's finish pass)
+    PackedLists packed;   ///< the chunks' packed pairs of the last evaluation (pair_chunk)
 };
 
 /// The pairs of a thread's rows whose partner j belongs to a later thread's block, with their force and c, in the

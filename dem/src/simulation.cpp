@@ -206,6 +206,9 @@ struct Simulation::Impl {
     std::vector<std::uint8_t> touching;
     std::vector<index_t> seq;             // pair visiting order of the force loop (detail::PairArrays::seq)
     std::size_t max_chunk_pairs = 0;      // most listed pairs in one chunk of detail::chunk_rows rows
+    // The chunks' packed touching pairs, kept between force evaluations (detail::PackedLists; derived, not state).
+    std::vector<index_t> packed_k, packed_i, packed_j, packed_n;
+    std::vector<double> packed_flag;
 
     // The time-stepping team (see advance()): thread t owns the particles [split[t], split[t + 1]), a whole
     // number of chunks; the last thread owns the wall grains and the walls' degrees of freedom.
@@ -526,6 +529,12 @@ struct Simulation::Impl {
     void build_visit_order() {
         max_chunk_pairs = 0;
         seq.resize(pj.size());
+        const std::size_t n_chunks = (n_total + detail::chunk_rows - 1) / detail::chunk_rows;
+        packed_k.resize(pj.size() + detail::pad * n_chunks);
+        packed_i.resize(packed_k.size());
+        packed_j.resize(packed_k.size());
+        packed_flag.assign(pj.size(), 0.0);
+        packed_n.assign(n_chunks, detail::PackedLists::invalid);
         for (std::size_t i0 = 0; i0 < n_total; i0 += detail::chunk_rows) {
             const std::size_t i1 = std::min(n_total, i0 + detail::chunk_rows);
             max_chunk_pairs = std::max<std::size_t>(max_chunk_pairs, row_start[i1] - row_start[i0]);
@@ -627,7 +636,8 @@ struct Simulation::Impl {
 
     [[nodiscard]] detail::PairArrays pair_arrays() noexcept {
         return {x.data(), v.data(), w.data(), rad.data(), row_start.data(), pi.data(), pj.data(),
-                seq.data(), delta.data(), touching.data(), f.data(), tq.data()};
+                seq.data(), delta.data(), touching.data(), f.data(), tq.data(),
+                {packed_k.data(), packed_i.data(), packed_j.data(), packed_flag.data(), packed_n.data()}};
     }
 
     // Thread tid's cross pairs (not the last thread): their forces into deferred[tid]. Returns the largest overlap.

@@ -52,7 +52,7 @@ inline constexpr std::size_t chunk_rows = 64;
 inline constexpr std::size_t pad = 8;
 
 /// Structure-of-arrays scratch for the touching pairs of one chunk (one per thread).
-class PairBuffer {
+class alignas(64) PairBuffer {  // one cache line of its own per thread (the pointers change per chunk)
 public:
     enum Field : std::size_t {
         Fx, Fy, Fz, Cx, Cy, Cz, dx, dy, dz,                        // outputs (kernel)
@@ -117,7 +117,7 @@ struct PairArrays {
 /// The pairs of a thread's rows whose partner j belongs to a later thread's block, with their force and c, in the
 /// visiting order (rows descending, j ascending; so for one partner j in descending i). The thread adds them to
 /// its particles i in its own pass (pair_chunk<true>) and the owner of j subtracts / adds them after its own.
-class DeferredPairs {
+class alignas(64) DeferredPairs {  // its own cache line (its count changes per pair)
 public:
     struct Entry {
         double F[3];  ///< force on i (j gets -F)

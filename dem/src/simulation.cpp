@@ -45,10 +45,11 @@ constexpr double wall_radius = 0.5;  // wall grains have diameter d = 1
 // Drift of grains [i0, i1) (after their kick): x += dt v, x and y wrapped into [0, L) as PeriodicBox::wrap_near
 // does. Returns the largest squared minimum-image displacement since the last rebuild. The drift runs in blocks
 // of eight grains whose 24 components follow a fixed x, y, z pattern, so that it vectorises without shuffles;
-// `kick(q0, q1)` is called on each block's components [q0, q1) first (the fused end-of-step pass kicks there).
+// `kick(q0, q1)` is called on each block's components [q0, q1) first (the fused end-of-step pass kicks there; it
+// writes v, which is therefore not a restrict pointer here).
 template <class Kick>
 [[gnu::always_inline]] inline double drift_blocks(std::size_t i0, std::size_t i1, double dt, const PeriodicBox b,
-        double* __restrict v, double* __restrict x, const double* __restrict xb, Kick&& kick) noexcept {
+        const double* v, double* __restrict x, const double* __restrict xb, Kick&& kick) noexcept {
     const double L = b.L, half = 0.5 * b.L;
     // One component: drift, wrap into [lo, hi) and minimum image (|d| <= hh); for z the bounds are infinite,
     // so that neither ever applies there (for x, y: lo = 0, hi = L, hh = L/2).

@@ -119,6 +119,19 @@ void apply_deferred(const detail::DeferredPairs& d, std::size_t j0, std::size_t 
         tq[3 * j] += e.C[0]; tq[3 * j + 1] += e.C[1]; tq[3 * j + 2] += e.C[2];
     }
 }
+// Shared by both ends of a force evaluation (finish_direct, finish_kick_drift): are the forces of particles
+// [i0, i1) finite, and torque = R c for the components [q0, q1) that get no kick (wall grains).
+[[gnu::always_inline]] inline bool forces_finite(const double* __restrict f, std::size_t i0, std::size_t i1) noexcept {
+    int bad = 0;
+#pragma omp simd reduction(+ : bad)
+    for (std::size_t p = i0; p < i1; ++p) bad += std::isfinite(f[3 * p] + f[3 * p + 1] + f[3 * p + 2]) ? 0 : 1;
+    return bad == 0;
+}
+[[gnu::always_inline]] inline void scale_torques(double* __restrict tq, const double* __restrict rad3, std::size_t q0,
+                                                 std::size_t q1) noexcept {
+#pragma omp simd
+    for (std::size_t q = q0; q < q1; ++q) tq[q] *= rad3[q];
+}
 // End of the force evaluation for particles [i0, i1), on the arrays as flat doubles (vectorises without
 // shuffles): torque = R c, finiteness check, second half kick of the grains (p < ng). rad3 and h_inv_I3 hold
 // R and (dt/2) / I once per component. Returns false if a force is not finite.
@@ -137,12 +150,8 @@ GOUGE_DEM_CLONES bool finish_direct(std::size_t i0, std::size_t i1, std::size_t 
         v[q] += h_inv_m * f[q];
         w[q] += h_inv_I3[q] * t;
     }
-#pragma omp simd
-    for (std::size_t q = 3 * nk; q < 3 * i1; ++q) tq[q] *= rad3[q];
-    int bad = 0;
-#pragma omp simd reduction(+ : bad)
-    for (std::size_t p = i0; p < i1; ++p) bad += std::isfinite(f[3 * p] + f[3 * p + 1] + f[3 * p + 2]) ? 0 : 1;
-    return bad == 0;
+    scale_torques(tq, rad3, 3 * nk, 3 * i1);
+    return forces_finite(f, i0, i1);
 }
 
 // finish_direct (with the kick) of particles [i0, i1) and, if the forces are finite, the next step's first half
@@ -157,13 +166,9 @@ GOUGE_DEM_CLONES bool finish_kick_drift(std::size_t i0, std::size_t i1, std::siz
     double* __restrict tq = to_[0].data();
     double* __restrict v = vo_[0].data();
     double* __restrict w = wo_[0].data();
-    int bad = 0;
-#pragma omp simd reduction(+ : bad)
-    for (std::size_t p = i0; p < i1; ++p) bad += std::isfinite(f[3 * p] + f[3 * p + 1] + f[3 * p + 2]) ? 0 : 1;
-    if (bad != 0) return false;
+    if (!forces_finite(f, i0, i1)) return false;
     const std::size_t nk = std::max(i0, std::min(i1, ng));
-#pragma omp simd
-    for (std::size_t q = 3 * nk; q < 3 * i1; ++q) tq[q] *= rad3[q];
+    scale_torques(tq, rad3, 3 * nk, 3 * i1);
     m2 = drift_blocks(i0, nk, dt, b, v, x_[0].data(), x_build_[0].data(), [&](std::size_t q0, std::size_t q1) noexcept {
 #pragma omp simd
         for (std::size_t q = q0; q < q1; ++q) {

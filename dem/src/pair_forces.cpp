@@ -56,13 +56,8 @@ void PairBuffer::reserve(std::size_t pairs) {
     return t;
 }
 
-// With Own, a thread's own pass over rows [i0, i1) (pair_chunk<true>): the cross pairs (j >= j_end), done before
-// by cross_pairs, get flag 0 and keep their spring, and their partner's position, which its owner may be moving
-// meanwhile, is not read (i stands in for j: distance 0, "touching", nothing cleared).
-template <bool Own>
 [[gnu::always_inline]] inline void touch_loop(const PairParams& p, const PairArrays& a, std::size_t k0, std::size_t kb,
-                                              std::size_t k1, double* __restrict flag,
-                                              [[maybe_unused]] index_t j_end) noexcept {
+                                              std::size_t k1, double* __restrict flag) noexcept {
     const double* __restrict x = a.x[0].data();
     const double* __restrict rad = a.rad;
     const index_t* __restrict pi = a.pi;
@@ -70,21 +65,13 @@ template <bool Own>
     double* __restrict ds = a.delta[0].data();
     const double half_L = p.half_L, L = p.L;
 #pragma omp simd
-    for (std::size_t k = kb; k < k1; ++k) {
-        if constexpr (Own) {
-            const bool own = pj[k] < j_end;
-            const bool t = touch_or_forget(x, rad, ds, pi[k], own ? pj[k] : pi[k], k, half_L, L);
-            flag[k - k0] = own && t ? 1.0 : 0.0;
-        } else {
-            flag[k - k0] = touch_or_forget(x, rad, ds, pi[k], pj[k], k, half_L, L) ? 1.0 : 0.0;
-        }
-    }
+    for (std::size_t k = kb; k < k1; ++k) flag[k - k0] = touch_or_forget(x, rad, ds, pi[k], pj[k], k, half_L, L) ? 1.0 : 0.0;
 }
 
 // The plain loop over the pairs [kb, k1) of a chunk starting at pair k0.
 GOUGE_DEM_CLONES void touch_test_plain(const PairParams& p, const PairArrays& a, std::size_t k0, std::size_t kb,
                                        std::size_t k1, double* __restrict flag) noexcept {
-    touch_loop<false>(p, a, k0, kb, k1, flag, 0);
+    touch_loop(p, a, k0, kb, k1, flag);
 }
 
 #if GOUGE_DEM_AVX2
@@ -100,30 +87,16 @@ GOUGE_DEM_CLONES void touch_test_plain(const PairParams& p, const PairArrays& a,
     return _mm256_sub_pd(d, _mm256_blendv_pd(low, L, _mm256_cmp_pd(d, half_L, _CMP_GT_OQ)));
 }
 
-// With Own, a thread's own pass as in touch_loop<true>: a cross pair (j >= j_end) reads i in place of j (distance 0,
-// "touching", its spring kept) and gets flag 0.
-template <bool Own>
 [[gnu::target("avx2")]] std::size_t touch_test_avx2(const PairParams& p, const double* __restrict x,
         const double* __restrict rad, const index_t* __restrict pi, const index_t* __restrict pj,
-        double* __restrict ds, std::size_t k0, std::size_t k1, double* __restrict flag,
-        [[maybe_unused]] index_t j_end = 0) noexcept {
+        double* __restrict ds, std::size_t k0, std::size_t k1, double* __restrict flag) noexcept {
     const __m256i m3 = _mm256_setr_epi64x(-1, -1, -1, 0);
     const __m256d half_L = _mm256_set1_pd(p.half_L), neg_half_L = _mm256_set1_pd(-p.half_L);
     const __m256d L = _mm256_set1_pd(p.L), neg_L = _mm256_set1_pd(-p.L), one = _mm256_set1_pd(1.0);
     std::size_t k = k0;
     for (; k + 4 <= k1; k += 4) {
         const std::size_t i0 = pi[k], i1 = pi[k + 1], i2 = pi[k + 2], i3 = pi[k + 3];
-        std::size_t j0 = pj[k], j1 = pj[k + 1], j2 = pj[k + 2], j3 = pj[k + 3];
-        [[maybe_unused]] __m256d own;
-        if constexpr (Own) {
-            const bool o0 = j0 < j_end, o1 = j1 < j_end, o2 = j2 < j_end, o3 = j3 < j_end;
-            own = _mm256_castsi256_pd(_mm256_setr_epi64x(-std::int64_t{o0}, -std::int64_t{o1}, -std::int64_t{o2},
-                                                         -std::int64_t{o3}));
-            j0 = o0 ? j0 : i0;
-            j1 = o1 ? j1 : i1;
-            j2 = o2 ? j2 : i2;
-            j3 = o3 ? j3 : i3;
-        }
+        const std::size_t j0 = pj[k], j1 = pj[k + 1], j2 = pj[k + 2], j3 = pj[k + 3];
         const __m256d r0 = _mm256_sub_pd(_mm256_maskload_pd(x + 3 * i0, m3), _mm256_maskload_pd(x + 3 * j0, m3));
         const __m256d r1 = _mm256_sub_pd(_mm256_maskload_pd(x + 3 * i1, m3), _mm256_maskload_pd(x + 3 * j1, m3));
         const __m256d r2 = _mm256_sub_pd(_mm256_maskload_pd(x + 3 * i2, m3), _mm256_maskload_pd(x + 3 * j2, m3));
@@ -138,8 +111,7 @@ template <bool Own>
         const __m256d R = _mm256_setr_pd(rad[i0] + rad[j0], rad[i1] + rad[j1], rad[i2] + rad[j2], rad[i3] + rad[j3]);
         const __m256d d2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(rx, rx), _mm256_mul_pd(ry, ry)), _mm256_mul_pd(rz, rz));
         const __m256d t = _mm256_cmp_pd(d2, _mm256_mul_pd(R, R), _CMP_LT_OQ);  // false for NaN too
-        if constexpr (Own) _mm256_storeu_pd(flag + (k - k0), _mm256_and_pd(_mm256_and_pd(t, own), one));
-        else _mm256_storeu_pd(flag + (k - k0), _mm256_and_pd(t, one));
+        _mm256_storeu_pd(flag + (k - k0), _mm256_and_pd(t, one));
         // The springs of the four pairs are 12 consecutive doubles: keep them where t, else +0.0.
         double* d = ds + 3 * k;
         _mm256_storeu_pd(d, _mm256_and_pd(_mm256_loadu_pd(d), _mm256_permute4x64_pd(t, 0x40)));      // 0 0 0 1
@@ -156,27 +128,9 @@ void touch_test(const PairParams& p, const PairArrays& a, std::size_t i0, std::s
     std::size_t kb = k0;
 #if GOUGE_DEM_AVX2
     static const bool avx2 = __builtin_cpu_supports("avx2");
-    if (avx2) kb = touch_test_avx2<false>(p, a.x[0].data(), a.rad, a.pi, a.pj, a.delta[0].data(), k0, k1, flag);
+    if (avx2) kb = touch_test_avx2(p, a.x[0].data(), a.rad, a.pi, a.pj, a.delta[0].data(), k0, k1, flag);
 #endif
     touch_test_plain(p, a, k0, kb, k1, flag);
-}
-
-// A thread's own pass (pair_chunk<true>; see touch_loop), plain loop over the pairs [kb, k1) of a chunk at k0.
-GOUGE_DEM_CLONES void touch_test_own_plain(const PairParams& p, const PairArrays& a, std::size_t k0, std::size_t kb,
-                                           std::size_t k1, double* __restrict flag, index_t j_end) noexcept {
-    touch_loop<true>(p, a, k0, kb, k1, flag, j_end);
-}
-
-// A thread's own pass, picking the AVX2 form where the CPU has it.
-void touch_test_own(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1, double* __restrict flag,
-                    index_t j_end) noexcept {
-    const std::size_t k0 = a.row_start[i0], k1 = a.row_start[i1];
-    std::size_t kb = k0;
-#if GOUGE_DEM_AVX2
-    static const bool avx2 = __builtin_cpu_supports("avx2");
-    if (avx2) kb = touch_test_avx2<true>(p, a.x[0].data(), a.rad, a.pi, a.pj, a.delta[0].data(), k0, k1, flag, j_end);
-#endif
-    touch_test_own_plain(p, a, k0, kb, k1, flag, j_end);
 }
 
 namespace {
@@ -198,14 +152,10 @@ void pad_packed(PairBuffer& buf, std::size_t n) noexcept {
 // Pass 1: overlap test, then the touching pairs of the chunk [i0, i1) packed into its region of the persistent
 // packed lists (a.packed) in the visiting order (rows descending, ascending j within a row; no branch), which buf
 // then points to. If every flag is that of the chunk's last packing, the packed pairs there are the ones a
-// packing would write again (same pairs, same order) and the packing is skipped. With Defer, the pairs with
-// j >= j_end are left alone (see pair_chunk): their flag is always 0.
-template <bool Defer>
-std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1, PairBuffer& buf,
-                   [[maybe_unused]] index_t j_end) noexcept {
+// packing would write again (same pairs, same order) and the packing is skipped.
+std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1, PairBuffer& buf) noexcept {
     double* __restrict flag = buf[PairBuffer::Fx];  // scratch until the kernel writes Fx
-    if constexpr (Defer) touch_test_own(p, a, i0, i1, flag, j_end);
-    else touch_test(p, a, i0, i1, flag);
+    touch_test(p, a, i0, i1, flag);
     const index_t* __restrict row_start = a.row_start;
     const std::size_t c = i0 / chunk_rows;
     const index_t m0 = row_start[i0], m1 = row_start[i1];
@@ -236,8 +186,7 @@ std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std
             B_i[n] = static_cast<index_t>(i);
             B_j[n] = pj[k];
             last[k] = flag[k - m0];
-            if constexpr (Defer) touch[k] = pj[k] < j_end ? (t ? 1 : 0) : touch[k];  // cross pairs: set by cross_pairs
-            else touch[k] = t ? 1 : 0;
+            touch[k] = t ? 1 : 0;
             n += t ? 1 : 0;
         }
     }
@@ -576,71 +525,10 @@ double pair_kernel(const PairParams& p, const PairArrays& a, PairBuffer& buf, st
     return pair_kernel_plain(p, a, buf, n);
 }
 
-double cross_pairs(const PairParams& p, const PairArrays& a, const index_t* ks, std::size_t nk, PairBuffer& buf,
-                   DeferredPairs& out) {
-    buf.use_own();
-    const double* __restrict x = a.x[0].data();
-    const double* __restrict rad = a.rad;
-    const index_t* __restrict pi = a.pi;
-    const index_t* __restrict pj = a.pj;
-    std::uint8_t* __restrict touch = a.touching;
-    double* __restrict ds = a.delta[0].data();
-    index_t* __restrict B_k = buf.k();
-    index_t* __restrict B_i = buf.i();
-    index_t* __restrict B_j = buf.j();
-    out.clear();
-    // The partners j belong to a later thread's block, whose drift has just written their positions and
-    // velocities: their cache lines come from the other core. Ask for all of them at once, so that the misses
-    // overlap instead of stalling the overlap test one pair at a time.
-    {
-        const double* __restrict v = a.v[0].data();
-        const double* __restrict w = a.w[0].data();
-        for (std::size_t m = 0; m < nk; ++m) {
-            const std::size_t j3 = 3 * std::size_t{pj[ks[m]]};
-            __builtin_prefetch(x + j3);
-            __builtin_prefetch(x + j3 + 2);
-            __builtin_prefetch(v + j3);
-            __builtin_prefetch(v + j3 + 2);
-            __builtin_prefetch(w + j3);
-            __builtin_prefetch(w + j3 + 2);
-        }
-    }
-    double h_max = 0.0;
-    for (std::size_t b0 = 0; b0 < nk; b0 += buf.capacity()) {
-        const std::size_t b1 = std::min(nk, b0 + buf.capacity());
-        std::size_t n = 0;
-        for (std::size_t m = b0; m < b1; ++m) {
-            const index_t k = ks[m];
-            const bool t = touch_or_forget(x, rad, ds, pi[k], pj[k], k, p.half_L, p.L);
-            B_k[n] = k;
-            B_i[n] = pi[k];
-            B_j[n] = pj[k];
-            touch[k] = t ? 1 : 0;
-            n += t ? 1 : 0;
-        }
-        pad_packed(buf, n);
-        h_max = std::max(h_max, pair_kernel(p, a, buf, n));
-        const double* __restrict B_F[3] = {buf[PairBuffer::Fx], buf[PairBuffer::Fy], buf[PairBuffer::Fz]};
-        const double* __restrict B_C[3] = {buf[PairBuffer::Cx], buf[PairBuffer::Cy], buf[PairBuffer::Cz]};
-        const double* __restrict B_d[3] = {buf[PairBuffer::dx], buf[PairBuffer::dy], buf[PairBuffer::dz]};
-        for (std::size_t c = 0; c < n; ++c) {
-            DeferredPairs::Entry& e = *out.push();
-            for (int d = 0; d < 3; ++d) {
-                e.F[d] = B_F[d][c];
-                e.C[d] = B_C[d][c];
-                ds[3 * std::size_t{B_k[c]} + d] = B_d[d][c];
-            }
-            e.i = B_i[c];
-            e.j = B_j[c];
-        }
-    }
-    return h_max;
-}
-
 template <bool Defer>
 double pair_chunk(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1, PairBuffer& buf,
-                  index_t j_end, [[maybe_unused]] const DeferredPairs& cross, [[maybe_unused]] std::size_t& cursor) {
-    const std::size_t n = gather<Defer>(p, a, i0, i1, buf, j_end);
+                  [[maybe_unused]] const Ownership& own, [[maybe_unused]] DeferredPairs& out) {
+    const std::size_t n = gather(p, a, i0, i1, buf);
     const double h_max = pair_kernel(p, a, buf, n);
     const double* __restrict B_Fx = buf[PairBuffer::Fx];
     const double* __restrict B_Fy = buf[PairBuffer::Fy];
@@ -657,16 +545,11 @@ double pair_chunk(const PairParams& p, const PairArrays& a, std::size_t i0, std:
     double* __restrict f = a.f[0].data();
     double* __restrict tq = a.tq[0].data();
     double* __restrict ds = a.delta[0].data();
-    [[maybe_unused]] const DeferredPairs::Entry* const E = cross.begin();
-    [[maybe_unused]] const std::size_t n_cross = cross.size();
-    // a cross pair's share of its row i: the same operations as for a packed pair
-    [[maybe_unused]] auto add_cross = [&](const DeferredPairs::Entry& e) {
-        const std::size_t i = e.i;
-        f[3 * i] += e.F[0]; f[3 * i + 1] += e.F[1]; f[3 * i + 2] += e.F[2];
-        tq[3 * i] += e.C[0]; tq[3 * i + 1] += e.C[1]; tq[3 * i + 2] += e.C[2];
-    };
-    // Rows start from zero (no earlier chunk reaches them: partners j > i); then the packed pairs in order.
-    for (std::size_t q = 3 * i0; q < 3 * i1; ++q) f[q] = tq[q] = 0.0;
+    // Rows start from zero (no earlier chunk reaches them: partners j > i); then the packed pairs in order. The
+    // rows [keep_lo, keep_hi) are another thread's (empty rows: it zeroes them itself).
+    const std::size_t z1 = std::clamp<std::size_t>(own.keep_lo, i0, i1), z2 = std::clamp<std::size_t>(own.keep_hi, z1, i1);
+    for (std::size_t q = 3 * i0; q < 3 * z1; ++q) f[q] = tq[q] = 0.0;
+    for (std::size_t q = 3 * z2; q < 3 * i1; ++q) f[q] = tq[q] = 0.0;
     // Row i's sums are carried in registers along its packed pairs (consecutive) and stored after each: the
     // running sum starts from +0.0 at a row's first pair, which is what f[i], tq[i] hold then, so the
     // operations are those of f[i] += F (and nothing else touches f[i] while its row is visited).
@@ -678,29 +561,31 @@ double pair_chunk(const PairParams& p, const PairArrays& a, std::size_t i0, std:
     for (std::size_t c = 0; c < n; ++c) {
         const double Fx = B_Fx[c], Fy = B_Fy[c], Fz = B_Fz[c], Cx = B_Cx[c], Cy = B_Cy[c], Cz = B_Cz[c];
         const std::size_t i = B_i[c], j = B_j[c], k = B_k[c];
-        if constexpr (Defer) {
-            // cross pairs of the rows above row i (rows descending; in a row they follow the packed ones)
-            while (cursor < n_cross && E[cursor].i > i) add_cross(E[cursor++]);
-        }
         const std::uint64_t same = i == prev ? ~std::uint64_t{0} : std::uint64_t{0};  // else start from +0.0
         prev = i;
         sFx = keep(sFx, same) + Fx; sFy = keep(sFy, same) + Fy; sFz = keep(sFz, same) + Fz;
         sCx = keep(sCx, same) + Cx; sCy = keep(sCy, same) + Cy; sCz = keep(sCz, same) + Cz;
         f[3 * i] = sFx; f[3 * i + 1] = sFy; f[3 * i + 2] = sFz;
         tq[3 * i] = sCx; tq[3 * i + 1] = sCy; tq[3 * i + 2] = sCz;
-        f[3 * j] -= Fx; f[3 * j + 1] -= Fy; f[3 * j + 2] -= Fz;
-        tq[3 * j] += Cx; tq[3 * j + 1] += Cy; tq[3 * j + 2] += Cz;
+        if (Defer && own.foreign(static_cast<index_t>(j))) {
+            // j is another thread's: its share goes to `out`, in this visiting order, for its owner to apply
+            DeferredPairs::Entry& e = *out.push();
+            e.F[0] = Fx; e.F[1] = Fy; e.F[2] = Fz;
+            e.C[0] = Cx; e.C[1] = Cy; e.C[2] = Cz;
+            e.i = static_cast<index_t>(i);
+            e.j = static_cast<index_t>(j);
+        } else {
+            f[3 * j] -= Fx; f[3 * j + 1] -= Fy; f[3 * j + 2] -= Fz;
+            tq[3 * j] += Cx; tq[3 * j + 1] += Cy; tq[3 * j + 2] += Cz;
+        }
         ds[3 * k] = B_dx[c]; ds[3 * k + 1] = B_dy[c]; ds[3 * k + 2] = B_dz[c];
-    }
-    if constexpr (Defer) {
-        while (cursor < n_cross && E[cursor].i >= i0) add_cross(E[cursor++]);
     }
     return h_max;
 }
 
 template double pair_chunk<false>(const PairParams&, const PairArrays&, std::size_t, std::size_t, PairBuffer&,
-                                  index_t, const DeferredPairs&, std::size_t&);
+                                  const Ownership&, DeferredPairs&);
 template double pair_chunk<true>(const PairParams&, const PairArrays&, std::size_t, std::size_t, PairBuffer&,
-                                 index_t, const DeferredPairs&, std::size_t&);
+                                 const Ownership&, DeferredPairs&);
 
 }  // namespace gouge::dem::detail

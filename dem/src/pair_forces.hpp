@@ -114,9 +114,9 @@ struct PairArrays {
     PackedLists packed;   ///< the chunks' packed pairs of the last evaluation (pair_chunk)
 };
 
-/// The pairs of a thread's rows whose partner j belongs to a later thread's block, with their force and c, in the
-/// visiting order (rows descending, j ascending; so for one partner j in descending i). The thread adds them to
-/// its particles i in its own pass (pair_chunk<true>) and the owner of j subtracts / adds them after its own.
+/// The pairs of a thread's rows whose partner j is another (later) thread's, with their force and c, in the
+/// visiting order (chunks and rows descending, j ascending; so for one partner j in descending i). The thread
+/// adds them to its particles i in its own pass, as any pair; the owner of j subtracts / adds them after its own.
 class alignas(64) DeferredPairs {  // its own cache line (its count changes per pair)
 public:
     struct Entry {
@@ -124,7 +124,7 @@ public:
         double C[3];  ///< c = -n x F_t (both get +C)
         index_t i, j;
     };
-    /// Room for `pairs` entries (allocates only when growing): the listed cross pairs of a thread.
+    /// Room for `pairs` entries (allocates only when growing): the listed pairs of a thread with a foreign partner.
     void reserve(std::size_t pairs) { if (pairs > e_.size()) e_.resize(pairs); }
     void clear() noexcept { n_ = 0; }
     [[nodiscard]] Entry* push() noexcept { return &e_[n_++]; }
@@ -137,20 +137,25 @@ private:
     std::size_t n_ = 0;
 };
 
-/// The listed pairs ks[0..nk) (pair indices in visiting order; a thread's cross pairs): overlap test, contact law
-/// and new springs as in pair_chunk, the touching ones' force and c into `out` (cleared first). Writes no
-/// particle force. Returns the largest overlap.
-double cross_pairs(const PairParams& p, const PairArrays& a, const index_t* ks, std::size_t nk, PairBuffer& buf,
-                   DeferredPairs& out);
+/// A thread's particles as pair_chunk sees them: its rows' partners j >= j_end are later threads' ("foreign"),
+/// except those in [own_lo, own_hi) (the bottom-wall grains, when the first thread owns them); the rows
+/// [keep_lo, keep_hi) of its chunks are empty rows of another thread, which zeroes them itself.
+struct Ownership {
+    index_t j_end = ~index_t{0};
+    index_t own_lo = 0, own_hi = 0;
+    index_t keep_lo = 0, keep_hi = 0;
+    [[nodiscard]] bool foreign(index_t j) const noexcept {
+        return j >= j_end && index_t(j - own_lo) >= index_t(own_hi - own_lo);  // unsigned: j outside [own_lo, own_hi)
+    }
+};
 
 /// Rows [i0, i1) (visited in descending i): row i's pair forces are summed in ascending j from zero into f[i],
 /// tq[i], and subtracted from / added to f[j], tq[j] (Newton's third law). Visiting the chunks in descending order
-/// gives every particle its row sum first, then its column pairs in descending i. With Defer, the pairs with
-/// j >= j_end were computed beforehand by cross_pairs into `cross`: they are skipped here and their forces added
-/// to f[i], tq[i] at their place in row i (after the row's pairs with j < j_end, which are all smaller);
-/// `cursor` walks `cross` across the calls for the chunks of one pass. Returns the largest overlap.
+/// gives every particle its row sum first, then its column pairs in descending i. With Defer, the share of a
+/// foreign partner j (own.foreign(j)) goes to `out` instead of f[j], tq[j] (appended in visiting order); without,
+/// the chunk must have no foreign partner. Returns the largest overlap.
 template <bool Defer>
 double pair_chunk(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1, PairBuffer& buf,
-                  index_t j_end, const DeferredPairs& cross, std::size_t& cursor);
+                  const Ownership& own, DeferredPairs& out);
 
 }  // namespace gouge::dem::detail

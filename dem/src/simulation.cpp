@@ -132,44 +132,44 @@ void apply_deferred(const detail::DeferredPairs& d, std::size_t j0, std::size_t 
 #pragma omp simd
     for (std::size_t q = q0; q < q1; ++q) tq[q] *= rad3[q];
 }
-// End of the force evaluation for particles [i0, i1), on the arrays as flat doubles (vectorises without
-// shuffles): torque = R c, finiteness check, second half kick of the grains (p < ng). rad3 and h_inv_I3 hold
-// R and (dt/2) / I once per component. Returns false if a force is not finite.
-GOUGE_DEM_CLONES bool finish_direct(std::size_t i0, std::size_t i1, std::size_t ng, bool kick, double h_inv_m,
-        const double* __restrict rad3, const double* __restrict h_inv_I3, Vector3d* fo_, Vector3d* to_, Vector3d* vo_,
-        Vector3d* wo_) noexcept {
+// End of the force evaluation for grains [g0, g1) and wall grains [w0, w1), on the arrays as flat doubles
+// (vectorises without shuffles): torque = R c, finiteness check, second half kick of the grains (if kick). rad3
+// and h_inv_I3 hold R and (dt/2) / I once per component. Returns false if a force is not finite.
+GOUGE_DEM_CLONES bool finish_direct(std::size_t g0, std::size_t g1, std::size_t w0, std::size_t w1, bool kick,
+        double h_inv_m, const double* __restrict rad3, const double* __restrict h_inv_I3, Vector3d* fo_, Vector3d* to_,
+        Vector3d* vo_, Vector3d* wo_) noexcept {
     const double* __restrict f = fo_[0].data();
     double* __restrict tq = to_[0].data();
     double* __restrict v = vo_[0].data();
     double* __restrict w = wo_[0].data();
-    const std::size_t nk = kick ? std::max(i0, std::min(i1, ng)) : i0;
+    const std::size_t nk = kick ? g1 : g0;
 #pragma omp simd
-    for (std::size_t q = 3 * i0; q < 3 * nk; ++q) {
+    for (std::size_t q = 3 * g0; q < 3 * nk; ++q) {
         const double t = rad3[q] * tq[q];
         tq[q] = t;
         v[q] += h_inv_m * f[q];
         w[q] += h_inv_I3[q] * t;
     }
-    scale_torques(tq, rad3, 3 * nk, 3 * i1);
-    return forces_finite(f, i0, i1);
+    scale_torques(tq, rad3, 3 * nk, 3 * g1);
+    scale_torques(tq, rad3, 3 * w0, 3 * w1);
+    return forces_finite(f, g0, g1) && forces_finite(f, w0, w1);
 }
 
-// finish_direct (with the kick) of particles [i0, i1) and, if the forces are finite, the next step's first half
+// finish_direct (with the kick) of grains [g0, g1) and walls [w0, w1) and, if the forces are finite, the next step's first half
 // kick and drift of its grains, in one pass over the grains (blocks of eight): t = R c, v += (h/m) f, w += (h/I) t
 // (second half kick), then v += (h/m) f, w += (h/I) t again (the next step's first half kick, with the same force)
 // and x += dt v. The operations of finish_direct followed by kick_drift, in the same order, so the same results.
 // Returns false if a force is not finite (then nothing is kicked or moved); m2 as kick_drift's result.
-GOUGE_DEM_CLONES bool finish_kick_drift(std::size_t i0, std::size_t i1, std::size_t ng, double h_inv_m, double dt,
+GOUGE_DEM_CLONES bool finish_kick_drift(std::size_t g0, std::size_t g1, std::size_t w0, std::size_t w1, double h_inv_m, double dt,
         const PeriodicBox b, const double* __restrict rad3, const double* __restrict h_inv_I3, const Vector3d* fo_,
         Vector3d* to_, Vector3d* vo_, Vector3d* wo_, Vector3d* x_, const Vector3d* x_build_, double& m2) noexcept {
     const double* __restrict f = fo_[0].data();
     double* __restrict tq = to_[0].data();
     double* __restrict v = vo_[0].data();
     double* __restrict w = wo_[0].data();
-    if (!forces_finite(f, i0, i1)) return false;
-    const std::size_t nk = std::max(i0, std::min(i1, ng));
-    scale_torques(tq, rad3, 3 * nk, 3 * i1);
-    m2 = drift_blocks(i0, nk, dt, b, v, x_[0].data(), x_build_[0].data(), [&](std::size_t q0, std::size_t q1) noexcept {
+    if (!forces_finite(f, g0, g1) || !forces_finite(f, w0, w1)) return false;
+    scale_torques(tq, rad3, 3 * w0, 3 * w1);
+    m2 = drift_blocks(g0, g1, dt, b, v, x_[0].data(), x_build_[0].data(), [&](std::size_t q0, std::size_t q1) noexcept {
 #pragma omp simd
         for (std::size_t q = q0; q < q1; ++q) {
             const double t = rad3[q] * tq[q];
@@ -233,9 +233,21 @@ struct Simulation::Impl {
     std::size_t n_slots = 0;
     detail::SpinBarrier barrier;
     std::vector<detail::PairBuffer> buffers;        // per-thread scratch of the force loop
-    std::vector<detail::DeferredPairs> deferred;    // per-thread cross pairs' forces (detail::DeferredPairs)
-    std::vector<std::vector<index_t>> cross;        // per-thread cross pairs (pair indices in visiting order)
-    std::int64_t cross_rebuild = -1;                // list (rebuild count) the cross lists were made for
+    std::vector<detail::DeferredPairs> deferred;    // per-thread pairs with a foreign partner (detail::DeferredPairs)
+    // What thread t owns and does besides its block (made by layout() for a list and a split of the blocks):
+    struct Plan {
+        detail::Ownership own;               // its rows' foreign partners; rows it leaves to another thread
+        std::size_t g0 = 0, g1 = 0;          // grains it kicks and moves
+        std::size_t w0 = 0, w1 = 0;          // wall grains whose torque and finiteness it finishes
+        std::size_t zero0 = 0, zero1 = 0;    // empty rows of another block that it owns (zeroes first)
+        std::size_t publish_after = none;    // first row of its last chunk with a foreign partner
+        std::vector<index_t> partners;       // its foreign partners, each once (prefetched first)
+        static constexpr std::size_t none = ~std::size_t{0};
+    };
+    std::vector<Plan> plans;
+    std::vector<std::uint8_t> chunk_foreign;        // chunk has a foreign partner (deferred by its thread's pass)
+    std::vector<std::uint8_t> partner_seen;         // scratch of layout()
+    std::int64_t plan_rebuild = -1;                 // list (rebuild count) the plans were made for (-1: to make)
     std::vector<Vector3d> x_build;        // positions at the last rebuild
     double top_X_build = 0.0, top_Z_build = 0.0;
     std::int64_t rebuilds = 0;
@@ -565,9 +577,10 @@ struct Simulation::Impl {
     // depend on it): p's own row pairs (ascending j) from zero, then the pairs in which p is the partner j
     // subtracted in descending i. One thread gets it by visiting chunks and rows in descending order with
     // Newton's third law. With T threads, thread t visits its own block of rows the same way; its pairs whose
-    // partner j lies in a later block u > t are deferred (detail::DeferredPairs, in visiting order), and thread u
-    // applies the deferred lists of threads u - 1, ..., 0 in that order after its own rows: pairs of lower rows
-    // come later, each list is in descending i, so every particle sees exactly the one-thread sequence.
+    // partner j belongs to a later thread u > t (see make_plans) are deferred (detail::DeferredPairs, in visiting
+    // order), and thread u applies the deferred lists of threads u - 1, ..., 0 in that order after its own rows:
+    // pairs of lower rows come later, each list is in descending i, so every particle sees exactly the one-thread
+    // sequence. The bottom-wall grains, when the first thread owns them, get all their pairs from its rows.
 
     // Team size for the coming steps: one thread below the sizes at which a split pays (and at most one block
     // per 4 chunks: smaller blocks are mostly boundary, whose pairs are deferred).
@@ -603,28 +616,12 @@ struct Simulation::Impl {
             }
             balance_steps = 0;
             for (std::size_t u = 0; u < n_slots; ++u) slots[u].busy_seconds = 0.0;
-            cross_rebuild = -1;
+            plan_rebuild = -1;
         }
         if (buffers.size() < T) buffers.resize(T);
         if (deferred.size() < T) deferred.resize(T);
-        if (cross.size() < T) cross.resize(T);
         for (std::size_t u = 0; u < T; ++u) buffers[u].reserve(max_chunk_pairs);
-        // Thread u's cross pairs: its rows' pairs with j in a later block, in visiting order (chunks and rows
-        // descending, j ascending). Made again after a rebuild or a change of the blocks.
-        if (cross_rebuild != rebuilds) {
-            for (std::size_t u = 0; u < T; ++u) {
-                std::vector<index_t>& c = cross[u];
-                c.clear();
-                for (std::size_t i1 = split[u + 1]; u + 1 < T && i1 > split[u];) {
-                    const std::size_t i0 = (i1 - 1) / detail::chunk_rows * detail::chunk_rows;
-                    for (index_t m = row_start[i0]; m < row_start[i1]; ++m)
-                        if (pj[seq[m]] >= split[u + 1]) c.push_back(seq[m]);
-                    i1 = i0;
-                }
-                deferred[u].reserve(c.size());
-            }
-            cross_rebuild = rebuilds;
-        }
+        if (plan_rebuild != rebuilds || plans.size() != T) make_plans(T);
         if (n_slots < T) {
             slots = std::make_unique<TeamSlot[]>(T);
             n_slots = T;
@@ -640,33 +637,102 @@ struct Simulation::Impl {
         barrier.reset(static_cast<unsigned>(T));
     }
 
+    // The threads' plans for the current list and blocks. The bottom-wall grains (rows empty, partners of the
+    // lowest grains) belong to the first thread when no later block's row lists one: then its rows' bottom-wall
+    // pairs are its own (not handed over), and their column sums keep the one-thread order (rows descending).
+    // Otherwise they stay with the last block, as the top wall does. A pair whose partner belongs to a later
+    // thread is foreign: deferred (detail::DeferredPairs) to the partner's owner. A thread publishes its deferred
+    // pairs after its last chunk that has one (chunks descending: the boundary chunks come first).
+    void make_plans(std::size_t T) {
+        plans.resize(T);
+        const std::size_t nb0 = n_grain, nb1 = n_grain + n_bottom;
+        bool bottom0 = T > 1 && n_bottom > 0;
+        for (std::size_t m = row_start[std::min(split[1], n_total)]; bottom0 && m < row_start[n_grain]; ++m)
+            bottom0 = !(pj[m] >= nb0 && pj[m] < nb1);
+        chunk_foreign.assign((n_total + detail::chunk_rows - 1) / detail::chunk_rows, 0);
+        partner_seen.assign(n_total, 0);
+        for (std::size_t u = 0; u < T; ++u) {
+            Plan& pl = plans[u];
+            const bool last = u + 1 == T;
+            pl.own = {};
+            pl.own.j_end = static_cast<index_t>(last ? n_total : split[u + 1]);
+            if (bottom0 && u == 0) pl.own.own_lo = static_cast<index_t>(nb0), pl.own.own_hi = static_cast<index_t>(nb1);
+            if (bottom0 && last) pl.own.keep_lo = static_cast<index_t>(nb0), pl.own.keep_hi = static_cast<index_t>(nb1);
+            pl.g0 = std::min(split[u], n_grain);
+            pl.g1 = std::min(split[u + 1], n_grain);
+            pl.w0 = pl.w1 = pl.zero0 = pl.zero1 = 0;
+            if (last) pl.w0 = bottom0 ? nb1 : nb0, pl.w1 = n_total;
+            else if (bottom0 && u == 0) pl.w0 = pl.zero0 = nb0, pl.w1 = pl.zero1 = nb1;
+            pl.publish_after = Plan::none;
+            pl.partners.clear();
+            std::size_t foreign = 0;
+            for (std::size_t i0 = split[u]; i0 < split[u + 1]; i0 += detail::chunk_rows) {
+                const std::size_t i1 = std::min(split[u + 1], i0 + detail::chunk_rows);
+                bool any = false;
+                for (index_t m = row_start[i0]; m < row_start[i1]; ++m) {
+                    if (!pl.own.foreign(pj[m])) continue;
+                    any = true;
+                    ++foreign;
+                    if (!partner_seen[pj[m]]) {
+                        partner_seen[pj[m]] = 1;
+                        pl.partners.push_back(pj[m]);
+                    }
+                }
+                chunk_foreign[i0 / detail::chunk_rows] = any ? 1 : 0;
+                if (any) pl.publish_after = std::min(pl.publish_after, i0);
+            }
+            for (const index_t j : pl.partners) partner_seen[j] = 0;
+            deferred[u].reserve(foreign);
+        }
+        plan_rebuild = rebuilds;
+    }
+
     [[nodiscard]] detail::PairArrays pair_arrays() noexcept {
         return {x.data(), v.data(), w.data(), rad.data(), row_start.data(), pi.data(), pj.data(),
                 seq.data(), delta.data(), touching.data(), f.data(), tq.data(),
                 {packed_k.data(), packed_i.data(), packed_j.data(), packed_flag.data(), packed_n.data()}};
     }
 
-    // Thread tid's cross pairs (not the last thread): their forces into deferred[tid]. Returns the largest overlap.
-    double cross_rows(std::size_t tid) noexcept {
-        const detail::PairParams pp(law, box, scene.dt);
-        return detail::cross_pairs(pp, pair_arrays(), cross[tid].data(), cross[tid].size(), buffers[tid], deferred[tid]);
-    }
-
-    // Pair forces of thread tid's rows (chunks descending); the cross pairs, done by cross_rows(), are added in
-    // their places. Returns the largest overlap.
-    double pair_rows(std::size_t tid, std::size_t T) noexcept {
+    // Pair forces of thread tid's rows (chunks descending), its foreign partners' shares into deferred[tid],
+    // published (slots[tid].pairs_done = phase) after its last chunk that has one. Meanwhile the earlier threads'
+    // published lists are prefetched for apply_deferred. Returns the largest overlap.
+    double pair_rows(std::size_t tid, std::size_t T, std::uint32_t phase) noexcept {
         const detail::PairParams pp(law, box, scene.dt);
         const detail::PairArrays pa = pair_arrays();
-        const std::size_t r0 = split[tid], r1 = split[tid + 1];
+        const Plan& pl = plans[tid];
         detail::PairBuffer& buf = buffers[tid];
-        const detail::DeferredPairs& d = deferred[tid];
-        const auto j_end = static_cast<index_t>(r1);
-        std::size_t cursor = 0;
+        detail::DeferredPairs& out = deferred[tid];
+        std::atomic<std::uint32_t>& done = slots[tid].pairs_done;
+        {
+            double* __restrict fo = f[0].data();
+            double* __restrict to = tq[0].data();
+            for (std::size_t q = 3 * pl.zero0; q < 3 * pl.zero1; ++q) fo[q] = to[q] = 0.0;
+        }
+        // The foreign partners' positions and velocities were just written by their owners' drift: their cache
+        // lines come from another core. Ask for all of them at once, so that the misses overlap.
+        const double* xs = x[0].data();
+        const double* vs = v[0].data();
+        const double* ws = w[0].data();
+        for (const index_t j : pl.partners) {
+            __builtin_prefetch(xs + 3 * std::size_t{j});
+            __builtin_prefetch(vs + 3 * std::size_t{j});
+            __builtin_prefetch(ws + 3 * std::size_t{j});
+        }
+        out.clear();
+        if (tid + 1 < T && pl.publish_after == Plan::none) detail::publish(done, phase);
+        std::size_t fetched = 0;  // earlier threads whose published lists are prefetched
         double h_max = 0.0;
-        for (std::size_t i1 = r1; i1 > r0;) {
+        for (std::size_t i1 = split[tid + 1]; i1 > split[tid];) {
             const std::size_t i0 = (i1 - 1) / detail::chunk_rows * detail::chunk_rows;
-            h_max = std::max(h_max, tid + 1 == T ? detail::pair_chunk<false>(pp, pa, i0, i1, buf, j_end, d, cursor)
-                                               : detail::pair_chunk<true>(pp, pa, i0, i1, buf, j_end, d, cursor));
+            h_max = std::max(h_max, chunk_foreign[i0 / detail::chunk_rows]
+                                        ? detail::pair_chunk<true>(pp, pa, i0, i1, buf, pl.own, out)
+                                        : detail::pair_chunk<false>(pp, pa, i0, i1, buf, pl.own, out));
+            if (i0 == pl.publish_after) detail::publish(done, phase);
+            for (; fetched < tid && slots[fetched].pairs_done.load(std::memory_order_acquire) == phase; ++fetched) {
+                const char* e = reinterpret_cast<const char*>(deferred[fetched].end());
+                for (const char* c = reinterpret_cast<const char*>(deferred[fetched].begin()); c < e; c += 64)
+                    __builtin_prefetch(c);
+            }
             i1 = i0;
         }
         return h_max;
@@ -675,7 +741,8 @@ struct Simulation::Impl {
     // Thread tid's end of a force evaluation: torque, finiteness, second half kick of its grains (kick).
     bool finish_rows(std::size_t tid, bool kick) noexcept {
         const double h = 0.5 * scene.dt;
-        return finish_direct(split[tid], split[tid + 1], n_grain, kick, h * (1.0 / scene.m), rad3.data(), h_inv_I3.data(),
+        const Plan& pl = plans[tid];
+        return finish_direct(pl.g0, pl.g1, pl.w0, pl.w1, kick, h * (1.0 / scene.m), rad3.data(), h_inv_I3.data(),
                              f.data(), tq.data(), v.data(), w.data());
     }
 
@@ -733,11 +800,13 @@ struct Simulation::Impl {
     // step, thread t:
     //   drift of its grains (the last thread also moves the top wall) -> barrier: all positions moved; every
     //   thread reads the displacements (rebuild?) and the previous step's blow-up checks ->
-    //   its cross pairs (partner in a later block; ~7 % of the pairs), published at once -> its other pairs ->
-    //   the cross pairs of the threads before it (waiting for them: they were published early, so in practice
-    //   no wait) -> finish of its particles: torque, second half kick (the last thread: wall force, wall kick).
-    // One barrier per step. A thread reads other blocks' positions and velocities only in its pair loops, and
-    // they are written only in drifts and kicks that the barrier and the waits order around those loops.
+    //   its rows, chunks descending: those with pairs whose partner is a later thread's (the boundary chunks,
+    //   first) hand these pairs over, published after the last of them (~5 % of the pairs) -> the handed-over
+    //   pairs of the threads before it (waiting for them: they were published early, so in practice no wait) ->
+    //   finish of its particles: torque, second half kick (the last thread: wall force, wall kick).
+    // One barrier per step. A thread reads other blocks' positions and velocities only in its chunks with
+    // foreign partners, before it publishes, and they are written only in drifts and kicks that the barrier and
+    // the waits order around those chunks.
     // A step that needs a neighbour-list rebuild leaves the region after its drift; rebuild() runs (itself in
     // parallel) and the region is re-entered at that step's forces.
     enum class TeamExit { Done, Rebuild, Failure };
@@ -808,12 +877,7 @@ struct Simulation::Impl {
             forces_first = false;
             ++phases;
             const std::uint32_t qf = phases & 1;
-            double h_max = 0.0;
-            if (!last) {
-                h_max = cross_rows(tid);
-                detail::publish(me.pairs_done, phases);
-            }
-            me.h_max[qf] = std::max(h_max, pair_rows(tid, T));
+            me.h_max[qf] = pair_rows(tid, T, phases);
             for (std::size_t u = tid; u-- > 0;) {
                 waited += detail::wait_for(slots[u].pairs_done, phases);
                 apply_deferred(deferred[u], split[tid], split[tid + 1], f.data(), tq.data());
@@ -821,7 +885,8 @@ struct Simulation::Impl {
             // End of the step: torque, finiteness, second half kick; when another step follows in this call, fused
             // with that step's first half kick and drift of this block's grains (the same operations, one pass).
             if (k + 1 < steps) {
-                drifted = finish_kick_drift(split[tid], split[tid + 1], n_grain, h * inv_m, dt, box, rad3.data(),
+                const Plan& pl = plans[tid];
+                drifted = finish_kick_drift(pl.g0, pl.g1, pl.w0, pl.w1, h * inv_m, dt, box, rad3.data(),
                                             h_inv_I3.data(), f.data(), tq.data(), v.data(), w.data(), x.data(),
                                             x_build.data(), m2_drifted);
                 me.finite[qf] = drifted;
@@ -858,7 +923,7 @@ struct Simulation::Impl {
             const auto hi = static_cast<std::ptrdiff_t>(std::min(split[u + 1], last_block_start()));
             const auto b = static_cast<std::ptrdiff_t>(split[u]) - shift * static_cast<std::ptrdiff_t>(detail::chunk_rows);
             const auto moved = static_cast<std::size_t>(std::clamp(b, lo, std::max(lo, hi)));
-            if (moved != split[u]) cross_rebuild = -1;  // the cross lists follow the blocks
+            if (moved != split[u]) plan_rebuild = -1;  // the plans follow the blocks
             split[u] = moved;
         }
         for (std::size_t u = 0; u < T; ++u) slots[u].busy_seconds = 0.0;
@@ -905,7 +970,7 @@ struct Simulation::Impl {
     void initialise_forces() {
         rebuild();
         layout(1);
-        slots[0].h_max[0] = pair_rows(0, 1);  // one block: no cross pairs
+        slots[0].h_max[0] = pair_rows(0, 1, 0);  // one block: nothing foreign
         slots[0].finite[0] = finish_rows(0, false);
         wall_forces();
         check_forces(1, 0);

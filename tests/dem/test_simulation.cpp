@@ -380,6 +380,32 @@ TEST_CASE("trajectories do not depend on the number of OpenMP threads", "[simula
         };
         require_same_state(long_run(1), long_run(2));
     }
+    SECTION("grains stored in random order: bottom-wall partners and handed-over pairs in every block") {
+        // The engine stores grains roughly sorted by height, so the bottom wall's partners are in the first
+        // block and it owns the bottom wall; shuffled, they are in every block and the bottom wall stays with
+        // the last one, every chunk hands pairs over, and the forces on the walls must still come out the same.
+        GrainState g = ts.g;
+        std::vector<std::size_t> order(g.position.size());
+        std::iota(order.begin(), order.end(), std::size_t{0});
+        std::shuffle(order.begin(), order.end(), std::mt19937_64(7));
+        for (std::size_t p = 0; p < order.size(); ++p) {
+            g.position[p] = ts.g.position[order[p]];
+            g.velocity[p] = ts.g.velocity[order[p]];
+            g.angular_velocity[p] = ts.g.angular_velocity[order[p]];
+            g.radius[p] = ts.g.radius[order[p]];
+        }
+        auto shuffled = [&](int threads) {
+            return with_threads(threads, [&] {
+                Simulation sim(ts.s, g);
+                sim.set_wall_velocity(0.1);
+                sim.step(40);
+                return sim;
+            });
+        };
+        const Simulation ref = shuffled(1);
+        require_same_state(ref, shuffled(2));
+        require_same_state(ref, shuffled(3));
+    }
     SECTION("checkpoint and resume on 2 threads") {
         const Simulation resumed = with_threads(2, [&] {
             Simulation sim(ts.s, ts.g);

@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <exception>
 #include <istream>
 #include <limits>
 #include <memory>
@@ -809,18 +810,40 @@ struct Simulation::Impl {
     // the waits order around those chunks.
     // A step that needs a neighbour-list rebuild leaves the region after its drift; rebuild() runs (itself in
     // parallel) and the region is re-entered at that step's forces.
-    enum class TeamExit { Done, Rebuild, Failure };
+    enum class TeamExit { Done, Rebuild, Failure, Stopped };
     struct TeamResult {
         std::int64_t steps = 0;
         TeamExit exit = TeamExit::Done;
         std::uint32_t parity = 0;  // of the last force phase (where its checks are stored)
     };
 
+    // The observer of a Simulation::run call: after each of the call's steps s that is due (s a multiple of
+    // `every`, s < n; the last one is left to the caller) the team meets at a barrier, the last thread calls it,
+    // and the team meets again. Its exceptions are kept for the caller, and stop the run as false does.
+    struct Sampler {
+        std::int64_t every = 0, n = 0;
+        Simulation::ObserverCall call = nullptr;
+        void* observer = nullptr;
+        const Simulation* sim = nullptr;
+        bool stop = false;
+        std::exception_ptr error;
+        [[nodiscard]] bool due(std::int64_t s) const noexcept { return s < n && s % every == 0; }
+        void observe() noexcept {
+            try {
+                stop = !call(observer, *sim);
+            } catch (...) {
+                error = std::current_exception();
+                stop = true;
+            }
+        }
+    };
+
     // One thread's part of `steps` steps. `forces_first`: the current step's drift and rebuild check are done.
     // on_step() runs on the last thread after each step (the others may already be in the next one's drift).
+    // `sampler` (may be null): the call's observer, `base` steps of the call done before these.
     template <class OnStep>
     TeamResult team_steps(std::size_t tid, std::size_t T, std::int64_t steps, bool forces_first,
-                          OnStep& on_step) noexcept {
+                          OnStep& on_step, Sampler* sampler, std::int64_t base) noexcept {
         using clock = std::chrono::steady_clock;
         const double dt = scene.dt, h = 0.5 * dt, inv_m = 1.0 / scene.m;
         const bool last = tid + 1 == T;
@@ -883,8 +906,10 @@ struct Simulation::Impl {
                 apply_deferred(deferred[u], split[tid], split[tid + 1], f.data(), tq.data());
             }
             // End of the step: torque, finiteness, second half kick; when another step follows in this call, fused
-            // with that step's first half kick and drift of this block's grains (the same operations, one pass).
-            if (k + 1 < steps) {
+            // with that step's first half kick and drift of this block's grains (the same operations, one pass),
+            // unless the observer is to see the state after this step.
+            const bool observe = sampler != nullptr && sampler->due(base + k + 1);
+            if (k + 1 < steps && !observe) {
                 const Plan& pl = plans[tid];
                 drifted = finish_kick_drift(pl.g0, pl.g1, pl.w0, pl.w1, h * inv_m, dt, box, rad3.data(),
                                             h_inv_I3.data(), f.data(), tq.data(), v.data(), w.data(), x.data(),
@@ -899,6 +924,19 @@ struct Simulation::Impl {
                 kick_wall(h);
                 for (std::size_t p = n_grain + n_bottom; p < n_total; ++p) v[p] = Vector3d(V_x, 0.0, top_Vz);
                 on_step();
+            }
+            if (observe) {
+                if (T > 1) {
+                    count_busy();
+                    barrier.arrive_and_wait();  // every thread's finish is done: the state after step k
+                }
+                if (!forces_ok(T, qf)) return {k, TeamExit::Failure, qf};
+                if (last) sampler->observe();
+                if (T > 1) {
+                    barrier.arrive_and_wait();  // the observer is done (its time is nobody's busy time)
+                    mark = clock::now();
+                }
+                if (sampler->stop) return {k, TeamExit::Stopped, qf};
             }
             if (T == 1 && !forces_ok(1, qf)) return {k, TeamExit::Failure, qf};
         }
@@ -930,10 +968,12 @@ struct Simulation::Impl {
         balance_steps = 0;
     }
 
+    // Returns the steps taken: n, or fewer if the sampler's observer stopped the run.
     template <class OnStep>
-    void advance(std::int64_t n, OnStep&& on_step) {
+    std::int64_t advance(std::int64_t n, OnStep&& on_step, Sampler* sampler = nullptr) {
         bool forces_first = false;
-        for (std::int64_t done = 0; done < n;) {
+        std::int64_t done = 0;
+        while (done < n) {
             std::size_t T = team_size();
             layout(T);
             TeamResult r;
@@ -945,7 +985,7 @@ struct Simulation::Impl {
                     if (static_cast<std::size_t>(omp_get_num_threads()) != T) {
                         if (tid == 0) full_team = false;  // fewer threads than asked: run on one below
                     } else {
-                        const TeamResult mine = team_steps(tid, T, n - done, forces_first, on_step);
+                        const TeamResult mine = team_steps(tid, T, n - done, forces_first, on_step, sampler, done);
                         if (tid == 0) r = mine;  // every thread ends with the same result
                     }
                 }
@@ -954,10 +994,11 @@ struct Simulation::Impl {
                     layout(1);
                 }
             }
-            if (T == 1) r = team_steps(0, 1, n - done, forces_first, on_step);
+            if (T == 1) r = team_steps(0, 1, n - done, forces_first, on_step, sampler, done);
             done += r.steps;
-            if (r.exit == TeamExit::Failure || (r.exit == TeamExit::Done && r.steps > 0)) check_forces(T, r.parity);
+            if (r.exit == TeamExit::Failure || (r.exit != TeamExit::Rebuild && r.steps > 0)) check_forces(T, r.parity);
             if (T > 1 && (balance_steps += r.steps) >= rebalance_steps) rebalance(T);
+            if (r.exit == TeamExit::Stopped) break;
             forces_first = r.exit == TeamExit::Rebuild;
             if (forces_first) {
                 rebuild();
@@ -965,6 +1006,7 @@ struct Simulation::Impl {
                 t += scene.dt;
             }
         }
+        return done;
     }
 
     void initialise_forces() {
@@ -1035,6 +1077,15 @@ bool Simulation::prepare() {
 
 void Simulation::step(std::int64_t n) {
     impl_->advance(n, []() noexcept {});
+}
+
+std::int64_t Simulation::run_observed(std::int64_t n, std::int64_t every, ObserverCall call, void* observer) {
+    if (n <= 0) return 0;
+    Impl::Sampler sampler{every, n, call, observer, this, false, nullptr};
+    const std::int64_t done = impl_->advance(n, []() noexcept {}, &sampler);
+    if (sampler.error) std::rethrow_exception(sampler.error);
+    if (!sampler.stop) call(observer, *this);  // after the last step
+    return done;
 }
 
 double Simulation::time() const noexcept { return impl_->t; }

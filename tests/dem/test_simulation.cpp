@@ -12,6 +12,7 @@
 #include <numeric>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 using namespace gouge::dem;
@@ -405,6 +406,58 @@ TEST_CASE("trajectories do not depend on the number of OpenMP threads", "[simula
         const Simulation ref = shuffled(1);
         require_same_state(ref, shuffled(2));
         require_same_state(ref, shuffled(3));
+    }
+    SECTION("an observer called by the team sees the states of one thread stepping") {
+        auto trace = [](const Simulation& s) {  // what an observer reads
+            double sum = 0.0;
+            for (const auto& p : s.positions()) sum += p.x() + 2.0 * p.y() + 3.0 * p.z();
+            for (const auto& f : s.forces()) sum += f.x() - f.z();
+            return std::vector<double>{static_cast<double>(s.steps()), s.wall_force_x(), s.top_wall_z(), sum};
+        };
+        std::vector<std::vector<double>> expected;  // one thread, stepping 3 at a time
+        {
+            Simulation sim(ts.s, ts.g);
+            sim.set_wall_velocity(0.1);
+            for (int k = 0; k < 40; k += 3) {
+                sim.step(std::min(3, 40 - k));
+                expected.push_back(trace(sim));
+            }
+        }
+        for (const int threads : {1, 2, 3}) {
+            with_threads(threads, [&] {
+                Simulation sim(ts.s, ts.g);
+                sim.set_wall_velocity(0.1);
+                std::vector<std::vector<double>> seen;
+                CHECK(sim.run(40, [&](const Simulation& s) { seen.push_back(trace(s)); }, 3) == 40);
+                INFO("threads " << threads);
+                CHECK(seen == expected);
+                require_same_state(one, sim);
+                return 0;
+            });
+        }
+    }
+    SECTION("an observer that stops the run or throws, on 2 threads") {
+        with_threads(2, [&] {
+            Simulation stopped(ts.s, ts.g), thrown(ts.s, ts.g);
+            stopped.set_wall_velocity(0.1);
+            thrown.set_wall_velocity(0.1);
+            const std::int64_t s0 = stopped.steps();
+            int calls = 0;
+            CHECK(stopped.run(40, [&](const Simulation&) { return ++calls < 4; }, 5) == 20);
+            CHECK(calls == 4);
+            CHECK(stopped.steps() == s0 + 20);
+            calls = 0;
+            auto throws = [&](const Simulation&) {
+                if (++calls == 3) throw std::runtime_error("observer failed");
+            };
+            CHECK_THROWS_WITH(thrown.run(40, throws, 4), "observer failed");
+            CHECK(thrown.steps() == s0 + 12);  // stopped after the step it was called for
+            stopped.step(20);
+            thrown.step(28);
+            require_same_state(one, stopped);
+            require_same_state(one, thrown);
+            return 0;
+        });
     }
     SECTION("checkpoint and resume on 2 threads") {
         const Simulation resumed = with_threads(2, [&] {

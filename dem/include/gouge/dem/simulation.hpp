@@ -89,23 +89,24 @@ public:
     /// Advance n time steps (velocity Verlet). Throws PhysicsFailure on NaN or excessive overlap.
     void step(std::int64_t n = 1);
 
-    /// Advance n steps calling observer(const Simulation&) after every `every` steps. If the observer
-    /// returns bool, false stops the run early. Returns the number of steps taken.
+    /// Advance n steps calling observer(const Simulation&) after every `every` steps and after the last. If the
+    /// observer returns bool, false stops the run early. Returns the number of steps taken. The threads stay in
+    /// one team for the whole call: the observer runs on one of them while the others wait, so it must not step
+    /// this simulation (its exceptions are passed on to the caller, after the step they interrupted).
     template <class Observer>
     std::int64_t run(std::int64_t n, Observer&& observer, std::int64_t every = 1) {
-        if (every < 1) every = 1;
-        std::int64_t done = 0;
-        while (done < n) {
-            const std::int64_t chunk = (n - done < every) ? (n - done) : every;
-            step(chunk);
-            done += chunk;
-            if constexpr (std::is_same_v<std::invoke_result_t<Observer&, const Simulation&>, bool>) {
-                if (!observer(static_cast<const Simulation&>(*this))) break;
+        using O = std::remove_reference_t<Observer>;
+        O* o = std::addressof(observer);
+        const ObserverCall call = [](void* p, const Simulation& s) -> bool {
+            O& obs = *static_cast<O*>(p);
+            if constexpr (std::is_same_v<std::invoke_result_t<O&, const Simulation&>, bool>) {
+                return obs(s);
             } else {
-                observer(static_cast<const Simulation&>(*this));
+                obs(s);
+                return true;
             }
-        }
-        return done;
+        };
+        return run_observed(n, every < 1 ? 1 : every, call, const_cast<void*>(static_cast<const void*>(o)));
     }
 
     // --- time ----------------------------------------------------------------------------------------
@@ -159,6 +160,8 @@ public:
     [[nodiscard]] const Scene& scene() const noexcept;
 
 private:
+    using ObserverCall = bool (*)(void*, const Simulation&);
+    std::int64_t run_observed(std::int64_t n, std::int64_t every, ObserverCall call, void* observer);
     struct Impl;
     explicit Simulation(std::unique_ptr<Impl> impl);
     std::unique_ptr<Impl> impl_;

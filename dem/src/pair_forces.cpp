@@ -37,23 +37,17 @@ void PairBuffer::reserve(std::size_t pairs) {
 }
 
 // Pass 1a, SIMD: the overlap test of every listed pair of rows [i0, i1), in list order (as PairKernel did:
-// PeriodicBox::minimum_image, where d - (+-L) is exactly d -+ L and d - 0 == d). A pair that does not touch
-// forgets its history (spring cleared); the kernel reads the springs of the touching ones.
+// PeriodicBox::minimum_image, where d - (+-L) is exactly d -+ L and d - 0 == d). Reads positions and radii only:
+// a pair that stops touching forgets its spring in the packing (gather), which runs whenever a flag changed.
 // The flags go to flag[k - k0] (doubles: one element width in the loop); the packing stores them as touching.
-[[gnu::always_inline]] inline bool touch_or_forget(const double* __restrict x, const double* __restrict rad,
-        double* __restrict ds, std::size_t i, std::size_t j, std::size_t k, double half_L, double L) noexcept {
+[[gnu::always_inline]] inline bool touches(const double* __restrict x, const double* __restrict rad, std::size_t i,
+                                           std::size_t j, double half_L, double L) noexcept {
     double rx = x[3 * i] - x[3 * j], ry = x[3 * i + 1] - x[3 * j + 1];
     const double rz = x[3 * i + 2] - x[3 * j + 2];
     rx -= min_image_shift(rx, half_L, L);
     ry -= min_image_shift(ry, half_L, L);
     const double R = rad[i] + rad[j];
-    const bool t = (rx * rx + ry * ry) + rz * rz < R * R;  // false for NaN too (then not touching)
-    // ds = t ? ds : +0.0 as a bit mask: an unconditional store (a select is turned into a branch)
-    const std::uint64_t keep = t ? ~std::uint64_t{0} : std::uint64_t{0};
-    ds[3 * k] = std::bit_cast<double>(std::bit_cast<std::uint64_t>(ds[3 * k]) & keep);
-    ds[3 * k + 1] = std::bit_cast<double>(std::bit_cast<std::uint64_t>(ds[3 * k + 1]) & keep);
-    ds[3 * k + 2] = std::bit_cast<double>(std::bit_cast<std::uint64_t>(ds[3 * k + 2]) & keep);
-    return t;
+    return (rx * rx + ry * ry) + rz * rz < R * R;  // false for NaN too (then not touching)
 }
 
 [[gnu::always_inline]] inline void touch_loop(const PairParams& p, const PairArrays& a, std::size_t k0, std::size_t kb,
@@ -62,10 +56,9 @@ void PairBuffer::reserve(std::size_t pairs) {
     const double* __restrict rad = a.rad;
     const index_t* __restrict pi = a.pi;
     const index_t* __restrict pj = a.pj;
-    double* __restrict ds = a.delta[0].data();
     const double half_L = p.half_L, L = p.L;
 #pragma omp simd
-    for (std::size_t k = kb; k < k1; ++k) flag[k - k0] = touch_or_forget(x, rad, ds, pi[k], pj[k], k, half_L, L) ? 1.0 : 0.0;
+    for (std::size_t k = kb; k < k1; ++k) flag[k - k0] = touches(x, rad, pi[k], pj[k], half_L, L) ? 1.0 : 0.0;
 }
 
 // The plain loop over the pairs [kb, k1) of a chunk starting at pair k0.
@@ -89,7 +82,7 @@ GOUGE_DEM_CLONES void touch_test_plain(const PairParams& p, const PairArrays& a,
 
 [[gnu::target("avx2")]] std::size_t touch_test_avx2(const PairParams& p, const double* __restrict x,
         const double* __restrict rad, const index_t* __restrict pi, const index_t* __restrict pj,
-        double* __restrict ds, std::size_t k0, std::size_t k1, double* __restrict flag) noexcept {
+        std::size_t k0, std::size_t k1, double* __restrict flag) noexcept {
     const __m256i m3 = _mm256_setr_epi64x(-1, -1, -1, 0);
     const __m256d half_L = _mm256_set1_pd(p.half_L), neg_half_L = _mm256_set1_pd(-p.half_L);
     const __m256d L = _mm256_set1_pd(p.L), neg_L = _mm256_set1_pd(-p.L), one = _mm256_set1_pd(1.0);
@@ -112,11 +105,6 @@ GOUGE_DEM_CLONES void touch_test_plain(const PairParams& p, const PairArrays& a,
         const __m256d d2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(rx, rx), _mm256_mul_pd(ry, ry)), _mm256_mul_pd(rz, rz));
         const __m256d t = _mm256_cmp_pd(d2, _mm256_mul_pd(R, R), _CMP_LT_OQ);  // false for NaN too
         _mm256_storeu_pd(flag + (k - k0), _mm256_and_pd(t, one));
-        // The springs of the four pairs are 12 consecutive doubles: keep them where t, else +0.0.
-        double* d = ds + 3 * k;
-        _mm256_storeu_pd(d, _mm256_and_pd(_mm256_loadu_pd(d), _mm256_permute4x64_pd(t, 0x40)));      // 0 0 0 1
-        _mm256_storeu_pd(d + 4, _mm256_and_pd(_mm256_loadu_pd(d + 4), _mm256_permute4x64_pd(t, 0xA5)));  // 1 1 2 2
-        _mm256_storeu_pd(d + 8, _mm256_and_pd(_mm256_loadu_pd(d + 8), _mm256_permute4x64_pd(t, 0xFE)));  // 2 3 3 3
     }
     return k;
 }
@@ -128,7 +116,7 @@ void touch_test(const PairParams& p, const PairArrays& a, std::size_t i0, std::s
     std::size_t kb = k0;
 #if GOUGE_DEM_AVX2
     static const bool avx2 = __builtin_cpu_supports("avx2");
-    if (avx2) kb = touch_test_avx2(p, a.x[0].data(), a.rad, a.pi, a.pj, a.delta[0].data(), k0, k1, flag);
+    if (avx2) kb = touch_test_avx2(p, a.x[0].data(), a.rad, a.pi, a.pj, k0, k1, flag);
 #endif
     touch_test_plain(p, a, k0, kb, k1, flag);
 }
@@ -174,9 +162,18 @@ std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std
         for (std::size_t q = 0; q < nl; ++q)
             changed |= std::bit_cast<std::uint64_t>(flag[q]) ^ std::bit_cast<std::uint64_t>(prev[q]);
     }
+    // Unchanged flags: no pair started or stopped touching since the last packing, whose springs of the
+    // non-touching pairs are still +0.0.
     if (changed == 0) return a.packed.n[c];
     const index_t* __restrict pj = a.pj;
     std::uint8_t* __restrict touch = a.touching;
+    double* __restrict ds = a.delta[0].data();
+    // A pair that does not touch forgets its spring (+0.0; as a bit mask: an unconditional store).
+    for (std::size_t k = m0; k < m1; ++k) {
+        const std::uint64_t keep = flag[k - m0] != 0.0 ? ~std::uint64_t{0} : std::uint64_t{0};
+        for (std::size_t d = 0; d < 3; ++d)
+            ds[3 * k + d] = std::bit_cast<double>(std::bit_cast<std::uint64_t>(ds[3 * k + d]) & keep);
+    }
     std::size_t n = 0;
     // The visiting order (PairArrays::seq) row by row: rows descending, each row's pairs k in list order.
     for (std::size_t i = i1; i-- > i0;) {

@@ -23,6 +23,7 @@
 #include <ostream>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #ifdef _OPENMP
@@ -249,6 +250,7 @@ struct Simulation::Impl {
     std::vector<std::uint8_t> chunk_foreign;        // chunk has a foreign partner (deferred by its thread's pass)
     std::vector<std::uint8_t> partner_seen;         // scratch of layout()
     std::int64_t plan_rebuild = -1;                 // list (rebuild count) the plans were made for (-1: to make)
+    bool advancing = false;                         // inside advance() (its observer must not step again)
     std::vector<Vector3d> x_build;        // positions at the last rebuild
     double top_X_build = 0.0, top_Z_build = 0.0;
     std::int64_t rebuilds = 0;
@@ -971,6 +973,13 @@ struct Simulation::Impl {
     // Returns the steps taken: n, or fewer if the sampler's observer stopped the run.
     template <class OnStep>
     std::int64_t advance(std::int64_t n, OnStep&& on_step, Sampler* sampler = nullptr) {
+        // An observer of run() that steps the simulation would step it under the parked team.
+        if (advancing) throw std::logic_error("Simulation stepped from inside the observer of its own run()");
+        advancing = true;
+        struct Clear {
+            bool& b;
+            ~Clear() { b = false; }
+        } clear{advancing};
         bool forces_first = false;
         std::int64_t done = 0;
         while (done < n) {

@@ -452,6 +452,9 @@ TEST_CASE("trajectories do not depend on the number of OpenMP threads", "[simula
             };
             CHECK_THROWS_WITH(thrown.run(40, throws, 4), "observer failed");
             CHECK(thrown.steps() == s0 + 12);  // stopped after the step it was called for
+            Simulation nested(ts.s, ts.g);
+            CHECK_THROWS_AS(nested.run(10, [&](const Simulation&) { nested.step(1); }, 5), std::logic_error);
+            CHECK(nested.steps() == s0 + 5);
             stopped.step(20);
             thrown.step(28);
             require_same_state(one, stopped);

@@ -175,7 +175,7 @@ std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std
             ds[3 * k + d] = std::bit_cast<double>(std::bit_cast<std::uint64_t>(ds[3 * k + d]) & keep);
     }
     std::size_t n = 0;
-    // The visiting order (PairArrays::seq) row by row: rows descending, each row's pairs k in list order.
+    // The visiting order row by row: rows descending, each row's pairs k in list order.
     for (std::size_t i = i1; i-- > i0;) {
         for (index_t k = row_start[i]; k < row_start[i + 1]; ++k) {
             const bool t = flag[k - m0] != 0.0;

@@ -106,7 +106,6 @@ struct PairArrays {
     const index_t* row_start;
     const index_t* pi;
     const index_t* pj;
-    const index_t* seq;  ///< pair indices in visiting order: per chunk, rows descending, j ascending in a row
     Eigen::Vector3d* delta;
     std::uint8_t* touching;
     Eigen::Vector3d* f;   ///< per-particle force

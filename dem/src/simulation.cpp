@@ -212,7 +212,6 @@ struct Simulation::Impl {
     std::vector<index_t> pi, pj;
     std::vector<Vector3d> delta;          // contact store: tangential spring per pair
     std::vector<std::uint8_t> touching;
-    std::vector<index_t> seq;             // pair visiting order of the force loop (detail::PairArrays::seq)
     std::size_t max_chunk_pairs = 0;      // most listed pairs in one chunk of detail::chunk_rows rows
     // The chunks' packed touching pairs, kept between force evaluations (detail::PackedLists; derived, not state).
     std::vector<index_t> packed_k, packed_i, packed_j, packed_n;
@@ -538,18 +537,17 @@ struct Simulation::Impl {
                 touching[kk] = found ? old_touching[o] : 0;
             }
         }
-        build_visit_order();
+        reset_packed_lists();
         x_build = x;
         top_X_build = top_X;
         top_Z_build = top_Z;
         ++rebuilds;
     }
 
-    // Visiting order of the force loop: chunk by chunk, rows descending, a row's pairs ascending. A chunk's
-    // pairs occupy the same index range in seq as in the list.
-    void build_visit_order() {
+    // The chunks' packed lists, to be made at their first pass (the force loop visits chunk by chunk, rows
+    // descending, a row's pairs ascending), and the largest chunk's pair count.
+    void reset_packed_lists() {
         max_chunk_pairs = 0;
-        seq.resize(pj.size());
         const std::size_t n_chunks = (n_total + detail::chunk_rows - 1) / detail::chunk_rows;
         packed_k.resize(pj.size() + detail::pad * n_chunks);
         packed_i.resize(packed_k.size());
@@ -559,9 +557,6 @@ struct Simulation::Impl {
         for (std::size_t i0 = 0; i0 < n_total; i0 += detail::chunk_rows) {
             const std::size_t i1 = std::min(n_total, i0 + detail::chunk_rows);
             max_chunk_pairs = std::max<std::size_t>(max_chunk_pairs, row_start[i1] - row_start[i0]);
-            index_t m = row_start[i0];
-            for (std::size_t i = i1; i-- > i0;)
-                for (index_t k = row_start[i]; k < row_start[i + 1]; ++k) seq[m++] = k;
         }
     }
 
@@ -692,7 +687,7 @@ struct Simulation::Impl {
 
     [[nodiscard]] detail::PairArrays pair_arrays() noexcept {
         return {x.data(), v.data(), w.data(), rad.data(), row_start.data(), pi.data(), pj.data(),
-                seq.data(), delta.data(), touching.data(), f.data(), tq.data(),
+                delta.data(), touching.data(), f.data(), tq.data(),
                 {packed_k.data(), packed_i.data(), packed_j.data(), packed_flag.data(), packed_n.data()}};
     }
 
@@ -1239,7 +1234,7 @@ Simulation Simulation::load(std::istream& in) {
     for (index_t q : s.pj)
         if (q >= s.n_total) throw CheckpointError("checkpoint corrupt: pair index out of range");
     s.set_inertia();
-    s.build_visit_order();
+    s.reset_packed_lists();
     return Simulation(std::move(impl));
 }
 

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <numeric>
 #include <cstdlib>
 #include <optional>
 #include <sstream>
@@ -234,22 +235,32 @@ class DemRun {
         observe(sim, 0);
         if (checkpoint_every_ > 0) checkpoint(sim);
       }
-      while (state_.done < N) {
-        const std::int64_t s = state_.done;
-        std::int64_t next = std::min(N, next_multiple(s, spec_.sample_every));
-        if (spec_.profile) next = std::min(next, next_multiple(s, spec_.profile_every));
-        if (spec_.snapshots) next = std::min(next, next_multiple(s, spec_.snapshot_every));
-        if (checkpoint_every_ > 0) next = std::min(next, next_multiple(s, checkpoint_every_));
-        if (progress.enabled()) next = std::min(next, s + 200);  // chunking does not change the trajectory
-        sim.step(next - s);
+      // Shear step `next` done: the outputs due there, the checkpoint, the progress line.
+      auto reached = [&](const dem::Simulation& s, std::int64_t next) {
         const bool due = next % spec_.sample_every == 0 || next == N ||
                          (spec_.profile && next % spec_.profile_every == 0) ||
                          (spec_.snapshots && next % spec_.snapshot_every == 0);
-        if (due) observe(sim, next);
+        if (due) observe(s, next);
         state_.done = next;
-        if (checkpoint_every_ > 0 && next % checkpoint_every_ == 0 && next < N) checkpoint(sim);
-        progress.update(sim, next, state_.H0);
+        if (checkpoint_every_ > 0 && next % checkpoint_every_ == 0 && next < N) checkpoint(s);
+        progress.update(s, next, state_.H0);
+      };
+      // Every interval at which something may be due divides `every`; the progress line comes every 200 steps at
+      // most. Stepping in pieces does not change the trajectory.
+      std::int64_t every = spec_.sample_every;
+      if (spec_.profile) every = std::gcd(every, spec_.profile_every);
+      if (spec_.snapshots) every = std::gcd(every, spec_.snapshot_every);
+      if (checkpoint_every_ > 0) every = std::gcd(every, checkpoint_every_);
+      if (progress.enabled()) every = std::gcd(every, std::int64_t{200});
+      if (state_.done % every != 0 && state_.done < N) {  // a resumed run saved at another interval
+        const std::int64_t next = std::min(N, next_multiple(state_.done, every));
+        sim.step(next - state_.done);
+        reached(sim, next);
       }
+      // The rest in one call, whose threads stay together: `reached` runs between two of its steps.
+      if (state_.done < N)
+        sim.run(N - state_.done, [&](const dem::Simulation& s) { reached(s, s.steps() - state_.shear_start_step); },
+                every);
     } catch (const dem::PhysicsFailure& e) {
       progress.finish();
       if (series_.is_open()) series_.flush();

@@ -844,7 +844,7 @@ struct Simulation::Impl {
         using clock = std::chrono::steady_clock;
         const double dt = scene.dt, h = 0.5 * dt, inv_m = 1.0 / scene.m;
         const bool last = tid + 1 == T;
-        const std::size_t g0 = std::min(split[tid], n_grain), g1 = std::min(split[tid + 1], n_grain);
+        std::size_t g0 = std::min(split[tid], n_grain), g1 = std::min(split[tid + 1], n_grain);  // (rebalance() moves them)
         TeamSlot& me = slots[tid];
         // Busy time for rebalance(): from leaving a barrier to arriving at the next, minus waits (T > 1 only).
         clock::time_point mark = T > 1 ? clock::now() : clock::time_point{};
@@ -921,6 +921,7 @@ struct Simulation::Impl {
                 kick_wall(h);
                 for (std::size_t p = n_grain + n_bottom; p < n_total; ++p) v[p] = Vector3d(V_x, 0.0, top_Vz);
                 on_step();
+                ++balance_steps;
             }
             if (observe) {
                 if (T > 1) {
@@ -928,10 +929,19 @@ struct Simulation::Impl {
                     barrier.arrive_and_wait();  // every thread's finish is done: the state after step k
                 }
                 if (!forces_ok(T, qf)) return {k, TeamExit::Failure, qf};
-                if (last) sampler->observe();
+                if (last) {
+                    sampler->observe();
+                    // the team is parked: the blocks can move here too (a call may not leave its region for long)
+                    if (T > 1 && balance_steps >= rebalance_steps) {
+                        rebalance(T);
+                        if (plan_rebuild != rebuilds) make_plans(T);
+                    }
+                }
                 if (T > 1) {
                     barrier.arrive_and_wait();  // the observer is done (its time is nobody's busy time)
                     mark = clock::now();
+                    g0 = std::min(split[tid], n_grain);
+                    g1 = std::min(split[tid + 1], n_grain);
                 }
                 if (sampler->stop) return {k, TeamExit::Stopped, qf};
             }
@@ -1001,7 +1011,7 @@ struct Simulation::Impl {
             if (T == 1) r = team_steps(0, 1, n - done, forces_first, on_step, sampler, done);
             done += r.steps;
             if (r.exit == TeamExit::Failure || (r.exit != TeamExit::Rebuild && r.steps > 0)) check_forces(T, r.parity);
-            if (T > 1 && (balance_steps += r.steps) >= rebalance_steps) rebalance(T);
+            if (T > 1 && balance_steps >= rebalance_steps) rebalance(T);
             if (r.exit == TeamExit::Stopped) break;
             forces_first = r.exit == TeamExit::Rebuild;
             if (forces_first) {

@@ -380,6 +380,16 @@ TEST_CASE("trajectories do not depend on the number of OpenMP threads", "[simula
             });
         };
         require_same_state(long_run(1), long_run(2));
+        auto observed_run = [&](int threads) {  // the blocks move inside run()'s region, at its observer
+            return with_threads(threads, [&] {
+                Simulation sim(ts.s, ts.g);
+                sim.set_wall_velocity(0.1);
+                sim.run(300, [](const Simulation&) {}, 10);
+                return sim;
+            });
+        };
+        require_same_state(long_run(1), observed_run(2));
+        require_same_state(long_run(1), observed_run(3));
     }
     SECTION("grains stored in random order: bottom-wall partners and handed-over pairs in every block") {
         // The engine stores grains roughly sorted by height, so the bottom wall's partners are in the first

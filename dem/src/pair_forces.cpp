@@ -28,12 +28,8 @@ void PairBuffer::reserve(std::size_t pairs) {
     if (pairs > cap_) {
         cap_ = padded(pairs);  // whole vectors (and cache lines) per field
         data_.assign(n_fields * cap_, 0.0);
-        k_.resize(cap_);
-        i_.resize(cap_);
-        j_.resize(cap_);
         s_.resize(cap_ + pad);
     }
-    use_own();
 }
 
 // Pass 1a, SIMD: the overlap test of every listed pair of rows [i0, i1), in list order (as PairKernel did:
@@ -569,7 +565,6 @@ double pair_chunk(const PairParams& p, const PairArrays& a, std::size_t i0, std:
             DeferredPairs::Entry& e = *out.push();
             e.F[0] = Fx; e.F[1] = Fy; e.F[2] = Fz;
             e.C[0] = Cx; e.C[1] = Cy; e.C[2] = Cz;
-            e.i = static_cast<index_t>(i);
             e.j = static_cast<index_t>(j);
         } else {
             f[3 * j] -= Fx; f[3 * j + 1] -= Fy; f[3 * j + 2] -= Fz;

@@ -64,20 +64,19 @@ public:
     /// Make room for `pairs` packed pairs (allocates only when growing).
     void reserve(std::size_t pairs);
     [[nodiscard]] double* operator[](Field f) noexcept { return data_.data() + f * cap_; }
-    /// The packed pairs' list indices k, rows i and partners j: the buffer's own arrays, or (use_packed) a chunk's
-    /// region of the engine's persistent packed lists (PackedLists).
+    /// The packed pairs' list indices k, rows i and partners j: the current chunk's region of the engine's
+    /// persistent packed lists (PackedLists), set by use_packed.
     [[nodiscard]] index_t* k() noexcept { return pk_; }
     [[nodiscard]] index_t* i() noexcept { return pi_; }
     [[nodiscard]] index_t* j() noexcept { return pj_; }
     void use_packed(index_t* k, index_t* i, index_t* j) noexcept { pk_ = k; pi_ = i; pj_ = j; }
-    void use_own() noexcept { pk_ = k_.data(); pi_ = i_.data(); pj_ = j_.data(); }
     [[nodiscard]] index_t* sliding() noexcept { return s_.data(); }  ///< room for capacity() + pad entries
     [[nodiscard]] std::size_t capacity() const noexcept { return cap_; }
 
 private:
     std::size_t cap_ = 0;
     std::vector<double> data_;
-    std::vector<index_t> k_, i_, j_, s_;
+    std::vector<index_t> s_;
     index_t *pk_ = nullptr, *pi_ = nullptr, *pj_ = nullptr;
 };
 
@@ -121,7 +120,7 @@ public:
     struct Entry {
         double F[3];  ///< force on i (j gets -F)
         double C[3];  ///< c = -n x F_t (both get +C)
-        index_t i, j;
+        index_t j;    ///< the partner (its owner applies the entry)
     };
     /// Room for `pairs` entries (allocates only when growing): the listed pairs of a thread with a foreign partner.
     void reserve(std::size_t pairs) { if (pairs > e_.size()) e_.resize(pairs); }

@@ -240,7 +240,6 @@ struct Simulation::Impl {
         detail::Ownership own;               // its rows' foreign partners; rows it leaves to another thread
         std::size_t g0 = 0, g1 = 0;          // grains it kicks and moves
         std::size_t w0 = 0, w1 = 0;          // wall grains whose torque and finiteness it finishes
-        std::size_t zero0 = 0, zero1 = 0;    // empty rows of another block that it owns (zeroes first)
         std::size_t publish_after = none;    // first row of its last chunk with a foreign partner
         std::vector<index_t> partners;       // its foreign partners, each once (prefetched first)
         static constexpr std::size_t none = ~std::size_t{0};
@@ -658,9 +657,9 @@ struct Simulation::Impl {
             if (bottom0 && last) pl.own.keep_lo = static_cast<index_t>(nb0), pl.own.keep_hi = static_cast<index_t>(nb1);
             pl.g0 = std::min(split[u], n_grain);
             pl.g1 = std::min(split[u + 1], n_grain);
-            pl.w0 = pl.w1 = pl.zero0 = pl.zero1 = 0;
+            pl.w0 = pl.w1 = 0;
             if (last) pl.w0 = bottom0 ? nb1 : nb0, pl.w1 = n_total;
-            else if (bottom0 && u == 0) pl.w0 = pl.zero0 = nb0, pl.w1 = pl.zero1 = nb1;
+            else if (bottom0 && u == 0) pl.w0 = nb0, pl.w1 = nb1;
             pl.publish_after = Plan::none;
             pl.partners.clear();
             std::size_t foreign = 0;
@@ -704,7 +703,8 @@ struct Simulation::Impl {
         {
             double* __restrict fo = f[0].data();
             double* __restrict to = tq[0].data();
-            for (std::size_t q = 3 * pl.zero0; q < 3 * pl.zero1; ++q) fo[q] = to[q] = 0.0;
+            // the empty rows of another block that this thread owns (the bottom wall's, for the first thread)
+            for (std::size_t q = 3 * std::size_t{pl.own.own_lo}; q < 3 * std::size_t{pl.own.own_hi}; ++q) fo[q] = to[q] = 0.0;
         }
         // The foreign partners' positions and velocities were just written by their owners' drift: their cache
         // lines come from another core. Ask for all of them at once, so that the misses overlap.
@@ -844,7 +844,6 @@ struct Simulation::Impl {
         using clock = std::chrono::steady_clock;
         const double dt = scene.dt, h = 0.5 * dt, inv_m = 1.0 / scene.m;
         const bool last = tid + 1 == T;
-        std::size_t g0 = std::min(split[tid], n_grain), g1 = std::min(split[tid + 1], n_grain);  // (rebalance() moves them)
         TeamSlot& me = slots[tid];
         // Busy time for rebalance(): from leaving a barrier to arriving at the next, minus waits (T > 1 only).
         clock::time_point mark = T > 1 ? clock::now() : clock::time_point{};
@@ -868,7 +867,7 @@ struct Simulation::Impl {
                 }
                 // the grains' kick and drift: done by the last step's fused end-of-step pass, if there was one
                 double m2 = drifted ? m2_drifted
-                                    : kick_drift(g0, g1, h * inv_m, dt, box, v.data(), w.data(), f.data(), tq.data(),
+                                    : kick_drift(plans[tid].g0, plans[tid].g1, h * inv_m, dt, box, v.data(), w.data(), f.data(), tq.data(),
                                                  h_inv_I3.data(), x.data(), x_build.data());
                 drifted = false;
                 if (last) {
@@ -940,8 +939,6 @@ struct Simulation::Impl {
                 if (T > 1) {
                     barrier.arrive_and_wait();  // the observer is done (its time is nobody's busy time)
                     mark = clock::now();
-                    g0 = std::min(split[tid], n_grain);
-                    g1 = std::min(split[tid + 1], n_grain);
                 }
                 if (sampler->stop) return {k, TeamExit::Stopped, qf};
             }

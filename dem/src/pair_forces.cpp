@@ -4,8 +4,10 @@
 #include "pair_forces.hpp"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
+#include <cstring>
 
 #if GOUGE_DEM_AVX2
 #include <immintrin.h>
@@ -35,7 +37,8 @@ void PairBuffer::reserve(std::size_t pairs) {
 // Pass 1a, SIMD: the overlap test of every listed pair of rows [i0, i1), in list order (as PairKernel did:
 // PeriodicBox::minimum_image, where d - (+-L) is exactly d -+ L and d - 0 == d). Reads positions and radii only:
 // a pair that stops touching forgets its spring in the packing (gather), which runs whenever a flag changed.
-// The flags go to flag[k - k0] (doubles: one element width in the loop); the packing stores them as touching.
+// The flags (1 or 0) go to flag[k - k0]; the packing stores them as touching, which is therefore also what the
+// chunk's last packing saw.
 [[gnu::always_inline]] inline bool touches(const double* __restrict x, const double* __restrict rad, std::size_t i,
                                            std::size_t j, double half_L, double L) noexcept {
     double rx = x[3 * i] - x[3 * j], ry = x[3 * i + 1] - x[3 * j + 1];
@@ -47,19 +50,19 @@ void PairBuffer::reserve(std::size_t pairs) {
 }
 
 [[gnu::always_inline]] inline void touch_loop(const PairParams& p, const PairArrays& a, std::size_t k0, std::size_t kb,
-                                              std::size_t k1, double* __restrict flag) noexcept {
+                                              std::size_t k1, std::uint8_t* __restrict flag) noexcept {
     const double* __restrict x = a.x[0].data();
     const double* __restrict rad = a.rad;
     const index_t* __restrict pi = a.pi;
     const index_t* __restrict pj = a.pj;
     const double half_L = p.half_L, L = p.L;
 #pragma omp simd
-    for (std::size_t k = kb; k < k1; ++k) flag[k - k0] = touches(x, rad, pi[k], pj[k], half_L, L) ? 1.0 : 0.0;
+    for (std::size_t k = kb; k < k1; ++k) flag[k - k0] = touches(x, rad, pi[k], pj[k], half_L, L) ? 1 : 0;
 }
 
 // The plain loop over the pairs [kb, k1) of a chunk starting at pair k0.
 GOUGE_DEM_CLONES void touch_test_plain(const PairParams& p, const PairArrays& a, std::size_t k0, std::size_t kb,
-                                       std::size_t k1, double* __restrict flag) noexcept {
+                                       std::size_t k1, std::uint8_t* __restrict flag) noexcept {
     touch_loop(p, a, k0, kb, k1, flag);
 }
 
@@ -78,10 +81,17 @@ GOUGE_DEM_CLONES void touch_test_plain(const PairParams& p, const PairArrays& a,
 
 [[gnu::target("avx2")]] std::size_t touch_test_avx2(const PairParams& p, const double* __restrict x,
         const double* __restrict rad, const index_t* __restrict pi, const index_t* __restrict pj,
-        std::size_t k0, std::size_t k1, double* __restrict flag) noexcept {
+        std::size_t k0, std::size_t k1, std::uint8_t* __restrict flag) noexcept {
+    // the four lanes' bits of a compare mask as four bytes 0 or 1 (little endian: lane e is byte e)
+    static constexpr auto bytes = [] {
+        std::array<std::uint32_t, 16> b{};
+        for (std::uint32_t m = 0; m < 16; ++m)
+            for (std::uint32_t e = 0; e < 4; ++e) b[m] |= ((m >> e) & 1u) << (8 * e);
+        return b;
+    }();
     const __m256i m3 = _mm256_setr_epi64x(-1, -1, -1, 0);
     const __m256d half_L = _mm256_set1_pd(p.half_L), neg_half_L = _mm256_set1_pd(-p.half_L);
-    const __m256d L = _mm256_set1_pd(p.L), neg_L = _mm256_set1_pd(-p.L), one = _mm256_set1_pd(1.0);
+    const __m256d L = _mm256_set1_pd(p.L), neg_L = _mm256_set1_pd(-p.L);
     std::size_t k = k0;
     for (; k + 4 <= k1; k += 4) {
         const std::size_t i0 = pi[k], i1 = pi[k + 1], i2 = pi[k + 2], i3 = pi[k + 3];
@@ -100,14 +110,14 @@ GOUGE_DEM_CLONES void touch_test_plain(const PairParams& p, const PairArrays& a,
         const __m256d R = _mm256_setr_pd(rad[i0] + rad[j0], rad[i1] + rad[j1], rad[i2] + rad[j2], rad[i3] + rad[j3]);
         const __m256d d2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(rx, rx), _mm256_mul_pd(ry, ry)), _mm256_mul_pd(rz, rz));
         const __m256d t = _mm256_cmp_pd(d2, _mm256_mul_pd(R, R), _CMP_LT_OQ);  // false for NaN too
-        _mm256_storeu_pd(flag + (k - k0), _mm256_and_pd(t, one));
+        std::memcpy(flag + (k - k0), &bytes[static_cast<unsigned>(_mm256_movemask_pd(t))], 4);
     }
     return k;
 }
 #endif
 
 // Pass 1a for the rows [i0, i1), picking the AVX2 form where the CPU has it.
-void touch_test(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1, double* flag) noexcept {
+void touch_test(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1, std::uint8_t* flag) noexcept {
     const std::size_t k0 = a.row_start[i0], k1 = a.row_start[i1];
     std::size_t kb = k0;
 #if GOUGE_DEM_AVX2
@@ -135,10 +145,11 @@ void pad_packed(PairBuffer& buf, std::size_t n) noexcept {
 
 // Pass 1: overlap test, then the touching pairs of the chunk [i0, i1) packed into its region of the persistent
 // packed lists (a.packed) in the visiting order (rows descending, ascending j within a row; no branch), which buf
-// then points to. If every flag is that of the chunk's last packing, the packed pairs there are the ones a
-// packing would write again (same pairs, same order) and the packing is skipped.
+// then points to. If every flag is that of the chunk's last packing (touching), the packed pairs there are the
+// ones a packing would write again (same pairs, same order) and the packing is skipped.
 std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1, PairBuffer& buf) noexcept {
-    double* __restrict flag = buf[PairBuffer::Fx];  // scratch until the kernel writes Fx
+    // scratch until the kernel writes Fx (a char type may alias the doubles)
+    auto* __restrict flag = reinterpret_cast<std::uint8_t*>(buf[PairBuffer::Fx]);
     touch_test(p, a, i0, i1, flag);
     const index_t* __restrict row_start = a.row_start;
     const std::size_t c = i0 / chunk_rows;
@@ -148,25 +159,22 @@ std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std
     index_t* __restrict B_i = a.packed.i + off;
     index_t* __restrict B_j = a.packed.j + off;
     buf.use_packed(B_k, B_i, B_j);
-    double* __restrict last = a.packed.flag;
-    // the flags are exactly 1.0 or +0.0: compare their bits
-    std::uint64_t changed = a.packed.n[c] == PackedLists::invalid ? 1 : 0;
+    std::uint8_t* __restrict touch = a.touching;
+    unsigned changed = a.packed.n[c] == PackedLists::invalid ? 1 : 0;
     {
-        const double* __restrict prev = last + m0;
+        const std::uint8_t* __restrict prev = touch + m0;
         const std::size_t nl = m1 - m0;
 #pragma omp simd reduction(| : changed)
-        for (std::size_t q = 0; q < nl; ++q)
-            changed |= std::bit_cast<std::uint64_t>(flag[q]) ^ std::bit_cast<std::uint64_t>(prev[q]);
+        for (std::size_t q = 0; q < nl; ++q) changed |= static_cast<unsigned>(flag[q] ^ prev[q]);
     }
     // Unchanged flags: no pair started or stopped touching since the last packing, whose springs of the
     // non-touching pairs are still +0.0.
     if (changed == 0) return a.packed.n[c];
     const index_t* __restrict pj = a.pj;
-    std::uint8_t* __restrict touch = a.touching;
     double* __restrict ds = a.delta[0].data();
     // A pair that does not touch forgets its spring (+0.0; as a bit mask: an unconditional store).
     for (std::size_t k = m0; k < m1; ++k) {
-        const std::uint64_t keep = flag[k - m0] != 0.0 ? ~std::uint64_t{0} : std::uint64_t{0};
+        const std::uint64_t keep = flag[k - m0] != 0 ? ~std::uint64_t{0} : std::uint64_t{0};
         for (std::size_t d = 0; d < 3; ++d)
             ds[3 * k + d] = std::bit_cast<double>(std::bit_cast<std::uint64_t>(ds[3 * k + d]) & keep);
     }
@@ -174,13 +182,12 @@ std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std
     // The visiting order row by row: rows descending, each row's pairs k in list order.
     for (std::size_t i = i1; i-- > i0;) {
         for (index_t k = row_start[i]; k < row_start[i + 1]; ++k) {
-            const bool t = flag[k - m0] != 0.0;
+            const std::uint8_t t = flag[k - m0];
             B_k[n] = k;
             B_i[n] = static_cast<index_t>(i);
             B_j[n] = pj[k];
-            last[k] = flag[k - m0];
-            touch[k] = t ? 1 : 0;
-            n += t ? 1 : 0;
+            touch[k] = t;
+            n += t;
         }
     }
     pad_packed(buf, n);

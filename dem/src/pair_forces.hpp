@@ -85,14 +85,13 @@ private:
 /// layer's ~4 000), so a chunk whose overlap flags are those of its last packing reuses its packed pairs: the
 /// packing is skipped and the kernel reads the same k, i, j as a fresh packing would write.
 /// Chunk c (rows [c chunk_rows, ...)) has the region [row_start[c chunk_rows] + pad c, ...) of k, i, j: room for
-/// its listed pairs plus the padding. flag[k] is pair k's flag at its chunk's last packing; n[c] the chunk's
-/// packed count, or `invalid` (to be packed).
+/// its listed pairs plus the padding; n[c] the chunk's packed count, or `invalid` (to be packed). The flags of
+/// its last packing are the contact store's `touching` (PairArrays).
 struct PackedLists {
     static constexpr index_t invalid = ~index_t{0};
     index_t* k;
     index_t* i;
     index_t* j;
-    double* flag;
     index_t* n;
 };
 
@@ -106,7 +105,7 @@ struct PairArrays {
     const index_t* pi;
     const index_t* pj;
     Eigen::Vector3d* delta;
-    std::uint8_t* touching;
+    std::uint8_t* touching;  ///< contact store: pair touches (1) or not (0), as at its chunk's last packing
     Eigen::Vector3d* f;   ///< per-particle force
     Eigen::Vector3d* tq;  ///< per-particle c sum (torque / R until the engine's finish pass)
     PackedLists packed;   ///< the chunks' packed pairs of the last evaluation (pair_chunk)

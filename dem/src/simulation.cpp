@@ -38,12 +38,6 @@ using detail::index_t;
 namespace {
 constexpr double wall_radius = 0.5;  // wall grains have diameter d = 1
 
-// First half kick and drift of grains [i0, i1) (velocity Verlet), x and y wrapped into [0, L) as
-// PeriodicBox::wrap_near does. Returns the largest squared minimum-image displacement since the last rebuild.
-// On the arrays as flat doubles, branch-free, so that it vectorises without shuffles: the kick over all
-// components at once (h_inv_I3 holds (dt/2) / I of each grain once per component), the drift in blocks of
-// eight grains whose 24 components follow a fixed x, y, z pattern. Same operations as v += (h/m) f,
-// w += (h/I) tq, x += dt v, PeriodicBox::wrap_near and minimum_image.
 // Drift of grains [i0, i1) (after their kick): x += dt v, x and y wrapped into [0, L) as PeriodicBox::wrap_near
 // does. Returns the largest squared minimum-image displacement since the last rebuild. The drift runs in blocks
 // of eight grains whose 24 components follow a fixed x, y, z pattern, so that it vectorises without shuffles;
@@ -215,7 +209,6 @@ struct Simulation::Impl {
     std::size_t max_chunk_pairs = 0;      // most listed pairs in one chunk of detail::chunk_rows rows
     // The chunks' packed touching pairs, kept between force evaluations (detail::PackedLists; derived, not state).
     std::vector<index_t> packed_k, packed_i, packed_j, packed_n;
-    std::vector<double> packed_flag;
 
     // The time-stepping team (see advance()): thread t owns the particles [split[t], split[t + 1]), a whole
     // number of chunks; the last thread owns the wall grains and the walls' degrees of freedom.
@@ -551,7 +544,6 @@ struct Simulation::Impl {
         packed_k.resize(pj.size() + detail::pad * n_chunks);
         packed_i.resize(packed_k.size());
         packed_j.resize(packed_k.size());
-        packed_flag.assign(pj.size(), 0.0);
         packed_n.assign(n_chunks, detail::PackedLists::invalid);
         for (std::size_t i0 = 0; i0 < n_total; i0 += detail::chunk_rows) {
             const std::size_t i1 = std::min(n_total, i0 + detail::chunk_rows);
@@ -687,7 +679,7 @@ struct Simulation::Impl {
     [[nodiscard]] detail::PairArrays pair_arrays() noexcept {
         return {x.data(), v.data(), w.data(), rad.data(), row_start.data(), pi.data(), pj.data(),
                 delta.data(), touching.data(), f.data(), tq.data(),
-                {packed_k.data(), packed_i.data(), packed_j.data(), packed_flag.data(), packed_n.data()}};
+                {packed_k.data(), packed_i.data(), packed_j.data(), packed_n.data()}};
     }
 
     // Pair forces of thread tid's rows (chunks descending), its foreign partners' shares into deferred[tid],

@@ -49,29 +49,27 @@ void PairBuffer::reserve(std::size_t pairs) {
     return (rx * rx + ry * ry) + rz * rz < R * R;  // false for NaN too (then not touching)
 }
 
-[[gnu::always_inline]] inline void touch_loop(const PairParams& p, const PairArrays& a, std::size_t k0, std::size_t kb,
-                                              std::size_t k1, std::uint8_t* __restrict flag) noexcept {
-    const double* __restrict x = a.x[0].data();
-    const double* __restrict rad = a.rad;
-    const index_t* __restrict pi = a.pi;
-    const index_t* __restrict pj = a.pj;
+// The chunk's listed pairs [b, n) (numbered from its first one): rows i0 + ro, partners pj.
+[[gnu::always_inline]] inline void touch_loop(const PairParams& p, const double* __restrict x,
+        const double* __restrict rad, std::size_t i0, const std::uint8_t* __restrict ro, const index_t* __restrict pj,
+        std::size_t b, std::size_t n, std::uint8_t* __restrict flag) noexcept {
     const double half_L = p.half_L, L = p.L;
 #pragma omp simd
-    for (std::size_t k = kb; k < k1; ++k) flag[k - k0] = touches(x, rad, pi[k], pj[k], half_L, L) ? 1 : 0;
+    for (std::size_t k = b; k < n; ++k) flag[k] = touches(x, rad, i0 + ro[k], pj[k], half_L, L) ? 1 : 0;
 }
 
-// The plain loop over the pairs [kb, k1) of a chunk starting at pair k0.
-GOUGE_DEM_CLONES void touch_test_plain(const PairParams& p, const PairArrays& a, std::size_t k0, std::size_t kb,
-                                       std::size_t k1, std::uint8_t* __restrict flag) noexcept {
-    touch_loop(p, a, k0, kb, k1, flag);
+GOUGE_DEM_CLONES void touch_test_plain(const PairParams& p, const double* __restrict x, const double* __restrict rad,
+        std::size_t i0, const std::uint8_t* __restrict ro, const index_t* __restrict pj, std::size_t b, std::size_t n,
+        std::uint8_t* __restrict flag) noexcept {
+    touch_loop(p, x, rad, i0, ro, pj, b, n, flag);
 }
 
 #if GOUGE_DEM_AVX2
 // The same test with AVX2, four pairs at a time: a particle's three coordinates come in as one masked
 // 256-bit load (the fourth lane is neither read nor faulted on) and four separations are transposed into
 // x, y, z vectors. The compiler turns touch_loop's indexed reads into one scalar load and insert per
-// double, the loop's bottleneck. Same IEEE operations, so the same flags and springs. Returns where the
-// plain loop takes over (the last k1 - k0 mod 4 pairs).
+// double, the loop's bottleneck. Same IEEE operations, so the same flags. Returns where the plain loop takes
+// over (the last n mod 4 pairs).
 // min_image_shift: low = d < -half_L ? -L : 0; shift = d > half_L ? L : low; d - shift
 [[gnu::target("avx2"), gnu::always_inline]] inline __m256d min_image_avx2(__m256d d, __m256d half_L, __m256d neg_half_L,
                                                                           __m256d L, __m256d neg_L) noexcept {
@@ -80,8 +78,8 @@ GOUGE_DEM_CLONES void touch_test_plain(const PairParams& p, const PairArrays& a,
 }
 
 [[gnu::target("avx2")]] std::size_t touch_test_avx2(const PairParams& p, const double* __restrict x,
-        const double* __restrict rad, const index_t* __restrict pi, const index_t* __restrict pj,
-        std::size_t k0, std::size_t k1, std::uint8_t* __restrict flag) noexcept {
+        const double* __restrict rad, std::size_t r0, const std::uint8_t* __restrict ro, const index_t* __restrict pj,
+        std::size_t n, std::uint8_t* __restrict flag) noexcept {
     // the four lanes' bits of a compare mask as four bytes 0 or 1 (little endian: lane e is byte e)
     static constexpr auto bytes = [] {
         std::array<std::uint32_t, 16> b{};
@@ -92,9 +90,9 @@ GOUGE_DEM_CLONES void touch_test_plain(const PairParams& p, const PairArrays& a,
     const __m256i m3 = _mm256_setr_epi64x(-1, -1, -1, 0);
     const __m256d half_L = _mm256_set1_pd(p.half_L), neg_half_L = _mm256_set1_pd(-p.half_L);
     const __m256d L = _mm256_set1_pd(p.L), neg_L = _mm256_set1_pd(-p.L);
-    std::size_t k = k0;
-    for (; k + 4 <= k1; k += 4) {
-        const std::size_t i0 = pi[k], i1 = pi[k + 1], i2 = pi[k + 2], i3 = pi[k + 3];
+    std::size_t k = 0;
+    for (; k + 4 <= n; k += 4) {
+        const std::size_t i0 = r0 + ro[k], i1 = r0 + ro[k + 1], i2 = r0 + ro[k + 2], i3 = r0 + ro[k + 3];
         const std::size_t j0 = pj[k], j1 = pj[k + 1], j2 = pj[k + 2], j3 = pj[k + 3];
         const __m256d r0 = _mm256_sub_pd(_mm256_maskload_pd(x + 3 * i0, m3), _mm256_maskload_pd(x + 3 * j0, m3));
         const __m256d r1 = _mm256_sub_pd(_mm256_maskload_pd(x + 3 * i1, m3), _mm256_maskload_pd(x + 3 * j1, m3));
@@ -110,21 +108,23 @@ GOUGE_DEM_CLONES void touch_test_plain(const PairParams& p, const PairArrays& a,
         const __m256d R = _mm256_setr_pd(rad[i0] + rad[j0], rad[i1] + rad[j1], rad[i2] + rad[j2], rad[i3] + rad[j3]);
         const __m256d d2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(rx, rx), _mm256_mul_pd(ry, ry)), _mm256_mul_pd(rz, rz));
         const __m256d t = _mm256_cmp_pd(d2, _mm256_mul_pd(R, R), _CMP_LT_OQ);  // false for NaN too
-        std::memcpy(flag + (k - k0), &bytes[static_cast<unsigned>(_mm256_movemask_pd(t))], 4);
+        std::memcpy(flag + k, &bytes[static_cast<unsigned>(_mm256_movemask_pd(t))], 4);
     }
     return k;
 }
 #endif
 
-// Pass 1a for the rows [i0, i1), picking the AVX2 form where the CPU has it.
+// Pass 1a for the rows [i0, i1) (one chunk), picking the AVX2 form where the CPU has it.
 void touch_test(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1, std::uint8_t* flag) noexcept {
-    const std::size_t k0 = a.row_start[i0], k1 = a.row_start[i1];
-    std::size_t kb = k0;
+    const std::size_t k0 = a.row_start[i0], n = a.row_start[i1] - k0;
+    const std::uint8_t* ro = a.row_offset + k0;
+    const index_t* pj = a.pj + k0;
+    std::size_t b = 0;
 #if GOUGE_DEM_AVX2
     static const bool avx2 = __builtin_cpu_supports("avx2");
-    if (avx2) kb = touch_test_avx2(p, a.x[0].data(), a.rad, a.pi, a.pj, k0, k1, flag);
+    if (avx2) b = touch_test_avx2(p, a.x[0].data(), a.rad, i0, ro, pj, n, flag);
 #endif
-    touch_test_plain(p, a, k0, kb, k1, flag);
+    touch_test_plain(p, a.x[0].data(), a.rad, i0, ro, pj, b, n, flag);
 }
 
 namespace {

@@ -47,6 +47,7 @@ struct PairParams {
 /// Rows per chunk: the unit of work of the force loop (and of the thread schedule). A chunk's packed pairs
 /// (~4 touching pairs per row, 24 doubles each) stay in L1.
 inline constexpr std::size_t chunk_rows = 64;
+static_assert(chunk_rows <= 256, "a pair's row within its chunk is stored in a byte (PairArrays::row_offset)");
 
 /// The packed pairs are padded to a multiple of this (the widest vector of doubles, AVX-512).
 inline constexpr std::size_t pad = 8;
@@ -104,6 +105,7 @@ struct PairArrays {
     const index_t* row_start;
     const index_t* pi;
     const index_t* pj;
+    const std::uint8_t* row_offset;  ///< pair k's row minus its chunk's first row (read instead of pi each step)
     Eigen::Vector3d* delta;
     std::uint8_t* touching;  ///< contact store: pair touches (1) or not (0), as at its chunk's last packing
     Eigen::Vector3d* f;   ///< per-particle force

@@ -209,6 +209,7 @@ struct Simulation::Impl {
     std::size_t max_chunk_pairs = 0;      // most listed pairs in one chunk of detail::chunk_rows rows
     // The chunks' packed touching pairs, kept between force evaluations (detail::PackedLists; derived, not state).
     std::vector<index_t> packed_k, packed_i, packed_j, packed_n;
+    std::vector<std::uint8_t> row_offset;  // pair k's row pi[k] minus its chunk's first row (derived, not state)
 
     // The time-stepping team (see advance()): thread t owns the particles [split[t], split[t + 1]), a whole
     // number of chunks; the last thread owns the wall grains and the walls' degrees of freedom.
@@ -545,9 +546,13 @@ struct Simulation::Impl {
         packed_i.resize(packed_k.size());
         packed_j.resize(packed_k.size());
         packed_n.assign(n_chunks, detail::PackedLists::invalid);
+        row_offset.resize(pj.size());
         for (std::size_t i0 = 0; i0 < n_total; i0 += detail::chunk_rows) {
             const std::size_t i1 = std::min(n_total, i0 + detail::chunk_rows);
             max_chunk_pairs = std::max<std::size_t>(max_chunk_pairs, row_start[i1] - row_start[i0]);
+            for (std::size_t i = i0; i < i1; ++i)
+                std::fill(row_offset.begin() + row_start[i], row_offset.begin() + row_start[i + 1],
+                          static_cast<std::uint8_t>(i - i0));
         }
     }
 
@@ -677,7 +682,7 @@ struct Simulation::Impl {
     }
 
     [[nodiscard]] detail::PairArrays pair_arrays() noexcept {
-        return {x.data(), v.data(), w.data(), rad.data(), row_start.data(), pi.data(), pj.data(),
+        return {x.data(), v.data(), w.data(), rad.data(), row_start.data(), pi.data(), pj.data(), row_offset.data(),
                 delta.data(), touching.data(), f.data(), tq.data(),
                 {packed_k.data(), packed_i.data(), packed_j.data(), packed_n.data()}};
     }

@@ -140,6 +140,7 @@ void pad_packed(PairBuffer& buf, std::size_t n) noexcept {
         B_k[c] = B_k[n - 1];
         B_i[c] = B_i[n - 1];
         B_j[c] = B_j[n - 1];
+        for (std::size_t d = 0; d < 3; ++d) buf.spring(d)[c] = buf.spring(d)[n - 1];
     }
 }
 
@@ -158,9 +159,11 @@ std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std
     index_t* __restrict B_k = a.packed.k + off;
     index_t* __restrict B_i = a.packed.i + off;
     index_t* __restrict B_j = a.packed.j + off;
-    buf.use_packed(B_k, B_i, B_j);
+    double* __restrict P_s[3] = {a.packed.sx + off, a.packed.sy + off, a.packed.sz + off};
+    buf.use_packed(B_k, B_i, B_j, P_s[0], P_s[1], P_s[2]);
     std::uint8_t* __restrict touch = a.touching;
-    unsigned changed = a.packed.n[c] == PackedLists::invalid ? 1 : 0;
+    const bool fresh = a.packed.n[c] == PackedLists::invalid;
+    unsigned changed = fresh ? 1 : 0;
     {
         const std::uint8_t* __restrict prev = touch + m0;
         const std::size_t nl = m1 - m0;
@@ -171,13 +174,19 @@ std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std
     // non-touching pairs are still +0.0.
     if (changed == 0) return a.packed.n[c];
     const index_t* __restrict pj = a.pj;
-    double* __restrict ds = a.delta[0].data();
-    // A pair that does not touch forgets its spring (+0.0; as a bit mask: an unconditional store).
-    for (std::size_t k = m0; k < m1; ++k) {
-        const std::uint64_t keep = flag[k - m0] != 0 ? ~std::uint64_t{0} : std::uint64_t{0};
-        for (std::size_t d = 0; d < 3; ++d)
-            ds[3 * k + d] = std::bit_cast<double>(std::bit_cast<std::uint64_t>(ds[3 * k + d]) & keep);
+    // Every listed pair's spring, by list position (in the kernel's scratch, free until the kernel): from the
+    // contact store for a chunk without a packing, else +0.0 and the packed pairs' springs.
+    double* __restrict S_d[3] = {buf[PairBuffer::Sdx], buf[PairBuffer::Sdy], buf[PairBuffer::Sdz]};
+    if (fresh) {
+        const double* __restrict ds = a.delta[0].data();
+        for (std::size_t k = m0; k < m1; ++k)
+            for (std::size_t d = 0; d < 3; ++d) S_d[d][k - m0] = ds[3 * k + d];
+    } else {
+        for (std::size_t d = 0; d < 3; ++d) std::fill(S_d[d], S_d[d] + (m1 - m0), 0.0);
+        for (std::size_t q = 0, nq = a.packed.n[c]; q < nq; ++q)
+            for (std::size_t d = 0; d < 3; ++d) S_d[d][B_k[q] - m0] = P_s[d][q];
     }
+    // A pair that does not touch forgets its spring: only the touching pairs' springs are packed.
     std::size_t n = 0;
     // The visiting order row by row: rows descending, each row's pairs k in list order.
     for (std::size_t i = i1; i-- > i0;) {
@@ -186,6 +195,7 @@ std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std
             B_k[n] = k;
             B_i[n] = static_cast<index_t>(i);
             B_j[n] = pj[k];
+            for (std::size_t d = 0; d < 3; ++d) P_s[d][n] = S_d[d][k - m0];
             touch[k] = t;
             n += t;
         }
@@ -207,8 +217,9 @@ GOUGE_DEM_CLONES double pair_kernel_plain(const PairParams& p, const PairArrays&
     const double* __restrict rad = a.rad;
     const index_t* __restrict B_i = buf.i();
     const index_t* __restrict B_j = buf.j();
-    const index_t* __restrict B_k = buf.k();
-    const double* __restrict ds = a.delta[0].data();
+    const double* __restrict P_sx = buf.spring(0);
+    const double* __restrict P_sy = buf.spring(1);
+    const double* __restrict P_sz = buf.spring(2);
     double* __restrict B_Fx = buf[PairBuffer::Fx];
     double* __restrict B_Fy = buf[PairBuffer::Fy];
     double* __restrict B_Fz = buf[PairBuffer::Fz];
@@ -248,8 +259,7 @@ GOUGE_DEM_CLONES double pair_kernel_plain(const PairParams& p, const PairArrays&
         const double fn_raw = kn * overlap - zeta * vn;
         const double f_n = 0.0 < fn_raw ? fn_raw : 0.0;
         // CundallStrack step 1: project to the tangent plane and restore the length (if p2 > 0; x * 1.0 == x)
-        const std::size_t k = B_k[c];
-        const double ox = ds[3 * k], oy = ds[3 * k + 1], oz = ds[3 * k + 2];
+        const double ox = P_sx[c], oy = P_sy[c], oz = P_sz[c];
         const double nd = (nx * ox + ny * oy) + nz * oz;
         const double px = ox - nd * nx, py = oy - nd * ny, pz = oz - nd * nz;
         const double p2 = (px * px + py * py) + pz * pz;
@@ -338,8 +348,9 @@ GOUGE_DEM_CLONES double pair_kernel_plain(const PairParams& p, const PairArrays&
     const double* __restrict rad = a.rad;
     const index_t* __restrict B_i = buf.i();
     const index_t* __restrict B_j = buf.j();
-    const index_t* __restrict B_k = buf.k();
-    const double* __restrict ds = a.delta[0].data();
+    const double* __restrict P_sx = buf.spring(0);
+    const double* __restrict P_sy = buf.spring(1);
+    const double* __restrict P_sz = buf.spring(2);
     double* __restrict B_Fx = buf[PairBuffer::Fx];
     double* __restrict B_Fy = buf[PairBuffer::Fy];
     double* __restrict B_Fz = buf[PairBuffer::Fz];
@@ -379,14 +390,13 @@ GOUGE_DEM_CLONES double pair_kernel_plain(const PairParams& p, const PairArrays&
     for (std::size_t c = 0; c < n_pad; c += 4) {
         const std::size_t i0 = B_i[c], i1 = B_i[c + 1], i2 = B_i[c + 2], i3 = B_i[c + 3];
         const std::size_t j0 = B_j[c], j1 = B_j[c + 1], j2 = B_j[c + 2], j3 = B_j[c + 3];
-        const std::size_t k0 = B_k[c], k1 = B_k[c + 1], k2 = B_k[c + 2], k3 = B_k[c + 3];
-        __m256d rx, ry, rz, ox, oy, oz;
+        __m256d rx, ry, rz;
         transpose3(sub(load3(x + 3 * i0, m3), load3(x + 3 * j0, m3)), sub(load3(x + 3 * i1, m3), load3(x + 3 * j1, m3)),
                    sub(load3(x + 3 * i2, m3), load3(x + 3 * j2, m3)), sub(load3(x + 3 * i3, m3), load3(x + 3 * j3, m3)),
                    rx, ry, rz);
         rx = min_image_avx2(rx, half_L, neg_half_L, L, neg_L);
         ry = min_image_avx2(ry, half_L, neg_half_L, L, neg_L);
-        transpose3(load3(ds + 3 * k0, m3), load3(ds + 3 * k1, m3), load3(ds + 3 * k2, m3), load3(ds + 3 * k3, m3), ox, oy, oz);
+        const __m256d ox = _mm256_loadu_pd(P_sx + c), oy = _mm256_loadu_pd(P_sy + c), oz = _mm256_loadu_pd(P_sz + c);
         const __m256d Ri = _mm256_setr_pd(rad[i0], rad[i1], rad[i2], rad[i3]);
         const __m256d Rj = _mm256_setr_pd(rad[j0], rad[j1], rad[j2], rad[j3]);
         // make_geometry
@@ -539,12 +549,13 @@ double pair_chunk(const PairParams& p, const PairArrays& a, std::size_t i0, std:
     const double* __restrict B_dx = buf[PairBuffer::dx];
     const double* __restrict B_dy = buf[PairBuffer::dy];
     const double* __restrict B_dz = buf[PairBuffer::dz];
-    const index_t* __restrict B_k = buf.k();
     const index_t* __restrict B_j = buf.j();
     const index_t* __restrict B_i = buf.i();
     double* __restrict f = a.f[0].data();
     double* __restrict tq = a.tq[0].data();
-    double* __restrict ds = a.delta[0].data();
+    double* __restrict P_sx = buf.spring(0);
+    double* __restrict P_sy = buf.spring(1);
+    double* __restrict P_sz = buf.spring(2);
     // Rows start from zero (no earlier chunk reaches them: partners j > i); then the packed pairs in order. The
     // rows [keep_lo, keep_hi) are another thread's (empty rows: it zeroes them itself).
     const std::size_t z1 = std::clamp<std::size_t>(own.keep_lo, i0, i1), z2 = std::clamp<std::size_t>(own.keep_hi, z1, i1);
@@ -560,7 +571,7 @@ double pair_chunk(const PairParams& p, const PairArrays& a, std::size_t i0, std:
     };
     for (std::size_t c = 0; c < n; ++c) {
         const double Fx = B_Fx[c], Fy = B_Fy[c], Fz = B_Fz[c], Cx = B_Cx[c], Cy = B_Cy[c], Cz = B_Cz[c];
-        const std::size_t i = B_i[c], j = B_j[c], k = B_k[c];
+        const std::size_t i = B_i[c], j = B_j[c];
         const std::uint64_t same = i == prev ? ~std::uint64_t{0} : std::uint64_t{0};  // else start from +0.0
         prev = i;
         sFx = keep(sFx, same) + Fx; sFy = keep(sFy, same) + Fy; sFz = keep(sFz, same) + Fz;
@@ -577,7 +588,7 @@ double pair_chunk(const PairParams& p, const PairArrays& a, std::size_t i0, std:
             f[3 * j] -= Fx; f[3 * j + 1] -= Fy; f[3 * j + 2] -= Fz;
             tq[3 * j] += Cx; tq[3 * j + 1] += Cy; tq[3 * j + 2] += Cz;
         }
-        ds[3 * k] = B_dx[c]; ds[3 * k + 1] = B_dy[c]; ds[3 * k + 2] = B_dz[c];
+        P_sx[c] = B_dx[c]; P_sy[c] = B_dy[c]; P_sz[c] = B_dz[c];
     }
     return h_max;
 }

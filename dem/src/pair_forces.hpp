@@ -70,7 +70,12 @@ public:
     [[nodiscard]] index_t* k() noexcept { return pk_; }
     [[nodiscard]] index_t* i() noexcept { return pi_; }
     [[nodiscard]] index_t* j() noexcept { return pj_; }
-    void use_packed(index_t* k, index_t* i, index_t* j) noexcept { pk_ = k; pi_ = i; pj_ = j; }
+    /// The packed pairs' springs (x, y, z components), in the same region.
+    [[nodiscard]] double* spring(std::size_t d) noexcept { return ps_[d]; }
+    void use_packed(index_t* k, index_t* i, index_t* j, double* sx, double* sy, double* sz) noexcept {
+        pk_ = k; pi_ = i; pj_ = j;
+        ps_[0] = sx; ps_[1] = sy; ps_[2] = sz;
+    }
     [[nodiscard]] index_t* sliding() noexcept { return s_.data(); }  ///< room for capacity() + pad entries
     [[nodiscard]] std::size_t capacity() const noexcept { return cap_; }
 
@@ -79,6 +84,7 @@ private:
     std::vector<double> data_;
     std::vector<index_t> s_;
     index_t *pk_ = nullptr, *pi_ = nullptr, *pj_ = nullptr;
+    double* ps_[3] = {nullptr, nullptr, nullptr};
 };
 
 /// The packed touching pairs of every chunk, kept from one force evaluation to the next (owned by the engine,
@@ -88,12 +94,19 @@ private:
 /// Chunk c (rows [c chunk_rows, ...)) has the region [row_start[c chunk_rows] + pad c, ...) of k, i, j: room for
 /// its listed pairs plus the padding; n[c] the chunk's packed count, or `invalid` (to be packed). The flags of
 /// its last packing are the contact store's `touching` (PairArrays).
+/// The springs of a packed chunk's touching pairs live here too, in packing order and one array per component
+/// (sx, sy, sz), so that the kernel reads them in sequence: for such a chunk they, not PairArrays::delta, are the
+/// contact store's springs (the engine writes them back there before anything else reads delta). A chunk without
+/// a packing takes its springs from delta when it is packed.
 struct PackedLists {
     static constexpr index_t invalid = ~index_t{0};
     index_t* k;
     index_t* i;
     index_t* j;
     index_t* n;
+    double* sx;
+    double* sy;
+    double* sz;
 };
 
 /// Particle and contact-store arrays the force loop reads and writes (raw pointers into the engine's vectors).
@@ -106,7 +119,7 @@ struct PairArrays {
     const index_t* pi;
     const index_t* pj;
     const std::uint8_t* row_offset;  ///< pair k's row minus its chunk's first row (read instead of pi each step)
-    Eigen::Vector3d* delta;
+    const Eigen::Vector3d* delta;  ///< springs of the chunks without a packing (see PackedLists)
     std::uint8_t* touching;  ///< contact store: pair touches (1) or not (0), as at its chunk's last packing
     Eigen::Vector3d* f;   ///< per-particle force
     Eigen::Vector3d* tq;  ///< per-particle c sum (torque / R until the engine's finish pass)

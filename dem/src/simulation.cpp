@@ -204,11 +204,14 @@ struct Simulation::Impl {
     // Half neighbour list in CSR form, row i holds partners j > i sorted ascending: pair k = (pi[k], pj[k]).
     alignas(64) std::vector<index_t> row_start;
     std::vector<index_t> pi, pj;
-    std::vector<Vector3d> delta;          // contact store: tangential spring per pair
+    // Contact store: tangential spring per pair. For a chunk with a packing the springs live in its packed lists
+    // (packed_s*, detail::PackedLists) and are written back here by sync_springs() before delta is read.
+    mutable std::vector<Vector3d> delta;
     std::vector<std::uint8_t> touching;
     std::size_t max_chunk_pairs = 0;      // most listed pairs in one chunk of detail::chunk_rows rows
     // The chunks' packed touching pairs, kept between force evaluations (detail::PackedLists; derived, not state).
     std::vector<index_t> packed_k, packed_i, packed_j, packed_n;
+    std::vector<double> packed_sx, packed_sy, packed_sz;  // their springs (state: see delta)
     std::vector<std::uint8_t> row_offset;  // pair k's row pi[k] minus its chunk's first row (derived, not state)
 
     // The time-stepping team (see advance()): thread t owns the particles [split[t], split[t + 1]), a whole
@@ -462,6 +465,7 @@ struct Simulation::Impl {
             for (std::size_t p = 0; p < n_total; ++p) cell_items[fill[cell_of[p]]++] = static_cast<index_t>(p);
         }
         // Keep the old list for merging history.
+        sync_springs();
         old_row_start.swap(row_start);
         old_pj.swap(pj);
         old_delta.swap(delta);
@@ -537,6 +541,20 @@ struct Simulation::Impl {
         ++rebuilds;
     }
 
+    // Writes the springs of the chunks with a packing back into delta (a listed pair that is not packed does not
+    // touch: +0.0). The packings stay valid.
+    void sync_springs() const noexcept {
+        for (std::size_t i0 = 0; i0 < n_total; i0 += detail::chunk_rows) {
+            const std::size_t c = i0 / detail::chunk_rows;
+            if (c >= packed_n.size() || packed_n[c] == detail::PackedLists::invalid) continue;
+            const std::size_t i1 = std::min(n_total, i0 + detail::chunk_rows);
+            std::fill(delta.begin() + row_start[i0], delta.begin() + row_start[i1], Vector3d::Zero());
+            const std::size_t off = row_start[i0] + detail::pad * c;
+            for (std::size_t q = off; q < off + packed_n[c]; ++q)
+                delta[packed_k[q]] = Vector3d(packed_sx[q], packed_sy[q], packed_sz[q]);
+        }
+    }
+
     // The chunks' packed lists, to be made at their first pass (the force loop visits chunk by chunk, rows
     // descending, a row's pairs ascending), and the largest chunk's pair count.
     void reset_packed_lists() {
@@ -545,6 +563,9 @@ struct Simulation::Impl {
         packed_k.resize(pj.size() + detail::pad * n_chunks);
         packed_i.resize(packed_k.size());
         packed_j.resize(packed_k.size());
+        packed_sx.resize(packed_k.size());
+        packed_sy.resize(packed_k.size());
+        packed_sz.resize(packed_k.size());
         packed_n.assign(n_chunks, detail::PackedLists::invalid);
         row_offset.resize(pj.size());
         for (std::size_t i0 = 0; i0 < n_total; i0 += detail::chunk_rows) {
@@ -684,7 +705,8 @@ struct Simulation::Impl {
     [[nodiscard]] detail::PairArrays pair_arrays() noexcept {
         return {x.data(), v.data(), w.data(), rad.data(), row_start.data(), pi.data(), pj.data(), row_offset.data(),
                 delta.data(), touching.data(), f.data(), tq.data(),
-                {packed_k.data(), packed_i.data(), packed_j.data(), packed_n.data()}};
+                {packed_k.data(), packed_i.data(), packed_j.data(), packed_n.data(), packed_sx.data(), packed_sy.data(),
+                 packed_sz.data()}};
     }
 
     // Pair forces of thread tid's rows (chunks descending), its foreign partners' shares into deferred[tid],
@@ -1138,6 +1160,7 @@ double Simulation::contacts_per_particle() const noexcept {
 
 std::vector<ContactRecord> Simulation::contacts() const {
     const Impl& s = *impl_;
+    s.sync_springs();
     std::vector<ContactRecord> out(s.pj.size());
     for (std::size_t k = 0; k < s.pj.size(); ++k) out[k] = ContactRecord{s.pi[k], s.pj[k], s.delta[k], s.touching[k] != 0};
     return out;
@@ -1196,6 +1219,7 @@ void Simulation::save(std::ostream& o) const {
     put(o, s.top_X_build); put(o, s.top_Z_build); put(o, s.rebuilds);
     put_vec(o, s.x); put_vec(o, s.v); put_vec(o, s.w); put_vec(o, s.f); put_vec(o, s.tq);
     put_vec(o, s.rad); put_vec(o, s.wall_local);
+    s.sync_springs();
     put_vec(o, s.row_start); put_vec(o, s.pi); put_vec(o, s.pj); put_vec(o, s.delta);
     put_vec(o, s.touching); put_vec(o, s.x_build);
     if (!o) throw CheckpointError("checkpoint write failed");

@@ -29,6 +29,9 @@
 #ifdef _OPENMP
 #include <omp.h>
 #endif
+#if GOUGE_DEM_AVX2
+#include <immintrin.h>
+#endif
 
 namespace gouge::dem {
 
@@ -151,21 +154,19 @@ GOUGE_DEM_CLONES bool finish_direct(std::size_t g0, std::size_t g1, std::size_t 
     return forces_finite(f, g0, g1) && forces_finite(f, w0, w1);
 }
 
-// finish_direct (with the kick) of grains [g0, g1) and walls [w0, w1) and, if the forces are finite, the next step's first half
-// kick and drift of its grains, in one pass over the grains (blocks of eight): t = R c, v += (h/m) f, w += (h/I) t
-// (second half kick), then v += (h/m) f, w += (h/I) t again (the next step's first half kick, with the same force)
-// and x += dt v. The operations of finish_direct followed by kick_drift, in the same order, so the same results.
-// Returns false if a force is not finite (then nothing is kicked or moved); m2 as kick_drift's result.
-GOUGE_DEM_CLONES bool finish_kick_drift(std::size_t g0, std::size_t g1, std::size_t w0, std::size_t w1, double h_inv_m, double dt,
-        const PeriodicBox b, const double* __restrict rad3, const double* __restrict h_inv_I3, const Vector3d* fo_,
-        Vector3d* to_, Vector3d* vo_, Vector3d* wo_, Vector3d* x_, const Vector3d* x_build_, double& m2) noexcept {
-    const double* __restrict f = fo_[0].data();
-    double* __restrict tq = to_[0].data();
-    double* __restrict v = vo_[0].data();
-    double* __restrict w = wo_[0].data();
+// The end-of-step pass's first part (finish_kick_drift): are the forces finite, and the walls' torques.
+GOUGE_DEM_CLONES bool finish_check(std::size_t g0, std::size_t g1, std::size_t w0, std::size_t w1,
+        const double* __restrict rad3, const double* __restrict f, double* __restrict tq) noexcept {
     if (!forces_finite(f, g0, g1) || !forces_finite(f, w0, w1)) return false;
     scale_torques(tq, rad3, 3 * w0, 3 * w1);
-    m2 = drift_blocks(g0, g1, dt, b, v, x_[0].data(), x_build_[0].data(), [&](std::size_t q0, std::size_t q1) noexcept {
+    return true;
+}
+
+// The grains' part of finish_kick_drift on the per-component copies rad3, h_inv_I3 (blocks of eight grains).
+GOUGE_DEM_CLONES double finish_kick_drift_flat(std::size_t g0, std::size_t g1, double h_inv_m, double dt,
+        const PeriodicBox b, const double* __restrict rad3, const double* __restrict h_inv_I3, const double* __restrict f,
+        double* __restrict tq, double* v, double* __restrict w, double* __restrict x, const double* __restrict xb) noexcept {
+    return drift_blocks(g0, g1, dt, b, v, x, xb, [&](std::size_t q0, std::size_t q1) noexcept {
 #pragma omp simd
         for (std::size_t q = q0; q < q1; ++q) {
             const double t = rad3[q] * tq[q];
@@ -175,6 +176,99 @@ GOUGE_DEM_CLONES bool finish_kick_drift(std::size_t g0, std::size_t g1, std::siz
             w[q] = (w[q] + al) + al;
         }
     });
+}
+
+#if GOUGE_DEM_AVX2
+// The same on whole blocks of four grains [g0, g0 + 4 floor((g1 - g0) / 4)), with AVX2: their 12 components as
+// three vectors, and R and (dt/2) / I read once per grain (rad, h_inv_I: 16 bytes per grain instead of the 48 of
+// rad3 and h_inv_I3; this pass streams every grain's data each step) and spread over the components by a
+// permute. Every operation is finish_kick_drift_flat's (and drift_blocks'), in the same order, the selects as
+// blends of identically computed values, so the same results. Returns the largest squared displacement; `end`:
+// where the blocks end.
+[[gnu::target("avx2")]] double finish_kick_drift_avx2(std::size_t g0, std::size_t g1, double h_inv_m, double dt,
+        const PeriodicBox b, const double* __restrict rad, const double* __restrict h_inv_I, const double* __restrict f,
+        double* __restrict tq, double* __restrict v, double* __restrict w, double* __restrict x,
+        const double* __restrict xb, std::size_t& end) noexcept {
+    const double inf = std::numeric_limits<double>::infinity();
+    const double L = b.L, half = 0.5 * b.L;
+    // per-lane bounds of the three vectors of a block (x y z x | y z x y | z x y z), as in drift_blocks
+    __m256d lo[3], hi[3], hh[3], neg_hh[3];
+    for (int u = 0; u < 3; ++u) {
+        alignas(32) double l[4], h[4], m[4], nm[4];
+        for (int e = 0; e < 4; ++e) {
+            const bool z = (4 * u + e) % 3 == 2;
+            l[e] = z ? -inf : 0.0;
+            h[e] = z ? inf : L;
+            m[e] = z ? inf : half;
+            nm[e] = -m[e];
+        }
+        lo[u] = _mm256_load_pd(l); hi[u] = _mm256_load_pd(h); hh[u] = _mm256_load_pd(m); neg_hh[u] = _mm256_load_pd(nm);
+    }
+    const __m256d Lv = _mm256_set1_pd(L), hm = _mm256_set1_pd(h_inv_m), dtv = _mm256_set1_pd(dt);
+    const __m256d zero = _mm256_setzero_pd();
+    double m2 = 0.0;
+    std::size_t p = g0;
+    for (; p + 4 <= g1; p += 4) {
+        const __m256d r4 = _mm256_loadu_pd(rad + p), h4 = _mm256_loadu_pd(h_inv_I + p);
+        // lanes (0 0 0 1), (1 1 2 2), (2 3 3 3) of the four grains
+        const __m256d Rv[3] = {_mm256_permute4x64_pd(r4, 0x40), _mm256_permute4x64_pd(r4, 0xA5),
+                               _mm256_permute4x64_pd(r4, 0xFE)};
+        const __m256d Hv[3] = {_mm256_permute4x64_pd(h4, 0x40), _mm256_permute4x64_pd(h4, 0xA5),
+                               _mm256_permute4x64_pd(h4, 0xFE)};
+        alignas(32) double d2[12];
+        for (int u = 0; u < 3; ++u) {
+            const std::size_t q = 3 * p + 4 * static_cast<std::size_t>(u);
+            const __m256d t = _mm256_mul_pd(Rv[u], _mm256_loadu_pd(tq + q));
+            _mm256_storeu_pd(tq + q, t);
+            const __m256d a = _mm256_mul_pd(hm, _mm256_loadu_pd(f + q)), al = _mm256_mul_pd(Hv[u], t);
+            const __m256d vq = _mm256_add_pd(_mm256_add_pd(_mm256_loadu_pd(v + q), a), a);
+            _mm256_storeu_pd(v + q, vq);
+            _mm256_storeu_pd(w + q, _mm256_add_pd(_mm256_add_pd(_mm256_loadu_pd(w + q), al), al));
+            // drift, wrap_near: r >= hi ? r - L : (r < lo ? r + L : r), then r >= hi ? 0 : r
+            __m256d r = _mm256_add_pd(_mm256_loadu_pd(x + q), _mm256_mul_pd(dtv, vq));
+            r = _mm256_blendv_pd(_mm256_blendv_pd(r, _mm256_add_pd(r, Lv), _mm256_cmp_pd(r, lo[u], _CMP_LT_OQ)),
+                                 _mm256_sub_pd(r, Lv), _mm256_cmp_pd(r, hi[u], _CMP_GE_OQ));
+            r = _mm256_blendv_pd(r, zero, _mm256_cmp_pd(r, hi[u], _CMP_GE_OQ));
+            _mm256_storeu_pd(x + q, r);
+            // minimum image: d > hh ? d - L : (d < -hh ? d + L : d)
+            __m256d d = _mm256_sub_pd(r, _mm256_loadu_pd(xb + q));
+            d = _mm256_blendv_pd(_mm256_blendv_pd(d, _mm256_add_pd(d, Lv), _mm256_cmp_pd(d, neg_hh[u], _CMP_LT_OQ)),
+                                 _mm256_sub_pd(d, Lv), _mm256_cmp_pd(d, hh[u], _CMP_GT_OQ));
+            _mm256_store_pd(d2 + 4 * u, _mm256_mul_pd(d, d));
+        }
+        for (int g = 0; g < 4; ++g) m2 = std::max(m2, (d2[3 * g] + d2[3 * g + 1]) + d2[3 * g + 2]);
+    }
+    end = p;
+    return m2;
+}
+#endif
+
+// finish_direct (with the kick) of grains [g0, g1) and walls [w0, w1) and, if the forces are finite, the next step's first half
+// kick and drift of its grains, in one pass over the grains: t = R c, v += (h/m) f, w += (h/I) t (second half
+// kick), then v += (h/m) f, w += (h/I) t again (the next step's first half kick, with the same force) and
+// x += dt v. The operations of finish_direct followed by kick_drift, in the same order, so the same results.
+// Returns false if a force is not finite (then nothing is kicked or moved); m2 as kick_drift's result.
+bool finish_kick_drift(std::size_t g0, std::size_t g1, std::size_t w0, std::size_t w1, double h_inv_m, double dt,
+        const PeriodicBox b, const double* rad, const double* h_inv_I, const double* rad3, const double* h_inv_I3,
+        const Vector3d* fo_, Vector3d* to_, Vector3d* vo_, Vector3d* wo_, Vector3d* x_, const Vector3d* x_build_,
+        double& m2) noexcept {
+    const double* f = fo_[0].data();
+    double* tq = to_[0].data();
+    if (!finish_check(g0, g1, w0, w1, rad3, f, tq)) return false;
+    double* v = vo_[0].data();
+    double* w = wo_[0].data();
+    double* x = x_[0].data();
+    const double* xb = x_build_[0].data();
+    std::size_t p = g0;
+    double m2_blocks = 0.0;
+#if GOUGE_DEM_AVX2
+    static const bool avx2 = __builtin_cpu_supports("avx2");
+    if (avx2) m2_blocks = finish_kick_drift_avx2(g0, g1, h_inv_m, dt, b, rad, h_inv_I, f, tq, v, w, x, xb, p);
+#else
+    (void)rad;
+    (void)h_inv_I;
+#endif
+    m2 = std::max(m2_blocks, finish_kick_drift_flat(p, g1, h_inv_m, dt, b, rad3, h_inv_I3, f, tq, v, w, x, xb));
     return true;
 }
 }  // namespace
@@ -190,6 +284,7 @@ struct Simulation::Impl {
     std::vector<Vector3d> x, v, w, f, tq;
     std::vector<double> rad, inv_inertia;
     std::vector<double> rad3, h_inv_I3;  // R and (dt/2) / I once per component (flat loops of the integrator)
+    std::vector<double> h_inv_I;         // (dt/2) / I per grain (the AVX2 end-of-step pass: finish_kick_drift)
     std::vector<Vector3d> wall_local;  // wall grains: (x, y, dz) relative to their wall frame
 
     // Walls. Bottom frame fixed at z = 0. Top frame at (top_X, ., top_Z) moving at (V_x, 0, top_Vz). These and
@@ -297,13 +392,15 @@ struct Simulation::Impl {
         place_top_wall();
     }
 
-    // inv_inertia of the grains (zero for wall grains) and the per-component copies rad3, h_inv_I3.
+    // inv_inertia of the grains (zero for wall grains), h_inv_I and the per-component copies rad3, h_inv_I3.
     void set_inertia() {
         inv_inertia.assign(n_total, 0.0);
         for (std::size_t p = 0; p < n_grain; ++p) inv_inertia[p] = 1.0 / (0.4 * scene.m * rad[p] * rad[p]);
         const double h = 0.5 * scene.dt;
         rad3.resize(3 * n_total);
         h_inv_I3.resize(3 * n_total);
+        h_inv_I.resize(n_total);
+        for (std::size_t p = 0; p < n_total; ++p) h_inv_I[p] = h * inv_inertia[p];
         for (std::size_t q = 0; q < 3 * n_total; ++q) {
             rad3[q] = rad[q / 3];
             h_inv_I3[q] = h * inv_inertia[q / 3];
@@ -926,9 +1023,9 @@ struct Simulation::Impl {
             const bool observe = sampler != nullptr && sampler->due(base + k + 1);
             if (k + 1 < steps && !observe) {
                 const Plan& pl = plans[tid];
-                drifted = finish_kick_drift(pl.g0, pl.g1, pl.w0, pl.w1, h * inv_m, dt, box, rad3.data(),
-                                            h_inv_I3.data(), f.data(), tq.data(), v.data(), w.data(), x.data(),
-                                            x_build.data(), m2_drifted);
+                drifted = finish_kick_drift(pl.g0, pl.g1, pl.w0, pl.w1, h * inv_m, dt, box, rad.data(), h_inv_I.data(),
+                                            rad3.data(), h_inv_I3.data(), f.data(), tq.data(), v.data(), w.data(),
+                                            x.data(), x_build.data(), m2_drifted);
                 me.finite[qf] = drifted;
             } else {
                 me.finite[qf] = finish_rows(tid, true);

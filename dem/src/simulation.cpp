@@ -90,7 +90,7 @@ template <class Kick>
 // displacement since the last rebuild. On the arrays as flat doubles, branch-free: the kick over all components
 // at once (h_inv_I3 holds (dt/2) / I of each grain once per component), then drift_blocks. Same operations as
 // v += (h/m) f, w += (h/I) tq, x += dt v, PeriodicBox::wrap_near and minimum_image.
-GOUGE_DEM_CLONES double kick_drift(std::size_t i0, std::size_t i1, double h_inv_m, double dt, const PeriodicBox b,
+GOUGE_DEM_CLONES double kick_drift_flat(std::size_t i0, std::size_t i1, double h_inv_m, double dt, const PeriodicBox b,
         Vector3d* v_, Vector3d* w_, const Vector3d* f_, const Vector3d* tq_, const double* __restrict h_inv_I3,
         Vector3d* x_, const Vector3d* x_build_) noexcept {
     double* __restrict v = v_[0].data();
@@ -134,7 +134,7 @@ void apply_deferred(const detail::DeferredPairs& d, std::size_t j0, std::size_t 
 // End of the force evaluation for grains [g0, g1) and wall grains [w0, w1), on the arrays as flat doubles
 // (vectorises without shuffles): torque = R c, finiteness check, second half kick of the grains (if kick). rad3
 // and h_inv_I3 hold R and (dt/2) / I once per component. Returns false if a force is not finite.
-GOUGE_DEM_CLONES bool finish_direct(std::size_t g0, std::size_t g1, std::size_t w0, std::size_t w1, bool kick,
+GOUGE_DEM_CLONES bool finish_direct_flat(std::size_t g0, std::size_t g1, std::size_t w0, std::size_t w1, bool kick,
         double h_inv_m, const double* __restrict rad3, const double* __restrict h_inv_I3, Vector3d* fo_, Vector3d* to_,
         Vector3d* vo_, Vector3d* wo_) noexcept {
     const double* __restrict f = fo_[0].data();
@@ -179,13 +179,16 @@ GOUGE_DEM_CLONES double finish_kick_drift_flat(std::size_t g0, std::size_t g1, d
 }
 
 #if GOUGE_DEM_AVX2
-// The same on whole blocks of four grains [g0, g0 + 4 floor((g1 - g0) / 4)), with AVX2: their 12 components as
-// three vectors, and R and (dt/2) / I read once per grain (rad, h_inv_I: 16 bytes per grain instead of the 48 of
-// rad3 and h_inv_I3; this pass streams every grain's data each step) and spread over the components by a
-// permute. Every operation is finish_kick_drift_flat's (and drift_blocks'), in the same order, the selects as
-// blends of identically computed values, so the same results. Returns the largest squared displacement; `end`:
-// where the blocks end.
-[[gnu::target("avx2")]] double finish_kick_drift_avx2(std::size_t g0, std::size_t g1, double h_inv_m, double dt,
+// The grains' loops of the integrator's three passes (finish_kick_drift, kick_drift, finish_direct with its kick)
+// on whole blocks of four grains [g0, g0 + 4 floor((g1 - g0) / 4)), with AVX2: their 12 components as three
+// vectors, and R and (dt/2) / I read once per grain (rad, h_inv_I: 16 bytes per grain instead of the 48 of rad3
+// and h_inv_I3; these passes stream every grain's data each step) and spread over the components by a permute.
+// Every operation is that of the flat loops (and drift_blocks'), in the same order, the selects as blends of
+// identically computed values, so the same results. Returns the largest squared displacement (0 without the
+// drift); `end`: where the blocks end.
+enum class EndPass { FinishKickDrift, KickDrift, FinishKick };
+template <EndPass M>
+[[gnu::target("avx2")]] double end_pass_avx2(std::size_t g0, std::size_t g1, double h_inv_m, double dt,
         const PeriodicBox b, const double* __restrict rad, const double* __restrict h_inv_I, const double* __restrict f,
         double* __restrict tq, double* __restrict v, double* __restrict w, double* __restrict x,
         const double* __restrict xb, std::size_t& end) noexcept {
@@ -218,30 +221,77 @@ GOUGE_DEM_CLONES double finish_kick_drift_flat(std::size_t g0, std::size_t g1, d
         alignas(32) double d2[12];
         for (int u = 0; u < 3; ++u) {
             const std::size_t q = 3 * p + 4 * static_cast<std::size_t>(u);
-            const __m256d t = _mm256_mul_pd(Rv[u], _mm256_loadu_pd(tq + q));
-            _mm256_storeu_pd(tq + q, t);
+            __m256d t = _mm256_loadu_pd(tq + q);  // c, or the torque R c (kick_drift)
+            if constexpr (M != EndPass::KickDrift) {
+                t = _mm256_mul_pd(Rv[u], t);
+                _mm256_storeu_pd(tq + q, t);
+            }
             const __m256d a = _mm256_mul_pd(hm, _mm256_loadu_pd(f + q)), al = _mm256_mul_pd(Hv[u], t);
-            const __m256d vq = _mm256_add_pd(_mm256_add_pd(_mm256_loadu_pd(v + q), a), a);
+            __m256d vq = _mm256_add_pd(_mm256_loadu_pd(v + q), a);
+            __m256d wq = _mm256_add_pd(_mm256_loadu_pd(w + q), al);
+            if constexpr (M == EndPass::FinishKickDrift) {  // and the next step's first half kick
+                vq = _mm256_add_pd(vq, a);
+                wq = _mm256_add_pd(wq, al);
+            }
             _mm256_storeu_pd(v + q, vq);
-            _mm256_storeu_pd(w + q, _mm256_add_pd(_mm256_add_pd(_mm256_loadu_pd(w + q), al), al));
-            // drift, wrap_near: r >= hi ? r - L : (r < lo ? r + L : r), then r >= hi ? 0 : r
-            __m256d r = _mm256_add_pd(_mm256_loadu_pd(x + q), _mm256_mul_pd(dtv, vq));
-            r = _mm256_blendv_pd(_mm256_blendv_pd(r, _mm256_add_pd(r, Lv), _mm256_cmp_pd(r, lo[u], _CMP_LT_OQ)),
-                                 _mm256_sub_pd(r, Lv), _mm256_cmp_pd(r, hi[u], _CMP_GE_OQ));
-            r = _mm256_blendv_pd(r, zero, _mm256_cmp_pd(r, hi[u], _CMP_GE_OQ));
-            _mm256_storeu_pd(x + q, r);
-            // minimum image: d > hh ? d - L : (d < -hh ? d + L : d)
-            __m256d d = _mm256_sub_pd(r, _mm256_loadu_pd(xb + q));
-            d = _mm256_blendv_pd(_mm256_blendv_pd(d, _mm256_add_pd(d, Lv), _mm256_cmp_pd(d, neg_hh[u], _CMP_LT_OQ)),
-                                 _mm256_sub_pd(d, Lv), _mm256_cmp_pd(d, hh[u], _CMP_GT_OQ));
-            _mm256_store_pd(d2 + 4 * u, _mm256_mul_pd(d, d));
+            _mm256_storeu_pd(w + q, wq);
+            if constexpr (M != EndPass::FinishKick) {
+                // drift, wrap_near: r >= hi ? r - L : (r < lo ? r + L : r), then r >= hi ? 0 : r
+                __m256d r = _mm256_add_pd(_mm256_loadu_pd(x + q), _mm256_mul_pd(dtv, vq));
+                r = _mm256_blendv_pd(_mm256_blendv_pd(r, _mm256_add_pd(r, Lv), _mm256_cmp_pd(r, lo[u], _CMP_LT_OQ)),
+                                     _mm256_sub_pd(r, Lv), _mm256_cmp_pd(r, hi[u], _CMP_GE_OQ));
+                r = _mm256_blendv_pd(r, zero, _mm256_cmp_pd(r, hi[u], _CMP_GE_OQ));
+                _mm256_storeu_pd(x + q, r);
+                // minimum image: d > hh ? d - L : (d < -hh ? d + L : d)
+                __m256d d = _mm256_sub_pd(r, _mm256_loadu_pd(xb + q));
+                d = _mm256_blendv_pd(_mm256_blendv_pd(d, _mm256_add_pd(d, Lv), _mm256_cmp_pd(d, neg_hh[u], _CMP_LT_OQ)),
+                                     _mm256_sub_pd(d, Lv), _mm256_cmp_pd(d, hh[u], _CMP_GT_OQ));
+                _mm256_store_pd(d2 + 4 * u, _mm256_mul_pd(d, d));
+            }
         }
-        for (int g = 0; g < 4; ++g) m2 = std::max(m2, (d2[3 * g] + d2[3 * g + 1]) + d2[3 * g + 2]);
+        if constexpr (M != EndPass::FinishKick)
+            for (int g = 0; g < 4; ++g) m2 = std::max(m2, (d2[3 * g] + d2[3 * g + 1]) + d2[3 * g + 2]);
     }
     end = p;
     return m2;
 }
+// Whether the CPU has AVX2 (the passes above), checked once.
+bool have_avx2() noexcept {
+    static const bool avx2 = __builtin_cpu_supports("avx2");
+    return avx2;
+}
 #endif
+
+// The integrator's passes over grains [g0, g1): the AVX2 blocks where the CPU has them, the flat loops for the rest.
+// Arguments as in kick_drift_flat and finish_direct_flat, plus rad and h_inv_I (per grain).
+double kick_drift(std::size_t i0, std::size_t i1, double h_inv_m, double dt, const PeriodicBox b,
+        [[maybe_unused]] const double* rad, [[maybe_unused]] const double* h_inv_I, Vector3d* v, Vector3d* w,
+        const Vector3d* f, const Vector3d* tq, const double* h_inv_I3, Vector3d* x, const Vector3d* x_build) noexcept {
+    std::size_t p = i0;
+    double m2 = 0.0;
+#if GOUGE_DEM_AVX2
+    if (have_avx2())
+        m2 = end_pass_avx2<EndPass::KickDrift>(i0, i1, h_inv_m, dt, b, rad, h_inv_I, f[0].data(),
+                                               const_cast<double*>(tq[0].data()) /* read only in this mode */, v[0].data(), w[0].data(), x[0].data(),
+                                               x_build[0].data(), p);
+#endif
+    return std::max(m2, kick_drift_flat(p, i1, h_inv_m, dt, b, v, w, f, tq, h_inv_I3, x, x_build));
+}
+GOUGE_DEM_CLONES bool forces_finite_in(const double* f, std::size_t i0, std::size_t i1) noexcept {
+    return forces_finite(f, i0, i1);
+}
+bool finish_direct(std::size_t g0, std::size_t g1, std::size_t w0, std::size_t w1, bool kick, double h_inv_m,
+        [[maybe_unused]] const double* rad, [[maybe_unused]] const double* h_inv_I, const double* rad3,
+        const double* h_inv_I3, Vector3d* f, Vector3d* tq, Vector3d* v, Vector3d* w) noexcept {
+    std::size_t p = g0;
+#if GOUGE_DEM_AVX2
+    if (kick && have_avx2())
+        end_pass_avx2<EndPass::FinishKick>(g0, g1, h_inv_m, 0.0, PeriodicBox{1.0}, rad, h_inv_I, f[0].data(),
+                                           tq[0].data(), v[0].data(), w[0].data(), nullptr, nullptr, p);
+#endif
+    const bool blocks_finite = forces_finite_in(f[0].data(), g0, p);
+    return finish_direct_flat(p, g1, w0, w1, kick, h_inv_m, rad3, h_inv_I3, f, tq, v, w) && blocks_finite;
+}
 
 // finish_direct (with the kick) of grains [g0, g1) and walls [w0, w1) and, if the forces are finite, the next step's first half
 // kick and drift of its grains, in one pass over the grains: t = R c, v += (h/m) f, w += (h/I) t (second half
@@ -249,7 +299,8 @@ GOUGE_DEM_CLONES double finish_kick_drift_flat(std::size_t g0, std::size_t g1, d
 // x += dt v. The operations of finish_direct followed by kick_drift, in the same order, so the same results.
 // Returns false if a force is not finite (then nothing is kicked or moved); m2 as kick_drift's result.
 bool finish_kick_drift(std::size_t g0, std::size_t g1, std::size_t w0, std::size_t w1, double h_inv_m, double dt,
-        const PeriodicBox b, const double* rad, const double* h_inv_I, const double* rad3, const double* h_inv_I3,
+        const PeriodicBox b, [[maybe_unused]] const double* rad, [[maybe_unused]] const double* h_inv_I,
+        const double* rad3, const double* h_inv_I3,
         const Vector3d* fo_, Vector3d* to_, Vector3d* vo_, Vector3d* wo_, Vector3d* x_, const Vector3d* x_build_,
         double& m2) noexcept {
     const double* f = fo_[0].data();
@@ -262,11 +313,8 @@ bool finish_kick_drift(std::size_t g0, std::size_t g1, std::size_t w0, std::size
     std::size_t p = g0;
     double m2_blocks = 0.0;
 #if GOUGE_DEM_AVX2
-    static const bool avx2 = __builtin_cpu_supports("avx2");
-    if (avx2) m2_blocks = finish_kick_drift_avx2(g0, g1, h_inv_m, dt, b, rad, h_inv_I, f, tq, v, w, x, xb, p);
-#else
-    (void)rad;
-    (void)h_inv_I;
+    if (have_avx2())
+        m2_blocks = end_pass_avx2<EndPass::FinishKickDrift>(g0, g1, h_inv_m, dt, b, rad, h_inv_I, f, tq, v, w, x, xb, p);
 #endif
     m2 = std::max(m2_blocks, finish_kick_drift_flat(p, g1, h_inv_m, dt, b, rad3, h_inv_I3, f, tq, v, w, x, xb));
     return true;
@@ -856,8 +904,8 @@ struct Simulation::Impl {
     bool finish_rows(std::size_t tid, bool kick) noexcept {
         const double h = 0.5 * scene.dt;
         const Plan& pl = plans[tid];
-        return finish_direct(pl.g0, pl.g1, pl.w0, pl.w1, kick, h * (1.0 / scene.m), rad3.data(), h_inv_I3.data(),
-                             f.data(), tq.data(), v.data(), w.data());
+        return finish_direct(pl.g0, pl.g1, pl.w0, pl.w1, kick, h * (1.0 / scene.m), rad.data(), h_inv_I.data(),
+                             rad3.data(), h_inv_I3.data(), f.data(), tq.data(), v.data(), w.data());
     }
 
     // Force on the top wall from its grains (the last thread's block).
@@ -983,8 +1031,9 @@ struct Simulation::Impl {
                 }
                 // the grains' kick and drift: done by the last step's fused end-of-step pass, if there was one
                 double m2 = drifted ? m2_drifted
-                                    : kick_drift(plans[tid].g0, plans[tid].g1, h * inv_m, dt, box, v.data(), w.data(), f.data(), tq.data(),
-                                                 h_inv_I3.data(), x.data(), x_build.data());
+                                    : kick_drift(plans[tid].g0, plans[tid].g1, h * inv_m, dt, box, rad.data(), h_inv_I.data(),
+                                                 v.data(), w.data(), f.data(), tq.data(), h_inv_I3.data(), x.data(),
+                                                 x_build.data());
                 drifted = false;
                 if (last) {
                     kick_wall(h);

@@ -48,7 +48,7 @@ constexpr double wall_radius = 0.5;  // wall grains have diameter d = 1
 // writes v, which is therefore not a restrict pointer here).
 template <class Kick>
 [[gnu::always_inline]] inline double drift_blocks(std::size_t i0, std::size_t i1, double dt, const PeriodicBox b,
-        const double* v, double* __restrict x, const double* __restrict xb, Kick&& kick) noexcept {
+        const double* v, double* __restrict x, const float* __restrict xb, Kick&& kick) noexcept {
     const double L = b.L, half = 0.5 * b.L;
     // One component: drift, wrap into [lo, hi) and minimum image (|d| <= hh); for z the bounds are infinite,
     // so that neither ever applies there (for x, y: lo = 0, hi = L, hh = L/2).
@@ -58,7 +58,7 @@ template <class Kick>
         r = r >= hi ? r - L : (r < lo ? r + L : r);  // wrap_near
         r = r >= hi ? 0.0 : r;
         x[q] = r;
-        double d = r - xb[q];  // minimum_image
+        double d = r - static_cast<double>(xb[q]);  // minimum_image
         d = d > hh ? d - L : (d < -hh ? d + L : d);
         return d * d;
     };
@@ -92,7 +92,7 @@ template <class Kick>
 // v += (h/m) f, w += (h/I) tq, x += dt v, PeriodicBox::wrap_near and minimum_image.
 GOUGE_DEM_CLONES double kick_drift_flat(std::size_t i0, std::size_t i1, double h_inv_m, double dt, const PeriodicBox b,
         Vector3d* v_, Vector3d* w_, const Vector3d* f_, const Vector3d* tq_, const double* __restrict h_inv_I3,
-        Vector3d* x_, const Vector3d* x_build_) noexcept {
+        Vector3d* x_, const float* x_build) noexcept {
     double* __restrict v = v_[0].data();
     double* __restrict w = w_[0].data();
     const double* __restrict f = f_[0].data();
@@ -102,7 +102,7 @@ GOUGE_DEM_CLONES double kick_drift_flat(std::size_t i0, std::size_t i1, double h
         v[q] += h_inv_m * f[q];
         w[q] += h_inv_I3[q] * tq[q];
     }
-    return drift_blocks(i0, i1, dt, b, v, x_[0].data(), x_build_[0].data(), [](std::size_t, std::size_t) noexcept {});
+    return drift_blocks(i0, i1, dt, b, v, x_[0].data(), x_build, [](std::size_t, std::size_t) noexcept {});
 }
 
 // The contributions another thread deferred to the particles [j0, j1) of this thread's block (see
@@ -165,7 +165,7 @@ GOUGE_DEM_CLONES bool finish_check(std::size_t g0, std::size_t g1, std::size_t w
 // The grains' part of finish_kick_drift on the per-component copies rad3, h_inv_I3 (blocks of eight grains).
 GOUGE_DEM_CLONES double finish_kick_drift_flat(std::size_t g0, std::size_t g1, double h_inv_m, double dt,
         const PeriodicBox b, const double* __restrict rad3, const double* __restrict h_inv_I3, const double* __restrict f,
-        double* __restrict tq, double* v, double* __restrict w, double* __restrict x, const double* __restrict xb) noexcept {
+        double* __restrict tq, double* v, double* __restrict w, double* __restrict x, const float* __restrict xb) noexcept {
     return drift_blocks(g0, g1, dt, b, v, x, xb, [&](std::size_t q0, std::size_t q1) noexcept {
 #pragma omp simd
         for (std::size_t q = q0; q < q1; ++q) {
@@ -191,7 +191,7 @@ template <EndPass M>
 [[gnu::target("avx2")]] double end_pass_avx2(std::size_t g0, std::size_t g1, double h_inv_m, double dt,
         const PeriodicBox b, const double* __restrict rad, const double* __restrict h_inv_I, const double* __restrict f,
         double* __restrict tq, double* __restrict v, double* __restrict w, double* __restrict x,
-        const double* __restrict xb, std::size_t& end) noexcept {
+        const float* __restrict xb, std::size_t& end) noexcept {
     const double inf = std::numeric_limits<double>::infinity();
     const double L = b.L, half = 0.5 * b.L;
     // per-lane bounds of the three vectors of a block (x y z x | y z x y | z x y z), as in drift_blocks
@@ -243,7 +243,7 @@ template <EndPass M>
                 r = _mm256_blendv_pd(r, zero, _mm256_cmp_pd(r, hi[u], _CMP_GE_OQ));
                 _mm256_storeu_pd(x + q, r);
                 // minimum image: d > hh ? d - L : (d < -hh ? d + L : d)
-                __m256d d = _mm256_sub_pd(r, _mm256_loadu_pd(xb + q));
+                __m256d d = _mm256_sub_pd(r, _mm256_cvtps_pd(_mm_loadu_ps(xb + q)));
                 d = _mm256_blendv_pd(_mm256_blendv_pd(d, _mm256_add_pd(d, Lv), _mm256_cmp_pd(d, neg_hh[u], _CMP_LT_OQ)),
                                      _mm256_sub_pd(d, Lv), _mm256_cmp_pd(d, hh[u], _CMP_GT_OQ));
                 _mm256_store_pd(d2 + 4 * u, _mm256_mul_pd(d, d));
@@ -266,14 +266,14 @@ bool have_avx2() noexcept {
 // Arguments as in kick_drift_flat and finish_direct_flat, plus rad and h_inv_I (per grain).
 double kick_drift(std::size_t i0, std::size_t i1, double h_inv_m, double dt, const PeriodicBox b,
         [[maybe_unused]] const double* rad, [[maybe_unused]] const double* h_inv_I, Vector3d* v, Vector3d* w,
-        const Vector3d* f, const Vector3d* tq, const double* h_inv_I3, Vector3d* x, const Vector3d* x_build) noexcept {
+        const Vector3d* f, const Vector3d* tq, const double* h_inv_I3, Vector3d* x, const float* x_build) noexcept {
     std::size_t p = i0;
     double m2 = 0.0;
 #if GOUGE_DEM_AVX2
     if (have_avx2())
         m2 = end_pass_avx2<EndPass::KickDrift>(i0, i1, h_inv_m, dt, b, rad, h_inv_I, f[0].data(),
                                                const_cast<double*>(tq[0].data()) /* read only in this mode */, v[0].data(), w[0].data(), x[0].data(),
-                                               x_build[0].data(), p);
+                                               x_build, p);
 #endif
     return std::max(m2, kick_drift_flat(p, i1, h_inv_m, dt, b, v, w, f, tq, h_inv_I3, x, x_build));
 }
@@ -301,7 +301,7 @@ bool finish_direct(std::size_t g0, std::size_t g1, std::size_t w0, std::size_t w
 bool finish_kick_drift(std::size_t g0, std::size_t g1, std::size_t w0, std::size_t w1, double h_inv_m, double dt,
         const PeriodicBox b, [[maybe_unused]] const double* rad, [[maybe_unused]] const double* h_inv_I,
         const double* rad3, const double* h_inv_I3,
-        const Vector3d* fo_, Vector3d* to_, Vector3d* vo_, Vector3d* wo_, Vector3d* x_, const Vector3d* x_build_,
+        const Vector3d* fo_, Vector3d* to_, Vector3d* vo_, Vector3d* wo_, Vector3d* x_, const float* x_build,
         double& m2) noexcept {
     const double* f = fo_[0].data();
     double* tq = to_[0].data();
@@ -309,7 +309,7 @@ bool finish_kick_drift(std::size_t g0, std::size_t g1, std::size_t w0, std::size
     double* v = vo_[0].data();
     double* w = wo_[0].data();
     double* x = x_[0].data();
-    const double* xb = x_build_[0].data();
+    const float* xb = x_build;
     std::size_t p = g0;
     double m2_blocks = 0.0;
 #if GOUGE_DEM_AVX2
@@ -389,7 +389,11 @@ struct Simulation::Impl {
     std::vector<std::uint8_t> partner_seen;         // scratch of layout()
     std::int64_t plan_rebuild = -1;                 // list (rebuild count) the plans were made for (-1: to make)
     bool advancing = false;                         // inside advance() (its observer must not step again)
-    std::vector<Vector3d> x_build;        // positions at the last rebuild
+    // Positions at the last rebuild, rounded to float (x, y, z per particle: half the memory of doubles in the
+    // drift, which streams them every step), and the rebuild limit on squared displacements that allows for the
+    // rounding (see set_rebuild_limit).
+    std::vector<float> x_build;
+    double rebuild_limit2 = 0.0;
     double top_X_build = 0.0, top_Z_build = 0.0;
     std::int64_t rebuilds = 0;
 
@@ -680,7 +684,7 @@ struct Simulation::Impl {
             }
         }
         reset_packed_lists();
-        x_build = x;
+        set_x_build();
         top_X_build = top_X;
         top_Z_build = top_Z;
         ++rebuilds;
@@ -727,6 +731,27 @@ struct Simulation::Impl {
     static constexpr std::ptrdiff_t parallel_min_particles = 1024;
     static constexpr std::ptrdiff_t parallel_min_pairs = 4096;
 
+    // x_build from x, and rebuild_limit2. A grain at r has moved |r - x_b| <= |r - fl(x_b)| + |x_b - fl(x_b)| since
+    // the rebuild, and each component of x_b - fl(x_b) is at most 2^-24 |x_b| (round to nearest); so a rebuild
+    // when |r - fl(x_b)| exceeds skin/2 - sqrt(3) 2^-24 max|x_b| keeps every grain within skin/2 of where the list
+    // was made (then two grains approach by at most one skin). The margin is ~1e-6 d for a box of tens of d.
+    void set_x_build() { set_x_build(x); }
+    void set_x_build(const std::vector<Vector3d>& at) {
+        x_build.resize(3 * n_total);
+        double big = 0.0;
+        for (std::size_t p = 0; p < n_total; ++p)
+            for (int c = 0; c < 3; ++c) {
+                x_build[3 * p + c] = static_cast<float>(at[p][c]);
+                big = std::max(big, std::abs(static_cast<double>(x_build[3 * p + c])));
+            }
+        set_rebuild_limit(big);
+    }
+    void set_rebuild_limit(double big) noexcept {
+        // 2^-23 rather than 2^-24 |fl(x_b)|: covers |x_b| slightly above |fl(x_b)| and the rounding of this bound
+        const double margin = std::sqrt(3.0) * std::ldexp(big, -23);
+        const double lim = std::max(0.0, 0.5 * scene.skin - margin);
+        rebuild_limit2 = lim * lim;
+    }
     [[nodiscard]] double wall_displacement2() const noexcept {
         const double dX = top_X - top_X_build, dZ = top_Z - top_Z_build;
         return dX * dX + dZ * dZ;
@@ -1052,7 +1077,7 @@ struct Simulation::Impl {
                 }
                 // Rebuild when anything moved more than skin/2 (two particles then approach by at most one
                 // skin). A NaN also fails the test and the rebuild reports it.
-                if (!(m2 <= 0.25 * scene.skin * scene.skin)) return {k, TeamExit::Rebuild, q};
+                if (!(m2 <= rebuild_limit2)) return {k, TeamExit::Rebuild, q};
                 if (last) {
                     ++step_count;
                     t += dt;
@@ -1367,7 +1392,13 @@ void Simulation::save(std::ostream& o) const {
     put_vec(o, s.rad); put_vec(o, s.wall_local);
     s.sync_springs();
     put_vec(o, s.row_start); put_vec(o, s.pi); put_vec(o, s.pj); put_vec(o, s.delta);
-    put_vec(o, s.touching); put_vec(o, s.x_build);
+    put_vec(o, s.touching);
+    {
+        std::vector<Vector3d> xb(s.n_total);  // stored as doubles (the format of version 2; exact)
+        for (std::size_t p = 0; p < s.n_total; ++p)
+            xb[p] = Vector3d(s.x_build[3 * p], s.x_build[3 * p + 1], s.x_build[3 * p + 2]);
+        put_vec(o, xb);
+    }
     if (!o) throw CheckpointError("checkpoint write failed");
 }
 
@@ -1397,16 +1428,21 @@ Simulation Simulation::load(std::istream& in) {
     get_vec(in, s.row_start); get_vec(in, s.pi); get_vec(in, s.pj); get_vec(in, s.delta);
     std::vector<Vector3d> pf, pc;  // version 1 only: read and dropped
     if (version == 1) { get_vec(in, pf); get_vec(in, pc); }
-    get_vec(in, s.touching); get_vec(in, s.x_build);
+    get_vec(in, s.touching);
+    std::vector<Vector3d> xb;
+    get_vec(in, xb);
     const std::size_t np = s.pj.size();
     if (s.x.size() != s.n_total || s.v.size() != s.n_total || s.w.size() != s.n_total || s.f.size() != s.n_total ||
         s.tq.size() != s.n_total || s.rad.size() != s.n_total || s.wall_local.size() != nb + nt ||
         s.row_start.size() != s.n_total + 1 || s.pi.size() != np || s.delta.size() != np ||
         (version == 1 && (pf.size() != np || pc.size() != np)) || s.touching.size() != np ||
-        s.x_build.size() != s.n_total || s.row_start.back() != np)
+        xb.size() != s.n_total || s.row_start.back() != np)
         throw CheckpointError("checkpoint corrupt: inconsistent array sizes");
     for (index_t q : s.pj)
         if (q >= s.n_total) throw CheckpointError("checkpoint corrupt: pair index out of range");
+    // rounded to float as at a rebuild (exact for files of this engine; older ones stored the doubles, whose
+    // rounding the rebuild limit allows for)
+    s.set_x_build(xb);
     s.set_inertia();
     s.reset_packed_lists();
     return Simulation(std::move(impl));

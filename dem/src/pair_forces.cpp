@@ -170,8 +170,8 @@ std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std
 #pragma omp simd reduction(| : changed)
         for (std::size_t q = 0; q < nl; ++q) changed |= static_cast<unsigned>(flag[q] ^ prev[q]);
     }
-    // Unchanged flags: no pair started or stopped touching since the last packing, whose springs of the
-    // non-touching pairs are still +0.0.
+    // Unchanged flags: no pair started or stopped touching since the last packing, so its packed pairs and their
+    // springs (updated in place by the scatter) are what a packing would make.
     if (changed == 0) return a.packed.n[c];
     const index_t* __restrict pj = a.pj;
     // Every listed pair's spring, by list position (in the kernel's scratch, free until the kernel): from the

@@ -272,8 +272,8 @@ double kick_drift(std::size_t i0, std::size_t i1, double h_inv_m, double dt, con
 #if GOUGE_DEM_AVX2
     if (have_avx2())
         m2 = end_pass_avx2<EndPass::KickDrift>(i0, i1, h_inv_m, dt, b, rad, h_inv_I, f[0].data(),
-                                               const_cast<double*>(tq[0].data()) /* read only in this mode */, v[0].data(), w[0].data(), x[0].data(),
-                                               x_build, p);
+                                               const_cast<double*>(tq[0].data()),  // only read in this mode
+                                               v[0].data(), w[0].data(), x[0].data(), x_build, p);
 #endif
     return std::max(m2, kick_drift_flat(p, i1, h_inv_m, dt, b, v, w, f, tq, h_inv_I3, x, x_build));
 }

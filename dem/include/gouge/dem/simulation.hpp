@@ -146,7 +146,10 @@ public:
     // --- contacts ------------------------------------------------------------------------------------
     /// Mean number of touching contacts per gouge grain (2 × grain-grain + grain-wall contacts) / grains().
     [[nodiscard]] double contacts_per_particle() const noexcept;
-    [[nodiscard]] std::vector<ContactRecord> contacts() const;  ///< copy of the contact store (not for hot use)
+    /// Copy of the contact store (not for hot use). Like save(), it first writes the springs that the force loop
+    /// keeps with its packed pairs back into the store: do not call these two on one Simulation from two threads
+    /// at once.
+    [[nodiscard]] std::vector<ContactRecord> contacts() const;
     void rebuild_neighbours();                                    ///< force a neighbour-list rebuild now
     [[nodiscard]] std::int64_t neighbour_rebuilds() const noexcept;
 

@@ -58,7 +58,8 @@ public:
     enum Field : std::size_t {
         Fx, Fy, Fz, Cx, Cy, Cz, dx, dy, dz,                        // outputs (kernel)
         // scratch of the AVX2 kernel (pair_forces.cpp): normal and overlap of every pair (from its first pass),
-        // inputs of the sliding pairs' last pass
+        // inputs of the sliding pairs' last pass; before the kernel, Sdx, Sdy, Sdz hold a repacked chunk's old
+        // springs by list position (gather), and Fx its overlap flags (bytes)
         Snx, Sny, Snz, Sov, Stx, Sty, Stz, Sdx, Sdy, Sdz, Sfmax, Sfnx, Sfny, Sfnz,
         n_fields
     };
@@ -116,7 +117,6 @@ struct PairArrays {
     const Eigen::Vector3d* w;
     const double* rad;
     const index_t* row_start;
-    const index_t* pi;
     const index_t* pj;
     const std::uint8_t* row_offset;  ///< pair k's row minus its chunk's first row (read instead of pi each step)
     const Eigen::Vector3d* delta;  ///< springs of the chunks without a packing (see PackedLists)

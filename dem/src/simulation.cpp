@@ -375,7 +375,7 @@ struct Simulation::Impl {
     detail::SpinBarrier barrier;
     std::vector<detail::PairBuffer> buffers;        // per-thread scratch of the force loop
     std::vector<detail::DeferredPairs> deferred;    // per-thread pairs with a foreign partner (detail::DeferredPairs)
-    // What thread t owns and does besides its block (made by layout() for a list and a split of the blocks):
+    // What thread t owns and does besides its block (made by make_plans() for a list and a split of the blocks):
     struct Plan {
         detail::Ownership own;               // its rows' foreign partners; rows it leaves to another thread
         std::size_t g0 = 0, g1 = 0;          // grains it kicks and moves
@@ -386,7 +386,7 @@ struct Simulation::Impl {
     };
     std::vector<Plan> plans;
     std::vector<std::uint8_t> chunk_foreign;        // chunk has a foreign partner (deferred by its thread's pass)
-    std::vector<std::uint8_t> partner_seen;         // scratch of layout()
+    std::vector<std::uint8_t> partner_seen;         // scratch of make_plans()
     std::int64_t plan_rebuild = -1;                 // list (rebuild count) the plans were made for (-1: to make)
     bool advancing = false;                         // inside advance() (its observer must not step again)
     // Positions at the last rebuild, rounded to float (x, y, z per particle: half the memory of doubles in the
@@ -873,7 +873,7 @@ struct Simulation::Impl {
     }
 
     [[nodiscard]] detail::PairArrays pair_arrays() noexcept {
-        return {x.data(), v.data(), w.data(), rad.data(), row_start.data(), pi.data(), pj.data(), row_offset.data(),
+        return {x.data(), v.data(), w.data(), rad.data(), row_start.data(), pj.data(), row_offset.data(),
                 delta.data(), touching.data(), f.data(), tq.data(),
                 {packed_k.data(), packed_i.data(), packed_j.data(), packed_n.data(), packed_sx.data(), packed_sy.data(),
                  packed_sz.data()}};

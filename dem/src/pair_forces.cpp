@@ -134,11 +134,11 @@ namespace {
 // padded(listed pairs) >= padded(n) entries.
 void pad_packed(PairBuffer& buf, std::size_t n) noexcept {
     index_t* __restrict B_k = buf.k();
-    index_t* __restrict B_i = buf.i();
+    std::uint8_t* __restrict B_r = buf.r();
     index_t* __restrict B_j = buf.j();
     for (std::size_t c = n; n > 0 && c < padded(n); ++c) {
         B_k[c] = B_k[n - 1];
-        B_i[c] = B_i[n - 1];
+        B_r[c] = B_r[n - 1];
         B_j[c] = B_j[n - 1];
         for (std::size_t d = 0; d < 3; ++d) buf.spring(d)[c] = buf.spring(d)[n - 1];
     }
@@ -157,10 +157,10 @@ std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std
     const index_t m0 = row_start[i0], m1 = row_start[i1];
     const std::size_t off = m0 + pad * c;
     index_t* __restrict B_k = a.packed.k + off;
-    index_t* __restrict B_i = a.packed.i + off;
+    std::uint8_t* __restrict B_r = a.packed.r + off;
     index_t* __restrict B_j = a.packed.j + off;
     double* __restrict P_s[3] = {a.packed.sx + off, a.packed.sy + off, a.packed.sz + off};
-    buf.use_packed(B_k, B_i, B_j, P_s[0], P_s[1], P_s[2]);
+    buf.use_packed(i0, B_k, B_r, B_j, P_s[0], P_s[1], P_s[2]);
     std::uint8_t* __restrict touch = a.touching;
     const bool fresh = a.packed.n[c] == PackedLists::invalid;
     unsigned changed = fresh ? 1 : 0;
@@ -193,8 +193,8 @@ std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std
         for (index_t k = row_start[i]; k < row_start[i + 1]; ++k) {
             const std::uint8_t t = flag[k - m0];
             B_k[n] = k;
-            B_i[n] = static_cast<index_t>(i);
-            B_j[n] = pj[k];
+            B_r[n] = static_cast<std::uint8_t>(i - i0);
+            B_j[n] = static_cast<index_t>(pj[k] - i0);
             for (std::size_t d = 0; d < 3; ++d) P_s[d][n] = S_d[d][k - m0];
             touch[k] = t;
             n += t;
@@ -211,11 +211,13 @@ std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std
 // pairs, operation for operation, every branch a select. Returns the largest overlap.
 GOUGE_DEM_CLONES double pair_kernel_plain(const PairParams& p, const PairArrays& a, PairBuffer& buf,
                                           std::size_t n) noexcept {
-    const double* __restrict x = a.x[0].data();
-    const double* __restrict v = a.v[0].data();
-    const double* __restrict w = a.w[0].data();
-    const double* __restrict rad = a.rad;
-    const index_t* __restrict B_i = buf.i();
+    // the packed pairs' rows and partners count from the chunk's first row, row0 (PackedLists)
+    const std::size_t row0 = buf.row0();
+    const double* __restrict x = a.x[0].data() + 3 * row0;
+    const double* __restrict v = a.v[0].data() + 3 * row0;
+    const double* __restrict w = a.w[0].data() + 3 * row0;
+    const double* __restrict rad = a.rad + row0;
+    const std::uint8_t* __restrict B_r = buf.r();
     const index_t* __restrict B_j = buf.j();
     const double* __restrict P_sx = buf.spring(0);
     const double* __restrict P_sy = buf.spring(1);
@@ -235,7 +237,7 @@ GOUGE_DEM_CLONES double pair_kernel_plain(const PairParams& p, const PairArrays&
     double h_max = 0.0;
 #pragma omp simd reduction(max : h_max)
     for (std::size_t c = 0; c < n_pad; ++c) {
-        const std::size_t i = B_i[c], j = B_j[c];
+        const std::size_t i = B_r[c], j = B_j[c];  // from row0
         // the separation exactly as in gather()
         double rx = x[3 * i] - x[3 * j], ry = x[3 * i + 1] - x[3 * j + 1];
         const double rz = x[3 * i + 2] - x[3 * j + 2];
@@ -342,11 +344,13 @@ GOUGE_DEM_CLONES double pair_kernel_plain(const PairParams& p, const PairArrays&
 // results are bit-identical. The packed pairs are padded to a multiple of 8 (pad_packed): no remainder.
 [[gnu::target("avx2"), gnu::always_inline]] inline double pair_kernel_avx2_body(const PairParams& p,
         const PairArrays& a, PairBuffer& buf, std::size_t n) noexcept {
-    const double* __restrict x = a.x[0].data();
-    const double* __restrict v = a.v[0].data();
-    const double* __restrict w = a.w[0].data();
-    const double* __restrict rad = a.rad;
-    const index_t* __restrict B_i = buf.i();
+    // the packed pairs' rows and partners count from the chunk's first row, row0 (PackedLists)
+    const std::size_t row0 = buf.row0();
+    const double* __restrict x = a.x[0].data() + 3 * row0;
+    const double* __restrict v = a.v[0].data() + 3 * row0;
+    const double* __restrict w = a.w[0].data() + 3 * row0;
+    const double* __restrict rad = a.rad + row0;
+    const std::uint8_t* __restrict B_r = buf.r();
     const index_t* __restrict B_j = buf.j();
     const double* __restrict P_sx = buf.spring(0);
     const double* __restrict P_sy = buf.spring(1);
@@ -388,7 +392,7 @@ GOUGE_DEM_CLONES double pair_kernel_plain(const PairParams& p, const PairArrays&
     // Pass A: make_geometry's normal and overlap and CundallStrack's step 1 (the chain of two square roots and
     // two divisions), kept in the buffer. A short loop body: more pairs' chains overlap in the out-of-order window.
     for (std::size_t c = 0; c < n_pad; c += 4) {
-        const std::size_t i0 = B_i[c], i1 = B_i[c + 1], i2 = B_i[c + 2], i3 = B_i[c + 3];
+        const std::size_t i0 = B_r[c], i1 = B_r[c + 1], i2 = B_r[c + 2], i3 = B_r[c + 3];
         const std::size_t j0 = B_j[c], j1 = B_j[c + 1], j2 = B_j[c + 2], j3 = B_j[c + 3];
         __m256d rx, ry, rz;
         transpose3(sub(load3(x + 3 * i0, m3), load3(x + 3 * j0, m3)), sub(load3(x + 3 * i1, m3), load3(x + 3 * j1, m3)),
@@ -418,7 +422,7 @@ GOUGE_DEM_CLONES double pair_kernel_plain(const PairParams& p, const PairArrays&
     }
     // Pass B: the rest of make_geometry (tangential velocity), HookeanNormal, CundallStrack steps 2 and 3.
     for (std::size_t c = 0; c < n_pad; c += 4) {
-        const std::size_t i0 = B_i[c], i1 = B_i[c + 1], i2 = B_i[c + 2], i3 = B_i[c + 3];
+        const std::size_t i0 = B_r[c], i1 = B_r[c + 1], i2 = B_r[c + 2], i3 = B_r[c + 3];
         const std::size_t j0 = B_j[c], j1 = B_j[c + 1], j2 = B_j[c + 2], j3 = B_j[c + 3];
         __m256d vx, vy, vz, ax, ay, az;
         transpose3(sub(load3(v + 3 * i0, m3), load3(v + 3 * j0, m3)), sub(load3(v + 3 * i1, m3), load3(v + 3 * j1, m3)),
@@ -550,17 +554,17 @@ double pair_chunk(const PairParams& p, const PairArrays& a, std::size_t i0, std:
     const double* __restrict B_dy = buf[PairBuffer::dy];
     const double* __restrict B_dz = buf[PairBuffer::dz];
     const index_t* __restrict B_j = buf.j();
-    const index_t* __restrict B_i = buf.i();
-    double* __restrict f = a.f[0].data();
-    double* __restrict tq = a.tq[0].data();
+    const std::uint8_t* __restrict B_r = buf.r();
+    double* __restrict fr = a.f[0].data() + 3 * i0;  // the packed pairs' rows and partners count from i0
+    double* __restrict tqr = a.tq[0].data() + 3 * i0;
     double* __restrict P_sx = buf.spring(0);
     double* __restrict P_sy = buf.spring(1);
     double* __restrict P_sz = buf.spring(2);
     // Rows start from zero (no earlier chunk reaches them: partners j > i); then the packed pairs in order. The
     // rows [keep_lo, keep_hi) are another thread's (empty rows: it zeroes them itself).
     const std::size_t z1 = std::clamp<std::size_t>(own.keep_lo, i0, i1), z2 = std::clamp<std::size_t>(own.keep_hi, z1, i1);
-    for (std::size_t q = 3 * i0; q < 3 * z1; ++q) f[q] = tq[q] = 0.0;
-    for (std::size_t q = 3 * z2; q < 3 * i1; ++q) f[q] = tq[q] = 0.0;
+    for (std::size_t q = 0; q < 3 * (z1 - i0); ++q) fr[q] = tqr[q] = 0.0;
+    for (std::size_t q = 3 * (z2 - i0); q < 3 * (i1 - i0); ++q) fr[q] = tqr[q] = 0.0;
     // Row i's sums are carried in registers along its packed pairs (consecutive) and stored after each: the
     // running sum starts from +0.0 at a row's first pair, which is what f[i], tq[i] hold then, so the
     // operations are those of f[i] += F (and nothing else touches f[i] while its row is visited).
@@ -571,22 +575,22 @@ double pair_chunk(const PairParams& p, const PairArrays& a, std::size_t i0, std:
     };
     for (std::size_t c = 0; c < n; ++c) {
         const double Fx = B_Fx[c], Fy = B_Fy[c], Fz = B_Fz[c], Cx = B_Cx[c], Cy = B_Cy[c], Cz = B_Cz[c];
-        const std::size_t i = B_i[c], j = B_j[c];
+        const std::size_t i = B_r[c], j = B_j[c];  // from i0
         const std::uint64_t same = i == prev ? ~std::uint64_t{0} : std::uint64_t{0};  // else start from +0.0
         prev = i;
         sFx = keep(sFx, same) + Fx; sFy = keep(sFy, same) + Fy; sFz = keep(sFz, same) + Fz;
         sCx = keep(sCx, same) + Cx; sCy = keep(sCy, same) + Cy; sCz = keep(sCz, same) + Cz;
-        f[3 * i] = sFx; f[3 * i + 1] = sFy; f[3 * i + 2] = sFz;
-        tq[3 * i] = sCx; tq[3 * i + 1] = sCy; tq[3 * i + 2] = sCz;
-        if (Defer && own.foreign(static_cast<index_t>(j))) {
+        fr[3 * i] = sFx; fr[3 * i + 1] = sFy; fr[3 * i + 2] = sFz;
+        tqr[3 * i] = sCx; tqr[3 * i + 1] = sCy; tqr[3 * i + 2] = sCz;
+        if (Defer && own.foreign(static_cast<index_t>(i0 + j))) {
             // j is another thread's: its share goes to `out`, in this visiting order, for its owner to apply
             DeferredPairs::Entry& e = *out.push();
             e.F[0] = Fx; e.F[1] = Fy; e.F[2] = Fz;
             e.C[0] = Cx; e.C[1] = Cy; e.C[2] = Cz;
-            e.j = static_cast<index_t>(j);
+            e.j = static_cast<index_t>(i0 + j);
         } else {
-            f[3 * j] -= Fx; f[3 * j + 1] -= Fy; f[3 * j + 2] -= Fz;
-            tq[3 * j] += Cx; tq[3 * j + 1] += Cy; tq[3 * j + 2] += Cz;
+            fr[3 * j] -= Fx; fr[3 * j + 1] -= Fy; fr[3 * j + 2] -= Fz;
+            tqr[3 * j] += Cx; tqr[3 * j + 1] += Cy; tqr[3 * j + 2] += Cz;
         }
         P_sx[c] = B_dx[c]; P_sy[c] = B_dy[c]; P_sz[c] = B_dz[c];
     }

@@ -66,15 +66,17 @@ public:
     /// Make room for `pairs` packed pairs (allocates only when growing).
     void reserve(std::size_t pairs);
     [[nodiscard]] double* operator[](Field f) noexcept { return data_.data() + f * cap_; }
-    /// The packed pairs' list indices k, rows i and partners j: the current chunk's region of the engine's
-    /// persistent packed lists (PackedLists), set by use_packed.
+    /// The packed pairs' list indices k, rows r and partners j, both counted from the chunk's first row row0():
+    /// the current chunk's region of the engine's persistent packed lists (PackedLists), set by use_packed.
     [[nodiscard]] index_t* k() noexcept { return pk_; }
-    [[nodiscard]] index_t* i() noexcept { return pi_; }
+    [[nodiscard]] std::uint8_t* r() noexcept { return pr_; }
+    [[nodiscard]] std::size_t row0() const noexcept { return row0_; }
     [[nodiscard]] index_t* j() noexcept { return pj_; }
     /// The packed pairs' springs (x, y, z components), in the same region.
     [[nodiscard]] double* spring(std::size_t d) noexcept { return ps_[d]; }
-    void use_packed(index_t* k, index_t* i, index_t* j, double* sx, double* sy, double* sz) noexcept {
-        pk_ = k; pi_ = i; pj_ = j;
+    void use_packed(std::size_t row0, index_t* k, std::uint8_t* r, index_t* j, double* sx, double* sy,
+                    double* sz) noexcept {
+        row0_ = row0; pk_ = k; pr_ = r; pj_ = j;
         ps_[0] = sx; ps_[1] = sy; ps_[2] = sz;
     }
     [[nodiscard]] index_t* sliding() noexcept { return s_.data(); }  ///< room for capacity() + pad entries
@@ -84,7 +86,9 @@ private:
     std::size_t cap_ = 0;
     std::vector<double> data_;
     std::vector<index_t> s_;
-    index_t *pk_ = nullptr, *pi_ = nullptr, *pj_ = nullptr;
+    std::size_t row0_ = 0;
+    index_t *pk_ = nullptr, *pj_ = nullptr;
+    std::uint8_t* pr_ = nullptr;
     double* ps_[3] = {nullptr, nullptr, nullptr};
 };
 
@@ -92,9 +96,11 @@ private:
 /// made at each neighbour-list rebuild). Contacts open and close rarely (about one change per step in the bench
 /// layer's ~4 000), so a chunk whose overlap flags are those of its last packing reuses its packed pairs: the
 /// packing is skipped and the kernel reads the same k, i, j as a fresh packing would write.
-/// Chunk c (rows [c chunk_rows, ...)) has the region [row_start[c chunk_rows] + pad c, ...) of k, i, j: room for
-/// its listed pairs plus the padding; n[c] the chunk's packed count, or `invalid` (to be packed). The flags of
-/// its last packing are the contact store's `touching` (PairArrays).
+/// Chunk c (rows [c chunk_rows, ...)) has the region [row_start[c chunk_rows] + pad c, ...) of k, r, j: room for
+/// its listed pairs plus the padding; n[c] the chunk's packed count, or `invalid` (to be packed). A packed pair
+/// (i, j) is stored counted from the chunk's first row i0 = c chunk_rows: its row as the byte r = i - i0, its
+/// partner as j - i0 (the kernel and the scatter read both every step, from one base pointer per array). The
+/// flags of its last packing are the contact store's `touching` (PairArrays).
 /// The springs of a packed chunk's touching pairs live here too, in packing order and one array per component
 /// (sx, sy, sz), so that the kernel reads them in sequence: for such a chunk they, not PairArrays::delta, are the
 /// contact store's springs (the engine writes them back there before anything else reads delta). A chunk without
@@ -102,7 +108,7 @@ private:
 struct PackedLists {
     static constexpr index_t invalid = ~index_t{0};
     index_t* k;
-    index_t* i;
+    std::uint8_t* r;
     index_t* j;
     index_t* n;
     double* sx;

@@ -353,7 +353,8 @@ struct Simulation::Impl {
     std::vector<std::uint8_t> touching;
     std::size_t max_chunk_pairs = 0;      // most listed pairs in one chunk of detail::chunk_rows rows
     // The chunks' packed touching pairs, kept between force evaluations (detail::PackedLists; derived, not state).
-    std::vector<index_t> packed_k, packed_i, packed_j, packed_n;
+    std::vector<index_t> packed_k, packed_j, packed_n;
+    std::vector<std::uint8_t> packed_r;  // rows of the packed pairs minus their chunk's first row
     std::vector<double> packed_sx, packed_sy, packed_sz;  // their springs (state: see delta)
     std::vector<std::uint8_t> row_offset;  // pair k's row pi[k] minus its chunk's first row (derived, not state)
 
@@ -710,7 +711,7 @@ struct Simulation::Impl {
         max_chunk_pairs = 0;
         const std::size_t n_chunks = (n_total + detail::chunk_rows - 1) / detail::chunk_rows;
         packed_k.resize(pj.size() + detail::pad * n_chunks);
-        packed_i.resize(packed_k.size());
+        packed_r.resize(packed_k.size());
         packed_j.resize(packed_k.size());
         packed_sx.resize(packed_k.size());
         packed_sy.resize(packed_k.size());
@@ -875,7 +876,7 @@ struct Simulation::Impl {
     [[nodiscard]] detail::PairArrays pair_arrays() noexcept {
         return {x.data(), v.data(), w.data(), rad.data(), row_start.data(), pj.data(), row_offset.data(),
                 delta.data(), touching.data(), f.data(), tq.data(),
-                {packed_k.data(), packed_i.data(), packed_j.data(), packed_n.data(), packed_sx.data(), packed_sy.data(),
+                {packed_k.data(), packed_r.data(), packed_j.data(), packed_n.data(), packed_sx.data(), packed_sy.data(),
                  packed_sz.data()}};
     }
 

@@ -10,8 +10,9 @@
 //                   [--series FILE]
 //       Load the checkpoint (optionally with the time step replaced by DT), shear N steps on T OpenMP
 //       threads, sampling mu and H every S steps and writing one CSV row per B steps (block means).
-//       Prints a JSON summary: particle-steps per second of the shear loop only, contacts per particle, and a
-//       hash of the final particle state (state_hash: equal hashes = bit-identical trajectories).
+//       Prints a JSON summary: particle-steps per second of the shear loop only (and the wall time of its
+//       fastest block of B steps), contacts per particle, and a hash of the final particle state (state_hash:
+//       equal hashes = bit-identical trajectories).
 //
 // Particle-steps are counted with the gouge grains only (wall grains excluded), identically for LAMMPS.
 #include <gouge/dem/lammps_data.hpp>
@@ -30,6 +31,7 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <span>
 #include <sstream>
@@ -225,12 +227,18 @@ int cmd_shear(const std::vector<std::string>& args) {
     double mu_sum = 0.0, h_sum = 0.0, cpa_sum = 0.0;
     std::int64_t n_samp = 0, n_rows = 0, since_row = 0;
     const std::int64_t step0 = sim.steps();
+    // the fastest block of `block` steps (its wall time, from one row to the next): on a shared machine, a figure
+    // for A/B comparisons that bursts of other work reach less than the whole loop's time
+    double min_block = std::numeric_limits<double>::infinity();
+    auto t_row = std::chrono::steady_clock::now();
     auto observe = [&](const Simulation& s) {
         mu_sum += -s.wall_force_x() / (P * L * L);
         h_sum += s.thickness();
         ++n_samp;
         since_row += sample;
         if (since_row >= block) {
+            const auto now = std::chrono::steady_clock::now();
+            min_block = std::min(min_block, std::chrono::duration<double>(now - t_row).count());
             const double cpa = s.contacts_per_particle();
             cpa_sum += cpa;
             ++n_rows;
@@ -240,6 +248,7 @@ int cmd_shear(const std::vector<std::string>& args) {
             mu_sum = h_sum = 0.0;
             n_samp = 0;
             since_row = 0;
+            t_row = std::chrono::steady_clock::now();  // the row's own work (cpa, csv) is not the next block's
         }
     };
     const std::int64_t rebuilds0 = sim.neighbour_rebuilds();
@@ -253,7 +262,8 @@ int cmd_shear(const std::vector<std::string>& args) {
     std::cout << "{\"code\": \"gouge\", \"threads\": " << threads << ", \"steps\": " << done
               << ", \"dt\": " << sim.scene().dt << ", \"grains\": " << sim.grains()
               << ", \"wall_grains\": " << sim.wall_grains() << ", \"loop_seconds\": " << wall << ", \"cpu_seconds\": " << cpu
-              << ", \"particle_steps_per_second\": " << ps
+              << ", \"particle_steps_per_second\": " << ps << ", \"block_steps\": " << block
+              << ", \"min_block_seconds\": " << (n_rows ? min_block : wall)
               << ", \"contacts_per_particle\": " << (n_rows ? cpa_sum / static_cast<double>(n_rows) : sim.contacts_per_particle())
               << ", \"neighbour_rebuilds\": " << sim.neighbour_rebuilds() - rebuilds0 << ", \"slip\": " << sim.slip()
               << ", \"final_H\": " << sim.thickness() << ", \"state_hash\": \"" << std::hex << state_hash(sim)

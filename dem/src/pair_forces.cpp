@@ -155,7 +155,7 @@ std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std
     const index_t* __restrict row_start = a.row_start;
     const std::size_t c = i0 / chunk_rows;
     const index_t m0 = row_start[i0], m1 = row_start[i1];
-    const std::size_t off = m0 + pad * c;
+    const std::size_t off = PackedLists::region(a.packed.length, m1, c);
     index_t* __restrict B_k = a.packed.k + off;
     std::uint8_t* __restrict B_r = a.packed.r + off;
     index_t* __restrict B_j = a.packed.j + off;

@@ -96,8 +96,7 @@ private:
 /// made at each neighbour-list rebuild). Contacts open and close rarely (about one change per step in the bench
 /// layer's ~4 000), so a chunk whose overlap flags are those of its last packing reuses its packed pairs: the
 /// packing is skipped and the kernel reads the same k, i, j as a fresh packing would write.
-/// Chunk c (rows [c chunk_rows, ...)) has the region [row_start[c chunk_rows] + pad c, ...) of k, r, j: room for
-/// its listed pairs plus the padding; n[c] the chunk's packed count, or `invalid` (to be packed). A packed pair
+/// Chunk c (rows [c chunk_rows, ...)) has a region (region()) of k, r, j: room for its listed pairs plus the padding; n[c] the chunk's packed count, or `invalid` (to be packed). A packed pair
 /// (i, j) is stored counted from the chunk's first row i0 = c chunk_rows: its row as the byte r = i - i0, its
 /// partner as j - i0 (the kernel and the scatter read both every step, from one base pointer per array). The
 /// flags of its last packing are the contact store's `touching` (PairArrays).
@@ -107,6 +106,13 @@ private:
 /// a packing takes its springs from delta when it is packed.
 struct PackedLists {
     static constexpr index_t invalid = ~index_t{0};
+    /// Where chunk c (rows [i0, i1), listed pairs [m0, m1)) has its region, of m1 - m0 + pad entries, in lists of
+    /// `length` = listed pairs + pad n_chunks entries: from the end, so that the force loop, which visits the
+    /// chunks in descending order, reads the packed lists in ascending addresses (one stream per array for the
+    /// hardware prefetchers rather than short runs that step backwards).
+    [[nodiscard]] static std::size_t region(std::size_t length, std::size_t m1, std::size_t c) noexcept {
+        return length - (m1 + pad * (c + 1));
+    }
     index_t* k;
     std::uint8_t* r;
     index_t* j;
@@ -114,6 +120,7 @@ struct PackedLists {
     double* sx;
     double* sy;
     double* sz;
+    std::size_t length;  ///< of each list
 };
 
 /// Particle and contact-store arrays the force loop reads and writes (raw pointers into the engine's vectors).

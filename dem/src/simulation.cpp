@@ -699,7 +699,7 @@ struct Simulation::Impl {
             if (c >= packed_n.size() || packed_n[c] == detail::PackedLists::invalid) continue;
             const std::size_t i1 = std::min(n_total, i0 + detail::chunk_rows);
             std::fill(delta.begin() + row_start[i0], delta.begin() + row_start[i1], Vector3d::Zero());
-            const std::size_t off = row_start[i0] + detail::pad * c;
+            const std::size_t off = detail::PackedLists::region(packed_k.size(), row_start[i1], c);
             for (std::size_t q = off; q < off + packed_n[c]; ++q)
                 delta[packed_k[q]] = Vector3d(packed_sx[q], packed_sy[q], packed_sz[q]);
         }
@@ -877,7 +877,7 @@ struct Simulation::Impl {
         return {x.data(), v.data(), w.data(), rad.data(), row_start.data(), pj.data(), row_offset.data(),
                 delta.data(), touching.data(), f.data(), tq.data(),
                 {packed_k.data(), packed_r.data(), packed_j.data(), packed_n.data(), packed_sx.data(), packed_sy.data(),
-                 packed_sz.data()}};
+                 packed_sz.data(), packed_k.size()}};
     }
 
     // Pair forces of thread tid's rows (chunks descending), its foreign partners' shares into deferred[tid],

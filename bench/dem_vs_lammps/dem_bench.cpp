@@ -13,6 +13,8 @@
 //       Prints a JSON summary: particle-steps per second of the shear loop only (and the wall time of its
 //       fastest block of B steps), contacts per particle, and a hash of the final particle state (state_hash:
 //       equal hashes = bit-identical trajectories).
+//   dem_bench walls --checkpoint FILE --steps N [--threads T] [--rounds R]
+//       The walls' state at every step, by step(1) calls and by run_probed, in alternating rounds (cmd_walls).
 //
 // Particle-steps are counted with the gouge grains only (wall grains excluded), identically for LAMMPS.
 #include <gouge/dem/lammps_data.hpp>
@@ -48,7 +50,8 @@ using gouge::dem::Simulation;
     std::cerr << "dem_bench: " << msg << "\n"
               << "usage: dem_bench prepare --out DIR [--set KEY=VALUE ...]\n"
               << "       dem_bench shear --checkpoint FILE --steps N [--threads T] [--sample S] [--block B]"
-                 " [--dt DT] [--series FILE]\n";
+                 " [--dt DT] [--series FILE]\n"
+              << "       dem_bench walls --checkpoint FILE --steps N [--threads T] [--rounds R]\n";
     std::exit(2);
 }
 
@@ -231,19 +234,24 @@ int cmd_shear(const std::vector<std::string>& args) {
     // for A/B comparisons that bursts of other work reach less than the whole loop's time
     double min_block = std::numeric_limits<double>::infinity();
     auto t_row = std::chrono::steady_clock::now();
+    // The walls' state of every step comes with run_probed; the team stops only for the rows (every `block`
+    // steps, for the contact count), not at every sample.
     auto observe = [&](const Simulation& s) {
-        mu_sum += -s.wall_force_x() / (P * L * L);
-        h_sum += s.thickness();
-        ++n_samp;
-        since_row += sample;
-        if (since_row >= block) {
+        for (const gouge::dem::WallProbe& p : s.probes()) {
+            if ((p.step - step0) % sample != 0) continue;
+            mu_sum += -p.wall_force_x / (P * L * L);
+            h_sum += p.thickness;
+            ++n_samp;
+            since_row += sample;
+            if (since_row < block) continue;
+            // a row: p is the newest probe (rows come every `block` steps, as the observer), s its state
             const auto now = std::chrono::steady_clock::now();
             min_block = std::min(min_block, std::chrono::duration<double>(now - t_row).count());
             const double cpa = s.contacts_per_particle();
             cpa_sum += cpa;
             ++n_rows;
             if (csv.is_open())
-                csv << s.steps() - step0 << ',' << s.slip() << ',' << mu_sum / static_cast<double>(n_samp) << ','
+                csv << p.step - step0 << ',' << p.slip << ',' << mu_sum / static_cast<double>(n_samp) << ','
                     << h_sum / static_cast<double>(n_samp) << ',' << cpa << '\n';
             mu_sum = h_sum = 0.0;
             n_samp = 0;
@@ -254,7 +262,7 @@ int cmd_shear(const std::vector<std::string>& args) {
     const std::int64_t rebuilds0 = sim.neighbour_rebuilds();
     const double cpu0 = process_cpu_seconds();
     const auto t0 = std::chrono::steady_clock::now();
-    const std::int64_t done = sim.run(steps, observe, sample);
+    const std::int64_t done = sim.run_probed(steps, observe, block);
     const double wall = seconds_since(t0);
     const double cpu = process_cpu_seconds() - cpu0;
     const double ps = static_cast<double>(sim.grains()) * static_cast<double>(done) / wall;
@@ -271,6 +279,53 @@ int cmd_shear(const std::vector<std::string>& args) {
     return 0;
 }
 
+// The walls' state at every step, two ways, in alternating rounds from the same state: N calls of step(1)
+// reading mu() and thickness() after each (what the velocity-step loops did), and run_probed in observer calls
+// every 1000 steps. One JSON line per run; equal sums = the same trajectory.
+int cmd_walls(const std::vector<std::string>& args) {
+    std::string checkpoint;
+    std::int64_t steps = 0, rounds = 3;
+    int threads = 1;
+    for (std::size_t a = 0; a < args.size(); ++a) {
+        auto next = [&]() -> const std::string& {
+            if (a + 1 >= args.size()) usage(args[a] + " needs a value");
+            return args[++a];
+        };
+        if (args[a] == "--checkpoint") checkpoint = next();
+        else if (args[a] == "--steps") steps = static_cast<std::int64_t>(to_double("--steps", next()));
+        else if (args[a] == "--threads") threads = static_cast<int>(to_double("--threads", next()));
+        else if (args[a] == "--rounds") rounds = static_cast<std::int64_t>(to_double("--rounds", next()));
+        else usage("unknown option '" + args[a] + "'");
+    }
+    if (checkpoint.empty() || steps <= 0 || rounds < 1) usage("walls needs --checkpoint FILE, --steps N > 0, --rounds R >= 1");
+    omp_set_num_threads(threads);
+    std::cout.precision(10);
+    for (std::int64_t r = 0; r < rounds; ++r) {
+        for (const char* way : {"step1", "run_probed"}) {
+            Simulation sim = load_checkpoint(checkpoint, 0.0);
+            double mu = 0.0, H = 0.0;
+            const auto t0 = std::chrono::steady_clock::now();
+            if (way[0] == 's') {
+                for (std::int64_t n = 0; n < steps; ++n) {
+                    sim.step(1);
+                    mu += sim.mu();
+                    H += sim.thickness();
+                }
+            } else {
+                sim.run_probed(steps, [&](const Simulation& s) {
+                    for (const gouge::dem::WallProbe& p : s.probes()) mu += p.mu, H += p.thickness;
+                }, 1000);
+            }
+            const double wall = seconds_since(t0);
+            std::cout << "{\"way\": \"" << way << "\", \"round\": " << r << ", \"threads\": " << threads
+                      << ", \"steps\": " << steps << ", \"loop_seconds\": " << wall << ", \"mu_sum\": " << mu
+                      << ", \"H_sum\": " << H << ", \"state_hash\": \"" << std::hex << state_hash(sim) << std::dec
+                      << "\"}\n";
+        }
+    }
+    return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -280,6 +335,7 @@ int main(int argc, char** argv) {
     try {
         if (cmd == "prepare") return cmd_prepare(args);
         if (cmd == "shear") return cmd_shear(args);
+        if (cmd == "walls") return cmd_walls(args);
         usage("unknown command '" + cmd + "'");
     } catch (const gouge::dem::PhysicsFailure& e) {
         std::cerr << "dem_bench: physics failure: " << e.what() << "\n";

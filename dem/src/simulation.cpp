@@ -339,6 +339,7 @@ struct Simulation::Impl {
     // the counters below are written every step by the team's last thread: on cache lines of their own.
     alignas(64) double top_X = 0.0, top_Z = 0.0, top_Vz = 0.0, V_x = 0.0, slip_origin = 0.0;
     double F_x = 0.0, F_z = 0.0;
+    std::vector<WallProbe> probe_log;  // run_probed's record since its observer's last call (last thread writes it)
 
     Phase phase = Phase::Created;
     std::int64_t step_count = 0;
@@ -1014,6 +1015,7 @@ struct Simulation::Impl {
         const Simulation* sim = nullptr;
         bool stop = false;
         std::exception_ptr error;
+        std::vector<WallProbe>* probes = nullptr;  // run_probed's record: emptied after each observer call
         [[nodiscard]] bool due(std::int64_t s) const noexcept { return s < n && s % every == 0; }
         void observe() noexcept {
             try {
@@ -1022,6 +1024,7 @@ struct Simulation::Impl {
                 error = std::current_exception();
                 stop = true;
             }
+            if (probes != nullptr) probes->clear();
         }
     };
 
@@ -1281,14 +1284,35 @@ void Simulation::step(std::int64_t n) {
     impl_->advance(n, []() noexcept {});
 }
 
-std::int64_t Simulation::run_observed(std::int64_t n, std::int64_t every, ObserverCall call, void* observer) {
+std::int64_t Simulation::run_observed(std::int64_t n, std::int64_t every, ObserverCall call, void* observer,
+                                      bool probe) {
     if (n <= 0) return 0;
-    Impl::Sampler sampler{every, n, call, observer, this, false, nullptr};
-    const std::int64_t done = impl_->advance(n, []() noexcept {}, &sampler);
+    Impl& m = *impl_;
+    std::vector<WallProbe>* log = probe ? &m.probe_log : nullptr;
+    Impl::Sampler sampler{every, n, call, observer, this, false, nullptr, log};
+    struct Clear {
+        std::vector<WallProbe>& v;
+        ~Clear() { v.clear(); }  // probes() is empty outside the observer, also after an exception
+    } clear{m.probe_log};
+    m.probe_log.clear();
+    std::int64_t done = 0;
+    if (probe) {
+        m.probe_log.reserve(static_cast<std::size_t>(std::min(every, n)));  // not in the time loop
+        // on the last thread, after each step's wall force and wall kick (no other thread writes these)
+        auto record = [&m]() noexcept {
+            m.probe_log.push_back({m.step_count, m.t, m.top_X - m.slip_origin, m.V_x, m.F_x, m.F_z,
+                                   m.scene.walls ? m.top_Z - 1.0 : 0.0, -m.F_x / (m.scene.P * m.scene.L * m.scene.L)});
+        };
+        done = m.advance(n, record, &sampler);
+    } else {
+        done = m.advance(n, []() noexcept {}, &sampler);
+    }
     if (sampler.error) std::rethrow_exception(sampler.error);
     if (!sampler.stop) call(observer, *this);  // after the last step
     return done;
 }
+
+std::span<const WallProbe> Simulation::probes() const noexcept { return impl_->probe_log; }
 
 double Simulation::time() const noexcept { return impl_->t; }
 std::int64_t Simulation::steps() const noexcept { return impl_->step_count; }

@@ -55,6 +55,17 @@ void drop_to(dem::Simulation& sim, double V, std::int64_t ramp_steps) {
   sim.set_wall_velocity(V);
 }
 
+// n steps of sim, calling per_step(const WallProbe&) after each with the walls' state then. The walls' state
+// comes from run_probed, whose threads stop only every `piece` steps (a per-step loop of step(1) would stop
+// them at every step: ~20 % of a step's time on two threads); the trajectory is that of step(n).
+template <class PerStep>
+void steps_with_walls(dem::Simulation& sim, std::int64_t n, PerStep&& per_step) {
+  constexpr std::int64_t piece = 1000;  // probes kept between two calls of the observer
+  sim.run_probed(n, [&](const dem::Simulation& s) {
+    for (const dem::WallProbe& p : s.probes()) per_step(p);
+  }, std::min(n, piece));
+}
+
 // The record after the switch on `sim` (the layer or its copy): V2, then the samples.
 void recording(dem::Simulation& sim, const StepOptions& o, double tau, StepRecord& rec);
 
@@ -156,14 +167,23 @@ StepRecord record_step(dem::Simulation& sim, const StepOptions& o, double tau) {
     const std::int64_t n_b = wait * (b + 1) / o.before_samples - wait * b / o.before_samples;
     const double start = sim.slip() - w0;
     double mu_sum = 0.0, H_sum = 0.0;
-    for (std::int64_t n = 0; n < n_b; ++n, ++done) {
-      sim.step(1);
-      mu_sum += sim.mu();
-      H_sum += sim.thickness();
-      if (2 * done >= wait) {
-        mu_half += sim.mu(), H_half += sim.thickness(), ++n_half;
-        if (o.momentum_balance) mub_half += bottom_wall_mu(sim), v_half += mean_grain_velocity_x(sim);
+    if (o.momentum_balance) {  // per-grain sums at every step: step by step
+      for (std::int64_t n = 0; n < n_b; ++n, ++done) {
+        sim.step(1);
+        mu_sum += sim.mu();
+        H_sum += sim.thickness();
+        if (2 * done >= wait) {
+          mu_half += sim.mu(), H_half += sim.thickness(), ++n_half;
+          mub_half += bottom_wall_mu(sim), v_half += mean_grain_velocity_x(sim);
+        }
       }
+    } else {
+      steps_with_walls(sim, n_b, [&](const dem::WallProbe& p) {
+        mu_sum += p.mu;
+        H_sum += p.thickness;
+        if (2 * done >= wait) mu_half += p.mu, H_half += p.thickness, ++n_half;
+        ++done;
+      });
     }
     rec.wait_x.push_back(0.5 * (start + sim.slip() - w0));
     rec.wait_mu.push_back(n_b > 0 ? mu_sum / static_cast<double>(n_b) : sim.mu());
@@ -201,11 +221,15 @@ void recording(dem::Simulation& sim, const StepOptions& o, double tau, StepRecor
   for (std::int64_t per_sample : lengths) {
     const double start = sim.slip() - x0;
     double mu_sum = 0.0, H_sum = 0.0, mub_sum = 0.0, v_sum = 0.0;
-    for (std::int64_t n = 0; n < per_sample; ++n) {
-      sim.step(1);
-      mu_sum += sim.mu();
-      H_sum += sim.thickness();
-      if (o.momentum_balance) mub_sum += bottom_wall_mu(sim), v_sum += mean_grain_velocity_x(sim);
+    if (o.momentum_balance) {
+      for (std::int64_t n = 0; n < per_sample; ++n) {
+        sim.step(1);
+        mu_sum += sim.mu();
+        H_sum += sim.thickness();
+        mub_sum += bottom_wall_mu(sim), v_sum += mean_grain_velocity_x(sim);
+      }
+    } else {
+      steps_with_walls(sim, per_sample, [&](const dem::WallProbe& p) { mu_sum += p.mu, H_sum += p.thickness; });
     }
     const double n_s = static_cast<double>(per_sample);
     rec.x.push_back(0.5 * (start + sim.slip() - x0));

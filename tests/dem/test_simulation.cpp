@@ -446,6 +446,44 @@ TEST_CASE("trajectories do not depend on the number of OpenMP threads", "[simula
             });
         }
     }
+    SECTION("run_probed records every step's wall state as one thread stepping by one reads it") {
+        auto read = [](const Simulation& s) {
+            return std::vector<double>{static_cast<double>(s.steps()), s.time(), s.slip(), s.wall_velocity(),
+                                       s.wall_force_x(), s.wall_force_z(), s.thickness(), s.mu()};
+        };
+        auto as_vector = [](const WallProbe& p) {
+            return std::vector<double>{static_cast<double>(p.step), p.time, p.slip, p.wall_velocity, p.wall_force_x,
+                                       p.wall_force_z, p.thickness, p.mu};
+        };
+        std::vector<std::vector<double>> expected;  // one thread, one step at a time
+        {
+            Simulation sim(ts.s, ts.g);
+            sim.set_wall_velocity(0.1);
+            for (int k = 0; k < 40; ++k) {
+                sim.step(1);
+                expected.push_back(read(sim));
+            }
+        }
+        for (const int threads : {1, 2, 3}) {
+            with_threads(threads, [&] {
+                Simulation sim(ts.s, ts.g);
+                sim.set_wall_velocity(0.1);
+                std::vector<std::vector<double>> seen;
+                std::vector<std::size_t> sizes;
+                CHECK(sim.run_probed(40, [&](const Simulation& s) {
+                    sizes.push_back(s.probes().size());
+                    for (const WallProbe& p : s.probes()) seen.push_back(as_vector(p));
+                    CHECK(s.probes().back().step == s.steps());  // the newest is the state the observer sees
+                }, 7) == 40);
+                INFO("threads " << threads);
+                CHECK(seen == expected);
+                CHECK(sizes == std::vector<std::size_t>{7, 7, 7, 7, 7, 5});
+                CHECK(sim.probes().empty());
+                require_same_state(one, sim);  // the trajectory of run()
+                return 0;
+            });
+        }
+    }
     SECTION("an observer that stops the run or throws, on 2 threads") {
         with_threads(2, [&] {
             Simulation stopped(ts.s, ts.g), thrown(ts.s, ts.g);

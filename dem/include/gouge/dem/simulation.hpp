@@ -48,6 +48,19 @@ struct ContactRecord {
     bool touching = false;                             ///< overlap > 0 at the last force evaluation
 };
 
+/// The top wall's state after one time step, as run_probed records it (the same values as the accessors of the
+/// same names read after that step).
+struct WallProbe {
+    std::int64_t step = 0;       ///< steps()
+    double time = 0.0;           ///< time()
+    double slip = 0.0;           ///< slip()
+    double wall_velocity = 0.0;  ///< wall_velocity()
+    double wall_force_x = 0.0;   ///< wall_force_x()
+    double wall_force_z = 0.0;   ///< wall_force_z()
+    double thickness = 0.0;      ///< thickness()
+    double mu = 0.0;             ///< mu()
+};
+
 /// Phase of a simulation.
 enum class Phase : std::uint8_t {
     Created = 0,     ///< after construction (loose grains)
@@ -106,8 +119,30 @@ public:
                 return true;
             }
         };
-        return run_observed(n, every < 1 ? 1 : every, call, const_cast<void*>(static_cast<const void*>(o)));
+        return run_observed(n, every < 1 ? 1 : every, call, const_cast<void*>(static_cast<const void*>(o)), false);
     }
+
+    /// As run(n, observer, every), and the top wall's state after every step is recorded on the way (WallProbe;
+    /// the thread that moves the wall writes it, the team does not stop): inside the observer, probes() holds
+    /// the steps since its previous call (at most `every`), oldest first. For time series of the walls at every
+    /// step (velocity steps) without stopping the threads at every step. Trajectories are those of run().
+    template <class Observer>
+    std::int64_t run_probed(std::int64_t n, Observer&& observer, std::int64_t every) {
+        using O = std::remove_reference_t<Observer>;
+        O* o = std::addressof(observer);
+        const ObserverCall call = [](void* p, const Simulation& s) -> bool {
+            O& obs = *static_cast<O*>(p);
+            if constexpr (std::is_same_v<std::invoke_result_t<O&, const Simulation&>, bool>) {
+                return obs(s);
+            } else {
+                obs(s);
+                return true;
+            }
+        };
+        return run_observed(n, every < 1 ? 1 : every, call, const_cast<void*>(static_cast<const void*>(o)), true);
+    }
+    /// The steps recorded for run_probed's observer (see there); empty elsewhere.
+    [[nodiscard]] std::span<const WallProbe> probes() const noexcept;
 
     // --- time ----------------------------------------------------------------------------------------
     [[nodiscard]] double time() const noexcept;          ///< simulated time since construction
@@ -164,7 +199,7 @@ public:
 
 private:
     using ObserverCall = bool (*)(void*, const Simulation&);
-    std::int64_t run_observed(std::int64_t n, std::int64_t every, ObserverCall call, void* observer);
+    std::int64_t run_observed(std::int64_t n, std::int64_t every, ObserverCall call, void* observer, bool probe);
     struct Impl;
     explicit Simulation(std::unique_ptr<Impl> impl);
     std::unique_ptr<Impl> impl_;

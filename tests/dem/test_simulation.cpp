@@ -525,6 +525,42 @@ TEST_CASE("trajectories do not depend on the number of OpenMP threads", "[simula
     }
 }
 
+TEST_CASE("trajectories do not depend on the Verlet skin (on when the list is rebuilt)", "[simulation]") {
+    // The packed pairs (the touching ones, rows descending, j ascending) and their springs are the same whatever
+    // else the list holds, so a longer skin (fewer rebuilds) or a rebuild forced at any step changes no bit.
+    const ThreadScene ts;
+    auto run_with = [&](double skin, bool forced) {
+        Scene s = ts.s;
+        s.skin = skin;
+        Simulation sim(s, ts.g);
+        sim.set_wall_velocity(0.1);
+        for (int k = 0; k < 60; k += 5) {
+            sim.step(5);
+            if (forced && k % 15 == 0) sim.rebuild_neighbours();
+        }
+        return sim;
+    };
+    const Simulation a = run_with(0.3, false), b = run_with(0.1, false), c = run_with(0.6, true);
+    REQUIRE(b.neighbour_rebuilds() > a.neighbour_rebuilds());
+    REQUIRE(c.neighbour_rebuilds() >= 4);
+    require_same_state(a, b);
+    require_same_state(a, c);
+    const auto ca = a.contacts(), cb = b.contacts();
+    auto touching = [](const std::vector<ContactRecord>& v) {
+        std::vector<ContactRecord> t;
+        for (const auto& r : v)
+            if (r.touching) t.push_back(r);
+        return t;
+    };
+    const auto ta = touching(ca), tb = touching(cb);
+    REQUIRE(ta.size() == tb.size());
+    for (std::size_t q = 0; q < ta.size(); ++q) {
+        REQUIRE(ta[q].i == tb[q].i);
+        REQUIRE(ta[q].j == tb[q].j);
+        REQUIRE(ta[q].delta == tb[q].delta);
+    }
+}
+
 TEST_CASE("a blow-up on several threads names the same step and overlap as on one", "[simulation]") {
     const ThreadScene ts;
     auto failure = [&](int threads) {

@@ -177,9 +177,12 @@ int cmd_prepare(const std::vector<std::string>& args) {
 // k, k_t, mu_e, zeta, m, dt). We patch dt there and verify it through scene() after loading, so a change
 // of the checkpoint layout fails loudly instead of silently running the wrong dt.
 Simulation load_checkpoint(const std::string& path, double dt_new) {
-    std::ifstream in(path, std::ios::binary);
+    std::ifstream in(path, std::ios::binary | std::ios::ate);
     if (!in) throw std::runtime_error("cannot open checkpoint " + path);
-    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::string bytes(static_cast<std::size_t>(in.tellg()), '\0');  // one read, not a character at a time
+    in.seekg(0);
+    if (!in.read(bytes.data(), static_cast<std::streamsize>(bytes.size())))
+        throw std::runtime_error("cannot read checkpoint " + path);
     if (dt_new > 0.0) {
         constexpr std::size_t off = 8 + 4 + 4 * 8 + 1 + 8 * 8;
         std::istringstream probe(bytes, std::ios::binary);

@@ -108,24 +108,35 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 // ------------------------------------------------------------------------------------------ prepare ----
+// "--key value" pairs: each key's handler gets its value; an unknown key or a missing value is a usage error.
+using Handlers = std::map<std::string, std::function<void(const std::string& key, const std::string& value)>>;
+void parse_options(const std::vector<std::string>& args, const Handlers& handlers) {
+    for (std::size_t a = 0; a < args.size(); ++a) {
+        const auto h = handlers.find(args[a]);
+        if (h == handlers.end()) usage("unknown option '" + args[a] + "'");
+        if (a + 1 >= args.size()) usage(args[a] + " needs a value");
+        h->second(args[a], args[a + 1]);
+        ++a;
+    }
+}
+template <class T>
+auto number_into(T& out) {
+    return [&out](const std::string& key, const std::string& v) { out = static_cast<T>(to_double(key, v)); };
+}
+auto text_into(std::string& out) {
+    return [&out](const std::string&, const std::string& v) { out = v; };
+}
+
 int cmd_prepare(const std::vector<std::string>& args) {
     Scene scene;
     std::string out;
     int threads = 0;
-    for (std::size_t a = 0; a < args.size(); ++a) {
-        auto next = [&]() -> const std::string& {
-            if (a + 1 >= args.size()) usage(args[a] + " needs a value");
-            return args[++a];
-        };
-        if (args[a] == "--out") out = next();
-        else if (args[a] == "--threads") threads = static_cast<int>(to_double("--threads", next()));
-        else if (args[a] == "--set") {
-            const std::string& kv = next();
-            const auto eq = kv.find('=');
-            if (eq == std::string::npos) usage("--set needs KEY=VALUE, got '" + kv + "'");
-            set_scene_key(scene, kv.substr(0, eq), kv.substr(eq + 1));
-        } else usage("unknown option '" + args[a] + "'");
-    }
+    parse_options(args, {{"--out", text_into(out)}, {"--threads", number_into(threads)},
+                         {"--set", [&](const std::string&, const std::string& kv) {
+                              const auto eq = kv.find('=');
+                              if (eq == std::string::npos) usage("--set needs KEY=VALUE, got '" + kv + "'");
+                              set_scene_key(scene, kv.substr(0, eq), kv.substr(eq + 1));
+                          }}});
     if (out.empty()) usage("prepare needs --out DIR");
     if (threads > 0) omp_set_num_threads(threads);
 
@@ -204,20 +215,9 @@ int cmd_shear(const std::vector<std::string>& args) {
     std::int64_t steps = 0, sample = 10, block = 1000;
     int threads = 1;
     double dt = 0.0;
-    for (std::size_t a = 0; a < args.size(); ++a) {
-        auto next = [&]() -> const std::string& {
-            if (a + 1 >= args.size()) usage(args[a] + " needs a value");
-            return args[++a];
-        };
-        if (args[a] == "--checkpoint") checkpoint = next();
-        else if (args[a] == "--steps") steps = static_cast<std::int64_t>(to_double("--steps", next()));
-        else if (args[a] == "--threads") threads = static_cast<int>(to_double("--threads", next()));
-        else if (args[a] == "--sample") sample = static_cast<std::int64_t>(to_double("--sample", next()));
-        else if (args[a] == "--block") block = static_cast<std::int64_t>(to_double("--block", next()));
-        else if (args[a] == "--dt") dt = to_double("--dt", next());
-        else if (args[a] == "--series") series = next();
-        else usage("unknown option '" + args[a] + "'");
-    }
+    parse_options(args, {{"--checkpoint", text_into(checkpoint)}, {"--steps", number_into(steps)},
+                         {"--threads", number_into(threads)}, {"--sample", number_into(sample)},
+                         {"--block", number_into(block)}, {"--dt", number_into(dt)}, {"--series", text_into(series)}});
     if (checkpoint.empty() || steps <= 0) usage("shear needs --checkpoint FILE and --steps N > 0");
     if (sample < 1 || block < sample || block % sample != 0) usage("need 1 <= sample, block a multiple of sample");
     omp_set_num_threads(threads);
@@ -289,17 +289,8 @@ int cmd_walls(const std::vector<std::string>& args) {
     std::string checkpoint;
     std::int64_t steps = 0, rounds = 3;
     int threads = 1;
-    for (std::size_t a = 0; a < args.size(); ++a) {
-        auto next = [&]() -> const std::string& {
-            if (a + 1 >= args.size()) usage(args[a] + " needs a value");
-            return args[++a];
-        };
-        if (args[a] == "--checkpoint") checkpoint = next();
-        else if (args[a] == "--steps") steps = static_cast<std::int64_t>(to_double("--steps", next()));
-        else if (args[a] == "--threads") threads = static_cast<int>(to_double("--threads", next()));
-        else if (args[a] == "--rounds") rounds = static_cast<std::int64_t>(to_double("--rounds", next()));
-        else usage("unknown option '" + args[a] + "'");
-    }
+    parse_options(args, {{"--checkpoint", text_into(checkpoint)}, {"--steps", number_into(steps)},
+                         {"--threads", number_into(threads)}, {"--rounds", number_into(rounds)}});
     if (checkpoint.empty() || steps <= 0 || rounds < 1) usage("walls needs --checkpoint FILE, --steps N > 0, --rounds R >= 1");
     omp_set_num_threads(threads);
     std::cout.precision(10);

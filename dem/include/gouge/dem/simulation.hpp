@@ -108,18 +108,7 @@ public:
     /// this simulation (its exceptions are passed on to the caller, after the step they interrupted).
     template <class Observer>
     std::int64_t run(std::int64_t n, Observer&& observer, std::int64_t every = 1) {
-        using O = std::remove_reference_t<Observer>;
-        O* o = std::addressof(observer);
-        const ObserverCall call = [](void* p, const Simulation& s) -> bool {
-            O& obs = *static_cast<O*>(p);
-            if constexpr (std::is_same_v<std::invoke_result_t<O&, const Simulation&>, bool>) {
-                return obs(s);
-            } else {
-                obs(s);
-                return true;
-            }
-        };
-        return run_observed(n, every < 1 ? 1 : every, call, const_cast<void*>(static_cast<const void*>(o)), false);
+        return run_with(n, observer, every, false);
     }
 
     /// As run(n, observer, every), and the top wall's state after every step is recorded on the way (WallProbe;
@@ -128,18 +117,7 @@ public:
     /// step (velocity steps) without stopping the threads at every step. Trajectories are those of run().
     template <class Observer>
     std::int64_t run_probed(std::int64_t n, Observer&& observer, std::int64_t every) {
-        using O = std::remove_reference_t<Observer>;
-        O* o = std::addressof(observer);
-        const ObserverCall call = [](void* p, const Simulation& s) -> bool {
-            O& obs = *static_cast<O*>(p);
-            if constexpr (std::is_same_v<std::invoke_result_t<O&, const Simulation&>, bool>) {
-                return obs(s);
-            } else {
-                obs(s);
-                return true;
-            }
-        };
-        return run_observed(n, every < 1 ? 1 : every, call, const_cast<void*>(static_cast<const void*>(o)), true);
+        return run_with(n, observer, every, true);
     }
     /// The steps recorded for run_probed's observer (see there); empty elsewhere.
     [[nodiscard]] std::span<const WallProbe> probes() const noexcept;
@@ -199,6 +177,21 @@ public:
 
 private:
     using ObserverCall = bool (*)(void*, const Simulation&);
+    // run and run_probed: the observer behind a plain function pointer (a bool result stops the run if false)
+    template <class O>
+    std::int64_t run_with(std::int64_t n, O& observer, std::int64_t every, bool probe) {
+        const ObserverCall call = [](void* p, const Simulation& s) -> bool {
+            O& obs = *static_cast<O*>(p);
+            if constexpr (std::is_same_v<std::invoke_result_t<O&, const Simulation&>, bool>) {
+                return obs(s);
+            } else {
+                obs(s);
+                return true;
+            }
+        };
+        return run_observed(n, every < 1 ? 1 : every, call,
+                            const_cast<void*>(static_cast<const void*>(std::addressof(observer))), probe);
+    }
     std::int64_t run_observed(std::int64_t n, std::int64_t every, ObserverCall call, void* observer, bool probe);
     struct Impl;
     explicit Simulation(std::unique_ptr<Impl> impl);

@@ -1298,10 +1298,11 @@ std::int64_t Simulation::run_observed(std::int64_t n, std::int64_t every, Observ
     std::int64_t done = 0;
     if (probe) {
         m.probe_log.reserve(static_cast<std::size_t>(std::min(every, n)));  // not in the time loop
-        // on the last thread, after each step's wall force and wall kick (no other thread writes these)
-        auto record = [&m]() noexcept {
-            m.probe_log.push_back({m.step_count, m.t, m.top_X - m.slip_origin, m.V_x, m.F_x, m.F_z,
-                                   m.scene.walls ? m.top_Z - 1.0 : 0.0, -m.F_x / (m.scene.P * m.scene.L * m.scene.L)});
+        // on the last thread, after each step's wall force and wall kick (no other thread writes what these read);
+        // at most `every` records between two observer calls, so no allocation
+        auto record = [this, &m]() noexcept {
+            m.probe_log.push_back({steps(), time(), slip(), wall_velocity(), wall_force_x(), wall_force_z(),
+                                   thickness(), mu()});
         };
         done = m.advance(n, record, &sampler);
     } else {

@@ -55,14 +55,21 @@ void drop_to(dem::Simulation& sim, double V, std::int64_t ramp_steps) {
   sim.set_wall_velocity(V);
 }
 
-// n steps of sim, calling per_step(const WallProbe&) after each with the walls' state then. The walls' state
-// comes from run_probed, whose threads stop only every `piece` steps (a per-step loop of step(1) would stop
-// them at every step: ~20 % of a step's time on two threads); the trajectory is that of step(n).
+// n steps of sim, calling per_step(mu, H, grains) after each with the walls' state then. Without per_grain the
+// state comes from run_probed, whose threads stop only every `piece` steps (stopping them at every step, as a
+// loop of step(1) does, costs ~12 % of the time on two threads: dem_bench walls), and grains is null; with it
+// the team stops after every step and grains is the simulation, for per-grain sums. The trajectory is that of
+// step(n) either way.
 template <class PerStep>
-void steps_with_walls(dem::Simulation& sim, std::int64_t n, PerStep&& per_step) {
+void steps_with_walls(dem::Simulation& sim, std::int64_t n, bool per_grain, PerStep&& per_step) {
+  if (per_grain) {
+    sim.run(n, [&](const dem::Simulation& s) { per_step(s.mu(), s.thickness(), &s); }, 1);
+    return;
+  }
   constexpr std::int64_t piece = 1000;  // probes kept between two calls of the observer
   sim.run_probed(n, [&](const dem::Simulation& s) {
-    for (const dem::WallProbe& p : s.probes()) per_step(p);
+    for (const dem::WallProbe& p : s.probes())
+      per_step(p.mu, p.thickness, static_cast<const dem::Simulation*>(nullptr));
   }, std::min(n, piece));
 }
 
@@ -167,24 +174,15 @@ StepRecord record_step(dem::Simulation& sim, const StepOptions& o, double tau) {
     const std::int64_t n_b = wait * (b + 1) / o.before_samples - wait * b / o.before_samples;
     const double start = sim.slip() - w0;
     double mu_sum = 0.0, H_sum = 0.0;
-    if (o.momentum_balance) {  // per-grain sums at every step: step by step
-      for (std::int64_t n = 0; n < n_b; ++n, ++done) {
-        sim.step(1);
-        mu_sum += sim.mu();
-        H_sum += sim.thickness();
-        if (2 * done >= wait) {
-          mu_half += sim.mu(), H_half += sim.thickness(), ++n_half;
-          mub_half += bottom_wall_mu(sim), v_half += mean_grain_velocity_x(sim);
-        }
+    steps_with_walls(sim, n_b, o.momentum_balance, [&](double mu, double H, const dem::Simulation* grains) {
+      mu_sum += mu;
+      H_sum += H;
+      if (2 * done >= wait) {
+        mu_half += mu, H_half += H, ++n_half;
+        if (grains) mub_half += bottom_wall_mu(*grains), v_half += mean_grain_velocity_x(*grains);
       }
-    } else {
-      steps_with_walls(sim, n_b, [&](const dem::WallProbe& p) {
-        mu_sum += p.mu;
-        H_sum += p.thickness;
-        if (2 * done >= wait) mu_half += p.mu, H_half += p.thickness, ++n_half;
-        ++done;
-      });
-    }
+      ++done;
+    });
     rec.wait_x.push_back(0.5 * (start + sim.slip() - w0));
     rec.wait_mu.push_back(n_b > 0 ? mu_sum / static_cast<double>(n_b) : sim.mu());
     rec.wait_H.push_back(n_b > 0 ? H_sum / static_cast<double>(n_b) : sim.thickness());
@@ -221,16 +219,10 @@ void recording(dem::Simulation& sim, const StepOptions& o, double tau, StepRecor
   for (std::int64_t per_sample : lengths) {
     const double start = sim.slip() - x0;
     double mu_sum = 0.0, H_sum = 0.0, mub_sum = 0.0, v_sum = 0.0;
-    if (o.momentum_balance) {
-      for (std::int64_t n = 0; n < per_sample; ++n) {
-        sim.step(1);
-        mu_sum += sim.mu();
-        H_sum += sim.thickness();
-        mub_sum += bottom_wall_mu(sim), v_sum += mean_grain_velocity_x(sim);
-      }
-    } else {
-      steps_with_walls(sim, per_sample, [&](const dem::WallProbe& p) { mu_sum += p.mu, H_sum += p.thickness; });
-    }
+    steps_with_walls(sim, per_sample, o.momentum_balance, [&](double mu, double H, const dem::Simulation* grains) {
+      mu_sum += mu, H_sum += H;
+      if (grains) mub_sum += bottom_wall_mu(*grains), v_sum += mean_grain_velocity_x(*grains);
+    });
     const double n_s = static_cast<double>(per_sample);
     rec.x.push_back(0.5 * (start + sim.slip() - x0));
     rec.mu.push_back(mu_sum / n_s);

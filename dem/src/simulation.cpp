@@ -361,13 +361,17 @@ struct Simulation::Impl {
 
     // The time-stepping team (see advance()): thread t owns the particles [split[t], split[t + 1]), a whole
     // number of chunks; the last thread owns the wall grains and the walls' degrees of freedom.
-    // Per-thread results, double-buffered by the parity of the force-phase count: a value is read by the other
-    // threads after the next barrier, and the thread can write the next one before they have read it.
+    // Per-thread results, double-buffered by the parity of the force-phase count: a value of phase p is read by
+    // the other threads after the counter that announces it, and the thread writes phase p + 2's only after
+    // waits that order it behind those reads (see team_steps).
+    enum class Verdict : std::uint32_t { Go, Rebuild, Failure };
     struct alignas(64) TeamSlot {
-        std::atomic<std::uint32_t> pairs_done{0};  // force phases whose pair loop this thread has finished
+        std::atomic<std::uint32_t> drifted{0};     // force phases whose drift (and m2) this thread has done
+        std::atomic<std::uint32_t> pairs_done{0};  // force phases whose foreign pairs it has published (or called off)
         double m2[2] = {0.0, 0.0};                 // largest squared displacement since the rebuild (own grains)
         double h_max[2] = {0.0, 0.0};              // largest overlap of a force phase (own rows)
         bool finite[2] = {true, true};             // own forces of a force phase finite
+        Verdict verdict[2] = {Verdict::Go, Verdict::Go};  // thread 0's: the team's verdict on a force phase
         double busy_seconds = 0.0;                 // time not spent waiting, since the last rebalance
     };
     std::vector<std::size_t> split;
@@ -815,10 +819,12 @@ struct Simulation::Impl {
             balance_steps = 0;
         }
         for (std::size_t u = 0; u < T; ++u) {
+            slots[u].drifted.store(0, std::memory_order_relaxed);
             slots[u].pairs_done.store(0, std::memory_order_relaxed);
             for (int q = 0; q < 2; ++q) {
                 slots[u].m2[q] = slots[u].h_max[q] = 0.0;
                 slots[u].finite[q] = true;
+                slots[u].verdict[q] = Verdict::Go;
             }
         }
         barrier.reset(static_cast<unsigned>(T));
@@ -987,22 +993,35 @@ struct Simulation::Impl {
     //
     // advance(n) runs n steps on a team of T threads inside one OpenMP parallel region (T = 1: no region). Per
     // step, thread t:
-    //   drift of its grains (the last thread also moves the top wall) -> barrier: all positions moved; every
-    //   thread reads the displacements (rebuild?) and the previous step's blow-up checks ->
+    //   drift of its grains (the last thread also moves the top wall), announced (`drifted`) with its largest
+    //   displacement -> waits for the drifts of the later threads (its rows' partners are theirs or its own) ->
     //   its rows, chunks descending: those with pairs whose partner is a later thread's (the boundary chunks,
-    //   first) hand these pairs over, published after the last of them (~5 % of the pairs) -> the handed-over
-    //   pairs of the threads before it (waiting for them: they were published early, so in practice no wait) ->
-    //   finish of its particles: torque, second half kick (the last thread: wall force, wall kick).
-    // One barrier per step. A thread reads other blocks' positions and velocities only in its chunks with
-    // foreign partners, before it publishes, and they are written only in drifts and kicks that the barrier and
-    // the waits order around those chunks.
-    // A step that needs a neighbour-list rebuild leaves the region after its drift; rebuild() runs (itself in
-    // parallel) and the region is re-entered at that step's forces.
+    //   first) hand these pairs over, published after the last of them (~5 % of the pairs) -> thread 0's
+    //   verdict and the handed-over pairs of the threads before it (published early, so in practice no wait) ->
+    //   finish of its particles: torque, second half kick (the last thread: wall force, wall kick), fused with
+    //   the next step's kick and drift.
+    // No barrier: each thread waits only for what it reads. A thread reads other blocks' positions and velocities
+    // only in its chunks with foreign partners, after their owners announced the drift and before it publishes
+    // its pairs; the owners move them again only after taking those pairs. So the threads run as a pipeline, a
+    // later thread up to most of a step ahead of an earlier one, and one thread's hiccup need not stall the other.
+    //
+    // Rebuilds and blow-ups without a barrier. Thread t's rows are valid while no particle of blocks t, t + 1, ...
+    // moved more than skin/2 since the rebuild (its partners are there): it knows that exactly after its waits,
+    // and computes its rows only if so. Thread 0 sees every block's displacement and every thread's checks of the
+    // last step before it starts its rows, and gives the team's verdict with its pairs: go on, rebuild, or blow-up.
+    // On a rebuild the team leaves the region at that step; the later threads whose rows were valid have done
+    // them (with the old list, whose every touching pair the new list has, in the same order: the trajectory does
+    // not depend on when the list is made), and advance() finishes the step on one thread (finish_step_alone).
+    // The rebuild steps and the results are those of one thread (rebuild when anything moved more than skin/2).
     enum class TeamExit { Done, Rebuild, Failure, Stopped };
     struct TeamResult {
         std::int64_t steps = 0;
         TeamExit exit = TeamExit::Done;
         std::uint32_t parity = 0;  // of the last force phase (where its checks are stored)
+        // Rebuild: the threads from first_done on did their rows of the step in progress (T: none), which
+        // then left its rows' largest overlap at parity done_parity
+        std::size_t first_done = 0;
+        std::uint32_t done_parity = 0;
     };
 
     // The observer of a Simulation::run call: after each of the call's steps s that is due (s a multiple of
@@ -1028,6 +1047,16 @@ struct Simulation::Impl {
         }
     };
 
+    // The end of a step that only the last thread does (it owns the top wall): wall force and kick, the wall
+    // grains' velocities, the caller's per-step hook.
+    template <class OnStep>
+    void end_step_walls(OnStep& on_step) noexcept {
+        wall_forces();
+        kick_wall(0.5 * scene.dt);
+        for (std::size_t p = n_grain + n_bottom; p < n_total; ++p) v[p] = Vector3d(V_x, 0.0, top_Vz);
+        on_step();
+    }
+
     // One thread's part of `steps` steps. `forces_first`: the current step's drift and rebuild check are done.
     // on_step() runs on the last thread after each step (the others may already be in the next one's drift).
     // `sampler` (may be null): the call's observer, `base` steps of the call done before these.
@@ -1038,7 +1067,7 @@ struct Simulation::Impl {
         const double dt = scene.dt, h = 0.5 * dt, inv_m = 1.0 / scene.m;
         const bool last = tid + 1 == T;
         TeamSlot& me = slots[tid];
-        // Busy time for rebalance(): from leaving a barrier to arriving at the next, minus waits (T > 1 only).
+        // Busy time for rebalance(): the time in this call minus waits (T > 1 only).
         clock::time_point mark = T > 1 ? clock::now() : clock::time_point{};
         double waited = 0.0;
         auto count_busy = [&] {
@@ -1052,17 +1081,19 @@ struct Simulation::Impl {
         bool drifted = false;      // this block's grains are kicked and moved for the coming step
         double m2_drifted = 0.0;   // and their largest squared displacement since the last rebuild
         for (std::int64_t k = 0;;) {
-            const std::uint32_t q = phases & 1;
+            const std::uint32_t q = phases & 1, next = phases + 1, qn = next & 1;
+            const bool counted = forces_first;  // advance() counted this step (after its rebuild)
+            double m2 = 0.0;  // forces_first: nothing moved since the rebuild
             if (!forces_first) {
                 if (k == steps) {
                     count_busy();
                     return {k, TeamExit::Done, q};
                 }
                 // the grains' kick and drift: done by the last step's fused end-of-step pass, if there was one
-                double m2 = drifted ? m2_drifted
-                                    : kick_drift(plans[tid].g0, plans[tid].g1, h * inv_m, dt, box, rad.data(), h_inv_I.data(),
-                                                 v.data(), w.data(), f.data(), tq.data(), h_inv_I3.data(), x.data(),
-                                                 x_build.data());
+                m2 = drifted ? m2_drifted
+                             : kick_drift(plans[tid].g0, plans[tid].g1, h * inv_m, dt, box, rad.data(), h_inv_I.data(),
+                                          v.data(), w.data(), f.data(), tq.data(), h_inv_I3.data(), x.data(),
+                                          x_build.data());
                 drifted = false;
                 if (last) {
                     kick_wall(h);
@@ -1071,29 +1102,61 @@ struct Simulation::Impl {
                     place_top_wall();
                     m2 = std::max(m2, wall_displacement2());
                 }
-                me.m2[q] = m2;
-                if (T > 1) {
-                    count_busy();
-                    barrier.arrive_and_wait();
-                    mark = clock::now();
-                    if (!forces_ok(T, q)) return {k, TeamExit::Failure, q};  // the previous step's forces
-                    for (std::size_t u = 0; u < T; ++u) m2 = std::max(m2, slots[u].m2[q]);
+            }
+            me.m2[qn] = m2;
+            // Rebuild when anything that this step's rows reach moved more than skin/2 (two particles then
+            // approach by at most one skin). A NaN also fails the test and the rebuild reports it.
+            if (T == 1) {
+                if (!(m2 <= rebuild_limit2)) return {k, TeamExit::Rebuild, q, 1, 0};
+            } else {
+                if (tid > 0) detail::publish(me.drifted, next);
+                double m2_rows = m2;
+                for (std::size_t u = tid + 1; u < T; ++u) {
+                    waited += detail::wait_for(slots[u].drifted, next);
+                    m2_rows = std::max(m2_rows, slots[u].m2[qn]);
                 }
-                // Rebuild when anything moved more than skin/2 (two particles then approach by at most one
-                // skin). A NaN also fails the test and the rebuild reports it.
-                if (!(m2 <= rebuild_limit2)) return {k, TeamExit::Rebuild, q};
-                if (last) {
+                if (tid == 0) {
+                    const Verdict say = !forces_ok(T, q)               ? Verdict::Failure  // the last step's forces
+                                        : !(m2_rows <= rebuild_limit2) ? Verdict::Rebuild
+                                                                       : Verdict::Go;
+                    me.verdict[qn] = say;
+                    if (say != Verdict::Go) {
+                        detail::publish(me.pairs_done, next);
+                        count_busy();
+                        // the later threads whose rows are valid do them: those after the last block that moved
+                        std::size_t first_done = T;
+                        while (first_done > 1 && slots[first_done - 1].m2[qn] <= rebuild_limit2) --first_done;
+                        if (say == Verdict::Failure) return {k, TeamExit::Failure, q};
+                        return {k, TeamExit::Rebuild, q, first_done, qn};
+                    }
+                } else if (!(m2_rows <= rebuild_limit2)) {
+                    detail::publish(me.pairs_done, next);  // its pairs are called off: no later thread waits for them
+                    waited += detail::wait_for(slots[0].pairs_done, next);  // thread 0 saw it too: rebuild or blow-up
+                    count_busy();
+                    return {k, slots[0].verdict[qn] == Verdict::Failure ? TeamExit::Failure : TeamExit::Rebuild, q};
+                }
+            }
+            if (T == 1 && !counted) {
+                ++step_count;
+                t += dt;
+            }
+            forces_first = false;
+            phases = next;
+            me.h_max[qn] = pair_rows(tid, T, phases);
+            if (tid > 0) {
+                waited += detail::wait_for(slots[0].pairs_done, phases);
+                if (slots[0].verdict[qn] != Verdict::Go) {  // its rows are done (for the step after the rebuild)
+                    count_busy();
+                    return {k, slots[0].verdict[qn] == Verdict::Failure ? TeamExit::Failure : TeamExit::Rebuild, q};
+                }
+                for (std::size_t u = tid; u-- > 0;) {
+                    waited += detail::wait_for(slots[u].pairs_done, phases);
+                    apply_deferred(deferred[u], split[tid], split[tid + 1], f.data(), tq.data());
+                }
+                if (last && !counted) {
                     ++step_count;
                     t += dt;
                 }
-            }
-            forces_first = false;
-            ++phases;
-            const std::uint32_t qf = phases & 1;
-            me.h_max[qf] = pair_rows(tid, T, phases);
-            for (std::size_t u = tid; u-- > 0;) {
-                waited += detail::wait_for(slots[u].pairs_done, phases);
-                apply_deferred(deferred[u], split[tid], split[tid + 1], f.data(), tq.data());
             }
             // End of the step: torque, finiteness, second half kick; when another step follows in this call, fused
             // with that step's first half kick and drift of this block's grains (the same operations, one pass),
@@ -1104,16 +1167,13 @@ struct Simulation::Impl {
                 drifted = finish_kick_drift(pl.g0, pl.g1, pl.w0, pl.w1, h * inv_m, dt, box, rad.data(), h_inv_I.data(),
                                             rad3.data(), h_inv_I3.data(), f.data(), tq.data(), v.data(), w.data(),
                                             x.data(), x_build.data(), m2_drifted);
-                me.finite[qf] = drifted;
+                me.finite[qn] = drifted;
             } else {
-                me.finite[qf] = finish_rows(tid, true);
+                me.finite[qn] = finish_rows(tid, true);
             }
             ++k;
             if (last) {
-                wall_forces();
-                kick_wall(h);
-                for (std::size_t p = n_grain + n_bottom; p < n_total; ++p) v[p] = Vector3d(V_x, 0.0, top_Vz);
-                on_step();
+                end_step_walls(on_step);
                 ++balance_steps;
             }
             if (observe) {
@@ -1121,7 +1181,7 @@ struct Simulation::Impl {
                     count_busy();
                     barrier.arrive_and_wait();  // every thread's finish is done: the state after step k
                 }
-                if (!forces_ok(T, qf)) return {k, TeamExit::Failure, qf};
+                if (!forces_ok(T, qn)) return {k, TeamExit::Failure, qn};
                 if (last) {
                     sampler->observe();
                     // the team is parked: the blocks can move here too (a call may not leave its region for long)
@@ -1134,10 +1194,44 @@ struct Simulation::Impl {
                     barrier.arrive_and_wait();  // the observer is done (its time is nobody's busy time)
                     mark = clock::now();
                 }
-                if (sampler->stop) return {k, TeamExit::Stopped, qf};
+                if (sampler->stop) return {k, TeamExit::Stopped, qn};
             }
-            if (T == 1 && !forces_ok(1, qf)) return {k, TeamExit::Failure, qf};
+            if (T == 1 && !forces_ok(1, qn)) return {k, TeamExit::Failure, qn};
         }
+    }
+
+    // The rest of a step whose team stopped for a rebuild after threads first, ..., T - 1 did their rows with the
+    // old list (valid: see team_steps), on one thread with the new list: the handed-over pairs of those threads
+    // (last to first), then the rows below theirs, chunks descending, partners' shares direct; so every particle
+    // gets its one-thread sum (its row, then its column in descending i). Then every particle's finish and the
+    // walls', and the blow-up checks (PhysicsFailure).
+    template <class OnStep>
+    void finish_step_alone(std::size_t T, std::size_t first, std::uint32_t done_parity, OnStep& on_step) {
+        const std::size_t rows_to = split[first];
+        double* fo = f[0].data();
+        double* to = tq[0].data();
+        // the bottom-wall grains, if the first thread owned them: no later thread zeroes their empty rows
+        for (std::size_t q = 3 * std::size_t{plans[0].own.own_lo}; q < 3 * std::size_t{plans[0].own.own_hi}; ++q)
+            fo[q] = to[q] = 0.0;
+        for (std::size_t u = T - 1; u-- > first;) apply_deferred(deferred[u], 0, n_total, f.data(), tq.data());
+        double h_max = 0.0;
+        for (std::size_t u = first; u < T; ++u) h_max = std::max(h_max, slots[u].h_max[done_parity]);
+        const detail::PairParams pp(law, box, scene.dt);
+        const detail::PairArrays pa = pair_arrays();
+        detail::PairBuffer& buf = buffers[0];
+        buf.reserve(max_chunk_pairs);
+        const detail::Ownership all{};  // no foreign partner
+        for (std::size_t i1 = rows_to; i1 > 0;) {
+            const std::size_t i0 = (i1 - 1) / detail::chunk_rows * detail::chunk_rows;
+            h_max = std::max(h_max, detail::pair_chunk<false>(pp, pa, i0, i1, buf, all, deferred[0]));
+            i1 = i0;
+        }
+        const double h = 0.5 * scene.dt;
+        slots[0].h_max[0] = h_max;
+        slots[0].finite[0] = finish_direct(0, n_grain, n_grain, n_total, true, h / scene.m, rad.data(), h_inv_I.data(),
+                                           rad3.data(), h_inv_I3.data(), f.data(), tq.data(), v.data(), w.data());
+        end_step_walls(on_step);
+        check_forces(1, 0);
     }
 
     // Moves the block boundaries towards equal busy times of the threads (measured since the last call; one
@@ -1191,7 +1285,7 @@ struct Simulation::Impl {
                         if (tid == 0) full_team = false;  // fewer threads than asked: run on one below
                     } else {
                         const TeamResult mine = team_steps(tid, T, n - done, forces_first, on_step, sampler, done);
-                        if (tid == 0) r = mine;  // every thread ends with the same result
+                        if (tid == 0) r = mine;  // every thread ends with the same exit; thread 0 knows who did rows
                     }
                 }
                 if (!full_team) {
@@ -1202,14 +1296,23 @@ struct Simulation::Impl {
             if (T == 1) r = team_steps(0, 1, n - done, forces_first, on_step, sampler, done);
             done += r.steps;
             if (r.exit == TeamExit::Failure || (r.exit != TeamExit::Rebuild && r.steps > 0)) check_forces(T, r.parity);
-            if (T > 1 && balance_steps >= rebalance_steps) rebalance(T);
-            if (r.exit == TeamExit::Stopped) break;
-            forces_first = r.exit == TeamExit::Rebuild;
-            if (forces_first) {
+            forces_first = false;
+            if (r.exit == TeamExit::Rebuild) {
                 rebuild();
                 ++step_count;
                 t += scene.dt;
+                forces_first = r.first_done == T;  // else later threads did their rows: the step ends here
+                if (!forces_first) {
+                    finish_step_alone(T, r.first_done, r.done_parity, on_step);
+                    ++done;
+                    if (sampler != nullptr && sampler->due(done)) {
+                        sampler->observe();
+                        if (sampler->stop) break;
+                    }
+                }
             }
+            if (T > 1 && balance_steps >= rebalance_steps) rebalance(T);
+            if (r.exit == TeamExit::Stopped) break;
         }
         return done;
     }

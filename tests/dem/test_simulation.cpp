@@ -417,6 +417,34 @@ TEST_CASE("trajectories do not depend on the number of OpenMP threads", "[simula
         require_same_state(ref, shuffled(2));
         require_same_state(ref, shuffled(3));
     }
+    SECTION("a rebuild that the first blocks' grains call for, after the later threads did their rows") {
+        // The lowest quarter (or half) of the layer slides sideways under the resting rest and a resting top
+        // wall: the first blocks' grains pass skin/2 first, while the last block's rows are still valid, so the
+        // team stops after the later threads' rows and the step is finished on one thread with the new list (on
+        // 3 threads after two threads' rows, or with the half after one thread's). Checked by hand to take that
+        // path at steps 15, 30, 45 and 60 in each case.
+        const std::size_t moving = GENERATE(4, 2);
+        GrainState g = ts.g;
+        for (std::size_t p = 0; p < g.position.size() / moving; ++p) g.velocity[p] += Vector3d(0.15, 0.0, 0.0);
+        auto sliding = [&](int threads) {
+            return with_threads(threads, [&] {
+                Simulation sim(ts.s, g);
+                sim.set_wall_velocity(0.0);
+                const std::int64_t r0 = sim.neighbour_rebuilds();
+                std::vector<std::int64_t> seen;
+                sim.run(60, [&](const Simulation& s) { seen.push_back(s.steps() + 1000 * s.neighbour_rebuilds()); }, 5);
+                REQUIRE(sim.neighbour_rebuilds() - r0 >= 2);
+                REQUIRE(seen.size() == 12);  // after steps 5, 10, ..., 55 (15, 30, 45: finished alone) and 60
+                return std::pair{std::move(sim), seen};
+            });
+        };
+        const auto ref = sliding(1);
+        for (const int threads : {2, 3}) {
+            const auto other = sliding(threads);
+            require_same_state(ref.first, other.first);
+            REQUIRE(ref.second == other.second);  // the observer saw the same steps and rebuilds
+        }
+    }
     SECTION("an observer called by the team sees the states of one thread stepping") {
         auto trace = [](const Simulation& s) {  // what an observer reads
             double sum = 0.0;

@@ -16,9 +16,13 @@
 
 namespace gouge::dem::detail {
 
-/// Longest a waiter spins before it sleeps. Long enough for the imbalance between the threads' phases (a few to
-/// tens of µs per step), short enough that a waiter whose partner was descheduled gives its core away quickly.
-inline constexpr std::chrono::microseconds spin_budget{50};
+/// Longest a waiter spins before it sleeps. Long enough for the usual imbalance between the threads' phases (a
+/// few µs per step: the team runs as a pipeline, see Simulation::Impl::team_steps), short enough that a waiter
+/// whose partner was descheduled gives its core away quickly. Measured on the 2-vCPU benchmark host (session 9,
+/// docs/results/dem_vs_lammps/throughput_s9/spin.log, 16 interleaved rounds on two threads): 20 µs against 50 µs
+/// left the fastest blocks unchanged (median ratio 1.01) and made whole runs 6 % faster (0.936); 1000 µs made them
+/// 18 % slower.
+inline constexpr std::chrono::microseconds spin_budget{20};
 
 [[gnu::always_inline]] inline void cpu_relax() noexcept {
 #if defined(__x86_64__) || defined(__i386__)

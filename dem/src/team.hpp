@@ -50,9 +50,17 @@ inline double wait_for(const std::atomic<std::uint32_t>& cell, std::uint32_t wan
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-/// Publish `value` in `cell` (release) and wake its sleepers, if any.
+/// Publish `value` in `cell` and wake its sleepers, if any.
+///
+/// The store is sequentially consistent (on x86 an xchg: a full barrier), not merely release. libstdc++'s
+/// notify_all() (GCC 12, bits/atomic_wait.h) makes the futex call only if its count of sleepers, read by a plain
+/// load, is non-zero; a waiter counts itself with a locked add and then reads `cell`. After a release store (a plain
+/// mov on x86) the count may be read before the store is visible to other cores (store-load reordering), so both
+/// sides can miss each other: the waiter sleeps on the old value and nobody wakes it. Seen in session 9 as a
+/// two-thread run that stood still for 200 s until a debugger's attach interrupted the futex waits; the full
+/// barrier closes the window (each side's write then precedes its read of the other's, so one of them sees it).
 inline void publish(std::atomic<std::uint32_t>& cell, std::uint32_t value) noexcept {
-    cell.store(value, std::memory_order_release);
+    cell.store(value, std::memory_order_seq_cst);
     cell.notify_all();
 }
 

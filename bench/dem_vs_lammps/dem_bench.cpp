@@ -30,6 +30,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <iostream>
@@ -139,6 +140,11 @@ int cmd_prepare(const std::vector<std::string>& args) {
                           }}});
     if (out.empty()) usage("prepare needs --out DIR");
     if (threads > 0) omp_set_num_threads(threads);
+    {
+        std::error_code ec;  // a missing DIR is made (before the preparation, so that a bad path fails at once)
+        std::filesystem::create_directories(out, ec);
+        if (ec) throw std::runtime_error("--out " + out + ": cannot create the directory: " + ec.message());
+    }
 
     const auto t0 = std::chrono::steady_clock::now();
     Simulation sim(scene);

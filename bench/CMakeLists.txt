@@ -9,3 +9,12 @@ if(TARGET gouge_dem)
     target_link_libraries(dem_bench PRIVATE gouge_warnings)
   endif()
 endif()
+
+# team_wait_stress: the engine's point-to-point waits (dem/src/team.hpp) under a two-thread ping-pong, with a
+# watchdog for lost wake-ups (bench/team_wait/stress.cpp). Standard library only.
+add_executable(team_wait_stress team_wait/stress.cpp)
+target_link_libraries(team_wait_stress PRIVATE Threads::Threads)
+target_compile_features(team_wait_stress PRIVATE cxx_std_20)
+if(TARGET gouge_warnings)
+  target_link_libraries(team_wait_stress PRIVATE gouge_warnings)
+endif()

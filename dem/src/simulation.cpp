@@ -367,7 +367,8 @@ struct Simulation::Impl {
     enum class Verdict : std::uint32_t { Go, Rebuild, Failure };
     struct alignas(64) TeamSlot {
         std::atomic<std::uint32_t> drifted{0};     // force phases whose drift (and m2) this thread has done
-        std::atomic<std::uint32_t> pairs_done{0};  // force phases whose foreign pairs it has published (or called off)
+        std::atomic<std::uint32_t> pairs_done{0};  // force phases whose foreign pairs it has published
+        std::atomic<std::uint32_t> verdict_given{0};  // thread 0's: force phases whose verdict it has given
         double m2[2] = {0.0, 0.0};                 // largest squared displacement since the rebuild (own grains)
         double h_max[2] = {0.0, 0.0};              // largest overlap of a force phase (own rows)
         bool finite[2] = {true, true};             // own forces of a force phase finite
@@ -385,6 +386,7 @@ struct Simulation::Impl {
     struct Plan {
         detail::Ownership own;               // its rows' foreign partners; rows it leaves to another thread
         std::size_t g0 = 0, g1 = 0;          // grains it kicks and moves
+        std::size_t g_read = 0;              // [g0, g_read): its grains that earlier threads' rows read
         std::size_t w0 = 0, w1 = 0;          // wall grains whose torque and finiteness it finishes
         std::size_t publish_after = none;    // first row of its last chunk with a foreign partner
         std::vector<index_t> partners;       // its foreign partners, each once (prefetched first)
@@ -821,6 +823,7 @@ struct Simulation::Impl {
         for (std::size_t u = 0; u < T; ++u) {
             slots[u].drifted.store(0, std::memory_order_relaxed);
             slots[u].pairs_done.store(0, std::memory_order_relaxed);
+            slots[u].verdict_given.store(0, std::memory_order_relaxed);
             for (int q = 0; q < 2; ++q) {
                 slots[u].m2[q] = slots[u].h_max[q] = 0.0;
                 slots[u].finite[q] = true;
@@ -876,6 +879,16 @@ struct Simulation::Impl {
             }
             for (const index_t j : pl.partners) partner_seen[j] = 0;
             deferred[u].reserve(foreign);
+        }
+        // The grains of a block that earlier threads read (and whose handed-over pairs they send): up to the last
+        // one, in whole blocks of 8 (the end-of-step pass's); the rest can be finished before those pairs arrive.
+        for (std::size_t u = 0; u < T; ++u) {
+            Plan& pl = plans[u];
+            std::size_t end = pl.g0;
+            for (std::size_t v = 0; v < u; ++v)
+                for (const index_t j : plans[v].partners)
+                    if (j >= pl.g0 && j < pl.g1) end = std::max<std::size_t>(end, std::size_t{j} + 1);
+            pl.g_read = std::min(pl.g1, pl.g0 + (end - pl.g0 + 7) / 8 * 8);
         }
         plan_rebuild = rebuilds;
     }
@@ -997,9 +1010,9 @@ struct Simulation::Impl {
     //   displacement -> waits for the drifts of the later threads (its rows' partners are theirs or its own) ->
     //   its rows, chunks descending: those with pairs whose partner is a later thread's (the boundary chunks,
     //   first) hand these pairs over, published after the last of them (~5 % of the pairs) -> thread 0's
-    //   verdict and the handed-over pairs of the threads before it (published early, so in practice no wait) ->
-    //   finish of its particles: torque, second half kick (the last thread: wall force, wall kick), fused with
-    //   the next step's kick and drift.
+    //   verdict (given before its rows) -> finish of the grains that no earlier thread reads -> the handed-over
+    //   pairs of the threads before it -> finish of the rest of its particles: torque, second half kick (the
+    //   last thread: wall force, wall kick), fused with the next step's kick and drift.
     // No barrier: each thread waits only for what it reads. A thread reads other blocks' positions and velocities
     // only in its chunks with foreign partners, after their owners announced the drift and before it publishes
     // its pairs; the owners move them again only after taking those pairs. So the threads run as a pipeline, a
@@ -1008,7 +1021,7 @@ struct Simulation::Impl {
     // Rebuilds and blow-ups without a barrier. Thread t's rows are valid while no particle of blocks t, t + 1, ...
     // moved more than skin/2 since the rebuild (its partners are there): it knows that exactly after its waits,
     // and computes its rows only if so. Thread 0 sees every block's displacement and every thread's checks of the
-    // last step before it starts its rows, and gives the team's verdict with its pairs: go on, rebuild, or blow-up.
+    // last step before it starts its rows, and gives the team's verdict then: go on, rebuild, or blow-up.
     // On a rebuild the team leaves the region at that step; the later threads whose rows were valid have done
     // them (with the old list, whose every touching pair the new list has, in the same order: the trajectory does
     // not depend on when the list is made), and advance() finishes the step on one thread (finish_step_alone).
@@ -1120,8 +1133,8 @@ struct Simulation::Impl {
                                         : !(m2_rows <= rebuild_limit2) ? Verdict::Rebuild
                                                                        : Verdict::Go;
                     me.verdict[qn] = say;
+                    if (T > 1) detail::publish(me.verdict_given, next);
                     if (say != Verdict::Go) {
-                        detail::publish(me.pairs_done, next);
                         count_busy();
                         // the later threads whose rows are valid do them: those after the last block that moved
                         std::size_t first_done = T;
@@ -1130,8 +1143,7 @@ struct Simulation::Impl {
                         return {k, TeamExit::Rebuild, q, first_done, qn};
                     }
                 } else if (!(m2_rows <= rebuild_limit2)) {
-                    detail::publish(me.pairs_done, next);  // its pairs are called off: no later thread waits for them
-                    waited += detail::wait_for(slots[0].pairs_done, next);  // thread 0 saw it too: rebuild or blow-up
+                    waited += detail::wait_for(slots[0].verdict_given, next);  // thread 0 saw it too: rebuild or blow-up
                     count_busy();
                     return {k, slots[0].verdict[qn] == Verdict::Failure ? TeamExit::Failure : TeamExit::Rebuild, q};
                 }
@@ -1143,12 +1155,26 @@ struct Simulation::Impl {
             forces_first = false;
             phases = next;
             me.h_max[qn] = pair_rows(tid, T, phases);
+            // End of the step: torque, finiteness, second half kick; when another step follows in this call, fused
+            // with that step's first half kick and drift of this block's grains (the same operations, one pass),
+            // unless the observer is to see the state after this step.
+            const bool observe = sampler != nullptr && sampler->due(base + k + 1);
+            const bool fuse = k + 1 < steps && !observe;
+            const Plan& pl = plans[tid];
+            auto end_pass = [&](std::size_t g0, std::size_t g1, std::size_t w0, std::size_t w1, double& m2_out) {
+                return finish_kick_drift(g0, g1, w0, w1, h * inv_m, dt, box, rad.data(), h_inv_I.data(), rad3.data(),
+                                         h_inv_I3.data(), f.data(), tq.data(), v.data(), w.data(), x.data(),
+                                         x_build.data(), m2_out);
+            };
+            bool early_ok = true;  // the grains that no earlier thread reads, finished before the handed-over pairs
+            double m2_early = 0.0;
             if (tid > 0) {
-                waited += detail::wait_for(slots[0].pairs_done, phases);
+                waited += detail::wait_for(slots[0].verdict_given, phases);
                 if (slots[0].verdict[qn] != Verdict::Go) {  // its rows are done (for the step after the rebuild)
                     count_busy();
                     return {k, slots[0].verdict[qn] == Verdict::Failure ? TeamExit::Failure : TeamExit::Rebuild, q};
                 }
+                if (fuse) early_ok = end_pass(pl.g_read, pl.g1, 0, 0, m2_early);
                 for (std::size_t u = tid; u-- > 0;) {
                     waited += detail::wait_for(slots[u].pairs_done, phases);
                     apply_deferred(deferred[u], split[tid], split[tid + 1], f.data(), tq.data());
@@ -1158,15 +1184,10 @@ struct Simulation::Impl {
                     t += dt;
                 }
             }
-            // End of the step: torque, finiteness, second half kick; when another step follows in this call, fused
-            // with that step's first half kick and drift of this block's grains (the same operations, one pass),
-            // unless the observer is to see the state after this step.
-            const bool observe = sampler != nullptr && sampler->due(base + k + 1);
-            if (k + 1 < steps && !observe) {
-                const Plan& pl = plans[tid];
-                drifted = finish_kick_drift(pl.g0, pl.g1, pl.w0, pl.w1, h * inv_m, dt, box, rad.data(), h_inv_I.data(),
-                                            rad3.data(), h_inv_I3.data(), f.data(), tq.data(), v.data(), w.data(),
-                                            x.data(), x_build.data(), m2_drifted);
+            if (fuse) {
+                const std::size_t g_late = tid > 0 ? pl.g_read : pl.g1;
+                drifted = end_pass(pl.g0, g_late, pl.w0, pl.w1, m2_drifted) && early_ok;
+                m2_drifted = std::max(m2_drifted, m2_early);
                 me.finite[qn] = drifted;
             } else {
                 me.finite[qn] = finish_rows(tid, true);

@@ -1133,7 +1133,7 @@ struct Simulation::Impl {
                                         : !(m2_rows <= rebuild_limit2) ? Verdict::Rebuild
                                                                        : Verdict::Go;
                     me.verdict[qn] = say;
-                    if (T > 1) detail::publish(me.verdict_given, next);
+                    detail::publish(me.verdict_given, next);
                     if (say != Verdict::Go) {
                         count_busy();
                         // the later threads whose rows are valid do them: those after the last block that moved
@@ -1255,8 +1255,8 @@ struct Simulation::Impl {
         check_forces(1, 0);
     }
 
-    // Moves the block boundaries towards equal busy times of the threads (measured since the last call; one
-    // barrier per step, so the step lasts as long as the busiest thread). The times include whatever slows one
+    // Moves the block boundaries towards equal busy times of the threads (measured since the last call; the
+    // threads wait for each other's data every step, so the step lasts as long as the busiest thread). The times include whatever slows one
     // core (interrupts, a neighbour's job) and the uneven extra work (cross pairs, walls), which a split by pair
     // counts cannot know. Results do not depend on the split.
     static constexpr std::int64_t rebalance_steps = 100;  // ~10 ms of steps: long enough to average jitter

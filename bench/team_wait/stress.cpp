@@ -6,10 +6,11 @@
 //   team_wait_stress [ROUNDS]        default 6 000 000 (about 4 min on the 2-vCPU benchmark host)
 //
 // Each side does a little work between its wait and its publish, about a third of the rounds for 19-23 µs (around
-// the 20 µs spin budget), so that many waits go to sleep just as the partner publishes. Prints "STALL at round R
-// (a=.. b=..)" after 2 s without progress, and exits 1 if a round took longer than 1 s; else "done R rounds",
-// exit 0. With a release store in publish() it stalled after 1.28 M rounds (session 9,
-// docs/results/dem_vs_lammps/throughput_s9/wait_stress.log); with the full barrier it does not.
+// the 20 µs spin budget), so that many waits go to sleep just as the partner publishes. After 2 s without progress
+// it prints "STALL at round R (a=.. b=..)" and exits 1 (a lost wake-up would never end by itself: a = b = R means
+// the waiter sleeps although its value is there); a round that took 1-2 s also makes the exit code 1. Else "done
+// R rounds", exit 0. With a release store in publish() it stalled after 1.28 M and 1.60 M rounds (session 9,
+// docs/results/dem_vs_lammps/throughput_s9/wait_stress.log); with the full barrier it ran 6 M.
 #include "../../dem/src/team.hpp"
 
 #include <atomic>
@@ -53,6 +54,7 @@ int main(int argc, char** argv) {
             if (still == 4) {
                 std::printf("STALL at round %u (a=%u b=%u)\n", p + 1, a.load(), b.load());
                 std::fflush(stdout);
+                std::_Exit(1);  // the other threads may sleep for ever
             }
         }
     });

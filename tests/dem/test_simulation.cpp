@@ -418,11 +418,11 @@ TEST_CASE("trajectories do not depend on the number of OpenMP threads", "[simula
         require_same_state(ref, shuffled(3));
     }
     SECTION("a rebuild that the first blocks' grains call for, after the later threads did their rows") {
-        // The lowest quarter (or half) of the layer slides sideways under the resting rest and a resting top
-        // wall: the first blocks' grains pass skin/2 first, while the last block's rows are still valid, so the
-        // team stops after the later threads' rows and the step is finished on one thread with the new list (on
-        // 3 threads after two threads' rows, or with the half after one thread's). Checked by hand to take that
-        // path at steps 15, 30, 45 and 60 in each case.
+        // The lowest quarter (or half) of the layer slides sideways under the rest of it, which is at rest, as is
+        // the top wall: the first blocks' grains pass skin/2 first, while the last block's rows are still valid,
+        // so the team stops after the later threads' rows and the step is finished on one thread with the new list
+        // (on 3 threads after two threads' rows, or with the half after one thread's). Checked by hand (a print
+        // in finish_step_alone) to take that path at steps 15, 30, 45 and 60 in each case.
         const std::size_t moving = GENERATE(4, 2);
         GrainState g = ts.g;
         for (std::size_t p = 0; p < g.position.size() / moving; ++p) g.velocity[p] += Vector3d(0.15, 0.0, 0.0);

@@ -1090,6 +1090,7 @@ struct Simulation::Impl {
             mark = now;
             waited = 0.0;
         };
+        auto stop_for = [](Verdict v) { return v == Verdict::Failure ? TeamExit::Failure : TeamExit::Rebuild; };
         std::uint32_t phases = 0;  // force phases in this region (the same count on every thread)
         bool drifted = false;      // this block's grains are kicked and moved for the coming step
         double m2_drifted = 0.0;   // and their largest squared displacement since the last rebuild
@@ -1139,18 +1140,13 @@ struct Simulation::Impl {
                         // the later threads whose rows are valid do them: those after the last block that moved
                         std::size_t first_done = T;
                         while (first_done > 1 && slots[first_done - 1].m2[qn] <= rebuild_limit2) --first_done;
-                        if (say == Verdict::Failure) return {k, TeamExit::Failure, q};
-                        return {k, TeamExit::Rebuild, q, first_done, qn};
+                        return {k, stop_for(say), q, first_done, qn};
                     }
                 } else if (!(m2_rows <= rebuild_limit2)) {
                     waited += detail::wait_for(slots[0].verdict_given, next);  // thread 0 saw it too: rebuild or blow-up
                     count_busy();
-                    return {k, slots[0].verdict[qn] == Verdict::Failure ? TeamExit::Failure : TeamExit::Rebuild, q};
+                    return {k, stop_for(slots[0].verdict[qn]), q};
                 }
-            }
-            if (T == 1 && !counted) {
-                ++step_count;
-                t += dt;
             }
             forces_first = false;
             phases = next;
@@ -1172,17 +1168,17 @@ struct Simulation::Impl {
                 waited += detail::wait_for(slots[0].verdict_given, phases);
                 if (slots[0].verdict[qn] != Verdict::Go) {  // its rows are done (for the step after the rebuild)
                     count_busy();
-                    return {k, slots[0].verdict[qn] == Verdict::Failure ? TeamExit::Failure : TeamExit::Rebuild, q};
+                    return {k, stop_for(slots[0].verdict[qn]), q};
                 }
                 if (fuse) early_ok = end_pass(pl.g_read, pl.g1, 0, 0, m2_early);
                 for (std::size_t u = tid; u-- > 0;) {
                     waited += detail::wait_for(slots[u].pairs_done, phases);
                     apply_deferred(deferred[u], split[tid], split[tid + 1], f.data(), tq.data());
                 }
-                if (last && !counted) {
-                    ++step_count;
-                    t += dt;
-                }
+            }
+            if (last && !counted) {  // the step goes ahead (T > 1: thread 0 said so)
+                ++step_count;
+                t += dt;
             }
             if (fuse) {
                 const std::size_t g_late = tid > 0 ? pl.g_read : pl.g1;

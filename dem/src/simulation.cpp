@@ -926,6 +926,9 @@ struct Simulation::Impl {
             __builtin_prefetch(vs + 3 * std::size_t{j});
             __builtin_prefetch(ws + 3 * std::size_t{j});
         }
+        // The later threads read this list of the last step (they applied it before their drift, which this
+        // thread's rows waited for): ask for its lines back for writing, about as many as it will take again.
+        if (tid + 1 < T) detail::prefetch_for_write(out.begin(), out.end());
         out.clear();
         if (tid + 1 < T && pl.publish_after == Plan::none) detail::publish(done, phase);
         std::size_t fetched = 0;  // earlier threads whose published lists are prefetched
@@ -1173,6 +1176,13 @@ struct Simulation::Impl {
                 if (fuse) early_ok = end_pass(pl.g_read, pl.g1, 0, 0, m2_early);
                 for (std::size_t u = tid; u-- > 0;) {
                     waited += detail::wait_for(slots[u].pairs_done, phases);
+                    if (u == 0 && fuse) {
+                        // No earlier thread reads this block's grains any more in this step; the end pass below
+                        // writes the ones that they read [g0, g_read): ask for those lines while applying the pairs.
+                        detail::prefetch_for_write(x[pl.g0].data(), x[pl.g_read].data());
+                        detail::prefetch_for_write(v[pl.g0].data(), v[pl.g_read].data());
+                        detail::prefetch_for_write(w[pl.g0].data(), w[pl.g_read].data());
+                    }
                     apply_deferred(deferred[u], split[tid], split[tid + 1], f.data(), tq.data());
                 }
             }

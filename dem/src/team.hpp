@@ -14,6 +14,10 @@
 #include <chrono>
 #include <cstdint>
 
+#if defined(__x86_64__) || defined(__i386__)
+#include <cpuid.h>
+#endif
+
 namespace gouge::dem::detail {
 
 /// Longest a waiter spins before it sleeps. Long enough for the usual imbalance between the threads' phases (a
@@ -48,6 +52,29 @@ inline double wait_for(const std::atomic<std::uint32_t>& cell, std::uint32_t wan
         seen = cell.load(std::memory_order_acquire);
     }
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+#if defined(__x86_64__) || defined(__i386__)
+/// Whether the CPU has PREFETCHW (CPUID 8000_0001h ECX bit 8; Intel since Broadwell, AMD since K6-2).
+inline const bool have_prefetchw = [] {
+    unsigned a = 0, b = 0, c = 0, d = 0;
+    return __get_cpuid(0x80000001u, &a, &b, &c, &d) != 0 && (c & bit_PRFCHW) != 0;
+}();
+#endif
+
+/// Ask for the cache lines of [begin, end) in the state for writing, all at once. For lines that another core has
+/// just read (so holds a copy of): the writer's stores would otherwise wait for each line's invalidation in turn,
+/// as they leave the store buffer; asked for ahead, the invalidations overlap. Only a hint: it changes no value.
+inline void prefetch_for_write(const void* begin, const void* end) noexcept {
+#if defined(__x86_64__) || defined(__i386__)
+    if (!have_prefetchw) return;
+    // as inline assembly: GCC emits PREFETCHW for __builtin_prefetch(p, 1) only where -mprfchw is on
+    for (const char* c = static_cast<const char*>(begin); c < static_cast<const char*>(end); c += 64)
+        asm volatile("prefetchw %0" : : "m"(*c));
+#else
+    for (const char* c = static_cast<const char*>(begin); c < static_cast<const char*>(end); c += 64)
+        __builtin_prefetch(c, 1, 3);
+#endif
 }
 
 /// Publish `value` in `cell` and wake its sleepers, if any.

@@ -369,6 +369,7 @@ struct Simulation::Impl {
         std::atomic<std::uint32_t> drifted{0};     // force phases whose drift (and m2) this thread has done
         std::atomic<std::uint32_t> pairs_done{0};  // force phases whose foreign pairs it has published
         std::atomic<std::uint32_t> verdict_given{0};  // thread 0's: force phases whose verdict it has given
+        std::atomic<int> cpu{-1};                  // where the thread ran at its last step's start (detail::wait_for)
         double m2[2] = {0.0, 0.0};                 // largest squared displacement since the rebuild (own grains)
         double h_max[2] = {0.0, 0.0};              // largest overlap of a force phase (own rows)
         bool finite[2] = {true, true};             // own forces of a force phase finite
@@ -1126,10 +1127,11 @@ struct Simulation::Impl {
             if (T == 1) {
                 if (!(m2 <= rebuild_limit2)) return {k, TeamExit::Rebuild, q, 1, 0};
             } else {
+                me.cpu.store(detail::current_cpu(), std::memory_order_relaxed);
                 if (tid > 0) detail::publish(me.drifted, next);
                 double m2_rows = m2;
                 for (std::size_t u = tid + 1; u < T; ++u) {
-                    waited += detail::wait_for(slots[u].drifted, next);
+                    waited += detail::wait_for(slots[u].drifted, next, &slots[u].cpu);
                     m2_rows = std::max(m2_rows, slots[u].m2[qn]);
                 }
                 if (tid == 0) {
@@ -1146,7 +1148,8 @@ struct Simulation::Impl {
                         return {k, stop_for(say), q, first_done, qn};
                     }
                 } else if (!(m2_rows <= rebuild_limit2)) {
-                    waited += detail::wait_for(slots[0].verdict_given, next);  // thread 0 saw it too: rebuild or blow-up
+                    // thread 0 saw it too: rebuild or blow-up
+                    waited += detail::wait_for(slots[0].verdict_given, next, &slots[0].cpu);
                     count_busy();
                     return {k, stop_for(slots[0].verdict[qn]), q};
                 }
@@ -1168,14 +1171,14 @@ struct Simulation::Impl {
             bool early_ok = true;  // the grains that no earlier thread reads, finished before the handed-over pairs
             double m2_early = 0.0;
             if (tid > 0) {
-                waited += detail::wait_for(slots[0].verdict_given, phases);
+                waited += detail::wait_for(slots[0].verdict_given, phases, &slots[0].cpu);
                 if (slots[0].verdict[qn] != Verdict::Go) {  // its rows are done (for the step after the rebuild)
                     count_busy();
                     return {k, stop_for(slots[0].verdict[qn]), q};
                 }
                 if (fuse) early_ok = end_pass(pl.g_read, pl.g1, 0, 0, m2_early);
                 for (std::size_t u = tid; u-- > 0;) {
-                    waited += detail::wait_for(slots[u].pairs_done, phases);
+                    waited += detail::wait_for(slots[u].pairs_done, phases, &slots[u].cpu);
                     if (u == 0 && fuse) {
                         // No earlier thread reads this block's grains any more in this step; the end pass below
                         // writes the ones that they read [g0, g_read): ask for those lines while applying the pairs.

@@ -7,7 +7,9 @@
 // spins through a whole scheduler time slice whenever its partner is descheduled; sleeping waits (PASSIVE) cost a
 // futex wake-up per wait (tens of µs on a virtual machine). Here a waiter spins for at most spin_budget, which
 // covers the load imbalance of one phase, then sleeps in std::atomic::wait (a futex on Linux); a notifier makes
-// the system call only when someone sleeps (libstdc++ counts the sleepers).
+// the system call only when someone sleeps (libstdc++ counts the sleepers). A waiter whose partner runs on its own
+// CPU (more threads than free CPUs: the scheduler put both there) sleeps at once, since its spinning would only
+// delay the partner it waits for.
 #pragma once
 
 #include <atomic>
@@ -16,6 +18,9 @@
 
 #if defined(__x86_64__) || defined(__i386__)
 #include <cpuid.h>
+#endif
+#if defined(__linux__)
+#include <sched.h>
 #endif
 
 namespace gouge::dem::detail {
@@ -28,15 +33,30 @@ namespace gouge::dem::detail {
 /// 18 % slower.
 inline constexpr std::chrono::microseconds spin_budget{20};
 
+/// The CPU the calling thread runs on, or -1 where the system does not tell (glibc: a read of the thread's rseq
+/// area, or the vDSO's getcpu).
+inline int current_cpu() noexcept {
+#if defined(__linux__)
+    return sched_getcpu();
+#else
+    return -1;
+#endif
+}
+
 [[gnu::always_inline]] inline void cpu_relax() noexcept {
 #if defined(__x86_64__) || defined(__i386__)
     __builtin_ia32_pause();
 #endif
 }
 
-/// Wait until `cell` holds `want` (acquire): spin up to spin_budget, then sleep until a notify. Returns the time
-/// waited in seconds (0 without reading the clock if `cell` already holds `want`).
-inline double wait_for(const std::atomic<std::uint32_t>& cell, std::uint32_t want) noexcept {
+/// Wait until `cell` holds `want` (acquire): spin up to spin_budget, then sleep until a notify. `writer_cpu` (may
+/// be null): where the thread that will write `cell` last said it runs; if that is this thread's CPU, the spin
+/// ends (checked every 64 spins, ~3 µs). Measured with both threads of a two-thread team on one vCPU (session 10,
+/// docs/results/dem_vs_lammps/throughput_s10/coloc.log): without this check a step took 1.45 times as long as
+/// on one thread, with it about as long. Returns the time waited in seconds (0 without reading the clock if
+/// `cell` already holds `want`).
+inline double wait_for(const std::atomic<std::uint32_t>& cell, std::uint32_t want,
+                       const std::atomic<int>* writer_cpu = nullptr) noexcept {
     std::uint32_t seen = cell.load(std::memory_order_acquire);
     if (seen == want) return 0.0;
     const auto t0 = std::chrono::steady_clock::now();
@@ -45,7 +65,12 @@ inline double wait_for(const std::atomic<std::uint32_t>& cell, std::uint32_t wan
         seen = cell.load(std::memory_order_acquire);
         if (seen == want) break;
         // the clock is read every 64 spins (a pause is ~10-140 cycles depending on the CPU)
-        if (spins % 64 == 0 && std::chrono::steady_clock::now() - t0 > spin_budget) break;
+        if (spins % 64 != 0) continue;
+        if (std::chrono::steady_clock::now() - t0 > spin_budget) break;
+        if (writer_cpu != nullptr) {
+            const int there = writer_cpu->load(std::memory_order_relaxed);
+            if (there >= 0 && there == current_cpu()) break;  // sharing a CPU: sleep, so that the writer runs
+        }
     }
     while (seen != want) {
         cell.wait(seen, std::memory_order_acquire);

@@ -777,12 +777,12 @@ struct Simulation::Impl {
     // sequence. The bottom-wall grains, when the first thread owns them, get all their pairs from its rows.
 
     // Team size for the coming steps: one thread below the sizes at which a split pays (and at most one block
-    // per 4 chunks: smaller blocks are mostly boundary, whose pairs are deferred).
+    // per 256 grains: smaller blocks are mostly boundary, whose pairs are deferred).
     [[nodiscard]] std::size_t team_size() const noexcept {
 #ifdef _OPENMP
         const bool big = static_cast<std::ptrdiff_t>(pj.size()) >= parallel_min_pairs &&
                          static_cast<std::ptrdiff_t>(n_total) >= parallel_min_particles;
-        const std::size_t most = std::max<std::size_t>(1, n_grain / (4 * detail::chunk_rows));
+        const std::size_t most = std::max<std::size_t>(1, n_grain / 256);
         return big ? std::min(most, static_cast<std::size_t>(std::max(1, omp_get_max_threads()))) : 1;
 #else
         return 1;
@@ -1270,7 +1270,8 @@ struct Simulation::Impl {
     // counts cannot know. Results do not depend on the split.
     static constexpr std::int64_t rebalance_steps = 100;  // ~10 ms of steps: long enough to average jitter
     void rebalance(std::size_t T) noexcept {
-        constexpr std::ptrdiff_t max_shift = 2;  // chunks per call: a preempted thread's time is not trusted far
+        // chunks per call (128 rows): a preempted thread's time is not trusted far
+        constexpr std::ptrdiff_t max_shift = 128 / static_cast<std::ptrdiff_t>(detail::chunk_rows);
         for (std::size_t u = 1; u < T; ++u) {
             const double Pa = slots[u - 1].busy_seconds, Pb = slots[u].busy_seconds;
             const double chunks = static_cast<double>(split[u + 1] - split[u - 1]) / detail::chunk_rows;

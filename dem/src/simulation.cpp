@@ -408,6 +408,7 @@ struct Simulation::Impl {
 
     // Scratch (not state): cells and previous list for merging history.
     std::vector<index_t> cell_start, cell_items, cell_of, counts;
+    std::vector<std::vector<index_t>> rebuild_rows;  // per thread of rebuild(): its rows' partners, in row order
     std::vector<index_t> old_row_start, old_pj;
     std::vector<Vector3d> old_delta;
     std::vector<std::uint8_t> old_touching;
@@ -658,38 +659,56 @@ struct Simulation::Impl {
             const double s = rad[p] + rad[q] + skin;
             return box.minimum_image(x[p] - x[q]).squaredNorm() < s * s;
         };
-        const auto n = static_cast<std::ptrdiff_t>(n_total);
-#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
-        for (std::ptrdiff_t ip = 0; ip < n; ++ip) {
-            const auto p = static_cast<std::size_t>(ip);
-            index_t cnt = 0;
-            for_stencil(p, [&](index_t q) { cnt += within(p, q) ? 1 : 0; });
-            row_start[p + 1] = cnt;
-        }
-        for (std::size_t p = 0; p < n_total; ++p) row_start[p + 1] += row_start[p];
-        const std::size_t n_pairs = row_start[n_total];
-        pi.resize(n_pairs);
-        pj.resize(n_pairs);
-        delta.resize(n_pairs);
-        touching.resize(n_pairs);
-#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
-        for (std::ptrdiff_t ip = 0; ip < n; ++ip) {
-            const auto p = static_cast<std::size_t>(ip);
-            index_t k = row_start[p];
-            for_stencil(p, [&](index_t q) {
-                if (within(p, q)) pj[k++] = q;
-            });
-            std::sort(pj.begin() + row_start[p], pj.begin() + row_start[p + 1]);
-            // Merge the history of row p (both rows sorted by j).
-            index_t o = have_old ? old_row_start[p] : 0;
-            const index_t o_end = have_old ? old_row_start[p + 1] : 0;
-            for (index_t kk = row_start[p]; kk < row_start[p + 1]; ++kk) {
-                pi[kk] = static_cast<index_t>(p);
-                while (o < o_end && old_pj[o] < pj[kk]) ++o;
-                const bool found = o < o_end && old_pj[o] == pj[kk];
-                delta[kk] = found ? old_delta[o] : Vector3d::Zero();
-                // Invariant: a pair marked not touching has zero delta.
-                touching[kk] = found ? old_touching[o] : 0;
+        // One pass over the stencils: each thread takes a contiguous range of rows and lists their partners in row
+        // order in its own buffer, so after the counts' prefix sum its rows' pairs are one contiguous piece of pj.
+#ifdef _OPENMP
+        const int most = n_total >= static_cast<std::size_t>(parallel_min_particles) ? omp_get_max_threads() : 1;
+#else
+        const int most = 1;
+#endif
+        if (rebuild_rows.size() < static_cast<std::size_t>(most)) rebuild_rows.resize(static_cast<std::size_t>(most));
+#pragma omp parallel num_threads(most) if (most > 1)
+        {
+#ifdef _OPENMP
+            const auto nt = static_cast<std::size_t>(omp_get_num_threads());
+            const auto tid = static_cast<std::size_t>(omp_get_thread_num());
+#else
+            const std::size_t nt = 1, tid = 0;
+#endif
+            const std::size_t p0 = n_total * tid / nt, p1 = n_total * (tid + 1) / nt;
+            std::vector<index_t>& mine = rebuild_rows[tid];
+            mine.clear();
+            for (std::size_t p = p0; p < p1; ++p) {
+                const std::size_t before = mine.size();
+                for_stencil(p, [&](index_t q) {
+                    if (within(p, q)) mine.push_back(q);
+                });
+                row_start[p + 1] = static_cast<index_t>(mine.size() - before);
+            }
+#pragma omp barrier
+#pragma omp single
+            {
+                for (std::size_t p = 0; p < n_total; ++p) row_start[p + 1] += row_start[p];
+                const std::size_t n_pairs = row_start[n_total];
+                pi.resize(n_pairs);
+                pj.resize(n_pairs);
+                delta.resize(n_pairs);
+                touching.resize(n_pairs);
+            }  // (implicit barrier)
+            std::copy(mine.begin(), mine.end(), pj.begin() + row_start[p0]);
+            for (std::size_t p = p0; p < p1; ++p) {
+                std::sort(pj.begin() + row_start[p], pj.begin() + row_start[p + 1]);
+                // Merge the history of row p (both rows sorted by j).
+                index_t o = have_old ? old_row_start[p] : 0;
+                const index_t o_end = have_old ? old_row_start[p + 1] : 0;
+                for (index_t kk = row_start[p]; kk < row_start[p + 1]; ++kk) {
+                    pi[kk] = static_cast<index_t>(p);
+                    while (o < o_end && old_pj[o] < pj[kk]) ++o;
+                    const bool found = o < o_end && old_pj[o] == pj[kk];
+                    delta[kk] = found ? old_delta[o] : Vector3d::Zero();
+                    // Invariant: a pair marked not touching has zero delta.
+                    touching[kk] = found ? old_touching[o] : 0;
+                }
             }
         }
         reset_packed_lists();

@@ -25,6 +25,11 @@ install(TARGETS ${_gouge_export} EXPORT gougeTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS gouge RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The plotting scripts that gouge runs for its PNGs (apps/gouge/scripts.hpp finds them here), with their module.
+install(FILES ${PROJECT_SOURCE_DIR}/examples/plotting.py ${PROJECT_SOURCE_DIR}/examples/plot_fig4.py
+              ${PROJECT_SOURCE_DIR}/examples/plot_step.py ${PROJECT_SOURCE_DIR}/examples/plot_sweep.py
+              ${PROJECT_SOURCE_DIR}/examples/plot_velocity_step.py ${PROJECT_SOURCE_DIR}/examples/plot_work_precision.py
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/gouge/examples)
 foreach(module IN LISTS _gouge_headers)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${module}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
           PATTERN detail EXCLUDE)

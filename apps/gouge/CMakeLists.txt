@@ -13,7 +13,10 @@ target_link_libraries(gouge PRIVATE gouge_cli_support gouge::analysis gouge_warn
 if(TARGET gouge_slider AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/slider_cmd.cpp)
   target_sources(gouge PRIVATE slider_cmd.cpp slider_vstep.cpp bench_cmd.cpp)
   target_link_libraries(gouge PRIVATE gouge::slider)
-  target_compile_definitions(gouge PRIVATE GOUGE_HAVE_SLIDER_COMMAND GOUGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # plotting scripts: PREFIX/DATADIR/gouge/examples beside an installed gouge, else this source tree (scripts.hpp)
+  include(GNUInstallDirs)
+  target_compile_definitions(gouge PRIVATE GOUGE_HAVE_SLIDER_COMMAND GOUGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                           GOUGE_INSTALL_DATADIR="${CMAKE_INSTALL_DATADIR}")
   # `cmake --build B --target bench_slider`: the full work-precision report into B/bench_slider (< 5 min).
   add_custom_target(bench_slider COMMAND gouge bench slider --out ${CMAKE_BINARY_DIR}/bench_slider
                     DEPENDS gouge USES_TERMINAL COMMENT "gouge bench slider (work-precision report)")

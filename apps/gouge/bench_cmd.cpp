@@ -28,10 +28,8 @@
 #include "gouge/slider/slider.hpp"
 #include "gouge_version.hpp"
 #include "output.hpp"
+#include "scripts.hpp"
 
-#ifndef GOUGE_SOURCE_DIR
-#define GOUGE_SOURCE_DIR ""
-#endif
 
 namespace gouge::cli {
 
@@ -287,7 +285,7 @@ struct Options {
   std::string out = "out/bench_slider";
   int repeat = 51;
   bool plot = true;
-  std::string plot_script = std::string(GOUGE_SOURCE_DIR) + "/examples/plot_work_precision.py";
+  std::string plot_script = example_script("plot_work_precision.py");
   std::vector<std::string> only;  // case names; empty: all
 };
 

@@ -20,11 +20,9 @@
 #include "gouge/friction/friction.hpp"
 #include "gouge_version.hpp"
 #include "output.hpp"
+#include "scripts.hpp"
 #include "slider_vstep.hpp"
 
-#ifndef GOUGE_SOURCE_DIR
-#define GOUGE_SOURCE_DIR ""
-#endif
 
 namespace gouge::cli {
 
@@ -214,7 +212,7 @@ void run_vstep(const VOptions& o) {
   out.write_json("velocity_step.json", j);
   out.commit();
   if (o.plot) {
-    const std::string script = std::string(GOUGE_SOURCE_DIR) + "/examples/plot_velocity_step.py";
+    const std::string script = example_script("plot_velocity_step.py");
     const std::string cmd = "/usr/bin/python3 '" + script + "' '" + out.dir().string() + "'";
     if (std::system(cmd.c_str()) != 0) std::cerr << "velocity-step: the plot failed (" << cmd << ")\n";
   }

@@ -20,6 +20,13 @@ for h in $(cd "$work/prefix/include" && find gouge -name '*.hpp' | sort); do
     || { echo "FAIL: installed header $h does not compile on its own"; exit 1; }
 done
 "$work/prefix/bin/gouge" --version
+# The installed gouge plots with the installed scripts, not with the build's source tree.
+test -f "$work/prefix/share/gouge/examples/plot_work_precision.py"
+test -f "$work/prefix/share/gouge/examples/plotting.py"
+if "$work/prefix/bin/gouge" bench slider --help > "$work/bench_help.txt" 2>&1; then
+  grep -qF -- "--plot-script TEXT=$work/prefix/share/gouge/examples/plot_work_precision.py" "$work/bench_help.txt" \
+    || { echo "FAIL: the installed gouge's --plot-script default is not the installed script:"; grep -- --plot-script "$work/bench_help.txt"; exit 1; }
+fi
 cp -r "$consumer" "$work/src"
 "$cmake" -S "$work/src" -B "$work/build" -DCMAKE_PREFIX_PATH="$work/prefix" -DCMAKE_BUILD_TYPE=Release > "$work/configure.log"
 "$cmake" --build "$work/build" -j2 > "$work/build.log"

@@ -30,7 +30,6 @@
 #include "output.hpp"
 #include "scripts.hpp"
 
-
 namespace gouge::cli {
 
 namespace {

@@ -23,7 +23,6 @@
 #include "scripts.hpp"
 #include "slider_vstep.hpp"
 
-
 namespace gouge::cli {
 
 namespace {

@@ -52,8 +52,8 @@ inline int current_cpu() noexcept {
 /// Wait until `cell` holds `want` (acquire): spin up to spin_budget, then sleep until a notify. `writer_cpu` (may
 /// be null): where the thread that will write `cell` last said it runs; if that is this thread's CPU, the spin
 /// ends (checked every 64 spins, ~3 µs). Measured with both threads of a two-thread team on one vCPU (session 10,
-/// docs/results/dem_vs_lammps/throughput_s10/coloc.log): without this check a step took 1.45 times as long as
-/// on one thread, with it about as long. Returns the time waited in seconds (0 without reading the clock if
+/// docs/results/dem_vs_lammps/throughput_s10/coloc.log): without this check a step took 1.46 times as long as
+/// on one thread, with it 1.05 times. Returns the time waited in seconds (0 without reading the clock if
 /// `cell` already holds `want`).
 inline double wait_for(const std::atomic<std::uint32_t>& cell, std::uint32_t want,
                        const std::atomic<int>* writer_cpu = nullptr) noexcept {

@@ -93,13 +93,17 @@ inline const bool have_prefetchw = [] {
 inline void prefetch_for_write(const void* begin, const void* end) noexcept {
 #if defined(__x86_64__) || defined(__i386__)
     if (!have_prefetchw) return;
-    // as inline assembly: GCC emits PREFETCHW for __builtin_prefetch(p, 1) only where -mprfchw is on
-    for (const char* c = static_cast<const char*>(begin); c < static_cast<const char*>(end); c += 64)
-        asm volatile("prefetchw %0" : : "m"(*c));
-#else
-    for (const char* c = static_cast<const char*>(begin); c < static_cast<const char*>(end); c += 64)
-        __builtin_prefetch(c, 1, 3);
 #endif
+    // from the line that holds `begin`, so that the line holding end - 1 is reached too
+    const auto first = reinterpret_cast<std::uintptr_t>(begin) & ~std::uintptr_t{63};
+    for (auto c = first; c < reinterpret_cast<std::uintptr_t>(end); c += 64) {
+#if defined(__x86_64__) || defined(__i386__)
+        // as inline assembly: GCC emits PREFETCHW for __builtin_prefetch(p, 1) only where -mprfchw is on
+        asm volatile("prefetchw %0" : : "m"(*reinterpret_cast<const char*>(c)));
+#else
+        __builtin_prefetch(reinterpret_cast<const char*>(c), 1, 3);
+#endif
+    }
 }
 
 /// Publish `value` in `cell` and wake its sleepers, if any.

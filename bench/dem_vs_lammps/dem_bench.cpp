@@ -9,7 +9,8 @@
 //   dem_bench shear --checkpoint FILE --steps N [--threads T] [--sample S] [--block B] [--dt DT]
 //                   [--series FILE]
 //       Load the checkpoint (optionally with the time step replaced by DT), shear N steps on T OpenMP
-//       threads, sampling mu and H every S steps and writing one CSV row per B steps (block means).
+//       threads, sampling mu and H every S steps and writing one CSV row per B steps (block means, and the
+//       block's wall time: block_seconds).
 //       Prints a JSON summary: particle-steps per second of the shear loop only (and the wall time of its
 //       fastest block of B steps), contacts per particle, and a hash of the final particle state (state_hash:
 //       equal hashes = bit-identical trajectories).
@@ -234,7 +235,7 @@ int cmd_shear(const std::vector<std::string>& args) {
     if (!series.empty()) {
         csv.open(series);
         csv.precision(10);
-        csv << "step,slip,mu,H,contacts_per_particle\n";
+        csv << "step,slip,mu,H,contacts_per_particle,block_seconds\n";
     }
     double mu_sum = 0.0, h_sum = 0.0, cpa_sum = 0.0;
     std::int64_t n_samp = 0, n_rows = 0, since_row = 0;
@@ -255,13 +256,14 @@ int cmd_shear(const std::vector<std::string>& args) {
             if (since_row < block) continue;
             // a row: p is the newest probe (rows come every `block` steps, as the observer), s its state
             const auto now = std::chrono::steady_clock::now();
-            min_block = std::min(min_block, std::chrono::duration<double>(now - t_row).count());
+            const double block_seconds = std::chrono::duration<double>(now - t_row).count();
+            min_block = std::min(min_block, block_seconds);
             const double cpa = s.contacts_per_particle();
             cpa_sum += cpa;
             ++n_rows;
             if (csv.is_open())
                 csv << p.step - step0 << ',' << p.slip << ',' << mu_sum / static_cast<double>(n_samp) << ','
-                    << h_sum / static_cast<double>(n_samp) << ',' << cpa << '\n';
+                    << h_sum / static_cast<double>(n_samp) << ',' << cpa << ',' << block_seconds << '\n';
             mu_sum = h_sum = 0.0;
             n_samp = 0;
             since_row = 0;

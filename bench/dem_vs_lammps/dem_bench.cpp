@@ -7,10 +7,10 @@
 //         DIR/lammps.data    LAMMPS data file (atom_style sphere; type 1 gouge, 2 bottom wall, 3 top wall)
 //         DIR/prepared.json  counts, wall geometry, timings (for the driver and the LAMMPS deck variables)
 //   dem_bench shear --checkpoint FILE --steps N [--threads T] [--sample S] [--block B] [--dt DT]
-//                   [--series FILE]
+//                   [--series FILE] [--save FILE]
 //       Load the checkpoint (optionally with the time step replaced by DT), shear N steps on T OpenMP
 //       threads, sampling mu and H every S steps and writing one CSV row per B steps (block means, and the
-//       block's wall time: block_seconds).
+//       block's wall time: block_seconds). --save: the state after the shear, as a checkpoint for --checkpoint.
 //       Prints a JSON summary: particle-steps per second of the shear loop only (and the wall time of its
 //       fastest block of B steps), contacts per particle, and a hash of the final particle state (state_hash:
 //       equal hashes = bit-identical trajectories).
@@ -52,7 +52,7 @@ using gouge::dem::Simulation;
     std::cerr << "dem_bench: " << msg << "\n"
               << "usage: dem_bench prepare --out DIR [--set KEY=VALUE ...]\n"
               << "       dem_bench shear --checkpoint FILE --steps N [--threads T] [--sample S] [--block B]"
-                 " [--dt DT] [--series FILE]\n"
+                 " [--dt DT] [--series FILE] [--save FILE]\n"
               << "       dem_bench walls --checkpoint FILE --steps N [--threads T] [--rounds R]\n";
     std::exit(2);
 }
@@ -218,13 +218,14 @@ Simulation load_checkpoint(const std::string& path, double dt_new) {
 }
 
 int cmd_shear(const std::vector<std::string>& args) {
-    std::string checkpoint, series;
+    std::string checkpoint, series, save;
     std::int64_t steps = 0, sample = 10, block = 1000;
     int threads = 1;
     double dt = 0.0;
     parse_options(args, {{"--checkpoint", text_into(checkpoint)}, {"--steps", number_into(steps)},
                          {"--threads", number_into(threads)}, {"--sample", number_into(sample)},
-                         {"--block", number_into(block)}, {"--dt", number_into(dt)}, {"--series", text_into(series)}});
+                         {"--block", number_into(block)}, {"--dt", number_into(dt)}, {"--series", text_into(series)},
+                         {"--save", text_into(save)}});
     if (checkpoint.empty() || steps <= 0) usage("shear needs --checkpoint FILE and --steps N > 0");
     if (sample < 1 || block < sample || block % sample != 0) usage("need 1 <= sample, block a multiple of sample");
     omp_set_num_threads(threads);
@@ -276,6 +277,11 @@ int cmd_shear(const std::vector<std::string>& args) {
     const std::int64_t done = sim.run_probed(steps, observe, block);
     const double wall = seconds_since(t0);
     const double cpu = process_cpu_seconds() - cpu0;
+    if (!save.empty()) {
+        std::ofstream chk(save, std::ios::binary);
+        sim.save(chk);
+        if (!chk) throw std::runtime_error("cannot write " + save);
+    }
     const double ps = static_cast<double>(sim.grains()) * static_cast<double>(done) / wall;
     std::cout.precision(10);
     std::cout << "{\"code\": \"gouge\", \"threads\": " << threads << ", \"steps\": " << done

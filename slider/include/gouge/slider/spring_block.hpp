@@ -67,6 +67,9 @@ struct SpringBlock {
     detail::require(C > 0.0 && std::isfinite(C), "slider.C", C, "> 0 (finite)");
     detail::require(mu_s >= 0.0 && std::isfinite(mu_s), "slider.mu_s", mu_s, ">= 0 (finite)");
     detail::require(kappa > 0.0 && std::isfinite(kappa), "friction.kappa", kappa, "> 0 (finite)");
+    static_assert(requires(const Law& l) { validate_law(l); },
+                  "gouge::slider::SpringBlock<Law>: no validate_law(const Law&) found; declare one in Law's namespace "
+                  "(it checks the law's parameters before every solve; see examples/api/new_law.cpp)");
     validate_law(law);
   }
 

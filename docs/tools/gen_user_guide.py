@@ -7,7 +7,7 @@
 Runs `GOUGE --help`, follows every subcommand listed under "Subcommands:" (recursively), and writes the
 verbatim help of each command (options, scene keys, defaults, ranges) between the markers
     <!-- BEGIN GENERATED: gouge --help -->  ...  <!-- END GENERATED -->
-of the guide (paths into this source tree shown as SRC/...). With --check it writes nothing and exits 1 if the generated part differs from what the
+of the guide (paths into the source tree, and the plotting scripts' paths, shown as SRC/...). With --check it writes nothing and exits 1 if the generated part differs from what the
 binary prints, or if a command has no row in the hand-written command table (a line outside the
 generated part that names it as `gouge CMD ...`). Regenerate: cmake --build BUILD --target user_guide.
 """
@@ -30,8 +30,12 @@ def help_of(gouge, path):
     if out.returncode != 0:
         sys.exit(f"gen_user_guide: `gouge {' '.join(path)} --help` exited {out.returncode}: {out.stderr}")
     # CLI11 prints argv[0] in the usage line: show it as `gouge`, whatever the build path.
-    # Defaults that are paths into the source tree (GOUGE_SOURCE_DIR) are shown as SRC/...
-    return out.stdout.replace(gouge, "gouge").replace(SOURCE_ROOT, "SRC").rstrip() + "\n"
+    # Defaults that are paths into the source tree (GOUGE_SOURCE_DIR) are shown as SRC/...; so are the plotting
+    # scripts' defaults of a binary built from another tree (its own source path) or installed
+    # (PREFIX/share/gouge/examples/, apps/gouge/scripts.hpp), so that --check compares the options only.
+    text = out.stdout.replace(gouge, "gouge").replace(SOURCE_ROOT, "SRC")
+    text = re.sub(r"(?<=[=\s])/[^\s=]*?/(?:share/gouge/)?examples/(?=plot\w*\.py)", "SRC/examples/", text)
+    return text.rstrip() + "\n"
 
 
 def subcommands(text):

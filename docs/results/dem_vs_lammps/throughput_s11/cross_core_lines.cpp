@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Cross-core cache-line transfer cost: thread B writes N lines, then thread A reads them (with or without
 // prefetching all first), alternating; reports ns per line for A's read pass.
 #include <atomic>

@@ -129,6 +129,12 @@ auto text_into(std::string& out) {
     return [&out](const std::string&, const std::string& v) { out = v; };
 }
 
+void save_checkpoint(const Simulation& sim, const std::string& path) {
+    std::ofstream chk(path, std::ios::binary);
+    sim.save(chk);
+    if (!chk) throw std::runtime_error("cannot write " + path);
+}
+
 int cmd_prepare(const std::vector<std::string>& args) {
     Scene scene;
     std::string out;
@@ -152,11 +158,7 @@ int cmd_prepare(const std::vector<std::string>& args) {
     const bool settled = sim.prepare();
     const double t_prepare = seconds_since(t0);
 
-    {
-        std::ofstream chk(out + "/prepared.chk", std::ios::binary);
-        sim.save(chk);
-        if (!chk) throw std::runtime_error("cannot write " + out + "/prepared.chk");
-    }
+    save_checkpoint(sim, out + "/prepared.chk");
 
     const auto x = sim.positions();
     const std::size_t ng = sim.grains(), nb = sim.bottom_wall_grains(), nw = sim.wall_grains();
@@ -277,11 +279,7 @@ int cmd_shear(const std::vector<std::string>& args) {
     const std::int64_t done = sim.run_probed(steps, observe, block);
     const double wall = seconds_since(t0);
     const double cpu = process_cpu_seconds() - cpu0;
-    if (!save.empty()) {
-        std::ofstream chk(save, std::ios::binary);
-        sim.save(chk);
-        if (!chk) throw std::runtime_error("cannot write " + save);
-    }
+    if (!save.empty()) save_checkpoint(sim, save);
     const double ps = static_cast<double>(sim.grains()) * static_cast<double>(done) / wall;
     std::cout.precision(10);
     std::cout << "{\"code\": \"gouge\", \"threads\": " << threads << ", \"steps\": " << done

@@ -30,7 +30,9 @@ namespace gouge::dem::detail {
 /// whose partner was descheduled gives its core away quickly. Measured on the 2-vCPU benchmark host (session 9,
 /// docs/results/dem_vs_lammps/throughput_s9/spin.log, 16 interleaved rounds on two threads): 20 µs against 50 µs
 /// left the fastest blocks unchanged (median ratio 1.01) and made whole runs 6 % faster (0.936); 1000 µs made them
-/// 18 % slower.
+/// 18 % slower. Those runs' whole-loop figures carry a start-up artefact of the script (a python3 started beside
+/// each run put both threads on one vCPU); without it (session 11, throughput_s11/ab_spin*.log, 16 and 40 rounds)
+/// 20, 50 and 100 µs gave the same loops within the host's noise, so 20 µs stays.
 inline constexpr std::chrono::microseconds spin_budget{20};
 
 /// The CPU the calling thread runs on, or -1 where the system does not tell (glibc: a read of the thread's rseq

@@ -7,10 +7,12 @@
 //         DIR/lammps.data    LAMMPS data file (atom_style sphere; type 1 gouge, 2 bottom wall, 3 top wall)
 //         DIR/prepared.json  counts, wall geometry, timings (for the driver and the LAMMPS deck variables)
 //   dem_bench shear --checkpoint FILE --steps N [--threads T] [--sample S] [--block B] [--dt DT]
-//                   [--series FILE] [--save FILE]
+//                   [--series FILE] [--save FILE] [--start-at UNIX]
 //       Load the checkpoint (optionally with the time step replaced by DT), shear N steps on T OpenMP
 //       threads, sampling mu and H every S steps and writing one CSV row per B steps (block means, and the
 //       block's wall time: block_seconds). --save: the state after the shear, as a checkpoint for --checkpoint.
+//       --start-at: the shear loop starts at that wall-clock time (seconds since the epoch; for runs started
+//       together in separate processes, the driver's host-ceiling pair).
 //       Prints a JSON summary: particle-steps per second of the shear loop only (and the wall time of its
 //       fastest block of B steps), contacts per particle, and a hash of the final particle state (state_hash:
 //       equal hashes = bit-identical trajectories).
@@ -34,6 +36,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iomanip>
 #include <iostream>
 #include <limits>
 #include <map>
@@ -41,6 +44,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace {
@@ -53,6 +57,7 @@ using gouge::dem::Simulation;
               << "usage: dem_bench prepare --out DIR [--set KEY=VALUE ...]\n"
               << "       dem_bench shear --checkpoint FILE --steps N [--threads T] [--sample S] [--block B]"
                  " [--dt DT] [--series FILE] [--save FILE]\n"
+                 "                       [--start-at UNIX]\n"
               << "       dem_bench walls --checkpoint FILE --steps N [--threads T] [--rounds R]\n";
     std::exit(2);
 }
@@ -103,6 +108,11 @@ std::uint64_t state_hash(const Simulation& sim) {
     add(sim.forces());
     add(sim.torques());
     return h;
+}
+
+// The wall clock (seconds since the epoch), so that runs in different processes can be set side by side.
+double unix_seconds() {
+    return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -223,11 +233,11 @@ int cmd_shear(const std::vector<std::string>& args) {
     std::string checkpoint, series, save;
     std::int64_t steps = 0, sample = 10, block = 1000;
     int threads = 1;
-    double dt = 0.0;
+    double dt = 0.0, start_at = 0.0;
     parse_options(args, {{"--checkpoint", text_into(checkpoint)}, {"--steps", number_into(steps)},
                          {"--threads", number_into(threads)}, {"--sample", number_into(sample)},
                          {"--block", number_into(block)}, {"--dt", number_into(dt)}, {"--series", text_into(series)},
-                         {"--save", text_into(save)}});
+                         {"--save", text_into(save)}, {"--start-at", number_into(start_at)}});
     if (checkpoint.empty() || steps <= 0) usage("shear needs --checkpoint FILE and --steps N > 0");
     if (sample < 1 || block < sample || block % sample != 0) usage("need 1 <= sample, block a multiple of sample");
     omp_set_num_threads(threads);
@@ -275,9 +285,17 @@ int cmd_shear(const std::vector<std::string>& args) {
     };
     const std::int64_t rebuilds0 = sim.neighbour_rebuilds();
     const double cpu0 = process_cpu_seconds();
+    if (start_at > 0.0) {
+        if (unix_seconds() > start_at) usage("--start-at " + std::to_string(start_at) + " had passed when the loop was ready");
+        std::this_thread::sleep_until(std::chrono::system_clock::time_point(
+            std::chrono::duration_cast<std::chrono::system_clock::duration>(std::chrono::duration<double>(start_at))));
+    }
+    const double unix0 = unix_seconds();
     const auto t0 = std::chrono::steady_clock::now();
+    t_row = t0;
     const std::int64_t done = sim.run_probed(steps, observe, block);
     const double wall = seconds_since(t0);
+    const double unix1 = unix_seconds();
     const double cpu = process_cpu_seconds() - cpu0;
     if (!save.empty()) save_checkpoint(sim, save);
     const double ps = static_cast<double>(sim.grains()) * static_cast<double>(done) / wall;
@@ -287,7 +305,8 @@ int cmd_shear(const std::vector<std::string>& args) {
               << ", \"wall_grains\": " << sim.wall_grains() << ", \"loop_seconds\": " << wall << ", \"cpu_seconds\": " << cpu
               << ", \"particle_steps_per_second\": " << ps << ", \"block_steps\": " << block
               << ", \"min_block_seconds\": " << (n_rows ? min_block : wall)
-              << ", \"contacts_per_particle\": " << (n_rows ? cpa_sum / static_cast<double>(n_rows) : sim.contacts_per_particle())
+              << ", \"loop_start_unix\": " << std::setprecision(17) << unix0 << ", \"loop_end_unix\": " << unix1
+              << std::setprecision(10) << ", \"contacts_per_particle\": " << (n_rows ? cpa_sum / static_cast<double>(n_rows) : sim.contacts_per_particle())
               << ", \"neighbour_rebuilds\": " << sim.neighbour_rebuilds() - rebuilds0 << ", \"slip\": " << sim.slip()
               << ", \"final_H\": " << sim.thickness() << ", \"state_hash\": \"" << std::hex << state_hash(sim)
               << std::dec << "\"}\n";

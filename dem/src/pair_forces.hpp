@@ -15,6 +15,8 @@
 #include <gouge/dem/box.hpp>
 #include <gouge/dem/contact.hpp>
 
+#include "lines.hpp"
+
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
@@ -86,8 +88,8 @@ public:
 
 private:
     std::size_t cap_ = 0;
-    std::vector<double> data_;
-    std::vector<index_t> s_;
+    LineVector<double> data_;  // (whole lines: the other threads' buffers may be the next heap blocks)
+    LineVector<index_t> s_;
     std::size_t row0_ = 0;
     index_t *pk_ = nullptr, *pj_ = nullptr;
     std::uint8_t* pr_ = nullptr;
@@ -160,7 +162,7 @@ public:
     [[nodiscard]] std::size_t size() const noexcept { return n_; }
 
 private:
-    std::vector<Entry> e_;
+    LineVector<Entry> e_;
     std::size_t n_ = 0;
 };
 

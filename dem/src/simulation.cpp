@@ -7,6 +7,7 @@
 #include <gouge/dem/simulation.hpp>
 
 #include "pair_forces.hpp"
+#include "lines.hpp"
 #include "team.hpp"
 
 #include <algorithm>
@@ -36,6 +37,7 @@
 namespace gouge::dem {
 
 using Eigen::Vector3d;
+using detail::LineVector;
 using detail::index_t;
 
 namespace {
@@ -328,8 +330,9 @@ struct Simulation::Impl {
 
     std::size_t n_grain = 0, n_bottom = 0, n_top = 0, n_total = 0;
 
-    // Particles: one array per quantity, grains first, then bottom-wall, then top-wall grains.
-    std::vector<Vector3d> x, v, w, f, tq;
+    // Particles: one array per quantity, grains first, then bottom-wall, then top-wall grains. The arrays that the
+    // team writes every step are whole cache lines (detail::LineAllocator).
+    LineVector<Vector3d> x, v, w, f, tq;
     std::vector<double> rad, inv_inertia;
     std::vector<double> rad3, h_inv_I3;  // R and (dt/2) / I once per component (flat loops of the integrator)
     std::vector<double> h_inv_I;         // (dt/2) / I per grain (the AVX2 end-of-step pass: finish_kick_drift)
@@ -356,7 +359,7 @@ struct Simulation::Impl {
     // The chunks' packed touching pairs, kept between force evaluations (detail::PackedLists; derived, not state).
     std::vector<index_t> packed_k, packed_j, packed_n;
     std::vector<std::uint8_t> packed_r;  // rows of the packed pairs minus their chunk's first row
-    std::vector<double> packed_sx, packed_sy, packed_sz;  // their springs (state: see delta)
+    LineVector<double> packed_sx, packed_sy, packed_sz;  // their springs (state: see delta)
     std::vector<std::uint8_t> row_offset;  // pair k's row pi[k] minus its chunk's first row (derived, not state)
 
     // The time-stepping team (see advance()): thread t owns the particles [split[t], split[t + 1]), a whole
@@ -401,7 +404,7 @@ struct Simulation::Impl {
     // Positions at the last rebuild, rounded to float (x, y, z per particle: half the memory of doubles in the
     // drift, which streams them every step), and the rebuild limit on squared displacements that allows for the
     // rounding (see set_rebuild_limit).
-    std::vector<float> x_build;
+    LineVector<float> x_build;
     double rebuild_limit2 = 0.0;
     double top_X_build = 0.0, top_Z_build = 0.0;
     std::int64_t rebuilds = 0;
@@ -550,7 +553,7 @@ struct Simulation::Impl {
             key[p] = (iz * nc + iy) * nc + ix;
         }
         std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
-        std::vector<Vector3d> xs(n_grain);
+        LineVector<Vector3d> xs(n_grain);
         std::vector<double> rs(n_grain);
         for (std::size_t p = 0; p < n_grain; ++p) { xs[p] = x[order[p]]; rs[p] = rad[order[p]]; }
         x = std::move(xs);
@@ -764,7 +767,8 @@ struct Simulation::Impl {
     // when |r - fl(x_b)| exceeds skin/2 - sqrt(3) 2^-24 max|x_b| keeps every grain within skin/2 of where the list
     // was made (then two grains approach by at most one skin). The margin is ~1e-6 d for a box of tens of d.
     void set_x_build() { set_x_build(x); }
-    void set_x_build(const std::vector<Vector3d>& at) {
+    template <class A>
+    void set_x_build(const std::vector<Vector3d, A>& at) {
         x_build.resize(3 * n_total);
         double big = 0.0;
         for (std::size_t p = 0; p < n_total; ++p)
@@ -1529,8 +1533,8 @@ template <class T>
 void put(std::ostream& o, const T& v) {
     o.write(reinterpret_cast<const char*>(&v), sizeof(T));
 }
-template <class T>
-void put_vec(std::ostream& o, const std::vector<T>& v) {
+template <class T, class A>
+void put_vec(std::ostream& o, const std::vector<T, A>& v) {
     put<std::uint64_t>(o, v.size());
     o.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size() * sizeof(T)));
 }
@@ -1539,8 +1543,8 @@ void get(std::istream& in, T& v) {
     in.read(reinterpret_cast<char*>(&v), sizeof(T));
     if (!in) throw CheckpointError("checkpoint truncated");
 }
-template <class T>
-void get_vec(std::istream& in, std::vector<T>& v) {
+template <class T, class A>
+void get_vec(std::istream& in, std::vector<T, A>& v) {
     std::uint64_t n = 0;
     get(in, n);
     if (n > (std::uint64_t{1} << 34)) throw CheckpointError("checkpoint corrupt: array size " + std::to_string(n));

@@ -394,11 +394,20 @@ struct Simulation::Impl {
         std::size_t w0 = 0, w1 = 0;          // wall grains whose torque and finiteness it finishes
         std::size_t publish_after = none;    // first row of its last chunk with a foreign partner
         std::vector<index_t> partners;       // its foreign partners, each once (prefetched first)
+        // particles [first, second) whose x, v, w it copies into the mirror after each drift (see xm)
+        std::vector<std::pair<std::size_t, std::size_t>> mirror;
         static constexpr std::size_t none = ~std::size_t{0};
     };
     std::vector<Plan> plans;
     std::vector<std::uint8_t> chunk_foreign;        // chunk has a foreign partner (deferred by its thread's pass)
     std::vector<std::uint8_t> partner_seen;         // scratch of make_plans()
+    // The mirror: copies of x, v, w that a team's chunks with foreign partners read instead of the arrays
+    // themselves, each part written by the particles' owner after its drift. Without it the owner of a block's
+    // lowest grains loses their cache lines every step to the earlier thread that reads them (on this host another
+    // core's read of a written line moves it there: throughput_s12/migratory.log), and misses on them in its own
+    // rows, often while that thread still reads them; with it the owner's lines stay with the owner, and only the
+    // mirror's lines travel, once per step (throughput_s12/mirror_ab.json).
+    LineVector<Vector3d> xm, vm, wm;
     std::int64_t plan_rebuild = -1;                 // list (rebuild count) the plans were made for (-1: to make)
     bool advancing = false;                         // inside advance() (its observer must not step again)
     // Positions at the last rebuild, rounded to float (x, y, z per particle: half the memory of doubles in the
@@ -914,7 +923,61 @@ struct Simulation::Impl {
                     if (j >= pl.g0 && j < pl.g1) end = std::max<std::size_t>(end, std::size_t{j} + 1);
             pl.g_read = std::min(pl.g1, pl.g0 + (end - pl.g0 + 7) / 8 * 8);
         }
+        plan_mirror(T, bottom0);
         plan_rebuild = rebuilds;
+    }
+
+    // The mirror's parts (Plan::mirror): every particle that a chunk with foreign partners reads (its rows and their
+    // listed partners), copied by the particle's owner. Per owner, the hull of the grains that its own such chunks
+    // read and the hull of those that the other threads' read, and whole wall ranges when one of their grains is read.
+    void plan_mirror(std::size_t T, bool bottom0) {
+        constexpr std::size_t empty = ~std::size_t{0};
+        struct Hull {
+            std::size_t lo = empty, hi = 0;
+            void add(std::size_t p) noexcept { lo = std::min(lo, p), hi = std::max(hi, p + 1); }
+        };
+        std::vector<Hull> self(T), other(T);
+        bool read_bottom = false, read_top = false;
+        const std::size_t nb0 = n_grain, nb1 = n_grain + n_bottom;
+        auto note = [&](std::size_t p, std::size_t reader) {
+            if (p >= nb1) read_top = true;
+            else if (p >= nb0) read_bottom = true;
+            else {
+                const std::size_t o = static_cast<std::size_t>(std::upper_bound(split.begin(), split.end(), p) - split.begin()) - 1;
+                (o == reader ? self[o] : other[o]).add(p);
+            }
+        };
+        for (std::size_t u = 0; u < T; ++u)
+            for (std::size_t i0 = split[u]; i0 < split[u + 1]; i0 += detail::chunk_rows) {
+                if (!chunk_foreign[i0 / detail::chunk_rows]) continue;
+                const std::size_t i1 = std::min(split[u + 1], i0 + detail::chunk_rows);
+                for (std::size_t i = i0; i < i1; ++i) note(i, u);
+                for (index_t m = row_start[i0]; m < row_start[i1]; ++m) note(pj[m], u);
+            }
+        if (T > 1 && xm.size() != n_total) {
+            xm.assign(n_total, Vector3d::Zero());
+            vm.assign(n_total, Vector3d::Zero());
+            wm.assign(n_total, Vector3d::Zero());
+        }
+        for (std::size_t u = 0; u < T; ++u) {
+            auto& r = plans[u].mirror;
+            r.clear();
+            Hull a = self[u], b = other[u];
+            if (a.lo != empty && b.lo != empty && a.lo <= b.hi && b.lo <= a.hi) a.add(b.lo), a.add(b.hi - 1), b = {};
+            if (a.lo != empty) r.emplace_back(a.lo, a.hi);
+            if (b.lo != empty) r.emplace_back(b.lo, b.hi);
+            if (read_bottom && u == (bottom0 ? 0 : T - 1)) r.emplace_back(nb0, nb1);
+            if (read_top && u == T - 1) r.emplace_back(nb1, n_total);
+        }
+    }
+
+    // Thread tid's part of the mirror, from its particles' current x, v, w.
+    void copy_mirror(std::size_t tid) noexcept {
+        for (const auto& [a, b] : plans[tid].mirror) {
+            std::copy(x.begin() + static_cast<std::ptrdiff_t>(a), x.begin() + static_cast<std::ptrdiff_t>(b), xm.begin() + static_cast<std::ptrdiff_t>(a));
+            std::copy(v.begin() + static_cast<std::ptrdiff_t>(a), v.begin() + static_cast<std::ptrdiff_t>(b), vm.begin() + static_cast<std::ptrdiff_t>(a));
+            std::copy(w.begin() + static_cast<std::ptrdiff_t>(a), w.begin() + static_cast<std::ptrdiff_t>(b), wm.begin() + static_cast<std::ptrdiff_t>(a));
+        }
     }
 
     [[nodiscard]] detail::PairArrays pair_arrays() noexcept {
@@ -930,6 +993,8 @@ struct Simulation::Impl {
     double pair_rows(std::size_t tid, std::size_t T, std::uint32_t phase) noexcept {
         const detail::PairParams pp(law, box, scene.dt);
         const detail::PairArrays pa = pair_arrays();
+        detail::PairArrays pm = pa;  // for the chunks with foreign partners: positions and velocities from the mirror
+        if (T > 1) pm.x = xm.data(), pm.v = vm.data(), pm.w = wm.data();
         const Plan& pl = plans[tid];
         detail::PairBuffer& buf = buffers[tid];
         detail::DeferredPairs& out = deferred[tid];
@@ -940,15 +1005,12 @@ struct Simulation::Impl {
             // the empty rows of another block that this thread owns (the bottom wall's, for the first thread)
             for (std::size_t q = 3 * std::size_t{pl.own.own_lo}; q < 3 * std::size_t{pl.own.own_hi}; ++q) fo[q] = to[q] = 0.0;
         }
-        // The foreign partners' positions and velocities were just written by their owners' drift: their cache
+        // The foreign partners' mirrored positions and velocities were just written by their owners: their cache
         // lines come from another core. Ask for all of them at once, so that the misses overlap.
-        const double* xs = x[0].data();
-        const double* vs = v[0].data();
-        const double* ws = w[0].data();
         for (const index_t j : pl.partners) {
-            __builtin_prefetch(xs + 3 * std::size_t{j});
-            __builtin_prefetch(vs + 3 * std::size_t{j});
-            __builtin_prefetch(ws + 3 * std::size_t{j});
+            __builtin_prefetch(xm[j].data());
+            __builtin_prefetch(vm[j].data());
+            __builtin_prefetch(wm[j].data());
         }
         // The later threads read this list of the last step (they applied it before their drift, which this
         // thread's rows waited for): ask for its lines back for writing, about as many as it will take again.
@@ -960,7 +1022,7 @@ struct Simulation::Impl {
         for (std::size_t i1 = split[tid + 1]; i1 > split[tid];) {
             const std::size_t i0 = (i1 - 1) / detail::chunk_rows * detail::chunk_rows;
             h_max = std::max(h_max, chunk_foreign[i0 / detail::chunk_rows]
-                                        ? detail::pair_chunk<true>(pp, pa, i0, i1, buf, pl.own, out)
+                                        ? detail::pair_chunk<true>(pp, pm, i0, i1, buf, pl.own, out)
                                         : detail::pair_chunk<false>(pp, pa, i0, i1, buf, pl.own, out));
             if (i0 == pl.publish_after) detail::publish(done, phase);
             for (; fetched < tid && slots[fetched].pairs_done.load(std::memory_order_acquire) == phase; ++fetched) {
@@ -1144,6 +1206,7 @@ struct Simulation::Impl {
                     m2 = std::max(m2, wall_displacement2());
                 }
             }
+            if (T > 1) copy_mirror(tid);  // before the drift is announced (the earlier threads then read it)
             me.m2[qn] = m2;
             // Rebuild when anything that this step's rows reach moved more than skin/2 (two particles then
             // approach by at most one skin). A NaN also fails the test and the rebuild reports it.
@@ -1202,12 +1265,14 @@ struct Simulation::Impl {
                 if (fuse) early_ok = end_pass(pl.g_read, pl.g1, 0, 0, m2_early);
                 for (std::size_t u = tid; u-- > 0;) {
                     waited += detail::wait_for(slots[u].pairs_done, phases, &slots[u].cpu);
-                    if (u == 0 && fuse) {
-                        // No earlier thread reads this block's grains any more in this step; the end pass below
-                        // writes the ones that they read [g0, g_read): ask for those lines while applying the pairs.
-                        detail::prefetch_for_write(x[pl.g0].data(), x[pl.g_read].data());
-                        detail::prefetch_for_write(v[pl.g0].data(), v[pl.g_read].data());
-                        detail::prefetch_for_write(w[pl.g0].data(), w[pl.g_read].data());
+                    if (u == 0) {
+                        // No earlier thread reads this block's part of the mirror any more in this step; the next
+                        // drift's copy writes it: ask for those lines while applying the pairs.
+                        for (const auto& [a, b] : pl.mirror) {
+                            detail::prefetch_for_write(xm[a].data(), xm.data() + b);
+                            detail::prefetch_for_write(vm[a].data(), vm.data() + b);
+                            detail::prefetch_for_write(wm[a].data(), wm.data() + b);
+                        }
                     }
                     apply_deferred(deferred[u], split[tid], split[tid + 1], f.data(), tq.data());
                 }

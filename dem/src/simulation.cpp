@@ -333,34 +333,34 @@ struct Simulation::Impl {
     // Particles: one array per quantity, grains first, then bottom-wall, then top-wall grains. The arrays that the
     // team writes every step are whole cache lines (detail::LineAllocator).
     LineVector<Vector3d> x, v, w, f, tq;
-    std::vector<double> rad, inv_inertia;
-    std::vector<double> rad3, h_inv_I3;  // R and (dt/2) / I once per component (flat loops of the integrator)
-    std::vector<double> h_inv_I;         // (dt/2) / I per grain (the AVX2 end-of-step pass: finish_kick_drift)
+    LineVector<double> rad, inv_inertia;
+    LineVector<double> rad3, h_inv_I3;  // R and (dt/2) / I once per component (flat loops of the integrator)
+    LineVector<double> h_inv_I;         // (dt/2) / I per grain (the AVX2 end-of-step pass: finish_kick_drift)
     std::vector<Vector3d> wall_local;  // wall grains: (x, y, dz) relative to their wall frame
 
     // Walls. Bottom frame fixed at z = 0. Top frame at (top_X, ., top_Z) moving at (V_x, 0, top_Vz). These and
     // the counters below are written every step by the team's last thread: on cache lines of their own.
     alignas(64) double top_X = 0.0, top_Z = 0.0, top_Vz = 0.0, V_x = 0.0, slip_origin = 0.0;
     double F_x = 0.0, F_z = 0.0;
-    std::vector<WallProbe> probe_log;  // run_probed's record since its observer's last call (last thread writes it)
+    LineVector<WallProbe> probe_log;  // run_probed's record since its observer's last call (last thread writes it)
 
     Phase phase = Phase::Created;
     std::int64_t step_count = 0;
     double t = 0.0;
 
     // Half neighbour list in CSR form, row i holds partners j > i sorted ascending: pair k = (pi[k], pj[k]).
-    alignas(64) std::vector<index_t> row_start;
-    std::vector<index_t> pi, pj;
+    alignas(64) LineVector<index_t> row_start;
+    LineVector<index_t> pi, pj;
     // Contact store: tangential spring per pair. For a chunk with a packing the springs live in its packed lists
     // (packed_s*, detail::PackedLists) and are written back here by sync_springs() before delta is read.
-    mutable std::vector<Vector3d> delta;
-    std::vector<std::uint8_t> touching;
+    mutable LineVector<Vector3d> delta;
+    LineVector<std::uint8_t> touching;
     std::size_t max_chunk_pairs = 0;      // most listed pairs in one chunk of detail::chunk_rows rows
     // The chunks' packed touching pairs, kept between force evaluations (detail::PackedLists; derived, not state).
-    std::vector<index_t> packed_k, packed_j, packed_n;
-    std::vector<std::uint8_t> packed_r;  // rows of the packed pairs minus their chunk's first row
+    LineVector<index_t> packed_k, packed_j, packed_n;
+    LineVector<std::uint8_t> packed_r;  // rows of the packed pairs minus their chunk's first row
     LineVector<double> packed_sx, packed_sy, packed_sz;  // their springs (state: see delta)
-    std::vector<std::uint8_t> row_offset;  // pair k's row pi[k] minus its chunk's first row (derived, not state)
+    LineVector<std::uint8_t> row_offset;  // pair k's row pi[k] minus its chunk's first row (derived, not state)
 
     // The time-stepping team (see advance()): thread t owns the particles [split[t], split[t + 1]), a whole
     // number of chunks; the last thread owns the wall grains and the walls' degrees of freedom.
@@ -421,9 +421,9 @@ struct Simulation::Impl {
     // Scratch (not state): cells and previous list for merging history.
     std::vector<index_t> cell_start, cell_items, cell_of, counts;
     std::vector<std::vector<index_t>> rebuild_rows;  // per thread of rebuild(): its rows' partners, in row order
-    std::vector<index_t> old_row_start, old_pj;
-    std::vector<Vector3d> old_delta;
-    std::vector<std::uint8_t> old_touching;
+    LineVector<index_t> old_row_start, old_pj;  // (swapped with the list's own arrays)
+    LineVector<Vector3d> old_delta;
+    LineVector<std::uint8_t> old_touching;
 
     explicit Impl(const Scene& s) : scene(s) {
         validate(scene);
@@ -563,7 +563,7 @@ struct Simulation::Impl {
         }
         std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
         LineVector<Vector3d> xs(n_grain);
-        std::vector<double> rs(n_grain);
+        LineVector<double> rs(n_grain);
         for (std::size_t p = 0; p < n_grain; ++p) { xs[p] = x[order[p]]; rs[p] = rad[order[p]]; }
         x = std::move(xs);
         rad = std::move(rs);
@@ -585,7 +585,7 @@ struct Simulation::Impl {
             if (!(r > 0.0 && r <= 0.5)) bad("radius = " + std::to_string(r) + "; allowed: 0 < radius <= 0.5 d");
         n_grain = n;
         x.resize(n);
-        rad = g.radius;
+        rad.assign(g.radius.begin(), g.radius.end());
         double z_max = -std::numeric_limits<double>::infinity();
         for (std::size_t p = 0; p < n; ++p) {
             x[p] = box.wrap(g.position[p]);
@@ -1136,7 +1136,7 @@ struct Simulation::Impl {
         const Simulation* sim = nullptr;
         bool stop = false;
         std::exception_ptr error;
-        std::vector<WallProbe>* probes = nullptr;  // run_probed's record: emptied after each observer call
+        LineVector<WallProbe>* probes = nullptr;  // run_probed's record: emptied after each observer call
         [[nodiscard]] bool due(std::int64_t s) const noexcept { return s < n && s % every == 0; }
         void observe() noexcept {
             try {
@@ -1510,10 +1510,10 @@ std::int64_t Simulation::run_observed(std::int64_t n, std::int64_t every, Observ
                                       bool probe) {
     if (n <= 0) return 0;
     Impl& m = *impl_;
-    std::vector<WallProbe>* log = probe ? &m.probe_log : nullptr;
+    auto* log = probe ? &m.probe_log : nullptr;
     Impl::Sampler sampler{every, n, call, observer, this, false, nullptr, log};
     struct Clear {
-        std::vector<WallProbe>& v;
+        LineVector<WallProbe>& v;
         ~Clear() { v.clear(); }  // probes() is empty outside the observer, also after an exception
     } clear{m.probe_log};
     m.probe_log.clear();

@@ -7,12 +7,16 @@
 //         DIR/lammps.data    LAMMPS data file (atom_style sphere; type 1 gouge, 2 bottom wall, 3 top wall)
 //         DIR/prepared.json  counts, wall geometry, timings (for the driver and the LAMMPS deck variables)
 //   dem_bench shear --checkpoint FILE --steps N [--threads T] [--sample S] [--block B] [--dt DT]
-//                   [--series FILE] [--save FILE] [--start-at UNIX]
+//                   [--series FILE] [--save FILE] [--start-at UNIX] [--warm-up-ms MS]
 //       Load the checkpoint (optionally with the time step replaced by DT), shear N steps on T OpenMP
 //       threads, sampling mu and H every S steps and writing one CSV row per B steps (block means, and the
 //       block's wall time: block_seconds). --save: the state after the shear, as a checkpoint for --checkpoint.
 //       --start-at: the shear loop starts at that wall-clock time (seconds since the epoch; for runs started
 //       together in separate processes, the driver's host-ceiling pair).
+//       --warm-up-ms: before the loop's clock starts, all T threads spin for MS milliseconds, so that the loop
+//       begins with its OpenMP team formed and every CPU it runs on awake, as LAMMPS's timed loop begins after
+//       its setup has run on every rank. Without it, a T > 1 loop's first 1000 steps here took ~15 % longer than
+//       its others (the thread's creation and an idle vCPU's wake-up: docs/results/dem_vs_lammps/throughput_s12).
 //       Prints a JSON summary: particle-steps per second of the shear loop only (and the wall time of its
 //       fastest block of B steps), contacts per particle, and a hash of the final particle state (state_hash:
 //       equal hashes = bit-identical trajectories).
@@ -57,7 +61,7 @@ using gouge::dem::Simulation;
               << "usage: dem_bench prepare --out DIR [--set KEY=VALUE ...]\n"
               << "       dem_bench shear --checkpoint FILE --steps N [--threads T] [--sample S] [--block B]"
                  " [--dt DT] [--series FILE] [--save FILE]\n"
-                 "                       [--start-at UNIX]\n"
+                 "                       [--start-at UNIX] [--warm-up-ms MS]\n"
               << "       dem_bench walls --checkpoint FILE --steps N [--threads T] [--rounds R]\n";
     std::exit(2);
 }
@@ -233,12 +237,14 @@ int cmd_shear(const std::vector<std::string>& args) {
     std::string checkpoint, series, save;
     std::int64_t steps = 0, sample = 10, block = 1000;
     int threads = 1;
-    double dt = 0.0, start_at = 0.0;
+    double dt = 0.0, start_at = 0.0, warm_up_ms = 0.0;
     parse_options(args, {{"--checkpoint", text_into(checkpoint)}, {"--steps", number_into(steps)},
                          {"--threads", number_into(threads)}, {"--sample", number_into(sample)},
                          {"--block", number_into(block)}, {"--dt", number_into(dt)}, {"--series", text_into(series)},
-                         {"--save", text_into(save)}, {"--start-at", number_into(start_at)}});
+                         {"--save", text_into(save)}, {"--start-at", number_into(start_at)},
+                         {"--warm-up-ms", number_into(warm_up_ms)}});
     if (checkpoint.empty() || steps <= 0) usage("shear needs --checkpoint FILE and --steps N > 0");
+    if (!(warm_up_ms >= 0.0 && warm_up_ms <= 10000.0)) usage("--warm-up-ms: allowed 0 to 10000");
     if (sample < 1 || block < sample || block % sample != 0) usage("need 1 <= sample, block a multiple of sample");
     omp_set_num_threads(threads);
 
@@ -289,6 +295,14 @@ int cmd_shear(const std::vector<std::string>& args) {
         if (unix_seconds() > start_at) usage("--start-at " + std::to_string(start_at) + " had passed when the loop was ready");
         std::this_thread::sleep_until(std::chrono::system_clock::time_point(
             std::chrono::duration_cast<std::chrono::system_clock::duration>(std::chrono::duration<double>(start_at))));
+    }
+    if (warm_up_ms > 0.0) {
+#pragma omp parallel num_threads(threads)
+        {
+            const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double, std::milli>(warm_up_ms);
+            while (std::chrono::steady_clock::now() < until) {
+            }
+        }
     }
     const double unix0 = unix_seconds();
     const auto t0 = std::chrono::steady_clock::now();

@@ -290,7 +290,6 @@ int cmd_shear(const std::vector<std::string>& args) {
         }
     };
     const std::int64_t rebuilds0 = sim.neighbour_rebuilds();
-    const double cpu0 = process_cpu_seconds();
     if (start_at > 0.0) {
         if (unix_seconds() > start_at) usage("--start-at " + std::to_string(start_at) + " had passed when the loop was ready");
         std::this_thread::sleep_until(std::chrono::system_clock::time_point(
@@ -304,6 +303,7 @@ int cmd_shear(const std::vector<std::string>& args) {
             }
         }
     }
+    const double cpu0 = process_cpu_seconds();  // (after the warm-up: the loop's CPU time only)
     const double unix0 = unix_seconds();
     const auto t0 = std::chrono::steady_clock::now();
     t_row = t0;

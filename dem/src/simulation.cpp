@@ -330,8 +330,8 @@ struct Simulation::Impl {
 
     std::size_t n_grain = 0, n_bottom = 0, n_top = 0, n_total = 0;
 
-    // Particles: one array per quantity, grains first, then bottom-wall, then top-wall grains. The arrays that the
-    // team writes every step are whole cache lines (detail::LineAllocator).
+    // Particles: one array per quantity, grains first, then bottom-wall, then top-wall grains. Every array here
+    // that the team touches each step is whole cache lines (detail::LineAllocator).
     LineVector<Vector3d> x, v, w, f, tq;
     LineVector<double> rad, inv_inertia;
     LineVector<double> rad3, h_inv_I3;  // R and (dt/2) / I once per component (flat loops of the integrator)

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstring>
 #include <exception>
+#include <initializer_list>
 #include <istream>
 #include <limits>
 #include <memory>
@@ -26,6 +27,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -973,11 +975,9 @@ struct Simulation::Impl {
 
     // Thread tid's part of the mirror, from its particles' current x, v, w.
     void copy_mirror(std::size_t tid) noexcept {
-        for (const auto& [a, b] : plans[tid].mirror) {
-            std::copy(x.begin() + static_cast<std::ptrdiff_t>(a), x.begin() + static_cast<std::ptrdiff_t>(b), xm.begin() + static_cast<std::ptrdiff_t>(a));
-            std::copy(v.begin() + static_cast<std::ptrdiff_t>(a), v.begin() + static_cast<std::ptrdiff_t>(b), vm.begin() + static_cast<std::ptrdiff_t>(a));
-            std::copy(w.begin() + static_cast<std::ptrdiff_t>(a), w.begin() + static_cast<std::ptrdiff_t>(b), wm.begin() + static_cast<std::ptrdiff_t>(a));
-        }
+        for (const auto& [a, b] : plans[tid].mirror)
+            for (const auto& [from, to] : {std::pair{&x, &xm}, std::pair{&v, &vm}, std::pair{&w, &wm}})
+                std::copy(from->data() + a, from->data() + b, to->data() + a);
     }
 
     [[nodiscard]] detail::PairArrays pair_arrays() noexcept {
@@ -1268,11 +1268,8 @@ struct Simulation::Impl {
                     if (u == 0) {
                         // No earlier thread reads this block's part of the mirror any more in this step; the next
                         // drift's copy writes it: ask for those lines while applying the pairs.
-                        for (const auto& [a, b] : pl.mirror) {
-                            detail::prefetch_for_write(xm[a].data(), xm.data() + b);
-                            detail::prefetch_for_write(vm[a].data(), vm.data() + b);
-                            detail::prefetch_for_write(wm[a].data(), wm.data() + b);
-                        }
+                        for (const auto& [a, b] : pl.mirror)
+                            for (const auto* m : {&xm, &vm, &wm}) detail::prefetch_for_write(m->data() + a, m->data() + b);
                     }
                     apply_deferred(deferred[u], split[tid], split[tid + 1], f.data(), tq.data());
                 }

@@ -1,5 +1,9 @@
 # SPDX-License-Identifier: MIT
-# gouge::dem — DEM engine for sheared granular gouge (Hatano 2009 model).
+# The DEM module: the engine gouge::dem (Eigen and OpenMP only), and beside it what measures with it:
+# gouge::analysis (fits, GSL) and gouge::experiments (velocity steps driven on the engine, fitted by analysis).
+add_subdirectory(analysis)
+add_subdirectory(experiments)
+
 add_library(gouge_dem
   src/scene.cpp
   src/simulation.cpp

@@ -14,6 +14,8 @@ void add_dem_command(CLI::App& app);
 void add_dem_step_command(CLI::App& dem);
 // `gouge dem sweep`: apps/gouge/dem_sweep_cmd.cpp
 void add_dem_sweep_command(CLI::App& dem);
+// `gouge dem campaign`: apps/gouge/dem_campaign_cmd.cpp
+void add_dem_campaign_command(CLI::App& dem);
 // `gouge dem export-lammps|import-lammps`: apps/gouge/lammps_cmd.cpp
 void add_dem_lammps_commands(CLI::App& dem);
 // `gouge bench slider`: apps/gouge/bench_cmd.cpp

@@ -51,6 +51,7 @@ int main(int argc, char** argv) {
   add_dem_lammps_commands(*app.get_subcommand("dem"));
   add_dem_step_command(*app.get_subcommand("dem"));
   add_dem_sweep_command(*app.get_subcommand("dem"));
+  add_dem_campaign_command(*app.get_subcommand("dem"));
 #endif
   add_fit_command(app);
   try {

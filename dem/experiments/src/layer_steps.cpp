@@ -1,0 +1,273 @@
+// SPDX-License-Identifier: MIT
+// Velocity steps on one independent layer: preparation, stationarity gate, time origins and branches.
+#include "gouge/experiments/layer_steps.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "gouge/dem/errors.hpp"
+#include "gouge/experiments/velocity_step.hpp"
+
+namespace gouge::experiments {
+
+namespace {
+
+void require(bool ok, const char* field, double value, const char* allowed) {
+  if (ok) return;
+  std::ostringstream os;
+  os << "layer protocol '" << field << "' = " << value << " is out of range: allowed " << allowed;
+  throw dem::InvalidParameter(os.str());
+}
+
+bool finite_positive(double v) { return std::isfinite(v) && v > 0.0; }
+
+std::int64_t steps_for(double time, double dt) {
+  return std::max<std::int64_t>(0, static_cast<std::int64_t>(std::llround(time / dt)));
+}
+
+// Accumulates per-step values of the walls and the grains into means over intervals of a phase.
+class TraceBuilder {
+ public:
+  TraceBuilder(Trace& out, double V) : out_(out), V_(V) {}
+
+  // n steps of sim, closed as one interval.
+  void interval(dem::Simulation& sim, std::int64_t n) {
+    if (n <= 0) return;
+    const double x0 = sim.slip() - slip0_, t0 = sim.time() - time0_;
+    double top = 0.0, bottom = 0.0, H = 0.0, v = 0.0;
+    sim.run(n, [&](const dem::Simulation& s) {
+      top += s.mu();
+      bottom += bottom_wall_mu(s);
+      H += s.thickness();
+      v += mean_grain_velocity_x(s);
+    }, 1);
+    const double k = static_cast<double>(n);
+    out_.x.push_back(0.5 * (x0 + sim.slip() - slip0_));
+    out_.t.push_back(0.5 * (t0 + sim.time() - time0_));
+    out_.mu_top.push_back(top / k);
+    out_.mu_bottom.push_back(bottom / k);
+    out_.mu.push_back(0.5 * (top + bottom) / k);
+    out_.H.push_back(H / k);
+    out_.v.push_back(v / k / V_);
+  }
+  void start(const dem::Simulation& sim) { slip0_ = sim.slip(), time0_ = sim.time(); }
+
+ private:
+  Trace& out_;
+  double V_;
+  double slip0_ = 0.0, time0_ = 0.0;
+};
+
+// Shears sim at V1 for `slip`, appended to the V1 trace in intervals of trace_slip.
+void shear_at_v1(dem::Simulation& sim, const LayerProtocol& p, double slip, TraceBuilder& trace,
+                 const LayerObserver& progress, LayerProgress& state) {
+  const double dt = sim.scene().dt;
+  const std::int64_t per = std::max<std::int64_t>(1, steps_for(p.trace_slip / p.V1, dt));
+  const std::int64_t total = steps_for(slip / p.V1, dt);
+  for (std::int64_t done = 0; done < total;) {
+    const std::int64_t n = std::min(per, total - done);
+    trace.interval(sim, n);
+    done += n;
+    state.done += n;
+    if (progress) progress(state);
+  }
+}
+
+// Mean of y over the samples whose x lies in the last `window` of the trace.
+double tail_mean(const Trace& tr, const std::vector<double>& y, double window) {
+  if (tr.x.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const double from = tr.x.back() - window;
+  double s = 0.0;
+  int n = 0;
+  for (std::size_t k = 0; k < tr.x.size(); ++k)
+    if (tr.x[k] >= from) s += y[k], ++n;
+  return n > 0 ? s / n : y.back();
+}
+
+}  // namespace
+
+void validate(const LayerProtocol& p) {
+  require(finite_positive(p.V_prepare), "V_prepare", p.V_prepare, "> 0");
+  require(std::isfinite(p.prepare_strain) && p.prepare_strain >= 0, "prepare_strain", p.prepare_strain, ">= 0");
+  require(finite_positive(p.V1), "V1", p.V1, "> 0");
+  require(finite_positive(p.settle_slip), "settle_slip", p.settle_slip, "> 0");
+  require(finite_positive(p.gate_slip) && p.gate_slip <= p.settle_slip, "gate_slip", p.gate_slip,
+          "in (0, settle_slip]");
+  require(p.gate_batches >= 4, "gate_batches", p.gate_batches, ">= 4");
+  require(finite_positive(p.gate_sigma), "gate_sigma", p.gate_sigma, "> 0");
+  require(finite_positive(p.extend_slip), "extend_slip", p.extend_slip, "> 0");
+  require(p.max_extensions >= 0, "max_extensions", p.max_extensions, ">= 0");
+  require(!p.V2.empty(), "V2", 0.0, "at least one velocity");
+  for (double v : p.V2) {
+    require(finite_positive(v), "V2", v, "> 0");
+    require(v != p.V1, "V2", v, "!= V1");
+  }
+  require(p.origins >= 1, "origins", p.origins, ">= 1");
+  require(finite_positive(p.origin_spacing), "origin_spacing", p.origin_spacing, "> 0");
+  require(finite_positive(p.before_slip) && p.before_slip <= p.settle_slip, "before_slip", p.before_slip,
+          "in (0, settle_slip]");
+  require(finite_positive(p.record_slip), "record_slip", p.record_slip, "> 0");
+  require(std::isfinite(p.record_time) && p.record_time >= 0, "record_time", p.record_time, ">= 0");
+  require(finite_positive(p.first_slip) && p.first_slip < p.record_slip, "first_slip", p.first_slip,
+          "in (0, record_slip)");
+  require(p.log_per_decade >= 1 && p.log_per_decade <= 1000, "log_per_decade", p.log_per_decade, "in [1, 1000]");
+  require(p.uniform_samples >= 1 && p.uniform_samples <= 100000, "uniform_samples", p.uniform_samples,
+          "in [1, 100000]");
+  require(finite_positive(p.trace_slip) && p.trace_slip <= p.gate_slip / p.gate_batches, "trace_slip", p.trace_slip,
+          "in (0, gate_slip / gate_batches]");
+}
+
+double record_window_slip(const LayerProtocol& p, const dem::Scene& scene, double H, double V2) {
+  // d = 1 (the large grain's diameter is the length unit), so H sqrt(m/(P d)) = H sqrt(m/P).
+  return std::max(p.record_slip, p.record_time * H * std::sqrt(scene.m / scene.P) * V2);
+}
+
+std::vector<std::int64_t> record_sample_steps(const LayerProtocol& p, double window_slip, double V2, double dt) {
+  const double step_slip = V2 * dt;
+  const std::int64_t total = std::max<std::int64_t>(1, std::llround(window_slip / step_slip));
+  std::vector<std::int64_t> edges{total};
+  for (int k = 1; k < p.uniform_samples; ++k)
+    edges.push_back(std::llround(static_cast<double>(total) * k / p.uniform_samples));
+  for (int j = 0;; ++j) {
+    const double e = p.first_slip * std::pow(10.0, static_cast<double>(j) / p.log_per_decade);
+    if (e >= window_slip) break;
+    edges.push_back(std::llround(e / step_slip));
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  std::vector<std::int64_t> lengths;
+  std::int64_t prev = 0;
+  for (std::int64_t e : edges)
+    if (e > prev) lengths.push_back(e - prev), prev = e;
+  return lengths;
+}
+
+GateResult stationarity(const Trace& tr, double window_slip, int batches, double sigma) {
+  GateResult g;
+  g.window_slip = window_slip;
+  if (tr.x.empty()) return g;
+  const double from = tr.x.back() - window_slip;
+  std::vector<std::size_t> idx;
+  for (std::size_t k = 0; k < tr.x.size(); ++k)
+    if (tr.x[k] >= from) idx.push_back(k);
+  if (idx.size() < static_cast<std::size_t>(batches)) return g;  // too short to tell: not passed
+  // Batch means of x, H and mu; least-squares slope of each against x and its standard error.
+  std::vector<double> bx, bH, bmu;
+  for (int b = 0; b < batches; ++b) {
+    const std::size_t a = idx.size() * static_cast<std::size_t>(b) / static_cast<std::size_t>(batches);
+    const std::size_t e = idx.size() * static_cast<std::size_t>(b + 1) / static_cast<std::size_t>(batches);
+    double sx = 0.0, sH = 0.0, smu = 0.0;
+    for (std::size_t k = a; k < e; ++k) sx += tr.x[idx[k]], sH += tr.H[idx[k]], smu += tr.mu[idx[k]];
+    const double n = static_cast<double>(e - a);
+    bx.push_back(sx / n), bH.push_back(sH / n), bmu.push_back(smu / n);
+  }
+  const double n = static_cast<double>(batches);
+  double mx = 0.0;
+  for (double v : bx) mx += v / n;
+  double sxx = 0.0;
+  for (double v : bx) sxx += (v - mx) * (v - mx);
+  auto slope = [&](const std::vector<double>& y, double& drift, double& err) {
+    double my = 0.0;
+    for (double v : y) my += v / n;
+    double sxy = 0.0;
+    for (int b = 0; b < batches; ++b) sxy += (bx[b] - mx) * (y[b] - my);
+    const double s = sxy / sxx;
+    double ssr = 0.0;
+    for (int b = 0; b < batches; ++b) {
+      const double r = y[b] - my - s * (bx[b] - mx);
+      ssr += r * r;
+    }
+    drift = s * window_slip;
+    err = std::sqrt(ssr / (n - 2.0) / sxx) * window_slip;
+  };
+  slope(bH, g.drift_H, g.drift_H_err);
+  slope(bmu, g.drift_mu, g.drift_mu_err);
+  g.passed = std::abs(g.drift_H) <= sigma * g.drift_H_err && std::abs(g.drift_mu) <= sigma * g.drift_mu_err;
+  return g;
+}
+
+LayerRecord run_layer(const dem::Scene& scene, const LayerProtocol& p, const LayerObserver& progress) {
+  validate(p);
+  dem::validate(scene);
+  const double dt = scene.dt;
+  LayerRecord rec;
+  rec.seed = scene.seed;
+  LayerProgress state{"prepare", 0, 0};
+  if (progress) progress(state);
+  dem::Simulation sim(scene);
+  sim.prepare();
+  rec.grains = sim.grains();
+  rec.H_prepared = sim.thickness();
+
+  state.phase = "pre-shear";
+  const std::int64_t pre = steps_for(p.prepare_strain * sim.thickness() / p.V_prepare, dt);
+  state.planned = pre + steps_for((p.settle_slip + (p.origins - 1) * p.origin_spacing) / p.V1, dt);
+  if (progress) progress(state);
+  sim.set_wall_velocity(p.V_prepare);
+  for (std::int64_t done = 0; done < pre;) {  // in pieces, for progress
+    const std::int64_t n = std::min<std::int64_t>(pre - done, 20000);
+    sim.step(n);
+    done += n, state.done += n;
+    if (progress) progress(state);
+  }
+
+  state.phase = "settle";
+  sim.set_wall_velocity(p.V1);
+  TraceBuilder v1(rec.v1, p.V1);
+  v1.start(sim);
+  const double settle_start = sim.slip();
+  shear_at_v1(sim, p, p.settle_slip, v1, progress, state);
+  rec.gate = stationarity(rec.v1, p.gate_slip, p.gate_batches, p.gate_sigma);
+  while (!rec.gate.passed && rec.gate.extensions < p.max_extensions) {
+    state.phase = "gate";
+    state.planned += steps_for(p.extend_slip / p.V1, dt);
+    shear_at_v1(sim, p, p.extend_slip, v1, progress, state);
+    const int ext = rec.gate.extensions + 1;
+    rec.gate = stationarity(rec.v1, p.gate_slip, p.gate_batches, p.gate_sigma);
+    rec.gate.extensions = ext;
+  }
+
+  for (int o = 0; o < p.origins; ++o) {
+    state.phase = "settle";
+    if (o > 0) shear_at_v1(sim, p, p.origin_spacing, v1, progress, state);
+    OriginRecord origin;
+    origin.slip = sim.slip() - settle_start;
+    origin.H_before = tail_mean(rec.v1, rec.v1.H, p.before_slip);
+    origin.mu_top_before = tail_mean(rec.v1, rec.v1.mu_top, p.before_slip);
+    origin.mu_bottom_before = tail_mean(rec.v1, rec.v1.mu_bottom, p.before_slip);
+    origin.mu_before = tail_mean(rec.v1, rec.v1.mu, p.before_slip);
+    origin.v_before = tail_mean(rec.v1, rec.v1.v, p.before_slip);
+    origin.drift = o == 0 ? rec.gate : stationarity(rec.v1, p.gate_slip, p.gate_batches, p.gate_sigma);
+    for (double V2 : p.V2) {
+      BranchRecord br;
+      br.V2 = V2;
+      br.window_slip = record_window_slip(p, scene, sim.thickness(), V2);
+      const std::vector<std::int64_t> lengths = record_sample_steps(p, br.window_slip, V2, dt);
+      std::int64_t total = 0;
+      for (std::int64_t l : lengths) total += l;
+      state.phase = "step";
+      state.planned += total;
+      // A copy of the layer (the engine's checkpoint continues bit-identically); the layer stays at V1.
+      std::stringstream snapshot(std::ios::in | std::ios::out | std::ios::binary);
+      sim.save(snapshot);
+      dem::Simulation copy = dem::Simulation::load(snapshot);
+      copy.set_wall_velocity(V2);
+      TraceBuilder after(br.after, V2);
+      after.start(copy);
+      for (std::int64_t n : lengths) {
+        after.interval(copy, n);
+        state.done += n;
+        if (progress) progress(state);
+      }
+      origin.branches.push_back(std::move(br));
+    }
+    rec.origins.push_back(std::move(origin));
+  }
+  state.phase = "done";
+  if (progress) progress(state);
+  return rec;
+}
+
+}  // namespace gouge::experiments

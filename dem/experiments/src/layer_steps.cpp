@@ -243,7 +243,7 @@ LayerRecord run_layer(const dem::Scene& scene, const LayerProtocol& p, const Lay
     for (double V2 : p.V2) {
       BranchRecord br;
       br.V2 = V2;
-      br.window_slip = record_window_slip(p, scene, sim.thickness(), V2);
+      br.window_slip = record_window_slip(p, scene, scene.H, V2);  // the target H: one grid for all layers
       const std::vector<std::int64_t> lengths = record_sample_steps(p, br.window_slip, V2, dt);
       std::int64_t total = 0;
       for (std::int64_t l : lengths) total += l;

@@ -43,7 +43,8 @@ struct LayerProtocol {
   double before_slip = 0.5;      // the pre-step state: means over the last before_slip at V1 [d], > 0
 
   // Record window after the switch, the same rule for every case: at least record_slip of slip and at least
-  // record_time * H sqrt(m / (P d)) of time (H at the switch), so that a slip-controlled and a
+  // record_time * H sqrt(m / (P d)) of time (H: the scene's target thickness, so that every layer of a scene
+  // has the same sample grid), so that a slip-controlled and a
   // time-controlled relaxation both complete. Samples are means over slip intervals whose edges are the
   // union of log-spaced edges from first_slip (log_per_decade per decade) and uniform_samples uniform ones.
   double record_slip = 8.0;      // [d], > 0
@@ -106,7 +107,7 @@ struct LayerProgress {
 };
 using LayerObserver = std::function<void(const LayerProgress&)>;
 
-// Window of the record after a switch to V2 on a layer of thickness H at pressure P (scene units).
+// Window of the record after a switch to V2 for a layer of thickness H at the scene's pressure (scene units).
 [[nodiscard]] double record_window_slip(const LayerProtocol& protocol, const dem::Scene& scene, double H, double V2);
 
 // The sample lengths in steps of a record of window_slip at V2: the union of the log-spaced and uniform edges,

@@ -2,6 +2,8 @@
 // Fits on GSL: gsl_multifit_nlinear (trust-region Levenberg-Marquardt) and gsl_fit_wlinear.
 #include "gouge/analysis/fits.hpp"
 
+#include "exponentials.hpp"
+
 #include <gsl/gsl_blas.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_fit.h>
@@ -21,18 +23,6 @@
 namespace gouge::analysis {
 
 namespace {
-
-void check_sizes(std::span<const double> x, std::span<const double> y, std::span<const double> sigma, std::size_t p,
-                 const char* what) {
-  if (x.size() != y.size()) throw FitError(std::string(what) + ": x and y have different lengths");
-  if (!sigma.empty() && sigma.size() != y.size()) throw FitError(std::string(what) + ": sigma has the wrong length");
-  if (x.size() < p) throw FitError(std::string(what) + ": needs at least " + std::to_string(p) + " points, got " +
-                                   std::to_string(x.size()));
-  for (double s : sigma)
-    if (!(s > 0.0) || !std::isfinite(s)) throw FitError(std::string(what) + ": every sigma must be positive and finite");
-  for (std::size_t i = 0; i < x.size(); ++i)
-    if (!std::isfinite(x[i]) || !std::isfinite(y[i])) throw FitError(std::string(what) + ": data contain NaN or inf");
-}
 
 double r_squared(std::span<const double> y, const std::vector<double>& model) {
   const double mean = std::accumulate(y.begin(), y.end(), 0.0) / static_cast<double>(y.size());
@@ -212,104 +202,69 @@ int lu_invert(gsl_matrix* A, gsl_matrix* inv) {
 
 }  // namespace
 
-TwoRelaxationFit fit_two_relaxations(std::span<const double> x, std::span<const double> y, std::span<const double> sigma) {
-  check_sizes(x, y, sigma, 6, "fit_two_relaxations");
-  const std::size_t n = x.size();
-  const auto [xmin_it, xmax_it] = std::minmax_element(x.begin(), x.end());
-  const double range = *xmax_it - *xmin_it;
-  if (!(range > 0.0)) throw FitError("fit_two_relaxations: all x are equal");
-  const double lo = std::log(0.1 * smallest_spacing(x)), hi = std::log(10.0 * range);
-  auto weight = [&](std::size_t i) { return sigma.empty() ? 1.0 : 1.0 / (sigma[i] * sigma[i]); };
-  // chi2 profiled over the linear parameters (y_inf, A_fast, A_slow) for fixed scales.
-  auto profile = [&](double D1, double D2, std::array<double, 3>& c) {
-    double A[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}, b[3] = {0, 0, 0};
-    for (std::size_t i = 0; i < n; ++i) {
-      const double f[3] = {1.0, std::exp(-x[i] / D1), std::exp(-x[i] / D2)}, w = weight(i);
-      for (int r = 0; r < 3; ++r) {
-        b[r] += w * f[r] * y[i];
-        for (int q = 0; q < 3; ++q) A[r][q] += w * f[r] * f[q];
-      }
-    }
-    gsl_matrix_view Av = gsl_matrix_view_array(&A[0][0], 3, 3);
-    gsl_vector_view bv = gsl_vector_view_array(b, 3), cv = gsl_vector_view_array(c.data(), 3);
-    const int st = lu_solve(&Av.matrix, &bv.vector, &cv.vector);
-    if (st != GSL_SUCCESS || !std::isfinite(c[0] + c[1] + c[2])) return std::numeric_limits<double>::infinity();
-    double chi2 = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double r = c[0] + c[1] * std::exp(-x[i] / D1) + c[2] * std::exp(-x[i] / D2) - y[i];
-      chi2 += weight(i) * r * r;
-    }
-    return chi2;
-  };
-  const int grid = 60;
-  double best = std::numeric_limits<double>::infinity(), best_D1 = 0, best_D2 = 0;
-  std::array<double, 3> best_c{}, c{};
-  // D2 at least 1.5 D1: two distinct scales (closer ones are one exponential, and the matrix degenerates).
-  for (int i = 0; i <= grid; ++i)
-    for (int j = i + 1; j <= grid; ++j) {
-      const double D1 = std::exp(lo + (hi - lo) * i / grid), D2 = std::exp(lo + (hi - lo) * j / grid);
-      if (D2 < 1.5 * D1) continue;
-      const double c2 = profile(D1, D2, c);
-      if (c2 < best) best = c2, best_D1 = D1, best_D2 = D2, best_c = c;
-    }
-  if (!std::isfinite(best)) throw FitError("fit_two_relaxations: no pair of scales fits the data");
-  TwoRelaxationFit out;
-  std::array<double, 5> p{best_c[0], best_c[1], best_D1, best_c[2], best_D2};
-  double chi2 = best;
-  try {  // polish; kept only if it lowers chi2 and the scales stay inside the scanned range
-    const auto r = nonlinear_fit<5>(x, y, sigma, TwoExponentials{}, p, "fit_two_relaxations");
-    const bool inside = r.p[2] > std::exp(lo) && r.p[4] > std::exp(lo) && r.p[2] < std::exp(hi) && r.p[4] < std::exp(hi);
-    if (inside && r.quality.chi2 <= chi2) p = r.p, chi2 = r.quality.chi2;
-  } catch (const FitError&) {
-    // the grid optimum stands
-  }
-  // Covariance (J^T W J)^-1 at the optimum, scaled by chi2/dof without sigmas.
-  const TwoExponentials model;
-  std::unique_ptr<gsl_matrix, MatrixDeleter> m(gsl_matrix_alloc(5, 5)), inv(gsl_matrix_alloc(5, 5));
-  gsl_matrix_set_zero(m.get());
-  std::vector<double> fitted(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto g = model.gradient(x[i], p);
-    for (int r = 0; r < 5; ++r)
-      for (int k = 0; k < 5; ++k) *gsl_matrix_ptr(m.get(), r, k) += weight(i) * g[r] * g[k];
-    fitted[i] = model.value(x[i], p);
-  }
-  const int status = lu_invert(m.get(), inv.get());
-  FitQuality q;
-  q.chi2 = chi2;
-  q.dof = static_cast<int>(n - 5);
-  q.r_squared = r_squared(y, fitted);
-  const double scale = sigma.empty() ? chi2 / q.dof : 1.0;
-  std::array<double, 5> err{};
-  for (int k = 0; k < 5; ++k) {
-    const double v = status == GSL_SUCCESS ? scale * gsl_matrix_get(inv.get(), k, k) : NAN;
-    err[k] = v >= 0 && std::isfinite(v) ? std::sqrt(v) : std::numeric_limits<double>::infinity();
-  }
-  if (p[2] > p[4]) std::swap(p[1], p[3]), std::swap(p[2], p[4]), std::swap(err[1], err[3]), std::swap(err[2], err[4]);
-  out.y_inf = p[0], out.y_inf_err = err[0];
-  out.A_fast = p[1], out.A_fast_err = err[1], out.D_fast = p[2], out.D_fast_err = err[2];
-  out.A_slow = p[3], out.A_slow_err = err[3], out.D_slow = p[4], out.D_slow_err = err[4];
-  out.quality = q;
-  return out;
+namespace detail {
+
+void check_sizes(std::span<const double> x, std::span<const double> y, std::span<const double> sigma, std::size_t p,
+                 const char* what) {
+  if (x.size() != y.size()) throw FitError(std::string(what) + ": x and y have different lengths");
+  if (!sigma.empty() && sigma.size() != y.size()) throw FitError(std::string(what) + ": sigma has the wrong length");
+  if (x.size() < p) throw FitError(std::string(what) + ": needs at least " + std::to_string(p) + " points, got " +
+                                   std::to_string(x.size()));
+  for (double s : sigma)
+    if (!(s > 0.0) || !std::isfinite(s)) throw FitError(std::string(what) + ": every sigma must be positive and finite");
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (!std::isfinite(x[i]) || !std::isfinite(y[i])) throw FitError(std::string(what) + ": data contain NaN or inf");
 }
 
-RelaxationFit fit_relaxation(std::span<const double> x, std::span<const double> y, std::span<const double> sigma) {
-  check_sizes(x, y, sigma, 4, "fit_relaxation");
-  // Start by variable projection: for a fixed D_c the model is linear in (y_inf, y0 - y_inf), so the
-  // best chi2(D_c) is a closed-form weighted linear fit; scan log D_c from a tenth of the smallest
-  // spacing to ten times the range and start Levenberg-Marquardt from the minimum. This finds the
-  // global minimum even when the relaxation is much faster or slower than the data's spacing suggests.
-  const std::size_t n = x.size();
-  const auto [xmin_it, xmax_it] = std::minmax_element(x.begin(), x.end());
-  const double range = *xmax_it - *xmin_it;
-  double spacing = range;
-  {
-    std::vector<double> xs(x.begin(), x.end());
-    std::sort(xs.begin(), xs.end());
-    for (std::size_t i = 1; i < n; ++i)
-      if (xs[i] > xs[i - 1]) spacing = std::min(spacing, xs[i] - xs[i - 1]);
+ScaleRange default_scale_range(std::span<const double> x) {
+  if (x.empty()) return {};
+  const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
+  return {0.1 * smallest_spacing(x), 10.0 * (*hi - *lo)};
+}
+
+namespace {
+
+// (J^T W J)^-1 of y = p0 + sum_i A_i exp(-x/D_i) at p, scaled by chi2/dof without sigmas; fills fit.cov,
+// fit.cov_ok and fit.r_squared (fit.p, fit.chi2, fit.dof set).
+void finish(std::span<const double> x, std::span<const double> y, std::span<const double> sigma, ExponentialFit& fit) {
+  const std::size_t n = x.size(), P = fit.p.size();
+  const auto& p = fit.p;
+  std::unique_ptr<gsl_matrix, MatrixDeleter> m(gsl_matrix_alloc(P, P)), inv(gsl_matrix_alloc(P, P));
+  gsl_matrix_set_zero(m.get());
+  std::vector<double> fitted(n), g(P);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double w = sigma.empty() ? 1.0 : 1.0 / (sigma[i] * sigma[i]);
+    g[0] = 1.0;
+    fitted[i] = p[0];
+    for (std::size_t k = 1; k + 1 < P; k += 2) {
+      const double e = std::exp(-x[i] / p[k + 1]);
+      g[k] = e;
+      g[k + 1] = p[k] * e * x[i] / (p[k + 1] * p[k + 1]);
+      fitted[i] += p[k] * e;
+    }
+    for (std::size_t r = 0; r < P; ++r)
+      for (std::size_t q = 0; q < P; ++q) *gsl_matrix_ptr(m.get(), r, q) += w * g[r] * g[q];
   }
-  if (!(range > 0.0)) throw FitError("fit_relaxation: all x are equal");
+  fit.cov_ok = lu_invert(m.get(), inv.get()) == GSL_SUCCESS;
+  const double scale = sigma.empty() ? fit.chi2 / fit.dof : 1.0;
+  fit.cov.assign(P * P, 0.0);
+  for (std::size_t r = 0; r < P; ++r)
+    for (std::size_t q = 0; q < P; ++q) {
+      const double v = fit.cov_ok ? scale * gsl_matrix_get(inv.get(), r, q) : NAN;
+      fit.cov[r * P + q] = std::isfinite(v) ? v : (r == q ? std::numeric_limits<double>::infinity() : 0.0);
+    }
+  for (std::size_t k = 0; k < P; ++k)
+    if (!(fit.cov[k * P + k] >= 0.0)) fit.cov[k * P + k] = std::numeric_limits<double>::infinity(), fit.cov_ok = false;
+  fit.r_squared = r_squared(y, fitted);
+}
+
+ExponentialFit fit_one(std::span<const double> x, std::span<const double> y, std::span<const double> sigma,
+                       ScaleRange range_D) {
+  // Variable projection: for a fixed D_c the model is linear in (y_inf, y0 - y_inf), so the best
+  // chi2(D_c) is a closed-form weighted linear fit; scan log D_c over the range and start from the
+  // minimum. This finds the global minimum even when the relaxation is much faster or slower than the
+  // data's spacing suggests.
+  const std::size_t n = x.size();
   auto profile = [&](double D, double& a, double& b) {
     double sw = 0, se = 0, see = 0, sy = 0, sey = 0;
     for (std::size_t i = 0; i < n; ++i) {
@@ -332,7 +287,7 @@ RelaxationFit fit_relaxation(std::span<const double> x, std::span<const double> 
     }
     return chi2;
   };
-  const double lo = std::log(0.1 * spacing), hi = std::log(10.0 * range);
+  const double lo = std::log(range_D.lo), hi = std::log(range_D.hi);
   const int grid = 400;
   int best_k = 0;
   double best_chi2 = 1e308;
@@ -372,20 +327,20 @@ RelaxationFit fit_relaxation(std::span<const double> x, std::span<const double> 
     return c2;
   };
   for (int it = 0; it < 30; ++it) {
-    double A[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}, g[3] = {0, 0, 0};
+    double A[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}, gr[3] = {0, 0, 0};
     for (std::size_t i = 0; i < n; ++i) {
       const double w = sigma.empty() ? 1.0 : 1.0 / (sigma[i] * sigma[i]);
       const double e = std::exp(-x[i] / D_c);
       const double J[3] = {1.0, e, amp * e * x[i] / (D_c * D_c)};
       const double r = y_inf + amp * e - y[i];
       for (int a = 0; a < 3; ++a) {
-        g[a] += w * J[a] * r;
+        gr[a] += w * J[a] * r;
         for (int b = 0; b < 3; ++b) A[a][b] += w * J[a] * J[b];
       }
     }
     gsl_matrix_view Av = gsl_matrix_view_array(&A[0][0], 3, 3);
     double delta[3];
-    gsl_vector_view gv = gsl_vector_view_array(g, 3), dv = gsl_vector_view_array(delta, 3);
+    gsl_vector_view gv = gsl_vector_view_array(gr, 3), dv = gsl_vector_view_array(delta, 3);
     const int st = lu_solve(&Av.matrix, &gv.vector, &dv.vector);
     if (st != GSL_SUCCESS || !std::isfinite(delta[0] + delta[1] + delta[2])) break;
     const double yi = y_inf - delta[0], am = amp - delta[1], D = D_c - delta[2];
@@ -396,39 +351,125 @@ RelaxationFit fit_relaxation(std::span<const double> x, std::span<const double> 
     y_inf = yi, amp = am, D_c = D, chi2 = c2;
     if (small) break;
   }
-  const double y0 = y_inf + amp;
+  ExponentialFit out;
+  out.modes = 1;
+  out.p = {y_inf, amp, D_c};
+  out.chi2 = chi2;
+  out.dof = static_cast<int>(n - 3);
+  out.range = range_D;
+  finish(x, y, sigma, out);
+  return out;
+}
 
-  // Covariance (J^T W J)^-1 of (y0, y_inf, D_c) at the optimum, scaled by chi2/dof without sigmas.
-  double JWJ[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
-  std::vector<double> fitted(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double w = sigma.empty() ? 1.0 : 1.0 / (sigma[i] * sigma[i]);
-    const double e = std::exp(-x[i] / D_c);
-    const double J[3] = {e, 1.0 - e, amp * e * x[i] / (D_c * D_c)};
-    for (int r = 0; r < 3; ++r)
-      for (int q = 0; q < 3; ++q) JWJ[r][q] += w * J[r] * J[q];
-    fitted[i] = y_inf + amp * e;
-  }
-  std::unique_ptr<gsl_matrix, MatrixDeleter> m(gsl_matrix_alloc(3, 3)), inv(gsl_matrix_alloc(3, 3));
-  for (int r = 0; r < 3; ++r)
-    for (int q = 0; q < 3; ++q) gsl_matrix_set(m.get(), r, q, JWJ[r][q]);
-  const int status = lu_invert(m.get(), inv.get());
-  RelaxationFit out;
-  out.y0 = y0, out.y_inf = y_inf, out.D_c = D_c;
-  out.quality.chi2 = chi2;
-  out.quality.dof = static_cast<int>(n - 3);
-  out.quality.r_squared = r_squared(y, fitted);
-  const double scale = sigma.empty() ? chi2 / out.quality.dof : 1.0;
-  auto err = [&](int k) {
-    const double v = status == GSL_SUCCESS ? scale * gsl_matrix_get(inv.get(), k, k) : NAN;
-    return v >= 0 && std::isfinite(v) ? std::sqrt(v) : std::numeric_limits<double>::infinity();
+ExponentialFit fit_two(std::span<const double> x, std::span<const double> y, std::span<const double> sigma,
+                       ScaleRange range_D, const char* what) {
+  const std::size_t n = x.size();
+  const double lo = std::log(range_D.lo), hi = std::log(range_D.hi);
+  auto weight = [&](std::size_t i) { return sigma.empty() ? 1.0 : 1.0 / (sigma[i] * sigma[i]); };
+  // chi2 profiled over the linear parameters (y_inf, A_fast, A_slow) for fixed scales.
+  auto profile = [&](double D1, double D2, std::array<double, 3>& c) {
+    double A[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}, b[3] = {0, 0, 0};
+    for (std::size_t i = 0; i < n; ++i) {
+      const double f[3] = {1.0, std::exp(-x[i] / D1), std::exp(-x[i] / D2)}, w = weight(i);
+      for (int r = 0; r < 3; ++r) {
+        b[r] += w * f[r] * y[i];
+        for (int q = 0; q < 3; ++q) A[r][q] += w * f[r] * f[q];
+      }
+    }
+    gsl_matrix_view Av = gsl_matrix_view_array(&A[0][0], 3, 3);
+    gsl_vector_view bv = gsl_vector_view_array(b, 3), cv = gsl_vector_view_array(c.data(), 3);
+    const int st = lu_solve(&Av.matrix, &bv.vector, &cv.vector);
+    if (st != GSL_SUCCESS || !std::isfinite(c[0] + c[1] + c[2])) return std::numeric_limits<double>::infinity();
+    double chi2 = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double r = c[0] + c[1] * std::exp(-x[i] / D1) + c[2] * std::exp(-x[i] / D2) - y[i];
+      chi2 += weight(i) * r * r;
+    }
+    return chi2;
   };
-  out.y0_err = err(0), out.y_inf_err = err(1), out.D_c_err = err(2);
+  const int grid = 60;
+  double best = std::numeric_limits<double>::infinity(), best_D1 = 0, best_D2 = 0;
+  std::array<double, 3> best_c{}, c{};
+  // D2 at least 1.5 D1: two distinct scales (closer ones are one exponential, and the matrix degenerates).
+  for (int i = 0; i <= grid; ++i)
+    for (int j = i + 1; j <= grid; ++j) {
+      const double D1 = std::exp(lo + (hi - lo) * i / grid), D2 = std::exp(lo + (hi - lo) * j / grid);
+      if (D2 < 1.5 * D1) continue;
+      const double c2 = profile(D1, D2, c);
+      if (c2 < best) best = c2, best_D1 = D1, best_D2 = D2, best_c = c;
+    }
+  if (!std::isfinite(best)) throw FitError(std::string(what) + ": no pair of scales fits the data");
+  std::array<double, 5> p{best_c[0], best_c[1], best_D1, best_c[2], best_D2};
+  double chi2 = best;
+  try {  // polish; kept only if it lowers chi2 and the scales stay inside the scanned range
+    const auto r = nonlinear_fit<5>(x, y, sigma, TwoExponentials{}, p, what);
+    const bool inside = r.p[2] > std::exp(lo) && r.p[4] > std::exp(lo) && r.p[2] < std::exp(hi) && r.p[4] < std::exp(hi);
+    if (inside && r.quality.chi2 <= chi2) p = r.p, chi2 = r.quality.chi2;
+  } catch (const FitError&) {
+    // the grid optimum stands
+  }
+  if (p[2] > p[4]) std::swap(p[1], p[3]), std::swap(p[2], p[4]);
+  ExponentialFit out;
+  out.modes = 2;
+  out.p.assign(p.begin(), p.end());
+  out.chi2 = chi2;
+  out.dof = static_cast<int>(n - 5);
+  out.range = range_D;
+  finish(x, y, sigma, out);
+  return out;
+}
+
+}  // namespace
+
+ExponentialFit fit_exponentials(std::span<const double> x, std::span<const double> y, std::span<const double> sigma,
+                                int modes, ScaleRange range, const char* what) {
+  if (x.empty()) throw FitError(std::string(what) + ": no data");
+  const auto [xmin_it, xmax_it] = std::minmax_element(x.begin(), x.end());
+  if (!(*xmax_it - *xmin_it > 0.0)) throw FitError(std::string(what) + ": all x are equal");
+  if (!(range.lo > 0.0) || !(range.hi > range.lo) || !std::isfinite(range.hi))
+    throw FitError(std::string(what) + ": the search range of the scales must satisfy 0 < lo < hi, got [" +
+                   std::to_string(range.lo) + ", " + std::to_string(range.hi) + "]");
+  if (modes == 1) return fit_one(x, y, sigma, range);
+  if (modes == 2) return fit_two(x, y, sigma, range, what);
+  throw FitError(std::string(what) + ": modes must be 1 or 2, got " + std::to_string(modes));
+}
+
+}  // namespace detail
+
+namespace {
+double sd(const detail::ExponentialFit& f, std::size_t k) { return std::sqrt(f.cov[k * f.p.size() + k]); }
+}  // namespace
+
+TwoRelaxationFit fit_two_relaxations(std::span<const double> x, std::span<const double> y, std::span<const double> sigma) {
+  detail::check_sizes(x, y, sigma, 6, "fit_two_relaxations");
+  const auto f = detail::fit_exponentials(x, y, sigma, 2, detail::default_scale_range(x), "fit_two_relaxations");
+  TwoRelaxationFit out;
+  out.y_inf = f.p[0], out.y_inf_err = sd(f, 0);
+  out.A_fast = f.p[1], out.A_fast_err = sd(f, 1), out.D_fast = f.p[2], out.D_fast_err = sd(f, 2);
+  out.A_slow = f.p[3], out.A_slow_err = sd(f, 3), out.D_slow = f.p[4], out.D_slow_err = sd(f, 4);
+  out.quality.chi2 = f.chi2;
+  out.quality.dof = f.dof;
+  out.quality.r_squared = f.r_squared;
+  return out;
+}
+
+RelaxationFit fit_relaxation(std::span<const double> x, std::span<const double> y, std::span<const double> sigma) {
+  detail::check_sizes(x, y, sigma, 4, "fit_relaxation");
+  const auto f = detail::fit_exponentials(x, y, sigma, 1, detail::default_scale_range(x), "fit_relaxation");
+  RelaxationFit out;
+  out.y_inf = f.p[0], out.y0 = f.p[0] + f.p[1], out.D_c = f.p[2];
+  out.y_inf_err = sd(f, 0), out.D_c_err = sd(f, 2);
+  // y0 = y_inf + A: var = var(y_inf) + var(A) + 2 cov(y_inf, A).
+  const double v0 = f.cov[0] + f.cov[4] + 2.0 * f.cov[1];
+  out.y0_err = f.cov_ok && v0 >= 0.0 ? std::sqrt(v0) : std::numeric_limits<double>::infinity();
+  out.quality.chi2 = f.chi2;
+  out.quality.dof = f.dof;
+  out.quality.r_squared = f.r_squared;
   return out;
 }
 
 PowerLawFit fit_power_law(std::span<const double> x, std::span<const double> y, std::span<const double> sigma) {
-  check_sizes(x, y, sigma, 2, "fit_power_law");
+  detail::check_sizes(x, y, sigma, 2, "fit_power_law");
   const std::size_t n = x.size();
   std::vector<double> lx(n), ly(n), w(n, 1.0);
   for (std::size_t i = 0; i < n; ++i) {
@@ -454,7 +495,7 @@ PowerLawFit fit_power_law(std::span<const double> x, std::span<const double> y, 
 }
 
 ProportionalFit fit_proportional(std::span<const double> x, std::span<const double> y, std::span<const double> sigma) {
-  check_sizes(x, y, sigma, 1, "fit_proportional");
+  detail::check_sizes(x, y, sigma, 1, "fit_proportional");
   const std::size_t n = x.size();
   std::vector<double> w(n, 1.0);
   if (!sigma.empty())
@@ -473,7 +514,7 @@ ProportionalFit fit_proportional(std::span<const double> x, std::span<const doub
 }
 
 OffsetPowerFit fit_offset_power(std::span<const double> I, std::span<const double> mu, std::span<const double> sigma) {
-  check_sizes(I, mu, sigma, 4, "fit_offset_power");
+  detail::check_sizes(I, mu, sigma, 4, "fit_offset_power");
   for (double v : I)
     if (!(v > 0.0)) throw FitError("fit_offset_power: every inertial number must be positive");
   // Start from phi = 0.3 (Hatano 2007) and a straight line in I^0.3.
@@ -486,7 +527,7 @@ OffsetPowerFit fit_offset_power(std::span<const double> I, std::span<const doubl
 }
 
 MidiFit fit_midi(std::span<const double> I, std::span<const double> mu, std::span<const double> sigma) {
-  check_sizes(I, mu, sigma, 4, "fit_midi");
+  detail::check_sizes(I, mu, sigma, 4, "fit_midi");
   const auto [lo, hi] = std::minmax_element(mu.begin(), mu.end());
   const auto [ilo, ihi] = std::minmax_element(I.begin(), I.end());
   const double I0 = std::sqrt(std::max(*ilo, 1e-12) * *ihi);

@@ -367,10 +367,20 @@ ExponentialFit fit_two(std::span<const double> x, std::span<const double> y, std
   const double lo = std::log(range_D.lo), hi = std::log(range_D.hi);
   auto weight = [&](std::size_t i) { return sigma.empty() ? 1.0 : 1.0 / (sigma[i] * sigma[i]); };
   // chi2 profiled over the linear parameters (y_inf, A_fast, A_slow) for fixed scales.
-  auto profile = [&](double D1, double D2, std::array<double, 3>& c) {
+  const int grid = 60;
+  // exp(-x_i / D_j) on the grid of scales, computed once: the profile below visits every pair.
+  std::vector<double> scale(grid + 1), table((grid + 1) * n);
+  for (int j = 0; j <= grid; ++j) {
+    scale[j] = std::exp(lo + (hi - lo) * j / grid);
+    for (std::size_t i = 0; i < n; ++i) table[j * n + i] = std::exp(-x[i] / scale[j]);
+  }
+  // chi2 profiled over the linear parameters (y_inf, A_fast, A_slow) for the grid scales j1, j2.
+  auto profile = [&](int j1, int j2, std::array<double, 3>& c) {
+    const double* e1 = &table[j1 * n];
+    const double* e2 = &table[j2 * n];
     double A[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}, b[3] = {0, 0, 0};
     for (std::size_t i = 0; i < n; ++i) {
-      const double f[3] = {1.0, std::exp(-x[i] / D1), std::exp(-x[i] / D2)}, w = weight(i);
+      const double f[3] = {1.0, e1[i], e2[i]}, w = weight(i);
       for (int r = 0; r < 3; ++r) {
         b[r] += w * f[r] * y[i];
         for (int q = 0; q < 3; ++q) A[r][q] += w * f[r] * f[q];
@@ -382,21 +392,19 @@ ExponentialFit fit_two(std::span<const double> x, std::span<const double> y, std
     if (st != GSL_SUCCESS || !std::isfinite(c[0] + c[1] + c[2])) return std::numeric_limits<double>::infinity();
     double chi2 = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
-      const double r = c[0] + c[1] * std::exp(-x[i] / D1) + c[2] * std::exp(-x[i] / D2) - y[i];
+      const double r = c[0] + c[1] * e1[i] + c[2] * e2[i] - y[i];
       chi2 += weight(i) * r * r;
     }
     return chi2;
   };
-  const int grid = 60;
   double best = std::numeric_limits<double>::infinity(), best_D1 = 0, best_D2 = 0;
   std::array<double, 3> best_c{}, c{};
   // D2 at least 1.5 D1: two distinct scales (closer ones are one exponential, and the matrix degenerates).
   for (int i = 0; i <= grid; ++i)
     for (int j = i + 1; j <= grid; ++j) {
-      const double D1 = std::exp(lo + (hi - lo) * i / grid), D2 = std::exp(lo + (hi - lo) * j / grid);
-      if (D2 < 1.5 * D1) continue;
-      const double c2 = profile(D1, D2, c);
-      if (c2 < best) best = c2, best_D1 = D1, best_D2 = D2, best_c = c;
+      if (scale[j] < 1.5 * scale[i]) continue;
+      const double c2 = profile(i, j, c);
+      if (c2 < best) best = c2, best_D1 = scale[i], best_D2 = scale[j], best_c = c;
     }
   if (!std::isfinite(best)) throw FitError(std::string(what) + ": no pair of scales fits the data");
   std::array<double, 5> p{best_c[0], best_c[1], best_D1, best_c[2], best_D2};

@@ -265,11 +265,12 @@ ExponentialFit fit_one(std::span<const double> x, std::span<const double> y, std
   // minimum. This finds the global minimum even when the relaxation is much faster or slower than the
   // data's spacing suggests.
   const std::size_t n = x.size();
+  std::vector<double> ex(n);  // exp(-x_i / D) of the current D, computed once per profile
   auto profile = [&](double D, double& a, double& b) {
     double sw = 0, se = 0, see = 0, sy = 0, sey = 0;
     for (std::size_t i = 0; i < n; ++i) {
       const double w = sigma.empty() ? 1.0 : 1.0 / (sigma[i] * sigma[i]);
-      const double e = std::exp(-x[i] / D);
+      const double e = ex[i] = std::exp(-x[i] / D);
       sw += w, se += w * e, see += w * e * e, sy += w * y[i], sey += w * e * y[i];
     }
     const double det = sw * see - se * se;
@@ -282,7 +283,7 @@ ExponentialFit fit_one(std::span<const double> x, std::span<const double> y, std
     double chi2 = 0.0;  // summed directly: the expanded quadratic form cancels catastrophically
     for (std::size_t i = 0; i < n; ++i) {
       const double w = sigma.empty() ? 1.0 : 1.0 / (sigma[i] * sigma[i]);
-      const double r = a + b * std::exp(-x[i] / D) - y[i];
+      const double r = a + b * ex[i] - y[i];
       chi2 += w * r * r;
     }
     return chi2;

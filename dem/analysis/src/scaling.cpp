@@ -137,7 +137,7 @@ std::string describe_fit(const HypothesisFit& h) {
   std::string s = h.name + " (" + h.formula + "): ";
   for (std::size_t j = 0; j < h.parameters.size(); ++j)
     s += h.parameters[j] + " = " + num(h.values[j].value) + " +- " + num(h.values[j].err) + ", ";
-  return s + "chi2/dof = " + num(h.chi2) + "/" + std::to_string(h.dof) + ", p = " + num(h.p_value) +
+  return s + "chi2 = " + num(h.chi2) + " for " + std::to_string(h.dof) + " dof, p = " + num(h.p_value) +
          (h.rejected ? " (rejected)" : " (acceptable)");
 }
 

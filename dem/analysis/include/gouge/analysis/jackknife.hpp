@@ -9,6 +9,8 @@
 #include <optional>
 #include <vector>
 
+#include "gouge/analysis/fits.hpp"  // FitError, which estimators throw
+
 namespace gouge::analysis {
 
 // The clusters an estimator may use: keep[c] for each of the n clusters, the same as a list of indices,

@@ -4,6 +4,8 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
+#include <numbers>
 #include <random>
 #include <vector>
 
@@ -99,8 +101,8 @@ Layers layered_curves(std::mt19937_64& rng, int n_layers, int members) {
     for (int m = 0; m < members; ++m) {
       std::vector<double> y;
       for (double x : L.x) {
-        const double wander = 0.01 * (g1 * std::sin(M_PI * x / X) + g2 * std::sin(2 * M_PI * x / X) +
-                                      g3 * std::cos(M_PI * x / X));
+        const double wander = 0.01 * (g1 * std::sin(std::numbers::pi * x / X) + g2 * std::sin(2 * std::numbers::pi * x / X) +
+                                      g3 * std::cos(std::numbers::pi * x / X));
         y.push_back(1.0 - 0.3 * std::exp(-x / 2.0) + wander + 0.003 * gauss(rng));
       }
       layer.push_back(std::move(y));

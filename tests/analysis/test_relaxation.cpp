@@ -298,6 +298,12 @@ TEST_CASE("half_relaxation_slip: a record too short for its change is window-lim
   CHECK(h.flags.has(Flag::window_limited));
   CHECK(describe(h.flags).find("still drifts") != std::string::npos);
   CHECK(describe(h.flags).find("beyond") != std::string::npos);
+  // A start level given below a curve that starts already past half way: x_half is below the grid.
+  HalfRelaxationOptions o;
+  o.y0 = 0.0;
+  const HalfRelaxation early = half_relaxation_slip(c.x, c.y, c.sigma, o);
+  CHECK(early.x_half == c.x[0]);
+  CHECK(early.flags.has(Flag::unresolved));
   std::vector<double> flat(c.x.size(), 0.8);
   CHECK_THROWS_AS(half_relaxation_slip(c.x, flat, {}), FitError);
 }

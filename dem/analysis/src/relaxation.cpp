@@ -313,6 +313,8 @@ HalfRelaxation half_relaxation_slip(std::span<const double> x, std::span<const d
   if (i == 0) {
     h.x_half = s.x[0];
     h.x_half_err = 0.0;
+    h.flags.raise(Flag::unresolved, "the first sample (x = " + num(s.x[0]) +
+                                        ") is already past the half level: x_half is below the grid");
   } else {
     const double x0 = s.x[i - 1], x1 = s.x[i], y0 = s.y[i - 1], y1 = s.y[i];
     const double t = (half - y0) / (y1 - y0);

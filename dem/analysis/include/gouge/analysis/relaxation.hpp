@@ -157,7 +157,9 @@ struct HalfRelaxation {
   double y_end = 0.0, y_end_err = 0.0;
   double end_slope = 0.0, end_slope_err = 0.0;  // d y / d x over the end fraction
   double window = 0.0;
-  Flags flags;  // window_limited (end still drifting, or x_half beyond the window fraction), unresolved (no significant change)
+  // window_limited (end still drifting, or x_half beyond the window fraction); unresolved (no significant
+  // change, or the first sample already past the half level: x_half is then that sample's x).
+  Flags flags;
 };
 // Throws FitError when the range holds fewer than start_samples + 3 points, no change or no crossing.
 [[nodiscard]] HalfRelaxation half_relaxation_slip(std::span<const double> x, std::span<const double> y,

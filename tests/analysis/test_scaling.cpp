@@ -142,26 +142,23 @@ VerdictCount verdicts(const Model& model, Verdict expected, std::uint64_t seed, 
 }
 }  // namespace
 
-TEST_CASE("compare_hypotheses: time-controlled data accept A and reject B", "[analysis][scaling]") {
-  const auto v = verdicts(time_controlled, Verdict::time_controlled, 11, 100, [](const HypothesisComparison& c) {
+TEST_CASE("compare_hypotheses: one-term data accept their own hypothesis and reject the other", "[analysis][scaling]") {
+  // Time-controlled data (c = 0.5) accept A and reject B; slip-controlled data (k = 0.2) the reverse.
+  // A right model is rejected at alpha = 1 %, and mixed preferred over it at 1 %: >= 95 of 100 right.
+  const bool time = GENERATE(true, false);
+  const Verdict expected = time ? Verdict::time_controlled : Verdict::slip_controlled;
+  const auto check_first = [&](const HypothesisComparison& c) {
     INFO(c.explanation);
-    CHECK_FALSE(c.A.rejected);
-    CHECK(c.B.rejected);
-    CHECK(std::abs(c.A.values[0].value - 0.5) < 3.0 * c.A.values[0].err);
-    CHECK(c.explanation.rfind("time_controlled", 0) == 0);
-  });
-  INFO(v.right << " of " << v.trials << " verdicts time_controlled");
-  CHECK(v.right >= 95);  // a right model is rejected at alpha = 1 %, and mixed preferred at 1 %
-}
-
-TEST_CASE("compare_hypotheses: slip-controlled data accept B and reject A", "[analysis][scaling]") {
-  const auto v = verdicts(slip_controlled, Verdict::slip_controlled, 12, 100, [](const HypothesisComparison& c) {
-    INFO(c.explanation);
-    CHECK_FALSE(c.B.rejected);
-    CHECK(c.A.rejected);
-    CHECK(std::abs(c.B.values[0].value - 0.2) < 3.0 * c.B.values[0].err);
-  });
-  INFO(v.right << " of " << v.trials << " verdicts slip_controlled");
+    const HypothesisFit& own = time ? c.A : c.B;
+    const HypothesisFit& other = time ? c.B : c.A;
+    CHECK_FALSE(own.rejected);
+    CHECK(other.rejected);
+    CHECK(std::abs(own.values[0].value - (time ? 0.5 : 0.2)) < 3.0 * own.values[0].err);
+    CHECK(c.explanation.rfind(std::string(verdict_name(expected)), 0) == 0);
+  };
+  const auto v = time ? verdicts(time_controlled, expected, 11, 100, check_first)
+                      : verdicts(slip_controlled, expected, 12, 100, check_first);
+  INFO(v.right << " of " << v.trials << " verdicts " << verdict_name(expected));
   CHECK(v.right >= 95);
 }
 

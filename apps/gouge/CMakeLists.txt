@@ -28,7 +28,7 @@ if(TARGET gouge_dem AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dem_cmd.cpp)
 endif()
 if(TARGET gouge_experiments AND TARGET gouge_dem AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dem_cmd.cpp)
   # lammps_cmd.cpp exports velocity steps too, so it needs the [step] keys of gouge::experiments.
-  target_sources(gouge PRIVATE dem_step_cmd.cpp dem_sweep_cmd.cpp dem_campaign_cmd.cpp lammps_cmd.cpp)
+  target_sources(gouge PRIVATE dem_step_cmd.cpp dem_sweep_cmd.cpp dem_campaign_cmd.cpp fit_campaign.cpp lammps_cmd.cpp)
   target_link_libraries(gouge PRIVATE gouge::experiments)
   target_compile_definitions(gouge PRIVATE GOUGE_HAVE_DEM_EXPERIMENTS)
 endif()

@@ -21,6 +21,7 @@
 
 #include "commands.hpp"
 #include "errors.hpp"
+#include "fit_campaign.hpp"
 #include "gouge_version.hpp"
 #include "output.hpp"
 
@@ -205,6 +206,10 @@ json exponent(const std::vector<Row>& rows, const std::string& group_by_a, const
 }
 
 void run_fit(const FitCliOptions& o) {
+  if (is_campaign_dir(o.dir)) {
+    run_fit_campaign(o.dir, o.out);
+    return;
+  }
   const fs::path dir = o.dir;
   std::vector<Row> rows = read_table(dir / "sweep.csv");
   if (rows.empty()) throw InputError("'" + (dir / "sweep.csv").string() + "' has no finished cases");

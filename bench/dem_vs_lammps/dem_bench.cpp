@@ -16,7 +16,7 @@
 //       --warm-up-ms: before the loop's clock starts, all T threads spin for MS milliseconds, so that the loop
 //       begins with its OpenMP team formed and every CPU it runs on awake, as LAMMPS's timed loop begins after
 //       its setup has run on every rank. Without it, a T > 1 loop's first 1000 steps here took ~15 % longer than
-//       its others (the thread's creation and an idle vCPU's wake-up: docs/results/dem_vs_lammps/throughput_s12).
+//       its others (the thread's creation and an idle vCPU's wake-up).
 //       Prints a JSON summary: particle-steps per second of the shear loop only (and the wall time of its
 //       fastest block of B steps), contacts per particle, and a hash of the final particle state (state_hash:
 //       equal hashes = bit-identical trajectories).

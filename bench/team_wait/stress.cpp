@@ -9,8 +9,8 @@
 // the 20 µs spin budget), so that many waits go to sleep just as the partner publishes. After 2 s without progress
 // it prints "STALL at round R (a=.. b=..)" and exits 1 (a lost wake-up would never end by itself: a = b = R means
 // the waiter sleeps although its value is there); a round that took 1-2 s also makes the exit code 1. Else "done
-// R rounds", exit 0. With a release store in publish() it stalled after 1.28 M and 1.60 M rounds (session 9,
-// docs/results/dem_vs_lammps/throughput_s9/wait_stress.log); with the full barrier it ran 6 M.
+// R rounds", exit 0. With a release store in publish() it stalled after 1.28 M and 1.60 M rounds;
+// with the full barrier it ran 6 M.
 #include "../../dem/src/team.hpp"
 
 #include <atomic>

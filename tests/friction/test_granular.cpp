@@ -29,7 +29,7 @@ TEST_CASE("inertial number and D_c = c I H^2 / d are consistent", "[friction]") 
   const double V = 3e-3, H = 12.0, P = 1e-3;
   const double I = inertial_number(V, H, 1.0, 1.0, P);
   CHECK(I == Approx(V / H / std::sqrt(P)));
-  // Paper eq. 8: D_c = tau V = c I H^2 / d.
+  // Paper eq. 7: D_c = tau V = c I H^2 / d.
   CHECK(relaxation_time(1.0, H, 1.0, 1.0, P) * V == Approx(I * H * H));
 }
 

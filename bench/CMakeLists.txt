@@ -4,7 +4,7 @@ if(TARGET gouge_dem)
   # dem_bench: prepares a shared packing (gouge checkpoint + LAMMPS data file) and shears it with gouge,
   # timing the shear loop only. Driven by bench/dem_vs_lammps/run.
   add_executable(dem_bench dem_vs_lammps/dem_bench.cpp)
-  target_link_libraries(dem_bench PRIVATE gouge::dem)
+  target_link_libraries(dem_bench PRIVATE gouge::dem gouge::lammps)
   if(TARGET gouge_warnings)
     target_link_libraries(dem_bench PRIVATE gouge_warnings)
   endif()

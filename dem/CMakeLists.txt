@@ -3,12 +3,12 @@
 # gouge::analysis (fits, GSL) and gouge::experiments (velocity steps driven on the engine, fitted by analysis).
 add_subdirectory(analysis)
 add_subdirectory(experiments)
+add_subdirectory(lammps)
 
 add_library(gouge_dem
   src/scene.cpp
   src/simulation.cpp
   src/pair_forces.cpp
-  src/lammps_data.cpp
 )
 add_library(gouge::dem ALIAS gouge_dem)
 target_compile_features(gouge_dem PUBLIC cxx_std_20)

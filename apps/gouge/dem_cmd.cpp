@@ -20,6 +20,8 @@
 #include <CLI/CLI.hpp>
 #include <gouge/dem/errors.hpp>
 #include <gouge/dem/simulation.hpp>
+#include <gouge/experiments/observers.hpp>
+#include <gouge/experiments/steady_shear.hpp>
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
@@ -57,7 +59,7 @@ struct RunState {
   double H0 = 0.0;                    // thickness at the start of shear
   std::uint64_t series_bytes = 0, profile_bytes = 0;
   std::int64_t snapshots = 0;
-  RunningStats mu, H, contacts;
+  experiments::SteadyShearAverage::State steady;  // mu, H, contacts per grain after the transient
   double wall_seconds = 0.0;          // of the sessions before this one, up to their last checkpoint
   double prepare_seconds = 0.0;
   std::int64_t prepare_steps = 0;
@@ -68,8 +70,8 @@ struct RunState {
     return {{"shear_start_step", shear_start_step}, {"total_shear_steps", total_shear_steps},
             {"done", done},                         {"H0", H0},
             {"series_bytes", series_bytes},         {"profile_bytes", profile_bytes},
-            {"snapshots", snapshots},               {"mu", mu.to_json()},
-            {"H", H.to_json()},                     {"contacts", contacts.to_json()},
+            {"snapshots", snapshots},               {"mu", cli::to_json(steady.mu)},
+            {"H", cli::to_json(steady.H)},          {"contacts", cli::to_json(steady.contacts_per_particle)},
             {"wall_seconds", wall_seconds},         {"prepare_seconds", prepare_seconds},
             {"prepare_steps", prepare_steps},       {"settled", settled},
             {"resumes", resumes}};
@@ -83,9 +85,9 @@ struct RunState {
     s.series_bytes = j.at("series_bytes").get<std::uint64_t>();
     s.profile_bytes = j.at("profile_bytes").get<std::uint64_t>();
     s.snapshots = j.at("snapshots").get<std::int64_t>();
-    s.mu = RunningStats::from_json(j.at("mu"));
-    s.H = RunningStats::from_json(j.at("H"));
-    s.contacts = RunningStats::from_json(j.at("contacts"));
+    s.steady.mu = running_mean_from_json(j.at("mu"));
+    s.steady.H = running_mean_from_json(j.at("H"));
+    s.steady.contacts_per_particle = running_mean_from_json(j.at("contacts"));
     s.wall_seconds = j.at("wall_seconds").get<double>();
     s.prepare_seconds = j.at("prepare_seconds").get<double>();
     s.prepare_steps = j.at("prepare_steps").get<std::int64_t>();
@@ -177,6 +179,7 @@ class DemRun {
 
  private:
   void open_outputs(bool fresh) {
+    steady_.emplace(spec_.transient_strain, state_.H0, state_.steady);
     if (spec_.series) {
       series_ = AppendFile(dir_ / "series.csv", fresh ? 0 : state_.series_bytes);
       if (fresh) series_.write(series_header());
@@ -196,21 +199,19 @@ class DemRun {
     const double t = static_cast<double>(s) * spec_.scene.dt;
     if (s % spec_.sample_every == 0 || s == N) {
       if (spec_.series) series_.write(series_row(sim, t, s, state_.H0));
-      if (strain(sim) >= spec_.transient_strain) {
-        state_.mu.add(sim.mu());
-        state_.H.add(sim.thickness());
-        state_.contacts.add(sim.contacts_per_particle());
-      }
+      (*steady_)(sim);
     }
-    if (spec_.profile && s % spec_.profile_every == 0) profile_.write(profile_rows(sim, t, spec_.profile_bins));
+    if (spec_.profile && s % spec_.profile_every == 0)
+      profile_.write(profile_rows(experiments::velocity_profile(sim, static_cast<int>(spec_.profile_bins)), t, sim.slip()));
     if (spec_.snapshots && s % spec_.snapshot_every == 0) {
       char name[48];
       const bool xyz = spec_.snapshot_format == "xyz";
       std::snprintf(name, sizeof name, "snap_%06lld.%s", static_cast<long long>(state_.snapshots), xyz ? "xyz" : "vtk");
+      const experiments::Snapshot snap = experiments::snapshot(sim, spec_.snapshot_walls, t);
       if (xyz)
-        write_xyz_snapshot(dir_ / "snapshots" / name, sim, t, spec_.snapshot_walls);
+        write_xyz_snapshot(dir_ / "snapshots" / name, snap);
       else
-        write_vtk_snapshot(dir_ / "snapshots" / name, sim, t, spec_.snapshot_walls);
+        write_vtk_snapshot(dir_ / "snapshots" / name, snap);
       ++state_.snapshots;
     }
     state_.done = s;
@@ -220,6 +221,7 @@ class DemRun {
     if (series_.is_open()) series_.sync();
     if (profile_.is_open()) profile_.sync();
     RunState saved = state_;
+    saved.steady = steady_->state();
     saved.series_bytes = series_.is_open() ? series_.bytes() : 0;
     saved.profile_bytes = profile_.is_open() ? profile_.bytes() : 0;
     saved.wall_seconds = state_.wall_seconds + std::chrono::duration<double>(Clock::now() - session_start_).count();
@@ -275,7 +277,8 @@ class DemRun {
     progress.finish();
     if (series_.is_open()) series_.sync();
     if (profile_.is_open()) profile_.sync();
-    if (state_.mu.n == 0)
+    state_.steady = steady_->state();
+    if (state_.steady.mu.n == 0)
       std::cerr << "gouge dem run: warning: no sample reached run.transient_strain = " << spec_.transient_strain
                 << " (final strain " << strain(sim) << "); the steady-state averages in summary.json are null\n";
     write_summary(sim);
@@ -290,8 +293,7 @@ class DemRun {
     const auto steps = sim.steps();
     const double grains = static_cast<double>(sim.grains());
     const double all = grains + static_cast<double>(sim.wall_grains());
-    const double H_mean = state_.H.n > 0 ? state_.H.mean : std::nan("");
-    const double mu_mean = state_.mu.n > 0 ? state_.mu.mean : std::nan("");
+    const experiments::SteadyShear steady = steady_->result({sc.V, sc.P, sc.m});
     auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
     nlohmann::json j;
     j["complete"] = true;
@@ -311,15 +313,15 @@ class DemRun {
     j["shear_seconds"] = shear_wall;
     j["shear_particle_steps_per_second"] =
         num(grains * static_cast<double>(steps - state_.shear_start_step) / shear_wall);
-    j["contacts_per_particle"] = num(state_.contacts.n > 0 ? state_.contacts.mean : std::nan(""));
-    j["mu_mean"] = num(mu_mean);
-    j["mu_std"] = num(state_.mu.stddev());
-    j["H_mean"] = num(H_mean);
-    j["H_std"] = num(state_.H.stddev());
+    j["contacts_per_particle"] = num(steady.contacts_per_particle.mean);
+    j["mu_mean"] = num(steady.mu.mean);
+    j["mu_std"] = num(steady.mu.std);
+    j["H_mean"] = num(steady.H.mean);
+    j["H_std"] = num(steady.H.std);
     j["H0"] = state_.H0;
     // I = V/H sqrt(m/(P d)) with d = 1 (Hatano 2009; GDR MiDi 2004), from the steady-state mean thickness.
-    j["inertial_number"] = num(std::abs(sc.V) / H_mean * std::sqrt(sc.m / sc.P));
-    j["steady_samples"] = state_.mu.n;
+    j["inertial_number"] = num(steady.inertial_number);
+    j["steady_samples"] = steady.samples;
     j["transient_strain"] = spec_.transient_strain;
     j["slip"] = sim.slip();
     j["strain"] = std::abs(sim.slip()) / state_.H0;
@@ -344,6 +346,7 @@ class DemRun {
   Clock::time_point session_start_;
   RunState state_;
   AppendFile series_, profile_;
+  std::optional<experiments::SteadyShearAverage> steady_;  // from state_.steady once H0 is known
 };
 
 dem::Simulation build(const DemRunSpec& spec) {

@@ -95,24 +95,15 @@ void AppendFile::sync() {
   if (::fsync(fd_) != 0) throw std::runtime_error("cannot sync '" + path_.string() + "': " + std::strerror(errno));
 }
 
-// ---------------------------------------------------------------------------------- RunningStats ----
-void RunningStats::add(double x) {
-  ++n;
-  const double d = x - mean;
-  mean += d / static_cast<double>(n);
-  m2 += d * (x - mean);
-}
+// ------------------------------------------------------------------------------ steady averages ----
+nlohmann::json to_json(const experiments::RunningMean& m) { return {{"n", m.n}, {"mean", m.mean}, {"m2", m.m2}}; }
 
-double RunningStats::stddev() const { return n < 2 ? 0.0 : std::sqrt(m2 / static_cast<double>(n)); }
-
-nlohmann::json RunningStats::to_json() const { return {{"n", n}, {"mean", mean}, {"m2", m2}}; }
-
-RunningStats RunningStats::from_json(const nlohmann::json& j) {
-  RunningStats s;
-  s.n = j.at("n").get<std::int64_t>();
-  s.mean = j.at("mean").get<double>();
-  s.m2 = j.at("m2").get<double>();
-  return s;
+experiments::RunningMean running_mean_from_json(const nlohmann::json& j) {
+  experiments::RunningMean m;
+  m.n = j.at("n").get<std::int64_t>();
+  m.mean = j.at("mean").get<double>();
+  m.m2 = j.at("m2").get<double>();
+  return m;
 }
 
 // ------------------------------------------------------------------------------------ series rows ----
@@ -131,67 +122,30 @@ std::string series_row(const dem::Simulation& sim, double t, std::int64_t step, 
 // ----------------------------------------------------------------------------------- profile rows ----
 std::string profile_header() { return "t,slip,z,vx,n\n"; }
 
-std::string profile_rows(const dem::Simulation& sim, double t, std::int64_t bins) {
-  const auto nb = static_cast<std::size_t>(bins);
-  const double H = sim.thickness();
-  const double z0 = sim.bottom_wall_z() + 0.5;  // inner surface of the bottom wall grains (diameter d)
-  const double width = H / static_cast<double>(nb);
-  std::vector<double> sum(nb, 0.0);
-  std::vector<std::int64_t> count(nb, 0);
-  const auto x = sim.positions();
-  const auto v = sim.velocities();
-  for (std::size_t p = 0; p < sim.grains(); ++p) {
-    const double u = (x[p].z() - z0) / width;
-    // Grains poking past a wall surface (overlap, rattlers) are counted in the edge bin.
-    const auto b = static_cast<std::size_t>(std::clamp(std::floor(u), 0.0, static_cast<double>(nb - 1)));
-    sum[b] += v[p].x();
-    ++count[b];
-  }
+std::string profile_rows(const experiments::VelocityProfile& p, double t, double slip) {
   std::string out;
-  const std::string head = fmt(t) + ',' + fmt(sim.slip()) + ',';
-  for (std::size_t b = 0; b < nb; ++b) {
-    const double vx = count[b] > 0 ? sum[b] / static_cast<double>(count[b]) : std::nan("");
-    out += head + fmt((static_cast<double>(b) + 0.5) * width) + ',' + fmt(vx) + ',' + std::to_string(count[b]) + '\n';
-  }
+  const std::string head = fmt(t) + ',' + fmt(slip) + ',';
+  for (std::size_t b = 0; b < p.vx.size(); ++b)
+    out += head + fmt(p.z[b]) + ',' + fmt(p.vx[b]) + ',' + std::to_string(p.count[b]) + '\n';
   return out;
 }
 
 // -------------------------------------------------------------------------------------- snapshots ----
-namespace {
-// The particles both snapshot formats write (grains, then bottom and top wall grains when asked), and the
-// kind of each: 0 grain, 1 bottom wall, 2 top wall.
-struct SnapshotView {
-  SnapshotView(const dem::Simulation& sim, bool walls)
-      : n(walls ? sim.grains() + sim.wall_grains() : sim.grains()), x(sim.positions()), v(sim.velocities()),
-        w(sim.angular_velocities()), r(sim.radii()), grains_(sim.grains()),
-        bottom_end_(sim.grains() + sim.bottom_wall_grains()) {}
-  [[nodiscard]] int kind(std::size_t p) const noexcept { return p < grains_ ? 0 : p < bottom_end_ ? 1 : 2; }
-  std::size_t n;
-  std::span<const Eigen::Vector3d> x, v, w;
-  std::span<const double> r;
-
- private:
-  std::size_t grains_, bottom_end_;
-};
-}  // namespace
-
-void write_vtk_snapshot(const std::filesystem::path& path, const dem::Simulation& sim, double t, bool walls) {
-  const SnapshotView s(sim, walls);
-  const std::size_t n = s.n;
+void write_vtk_snapshot(const std::filesystem::path& path, const experiments::Snapshot& s) {
+  const std::size_t n = s.x.size();
   const auto &x = s.x, &v = s.v, &w = s.w;
-  const auto& r = s.r;
   std::ostringstream os;
   os.precision(9);
   os << "# vtk DataFile Version 3.0\n"
-     << "gouge dem snapshot t=" << fmt(t) << " slip=" << fmt(sim.slip()) << " H=" << fmt(sim.thickness())
-     << " L=" << fmt(sim.scene().L) << "\nASCII\nDATASET POLYDATA\nPOINTS " << n << " double\n";
+     << "gouge dem snapshot t=" << fmt(s.t) << " slip=" << fmt(s.slip) << " H=" << fmt(s.H) << " L=" << fmt(s.L)
+     << "\nASCII\nDATASET POLYDATA\nPOINTS " << n << " double\n";
   for (std::size_t p = 0; p < n; ++p) os << x[p].x() << ' ' << x[p].y() << ' ' << x[p].z() << '\n';
   os << "VERTICES " << n << ' ' << 2 * n << '\n';
   for (std::size_t p = 0; p < n; ++p) os << "1 " << p << '\n';
   os << "POINT_DATA " << n << "\nSCALARS radius double 1\nLOOKUP_TABLE default\n";
-  for (std::size_t p = 0; p < n; ++p) os << r[p] << '\n';
+  for (std::size_t p = 0; p < n; ++p) os << s.r[p] << '\n';
   os << "SCALARS type int 1\nLOOKUP_TABLE default\n";
-  for (std::size_t p = 0; p < n; ++p) os << s.kind(p) << '\n';
+  for (std::size_t p = 0; p < n; ++p) os << static_cast<int>(s.kind[p]) << '\n';
   os << "VECTORS velocity double\n";
   for (std::size_t p = 0; p < n; ++p) os << v[p].x() << ' ' << v[p].y() << ' ' << v[p].z() << '\n';
   os << "VECTORS angular_velocity double\n";
@@ -199,22 +153,20 @@ void write_vtk_snapshot(const std::filesystem::path& path, const dem::Simulation
   atomic_write(path, os.str());
 }
 
-void write_xyz_snapshot(const std::filesystem::path& path, const dem::Simulation& sim, double t, bool walls) {
-  const SnapshotView s(sim, walls);
-  const std::size_t n = s.n;
+void write_xyz_snapshot(const std::filesystem::path& path, const experiments::Snapshot& s) {
+  const std::size_t n = s.x.size();
   const auto &x = s.x, &v = s.v, &w = s.w;
-  const auto& r = s.r;
-  const double L = sim.scene().L;
-  const double Lz = sim.top_wall_z() + 1.0;  // the cell spans the walls: a visual box, not periodic in z
+  const double L = s.L;
+  const double Lz = s.top_wall_z + 1.0;  // the cell spans the walls: a visual box, not periodic in z
   std::ostringstream os;
   os.precision(9);
   os << n << "\nLattice=\"" << L << " 0 0 0 " << L << " 0 0 0 " << Lz << "\" pbc=\"T T F\" "
-     << "Properties=species:S:1:pos:R:3:velo:R:3:omega:R:3:radius:R:1 Time=" << fmt(t) << " slip=" << fmt(sim.slip())
-     << " H=" << fmt(sim.thickness()) << "\n";
+     << "Properties=species:S:1:pos:R:3:velo:R:3:omega:R:3:radius:R:1 Time=" << fmt(s.t) << " slip=" << fmt(s.slip)
+     << " H=" << fmt(s.H) << "\n";
   for (std::size_t p = 0; p < n; ++p)
-    os << "GBT"[s.kind(p)] << ' ' << x[p].x() << ' ' << x[p].y() << ' '
-       << x[p].z() << ' ' << v[p].x() << ' ' << v[p].y() << ' ' << v[p].z() << ' ' << w[p].x() << ' ' << w[p].y()
-       << ' ' << w[p].z() << ' ' << r[p] << '\n';
+    os << "GBT"[static_cast<int>(s.kind[p])] << ' ' << x[p].x() << ' ' << x[p].y() << ' ' << x[p].z() << ' ' << v[p].x()
+       << ' ' << v[p].y() << ' ' << v[p].z() << ' ' << w[p].x() << ' ' << w[p].y() << ' ' << w[p].z() << ' ' << s.r[p]
+       << '\n';
   atomic_write(path, os.str());
 }
 

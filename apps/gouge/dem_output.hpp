@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
-// `gouge dem run` observers and files: streamed CSV with resumable byte offsets, velocity profile,
-// legacy-VTK snapshots, running steady-state statistics, and the terminal progress line.
+// `gouge dem run` files: streamed CSV with resumable byte offsets, the velocity profile and snapshot files
+// (measured by gouge::experiments' observers.hpp), the steady averages' checkpoint form, and the terminal
+// progress line.
 #pragma once
 
 #include <chrono>
@@ -9,6 +10,8 @@
 #include <string>
 
 #include <gouge/dem/simulation.hpp>
+#include <gouge/experiments/observers.hpp>
+#include <gouge/experiments/steady_shear.hpp>
 #include <nlohmann/json.hpp>
 
 namespace gouge::cli {
@@ -41,31 +44,25 @@ class AppendFile {
   std::uint64_t written_ = 0;
 };
 
-// Running mean and variance (Welford), restorable exactly from JSON.
-struct RunningStats {
-  std::int64_t n = 0;
-  double mean = 0.0, m2 = 0.0;
-  void add(double x);
-  [[nodiscard]] double stddev() const;  // population standard deviation; 0 for n < 2
-  [[nodiscard]] nlohmann::json to_json() const;
-  static RunningStats from_json(const nlohmann::json& j);
-};
+// The steady averages' running sums as JSON and back, exactly (checkpoints).
+nlohmann::json to_json(const experiments::RunningMean& m);
+experiments::RunningMean running_mean_from_json(const nlohmann::json& j);
 
 // Series row: "t,slip,V,mu,H,strain,step,contacts_per_particle,kinetic_energy" (t and step from shear start).
 std::string series_header();
 std::string series_row(const dem::Simulation& sim, double t, std::int64_t step, double H0);
 
-// Velocity profile rows "t,slip,z,vx,n": gouge grains binned by height above the bottom wall's inner
-// surface into bins equal slices of the current thickness H; vx = mean x velocity (nan if empty).
+// Velocity profile rows "t,slip,z,vx,n" of experiments::velocity_profile (z above the bottom wall's inner
+// surface, vx the mean x velocity, nan in an empty bin, n the grains).
 std::string profile_header();
-std::string profile_rows(const dem::Simulation& sim, double t, std::int64_t bins);
+std::string profile_rows(const experiments::VelocityProfile& profile, double t, double slip);
 
 // Legacy VTK POLYDATA: points with radius, velocity, angular_velocity and type (0 gouge, 1 bottom wall,
 // 2 top wall) point data; written atomically.
-void write_vtk_snapshot(const std::filesystem::path& path, const dem::Simulation& sim, double t, bool walls);
+void write_vtk_snapshot(const std::filesystem::path& path, const experiments::Snapshot& snap);
 // Extended XYZ (OVITO's native particle format; ASE): Lattice = the box (z edge = top wall plane + 1 d),
 // Properties species (G gouge, B bottom wall, T top wall), pos, velo, omega, radius; written atomically.
-void write_xyz_snapshot(const std::filesystem::path& path, const dem::Simulation& sim, double t, bool walls);
+void write_xyz_snapshot(const std::filesystem::path& path, const experiments::Snapshot& snap);
 
 // A single updating line on stderr, only when stderr is a terminal and CI is unset, at most 4 times a second.
 class Progress {

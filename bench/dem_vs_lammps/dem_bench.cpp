@@ -24,7 +24,7 @@
 //       The walls' state at every step, by step(1) calls and by run_probed, in alternating rounds (cmd_walls).
 //
 // Particle-steps are counted with the gouge grains only (wall grains excluded), identically for LAMMPS.
-#include <gouge/dem/lammps_data.hpp>
+#include <gouge/lammps/data_file.hpp>
 #include <gouge/dem/simulation.hpp>
 
 #include <omp.h>
@@ -178,13 +178,13 @@ int cmd_prepare(const std::vector<std::string>& args) {
     const std::size_t ng = sim.grains(), nb = sim.bottom_wall_grains(), nw = sim.wall_grains();
     const std::size_t nt = nw - nb, n = ng + nw;
     const Scene& s = sim.scene();
-    const double m_top = s.wall_mass / static_cast<double>(nt);  // as write_lammps_data gives each top grain
+    const double m_top = s.wall_mass / static_cast<double>(nt);  // as lammps::write_data gives each top grain
     double z_top_mean = 0.0;
     for (std::size_t p = ng + nb; p < n; ++p) z_top_mean += x[p].z();
     z_top_mean /= static_cast<double>(nt);
     {
         std::ofstream d(out + "/lammps.data");
-        gouge::dem::write_lammps_data(
+        gouge::lammps::write_data(
             d, sim, "gouge prepared packing (dem_bench prepare): types 1 gouge grain, 2 bottom wall, 3 top wall");
         if (!d) throw std::runtime_error("cannot write " + out + "/lammps.data");
     }

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "gouge/dem/errors.hpp"
+#include "gouge/experiments/observers.hpp"
 
 namespace gouge::experiments {
 
@@ -24,20 +25,11 @@ std::int64_t steps_for_time(double time, double dt) {
   return std::max<std::int64_t>(0, static_cast<std::int64_t>(std::llround(time / dt)));
 }
 
-// Layer-resolved mean v_x of the gouge grains, bins across the current gouge thickness, in units of V.
+// Layer-resolved mean v_x of the gouge grains in units of V (observers.hpp: NaN in an empty bin).
 std::vector<double> velocity_profile(const dem::Simulation& sim, int bins, double V) {
-  std::vector<double> sum(static_cast<std::size_t>(bins), 0.0), count(static_cast<std::size_t>(bins), 0.0);
-  const auto pos = sim.positions();
-  const auto vel = sim.velocities();
-  const double z0 = sim.bottom_wall_z() + 0.5, H = sim.thickness();
-  for (std::size_t i = 0; i < sim.grains(); ++i) {
-    const double f = (pos[i].z() - z0) / H;
-    const int b = std::clamp(static_cast<int>(f * bins), 0, bins - 1);
-    sum[static_cast<std::size_t>(b)] += vel[i].x();
-    count[static_cast<std::size_t>(b)] += 1.0;
-  }
-  for (std::size_t b = 0; b < sum.size(); ++b) sum[b] = count[b] > 0 ? sum[b] / count[b] / V : 0.0;
-  return sum;
+  std::vector<double> vx = experiments::velocity_profile(sim, bins).vx;
+  for (double& v : vx) v /= V;
+  return vx;
 }
 
 // Brings the wall from its current velocity to V: at once, or (ramp_steps > 0) log-linearly in time

@@ -14,10 +14,11 @@ set_target_properties(gouge_analysis PROPERTIES EXPORT_NAME analysis)
 set_target_properties(gouge_warnings PROPERTIES EXPORT_NAME warnings)  # link-only interface of the static libraries
 set(_gouge_headers friction slider dem/analysis)
 if(TARGET gouge_dem)
-  list(APPEND _gouge_export gouge_dem gouge_experiments)
+  list(APPEND _gouge_export gouge_dem gouge_experiments gouge_lammps)
   set_target_properties(gouge_dem PROPERTIES EXPORT_NAME dem)
   set_target_properties(gouge_experiments PROPERTIES EXPORT_NAME experiments)
-  list(APPEND _gouge_headers dem dem/experiments)
+  set_target_properties(gouge_lammps PROPERTIES EXPORT_NAME lammps)
+  list(APPEND _gouge_headers dem dem/experiments dem/lammps)
 endif()
 
 install(TARGETS ${_gouge_export} EXPORT gougeTargets

@@ -110,7 +110,10 @@ experiments::StepRecord record_from_json(const json& j) {
   r.H = j.at("H").get<std::vector<double>>();
   r.mu_before = j.at("mu_before").get<double>();
   r.H_before = j.at("H_before").get<double>();
-  r.profile = j.at("profile").get<std::vector<std::vector<double>>>();
+  for (const json& sample : j.at("profile")) {  // an empty bin is NaN (experiments/observers.hpp), in JSON null
+    auto& bins = r.profile.emplace_back();
+    for (const json& v : sample) bins.push_back(v.is_null() ? std::nan("") : v.get<double>());
+  }
   r.wait_x = j.value("wait_x", std::vector<double>{});
   r.wait_mu = j.value("wait_mu", std::vector<double>{});
   r.wait_H = j.value("wait_H", std::vector<double>{});

@@ -33,7 +33,7 @@ TEST_CASE("steady shear: samples past the transient only, population std, no err
   CHECK(r.inertial_number == Approx(1e-3 / 3.1 * std::sqrt(1.0 / 1e-3)).epsilon(1e-15));
 }
 
-TEST_CASE("steady shear: errors from batch means; nothing steady gives NaN", "[experiments]") {
+TEST_CASE("steady shear: errors from batch means, and NaN when nothing is steady", "[experiments]") {
   std::mt19937_64 rng(7);
   std::normal_distribution<double> g(0.0, 0.02);
   std::vector<ShearSample> s;

@@ -138,7 +138,7 @@ Step Time v_mu v_H v_cpa CPU
 )";
 }  // namespace
 
-TEST_CASE("log: version, per run the thermo table and the loop time; a cut-off run is kept unfinished", "[lammps]") {
+TEST_CASE("log: version, per run the thermo table and the loop time, a cut-off run kept unfinished", "[lammps]") {
   std::istringstream in(sample_log);
   const lammps::Log log = lammps::read_log(in);
   CHECK(log.version == "29 Sep 2021 - Update 2");

@@ -239,7 +239,7 @@ void run_fit_campaign(const std::string& dir_text, const std::string& out_text) 
     for (std::size_t i = 0; i < s.points.size(); ++i)
       points.push_back(json{{"case", s.point_cases[i]}, {"V2", s.points[i].V2}, {"P", s.points[i].P},
                             {"H", s.points[i].H}, {"D", s.points[i].D}, {"D_err", s.points[i].D_err}});
-    json entry{{"points", points}, {"excluded", s.excluded}, {"failures", s.failures}};
+    json entry{{"points", points}, {"excluded", s.excluded}, {"failures", s.failures}, {"notes", s.notes}};
     std::vector<std::string> joint_names{"ln_C"};
     if (s.joint) {
       for (const char* n : {"a", "b", "h"})

@@ -308,10 +308,29 @@ CampaignAnalysis analyse_campaign(const std::vector<LayerGroup>& groups, const C
       return s.points[index];
     };
     if (s.points.size() >= 2) {
+      // The thickness of a case is measured, so it always differs a little between cases; an exponent of H is
+      // identified only when H spans a real range (min_H_span), else H is held at the points' geometric mean in
+      // the joint fit (h reported as not identified) and the hypotheses still use each case's own H.
+      double lo = s.points.front().H, hi = lo, log_mean = 0.0;
+      for (const auto& p : s.points) lo = std::min(lo, p.H), hi = std::max(hi, p.H), log_mean += std::log(p.H);
+      log_mean /= static_cast<double>(s.points.size());
+      const bool fit_h = hi / lo >= o.min_H_span;
+      const auto joint_points = [fit_h, log_mean](std::span<const analysis::ScalingPoint> pts) {
+        std::vector<analysis::ScalingPoint> q(pts.begin(), pts.end());
+        if (!fit_h)
+          for (auto& p : q) p.H = std::exp(log_mean);
+        return q;
+      };
+      if (!fit_h) {
+        std::ostringstream note;
+        note << "H spans only " << lo << " to " << hi << " (less than a factor " << o.min_H_span
+             << "): h not fitted, C is the prefactor at H = " << std::exp(log_mean);
+        s.notes.push_back(note.str());
+      }
       try {
-        s.joint = analysis::fit_joint_power_law(s.points);
-        const auto joint_estimator = [](std::span<const analysis::ScalingPoint> pts) {
-          const analysis::JointPowerLawFit f = analysis::fit_joint_power_law(pts);
+        s.joint = analysis::fit_joint_power_law(joint_points(s.points));
+        const auto joint_estimator = [&joint_points](std::span<const analysis::ScalingPoint> pts) {
+          const analysis::JointPowerLawFit f = analysis::fit_joint_power_law(joint_points(pts));
           std::vector<double> v{std::log(f.C)};
           for (const auto& e : {f.a, f.b, f.h})
             if (e) v.push_back(e->value);

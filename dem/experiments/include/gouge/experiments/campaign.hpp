@@ -68,6 +68,7 @@ struct CaseAnalysisOptions {
   analysis::HalfRelaxationOptions half;  // of every half-relaxation slip
   double mu_start_in_Dv = 2.0;           // mu is fitted past this multiple of D_v (the velocity profile's scale)
   double mu_start_min = 0.05;            // and past this slip [d] at least (the elastic loading at the switch)
+  double min_H_span = 1.3;               // the joint fit fits an exponent of H only if max H / min H >= this
 };
 
 struct CaseAnalysis {
@@ -97,6 +98,7 @@ struct MeasureScaling {
   std::optional<analysis::HypothesisComparison> hypotheses;
   std::optional<analysis::JackknifeResult> hypotheses_jackknife;  // of (c of A, k of B, k and c of mixed)
   std::vector<std::string> failures;           // fits across cases that could not be done
+  std::vector<std::string> notes;              // choices made for this measure's fits (e.g. h not fitted)
 };
 
 struct CampaignAnalysis {

@@ -1,0 +1,250 @@
+// SPDX-License-Identifier: MIT
+// Velocity steps on independent layers: the sample grid, the stationarity gate (synthetic traces and a real
+// layer prepared too briefly), the record's structure, and the campaign analysis end to end on synthetic
+// layers whose relaxations are known (time-controlled velocity profile, slip-controlled dilation).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numeric>
+#include <random>
+
+#include "gouge/dem/errors.hpp"
+#include "gouge/experiments/campaign.hpp"
+#include "gouge/experiments/layer_steps.hpp"
+#include "tiny_layer.hpp"
+
+namespace ge = gouge::experiments;
+
+namespace {
+
+// A trace of n samples trace_slip apart: y = level + slope * x + white noise of the given size.
+ge::Trace synthetic_trace(int n, double dx, double H_slope, double mu_slope, double noise, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> g(0.0, noise);
+  ge::Trace t;
+  for (int k = 0; k < n; ++k) {
+    const double x = (k + 0.5) * dx;
+    t.x.push_back(x);
+    t.t.push_back(x / 1e-4);
+    t.H.push_back(12.0 + H_slope * x + g(rng));
+    t.mu.push_back(0.35 + mu_slope * x + g(rng));
+    t.mu_top.push_back(t.mu.back());
+    t.mu_bottom.push_back(t.mu.back());
+    t.v.push_back(0.5);
+  }
+  return t;
+}
+
+}  // namespace
+
+TEST_CASE("record_sample_steps: log-spaced from first_slip, uniform to the window, whole steps", "[layer]") {
+  ge::LayerProtocol p;
+  p.first_slip = 0.002;
+  p.log_per_decade = 10;
+  p.uniform_samples = 8;
+  const double V2 = 1e-3, dt = 0.05, window = 8.0;
+  const auto lengths = ge::record_sample_steps(p, window, V2, dt);
+  const std::int64_t total = std::accumulate(lengths.begin(), lengths.end(), std::int64_t{0});
+  CHECK(total == std::llround(window / (V2 * dt)));
+  CHECK(lengths.front() == std::llround(p.first_slip / (V2 * dt)));  // the first edge is first_slip
+  for (auto l : lengths) CHECK(l >= 1);
+  // No sample is wider than a uniform sample: the uniform edges cap the log spacing.
+  for (auto l : lengths) CHECK(l <= total / p.uniform_samples + 1);
+  // 3.6 decades of log edges (10 per decade) plus 8 uniform ones, a few shared.
+  CHECK(lengths.size() >= 36);
+  CHECK(lengths.size() <= 45);
+}
+
+TEST_CASE("record_window_slip: the larger of the slip and the time rule", "[layer]") {
+  ge::LayerProtocol p;  // 8 d, 15 H sqrt(m/(P d))
+  gouge::dem::Scene s;
+  s.P = 1e-2;
+  CHECK(ge::record_window_slip(p, s, 12.0, 1e-3) == Approx(8.0));            // 15 * 12 * 10 * 1e-3 = 1.8
+  CHECK(ge::record_window_slip(p, s, 12.0, 1e-2) == Approx(18.0));           // 15 * 12 * 10 * 1e-2
+  s.P = 1e-3;
+  CHECK(ge::record_window_slip(p, s, 12.0, 3e-3) == Approx(15.0 * 12.0 * std::sqrt(1e3) * 3e-3));
+}
+
+TEST_CASE("stationarity: a flat noisy trace passes, a drifting one is refused", "[layer]") {
+  int passed = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed)
+    passed += ge::stationarity(synthetic_trace(60, 0.05, 0.0, 0.0, 0.01, seed), 1.5, 10, 2.0).passed ? 1 : 0;
+  // Two-sided 2-sigma tests of H and mu on t-distributed slopes (8 dof): ~0.90 pass both.
+  CHECK(passed >= 30);
+  CHECK(passed <= 40);
+  // A compaction of 0.02 d per d of slip (as a layer pre-sheared too fast shows) against noise 0.01.
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const ge::GateResult g = ge::stationarity(synthetic_trace(60, 0.05, -0.02, 0.0, 0.01, seed), 1.5, 10, 2.0);
+    CHECK_FALSE(g.passed);
+    CHECK(std::abs(g.drift_H + 0.03) < 4.0 * g.drift_H_err);  // slope * window, within its error
+  }
+  // Too short to tell: not passed.
+  CHECK_FALSE(ge::stationarity(synthetic_trace(5, 0.05, 0.0, 0.0, 0.01, 1), 1.5, 10, 2.0).passed);
+}
+
+TEST_CASE("validate(LayerProtocol) names the field", "[layer]") {
+  ge::LayerProtocol p;
+  p.V2 = {p.V1};
+  CHECK_THROWS_WITH(ge::validate(p), Catch::Contains("'V2'") && Catch::Contains("!= V1"));
+  p = {};
+  p.gate_slip = p.settle_slip + 1.0;
+  CHECK_THROWS_WITH(ge::validate(p), Catch::Contains("'gate_slip'"));
+  p = {};
+  p.V2.clear();
+  CHECK_THROWS_AS(ge::validate(p), gouge::dem::InvalidParameter);
+}
+
+TEST_CASE("run_layer: a real layer sheared straight after the compression is refused by the gate", "[layer][dem]") {
+  gouge::dem::Scene scene = ge::test::tiny_scene();
+  ge::LayerProtocol p;
+  p.V1 = 1e-3;
+  p.V_prepare = 1e-3;
+  p.prepare_strain = 0.0;  // no pre-shear: the compressed packing dilates under shear
+  p.settle_slip = 0.3;
+  p.gate_slip = 0.3;
+  p.gate_batches = 6;
+  p.trace_slip = 0.02;
+  p.max_extensions = 0;
+  p.extend_slip = 0.1;
+  p.V2 = {3e-3, 1e-2};
+  p.origins = 2;
+  p.origin_spacing = 0.1;
+  p.before_slip = 0.1;
+  p.record_slip = 0.2;
+  p.record_time = 0.0;
+  p.log_per_decade = 4;
+  p.uniform_samples = 5;
+  std::vector<std::string> phases;
+  const ge::LayerRecord r = ge::run_layer(scene, p, [&](const ge::LayerProgress& s) {
+    if (phases.empty() || phases.back() != s.phase) phases.push_back(s.phase);
+  });
+  CHECK_FALSE(r.gate.passed);
+  CHECK(std::abs(r.gate.drift_H) > 2.0 * r.gate.drift_H_err);  // H still changes: not stationary
+  CHECK(phases.front() == "prepare");
+  CHECK(phases.back() == "done");
+  REQUIRE(r.origins.size() == 2);
+  CHECK(r.origins[1].slip == Approx(r.origins[0].slip + 0.1).margin(1e-6));
+  for (const auto& o : r.origins) {
+    REQUIRE(o.branches.size() == 2);
+    for (const auto& b : o.branches) {
+      const auto lengths = ge::record_sample_steps(p, b.window_slip, b.V2, scene.dt);
+      REQUIRE(b.after.x.size() == lengths.size());
+      CHECK(b.after.x.back() < b.window_slip);
+      CHECK(b.after.x.back() > 0.8 * b.window_slip);
+      for (std::size_t k = 0; k < b.after.x.size(); ++k) {
+        CHECK(b.after.t[k] == Approx(b.after.x[k] / b.V2).epsilon(1e-9));
+        CHECK(b.after.mu[k] == Approx(0.5 * (b.after.mu_top[k] + b.after.mu_bottom[k])));
+      }
+    }
+    CHECK(std::isfinite(o.H_before));
+    CHECK(o.H_before > 2.0);
+  }
+}
+
+namespace {
+
+// A synthetic campaign: groups at two pressures, three V2 each, `layers` layers with two origins. After the
+// switch H rises by dH (1 - exp(-x / (k_H H))) (slip-controlled), v rises from V1/(2 V2) to 0.5 over
+// D_v = c_v V2 H / sqrt(P) (time-controlled), mu relaxes from mu_peak to mu_ss over D_v; each layer adds a
+// layer-wide offset and white noise per sample.
+ge::LayerGroup synthetic_group(const std::string& name, double P, double V1, std::vector<double> V2s, int layers,
+                               std::uint64_t seed) {
+  constexpr double H = 12.0, k_H = 0.1, c_v = 0.25, dH = 0.1;
+  ge::LayerGroup g;
+  g.name = name;
+  g.scene.P = P;
+  g.scene.H = H;
+  g.protocol.V1 = V1;
+  g.protocol.V2 = V2s;
+  g.protocol.first_slip = 0.002;
+  g.protocol.log_per_decade = 15;
+  g.protocol.uniform_samples = 40;
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> n01(0.0, 1.0);
+  for (int l = 0; l < layers; ++l) {
+    ge::LayerRecord r;
+    r.seed = seed + static_cast<std::uint64_t>(l);
+    r.gate.passed = true;
+    for (int o = 0; o < 2; ++o) {
+      ge::OriginRecord org;
+      org.H_before = H + 0.05 * n01(rng);
+      org.mu_before = org.mu_top_before = org.mu_bottom_before = 0.34 + 0.01 * n01(rng);
+      org.v_before = 0.5;
+      for (double V2 : V2s) {
+        ge::BranchRecord b;
+        b.V2 = V2;
+        const double Dv = c_v * V2 * H / std::sqrt(P);
+        b.window_slip = std::max(8.0, 15.0 * H / std::sqrt(P) * V2);
+        const auto lengths = ge::record_sample_steps(g.protocol, b.window_slip, V2, 0.05);
+        double edge = 0.0;
+        const double offset = 0.005 * n01(rng);
+        for (auto len : lengths) {
+          const double x = edge + 0.5 * len * V2 * 0.05;
+          edge += len * V2 * 0.05;
+          b.after.x.push_back(x);
+          b.after.t.push_back(x / V2);
+          b.after.H.push_back(org.H_before + dH * (1.0 - std::exp(-x / (k_H * H))) + offset + 0.004 * n01(rng));
+          const double mu = 0.36 + 0.05 * std::exp(-x / Dv) + 0.004 * n01(rng);
+          b.after.mu.push_back(mu);
+          b.after.mu_top.push_back(mu);
+          b.after.mu_bottom.push_back(mu);
+          b.after.v.push_back(0.5 - (0.5 - 0.5 * V1 / V2) * std::exp(-x / Dv) + 0.01 * n01(rng));
+        }
+        org.branches.push_back(std::move(b));
+      }
+      r.origins.push_back(std::move(org));
+    }
+    g.layers.push_back(std::move(r));
+  }
+  return g;
+}
+
+const ge::MeasureScaling& scaling_of(const ge::CampaignAnalysis& a, const std::string& name) {
+  for (const auto& s : a.scaling)
+    if (s.measure == name) return s;
+  throw std::runtime_error("no measure " + name);
+}
+
+}  // namespace
+
+TEST_CASE("analyse_campaign tells a slip-controlled H from a time-controlled velocity profile", "[layer][campaign]") {
+  const std::vector<ge::LayerGroup> groups{
+      synthetic_group("hi", 1e-2, 1e-4, {1e-3, 3e-3, 1e-2}, 6, 11),
+      synthetic_group("lo", 1e-3, 3e-5, {3e-4, 1e-3, 3e-3}, 6, 101)};
+  const ge::CampaignAnalysis a = ge::analyse_campaign(groups);
+  REQUIRE(a.cases.size() == 6);
+  for (const auto& c : a.cases) {
+    CHECK(c.curve.layers.size() == 6);
+    CHECK(c.curve.origins == 2);
+    REQUIRE(c.H1);
+    CHECK(c.H1->modes[0].D == Approx(1.2).epsilon(0.25));  // k_H H
+  }
+  const auto& H1 = scaling_of(a, "H.1");
+  REQUIRE(H1.hypotheses);
+  CHECK(H1.hypotheses->verdict == gouge::analysis::Verdict::slip_controlled);
+  CHECK(H1.hypotheses->B.values[0].value == Approx(0.1).epsilon(0.15));
+  const auto& v1 = scaling_of(a, "v.1");
+  for (const auto& f : v1.failures) WARN(f);
+  for (const auto& e : v1.excluded) WARN(e);
+  REQUIRE(v1.hypotheses);
+  CHECK(v1.hypotheses->verdict == gouge::analysis::Verdict::time_controlled);
+  CHECK(v1.hypotheses->A.values[0].value == Approx(0.25).epsilon(0.15));
+  REQUIRE(v1.joint);
+  REQUIRE(v1.joint->a);
+  CHECK(v1.joint->a->value == Approx(1.0).margin(0.15));
+  REQUIRE(v1.joint->b);
+  CHECK(v1.joint->b->value == Approx(-0.5).margin(0.15));
+  // The jackknife over layers gives every usable point its error.
+  for (const auto& p : v1.points) CHECK(p.D_err > 0.0);
+}
+
+TEST_CASE("average_case leaves out layers that failed the gate and says why", "[layer][campaign]") {
+  ge::LayerGroup g = synthetic_group("g", 1e-2, 1e-4, {1e-3}, 4, 5);
+  g.layers[2].gate.passed = false;
+  const ge::CaseCurve c = ge::average_case(g, 1e-3, {0, 1, 2, 3});
+  CHECK(c.layers == std::vector<int>{0, 1, 3});
+  REQUIRE(c.excluded.size() == 1);
+  CHECK_THAT(c.excluded[0], Catch::Contains("stationarity gate not passed"));
+  for (auto& l : g.layers) l.gate.passed = false;
+  CHECK_THROWS_AS(ge::average_case(g, 1e-3, {0, 1, 2, 3}), gouge::analysis::FitError);
+}

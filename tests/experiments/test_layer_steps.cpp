@@ -82,6 +82,49 @@ TEST_CASE("stationarity: a flat noisy trace passes, a drifting one is refused", 
   CHECK_FALSE(ge::stationarity(synthetic_trace(5, 0.05, 0.0, 0.0, 0.01, 1), 1.5, 10, 2.0).passed);
 }
 
+namespace {
+// H and mu fluctuating with correlation slip ell (an AR(1) sequence on the trace's samples), plus a drift.
+ge::Trace correlated_trace(int n, double dx, double ell, double H_slope, double amplitude, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> g(0.0, 1.0);
+  const double r = std::exp(-dx / ell), s = amplitude * std::sqrt(1.0 - r * r);
+  ge::Trace t;
+  double eH = amplitude * g(rng), em = amplitude * g(rng);
+  for (int k = 0; k < n; ++k) {
+    eH = r * eH + s * g(rng), em = r * em + s * g(rng);
+    const double x = (k + 0.5) * dx;
+    t.x.push_back(x), t.t.push_back(x), t.v.push_back(0.5);
+    t.H.push_back(12.0 + H_slope * x + eH);
+    t.mu.push_back(0.35 + em);
+    t.mu_top.push_back(t.mu.back()), t.mu_bottom.push_back(t.mu.back());
+  }
+  return t;
+}
+}  // namespace
+
+TEST_CASE("stationarity_correlated: correlated fluctuations are not a drift; a drift still is", "[layer]") {
+  // Fluctuations of 0.02 correlated over 0.5 d, a trace of 6 d in 0.05 d samples, the test over its last 3 d.
+  int hac = 0, batches = 0;
+  constexpr int trials = 200;
+  for (std::uint64_t seed = 1; seed <= trials; ++seed) {
+    const ge::Trace t = correlated_trace(120, 0.05, 0.5, 0.0, 0.02, seed);
+    hac += ge::stationarity_correlated(t, t.x.back(), 3.0, 2.0).passed ? 1 : 0;
+    batches += ge::stationarity(t, 3.0, 10, 2.0).passed ? 1 : 0;
+  }
+  // Both H and mu must pass: a well-sized 2-sigma test passes ~0.9 of stationary traces.
+  CHECK(hac >= 0.80 * trials);
+  CHECK(hac <= 0.98 * trials);
+  // The batch test takes its correlated batches for independent and refuses many stationary layers.
+  CHECK(batches < hac);
+  // A compaction of 0.05 d per d of slip against fluctuations of 0.02: refused.
+  int refused = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const ge::Trace t = correlated_trace(120, 0.05, 0.5, -0.05, 0.02, seed);
+    refused += ge::stationarity_correlated(t, t.x.back(), 3.0, 2.0).passed ? 0 : 1;
+  }
+  CHECK(refused >= 18);
+}
+
 TEST_CASE("validate(LayerProtocol) names the field", "[layer]") {
   ge::LayerProtocol p;
   p.V2 = {p.V1};
@@ -211,7 +254,9 @@ TEST_CASE("analyse_campaign tells a slip-controlled H from a time-controlled vel
   const std::vector<ge::LayerGroup> groups{
       synthetic_group("hi", 1e-2, 1e-4, {1e-3, 3e-3, 1e-2}, 6, 11),
       synthetic_group("lo", 1e-3, 3e-5, {3e-4, 1e-3, 3e-3}, 6, 101)};
-  const ge::CampaignAnalysis a = ge::analyse_campaign(groups);
+  ge::CaseAnalysisOptions options;
+  options.stationarity.window_slip = 0.0;  // synthetic layers carry no V1 trace: every origin enters
+  const ge::CampaignAnalysis a = ge::analyse_campaign(groups, options);
   REQUIRE(a.cases.size() == 6);
   for (const auto& c : a.cases) {
     CHECK(c.curve.layers.size() == 6);
@@ -241,10 +286,12 @@ TEST_CASE("analyse_campaign tells a slip-controlled H from a time-controlled vel
 TEST_CASE("average_case leaves out layers that failed the gate and says why", "[layer][campaign]") {
   ge::LayerGroup g = synthetic_group("g", 1e-2, 1e-4, {1e-3}, 4, 5);
   g.layers[2].gate.passed = false;
-  const ge::CaseCurve c = ge::average_case(g, 1e-3, {0, 1, 2, 3});
+  ge::StationarityOptions off;
+  off.window_slip = 0.0;  // the run's gate decides
+  const ge::CaseCurve c = ge::average_case(g, 1e-3, {0, 1, 2, 3}, off);
   CHECK(c.layers == std::vector<int>{0, 1, 3});
   REQUIRE(c.excluded.size() == 1);
   CHECK_THAT(c.excluded[0], Catch::Contains("stationarity gate not passed"));
   for (auto& l : g.layers) l.gate.passed = false;
-  CHECK_THROWS_AS(ge::average_case(g, 1e-3, {0, 1, 2, 3}), gouge::analysis::FitError);
+  CHECK_THROWS_AS(ge::average_case(g, 1e-3, {0, 1, 2, 3}, off), gouge::analysis::FitError);
 }

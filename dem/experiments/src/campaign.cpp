@@ -65,7 +65,7 @@ const std::vector<std::string>& measure_names() {
   return names;
 }
 
-CaseCurve average_case(const LayerGroup& g, double V2, const std::vector<int>& use) {
+CaseCurve average_case(const LayerGroup& g, double V2, const std::vector<int>& use, const StationarityOptions& st) {
   CaseCurve c;
   c.group = g.name;
   c.V1 = g.protocol.V1;
@@ -82,7 +82,7 @@ CaseCurve average_case(const LayerGroup& g, double V2, const std::vector<int>& u
   std::vector<LayerMean> means;
   for (int li : use) {
     const LayerRecord& r = g.layers.at(static_cast<std::size_t>(li));
-    if (!r.gate.passed) {
+    if (st.window_slip <= 0.0 && !r.gate.passed) {
       std::ostringstream os;
       os << "layer seed " << r.seed << ": stationarity gate not passed (drift of H " << r.gate.drift_H << " +- "
          << r.gate.drift_H_err << ", of mu " << r.gate.drift_mu << " +- " << r.gate.drift_mu_err << " over the last "
@@ -95,6 +95,17 @@ CaseCurve average_case(const LayerGroup& g, double V2, const std::vector<int>& u
     for (std::size_t o = 0; o < r.origins.size(); ++o) {
       const BranchRecord* b = branch(r, o, V2);
       if (!b) continue;
+      if (st.window_slip > 0.0) {
+        const GateResult gs = stationarity_correlated(r.v1, r.origins[o].slip, st.window_slip, st.sigma);
+        if (!gs.passed) {
+          std::ostringstream os;
+          os << "layer seed " << r.seed << ", origin at " << r.origins[o].slip << " d: not stationary (over the "
+             << st.window_slip << " d before it, drift of H " << gs.drift_H << " +- " << gs.drift_H_err << ", of mu "
+             << gs.drift_mu << " +- " << gs.drift_mu_err << ", errors from the trace's correlated fluctuations)";
+          c.excluded.push_back(os.str());
+          continue;
+        }
+      }
       const Trace& t = b->after;
       const OriginRecord& org = r.origins[o];
       if (c.x.empty()) c.x = t.x, c.t = t.t;
@@ -122,7 +133,7 @@ CaseCurve average_case(const LayerGroup& g, double V2, const std::vector<int>& u
     means.push_back(std::move(m));
     c.layers.push_back(li);
   }
-  if (means.empty()) throw analysis::FitError("case " + g.name + ": no layer passed the stationarity gate");
+  if (means.empty()) throw analysis::FitError("case " + g.name + ": no stationary layer");
   const double n = static_cast<double>(means.size());
   auto mean_err = [&](double LayerMean::*f, double& mean, double& err) {
     mean = 0.0, err = 0.0;
@@ -227,7 +238,7 @@ CampaignAnalysis analyse_campaign(const std::vector<LayerGroup>& groups, const C
     for (double V2 : g.protocol.V2) {
       CaseAnalysis a;
       try {
-        a = analyse_case(average_case(g, V2, all), o);
+        a = analyse_case(average_case(g, V2, all, o.stationarity), o);
       } catch (const analysis::FitError& e) {
         continue;  // no usable layer for this case
       }
@@ -241,7 +252,7 @@ CampaignAnalysis analyse_campaign(const std::vector<LayerGroup>& groups, const C
             if (q != k) keep.push_back(used[q]);
           std::vector<double> d(nm, nan);
           try {
-            const CaseAnalysis r = analyse_case(average_case(g, V2, keep), o, false);
+            const CaseAnalysis r = analyse_case(average_case(g, V2, keep, o.stationarity), o, false);
             for (std::size_t m = 0; m < nm; ++m)
               if (r.measures[m].ok) d[m] = r.measures[m].D;
           } catch (const analysis::FitError&) {
@@ -359,24 +370,14 @@ CampaignAnalysis analyse_campaign(const std::vector<LayerGroup>& groups, const C
 
 std::vector<SteadyPoint> steady_points(const std::vector<LayerGroup>& groups, const CampaignAnalysis& a) {
   std::vector<SteadyPoint> out;
-  for (const auto& g : groups) {
-    std::vector<double> mu;
-    double H = 0.0;
-    for (const auto& r : g.layers) {
-      if (!r.gate.passed || r.origins.empty()) continue;
-      double m = 0.0;
-      for (const auto& o : r.origins) m += o.mu_before / static_cast<double>(r.origins.size());
-      mu.push_back(m);
-      H += r.origins.front().H_before;
-    }
-    if (mu.size() < 2) continue;
-    const double n = static_cast<double>(mu.size());
-    H /= n;
-    double mean = 0.0, var = 0.0;
-    for (double v : mu) mean += v / n;
-    for (double v : mu) var += (v - mean) * (v - mean) / (n - 1.0);
-    out.push_back({g.protocol.V1 * std::sqrt(g.scene.m / g.scene.P) / H, mean, std::sqrt(var / n), g.name + " before"});
-  }
+  // Before the step: the pre-step state of the origins that entered the group's first case.
+  for (const auto& g : groups)
+    for (const auto& c : a.cases)
+      if (c.curve.group == g.name && c.curve.layers.size() >= 2) {
+        const CaseCurve& k = c.curve;
+        out.push_back({k.V1 * std::sqrt(k.m / k.P) / k.H, k.mu_before, k.mu_before_err, g.name + " before"});
+        break;
+      }
   for (const auto& c : a.cases) {
     const CaseCurve& k = c.curve;
     if (k.layers.size() < 2 || k.x.empty()) continue;

@@ -188,6 +188,50 @@ GateResult stationarity(const Trace& tr, double window_slip, int batches, double
   return g;
 }
 
+GateResult stationarity_correlated(const Trace& tr, double end, double window_slip, double sigma) {
+  GateResult g;
+  g.window_slip = window_slip;
+  // The trace up to `end` gives the fluctuations' variance and integrated correlation slip; the window gives
+  // the drift: the mean of its second half minus that of its first.
+  std::vector<std::size_t> all, win;
+  for (std::size_t k = 0; k < tr.x.size(); ++k) {
+    if (tr.x[k] > end) continue;
+    all.push_back(k);
+    if (tr.x[k] >= end - window_slip) win.push_back(k);
+  }
+  if (win.size() < 8 || all.size() < 16) return g;  // too short to tell: not passed
+  const double dx = (tr.x[all.back()] - tr.x[all.front()]) / static_cast<double>(all.size() - 1);
+  auto test = [&](const std::vector<double>& y, double& drift, double& err) {
+    // Residuals about the straight line through the whole trace: variance and lag-1 correlation r, hence the
+    // integrated correlation slip dx (1 + r) / (1 - r) of an AR(1) sequence.
+    const double n = static_cast<double>(all.size());
+    double mx = 0.0, my = 0.0;
+    for (std::size_t k : all) mx += tr.x[k] / n, my += y[k] / n;
+    double sxx = 0.0, sxy = 0.0;
+    for (std::size_t k : all) sxx += (tr.x[k] - mx) * (tr.x[k] - mx), sxy += (tr.x[k] - mx) * (y[k] - my);
+    const double b = sxy / sxx;
+    std::vector<double> e;
+    for (std::size_t k : all) e.push_back(y[k] - my - b * (tr.x[k] - mx));
+    double c0 = 0.0, c1 = 0.0;
+    for (std::size_t i = 0; i < e.size(); ++i) c0 += e[i] * e[i] / n;
+    for (std::size_t i = 1; i < e.size(); ++i) c1 += e[i] * e[i - 1] / n;
+    const double r = std::clamp(c1 / c0, 0.0, 0.99);  // a negative lag-1 correlation would shrink the error: not used
+    const double slip_int = dx * (1.0 + r) / (1.0 - r);
+    const std::size_t half = win.size() / 2;
+    double first = 0.0, second = 0.0;
+    for (std::size_t i = 0; i < half; ++i) first += y[win[i]] / static_cast<double>(half);
+    for (std::size_t i = half; i < win.size(); ++i) second += y[win[i]] / static_cast<double>(win.size() - half);
+    drift = second - first;
+    // Each half's mean has variance c0 * max(slip_int, dx) / (its length), at least that of independent samples.
+    const double len1 = static_cast<double>(half) * dx, len2 = static_cast<double>(win.size() - half) * dx;
+    err = std::sqrt(c0 * slip_int * (1.0 / len1 + 1.0 / len2));
+  };
+  test(tr.H, g.drift_H, g.drift_H_err);
+  test(tr.mu, g.drift_mu, g.drift_mu_err);
+  g.passed = std::abs(g.drift_H) <= sigma * g.drift_H_err && std::abs(g.drift_mu) <= sigma * g.drift_mu_err;
+  return g;
+}
+
 LayerRecord run_layer(const dem::Scene& scene, const LayerProtocol& p, const LayerObserver& progress) {
   validate(p);
   dem::validate(scene);

@@ -47,10 +47,19 @@ struct CaseCurve {
   Series H_curve, mu, mu_top, mu_bottom, v;
 };
 
-// Averages the layers `use` (indices into g.layers; those failing the gate are left out and listed) of
-// group g for the step to V2. Throws analysis::FitError when fewer than one layer remains or the records'
-// sample grids differ.
-[[nodiscard]] CaseCurve average_case(const LayerGroup& g, double V2, const std::vector<int>& use);
+// Which origins enter: an origin is stationary when stationarity_correlated over the window_slip of its layer's
+// V1 trace before it passes (the run's own batch-means gate is recorded but, its batches being correlated, not
+// used to decide). Off (window_slip = 0): every origin enters whose layer passed the run's gate.
+struct StationarityOptions {
+  double window_slip = 2.0;  // [d]
+  double sigma = 2.0;
+};
+
+// Averages the layers `use` (indices into g.layers) of group g for the step to V2, each over its stationary
+// origins; the origins and layers left out are listed with the reason. Throws analysis::FitError when no layer
+// remains or the records' sample grids differ.
+[[nodiscard]] CaseCurve average_case(const LayerGroup& g, double V2, const std::vector<int>& use,
+                                     const StationarityOptions& stationarity = {});
 
 // A relaxation slip measured on a case: name ("H.1", "H.2.fast", "H.2.slow", "mu.1", "mu.2.fast",
 // "mu.2.slow", "v.1", "H.half", "mu.half", "v.half"), value, the fit's own error, and whether it is usable
@@ -69,6 +78,7 @@ struct CaseAnalysisOptions {
   double mu_start_in_Dv = 2.0;           // mu is fitted past this multiple of D_v (the velocity profile's scale)
   double mu_start_min = 0.05;            // and past this slip [d] at least (the elastic loading at the switch)
   double min_H_span = 1.3;               // the joint fit fits an exponent of H only if max H / min H >= this
+  StationarityOptions stationarity;      // which origins enter a case
 };
 
 struct CaseAnalysis {

@@ -118,6 +118,14 @@ using LayerObserver = std::function<void(const LayerProgress&)>;
 // The stationarity test of the gate on a trace (its last window_slip of slip).
 [[nodiscard]] GateResult stationarity(const Trace& trace, double window_slip, int batches, double sigma);
 
+// The drift over the window_slip before `end` of a trace whose fluctuations are correlated along the slip (a
+// wandering shear band: at V1, H decorrelates over ~0.7 d): the mean of the window's second half minus that of its
+// first, against the error of those means from the trace's own fluctuations (the residual variance about a
+// straight line through the trace up to `end`, and its integrated correlation slip from the lag-1 correlation of an
+// AR(1) sequence). passed: both |drift| <= sigma * error. The run's batch-means gate takes its batches for
+// independent, which they are not when the correlation slip exceeds a batch.
+[[nodiscard]] GateResult stationarity_correlated(const Trace& trace, double end, double window_slip, double sigma);
+
 // Prepares a new layer from scene (scene.seed), gates it and records every origin and branch.
 // Throws dem::InvalidParameter for a bad protocol and dem::PhysicsFailure when the engine fails.
 [[nodiscard]] LayerRecord run_layer(const dem::Scene& scene, const LayerProtocol& protocol,

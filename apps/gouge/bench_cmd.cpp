@@ -188,7 +188,7 @@ Reference reference(const Block& b) {
     // Confirmation by a second family: CVODE's implicit multistep methods (BDF for the stiff case, where Adams
     // would be step-bound, Adams otherwise) at the same tolerances, and the Runge-Kutta family's own
     // convergence (rk8pd one decade looser).
-    const bool stiff = b.C < 1e-2;
+    const bool stiff = b.evolution.tau < 1e-2;
     const sl::Method second = stiff ? sl::Method::cvode_bdf : sl::Method::cvode_adams;
     const sl::Result c = sl::solve(b, second, tight);
     const Traj ct = sample_entry(b, Entry{second}, tight, g);

@@ -152,7 +152,7 @@ void read_physical(Config& cfg, Scene& sc) {
     layer["tau_source"] = "eq. 7: tau = c (H/d) sqrt(m/(P d))";
   }
   const fr::SliderNumbers n = fr::slider_numbers(M, Omega, N, tau, m, d);
-  sc.block.C = n.C;
+  sc.block.evolution.tau = n.C;
   sc.block.kappa = n.kappa;
   sc.physical = {{"M_kg", M},
                  {"Omega_rad_per_s", Omega},
@@ -193,7 +193,7 @@ Scene read_scene(Config& cfg) {
   if (physical) {
     read_physical(cfg, sc);
   } else if (!rs) {
-    sc.block.C = cfg.number("slider.C", 1.0, Range::positive());
+    sc.block.evolution.tau = cfg.number("slider.C", 1.0, Range::positive());
     sc.block.kappa = cfg.number("friction.kappa", 1.0, Range::positive());
   }
   sc.block.mu_s = cfg.number("slider.mu_s", 0.6, Range::non_negative());
@@ -349,7 +349,7 @@ void run_cycles(const Options& o, const Config& cfg, const Scene& sc) {
     std::visit(
         [&](const auto& law) {
           using L = std::decay_t<decltype(law)>;
-          const sl::DrivenBlock<L> d{{sc.block.C, mu_s, sc.block.kappa, law}, sc.v0};
+          const sl::DrivenBlock<L> d{{sc.block.evolution.tau, mu_s, sc.block.kappa, law}, sc.v0};
           double t0 = 0.0;
           for (long k = 0; k < sc.events; ++k) {
             const sl::Result r = sl::solve(d, sc.method, sc.tol);
@@ -421,7 +421,7 @@ void run_cycles(const Options& o, const Config& cfg, const Scene& sc) {
     } else {
       j["slip"] = 0.0;
     }
-    j["C"] = sc.block.C;
+    j["C"] = sc.block.evolution.tau;
     j["mu_s"] = sc.block.mu_s;
     j["kappa"] = sc.block.kappa;
     j["law"] = law_json(sc.law);
@@ -475,7 +475,7 @@ void run(const Options& o) {
     } else
     std::visit(
         [&](const auto& law) {
-          const sl::SpringBlock<std::decay_t<decltype(law)>> block{sc.block.C, sc.block.mu_s, sc.block.kappa, law};
+          const sl::SpringBlock<std::decay_t<decltype(law)>> block{sc.block.evolution.tau, sc.block.mu_s, sc.block.kappa, law};
           if (sc.trajectory) {
             samples.reserve(sc.samples);
             r = sl::solve(block, sc.method, sc.tol, [&](const sl::Sample& s) { samples.push_back(s); }, sc.samples);
@@ -530,7 +530,7 @@ void run(const Options& o) {
     j["newton_iters"] = r.newton_iters;
     j["wall_seconds"] = r.wall_seconds;
     j["wall_seconds_with_sampling"] = wall_total;
-    j["C"] = sc.block.C;
+    j["C"] = sc.block.evolution.tau;
     j["mu_s"] = sc.block.mu_s;
     j["kappa"] = sc.block.kappa;
     if (sc.evolution == "length-free") {

@@ -41,7 +41,7 @@ int main() {
   // The two sample grids differ slightly (each is uniform up to its own stop time): compare at CVODE's times
   // against the closed form evaluated there.
   double dx = 0.0, dmu = 0.0;
-  const double C = block.C, ms = block.mu_s, md = block.law.mu_d;
+  const double C = block.evolution.tau, ms = block.mu_s, md = block.law.mu_d;
   for (const auto& s : c) {
     const double mu = (ms - md) * std::exp(-s.t / C) + md;
     const double x = -(ms - md) / (1 + C * C) * (C * std::sin(s.t) + std::cos(s.t) + C * C * std::exp(-s.t / C)) - md;

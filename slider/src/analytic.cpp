@@ -21,8 +21,8 @@ namespace {
 // small s or at large C (for C = 1e4 the bracket in v is ~1e4 times smaller than its terms).
 struct Closed {
   double C, mu_s, mu_d, A, D;
-  explicit Closed(const SpringBlock<friction::Constant>& b)
-      : C(b.C), mu_s(b.mu_s), mu_d(b.law.mu_d), A(b.mu_s - b.law.mu_d), D(1.0 + b.C * b.C) {}
+  explicit Closed(const ClosedFormBlock& b)
+      : C(b.evolution.tau), mu_s(b.mu_s), mu_d(b.law.mu_d), A(b.mu_s - b.law.mu_d), D(1.0 + b.evolution.tau * b.evolution.tau) {}
   [[nodiscard]] double em(double s) const { return std::expm1(-s / C); }  // e^{-s/C} - 1
   [[nodiscard]] double omc(double s) const {                               // 1 - cos s
     const double h = std::sin(0.5 * s);
@@ -50,7 +50,7 @@ double first_fall(F&& f, double hi, int n) {
 
 }  // namespace
 
-State analytic_state(const SpringBlock<friction::Constant>& b, double s) {
+State analytic_state(const ClosedFormBlock& b, double s) {
   const Closed c(b);
   const double x = -b.mu_s + c.dx(s), v = c.v(s);
   // Frictional work from the energy balance, which the closed form satisfies identically.
@@ -58,7 +58,7 @@ State analytic_state(const SpringBlock<friction::Constant>& b, double s) {
   return {x, v, c.mu(s), w};
 }
 
-Result run_analytic(const SpringBlock<friction::Constant>& b) {
+Result run_analytic(const ClosedFormBlock& b) {
   const auto t0 = std::chrono::steady_clock::now();
   const Closed c(b);
   Result r;

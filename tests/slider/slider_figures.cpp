@@ -70,7 +70,7 @@ void ieps() {
               "|d v_max|", "steps", "fails", "newton", "rhs", "jac");
   for (double C : {1.0, 1e-2}) {
   auto blk = fig4_block();
-  blk.C = C;
+  blk.evolution.tau = C;
   const Result ref = solve(blk, Method::cvode_bdf, ref_tol);
   for (Method m : {Method::cvode_bdf, Method::gsl_msbdf}) {
     for (double e : {0.0, 1e-12, 1e-9, 1e-6, 1e-3, 1e-1}) {

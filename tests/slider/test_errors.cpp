@@ -29,7 +29,7 @@ TEST_CASE("out-of-range block parameters", "[slider][errors]") {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (double C : {0.0, -1.0, nan}) {
     auto b = good;
-    b.C = C;
+    b.evolution.tau = C;
     CHECK(field_of([&] { (void)solve(b, Method::cvode_bdf, Tolerances{}); }) == "slider.C");
   }
   for (double phi : {0.0, -0.3}) {

@@ -43,10 +43,10 @@ TEST_CASE("the Jacobian bound: slope taken at I_eps below it, exact above", "[sl
   double J[16];
   const double y_small[4] = {-0.5, 1e-9 / b.kappa, 0.5, 0.0};
   b.jacobian(y_small, J, I_eps);
-  CHECK(J[imu * 4 + iv] == Approx(b.kappa * b.law.dmu_ss_dI(I_eps) / b.C));
+  CHECK(J[imu * 4 + iv] == Approx(b.kappa * b.law.dmu_ss_dI(I_eps) / b.evolution.tau));
   const double y_big[4] = {-0.5, 1e-3 / b.kappa, 0.5, 0.0};
   b.jacobian(y_big, J, I_eps);
-  CHECK(J[imu * 4 + iv] == Approx(b.kappa * b.law.dmu_ss_dI(1e-3) / b.C));
+  CHECK(J[imu * 4 + iv] == Approx(b.kappa * b.law.dmu_ss_dI(1e-3) / b.evolution.tau));
   const double y_rest[4] = {-0.5, -1e-3, 0.5, 0.0};
   b.jacobian(y_rest, J, I_eps);
   CHECK(J[imu * 4 + iv] == 0.0);  // rest extension: mu_ss flat for I <= 0
@@ -76,7 +76,7 @@ TEST_CASE("the start: x'' = 0, x''' = (mu_s - mu_ss(0))/C > 0 iff the block slip
   double dy[4];
   b.rhs(y0.data(), dy);
   CHECK(dy[iv] == 0.0);
-  CHECK(-dy[imu] == Approx((b.mu_s - b.law.mu_ss(0.0)) / b.C));
+  CHECK(-dy[imu] == Approx((b.mu_s - b.law.mu_ss(0.0)) / b.evolution.tau));
   CHECK(b.slips());
   b.mu_s = 0.3;
   CHECK(!b.slips());

@@ -2,9 +2,12 @@
 // Steady-state friction laws mu_ss(I) of a sheared granular layer, as small value types.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <concepts>
 #include <string_view>
+
+#include "gouge/friction/parameters.hpp"
 
 namespace gouge::friction {
 
@@ -14,8 +17,8 @@ namespace gouge::friction {
 // returns its rest value mu_ss(0) with slope 0: the layer at rest. This is a defined extension of
 // the law, not a clip of the ODE state, and it keeps every right-hand side free of NaN.
 //
-// Adding a law means writing one such type (name, parameters, mu_ss, dmu_ss_dI) and adding it to
-// the variant in the command line; nothing else changes.
+// Adding a law means writing one such type (name, parameters(), mu_ss, dmu_ss_dI) and adding it to
+// AnySteady (any_law.hpp); scenes and summaries reach it through its parameter table.
 template <class L>
 concept SteadyLaw = std::copyable<L> && requires(const L& law, double I) {
   { L::name } -> std::convertible_to<std::string_view>;
@@ -30,9 +33,13 @@ struct Constant {
 
   [[nodiscard]] constexpr double mu_ss(double /*I*/) const { return mu_d; }
   [[nodiscard]] constexpr double dmu_ss_dI(double /*I*/) const { return 0.0; }
+
+  static constexpr auto parameters() {
+    return std::array{Parameter<Constant>{"mu_d", &Constant::mu_d, Dimension::none, "mu_ss = mu_d, >= 0"}};
+  }
 };
 
-// Power law mu_ss = mu0 + s * I^phi (Hatano 2009 eq. 15; Hatano 2007 found phi ~ 0.3, s ~ 0.1).
+// Power law mu_ss = mu0 + s * I^phi (Hatano 2009 eq. 14; Hatano 2007 found phi ~ 0.3, s ~ 0.1).
 // For 0 < phi < 1 the slope s*phi*I^(phi-1) diverges as I -> 0+: it is returned exactly for I > 0
 // (finite for every representable I > 0) and is 0 on the rest extension I <= 0. Solvers that need
 // a bounded Jacobian must bound it themselves (see slider/ and docs/theory.md).
@@ -45,6 +52,12 @@ struct Power {
   [[nodiscard]] double mu_ss(double I) const { return I > 0.0 ? mu0 + s * std::pow(I, phi) : mu0; }
   [[nodiscard]] double dmu_ss_dI(double I) const {
     return I > 0.0 ? s * phi * std::pow(I, phi - 1.0) : 0.0;
+  }
+
+  static constexpr auto parameters() {
+    return std::array{Parameter<Power>{"mu0", &Power::mu0, Dimension::none, "mu_ss at I -> 0, >= 0"},
+                      Parameter<Power>{"s", &Power::s, Dimension::none, "prefactor of I^phi, >= 0"},
+                      Parameter<Power>{"phi", &Power::phi, Dimension::none, "exponent, > 0"}};
   }
 };
 
@@ -63,6 +76,12 @@ struct Midi {
   }
   [[nodiscard]] double dmu_ss_dI(double I) const {
     return I > 0.0 ? (mu_2 - mu_1) * I0 / ((I + I0) * (I + I0)) : 0.0;
+  }
+
+  static constexpr auto parameters() {
+    return std::array{Parameter<Midi>{"mu_1", &Midi::mu_1, Dimension::none, "mu_ss at I -> 0, >= 0"},
+                      Parameter<Midi>{"mu_2", &Midi::mu_2, Dimension::none, "mu_ss at I -> infinity, >= mu_1"},
+                      Parameter<Midi>{"I0", &Midi::I0, Dimension::none, "crossover inertial number, > 0"}};
   }
 };
 

@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: MIT
 // The naive baseline: classical fixed-step Runge-Kutta 4, the integrator users write themselves.
-// Header-only; for the work-precision report (gouge bench slider), not for production runs.
+// Header-only; for the work-precision report (bench/slider) and the velocity steps, not for production runs.
 #pragma once
 
 #include <chrono>
 #include <cmath>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "gouge/slider/errors.hpp"
@@ -13,22 +14,45 @@
 
 namespace gouge::slider {
 
+// One classical RK4 step of y' = f(y) from y over h. Y is a double or a std::array of doubles; f maps a Y to
+// its rate. The one RK4 of gouge: the spring-block baseline below and the imposed velocity steps of
+// `gouge slider velocity-step` both step with it.
+template <class Y, class F>
+[[nodiscard]] Y rk4_step(F&& f, const Y& y, double h) {
+  auto axpy = [](const Y& a, double c, const Y& b) {
+    if constexpr (std::is_floating_point_v<Y>) {
+      return a + c * b;
+    } else {
+      Y out{};
+      for (std::size_t i = 0; i < out.size(); ++i) out[i] = a[i] + c * b[i];
+      return out;
+    }
+  };
+  const Y k1 = f(y);
+  const Y k2 = f(axpy(y, 0.5 * h, k1));
+  const Y k3 = f(axpy(y, 0.5 * h, k2));
+  const Y k4 = f(axpy(y, h, k3));
+  if constexpr (std::is_floating_point_v<Y>) {
+    return y + h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+  } else {
+    Y out{};
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = y[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+    return out;
+  }
+}
+
 namespace detail {
 
 template <class Block>
 State rk4_step(const Block& b, const State& y, double h, long& rhs_evals) {
-  State k1{}, k2{}, k3{}, k4{}, t{};
-  b.rhs(y.data(), k1.data());
-  for (std::size_t i = 0; i < state_size; ++i) t[i] = y[i] + 0.5 * h * k1[i];
-  b.rhs(t.data(), k2.data());
-  for (std::size_t i = 0; i < state_size; ++i) t[i] = y[i] + 0.5 * h * k2[i];
-  b.rhs(t.data(), k3.data());
-  for (std::size_t i = 0; i < state_size; ++i) t[i] = y[i] + h * k3[i];
-  b.rhs(t.data(), k4.data());
   rhs_evals += 4;
-  State out{};
-  for (std::size_t i = 0; i < state_size; ++i) out[i] = y[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-  return out;
+  return slider::rk4_step(
+      [&](const State& z) {
+        State dz{};
+        b.rhs(z.data(), dz.data());
+        return dz;
+      },
+      y, h);
 }
 
 // |state| beyond this (or a NaN/inf) means the step is above RK4's stability limit.

@@ -41,10 +41,13 @@ inline constexpr std::array<Method, 6> all_methods{Method::analytic,  Method::cv
 [[nodiscard]] std::string_view name(Method m);
 // The method of that name, or nullopt.
 [[nodiscard]] std::optional<Method> parse_method(std::string_view text);
-// Whether a method can integrate a law: the closed form exists only for the constant law (eqs. 11-12).
-template <friction::SteadyLaw Law>
+// The block the closed form solves (eqs. 11-12): constant mu_d on the length-free law.
+using ClosedFormBlock = SpringBlock<friction::Constant, friction::LengthFree>;
+// Whether a method can integrate a law: the closed form exists only for the constant steady law on the
+// length-free evolution law (eqs. 11-12), started from rest.
+template <friction::SteadyLaw Law, friction::EvolutionLaw Evo = friction::LengthFree>
 [[nodiscard]] constexpr bool supports(Method m) {
-  return m != Method::analytic || std::same_as<Law, friction::Constant>;
+  return m != Method::analytic || (std::same_as<Law, friction::Constant> && std::same_as<Evo, friction::LengthFree>);
 }
 
 // Tolerances and limits of the numerical methods. The error weight of component i is
@@ -147,11 +150,11 @@ struct Sink {
 // Solve proper: events, no output.
 Result run_cvode(const System& sys, Method m, const Tolerances& tol);
 Result run_gsl(const System& sys, Method m, const Tolerances& tol);
-Result run_analytic(const SpringBlock<friction::Constant>& b);
+Result run_analytic(const ClosedFormBlock& b);
 // Sampling pass: the state at each of times (increasing, all before the stop found by the solve).
 void sample_cvode(const System& sys, Method m, const Tolerances& tol, const std::vector<double>& times, Sink sink);
 void sample_gsl(const System& sys, Method m, const Tolerances& tol, const std::vector<double>& times, Sink sink);
-State analytic_state(const SpringBlock<friction::Constant>& b, double s);
+State analytic_state(const ClosedFormBlock& b, double s);
 
 [[nodiscard]] bool is_cvode(Method m);
 Result no_slip_result(Method m, const State& y0, double mu_ss0);
@@ -165,6 +168,19 @@ inline std::string show3(double v) {
   os << v;
   return os.str();
 }
+// Refuses the closed form for a block it does not solve: another steady or evolution law, or a start speed.
+template <friction::SteadyLaw Law, friction::EvolutionLaw Evo>
+void check_method(const SpringBlock<Law, Evo>& block, Method method) {
+  if (method != Method::analytic) return;
+  if (!supports<Law, Evo>(method))
+    throw InvalidParameter("solver.method", "\"analytic\"",
+                           "with friction.law = \"constant\" and friction.evolution = \"length-free\" only (the "
+                           "closed form, eqs. 11-12, needs a constant mu_d relaxing at rate 1/C)");
+  if (block.v_init != 0.0)
+    throw InvalidParameter("solver.method", "\"analytic\"",
+                           "with slider.v_init = 0 only (the closed form, eqs. 11-12, starts from rest)");
+}
+
 inline constexpr double min_resolution = 10.0;  // v_max must exceed 10 (rtol |x0| + atol)
 inline void check_resolved(const Result& r, const Tolerances& tol) {
   const double unit = tol.rtol * std::abs(r.x0) + tol.atol;
@@ -181,15 +197,13 @@ inline void check_resolved(const Result& r, const Tolerances& tol) {
 
 // Integrates the block from the start until it stops. Throws InvalidParameter (bad block, bad
 // tolerances, or a method that cannot do the law) and SolverFailure.
-template <friction::SteadyLaw Law>
-Result solve(const SpringBlock<Law>& block, Method method, const Tolerances& tol) {
+template <friction::SteadyLaw Law, friction::EvolutionLaw Evo>
+Result solve(const SpringBlock<Law, Evo>& block, Method method, const Tolerances& tol) {
   block.validate();
   tol.validate();
-  if (!supports<Law>(method))
-    throw InvalidParameter("solver.method", "\"analytic\"",
-                           "with friction.law = \"constant\" only (the closed form, eqs. 11-12, needs a constant mu_d)");
+  detail::check_method(block, method);
   if (!block.slips()) return detail::no_slip_result(method, block.initial(), block.law.mu_ss(0.0));
-  if constexpr (std::same_as<Law, friction::Constant>) {
+  if constexpr (std::same_as<SpringBlock<Law, Evo>, ClosedFormBlock>) {
     if (method == Method::analytic) return detail::run_analytic(block);
   }
   const detail::System sys = detail::make_system(block);
@@ -202,9 +216,9 @@ Result solve(const SpringBlock<Law>& block, Method method, const Tolerances& tol
 // the last being the stop itself (the solve's refined stop state). The grid is integrated in a second
 // pass of the same method and tolerances, through dense output (CVODE) or by stepping to the grid
 // times (GSL); the Result's counts are of the first pass. Observer: callable with (const Sample&).
-template <friction::SteadyLaw Law, class Observer>
+template <friction::SteadyLaw Law, friction::EvolutionLaw Evo, class Observer>
   requires std::invocable<Observer&, const Sample&>
-Result solve(const SpringBlock<Law>& block, Method method, const Tolerances& tol, Observer&& observer,
+Result solve(const SpringBlock<Law, Evo>& block, Method method, const Tolerances& tol, Observer&& observer,
              std::size_t samples) {
   if (samples < 2) throw InvalidParameter("output.samples", std::to_string(samples), ">= 2");
   Result r = solve(block, method, tol);
@@ -223,7 +237,7 @@ Result solve(const SpringBlock<Law>& block, Method method, const Tolerances& tol
   auto sink_fn = [](void* c, double t, const double* y) { (*static_cast<decltype(emit)*>(c))(t, y); };
   const detail::Sink sink{&emit, sink_fn};
   bool done = false;
-  if constexpr (std::same_as<Law, friction::Constant>) {
+  if constexpr (std::same_as<SpringBlock<Law, Evo>, ClosedFormBlock>) {
     if (method == Method::analytic) {
       for (double t : times) {
         const State y = detail::analytic_state(block, t);
@@ -239,7 +253,7 @@ Result solve(const SpringBlock<Law>& block, Method method, const Tolerances& tol
     else
       detail::sample_gsl(sys, method, tol, times, sink);
   }
-  const State ys{r.x_stop, 0.0, r.mu_stop, r.work};
+  const State ys{r.x_stop, 0.0, r.mu_stop, r.work};  // v = 0 at the stop by definition
   emit(r.stop_time, ys.data());
   return r;
 }
@@ -247,8 +261,8 @@ Result solve(const SpringBlock<Law>& block, Method method, const Tolerances& tol
 // One slip of the driven block (stick-slip cycles) from the static threshold to the stop. The closed
 // form is not offered (solver.method = "analytic" throws InvalidParameter). Result::slip is the
 // block's displacement, (x_stop - x0) + v0 stop_time; x0, x_stop are spring extensions.
-template <friction::SteadyLaw Law>
-Result solve(const DrivenBlock<Law>& driven, Method method, const Tolerances& tol) {
+template <friction::SteadyLaw Law, friction::EvolutionLaw Evo>
+Result solve(const DrivenBlock<Law, Evo>& driven, Method method, const Tolerances& tol) {
   driven.validate();
   tol.validate();
   if (method == Method::analytic)
@@ -273,10 +287,12 @@ void sample_at(const Block& block, Method method, const Tolerances& tol, const s
                Observer&& observer) {
   block.validate();
   tol.validate();
-  constexpr bool closed_form = std::same_as<Block, SpringBlock<friction::Constant>>;
+  constexpr bool closed_form = std::same_as<Block, ClosedFormBlock>;
   if (method == Method::analytic && !closed_form)
     throw InvalidParameter("solver.method", "\"analytic\"",
-                           "with friction.law = \"constant\" and v0 = 0 only (the closed form, eqs. 11-12)");
+                           "with friction.law = \"constant\", friction.evolution = \"length-free\" and v0 = 0 only "
+                           "(the closed form, eqs. 11-12)");
+  if constexpr (closed_form) detail::check_method(block, method);
   auto emit = [&](double t, const double* y) {
     observer(Sample{t, y[ix], y[iv], detail::mu_of(block, y), block.mu_ss(y), y[iw]});
   };

@@ -78,6 +78,7 @@ inline Result start_result(Method m, const System& sys) {
   Result r;
   r.method = std::string(name(m));
   r.x0 = sys.y0[ix];
+  r.v_max = sys.y0[iv];  // the start speed v_init: the largest speed of a block that only decelerates
   r.mu_min = sys.mu(sys.ctx, sys.y0.data());
   return r;
 }

@@ -82,6 +82,7 @@ Result solve_rk4(const Block& b, double h, const Tolerances& tol) {
   State y = b.initial();
   const double mu_s = -y[ix];
   r.x0 = y[ix];
+  r.v_max = y[iv];
   r.mu_min = y[imu];
   if (!b.slips()) {
     r.status = Status::no_slip;

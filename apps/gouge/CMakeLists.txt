@@ -11,7 +11,7 @@ target_link_libraries(gouge PRIVATE gouge_cli_support gouge::analysis gouge_warn
 
 # Subcommands join as their modules land.
 if(TARGET gouge_slider AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/slider_cmd.cpp)
-  target_sources(gouge PRIVATE slider_cmd.cpp slider_vstep.cpp bench_cmd.cpp)
+  target_sources(gouge PRIVATE slider_cmd.cpp slider_params.cpp slider_vstep.cpp bench_cmd.cpp)
   target_link_libraries(gouge PRIVATE gouge::slider)
   # plotting scripts: PREFIX/DATADIR/gouge/examples beside an installed gouge, else this source tree (scripts.hpp)
   include(GNUInstallDirs)

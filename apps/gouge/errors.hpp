@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The two failure kinds of the command line and their exit codes.
+// The two failure kinds of the command line, their exit codes, and the one format of a bad value.
 #pragma once
 
 #include <stdexcept>
@@ -19,5 +19,22 @@ struct InputError : std::runtime_error {
 struct RunFailure : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+// "key 'KEY' = VALUE is not allowed: allowed ALLOWED": every value a library's validate() refuses is shown
+// from the error's fields (field, value, allowed), never from its message text.
+inline InputError out_of_range(const std::string& key, const std::string& value, const std::string& allowed) {
+  return InputError("key '" + key + "' = " + value + " is not allowed: allowed " + allowed);
+}
+
+// The same for any typed parameter error of the libraries (gouge::slider, gouge::dem), which all carry the
+// field, the value as text and the allowed range; key_of maps the library's field name to the scene key.
+template <class E, class KeyOf>
+InputError from_invalid(const E& e, KeyOf&& key_of) {
+  return out_of_range(key_of(e.field()), e.value(), e.allowed());
+}
+template <class E>
+InputError from_invalid(const E& e) {
+  return out_of_range(e.field(), e.value(), e.allowed());
+}
 
 }  // namespace gouge::cli

@@ -8,6 +8,11 @@
 #   no_slip                   mu_s = mu_ss(0): the block never starts; exit 0, status no_slip, zero slip
 #   help                      `gouge slider --help` names every key
 #   plot                      fig4 scene, then examples/plot_fig4.py writes fig4.png (skips if no matplotlib)
+#   params MODEL              a params.json of the new schema naming MODEL: exit 0, the law built and the reason
+#                             printed, summary.json's evolution_law and law_source as the file says
+#   params_legacy             docs/results/params.json (no "relaxation"): time-controlled from the top-level c
+#   params_bad WORDS JSON     a params.json with JSON: exit 2, every word of WORDS in the message, nothing written
+#   preset                    friction.preset = "paper" gives fig4.toml's law and its slip
 set -u
 gouge=$1 src=$2 work=$3 case=$4
 shift 4
@@ -114,6 +119,67 @@ bench)
   head -1 "$out/work_precision.csv" | grep -q '^case,method,rtol,atol,error,wall_seconds,steps,rhs_evals,jac_evals,status' || fail "bad header"
   [ "$(($(wc -l < "$out/work_precision.csv") - 1))" = 60 ] || fail "expected 6 methods x 10 tolerances"
   grep -q "cheapest method" "$out/work_precision.md" || fail "no targets table"
+  ;;
+params)
+  model=$1
+  mkdir -p "$out"
+  pj="$out/params.json"
+  printf '{"relaxation": {"model": "%s", "c": 0.9, "c_err": 0.1, "k": 0.05, "k_err": 0.01, "why": "test reason %s"},\n' \
+    "$model" "$model" > "$pj"
+  printf ' "mu0": 0.3, "mu0_err": 0.01, "s": 0.2, "s_err": 0.02, "phi": 0.3, "phi_err": 0.03}\n' >> "$pj"
+  msg=$("$gouge" slider "$src/examples/scenes/from_params.toml" --params "$pj" --out "$out/run") || fail "exit $?"
+  grep -qF "$model relaxation" <<< "$msg" || fail "does not say which law: $msg"
+  grep -qF "why: test reason $model" <<< "$msg" || fail "does not say why: $msg"
+  want=$model; [ "$model" = time-controlled ] && want=length-free
+  /usr/bin/python3 - "$out/run/summary.json" "$model" "$want" <<'PY' || fail "summary.json: $(cat "$out/run/summary.json")"
+import json, sys
+s = json.load(open(sys.argv[1]))
+model, want = sys.argv[2], sys.argv[3]
+assert s["status"] == "stopped" and s["slip"] > 0, s["status"]
+assert s["evolution_law"]["name"] == want, s["evolution_law"]
+assert s["law_source"]["model"] == model and s["law_source"]["schema"] == "relaxation", s["law_source"]
+assert s["law"] == {"name": "power", "mu0": 0.3, "s": 0.2, "phi": 0.3}, s["law"]
+ph = s["physical"]
+if model != "slip-controlled":  # tau = c (H/d) sqrt(m/(P d)) with the scene's H = 5 mm, d = 1 mm, m = 1.4 mg, P = 10 kPa
+    tau = 0.9 * 5 * (1.4e-6 / (1e4 * 1e-3)) ** 0.5
+    assert abs(ph["tau_s"] / tau - 1) < 1e-12 and abs(s["C"] / (tau * 100.0) - 1) < 1e-12, (ph, s["C"])
+if model != "time-controlled":  # D_c = k H = 0.25 mm, in the unit N/(M Omega^2) = 50 / 2e4 m = 2.5 mm
+    assert abs(ph["D_c_m"] / 2.5e-4 - 1) < 1e-12 and abs(s["evolution_law"]["D_c"] / 0.1 - 1) < 1e-12, ph
+PY
+  ;;
+params_legacy)
+  msg=$("$gouge" slider "$src/examples/scenes/from_params.toml" --params "$src/docs/results/params.json" --out "$out") ||
+    fail "exit $?"
+  grep -qF "time-controlled relaxation" <<< "$msg" || fail "does not say which law: $msg"
+  grep -qF "legacy" <<< "$msg" || fail "does not say why: $msg"
+  grep -q '"schema": "legacy"' "$out/summary.json" || fail "summary.json lacks the legacy schema"
+  grep -q '"name": "length-free"' "$out/summary.json" || fail "not the length-free law"
+  ;;
+params_bad)
+  words=$1 json=$2
+  mkdir -p "$out"
+  printf '%s\n' "$json" > "$out/params.json"
+  msg=$("$gouge" slider "$src/examples/scenes/from_params.toml" --params "$out/params.json" --out "$out/run" 2>&1)
+  rc=$?
+  [ "$rc" = 2 ] || fail "exit $rc, expected 2; message: $msg"
+  IFS=, read -ra ws <<< "$words"
+  for w in "${ws[@]}"; do
+    grep -qF -- "$w" <<< "$msg" || fail "message lacks '$w': $msg"
+  done
+  [ ! -e "$out/run" ] || [ -z "$(ls -A "$out/run")" ] || fail "files left behind"
+  echo "$msg"
+  ;;
+preset)
+  "$gouge" slider "$src/examples/scenes/paper.toml" --out "$out/paper" || fail "exit $?"
+  "$gouge" slider "$src/examples/scenes/fig4.toml" --out "$out/fig4" || fail "exit $?"
+  /usr/bin/python3 - "$out/paper/summary.json" "$out/fig4/summary.json" <<'PY' || fail "preset differs from fig4.toml"
+import json, sys
+p, f = (json.load(open(a)) for a in sys.argv[1:3])
+assert p["preset"] == "paper" and p["law_source"]["preset"] == "paper", p.get("law_source")
+assert p["law"] == f["law"] == {"name": "power", "mu0": 0.3, "s": 0.2, "phi": 0.3}, p["law"]
+assert p["evolution_law"] == f["evolution_law"] == {"name": "length-free", "tau": 1.0}, p["evolution_law"]
+assert p["slip"] == f["slip"] and p["stop_time"] == f["stop_time"], (p["slip"], f["slip"])
+PY
   ;;
 *) fail "unknown case $case" ;;
 esac

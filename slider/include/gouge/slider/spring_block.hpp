@@ -3,9 +3,9 @@
 #pragma once
 
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <cstddef>
-#include <sstream>
 #include <string>
 
 #include "gouge/friction/evolution.hpp"
@@ -15,11 +15,11 @@
 namespace gouge::slider {
 
 namespace detail {
+// The shortest decimal that reads back to the same double (0.3, not 0.29999999999999999).
 inline std::string show(double v) {
-  std::ostringstream os;
-  os.precision(17);
-  os << v;
-  return os.str();
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
 }
 inline void require(bool ok, const char* field, double value, const char* allowed) {
   if (!ok) throw InvalidParameter(field, show(value), allowed);

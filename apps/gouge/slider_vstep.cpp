@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
-// `gouge slider velocity-step`: an imposed slip-rate step V1 -> V2 (no spring) on the length-free law or a
-// rate-and-state law (aging / slip), the relaxation distance fitted (gouge::analysis::fit_relaxation) for a
-// range of V2. The paper's contrast: the length-free law gives D_c = tau V2, the classical laws a fixed D_c.
+// `gouge slider velocity-step`: an imposed slip-rate step V1 -> V2 (no spring) on a law of mu (length-free,
+// slip-controlled, mixed) or a rate-and-state law (aging / slip), the relaxation distance fitted
+// (gouge::analysis::fit_relaxation) for a range of V2. The paper's contrast: the length-free law gives
+// D_c = tau V2, the slip-controlled and classical laws a fixed D_c, the mixed law D_c + tau V2.
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -18,6 +19,8 @@
 #include "config.hpp"
 #include "errors.hpp"
 #include "gouge/friction/friction.hpp"
+#include "gouge/slider/rk4.hpp"
+#include "gouge/slider/spring_block.hpp"
 #include "gouge_version.hpp"
 #include "output.hpp"
 #include "scripts.hpp"
@@ -28,16 +31,18 @@ namespace gouge::cli {
 namespace {
 
 namespace fr = gouge::friction;
+namespace sl = gouge::slider;
 
 constexpr const char* vstep_help = R"(Scene keys (TOML tables, or --set KEY=VALUE):
-  friction.evolution  "length-free" | "aging" | "slip"                    default "length-free"
-  length-free: mu' = -(mu - mu_ss(kappa V))/tau with the power law mu_ss = mu0 + s I^phi
-  friction.tau        relaxation time                                      default 1      > 0
+  friction.evolution  "length-free" | "slip-controlled" | "mixed" | "aging" | "slip"   default "length-free"
+  laws of mu: mu' = rate(mu, mu_ss(kappa V), V) towards the power law mu_ss = mu0 + s I^phi:
+    length-free mu' = -(mu - mu_ss)/tau, slip-controlled -(V/D_c)(mu - mu_ss), mixed -(V/(D_c + V tau))(mu - mu_ss)
+  friction.tau        relaxation time (length-free, mixed)                 default 1      > 0 (mixed >= 0)
+  friction.D_c        relaxation slip (slip-controlled, mixed; aging, slip) default 1     > 0 (mixed >= 0)
   friction.mu0, friction.s, friction.phi, friction.kappa                   default 0.3, 0.2, 0.3, 1
   aging / slip: mu = a asinh(V/(2 V*) exp((mu* + b ln(V* theta/D_c))/a)) (regularized rate-and-state)
   friction.a          direct effect                                        default 0.01   > 0
   friction.b          evolution effect                                     default 0.015  >= 0
-  friction.D_c        characteristic slip distance                         default 1      > 0
   friction.V_star     reference slip rate V*                               default 1      > 0
   friction.mu_star    mu at steady sliding at V*                           default 0.6
   step.ratio          V2 / V1 (the step)                                   default 10     > 0, != 1
@@ -45,29 +50,31 @@ constexpr const char* vstep_help = R"(Scene keys (TOML tables, or --set KEY=VALU
   step.V2_max         largest V2 of the sweep                              default 100    >= V2_min
   step.points         V2 values, log-spaced                                default 9      >= 1
   step.samples        points of each relaxation curve fitted               default 400    >= 10
---compare runs all three evolution laws (each with the keys above) into one table.
+--compare runs every evolution law (each with the keys above) into one table.
 Writes DIR/velocity_step.csv (evolution,V1,V2,D_fit,D_fit_err,D_expected,D_fit_over_expected,r_squared)
 and DIR/relaxation.csv (evolution,V2,slip,t,mu), DIR/velocity_step.png if --plot.)";
 
-struct LengthFreeStep {
+// A law of mu (AnyEvolution) relaxing towards the power law.
+struct MuStep {
   fr::Power law{0.3, 0.2, 0.3};
-  double kappa = 1.0, tau = 1.0;
+  double kappa = 1.0;
+  fr::AnyEvolution evolution;
 };
 template <class E>
 struct RateStateStep {
   E evolution{};
   fr::RateStateParams p{0.01, 0.015, 1.0, 1.0, 0.6};
 };
-using Evolution = std::variant<LengthFreeStep, RateStateStep<fr::Aging>, RateStateStep<fr::Slip>>;
+using Evolution = std::variant<MuStep, RateStateStep<fr::Aging>, RateStateStep<fr::Slip>>;
 
 struct Curve {
   std::vector<double> slip, t, mu;
 };
 
-// RK4 on one scalar state from the steady state at V1, at V2 from t = 0 on. The time step is a fixed
-// fraction of the ODE's own time scale at V2 (tau for the length-free law, D_c / V2 for rate-and-state:
-// the inverse of the linearized rate), the curve spans 12 such times, sampled at `samples` points.
-// Integrates y' = f(y) from y0 over 12 T with 50 RK4 substeps per sample; mu_of(y) is the friction.
+// Fixed-step RK4 (gouge::slider::rk4_step) on one scalar state from the steady state at V1, at V2 from t = 0
+// on. The time step is a fixed fraction of the ODE's own time scale T at V2 (the relaxation slip over V2 for
+// the laws of mu, D_c / V2 for rate-and-state: the inverse of the linearized rate); the curve spans 12 T,
+// sampled at `samples` points with 50 RK4 substeps each; mu_of(y) is the friction.
 template <class F, class Mu>
 Curve rk4_curve(F f, double y, double T, double V2, int samples, Mu mu_of) {
   Curve c;
@@ -75,10 +82,7 @@ Curve rk4_curve(F f, double y, double T, double V2, int samples, Mu mu_of) {
   const double dt = 12.0 * T / (samples - 1) / sub;
   for (int k = 0; k < samples; ++k) {
     if (k > 0)
-      for (int j = 0; j < sub; ++j) {
-        const double k1 = f(y), k2 = f(y + 0.5 * dt * k1), k3 = f(y + 0.5 * dt * k2), k4 = f(y + dt * k3);
-        y += dt / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
-      }
+      for (int j = 0; j < sub; ++j) y = sl::rk4_step(f, y, dt);
     const double t = 12.0 * T * k / (samples - 1);
     c.t.push_back(t);
     c.slip.push_back(V2 * t);
@@ -87,10 +91,15 @@ Curve rk4_curve(F f, double y, double T, double V2, int samples, Mu mu_of) {
   return c;
 }
 
-Curve relax(const LengthFreeStep& s, double V1, double V2, int samples) {
+Curve relax(const MuStep& s, double V1, double V2, int samples) {
   const double mu_ss2 = s.law.mu_ss(s.kappa * V2);
-  auto f = [&](double m) { return -(m - mu_ss2) / s.tau; };
-  return rk4_curve(f, s.law.mu_ss(s.kappa * V1), s.tau, V2, samples, [](double m) { return m; });
+  return std::visit(
+      [&](const auto& e) {
+        auto f = [&](double m) { return e.rate(m, mu_ss2, V2); };
+        return rk4_curve(f, s.law.mu_ss(s.kappa * V1), e.relaxation_slip(V2) / V2, V2, samples,
+                         [](double m) { return m; });
+      },
+      s.evolution);
 }
 
 template <class E>
@@ -104,12 +113,15 @@ Curve relax(const RateStateStep<E>& s, double V1, double V2, int samples) {
                    [&](double l) { return s.p.mu(V2, std::exp(l)); });
 }
 
-double expected(const LengthFreeStep& s, double V2) { return s.tau * V2; }
+// The relaxation slip the law predicts: tau V2 (length-free, eq. 3), D_c (slip-controlled), D_c + V2 tau (mixed).
+double expected(const MuStep& s, double V2) {
+  return std::visit([&](const auto& e) { return e.relaxation_slip(V2); }, s.evolution);
+}
 template <class E>
 double expected(const RateStateStep<E>& s, double /*V2*/) {
   return s.p.D_c;
 }
-std::string evo_name(const LengthFreeStep&) { return "length-free"; }
+std::string evo_name(const MuStep& s) { return std::string(fr::law_name(s.evolution)); }
 template <class E>
 std::string evo_name(const RateStateStep<E>&) {
   return std::string(E::name);
@@ -120,14 +132,25 @@ struct Sweep {
   int points = 9, samples = 400;
 };
 
+// Every law's parameters from friction.NAME; the ranges are checked by validate_law (gouge::slider).
 Evolution read_evolution(Config& cfg, const std::string& which) {
-  if (which == "length-free") {
-    LengthFreeStep s;
-    s.tau = cfg.number("friction.tau", 1.0, Range::positive());
-    s.law.mu0 = cfg.number("friction.mu0", 0.3, Range::non_negative());
-    s.law.s = cfg.number("friction.s", 0.2, Range::non_negative());
-    s.law.phi = cfg.number("friction.phi", 0.3, Range::positive());
-    s.kappa = cfg.number("friction.kappa", 1.0, Range::positive());
+  if (auto evo = fr::make_law<fr::AnyEvolution>(which)) {
+    MuStep s;
+    s.evolution = *evo;
+    fr::for_each_parameter(s.evolution, [&](std::string_view n, fr::Dimension, std::string_view, double& v) {
+      v = cfg.number("friction." + std::string(n), v);
+    });
+    s.law.mu0 = cfg.number("friction.mu0", s.law.mu0);
+    s.law.s = cfg.number("friction.s", s.law.s);
+    s.law.phi = cfg.number("friction.phi", s.law.phi);
+    s.kappa = cfg.number("friction.kappa", s.kappa, Range::positive());
+    try {
+      sl::validate_law(s.law);
+      std::visit([](const auto& e) { sl::validate_law(e); }, s.evolution);
+    } catch (const sl::InvalidParameter& e) {
+      // validate_law names the slider's keys (slider.C for tau); here tau is friction.tau.
+      throw from_invalid(e, [](const std::string& f) { return f == "slider.C" ? std::string("friction.tau") : f; });
+    }
     return s;
   }
   fr::RateStateParams p;
@@ -149,21 +172,14 @@ struct VOptions {
 
 void run_vstep(const VOptions& o) {
   Config cfg = Config::load(o.scene.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.scene), o.sets);
-  const std::string chosen = cfg.choice("friction.evolution", "length-free", {"length-free", "aging", "slip"});
-  std::vector<std::string> names = o.compare ? std::vector<std::string>{"length-free", "aging", "slip"}
-                                             : std::vector<std::string>{chosen};
-  // Read every key any of the chosen laws uses (with --compare: all of them).
+  std::vector<std::string> all;
+  for (std::string_view n : fr::law_names<fr::AnyEvolution>()) all.emplace_back(n);
+  all.insert(all.end(), {"aging", "slip"});
+  const std::string chosen = cfg.choice("friction.evolution", "length-free", all);
+  const std::vector<std::string> names = o.compare ? all : std::vector<std::string>{chosen};
+  // Read every key any of the chosen laws uses (with --compare: all of them); a key of another law is unknown.
   std::vector<Evolution> evos;
   for (const auto& n : names) evos.push_back(read_evolution(cfg, n));
-  if (!o.compare) {  // keys of the other family are a mistake in a single-law run
-    const bool lf = chosen == "length-free";
-    for (const char* k : lf ? std::vector<const char*>{"friction.a", "friction.b", "friction.D_c", "friction.V_star",
-                                                       "friction.mu_star"}
-                            : std::vector<const char*>{"friction.tau", "friction.mu0", "friction.s", "friction.phi",
-                                                       "friction.kappa"})
-      if (cfg.has(k))
-        throw InputError(std::string("key '") + k + "' is not a parameter of friction.evolution = \"" + chosen + "\"");
-  }
   Sweep sw;
   sw.ratio = cfg.number("step.ratio", 10.0, Range::positive());
   if (sw.ratio == 1.0) throw InputError("key 'step.ratio' = 1 is not allowed: allowed > 0 and != 1 (no step)");
@@ -224,11 +240,13 @@ CLI::App* add_velocity_step_command(CLI::App& slider) {
   CLI::App* sub = slider.add_subcommand(
       "velocity-step",
       "Imposed slip-rate step V1 -> V2 (no spring): fits the relaxation distance of mu against slip for V2 over a "
-      "range; D_c = tau V2 for the length-free law, D_c fixed for the aging and slip laws.");
+      "range; D_c = tau V2 for the length-free law, D_c + tau V2 for the mixed law, D_c fixed for the "
+      "slip-controlled, aging and slip laws.");
   sub->add_option("scene", opts->scene, "scene file (TOML)")->check(CLI::ExistingFile);
   sub->add_option("--set", opts->sets, "override a key, KEY=VALUE, repeatable")->allow_extra_args(false);
   sub->add_option("--out", opts->out, "output directory")->capture_default_str();
-  sub->add_flag("--compare", opts->compare, "run the length-free, aging and slip laws into one table");
+  sub->add_flag("--compare", opts->compare,
+                "run every evolution law (length-free, slip-controlled, mixed, aging, slip) into one table");
   sub->add_flag("--plot", opts->plot, "draw DIR/velocity_step.png (examples/plot_velocity_step.py, needs matplotlib)");
   sub->footer(vstep_help);
   sub->callback([opts] { run_vstep(*opts); });

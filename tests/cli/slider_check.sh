@@ -110,8 +110,13 @@ cycles_no_slip)
 velocity_step)
   "$gouge" slider velocity-step --compare --set step.points=3 --out "$out" || fail "exit $?"
   [ "$(head -1 "$out/velocity_step.csv")" = "evolution,V1,V2,D_fit,D_fit_err,D_expected,D_fit_over_expected,r_squared" ] || fail "bad header"
-  # length-free: D_fit = tau V2 (ratio 1); slip law: D_fit = D_c (ratio 1); aging: a constant ratio
-  awk -F, '$1 == "length-free" || $1 == "slip" { if ($7 < 0.999 || $7 > 1.001) exit 1 }' "$out/velocity_step.csv" || fail "D_fit off: $(cat "$out/velocity_step.csv")"
+  # length-free: D_fit = tau V2; slip-controlled: D_c; mixed: D_c + tau V2; slip law: D_c (ratio 1 each);
+  # aging: a constant ratio
+  for law in length-free slip-controlled mixed slip; do
+    [ "$(grep -c "^$law," "$out/velocity_step.csv")" = 3 ] || fail "no rows of $law"
+  done
+  awk -F, '$1 == "length-free" || $1 == "slip-controlled" || $1 == "mixed" || $1 == "slip" { if ($7 < 0.999 || $7 > 1.001) exit 1 }' \
+    "$out/velocity_step.csv" || fail "D_fit off: $(cat "$out/velocity_step.csv")"
   [ "$(awk -F, '$1 == "aging" { printf "%.6f\n", $4 }' "$out/velocity_step.csv" | sort -u | wc -l)" = 1 ] || fail "aging D_fit depends on V2"
   ;;
 bench)

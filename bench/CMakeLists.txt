@@ -18,3 +18,19 @@ target_compile_features(team_wait_stress PRIVATE cxx_std_20)
 if(TARGET gouge_warnings)
   target_link_libraries(team_wait_stress PRIVATE gouge_warnings)
 endif()
+
+# The work-precision report of the spring-block solvers: a library (the report as text) that both the bench
+# program slider_work_precision and `gouge bench slider` run.
+#   cmake --build B --target bench_slider   the full report into B/bench_slider (< 5 min)
+if(TARGET gouge_slider)
+  add_library(gouge_bench_slider STATIC slider/work_precision.cpp)
+  target_include_directories(gouge_bench_slider PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/slider
+                             PRIVATE ${CMAKE_BINARY_DIR}/generated)
+  target_link_libraries(gouge_bench_slider PUBLIC gouge::slider PRIVATE gouge_warnings)
+  add_dependencies(gouge_bench_slider gouge_version_header)
+  add_executable(slider_work_precision slider/main.cpp)
+  target_link_libraries(slider_work_precision PRIVATE gouge_bench_slider gouge_warnings)
+  target_compile_definitions(slider_work_precision PRIVATE GOUGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_custom_target(bench_slider COMMAND slider_work_precision --out ${CMAKE_BINARY_DIR}/bench_slider
+                    DEPENDS slider_work_precision USES_TERMINAL COMMENT "slider work-precision report")
+endif()

@@ -12,14 +12,11 @@ target_link_libraries(gouge PRIVATE gouge_cli_support gouge::analysis gouge_warn
 # Subcommands join as their modules land.
 if(TARGET gouge_slider AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/slider_cmd.cpp)
   target_sources(gouge PRIVATE slider_cmd.cpp slider_params.cpp slider_vstep.cpp bench_cmd.cpp)
-  target_link_libraries(gouge PRIVATE gouge::slider)
+  target_link_libraries(gouge PRIVATE gouge::slider gouge_bench_slider)
   # plotting scripts: PREFIX/DATADIR/gouge/examples beside an installed gouge, else this source tree (scripts.hpp)
   include(GNUInstallDirs)
   target_compile_definitions(gouge PRIVATE GOUGE_HAVE_SLIDER_COMMAND GOUGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                            GOUGE_INSTALL_DATADIR="${CMAKE_INSTALL_DATADIR}")
-  # `cmake --build B --target bench_slider`: the full work-precision report into B/bench_slider (< 5 min).
-  add_custom_target(bench_slider COMMAND gouge bench slider --out ${CMAKE_BINARY_DIR}/bench_slider
-                    DEPENDS gouge USES_TERMINAL COMMENT "gouge bench slider (work-precision report)")
 endif()
 if(TARGET gouge_dem AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dem_cmd.cpp)
   target_sources(gouge PRIVATE dem_cmd.cpp dem_scene.cpp dem_output.cpp)

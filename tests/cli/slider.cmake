@@ -101,3 +101,13 @@ slider_bad("preset: mu0 given too" 2 "friction.mu0,preset" ${PROJECT_SOURCE_DIR}
 slider_bad("preset: with --params" 2 "friction.preset,--params" ${PROJECT_SOURCE_DIR}/examples/scenes/from_params.toml --set friction.preset=paper --params ${PROJECT_SOURCE_DIR}/docs/results/params.json)
 slider_bad("--params: scene sets layer.c" 2 "layer.c,--params" ${_phys} --params ${PROJECT_SOURCE_DIR}/docs/results/params.json)
 slider_bad("physical slip-controlled: k without H" 2 "layer.H" --set "block.M=\"2 kg\"" --set "block.stiffness=\"20 kN/m\"" --set "block.N=\"50 N\"" --set "layer.d=\"1 mm\"" --set "layer.m=\"1.4 mg\"" --set "friction.evolution=\"slip-controlled\"" --set layer.k=0.05)
+
+# `gouge bench slider` and the bench program run the same report: every column but the timing agrees.
+if(TARGET slider_work_precision)
+  add_test(NAME "cli: bench slider is the bench program's report"
+           COMMAND bash -c "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT
+             \"$1\" bench slider --case const-C1 --repeat 1 --no-plot --out $d/cli > /dev/null
+             \"$2\" --case const-C1 --repeat 1 --no-plot --out $d/bench > /dev/null
+             diff <(cut -d, -f1-5,7- $d/cli/work_precision.csv) <(cut -d, -f1-5,7- $d/bench/work_precision.csv)"
+           _ $<TARGET_FILE:gouge> $<TARGET_FILE:slider_work_precision>)
+endif()

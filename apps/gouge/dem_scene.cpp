@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <gouge/dem/errors.hpp>
+#include <gouge/dem/steps.hpp>
 
 #include "errors.hpp"
 
@@ -41,7 +42,7 @@ const std::vector<NumberKey>& number_keys() {
       {"contact.mu_e", &dem::Scene::mu_e, Range::non_negative(), "grain-grain and grain-wall Coulomb coefficient"},
       {"contact.zeta", &dem::Scene::zeta, Range::non_negative(), "normal viscous damping [sqrt(k m)]"},
       {"contact.m", &dem::Scene::m, Range::positive(), "mass of every grain [m]"},
-      {"numerics.dt", &dem::Scene::dt, Range::positive(), "time step, also <= 0.2 (collision time ~2.2) [sqrt(m/k)]"},
+      {"numerics.dt", &dem::Scene::dt, Range::any(), "time step, 0 < dt <= 0.2 (collision time ~2.2) [sqrt(m/k)]"},
       {"numerics.skin", &dem::Scene::skin, Range::positive(), "Verlet-list skin, also < L/2 - 1 [d]"},
       {"numerics.max_overlap", &dem::Scene::max_overlap, Range::open(0.0, 1.0),
        "blow-up threshold: an overlap beyond this fraction of d stops the run (exit 3)"},
@@ -85,29 +86,11 @@ std::string format_default(double v) {
   return os.str();
 }
 
-// "Scene.L = 2 is invalid; allowed: L >= 3 (d)" -> "key 'geometry.L' = 2 is out of range: allowed L >= 3 (d)".
-std::string map_invalid(const std::string& what) {
-  const std::string prefix = "Scene.";
-  if (what.rfind(prefix, 0) != 0) return what;
-  const auto eq = what.find(" = ");
-  if (eq == std::string::npos) return what;
-  const std::string field = what.substr(prefix.size(), eq - prefix.size());
-  std::string rest = what.substr(eq);
-  const std::string marker = " is invalid; allowed: ";
-  const auto m = rest.find(marker);
-  if (m != std::string::npos) {
-    // The engine prints 17 digits (0.29999999999999999); show the shortest text of the same double.
-    std::string value = rest.substr(3, m - 3);
-    char* end = nullptr;
-    const double v = std::strtod(value.c_str(), &end);
-    if (end != value.c_str() && *end == '\0') {
-      char buf[64];
-      const auto r = std::to_chars(buf, buf + sizeof buf, v);
-      value.assign(buf, r.ptr);
-    }
-    rest = " = " + value + " is out of range: allowed " + rest.substr(m + marker.size());
-  }
-  return "key '" + key_of_field(field) + "'" + rest;
+// A parameter error of the engine as the CLI shows it: from its fields, with the engine's field name mapped to
+// the scene key; an error without field data (not one field's range) is shown as the engine words it.
+InputError scene_error(const dem::InvalidParameter& e) {
+  if (e.field().empty()) return InputError(e.what());
+  return from_invalid(e, key_of_field);
 }
 
 // Among alternative keys present in cfg, the one overridden on the command line (if exactly one is)
@@ -147,7 +130,7 @@ DemRunSpec read_dem_scene(Config& cfg, bool with_run, const std::vector<std::str
     try {
       dem::validate(s);
     } catch (const dem::InvalidParameter& e) {
-      throw InputError(map_invalid(e.what()));
+      throw scene_error(e);
     }
     cfg.reject_unknown();
     return spec;
@@ -185,7 +168,7 @@ DemRunSpec read_dem_scene(Config& cfg, bool with_run, const std::vector<std::str
     throw InputError("[run] takes one of sample_every (steps) or sample_interval (time), not both");
   if (given("run.sample_interval")) {
     const double interval = *cfg.number("run.sample_interval", Range::positive());
-    spec.sample_every = std::max<std::int64_t>(1, std::llround(interval / s.dt));
+    spec.sample_every = std::max<std::int64_t>(1, dem::steps_for(interval, s.dt));
   } else {
     spec.sample_every = cfg.integer("run.sample_every", spec.sample_every, Range::at_least(1));
   }
@@ -215,7 +198,7 @@ DemRunSpec read_dem_scene(Config& cfg, bool with_run, const std::vector<std::str
   try {
     dem::validate(s);
   } catch (const dem::InvalidParameter& e) {
-    throw InputError(map_invalid(e.what()));
+    throw scene_error(e);
   }
   cfg.reject_unknown();
   return spec;
@@ -225,9 +208,8 @@ std::int64_t shear_steps(const DemRunSpec& spec, double H0) {
   const double dt = spec.scene.dt, V = std::abs(spec.scene.V);
   switch (spec.length_kind) {
     case RunLength::steps: return static_cast<std::int64_t>(spec.length);
-    case RunLength::slip: return std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(spec.length / (V * dt))));
-    case RunLength::strain:
-      return std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(spec.length * H0 / (V * dt))));
+    case RunLength::slip: return std::max<std::int64_t>(1, dem::steps_for(spec.length / V, dt));
+    case RunLength::strain: return std::max<std::int64_t>(1, dem::steps_for(spec.length * H0 / V, dt));
   }
   return 0;
 }
@@ -267,8 +249,10 @@ std::string dem_keys_help() {
   std::ostringstream os;
   os << "Scene keys (TOML tables; --set table.key=value overrides; units: d = k = m = 1):\n";
   for (const auto& k : number_keys()) {
-    os << "  " << k.key << " = " << format_default(s.*k.field) << "    " << k.meaning << "; allowed " << k.range.text()
-       << "\n";
+    // A key whose whole range only dem::validate checks (numerics.dt) states it in its meaning.
+    const bool ranged = k.range.lo > -1e307 || k.range.hi < 1e307;
+    os << "  " << k.key << " = " << format_default(s.*k.field) << "    " << k.meaning
+       << (ranged ? "; allowed " + k.range.text() : std::string()) << "\n";
     if (std::string(k.key) == "geometry.packing_fraction")
       os << "  geometry.n_grains = 0    number of gouge grains (half 0.7 d, half 1 d); 0 = derive from H; allowed >= 0\n";
   }
@@ -307,7 +291,7 @@ void with_dem_errors(const std::string& context, const std::function<void()>& f)
   } catch (const dem::PhysicsFailure& e) {
     throw RunFailure(e.what());
   } catch (const dem::InvalidParameter& e) {
-    throw InputError(e.what());
+    throw scene_error(e);
   } catch (const std::exception& e) {
     throw RunFailure(context + ": " + e.what());
   }

@@ -27,6 +27,7 @@
 #include <gouge/dem/errors.hpp>
 #include <gouge/dem/lammps_data.hpp>
 #include <gouge/dem/simulation.hpp>
+#include <gouge/dem/steps.hpp>
 #include <gouge/experiments/velocity_step.hpp>
 #include <nlohmann/json.hpp>
 
@@ -291,7 +292,7 @@ bool is_step_scene(const Config& cfg, const std::vector<std::string>& overrides)
   return std::any_of(overrides.begin(), overrides.end(), [](const std::string& kv) { return kv.rfind("step.", 0) == 0; });
 }
 
-std::int64_t steps_for(double time, double dt) { return std::max<std::int64_t>(0, std::llround(time / dt)); }
+using dem::steps_for;  // the one time-to-steps rule (gouge/dem/steps.hpp)
 
 // The parts of gouge dem step's protocol a LAMMPS deck does not do are refused, each by its key.
 void check_exportable(const experiments::StepOptions& st) {

@@ -12,10 +12,7 @@ namespace gouge::dem {
 namespace {
 
 [[noreturn]] void fail(const char* field, double value, const char* range) {
-    std::ostringstream os;
-    os.precision(17);
-    os << "Scene." << field << " = " << value << " is invalid; allowed: " << range;
-    throw InvalidParameter(os.str());
+    throw InvalidParameter(field, value, range);
 }
 
 void require(bool ok, const char* field, double value, const char* range) {

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "gouge/dem/errors.hpp"
+#include "gouge/dem/steps.hpp"
 
 namespace gouge::experiments {
 
@@ -20,9 +21,7 @@ void require(bool ok, const char* field, double value, const char* allowed) {
   throw dem::InvalidParameter(os.str());
 }
 
-std::int64_t steps_for_time(double time, double dt) {
-  return std::max<std::int64_t>(0, static_cast<std::int64_t>(std::llround(time / dt)));
-}
+std::int64_t steps_for_time(double time, double dt) { return dem::steps_for(time, dt); }
 
 // Layer-resolved mean v_x of the gouge grains, bins across the current gouge thickness, in units of V.
 std::vector<double> velocity_profile(const dem::Simulation& sim, int bins, double V) {

@@ -132,7 +132,7 @@ void Config::wrong_type(const std::string& key, const Leaf& leaf, const std::str
 }
 
 void Config::check(const std::string& key, double v, const Range& range, const std::string& shown) const {
-  if (!range.contains(v)) throw InputError("key '" + key + "' = " + shown + " is out of range: allowed " + range.text());
+  if (!range.contains(v)) throw out_of_range(key, shown, range.text());
 }
 
 void Config::record(const std::string& key, const nlohmann::json& value) { set_dotted(used_, key, value); }

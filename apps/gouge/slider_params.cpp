@@ -32,7 +32,7 @@ class Reader {
     if (!node.contains(key) || node[key].is_null()) bad(full, "is missing: allowed a number (" + meaning + ")");
     if (!node[key].is_number()) bad(full, "= " + node[key].dump() + " is not a number: allowed a number (" + meaning + ")");
     const double v = node[key].get<double>();
-    if (positive && !(v > 0.0)) bad(full, "= " + shortest(v) + " is out of range: allowed > 0 (" + meaning + ")");
+    if (positive && !(v > 0.0)) bad(full, "= " + shortest(v) + " is not allowed: allowed > 0 (" + meaning + ")");
     return v;
   }
   // An optional uncertainty: absent, null or a number >= 0.

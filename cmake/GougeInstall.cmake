@@ -7,24 +7,22 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-set(_gouge_export gouge_friction gouge_slider gouge_analysis gouge_warnings)
+# gouge_warnings is not exported: every library links it as $<BUILD_INTERFACE:...> (GougeWarnings.cmake).
+set(_gouge_export gouge_friction gouge_slider gouge_analysis gouge_dem gouge_experiments)
 set_target_properties(gouge_friction PROPERTIES EXPORT_NAME friction)
 set_target_properties(gouge_slider PROPERTIES EXPORT_NAME slider)
 set_target_properties(gouge_analysis PROPERTIES EXPORT_NAME analysis)
-set_target_properties(gouge_warnings PROPERTIES EXPORT_NAME warnings)  # link-only interface of the static libraries
-set(_gouge_headers friction slider dem/analysis)
-if(TARGET gouge_dem)
-  list(APPEND _gouge_export gouge_dem gouge_experiments)
-  set_target_properties(gouge_dem PROPERTIES EXPORT_NAME dem)
-  set_target_properties(gouge_experiments PROPERTIES EXPORT_NAME experiments)
-  list(APPEND _gouge_headers dem dem/experiments)
-endif()
+set_target_properties(gouge_dem PROPERTIES EXPORT_NAME dem)
+set_target_properties(gouge_experiments PROPERTIES EXPORT_NAME experiments)
+set(_gouge_headers friction slider dem/analysis dem dem/experiments)
 
 install(TARGETS ${_gouge_export} EXPORT gougeTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS gouge RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(TARGET gouge)
+  install(TARGETS gouge RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
 # The plotting scripts that gouge runs for its PNGs (apps/gouge/scripts.hpp finds them here), with their module.
 install(FILES ${PROJECT_SOURCE_DIR}/examples/plotting.py ${PROJECT_SOURCE_DIR}/examples/plot_fig4.py
               ${PROJECT_SOURCE_DIR}/examples/plot_step.py ${PROJECT_SOURCE_DIR}/examples/plot_sweep.py

@@ -1,5 +1,7 @@
 # SPDX-License-Identifier: MIT
-# Warnings (and optional sanitizers) through one interface target that every gouge target links PRIVATE.
+# Warnings (and optional sanitizers) through one interface target that every gouge target links PRIVATE, as
+# $<BUILD_INTERFACE:gouge_warnings> for the installed libraries: it belongs to this build only, is neither
+# installed nor exported, and so never hands -Werror or -fsanitize to a project that links gouge.
 add_library(gouge_warnings INTERFACE)
 target_compile_options(gouge_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${GOUGE_WERROR}>:-Werror>)
 if(GOUGE_SANITIZE)

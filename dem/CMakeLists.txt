@@ -16,9 +16,10 @@ target_include_directories(gouge_dem PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(gouge_dem PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
-if(TARGET gouge_warnings)
-  target_link_libraries(gouge_dem PRIVATE gouge_warnings)
-endif()
+target_link_libraries(gouge_dem PRIVATE $<BUILD_INTERFACE:gouge_warnings>)
+# GOUGE_DEM_CLONES and GOUGE_DEM_AVX512 (top level) select the pair kernel's instruction-set clones.
+target_compile_definitions(gouge_dem PRIVATE $<$<NOT:$<BOOL:${GOUGE_DEM_CLONES}>>:GOUGE_DEM_NO_CLONES>
+                                             $<$<NOT:$<BOOL:${GOUGE_DEM_AVX512}>>:GOUGE_DEM_NO_AVX512>)
 # Eigen at -O0 is ~100x slower than optimised code, which makes Debug runs of the physics tests take
 # minutes. The engine's own sources are therefore compiled with -O1 in Debug (still -g, assertions on).
 target_compile_options(gouge_dem PRIVATE $<$<CONFIG:Debug>:-O1>)

@@ -3,7 +3,7 @@
 # an optional Doxygen API reference (never required).
 #   cmake --build B --target user_guide   rewrite the generated part of docs/user-guide.md from B's gouge
 #   cmake --build B --target docs         Doxygen HTML of the public headers into B/docs/api (if Doxygen is found)
-if(Python3_Interpreter_FOUND)
+if(Python3_Interpreter_FOUND AND GOUGE_BUILD_CLI)
   add_custom_target(user_guide
                     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/gen_user_guide.py $<TARGET_FILE:gouge>
                             --guide ${CMAKE_CURRENT_SOURCE_DIR}/user-guide.md

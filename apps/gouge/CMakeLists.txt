@@ -1,31 +1,20 @@
 # SPDX-License-Identifier: MIT
 # The `gouge` executable: thin subcommands over the libraries (one file per subcommand).
-add_library(gouge_cli_support STATIC config.cpp output.cpp)
+include(GNUInstallDirs)
+add_library(gouge_cli_support STATIC config.cpp output.cpp)  # internal to the executable, never installed
 target_compile_features(gouge_cli_support PUBLIC cxx_std_20)
 target_include_directories(gouge_cli_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(gouge_cli_support PUBLIC toml11::toml11 nlohmann_json::nlohmann_json CLI11::CLI11 PRIVATE gouge_warnings)
 add_dependencies(gouge_cli_support gouge_version_header)
 
-add_executable(gouge main.cpp fit_cmd.cpp)
-target_link_libraries(gouge PRIVATE gouge_cli_support gouge::analysis gouge_warnings)
-
-# Subcommands join as their modules land.
-if(TARGET gouge_slider AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/slider_cmd.cpp)
-  target_sources(gouge PRIVATE slider_cmd.cpp slider_params.cpp slider_vstep.cpp bench_cmd.cpp)
-  target_link_libraries(gouge PRIVATE gouge::slider gouge_bench_slider)
-  # plotting scripts: PREFIX/DATADIR/gouge/examples beside an installed gouge, else this source tree (scripts.hpp)
-  include(GNUInstallDirs)
-  target_compile_definitions(gouge PRIVATE GOUGE_HAVE_SLIDER_COMMAND GOUGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                           GOUGE_INSTALL_DATADIR="${CMAKE_INSTALL_DATADIR}")
-endif()
-if(TARGET gouge_dem AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dem_cmd.cpp)
-  target_sources(gouge PRIVATE dem_cmd.cpp dem_scene.cpp dem_output.cpp)
-  target_link_libraries(gouge PRIVATE gouge::dem)
-  target_compile_definitions(gouge PRIVATE GOUGE_HAVE_DEM_COMMAND)
-endif()
-if(TARGET gouge_experiments AND TARGET gouge_dem AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dem_cmd.cpp)
-  # lammps_cmd.cpp exports velocity steps too, so it needs the [step] keys of gouge::experiments.
-  target_sources(gouge PRIVATE dem_step_cmd.cpp dem_sweep_cmd.cpp lammps_cmd.cpp)
-  target_link_libraries(gouge PRIVATE gouge::experiments)
-  target_compile_definitions(gouge PRIVATE GOUGE_HAVE_DEM_EXPERIMENTS)
-endif()
+add_executable(gouge
+  main.cpp
+  fit_cmd.cpp
+  slider_cmd.cpp slider_params.cpp slider_vstep.cpp bench_cmd.cpp
+  dem_cmd.cpp dem_scene.cpp dem_output.cpp
+  dem_step_cmd.cpp dem_sweep_cmd.cpp lammps_cmd.cpp)
+target_link_libraries(gouge PRIVATE gouge_cli_support gouge::analysis gouge::slider gouge_bench_slider gouge::dem
+                                    gouge::experiments gouge_warnings)
+# plotting scripts: PREFIX/DATADIR/gouge/examples beside an installed gouge, else this source tree (scripts.hpp)
+target_compile_definitions(gouge PRIVATE GOUGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                         GOUGE_INSTALL_DATADIR="${CMAKE_INSTALL_DATADIR}")

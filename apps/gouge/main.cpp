@@ -40,18 +40,12 @@ int main(int argc, char** argv) {
       "3 solver or physics failure (the message says where and why)."};
   app.require_subcommand(0, 1);
   app.set_version_flag("--version", std::string(gouge::version) + " (git " + gouge::git_revision + ")");
-#ifdef GOUGE_HAVE_SLIDER_COMMAND
   add_slider_command(app);
   add_bench_command(app);
-#endif
-#ifdef GOUGE_HAVE_DEM_COMMAND
   add_dem_command(app);
-#endif
-#ifdef GOUGE_HAVE_DEM_EXPERIMENTS
   add_dem_lammps_commands(*app.get_subcommand("dem"));
   add_dem_step_command(*app.get_subcommand("dem"));
   add_dem_sweep_command(*app.get_subcommand("dem"));
-#endif
   add_fit_command(app);
   try {
     app.parse(argc, argv);

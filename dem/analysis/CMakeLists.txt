@@ -6,4 +6,4 @@ target_compile_features(gouge_analysis PUBLIC cxx_std_20)
 target_include_directories(gouge_analysis PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(gouge_analysis PRIVATE GSL::gsl gouge_warnings)
+target_link_libraries(gouge_analysis PRIVATE GSL::gsl $<BUILD_INTERFACE:gouge_warnings>)

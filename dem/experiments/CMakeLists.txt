@@ -8,4 +8,4 @@ target_compile_features(gouge_experiments PUBLIC cxx_std_20)
 target_include_directories(gouge_experiments PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(gouge_experiments PUBLIC gouge::dem gouge::analysis PRIVATE gouge_warnings)
+target_link_libraries(gouge_experiments PUBLIC gouge::dem gouge::analysis PRIVATE $<BUILD_INTERFACE:gouge_warnings>)

@@ -4,5 +4,5 @@
 add_test(NAME install.consumer
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.sh ${PROJECT_BINARY_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/work ${CMAKE_CURRENT_SOURCE_DIR}/consumer ${CMAKE_COMMAND}
-                 ${PROJECT_SOURCE_DIR})
+                 ${PROJECT_SOURCE_DIR} $<IF:$<BOOL:${GOUGE_BUILD_CLI}>,cli,no-cli>)
 set_tests_properties(install.consumer PROPERTIES LABELS "install" TIMEOUT 600)

@@ -3,10 +3,10 @@
 # then build and run the API examples (examples/api) against the same prefix: they use only installed headers
 # and exported targets. $5 = source root.
 set -eu
-build=$1 work=$2 consumer=$3 cmake=$4 src=${5:-}
+build=$1 work=$2 consumer=$3 cmake=$4 src=${5:-} cli=${6:-cli}  # cli: the gouge executable is installed too
 rm -rf "$work" && mkdir -p "$work"
 "$cmake" --install "$build" --prefix "$work/prefix" > "$work/install.log"
-test -x "$work/prefix/bin/gouge"
+if [ "$cli" = cli ]; then test -x "$work/prefix/bin/gouge"; else test ! -e "$work/prefix/bin/gouge"; fi
 test -f "$work/prefix/lib/cmake/gouge/gougeConfig.cmake"
 test -f "$work/prefix/include/gouge/slider/solve.hpp"
 test ! -e "$work/prefix/include/gouge/slider/events.hpp"  # detail headers stay private
@@ -19,11 +19,15 @@ for h in $(cd "$work/prefix/include" && find gouge -name '*.hpp' | sort); do
   c++ -std=c++20 -fsyntax-only -I"$work/prefix/include" -I/usr/include/eigen3 "$work/one.cpp" \
     || { echo "FAIL: installed header $h does not compile on its own"; exit 1; }
 done
-"$work/prefix/bin/gouge" --version
+# No exported target carries the build's warning or sanitizer flags (gouge_warnings is build-only).
+if grep -q -- "-fsanitize\|-Werror\|gouge::warnings" "$work/prefix/lib/cmake/gouge/"gougeTargets*.cmake; then
+  echo "FAIL: the exported targets carry build flags:"; grep -- "-fsanitize\|-Werror\|gouge::warnings" "$work/prefix/lib/cmake/gouge/"gougeTargets*.cmake; exit 1
+fi
 # The installed gouge plots with the installed scripts, not with the build's source tree.
 test -f "$work/prefix/share/gouge/examples/plot_work_precision.py"
 test -f "$work/prefix/share/gouge/examples/plotting.py"
-if "$work/prefix/bin/gouge" bench slider --help > "$work/bench_help.txt" 2>&1; then
+if [ "$cli" = cli ]; then "$work/prefix/bin/gouge" --version; fi
+if [ "$cli" = cli ] && "$work/prefix/bin/gouge" bench slider --help > "$work/bench_help.txt" 2>&1; then
   grep -qF -- "--plot-script TEXT=$work/prefix/share/gouge/examples/plot_work_precision.py" "$work/bench_help.txt" \
     || { echo "FAIL: the installed gouge's --plot-script default is not the installed script:"; grep -- --plot-script "$work/bench_help.txt"; exit 1; }
 fi

@@ -8,6 +8,7 @@
 #include <toml.hpp>
 
 #include "errors.hpp"
+#include "output.hpp"
 
 namespace gouge::cli {
 
@@ -21,12 +22,7 @@ std::string shown_of(const toml::value& v) {
   return s;
 }
 
-std::string format_number(double v) {
-  std::ostringstream os;
-  os.precision(17);
-  os << v;
-  return os.str();
-}
+std::string format_number(double v) { return shortest(v); }
 
 }  // namespace
 

@@ -2,6 +2,7 @@
 // Output files that appear only when complete: written under a temporary name, renamed at commit.
 #pragma once
 
+#include <charconv>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -11,6 +12,14 @@
 #include <nlohmann/json.hpp>
 
 namespace gouge::cli {
+
+// The shortest decimal that reads back to the same double (0.3, not 0.29999999999999999): every number the
+// command line writes into a CSV or shows in a message.
+inline std::string shortest(double v) {
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
+}
 
 // Whether a progress line belongs on stderr: it is a terminal and CI is unset or empty.
 [[nodiscard]] bool progress_on_terminal();

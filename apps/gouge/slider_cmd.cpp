@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: MIT
 // `gouge slider`: one slip of the spring-block (Hatano 2009 eqs. 8-10) from a scene; trajectory.csv and summary.json.
 #include <algorithm>
-#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -98,13 +97,6 @@ law from the file's "relaxation" object ("model": "time-controlled" | "slip-cont
 "why"), or from its top-level "c" (legacy: time-controlled), and says which law it built and why.
 Outputs appear only when complete (written as DIR/.NAME.partial, renamed at the end).
 Exit codes: 0 done, 2 bad input (key, value, allowed range), 3 solver failure (time reached, method's message).)";
-
-// The shortest decimal that reads back to the same double.
-std::string shortest(double v) {
-  char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
-}
 
 constexpr std::array<const char*, 4> rate_state_only{"friction.a", "friction.b", "friction.V_star", "friction.mu_star"};
 

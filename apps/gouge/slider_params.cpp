@@ -2,21 +2,15 @@
 // `gouge slider --params FILE`: reads the relaxation model and the steady law of a params.json into scene keys.
 #include "slider_params.hpp"
 
-#include <charconv>
 #include <fstream>
 #include <string>
 
 #include "errors.hpp"
+#include "output.hpp"
 
 namespace gouge::cli {
 
 namespace {
-
-std::string shortest(double v) {
-  char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
-}
 
 class Reader {
  public:

@@ -83,22 +83,15 @@ std::string quoted_names() {
   return out;
 }
 
-// Calls f(parameter, value) for each parameter of the law the variant holds (value is a double&).
+// Calls f(name, dimension, meaning, value) for each parameter of the law the variant holds; value is a
+// double& for a mutable variant (to fill the law) and a const double& otherwise.
 template <class Variant, class F>
-void for_each_parameter(Variant& law, F&& f) {
+void for_each_parameter(Variant&& law, F&& f) {
   std::visit(
       [&](auto& l) {
         for (const auto& p : std::decay_t<decltype(l)>::parameters()) f(p.name, p.dimension, p.meaning, l.*p.value);
       },
-      law);
-}
-template <class Variant, class F>
-void for_each_parameter(const Variant& law, F&& f) {
-  std::visit(
-      [&](const auto& l) {
-        for (const auto& p : std::decay_t<decltype(l)>::parameters()) f(p.name, p.dimension, p.meaning, l.*p.value);
-      },
-      law);
+      std::forward<Variant>(law));
 }
 
 // The paper's law (Hatano 2009): the length-free evolution (eq. 8) with tau from eq. 6 at c = 1.0 (Fig. 3a:

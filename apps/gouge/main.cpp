@@ -35,7 +35,8 @@ int main(int argc, char** argv) {
   using namespace gouge::cli;
   CLI::App app{
       "gouge: friction of granular fault gouge (Hatano 2009).\n"
-      "Spring-block solvers on the length-free evolution law, and a DEM of sheared granular layers.\n"
+      "Spring-block solvers on the length-free, slip-controlled and mixed evolution laws, and a DEM of sheared\n"
+      "granular layers.\n"
       "Exit codes: 0 success, 2 bad input (the message names the key, the value and what is allowed),\n"
       "3 solver or physics failure (the message says where and why)."};
   app.require_subcommand(0, 1);

@@ -8,6 +8,7 @@
 #include <toml.hpp>
 
 #include "errors.hpp"
+#include "output.hpp"
 
 namespace gouge::cli {
 
@@ -21,12 +22,7 @@ std::string shown_of(const toml::value& v) {
   return s;
 }
 
-std::string format_number(double v) {
-  std::ostringstream os;
-  os.precision(17);
-  os << v;
-  return os.str();
-}
+std::string format_number(double v) { return shortest(v); }
 
 }  // namespace
 
@@ -132,7 +128,7 @@ void Config::wrong_type(const std::string& key, const Leaf& leaf, const std::str
 }
 
 void Config::check(const std::string& key, double v, const Range& range, const std::string& shown) const {
-  if (!range.contains(v)) throw InputError("key '" + key + "' = " + shown + " is out of range: allowed " + range.text());
+  if (!range.contains(v)) throw out_of_range(key, shown, range.text());
 }
 
 void Config::record(const std::string& key, const nlohmann::json& value) { set_dotted(used_, key, value); }

@@ -24,6 +24,7 @@
 #include <gouge/dem/errors.hpp>
 #include <gouge/dem/simulation.hpp>
 #include <gouge/experiments/step_schedule.hpp>
+#include <gouge/dem/steps.hpp>
 #include <gouge/experiments/velocity_step.hpp>
 #include <gouge/lammps/lammps.hpp>
 #include <nlohmann/json.hpp>
@@ -139,6 +140,7 @@ bool is_step_scene(const Config& cfg, const std::vector<std::string>& overrides)
   return std::any_of(overrides.begin(), overrides.end(), [](const std::string& kv) { return kv.rfind("step.", 0) == 0; });
 }
 
+using dem::steps_for;  // the one time-to-steps rule (gouge/dem/steps.hpp)
 
 // The step options a deck cannot run, as the scene's keys.
 void check_exportable(const experiments::StepOptions& st) {

@@ -35,24 +35,19 @@ int main(int argc, char** argv) {
   using namespace gouge::cli;
   CLI::App app{
       "gouge: friction of granular fault gouge (Hatano 2009).\n"
-      "Spring-block solvers on the length-free evolution law, and a DEM of sheared granular layers.\n"
+      "Spring-block solvers on the length-free, slip-controlled and mixed evolution laws, and a DEM of sheared\n"
+      "granular layers.\n"
       "Exit codes: 0 success, 2 bad input (the message names the key, the value and what is allowed),\n"
       "3 solver or physics failure (the message says where and why)."};
   app.require_subcommand(0, 1);
   app.set_version_flag("--version", std::string(gouge::version) + " (git " + gouge::git_revision + ")");
-#ifdef GOUGE_HAVE_SLIDER_COMMAND
   add_slider_command(app);
   add_bench_command(app);
-#endif
-#ifdef GOUGE_HAVE_DEM_COMMAND
   add_dem_command(app);
-#endif
-#ifdef GOUGE_HAVE_DEM_EXPERIMENTS
   add_dem_lammps_commands(*app.get_subcommand("dem"));
   add_dem_step_command(*app.get_subcommand("dem"));
   add_dem_sweep_command(*app.get_subcommand("dem"));
   add_dem_campaign_command(*app.get_subcommand("dem"));
-#endif
   add_fit_command(app);
   try {
     app.parse(argc, argv);

@@ -8,7 +8,7 @@ set(_chk bash ${CMAKE_CURRENT_SOURCE_DIR}/slider_check.sh $<TARGET_FILE:gouge> $
 set(_fig4 ${PROJECT_SOURCE_DIR}/examples/scenes/fig4.toml)
 set(_phys ${PROJECT_SOURCE_DIR}/examples/scenes/physical.toml)
 
-foreach(scene analytic fig4 physical aging)
+foreach(scene analytic fig4 physical aging slip_controlled mixed paper)
   add_test(NAME "cli: slider ${scene} scene" COMMAND ${_chk} ok examples/scenes/${scene}.toml)
 endforeach()
 add_test(NAME "cli: slider output.trajectory = false" COMMAND ${_chk} no_trajectory examples/scenes/fig4.toml)
@@ -20,6 +20,32 @@ add_test(NAME "cli: slider cycles are periodic" COMMAND ${_chk} cycles)
 add_test(NAME "cli: slider cycles, mu_s <= mu_ss(0): never starts" COMMAND ${_chk} cycles_no_slip)
 add_test(NAME "cli: slider velocity-step D_c against V2" COMMAND ${_chk} velocity_step)
 add_test(NAME "cli: bench slider (one case)" COMMAND ${_chk} bench)
+foreach(model time-controlled slip-controlled mixed)
+  add_test(NAME "cli: slider --params, relaxation.model = ${model}" COMMAND ${_chk} params ${model})
+endforeach()
+add_test(NAME "cli: slider --params, legacy params.json" COMMAND ${_chk} params_legacy)
+add_test(NAME "cli: slider friction.preset = paper is fig4's law" COMMAND ${_chk} preset)
+
+# name | words the message must contain | the params.json
+function(slider_params_bad name words json)
+  add_test(NAME "cli: slider --params bad file: ${name}" COMMAND ${_chk} params_bad "${words}" "${json}")
+endfunction()
+set(_steady "\"mu0\": 0.3, \"s\": 0.2, \"phi\": 0.3")
+slider_params_bad("not JSON" "not JSON" "{relaxation")
+slider_params_bad("not an object" "not a JSON object" "[1, 2]")
+slider_params_bad("relaxation not an object" "relaxation,not an object" "{\"relaxation\": 3, ${_steady}}")
+slider_params_bad("model missing" "relaxation.model,missing,time-controlled,slip-controlled,mixed" "{\"relaxation\": {\"c\": 1.0}, ${_steady}}")
+slider_params_bad("model unknown" "relaxation.model,aging,time-controlled" "{\"relaxation\": {\"model\": \"aging\", \"c\": 1.0}, ${_steady}}")
+slider_params_bad("model not a string" "relaxation.model,not a string" "{\"relaxation\": {\"model\": 2}, ${_steady}}")
+slider_params_bad("slip-controlled without k" "relaxation.k,missing,D_c = k H" "{\"relaxation\": {\"model\": \"slip-controlled\", \"c\": 1.0}, ${_steady}}")
+slider_params_bad("mixed without c" "relaxation.c,missing" "{\"relaxation\": {\"model\": \"mixed\", \"k\": 0.1}, ${_steady}}")
+slider_params_bad("c not a number" "relaxation.c,not a number" "{\"relaxation\": {\"model\": \"time-controlled\", \"c\": \"one\"}, ${_steady}}")
+slider_params_bad("k = 0" "relaxation.k,0,> 0" "{\"relaxation\": {\"model\": \"slip-controlled\", \"k\": 0}, ${_steady}}")
+slider_params_bad("why not a text" "relaxation.why,not a string" "{\"relaxation\": {\"model\": \"time-controlled\", \"c\": 1.0, \"why\": 5}, ${_steady}}")
+slider_params_bad("c_err negative" "relaxation.c_err,>= 0" "{\"relaxation\": {\"model\": \"time-controlled\", \"c\": 1.0, \"c_err\": -1}, ${_steady}}")
+slider_params_bad("legacy without c" "key 'c',missing" "{${_steady}}")
+slider_params_bad("mu0 missing" "mu0,missing" "{\"c\": 1.0, \"s\": 0.2, \"phi\": 0.3}")
+slider_params_bad("phi null" "phi,missing" "{\"c\": 1.0, \"mu0\": 0.3, \"s\": 0.2, \"phi\": null}")
 
 # name | expected exit | words the message must contain | arguments
 function(slider_bad name rc words)
@@ -61,3 +87,27 @@ slider_bad("aging: analytic" 2 "solver.method,analytic,aging" ${PROJECT_SOURCE_D
 slider_bad("aging: D_c = 0" 2 "friction.D_c,0,> 0" ${PROJECT_SOURCE_DIR}/examples/scenes/aging.toml --set friction.D_c=0)
 slider_bad("a without rate-and-state" 2 "friction.a,aging" ${_fig4} --set friction.a=0.01)
 slider_bad("solver failure: max_time" 3 "failed at s =,max_time" ${_fig4} --set solver.max_time=1)
+set(_slipc ${PROJECT_SOURCE_DIR}/examples/scenes/slip_controlled.toml)
+slider_bad("slip-controlled: D_c missing" 2 "friction.D_c,missing,slip-controlled" --set "friction.evolution=\"slip-controlled\"")
+slider_bad("slip-controlled: D_c = 0" 2 "friction.D_c,0,> 0" ${_slipc} --set friction.D_c=0)
+slider_bad("slip-controlled: v_init = 0" 2 "slider.v_init,0,> 0,slip-controlled" ${_slipc} --set slider.v_init=0)
+slider_bad("slip-controlled: slider.C given" 2 "slider.C,slip-controlled" ${_slipc} --set slider.C=1)
+slider_bad("slip-controlled: analytic" 2 "solver.method,analytic,length-free" --set "friction.evolution=\"slip-controlled\"" --set friction.D_c=0.05 --set solver.method=analytic)
+slider_bad("length-free: D_c given" 2 "friction.D_c,length-free" ${_fig4} --set friction.D_c=0.1)
+slider_bad("mixed: D_c = C = 0" 2 "slider.C,0" ${PROJECT_SOURCE_DIR}/examples/scenes/mixed.toml --set friction.D_c=0 --set slider.C=0)
+slider_bad("unknown evolution" 2 "friction.evolution,dieterich,slip-controlled,mixed" ${_fig4} --set friction.evolution=dieterich)
+slider_bad("preset: unknown" 2 "friction.preset,hatano,paper" --set friction.preset=hatano)
+slider_bad("preset: mu0 given too" 2 "friction.mu0,preset" ${PROJECT_SOURCE_DIR}/examples/scenes/paper.toml --set friction.mu0=0.4)
+slider_bad("preset: with --params" 2 "friction.preset,--params" ${PROJECT_SOURCE_DIR}/examples/scenes/from_params.toml --set friction.preset=paper --params ${PROJECT_SOURCE_DIR}/docs/results/params.json)
+slider_bad("--params: scene sets layer.c" 2 "layer.c,--params" ${_phys} --params ${PROJECT_SOURCE_DIR}/docs/results/params.json)
+slider_bad("physical slip-controlled: k without H" 2 "layer.H" --set "block.M=\"2 kg\"" --set "block.stiffness=\"20 kN/m\"" --set "block.N=\"50 N\"" --set "layer.d=\"1 mm\"" --set "layer.m=\"1.4 mg\"" --set "friction.evolution=\"slip-controlled\"" --set layer.k=0.05)
+
+# `gouge bench slider` and the bench program run the same report: every column but the timing agrees.
+if(TARGET slider_work_precision)
+  add_test(NAME "cli: bench slider is the bench program's report"
+           COMMAND bash -c "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT
+             \"$1\" bench slider --case const-C1 --repeat 1 --no-plot --out $d/cli > /dev/null
+             \"$2\" --case const-C1 --repeat 1 --no-plot --out $d/bench > /dev/null
+             diff <(cut -d, -f1-5,7- $d/cli/work_precision.csv) <(cut -d, -f1-5,7- $d/bench/work_precision.csv)"
+           _ $<TARGET_FILE:gouge> $<TARGET_FILE:slider_work_precision>)
+endif()

@@ -10,7 +10,7 @@ if(TARGET gouge_dem)
   endif()
 endif()
 
-# team_wait_stress: the engine's point-to-point waits (dem/src/team.hpp) under a two-thread ping-pong, with a
+# team_wait_stress: the engine's point-to-point waits (dem/src/parallel/team.hpp) under a two-thread ping-pong, with a
 # watchdog for lost wake-ups (bench/team_wait/stress.cpp). Standard library only.
 add_executable(team_wait_stress team_wait/stress.cpp)
 target_link_libraries(team_wait_stress PRIVATE Threads::Threads)

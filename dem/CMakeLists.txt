@@ -7,11 +7,12 @@ add_subdirectory(experiments)
 add_library(gouge_dem
   src/scene.cpp
   src/simulation.cpp
-  src/pair_forces.cpp
+  src/pair/kernel.cpp
   src/lammps_data.cpp
 )
 add_library(gouge::dem ALIAS gouge_dem)
 target_compile_features(gouge_dem PUBLIC cxx_std_20)
+target_include_directories(gouge_dem PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(gouge_dem PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
@@ -25,7 +26,7 @@ target_compile_options(gouge_dem PRIVATE $<$<CONFIG:Debug>:-O1>)
 # sqrt without the errno branch (the engine never reads errno; results are bit-identical): -3 % instructions.
 target_compile_options(gouge_dem PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-fno-math-errno>)
 # No FMA contraction: the results must not depend on the instruction set a kernel clone is compiled for
-# (src/pair_forces.cpp; plain x86-64 has no FMA, so this changes nothing there).
+# (src/pair/kernel.cpp; plain x86-64 has no FMA, so this changes nothing there).
 target_compile_options(gouge_dem PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-ffp-contract=off>)
 # The engine never unmasks floating-point exceptions, so FP operations cannot trap. Telling GCC lets it turn the
 # kernels' selects (`stick ? a * b : c / d`) into vector blends on AVX2 and SSE2 (with -ftrapping-math it

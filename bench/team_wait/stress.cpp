@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // team_wait_stress: two threads hand a counter back and forth through the engine's point-to-point waits
-// (dem/src/team.hpp: publish, wait_for) and a watchdog reports a round that stands still, which is a lost wake-up
+// (dem/src/parallel/team.hpp: publish, wait_for) and a watchdog reports a round that stands still, which is a lost wake-up
 // (the waiter sleeps in a futex on a value its partner has already replaced). Not a test: the race is rare.
 //
 //   team_wait_stress [ROUNDS]        default 6 000 000 (about 4 min on the 2-vCPU benchmark host)
@@ -11,7 +11,7 @@
 // the waiter sleeps although its value is there); a round that took 1-2 s also makes the exit code 1. Else "done
 // R rounds", exit 0. With a release store in publish() it stalled after 1.28 M and 1.60 M rounds (session 9,
 // docs/results/dem_vs_lammps/throughput_s9/wait_stress.log); with the full barrier it ran 6 M.
-#include "../../dem/src/team.hpp"
+#include "../../dem/src/parallel/team.hpp"
 
 #include <atomic>
 #include <chrono>

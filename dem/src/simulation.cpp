@@ -6,9 +6,9 @@
 #include <gouge/dem/box.hpp>
 #include <gouge/dem/simulation.hpp>
 
-#include "pair_forces.hpp"
-#include "lines.hpp"
-#include "team.hpp"
+#include "pair/kernel.hpp"
+#include "parallel/lines.hpp"
+#include "parallel/team.hpp"
 
 #include <algorithm>
 #include <atomic>

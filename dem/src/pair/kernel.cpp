@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
-// The engine's pair-force loop: gather (overlap test, pack the touching pairs), branch-free SIMD kernel,
-// scatter in a fixed order. See pair_forces.hpp.
-#include "pair_forces.hpp"
+// The engine's pair-force host: gather (overlap test, pack the touching pairs), the contact law's kernels,
+// scatter in a fixed order. See kernel.hpp.
+#include "kernel.hpp"
 
 #include <algorithm>
 #include <array>
@@ -10,6 +10,8 @@
 #include <cstring>
 
 #if GOUGE_DEM_AVX2
+#include "lanes_avx2.hpp"
+
 #include <immintrin.h>
 #endif
 
@@ -207,10 +209,11 @@ std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std
 
 }  // namespace
 
-// Pass 2: the contact law (make_geometry, HookeanNormal, CundallStrack, ContactLaw of contact.hpp) on n packed
-// pairs, operation for operation, every branch a select. Returns the largest overlap.
-GOUGE_DEM_CLONES double pair_kernel_plain(const PairParams& p, const PairArrays& a, PairBuffer& buf,
-                                          std::size_t n) noexcept {
+// Pass 2, portable: the contact law (pair/law.hpp) on the n packed pairs on doubles, one SIMD loop, every
+// branch a select. Returns the largest overlap.
+template <SlidingRule R>
+[[gnu::always_inline]] inline double pair_kernel_plain_body(const PairParams& p, const PairArrays& a, PairBuffer& buf,
+                                                           std::size_t n) noexcept {
     // the packed pairs' rows and partners count from the chunk's first row, row0 (PackedLists)
     const std::size_t row0 = buf.row0();
     const double* __restrict x = a.x[0].data() + 3 * row0;
@@ -232,7 +235,7 @@ GOUGE_DEM_CLONES double pair_kernel_plain(const PairParams& p, const PairArrays&
     double* __restrict B_dy = buf[PairBuffer::dy];
     double* __restrict B_dz = buf[PairBuffer::dz];
     const double half_L = p.half_L, L = p.L;
-    const double kn = p.kn, zeta = p.zeta, kt = p.kt, kt2 = p.kt2, neg_kt = p.neg_kt, mue = p.mue, dt = p.dt;
+    const pair::Constants<double> law = p.law;
     const std::size_t n_pad = padded(n);  // the caller filled the padding (pad_packed)
     double h_max = 0.0;
 #pragma omp simd reduction(max : h_max)
@@ -244,61 +247,29 @@ GOUGE_DEM_CLONES double pair_kernel_plain(const PairParams& p, const PairArrays&
         rx -= min_image_shift(rx, half_L, L);
         ry -= min_image_shift(ry, half_L, L);
         const double Ri = rad[i], Rj = rad[j];
-        // make_geometry
-        const double dist = std::sqrt((rx * rx + ry * ry) + rz * rz);
-        const double inv = 1.0 / dist;
-        const double nx = rx * inv, ny = ry * inv, nz = rz * inv;
-        const double overlap = (Ri + Rj) - dist;
-        const double vx = v[3 * i] - v[3 * j], vy = v[3 * i + 1] - v[3 * j + 1], vz = v[3 * i + 2] - v[3 * j + 2];
-        const double vn = (nx * vx + ny * vy) + nz * vz;
-        const double ax = Ri * w[3 * i] + Rj * w[3 * j];
-        const double ay = Ri * w[3 * i + 1] + Rj * w[3 * j + 1];
-        const double az = Ri * w[3 * i + 2] + Rj * w[3 * j + 2];
-        const double tx = (vx - vn * nx) - (ay * nz - az * ny);
-        const double ty = (vy - vn * ny) - (az * nx - ax * nz);
-        const double tz = (vz - vn * nz) - (ax * ny - ay * nx);
-        // HookeanNormal::magnitude: std::max(0, x)
-        const double fn_raw = kn * overlap - zeta * vn;
-        const double f_n = 0.0 < fn_raw ? fn_raw : 0.0;
-        // CundallStrack step 1: project to the tangent plane and restore the length (if p2 > 0; x * 1.0 == x)
-        const double ox = P_sx[c], oy = P_sy[c], oz = P_sz[c];
-        const double nd = (nx * ox + ny * oy) + nz * oz;
-        const double px = ox - nd * nx, py = oy - nd * ny, pz = oz - nd * nz;
-        const double p2 = (px * px + py * py) + pz * pz;
-        const double sc_raw = std::sqrt(((ox * ox + oy * oy) + oz * oz) / p2);
-        const double sc = p2 > 0.0 ? sc_raw : 1.0;
-        double dx = px * sc, dy = py * sc, dz = pz * sc;
-        // step 2: increment while sticking (or unloading)
-        const double f_max = mue * f_n;
-        const double fmax2 = f_max * f_max;
-        const bool inc = (kt2 * ((dx * dx + dy * dy) + dz * dz) < fmax2) | (((dx * tx + dy * ty) + dz * tz) < 0.0);
-        dx = inc ? dx + dt * tx : dx;
-        dy = inc ? dy + dt * ty : dy;
-        dz = inc ? dz + dt * tz : dz;
-        // step 3: Coulomb test; sliding: along v_t, or along the spring if v_t = 0 (then d2 > 0)
-        const double d2 = (dx * dx + dy * dy) + dz * dz;
-        const bool stick = kt2 * d2 <= fmax2;
-        const double s2 = (tx * tx + ty * ty) + tz * tz;
-        const bool along_v = s2 > 0.0;
-        const double q = std::sqrt(along_v ? s2 : d2);
-        const double sx = (along_v ? tx : dx) / q, sy = (along_v ? ty : dy) / q, sz = (along_v ? tz : dz) / q;
-        const double nf = -f_max, sd = f_max / kt;
-        const double Fx = stick ? neg_kt * dx : nf * sx;
-        const double Fy = stick ? neg_kt * dy : nf * sy;
-        const double Fz = stick ? neg_kt * dz : nf * sz;
-        B_dx[c] = stick ? dx : sd * sx;
-        B_dy[c] = stick ? dy : sd * sy;
-        B_dz[c] = stick ? dz : sd * sz;
-        // ContactLaw: total force on i and c = -n x F_t
-        B_Fx[c] = f_n * nx + Fx;
-        B_Fy[c] = f_n * ny + Fy;
-        B_Fz[c] = f_n * nz + Fz;
-        B_Cx[c] = -(ny * Fz - nz * Fy);
-        B_Cy[c] = -(nz * Fx - nx * Fz);
-        B_Cz[c] = -(nx * Fy - ny * Fx);
-        h_max = std::max(h_max, overlap);
+        const pair::Vec3<double> vij{v[3 * i] - v[3 * j], v[3 * i + 1] - v[3 * j + 1], v[3 * i + 2] - v[3 * j + 2]};
+        const pair::Vec3<double> arm{pair::spin_arm(Ri, w[3 * i], Rj, w[3 * j]),
+                                     pair::spin_arm(Ri, w[3 * i + 1], Rj, w[3 * j + 1]),
+                                     pair::spin_arm(Ri, w[3 * i + 2], Rj, w[3 * j + 2])};
+        const auto e = pair::evaluate<R>(law, {rx, ry, rz}, vij, arm, Ri, Rj, {P_sx[c], P_sy[c], P_sz[c]});
+        const pair::Result<double>& out = e.result;
+        B_dx[c] = out.delta.x;
+        B_dy[c] = out.delta.y;
+        B_dz[c] = out.delta.z;
+        B_Fx[c] = out.force.F.x;
+        B_Fy[c] = out.force.F.y;
+        B_Fz[c] = out.force.F.z;
+        B_Cx[c] = out.force.C.x;
+        B_Cy[c] = out.force.C.y;
+        B_Cz[c] = out.force.C.z;
+        h_max = std::max(h_max, out.overlap);
     }
     return h_max;
+}
+
+double pair_kernel_plain(const PairParams& p, const PairArrays& a, PairBuffer& buf, std::size_t n) noexcept {
+    return p.rule == SlidingRule::paper ? pair_kernel_plain_body<SlidingRule::paper>(p, a, buf, n)
+                                        : pair_kernel_plain_body<SlidingRule::linear_history>(p, a, buf, n);
 }
 
 #if GOUGE_DEM_AVX2
@@ -308,42 +279,53 @@ GOUGE_DEM_CLONES double pair_kernel_plain(const PairParams& p, const PairArrays&
     return _mm256_maskload_pd(q, m3);
 }
 // Four (x, y, z, .) vectors of four pairs into x, y, z vectors of the pairs.
-[[gnu::target("avx2"), gnu::always_inline]] inline void transpose3(__m256d r0, __m256d r1, __m256d r2, __m256d r3,
-                                                                   __m256d& X, __m256d& Y, __m256d& Z) noexcept {
+[[gnu::target("avx2"), gnu::always_inline]] inline pair::Vec3<pair::avx2::Lanes> transpose3(__m256d r0, __m256d r1,
+                                                                                          __m256d r2, __m256d r3) noexcept {
     const __m256d t0 = _mm256_unpacklo_pd(r0, r1);  // r0.x r1.x r0.z r1.z
     const __m256d t1 = _mm256_unpackhi_pd(r0, r1);  // r0.y r1.y . .
     const __m256d t2 = _mm256_unpacklo_pd(r2, r3);
     const __m256d t3 = _mm256_unpackhi_pd(r2, r3);
-    X = _mm256_permute2f128_pd(t0, t2, 0x20);
-    Y = _mm256_permute2f128_pd(t1, t3, 0x20);
-    Z = _mm256_permute2f128_pd(t0, t2, 0x31);
+    return {_mm256_permute2f128_pd(t0, t2, 0x20), _mm256_permute2f128_pd(t1, t3, 0x20),
+            _mm256_permute2f128_pd(t0, t2, 0x31)};
 }
-
-[[gnu::target("avx2"), gnu::always_inline]] inline __m256d add(__m256d u, __m256d t) noexcept { return _mm256_add_pd(u, t); }
 [[gnu::target("avx2"), gnu::always_inline]] inline __m256d sub(__m256d u, __m256d t) noexcept { return _mm256_sub_pd(u, t); }
-[[gnu::target("avx2"), gnu::always_inline]] inline __m256d mul(__m256d u, __m256d t) noexcept { return _mm256_mul_pd(u, t); }
-// (ux tx + uy ty) + uz tz, as the plain loop's dot products
-[[gnu::target("avx2"), gnu::always_inline]] inline __m256d dot(__m256d ux, __m256d uy, __m256d uz, __m256d tx, __m256d ty,
-                                                               __m256d tz) noexcept {
-    return add(add(mul(ux, tx), mul(uy, ty)), mul(uz, tz));
-}
 // f[l[0..3]]
 [[gnu::target("avx2"), gnu::always_inline]] inline __m256d at(const double* __restrict f, const index_t* l) noexcept {
     return _mm256_setr_pd(f[l[0]], f[l[1]], f[l[2]], f[l[3]]);
 }
-// R_i w_i + R_j w_j of one pair as (x, y, z, 0)
+[[gnu::target("avx2"), gnu::always_inline]] inline pair::Vec3<pair::avx2::Lanes> at3(double* const* f,
+                                                                                   const index_t* l) noexcept {
+    return {at(f[0], l), at(f[1], l), at(f[2], l)};
+}
+[[gnu::target("avx2"), gnu::always_inline]] inline pair::Vec3<pair::avx2::Lanes> load_v3(double* const* f,
+                                                                                        std::size_t c) noexcept {
+    return {_mm256_loadu_pd(f[0] + c), _mm256_loadu_pd(f[1] + c), _mm256_loadu_pd(f[2] + c)};
+}
+[[gnu::target("avx2"), gnu::always_inline]] inline void store_v3(double* const* f, std::size_t c,
+                                                                 const pair::Vec3<pair::avx2::Lanes>& u) noexcept {
+    _mm256_storeu_pd(f[0] + c, u.x.v);
+    _mm256_storeu_pd(f[1] + c, u.y.v);
+    _mm256_storeu_pd(f[2] + c, u.z.v);
+}
+// pair::spin_arm of one pair on its (x, y, z, 0) spins: R_i w_i + R_j w_j
 [[gnu::target("avx2"), gnu::always_inline]] inline __m256d arm(const double* __restrict rad, const double* __restrict w,
                                                                std::size_t i, std::size_t j, __m256i m3) noexcept {
-    return add(mul(_mm256_set1_pd(rad[i]), load3(w + 3 * i, m3)), mul(_mm256_set1_pd(rad[j]), load3(w + 3 * j, m3)));
+    using pair::avx2::Lanes;
+    return pair::spin_arm(Lanes(rad[i]), Lanes(load3(w + 3 * i, m3)), Lanes(rad[j]), Lanes(load3(w + 3 * j, m3))).v;
 }
 
-// pair_kernel_plain with AVX2 intrinsics, four pairs at a time: the particles' positions, velocities, spins and
-// the old springs come in as one masked 256-bit load per particle (pair) and are transposed, where the compiled
-// loop spends most of its time on one scalar load and insert per double. Every operation is the plain loop's,
-// in the same order (selects as blends or masks of identically computed values, negation as a sign flip), so the
-// results are bit-identical. The packed pairs are padded to a multiple of 8 (pad_packed): no remainder.
+// Pass 2 with AVX2, four pairs at a time: the contact law (pair/law.hpp) on four-lane vectors
+// (pair/lanes_avx2.hpp). The particles' positions, velocities and spins come in as one masked 256-bit load per
+// particle and are transposed (the compiled loop spends most of its time on one scalar load and insert per
+// double). The law's steps run in three passes: the normal and the rotated spring (the chain of two square
+// roots and two divisions; a short loop body lets more pairs' chains overlap), then the rest with the sticking
+// side, then the sliding side for only the pairs that slide (~13 %). The same operations on the same values
+// as the plain loop, so the same bits. The packed pairs are padded to a multiple of 8 (pad_packed): no remainder.
+template <SlidingRule R>
 [[gnu::target("avx2"), gnu::always_inline]] inline double pair_kernel_avx2_body(const PairParams& p,
         const PairArrays& a, PairBuffer& buf, std::size_t n) noexcept {
+    using pair::Vec3;
+    using pair::avx2::Lanes;
     // the packed pairs' rows and partners count from the chunk's first row, row0 (PackedLists)
     const std::size_t row0 = buf.row0();
     const double* __restrict x = a.x[0].data() + 3 * row0;
@@ -352,191 +334,132 @@ GOUGE_DEM_CLONES double pair_kernel_plain(const PairParams& p, const PairArrays&
     const double* __restrict rad = a.rad + row0;
     const std::uint8_t* __restrict B_r = buf.r();
     const index_t* __restrict B_j = buf.j();
-    const double* __restrict P_sx = buf.spring(0);
-    const double* __restrict P_sy = buf.spring(1);
-    const double* __restrict P_sz = buf.spring(2);
-    double* __restrict B_Fx = buf[PairBuffer::Fx];
-    double* __restrict B_Fy = buf[PairBuffer::Fy];
-    double* __restrict B_Fz = buf[PairBuffer::Fz];
-    double* __restrict B_Cx = buf[PairBuffer::Cx];
-    double* __restrict B_Cy = buf[PairBuffer::Cy];
-    double* __restrict B_Cz = buf[PairBuffer::Cz];
-    double* __restrict B_dx = buf[PairBuffer::dx];
-    double* __restrict B_dy = buf[PairBuffer::dy];
-    double* __restrict B_dz = buf[PairBuffer::dz];
+    double* const P_s[3] = {buf.spring(0), buf.spring(1), buf.spring(2)};
+    double* const B_F[3] = {buf[PairBuffer::Fx], buf[PairBuffer::Fy], buf[PairBuffer::Fz]};
+    double* const B_C[3] = {buf[PairBuffer::Cx], buf[PairBuffer::Cy], buf[PairBuffer::Cz]};
+    double* const B_d[3] = {buf[PairBuffer::dx], buf[PairBuffer::dy], buf[PairBuffer::dz]};
+    // scratch: the normals and overlaps (pass A), the sliding pairs' inputs (pass B)
+    double* const S_n[3] = {buf[PairBuffer::Snx], buf[PairBuffer::Sny], buf[PairBuffer::Snz]};
+    double* const S_t[3] = {buf[PairBuffer::Stx], buf[PairBuffer::Sty], buf[PairBuffer::Stz]};
+    double* const S_d[3] = {buf[PairBuffer::Sdx], buf[PairBuffer::Sdy], buf[PairBuffer::Sdz]};
+    double* __restrict S_ov = buf[PairBuffer::Sov];
+    double* __restrict S_fmax = buf[PairBuffer::Sfmax];
+    double* __restrict S_fn = buf[PairBuffer::Sfn];
+    index_t* __restrict S_list = buf.sliding();
     const __m256i m3 = _mm256_setr_epi64x(-1, -1, -1, 0);
     const __m256d half_L = _mm256_set1_pd(p.half_L), neg_half_L = _mm256_set1_pd(-p.half_L);
     const __m256d L = _mm256_set1_pd(p.L), neg_L = _mm256_set1_pd(-p.L);
-    const __m256d kn = _mm256_set1_pd(p.kn), zeta = _mm256_set1_pd(p.zeta), kt = _mm256_set1_pd(p.kt);
-    const __m256d kt2 = _mm256_set1_pd(p.kt2), neg_kt = _mm256_set1_pd(p.neg_kt), mue = _mm256_set1_pd(p.mue);
-    const __m256d dt = _mm256_set1_pd(p.dt), zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0);
-    const __m256d sign = _mm256_set1_pd(-0.0);
-    double* __restrict S_tx = buf[PairBuffer::Stx];
-    double* __restrict S_ty = buf[PairBuffer::Sty];
-    double* __restrict S_tz = buf[PairBuffer::Stz];
-    double* __restrict S_dx = buf[PairBuffer::Sdx];
-    double* __restrict S_dy = buf[PairBuffer::Sdy];
-    double* __restrict S_dz = buf[PairBuffer::Sdz];
-    double* __restrict S_fmax = buf[PairBuffer::Sfmax];
-    double* __restrict S_fnx = buf[PairBuffer::Sfnx];
-    double* __restrict S_fny = buf[PairBuffer::Sfny];
-    double* __restrict S_fnz = buf[PairBuffer::Sfnz];
-    double* __restrict S_nx = buf[PairBuffer::Snx];
-    double* __restrict S_ny = buf[PairBuffer::Sny];
-    double* __restrict S_nz = buf[PairBuffer::Snz];
-    double* __restrict S_ov = buf[PairBuffer::Sov];
-    index_t* __restrict S_list = buf.sliding();
+    const pair::Constants<Lanes> law = p.law.as<Lanes>();
     std::size_t ns = 0;
     const std::size_t n_pad = padded(n);  // the caller filled the padding (pad_packed)
-    __m256d h_max = zero;
-    // Pass A: make_geometry's normal and overlap and CundallStrack's step 1 (the chain of two square roots and
-    // two divisions), kept in the buffer. A short loop body: more pairs' chains overlap in the out-of-order window.
+    __m256d h_max = _mm256_setzero_pd();
+    // Pass A: the normal and overlap, and the spring carried into the tangent plane.
     for (std::size_t c = 0; c < n_pad; c += 4) {
         const std::size_t i0 = B_r[c], i1 = B_r[c + 1], i2 = B_r[c + 2], i3 = B_r[c + 3];
         const std::size_t j0 = B_j[c], j1 = B_j[c + 1], j2 = B_j[c + 2], j3 = B_j[c + 3];
-        __m256d rx, ry, rz;
-        transpose3(sub(load3(x + 3 * i0, m3), load3(x + 3 * j0, m3)), sub(load3(x + 3 * i1, m3), load3(x + 3 * j1, m3)),
-                   sub(load3(x + 3 * i2, m3), load3(x + 3 * j2, m3)), sub(load3(x + 3 * i3, m3), load3(x + 3 * j3, m3)),
-                   rx, ry, rz);
-        rx = min_image_avx2(rx, half_L, neg_half_L, L, neg_L);
-        ry = min_image_avx2(ry, half_L, neg_half_L, L, neg_L);
-        const __m256d ox = _mm256_loadu_pd(P_sx + c), oy = _mm256_loadu_pd(P_sy + c), oz = _mm256_loadu_pd(P_sz + c);
-        const __m256d Ri = _mm256_setr_pd(rad[i0], rad[i1], rad[i2], rad[i3]);
-        const __m256d Rj = _mm256_setr_pd(rad[j0], rad[j1], rad[j2], rad[j3]);
-        // make_geometry
-        const __m256d dist = _mm256_sqrt_pd(dot(rx, ry, rz, rx, ry, rz));
-        const __m256d inv = _mm256_div_pd(one, dist);
-        const __m256d nx = mul(rx, inv), ny = mul(ry, inv), nz = mul(rz, inv);
-        const __m256d overlap = sub(add(Ri, Rj), dist);
-        // CundallStrack step 1
-        const __m256d nd = dot(nx, ny, nz, ox, oy, oz);
-        const __m256d px = sub(ox, mul(nd, nx)), py = sub(oy, mul(nd, ny)), pz = sub(oz, mul(nd, nz));
-        const __m256d p2 = dot(px, py, pz, px, py, pz);
-        const __m256d sc_raw = _mm256_sqrt_pd(_mm256_div_pd(dot(ox, oy, oz, ox, oy, oz), p2));
-        const __m256d sc = _mm256_blendv_pd(one, sc_raw, _mm256_cmp_pd(p2, zero, _CMP_GT_OQ));
-        _mm256_storeu_pd(S_nx + c, nx); _mm256_storeu_pd(S_ny + c, ny); _mm256_storeu_pd(S_nz + c, nz);
-        _mm256_storeu_pd(S_ov + c, overlap);
-        _mm256_storeu_pd(B_dx + c, mul(px, sc)); _mm256_storeu_pd(B_dy + c, mul(py, sc));
-        _mm256_storeu_pd(B_dz + c, mul(pz, sc));
-        h_max = _mm256_max_pd(overlap, h_max);  // overlap > h_max ? overlap : h_max, as std::max(h_max, overlap)
+        Vec3<Lanes> r = transpose3(sub(load3(x + 3 * i0, m3), load3(x + 3 * j0, m3)),
+                                   sub(load3(x + 3 * i1, m3), load3(x + 3 * j1, m3)),
+                                   sub(load3(x + 3 * i2, m3), load3(x + 3 * j2, m3)),
+                                   sub(load3(x + 3 * i3, m3), load3(x + 3 * j3, m3)));
+        r.x = min_image_avx2(r.x.v, half_L, neg_half_L, L, neg_L);
+        r.y = min_image_avx2(r.y.v, half_L, neg_half_L, L, neg_L);
+        const Lanes Ri = _mm256_setr_pd(rad[i0], rad[i1], rad[i2], rad[i3]);
+        const Lanes Rj = _mm256_setr_pd(rad[j0], rad[j1], rad[j2], rad[j3]);
+        const pair::Normal<Lanes> g = pair::normal_of(r, Ri, Rj);
+        store_v3(S_n, c, g.n);
+        _mm256_storeu_pd(S_ov + c, g.overlap.v);
+        store_v3(B_d, c, pair::rotate_spring(load_v3(P_s, c), g.n));
+        h_max = _mm256_max_pd(g.overlap.v, h_max);  // overlap > h_max ? overlap : h_max, as std::max(h_max, overlap)
     }
-    // Pass B: the rest of make_geometry (tangential velocity), HookeanNormal, CundallStrack steps 2 and 3.
+    // Pass B: the tangential velocity, the normal force, the increment and the Coulomb test, the sticking side.
     for (std::size_t c = 0; c < n_pad; c += 4) {
         const std::size_t i0 = B_r[c], i1 = B_r[c + 1], i2 = B_r[c + 2], i3 = B_r[c + 3];
         const std::size_t j0 = B_j[c], j1 = B_j[c + 1], j2 = B_j[c + 2], j3 = B_j[c + 3];
-        __m256d vx, vy, vz, ax, ay, az;
-        transpose3(sub(load3(v + 3 * i0, m3), load3(v + 3 * j0, m3)), sub(load3(v + 3 * i1, m3), load3(v + 3 * j1, m3)),
-                   sub(load3(v + 3 * i2, m3), load3(v + 3 * j2, m3)), sub(load3(v + 3 * i3, m3), load3(v + 3 * j3, m3)),
-                   vx, vy, vz);
-        transpose3(arm(rad, w, i0, j0, m3), arm(rad, w, i1, j1, m3), arm(rad, w, i2, j2, m3), arm(rad, w, i3, j3, m3),
-                   ax, ay, az);
-        const __m256d nx = _mm256_loadu_pd(S_nx + c), ny = _mm256_loadu_pd(S_ny + c), nz = _mm256_loadu_pd(S_nz + c);
-        const __m256d overlap = _mm256_loadu_pd(S_ov + c);
-        __m256d dx = _mm256_loadu_pd(B_dx + c), dy = _mm256_loadu_pd(B_dy + c), dz = _mm256_loadu_pd(B_dz + c);
-        const __m256d vn = dot(nx, ny, nz, vx, vy, vz);
-        const __m256d tx = sub(sub(vx, mul(vn, nx)), sub(mul(ay, nz), mul(az, ny)));
-        const __m256d ty = sub(sub(vy, mul(vn, ny)), sub(mul(az, nx), mul(ax, nz)));
-        const __m256d tz = sub(sub(vz, mul(vn, nz)), sub(mul(ax, ny), mul(ay, nx)));
-        // HookeanNormal::magnitude: 0 < fn_raw ? fn_raw : +0.0
-        const __m256d fn_raw = sub(mul(kn, overlap), mul(zeta, vn));
-        const __m256d f_n = _mm256_and_pd(_mm256_cmp_pd(zero, fn_raw, _CMP_LT_OQ), fn_raw);
-        // step 2
-        const __m256d f_max = mul(mue, f_n);
-        const __m256d fmax2 = mul(f_max, f_max);
-        const __m256d inc = _mm256_or_pd(_mm256_cmp_pd(mul(kt2, dot(dx, dy, dz, dx, dy, dz)), fmax2, _CMP_LT_OQ),
-                                         _mm256_cmp_pd(dot(dx, dy, dz, tx, ty, tz), zero, _CMP_LT_OQ));
-        dx = _mm256_blendv_pd(dx, add(dx, mul(dt, tx)), inc);
-        dy = _mm256_blendv_pd(dy, add(dy, mul(dt, ty)), inc);
-        dz = _mm256_blendv_pd(dz, add(dz, mul(dt, tz)), inc);
-        // step 3
-        const __m256d d2 = dot(dx, dy, dz, dx, dy, dz);
-        const __m256d stick = _mm256_cmp_pd(mul(kt2, d2), fmax2, _CMP_LE_OQ);
-        // Sticking values for all four. The pairs that slide (or are NaN) are finished in a second pass: their
-        // inputs to the sliding side are kept and their places listed, and the results there overwritten.
-        const __m256d Fx = mul(neg_kt, dx), Fy = mul(neg_kt, dy), Fz = mul(neg_kt, dz);
-        if (const unsigned slide = ~static_cast<unsigned>(_mm256_movemask_pd(stick)) & 0xFu; slide != 0) {
-            _mm256_storeu_pd(S_tx + c, tx); _mm256_storeu_pd(S_ty + c, ty); _mm256_storeu_pd(S_tz + c, tz);
-            _mm256_storeu_pd(S_dx + c, dx); _mm256_storeu_pd(S_dy + c, dy); _mm256_storeu_pd(S_dz + c, dz);
-            _mm256_storeu_pd(S_fmax + c, f_max);
-            _mm256_storeu_pd(S_fnx + c, mul(f_n, nx));
-            _mm256_storeu_pd(S_fny + c, mul(f_n, ny));
-            _mm256_storeu_pd(S_fnz + c, mul(f_n, nz));
-            for (unsigned m = slide; m != 0; m &= m - 1) S_list[ns++] = static_cast<index_t>(c + std::countr_zero(m));
+        const Vec3<Lanes> vij = transpose3(sub(load3(v + 3 * i0, m3), load3(v + 3 * j0, m3)),
+                                           sub(load3(v + 3 * i1, m3), load3(v + 3 * j1, m3)),
+                                           sub(load3(v + 3 * i2, m3), load3(v + 3 * j2, m3)),
+                                           sub(load3(v + 3 * i3, m3), load3(v + 3 * j3, m3)));
+        const Vec3<Lanes> spin = transpose3(arm(rad, w, i0, j0, m3), arm(rad, w, i1, j1, m3), arm(rad, w, i2, j2, m3),
+                                            arm(rad, w, i3, j3, m3));
+        const Vec3<Lanes> nrm = load_v3(S_n, c);
+        const pair::Motion<Lanes> m = pair::motion_of(vij, spin, nrm);
+        const Lanes f_n = pair::normal_force(law, Lanes(_mm256_loadu_pd(S_ov + c)), m.v_n);
+        const auto t = pair::trial<R>(law, load_v3(B_d, c), m.v_t, f_n);
+        // The pairs that slide (or are NaN) are finished in a last pass: their inputs to the sliding side are kept
+        // and their places listed, and the results written here overwritten there.
+        if (const unsigned slide = ~pair::avx2::bits(t.stick) & 0xFu; slide != 0) {
+            store_v3(S_t, c, m.v_t);
+            store_v3(S_d, c, t.delta);
+            _mm256_storeu_pd(S_fmax + c, t.f_max.v);
+            _mm256_storeu_pd(S_fn + c, f_n.v);
+            for (unsigned b = slide; b != 0; b &= b - 1) S_list[ns++] = static_cast<index_t>(c + std::countr_zero(b));
         }
-        _mm256_storeu_pd(B_dx + c, dx);
-        _mm256_storeu_pd(B_dy + c, dy);
-        _mm256_storeu_pd(B_dz + c, dz);
-        // ContactLaw: total force on i and c = -n x F_t
-        _mm256_storeu_pd(B_Fx + c, add(mul(f_n, nx), Fx));
-        _mm256_storeu_pd(B_Fy + c, add(mul(f_n, ny), Fy));
-        _mm256_storeu_pd(B_Fz + c, add(mul(f_n, nz), Fz));
-        _mm256_storeu_pd(B_Cx + c, _mm256_xor_pd(sub(mul(ny, Fz), mul(nz, Fy)), sign));
-        _mm256_storeu_pd(B_Cy + c, _mm256_xor_pd(sub(mul(nz, Fx), mul(nx, Fz)), sign));
-        _mm256_storeu_pd(B_Cz + c, _mm256_xor_pd(sub(mul(nx, Fy), mul(ny, Fx)), sign));
+        store_v3(B_d, c, t.delta);
+        const pair::Force<Lanes> total = pair::total(f_n, nrm, pair::spring_force(law, t.delta));
+        store_v3(B_F, c, total.F);
+        store_v3(B_C, c, total.C);
     }
-    // Pass over the sliding pairs, four at a time (padded with copies of the last): CundallStrack's sliding side
-    // and ContactLaw's sums, the plain loop's operations where its selects pick the sliding values.
+    // Pass C over the sliding pairs, four at a time (padded with copies of the last): the sliding side.
     for (std::size_t m = ns; ns > 0 && m % 4 != 0; ++m) S_list[m] = S_list[ns - 1];
     for (std::size_t m = 0; m < ns; m += 4) {
         const index_t* l = S_list + m;
-        const __m256d tx = at(S_tx, l), ty = at(S_ty, l), tz = at(S_tz, l);
-        const __m256d dx = at(S_dx, l), dy = at(S_dy, l), dz = at(S_dz, l), f_max = at(S_fmax, l);
-        const __m256d nx = at(S_nx, l), ny = at(S_ny, l), nz = at(S_nz, l);
-        const __m256d d2 = dot(dx, dy, dz, dx, dy, dz);
-        const __m256d s2 = dot(tx, ty, tz, tx, ty, tz);
-        const __m256d along_v = _mm256_cmp_pd(s2, zero, _CMP_GT_OQ);
-        const __m256d q = _mm256_sqrt_pd(_mm256_blendv_pd(d2, s2, along_v));
-        const __m256d sx = _mm256_div_pd(_mm256_blendv_pd(dx, tx, along_v), q);
-        const __m256d sy = _mm256_div_pd(_mm256_blendv_pd(dy, ty, along_v), q);
-        const __m256d sz = _mm256_div_pd(_mm256_blendv_pd(dz, tz, along_v), q);
-        const __m256d nf = _mm256_xor_pd(f_max, sign), sd = _mm256_div_pd(f_max, kt);
-        const __m256d Fx = mul(nf, sx), Fy = mul(nf, sy), Fz = mul(nf, sz);
+        const pair::Slide<Lanes> s = pair::slide<R>(law, at3(S_t, l), at3(S_d, l), Lanes(at(S_fmax, l)));
+        const pair::Force<Lanes> total = pair::total(Lanes(at(S_fn, l)), at3(S_n, l), s.force);
         alignas(32) double out[9][4];
-        _mm256_store_pd(out[0], mul(sd, sx));
-        _mm256_store_pd(out[1], mul(sd, sy));
-        _mm256_store_pd(out[2], mul(sd, sz));
-        _mm256_store_pd(out[3], add(at(S_fnx, l), Fx));
-        _mm256_store_pd(out[4], add(at(S_fny, l), Fy));
-        _mm256_store_pd(out[5], add(at(S_fnz, l), Fz));
-        _mm256_store_pd(out[6], _mm256_xor_pd(sub(mul(ny, Fz), mul(nz, Fy)), sign));
-        _mm256_store_pd(out[7], _mm256_xor_pd(sub(mul(nz, Fx), mul(nx, Fz)), sign));
-        _mm256_store_pd(out[8], _mm256_xor_pd(sub(mul(nx, Fy), mul(ny, Fx)), sign));
+        const Vec3<Lanes>* res[3] = {&s.delta, &total.F, &total.C};
+        for (int q = 0; q < 3; ++q) {
+            _mm256_store_pd(out[3 * q], res[q]->x.v);
+            _mm256_store_pd(out[3 * q + 1], res[q]->y.v);
+            _mm256_store_pd(out[3 * q + 2], res[q]->z.v);
+        }
         for (std::size_t e = 0; e < 4; ++e) {
             const index_t c = l[e];
-            B_dx[c] = out[0][e]; B_dy[c] = out[1][e]; B_dz[c] = out[2][e];
-            B_Fx[c] = out[3][e]; B_Fy[c] = out[4][e]; B_Fz[c] = out[5][e];
-            B_Cx[c] = out[6][e]; B_Cy[c] = out[7][e]; B_Cz[c] = out[8][e];
+            for (int d = 0; d < 3; ++d) {
+                B_d[d][c] = out[d][e];
+                B_F[d][c] = out[3 + d][e];
+                B_C[d][c] = out[6 + d][e];
+            }
         }
     }
     alignas(32) double hm[4];
     _mm256_store_pd(hm, h_max);
     return std::max(std::max(hm[0], hm[1]), std::max(hm[2], hm[3]));
 }
-[[gnu::target("avx2")]] double pair_kernel_avx2(const PairParams& p, const PairArrays& a, PairBuffer& buf,
-                                               std::size_t n) noexcept {
-    return pair_kernel_avx2_body(p, a, buf, n);
+[[gnu::target("avx2"), gnu::flatten]] double pair_kernel_avx2(const PairParams& p, const PairArrays& a,
+                                                              PairBuffer& buf, std::size_t n) noexcept {
+    return p.rule == SlidingRule::paper ? pair_kernel_avx2_body<SlidingRule::paper>(p, a, buf, n)
+                                        : pair_kernel_avx2_body<SlidingRule::linear_history>(p, a, buf, n);
 }
-// The same intrinsics compiled with AVX-512VL: 32 vector registers instead of 16 (the AVX2 form spills), same
-// 256-bit operations, so the same results.
-[[gnu::target("avx2,avx512f,avx512vl,avx512dq")]] double pair_kernel_avx512vl(const PairParams& p, const PairArrays& a,
-                                                                             PairBuffer& buf, std::size_t n) noexcept {
-    return pair_kernel_avx2_body(p, a, buf, n);
+// The same compiled with AVX-512VL: 32 vector registers instead of 16 (the AVX2 form spills), the same 256-bit
+// operations, so the same results.
+[[gnu::target("avx2,avx512f,avx512vl,avx512dq"), gnu::flatten]] double pair_kernel_avx512vl(const PairParams& p,
+        const PairArrays& a, PairBuffer& buf, std::size_t n) noexcept {
+    return p.rule == SlidingRule::paper ? pair_kernel_avx2_body<SlidingRule::paper>(p, a, buf, n)
+                                        : pair_kernel_avx2_body<SlidingRule::linear_history>(p, a, buf, n);
 }
 #endif
 
-// Pass 2, picking the AVX2 form where the CPU has it.
-double pair_kernel(const PairParams& p, const PairArrays& a, PairBuffer& buf, std::size_t n) noexcept {
+std::span<const KernelVariant> kernel_variants() noexcept {
+    static const KernelVariant all[] = {
+        {"plain", &pair_kernel_plain, true},
 #if GOUGE_DEM_AVX2
-#ifndef GOUGE_DEM_NO_AVX512  // (to check the AVX2 form on an AVX-512 machine)
-    static const bool avx512vl = __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512dq");
-#else
-    constexpr bool avx512vl = false;
+        {"avx2", &pair_kernel_avx2, __builtin_cpu_supports("avx2") != 0},
+        {"avx512vl", &pair_kernel_avx512vl,
+         __builtin_cpu_supports("avx512vl") != 0 && __builtin_cpu_supports("avx512dq") != 0},
 #endif
-    static const bool avx2 = __builtin_cpu_supports("avx2");
-    if (avx512vl) return pair_kernel_avx512vl(p, a, buf, n);
-    if (avx2) return pair_kernel_avx2(p, a, buf, n);
-#endif
-    return pair_kernel_plain(p, a, buf, n);
+    };
+    return all;
+}
+
+// Pass 2: the last variant of kernel_variants() that the CPU runs (the widest), picked once.
+double pair_kernel(const PairParams& p, const PairArrays& a, PairBuffer& buf, std::size_t n) noexcept {
+    static const Kernel pick = [] {
+        Kernel k = nullptr;
+        for (const KernelVariant& v : kernel_variants())
+            if (v.supported) k = v.kernel;
+        return k;
+    }();
+    return pick(p, a, buf, n);
 }
 
 template <bool Defer>

@@ -1,33 +1,33 @@
 // SPDX-License-Identifier: MIT
-// Internal to the engine (not installed): the pair-force loop in three passes over a chunk of neighbour-list
-// rows. (1) gather: minimum-image separation and overlap test of every listed pair; the touching ones are
-// packed (branch-free) into a structure-of-arrays buffer with their relative velocity, rotation term and old
-// spring. (2) kernel: the contact law of contact.hpp on the packed pairs, one SIMD-friendly loop without
-// branches (both sides of every test are computed and selected). (3) scatter: forces and torques into the
-// particles in the engine's fixed summation order, new springs back into the contact store.
+// Internal to the engine (not installed): the pair-force host, three passes over a chunk of neighbour-list rows.
+// (1) gather: minimum-image separation and overlap test of every listed pair; the touching ones are packed
+// (branch-free) in a fixed order with their old springs. (2) kernel: the contact law of pair/law.hpp on the packed
+// pairs, without branches (both sides of every test are computed and selected). (3) scatter: forces and torques
+// into the particles in the engine's fixed summation order, the new springs into the packed lists.
 //
-// The operations are those of make_geometry + ContactLaw (contact.hpp) on scalars, in the same order, with
-// every `if` replaced by a select of identically computed values; no FMA contraction (the engine is compiled
-// with -ffp-contract=off). So the results are bit-identical to the scalar Eigen kernels that the tests check
-// directly, for every instruction set the kernel is compiled for (SSE2, AVX2, AVX-512: IEEE +, -, *, /, sqrt).
+// The law is the one that the public ContactLaw (contact.hpp) evaluates; every kernel variant performs the same
+// IEEE +, -, ×, ÷, √ in the same order (no FMA contraction: the engine is compiled with -ffp-contract=off), so the
+// results are bit-identical to ContactLaw's for every instruction set (SSE2, AVX2, AVX-512).
 #pragma once
 
 #include <gouge/dem/box.hpp>
 #include <gouge/dem/contact.hpp>
 
-#include "lines.hpp"
+#include "../parallel/lines.hpp"
 
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
-// The kernels (the pair kernel, the drift) are compiled for several instruction sets and picked at load time (GCC function multi-versioning
-// through an ifunc; x86-64 ELF only). The default clone is plain x86-64 (SSE2), so the binary stays portable;
-// the results are identical in every clone (see pair_forces.hpp). GOUGE_DEM_NO_CLONES switches it off.
+// Some loops (the overlap test, the integrator's passes) are compiled for several instruction sets and picked at
+// load time (GCC function multi-versioning through an ifunc; x86-64 ELF only). The default clone is plain x86-64
+// (SSE2), so the binary stays portable; the results are identical in every clone. GOUGE_DEM_NO_CLONES (a compile
+// definition) builds the portable loops only.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__) && !defined(GOUGE_DEM_NO_CLONES)
 #define GOUGE_DEM_CLONES __attribute__((target_clones("avx2", "default")))
-#define GOUGE_DEM_AVX2 1  // hand-written AVX2 forms of some loops, chosen at run time (pair_forces.cpp)
+#define GOUGE_DEM_AVX2 1  // hand-written AVX2 forms of some loops, chosen at run time (pair/kernel.cpp, integrator.cpp)
 #else
 #define GOUGE_DEM_CLONES
 #define GOUGE_DEM_AVX2 0
@@ -37,13 +37,13 @@ namespace gouge::dem::detail {
 
 using index_t = std::uint32_t;
 
-/// Contact-law and box constants of the kernel (copied once per force evaluation).
+/// What the kernels read besides the arrays: the box and the law's constants (packed by the law) and rule.
 struct PairParams {
-    double half_L, L, kn, zeta, kt, kt2, neg_kt, mue, dt;
-    PairParams(const ContactLaw& law, const PeriodicBox& b, double dt_) noexcept
-        : half_L(0.5 * b.L), L(b.L), kn(law.normal.k), zeta(law.normal.zeta), kt(law.tangential.k_t),
-          kt2(law.tangential.k_t * law.tangential.k_t), neg_kt(-law.tangential.k_t), mue(law.tangential.mu_e),
-          dt(dt_) {}
+    double half_L, L;
+    pair::Constants<double> law;
+    SlidingRule rule;
+    PairParams(const ContactLaw& contact, const PeriodicBox& b, double dt) noexcept
+        : half_L(0.5 * b.L), L(b.L), law(contact.constants(dt)), rule(contact.tangential.rule) {}
 };
 
 /// Rows per chunk: the unit of work of the force loop (and of the thread schedule). A chunk's packed pairs
@@ -61,10 +61,10 @@ class alignas(64) PairBuffer {  // one cache line of its own per thread (the poi
 public:
     enum Field : std::size_t {
         Fx, Fy, Fz, Cx, Cy, Cz, dx, dy, dz,                        // outputs (kernel)
-        // scratch of the AVX2 kernel (pair_forces.cpp): normal and overlap of every pair (from its first pass),
+        // scratch of the AVX2 kernel (kernel.cpp): normal and overlap of every pair (from its first pass),
         // inputs of the sliding pairs' last pass; before the kernel, Sdx, Sdy, Sdz hold a repacked chunk's old
         // springs by list position (gather), and Fx its overlap flags (bytes)
-        Snx, Sny, Snz, Sov, Stx, Sty, Stz, Sdx, Sdy, Sdz, Sfmax, Sfnx, Sfny, Sfnz,
+        Snx, Sny, Snz, Sov, Stx, Sty, Stz, Sdx, Sdy, Sdz, Sfmax, Sfn,
         n_fields
     };
     /// Make room for `pairs` packed pairs (allocates only when growing).
@@ -183,6 +183,18 @@ struct Ownership {
 /// gives every particle its row sum first, then its column pairs in descending i. With Defer, the share of a
 /// foreign partner j (own.foreign(j)) goes to `out` instead of f[j], tq[j] (appended in visiting order); without,
 /// the chunk must have no foreign partner. Returns the largest overlap.
+/// Pass 2, the kernel: the contact law on the n packed pairs of `buf` (its rows and partners, their springs),
+/// writing force, c and the new spring to the buffer's Fx.., Cx.., dx.. fields. Returns the largest overlap.
+using Kernel = double (*)(const PairParams&, const PairArrays&, PairBuffer&, std::size_t n) noexcept;
+/// The kernel's compiled variants (portable loop, AVX2, AVX-512VL), each with whether this CPU runs it. They give
+/// the same bits; the force loop uses the last one the CPU runs.
+struct KernelVariant {
+    const char* name;
+    Kernel kernel;
+    bool supported;
+};
+[[nodiscard]] std::span<const KernelVariant> kernel_variants() noexcept;
+
 template <bool Defer>
 double pair_chunk(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1, PairBuffer& buf,
                   const Ownership& own, DeferredPairs& out);

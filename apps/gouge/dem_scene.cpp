@@ -139,6 +139,8 @@ DemRunSpec read_dem_scene(Config& cfg, bool with_run, const std::vector<std::str
   dem::Scene& s = spec.scene;
   for (const auto& k : number_keys()) s.*k.field = cfg.number(k.key, s.*k.field, k.range);
   s.n_grains = cfg.integer("geometry.n_grains", s.n_grains, Range::non_negative());
+  s.sliding_rule = *dem::sliding_rule_named(
+      cfg.choice("contact.sliding_rule", std::string(dem::name(s.sliding_rule)), {"paper", "linear_history"}));
   s.seed = static_cast<std::uint64_t>(
       cfg.integer("numerics.seed", static_cast<std::int64_t>(s.seed), Range::non_negative()));
   s.walls = true;  // a shear run needs both walls
@@ -236,6 +238,7 @@ nlohmann::json scene_json(const dem::Scene& s) {
   nlohmann::json j;
   for (const auto& k : number_keys()) set_dotted(j, k.key, s.*k.field);
   set_dotted(j, "geometry.n_grains", s.n_grains);
+  set_dotted(j, "contact.sliding_rule", std::string(dem::name(s.sliding_rule)));
   set_dotted(j, "geometry.n_grains_resolved", dem::grain_count(s));
   set_dotted(j, "numerics.seed", s.seed);
   return j;

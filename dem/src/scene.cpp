@@ -38,6 +38,8 @@ void validate(const Scene& s) {
     require(s.mu_e >= 0.0, "mu_e", s.mu_e, "mu_e >= 0");
     require(s.zeta >= 0.0, "zeta", s.zeta, "zeta >= 0");
     require(s.m > 0.0, "m", s.m, "m > 0");
+    if (s.sliding_rule != SlidingRule::paper && s.sliding_rule != SlidingRule::linear_history)
+        fail("sliding_rule", static_cast<double>(s.sliding_rule), "paper (0) or linear_history (1)");
     require(s.dt > 0.0 && s.dt <= 0.2, "dt", s.dt, "0 < dt <= 0.2 (sqrt(m/k); collision time ~2.2)");
     require(s.skin > 0.0 && 1.0 + s.skin < 0.5 * s.L, "skin", s.skin, "0 < skin < L/2 - 1 (d)");
     require(s.max_overlap > 0.0 && s.max_overlap < 1.0, "max_overlap", s.max_overlap, "0 < max_overlap < 1 (d)");

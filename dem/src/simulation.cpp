@@ -431,7 +431,7 @@ struct Simulation::Impl {
         validate(scene);
         box.L = scene.L;
         law.normal = HookeanNormal{scene.k, scene.zeta};
-        law.tangential = CundallStrack{scene.k_t, scene.mu_e};
+        law.tangential = CundallStrack{scene.k_t, scene.mu_e, scene.sliding_rule};
     }
 
     [[nodiscard]] bool is_wall(std::size_t p) const noexcept { return p >= n_grain; }
@@ -1587,9 +1587,9 @@ void Simulation::rebuild_neighbours() { impl_->rebuild(); }
 // ------------------------------------------------------------------------------------ checkpoint ----
 namespace {
 constexpr char magic[8] = {'G', 'O', 'U', 'G', 'E', 'D', 'E', 'M'};
-// Version 2 dropped the per-pair force store of version 1 (scratch of the old threaded force loop, not state);
-// version 1 files are still read.
-constexpr std::uint32_t checkpoint_version = 2;
+// Version 3 holds the scene's sliding rule (files of versions 1 and 2 are read with the paper's rule, the only one
+// then); version 1 also held a per-pair force store, which is read and dropped.
+constexpr std::uint32_t checkpoint_version = 3;
 
 template <class T>
 void put(std::ostream& o, const T& v) {
@@ -1616,11 +1616,12 @@ void get_vec(std::istream& in, std::vector<T, A>& v) {
 }
 
 template <class Io, class S>
-void scene_fields(Io&& io, S& s) {
+void scene_fields(Io&& io, S& s, std::uint32_t version) {
     io(s.L); io(s.H); io(s.n_grains); io(s.packing_fraction); io(s.walls); io(s.P); io(s.V); io(s.wall_mass);
     io(s.k); io(s.k_t); io(s.mu_e); io(s.zeta); io(s.m); io(s.dt); io(s.skin); io(s.seed); io(s.max_overlap);
     io(s.wall_jitter); io(s.insert_packing_fraction); io(s.prepare_max_time); io(s.settle_time);
     io(s.settle_pressure_tol); io(s.settle_kinetic_energy); io(s.compress_speed_max); io(s.compress_wall_mass);
+    if (version >= 3) io(s.sliding_rule);
 }
 }  // namespace
 
@@ -1628,7 +1629,7 @@ void Simulation::save(std::ostream& o) const {
     const Impl& s = *impl_;
     o.write(magic, sizeof magic);
     put(o, checkpoint_version);
-    scene_fields([&](const auto& f) { put(o, f); }, s.scene);
+    scene_fields([&](const auto& f) { put(o, f); }, s.scene, checkpoint_version);
     put<std::uint64_t>(o, s.n_grain); put<std::uint64_t>(o, s.n_bottom); put<std::uint64_t>(o, s.n_top);
     put(o, s.top_X); put(o, s.top_Z); put(o, s.top_Vz); put(o, s.V_x); put(o, s.slip_origin);
     put(o, s.F_x); put(o, s.F_z); put(o, static_cast<std::uint8_t>(s.phase)); put(o, s.step_count); put(o, s.t);
@@ -1653,11 +1654,17 @@ Simulation Simulation::load(std::istream& in) {
     if (!in || std::memcmp(m, magic, sizeof m) != 0) throw CheckpointError("not a gouge DEM checkpoint (bad magic)");
     std::uint32_t version = 0;
     get(in, version);
-    if (version != 1 && version != checkpoint_version)
-        throw CheckpointError("unsupported checkpoint version " + std::to_string(version) + "; supported: 1, 2");
+    if (version < 1 || version > checkpoint_version)
+        throw CheckpointError("unsupported checkpoint version " + std::to_string(version) + "; supported: 1 to " +
+                              std::to_string(checkpoint_version));
     Scene scene;
-    scene_fields([&](auto& f) { get(in, f); }, scene);
-    auto impl = std::make_unique<Impl>(scene);
+    scene_fields([&](auto& f) { get(in, f); }, scene, version);
+    std::unique_ptr<Impl> impl;
+    try {
+        impl = std::make_unique<Impl>(scene);
+    } catch (const InvalidParameter& e) {
+        throw CheckpointError(std::string("checkpoint corrupt: its scene is invalid: ") + e.what());
+    }
     Impl& s = *impl;
     std::uint64_t ng = 0, nb = 0, nt = 0;
     get(in, ng); get(in, nb); get(in, nt);

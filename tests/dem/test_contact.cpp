@@ -153,3 +153,41 @@ TEST_CASE("torque on i is (-R_i n) x F_t and on j R_j/R_i times that", "[contact
     const Vector3d tau_j = (g.R_j * g.n).cross(-f_t);
     CHECK((g.R_j * r.arm_cross - tau_j).norm() < 1e-18);
 }
+
+TEST_CASE("sliding rules: a spring at the limit turned against a new slip direction", "[contact]") {
+    // Spring 1.5 times over the limit along +y, slip along +x: the paper's rule does not integrate (the contact
+    // neither rolls nor unloads) and slides against the slip; linear_history integrates, then shortens the
+    // spring along itself, and the force follows the spring.
+    const double k_t = 0.2, mu_e = 0.6, f_n = 0.01, dt = 0.05, u = 0.1, cap = mu_e * f_n;
+    const ContactGeometry g = stacked(0.01, Vector3d(u, 0.0, 0.0), Vector3d::Zero());
+    const Vector3d old(0.0, 1.5 * cap / k_t, 0.0);
+    const TangentialResult paper = CundallStrack{k_t, mu_e, SlidingRule::paper}(g, old, f_n, dt);
+    CHECK(paper.sliding);
+    CHECK(paper.force.x() == Approx(-cap));
+    CHECK(paper.force.y() == 0.0);
+    CHECK(paper.delta.x() == Approx(cap / k_t));
+    const TangentialResult lammps = CundallStrack{k_t, mu_e, SlidingRule::linear_history}(g, old, f_n, dt);
+    const Vector3d grown = old + dt * Vector3d(u, 0.0, 0.0);
+    CHECK(lammps.sliding);
+    CHECK(lammps.force.norm() == Approx(cap).epsilon(1e-14));
+    CHECK((lammps.force + cap * grown.normalized()).norm() < 1e-16);        // along -Delta
+    CHECK((lammps.delta - (cap / k_t) * grown.normalized()).norm() < 1e-15);  // on the limit
+    CHECK((lammps.force + k_t * lammps.delta).norm() < 1e-17);               // F_t = -k_t Delta
+}
+
+TEST_CASE("sliding rules agree under a steady one-way slip",
+          "[contact]") {
+    const double k = 1.0, k_t = 0.2, mu_e = 0.6, dt = 0.05, h = 0.01, u = 1e-3;
+    const ContactLaw paper{HookeanNormal{k, 1.0}, CundallStrack{k_t, mu_e, SlidingRule::paper}};
+    const ContactLaw lammps{HookeanNormal{k, 1.0}, CundallStrack{k_t, mu_e, SlidingRule::linear_history}};
+    const ContactGeometry g = stacked(h, Vector3d(u, 0.0, 0.0), Vector3d::Zero());
+    Vector3d a = Vector3d::Zero(), b = Vector3d::Zero();
+    for (int s = 0; s < 900; ++s) {  // sticks for ~600 steps, then slides
+        const PairResult ra = paper(g, a, dt), rb = lammps(g, b, dt);
+        REQUIRE((ra.force - rb.force).norm() < 1e-15);
+        REQUIRE(ra.sliding == rb.sliding);
+        a = ra.delta;
+        b = rb.delta;
+    }
+    CHECK(a.x() == Approx(mu_e * k * h / k_t).epsilon(1e-14));
+}

@@ -263,6 +263,35 @@ TEST_CASE("checkpoint: a loaded simulation continues bit-identically", "[simulat
     CHECK_THROWS_AS(Simulation::load(junk), CheckpointError);
 }
 
+TEST_CASE("the sliding rule reaches the engine and its checkpoints", "[simulation]") {
+    const Simulation base = prepared();
+    auto sheared = [&](SlidingRule rule) {
+        Scene s = small_scene();
+        s.sliding_rule = rule;
+        Simulation sim(s, grains_of(base, 7, 1e-3));
+        sim.set_wall_velocity(0.06);
+        sim.step(200);
+        return sim;
+    };
+    Simulation paper = sheared(SlidingRule::paper);
+    Simulation lammps = sheared(SlidingRule::linear_history);
+    CHECK(lammps.scene().sliding_rule == SlidingRule::linear_history);
+    bool differ = false;
+    for (std::size_t p = 0; p < paper.positions().size(); ++p) differ = differ || paper.positions()[p] != lammps.positions()[p];
+    CHECK(differ);
+    // a checkpoint keeps the rule: the loaded run continues as the original
+    std::stringstream buf(std::ios::in | std::ios::out | std::ios::binary);
+    lammps.save(buf);
+    Simulation back = Simulation::load(buf);
+    CHECK(back.scene().sliding_rule == SlidingRule::linear_history);
+    lammps.step(100);
+    back.step(100);
+    for (std::size_t p = 0; p < lammps.positions().size(); ++p) REQUIRE(lammps.positions()[p] == back.positions()[p]);
+    CHECK(name(SlidingRule::linear_history) == "linear_history");
+    CHECK(sliding_rule_named("paper") == SlidingRule::paper);
+    CHECK_FALSE(sliding_rule_named("lammps").has_value());
+}
+
 TEST_CASE("the top wall balances P in a static packing", "[simulation]") {
     Simulation sim = prepared();
     const Scene& s = sim.scene();
@@ -628,6 +657,8 @@ TEST_CASE("invalid parameters throw InvalidParameter naming the field and range"
     CHECK_THAT(message([](Scene& s) { s.P = 0.0; }), Catch::Contains("Scene.P = 0"));
     CHECK_THAT(message([](Scene& s) { s.skin = 5.0; }), Catch::Contains("skin"));
     CHECK_THAT(message([](Scene& s) { s.k = std::nan(""); }), Catch::Contains("Scene.k"));
+    CHECK_THAT(message([](Scene& s) { s.sliding_rule = static_cast<SlidingRule>(7); }),
+               Catch::Contains("Scene.sliding_rule = 7") && Catch::Contains("paper (0) or linear_history (1)"));
     CHECK(message([](Scene&) {}) == "no throw");
     Scene bad;
     bad.dt = -1.0;

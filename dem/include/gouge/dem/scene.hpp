@@ -2,6 +2,8 @@
 // Scene: every parameter of a DEM shear run (Hatano 2009, Model section), dimensionless with d = k = m = 1.
 #pragma once
 
+#include <gouge/dem/pair/sliding_rule.hpp>
+
 #include <cstdint>
 
 namespace gouge::dem {
@@ -28,6 +30,8 @@ struct Scene {
     double mu_e = 0.6;               ///< grain-grain (and grain-wall) Coulomb friction coefficient; >= 0
     double zeta = 1.0;               ///< normal viscous damping coefficient, [sqrt(k m)]; >= 0
     double m = 1.0;                  ///< mass of every grain (both sizes), [m]; > 0
+    /// Tangential spring at the Coulomb limit: the paper's rule (default) or LAMMPS's linear_history truncation.
+    SlidingRule sliding_rule = SlidingRule::paper;
 
     // --- numerics -----------------------------------------------------------------------------------
     double dt = 0.05;                ///< time step, [sqrt(m/k)]; 0 < dt <= 0.2 (collision time ~2.2)

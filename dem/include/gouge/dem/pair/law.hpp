@@ -18,22 +18,9 @@
 // same bits (the engine is compiled without FMA contraction).
 #pragma once
 
+#include <gouge/dem/pair/sliding_rule.hpp>
+
 #include <cmath>
-#include <cstdint>
-
-namespace gouge::dem {
-
-/// How the tangential spring follows a contact that reaches the Coulomb limit.
-enum class SlidingRule : std::uint8_t {
-    /// Hatano (2009): Delta is integrated only while the contact rolls, k_t|Delta| < mu_e|F_n| or Delta·v_t < 0.
-    /// Past the limit the force is mu_e|F_n| against the slip v_t, and the spring is kept on the limit along it.
-    paper = 0,
-    /// LAMMPS `pair granular ... tangential linear_history` (without tangential damping): Delta is always
-    /// integrated; past the limit it is shortened along itself to the limit, and F_t = -k_t Delta.
-    linear_history = 1,
-};
-
-}  // namespace gouge::dem
 
 namespace gouge::dem::pair {
 

@@ -7,7 +7,17 @@ add_subdirectory(experiments)
 add_library(gouge_dem
   src/scene.cpp
   src/simulation.cpp
+  src/step.cpp
+  src/prepare.cpp
+  src/checkpoint.cpp
+  src/particles.cpp
+  src/insertion.cpp
+  src/walls.cpp
+  src/neighbour_list.cpp
+  src/contact_store.cpp
+  src/integrator.cpp
   src/pair/kernel.cpp
+  src/parallel/schedule.cpp
   src/lammps_data.cpp
 )
 add_library(gouge::dem ALIAS gouge_dem)

@@ -520,6 +520,20 @@ double pair_chunk(const PairParams& p, const PairArrays& a, std::size_t i0, std:
     return h_max;
 }
 
+// The contributions another thread deferred to the particles [j0, j1) of this thread's block (see
+// detail::DeferredPairs), in the order they were computed: f[j] -= F, tq[j] += c, as in the direct scatter.
+void apply_deferred(const detail::DeferredPairs& d, std::size_t j0, std::size_t j1, Eigen::Vector3d* fo_,
+                    Eigen::Vector3d* to_) noexcept {
+    double* __restrict f = fo_[0].data();
+    double* __restrict tq = to_[0].data();
+    for (const detail::DeferredPairs::Entry& e : d) {
+        const std::size_t j = e.j;
+        if (j < j0 || j >= j1) continue;
+        f[3 * j] -= e.F[0]; f[3 * j + 1] -= e.F[1]; f[3 * j + 2] -= e.F[2];
+        tq[3 * j] += e.C[0]; tq[3 * j + 1] += e.C[1]; tq[3 * j + 2] += e.C[2];
+    }
+}
+
 template double pair_chunk<false>(const PairParams&, const PairArrays&, std::size_t, std::size_t, PairBuffer&,
                                   const Ownership&, DeferredPairs&);
 template double pair_chunk<true>(const PairParams&, const PairArrays&, std::size_t, std::size_t, PairBuffer&,

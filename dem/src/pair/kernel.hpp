@@ -13,7 +13,9 @@
 #include <gouge/dem/box.hpp>
 #include <gouge/dem/contact.hpp>
 
-#include "../parallel/lines.hpp"
+#include "isa.hpp"
+#include "parallel/lines.hpp"
+#include "particles.hpp"
 
 #include <Eigen/Core>
 #include <cstddef>
@@ -21,21 +23,8 @@
 #include <span>
 #include <vector>
 
-// Some loops (the overlap test, the integrator's passes) are compiled for several instruction sets and picked at
-// load time (GCC function multi-versioning through an ifunc; x86-64 ELF only). The default clone is plain x86-64
-// (SSE2), so the binary stays portable; the results are identical in every clone. GOUGE_DEM_NO_CLONES (a compile
-// definition) builds the portable loops only.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__) && !defined(GOUGE_DEM_NO_CLONES)
-#define GOUGE_DEM_CLONES __attribute__((target_clones("avx2", "default")))
-#define GOUGE_DEM_AVX2 1  // hand-written AVX2 forms of some loops, chosen at run time (pair/kernel.cpp, integrator.cpp)
-#else
-#define GOUGE_DEM_CLONES
-#define GOUGE_DEM_AVX2 0
-#endif
 
 namespace gouge::dem::detail {
-
-using index_t = std::uint32_t;
 
 /// What the kernels read besides the arrays: the box and the law's constants (packed by the law) and rule.
 struct PairParams {
@@ -198,5 +187,10 @@ struct KernelVariant {
 template <bool Defer>
 double pair_chunk(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1, PairBuffer& buf,
                   const Ownership& own, DeferredPairs& out);
+
+/// The pairs that another thread deferred to the particles [j0, j1) (see DeferredPairs), in the order they were
+/// computed: f[j] -= F, tq[j] += c, as in the direct scatter.
+void apply_deferred(const DeferredPairs& d, std::size_t j0, std::size_t j1, Eigen::Vector3d* f,
+                    Eigen::Vector3d* tq) noexcept;
 
 }  // namespace gouge::dem::detail

@@ -36,8 +36,8 @@ void PairBuffer::reserve(std::size_t pairs) {
     }
 }
 
-// Pass 1a, SIMD: the overlap test of every listed pair of rows [i0, i1), in list order (as PairKernel did:
-// PeriodicBox::minimum_image, where d - (+-L) is exactly d -+ L and d - 0 == d). Reads positions and radii only:
+// Pass 1a, SIMD: the overlap test of every listed pair of rows [i0, i1), in list order (the minimum image as
+// PeriodicBox::minimum_image's, where d - (+-L) is exactly d -+ L and d - 0 == d). Reads positions and radii only:
 // a pair that stops touching forgets its spring in the packing (gather), which runs whenever a flag changed.
 // The flags (1 or 0) go to flag[k - k0]; the packing stores them as touching, which is therefore also what the
 // chunk's last packing saw.

@@ -27,12 +27,9 @@ namespace gouge::dem::detail {
 
 /// Longest a waiter spins before it sleeps. Long enough for the usual imbalance between the threads' phases (a
 /// few µs per step: the team runs as a pipeline, see Simulation::Impl::team_steps), short enough that a waiter
-/// whose partner was descheduled gives its core away quickly. Measured on the 2-vCPU benchmark host (session 9,
-/// docs/results/dem_vs_lammps/throughput_s9/spin.log, 16 interleaved rounds on two threads): 20 µs against 50 µs
-/// left the fastest blocks unchanged (median ratio 1.01) and made whole runs 6 % faster (0.936); 1000 µs made them
-/// 18 % slower. Those runs' whole-loop figures carry a start-up artefact of the script (a python3 started beside
-/// each run put both threads on one vCPU); without it (session 11, throughput_s11/ab_spin*.log, 16 and 40 rounds)
-/// 20, 50 and 100 µs gave the same loops within the host's noise, so 20 µs stays.
+/// whose partner was descheduled gives its core away quickly. On the 2-vCPU benchmark host 20, 50 and 100 µs give
+/// the same two-thread loops within the host's noise and 1000 µs makes them ~18 % slower
+/// (docs/results/dem_vs_lammps/throughput_s9/spin.log, throughput_s11/ab_spin*.log).
 inline constexpr std::chrono::microseconds spin_budget{20};
 
 /// The CPU the calling thread runs on, or -1 where the system does not tell (glibc: a read of the thread's rseq
@@ -53,9 +50,9 @@ inline int current_cpu() noexcept {
 
 /// Wait until `cell` holds `want` (acquire): spin up to spin_budget, then sleep until a notify. `writer_cpu` (may
 /// be null): where the thread that will write `cell` last said it runs; if that is this thread's CPU, the spin
-/// ends (checked every 64 spins, ~3 µs). Measured with both threads of a two-thread team on one vCPU (session 10,
-/// docs/results/dem_vs_lammps/throughput_s10/coloc.log): without this check a step took 1.46 times as long as
-/// on one thread, with it 1.05 times. Returns the time waited in seconds (0 without reading the clock if
+/// ends (checked every 64 spins, ~3 µs). With both threads of a two-thread team on one vCPU, a step takes 1.05 times
+/// as long as on one thread with this check and 1.46 times without it
+/// (docs/results/dem_vs_lammps/throughput_s10/coloc.log). Returns the time waited in seconds (0 without reading the clock if
 /// `cell` already holds `want`).
 inline double wait_for(const std::atomic<std::uint32_t>& cell, std::uint32_t want,
                        const std::atomic<int>* writer_cpu = nullptr) noexcept {
@@ -114,9 +111,8 @@ inline void prefetch_for_write(const void* begin, const void* end) noexcept {
 /// notify_all() (GCC 12, bits/atomic_wait.h) makes the futex call only if its count of sleepers, read by a plain
 /// load, is non-zero; a waiter counts itself with a locked add and then reads `cell`. After a release store (a plain
 /// mov on x86) the count may be read before the store is visible to other cores (store-load reordering), so both
-/// sides can miss each other: the waiter sleeps on the old value and nobody wakes it. Seen in session 9 as a
-/// two-thread run that stood still for 200 s until a debugger's attach interrupted the futex waits; the full
-/// barrier closes the window (each side's write then precedes its read of the other's, so one of them sees it).
+/// sides can miss each other: the waiter sleeps on the old value and nobody wakes it (a two-thread run then stands
+/// still until a signal interrupts the futex wait; bench/team_wait stresses it). The full barrier closes the window (each side's write then precedes its read of the other's, so one of them sees it).
 inline void publish(std::atomic<std::uint32_t>& cell, std::uint32_t value) noexcept {
     cell.store(value, std::memory_order_seq_cst);
     cell.notify_all();

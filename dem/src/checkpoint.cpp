@@ -7,6 +7,8 @@
 
 #include "engine.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <istream>
@@ -36,19 +38,48 @@ void put_vec(std::ostream& o, const std::vector<T, A>& v) {
     put<std::uint64_t>(o, v.size());
     o.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size() * sizeof(T)));
 }
+[[noreturn]] void refuse(const std::string& why) { throw CheckpointError("checkpoint refused: " + why); }
+
 template <class T>
-void get(std::istream& in, T& v) {
+void get(std::istream& in, T& v, const char* what) {
     in.read(reinterpret_cast<char*>(&v), sizeof(T));
-    if (!in) throw CheckpointError("checkpoint truncated");
+    if (!in) refuse(std::string("truncated in ") + what);
 }
+// a bool is stored as one byte, 0 or 1 (any other byte read into a bool would be undefined)
+void get(std::istream& in, bool& v, const char* what) {
+    std::uint8_t byte = 0;
+    get(in, byte, what);
+    if (byte > 1) refuse(std::string(what) + " = " + std::to_string(byte) + "; allowed: 0 or 1");
+    v = byte != 0;
+}
+// An array of `expected` entries (none: any number up to `most`). Read in pieces, so that a corrupt length in a
+// short file fails as truncated instead of allocating what the length says.
 template <class T, class A>
-void get_vec(std::istream& in, std::vector<T, A>& v) {
+void get_vec(std::istream& in, std::vector<T, A>& v, const char* what, std::uint64_t expected, std::uint64_t most = 0) {
     std::uint64_t n = 0;
-    get(in, n);
-    if (n > (std::uint64_t{1} << 34)) throw CheckpointError("checkpoint corrupt: array size " + std::to_string(n));
-    v.resize(n);
-    in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
-    if (!in) throw CheckpointError("checkpoint truncated");
+    get(in, n, what);
+    if (most == 0 ? n != expected : n > most)
+        refuse(std::string(what) + " has " + std::to_string(n) + " entries; allowed: " +
+               (most == 0 ? std::to_string(expected) : "at most " + std::to_string(most)));
+    constexpr std::uint64_t piece = std::uint64_t{1} << 16;
+    v.clear();
+    for (std::uint64_t done = 0; done < n;) {
+        const std::uint64_t take = std::min(piece, n - done);
+        v.resize(done + take);
+        in.read(reinterpret_cast<char*>(v.data() + done), static_cast<std::streamsize>(take * sizeof(T)));
+        if (!in) refuse(std::string("truncated in ") + what);
+        done += take;
+    }
+}
+
+bool finite(const Vector3d& a) noexcept { return std::isfinite(a.x()) && std::isfinite(a.y()) && std::isfinite(a.z()); }
+template <class V>
+void require_finite(const V& v, const char* what) {
+    for (std::size_t q = 0; q < v.size(); ++q)
+        if (!finite(v[q])) refuse(std::string(what) + "[" + std::to_string(q) + "] is not finite");
+}
+void require_finite(double x, const char* what) {
+    if (!std::isfinite(x)) refuse(std::string(what) + " is not finite");
 }
 
 template <class Io, class S>
@@ -84,55 +115,100 @@ void Simulation::save(std::ostream& o) const {
     if (!o) throw CheckpointError("checkpoint write failed");
 }
 
+// Every count and index is checked against the sizes before it is used, so that a truncated or corrupt file is
+// refused with a CheckpointError naming what is wrong (a checksum, which would also catch a flipped bit in a
+// value, is left to the layer that stores the files).
 Simulation Simulation::load(std::istream& in) {
     char m[8] = {};
     in.read(m, sizeof m);
     if (!in || std::memcmp(m, magic, sizeof m) != 0) throw CheckpointError("not a gouge DEM checkpoint (bad magic)");
     std::uint32_t version = 0;
-    get(in, version);
+    get(in, version, "the version");
     if (version < 1 || version > checkpoint_version)
         throw CheckpointError("unsupported checkpoint version " + std::to_string(version) + "; supported: 1 to " +
                               std::to_string(checkpoint_version));
     Scene scene;
-    scene_fields([&](auto& f) { get(in, f); }, scene, version);
+    scene_fields([&](auto& f) { get(in, f, "the scene"); }, scene, version);
     std::unique_ptr<Impl> impl;
     try {
         impl = std::make_unique<Impl>(scene);
     } catch (const InvalidParameter& e) {
-        throw CheckpointError(std::string("checkpoint corrupt: its scene is invalid: ") + e.what());
+        refuse(std::string("its scene is invalid: ") + e.what());
     }
     Impl& s = *impl;
+    detail::Particles& P = s.parts;
     std::uint64_t ng = 0, nb = 0, nt = 0;
-    get(in, ng); get(in, nb); get(in, nt);
-    s.parts.n_grain = ng; s.parts.n_bottom = nb; s.parts.n_top = nt; s.parts.n_total = ng + nb + nt;
+    get(in, ng, "the grain count"); get(in, nb, "the bottom-wall count"); get(in, nt, "the top-wall count");
+    // validate() allows at most 1e8 grains; the walls are floor(L)^2 grains each, or none
+    const std::uint64_t per_wall = scene.walls ? static_cast<std::uint64_t>(std::floor(scene.L)) * static_cast<std::uint64_t>(std::floor(scene.L)) : 0;
+    if (ng < 1 || ng > 100'000'000) refuse("grain count " + std::to_string(ng) + "; allowed: 1 to 1e8");
+    if (nb != per_wall || nt != per_wall)
+        refuse("wall grains " + std::to_string(nb) + " + " + std::to_string(nt) + "; allowed: " +
+               std::to_string(per_wall) + " per wall for L = " + std::to_string(scene.L));
+    P.n_grain = ng; P.n_bottom = nb; P.n_top = nt; P.n_total = ng + nb + nt;
+    const std::uint64_t n = P.n_total;
     std::uint8_t phase = 0;
-    get(in, s.walls.top_X); get(in, s.walls.top_Z); get(in, s.walls.top_Vz); get(in, s.walls.V_x); get(in, s.walls.slip_origin);
-    get(in, s.walls.F_x); get(in, s.walls.F_z); get(in, phase); get(in, s.step_count); get(in, s.t);
-    get(in, s.walls.top_X_build); get(in, s.walls.top_Z_build); get(in, s.list.rebuilds);
-    if (phase > 2) throw CheckpointError("checkpoint corrupt: phase " + std::to_string(phase));
+    get(in, s.walls.top_X, "the wall state"); get(in, s.walls.top_Z, "the wall state");
+    get(in, s.walls.top_Vz, "the wall state"); get(in, s.walls.V_x, "the wall state");
+    get(in, s.walls.slip_origin, "the wall state"); get(in, s.walls.F_x, "the wall state");
+    get(in, s.walls.F_z, "the wall state"); get(in, phase, "the phase"); get(in, s.step_count, "the step count");
+    get(in, s.t, "the time"); get(in, s.walls.top_X_build, "the wall state"); get(in, s.walls.top_Z_build, "the wall state");
+    get(in, s.list.rebuilds, "the rebuild count");
+    if (phase > 2) refuse("phase " + std::to_string(phase) + "; allowed: 0, 1, 2");
     s.phase = static_cast<Phase>(phase);
-    get_vec(in, s.parts.x); get_vec(in, s.parts.v); get_vec(in, s.parts.w); get_vec(in, s.parts.f); get_vec(in, s.parts.tq);
-    get_vec(in, s.parts.rad); get_vec(in, s.walls.local);
-    get_vec(in, s.list.row_start); get_vec(in, s.list.pi); get_vec(in, s.list.pj); get_vec(in, s.store.delta);
+    if (s.step_count < 0 || s.list.rebuilds < 0) refuse("negative step or rebuild count");
+    for (const double q : {s.walls.top_X, s.walls.top_Z, s.walls.top_Vz, s.walls.V_x, s.walls.slip_origin, s.walls.F_x,
+                           s.walls.F_z, s.t, s.walls.top_X_build, s.walls.top_Z_build})
+        require_finite(q, "a wall or time value");
+    get_vec(in, P.x, "the positions", n); get_vec(in, P.v, "the velocities", n);
+    get_vec(in, P.w, "the angular velocities", n); get_vec(in, P.f, "the forces", n); get_vec(in, P.tq, "the torques", n);
+    get_vec(in, P.rad, "the radii", n); get_vec(in, s.walls.local, "the wall grains", nb + nt);
+    // the pairs: each particle lists fewer partners than there are particles
+    const std::uint64_t most_pairs = n * (n - 1) / 2 + 1;
+    get_vec(in, s.list.row_start, "the neighbour list's rows", n + 1);
+    get_vec(in, s.list.pi, "the neighbour list's rows of the pairs", 0, most_pairs);
+    const std::uint64_t np = s.list.pi.size();
+    get_vec(in, s.list.pj, "the neighbour list's partners", np);
+    get_vec(in, s.store.delta, "the springs", np);
     std::vector<Vector3d> pf, pc;  // version 1 only: read and dropped
-    if (version == 1) { get_vec(in, pf); get_vec(in, pc); }
-    get_vec(in, s.store.touching);
+    if (version == 1) { get_vec(in, pf, "the pair forces", np); get_vec(in, pc, "the pair torques", np); }
+    get_vec(in, s.store.touching, "the contact flags", np);
     std::vector<Vector3d> xb;
-    get_vec(in, xb);
-    const std::size_t np = s.list.pj.size();
-    if (s.parts.x.size() != s.parts.n_total || s.parts.v.size() != s.parts.n_total || s.parts.w.size() != s.parts.n_total || s.parts.f.size() != s.parts.n_total ||
-        s.parts.tq.size() != s.parts.n_total || s.parts.rad.size() != s.parts.n_total || s.walls.local.size() != nb + nt ||
-        s.list.row_start.size() != s.parts.n_total + 1 || s.list.pi.size() != np || s.store.delta.size() != np ||
-        (version == 1 && (pf.size() != np || pc.size() != np)) || s.store.touching.size() != np ||
-        xb.size() != s.parts.n_total || s.list.row_start.back() != np)
-        throw CheckpointError("checkpoint corrupt: inconsistent array sizes");
-    for (index_t q : s.list.pj)
-        if (q >= s.parts.n_total) throw CheckpointError("checkpoint corrupt: pair index out of range");
+    get_vec(in, xb, "the positions at the last rebuild", n);
+    // the values: finite, the grains in the box, radii as built
+    require_finite(P.x, "position"); require_finite(P.v, "velocity"); require_finite(P.w, "angular velocity");
+    require_finite(P.f, "force"); require_finite(P.tq, "torque"); require_finite(s.walls.local, "wall grain");
+    require_finite(s.store.delta, "spring"); require_finite(xb, "position at the last rebuild");
+    for (std::size_t p = 0; p < n; ++p) {
+        if (!(P.x[p].x() >= 0.0 && P.x[p].x() < scene.L && P.x[p].y() >= 0.0 && P.x[p].y() < scene.L))
+            refuse("position " + std::to_string(p) + " outside [0, L) in x or y");
+        const double r = P.rad[p];
+        if (p < ng ? !(r > 0.0 && r <= 0.5) : r != detail::wall_radius)
+            refuse("radius " + std::to_string(p) + " = " + std::to_string(r) + "; allowed: (0, 0.5] for grains, 0.5 for walls");
+    }
+    // the neighbour list: rows ascending from 0 to the pair count, each row's partners above it, ascending, and no
+    // wall-wall pair; the flags 0 or 1, a pair that does not touch without a spring
+    const auto& rs = s.list.row_start;
+    if (rs[0] != 0 || rs[n] != np) refuse("the neighbour list's rows do not span its " + std::to_string(np) + " pairs");
+    for (std::size_t i = 0; i < n; ++i)
+        if (rs[i + 1] < rs[i]) refuse("the neighbour list's row " + std::to_string(i) + " ends before it starts");
+    for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t k = rs[i]; k < rs[i + 1]; ++k) {
+            const std::size_t j = s.list.pj[k];
+            if (s.list.pi[k] != i || j <= i || j >= n || (k > rs[i] && j <= s.list.pj[k - 1]) ||
+                (P.is_wall(i) && P.is_wall(j)))
+                refuse("the neighbour list's pair " + std::to_string(k) + " (" + std::to_string(s.list.pi[k]) + ", " +
+                       std::to_string(j) + ") in row " + std::to_string(i) + " is not a pair of that row");
+            if (s.store.touching[k] > 1 || (s.store.touching[k] == 0 && s.store.delta[k] != Vector3d::Zero()))
+                refuse("the contact store's pair " + std::to_string(k) + " has flag " +
+                       std::to_string(s.store.touching[k]) + " and a spring that do not go together");
+        }
+    }
     // rounded to float as at a rebuild (exact for files of this engine; older ones stored the doubles, whose
     // rounding the rebuild limit allows for)
     s.list.set_x_build(xb, s.scene.skin);
-    s.parts.set_inertia(s.scene.m, s.scene.dt);
-    s.store.reset_packed_lists(s.list.row_start.data(), s.list.pj.size(), s.parts.n_total);
+    P.set_inertia(s.scene.m, s.scene.dt);
+    s.store.reset_packed_lists(s.list.row_start.data(), s.list.pj.size(), P.n_total);
     return Simulation(std::move(impl));
 }
 

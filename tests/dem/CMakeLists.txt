@@ -4,6 +4,7 @@ add_executable(test_dem
   test_main.cpp
   test_contact.cpp
   test_pair_kernels.cpp
+  test_checkpoint.cpp
   test_box.cpp
   test_simulation.cpp
 )

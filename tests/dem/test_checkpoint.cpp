@@ -15,13 +15,9 @@ using namespace gouge::dem;
 
 namespace {
 
+// ~200 grains between walls, 400 steps after the insertion (~1000 listed pairs)
 Simulation small_run() {
-    Scene s;
-    s.L = 4.0;
-    s.H = 4.0;
-    s.P = 0.01;
-    s.seed = 3;
-    Simulation sim(s);
+    Simulation sim(Scene{.L = 4.0, .H = 4.0, .P = 0.01, .seed = 3});
     sim.step(400);
     return sim;
 }

@@ -267,9 +267,14 @@ template <SlidingRule R>
     return h_max;
 }
 
+template <SlidingRule R>
+[[gnu::noinline]] double pair_kernel_plain_rule(const PairParams& p, const PairArrays& a, PairBuffer& buf,
+                                                std::size_t n) noexcept {
+    return pair_kernel_plain_body<R>(p, a, buf, n);
+}
 double pair_kernel_plain(const PairParams& p, const PairArrays& a, PairBuffer& buf, std::size_t n) noexcept {
-    return p.rule == SlidingRule::paper ? pair_kernel_plain_body<SlidingRule::paper>(p, a, buf, n)
-                                        : pair_kernel_plain_body<SlidingRule::linear_history>(p, a, buf, n);
+    return p.rule == SlidingRule::paper ? pair_kernel_plain_rule<SlidingRule::paper>(p, a, buf, n)
+                                        : pair_kernel_plain_rule<SlidingRule::linear_history>(p, a, buf, n);
 }
 
 #if GOUGE_DEM_AVX2
@@ -293,19 +298,27 @@ double pair_kernel_plain(const PairParams& p, const PairArrays& a, PairBuffer& b
 [[gnu::target("avx2"), gnu::always_inline]] inline __m256d at(const double* __restrict f, const index_t* l) noexcept {
     return _mm256_setr_pd(f[l[0]], f[l[1]], f[l[2]], f[l[3]]);
 }
-[[gnu::target("avx2"), gnu::always_inline]] inline pair::Vec3<pair::avx2::Lanes> at3(double* const* f,
-                                                                                   const index_t* l) noexcept {
-    return {at(f[0], l), at(f[1], l), at(f[2], l)};
+// Three arrays of one quantity's x, y, z components, passed by value (so that the pointers stay in registers).
+struct Columns {
+    double* __restrict x;
+    double* __restrict y;
+    double* __restrict z;
+};
+[[gnu::always_inline]] inline Columns columns(PairBuffer& buf, PairBuffer::Field x, PairBuffer::Field y,
+                                              PairBuffer::Field z) noexcept {
+    return {buf[x], buf[y], buf[z]};
 }
-[[gnu::target("avx2"), gnu::always_inline]] inline pair::Vec3<pair::avx2::Lanes> load_v3(double* const* f,
-                                                                                        std::size_t c) noexcept {
-    return {_mm256_loadu_pd(f[0] + c), _mm256_loadu_pd(f[1] + c), _mm256_loadu_pd(f[2] + c)};
+[[gnu::target("avx2"), gnu::always_inline]] inline pair::Vec3<pair::avx2::Lanes> at3(Columns f, const index_t* l) noexcept {
+    return {at(f.x, l), at(f.y, l), at(f.z, l)};
 }
-[[gnu::target("avx2"), gnu::always_inline]] inline void store_v3(double* const* f, std::size_t c,
+[[gnu::target("avx2"), gnu::always_inline]] inline pair::Vec3<pair::avx2::Lanes> load_v3(Columns f, std::size_t c) noexcept {
+    return {_mm256_loadu_pd(f.x + c), _mm256_loadu_pd(f.y + c), _mm256_loadu_pd(f.z + c)};
+}
+[[gnu::target("avx2"), gnu::always_inline]] inline void store_v3(Columns f, std::size_t c,
                                                                  const pair::Vec3<pair::avx2::Lanes>& u) noexcept {
-    _mm256_storeu_pd(f[0] + c, u.x.v);
-    _mm256_storeu_pd(f[1] + c, u.y.v);
-    _mm256_storeu_pd(f[2] + c, u.z.v);
+    _mm256_storeu_pd(f.x + c, u.x.v);
+    _mm256_storeu_pd(f.y + c, u.y.v);
+    _mm256_storeu_pd(f.z + c, u.z.v);
 }
 // pair::spin_arm of one pair on its (x, y, z, 0) spins: R_i w_i + R_j w_j
 [[gnu::target("avx2"), gnu::always_inline]] inline __m256d arm(const double* __restrict rad, const double* __restrict w,
@@ -334,14 +347,14 @@ template <SlidingRule R>
     const double* __restrict rad = a.rad + row0;
     const std::uint8_t* __restrict B_r = buf.r();
     const index_t* __restrict B_j = buf.j();
-    double* const P_s[3] = {buf.spring(0), buf.spring(1), buf.spring(2)};
-    double* const B_F[3] = {buf[PairBuffer::Fx], buf[PairBuffer::Fy], buf[PairBuffer::Fz]};
-    double* const B_C[3] = {buf[PairBuffer::Cx], buf[PairBuffer::Cy], buf[PairBuffer::Cz]};
-    double* const B_d[3] = {buf[PairBuffer::dx], buf[PairBuffer::dy], buf[PairBuffer::dz]};
+    const Columns P_s{buf.spring(0), buf.spring(1), buf.spring(2)};
+    const Columns B_F = columns(buf, PairBuffer::Fx, PairBuffer::Fy, PairBuffer::Fz);
+    const Columns B_C = columns(buf, PairBuffer::Cx, PairBuffer::Cy, PairBuffer::Cz);
+    const Columns B_d = columns(buf, PairBuffer::dx, PairBuffer::dy, PairBuffer::dz);
     // scratch: the normals and overlaps (pass A), the sliding pairs' inputs (pass B)
-    double* const S_n[3] = {buf[PairBuffer::Snx], buf[PairBuffer::Sny], buf[PairBuffer::Snz]};
-    double* const S_t[3] = {buf[PairBuffer::Stx], buf[PairBuffer::Sty], buf[PairBuffer::Stz]};
-    double* const S_d[3] = {buf[PairBuffer::Sdx], buf[PairBuffer::Sdy], buf[PairBuffer::Sdz]};
+    const Columns S_n = columns(buf, PairBuffer::Snx, PairBuffer::Sny, PairBuffer::Snz);
+    const Columns S_t = columns(buf, PairBuffer::Stx, PairBuffer::Sty, PairBuffer::Stz);
+    const Columns S_d = columns(buf, PairBuffer::Sdx, PairBuffer::Sdy, PairBuffer::Sdz);
     double* __restrict S_ov = buf[PairBuffer::Sov];
     double* __restrict S_fmax = buf[PairBuffer::Sfmax];
     double* __restrict S_fn = buf[PairBuffer::Sfn];
@@ -406,36 +419,45 @@ template <SlidingRule R>
         const pair::Slide<Lanes> s = pair::slide<R>(law, at3(S_t, l), at3(S_d, l), Lanes(at(S_fmax, l)));
         const pair::Force<Lanes> total = pair::total(Lanes(at(S_fn, l)), at3(S_n, l), s.force);
         alignas(32) double out[9][4];
+        const Columns to[3] = {B_d, B_F, B_C};
         const Vec3<Lanes>* res[3] = {&s.delta, &total.F, &total.C};
         for (int q = 0; q < 3; ++q) {
             _mm256_store_pd(out[3 * q], res[q]->x.v);
             _mm256_store_pd(out[3 * q + 1], res[q]->y.v);
             _mm256_store_pd(out[3 * q + 2], res[q]->z.v);
         }
-        for (std::size_t e = 0; e < 4; ++e) {
-            const index_t c = l[e];
-            for (int d = 0; d < 3; ++d) {
-                B_d[d][c] = out[d][e];
-                B_F[d][c] = out[3 + d][e];
-                B_C[d][c] = out[6 + d][e];
+        for (int q = 0; q < 3; ++q)
+            for (std::size_t e = 0; e < 4; ++e) {
+                const index_t c = l[e];
+                to[q].x[c] = out[3 * q][e];
+                to[q].y[c] = out[3 * q + 1][e];
+                to[q].z[c] = out[3 * q + 2][e];
             }
-        }
     }
     alignas(32) double hm[4];
     _mm256_store_pd(hm, h_max);
     return std::max(std::max(hm[0], hm[1]), std::max(hm[2], hm[3]));
 }
-[[gnu::target("avx2"), gnu::flatten]] double pair_kernel_avx2(const PairParams& p, const PairArrays& a,
-                                                              PairBuffer& buf, std::size_t n) noexcept {
-    return p.rule == SlidingRule::paper ? pair_kernel_avx2_body<SlidingRule::paper>(p, a, buf, n)
-                                        : pair_kernel_avx2_body<SlidingRule::linear_history>(p, a, buf, n);
+// One function per rule (each flattened on its own, so that neither shares registers with the other's body).
+template <SlidingRule R>
+[[gnu::target("avx2"), gnu::flatten, gnu::noinline]] double pair_kernel_avx2_rule(const PairParams& p,
+        const PairArrays& a, PairBuffer& buf, std::size_t n) noexcept {
+    return pair_kernel_avx2_body<R>(p, a, buf, n);
+}
+double pair_kernel_avx2(const PairParams& p, const PairArrays& a, PairBuffer& buf, std::size_t n) noexcept {
+    return p.rule == SlidingRule::paper ? pair_kernel_avx2_rule<SlidingRule::paper>(p, a, buf, n)
+                                        : pair_kernel_avx2_rule<SlidingRule::linear_history>(p, a, buf, n);
 }
 // The same compiled with AVX-512VL: 32 vector registers instead of 16 (the AVX2 form spills), the same 256-bit
 // operations, so the same results.
-[[gnu::target("avx2,avx512f,avx512vl,avx512dq"), gnu::flatten]] double pair_kernel_avx512vl(const PairParams& p,
-        const PairArrays& a, PairBuffer& buf, std::size_t n) noexcept {
-    return p.rule == SlidingRule::paper ? pair_kernel_avx2_body<SlidingRule::paper>(p, a, buf, n)
-                                        : pair_kernel_avx2_body<SlidingRule::linear_history>(p, a, buf, n);
+template <SlidingRule R>
+[[gnu::target("avx2,avx512f,avx512vl,avx512dq"), gnu::flatten, gnu::noinline]] double pair_kernel_avx512vl_rule(
+        const PairParams& p, const PairArrays& a, PairBuffer& buf, std::size_t n) noexcept {
+    return pair_kernel_avx2_body<R>(p, a, buf, n);
+}
+double pair_kernel_avx512vl(const PairParams& p, const PairArrays& a, PairBuffer& buf, std::size_t n) noexcept {
+    return p.rule == SlidingRule::paper ? pair_kernel_avx512vl_rule<SlidingRule::paper>(p, a, buf, n)
+                                        : pair_kernel_avx512vl_rule<SlidingRule::linear_history>(p, a, buf, n);
 }
 #endif
 

@@ -142,12 +142,13 @@ template <SlidingRule R, class T>
                                          const T& f_n) noexcept {
     const T f_max = c.mue * f_n;
     const T fmax2 = f_max * f_max;
-    const Vec3<T> grown = delta + c.dt * v_t;
-    Vec3<T> d = grown;
+    Vec3<T> d = delta;
     if constexpr (R == SlidingRule::paper) {
         // integrate only while rolling (below the limit) or unloading (the spring shortens)
         const auto rolls = (c.kt2 * dot(delta, delta) < fmax2) | (dot(delta, v_t) < T(0.0));
-        d = select(rolls, grown, delta);
+        d = select(rolls, delta + c.dt * v_t, delta);
+    } else {
+        d = delta + c.dt * v_t;
     }
     const auto stick = c.kt2 * dot(d, d) <= fmax2;
     return Trial<T, decltype(stick)>{d, f_max, stick};

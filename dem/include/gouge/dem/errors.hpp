@@ -20,7 +20,8 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-/// A checkpoint stream is truncated, has the wrong magic number or an unsupported version.
+/// A checkpoint stream is refused: truncated, the wrong magic number, an unsupported version, or a count, index or
+/// value that does not fit the rest (the message says which).
 class CheckpointError : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;

@@ -142,6 +142,7 @@ struct Simulation::Impl {
     // Returns the steps taken: n, or fewer if the sampler's observer stopped the run.
     std::int64_t advance(std::int64_t n, StepHook on_step, Sampler* sampler = nullptr);
 
+    /// The first neighbour list and the forces of the initial state (before any step).
     void initialise_forces();
 };
 

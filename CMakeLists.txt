@@ -11,7 +11,6 @@ option(GOUGE_BUILD_BENCH "Build the benchmark programs of bench/ (bench/slider, 
 # The DEM pair kernel (dem/src/pair_forces.*): with GCC on x86-64 ELF it is compiled in one clone per instruction
 # set (AVX-512, AVX2, SSE2) and the widest the CPU has runs; the results are identical in every clone.
 option(GOUGE_DEM_CLONES "DEM pair kernel in per-instruction-set clones (GCC, x86-64); OFF: the plain SSE2 loop" ON)
-option(GOUGE_DEM_AVX512 "Offer the AVX-512 clone of the DEM pair kernel; OFF: AVX2 is the widest (to check it on an AVX-512 CPU)" ON)
 # Libraries (gouge::dem, gouge::analysis, gouge::experiments, gouge::slider) are static unless BUILD_SHARED_LIBS.
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

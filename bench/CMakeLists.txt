@@ -24,7 +24,7 @@ add_custom_target(bench_slider COMMAND slider_work_precision --out ${CMAKE_BINAR
 add_executable(dem_bench dem_vs_lammps/dem_bench.cpp)
 target_link_libraries(dem_bench PRIVATE gouge::dem gouge::lammps gouge_warnings)
 
-# team_wait_stress: the engine's point-to-point waits (dem/src/team.hpp) under a two-thread ping-pong, with a
+# team_wait_stress: the engine's point-to-point waits (dem/src/parallel/team.hpp) under a two-thread ping-pong, with a
 # watchdog for lost wake-ups (bench/team_wait/stress.cpp). Standard library only.
 add_executable(team_wait_stress team_wait/stress.cpp)
 target_link_libraries(team_wait_stress PRIVATE Threads::Threads gouge_warnings)

@@ -8,25 +8,35 @@ add_subdirectory(lammps)
 add_library(gouge_dem
   src/scene.cpp
   src/simulation.cpp
-  src/pair_forces.cpp
+  src/step.cpp
+  src/prepare.cpp
+  src/checkpoint.cpp
+  src/particles.cpp
+  src/insertion.cpp
+  src/walls.cpp
+  src/neighbour_list.cpp
+  src/contact_store.cpp
+  src/integrator.cpp
+  src/pair/kernel.cpp
+  src/parallel/schedule.cpp
 )
 add_library(gouge::dem ALIAS gouge_dem)
 target_compile_features(gouge_dem PUBLIC cxx_std_20)
+target_include_directories(gouge_dem PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(gouge_dem PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(gouge_dem PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 target_link_libraries(gouge_dem PRIVATE $<BUILD_INTERFACE:gouge_warnings>)
-# GOUGE_DEM_CLONES and GOUGE_DEM_AVX512 (top level) select the pair kernel's instruction-set clones.
-target_compile_definitions(gouge_dem PRIVATE $<$<NOT:$<BOOL:${GOUGE_DEM_CLONES}>>:GOUGE_DEM_NO_CLONES>
-                                             $<$<NOT:$<BOOL:${GOUGE_DEM_AVX512}>>:GOUGE_DEM_NO_AVX512>)
+# GOUGE_DEM_CLONES (top level) selects the pair kernel's instruction-set clones (dem/src/isa.hpp).
+target_compile_definitions(gouge_dem PRIVATE $<$<NOT:$<BOOL:${GOUGE_DEM_CLONES}>>:GOUGE_DEM_NO_CLONES>)
 # Eigen at -O0 is ~100x slower than optimised code, which makes Debug runs of the physics tests take
 # minutes. The engine's own sources are therefore compiled with -O1 in Debug (still -g, assertions on).
 target_compile_options(gouge_dem PRIVATE $<$<CONFIG:Debug>:-O1>)
 # sqrt without the errno branch (the engine never reads errno; results are bit-identical): -3 % instructions.
 target_compile_options(gouge_dem PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-fno-math-errno>)
 # No FMA contraction: the results must not depend on the instruction set a kernel clone is compiled for
-# (src/pair_forces.cpp; plain x86-64 has no FMA, so this changes nothing there).
+# (src/pair/kernel.cpp; plain x86-64 has no FMA, so this changes nothing there).
 target_compile_options(gouge_dem PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-ffp-contract=off>)
 # The engine never unmasks floating-point exceptions, so FP operations cannot trap. Telling GCC lets it turn the
 # kernels' selects (`stick ? a * b : c / d`) into vector blends on AVX2 and SSE2 (with -ftrapping-math it

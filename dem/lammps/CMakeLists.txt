@@ -14,4 +14,4 @@ target_compile_features(gouge_lammps PUBLIC cxx_std_20)
 target_include_directories(gouge_lammps PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(gouge_lammps PUBLIC gouge::experiments gouge::dem PRIVATE gouge_warnings)
+target_link_libraries(gouge_lammps PUBLIC gouge::experiments gouge::dem PRIVATE $<BUILD_INTERFACE:gouge_warnings>)

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: MIT
-"""Plot the long comparison runs: mu and H against shear strain, gouge and LAMMPS (from results of `run`).
+"""Plot the long comparison runs: mu and H against shear strain, gouge and the LAMMPS peers (from results of `run`).
 
 usage: bench/dem_vs_lammps/plot.py [DIR]   (default docs/results/dem_vs_lammps; writes DIR/mu_H.png)"""
 import json
@@ -17,14 +17,17 @@ res = json.loads((d / "results.json").read_text())
 H0 = res["prepare"]["H0"]
 c = res["compare"]
 fig, ax = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
-for code, col in (("gouge", "C0"), ("lammps", "C3")):
+names = {"gouge": "gouge", "lammps": "LAMMPS granular", "lammps_hh": "LAMMPS gran/hooke/history"}
+for code, col in (("gouge", "C0"), ("lammps_hh", "C2"), ("lammps", "C3")):
+    if code not in c:
+        continue
     s = np.loadtxt(d / f"{code}_long_series.csv", delimiter=",", skiprows=1)
     st = c[code]["steady"]
     g = s[:, 0] / H0
-    label = f"{code}: mu = {st['mu']:.3f} ± {st['mu_err']:.3f}"
+    label = f"{names[code]}: mu = {st['mu']:.3f} ± {st['mu_err']:.3f}"
     ax[0].plot(g, s[:, 1], col, lw=0.7, label=label)
     ax[0].axhline(st["mu"], color=col, ls="--", lw=1)
-    ax[1].plot(g, s[:, 2], col, lw=0.7, label=f"{code}: H = {st['H']:.3f} ± {st['H_err']:.3f}")
+    ax[1].plot(g, s[:, 2], col, lw=0.7, label=f"{names[code]}: H = {st['H']:.3f} ± {st['H_err']:.3f}")
     ax[1].axhline(st["H"], color=col, ls="--", lw=1)
 for a in ax:
     a.axvline(c["transient_strain"], color="k", lw=0.5)

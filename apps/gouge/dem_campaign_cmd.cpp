@@ -262,6 +262,13 @@ fs::path layer_path(const fs::path& out, const Group& g, std::uint64_t seed) {
   return out / g.name / ("layer_" + std::to_string(seed) + ".json");
 }
 
+// A scene record as the present reader writes it: records made before contact.sliding_rule existed ran the paper's
+// rule, the only one there was.
+json normalized_scene(json scene) {
+  if (scene.contains("contact") && !scene["contact"].contains("sliding_rule")) scene["contact"]["sliding_rule"] = "paper";
+  return scene;
+}
+
 // Whether a finished layer file exists for (g, seed); refuses one made with another scene or protocol.
 bool layer_done(const fs::path& path, const Group& g) {
   if (!fs::exists(path)) return false;
@@ -273,7 +280,7 @@ bool layer_done(const fs::path& path, const Group& g) {
     throw InputError("layer file '" + path.string() + "' is not readable JSON (" + e.what() +
                      "); move it away to run that layer again");
   }
-  if (j.value("format", "") != layer_format || j.value("scene", json()) != g.scene_record ||
+  if (j.value("format", "") != layer_format || normalized_scene(j.value("scene", json())) != normalized_scene(g.scene_record) ||
       j.value("protocol", json()) != g.protocol_record)
     throw InputError("layer file '" + path.string() + "' was made with another scene or protocol than group " + g.name +
                      " of this campaign; use another --out or move it away");

@@ -84,6 +84,12 @@ experiments::LayerRecord layer_from(const json& j) {
   return r;
 }
 
+// As dem_campaign_cmd.cpp: a scene record without contact.sliding_rule ran the paper's rule.
+json normalized_scene(json scene) {
+  if (scene.contains("contact") && !scene["contact"].contains("sliding_rule")) scene["contact"]["sliding_rule"] = "paper";
+  return scene;
+}
+
 json read_json(const fs::path& p) {
   std::ifstream is(p);
   if (!is) throw InputError("cannot read '" + p.string() + "'");
@@ -115,7 +121,7 @@ std::vector<experiments::LayerGroup> read_groups(const fs::path& dir, json& prov
       const fs::path p = dir / lg.name / ("layer_" + std::to_string(first + static_cast<std::uint64_t>(k)) + ".json");
       if (!fs::exists(p)) continue;  // not run yet
       const json j = read_json(p);
-      if (j.value("scene", json()) != sc || j.value("protocol", json()) != pr)
+      if (normalized_scene(j.value("scene", json())) != normalized_scene(sc) || j.value("protocol", json()) != pr)
         throw InputError("layer file '" + p.string() + "' was made with another scene or protocol than campaign.json says");
       try {
         lg.layers.push_back(layer_from(j));

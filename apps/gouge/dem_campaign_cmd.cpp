@@ -28,6 +28,7 @@
 #include "config.hpp"
 #include "dem_scene.hpp"
 #include "errors.hpp"
+#include "fit_campaign.hpp"
 #include "gouge_version.hpp"
 #include "output.hpp"
 
@@ -260,13 +261,6 @@ json layer_json(const Group& g, const experiments::LayerRecord& r, double second
 
 fs::path layer_path(const fs::path& out, const Group& g, std::uint64_t seed) {
   return out / g.name / ("layer_" + std::to_string(seed) + ".json");
-}
-
-// A scene record as the present reader writes it: records made before contact.sliding_rule existed ran the paper's
-// rule, the only one there was.
-json normalized_scene(json scene) {
-  if (scene.contains("contact") && !scene["contact"].contains("sliding_rule")) scene["contact"]["sliding_rule"] = "paper";
-  return scene;
 }
 
 // Whether a finished layer file exists for (g, seed); refuses one made with another scene or protocol.

@@ -84,12 +84,6 @@ experiments::LayerRecord layer_from(const json& j) {
   return r;
 }
 
-// As dem_campaign_cmd.cpp: a scene record without contact.sliding_rule ran the paper's rule.
-json normalized_scene(json scene) {
-  if (scene.contains("contact") && !scene["contact"].contains("sliding_rule")) scene["contact"]["sliding_rule"] = "paper";
-  return scene;
-}
-
 json read_json(const fs::path& p) {
   std::ifstream is(p);
   if (!is) throw InputError("cannot read '" + p.string() + "'");
@@ -180,6 +174,11 @@ json jackknife_json(const std::optional<analysis::JackknifeResult>& j, const std
 }
 
 }  // namespace
+
+nlohmann::json normalized_scene(nlohmann::json scene) {
+  if (scene.contains("contact") && !scene["contact"].contains("sliding_rule")) scene["contact"]["sliding_rule"] = "paper";
+  return scene;
+}
 
 bool is_campaign_dir(const std::string& dir) { return fs::exists(fs::path(dir) / "campaign.json"); }
 

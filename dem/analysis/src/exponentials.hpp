@@ -2,10 +2,20 @@
 // Internal: the one- and two-exponential least-squares cores shared by fits.cpp and relaxation.cpp.
 #pragma once
 
+#include <cstdio>
+#include <string>
+
 #include <span>
 #include <vector>
 
 namespace gouge::analysis::detail {
+
+// A number in messages and flag reasons: four significant digits.
+inline std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
 
 // Throws FitError (prefixed by `what`) unless x, y (and sigma, if not empty) have equal lengths, at
 // least p points, finite values and positive finite sigmas.

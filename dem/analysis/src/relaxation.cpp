@@ -17,11 +17,8 @@ namespace gouge::analysis {
 
 namespace {
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
-}
+using detail::num;
+
 
 std::string percent(double f) { return num(100.0 * f) + " %"; }
 

@@ -15,16 +15,14 @@
 #include <set>
 
 #include "gouge/analysis/fits.hpp"
+#include "exponentials.hpp"
 
 namespace gouge::analysis {
 
 namespace {
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
-}
+using detail::num;
+
 
 void validate(std::span<const ScalingPoint> points, std::size_t min_points, const char* what) {
   if (points.size() < min_points)

@@ -8,11 +8,14 @@
 #include <sstream>
 
 #include "gouge/dem/errors.hpp"
+#include "gouge/dem/steps.hpp"
 #include "gouge/experiments/velocity_step.hpp"
 
 namespace gouge::experiments {
 
 namespace {
+
+using dem::steps_for;  // the one time-to-steps rule (gouge/dem/steps.hpp)
 
 void require(bool ok, const char* field, double value, const char* allowed) {
   if (ok) return;
@@ -22,10 +25,6 @@ void require(bool ok, const char* field, double value, const char* allowed) {
 }
 
 bool finite_positive(double v) { return std::isfinite(v) && v > 0.0; }
-
-std::int64_t steps_for(double time, double dt) {
-  return std::max<std::int64_t>(0, static_cast<std::int64_t>(std::llround(time / dt)));
-}
 
 // Accumulates per-step values of the walls and the grains into means over intervals of a phase.
 class TraceBuilder {

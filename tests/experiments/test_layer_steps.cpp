@@ -295,3 +295,94 @@ TEST_CASE("average_case leaves out layers that failed the gate and says why", "[
   for (auto& l : g.layers) l.gate.passed = false;
   CHECK_THROWS_AS(ge::average_case(g, 1e-3, {0, 1, 2, 3}, off), gouge::analysis::FitError);
 }
+
+namespace {
+
+// One group whose mu relaxes by one exponential over the slip D_mu (any V2), from mu_ss + A to mu_ss, plus
+// a creep that never levels off, -A_creep ln(1 + x / x_creep) (0 for none), with noise correlated along the slip (AR(1) over
+// corr_slip, as the DEM's mu fluctuates) and a per-record offset. H and v are flat.
+ge::LayerGroup mu_group(const std::string& name, int layers, std::uint64_t seed, double D_mu, double A_creep,
+                        double x_creep, double noise) {
+  constexpr double corr_slip = 0.3;
+  ge::LayerGroup g;
+  g.name = name;
+  g.scene.P = 1e-2;
+  g.scene.H = 12.0;
+  g.protocol.V1 = 1e-4;
+  g.protocol.V2 = {1e-3, 3e-3, 1e-2};
+  g.protocol.first_slip = 0.002;
+  g.protocol.log_per_decade = 20;
+  g.protocol.uniform_samples = 40;
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> n01(0.0, 1.0);
+  for (int l = 0; l < layers; ++l) {
+    ge::LayerRecord r;
+    r.seed = seed + static_cast<std::uint64_t>(l);
+    r.gate.passed = true;
+    ge::OriginRecord org;
+    org.H_before = 12.0;
+    org.mu_before = org.mu_top_before = org.mu_bottom_before = 0.35 + 0.005 * n01(rng);
+    org.v_before = 0.5;
+    for (double V2 : g.protocol.V2) {
+      ge::BranchRecord b;
+      b.V2 = V2;
+      b.window_slip = 8.0;
+      const auto lengths = ge::record_sample_steps(g.protocol, b.window_slip, V2, 0.05);
+      double edge = 0.0, e = n01(rng), x_prev = 0.0;
+      for (auto len : lengths) {
+        const double x = edge + 0.5 * len * V2 * 0.05;
+        edge += len * V2 * 0.05;
+        const double rho = std::exp(-(x - x_prev) / corr_slip);
+        e = rho * e + std::sqrt(1.0 - rho * rho) * n01(rng);
+        x_prev = x;
+        b.after.x.push_back(x);
+        b.after.t.push_back(x / V2);
+        b.after.H.push_back(12.0);
+        const double mu = org.mu_before + 0.03 * std::exp(-x / D_mu) - A_creep * std::log1p(x / x_creep) + noise * e;
+        b.after.mu.push_back(mu);
+        b.after.mu_top.push_back(mu);
+        b.after.mu_bottom.push_back(mu);
+        b.after.v.push_back(0.5 - 0.45 * std::exp(-x / 0.02));
+      }
+      org.branches.push_back(std::move(b));
+    }
+    r.origins.push_back(std::move(org));
+    g.layers.push_back(std::move(r));
+  }
+  return g;
+}
+
+// How many of the cases of `trials` synthetic groups flag mu.1 window_limited by a refit (not by the
+// 1/3-of-the-window rule), with the jackknife check or with the fits' own errors.
+int window_alarms(bool jackknife, int trials, double A_creep, double x_creep, double noise) {
+  int alarms = 0;
+  for (int t = 0; t < trials; ++t) {
+    ge::CaseAnalysisOptions o;
+    o.stationarity.window_slip = 0.0;
+    o.jackknife_window_check = jackknife;
+    const ge::CampaignAnalysis a =
+        ge::analyse_campaign({mu_group("mu", 10, 7919 * static_cast<std::uint64_t>(t) + 3, 1.5, A_creep, x_creep, noise)}, o);
+    for (const auto& c : a.cases)
+      for (const auto& m : c.measures)
+        if (m.name == "mu.1" && m.reasons.find("of the window") != std::string::npos &&
+            m.reasons.find("on all of it") != std::string::npos)
+          ++alarms;
+  }
+  return alarms;
+}
+
+}  // namespace
+
+// A correct one-mode relaxation must rarely be called window-limited: the jackknife check's false alarms
+// stay near what a 2-sigma test on two nested windows gives, while the fits' own errors, blind to the
+// correlation of the noise along the slip, cry wolf more often. A creep that never levels off is caught.
+TEST_CASE("the window check by the jackknife over layers: few false alarms, a creep caught", "[layer][campaign]") {
+  constexpr int trials = 6;  // x 3 cases
+  const int jk_false = window_alarms(true, trials, 0.0, 1.0, 0.02);
+  const int fit_false = window_alarms(false, trials, 0.0, 1.0, 0.02);
+  CHECK(jk_false <= 4);  // of 18
+  CHECK(fit_false > jk_false);
+  // -0.03 ln(1 + x / 0.5) beside the mode: the one-mode D moves by ~25 % when the window is halved.
+  const int jk_true = window_alarms(true, trials, 0.03, 0.5, 0.002);
+  CHECK(jk_true >= 15);  // of 18
+}

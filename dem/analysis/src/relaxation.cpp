@@ -128,7 +128,7 @@ void check(ModeFit& f, const ModeFitOptions& o) {
                                       std::to_string(f.dof) + ", p = " + num(f.p_value) + ")");
   // window stability
   for (const WindowRefit& r : f.refits) {
-    if (r.fraction >= 1.0) continue;
+    if (r.fraction >= 1.0 || !o.window_refit_flags) continue;
     if (!r.ok) {
       f.flags.raise(Flag::window_limited, "refit on the first " + percent(r.fraction) + " of the window failed (" +
                                               r.error + ")");

@@ -36,6 +36,11 @@ void add_measure(CaseAnalysis& a, const std::string& name, const std::optional<a
     m.D_err = f->modes[mode].D_err;
     m.usable = analysis::usable(*f);
     m.reasons = analysis::describe(*f);
+    for (const auto& r : f->refits) {
+      if (r.fraction >= 1.0) continue;
+      m.refit_fraction.push_back(r.fraction);
+      m.refit_D.push_back(r.ok && r.modes.size() > mode ? r.modes[mode].D : nan);
+    }
   } else {
     m.reasons = "the fit could not be done";
   }
@@ -55,6 +60,57 @@ void add_half(CaseAnalysis& a, const std::string& name, const std::optional<anal
     m.reasons = "the half-relaxation slip could not be measured";
   }
   a.measures.push_back(m);
+}
+
+// The window check of every mode measure of case `a` by the jackknife over its layers: rep[k] holds the
+// measures without layer k. Raises window_limited on the measure (usable = false, reason appended).
+void jackknife_window_check(CaseAnalysis& a, const std::vector<std::vector<Measure>>& rep, const CaseAnalysisOptions& o) {
+  const double n = static_cast<double>(rep.size());
+  for (std::size_t m = 0; m < a.measures.size(); ++m) {
+    Measure& me = a.measures[m];
+    if (!me.ok || me.refit_D.empty()) continue;
+    std::ostringstream why;
+    for (std::size_t f = 0; f < me.refit_D.size(); ++f) {
+      std::ostringstream label;
+      label << "D on the first " << std::lround(100.0 * me.refit_fraction[f]) << " % of the window";
+      const std::string part = label.str();
+      if (!std::isfinite(me.refit_D[f])) {
+        why << (why.str().empty() ? "" : "; ") << "window_limited: the refit of " << part << " failed";
+        continue;
+      }
+      if (rep.size() < 3) {
+        why << (why.str().empty() ? "" : "; ") << "window_limited: " << part
+            << " not checked (fewer than 3 layers for the jackknife)";
+        continue;
+      }
+      // Jackknife error of the difference refit - full over the layers.
+      std::vector<double> diff;
+      for (const auto& r : rep) {
+        const Measure& q = r[m];
+        if (!q.ok || q.refit_D.size() != me.refit_D.size() || !std::isfinite(q.refit_D[f]) || !std::isfinite(q.D)) break;
+        diff.push_back(q.refit_D[f] - q.D);
+      }
+      if (diff.size() != rep.size()) {
+        why << (why.str().empty() ? "" : "; ") << "window_limited: " << part
+            << " not checked (a layer's deletion could not be refitted)";
+        continue;
+      }
+      double mean = 0.0, ss = 0.0;
+      for (double d : diff) mean += d / n;
+      for (double d : diff) ss += (d - mean) * (d - mean);
+      const double sd = std::sqrt((n - 1.0) / n * ss);
+      const double delta = me.refit_D[f] - me.D;
+      if (std::abs(delta) > o.window_sigmas * sd && std::abs(delta) > o.fit.window_rel_tol * me.D)
+        why << (why.str().empty() ? "" : "; ") << "window_limited: " << part << " " << me.refit_D[f]
+            << " against " << me.D << " on all of it: the difference " << delta << " +- " << sd
+            << " (jackknife over layers) exceeds " << o.window_sigmas << " sigma";
+    }
+    if (!why.str().empty()) {
+      me.usable = false;
+      if (!me.reasons.empty()) me.reasons += "; ";
+      me.reasons += why.str();
+    }
+  }
 }
 
 }  // namespace
@@ -173,6 +229,7 @@ CaseAnalysis analyse_case(const CaseCurve& c, const CaseAnalysisOptions& o, bool
   a.curve = c;
   analysis::ModeFitOptions fo = o.fit;
   fo.window_check = window_checks && o.fit.window_check;
+  if (o.jackknife_window_check) fo.window_refit_flags = false;
   // With one layer there is no spread: unweighted fits (errors from the residuals).
   const bool weighted = c.layers.size() > 1;
   auto sigma = [&](const Series& s) { return weighted ? std::span<const double>(s.err) : std::span<const double>(); };
@@ -243,6 +300,7 @@ CampaignAnalysis analyse_campaign(const std::vector<LayerGroup>& groups, const C
         continue;  // no usable layer for this case
       }
       std::vector<std::vector<double>> reps;
+      std::vector<std::vector<Measure>> rep_measures;  // for the window check
       std::vector<double> err(nm, nan);
       const std::vector<int> used = a.curve.layers;
       if (used.size() >= 3) {
@@ -251,13 +309,16 @@ CampaignAnalysis analyse_campaign(const std::vector<LayerGroup>& groups, const C
           for (std::size_t q = 0; q < used.size(); ++q)
             if (q != k) keep.push_back(used[q]);
           std::vector<double> d(nm, nan);
+          std::vector<Measure> ms(nm);
           try {
-            const CaseAnalysis r = analyse_case(average_case(g, V2, keep, o.stationarity), o, false);
+            const CaseAnalysis r =
+                analyse_case(average_case(g, V2, keep, o.stationarity), o, o.jackknife_window_check);
             for (std::size_t m = 0; m < nm; ++m)
-              if (r.measures[m].ok) d[m] = r.measures[m].D;
+              if (r.measures[m].ok) d[m] = r.measures[m].D, ms[m] = r.measures[m];
           } catch (const analysis::FitError&) {
           }
           reps.push_back(d);
+          rep_measures.push_back(std::move(ms));
         }
         const double n = static_cast<double>(used.size());
         for (std::size_t m = 0; m < nm; ++m) {
@@ -270,6 +331,7 @@ CampaignAnalysis analyse_campaign(const std::vector<LayerGroup>& groups, const C
           err[m] = std::sqrt((n - 1.0) / n * s);
         }
       }
+      if (o.jackknife_window_check) jackknife_window_check(a, rep_measures, o);
       refs.push_back({gi, V2});
       replicate.push_back(std::move(reps));
       out.jackknife_err.push_back(err);

@@ -72,7 +72,11 @@ struct ModeFitOptions {
   // Window stability: refit on the first fraction of the window for each of these (the full window is
   // always the reference). A scale is unstable when a refit differs from the full fit by more than
   // window_sigmas combined errors sqrt(err_refit^2 + err_full^2) AND by more than window_rel_tol of it.
+  // The fit errors of a curve averaged over correlated samples understate the scatter of a refit's
+  // difference; a caller that has independent replicates (layers) can keep the refits but judge them
+  // itself: window_refit_flags = false computes the refits and raises nothing from them.
   bool window_check = true;
+  bool window_refit_flags = true;
   std::vector<double> window_fractions{0.5, 0.75};
   double window_sigmas = 1.0;
   double window_rel_tol = 0.2;

@@ -70,6 +70,9 @@ struct Measure {
   bool ok = false;          // the fit could be done at all
   bool usable = false;      // and raised no flag
   std::string reasons;
+  // Mode fits: the same mode refitted on the first window_fractions of the window (NaN where the refit
+  // failed), the material of the window check.
+  std::vector<double> refit_fraction, refit_D;
 };
 
 struct CaseAnalysisOptions {
@@ -78,6 +81,12 @@ struct CaseAnalysisOptions {
   double mu_start_in_Dv = 2.0;           // mu is fitted past this multiple of D_v (the velocity profile's scale)
   double mu_start_min = 0.05;            // and past this slip [d] at least (the elastic loading at the switch)
   double min_H_span = 1.3;               // the joint fit fits an exponent of H only if max H / min H >= this
+  // The window check of the mode fits by the jackknife over layers: a refit on a shorter window differs from
+  // the full fit when |D_refit - D| > window_sigmas * (its jackknife error) and > fit.window_rel_tol * D.
+  // The layers are the independent replicates; the fits' own errors, on curves whose samples are correlated
+  // along the slip, understate that difference's scatter. false: the fits' own check (fit.window_sigmas).
+  bool jackknife_window_check = true;
+  double window_sigmas = 2.0;
   StationarityOptions stationarity;      // which origins enter a case
 };
 
@@ -93,7 +102,8 @@ struct CaseAnalysis {
 // The names of the measures, in the order CaseAnalysis::measures holds them.
 [[nodiscard]] const std::vector<std::string>& measure_names();
 
-// Fits one case. window_checks = false skips the window refits (for jackknife replicates).
+// Fits one case. window_checks = false skips the window refits. With options.jackknife_window_check the
+// refits are made but judged by analyse_campaign (a case fitted alone then has no refit-stability flag).
 [[nodiscard]] CaseAnalysis analyse_case(const CaseCurve& curve, const CaseAnalysisOptions& options,
                                         bool window_checks = true);
 

@@ -7,6 +7,10 @@
   DIR/fig2.png  D against V2 for every measure (Fig. 2 per observable and mode): the usable points with their
                 jackknife errors over layers, the paper's line (eq. 7, c = 1), and the fitted time-controlled (A)
                 and slip-controlled (B) lines; flagged cases are drawn hollow at their value.
+  DIR/fig3.png  Fig. 3a/b per measure (H.1, mu.1, v.1, v.half): the relaxation time tau = D / V2 against P at
+                H ~ 12 (one symbol per V2 that both pressures ran), and against H at P = 1e-2 (one per V2 that
+                two thicknesses ran), with the paper's tau = (H/d) sqrt(m/(P d)) (eq. 6, c = 1, dotted) and the
+                fitted A (solid) and B (dashed) lines; hollow: flagged.
 
 usage: plot_campaign.py DIR
 """
@@ -109,6 +113,57 @@ def fig2(a, out):
     fig.savefig(out, dpi=120)
 
 
+FIG3_MEASURES = ["H.1", "mu.1", "v.1", "v.half"]
+
+
+def fig3(a, out):
+    cases = a["cases"]
+    v2s = sorted({c["V2"] for c in cases})
+    marks = {v: "osD^v<>"[i % 7] for i, v in enumerate(v2s)}
+    fig, axes = plt.subplots(2, len(FIG3_MEASURES), figsize=(3.6 * len(FIG3_MEASURES), 6.4))
+    for col, name in enumerate(FIG3_MEASURES):
+        hyp = a["scaling"].get(name, {}).get("hypotheses")
+        for row, (var, other, fixed, label) in enumerate([("P", "H", 12.0, "P"), ("H", "P", 1e-2, "H [d]")]):
+            ax = axes[row][col]
+            # cases at the fixed value of the other variable (H within 25 % of 12, or P = 1e-2)
+            sel = [c for c in cases if (abs(c["H_target"] - fixed) < 0.25 * fixed if other == "H" else c["P"] == fixed)]
+            for v in v2s:
+                pts = [c for c in sel if c["V2"] == v and c["measures"][name]["D"] is not None]
+                if len({c[var] for c in pts}) < 2:
+                    continue  # tau against var needs two values of it at this V2
+                color = "C%d" % v2s.index(v)
+                for c in pts:
+                    m = c["measures"][name]
+                    err = m["D_err_jackknife"] if m["D_err_jackknife"] is not None else m["D_err_fit"]
+                    ax.errorbar([c[var]], [m["D"] / v], yerr=[err / v], fmt=marks[v], color=color,
+                                mfc=color if m["usable"] else "none", ms=5)
+                xs = sorted(c[var] for c in pts)
+                lo, hi = xs[0] / 1.3, xs[-1] * 1.3
+                grid = [lo * (hi / lo) ** (i / 20) for i in range(21)]
+                def tau0(x, c=pts[0]):  # (H/d) sqrt(m/(P d)) with the other variable at the cases' value
+                    H = x if var == "H" else c["H"]
+                    P = x if var == "P" else c["P"]
+                    return H / math.sqrt(P)
+                ax.plot(grid, [tau0(x) for x in grid], ":", color=color, lw=0.8)
+                if hyp:
+                    cA = hyp["A"]["values"]["c"]["value"]
+                    kB = hyp["B"]["values"]["k"]["value"]
+                    ax.plot(grid, [cA * tau0(x) for x in grid], "-", color=color, lw=0.8)
+                    Hs = [x if var == "H" else pts[0]["H"] for x in grid]
+                    ax.plot(grid, [kB * H / v for H in Hs], "--", color=color, lw=0.8)
+                ax.plot([], [], marks[v], color=color, label="V2 = %g" % v)
+            ax.set_xscale("log")
+            ax.set_yscale("log")
+            ax.set_xlabel(label)
+            ax.set_ylabel("tau = D / V2")
+            ax.set_title("%s (%s): tau against %s at %s = %g" % (name, "ab"[row], var, other, fixed), fontsize=8)
+            if ax.get_legend_handles_labels()[0]:
+                ax.legend(fontsize=6)
+    fig.suptitle("Fig. 3a/b: dotted the paper's eq. 6 (c = 1), solid fitted A, dashed fitted B; hollow: flagged", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+
+
 def main():
     if len(sys.argv) != 2:
         print(__doc__)
@@ -118,7 +173,8 @@ def main():
         a = json.load(f)
     fig1(a, d + "/fig1.png")
     fig2(a, d + "/fig2.png")
-    print("wrote %s/fig1.png, %s/fig2.png" % (d, d))
+    fig3(a, d + "/fig3.png")
+    print("wrote %s/fig1.png, %s/fig2.png, %s/fig3.png" % (d, d, d))
     return 0
 
 

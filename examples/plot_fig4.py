@@ -23,8 +23,12 @@ def main(out):
 
     law = summary["law"]
     params = ", ".join(f"{k} = {law[k]:g}" for k in law if k != "name")
-    title = (f"{law['name']} law ({params}), C = {summary['C']:g}, mu_s = {summary['mu_s']:g}, "
-             f"kappa = {summary['kappa']:g}, {summary['method']}")
+    # The length-free law has C = Omega tau; a slip-controlled law has D_c instead (no C).
+    evolution = summary.get("evolution_law") or {}
+    relax = f"C = {summary['C']:g}" if summary.get("C") is not None else \
+        ", ".join(f"{k} = {evolution[k]:g}" for k in evolution if k != "name")
+    title = (f"{law['name']} law ({params}), {summary.get('evolution', 'length-free')}: {relax}, "
+             f"mu_s = {summary['mu_s']:g}, kappa = {summary['kappa']:g}, {summary['method']}")
 
     fig, (ax_a, ax_b) = plt.subplots(1, 2, figsize=(10, 4.2))
     ax_a.plot(v, mu, color="C0", label=r"$\mu$ (transient)")

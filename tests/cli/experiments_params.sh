@@ -48,7 +48,15 @@ import json, sys
 j, p = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
 f = j["parameters"]["friction"]
 assert (f["mu0"], f["s"], f["phi"]) == (p["mu0"], p["s"], p["phi"]), (f, p)
-assert j["parameters"]["layer"]["c"] == p["c"]
+rel = p.get("relaxation")
+if rel is None:  # the legacy schema: a top-level c of the length-free law
+    assert j["parameters"]["layer"]["c"] == p["c"]
+else:
+    src = j["law_source"]
+    assert src["model"] == rel["model"], (src, rel)
+    for key in ("c", "k"):
+        if key in rel and rel[key] is not None:
+            assert src[key] == rel[key], (key, src, rel)
 PY
 fi
 echo "experiments_params: all checks passed"

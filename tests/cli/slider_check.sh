@@ -152,8 +152,8 @@ if model != "time-controlled":  # D_c = k H = 0.25 mm, in the unit N/(M Omega^2)
     assert abs(ph["D_c_m"] / 2.5e-4 - 1) < 1e-12 and abs(s["evolution_law"]["D_c"] / 0.1 - 1) < 1e-12, ph
 PY
   ;;
-params_legacy)
-  msg=$("$gouge" slider "$src/examples/scenes/from_params.toml" --params "$src/docs/results/params.json" --out "$out") ||
+params_legacy)  # the old sweep's fit, written before params.json had a relaxation object
+  msg=$("$gouge" slider "$src/examples/scenes/from_params.toml" --params "$src/docs/results/sweep_full/params.json" --out "$out") ||
     fail "exit $?"
   grep -qF "time-controlled relaxation" <<< "$msg" || fail "does not say which law: $msg"
   grep -qF "legacy" <<< "$msg" || fail "does not say why: $msg"

@@ -20,6 +20,7 @@
 #include <gouge/analysis/fits.hpp>
 #include <gouge/dem/errors.hpp>
 #include <gouge/dem/simulation.hpp>
+#include <gouge/experiments/step_run.hpp>
 #include <gouge/experiments/velocity_step.hpp>
 #include <nlohmann/json.hpp>
 
@@ -161,51 +162,12 @@ Loaded load_checkpoint(const fs::path& dir) {
   return out;
 }
 
-// Standard error over realizations of a per-realization scalar (0 for one realization).
-double before_err(const std::vector<experiments::StepRecord>& records, double experiments::StepRecord::*field) {
-  const double n = static_cast<double>(records.size());
-  if (records.size() < 2) return 0.0;
-  double mean = 0.0, var = 0.0;
-  for (const auto& r : records) mean += r.*field / n;
-  for (const auto& r : records) var += (r.*field - mean) * (r.*field - mean) / (n - 1.0);
-  return std::sqrt(var / n);
-}
-
-// Stationarity of the wait at V1: per realization, the mean of the last quarter of the wait trace minus
-// that of the third quarter (the second half is what mu_before averages); mean and standard error over
-// realizations. A drift within its error says the layer had reached its V1 state before the switch.
-std::pair<double, double> wait_drift(const std::vector<experiments::StepRecord>& records,
-                                     std::vector<double> experiments::StepRecord::*field) {
-  std::vector<double> d;
-  for (const auto& r : records) {
-    const auto& w = r.*field;
-    const std::size_t n = w.size(), a = n / 2, b = (3 * n) / 4;
-    if (n < 4 || b <= a || n <= b) continue;
-    double q3 = 0.0, q4 = 0.0;
-    for (std::size_t k = a; k < b; ++k) q3 += w[k] / static_cast<double>(b - a);
-    for (std::size_t k = b; k < n; ++k) q4 += w[k] / static_cast<double>(n - b);
-    d.push_back(q4 - q3);
-  }
-  if (d.empty()) return {0.0, 0.0};
-  const double n = static_cast<double>(d.size());
-  double mean = 0.0, var = 0.0;
-  for (double v : d) mean += v / n;
-  for (double v : d) var += (v - mean) * (v - mean) / std::max(1.0, n - 1.0);
-  return {mean, d.size() > 1 ? std::sqrt(var / n) : 0.0};
-}
-
-// A relaxation is resolved when D_c lies inside the recorded slip and is known to better than 100%:
-// otherwise the data show a trend or noise, not an exponential, and D_c means nothing.
-bool resolved(const analysis::RelaxationFit& f, const experiments::StepCurve& c) {
-  return !c.x.empty() && f.D_c < c.x.back() && f.D_c_err < f.D_c;
-}
-
 // One exponential with every parameter (y1, y2 named after the quantity: mu1, mu2 or v1, v2).
-json relaxation_json(const analysis::RelaxationFit& f, const experiments::StepCurve& c, const std::string& name) {
+json relaxation_json(const analysis::RelaxationFit& f, bool resolved, const std::string& name) {
   return {{name + "1", f.y0},         {name + "1_err", f.y0_err}, {name + "2", f.y_inf},
           {name + "2_err", f.y_inf_err}, {"D_c", f.D_c},         {"D_c_err", f.D_c_err},
           {"chi2", f.quality.chi2},    {"dof", f.quality.dof},   {"r_squared", f.quality.r_squared},
-          {"resolved", resolved(f, c)}};
+          {"resolved", resolved}};
 }
 
 // The two-relaxation fit of mu: every parameter, chi2, and whether each scale is resolved (inside the
@@ -213,16 +175,35 @@ json relaxation_json(const analysis::RelaxationFit& f, const experiments::StepCu
 json two_json(const experiments::StepFit& f, const experiments::StepCurve& c) {
   if (!f.mu_two_ok) return nullptr;
   const auto& t = f.mu_two;
-  auto ok = [&](double D, double D_err, double A, double A_err) {
-    return !c.x.empty() && D < c.x.back() && D_err < D && std::abs(A) > 2 * A_err;
-  };
+  const double x_end = c.x.empty() ? 0.0 : c.x.back();
   return {{"mu2", t.y_inf},           {"mu2_err", t.y_inf_err},    {"A_fast", t.A_fast},
           {"A_fast_err", t.A_fast_err}, {"D_fast", t.D_fast},       {"D_fast_err", t.D_fast_err},
           {"A_slow", t.A_slow},         {"A_slow_err", t.A_slow_err}, {"D_slow", t.D_slow},
           {"D_slow_err", t.D_slow_err}, {"chi2", t.quality.chi2},    {"dof", t.quality.dof},
           {"r_squared", t.quality.r_squared},
-          {"fast_resolved", ok(t.D_fast, t.D_fast_err, t.A_fast, t.A_fast_err)},
-          {"slow_resolved", ok(t.D_slow, t.D_slow_err, t.A_slow, t.A_slow_err)}};
+          {"fast_resolved", !c.x.empty() && experiments::fast_resolved(t, x_end)},
+          {"slow_resolved", !c.x.empty() && experiments::slow_resolved(t, x_end)}};
+}
+
+// Reads a JSON file of a run directory; a file that is not JSON is bad input naming it.
+json read_json(const fs::path& file, const std::string& flag, const std::string& dir) {
+  std::ifstream is(file);
+  try {
+    return json::parse(is);
+  } catch (const json::exception& e) {
+    throw InputError(flag + " '" + dir + "': " + file.filename().string() + " is not readable JSON (" + e.what() + ")");
+  }
+}
+
+// Where a failed run stands: what of it is kept (the checkpoint, if one was written) or that nothing is.
+std::string kept(const fs::path& dir, std::size_t completed, int realizations) {
+  if (!fs::exists(dir / "step.checkpoint")) return "nothing is kept: no realization was completed";
+  std::ostringstream os;
+  os << completed << " of " << realizations << " realizations completed";
+  if (completed == 0) os << "; the prepared layer";
+  os << " kept in " << (dir / "step.checkpoint").string() << " (`gouge dem step --resume " << dir.string()
+     << "` continues from it)";
+  return os.str();
 }
 
 void run_step(const StepCliOptions& cli) {
@@ -231,13 +212,13 @@ void run_step(const StepCliOptions& cli) {
   std::optional<fs::path> scene_file;
   json request;
   const std::string& again = !cli.refit.empty() ? cli.refit : cli.resume;  // an existing run directory
+  const std::string flag = cli.refit.empty() ? "--resume" : "--refit";
   if (!cli.resume.empty() && !cli.refit.empty()) throw InputError("--resume and --refit exclude each other");
   if (!again.empty()) {
     dir = again;
-    std::ifstream rq(dir / "request.json");
-    if (!rq) throw InputError((cli.refit.empty() ? "--resume '" : "--refit '") + dir.string() +
-                              "': no request.json in it (not a gouge dem step directory)");
-    request = json::parse(rq);
+    if (!fs::exists(dir / "request.json"))
+      throw InputError(flag + " '" + dir.string() + "': no request.json in it (not a gouge dem step directory)");
+    request = read_json(dir / "request.json", flag, dir.string());
     overrides = request.at("overrides").get<std::vector<std::string>>();
     scene_file = dir / "scene.toml";
     if (!fs::exists(*scene_file)) scene_file.reset();
@@ -245,88 +226,71 @@ void run_step(const StepCliOptions& cli) {
     scene_file = cli.scene;
   }
   if (cli.quick && again.empty()) overrides.insert(overrides.begin(), quick_overrides.begin(), quick_overrides.end());
-  Config cfg = Config::load(scene_file, overrides);
-  experiments::StepOptions options = read_step_options(cfg);
-  DemRunSpec spec = read_dem_scene(cfg, /*with_run=*/false);  // also rejects unknown keys
-  try {
-    experiments::validate(options);
-  } catch (const dem::InvalidParameter& e) {
-    throw InputError(e.what());
-  }
+  ResolvedStep step = resolve_step_scene(scene_file, overrides);
+  const experiments::StepOptions& options = step.options;
+  const dem::Scene& scene = step.spec.scene;
   const int threads = select_dem_threads(cli.threads);
 
   if (again.empty()) {
     if (fs::exists(dir / "fit.json") || fs::exists(dir / "step.checkpoint"))
       throw InputError("--out '" + dir.string() + "' already holds a step run (fit.json or step.checkpoint): use --resume " +
                        dir.string() + " or another --out");
-    fs::create_directories(dir);
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec || !fs::is_directory(dir)) throw InputError("--out '" + dir.string() + "': cannot make it a directory (" + (ec ? ec.message() : "a file is in the way") + ")");
     if (scene_file) fs::copy_file(*scene_file, dir / "scene.toml", fs::copy_options::overwrite_existing);
     atomic_write(dir / "request.json", json{{"scene", cli.scene}, {"overrides", overrides}}.dump(2) + "\n");
   }
 
   const auto start = std::chrono::steady_clock::now();
-  std::vector<experiments::StepRecord> records;
-  std::optional<dem::Simulation> sim;
-  double seconds_before = 0.0, tau_guess = 0.0;
+  experiments::StepRunState state;
+  double seconds_before = 0.0;
   json records_extra = json::object();  // a refit keeps records.json's other keys (e.g. an import's engine)
   if (!cli.refit.empty()) {  // the recorded realizations of a finished run: average and fit again
-    std::ifstream rj(dir / "records.json");
-    if (!rj) throw InputError("--refit '" + dir.string() + "': no records.json in it (a run finished by this version writes it)");
-    const json j = json::parse(rj);
-    for (const auto& r : j.at("records")) records.push_back(record_from_json(r));
+    if (!fs::exists(dir / "records.json"))
+      throw InputError("--refit '" + dir.string() + "': no records.json in it (a run finished by this version writes it)");
+    const json j = read_json(dir / "records.json", flag, dir.string());
+    for (const auto& r : j.at("records")) state.records.push_back(record_from_json(r));
     seconds_before = j.value("wall_seconds", 0.0);
     records_extra = j;
     for (const char* own : {"records", "tau_guess", "wall_seconds"}) records_extra.erase(own);
-    tau_guess = j.at("tau_guess").get<double>();
-    if (static_cast<int>(records.size()) != options.realizations)
-      throw InputError("--refit '" + dir.string() + "': records.json holds " + std::to_string(records.size()) +
+    state.tau_guess = j.at("tau_guess").get<double>();
+    if (static_cast<int>(state.records.size()) != options.realizations)
+      throw InputError("--refit '" + dir.string() + "': records.json holds " + std::to_string(state.records.size()) +
                        " realizations, the scene asks for " + std::to_string(options.realizations));
   } else if (!cli.resume.empty() && fs::exists(dir / "step.checkpoint")) {
     Loaded l = load_checkpoint(dir);
-    for (const auto& r : l.state.at("records")) records.push_back(record_from_json(r));
+    for (const auto& r : l.state.at("records")) state.records.push_back(record_from_json(r));
     seconds_before = l.state.value("wall_seconds", 0.0);
-    tau_guess = l.state.value("tau_guess", 0.0);
-    if (l.sim) sim.emplace(std::move(*l.sim));
+    state.tau_guess = l.state.value("tau_guess", 0.0);
+    if (l.sim) state.layer.emplace(std::move(*l.sim));
   }
   auto elapsed = [&] { return seconds_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
-  auto checkpoint = [&](const dem::Simulation* s) {
-    json state{{"records", json::array()}, {"wall_seconds", elapsed()}, {"tau_guess", tau_guess}, {"has_sim", s != nullptr}};
-    for (const auto& r : records) state["records"].push_back(record_to_json(r));
-    save_checkpoint(dir, state, s);
-  };
   const bool show = progress_on_terminal();
-  auto progress = [&](const std::string& what) {
-    if (!show) return;
-    const double t = elapsed();
-    const int done = static_cast<int>(records.size());
-    std::cerr << "\r\033[K[gouge dem step] " << what << "  realizations " << done << "/" << options.realizations
-              << "  elapsed " << static_cast<long>(t) << " s";
-    if (done > 0) std::cerr << "  ETA " << static_cast<long>(t / done * (options.realizations - done)) << " s";
-    std::cerr << std::flush;
+  experiments::StepRunEvents events;
+  events.checkpoint = [&](const experiments::StepRunState& s) {
+    json j{{"records", json::array()}, {"wall_seconds", elapsed()}, {"tau_guess", s.tau_guess}, {"has_sim", s.layer.has_value()}};
+    for (const auto& r : s.records) j["records"].push_back(record_to_json(r));
+    save_checkpoint(dir, j, s.layer ? &*s.layer : nullptr);
   };
-
+  if (show)
+    events.progress = [&](experiments::StepPhase phase, const experiments::StepRunState& s) {
+      const double t = elapsed();
+      const int done = static_cast<int>(s.records.size());
+      std::cerr << "\r\033[K[gouge dem step] " << (phase == experiments::StepPhase::preparing ? "preparing" : "recording")
+                << "  realizations " << done << "/" << options.realizations << "  elapsed " << static_cast<long>(t) << " s";
+      if (done > 0) std::cerr << "  ETA " << static_cast<long>(t / done * (options.realizations - done)) << " s";
+      std::cerr << std::flush;
+    };
   try {
-    while (static_cast<int>(records.size()) < options.realizations) {
-      const int r = static_cast<int>(records.size());
-      if (!sim) {  // a new layer: the first one, or every one with independent seeds
-        progress("preparing");
-        dem::Scene scene = spec.scene;
-        if (options.independent_seeds) scene.seed = spec.scene.seed + static_cast<std::uint64_t>(r);
-        sim.emplace(experiments::prepare_steady(scene, options));
-        if (tau_guess == 0.0) tau_guess = experiments::tau_guess(*sim, options);  // one sample grid for the run
-        checkpoint(&*sim);
-      }
-      progress("recording");
-      records.push_back(experiments::record_step(*sim, options, tau_guess));
-      if (options.independent_seeds) sim.reset();
-      checkpoint(sim ? &*sim : nullptr);
-    }
-  } catch (const dem::PhysicsFailure& e) {
+    experiments::run_realizations(scene, options, state, events);
+  } catch (const experiments::StepRunFailure& e) {
     if (show) std::cerr << "\n";
-    throw RunFailure(std::string("velocity step, realization ") + std::to_string(records.size() + 1) + ": " + e.what() +
-                     " (completed realizations are kept in " + (dir / "step.checkpoint").string() + ")");
+    throw RunFailure(std::string(e.what()) + " (" + kept(dir, state.records.size(), options.realizations) + ")");
   }
   if (show) std::cerr << "\r\033[K";
+  const std::vector<experiments::StepRecord>& records = state.records;
+  const double tau_guess = state.tau_guess;
 
   const experiments::StepCurve curve = experiments::average(records, options.profile_bins);
   OutputSet out(dir);
@@ -366,22 +330,19 @@ void run_step(const StepCliOptions& cli) {
     out.commit();  // the averaged curves are complete data; only the fit failed
     throw RunFailure(std::string("velocity step fit: ") + e.what() + " (step.csv is written; fit.json is not)");
   }
-  const double H2 = fit.H.y_inf, P = spec.scene.P, m = spec.scene.m;
+  const experiments::StepSummary sum = experiments::summarize_step(records, curve, fit, options, scene);
   // The revision that ran the DEM (a refit keeps it; git_revision is the one that fitted).
   std::string run_revision = gouge::git_revision;
-  if (!cli.refit.empty()) {
-    std::ifstream old(dir / "fit.json");
-    if (old) {
-      const json o = json::parse(old);
-      run_revision = o.value("run_git_revision", o.value("git_revision", run_revision));
-    }
+  if (!cli.refit.empty() && fs::exists(dir / "fit.json")) {
+    const json o = read_json(dir / "fit.json", flag, dir.string());
+    run_revision = o.value("run_git_revision", o.value("git_revision", run_revision));
   }
-  const auto mu_drift = wait_drift(records, &experiments::StepRecord::wait_mu);
-  const auto H_drift = wait_drift(records, &experiments::StepRecord::wait_H);
+  const auto nullable = [&](bool ok, double v) { return ok ? json(v) : json(nullptr); };
+  const bool two = fit.mu_two_ok;
   json j{{"V1", options.V1},
          {"V2", options.V2},
-         {"P", P},
-         {"H", H2},
+         {"P", scene.P},
+         {"H", fit.H.y_inf},
          {"Dc_mu", fit.mu.D_c},
          {"Dc_mu_err", fit.mu.D_c_err},
          {"Dc_H", fit.H.D_c},
@@ -400,21 +361,21 @@ void run_step(const StepCliOptions& cli) {
          {"H2", fit.H.y_inf},
          {"H2_err", fit.H.y_inf_err},
          {"mu_before", curve.mu_before},
-         {"mu_before_err", before_err(records, &experiments::StepRecord::mu_before)},
-         {"H_before_err", before_err(records, &experiments::StepRecord::H_before)},
+         {"mu_before_err", sum.mu_before_err},
+         {"H_before_err", sum.H_before_err},
          {"H_before", curve.H_before},
-         {"mu_wait_drift", mu_drift.first},
-         {"mu_wait_drift_err", mu_drift.second},
-         {"H_wait_drift", H_drift.first},
-         {"H_wait_drift_err", H_drift.second},
-         {"wait_slip", options.V1 * static_cast<double>(experiments::wait_steps(options, tau_guess, spec.scene.dt)) * spec.scene.dt},
-         {"I1", options.V1 / curve.H_before * std::sqrt(m / P)},
-         {"I2", options.V2 / H2 * std::sqrt(m / P)},
+         {"mu_wait_drift", sum.mu_wait_drift.mean},
+         {"mu_wait_drift_err", sum.mu_wait_drift.err},
+         {"H_wait_drift", sum.H_wait_drift.mean},
+         {"H_wait_drift_err", sum.H_wait_drift.err},
+         {"wait_slip", sum.wait_slip},
+         {"I1", sum.I1},
+         {"I2", sum.I2},
          {"realizations", curve.realizations},
          {"fit_mu", {{"chi2", fit.mu.quality.chi2}, {"dof", fit.mu.quality.dof}, {"r_squared", fit.mu.quality.r_squared},
-                     {"resolved", resolved(fit.mu, curve)}}},
+                     {"resolved", sum.mu_resolved}}},
          {"fit_H", {{"chi2", fit.H.quality.chi2}, {"dof", fit.H.quality.dof}, {"r_squared", fit.H.quality.r_squared},
-                    {"resolved", resolved(fit.H, curve)}}},
+                    {"resolved", sum.H_resolved}}},
          {"x_peak", fit.x_peak},
          {"Dc_mu_peak", fit.mu_peak.D_c},
          {"Dc_mu_peak_err", fit.mu_peak.D_c_err},
@@ -423,20 +384,20 @@ void run_step(const StepCliOptions& cli) {
          {"mu_peak", fit.mu_peak.y0},
          {"fit_mu_peak", {{"chi2", fit.mu_peak.quality.chi2}, {"dof", fit.mu_peak.quality.dof}, {"r_squared", fit.mu_peak.quality.r_squared},
                           {"mu1", fit.mu_peak.y0}, {"mu2", fit.mu_peak.y_inf}, {"mu2_err", fit.mu_peak.y_inf_err},
-                          {"resolved", resolved(fit.mu_peak, curve)}}},
+                          {"resolved", sum.mu_peak_resolved}}},
          {"fit_mu_two", two_json(fit, curve)},
-         {"Dc_mu_slow", fit.mu_two_ok ? json(fit.mu_two.D_slow) : json(nullptr)},
-         {"Dc_mu_slow_err", fit.mu_two_ok ? json(fit.mu_two.D_slow_err) : json(nullptr)},
-         {"Dc_mu_fast", fit.mu_two_ok ? json(fit.mu_two.D_fast) : json(nullptr)},
-         {"Dc_mu_fast_err", fit.mu_two_ok ? json(fit.mu_two.D_fast_err) : json(nullptr)},
-         {"tau_slow", fit.mu_two_ok ? json(fit.tau_mu_slow) : json(nullptr)},
-         {"tau_slow_err", fit.mu_two_ok ? json(fit.tau_mu_slow_err) : json(nullptr)},
+         {"Dc_mu_slow", nullable(two, fit.mu_two.D_slow)},
+         {"Dc_mu_slow_err", nullable(two, fit.mu_two.D_slow_err)},
+         {"Dc_mu_fast", nullable(two, fit.mu_two.D_fast)},
+         {"Dc_mu_fast_err", nullable(two, fit.mu_two.D_fast_err)},
+         {"tau_slow", nullable(two, fit.tau_mu_slow)},
+         {"tau_slow_err", nullable(two, fit.tau_mu_slow_err)},
          {"weighted", curve.realizations > 1},
          {"wall_seconds", cli.refit.empty() ? elapsed() : seconds_before},  // the DEM run's cost, also after a refit
          {"threads", threads},
-         {"seed", spec.scene.seed},
-         {"scene", scene_json(spec.scene)},
-         {"parameters", cfg.used()},
+         {"seed", scene.seed},
+         {"scene", scene_json(scene)},
+         {"parameters", step.cfg.used()},
          {"scene_file", again.empty() ? cli.scene : request.value("scene", std::string())},
          {"overrides", overrides},
          {"gouge_version", gouge::version},
@@ -445,16 +406,17 @@ void run_step(const StepCliOptions& cli) {
   // The momentum balance (step.momentum_balance; on a refit, whenever the records have it): its keys
   // only when measured.
   if (momentum) {
-    const json mb{{"Dc_mu_bottom", fit.has_momentum ? json(fit.mu_bottom.D_c) : json(nullptr)},
-                  {"Dc_mu_bottom_err", fit.has_momentum ? json(fit.mu_bottom.D_c_err) : json(nullptr)},
-                  {"tau_mu_bottom", fit.has_momentum ? json(fit.mu_bottom.D_c / options.V2) : json(nullptr)},
-                  {"tau_mu_bottom_err", fit.has_momentum ? json(fit.mu_bottom.D_c_err / options.V2) : json(nullptr)},
+    const bool m = fit.has_momentum;
+    const json mb{{"Dc_mu_bottom", nullable(m, fit.mu_bottom.D_c)},
+                  {"Dc_mu_bottom_err", nullable(m, fit.mu_bottom.D_c_err)},
+                  {"tau_mu_bottom", nullable(m, fit.mu_bottom.D_c / options.V2)},
+                  {"tau_mu_bottom_err", nullable(m, fit.mu_bottom.D_c_err / options.V2)},
                   {"mu_bottom_before", curve.mu_bottom_before},
-                  {"fit_mu_bottom", fit.has_momentum ? relaxation_json(fit.mu_bottom, curve, "mu") : json(nullptr)},
-                  {"Dc_v", fit.has_momentum ? json(fit.v_mean.D_c) : json(nullptr)},
-                  {"Dc_v_err", fit.has_momentum ? json(fit.v_mean.D_c_err) : json(nullptr)},
+                  {"fit_mu_bottom", m ? relaxation_json(fit.mu_bottom, sum.mu_bottom_resolved, "mu") : json(nullptr)},
+                  {"Dc_v", nullable(m, fit.v_mean.D_c)},
+                  {"Dc_v_err", nullable(m, fit.v_mean.D_c_err)},
                   {"v_mean_before", curve.v_mean_before},
-                  {"fit_v_mean", fit.has_momentum ? relaxation_json(fit.v_mean, curve, "v") : json(nullptr)}};
+                  {"fit_v_mean", m ? relaxation_json(fit.v_mean, sum.v_mean_resolved, "v") : json(nullptr)}};
     j.update(mb);
   }
   // Errors over realizations (delete-one jackknife): they include the correlation along each record and
@@ -488,7 +450,6 @@ experiments::StepOptions read_step_options(Config& cfg) {
   experiments::StepOptions o;
   o.V1 = cfg.number("step.V1", o.V1, Range::positive());
   o.V2 = cfg.number("step.V2", o.V2, Range::positive());
-  if (o.V2 == o.V1) throw InputError("key 'step.V2' = " + std::to_string(o.V2) + " equals step.V1: a step needs V2 != V1");
   o.V_prepare = cfg.number("step.V_prepare", o.V_prepare, Range::positive());
   o.prepare_strain = cfg.number("step.prepare_strain", o.prepare_strain, Range::non_negative());
   o.wait_tau = cfg.number("step.wait_tau", o.wait_tau, Range::non_negative());
@@ -506,7 +467,21 @@ experiments::StepOptions read_step_options(Config& cfg) {
   o.independent_seeds = cfg.boolean("step.independent_seeds", o.independent_seeds);
   o.profile_bins = static_cast<int>(cfg.integer("step.profile_bins", o.profile_bins, Range::closed(0, 1000)));
   o.momentum_balance = cfg.boolean("step.momentum_balance", o.momentum_balance);
+  try {
+    experiments::validate(o);
+  } catch (const dem::InvalidParameter& e) {
+    throw from_invalid(e, [](const std::string& field) { return "step." + field; });
+  }
   return o;
+}
+
+ResolvedStep resolve_step_scene(const std::optional<std::filesystem::path>& scene, const std::vector<std::string>& overrides) {
+  if (scene && std::filesystem::exists(*scene) && !std::filesystem::is_regular_file(*scene))
+    throw InputError("scene file '" + scene->string() + "' is not a file (a directory?): allowed a scene TOML file");
+  ResolvedStep r{Config::load(scene, overrides), {}, {}};
+  r.options = read_step_options(r.cfg);
+  r.spec = read_dem_scene(r.cfg, /*with_run=*/false);  // also rejects unknown keys
+  return r;
 }
 
 void add_dem_step_command(CLI::App& dem) {

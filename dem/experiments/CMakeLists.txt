@@ -7,7 +7,10 @@
 # gives the granular scales (the inertial number).
 add_library(gouge_experiments
   src/velocity_step.cpp
+  src/step_run.cpp
   src/step_schedule.cpp
+  src/sweep.cpp
+  src/campaign_runner.cpp
   src/steady_shear.cpp
   src/observers.cpp
   src/layer_steps.cpp

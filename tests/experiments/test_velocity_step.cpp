@@ -17,10 +17,21 @@ using namespace gouge::experiments;
 TEST_CASE("step options are validated with the field named", "[experiments]") {
   StepOptions o;
   o.V2 = o.V1;
-  CHECK_THROWS_WITH(validate(o), Catch::Contains("'V2'"));
+  const auto field_of = [](const StepOptions& bad) -> dem::InvalidParameter {
+    try {
+      validate(bad);
+    } catch (const dem::InvalidParameter& e) {
+      return e;
+    }
+    return dem::InvalidParameter("accepted");
+  };
+  CHECK(field_of(o).field() == "V2");
+  CHECK(field_of(o).allowed() == "!= V1");
   o = StepOptions{};
   o.samples = 3;
-  CHECK_THROWS_WITH(validate(o), Catch::Contains("'samples'") && Catch::Contains(">= 10"));
+  CHECK(field_of(o).field() == "samples");
+  CHECK(field_of(o).value() == "3");
+  CHECK(field_of(o).allowed() == ">= 10");
   o = StepOptions{};
   o.realizations = 0;
   CHECK_THROWS_AS(validate(o), dem::InvalidParameter);

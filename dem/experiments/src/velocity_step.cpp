@@ -10,16 +10,14 @@
 #include "gouge/dem/errors.hpp"
 #include "gouge/experiments/observers.hpp"
 #include "gouge/dem/steps.hpp"
+#include "gouge/friction/granular.hpp"
 
 namespace gouge::experiments {
 
 namespace {
 
 void require(bool ok, const char* field, double value, const char* allowed) {
-  if (ok) return;
-  std::ostringstream os;
-  os << "step option '" << field << "' = " << value << " is out of range: allowed " << allowed;
-  throw dem::InvalidParameter(os.str());
+  if (!ok) throw dem::InvalidParameter(field, value, allowed, "step");
 }
 
 std::int64_t steps_for_time(double time, double dt) { return dem::steps_for(time, dt); }
@@ -108,7 +106,7 @@ void validate(const StepOptions& o) {
 
 double tau_guess(const dem::Simulation& sim, const StepOptions& o) {
   const auto& s = sim.scene();
-  return o.tau_coefficient * sim.thickness() * std::sqrt(s.m / s.P);
+  return friction::relaxation_time(o.tau_coefficient, sim.thickness(), 1.0, s.m, s.P);  // DEM units: d = 1
 }
 
 dem::Simulation prepare_steady(const dem::Scene& scene, const StepOptions& o) {

@@ -1,25 +1,22 @@
 // SPDX-License-Identifier: MIT
 // `gouge dem campaign`: velocity steps on independent layers (gouge::experiments::run_layer), groups of
-// layers run by a pool of workers, one JSON file per finished layer; rerunning resumes from those files.
-#include <omp.h>
-
+// layers run by the experiments' worker pool (campaign_runner.hpp), one JSON file per finished layer;
+// rerunning resumes from those files.
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
-#include <set>
-#include <mutex>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 #include <gouge/dem/errors.hpp>
+#include <gouge/experiments/campaign_runner.hpp>
 #include <gouge/experiments/layer_steps.hpp>
 #include <nlohmann/json.hpp>
 #include <toml.hpp>
@@ -49,15 +46,12 @@ struct CampaignCliOptions {
   std::vector<std::string> groups;  // only these groups
 };
 
-// One group: layers of one scene and protocol, seeds first_seed, first_seed + 1, ...
+// One group: its name and records beside what the runner needs (scene, protocol, layers, first seed).
 struct Group {
   std::string name;
-  dem::Scene scene;
+  experiments::LayerGroupSpec spec;
   json scene_record;            // the resolved scene (every engine key)
-  experiments::LayerProtocol protocol;
   json protocol_record;
-  int layers = 1;
-  std::uint64_t first_seed = 1;
 };
 
 const char* campaign_help =
@@ -189,11 +183,11 @@ std::vector<Group> read_campaign(const fs::path& file) {
     if (out.name.empty() || out.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") != std::string::npos)
       throw InputError("campaign key 'group.name' = \"" + out.name + "\": allowed letters, digits, _ and - (it names a folder)");
     if (!names.insert(out.name).second) throw InputError("campaign key 'group.name' = \"" + out.name + "\" appears twice");
-    out.layers = g.contains("layers") ? integer_of(g.at("layers"), ctx + "layers") : 1;
-    if (out.layers < 1 || out.layers > 100000) throw InputError("campaign key '" + ctx + "layers' = " + std::to_string(out.layers) + ": allowed [1, 100000]");
+    out.spec.layers = g.contains("layers") ? integer_of(g.at("layers"), ctx + "layers") : 1;
+    if (out.spec.layers < 1 || out.spec.layers > 100000) throw InputError("campaign key '" + ctx + "layers' = " + std::to_string(out.spec.layers) + ": allowed [1, 100000]");
     const int seed = g.contains("first_seed") ? integer_of(g.at("first_seed"), ctx + "first_seed") : 1;
     if (seed < 0) throw InputError("campaign key '" + ctx + "first_seed' = " + std::to_string(seed) + ": allowed >= 0");
-    out.first_seed = static_cast<std::uint64_t>(seed);
+    out.spec.first_seed = static_cast<std::uint64_t>(seed);
     std::optional<fs::path> gscene = scene;
     if (g.contains("scene")) {
       if (!g.at("scene").is_string()) throw InputError("campaign key '" + ctx + "scene' = " + shown(g.at("scene")) + ": allowed a file name");
@@ -202,17 +196,17 @@ std::vector<Group> read_campaign(const fs::path& file) {
     std::vector<std::string> gset = set;
     if (g.contains("set"))
       for (auto& s : string_array(g.at("set"), ctx + "set")) gset.push_back(s);
-    out.protocol = defaults;
-    apply_protocol(out.protocol, g, ctx, group_keys);
+    out.spec.protocol = defaults;
+    apply_protocol(out.spec.protocol, g, ctx, group_keys);
     try {
-      experiments::validate(out.protocol);
+      experiments::validate(out.spec.protocol);
     } catch (const dem::InvalidParameter& e) {
       throw InputError(ctx + e.what());
     }
-    out.protocol_record = protocol_json(out.protocol);
+    out.protocol_record = protocol_json(out.spec.protocol);
     Config cfg = Config::load(gscene, gset);
     DemRunSpec spec = read_dem_scene(cfg, false, gset);
-    out.scene = spec.scene;
+    out.spec.scene = spec.scene;
     out.scene_record = scene_json(spec.scene);
     groups.push_back(std::move(out));
   }
@@ -289,50 +283,37 @@ void run_campaign(const CampaignCliOptions& o) {
     if (!found) throw InputError("--group '" + name + "' is not a group of " + o.campaign);
   }
   const fs::path out = o.out.empty() ? fs::path("out") / fs::path(o.campaign).stem() : fs::path(o.out);
-  // The jobs, interleaved across groups (layer k of every group before layer k + 1), so that a partial run
-  // gives every group some layers.
-  struct Job {
-    const Group* group;
-    std::uint64_t seed;
-  };
-  std::vector<Job> todo;
-  std::size_t skipped = 0;
-  int most = 0;
-  for (const auto& g : groups) most = std::max(most, g.layers);
-  for (int k = 0; k < most; ++k)
-    for (const auto& g : groups) {
-      if (k >= g.layers) continue;
-      if (!o.groups.empty() && std::find(o.groups.begin(), o.groups.end(), g.name) == o.groups.end()) continue;
-      const std::uint64_t seed = g.first_seed + static_cast<std::uint64_t>(k);
-      if (layer_done(layer_path(out, g, seed), g)) {
-        ++skipped;
-        continue;
-      }
-      if (o.layers && k >= *o.layers) continue;
-      todo.push_back({&g, seed});
-    }
-  fs::create_directories(out);
+  std::vector<experiments::LayerGroupSpec> specs;
+  std::vector<bool> selected;
+  for (const auto& g : groups) {
+    specs.push_back(g.spec);
+    if (!o.groups.empty()) selected.push_back(std::find(o.groups.begin(), o.groups.end(), g.name) != o.groups.end());
+  }
+  const experiments::LayerPlan plan = experiments::plan_layers(specs, selected, o.layers, [&](std::size_t g, std::uint64_t seed) {
+    return layer_done(layer_path(out, groups[g], seed), groups[g]);
+  });
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec || !fs::is_directory(out))
+    throw InputError("--out '" + out.string() + "': cannot make it a directory (" + (ec ? ec.message() : "a file is in the way") + ")");
   json record = json::array();
   for (const auto& g : groups)
-    record.push_back(json{{"name", g.name}, {"layers", g.layers}, {"first_seed", g.first_seed},
+    record.push_back(json{{"name", g.name}, {"layers", g.spec.layers}, {"first_seed", g.spec.first_seed},
                           {"scene", g.scene_record}, {"protocol", g.protocol_record}});
   atomic_write(out / "campaign.json",
                json{{"campaign", o.campaign}, {"git_revision", gouge::git_revision}, {"groups", record}}.dump(2) + "\n");
 
   const bool show = progress_on_terminal();
-  std::mutex lock;
   std::map<int, std::string> running;  // worker -> its line
-  std::size_t next = 0, finished = 0;
-  std::vector<std::string> failures;
+  std::size_t finished = 0;
   const auto start = std::chrono::steady_clock::now();
-  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
-  auto print = [&](bool force) {  // under lock
-    static double last = -1.0;
-    const double t = elapsed();
+  double last = -1.0;
+  auto print = [&](bool force) {  // called under the runner's lock
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (!force && (!show || t - last < 1.0)) return;
     last = t;
     std::ostringstream line;
-    line << "[gouge dem campaign] layers " << skipped + finished << "/" << skipped + todo.size() << " done, "
+    line << "[gouge dem campaign] layers " << plan.done + finished << "/" << plan.done + plan.todo.size() << " done, "
          << static_cast<long>(t) << " s";
     for (const auto& [w, s] : running) line << " | " << s;
     if (show)
@@ -340,56 +321,35 @@ void run_campaign(const CampaignCliOptions& o) {
     else
       std::cerr << line.str() << "\n";
   };
-  auto worker = [&](int id) {
-    omp_set_num_threads(1);  // one layer per core: the workers are the parallelism
-    for (;;) {
-      Job job;
-      {
-        std::lock_guard<std::mutex> g(lock);
-        if (next >= todo.size() || !failures.empty()) return;
-        job = todo[next++];
-      }
-      const std::string tag = job.group->name + "/" + std::to_string(job.seed);
-      try {
-        dem::Scene scene = job.group->scene;
-        scene.seed = job.seed;
-        const auto t0 = std::chrono::steady_clock::now();
-        const experiments::LayerRecord r = experiments::run_layer(scene, job.group->protocol, [&](const experiments::LayerProgress& p) {
-          std::lock_guard<std::mutex> g(lock);
-          std::ostringstream s;
-          s << tag << " " << p.phase;
-          if (p.planned > 0) s << " " << static_cast<int>(100.0 * static_cast<double>(p.done) / static_cast<double>(p.planned)) << "%";
-          running[id] = s.str();
-          print(false);
-        });
-        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        const fs::path path = layer_path(out, *job.group, job.seed);
-        fs::create_directories(path.parent_path());
-        atomic_write(path, layer_json(*job.group, r, seconds).dump() + "\n");
-        std::lock_guard<std::mutex> g(lock);
-        ++finished;
-        running.erase(id);
-        if (!show) std::cerr << "[gouge dem campaign] " << tag << " done in " << static_cast<long>(seconds) << " s"
-                             << (r.gate.passed ? "" : " (stationarity gate not passed: flagged)") << "\n";
-        print(false);
-      } catch (const std::exception& e) {
-        std::lock_guard<std::mutex> g(lock);
-        running.erase(id);
-        failures.push_back(tag + ": " + e.what());
-      }
-    }
+  const auto tag = [&](const experiments::LayerJob& job) { return groups[job.group].name + "/" + std::to_string(job.seed); };
+  experiments::LayerRunEvents events;
+  events.progress = [&](const experiments::LayerJob& job, int worker, const experiments::LayerProgress& p) {
+    std::ostringstream s;
+    s << tag(job) << " " << p.phase;
+    if (p.planned > 0) s << " " << static_cast<int>(100.0 * static_cast<double>(p.done) / static_cast<double>(p.planned)) << "%";
+    running[worker] = s.str();
+    print(false);
   };
-  std::vector<std::thread> pool;
-  const int jobs = std::max(1, std::min<int>(o.jobs, static_cast<int>(todo.size())));
-  for (int w = 0; w < jobs; ++w) pool.emplace_back(worker, w);
-  for (auto& t : pool) t.join();
+  events.completed = [&](const experiments::LayerJob& job, int worker, const experiments::LayerRecord& r, double seconds) {
+    running.erase(worker);
+    const fs::path path = layer_path(out, groups[job.group], job.seed);
+    fs::create_directories(path.parent_path());
+    atomic_write(path, layer_json(groups[job.group], r, seconds).dump() + "\n");
+    ++finished;
+    if (!show) std::cerr << "[gouge dem campaign] " << tag(job) << " done in " << static_cast<long>(seconds) << " s"
+                         << (r.gate.passed ? "" : " (stationarity gate not passed: flagged)") << "\n";
+    print(false);
+  };
+  const experiments::LayerRunOutcome result = experiments::run_layers(specs, plan.todo, o.jobs, events);
   if (show) std::cerr << "\n";
-  if (!failures.empty()) throw RunFailure("campaign layer " + failures.front() + " (finished layers are kept in " + out.string() + ")");
+  if (!result.failures.empty())
+    throw RunFailure("campaign layer " + tag(result.failures.front().first) + ": " + result.failures.front().second +
+                     " (finished layers are kept in " + out.string() + ")");
   std::size_t remaining = 0;
   for (const auto& g : groups)
-    for (int k = 0; k < g.layers; ++k)
-      if (!fs::exists(layer_path(out, g, g.first_seed + static_cast<std::uint64_t>(k)))) ++remaining;
-  std::cout << "campaign: " << finished << " layers run, " << skipped << " already done, " << remaining
+    for (int k = 0; k < g.spec.layers; ++k)
+      if (!fs::exists(layer_path(out, g, g.spec.first_seed + static_cast<std::uint64_t>(k)))) ++remaining;
+  std::cout << "campaign: " << result.finished << " layers run, " << plan.done << " already done, " << remaining
             << " still to run -> " << out.string() << "\n";
 }
 

@@ -1,29 +1,33 @@
 // SPDX-License-Identifier: MIT
-// `gouge dem sweep`: a grid of velocity steps, one `gouge dem step` process per case, resumable,
-// shardable across a cluster's job array, collected into one table.
+// `gouge dem sweep`: a grid of velocity steps (gouge::experiments sweep grid and pool), one `gouge dem step`
+// process per case, every case checked before anything is written, resumable, shardable across a cluster's job
+// array, collected into one table.
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <iomanip>
 #include <iostream>
-#include <map>
-#include <memory>
+#include <mutex>
+#include <optional>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <gouge/dem/errors.hpp>
+#include <gouge/experiments/sweep.hpp>
 #include <nlohmann/json.hpp>
 #include <toml.hpp>
 
 #include "commands.hpp"
+#include "dem_step_options.hpp"
 #include "errors.hpp"
 #include "output.hpp"
 
@@ -57,12 +61,6 @@ const char* sweep_help =
     "Slurm job; `gouge dem sweep --collect DIR` then writes DIR/sweep.csv from every finished case.\n"
     "Without --shard, sweep.csv is written when all cases are done.\n";
 
-struct Case {
-  std::size_t index = 0;
-  std::string id;
-  std::vector<std::pair<std::string, std::string>> values;  // key, TOML text of the value
-};
-
 std::string toml_text(const toml::value& v) {
   std::ostringstream os;
   os << v;
@@ -71,21 +69,19 @@ std::string toml_text(const toml::value& v) {
   return s;
 }
 
-std::string id_part(const std::string& key, const std::string& value) {
-  std::string k = key.substr(key.rfind('.') + 1), out;
-  for (char c : k + "=" + value)
-    out += (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '=' || c == '+') ? c : '_';
-  return out;
-}
-
 struct Sweep {
   fs::path scene;
-  std::vector<std::string> fixed;  // KEY=VALUE
-  std::vector<Case> cases;
+  experiments::SweepGrid grid;
+  std::vector<experiments::SweepCase> cases;
 };
 
+// A sweep library's refusal as the sweep file's key.
+InputError sweep_error(const dem::InvalidParameter& e) {
+  return e.field().empty() ? InputError(e.what()) : from_invalid(e);
+}
+
 Sweep read_sweep(const fs::path& file) {
-  if (!fs::exists(file)) throw InputError("sweep file '" + file.string() + "' does not exist");
+  if (!fs::is_regular_file(file)) throw InputError("sweep file '" + file.string() + "' does not exist or is not a file");
   toml::value doc;
   try {
     doc = toml::parse(file.string());
@@ -93,25 +89,26 @@ Sweep read_sweep(const fs::path& file) {
     throw InputError("sweep file '" + file.string() + "' is not valid TOML: " + e.what());
   }
   Sweep s;
-  std::vector<std::pair<std::string, std::vector<std::string>>> axes;
   std::vector<std::string> order;
   for (const auto& [key, value] : doc.as_table()) {
     if (key == "scene") {
       if (!value.is_string()) throw InputError("key 'scene' = " + toml_text(value) + " must be a string (a scene path)");
       s.scene = file.parent_path() / value.as_string().str;
-      if (!fs::exists(s.scene)) throw InputError("key 'scene' = \"" + value.as_string().str + "\": file '" + s.scene.string() + "' does not exist");
+      if (!fs::is_regular_file(s.scene))
+        throw InputError("key 'scene' = \"" + value.as_string().str + "\": '" + s.scene.string() +
+                         (fs::exists(s.scene) ? "' is not a file (a directory?)" : "' does not exist"));
     } else if (key == "grid") {
       if (!value.is_table()) throw InputError("key 'grid' must be a table of arrays");
       for (const auto& [k, arr] : value.as_table()) {
         if (!arr.is_array() || arr.as_array().empty())
           throw InputError("key 'grid.\"" + k + "\"' = " + toml_text(arr) + " must be a non-empty array of values");
-        std::vector<std::string> vals;
-        for (const auto& v : arr.as_array()) vals.push_back(toml_text(v));
-        axes.emplace_back(k, vals);
+        experiments::SweepAxis axis{k, {}};
+        for (const auto& v : arr.as_array()) axis.values.push_back(toml_text(v));
+        s.grid.axes.push_back(std::move(axis));
       }
     } else if (key == "set") {
       if (!value.is_table()) throw InputError("key 'set' must be a table of scene keys");
-      for (const auto& [k, v] : value.as_table()) s.fixed.push_back(k + "=" + toml_text(v));
+      for (const auto& [k, v] : value.as_table()) s.grid.fixed.emplace_back(k, toml_text(v));
     } else if (key == "order") {
       if (!value.is_array()) throw InputError("key 'order' = " + toml_text(value) + " must be an array of grid keys");
       for (const auto& v : value.as_array()) {
@@ -123,34 +120,21 @@ Sweep read_sweep(const fs::path& file) {
     }
   }
   if (s.scene.empty()) throw InputError("key 'scene' is missing: a sweep needs its base step scene");
-  if (axes.empty()) throw InputError("key 'grid' is missing or empty: a sweep needs at least one axis");
-  if (!order.empty()) {  // the listed axes first (slowest-varying), the rest after them as read
-    std::vector<std::pair<std::string, std::vector<std::string>>> sorted;
-    for (const auto& k : order) {
-      const auto it = std::find_if(axes.begin(), axes.end(), [&k](const auto& a) { return a.first == k; });
-      if (it == axes.end()) throw InputError("key 'order' names '" + k + "', which is not a key of [grid] (or is listed twice)");
-      sorted.push_back(*it);
-      axes.erase(it);
-    }
-    for (auto& a : axes) sorted.push_back(a);
-    axes = sorted;
+  if (s.grid.axes.empty()) throw InputError("key 'grid' is missing or empty: a sweep needs at least one axis");
+  try {
+    s.grid.axes = experiments::order_axes(std::move(s.grid.axes), order);
+    s.cases = experiments::expand(s.grid);
+  } catch (const dem::InvalidParameter& e) {
+    throw sweep_error(e);
   }
-  std::size_t total = 1;
-  for (const auto& a : axes) total *= a.second.size();
-  for (std::size_t n = 0; n < total; ++n) {
-    Case c;
-    c.index = n;
-    std::size_t rest = n;
-    std::ostringstream id;
-    id << "c" << std::setw(4) << std::setfill('0') << n;
-    for (auto it = axes.rbegin(); it != axes.rend(); ++it) {
-      const std::size_t k = rest % it->second.size();
-      rest /= it->second.size();
-      c.values.insert(c.values.begin(), {it->first, it->second[k]});
+  // Every case's scene resolved and checked before anything is written: a bad value anywhere is the
+  // sweep's bad input, found now rather than when its case would run.
+  for (const auto& c : s.cases) {
+    try {
+      (void)resolve_step_scene(s.scene, experiments::case_overrides(s.grid, c));
+    } catch (const InputError& e) {
+      throw InputError("sweep case " + c.id + ": " + e.what());
     }
-    for (const auto& [k, v] : c.values) id << "_" << id_part(k, v);
-    c.id = id.str();
-    s.cases.push_back(c);
   }
   return s;
 }
@@ -167,38 +151,90 @@ std::pair<int, int> parse_shard(const std::string& text) {
   }
 }
 
-// Runs `gouge dem step` for one case; output to log.txt. Returns the child's pid.
-pid_t spawn_case(const fs::path& self, const Sweep& sweep, const Case& c, const fs::path& dir, int threads) {
-  fs::create_directories(dir);
-  std::vector<std::string> args{self.string(), "dem", "step"};
-  if (fs::exists(dir / "step.checkpoint") && fs::exists(dir / "request.json")) {
-    args.insert(args.end(), {"--resume", dir.string()});
-  } else {
-    std::error_code ec;
-    for (const char* f : {"request.json", "scene.toml"}) fs::remove(dir / f, ec);
-    args.push_back(sweep.scene.string());
-    for (const auto& f : sweep.fixed) args.insert(args.end(), {"--set", f});
-    for (const auto& [k, v] : c.values) args.insert(args.end(), {"--set", k + "=" + v});
-    args.insert(args.end(), {"--out", dir.string()});
+// The `gouge dem step` processes of a sweep: one per case, its output in its log.txt.
+class CaseProcesses {
+ public:
+  CaseProcesses(const Sweep& sweep, fs::path out, int threads)
+      : sweep_(sweep), out_(std::move(out)), threads_(threads), self_(fs::read_symlink("/proc/self/exe")) {
+    for (char** e = environ; *e != nullptr; ++e)
+      if (std::string(*e).rfind("CI=", 0) != 0) env_.emplace_back(*e);
+    env_.emplace_back("CI=1");  // no progress line in the log
   }
-  args.insert(args.end(), {"--threads", std::to_string(threads)});
-  const pid_t pid = ::fork();
-  if (pid < 0) throw RunFailure("sweep: cannot start a case process (fork failed)");
-  if (pid == 0) {
-    const int fd = ::open((dir / "log.txt").c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-    if (fd >= 0) {
-      ::dup2(fd, STDOUT_FILENO);
-      ::dup2(fd, STDERR_FILENO);
-      ::close(fd);
+
+  // Runs the case to its end and returns its exit status (128 + signal if killed). Called from several threads.
+  int run(const experiments::SweepCase& c) {
+    const fs::path dir = out_ / "cases" / c.id;
+    fs::create_directories(dir);
+    std::vector<std::string> args{self_.string(), "dem", "step"};
+    if (fs::exists(dir / "step.checkpoint") && fs::exists(dir / "request.json")) {
+      args.insert(args.end(), {"--resume", dir.string()});
+    } else {
+      std::error_code ec;
+      for (const char* f : {"request.json", "scene.toml"}) fs::remove(dir / f, ec);
+      args.push_back(sweep_.scene.string());
+      for (const auto& o : experiments::case_overrides(sweep_.grid, c)) args.insert(args.end(), {"--set", o});
+      args.insert(args.end(), {"--out", dir.string()});
     }
-    ::setenv("CI", "1", 1);  // no progress line in the log
-    std::vector<char*> argv;
+    args.insert(args.end(), {"--threads", std::to_string(threads_)});
+    // Everything the child needs is made before the fork: between fork and exec it calls only open, dup2 and
+    // execve (the parent has threads).
+    std::vector<char*> argv, envp;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
-    ::execv(argv[0], argv.data());
-    ::_exit(127);
+    for (auto& e : env_) envp.push_back(e.data());
+    envp.push_back(nullptr);
+    const std::string log = (dir / "log.txt").string();
+    std::unique_lock<std::mutex> g(lock_);
+    if (stopping_) return 128 + SIGTERM;
+    const pid_t pid = ::fork();
+    if (pid < 0) throw RunFailure("sweep: cannot start a case process (fork failed)");
+    if (pid == 0) {
+      const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+      if (fd >= 0) {
+        ::dup2(fd, STDOUT_FILENO);
+        ::dup2(fd, STDERR_FILENO);
+        ::close(fd);
+      }
+      ::execve(argv[0], argv.data(), envp.data());
+      ::_exit(127);
+    }
+    running_.insert(pid);
+    g.unlock();
+    int status = 0;
+    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    g.lock();
+    running_.erase(pid);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   }
-  return pid;
+
+  // Ends the running cases (SIGTERM) and starts no more.
+  void stop() {
+    std::lock_guard<std::mutex> g(lock_);
+    stopping_ = true;
+    for (pid_t p : running_) ::kill(p, SIGTERM);
+  }
+
+ private:
+  const Sweep& sweep_;
+  fs::path out_;
+  int threads_;
+  fs::path self_;
+  std::vector<std::string> env_;
+  std::mutex lock_;
+  std::set<pid_t> running_;
+  bool stopping_ = false;
+};
+
+// The last line a case wrote, without the command line's own "gouge: error: " prefix.
+std::string last_line(const fs::path& log_file) {
+  std::ifstream log(log_file);
+  std::string last, line;
+  while (std::getline(log, line))
+    if (!line.empty()) last = line;
+  for (const char* prefix : {"gouge: error: ", "gouge: failure: "})
+    if (last.rfind(prefix, 0) == 0) return last.substr(std::string(prefix).size());
+  return last;
 }
 
 const std::vector<std::string> table_columns{
@@ -227,7 +263,12 @@ std::size_t collect(const fs::path& dir) {
   os << "\n";
   for (const auto& p : done) {
     std::ifstream is(p / "fit.json");
-    const json j = json::parse(is);
+    json j;
+    try {
+      j = json::parse(is);
+    } catch (const json::exception& e) {
+      throw InputError("--collect: '" + (p / "fit.json").string() + "' is not readable JSON (" + e.what() + ")");
+    }
     os << p.filename().string();
     for (const auto& c : table_columns) {
       os << ",";
@@ -253,88 +294,56 @@ void run_sweep(const SweepCliOptions& o) {
     return;
   }
   if (o.sweep.empty()) throw InputError("a sweep file is required (or --collect DIR)");
-  const Sweep sweep = read_sweep(o.sweep);
   int shard_i = 0, shard_n = 1;
   if (!o.shard.empty()) std::tie(shard_i, shard_n) = parse_shard(o.shard);
+  const Sweep sweep = read_sweep(o.sweep);  // every case checked: nothing is written for a bad sweep
   const fs::path out = o.out.empty() ? fs::path("out") / fs::path(o.sweep).stem() : fs::path(o.out);
-  fs::create_directories(out / "cases");
+  std::error_code ec;
+  fs::create_directories(out / "cases", ec);
+  if (ec || !fs::is_directory(out / "cases"))
+    throw InputError("--out '" + out.string() + "': cannot make it a directory (" + (ec ? ec.message() : "a file is in the way") + ")");
   atomic_write(out / "sweep.request.json",
                json{{"sweep", o.sweep}, {"scene", sweep.scene.string()}, {"cases", sweep.cases.size()}}.dump(2) + "\n");
-  std::vector<const Case*> todo;
-  std::size_t skipped = 0;
-  for (const auto& c : sweep.cases) {
-    if (static_cast<int>(c.index % static_cast<std::size_t>(shard_n)) != shard_i) continue;
-    if (fs::exists(out / "cases" / c.id / "fit.json"))
-      ++skipped;
-    else
-      todo.push_back(&c);
-  }
-  const fs::path self = fs::read_symlink("/proc/self/exe");
+
+  CaseProcesses processes(sweep, out, o.threads);
   const bool show = progress_on_terminal();
-  std::map<pid_t, const Case*> running;
-  std::size_t next = 0, finished = 0;
-  std::vector<std::string> failed;
   const auto start = std::chrono::steady_clock::now();
-  auto report = [&] {
+  std::optional<std::size_t> skipped;  // the cases done before this run (the first progress report's count)
+  experiments::SweepRunner runner;
+  runner.finished = [&](const experiments::SweepCase& c) { return fs::exists(out / "cases" / c.id / "fit.json"); };
+  runner.run = [&](const experiments::SweepCase& c) { return processes.run(c); };
+  runner.fatal = [](int status) { return status == exit_bad_input; };  // bad input in one case is the sweep's
+  runner.stop = [&] { processes.stop(); };
+  runner.progress = [&](const experiments::SweepProgress& p) {
+    if (!skipped) skipped = p.done;
     const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const std::size_t finished = p.done - *skipped;
     std::ostringstream line;
-    line << "[gouge dem sweep] done " << skipped + finished << "/" << skipped + todo.size() << ", running " << running.size()
-         << ", failed " << failed.size() << ", elapsed " << static_cast<long>(t) << " s";
+    line << "[gouge dem sweep] done " << p.done << "/" << p.total << ", running " << p.running << ", failed " << p.failed
+         << ", elapsed " << static_cast<long>(t) << " s";
     if (finished > 0)
-      line << ", ETA " << static_cast<long>(t / static_cast<double>(finished) * static_cast<double>(todo.size() - finished)) << " s";
+      line << ", ETA " << static_cast<long>(t / static_cast<double>(finished) * static_cast<double>(p.total - p.done)) << " s";
     if (show)
       std::cerr << "\r\033[K" << line.str() << std::flush;
     else
       std::cerr << line.str() << "\n";
   };
-  report();
-  while (next < todo.size() || !running.empty()) {
-    while (next < todo.size() && static_cast<int>(running.size()) < o.jobs) {
-      const Case* c = todo[next++];
-      // Another process (a shard, a second sweep on the same DIR) may have finished it meanwhile:
-      // starting it again would meet its fit.json and fail as bad input.
-      if (fs::exists(out / "cases" / c->id / "fit.json")) {
-        ++finished;
-        continue;
-      }
-      running[spawn_case(self, sweep, *c, out / "cases" / c->id, o.threads)] = c;
-    }
-    int status = 0;
-    const pid_t pid = ::waitpid(-1, &status, 0);
-    if (pid < 0) break;
-    const auto it = running.find(pid);
-    if (it == running.end()) continue;
-    const Case* c = it->second;
-    running.erase(it);
-    ++finished;
-    if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0)) {
-      const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-      failed.push_back(c->id + " (exit " + std::to_string(code) + ", see " + (out / "cases" / c->id / "log.txt").string() + ")");
-      if (code == exit_bad_input) {
-        // Bad input in one case is bad input in the sweep: stop the others and say which.
-        for (const auto& [p, rc] : running) ::kill(p, SIGTERM);
-        for (const auto& [p, rc] : running) ::waitpid(p, &status, 0);
-        if (show) std::cerr << "\n";
-        std::ifstream log(out / "cases" / c->id / "log.txt");
-        std::string last, line;
-        while (std::getline(log, line))
-          if (!line.empty()) last = line;
-        throw InputError("sweep case " + c->id + ": " + last);
-      }
-    }
-    report();
-  }
+  const experiments::SweepOutcome result =
+      experiments::run_cases(experiments::shard(sweep.cases, shard_i, shard_n), o.jobs, runner);
   if (show) std::cerr << "\n";
-  if (shard_n == 1 && failed.empty()) {
+  const auto log_of = [&](const experiments::SweepCase& c) { return out / "cases" / c.id / "log.txt"; };
+  if (result.stopped) throw InputError("sweep case " + result.fatal_case.id + ": " + last_line(log_of(result.fatal_case)));
+  if (!result.failed.empty()) {
+    std::string list;
+    for (const auto& [c, code] : result.failed)
+      list += "\n  " + c.id + " (exit " + std::to_string(code) + ", see " + log_of(c).string() + ")";
+    throw RunFailure(std::to_string(result.failed.size()) + " sweep case(s) failed; rerun the sweep to retry them:" + list);
+  }
+  if (shard_n == 1) {
     const std::size_t n = collect(out);
     std::cout << "sweep complete: " << n << " cases -> " << (out / "sweep.csv").string() << "\n";
-  } else if (failed.empty()) {
+  } else {
     std::cout << "shard " << shard_i << "/" << shard_n << " complete; collect with `gouge dem sweep --collect " << out.string() << "`\n";
-  }
-  if (!failed.empty()) {
-    std::string list;
-    for (const auto& f : failed) list += "\n  " + f;
-    throw RunFailure(std::to_string(failed.size()) + " sweep case(s) failed; rerun the sweep to retry them:" + list);
   }
 }
 

@@ -64,6 +64,20 @@ check_bad "run.steps" --set run.steps=10
 check_bad "loading.P" --set loading.P=0
 check_bad "step.V1" --set step.V1=fast
 
+# A directory as scene: exit 2 naming it, nothing written.
+mkdir -p adir && rm -rf bad
+"$gouge" dem step adir --out bad > dir.log 2>&1; rc=$?
+[ $rc -eq 2 ] && grep -q "scene file 'adir' is not a file" dir.log && [ ! -e bad ] || { cat dir.log; fail "directory as scene: exit $rc"; }
+
+# 2b. A blow-up in the preparation: exit 3, where (realization, phase) and why, and what is kept: nothing, so no
+# checkpoint is named.
+rm -rf blow
+"$gouge" dem step "$scene" --set loading.P=1 --out blow > blow.log 2>&1; rc=$?
+[ $rc -eq 3 ] || { cat blow.log; fail "a blow-up must be exit 3, got $rc"; }
+grep -q "velocity step, realization 1, preparation: step [0-9]*: overlap" blow.log || { cat blow.log; fail "blow-up: where and why"; }
+grep -q "nothing is kept" blow.log && ! grep -q "step.checkpoint" blow.log || { cat blow.log; fail "blow-up: must name what is kept"; }
+[ ! -e blow/step.checkpoint ] && [ ! -e blow/fit.json ] || fail "blow-up left a checkpoint or a fit"
+
 # 3. Resume after kill -9: identical averaged curves and fit to an uninterrupted run (same threads).
 "$gouge" dem step "$scene" --set step.realizations=3 --out full --threads 1 > full.log 2>&1 || fail "full run"
 "$gouge" dem step "$scene" --set step.realizations=3 --out cut --threads 1 > cut.log 2>&1 &

@@ -35,9 +35,14 @@ void validate(const SweepGrid& grid) {
     if (a.values.empty()) throw dem::InvalidParameter("grid." + a.key, "[]", "a non-empty array of values", "sweep");
     if (!varied.insert(a.key).second) throw dem::InvalidParameter("grid." + a.key, a.key, "each key once", "sweep");
   }
-  for (const auto& [key, value] : grid.fixed)
-    if (varied.count(key))
-      throw dem::InvalidParameter("grid." + key, key, "a key in [grid] or in [set], not in both", "sweep");
+  for (const auto& [key, value] : grid.fixed) {
+    const auto axis = std::find_if(grid.axes.begin(), grid.axes.end(), [&](const SweepAxis& a) { return a.key == key; });
+    if (axis == grid.axes.end()) continue;
+    std::string values = "[";
+    for (const auto& v : axis->values) values += (values.size() > 1 ? ", " : "") + v;
+    throw dem::InvalidParameter("grid." + key, values + "]", "a key in [grid] or in [set], not in both (set." + key +
+                                " = " + value + ")", "sweep");
+  }
 }
 
 std::vector<SweepAxis> order_axes(std::vector<SweepAxis> axes, const std::vector<std::string>& order) {

@@ -25,7 +25,7 @@ struct SweepGrid {
 };
 
 // Throws dem::InvalidParameter (scope "sweep") when the grid has no axis, an axis has no value, a key is an
-// axis twice, or a key is both fixed and varied: field() is "grid.KEY" (or "grid"), value() the key.
+// axis twice, or a key is both fixed and varied: field() is "grid.KEY" (or "grid"), value() the axis's values.
 void validate(const SweepGrid& grid);
 
 // The axes named in order first (in that order), the others after them as given. Throws dem::InvalidParameter

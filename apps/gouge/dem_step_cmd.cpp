@@ -134,32 +134,43 @@ void save_checkpoint(const fs::path& dir, const json& state, const dem::Simulati
   atomic_write(dir / "step.checkpoint", os.str());
 }
 
-struct Loaded {
-  json state;
-  std::optional<dem::Simulation> sim;
-};
-
-Loaded load_checkpoint(const fs::path& dir) {
-  std::ifstream is(dir / "step.checkpoint", std::ios::binary);
+// The state of an interrupted run from DIR/step.checkpoint and its wall time so far; a file that is not such a
+// checkpoint, or is damaged, is refused (InputError naming it and what is wrong).
+experiments::StepRunState load_checkpoint(const fs::path& dir, double& seconds) {
+  const fs::path file = dir / "step.checkpoint";
+  const std::string where = "--resume '" + dir.string() + "': " + file.filename().string();
+  std::ifstream is(file, std::ios::binary);
   if (!is) throw InputError("--resume '" + dir.string() + "': no step.checkpoint in it (nothing to resume)");
   std::string magic(sizeof(step_magic) - 1, '\0');
   is.read(magic.data(), static_cast<std::streamsize>(magic.size()));
-  if (magic != step_magic) throw InputError("--resume '" + dir.string() + "': step.checkpoint is not a gouge step checkpoint");
+  if (magic != step_magic) throw InputError(where + " is not a gouge step checkpoint");
   std::size_t n = 0;
   is >> n;
   is.get();
+  std::error_code ec;
+  const auto size = fs::file_size(file, ec);
+  if (!is || ec || n > size) throw InputError(where + " is truncated or damaged (its record length does not fit the file)");
   std::string text(n, '\0');
   is.read(text.data(), static_cast<std::streamsize>(n));
-  Loaded out;
-  out.state = json::parse(text);
-  if (out.state.value("has_sim", false)) {
+  experiments::StepRunState state;
+  bool has_sim = false;
+  try {
+    const json j = json::parse(text);
+    for (const auto& r : j.at("records")) state.records.push_back(record_from_json(r));
+    seconds = j.value("wall_seconds", 0.0);
+    state.tau_guess = j.value("tau_guess", 0.0);
+    has_sim = j.value("has_sim", false);
+  } catch (const json::exception& e) {
+    throw InputError(where + " is damaged: its records are not readable (" + e.what() + ")");
+  }
+  if (has_sim) {
     try {
-      out.sim.emplace(dem::Simulation::load(is));
+      state.layer.emplace(dem::Simulation::load(is));
     } catch (const dem::CheckpointError& e) {
-      throw InputError("--resume '" + dir.string() + "': " + e.what());
+      throw InputError(where + ": " + e.what());
     }
   }
-  return out;
+  return state;
 }
 
 // One exponential with every parameter (y1, y2 named after the quantity: mu1, mu2 or v1, v2).
@@ -219,7 +230,11 @@ void run_step(const StepCliOptions& cli) {
     if (!fs::exists(dir / "request.json"))
       throw InputError(flag + " '" + dir.string() + "': no request.json in it (not a gouge dem step directory)");
     request = read_json(dir / "request.json", flag, dir.string());
-    overrides = request.at("overrides").get<std::vector<std::string>>();
+    try {
+      overrides = request.at("overrides").get<std::vector<std::string>>();
+    } catch (const json::exception& e) {
+      throw InputError(flag + " '" + dir.string() + "': request.json lacks its overrides (" + e.what() + ")");
+    }
     scene_file = dir / "scene.toml";
     if (!fs::exists(*scene_file)) scene_file.reset();
   } else if (!cli.scene.empty()) {
@@ -250,20 +265,20 @@ void run_step(const StepCliOptions& cli) {
     if (!fs::exists(dir / "records.json"))
       throw InputError("--refit '" + dir.string() + "': no records.json in it (a run finished by this version writes it)");
     const json j = read_json(dir / "records.json", flag, dir.string());
-    for (const auto& r : j.at("records")) state.records.push_back(record_from_json(r));
+    try {
+      for (const auto& r : j.at("records")) state.records.push_back(record_from_json(r));
+      state.tau_guess = j.at("tau_guess").get<double>();
+    } catch (const json::exception& e) {
+      throw InputError("--refit '" + dir.string() + "': records.json lacks what a record holds (" + e.what() + ")");
+    }
     seconds_before = j.value("wall_seconds", 0.0);
     records_extra = j;
     for (const char* own : {"records", "tau_guess", "wall_seconds"}) records_extra.erase(own);
-    state.tau_guess = j.at("tau_guess").get<double>();
     if (static_cast<int>(state.records.size()) != options.realizations)
       throw InputError("--refit '" + dir.string() + "': records.json holds " + std::to_string(state.records.size()) +
                        " realizations, the scene asks for " + std::to_string(options.realizations));
   } else if (!cli.resume.empty() && fs::exists(dir / "step.checkpoint")) {
-    Loaded l = load_checkpoint(dir);
-    for (const auto& r : l.state.at("records")) state.records.push_back(record_from_json(r));
-    seconds_before = l.state.value("wall_seconds", 0.0);
-    state.tau_guess = l.state.value("tau_guess", 0.0);
-    if (l.sim) state.layer.emplace(std::move(*l.sim));
+    state = load_checkpoint(dir, seconds_before);
   }
   auto elapsed = [&] { return seconds_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   const bool show = progress_on_terminal();

@@ -55,6 +55,8 @@ const char* sweep_help =
     "  [set]                     scene keys fixed for the whole sweep (optional)\n"
     "  order = [\"geometry.H\", ...]  the grid keys from slowest- to fastest-varying (optional; cases run in\n"
     "                            index order, so list the costly axis first to finish the cheap cases first)\n"
+    "A key is either varied ([grid]) or fixed ([set]), not both. Every case's scene is checked before anything\n"
+    "is written: a bad value in any case is exit 2 naming the case and the key, and leaves no DIR behind.\n"
     "Each case runs `gouge dem step` in DIR/cases/<id>/ (log in log.txt); a case is done when its\n"
     "fit.json exists, so rerunning the sweep skips finished cases and resumes interrupted ones from their\n"
     "checkpoint. --shard i/n runs the cases with index % n == i (i from 0), e.g. one per array task of a\n"

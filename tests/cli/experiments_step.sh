@@ -106,6 +106,16 @@ jk = a["jackknife"]
 assert jk["realizations"] == 3 and jk["Dc_mu_err"] > 0 and jk["Dc_H_err"] > 0 and "Dc_v_err" not in jk, jk
 assert jk == b["jackknife"], (jk, b["jackknife"])
 PY
+# A damaged checkpoint is refused (exit 2, naming the file), never trusted: a record length beyond the file, and
+# records that are not JSON.
+mkdir -p dmg && cp full/request.json full/scene.toml dmg/ 2>/dev/null || cp full/request.json dmg/
+printf 'GOUGE-DEM-STEP-CKPT-1\n99999999\n{"records":' > dmg/step.checkpoint
+"$gouge" dem step --resume dmg > dmg.log 2>&1; rc=$?
+[ $rc -eq 2 ] && grep -q "step.checkpoint is truncated or damaged" dmg.log || { cat dmg.log; fail "truncated checkpoint: exit $rc"; }
+printf 'GOUGE-DEM-STEP-CKPT-1\n6\n{abcd}' > dmg/step.checkpoint
+"$gouge" dem step --resume dmg > dmg.log 2>&1; rc=$?
+[ $rc -eq 2 ] && grep -q "step.checkpoint is damaged" dmg.log || { cat dmg.log; fail "damaged checkpoint: exit $rc"; }
+[ ! -e dmg/fit.json ] || fail "a damaged checkpoint produced a fit"
 # A finished directory refuses a second start.
 "$gouge" dem step "$scene" --out full --threads 1 > again.log 2>&1
 [ $? -eq 2 ] || fail "starting over a finished run should be refused with exit 2"

@@ -210,10 +210,12 @@ json read_json(const fs::path& file, const std::string& flag, const std::string&
 std::string kept(const fs::path& dir, std::size_t completed, int realizations) {
   if (!fs::exists(dir / "step.checkpoint")) return "nothing is kept: no realization was completed";
   std::ostringstream os;
-  os << completed << " of " << realizations << " realizations completed";
-  if (completed == 0) os << "; the prepared layer";
-  os << " kept in " << (dir / "step.checkpoint").string() << " (`gouge dem step --resume " << dir.string()
-     << "` continues from it)";
+  os << (dir / "step.checkpoint").string() << " keeps ";
+  if (completed == 0)
+    os << "the prepared layer, no realization was completed";
+  else
+    os << "the " << completed << " of " << realizations << " realizations completed";
+  os << "; `gouge dem step --resume " << dir.string() << "` continues from it";
   return os.str();
 }
 

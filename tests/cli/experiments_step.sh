@@ -77,6 +77,13 @@ rm -rf blow
 grep -q "velocity step, realization 1, preparation: step [0-9]*: overlap" blow.log || { cat blow.log; fail "blow-up: where and why"; }
 grep -q "nothing is kept" blow.log && ! grep -q "step.checkpoint" blow.log || { cat blow.log; fail "blow-up: must name what is kept"; }
 [ ! -e blow/step.checkpoint ] && [ ! -e blow/fit.json ] || fail "blow-up left a checkpoint or a fit"
+# A blow-up after the preparation (V2 far too fast): the checkpoint holds the prepared layer, and the message says so.
+rm -rf blow2
+"$gouge" dem step "$scene" --set step.V2=5 --out blow2 > blow2.log 2>&1; rc=$?
+[ $rc -eq 3 ] || { cat blow2.log; fail "a blow-up while recording must be exit 3, got $rc"; }
+grep -q "velocity step, realization 1, recording: " blow2.log || { cat blow2.log; fail "blow-up while recording: where"; }
+grep -q "blow2/step.checkpoint keeps the prepared layer, no realization was completed" blow2.log &&
+  [ -e blow2/step.checkpoint ] || { cat blow2.log; fail "blow-up while recording: must name the checkpoint it keeps"; }
 
 # 3. Resume after kill -9: identical averaged curves and fit to an uninterrupted run (same threads).
 "$gouge" dem step "$scene" --set step.realizations=3 --out full --threads 1 > full.log 2>&1 || fail "full run"

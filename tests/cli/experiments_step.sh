@@ -64,6 +64,27 @@ check_bad "run.steps" --set run.steps=10
 check_bad "loading.P" --set loading.P=0
 check_bad "step.V1" --set step.V1=fast
 
+# A directory as scene: exit 2 naming it, nothing written.
+mkdir -p adir && rm -rf bad
+"$gouge" dem step adir --out bad > dir.log 2>&1; rc=$?
+[ $rc -eq 2 ] && grep -q "scene file 'adir' is not a file" dir.log && [ ! -e bad ] || { cat dir.log; fail "directory as scene: exit $rc"; }
+
+# 2b. A blow-up in the preparation: exit 3, where (realization, phase) and why, and what is kept: nothing, so no
+# checkpoint is named.
+rm -rf blow
+"$gouge" dem step "$scene" --set loading.P=1 --out blow > blow.log 2>&1; rc=$?
+[ $rc -eq 3 ] || { cat blow.log; fail "a blow-up must be exit 3, got $rc"; }
+grep -q "velocity step, realization 1, preparation: step [0-9]*: overlap" blow.log || { cat blow.log; fail "blow-up: where and why"; }
+grep -q "nothing is kept" blow.log && ! grep -q "step.checkpoint" blow.log || { cat blow.log; fail "blow-up: must name what is kept"; }
+[ ! -e blow/step.checkpoint ] && [ ! -e blow/fit.json ] || fail "blow-up left a checkpoint or a fit"
+# A blow-up after the preparation (V2 far too fast): the checkpoint holds the prepared layer, and the message says so.
+rm -rf blow2
+"$gouge" dem step "$scene" --set step.V2=5 --out blow2 > blow2.log 2>&1; rc=$?
+[ $rc -eq 3 ] || { cat blow2.log; fail "a blow-up while recording must be exit 3, got $rc"; }
+grep -q "velocity step, realization 1, recording: " blow2.log || { cat blow2.log; fail "blow-up while recording: where"; }
+grep -q "blow2/step.checkpoint keeps the prepared layer, no realization was completed" blow2.log &&
+  [ -e blow2/step.checkpoint ] || { cat blow2.log; fail "blow-up while recording: must name the checkpoint it keeps"; }
+
 # 3. Resume after kill -9: identical averaged curves and fit to an uninterrupted run (same threads).
 "$gouge" dem step "$scene" --set step.realizations=3 --out full --threads 1 > full.log 2>&1 || fail "full run"
 "$gouge" dem step "$scene" --set step.realizations=3 --out cut --threads 1 > cut.log 2>&1 &
@@ -92,6 +113,16 @@ jk = a["jackknife"]
 assert jk["realizations"] == 3 and jk["Dc_mu_err"] > 0 and jk["Dc_H_err"] > 0 and "Dc_v_err" not in jk, jk
 assert jk == b["jackknife"], (jk, b["jackknife"])
 PY
+# A damaged checkpoint is refused (exit 2, naming the file), never trusted: a record length beyond the file, and
+# records that are not JSON.
+mkdir -p dmg && cp full/request.json full/scene.toml dmg/ 2>/dev/null || cp full/request.json dmg/
+printf 'GOUGE-DEM-STEP-CKPT-1\n99999999\n{"records":' > dmg/step.checkpoint
+"$gouge" dem step --resume dmg > dmg.log 2>&1; rc=$?
+[ $rc -eq 2 ] && grep -q "step.checkpoint is truncated or damaged" dmg.log || { cat dmg.log; fail "truncated checkpoint: exit $rc"; }
+printf 'GOUGE-DEM-STEP-CKPT-1\n6\n{abcd}' > dmg/step.checkpoint
+"$gouge" dem step --resume dmg > dmg.log 2>&1; rc=$?
+[ $rc -eq 2 ] && grep -q "step.checkpoint is damaged" dmg.log || { cat dmg.log; fail "damaged checkpoint: exit $rc"; }
+[ ! -e dmg/fit.json ] || fail "a damaged checkpoint produced a fit"
 # A finished directory refuses a second start.
 "$gouge" dem step "$scene" --out full --threads 1 > again.log 2>&1
 [ $? -eq 2 ] || fail "starting over a finished run should be refused with exit 2"

@@ -50,13 +50,16 @@ double first_fall(F&& f, double hi, int n) {
 
 }  // namespace
 
-State analytic_state(const ClosedFormBlock& b, double s) {
+State analytic_offset(const ClosedFormBlock& b, double s) {
   const Closed c(b);
-  const double x = -b.mu_s + c.dx(s), v = c.v(s);
-  // Frictional work from the energy balance, which the closed form satisfies identically.
-  const double w = 0.5 * (b.mu_s * b.mu_s - x * x - v * v);
-  return {x, v, c.mu(s), w};
+  const double u = c.dx(s), v = c.v(s);
+  // Frictional work from the energy balance, which the closed form satisfies identically:
+  // (x0^2 - x^2 - v^2)/2 with x = x0 + u is u (mu_s - u/2) - v^2/2.
+  const double w = u * (b.mu_s - 0.5 * u) - 0.5 * v * v;
+  return {u, v, c.A * c.em(s), w};
 }
+
+State analytic_state(const ClosedFormBlock& b, double s) { return b.physical(analytic_offset(b, s).data()); }
 
 Result run_analytic(const ClosedFormBlock& b) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -69,8 +72,8 @@ Result run_analytic(const ClosedFormBlock& b) {
   // scan on 4096 cells brackets the first fall, the refiner takes it to a few ulps.
   const double stop = first_fall([&](double s) { return c.v(s); }, 2.0 * std::numbers::pi, 4096);
   const double tv = first_fall([&](double s) { return c.a(s); }, stop, 4096);
-  const State ys = analytic_state(b, stop);
-  record_stop(r, stop, ys.data(), ys[imu]);
+  const State zs = analytic_offset(b, stop);
+  record_stop(r, stop, zs.data(), b.friction(zs.data()));
   r.v_max = c.v(tv);
   r.t_v_max = tv;
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -58,7 +58,7 @@ int rhs_fn(realtype /*t*/, N_Vector y, N_Vector dy, void* user) {
 
 // g = v, the stop. v is a state component, so it has no cancellation.
 int root_fn(realtype /*t*/, N_Vector y, realtype* g, void* user) {
-  g[0] = N_VGetArrayPointer(y)[iv] - static_cast<UserData*>(user)->sys->v_stop;
+  g[0] = N_VGetArrayPointer(y)[iv] + static_cast<UserData*>(user)->sys->v_offset;
   return 0;
 }
 
@@ -94,7 +94,10 @@ class Cvode {
     check(CVodeSetErrHandlerFn(mem, error_handler, &data_), "CVodeSetErrHandlerFn");
     check(CVodeInit(mem, rhs_fn, 0.0, y_.get()), "CVodeInit");
     check(CVodeSetUserData(mem, &data_), "CVodeSetUserData");
-    check(CVodeSStolerances(mem, tol.rtol, tol.atol), "CVodeSStolerances");
+    atol_.reset(N_VNew_Serial(static_cast<sunindextype>(state_size), ctx));
+    if (!atol_) fail(0.0, "N_VNew_Serial failed");
+    for (std::size_t i = 0; i < state_size; ++i) N_VGetArrayPointer(atol_.get())[i] = tol.atol * sys.atol_scale[i];
+    check(CVodeSVtolerances(mem, tol.rtol, atol_.get()), "CVodeSVtolerances");
     A_.reset(SUNDenseMatrix(static_cast<sunindextype>(state_size), static_cast<sunindextype>(state_size), ctx));
     if (!A_) fail(0.0, "SUNDenseMatrix failed");
     LS_.reset(SUNLinSol_Dense(y_.get(), A_.get(), ctx));
@@ -170,7 +173,7 @@ class Cvode {
   long max_steps_ = 0;
   // Destruction runs bottom-up: the integrator before the solver, matrix and vector, the context last.
   std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter> ctx_;
-  std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter> y_;
+  std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter> y_, atol_;
   std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter> A_;
   std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, SolverDeleter> LS_;
   std::unique_ptr<void, CvodeDeleter> mem_;
@@ -191,7 +194,8 @@ Result run_cvode(const System& sys, Method m, const Tolerances& tol) {
     auto state_at = [&](double tau) { return tau == t ? y : cv.dense(tau); };
     // CVODE's root finder reports a fall of v between step ends; a dip between two positive ends is
     // caught here (see stop_in_step) on CVODE's interpolant.
-    double ts = flag == CV_ROOT_RETURN ? t : stop_in_step(sys, t_prev, t, g_prev, g, state_at, r.rhs_evals);
+    double ts = flag == CV_ROOT_RETURN ? t : stop_in_step(sys, t_prev, t, g_prev, g, state_at, r.rhs_evals,
+                                                                           rest_level(r, tol, sys));
     const bool stopped = ts <= t;
     for (int i = 1; i < sys.n_events; ++i) {
       const auto k = static_cast<std::size_t>(i);
@@ -199,8 +203,8 @@ Result run_cvode(const System& sys, Method m, const Tolerances& tol) {
       auto f = [&](double tau) { return event_values(sys, state_at(tau).data(), r.rhs_evals)[k]; };
       const double te = refine_root(f, t_prev, t, g_prev[k], g[k]);
       if (stopped && te > ts) continue;
-      const State ye = state_at(te);
-      record_event(r, i, te, ye.data(), sys.mu(sys.ctx, ye.data()));
+      const State ze = state_at(te);
+      record_event(r, i, te, sys.physical(sys.ctx, ze.data()).data(), sys.mu(sys.ctx, ze.data()));
     }
     if (stopped) {
       const State ye = state_at(ts);

@@ -103,8 +103,10 @@ class Gsl {
 
  private:
   Driver make_driver() {
-    Driver d(gsl_odeiv2_driver_alloc_y_new(&sys_, step_type(method()), 1e-6, tol_.atol, tol_.rtol));
-    if (!d) fail(0.0, "gsl_odeiv2_driver_alloc_y_new failed");
+    // The "y" control (a_y = 1, a_dydt = 0) with the absolute tolerance scaled per component.
+    Driver d(gsl_odeiv2_driver_alloc_scaled_new(&sys_, step_type(method()), 1e-6, tol_.atol, tol_.rtol, 1.0, 0.0,
+                                                data_.sys->atol_scale.data()));
+    if (!d) fail(0.0, "gsl_odeiv2_driver_alloc_scaled_new failed");
     return d;
   }
   [[nodiscard]] Method method() const { return *parse_method(method_); }
@@ -136,7 +138,7 @@ Result run_gsl(const System& sys, Method m, const Tolerances& tol) {
     g.step(t, tol.max_time, y.data());
     ev = event_values(sys, y.data(), g.data().rhs_evals);
     auto state_at = [&](double tau) { return tau == t ? y : g.integrate(t_prev, y_prev.data(), tau); };
-    const double ts = stop_in_step(sys, t_prev, t, ev_prev, ev, state_at, g.data().rhs_evals);
+    const double ts = stop_in_step(sys, t_prev, t, ev_prev, ev, state_at, g.data().rhs_evals, rest_level(r, tol, sys));
     const bool stopped = ts <= t;
     for (int i = 1; i < sys.n_events; ++i) {
       const auto k = static_cast<std::size_t>(i);
@@ -144,8 +146,8 @@ Result run_gsl(const System& sys, Method m, const Tolerances& tol) {
       auto f = [&](double tau) { return event_values(sys, state_at(tau).data(), g.data().rhs_evals)[k]; };
       const double te = refine_root(f, t_prev, t, ev_prev[k], ev[k]);
       if (stopped && te > ts) continue;  // after the stop: not part of the slip
-      const State ye = state_at(te);
-      record_event(r, i, te, ye.data(), sys.mu(sys.ctx, ye.data()));
+      const State ze = state_at(te);
+      record_event(r, i, te, sys.physical(sys.ctx, ze.data()).data(), sys.mu(sys.ctx, ze.data()));
     }
     if (stopped) {
       const State ye = state_at(ts);

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "gouge/slider/rk4.hpp"
 #include "helpers.hpp"
@@ -81,9 +82,26 @@ TEST_CASE("C from 1e-8 to 1e8: the closed form to tolerance, or a clear failure"
     CHECK(!o.solved);
     CHECK(o.failure.find("max_steps") != std::string::npos);
   }
-  if (C >= 1e8) {  // v_max = 6e-9 is below the error unit of rtol = 1e-8: refused, not answered
-    const Outcome o = attempt(b, Method::cvode_bdf, quick());
-    CHECK(!o.solved);
+  if (C >= 1e8) CHECK(attempt(b, Method::cvode_bdf, quick()).solved);  // the tolerances act on the slip
+}
+
+TEST_CASE("tiny slips: C from 1e-8 to 1e8 at rtol 1e-8 and the default atol match the closed form", "[slider][extreme]") {
+  // The slip falls from 2 (mu_s - mu_d) to 2 pi (mu_s - mu_d) / C = 1.3e-8; the tolerances act on the slip
+  // (Tolerances), so the bound is relative: K (rtol |slip| + atol min(1, S)), S the slip scale.
+  const double C = GENERATE(1e-8, 1e-6, 1e-4, 1e-2, 1.0, 1e2, 1e4, 1e6, 1e8);
+  const SpringBlock<Constant> b{C, 0.6, 1.0, Constant{0.4}};
+  const Result a = solve(b, Method::analytic, Tolerances{});
+  const double S = detail::slip_scale(b);
+  CHECK(S <= b.mu_s - b.law.mu_d);
+  Tolerances t;  // rtol 1e-8, atol 1e-12: the defaults
+  std::vector<Method> methods{Method::cvode_bdf, Method::cvode_adams, Method::gsl_msbdf};
+  if (C >= 1e-4) methods.insert(methods.end(), {Method::gsl_rk8pd, Method::gsl_rkf45});  // explicit: not stiff
+  for (Method m : methods) {
+    INFO("C = " << C << ", method " << name(m));
+    const Result r = solve(b, m, t);
+    CHECK(std::abs(r.slip - a.slip) <= slider_test::K * (t.rtol * a.slip + t.atol * S));
+    CHECK(std::abs(r.work - r.energy_released) <= slider_test::K * (t.rtol * a.work + t.atol * S));
+    CHECK(std::abs(r.v_max - a.v_max) <= slider_test::K * (t.rtol * a.v_max + t.atol * S));
   }
 }
 

@@ -24,7 +24,7 @@ template <class E>
 void check_methods() {
   const RateStateBlock<E> b{};  // a = 0.01, b = 0.015, D_c = 1e-3, V* = 1, mu* = 0.6, mu_s = 0.7, v_init = 1e-3
   REQUIRE(b.slips());
-  CHECK(b.friction(b.initial().data()) == Approx(b.mu_s).epsilon(1e-12));
+  CHECK(b.friction(b.ode_start().data()) == Approx(b.mu_s).epsilon(1e-12));
   const Result ref = solve(b, Method::gsl_rk8pd, tol(1e-12, 1e-16));
   const Result confirm = solve(b, Method::cvode_bdf, tol(1e-11, 1e-15));
   CHECK(std::abs(ref.slip - confirm.slip) < 1e-8);

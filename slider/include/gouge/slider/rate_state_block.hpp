@@ -53,44 +53,49 @@ struct RateStateBlock {
     return std::log(p.D_c / p.V_star) + (psi - p.mu_star) / p.b;
   }
   [[nodiscard]] double stop_speed() const { return v_init; }  // the stop: v falls through v_init
+  // The physical start (x, v, ln theta, w); the offset state (slip, v - v_init, ln theta, w) the solvers
+  // integrate (ln theta is O(1) and kept whole); physical(z) maps back.
   [[nodiscard]] State initial() const { return {-mu_s, v_init, ln_theta0(), 0.0}; }
+  [[nodiscard]] State ode_start() const { return {0.0, 0.0, ln_theta0(), 0.0}; }
+  [[nodiscard]] State physical(const double* z) const { return {-mu_s + z[ix], v_init + z[iv], z[imu], z[iw]}; }
   // Compared in mu with a margin of 1e-12 mu_s, so that a start exactly at steady state (up to the rounding
   // of the inversion for theta0) is no slip rather than an unstable equilibrium held until max_time.
   [[nodiscard]] bool slips() const {
     return p.b > 0.0 && mu_s > p.mu(v_init, p.theta_ss(v_init)) + 1e-12 * std::abs(mu_s);
   }
 
-  [[nodiscard]] double friction(const double* y) const { return p.mu(y[iv], std::exp(y[imu])); }
+  [[nodiscard]] double friction(const double* z) const { return p.mu(v_init + z[iv], std::exp(z[imu])); }
   // dmu/ds along the solution, given the state and its rhs dy: with z = v/(2V*) e^{psi/a}, mu = a asinh z,
   // dz/dv = z/v and dz/d(ln theta) = z b/a, so dmu/ds = tanh(mu/a) (a v'/v + b (ln theta)') (v != 0), and
   // (a/(2V*)) e^{psi/a} v' at v = 0. Used to locate the minimum of mu during a slip (Result::mu_min).
-  [[nodiscard]] double friction_rate(const double* y, const double* dy) const {
-    const double v = y[iv];
-    if (v == 0.0) return p.a / (2.0 * p.V_star) * std::exp(p.psi(std::exp(y[imu])) / p.a) * dy[iv];
-    const double mu = p.mu(v, std::exp(y[imu]));
-    return std::tanh(mu / p.a) * (p.a * dy[iv] / v + p.b * dy[imu]);
+  [[nodiscard]] double friction_rate(const double* z, const double* dz) const {
+    const double v = v_init + z[iv];
+    if (v == 0.0) return p.a / (2.0 * p.V_star) * std::exp(p.psi(std::exp(z[imu])) / p.a) * dz[iv];
+    const double mu = p.mu(v, std::exp(z[imu]));
+    return std::tanh(mu / p.a) * (p.a * dz[iv] / v + p.b * dz[imu]);
   }
   // Steady state at the current speed (regularized; 0 at v <= 0 where the regularized law is 0).
-  [[nodiscard]] double mu_ss(const double* y) const {
-    const double v = y[iv];
+  [[nodiscard]] double mu_ss(const double* z) const {
+    const double v = v_init + z[iv];
     return v > 0.0 ? p.mu(v, p.theta_ss(v)) : 0.0;
   }
 
-  void rhs(const double* y, double* dy) const {
-    const double v = y[iv], th = std::exp(y[imu]);
+  // v' = -x - mu = (mu_s - mu) - u, since x = -mu_s + u.
+  void rhs(const double* z, double* dz) const {
+    const double v = v_init + z[iv], th = std::exp(z[imu]);
     const double mu = p.mu(v, th);
-    dy[ix] = v;
-    dy[iv] = -y[ix] - mu;
-    dy[imu] = evolution.rate(std::abs(v), th, p) / th;  // the laws take the slip rate |V|
-    dy[iw] = mu * v;
+    dz[ix] = v;
+    dz[iv] = (mu_s - mu) - z[ix];
+    dz[imu] = evolution.rate(std::abs(v), th, p) / th;  // the laws take the slip rate |V|
+    dz[iw] = mu * v;
   }
 
   // Central differences of rhs (a 4 x 4 system: 8 rhs calls); the Jacobian only steers Newton.
-  void jacobian(const double* y, double* J, double /*I_eps*/) const {
+  void jacobian(const double* z, double* J, double /*I_eps*/) const {
     double yp[state_size], ym[state_size], fp[state_size], fm[state_size];
     for (std::size_t j = 0; j < size; ++j) {
-      for (std::size_t i = 0; i < size; ++i) yp[i] = ym[i] = y[i];
-      const double h = 1e-7 * (std::abs(y[j]) + (j == iv ? v_init : 1e-3));
+      for (std::size_t i = 0; i < size; ++i) yp[i] = ym[i] = z[i];
+      const double h = 1e-7 * (std::abs(z[j]) + (j == iv ? v_init : 1e-3));
       yp[j] += h;
       ym[j] -= h;
       rhs(yp, fp);
@@ -116,7 +121,7 @@ Result solve(const RateStateBlock<E>& block, Method method, const Tolerances& to
   }
   const detail::System sys = detail::make_system(block);
   Result r = detail::is_cvode(method) ? detail::run_cvode(sys, method, tol) : detail::run_gsl(sys, method, tol);
-  detail::check_resolved(r, tol);
+  detail::check_resolved(r, tol, sys.atol_scale[iv]);
   return r;
 }
 

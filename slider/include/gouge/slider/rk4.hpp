@@ -79,18 +79,20 @@ Result solve_rk4(const Block& b, double h, const Tolerances& tol) {
   const auto t0 = std::chrono::steady_clock::now();
   Result r;
   r.method = rk4_name;
-  State y = b.initial();
-  const double mu_s = -y[ix];
-  r.x0 = y[ix];
-  r.v_max = y[iv];
-  r.mu_min = y[imu];
+  State y = b.ode_start();  // the offset state (spring_block.hpp)
+  const State start = b.initial();
+  const double mu_s = -start[ix];
+  r.x0 = start[ix];
+  r.v_max = start[iv];
+  r.mu_min = b.friction(y.data());
   if (!b.slips()) {
     r.status = Status::no_slip;
-    r.x_stop = y[ix];
-    r.mu_stop = y[imu];
+    r.x_stop = start[ix];
+    r.mu_stop = r.mu_min;
     return r;
   }
   double t = 0.0;
+  auto vel = [&](const State& z) { return b.physical(z.data())[iv]; };  // the physical speed
   for (;;) {
     if (r.steps >= tol.max_steps)
       throw SolverFailure(rk4_name, t, "the step budget solver.max_steps = " + std::to_string(tol.max_steps) + " is used up");
@@ -103,16 +105,16 @@ Result solve_rk4(const Block& b, double h, const Tolerances& tol) {
       throw SolverFailure(rk4_name, t + h,
                           "diverged (non-finite or |y| > 1e6 (1 + mu_s)): the fixed step h = " + detail::show3(h) +
                               " is above RK4's stability limit (about 2.8 C for the mu equation)");
-    if (yp[iv] > 0.0 && y[iv] <= 0.0) {
+    if (vel(yp) > 0.0 && vel(y) <= 0.0) {
       // Regula falsi (Illinois) on g(h') = v after one step of size h'.
-      double a = 0.0, c = h, fa = yp[iv], fc = y[iv];
+      double a = 0.0, c = h, fa = vel(yp), fc = vel(y);
       int side = 0;
       State ys = y;
       for (int it = 0; it < 100 && c - a > 4e-16 * (t + h); ++it) {
         double m = (a * fc - c * fa) / (fc - fa);
         if (!(m > a && m < c)) m = 0.5 * (a + c);
         const State ym = detail::rk4_step(b, yp, m, r.rhs_evals);
-        const double fm = ym[iv];
+        const double fm = vel(ym);
         ys = ym;
         if (fm == 0.0) {
           a = c = m;
@@ -133,24 +135,25 @@ Result solve_rk4(const Block& b, double h, const Tolerances& tol) {
       const double hs = 0.5 * (a + c);
       ys = detail::rk4_step(b, yp, hs, r.rhs_evals);
       r.stop_time = t + hs;
-      r.x_stop = ys[ix];
-      r.mu_stop = ys[imu];
-      r.slip = ys[ix] - r.x0;
+      r.x_stop = r.x0 + ys[ix];
+      r.mu_stop = b.friction(ys.data());
+      r.slip = ys[ix];
       r.work = ys[iw];
-      r.energy_released = 0.5 * (r.x0 * r.x0 - ys[ix] * ys[ix]);
-      if (ys[imu] < r.mu_min) {
-        r.mu_min = ys[imu];
+      r.energy_released = -ys[ix] * (r.x0 + 0.5 * ys[ix]);
+      if (r.mu_stop < r.mu_min) {
+        r.mu_min = r.mu_stop;
         r.t_mu_min = r.stop_time;
       }
       break;
     }
     t += h;
-    if (y[iv] > r.v_max) {
-      r.v_max = y[iv];
+    const State p = b.physical(y.data());
+    if (p[iv] > r.v_max) {
+      r.v_max = p[iv];
       r.t_v_max = t;
     }
-    if (y[imu] < r.mu_min) {
-      r.mu_min = y[imu];
+    if (b.friction(y.data()) < r.mu_min) {
+      r.mu_min = b.friction(y.data());
       r.t_mu_min = t;
     }
   }
@@ -162,18 +165,19 @@ Result solve_rk4(const Block& b, double h, const Tolerances& tol) {
 // step from the last node (the node sequence is that of solve_rk4). Observer: callable with (const Sample&).
 template <class Block, class Observer>
 void sample_rk4(const Block& b, double h, const std::vector<double>& times, Observer&& observer) {
-  State y = b.initial();
+  State y = b.ode_start();
   double t = 0.0;
   long n = 0;
-  const double mu_s = -y[ix];
+  const double mu_s = -b.initial()[ix];
   for (double tout : times) {
     while (t + h <= tout) {
       y = detail::rk4_step(b, y, h, n);
       t += h;
       if (detail::rk4_diverged(y, mu_s)) throw SolverFailure(rk4_name, t, "diverged while sampling");
     }
-    const State ys = tout > t ? detail::rk4_step(b, y, tout - t, n) : y;
-    observer(Sample{tout, ys[ix], ys[iv], ys[imu], b.mu_ss(ys.data()), ys[iw]});
+    const State zs = tout > t ? detail::rk4_step(b, y, tout - t, n) : y;
+    const State ys = b.physical(zs.data());
+    observer(Sample{tout, ys[ix], ys[iv], b.friction(zs.data()), b.mu_ss(zs.data()), ys[iw]});
   }
 }
 

@@ -15,6 +15,7 @@
 // namespace below is internal: the templates need its declarations, but they are not part of the API.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <concepts>
@@ -50,11 +51,16 @@ template <friction::SteadyLaw Law, friction::EvolutionLaw Evo = friction::Length
   return m != Method::analytic || (std::same_as<Law, friction::Constant> && std::same_as<Evo, friction::LengthFree>);
 }
 
-// Tolerances and limits of the numerical methods. The error weight of component i is
-// rtol |y_i| + atol for every backend (CVODE's and GSL's "y" control agree on that).
+// Tolerances and limits of the numerical methods. They act on the slip: every backend integrates the offset
+// state z = y - y0 (the slip x - x0, v, mu - mu_s, w; spring_block.hpp) with the error weight
+//   rtol |z_i| + atol min(1, S)   (CVODE's vector tolerances, GSL's scaled control: the same weight),
+// where S is the slip scale of the start, the smaller of the drive mu_s - mu_ss and the initial friction
+// rate |mu'(0)|: for the constant law S = (mu_s - mu_d) min(1, 1/C), so that a slip of 1e-8 (C = 1e8) is
+// solved to rtol like a slip of 0.3, and slips of order 1 and larger keep atol as an absolute tolerance.
+// (ln theta of rate-and-state, O(1) by construction, keeps atol itself.)
 struct Tolerances {
   double rtol = 1e-8;           // relative tolerance [-], > 0
-  double atol = 1e-12;          // absolute tolerance [-], > 0 (x, v, mu, w are all O(mu_s) or smaller)
+  double atol = 1e-12;          // absolute tolerance [-], > 0, in units of min(1, the slip scale S) (above)
   long max_steps = 1'000'000;   // accepted steps allowed in one solve, >= 1
   double max_time = 1e3;        // give up if the block has not stopped by s = max_time, > 0
   double jacobian_I_eps = 1e-6; // the Jacobian's slope dmu_ss/dI is taken at max(I, I_eps) for I > 0, >= 0
@@ -96,13 +102,18 @@ struct System {
   const void* ctx;
   void (*rhs)(const void* ctx, const double* y, double* dy);
   void (*jac)(const void* ctx, const double* y, double* J, double I_eps);
-  State y0;
-  // The friction coefficient of a state: y[imu] for the length-free blocks, mu(v, theta) for rate-and-state.
+  State y0;  // the offset state at the start (spring_block.hpp): what the backends integrate from
+  // The physical state (x, v, mu or ln theta, w) of an offset state.
+  State (*physical)(const void* ctx, const double* z);
+  // The friction coefficient of a state: mu_s + z[imu] for the length-free blocks, mu(v, theta) for rate-and-state.
   double (*mu)(const void* ctx, const double* y);
-  // Its rate dmu/ds given the state and the rhs there: dy[imu], or the chain rule for rate-and-state.
+  // Its rate dmu/ds given the state and its rhs there: dy[imu], or the chain rule for rate-and-state.
   double (*mu_rate)(const void* ctx, const double* y, const double* dy);
-  // The stop is v falling through v_stop: 0, or the creep speed of a rate-and-state block.
-  double v_stop;
+  // The stop is v falling through v_stop (0, or the creep speed of a rate-and-state block): the event
+  // function is z[iv] + v_offset with v_offset = v_init - v_stop (exactly 0 for both kinds of start).
+  double v_offset;
+  // The absolute tolerance of component i is atol atol_scale[i] (Tolerances, above).
+  State atol_scale;
   // 3 events (stop, v maximum, mu minimum), or 2 for the constant law, whose mu falls monotonically to
   // mu_d and whose mu' = -(mu - mu_d)/C can be exactly 0 in floating point once mu has reached mu_d
   // (for small C), which CVODE rightly rejects as a root "at and very near" t.
@@ -110,11 +121,8 @@ struct System {
 };
 
 template <class Block>
-double mu_of(const Block& b, const double* y) {
-  if constexpr (requires { b.friction(y); })
-    return b.friction(y);
-  else
-    return y[imu];
+double mu_of(const Block& b, const double* z) {
+  return b.friction(z);
 }
 
 template <class Block>
@@ -125,20 +133,36 @@ double mu_rate_of(const Block& b, const double* y, const double* dy) {
     return dy[imu];
 }
 
+// min(1, S) with S the slip scale of Tolerances: the drive at the start and the initial friction rate.
+template <class Block>
+double slip_scale(const Block& b) {
+  const State z0 = b.ode_start();
+  double dz[state_size];
+  b.rhs(z0.data(), dz);
+  const double S = std::min(std::abs(b.friction(z0.data()) - b.mu_ss(z0.data())), std::abs(mu_rate_of(b, z0.data(), dz)));
+  return S > 0.0 && S < 1.0 ? S : 1.0;
+}
+
 template <class Block>
 System make_system(const Block& b) {
   int events = std::same_as<typename Block::law_type, friction::Constant> ? 2 : 3;
   if constexpr (requires { Block::n_events; }) events = Block::n_events;
   double v_stop = 0.0;
   if constexpr (requires { b.stop_speed(); }) v_stop = b.stop_speed();
-  return {&b,
+  System sys{&b,
           [](const void* c, const double* y, double* dy) { static_cast<const Block*>(c)->rhs(y, dy); },
           [](const void* c, const double* y, double* J, double e) { static_cast<const Block*>(c)->jacobian(y, J, e); },
-          b.initial(),
+          b.ode_start(),
+          [](const void* c, const double* z) { return static_cast<const Block*>(c)->physical(z); },
           [](const void* c, const double* y) { return mu_of(*static_cast<const Block*>(c), y); },
           [](const void* c, const double* y, const double* dy) { return mu_rate_of(*static_cast<const Block*>(c), y, dy); },
-          v_stop,
+          b.initial()[iv] - v_stop,
+          {},
           events};
+  const double S = slip_scale(b);
+  sys.atol_scale = {S, S, S, S};
+  if constexpr (requires { b.stop_speed(); }) sys.atol_scale[imu] = 1.0;  // ln theta: whole, O(1)
+  return sys;
 }
 
 // Receives (t, y) at each requested output time.
@@ -154,14 +178,15 @@ Result run_analytic(const ClosedFormBlock& b);
 // Sampling pass: the state at each of times (increasing, all before the stop found by the solve).
 void sample_cvode(const System& sys, Method m, const Tolerances& tol, const std::vector<double>& times, Sink sink);
 void sample_gsl(const System& sys, Method m, const Tolerances& tol, const std::vector<double>& times, Sink sink);
-State analytic_state(const ClosedFormBlock& b, double s);
+State analytic_state(const ClosedFormBlock& b, double s);   // the physical state (x, v, mu, w)
+State analytic_offset(const ClosedFormBlock& b, double s);  // the offset state (x - x0, v, mu - mu_s, w)
 
 [[nodiscard]] bool is_cvode(Method m);
 Result no_slip_result(Method m, const State& y0, double mu_ss0);
 
 // A slip whose velocity is below the tolerances' error unit is not resolved: every number of it would be
-// noise (e.g. C = 1e8 at rtol = 1e-8: v_max = 6e-9 = rtol |x0|, and the stop time comes out 1% off).
-// This turns that silently wrong answer into a SolverFailure that says what to tighten.
+// noise. The solvers integrate the offset state (the slip, not x ~ -mu_s), whose error weight is
+// rtol |z| + atol min(1, S), so v_max below 10 atol min(1, S) is refused with what to tighten.
 inline std::string show3(double v) {
   std::ostringstream os;
   os.precision(3);
@@ -181,16 +206,15 @@ void check_method(const SpringBlock<Law, Evo>& block, Method method) {
                            "with slider.v_init = 0 only (the closed form, eqs. 11-12, starts from rest)");
 }
 
-inline constexpr double min_resolution = 10.0;  // v_max must exceed 10 (rtol |x0| + atol)
-inline void check_resolved(const Result& r, const Tolerances& tol) {
-  const double unit = tol.rtol * std::abs(r.x0) + tol.atol;
-  if (r.status == Status::stopped && !(r.v_max >= min_resolution * unit)) {
-    const double need = r.v_max / (min_resolution * (std::abs(r.x0) + tol.atol / tol.rtol));
+inline constexpr double min_resolution = 10.0;  // v_max must exceed 10 atol min(1, S)
+inline void check_resolved(const Result& r, const Tolerances& tol, double scale) {
+  const double unit = tol.atol * scale;
+  if (r.status == Status::stopped && !(r.v_max >= min_resolution * unit))
     throw SolverFailure(r.method, r.stop_time,
                         "the slip is not resolved by the tolerances: v_max = " + show3(r.v_max) +
-                            " is below 10 (rtol |x0| + atol) = " + show3(min_resolution * unit) +
-                            "; tighten solver.rtol and solver.atol (rtol below about " + show3(need) + ")");
-  }
+                            " is below 10 solver.atol min(1, S) = " + show3(min_resolution * unit) +
+                            " (S = " + show3(scale) + ", the slip scale); lower solver.atol (below about " +
+                            show3(r.v_max / (10.0 * min_resolution * scale)) + ")");
 }
 
 }  // namespace detail
@@ -208,7 +232,7 @@ Result solve(const SpringBlock<Law, Evo>& block, Method method, const Tolerances
   }
   const detail::System sys = detail::make_system(block);
   Result r = detail::is_cvode(method) ? detail::run_cvode(sys, method, tol) : detail::run_gsl(sys, method, tol);
-  detail::check_resolved(r, tol);
+  detail::check_resolved(r, tol, sys.atol_scale[iv]);
   return r;
 }
 
@@ -222,10 +246,11 @@ Result solve(const SpringBlock<Law, Evo>& block, Method method, const Tolerances
              std::size_t samples) {
   if (samples < 2) throw InvalidParameter("output.samples", std::to_string(samples), ">= 2");
   Result r = solve(block, method, tol);
-  auto emit = [&](double t, const double* y) {
-    observer(Sample{t, y[ix], y[iv], y[imu], block.mu_ss(y), y[iw]});
+  auto emit = [&](double t, const double* z) {
+    const State y = block.physical(z);
+    observer(Sample{t, y[ix], y[iv], y[imu], block.mu_ss(z), y[iw]});
   };
-  const State y0 = block.initial();
+  const State y0 = block.ode_start();
   if (r.status == Status::no_slip) {
     emit(0.0, y0.data());
     return r;
@@ -240,8 +265,8 @@ Result solve(const SpringBlock<Law, Evo>& block, Method method, const Tolerances
   if constexpr (std::same_as<SpringBlock<Law, Evo>, ClosedFormBlock>) {
     if (method == Method::analytic) {
       for (double t : times) {
-        const State y = detail::analytic_state(block, t);
-        emit(t, y.data());
+        const State z = detail::analytic_offset(block, t);
+        emit(t, z.data());
       }
       done = true;
     }
@@ -253,8 +278,8 @@ Result solve(const SpringBlock<Law, Evo>& block, Method method, const Tolerances
     else
       detail::sample_gsl(sys, method, tol, times, sink);
   }
-  const State ys{r.x_stop, 0.0, r.mu_stop, r.work};  // v = 0 at the stop by definition
-  emit(r.stop_time, ys.data());
+  // The stop itself, v = 0 by definition (the solve's refined stop state).
+  observer(Sample{r.stop_time, r.x_stop, 0.0, r.mu_stop, block.law.mu_ss(0.0), r.work});
   return r;
 }
 
@@ -271,7 +296,7 @@ Result solve(const DrivenBlock<Law, Evo>& driven, Method method, const Tolerance
   if (!driven.slips()) return detail::no_slip_result(method, driven.initial(), driven.block.law.mu_ss(0.0));
   const detail::System sys = detail::make_system(driven);
   Result r = detail::is_cvode(method) ? detail::run_cvode(sys, method, tol) : detail::run_gsl(sys, method, tol);
-  detail::check_resolved(r, tol);
+  detail::check_resolved(r, tol, sys.atol_scale[iv]);
   r.slip += driven.v0 * r.stop_time;
   return r;
 }
@@ -293,11 +318,12 @@ void sample_at(const Block& block, Method method, const Tolerances& tol, const s
                            "with friction.law = \"constant\", friction.evolution = \"length-free\" and v0 = 0 only "
                            "(the closed form, eqs. 11-12)");
   if constexpr (closed_form) detail::check_method(block, method);
-  auto emit = [&](double t, const double* y) {
-    observer(Sample{t, y[ix], y[iv], detail::mu_of(block, y), block.mu_ss(y), y[iw]});
+  auto emit = [&](double t, const double* z) {
+    const State y = block.physical(z);
+    observer(Sample{t, y[ix], y[iv], detail::mu_of(block, z), block.mu_ss(z), y[iw]});
   };
   std::vector<double> inner;
-  const State y0 = block.initial();
+  const State y0 = block.ode_start();
   for (double t : times) {
     if (t <= 0.0 || !block.slips())
       emit(t, y0.data());
@@ -308,8 +334,8 @@ void sample_at(const Block& block, Method method, const Tolerances& tol, const s
   if constexpr (closed_form) {
     if (method == Method::analytic) {
       for (double t : inner) {
-        const State y = detail::analytic_state(block, t);
-        emit(t, y.data());
+        const State z = detail::analytic_offset(block, t);
+        emit(t, z.data());
       }
       return;
     }

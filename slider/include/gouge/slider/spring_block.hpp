@@ -57,6 +57,13 @@ inline void validate_law(const friction::Mixed& l) {
 
 // State indices. The frictional work w = int mu v ds rides along as a fourth component so that the
 // energy balance (x(0)^2 + v(0)^2 - x(s)^2 - v(s)^2)/2 = w(s) can be checked to the solver's tolerance.
+//
+// Two forms of the state. The physical state y = (x, v, mu, w) is what a Sample and a Result report. The
+// solvers integrate the offset state z = y - y0 from the start y0 = initial(): the slip u = x - x0, the speed
+// change v - v_init, the friction drop mu - mu_s (for rate-and-state: ln theta itself) and w. The
+// tolerances then act on the slip, not on the spring coordinate x ~ -mu_s: a slip of 1e-8 (C = 1e8) is
+// resolved to rtol, and v' = -x - mu, a difference of two numbers near mu_s, is written -u - (mu - mu_s),
+// which does not cancel. rhs, jacobian, mu_ss and friction take z; physical(z) gives y.
 enum Index : std::size_t { ix = 0, iv = 1, imu = 2, iw = 3 };
 inline constexpr std::size_t state_size = 4;
 using State = std::array<double, state_size>;
@@ -120,7 +127,11 @@ struct SpringBlock {
                                  "block needs a start speed");
   }
 
+  // The physical start (x, v, mu, w) and the offset state the solvers start from (zero).
   [[nodiscard]] State initial() const { return {-mu_s, v_init, mu_s, 0.0}; }
+  [[nodiscard]] State ode_start() const { return {0.0, 0.0, 0.0, 0.0}; }
+  [[nodiscard]] State physical(const double* z) const { return {-mu_s + z[ix], v_init + z[iv], mu_s + z[imu], z[iw]}; }
+  [[nodiscard]] double friction(const double* z) const { return mu_s + z[imu]; }
 
   // The block slips if the spring force exceeds the steady friction at the start speed, mu_s > mu_ss(kappa
   // v_init), and it can leave the start: from rest only if mu evolves there (mu'(0) < 0, so v'' > 0).
@@ -128,30 +139,32 @@ struct SpringBlock {
     return mu_s > law.mu_ss(kappa * v_init) && (v_init > 0.0 || evolves_at_rest());
   }
 
-  [[nodiscard]] double mu_ss(const double* y) const { return law.mu_ss(kappa * y[iv]); }
+  [[nodiscard]] double mu_ss(const double* z) const { return law.mu_ss(kappa * (v_init + z[iv])); }
 
-  void rhs(const double* y, double* dy) const {
-    dy[ix] = y[iv];
-    dy[iv] = -y[ix] - y[imu];
-    dy[imu] = evolution.rate(y[imu], law.mu_ss(kappa * y[iv]), y[iv]);
-    dy[iw] = y[imu] * y[iv];
+  // In the offset state: x + mu = (x0 + u) + (mu_s + m) = u + m, since x0 = -mu_s.
+  void rhs(const double* z, double* dz) const {
+    const double v = v_init + z[iv], mu = mu_s + z[imu];
+    dz[ix] = v;
+    dz[iv] = -z[ix] - z[imu];
+    dz[imu] = evolution.rate(mu, law.mu_ss(kappa * v), v);
+    dz[iw] = mu * v;
   }
 
   // Row-major size x size Jacobian d(rhs)/dy. For 0 < I < I_eps the slope dmu_ss/dI is taken at
   // I_eps: I^phi with phi < 1 has an infinite slope at I = 0, where every slip starts and ends, and
   // an unbounded entry would wreck the Newton matrix. The Jacobian only steers Newton's iteration;
   // the rhs (hence the solution) is exact. I_eps = 0 gives the exact slope. See docs/slider.md.
-  void jacobian(const double* y, double* J, double I_eps) const {
-    const double v = y[iv], I = kappa * v;
+  void jacobian(const double* z, double* J, double I_eps) const {
+    const double v = v_init + z[iv], mu = mu_s + z[imu], I = kappa * v;
     const double slope = (I > 0.0 && I < I_eps) ? law.dmu_ss_dI(I_eps) : law.dmu_ss_dI(I);
     const double mss = law.mu_ss(I);
     for (std::size_t k = 0; k < size * size; ++k) J[k] = 0.0;
     J[ix * size + iv] = 1.0;
     J[iv * size + ix] = -1.0;
     J[iv * size + imu] = -1.0;
-    J[imu * size + iv] = evolution.drate_dmu_ss(v) * kappa * slope + evolution.drate_dv(y[imu], mss, v);
+    J[imu * size + iv] = evolution.drate_dmu_ss(v) * kappa * slope + evolution.drate_dv(mu, mss, v);
     J[imu * size + imu] = evolution.drate_dmu(v);
-    J[iw * size + iv] = y[imu];
+    J[iw * size + iv] = mu;
     J[iw * size + imu] = v;
   }
 };
@@ -179,15 +192,18 @@ struct DrivenBlock {
       block.validate();
   }
   [[nodiscard]] State initial() const { return block.initial(); }
+  [[nodiscard]] State ode_start() const { return block.ode_start(); }
+  [[nodiscard]] State physical(const double* z) const { return block.physical(z); }
+  [[nodiscard]] double friction(const double* z) const { return block.friction(z); }
   [[nodiscard]] bool slips() const {
     return v0 > 0.0 ? block.mu_s > block.law.mu_ss(block.kappa * block.v_init) : block.slips();
   }
-  [[nodiscard]] double mu_ss(const double* y) const { return block.mu_ss(y); }
-  void rhs(const double* y, double* dy) const {
-    block.rhs(y, dy);
-    dy[ix] -= v0;
+  [[nodiscard]] double mu_ss(const double* z) const { return block.mu_ss(z); }
+  void rhs(const double* z, double* dz) const {
+    block.rhs(z, dz);
+    dz[ix] -= v0;
   }
-  void jacobian(const double* y, double* J, double I_eps) const { block.jacobian(y, J, I_eps); }
+  void jacobian(const double* z, double* J, double I_eps) const { block.jacobian(z, J, I_eps); }
 };
 
 }  // namespace gouge::slider

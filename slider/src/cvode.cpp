@@ -17,29 +17,13 @@
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include "events.hpp"
+#include "sundials_handles.hpp"
 #include "gouge/slider/solve.hpp"
 #include "roots.hpp"
 
 namespace gouge::slider::detail {
 
 namespace {
-
-// One RAII owner per SUNDIALS handle.
-struct ContextDeleter {
-  void operator()(SUNContext c) const { SUNContext_Free(&c); }
-};
-struct VectorDeleter {
-  void operator()(N_Vector v) const { N_VDestroy(v); }
-};
-struct MatrixDeleter {
-  void operator()(SUNMatrix m) const { SUNMatDestroy(m); }
-};
-struct SolverDeleter {
-  void operator()(SUNLinearSolver s) const { SUNLinSolFree(s); }
-};
-struct CvodeDeleter {
-  void operator()(void* mem) const { CVodeFree(&mem); }
-};
 
 struct UserData {
   const System* sys;

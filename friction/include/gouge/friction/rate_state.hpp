@@ -4,9 +4,12 @@
 // caller's state vector.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <concepts>
+#include <optional>
 #include <string_view>
+#include <variant>
 
 namespace gouge::friction {
 
@@ -61,5 +64,28 @@ struct Slip {
 };
 
 static_assert(StateEvolution<Aging> && StateEvolution<Slip>);
+
+// The run-time choice of a state evolution law, by name ("aging", "slip").
+using AnyStateEvolution = std::variant<Aging, Slip>;
+[[nodiscard]] inline std::optional<AnyStateEvolution> make_state_evolution(std::string_view name) {
+  if (name == Aging::name) return Aging{};
+  if (name == Slip::name) return Slip{};
+  return std::nullopt;
+}
+
+// The two forms of the friction law mu(V, psi), psi = mu* + sum_i b_i ln(V* theta_i / D_c,i) the state's part:
+//   logarithmic  mu = psi + a ln(V / V*)                   (Dieterich 1979, Ruina 1983; as rsfmodel and
+//                                                           RSFit3000 write it; needs V > 0)
+//   regularized  mu = a asinh(V / (2 V*) exp(psi / a))      (Rice & Ben-Zion 1996; RateStateParams::mu)
+// They agree to relative order exp(-2 mu / a). slip_rate() inverts either for V at given mu and psi.
+enum class RateStateForm { logarithmic, regularized };
+inline constexpr std::array<std::string_view, 2> rate_state_form_names{"logarithmic", "regularized"};
+
+// V with mu(V, psi) = mu: V* exp((mu - psi)/a), or 2 V* exp(-psi/a) sinh(mu/a) written as
+// V* (exp((mu - psi)/a) - exp((-mu - psi)/a)) so that neither factor overflows on its own.
+[[nodiscard]] inline double slip_rate(RateStateForm form, double a, double V_star, double mu, double psi) {
+  const double forward = std::exp((mu - psi) / a);
+  return form == RateStateForm::logarithmic ? V_star * forward : V_star * (forward - std::exp((-mu - psi) / a));
+}
 
 }  // namespace gouge::friction

@@ -97,6 +97,25 @@ class Cvode {
       check(CVodeSetNoInactiveRootWarn(mem), "CVodeSetNoInactiveRootWarn");
     }
     max_steps_ = tol.max_steps;
+    rtol_ = tol.rtol;
+    atol_value_ = tol.atol;
+    max_time_ = tol.max_time;
+  }
+
+  // The same integrator for another block of the same size: CVodeReInit keeps every allocation (the
+  // vectors, the dense matrix and solver, the root arrays); the tolerances are copied into CVODE's own vector.
+  void reinit(const System& sys) {
+    data_.sys = &sys;
+    data_.rhs_evals = data_.jac_evals = 0;
+    data_.last_message.clear();
+    for (std::size_t i = 0; i < state_size; ++i) {
+      N_VGetArrayPointer(y_.get())[i] = sys.y0[i];
+      N_VGetArrayPointer(atol_.get())[i] = atol_value_ * sys.atol_scale[i];
+    }
+    void* mem = mem_.get();
+    check(CVodeReInit(mem, 0.0, y_.get()), "CVodeReInit");
+    check(CVodeSVtolerances(mem, rtol_, atol_.get()), "CVodeSVtolerances");
+    check(CVodeSetStopTime(mem, max_time_), "CVodeSetStopTime");
   }
 
   // Advances towards tout (one step if one_step); returns CVODE's flag (CV_SUCCESS, CV_ROOT_RETURN or
@@ -155,6 +174,7 @@ class Cvode {
   std::string method_;
   UserData data_;
   long max_steps_ = 0;
+  double rtol_ = 0.0, atol_value_ = 0.0, max_time_ = 0.0;
   // Destruction runs bottom-up: the integrator before the solver, matrix and vector, the context last.
   std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter> ctx_;
   std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter> y_, atol_;
@@ -163,12 +183,36 @@ class Cvode {
   std::unique_ptr<void, CvodeDeleter> mem_;
 };
 
+Result run_cvode_impl(Cvode& cv, const System& sys, Method m, const Tolerances& tol);
+
 }  // namespace
 
 Result run_cvode(const System& sys, Method m, const Tolerances& tol) {
+  Cvode cv(sys, m, tol, true);
+  return run_cvode_impl(cv, sys, m, tol);
+}
+
+// A CVODE integrator kept across solves (the scans of scan.hpp): built once on an empty system, then
+// reinitialised for each block.
+struct CvodeWorkspace {
+  System none{};
+  Cvode cv;
+  CvodeWorkspace(Method m, const Tolerances& tol) : cv(none, m, tol, true) {}
+};
+
+CvodeWorkspace* new_cvode_workspace(Method m, const Tolerances& tol) { return new CvodeWorkspace(m, tol); }
+void delete_workspace(CvodeWorkspace* w) { delete w; }
+
+Result run_cvode(CvodeWorkspace& w, const System& sys, Method m, const Tolerances& tol) {
+  w.cv.reinit(sys);
+  return run_cvode_impl(w.cv, sys, m, tol);
+}
+
+namespace {
+
+Result run_cvode_impl(Cvode& cv, const System& sys, Method m, const Tolerances& tol) {
   const auto t0 = std::chrono::steady_clock::now();
   Result r = start_result(m, sys);
-  Cvode cv(sys, m, tol, true);
   double t = 0.0, t_prev = 0.0;
   auto g_prev = event_values(sys, sys.y0.data(), r.rhs_evals);
   for (;;) {
@@ -204,6 +248,8 @@ Result run_cvode(const System& sys, Method m, const Tolerances& tol) {
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
+
+}  // namespace
 
 void sample_cvode(const System& sys, Method m, const Tolerances& tol, const std::vector<double>& times, Sink sink) {
   Cvode cv(sys, m, tol, false);

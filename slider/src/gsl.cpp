@@ -68,8 +68,29 @@ class Gsl {
       : method_(name(m)), data_{&sys, tol.jacobian_I_eps, 0, 0}, tol_(tol) {
     quiet_gsl();
     sys_ = gsl_odeiv2_system{rhs_fn, jac_fn, state_size, &data_};
+    set_scale(sys);
     main_ = make_driver();
     refiner_ = make_driver();
+  }
+
+  // The same drivers for another block: reset (gsl_odeiv2_driver_reset) and the control's absolute tolerance
+  // set anew (gsl_odeiv2_control_init). Only a block whose pattern of tolerance scales differs (another kind
+  // of block) gets new drivers.
+  void reinit(const System& sys) {
+    data_ = Data{&sys, tol_.jacobian_I_eps, 0, 0};
+    h_ = 1e-6;
+    steps_ = 0;
+    if (!set_scale(sys)) {
+      main_ = make_driver();
+      refiner_ = make_driver();
+      return;
+    }
+    for (gsl_odeiv2_driver* d : {main_.get(), refiner_.get()}) {
+      if (int s = gsl_odeiv2_control_init(d->c, eps_abs_, tol_.rtol, 1.0, 0.0); s != GSL_SUCCESS)
+        fail(0.0, std::string("gsl_odeiv2_control_init: ") + gsl_strerror(s));
+      if (int s = gsl_odeiv2_driver_reset(d); s != GSL_SUCCESS)
+        fail(0.0, std::string("gsl_odeiv2_driver_reset: ") + gsl_strerror(s));
+    }
   }
 
   // One accepted step from (t, y) towards t1 (never past it).
@@ -103,29 +124,69 @@ class Gsl {
 
  private:
   Driver make_driver() {
-    // The "y" control (a_y = 1, a_dydt = 0) with the absolute tolerance scaled per component.
-    Driver d(gsl_odeiv2_driver_alloc_scaled_new(&sys_, step_type(method()), 1e-6, tol_.atol, tol_.rtol, 1.0, 0.0,
-                                                data_.sys->atol_scale.data()));
+    // The "y" control (a_y = 1, a_dydt = 0) with the absolute tolerance scaled per component:
+    // eps_abs = atol atol_scale[ix] times the pattern atol_scale[i] / atol_scale[ix].
+    Driver d(gsl_odeiv2_driver_alloc_scaled_new(&sys_, step_type(method()), 1e-6, eps_abs_, tol_.rtol, 1.0, 0.0,
+                                                pattern_.data()));
     if (!d) fail(0.0, "gsl_odeiv2_driver_alloc_scaled_new failed");
     return d;
   }
   [[nodiscard]] Method method() const { return *parse_method(method_); }
+  // eps_abs and the pattern of the system's tolerance scales; false if the pattern changed.
+  bool set_scale(const System& sys) {
+    const double base = sys.atol_scale[ix] > 0.0 ? sys.atol_scale[ix] : 1.0;
+    bool same = true;
+    for (std::size_t i = 0; i < state_size; ++i) {
+      const double p = sys.atol_scale[i] / base;
+      same = same && p == pattern_[i];
+      pattern_[i] = p;
+    }
+    eps_abs_ = tol_.atol * base;
+    return same;
+  }
 
   std::string method_;
   Data data_;
   Tolerances tol_;
   gsl_odeiv2_system sys_{};
   Driver main_, refiner_;
+  State pattern_{};
+  double eps_abs_ = 0.0;
   double h_ = 1e-6;  // initial trial step; the control adapts it from the first step on
   long steps_ = 0;
 };
 
+Result run_gsl_impl(Gsl& g, const System& sys, Method m, const Tolerances& tol);
+
 }  // namespace
 
 Result run_gsl(const System& sys, Method m, const Tolerances& tol) {
+  Gsl g(sys, m, tol);
+  return run_gsl_impl(g, sys, m, tol);
+}
+
+// GSL drivers kept across solves (the scans of scan.hpp), made at the first solve.
+struct GslWorkspace {
+  Method method;
+  Tolerances tol;
+  std::unique_ptr<Gsl> g;
+};
+GslWorkspace* new_gsl_workspace(Method m, const Tolerances& tol) { return new GslWorkspace{m, tol, nullptr}; }
+void delete_workspace(GslWorkspace* w) { delete w; }
+
+Result run_gsl(GslWorkspace& w, const System& sys, Method m, const Tolerances& tol) {
+  if (!w.g)
+    w.g = std::make_unique<Gsl>(sys, m, tol);
+  else
+    w.g->reinit(sys);
+  return run_gsl_impl(*w.g, sys, m, tol);
+}
+
+namespace {
+
+Result run_gsl_impl(Gsl& g, const System& sys, Method m, const Tolerances& tol) {
   const auto t0 = std::chrono::steady_clock::now();
   Result r = start_result(m, sys);
-  Gsl g(sys, m, tol);
   State y = sys.y0;
   double t = 0.0;
   auto ev = event_values(sys, y.data(), g.data().rhs_evals);
@@ -159,6 +220,8 @@ Result run_gsl(const System& sys, Method m, const Tolerances& tol) {
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
+
+}  // namespace
 
 void sample_gsl(const System& sys, Method m, const Tolerances& tol, const std::vector<double>& times, Sink sink) {
   Gsl g(sys, m, tol);

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-add_executable(test_slider test_analytic.cpp test_methods.cpp test_energy.cpp test_errors.cpp test_spring_block.cpp test_extremes.cpp test_cycles.cpp test_rate_state_block.cpp test_evolution_laws.cpp test_quasi_static.cpp)
+add_executable(test_slider test_analytic.cpp test_methods.cpp test_energy.cpp test_errors.cpp test_spring_block.cpp test_extremes.cpp test_cycles.cpp test_rate_state_block.cpp test_evolution_laws.cpp test_quasi_static.cpp test_scan.cpp)
 target_link_libraries(test_slider PRIVATE gouge::slider gouge_test_main gouge_warnings)
 catch_discover_tests(test_slider TEST_PREFIX "slider: ")
 

@@ -5,5 +5,6 @@
 #include "gouge/slider/errors.hpp"
 #include "gouge/slider/quasi_static.hpp"
 #include "gouge/slider/rate_state_block.hpp"
+#include "gouge/slider/scan.hpp"
 #include "gouge/slider/solve.hpp"
 #include "gouge/slider/spring_block.hpp"

@@ -20,6 +20,7 @@
 #include <cmath>
 #include <concepts>
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -174,6 +175,16 @@ struct Sink {
 // Solve proper: events, no output.
 Result run_cvode(const System& sys, Method m, const Tolerances& tol);
 Result run_gsl(const System& sys, Method m, const Tolerances& tol);
+// A backend's integrator kept across solves of one method and tolerances (slider/src/common.cpp): CVODE
+// reinitialised with CVodeReInit, GSL's drivers reset. No allocation per solve.
+class Workspace;
+struct WorkspaceDeleter {
+  void operator()(Workspace* w) const;
+};
+using WorkspacePtr = std::unique_ptr<Workspace, WorkspaceDeleter>;
+WorkspacePtr make_workspace(Method m, const Tolerances& tol);
+// run_cvode or run_gsl, on the workspace's integrator if one is given (its method and tolerances).
+Result run_numerical(const System& sys, Method m, const Tolerances& tol, Workspace* w);
 Result run_analytic(const ClosedFormBlock& b);
 // Sampling pass: the state at each of times (increasing, all before the stop found by the solve).
 void sample_cvode(const System& sys, Method m, const Tolerances& tol, const std::vector<double>& times, Sink sink);
@@ -219,21 +230,29 @@ inline void check_resolved(const Result& r, const Tolerances& tol, double scale)
 
 }  // namespace detail
 
+namespace detail {
+// The solve of a SpringBlock, on a workspace's integrator (a scan) or a fresh one (w = nullptr).
+template <friction::SteadyLaw Law, friction::EvolutionLaw Evo>
+Result solve_block(const SpringBlock<Law, Evo>& block, Method method, const Tolerances& tol, Workspace* w) {
+  block.validate();
+  tol.validate();
+  check_method(block, method);
+  if (!block.slips()) return no_slip_result(method, block.initial(), block.law.mu_ss(0.0));
+  if constexpr (std::same_as<SpringBlock<Law, Evo>, ClosedFormBlock>) {
+    if (method == Method::analytic) return run_analytic(block);
+  }
+  const System sys = make_system(block);
+  Result r = run_numerical(sys, method, tol, w);
+  check_resolved(r, tol, sys.atol_scale[iv]);
+  return r;
+}
+}  // namespace detail
+
 // Integrates the block from the start until it stops. Throws InvalidParameter (bad block, bad
 // tolerances, or a method that cannot do the law) and SolverFailure.
 template <friction::SteadyLaw Law, friction::EvolutionLaw Evo>
 Result solve(const SpringBlock<Law, Evo>& block, Method method, const Tolerances& tol) {
-  block.validate();
-  tol.validate();
-  detail::check_method(block, method);
-  if (!block.slips()) return detail::no_slip_result(method, block.initial(), block.law.mu_ss(0.0));
-  if constexpr (std::same_as<SpringBlock<Law, Evo>, ClosedFormBlock>) {
-    if (method == Method::analytic) return detail::run_analytic(block);
-  }
-  const detail::System sys = detail::make_system(block);
-  Result r = detail::is_cvode(method) ? detail::run_cvode(sys, method, tol) : detail::run_gsl(sys, method, tol);
-  detail::check_resolved(r, tol, sys.atol_scale[iv]);
-  return r;
+  return detail::solve_block(block, method, tol, nullptr);
 }
 
 // As above, then hands the observer `samples` (>= 2) points on the uniform grid s_k = k stop / (samples - 1),

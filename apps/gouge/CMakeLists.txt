@@ -10,7 +10,7 @@ add_dependencies(gouge_cli_support gouge_version_header)
 add_executable(gouge
   main.cpp
   fit_cmd.cpp
-  slider_cmd.cpp slider_params.cpp slider_vstep.cpp bench_cmd.cpp
+  slider_cmd.cpp slider_scene.cpp slider_scan_cmd.cpp slider_params.cpp slider_vstep.cpp bench_cmd.cpp
   dem_cmd.cpp dem_scene.cpp dem_output.cpp
   dem_step_cmd.cpp dem_sweep_cmd.cpp dem_campaign_cmd.cpp fit_campaign.cpp lammps_cmd.cpp)
 target_link_libraries(gouge PRIVATE gouge_cli_support gouge::analysis gouge::slider gouge_bench_slider gouge::dem

@@ -8,6 +8,8 @@ namespace gouge::cli {
 
 // `gouge slider`: apps/gouge/slider_cmd.cpp
 void add_slider_command(CLI::App& app);
+// `gouge slider scan`: apps/gouge/slider_scan_cmd.cpp (added under the `slider` subcommand)
+void add_slider_scan_command(CLI::App& slider);
 // `gouge dem run|...`: apps/gouge/dem_cmd.cpp
 void add_dem_command(CLI::App& app);
 // `gouge dem step`: apps/gouge/dem_step_cmd.cpp (added under the `dem` subcommand)

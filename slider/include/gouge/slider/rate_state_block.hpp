@@ -5,6 +5,9 @@
 
 #include <cmath>
 #include <cstddef>
+#include <concepts>
+#include <string>
+#include <vector>
 
 #include "gouge/friction/rate_state.hpp"
 #include "gouge/slider/errors.hpp"
@@ -122,6 +125,26 @@ Result solve(const RateStateBlock<E>& block, Method method, const Tolerances& to
   const detail::System sys = detail::make_system(block);
   Result r = detail::is_cvode(method) ? detail::run_cvode(sys, method, tol) : detail::run_gsl(sys, method, tol);
   detail::check_resolved(r, tol, sys.atol_scale[iv]);
+  return r;
+}
+
+// As above, then hands the observer `samples` (>= 2) points uniform in s from the start to the stop (the
+// stop's v is v_init by definition), integrated in a second pass of the same method and tolerances.
+template <friction::StateEvolution E, class Observer>
+  requires std::invocable<Observer&, const Sample&>
+Result solve(const RateStateBlock<E>& block, Method method, const Tolerances& tol, Observer&& observer,
+             std::size_t samples) {
+  if (samples < 2) throw InvalidParameter("output.samples", std::to_string(samples), ">= 2");
+  const Result r = solve(block, method, tol);
+  const State z0 = block.ode_start();
+  const State y0 = block.physical(z0.data());
+  observer(Sample{0.0, y0[ix], y0[iv], block.friction(z0.data()), block.mu_ss(z0.data()), 0.0});
+  if (r.status != Status::stopped) return r;
+  std::vector<double> times;
+  for (std::size_t k = 1; k + 1 < samples; ++k)
+    times.push_back(r.stop_time * static_cast<double>(k) / static_cast<double>(samples - 1));
+  sample_at(block, method, tol, times, observer);
+  observer(Sample{r.stop_time, r.x_stop, block.v_init, r.mu_stop, block.p.mu_ss(block.v_init), r.work});
   return r;
 }
 

@@ -2,6 +2,7 @@
 // Umbrella header for gouge::slider.
 #pragma once
 
+#include "gouge/slider/cycles.hpp"
 #include "gouge/slider/errors.hpp"
 #include "gouge/slider/quasi_static.hpp"
 #include "gouge/slider/rate_state_block.hpp"

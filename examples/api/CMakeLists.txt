@@ -10,7 +10,7 @@ if(NOT DEFINED PROJECT_NAME)
 endif()
 
 set(_examples new_law=gouge::slider analytic_vs_cvode=gouge::slider physical_units=gouge::friction
-              fit_step=gouge::analysis)
+              fit_step=gouge::analysis dc_vs_slip=gouge::slider)
 if(TARGET gouge::dem)
   list(APPEND _examples dem_observer=gouge::dem)
 endif()

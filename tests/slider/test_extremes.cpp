@@ -92,7 +92,8 @@ TEST_CASE("tiny slips: C from 1e-8 to 1e8 at rtol 1e-8 and the default atol matc
   const SpringBlock<Constant> b{C, 0.6, 1.0, Constant{0.4}};
   const Result a = solve(b, Method::analytic, Tolerances{});
   const double S = detail::slip_scale(b);
-  CHECK(S <= b.mu_s - b.law.mu_d);
+  CHECK(S <= 2.0 * (b.mu_s - b.law.mu_d));
+  CHECK(S >= 0.1 * a.slip);  // S estimates the slip
   Tolerances t;  // rtol 1e-8, atol 1e-12: the defaults
   std::vector<Method> methods{Method::cvode_bdf, Method::cvode_adams, Method::gsl_msbdf};
   if (C >= 1e-4) methods.insert(methods.end(), {Method::gsl_rk8pd, Method::gsl_rkf45});  // explicit: not stiff

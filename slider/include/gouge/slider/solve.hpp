@@ -21,6 +21,7 @@
 #include <concepts>
 #include <cstddef>
 #include <memory>
+#include <numbers>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -55,8 +56,8 @@ template <friction::SteadyLaw Law, friction::EvolutionLaw Evo = friction::Length
 // Tolerances and limits of the numerical methods. They act on the slip: every backend integrates the offset
 // state z = y - y0 (the slip x - x0, v, mu - mu_s, w; spring_block.hpp) with the error weight
 //   rtol |z_i| + atol min(1, S)   (CVODE's vector tolerances, GSL's scaled control: the same weight),
-// where S is the slip scale of the start, the smaller of the drive mu_s - mu_ss and the initial friction
-// rate |mu'(0)|: for the constant law S = (mu_s - mu_d) min(1, 1/C), so that a slip of 1e-8 (C = 1e8) is
+// where S estimates the slip from the start: the smaller of 2 (mu_s - mu_ss) and 2 pi |mu'(0)|, which for the
+// constant law is its slip 2 (mu_s - mu_d) min(1, pi/C) at both ends of C, so that a slip of 1e-8 (C = 1e8) is
 // solved to rtol like a slip of 0.3, and slips of order 1 and larger keep atol as an absolute tolerance.
 // (ln theta of rate-and-state, O(1) by construction, keeps atol itself.)
 struct Tolerances {
@@ -134,13 +135,14 @@ double mu_rate_of(const Block& b, const double* y, const double* dy) {
     return dy[imu];
 }
 
-// min(1, S) with S the slip scale of Tolerances: the drive at the start and the initial friction rate.
+// min(1, S) with S the slip scale of Tolerances, from the drive at the start and the initial friction rate.
 template <class Block>
 double slip_scale(const Block& b) {
   const State z0 = b.ode_start();
   double dz[state_size];
   b.rhs(z0.data(), dz);
-  const double S = std::min(std::abs(b.friction(z0.data()) - b.mu_ss(z0.data())), std::abs(mu_rate_of(b, z0.data(), dz)));
+  const double S = std::min(2.0 * std::abs(b.friction(z0.data()) - b.mu_ss(z0.data())),
+                            2.0 * std::numbers::pi * std::abs(mu_rate_of(b, z0.data(), dz)));
   return S > 0.0 && S < 1.0 ? S : 1.0;
 }
 

@@ -578,13 +578,10 @@ void check_out_dir(const std::filesystem::path& dir) {
   std::error_code ec;
   if (std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec))
     throw InputError("--out '" + dir.string() + "' is not allowed: it exists and is not a directory");
-  // The directory, or the nearest ancestor that exists (where it would be created), must be a writable directory.
-  std::filesystem::path p = std::filesystem::absolute(dir, ec);
-  while (!std::filesystem::exists(p, ec) && p.has_parent_path() && p != p.parent_path()) p = p.parent_path();
-  if (!std::filesystem::is_directory(p, ec))
-    throw InputError("--out '" + dir.string() + "' cannot be created: '" + p.string() + "' is not a directory");
-  if (::access(p.c_str(), W_OK) != 0)
-    throw InputError("--out '" + dir.string() + "' cannot be created: '" + p.string() + "': " + std::strerror(errno));
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw InputError("--out '" + dir.string() + "' cannot be created: " + ec.message());
+  if (::access(dir.c_str(), W_OK | X_OK) != 0)
+    throw InputError("--out '" + dir.string() + "' is not writable: " + std::strerror(errno));
 }
 
 }  // namespace gouge::cli

@@ -76,8 +76,8 @@ void with_slider_errors(F&& f) {
   }
 }
 
-// --out DIR checked before any work: an existing non-directory, or a directory that cannot be created, is
-// bad input (exit 2) with the path and the system's reason.
+// --out DIR checked (and created) once the scene is valid, before the solve: an existing non-directory, or a
+// directory that cannot be created or written, is bad input (exit 2) with the path and the system's reason.
 void check_out_dir(const std::filesystem::path& dir);
 
 // Runs the writing step f; a filesystem or stream failure while writing is a RunFailure (exit 3) naming the

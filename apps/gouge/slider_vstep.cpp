@@ -19,11 +19,12 @@
 #include "config.hpp"
 #include "errors.hpp"
 #include "gouge/friction/friction.hpp"
-#include "gouge/slider/rk4.hpp"
 #include "gouge/slider/spring_block.hpp"
+#include "gouge/slider/velocity_step.hpp"
 #include "gouge_version.hpp"
 #include "output.hpp"
 #include "scripts.hpp"
+#include "slider_scene.hpp"
 #include "slider_vstep.hpp"
 
 namespace gouge::cli {
@@ -66,51 +67,14 @@ struct RateStateStep {
   fr::RateStateParams p{0.01, 0.015, 1.0, 1.0, 0.6};
 };
 using Evolution = std::variant<MuStep, RateStateStep<fr::Aging>, RateStateStep<fr::Slip>>;
-
-struct Curve {
-  std::vector<double> slip, t, mu;
-};
-
-// Fixed-step RK4 (gouge::slider::rk4_step) on one scalar state from the steady state at V1, at V2 from t = 0
-// on. The time step is a fixed fraction of the ODE's own time scale T at V2 (the relaxation slip over V2 for
-// the laws of mu, D_c / V2 for rate-and-state: the inverse of the linearized rate); the curve spans 12 T,
-// sampled at `samples` points with 50 RK4 substeps each; mu_of(y) is the friction.
-template <class F, class Mu>
-Curve rk4_curve(F f, double y, double T, double V2, int samples, Mu mu_of) {
-  Curve c;
-  const int sub = 50;
-  const double dt = 12.0 * T / (samples - 1) / sub;
-  for (int k = 0; k < samples; ++k) {
-    if (k > 0)
-      for (int j = 0; j < sub; ++j) y = sl::rk4_step(f, y, dt);
-    const double t = 12.0 * T * k / (samples - 1);
-    c.t.push_back(t);
-    c.slip.push_back(V2 * t);
-    c.mu.push_back(mu_of(y));
-  }
-  return c;
-}
+using Curve = sl::RelaxationCurve;
 
 Curve relax(const MuStep& s, double V1, double V2, int samples) {
-  const double mu_ss2 = s.law.mu_ss(s.kappa * V2);
-  return std::visit(
-      [&](const auto& e) {
-        auto f = [&](double m) { return e.rate(m, mu_ss2, V2); };
-        return rk4_curve(f, s.law.mu_ss(s.kappa * V1), e.relaxation_slip(V2) / V2, V2, samples,
-                         [](double m) { return m; });
-      },
-      s.evolution);
+  return std::visit([&](const auto& e) { return sl::relaxation_curve(s.law, s.kappa, e, V1, V2, samples); }, s.evolution);
 }
-
 template <class E>
 Curve relax(const RateStateStep<E>& s, double V1, double V2, int samples) {
-  // ln theta: positive by construction, smooth in time
-  auto f = [&](double l) {
-    const double th = std::exp(l);
-    return s.evolution.rate(V2, th, s.p) / th;
-  };
-  return rk4_curve(f, std::log(s.p.theta_ss(V1)), s.p.D_c / V2, V2, samples,
-                   [&](double l) { return s.p.mu(V2, std::exp(l)); });
+  return sl::relaxation_curve(s.p, s.evolution, V1, V2, samples);
 }
 
 // The relaxation slip the law predicts: tau V2 (length-free, eq. 3), D_c (slip-controlled), D_c + V2 tau (mixed).
@@ -189,46 +153,49 @@ void run_vstep(const VOptions& o) {
   sw.samples = static_cast<int>(cfg.integer("step.samples", 400, Range::closed(10, 1e6)));
   cfg.reject_unknown();
 
-  OutputSet out(o.out);
-  auto& table = out.open("velocity_step.csv");
-  table << "evolution,V1,V2,D_fit,D_fit_err,D_expected,D_fit_over_expected,r_squared\n";
-  auto& curves = out.open("relaxation.csv");
-  curves << "evolution,V2,slip,t,mu\n";
-  table.precision(10);
-  curves.precision(10);
-  for (const auto& evo : evos) {
-    std::visit(
-        [&](const auto& s) {
-          for (int k = 0; k < sw.points; ++k) {
-            const double V2 = sw.points == 1 ? sw.V2_min
-                                             : sw.V2_min * std::pow(sw.V2_max / sw.V2_min, double(k) / (sw.points - 1));
-            const double V1 = V2 / sw.ratio;
-            const Curve c = relax(s, V1, V2, sw.samples);
-            analysis::RelaxationFit f;
-            try {
-              f = analysis::fit_relaxation(c.slip, c.mu);
-            } catch (const analysis::FitError& e) {
-              throw RunFailure(evo_name(s) + " at V2 = " + std::to_string(V2) + ": " + e.what());
+  check_out_dir(o.out);
+  with_output_errors(o.out, [&] {
+    OutputSet out(o.out);
+    auto& table = out.open("velocity_step.csv");
+    table << "evolution,V1,V2,D_fit,D_fit_err,D_expected,D_fit_over_expected,r_squared\n";
+    auto& curves = out.open("relaxation.csv");
+    curves << "evolution,V2,slip,t,mu\n";
+    table.precision(10);
+    curves.precision(10);
+    for (const auto& evo : evos) {
+      std::visit(
+          [&](const auto& s) {
+            for (int k = 0; k < sw.points; ++k) {
+              const double V2 = sw.points == 1 ? sw.V2_min
+                                               : sw.V2_min * std::pow(sw.V2_max / sw.V2_min, double(k) / (sw.points - 1));
+              const double V1 = V2 / sw.ratio;
+              const Curve c = relax(s, V1, V2, sw.samples);
+              analysis::RelaxationFit f;
+              try {
+                f = analysis::fit_relaxation(c.slip, c.mu);
+              } catch (const analysis::FitError& e) {
+                throw RunFailure(evo_name(s) + " at V2 = " + std::to_string(V2) + ": " + e.what());
+              }
+              const double D = expected(s, V2);
+              table << evo_name(s) << ',' << V1 << ',' << V2 << ',' << f.D_c << ',' << f.D_c_err << ',' << D << ','
+                    << f.D_c / D << ',' << f.quality.r_squared << '\n';
+              for (std::size_t i = 0; i < c.t.size(); i += 4)
+                curves << evo_name(s) << ',' << V2 << ',' << c.slip[i] << ',' << c.t[i] << ',' << c.mu[i] << '\n';
             }
-            const double D = expected(s, V2);
-            table << evo_name(s) << ',' << V1 << ',' << V2 << ',' << f.D_c << ',' << f.D_c_err << ',' << D << ','
-                  << f.D_c / D << ',' << f.quality.r_squared << '\n';
-            for (std::size_t i = 0; i < c.t.size(); i += 4)
-              curves << evo_name(s) << ',' << V2 << ',' << c.slip[i] << ',' << c.t[i] << ',' << c.mu[i] << '\n';
-          }
-        },
-        evo);
-  }
-  nlohmann::json j{{"command", "gouge slider velocity-step"},
-                   {"compare", o.compare},
-                   {"parameters", cfg.used()},
-                   {"gouge_version", gouge::version},
-                   {"git_revision", gouge::git_revision}};
-  out.write_json("velocity_step.json", j);
-  out.commit();
+          },
+          evo);
+    }
+    nlohmann::json j{{"command", "gouge slider velocity-step"},
+                     {"compare", o.compare},
+                     {"parameters", cfg.used()},
+                     {"gouge_version", gouge::version},
+                     {"git_revision", gouge::git_revision}};
+    out.write_json("velocity_step.json", j);
+    out.commit();
+  });
   if (o.plot) {
     const std::string script = example_script("plot_velocity_step.py");
-    const std::string cmd = "/usr/bin/python3 '" + script + "' '" + out.dir().string() + "'";
+    const std::string cmd = "/usr/bin/python3 '" + script + "' '" + std::filesystem::path(o.out).string() + "'";
     if (std::system(cmd.c_str()) != 0) std::cerr << "velocity-step: the plot failed (" << cmd << ")\n";
   }
 }

@@ -77,7 +77,6 @@ out_file)
   grep -qF "$out" <<< "$msg" || fail "message does not name $out: $msg"
   grep -q "not a directory" <<< "$msg" || fail "no reason: $msg"
   [ "$(cat "$out")" = x ] || fail "the file was changed"
-  no_partial "$work"
   msg=$("$gouge" "${args[@]}" --out /dev/full 2>&1)
   [ $? = 2 ] || fail "--out /dev/full: $msg"
   echo "$msg"

@@ -34,3 +34,19 @@ TEST_CASE("aging heals at rest, the slip law does not", "[friction][rate-state]"
   CHECK(Aging{}.rate(1e-6, 100.0, p) < 0.0);
   CHECK(Slip{}.rate(1e-6, 100.0, p) < 0.0);
 }
+
+TEST_CASE("slip_rate inverts both forms of mu(V, psi)", "[friction][rate-state]") {
+  using namespace gouge::friction;
+  const RateStateParams p{0.005, 0.01, 10.0, 1.0, 0.6};
+  for (double V : {1e-9, 1e-3, 1.0, 35.0, 1e3}) {
+    for (double theta : {0.5, 10.0, 1e4}) {
+      const double psi = p.psi(theta);
+      CHECK(slip_rate(RateStateForm::logarithmic, p.a, p.V_star, p.mu_classic(V, theta), psi) == Approx(V).epsilon(1e-9));
+      CHECK(slip_rate(RateStateForm::regularized, p.a, p.V_star, p.mu(V, theta), psi) == Approx(V).epsilon(1e-9));
+    }
+  }
+  CHECK(slip_rate(RateStateForm::regularized, p.a, p.V_star, 0.0, p.psi(10.0)) == 0.0);  // odd in mu: no friction, no slip
+  CHECK(make_state_evolution("aging").has_value());
+  CHECK(std::holds_alternative<Slip>(*make_state_evolution("slip")));
+  CHECK(!make_state_evolution("length-free").has_value());
+}

@@ -17,29 +17,13 @@
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include "events.hpp"
+#include "sundials_handles.hpp"
 #include "gouge/slider/solve.hpp"
 #include "roots.hpp"
 
 namespace gouge::slider::detail {
 
 namespace {
-
-// One RAII owner per SUNDIALS handle.
-struct ContextDeleter {
-  void operator()(SUNContext c) const { SUNContext_Free(&c); }
-};
-struct VectorDeleter {
-  void operator()(N_Vector v) const { N_VDestroy(v); }
-};
-struct MatrixDeleter {
-  void operator()(SUNMatrix m) const { SUNMatDestroy(m); }
-};
-struct SolverDeleter {
-  void operator()(SUNLinearSolver s) const { SUNLinSolFree(s); }
-};
-struct CvodeDeleter {
-  void operator()(void* mem) const { CVodeFree(&mem); }
-};
 
 struct UserData {
   const System* sys;
@@ -58,7 +42,7 @@ int rhs_fn(realtype /*t*/, N_Vector y, N_Vector dy, void* user) {
 
 // g = v, the stop. v is a state component, so it has no cancellation.
 int root_fn(realtype /*t*/, N_Vector y, realtype* g, void* user) {
-  g[0] = N_VGetArrayPointer(y)[iv] - static_cast<UserData*>(user)->sys->v_stop;
+  g[0] = N_VGetArrayPointer(y)[iv] + static_cast<UserData*>(user)->sys->v_offset;
   return 0;
 }
 
@@ -94,7 +78,10 @@ class Cvode {
     check(CVodeSetErrHandlerFn(mem, error_handler, &data_), "CVodeSetErrHandlerFn");
     check(CVodeInit(mem, rhs_fn, 0.0, y_.get()), "CVodeInit");
     check(CVodeSetUserData(mem, &data_), "CVodeSetUserData");
-    check(CVodeSStolerances(mem, tol.rtol, tol.atol), "CVodeSStolerances");
+    atol_.reset(N_VNew_Serial(static_cast<sunindextype>(state_size), ctx));
+    if (!atol_) fail(0.0, "N_VNew_Serial failed");
+    for (std::size_t i = 0; i < state_size; ++i) N_VGetArrayPointer(atol_.get())[i] = tol.atol * sys.atol_scale[i];
+    check(CVodeSVtolerances(mem, tol.rtol, atol_.get()), "CVodeSVtolerances");
     A_.reset(SUNDenseMatrix(static_cast<sunindextype>(state_size), static_cast<sunindextype>(state_size), ctx));
     if (!A_) fail(0.0, "SUNDenseMatrix failed");
     LS_.reset(SUNLinSol_Dense(y_.get(), A_.get(), ctx));
@@ -110,6 +97,25 @@ class Cvode {
       check(CVodeSetNoInactiveRootWarn(mem), "CVodeSetNoInactiveRootWarn");
     }
     max_steps_ = tol.max_steps;
+    rtol_ = tol.rtol;
+    atol_value_ = tol.atol;
+    max_time_ = tol.max_time;
+  }
+
+  // The same integrator for another block of the same size: CVodeReInit keeps every allocation (the
+  // vectors, the dense matrix and solver, the root arrays); the tolerances are copied into CVODE's own vector.
+  void reinit(const System& sys) {
+    data_.sys = &sys;
+    data_.rhs_evals = data_.jac_evals = 0;
+    data_.last_message.clear();
+    for (std::size_t i = 0; i < state_size; ++i) {
+      N_VGetArrayPointer(y_.get())[i] = sys.y0[i];
+      N_VGetArrayPointer(atol_.get())[i] = atol_value_ * sys.atol_scale[i];
+    }
+    void* mem = mem_.get();
+    check(CVodeReInit(mem, 0.0, y_.get()), "CVodeReInit");
+    check(CVodeSVtolerances(mem, rtol_, atol_.get()), "CVodeSVtolerances");
+    check(CVodeSetStopTime(mem, max_time_), "CVodeSetStopTime");
   }
 
   // Advances towards tout (one step if one_step); returns CVODE's flag (CV_SUCCESS, CV_ROOT_RETURN or
@@ -168,20 +174,45 @@ class Cvode {
   std::string method_;
   UserData data_;
   long max_steps_ = 0;
+  double rtol_ = 0.0, atol_value_ = 0.0, max_time_ = 0.0;
   // Destruction runs bottom-up: the integrator before the solver, matrix and vector, the context last.
   std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter> ctx_;
-  std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter> y_;
+  std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter> y_, atol_;
   std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter> A_;
   std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, SolverDeleter> LS_;
   std::unique_ptr<void, CvodeDeleter> mem_;
 };
 
+Result run_cvode_impl(Cvode& cv, const System& sys, Method m, const Tolerances& tol);
+
 }  // namespace
 
 Result run_cvode(const System& sys, Method m, const Tolerances& tol) {
+  Cvode cv(sys, m, tol, true);
+  return run_cvode_impl(cv, sys, m, tol);
+}
+
+// A CVODE integrator kept across solves (the scans of scan.hpp): built once on an empty system, then
+// reinitialised for each block.
+struct CvodeWorkspace {
+  System none{};
+  Cvode cv;
+  CvodeWorkspace(Method m, const Tolerances& tol) : cv(none, m, tol, true) {}
+};
+
+CvodeWorkspace* new_cvode_workspace(Method m, const Tolerances& tol) { return new CvodeWorkspace(m, tol); }
+void delete_workspace(CvodeWorkspace* w) { delete w; }
+
+Result run_cvode(CvodeWorkspace& w, const System& sys, Method m, const Tolerances& tol) {
+  w.cv.reinit(sys);
+  return run_cvode_impl(w.cv, sys, m, tol);
+}
+
+namespace {
+
+Result run_cvode_impl(Cvode& cv, const System& sys, Method m, const Tolerances& tol) {
   const auto t0 = std::chrono::steady_clock::now();
   Result r = start_result(m, sys);
-  Cvode cv(sys, m, tol, true);
   double t = 0.0, t_prev = 0.0;
   auto g_prev = event_values(sys, sys.y0.data(), r.rhs_evals);
   for (;;) {
@@ -191,7 +222,8 @@ Result run_cvode(const System& sys, Method m, const Tolerances& tol) {
     auto state_at = [&](double tau) { return tau == t ? y : cv.dense(tau); };
     // CVODE's root finder reports a fall of v between step ends; a dip between two positive ends is
     // caught here (see stop_in_step) on CVODE's interpolant.
-    double ts = flag == CV_ROOT_RETURN ? t : stop_in_step(sys, t_prev, t, g_prev, g, state_at, r.rhs_evals);
+    double ts = flag == CV_ROOT_RETURN ? t : stop_in_step(sys, t_prev, t, g_prev, g, state_at, r.rhs_evals,
+                                                                           rest_level(r, tol, sys));
     const bool stopped = ts <= t;
     for (int i = 1; i < sys.n_events; ++i) {
       const auto k = static_cast<std::size_t>(i);
@@ -199,8 +231,8 @@ Result run_cvode(const System& sys, Method m, const Tolerances& tol) {
       auto f = [&](double tau) { return event_values(sys, state_at(tau).data(), r.rhs_evals)[k]; };
       const double te = refine_root(f, t_prev, t, g_prev[k], g[k]);
       if (stopped && te > ts) continue;
-      const State ye = state_at(te);
-      record_event(r, i, te, ye.data(), sys.mu(sys.ctx, ye.data()));
+      const State ze = state_at(te);
+      record_event(r, i, te, sys.physical(sys.ctx, ze.data()).data(), sys.mu(sys.ctx, ze.data()));
     }
     if (stopped) {
       const State ye = state_at(ts);
@@ -216,6 +248,8 @@ Result run_cvode(const System& sys, Method m, const Tolerances& tol) {
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
+
+}  // namespace
 
 void sample_cvode(const System& sys, Method m, const Tolerances& tol, const std::vector<double>& times, Sink sink) {
   Cvode cv(sys, m, tol, false);

@@ -12,6 +12,7 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
+#include "dem_scene.hpp"
 #include "errors.hpp"
 #include "gouge/slider/errors.hpp"
 #include "output.hpp"
@@ -30,6 +31,9 @@ struct Options {
 };
 
 void run_bench(const Options& o) {
+  namespace fs = std::filesystem;
+  if (fs::exists(o.out) && !fs::is_directory(o.out))
+    throw InputError("--out '" + o.out + "' exists and is not a directory: give a directory for work_precision.*");
   bench::WorkPrecisionReport r;
   try {
     r = bench::run_work_precision(o.report, std::cerr);
@@ -42,7 +46,6 @@ void run_bench(const Options& o) {
   out.commit();
   std::cout << r.markdown;
   if (!o.plot) return;
-  namespace fs = std::filesystem;
   if (!fs::exists(o.plot_script) || !fs::exists("/usr/bin/python3")) {
     std::cerr << "bench slider: no plot (" << o.plot_script << " or /usr/bin/python3 missing); the CSV is written\n";
     return;
@@ -74,7 +77,7 @@ void add_bench_command(CLI::App& app) {
     std::string cl = "gouge bench slider --out " + opts->out + " --repeat " + std::to_string(opts->report.repeat);
     for (const auto& c : opts->report.only) cl += " --case " + c;
     opts->report.command_line = cl;
-    run_bench(*opts);
+    with_dem_errors("bench slider", [&] { run_bench(*opts); });  // a failure while writing: exit 3 with the path
   });
 }
 

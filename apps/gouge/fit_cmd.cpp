@@ -4,8 +4,10 @@
 // gouge::analysis (sweep.hpp, steady_law.hpp); here: the table and run files, the choice of columns, the
 // flags, params.json and the exit status.
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -255,7 +257,7 @@ void flag_scaling(const analysis::SweepScaling& f, const std::string& source, js
       if (!g.fit)
         flags.push_back({{"fit", name}, {"problem", "failed"},
                          {"detail", "--tau " + source + ": a group fit failed: " + g.error}});
-  if (!f.c.fit)
+  if (!f.c.fit && f.c.points > 0)
     flags.push_back({{"fit", "c"}, {"problem", "unresolved"}, {"detail", "--tau " + source + ": " + f.c.error}});
 }
 
@@ -281,7 +283,7 @@ json steady_law_json(const analysis::SteadyLawFit& f, json& params, json& flags)
   } else {
     for (const char* k : {"mu0", "mu0_err", "s", "s_err", "phi", "phi_err"}) params[k] = nullptr;
     params["power_fit"] = {{"error", f.power_error}};
-    flags.push_back({{"fit", "mu_ss"}, {"problem", "unresolved"}, {"detail", f.power_error}});
+    if (f.measured()) flags.push_back({{"fit", "mu_ss"}, {"problem", "unresolved"}, {"detail", f.power_error}});
   }
   if (f.midi)
     return {{"mu_1", f.midi->mu_1}, {"mu_1_err", f.midi->mu_1_err}, {"mu_2", f.midi->mu_2},     {"mu_2_err", f.midi->mu_2_err},
@@ -290,16 +292,16 @@ json steady_law_json(const analysis::SteadyLawFit& f, json& params, json& flags)
   return {{"error", f.midi_error}};
 }
 
-// Writes text to out through the atomic writer: a failure is exit 3 with the path and the reason.
+// Writes text to out through the atomic writer: a failure is exit 3 with the path and the OS's reason (errno
+// of the call that failed, where the writer's message does not give it).
 void write_params(const fs::path& out, const std::string& text) {
+  errno = 0;
   try {
     atomic_write(out, text);
-  } catch (const InputError&) {
-    throw;
-  } catch (const RunFailure&) {
-    throw;
   } catch (const std::exception& e) {
-    throw RunFailure("cannot write '" + out.string() + "': " + e.what());
+    std::string why = e.what();
+    if (errno != 0 && why.find(std::strerror(errno)) == std::string::npos) why += std::string(": ") + std::strerror(errno);
+    throw RunFailure("cannot write '" + out.string() + "': " + why);
   }
 }
 
@@ -458,10 +460,10 @@ void add_fit_command(CLI::App& app) {
       "h, h_err (tau ∝ H^h), mu0, mu0_err, s, s_err, phi, phi_err (mu_ss = mu0 + s I^phi), midi (the GDR MiDi\n"
       "form for comparison), the per-group fits, the mu_ss(I) points, flags, and provenance (every case's scene,\n"
       "overrides, seed and git revision; the date). An exponent needs two distinct values of its variable\n"
-      "in some group; otherwise it is null (not measured, not flagged).\n"
-      "flags: the fits that did not resolve, each {fit, problem, detail}: mu_ss 'degenerate' (a parameter of\n"
-      "mu0 + s I^phi not known to better than 100 %, power_fit.well_determined = false) or 'unresolved' (the fit\n"
-      "failed); a, b, h 'failed' (a group's fit failed); c 'unresolved'. Each is also printed on stderr.\n"
+      "in some group, c a case with tau, mu_ss(I) four points; otherwise it is null (not measured, not flagged).\n"
+      "flags: the fits that ran but did not resolve, each {fit, problem, detail}: mu_ss 'degenerate' (a parameter\n"
+      "of mu0 + s I^phi not known to better than 100 %, power_fit.well_determined = false) or 'unresolved' (the\n"
+      "fit failed); a, b, h 'failed' (a group's fit failed); c 'unresolved'. Each is also printed on stderr.\n"
       "Exit codes: 0 written, nothing flagged; 4 written, with flags; 2 bad input (a missing or malformed file,\n"
       "a table without the columns --tau needs, --out a directory); 3 writing params.json failed (the path and\n"
       "the reason; nothing partial is left).");

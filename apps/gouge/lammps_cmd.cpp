@@ -174,6 +174,12 @@ void run_export(const ExportOptions& o) {
   if (fs::exists(dir / export_name) && !o.overwrite)
     throw InputError("output directory '" + dir.string() + "' already holds an export: pass --overwrite or choose another --out");
   if (o.np < 1) throw InputError("--np = " + std::to_string(o.np) + " is out of range: allowed >= 1");
+  try {
+    lammps::check_exportable(spec.scene);  // a deck of the scene's own contact model, or none
+  } catch (const lammps::UnsupportedModel& e) {
+    throw InputError("key 'contact." + e.field + "' = " + e.value + " is not exported to LAMMPS: allowed " + e.allowed + " (" +
+                     e.reason + "): --set contact." + e.field + "=" + e.allowed + " runs the same rule in both engines");
+  }
   if (!step && (spec.profile || spec.snapshots))
     std::cerr << "gouge dem export-lammps: note: output.profile and output.snapshots are not exported (the deck writes "
                  "the series only; add a LAMMPS dump to "
@@ -396,6 +402,8 @@ void run_import(const ImportOptions& o) {
   const fs::path dir = o.dir;
   const fs::path out_dir = o.out.empty() ? dir : fs::path(o.out);
   if (!fs::is_directory(dir)) throw InputError("import-lammps DIR = '" + dir.string() + "' is not a directory");
+  if (fs::exists(out_dir) && !fs::is_directory(out_dir))
+    throw InputError("--out '" + out_dir.string() + "' exists and is not a directory");
   if (!fs::exists(dir / export_name))
     throw InputError("'" + (dir / export_name).string() +
                      "' does not exist: DIR must be a directory written by `gouge dem export-lammps`");

@@ -4,7 +4,7 @@
 // Scene (DEM units d = k = m = 1): the tiny layer of the tests, L = 4, H = 3 (about 80 grains), P = 1e-2; a
 // velocity step V1 = 1e-3 -> V2 = 1e-2 (Hatano 2009 Fig. 1) after a preparation shear at 1e-2 for a strain of
 // 0.2, a wait of tau_guess / 2 at V1 and a record of one tau_guess (tau_guess = c H sqrt(m/(P d)) ~ 30) in
-// 10 samples: 2 451 steps after the compression.
+// 10 samples: 2 404 steps after the compression.
 // 1. gouge prepares the layer (compression to P); gouge::lammps writes the deck of the step and the data file
 //    of the packing; the deck's step counts are gouge::experiments' schedule.
 // 2. The data file, read back, is the packing gouge prepared, number for number.
@@ -18,10 +18,10 @@
 // file has every grain at its position bit for bit; the record has 10 samples, the last at the slip of the
 // record less half a sample; before the step mu is in (0.05, 0.8) and H within 10 % of H0; after the switch
 // to the 10 times faster V2 mu rises above its level before by more than 0.05 within the first three samples
-// (the direct effect; 0.25 here).
+// (the direct effect; 0.26 here).
 // Expected output (the numbers depend on the seed only):
-//     prepared 82 grains, H0 = 3.0686; deck: 1227 + 307 steps, then 307 + 610 per realization
-//     before the step: mu = 0.2215, H = 3.0074; after: peak mu = 0.4695, mu at the end = 0.2668, H = 2.9628
+//     prepared 82 grains, H0 = 3.0061; deck: 1202 + 301 steps, then 301 + 600 per realization
+//     before the step: mu = 0.3104, H = 2.9518; after: peak mu = 0.5751, mu at the end = 0.4070, H = 2.9894
 //     lammps_step: ok
 // Arguments: --quick (accepted; the example is quick), --out DIR.
 #include <algorithm>
@@ -80,6 +80,7 @@ int main(int argc, char** argv) {
   scene.P = 1e-2;
   scene.prepare_max_time = 300.0;  // a short compression for a tiny layer
   scene.settle_time = 10.0;
+  scene.sliding_rule = gouge::dem::SlidingRule::linear_history;  // the rule LAMMPS computes: a deck is written for it only
   ex::StepOptions o;
   o.V1 = 1e-3;
   o.V2 = 1e-2;

@@ -52,6 +52,9 @@ TEST_CASE("steady law: without errors the fit is unweighted; too few points fail
   CHECK(f.power->phi == Approx(0.35).epsilon(1e-4));
   const std::vector<SteadyPoint> two{{1e-3, 0.3, 0.01}, {1e-2, 0.35, 0.01}};
   const SteadyLawFit g = fit_steady_law(two);
+  CHECK(g.points == 2);
+  CHECK_FALSE(g.measured());
+  CHECK(f.measured());
   CHECK_FALSE(g.power);
   CHECK_FALSE(g.power_error.empty());
   CHECK_FALSE(g.well_determined);

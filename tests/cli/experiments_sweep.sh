@@ -4,6 +4,23 @@ set -u
 gouge=$1 work=$2 src=$3
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 fail() { echo "FAIL: $*"; exit 1; }
+# fit_ok LOG ARGS...: `gouge fit ARGS` writes its parameter file and exits 0, or 4 when the file's flags list a
+# fit that did not resolve (a tiny sweep's mu_ss(I) is degenerate: power_fit.well_determined = false).
+fit_ok() {
+  local log=$1; shift
+  "$gouge" fit "$@" > "$log" 2>&1
+  local rc=$? out=$1/params.json
+  for ((i = 1; i < $#; ++i)); do [ "${!i}" = "--out" ] && { j=$((i + 1)); out=${!j}; }; done
+  [ $rc -eq 0 ] || [ $rc -eq 4 ] || { cat "$log"; fail "gouge fit $* exit $rc"; }
+  /usr/bin/python3 - "$out" $rc <<'PY' || { cat "$log"; fail "gouge fit $*: exit $rc against the flags"; }
+import json, sys
+p, rc = json.load(open(sys.argv[1])), int(sys.argv[2])
+assert (rc == 4) == (len(p["flags"]) > 0), (rc, p["flags"])
+assert all(set(f) == {"fit", "problem", "detail"} for f in p["flags"]), p["flags"]
+degenerate = any(f["fit"] == "mu_ss" and f["problem"] == "degenerate" for f in p["flags"])
+assert degenerate == (p["power_fit"].get("well_determined") is False), (p["flags"], p["power_fit"])
+PY
+}
 cp "$src/tests/cli/experiments_tiny.toml" scene.toml
 cat > sweep.toml <<'TOML'
 scene = "scene.toml"
@@ -44,7 +61,7 @@ printf 'scene = "scene.toml"\norder = ["loading.Q"]\n[grid]\n"step.V2" = [5e-3]\
 "$gouge" dem sweep ordbad.toml --out ob > ob.log 2>&1; [ $? -eq 2 ] || fail "order naming a non-grid key must be exit 2"
 grep -q "loading.Q" ob.log || fail "order message must name the key"
 # The fit.
-"$gouge" fit s > fit.log 2>&1 || { cat fit.log; fail "gouge fit"; }
+fit_ok fit.log s
 /usr/bin/python3 - s/params.json <<'PY' || fail "params.json"
 import json, sys
 p = json.load(open(sys.argv[1]))
@@ -76,7 +93,7 @@ w = csv.DictWriter(open(sys.argv[2], "w", newline=""), fieldnames=list(rows[0].k
 w.writeheader(); w.writerows(rows)
 PY
 cp -r s/cases j/cases
-"$gouge" fit j --out j/params.json > fjj.log 2>&1 || { cat fjj.log; fail "gouge fit with jackknife columns"; }
+fit_ok fjj.log j --out j/params.json
 /usr/bin/python3 - s/params.json j/params.json <<'PY' || fail "params.json with jackknife errors"
 import json, sys
 a, b = (json.load(open(p)) for p in sys.argv[1:3])
@@ -89,7 +106,7 @@ PY
 # --steady: a `gouge dem run` directory adds a mu_ss(I) point with a batch-means error.
 grep -v -E '^(\[step\]|V1|V2|V_prepare|prepare_strain|wait_tau|record_tau|samples|realizations) *' scene.toml > run.toml
 "$gouge" dem run run.toml --set loading.V=1e-2 --set run.slip=1 --set run.sample_every=20 --out st > st.log 2>&1 || { cat st.log; fail "dem run for --steady"; }
-"$gouge" fit s --steady st --out s/params_steady.json > fs.log 2>&1 || { cat fs.log; fail "gouge fit --steady"; }
+fit_ok fs.log s --steady st --out s/params_steady.json
 /usr/bin/python3 - s/params_steady.json <<'PY' || fail "params.json with --steady"
 import json, sys
 p = json.load(open(sys.argv[1]))

@@ -25,6 +25,10 @@ check_bad "format"          import-lammps fake --out out
 echo '{' > fake/export.json
 check_bad "not valid JSON"  import-lammps fake --out out
 check_bad "not a directory" import-lammps no-such-dir --out out
+# the contact model: a deck runs LAMMPS's tangential linear_history, so only contact.sliding_rule = linear_history
+# is exported; the paper's rule (the default) is refused by key, value and what is allowed
+check_bad "key 'contact.sliding_rule' = paper is not exported to LAMMPS: allowed linear_history" export-lammps "$TINY" --out out
+check_bad "contact.sliding_rule" export-lammps "$TINY" --set contact.sliding_rule=paper --out out
 
 # velocity-step scenes: the parts of gouge dem step's protocol the deck does not do are refused by key
 STEP=$SRC/tests/cli/experiments_tiny.toml
@@ -35,8 +39,9 @@ check_bad "step.V2"           export-lammps "$STEP" --set step.V2=1e-4 --out out
 check_bad "step.samples"      export-lammps "$STEP" --set step.samples=3 --out out
 check_bad "run.steps"         export-lammps "$STEP" --set run.steps=10 --out out
 check_bad "step.bogus"        export-lammps "$STEP" --set step.bogus=1 --out out
+check_bad "contact.sliding_rule" export-lammps "$STEP" --out out
 # importing a step export: missing, malformed or cut-short per-step records; a scene edited since the export
-expect_rc 0 "$GOUGE" dem export-lammps "$STEP" --out stepexp --threads 1
+expect_rc 0 "$GOUGE" dem export-lammps "$STEP" --set contact.sliding_rule=linear_history --out stepexp --threads 1
 check_bad "wait_1.lammps"     import-lammps stepexp --out out
 printf '# header\n0 0.0 0.3\n' > stepexp/wait_1.lammps
 check_bad "values after the step" import-lammps stepexp --out out

@@ -9,7 +9,7 @@ if [ -z "$LMP" ] || ! [ -x "$LMP" ]; then
   exit 77
 fi
 
-expect_rc 0 "$GOUGE" dem export-lammps "$TINY" --set run.steps=3000 --out exp --threads 1
+expect_rc 0 "$GOUGE" dem export-lammps "$TINY" --set contact.sliding_rule=linear_history --set run.steps=3000 --out exp --threads 1
 for f in in.gouge data.gouge run.sh README export.json; do [ -s "exp/$f" ] || fail "export lacks $f"; done
 [ -x exp/run.sh ] || fail "run.sh is not executable"
 grep -q 'pair_coeff      \* \* hooke ${k} ${zeta} tangential linear_history ${kt} 0.0 ${mue} damping velocity limit_damping' exp/in.gouge \
@@ -17,6 +17,7 @@ grep -q 'pair_coeff      \* \* hooke ${k} ${zeta} tangential linear_history ${kt
 for kv in "k 1" "kt 0.2" "mue 0.6" "zeta 1" "dt 0.05" "P 0.001" "L 4"; do
   grep -q "^variable  *${kv% *} index ${kv#* }\b" exp/in.gouge || fail "deck lacks variable $kv"
 done
+grep -q '"sliding_rule": "linear_history"' exp/export.json || fail "export.json lacks the scene's sliding rule"
 grep -q 'mpirun -np 1 lmp -in in.gouge' exp/README || fail "README lacks the mpirun line"
 # data file: atoms = grains + wall grains as in export.json
 atoms=$(awk '/ atoms$/ {print $1; exit}' exp/data.gouge)
@@ -44,7 +45,8 @@ for r in rows:
     assert abs(float(r["V"]) - 1e-3) < 1e-12                           # the top wall moves at V
     assert abs(float(r["slip"]) - 1e-3 * float(r["t"])) < 1e-9         # slip = V t
     assert abs(float(r["strain"]) - float(r["slip"]) / e["H0"]) < 1e-12
-assert float(rows[0]["H"]) == e["H0"]                                  # H at step 0 is gouge's prepared H0
+# H at step 0 is gouge's prepared H0: LAMMPS's xcm(top,z) + hoff, summed in its own order, to a few ulp
+assert abs(float(rows[0]["H"]) - e["H0"]) <= 1e-15 * e["H0"], (rows[0]["H"], e["H0"])
 assert 0.05 < s["mu_mean"] < 0.8, s["mu_mean"]                         # dense granular shear, mu_e = 0.6
 assert abs(s["H_mean"] - e["H0"]) < 0.1 * e["H0"], s["H_mean"]
 assert 1.5 < s["contacts_per_particle"] < 6, s["contacts_per_particle"]

@@ -12,7 +12,7 @@ if [ -z "$LMP" ] || ! [ -x "$LMP" ]; then
 fi
 SCENE=$SRC/tests/cli/experiments_tiny.toml   # L = 4, H = 3, P = 1e-2, V1 = 1e-4 -> V2 = 1e-2, 2 realizations
 
-expect_rc 0 "$GOUGE" dem export-lammps "$SCENE" --out exp --threads 1
+expect_rc 0 "$GOUGE" dem export-lammps "$SCENE" --set contact.sliding_rule=linear_history --out exp --threads 1
 for f in in.gouge data.gouge run.sh README export.json scene.toml; do [ -s "exp/$f" ] || fail "export lacks $f"; done
 grep -q 'file wait_${r}.lammps' exp/in.gouge && grep -q 'file record_${r}.lammps' exp/in.gouge || fail "deck lacks the per-step records"
 grep -q '^velocity        top set ${V2} 0.0 NULL units box$' exp/in.gouge || fail "deck lacks the switch to V2"
@@ -52,8 +52,14 @@ assert abs(j["tau"] - j["Dc_mu"] / j["V2"]) < 1e-9 * j["tau"]
 assert j["tau_guess"] == e["step"]["tau_guess"]
 for k in ("mu1", "mu2", "mu_before"):
     assert 0.05 < j[k] < 0.8, (k, j[k])                       # dense granular shear, mu_e = 0.6
-for k in ("H1", "H2", "H_before"):
+for k in ("H1", "H_before"):
     assert abs(j[k] - e["H0"]) < 0.2 * e["H0"], (k, j[k], e["H0"])
+# H2 is the fitted asymptote of H: plausible where the relaxation of H is resolved; the measured H at the end of
+# every record is plausible in any case
+if j["Dc_H_err"] < j["Dc_H"]:
+    assert abs(j["H2"] - e["H0"]) < 0.2 * e["H0"], ("H2", j["H2"], e["H0"])
+for rec in r["records"]:
+    assert abs(rec["H"][-1] - e["H0"]) < 0.2 * e["H0"], ("H at the end of a record", rec["H"][-1], e["H0"])
 assert j["Dc_mu"] > 0 and j["Dc_H"] > 0 and j["Dc_mu"] < 10 * 3 * j["tau_guess"] * j["V2"]
 assert r["engine"] == "lammps" and j["engine"] == "lammps" and r["lammps_version"] and len(r["records"]) == 2
 for rec in r["records"]:

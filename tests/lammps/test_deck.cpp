@@ -49,6 +49,13 @@ void check_variables_defined(const std::string& deck) {
   }
 }
 
+// The tiny layer with the sliding rule LAMMPS computes (the only one a deck is written for).
+dem::Scene lammps_scene() {
+  dem::Scene scene = experiments::test::tiny_scene();
+  scene.sliding_rule = dem::SlidingRule::linear_history;
+  return scene;
+}
+
 double as_double(const std::map<std::string, std::string>& v, const std::string& k) {
   INFO(k);
   REQUIRE(v.count(k) == 1);
@@ -64,7 +71,7 @@ std::int64_t as_int(const std::map<std::string, std::string>& v, const std::stri
 }  // namespace
 
 TEST_CASE("shear deck round trip: the model's numbers read back exactly", "[lammps]") {
-  dem::Scene scene = experiments::test::tiny_scene();
+  dem::Scene scene = lammps_scene();
   scene.dt = 0.047;  // numbers whose shortest decimal text has many digits
   scene.k_t = 2.0 / 7.0;
   scene.zeta = 0.3;
@@ -101,7 +108,7 @@ TEST_CASE("shear deck round trip: the model's numbers read back exactly", "[lamm
 }
 
 TEST_CASE("step deck: the schedule is gouge::experiments'", "[lammps][experiments]") {
-  const dem::Scene scene = experiments::test::tiny_scene();
+  const dem::Scene scene = lammps_scene();
   const dem::Simulation sim(scene);
   experiments::StepOptions o = experiments::test::tiny_step();
   o.log_samples = 6;
@@ -133,7 +140,7 @@ TEST_CASE("step deck: the schedule is gouge::experiments'", "[lammps][experiment
 }
 
 TEST_CASE("what a deck does not run is refused by field", "[lammps]") {
-  const dem::Simulation sim(experiments::test::tiny_scene());
+  const dem::Simulation sim(lammps_scene());
   const auto refused = [&](experiments::StepOptions o, const char* field) {
     try {
       (void)lammps::step_run(sim, o);
@@ -155,4 +162,33 @@ TEST_CASE("what a deck does not run is refused by field", "[lammps]") {
   o = experiments::test::tiny_step();
   o.V2 = o.V1;  // invalid options are the experiments' error
   CHECK_THROWS_AS(lammps::step_run(sim, o), dem::InvalidParameter);
+}
+
+TEST_CASE("sliding rule: a deck is written for linear_history only, the paper's rule is refused", "[lammps]") {
+  const dem::Simulation lammps_rule(lammps_scene());
+  const lammps::ShearRun run = lammps::shear_run(1000, 100);
+  CHECK_NOTHROW(lammps::check_exportable(lammps_rule.scene()));
+  CHECK_THAT(lammps::shear_deck(lammps::layer_of(lammps_rule), run), Catch::Contains("tangential linear_history"));
+
+  dem::Scene paper = lammps_scene();
+  paper.sliding_rule = dem::SlidingRule::paper;
+  const dem::Simulation sim(paper);
+  const lammps::Layer layer = lammps::layer_of(sim);
+  const auto refused = [](const auto& write) {
+    try {
+      write();
+      FAIL("no UnsupportedModel for sliding_rule = paper");
+    } catch (const lammps::UnsupportedModel& e) {
+      CHECK(e.field == "sliding_rule");
+      CHECK(e.value == "paper");
+      CHECK(e.allowed == "linear_history");
+      CHECK_THAT(e.what(), Catch::Contains("sliding_rule") && Catch::Contains("paper") && Catch::Contains("linear_history"));
+    }
+  };
+  refused([&] { lammps::check_exportable(paper); });
+  refused([&] { (void)lammps::shear_deck(layer, run); });
+  refused([&] { (void)lammps::step_run(sim, experiments::test::tiny_step()); });
+  // A step run made on the LAMMPS rule's layer does not make the paper's layer exportable.
+  const lammps::StepRun step = lammps::step_run(lammps_rule, experiments::test::tiny_step());
+  refused([&] { (void)lammps::step_deck(layer, step); });
 }

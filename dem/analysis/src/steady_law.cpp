@@ -26,6 +26,7 @@ SteadyLawFit fit_steady_law(std::span<const SteadyPoint> points) {
     s.push_back(p.mu_err);
   }
   SteadyLawFit out;
+  out.points = points.size();
   out.weighted = usable_errors(s);
   const std::span<const double> w = out.weighted ? std::span<const double>(s) : std::span<const double>{};
   try {

@@ -44,6 +44,14 @@ ShearRun shear_run(std::int64_t steps, std::int64_t sample_every) {
   return {steps, sample_every, std::max<std::int64_t>(sample_every, steps / 100 / sample_every * sample_every)};
 }
 
+void check_exportable(const dem::Scene& scene) {
+  if (scene.sliding_rule != dem::SlidingRule::linear_history)
+    throw UnsupportedModel("sliding_rule", std::string(dem::name(scene.sliding_rule)), "linear_history",
+                           "LAMMPS's pair granular tangential linear_history shortens the spring along itself at the "
+                           "Coulomb limit (gouge's linear_history); no LAMMPS tangential model puts the force against "
+                           "the slip velocity as the paper's rule does");
+}
+
 void check_exportable(const experiments::StepOptions& st) {
   // A branch needs a copy of the layer with its contact history. LAMMPS's copy is a restart file, and
   // LAMMPS 29 Sep 2021 (Debian 12) does not restore the granular history from it: measured on the tiny
@@ -63,6 +71,7 @@ void check_exportable(const experiments::StepOptions& st) {
 StepRun step_run(const dem::Simulation& prepared, const experiments::StepOptions& o) {
   experiments::validate(o);
   check_exportable(o);
+  check_exportable(prepared.scene());
   StepRun r;
   r.V1 = o.V1;
   r.V2 = o.V2;
@@ -83,9 +92,9 @@ std::string deck_header(const DeckOrigin& origin, const std::string& what) {
     << "#\n"
     << "# Contact law: hooke normal (kn = k) with `damping velocity` (F_damp = -zeta v_n, a constant coefficient,\n"
     << "# as in gouge), normal force clamped at >= 0 (limit_damping); tangential linear_history (k_t, no tangential\n"
-    << "# damping, Coulomb mu_e). Difference from gouge: at the Coulomb limit LAMMPS truncates the spring along its\n"
-    << "# own direction, gouge puts the force opposite the slip velocity (docs/lammps.md). The tangential history\n"
-    << "# of the prepared contacts is not carried over (a data file has no place for it): D = 0 at the start.\n"
+    << "# damping, Coulomb mu_e): at the Coulomb limit the spring is shortened along itself, gouge's\n"
+    << "# contact.sliding_rule = linear_history (docs/lammps.md). The tangential history of the prepared contacts\n"
+    << "# is not carried over (a data file has no place for it): D = 0 at the start.\n"
     << "# Top wall: fix setforce zeroes the x, y force of the top grains (they keep vx = V, vy = 0 from the data\n"
     << "# file) and fix aveforce gives each the same z force (F_z - P L^2)/ntop; with equal masses M/ntop the wall\n"
     << "# moves rigidly with M Z'' = F_z - P L^2. Bottom-wall grains are not integrated (they stay at rest).\n\n";
@@ -159,6 +168,7 @@ std::string walls_text() {
 }  // namespace
 
 std::string shear_deck(const Layer& l, const ShearRun& run, const DeckOrigin& origin) {
+  check_exportable(l.scene);
   std::ostringstream d;
   d << deck_header(origin, std::string("Shears the packing gouge prepared (") + data_file_name +
                                ": type 1 gouge grains, 2 bottom wall, 3 top wall,\n# velocities included) with gouge's "
@@ -177,6 +187,7 @@ std::string shear_deck(const Layer& l, const ShearRun& run, const DeckOrigin& or
 }
 
 std::string step_deck(const Layer& l, const StepRun& run, const DeckOrigin& origin) {
+  check_exportable(l.scene);
   const experiments::StepSchedule& s = run.schedule;
   std::ostringstream d;
   d << deck_header(origin, std::string("A velocity step on the packing gouge prepared (") + data_file_name +

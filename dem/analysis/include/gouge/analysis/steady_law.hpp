@@ -4,6 +4,7 @@
 // for comparison; and the steady points a sweep of velocity steps carries (before and after each step).
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <span>
 #include <string>
@@ -34,8 +35,14 @@ struct StepSteadyPoint {
 /// The measured steady points of the steps, in order: each step's after-point, then its before-point.
 [[nodiscard]] std::vector<StepSteadyPoint> step_steady_points(std::span<const StepSteadyStates> steps);
 
+/// Points either form needs: three parameters and one degree of freedom.
+inline constexpr std::size_t steady_law_min_points = 4;
+
 /// Both forms fitted to the same points.
 struct SteadyLawFit {
+  std::size_t points = 0;
+  /// Enough points to fit (steady_law_min_points); with fewer, neither form is fitted and the errors say why.
+  [[nodiscard]] bool measured() const noexcept { return points >= steady_law_min_points; }
   bool weighted = false;  // every mu_err is usable (finite, > 0); otherwise both fits are unweighted
   std::optional<OffsetPowerFit> power;  // mu0 + s I^phi; empty when the fit failed (power_error says why)
   std::string power_error;

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // A prepared gouge layer as a LAMMPS input deck: the shear of `gouge dem run` or the velocity step of
 // `gouge dem step` (successive steps on one layer), with gouge's contact model (pair granular: hooke k,
-// zeta with `damping velocity limit_damping`, tangential linear_history k_t without damping, mu_e), the
+// zeta with `damping velocity limit_damping`, tangential linear_history k_t without damping, mu_e: the
+// scene's sliding_rule = linear_history; a scene of the paper's rule is refused, see check_exportable), the
 // rough walls as grains of types 2 and 3, and the top wall a rigid group: x velocity V, y fixed,
 // M Z'' = F_z - P L^2 through fix setforce + fix aveforce. The packing itself goes into the data file
 // (data_file.hpp), named data_file_name in the deck. Units: LAMMPS lj = gouge's d = k = m = 1.
@@ -61,6 +62,12 @@ struct StepRun {
   std::int64_t thermo_every = 100;
 };
 
+/// Throws UnsupportedModel for a contact model no deck computes: sliding_rule = paper. LAMMPS's `tangential
+/// linear_history` shortens the spring along itself at the Coulomb limit and applies F_t = -k_t Delta, which is
+/// dem::SlidingRule::linear_history; none of its tangential models puts the force against the slip velocity
+/// as the paper's rule does. Every deck function calls it on the layer's scene.
+void check_exportable(const dem::Scene& scene);
+
 /// Throws UnsupportedOption for what a deck does not run: branch (a copy of the layer with its contact
 /// history; LAMMPS's restart files do not keep the granular history), ramp_tau != 0, independent_seeds.
 void check_exportable(const experiments::StepOptions& options);
@@ -68,7 +75,7 @@ void check_exportable(const experiments::StepOptions& options);
 /// The step run of options on the prepared layer: tau_guess from the layer's thickness now (the deck's
 /// counts are fixed before its preparation shear, where gouge dem step takes the thickness after it), the
 /// durations from experiments::step_schedule. Validates options (dem::InvalidParameter) and checks them
-/// with check_exportable.
+/// with check_exportable, and the layer's scene with check_exportable.
 [[nodiscard]] StepRun step_run(const dem::Simulation& prepared, const experiments::StepOptions& options);
 
 /// Who wrote the deck and what reads its output back, for the deck's header comment.
@@ -77,9 +84,9 @@ struct DeckOrigin {
   std::string reader = "gouge::lammps::read_table";  // "read back by <reader>."
 };
 
-/// The deck of a shear run: writes series_file_name, one row per sample (step, then series_columns).
+/// The deck of a shear run (check_exportable(layer.scene) first): writes series_file_name, one row per sample (step, then series_columns).
 [[nodiscard]] std::string shear_deck(const Layer& layer, const ShearRun& run, const DeckOrigin& origin = {});
-/// The deck of a velocity step: writes wait_file_name(r) and record_file_name(r) for each realization.
+/// The deck of a velocity step (check_exportable(layer.scene) first): writes wait_file_name(r) and record_file_name(r) for each realization.
 [[nodiscard]] std::string step_deck(const Layer& layer, const StepRun& run, const DeckOrigin& origin = {});
 
 /// Shortest decimal text that reads back as the same double (as LAMMPS reads it, with strtod); "nan" for NaN.

@@ -66,6 +66,16 @@ struct UnsupportedOption : Error {
   std::string field, value, allowed, reason;
 };
 
+/// A contact model of the scene that no LAMMPS deck computes (field of dem::Scene, its value, what is allowed
+/// and why): exporting it would run another model.
+struct UnsupportedModel : Error {
+  UnsupportedModel(std::string field_, std::string value_, std::string allowed_, std::string reason_)
+      : Error("scene field '" + field_ + "' = " + value_ + " is not exported to LAMMPS: allowed " + allowed_ + " (" +
+              reason_ + ")"),
+        field(std::move(field_)), value(std::move(value_)), allowed(std::move(allowed_)), reason(std::move(reason_)) {}
+  std::string field, value, allowed, reason;
+};
+
 /// A LAMMPS data file that is not the atom_style sphere layout write_data writes.
 struct DataFileError : Error {
   DataFileError(std::size_t line, const std::string& why)

@@ -510,7 +510,9 @@ void add_dem_lammps_commands(CLI::App& dem) {
       "For layers too large for one machine: LAMMPS decomposes the domain over MPI ranks. A velocity-step "
       "scene ([step] keys) gets a deck that runs gouge dem step's protocol as successive steps on one layer "
       "(step.branch, step.ramp_tau and step.independent_seeds are refused; step.profile_bins is not exported) "
-      "and records mu and H every step. Contact-model differences: docs/lammps.md.");
+      "and records mu and H every step. The deck's contact law is LAMMPS's tangential linear_history: the scene "
+      "must set contact.sliding_rule = linear_history (the paper's rule, the default, is refused). Contact-model "
+      "differences: docs/lammps.md.");
   add_scene_options(*ex, eo->scene, eo->overrides,
                     "scene file (TOML): a `gouge dem run` scene ([run] sets the shear length and sampling; profile "
                     "and snapshots are not exported) or a `gouge dem step` scene ([step] keys)");

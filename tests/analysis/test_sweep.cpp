@@ -98,8 +98,8 @@ std::vector<SweepCase> eq6_sweep(double c, double rel, double noise, std::mt1993
   for (double H : {6.0, 12.0, 24.0})
     for (double P : {1e-3, 1e-2})
       for (double V2 : {3e-3, 1e-2, 3e-2}) {
-        const double tau = c * H / std::sqrt(P) * (1.0 + noise * gauss(rng));
-        const Relaxation r{tau * V2, rel * tau * V2, tau, rel * tau};
+        const double truth = c * H / std::sqrt(P), tau = truth * (1.0 + noise * gauss(rng));
+        const Relaxation r{tau * V2, rel * truth * V2, tau, rel * truth};  // errors of the truth, as measured
         cases.push_back({V2, P, H, H * 1.01, 0.01, r});
       }
   return cases;
@@ -134,18 +134,26 @@ TEST_CASE("sweep scaling: a sweep on eq. 6 gives a = 1, b = -1/2, h = 1 and its 
   CHECK(states[0].H2.err == Approx(0.01 / std::sqrt(3.0)));
 }
 
-TEST_CASE("sweep scaling: noisy cases give errors that cover the truth and a scale factor near 1", "[analysis][sweep]") {
+TEST_CASE("sweep scaling: noisy cases give errors that cover the truth and chi2/dof near 1", "[analysis][sweep]") {
   std::mt19937_64 rng(11);
-  int covered = 0;
+  int covered = 0, a_covered = 0;
+  double chi2_dof = 0.0;
   const int trials = 200;
   for (int t = 0; t < trials; ++t) {
     const SweepScaling f = fit_sweep_scaling(eq6_sweep(0.3, 0.05, 0.05, rng));
     REQUIRE(f.c.fit);
+    REQUIRE(f.a.value);
     if (std::abs(f.c.fit->A - 0.3 / 1.01) < f.c.fit->A_err) ++covered;
+    if (std::abs(f.a.value->value - 1.0) < f.a.value->err) ++a_covered;
+    chi2_dof += f.c.fit->quality.chi2 / f.c.fit->quality.dof / trials;
   }
-  // One standard error covers 68 % of the trials (binomial spread at 200 trials: +- 3.3 %).
+  // One standard error covers 68 % of the trials (binomial spread at 200 trials: +- 3.3 %), and the errors
+  // describe the scatter: chi2/dof of c's fit near 1 (its spread over 200 trials of 17 dof: +- 0.025).
   CHECK(covered > 0.58 * trials);
   CHECK(covered < 0.78 * trials);
+  CHECK(a_covered > 0.58 * trials);
+  CHECK(a_covered < 0.78 * trials);
+  CHECK(chi2_dof == Approx(1.0).margin(0.1));
 }
 
 TEST_CASE("sweep scaling: cases without the relaxation leave it unmeasured", "[analysis][sweep]") {

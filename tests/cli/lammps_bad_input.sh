@@ -50,4 +50,14 @@ check_bad "did not finish"    import-lammps stepexp --out out
 cp "$STEP" stepexp/scene.toml && sed -i 's/^realizations = 2$/realizations = 3/' stepexp/scene.toml
 check_bad "edited"            import-lammps stepexp --out out
 [ ! -e stepexp/records.json ] && [ ! -e stepexp/request.json ] || fail "import wrote into the export for bad input"
+# outputs: --out an existing file is a bad argument (exit 2); where no directory can be made, a failure while
+# writing (exit 3) with the path and the OS's reason; never an abort, never a .partial left behind
+touch afile
+check_bad "--out 'afile' exists and is not a directory" export-lammps "$STEP" --set contact.sliding_rule=linear_history --out afile
+check_bad "--out 'afile' exists and is not a directory" import-lammps stepexp --out afile
+expect_rc 3 "$GOUGE" dem export-lammps "$TINY" --set contact.sliding_rule=linear_history --out /proc/gouge-export-test --threads 1
+stderr_has "/proc/gouge-export-test"
+stderr_has "No such file or directory\|Operation not permitted\|Permission denied"
+! grep -q "terminate called" "$WORK/stderr" || fail "an abort"
+[ -z "$(find . -name '.*.partial')" ] || fail "a .partial file is left: $(find . -name '.*.partial')"
 echo OK

@@ -30,6 +30,9 @@ stderr_has "series.lammps"
 [ ! -e exp/series.csv ] && [ ! -e exp/summary.json ] || fail "import wrote output before the LAMMPS run"
 
 LMP=$LMP exp/run.sh || fail "LAMMPS failed: $(tail -5 exp/log.lammps)"
+expect_rc 3 "$GOUGE" dem import-lammps exp --out /proc/gouge-import-test   # no directory can be made there
+stderr_has "/proc/gouge-import-test"
+[ -z "$(find exp -name '.*.partial')" ] || fail "a .partial file is left in exp"
 expect_rc 0 "$GOUGE" dem import-lammps exp --out imp
 [ "$(head -1 imp/series.csv)" = "t,slip,V,mu,H,strain,step,contacts_per_particle,kinetic_energy" ] \
   || fail "series.csv header: $(head -1 imp/series.csv)"

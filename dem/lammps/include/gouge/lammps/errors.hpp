@@ -56,24 +56,25 @@ struct StepSequenceError : Error {
   std::int64_t expected;  // the step one row per step gives it
 };
 
-/// A velocity-step option a LAMMPS deck does not run (field of experiments::StepOptions, its value, what
-/// is allowed and why).
-struct UnsupportedOption : Error {
-  UnsupportedOption(std::string field_, std::string value_, std::string allowed_, std::string reason_)
-      : Error("step option '" + field_ + "' = " + value_ + " is not exported to LAMMPS: allowed " + allowed_ + " (" +
-              reason_ + ")"),
+/// Something a LAMMPS deck does not do: the field that asks for it, its value, what is allowed and why.
+struct Unsupported : Error {
+  Unsupported(const std::string& kind, std::string field_, std::string value_, std::string allowed_, std::string reason_)
+      : Error(kind + " '" + field_ + "' = " + value_ + " is not exported to LAMMPS: allowed " + allowed_ + " (" + reason_ + ")"),
         field(std::move(field_)), value(std::move(value_)), allowed(std::move(allowed_)), reason(std::move(reason_)) {}
   std::string field, value, allowed, reason;
 };
 
-/// A contact model of the scene that no LAMMPS deck computes (field of dem::Scene, its value, what is allowed
-/// and why): exporting it would run another model.
-struct UnsupportedModel : Error {
+/// A velocity-step option a LAMMPS deck does not run (field of experiments::StepOptions).
+struct UnsupportedOption : Unsupported {
+  UnsupportedOption(std::string field_, std::string value_, std::string allowed_, std::string reason_)
+      : Unsupported("step option", std::move(field_), std::move(value_), std::move(allowed_), std::move(reason_)) {}
+};
+
+/// A contact model of the scene that no LAMMPS deck computes (field of dem::Scene): exporting it would run
+/// another model.
+struct UnsupportedModel : Unsupported {
   UnsupportedModel(std::string field_, std::string value_, std::string allowed_, std::string reason_)
-      : Error("scene field '" + field_ + "' = " + value_ + " is not exported to LAMMPS: allowed " + allowed_ + " (" +
-              reason_ + ")"),
-        field(std::move(field_)), value(std::move(value_)), allowed(std::move(allowed_)), reason(std::move(reason_)) {}
-  std::string field, value, allowed, reason;
+      : Unsupported("scene field", std::move(field_), std::move(value_), std::move(allowed_), std::move(reason_)) {}
 };
 
 /// A LAMMPS data file that is not the atom_style sphere layout write_data writes.

@@ -45,7 +45,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-constexpr const char* deck_name = "in.gouge";
+constexpr const char* deck_name = lammps::deck_file_name;
 constexpr const char* data_name = lammps::data_file_name;
 constexpr const char* lammps_series_name = lammps::series_file_name;
 constexpr const char* export_name = "export.json";
@@ -86,23 +86,6 @@ std::string then_text(const json& e, const std::string& dir) {
   return "gouge dem import-lammps " + dir + "   # series.csv (t,slip,V,mu,H,...), summary.json";
 }
 
-std::string run_sh_text(const json& e, int np) {
-  std::ostringstream r;
-  r << "#!/bin/sh\n"
-    << "# Run the exported scene in LAMMPS: NP MPI ranks (default " << np << "), LMP the executable (default lmp).\n"
-    << "# Then: " << then_text(e, "\"$(dirname \"$0\")\"") << "\n"
-    << "set -e\n"
-    << "cd \"$(dirname \"$0\")\"\n"
-    << "NP=${NP:-" << np << "}\n"
-    << "LMP=${LMP:-lmp}\n"
-    << "if [ \"$NP\" -gt 1 ]; then\n"
-    << "  exec mpirun -np \"$NP\" \"$LMP\" -in " << deck_name << " -log log.lammps -screen none \"$@\"\n"
-    << "else\n"
-    << "  exec \"$LMP\" -in " << deck_name << " -log log.lammps -screen none \"$@\"\n"
-    << "fi\n";
-  return r.str();
-}
-
 std::string readme_text(const json& e, int np) {
   const bool step = e.value("kind", "shear") == "velocity-step";
   std::ostringstream r;
@@ -120,7 +103,7 @@ std::string readme_text(const json& e, int np) {
       << " steps.\n\n";
   }
   r << "Run (from this directory):\n\n"
-    << "    mpirun -np " << np << " lmp -in " << deck_name << " -log log.lammps -screen none\n\n"
+    << "    " << lammps::run_command(np) << "\n\n"
     << "or ./run.sh (NP=8 LMP=/path/to/lmp ./run.sh). Override a deck variable with -var"
     << (step ? " (the step counts must then match export.json, which import-lammps checks).\n"
              : ", e.g. -var steps 1000.\n")
@@ -261,18 +244,18 @@ void run_export(const ExportOptions& o) {
     e["series_columns"] = std::vector<std::string>(lammps::series_columns.begin(), lammps::series_columns.end());
     deck = lammps::shear_deck(layer, run, deck_origin());
   }
-  e["lammps_command"] = "mpirun -np " + std::to_string(o.np) + " lmp -in " + deck_name + " -log log.lammps -screen none";
+  e["lammps_command"] = lammps::run_command(o.np);
 
   OutputSet out(dir);
   out.open(deck_name) << deck;
   if (st && file) out.open("scene.toml") << read_all(*file);  // `gouge dem step --refit` reads it after the import
   lammps::write_data(out.open(data_name), sim,
                      "gouge dem export-lammps: prepared packing; types 1 gouge grain, 2 bottom wall, 3 top wall");
-  out.open("run.sh") << run_sh_text(e, o.np);
+  out.open("run.sh") << lammps::run_script(o.np, then_text(e, "\"$(dirname \"$0\")\""));
   out.open("README") << readme_text(e, o.np);
   out.write_json(export_name, e);  // commit() renames them all into place together
   std::error_code ec;
-  for (const char* stale : {"series.csv", "summary.json", "log.lammps", lammps_series_name, "records.json", "request.json",
+  for (const char* stale : {"series.csv", "summary.json", lammps::log_file_name, lammps_series_name, "records.json", "request.json",
                             "fit.json", "step.csv", "wait.csv"})
     fs::remove(dir / stale, ec);
   for (int r = 1; fs::exists(dir / lammps::wait_file_name(r)); ++r)
@@ -353,7 +336,7 @@ void run_import_step(const fs::path& dir, const fs::path& out_dir, const json& e
     const auto after = read_phase(dir / lammps::record_file_name(r), s.record_steps);
     records.push_back(experiments::record_from_steps(options, tau, dt, wait, after));
   }
-  const lammps::Log log = read_log(dir / "log.lammps");
+  const lammps::Log log = read_log(dir / lammps::log_file_name);
   const lammps::ThermoRun* last = log.last_finished();
 
   // records.json as gouge dem step writes it (records, tau_guess, wall_seconds), plus where it came from.
@@ -435,12 +418,12 @@ void run_import(const ImportOptions& o) {
           throw InputError("'" + series_path.string() + "' ends at step " + std::to_string(x.found) +
                            "; export.json expects samples up to step " + std::to_string(x.expected) +
                            " of shear_steps = " + std::to_string(run.steps) + " (the LAMMPS run did not finish: see " +
-                           (dir / "log.lammps").string() + ")");
+                           (dir / lammps::log_file_name).string() + ")");
         }
       });
   const std::vector<std::vector<double>>& rows = imp.series.rows;
   const experiments::SteadyShear& ss = imp.steady;
-  const lammps::Log log = read_log(dir / "log.lammps");
+  const lammps::Log log = read_log(dir / lammps::log_file_name);
   const lammps::ThermoRun* last = log.last_finished();
   const double loop_seconds = last ? last->loop_seconds : NAN;
   const auto grains = e.at("grains").get<std::int64_t>();

@@ -192,3 +192,18 @@ TEST_CASE("sliding rule: a deck is written for linear_history only, the paper's 
   const lammps::StepRun step = lammps::step_run(lammps_rule, experiments::test::tiny_step());
   refused([&] { (void)lammps::step_deck(layer, step); });
 }
+
+TEST_CASE("run command and script: the deck on NP ranks, mpirun only for more than one", "[lammps]") {
+  CHECK(lammps::run_command(64) == "mpirun -np 64 lmp -in in.gouge -log log.lammps -screen none");
+  const std::string sh = lammps::run_script(8, "gouge dem import-lammps .");
+  CHECK(sh.rfind("#!/bin/sh\n", 0) == 0);
+  CHECK_THAT(sh, Catch::Contains("# Then: gouge dem import-lammps .\n"));
+  CHECK_THAT(sh, Catch::Contains("NP=${NP:-8}\n"));
+  CHECK_THAT(sh, Catch::Contains("LMP=${LMP:-lmp}\n"));
+  CHECK_THAT(sh, Catch::Contains("cd \"$(dirname \"$0\")\"\n"));
+  CHECK_THAT(sh, Catch::Contains("if [ \"$NP\" -gt 1 ]; then\n"
+                                 "  exec mpirun -np \"$NP\" \"$LMP\" -in in.gouge -log log.lammps -screen none \"$@\"\n"
+                                 "else\n"
+                                 "  exec \"$LMP\" -in in.gouge -log log.lammps -screen none \"$@\"\n"
+                                 "fi\n"));
+}

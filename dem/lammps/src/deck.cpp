@@ -19,6 +19,28 @@ std::string number(double v) {
   return std::string(buf, r.ptr);
 }
 
+std::string run_command(int np) {
+  return "mpirun -np " + std::to_string(np) + " lmp -in " + deck_file_name + " -log " + log_file_name + " -screen none";
+}
+
+std::string run_script(int np, const std::string& then) {
+  std::ostringstream r;
+  const std::string lmp = std::string(" -in ") + deck_file_name + " -log " + log_file_name + " -screen none \"$@\"\n";
+  r << "#!/bin/sh\n"
+    << "# Run the exported scene in LAMMPS: NP MPI ranks (default " << np << "), LMP the executable (default lmp).\n"
+    << "# Then: " << then << "\n"
+    << "set -e\n"
+    << "cd \"$(dirname \"$0\")\"\n"
+    << "NP=${NP:-" << np << "}\n"
+    << "LMP=${LMP:-lmp}\n"
+    << "if [ \"$NP\" -gt 1 ]; then\n"
+    << "  exec mpirun -np \"$NP\" \"$LMP\"" << lmp
+    << "else\n"
+    << "  exec \"$LMP\"" << lmp
+    << "fi\n";
+  return r.str();
+}
+
 std::string wait_file_name(int r) { return "wait_" + std::to_string(r) + ".lammps"; }
 std::string record_file_name(int r) { return "record_" + std::to_string(r) + ".lammps"; }
 

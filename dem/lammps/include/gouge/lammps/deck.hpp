@@ -20,6 +20,8 @@
 namespace gouge::lammps {
 
 /// The files a deck reads and writes, relative to the directory LAMMPS runs in.
+inline constexpr const char* deck_file_name = "in.gouge";       // the deck itself
+inline constexpr const char* log_file_name = "log.lammps";      // LAMMPS's log (read_log)
 inline constexpr const char* data_file_name = "data.gouge";     // read: the prepared packing
 inline constexpr const char* series_file_name = "series.lammps";  // written by the shear deck
 /// Written by the step deck for realization r = 1, 2, ...: "step slip mu H" per step.
@@ -88,6 +90,14 @@ struct DeckOrigin {
 [[nodiscard]] std::string shear_deck(const Layer& layer, const ShearRun& run, const DeckOrigin& origin = {});
 /// The deck of a velocity step (check_exportable(layer.scene) first): writes wait_file_name(r) and record_file_name(r) for each realization.
 [[nodiscard]] std::string step_deck(const Layer& layer, const StepRun& run, const DeckOrigin& origin = {});
+
+/// The command line that runs deck_file_name on np MPI ranks in its directory, writing log_file_name:
+/// "mpirun -np NP lmp -in in.gouge -log log.lammps -screen none".
+[[nodiscard]] std::string run_command(int np);
+/// A POSIX shell script that runs the deck from its own directory: NP ranks (default np; mpirun only when NP > 1),
+/// LMP the executable (default lmp), extra arguments passed on to LAMMPS; `then` is the comment line saying
+/// what to run afterwards.
+[[nodiscard]] std::string run_script(int np, const std::string& then);
 
 /// Shortest decimal text that reads back as the same double (as LAMMPS reads it, with strtod); "nan" for NaN.
 [[nodiscard]] std::string number(double v);

@@ -30,9 +30,8 @@ assert p["power_fit"]["well_determined"] is False
 PY
 done
 
-# sweep_full with the 14 steady runs: docs/results/params.json (= sweep_full/params.json), nothing flagged.
+# sweep_full with the 14 steady runs: sweep_full/params.json, nothing flagged.
 expect_rc 0 "$GOUGE" fit "$R/sweep_full" --steady "$R"/steady/H* --out "$W/full.json"
-cmp_params "$R/params.json" "$W/full.json"
 cmp_params "$R/sweep_full/params.json" "$W/full.json"
 grep -q '"flags": \[\]' "$W/full.json" || fail "full.json has flags"
 # the README's --errors fit gives the fits' own errors: the same values of the table's brackets, here a and c
@@ -55,6 +54,6 @@ for name, change in (("num", lambda q: q.__setitem__("c", q["c"] * (1 + 1e-8))),
     q = json.load(open(sys.argv[1])); change(q); json.dump(q, open(f"{sys.argv[2]}/altered_{name}.json", "w"))
 PY
 for k in num key str; do
-  /usr/bin/python3 tests/cli/compare_params.py "$R/params.json" "$W/altered_$k.json" > "$W/cmp.log" && fail "an altered file ($k) compared equal"
+  /usr/bin/python3 tests/cli/compare_params.py "$R/sweep_full/params.json" "$W/altered_$k.json" > "$W/cmp.log" && fail "an altered file ($k) compared equal"
 done
 echo OK

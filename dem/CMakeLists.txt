@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-# The DEM module: the engine gouge::dem (Eigen and OpenMP only), and beside it what measures with it:
+# The DEM module: the engine gouge::dem (Eigen and OpenMP; zlib privately for the checkpoints' checksum), and beside it what measures with it:
 # gouge::analysis (fits, GSL) and gouge::experiments (velocity steps driven on the engine, fitted by analysis).
 add_subdirectory(analysis)
 add_subdirectory(experiments)
@@ -9,7 +9,6 @@ add_library(gouge_dem
   src/scene.cpp
   src/simulation.cpp
   src/step.cpp
-  src/prepare.cpp
   src/checkpoint.cpp
   src/particles.cpp
   src/insertion.cpp
@@ -28,6 +27,8 @@ target_include_directories(gouge_dem PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(gouge_dem PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 target_link_libraries(gouge_dem PRIVATE $<BUILD_INTERFACE:gouge_warnings>)
+# zlib's crc32: the checkpoints' checksum (src/checkpoint.cpp), never in a public header.
+target_link_libraries(gouge_dem PRIVATE ZLIB::ZLIB)
 # GOUGE_DEM_CLONES (top level) selects the pair kernel's instruction-set clones (dem/src/isa.hpp).
 target_compile_definitions(gouge_dem PRIVATE $<$<NOT:$<BOOL:${GOUGE_DEM_CLONES}>>:GOUGE_DEM_NO_CLONES>)
 # Eigen at -O0 is ~100x slower than optimised code, which makes Debug runs of the physics tests take

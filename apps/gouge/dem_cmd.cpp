@@ -21,6 +21,7 @@
 #include <gouge/dem/errors.hpp>
 #include <gouge/dem/simulation.hpp>
 #include <gouge/experiments/observers.hpp>
+#include <gouge/experiments/prepare.hpp>
 #include <gouge/experiments/steady_shear.hpp>
 #include <nlohmann/json.hpp>
 
@@ -153,7 +154,7 @@ class DemRun {
                 << ")...\n";
     const auto t0 = Clock::now();
     try {
-      state_.settled = sim.prepare();
+      state_.settled = experiments::prepare(sim).settled;
     } catch (const dem::PhysicsFailure& e) {
       throw RunFailure(std::string("DEM run blew up during preparation: ") + e.what());
     }

@@ -23,6 +23,7 @@
 #include <CLI/CLI.hpp>
 #include <gouge/dem/errors.hpp>
 #include <gouge/dem/simulation.hpp>
+#include <gouge/experiments/prepare.hpp>
 #include <gouge/experiments/step_schedule.hpp>
 #include <gouge/dem/steps.hpp>
 #include <gouge/experiments/velocity_step.hpp>
@@ -194,7 +195,7 @@ void run_export(const ExportOptions& o) {
   }();
   bool settled = false;
   try {
-    settled = sim.prepare();
+    settled = experiments::prepare(sim).settled;
   } catch (const dem::PhysicsFailure& e) {
     throw RunFailure(std::string("DEM preparation blew up: ") + e.what());
   }

@@ -2,7 +2,7 @@
 // dem_bench: the gouge side of bench/dem_vs_lammps.
 //
 //   dem_bench prepare --out DIR [--set KEY=VALUE ...]
-//       Build the scene, compress it to P (Simulation::prepare) and write, of exactly the same state:
+//       Build the scene, compress it to P (experiments::prepare) and write, of exactly the same state:
 //         DIR/prepared.chk   gouge checkpoint (Simulation::save)
 //         DIR/lammps.data    LAMMPS data file (atom_style sphere; type 1 gouge, 2 bottom wall, 3 top wall)
 //         DIR/prepared.json  counts, wall geometry, timings (for the driver and the LAMMPS deck variables)
@@ -26,6 +26,7 @@
 // Particle-steps are counted with the gouge grains only (wall grains excluded), identically for LAMMPS.
 #include <gouge/lammps/data_file.hpp>
 #include <gouge/dem/simulation.hpp>
+#include <gouge/experiments/prepare.hpp>
 
 #include <omp.h>
 #include <time.h>
@@ -169,7 +170,7 @@ int cmd_prepare(const std::vector<std::string>& args) {
 
     const auto t0 = std::chrono::steady_clock::now();
     Simulation sim(scene);
-    const bool settled = sim.prepare();
+    const bool settled = gouge::experiments::prepare(sim).settled;
     const double t_prepare = seconds_since(t0);
 
     save_checkpoint(sim, out + "/prepared.chk");

@@ -8,6 +8,9 @@
 add_library(gouge_experiments
   src/velocity_step.cpp
   src/step_schedule.cpp
+  src/prepare.cpp
+  src/shear_output.cpp
+  src/shear_run.cpp
   src/steady_shear.cpp
   src/observers.cpp
   src/layer_steps.cpp
@@ -19,3 +22,5 @@ target_include_directories(gouge_experiments PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(gouge_experiments PUBLIC gouge::dem gouge::analysis PRIVATE gouge::friction $<BUILD_INTERFACE:gouge_warnings>)
+# zlib's crc32: the run checkpoints' checksum and the CRC of the outputs a run appends to (src/shear_run.cpp).
+target_link_libraries(gouge_experiments PRIVATE ZLIB::ZLIB)

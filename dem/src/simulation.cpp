@@ -81,6 +81,22 @@ void Simulation::set_wall_velocity(double V) {
     impl_->walls.V_x = V;
     for (std::size_t p = impl_->parts.top_begin(); p < impl_->parts.n_total; ++p) impl_->parts.v[p].x() = V;
 }
+void Simulation::begin_compression() {
+    Impl& s = *impl_;
+    if (!s.scene.walls) throw InvalidParameter("walls", "false", "true (a compression moves the top wall)");
+    s.phase = Phase::Compressing;
+    s.walls.V_x = 0.0;
+}
+void Simulation::begin_shear(double V) {
+    Impl& s = *impl_;
+    if (!s.scene.walls) throw InvalidParameter("walls", "false", "true (the shear moves the top wall)");
+    if (!std::isfinite(V)) throw InvalidParameter("V", V, "finite");
+    s.phase = Phase::Shearing;
+    s.walls.top_Vz = 0.0;
+    s.walls.V_x = V;
+    s.walls.slip_origin = s.walls.top_X;
+    for (std::size_t p = s.parts.top_begin(); p < s.parts.n_total; ++p) s.parts.v[p].x() = V;
+}
 double Simulation::wall_velocity_z() const noexcept { return impl_->walls.top_Vz; }
 double Simulation::wall_force_x() const noexcept { return impl_->walls.F_x; }
 double Simulation::wall_force_z() const noexcept { return impl_->walls.F_z; }

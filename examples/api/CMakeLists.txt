@@ -12,7 +12,7 @@ endif()
 set(_examples new_law=gouge::slider analytic_vs_cvode=gouge::slider physical_units=gouge::friction
               fit_step=gouge::analysis)
 if(TARGET gouge::dem)
-  list(APPEND _examples dem_observer=gouge::dem)
+  list(APPEND _examples dem_observer=gouge::experiments)
 endif()
 if(TARGET gouge::lammps)
   list(APPEND _examples lammps_step=gouge::lammps)

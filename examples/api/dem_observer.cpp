@@ -3,7 +3,7 @@
 //
 // Scene (DEM units d = k = m = 1, Hatano 2009 Model section): a periodic L x L cell, L = 4, with about 80
 // bidisperse grains (0.7 d and 1 d) between rough walls, P = 1e-3, V = 1e-3, k_t = 0.2, mu_e = 0.6, zeta = 1.
-// gouge::dem::Simulation(scene) inserts the grains, prepare() compresses them to P and starts the shear; run(n,
+// gouge::dem::Simulation(scene) inserts the grains, gouge::experiments::prepare compresses them to P and starts the shear; run(n,
 // observer, every) steps and calls observer(const Simulation&) every `every` steps (return false to stop early).
 // The observer here keeps the running mean of mu = -F_x/(P L^2) and of H, and the largest |slip - V t|.
 //
@@ -22,6 +22,7 @@
 #include <cstring>
 
 #include <gouge/dem/simulation.hpp>
+#include <gouge/experiments/prepare.hpp>
 
 // [snippet:observer]
 // Any callable taking const gouge::dem::Simulation& is an observer.
@@ -48,9 +49,9 @@ int main(int argc, char** argv) {
   scene.prepare_max_time = 300.0;  // a short compression for a tiny layer
   gouge::dem::validate(scene);     // throws InvalidParameter naming the field, value and allowed range
   gouge::dem::Simulation sim(scene);
-  const bool settled = sim.prepare();
+  const bool settled = gouge::experiments::prepare(sim).settled;
   const double H0 = sim.thickness();
-  const double t_shear = sim.time();  // prepare() ends at the start of shear: slip() counts from here
+  const double t_shear = sim.time();  // prepare ends at the start of shear: slip() counts from here
   std::printf("prepared %zu grains, H0 = %.4f (settled: %s)\n", sim.grains(), H0, settled ? "yes" : "no");
 
   sim.step(quick ? 200 : 2000);  // transient

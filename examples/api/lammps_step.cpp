@@ -33,6 +33,7 @@
 #include <sstream>
 #include <string>
 
+#include <gouge/experiments/prepare.hpp>
 #include <gouge/experiments/step_schedule.hpp>
 #include <gouge/experiments/velocity_step.hpp>
 #include <gouge/lammps/lammps.hpp>
@@ -92,7 +93,7 @@ int main(int argc, char** argv) {
 
   // [snippet:export]
   gouge::dem::Simulation sim(scene);
-  sim.prepare();                                         // compression to P: the packing both engines shear
+  ex::prepare(sim);                                      // compression to P: the packing both engines shear
   const lmp::Layer layer = lmp::layer_of(sim);
   const lmp::StepRun run = lmp::step_run(sim, o);        // the schedule: gouge::experiments::step_schedule
   const std::string deck = lmp::step_deck(layer, run);   // in.gouge

@@ -3,6 +3,7 @@
 // brute force, history across rebuilds, checkpoint bit-identity, pressure balance, sheared friction, errors.
 #include <gouge/dem/box.hpp>
 #include <gouge/dem/simulation.hpp>
+#include <gouge/experiments/prepare.hpp>
 
 #include <catch2/catch.hpp>
 #include <omp.h>
@@ -93,7 +94,7 @@ Scene small_scene() {
 Simulation prepared() {
     static const std::string packing = [] {
         Simulation s(small_scene());
-        REQUIRE(s.prepare());
+        REQUIRE(gouge::experiments::prepare(s).settled);
         std::ostringstream out(std::ios::binary);
         s.save(out);
         return out.str();

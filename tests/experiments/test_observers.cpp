@@ -7,6 +7,7 @@
 
 #include "gouge/dem/errors.hpp"
 #include "gouge/experiments/observers.hpp"
+#include "gouge/experiments/prepare.hpp"
 #include "gouge/experiments/velocity_step.hpp"
 #include "tiny_layer.hpp"
 
@@ -16,7 +17,7 @@ using namespace gouge::experiments;
 namespace {
 dem::Simulation sheared_layer() {
   dem::Simulation sim(test::tiny_scene());
-  sim.prepare();
+  prepare(sim);
   sim.set_wall_velocity(1e-2);
   sim.step(200);
   return sim;

@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "gouge/dem/errors.hpp"
+#include "gouge/experiments/prepare.hpp"
 #include "gouge/experiments/step_schedule.hpp"
 #include "tiny_layer.hpp"
 
@@ -19,7 +20,7 @@ TEST_CASE("step schedule: the steps prepare_steady runs, and wait_steps and samp
   o.realizations = 2;
   // prepare_steady: prepare(), then V_prepare for prepare_strain H0, then V1 for the settle.
   dem::Simulation twin(scene);
-  twin.prepare();
+  prepare(twin);
   const std::int64_t prepared = twin.steps();
   const double H0 = twin.thickness();
   const StepSchedule first = step_schedule(o, H0, 1.0, scene.dt);

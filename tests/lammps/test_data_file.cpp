@@ -6,6 +6,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "gouge/experiments/prepare.hpp"
 #include "gouge/lammps/data_file.hpp"
 #include "gouge/lammps/errors.hpp"
 #include "tiny_layer.hpp"
@@ -14,7 +15,7 @@ using namespace gouge;
 
 TEST_CASE("data file round trip: every atom's type, size, mass, position and velocities", "[lammps]") {
   dem::Simulation sim(experiments::test::tiny_scene());
-  sim.prepare();
+  experiments::prepare(sim);
   sim.step(50);  // sheared: grains moving and spinning, so the Velocities section is not all zeros
   std::stringstream file;
   lammps::write_data(file, sim, "tiny layer");

@@ -9,6 +9,7 @@
 
 #include "gouge/dem/errors.hpp"
 #include "gouge/dem/steps.hpp"
+#include "gouge/experiments/prepare.hpp"
 #include "gouge/experiments/velocity_step.hpp"
 
 namespace gouge::experiments {
@@ -240,7 +241,7 @@ LayerRecord run_layer(const dem::Scene& scene, const LayerProtocol& p, const Lay
   LayerProgress state{"prepare", 0, 0};
   if (progress) progress(state);
   dem::Simulation sim(scene);
-  sim.prepare();
+  prepare(sim);
   rec.grains = sim.grains();
   rec.H_prepared = sim.thickness();
 

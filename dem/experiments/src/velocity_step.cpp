@@ -9,6 +9,7 @@
 
 #include "gouge/dem/errors.hpp"
 #include "gouge/experiments/observers.hpp"
+#include "gouge/experiments/prepare.hpp"
 #include "gouge/dem/steps.hpp"
 
 namespace gouge::experiments {
@@ -114,7 +115,7 @@ double tau_guess(const dem::Simulation& sim, const StepOptions& o) {
 dem::Simulation prepare_steady(const dem::Scene& scene, const StepOptions& o) {
   validate(o);
   dem::Simulation sim(scene);
-  sim.prepare();
+  prepare(sim);
   sim.set_wall_velocity(o.V_prepare);
   const double slip = o.prepare_strain * sim.thickness();
   sim.step(steps_for_time(slip / o.V_prepare, scene.dt));

@@ -43,7 +43,7 @@ struct Scene {
     double max_overlap = 0.2;        ///< blow-up threshold: overlap h > max_overlap·d throws PhysicsFailure; (0, 1)
     double wall_jitter = 0.1;        ///< random z offset of wall grains, uniform in ±wall_jitter, [d]; [0, 0.5)
 
-    // --- preparation (Simulation::prepare) -------------------------------------------------------------
+    // --- preparation (experiments::prepare) -------------------------------------------------------------
     double insert_packing_fraction = 0.3;   ///< packing fraction of the loose random insertion, (0, 0.4]
     double prepare_max_time = 4000.0;       ///< give up compressing after this time, [sqrt(m/k)]; > 0
     double settle_time = 50.0;              ///< settled = criteria hold continuously for this long; >= 0

@@ -64,8 +64,8 @@ struct WallProbe {
 /// Phase of a simulation.
 enum class Phase : std::uint8_t {
     Created = 0,     ///< after construction (loose grains)
-    Compressing = 1, ///< inside prepare()
-    Shearing = 2,    ///< after prepare(): top wall moves at wall_velocity()
+    Compressing = 1, ///< after begin_compression(): the top wall free in z under P
+    Shearing = 2,    ///< after begin_shear(): top wall moves at wall_velocity()
 };
 
 /// A DEM shear cell. Particle storage (every per-particle span below): indices [0, grains()) are gouge
@@ -94,10 +94,13 @@ public:
     Simulation& operator=(const Simulation&) = delete;
     ~Simulation();
 
-    /// Compress to P (top wall free in z, x velocity 0, z speed capped at compress_speed_max) until settled
-    /// (settle_* criteria over settle_time) or prepare_max_time, then start shearing: set the wall x velocity
-    /// to scene.V and reset slip() to 0. Returns true if the settle criteria were met. Requires walls.
-    bool prepare();
+    /// Phase Compressing (the preparation, experiments::prepare): the top wall stops in x and moves freely in z
+    /// under P, with the mass compress_wall_mass and its z speed capped at compress_speed_max. Requires walls.
+    void begin_compression();
+    /// Phase Shearing: the top wall's z velocity set to 0 (the light preparation wall's rattle is not carried
+    /// over to the real wall mass), its x velocity (and its grains') to V, and slip() counted from here.
+    /// Requires walls; V finite.
+    void begin_shear(double V);
 
     /// Advance n time steps (velocity Verlet). Throws PhysicsFailure on NaN or excessive overlap.
     void step(std::int64_t n = 1);

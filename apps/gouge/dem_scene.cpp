@@ -259,7 +259,8 @@ std::string dem_keys_help() {
     if (std::string(k.key) == "geometry.packing_fraction")
       os << "  geometry.n_grains = 0    number of gouge grains (half 0.7 d, half 1 d); 0 = derive from H; allowed >= 0\n";
   }
-  os << "  numerics.seed = 1    RNG seed (insertion, wall grains); allowed >= 0\n"
+  os << "  contact.sliding_rule = \"paper\"    at the Coulomb cap: \"paper\" (Hatano 2009: the spring grows only while sticking, kept at the cap while sliding) or \"linear_history\" (LAMMPS gran/hooke/history: it always grows, then is shortened to the cap)\n"
+        "  numerics.seed = 1    RNG seed (insertion, wall grains); allowed >= 0\n"
         "  run.strain | run.slip | run.steps    run length of the shear phase (exactly one): shear strain slip/H0\n"
         "      (H0 = thickness after preparation), slip [d], or time steps; the preparation always runs first\n"
         "  run.sample_every = 100    series row every this many steps (or run.sample_interval in time units)\n"

@@ -480,7 +480,7 @@ void run_import(const ImportOptions& o) {
 
   OutputSet out(out_dir);
   auto& csv = out.open("series.csv");
-  csv << series_header();
+  csv << experiments::series_header();
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const auto& v = rows[r];
     csv << fmt(v[0]) << ',' << fmt(v[1]) << ',' << fmt(v[2]) << ',' << fmt(v[3]) << ',' << fmt(v[4]) << ','

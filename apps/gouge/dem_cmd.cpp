@@ -155,7 +155,7 @@ void shear(const fs::path& dir, const DemRunSpec& spec, const Config& cfg, const
     experiments::run_shear(sim, state, options, sinks);
   } catch (const experiments::ShearFailure& e) {
     progress.finish();
-    throw RunFailure(std::string("DEM run blew up: ") + e.what() + ". Outputs so far are in '" + dir.string() +
+    throw RunFailure(std::string("DEM run blew up ") + e.what() + ". Outputs so far are in '" + dir.string() +
                      "' (no summary.json: the run is not complete)");
   }
   progress.finish();

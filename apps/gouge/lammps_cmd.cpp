@@ -4,7 +4,7 @@
 // for a velocity step into gouge dem step's records.json. The deck, the data file, the readers and the
 // import are gouge::lammps (dem/lammps); here: the scene's keys, the messages, the files and export.json.
 //
-// Export: gouge prepares the scene itself (Simulation::prepare, the same insertion, walls and compression
+// Export: gouge prepares the scene itself (experiments::prepare, the same insertion, walls and compression
 // as `gouge dem run`) and writes the prepared packing as a LAMMPS data file, so both engines shear the
 // same initial state and H means the same thing.
 #include <omp.h>

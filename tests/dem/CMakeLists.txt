@@ -8,7 +8,7 @@ add_executable(test_dem
   test_box.cpp
   test_simulation.cpp
 )
-target_link_libraries(test_dem PRIVATE gouge::dem gouge::experiments Catch2::Catch2)
+target_link_libraries(test_dem PRIVATE gouge::dem gouge::experiments Catch2::Catch2 ZLIB::ZLIB)
 # test_pair_kernels calls the engine's internal kernel variants (dem/src/pair/kernel.hpp); the reference law is
 # compiled as the engine is (no FMA contraction), so that the comparison is bit for bit.
 target_include_directories(test_dem PRIVATE ${PROJECT_SOURCE_DIR}/dem/src)

@@ -154,7 +154,7 @@ void run_shear(dem::Simulation& sim, ShearRunState& state, const ShearRunOptions
     } catch (const std::runtime_error&) {  // the blow-up is what the caller must hear of
     }
     std::ostringstream os;
-    os << "the shear blew up at shear step " << sim.steps() - state.shear_start_step << " of " << N << " (slip "
+    os << "during shear (shear step " << sim.steps() - state.shear_start_step << " of " << N << ", slip "
        << sim.slip() << "): " << e.what();
     throw ShearFailure(os.str(), sim.steps() - state.shear_start_step, N, sim.slip());
   }

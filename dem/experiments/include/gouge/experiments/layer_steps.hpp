@@ -17,7 +17,7 @@ namespace gouge::experiments {
 
 // Plain parameters, DEM units (d = k = m = 1: slips in d, velocities in d sqrt(k/m)). validate() checks them.
 struct LayerProtocol {
-  // Preparation: dem::Simulation::prepare() (random insertion, compression to P), shear at V_prepare for
+  // Preparation: experiments::prepare (random insertion, compression to P), shear at V_prepare for
   // prepare_strain (slip / H), then at V1 for settle_slip.
   double V_prepare = 3e-3;       // > 0
   double prepare_strain = 1.0;   // >= 0

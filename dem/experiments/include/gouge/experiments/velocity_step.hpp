@@ -114,7 +114,7 @@ using RealizationObserver = std::function<void(int, const StepRecord&, const dem
 // tau_guess = c H sqrt(m/(P d)) from the layer's current thickness.
 [[nodiscard]] double tau_guess(const dem::Simulation& sim, const StepOptions& options);
 
-// Prepare the steady state at V1 on a new layer: dem::Simulation::prepare(), shear at V_prepare for
+// Prepare the steady state at V1 on a new layer: experiments::prepare, shear at V_prepare for
 // prepare_strain, drop to V1 and wait wait_tau * tau_guess.
 [[nodiscard]] dem::Simulation prepare_steady(const dem::Scene& scene, const StepOptions& options);
 

@@ -38,7 +38,7 @@ struct Layer {
   double H0 = 0.0;        // thickness at the start of shear [d]
   double H_offset = 0.0;  // gouge's H minus the mean z of the top-wall grains [d]: H = <z_top> + H_offset
 };
-/// The layer of a Simulation after prepare() (the top-wall grains' mean height against sim.thickness()).
+/// The layer of a Simulation after experiments::prepare (the top-wall grains' mean height against sim.thickness()).
 [[nodiscard]] Layer layer_of(const dem::Simulation& prepared);
 
 /// A shear at the scene's V for `steps` steps, sampled every `sample_every` steps.

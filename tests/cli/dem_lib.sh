@@ -26,3 +26,22 @@ stderr_has() { grep -q -- "$1" "$WORK/stderr" || { cat "$WORK/stderr" >&2; fail 
 json_key() {
   grep -q "^  \"$2\": [^n]" "$1" || fail "$1 lacks key '$2' (or it is null)"
 }
+
+# kill_after LINES DIR CMD...: start CMD (a dem run into DIR) in the background, kill -9 it once DIR/series.csv has
+# more than LINES lines (past a few checkpoints), and require that it left a checkpoint and no summary.json.
+kill_after() {
+  want=$1 dir=$2; shift 2
+  "$@" 2>"$dir.stderr" &
+  pid=$!
+  i=0
+  while :; do
+    if [ -f "$dir/series.csv" ] && [ "$(wc -l < "$dir/series.csv")" -gt "$want" ]; then break; fi
+    kill -0 "$pid" 2>/dev/null || break
+    i=$((i + 1)); [ "$i" -lt 6000 ] || { kill -9 "$pid"; fail "run $dir never got going"; }
+    sleep 0.02
+  done
+  kill -9 "$pid" 2>/dev/null
+  wait "$pid" 2>/dev/null
+  [ ! -e "$dir/summary.json" ] || fail "run $dir finished before the kill; make it longer"
+  [ -f "$dir/checkpoint.bin" ] || fail "no checkpoint.bin after the kill"
+}

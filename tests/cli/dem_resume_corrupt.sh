@@ -8,19 +8,7 @@ args="--threads 1 --set run.steps=60000 --set output.snapshots=false"
 expect_rc 0 "$GOUGE" dem run "$TINY" --out A $args > A.stdout
 grep -q '^gouge dem run: .* shear steps .* mu = ' A.stdout || { cat A.stdout >&2; fail "no result line on stdout"; }
 
-"$GOUGE" dem run "$TINY" --out K $args --checkpoint-every 1000 2>K.stderr &
-pid=$!
-i=0
-while :; do
-  if [ -f K/checkpoint.bin ] && [ -f K/series.csv ] && [ "$(wc -l < K/series.csv)" -gt 60 ]; then break; fi
-  kill -0 "$pid" 2>/dev/null || break
-  i=$((i + 1)); [ "$i" -lt 6000 ] || { kill -9 "$pid"; fail "run K never got going"; }
-  sleep 0.02
-done
-kill -9 "$pid" 2>/dev/null
-wait "$pid" 2>/dev/null
-[ ! -e K/summary.json ] || fail "run K finished before the kill"
-[ -f K/checkpoint.bin ] || fail "no checkpoint.bin after the kill"
+kill_after 60 K "$GOUGE" dem run "$TINY" --out K $args --checkpoint-every 1000
 
 # Why 2 of the issue: a series truncated below what the checkpoint recorded.
 cp -r K short

@@ -7,20 +7,8 @@ steps=${DEM_KILL_STEPS:-60000}
 args="--threads 1 --set run.steps=$steps --set output.snapshots=false"
 expect_rc 0 "$GOUGE" dem run "$TINY" --out A $args
 
-"$GOUGE" dem run "$TINY" --out B $args --checkpoint-every 2000 2>B.stderr &
-pid=$!
-# Wait until the shear has passed a few checkpoints (series rows beyond step 8000), then kill -9.
-i=0
-while :; do
-  if [ -f B/series.csv ] && [ "$(wc -l < B/series.csv)" -gt 90 ]; then break; fi
-  kill -0 "$pid" 2>/dev/null || break
-  i=$((i + 1)); [ "$i" -lt 6000 ] || { kill -9 "$pid"; fail "run B never got going"; }
-  sleep 0.02
-done
-kill -9 "$pid" 2>/dev/null
-wait "$pid" 2>/dev/null
-[ ! -e B/summary.json ] || fail "run B finished before the kill; raise DEM_KILL_STEPS"
-[ -f B/checkpoint.bin ] || fail "no checkpoint.bin after the kill"
+# Kill -9 once the shear has passed a few checkpoints (series rows beyond step 8000).
+kill_after 90 B "$GOUGE" dem run "$TINY" --out B $args --checkpoint-every 2000
 lines=$(wc -l < B/series.csv)
 echo "killed after $lines series lines"
 

@@ -54,7 +54,7 @@ Progress::Progress() : enabled_(progress_on_terminal()) { start_ = last_ = std::
 
 void Progress::show(const char* line, bool force) {
   const auto now = std::chrono::steady_clock::now();
-  if (!force && now - last_ < std::chrono::milliseconds(250)) return;
+  if (!force && printed_ && now - last_ < std::chrono::milliseconds(250)) return;  // the first line at once
   last_ = now;
   std::cerr << '\r' << line << "   " << std::flush;
   printed_ = true;

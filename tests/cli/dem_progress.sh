@@ -9,6 +9,8 @@ if ! command -v script > /dev/null; then echo "script(1) not available: terminal
 env -u CI script -qec "\"$GOUGE\" dem run \"$TINY\" --out tty $args" /dev/null > tty.txt 2>&1 || fail "run on a pty failed"
 grep -q 'step 3000/3000' tty.txt || { cat tty.txt >&2; fail "no final progress line on a terminal"; }
 grep -q 'ETA' tty.txt || fail "progress line lacks ETA"
+grep -q 'preparing: t [0-9]*/300' tty.txt || { cat tty.txt >&2; fail "no preparation progress on a terminal"; }
+grep -q '^gouge dem run: .* shear steps' tty.txt || fail "no result line"
 CI=1 script -qec "\"$GOUGE\" dem run \"$TINY\" --out ci $args" /dev/null > ci.txt 2>&1 || fail "run with CI failed"
 ! grep -q 'ETA' ci.txt || fail "progress line written although CI is set"
 echo OK

@@ -124,3 +124,34 @@ TEST_CASE("shear run: options out of range name the field", "[experiments]") {
     CHECK(e.field() == "sample_every");
   }
 }
+
+TEST_CASE("prepare: progress after every window, then the shear starts at V with the slip at 0", "[experiments]") {
+  const dem::Scene scene = tiny_scene();
+  dem::Simulation sim(scene);
+  std::vector<PrepareStatus> seen;
+  const Preparation p = prepare(sim, [&](const PrepareStatus& s) { seen.push_back(s); });
+  REQUIRE(!seen.empty());
+  CHECK(p.steps == sim.steps());
+  CHECK(p.time == Approx(sim.time()));
+  CHECK(seen.back().time == Approx(p.time));
+  CHECK(seen.back().max_time == scene.prepare_max_time);
+  for (std::size_t w = 1; w < seen.size(); ++w) CHECK(seen[w].time > seen[w - 1].time);
+  if (p.settled) {
+    CHECK(seen.back().good_windows == seen.back().needed_windows + 1);
+    CHECK(std::abs(seen.back().pressure_ratio - 1.0) < scene.settle_pressure_tol);
+  }
+  CHECK(sim.phase() == dem::Phase::Shearing);
+  CHECK(sim.slip() == 0.0);
+  CHECK(sim.wall_velocity() == scene.V);
+  CHECK(sim.wall_velocity_z() == 0.0);
+
+  dem::Scene open = scene;
+  open.walls = false;
+  dem::Simulation no_walls(open);
+  try {
+    (void)prepare(no_walls);
+    FAIL("prepared a layer without walls");
+  } catch (const dem::InvalidParameter& e) {
+    CHECK(e.field() == "walls");
+  }
+}

@@ -170,10 +170,15 @@ void shear(const fs::path& dir, const DemRunSpec& spec, const Config& cfg, const
   std::error_code ec;
   fs::remove(dir / "checkpoint.bin", ec);            // the run is complete; summary.json says so
   fs::remove(dir / ".checkpoint.bin.partial", ec);  // left by a kill during a checkpoint write
+  auto g4 = [](double v) {  // four significant digits: a line to read (summary.json has every digit)
+    char b[32];
+    std::snprintf(b, sizeof b, "%.4g", v);
+    return std::string(b);
+  };
   std::cout << "gouge dem run: " << sim.grains() << " grains, " << state.total_shear_steps << " shear steps to strain "
-            << fmt(std::abs(sim.slip()) / state.H0) << ": mu = " << fmt(steady.mu.mean) << " +- "
-            << fmt(steady.mu.std) << ", H = " << fmt(steady.H.mean) << ", I = " << fmt(steady.inertial_number)
-            << " (" << steady.samples << " steady samples) -> " << (dir / "summary.json").string() << "\n";
+            << g4(std::abs(sim.slip()) / state.H0) << ": mu = " << g4(steady.mu.mean) << " +- " << g4(steady.mu.std)
+            << ", H = " << g4(steady.H.mean) << ", I = " << g4(steady.inertial_number) << " (" << steady.samples
+            << " steady samples) -> " << (dir / "summary.json").string() << "\n";
 }
 
 // Fresh start: prepare (compress to P), then shear.

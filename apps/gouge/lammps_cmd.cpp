@@ -4,7 +4,7 @@
 // for a velocity step into gouge dem step's records.json. The deck, the data file, the readers and the
 // import are gouge::lammps (dem/lammps); here: the scene's keys, the messages, the files and export.json.
 //
-// Export: gouge prepares the scene itself (Simulation::prepare, the same insertion, walls and compression
+// Export: gouge prepares the scene itself (experiments::prepare, the same insertion, walls and compression
 // as `gouge dem run`) and writes the prepared packing as a LAMMPS data file, so both engines shear the
 // same initial state and H means the same thing.
 #include <omp.h>
@@ -23,6 +23,7 @@
 #include <CLI/CLI.hpp>
 #include <gouge/dem/errors.hpp>
 #include <gouge/dem/simulation.hpp>
+#include <gouge/experiments/prepare.hpp>
 #include <gouge/experiments/step_schedule.hpp>
 #include <gouge/dem/steps.hpp>
 #include <gouge/experiments/velocity_step.hpp>
@@ -183,7 +184,7 @@ void run_export(const ExportOptions& o) {
   }();
   bool settled = false;
   try {
-    settled = sim.prepare();
+    settled = experiments::prepare(sim).settled;
   } catch (const dem::PhysicsFailure& e) {
     throw RunFailure(std::string("DEM preparation blew up: ") + e.what());
   }
@@ -470,7 +471,7 @@ void run_import(const ImportOptions& o) {
 
   OutputSet out(out_dir);
   auto& csv = out.open("series.csv");
-  csv << series_header();
+  csv << experiments::series_header();
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const auto& v = rows[r];
     csv << fmt(v[0]) << ',' << fmt(v[1]) << ',' << fmt(v[2]) << ',' << fmt(v[3]) << ',' << fmt(v[4]) << ','

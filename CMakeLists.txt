@@ -7,6 +7,7 @@ option(GOUGE_WERROR "Treat compiler warnings as errors" OFF)
 option(GOUGE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GOUGE_BUILD_TESTS "Build the Catch2 test suite (the CLI's tests only with GOUGE_BUILD_CLI)" ON)
 option(GOUGE_BUILD_CLI "Build the gouge command line (needs CLI11, toml11 and nlohmann-json); OFF builds the libraries alone" ON)
+option(GOUGE_BUILD_PYTHON "Build the Python module gouge (python/) when pybind11, numpy and the Python headers are found" ON)
 option(GOUGE_BUILD_BENCH "Build the benchmark programs of bench/ (bench/slider, bench/dem_vs_lammps, bench/team_wait)" ON)
 # The DEM pair kernel (dem/src/pair_forces.*): with GCC on x86-64 ELF it is compiled in one clone per instruction
 # set (AVX-512, AVX2, SSE2) and the widest the CPU has runs; the results are identical in every clone.
@@ -53,5 +54,8 @@ if(GOUGE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
   add_subdirectory(examples/api)
+endif()
+if(GOUGE_BUILD_PYTHON)
+  add_subdirectory(python)  # off, with the reason in the configure output, when a dependency is missing
 endif()
 add_subdirectory(docs)

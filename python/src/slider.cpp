@@ -1,0 +1,477 @@
+// SPDX-License-Identifier: MIT
+// gouge.slider: the spring-block blocks (free, driven, rate-and-state), solve() with every method and its
+// tolerances, the trajectory on a uniform grid or at given times, and the closed form of eqs. 11-12.
+#include <pybind11/stl.h>
+
+#include <algorithm>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "bindings.hpp"
+#include "gouge/friction/friction.hpp"
+#include "gouge/slider/slider.hpp"
+#include "laws.hpp"
+
+namespace gouge::python {
+
+namespace fr = gouge::friction;
+namespace sl = gouge::slider;
+
+namespace {
+
+// The blocks as Python holds them: the law chosen at run time, entering the templated solver by one visit.
+struct Block {
+  fr::AnyLaw law;
+  double mu_s = 0.6, kappa = 1.0, v_init = 0.0;
+};
+struct Driven {
+  Block block;
+  double v0 = 0.0;
+};
+using StateLaw = std::variant<fr::Aging, fr::Slip>;
+struct RateState {
+  fr::RateStateParams p{0.01, 0.015, 1e-3, 1.0, 0.6};
+  double mu_s = 0.7, v_init = 1e-3;
+  StateLaw evolution{fr::Aging{}};
+};
+
+template <class F>
+decltype(auto) with_block(const Block& b, F&& f) {
+  return fr::visit(
+      [&](const auto& law, const auto& evo) {
+        const sl::SpringBlock<std::decay_t<decltype(law)>, std::decay_t<decltype(evo)>> blk{evo, b.mu_s, b.kappa, law,
+                                                                                             b.v_init};
+        return f(blk);
+      },
+      b.law);
+}
+template <class F>
+decltype(auto) with_block(const Driven& d, F&& f) {
+  return with_block(d.block, [&](const auto& blk) {
+    const sl::DrivenBlock<typename std::decay_t<decltype(blk)>::law_type,
+                          typename std::decay_t<decltype(blk)>::evolution_type>
+        driven{blk, d.v0};
+    return f(driven);
+  });
+}
+template <class F>
+decltype(auto) with_block(const RateState& r, F&& f) {
+  return std::visit(
+      [&](const auto& evo) {
+        const sl::RateStateBlock<std::decay_t<decltype(evo)>> blk{r.p, r.mu_s, r.v_init, evo};
+        return f(blk);
+      },
+      r.evolution);
+}
+
+std::vector<std::string> method_names() {
+  std::vector<std::string> out;
+  for (auto m : sl::all_methods) out.emplace_back(sl::name(m));
+  return out;
+}
+
+sl::Method parse_method(const std::string& text) {
+  if (auto m = sl::parse_method(text)) return *m;
+  std::string allowed;
+  for (const auto& n : method_names()) allowed += (allowed.empty() ? "\"" : ", \"") + n + "\"";
+  invalid("solver.method", "\"" + text + "\"", allowed, "slider");
+}
+
+// Every field of the Result under the names of `gouge slider`'s summary.json.
+py::dict result_dict(const sl::Result& r) {
+  py::dict d;
+  d["status"] = r.status == sl::Status::stopped ? "stopped" : "no_slip";
+  d["method"] = r.method;
+  d["x0"] = r.x0;
+  d["stop_time"] = r.stop_time;
+  d["x_stop"] = r.x_stop;
+  d["mu_stop"] = r.mu_stop;
+  d["slip"] = r.slip;
+  d["v_max"] = r.v_max;
+  d["t_v_max"] = r.t_v_max;
+  d["mu_min"] = r.mu_min;
+  d["t_mu_min"] = r.t_mu_min;
+  d["work"] = r.work;
+  d["energy_released"] = r.energy_released;
+  d["steps"] = r.steps;
+  d["failed_steps"] = r.failed_steps;
+  d["rhs_evals"] = r.rhs_evals;
+  d["jac_evals"] = r.jac_evals;
+  d["newton_iters"] = r.newton_iters;
+  d["wall_seconds"] = r.wall_seconds;
+  return d;
+}
+
+void add_tolerances(py::dict& d, const sl::Tolerances& tol) {
+  d["rtol"] = tol.rtol;
+  d["atol"] = tol.atol;
+  d["max_steps"] = tol.max_steps;
+  d["max_time"] = tol.max_time;
+  d["jacobian_I_eps"] = tol.jacobian_I_eps;
+  d["units"] = "dimensionless: time s = Omega t, length in N/(M Omega^2), v in N/(M Omega)";
+}
+
+void add_block(py::dict& d, const Block& b) {
+  d["mu_s"] = b.mu_s;
+  d["kappa"] = b.kappa;
+  d["v_init"] = b.v_init;
+  d["evolution"] = std::string(fr::law_name(b.law.evolution));
+  d["law"] = variant_dict(b.law.steady);
+  py::dict e = variant_dict(b.law.evolution);
+  d["evolution_law"] = e;
+  d["C"] = e.contains("tau") ? py::object(e["tau"]) : py::object(py::none());
+}
+
+void add_block(py::dict& d, const Driven& dr) {
+  add_block(d, dr.block);
+  d["mode"] = "driven";
+  d["v0"] = dr.v0;
+}
+
+void add_block(py::dict& d, const RateState& r) {
+  d["mu_s"] = r.mu_s;
+  d["v_init"] = r.v_init;
+  d["evolution"] = std::visit([](const auto& e) { return std::string(e.name); }, r.evolution);
+  d["law"] = py::dict(py::arg("name") = d["evolution"], py::arg("a") = r.p.a, py::arg("b") = r.p.b,
+                      py::arg("D_c") = r.p.D_c, py::arg("V_star") = r.p.V_star, py::arg("mu_star") = r.p.mu_star,
+                      py::arg("v_init") = r.v_init);
+  d["C"] = py::none();
+  d["kappa"] = py::none();
+}
+
+// Samples as columns: {"t", "x", "v", "mu", "mu_ss", "w"}.
+py::dict columns(const std::vector<sl::Sample>& samples) {
+  std::vector<double> t, x, v, mu, mu_ss, w;
+  for (const auto& s : samples) {
+    t.push_back(s.t);
+    x.push_back(s.x);
+    v.push_back(s.v);
+    mu.push_back(s.mu);
+    mu_ss.push_back(s.mu_ss);
+    w.push_back(s.w);
+  }
+  return py::dict(py::arg("t") = to_numpy(t), py::arg("x") = to_numpy(x), py::arg("v") = to_numpy(v),
+                  py::arg("mu") = to_numpy(mu), py::arg("mu_ss") = to_numpy(mu_ss), py::arg("w") = to_numpy(w));
+}
+
+struct Solution {
+  py::dict summary;
+  py::dict trajectory;
+};
+
+// The uniform grid k stop / (samples - 1), k = 1 .. samples - 2 (the start and the stop are added by the caller).
+std::vector<double> inner_grid(const sl::Result& r, std::size_t samples) {
+  std::vector<double> times;
+  if (r.status == sl::Status::stopped)
+    for (std::size_t k = 1; k + 1 < samples; ++k)
+      times.push_back(r.stop_time * static_cast<double>(k) / static_cast<double>(samples - 1));
+  return times;
+}
+
+void check_samples(std::size_t samples) {
+  if (samples == 1) invalid("output.samples", "1", "0 (no trajectory) or >= 2", "slider");
+}
+
+Solution solve_block(const Block& b, const std::string& method, const sl::Tolerances& tol, std::size_t samples) {
+  const sl::Method m = parse_method(method);
+  check_samples(samples);
+  std::vector<sl::Sample> rows;
+  sl::Result r;
+  {
+    py::gil_scoped_release release;
+    with_block(b, [&](const auto& blk) {
+      if (samples == 0)
+        r = sl::solve(blk, m, tol);
+      else
+        r = sl::solve(blk, m, tol, [&](const sl::Sample& s) { rows.push_back(s); }, samples);
+      return 0;
+    });
+  }
+  Solution out{result_dict(r), columns(rows)};
+  out.summary["mode"] = "single";
+  add_block(out.summary, b);
+  add_tolerances(out.summary, tol);
+  out.summary["samples"] = rows.size();
+  return out;
+}
+
+Solution solve_driven(const Driven& d, const std::string& method, const sl::Tolerances& tol, std::size_t samples) {
+  const sl::Method m = parse_method(method);
+  check_samples(samples);
+  std::vector<sl::Sample> rows;
+  sl::Result r;
+  {
+    py::gil_scoped_release release;
+    with_block(d, [&](const auto& blk) {
+      r = sl::solve(blk, m, tol);
+      if (samples == 0) return 0;
+      std::vector<double> times{0.0};
+      const auto inner = inner_grid(r, samples);
+      times.insert(times.end(), inner.begin(), inner.end());
+      sl::sample_at(blk, m, tol, times, [&](const sl::Sample& s) { rows.push_back(s); });
+      if (r.status == sl::Status::stopped)
+        rows.push_back({r.stop_time, r.x_stop, 0.0, r.mu_stop, blk.block.law.mu_ss(0.0), r.work});
+      return 0;
+    });
+  }
+  Solution out{result_dict(r), columns(rows)};
+  add_block(out.summary, d);
+  add_tolerances(out.summary, tol);
+  out.summary["samples"] = rows.size();
+  return out;
+}
+
+Solution solve_rate_state(const RateState& rs, const std::string& method, const sl::Tolerances& tol,
+                          std::size_t samples) {
+  const sl::Method m = parse_method(method);
+  check_samples(samples);
+  std::vector<sl::Sample> rows;
+  sl::Result r;
+  {
+    py::gil_scoped_release release;
+    with_block(rs, [&](const auto& blk) {
+      r = sl::solve(blk, m, tol);
+      if (samples == 0) return 0;
+      const sl::State y0 = blk.initial();
+      rows.push_back({0.0, y0[sl::ix], y0[sl::iv], blk.friction(y0.data()), blk.mu_ss(y0.data()), 0.0});
+      sl::sample_at(blk, m, tol, inner_grid(r, samples), [&](const sl::Sample& s) { rows.push_back(s); });
+      if (r.status == sl::Status::stopped)
+        rows.push_back({r.stop_time, r.x_stop, rs.v_init, r.mu_stop, rs.p.mu_ss(rs.v_init), r.work});
+      return 0;
+    });
+  }
+  Solution out{result_dict(r), columns(rows)};
+  out.summary["mode"] = "single";
+  add_block(out.summary, rs);
+  add_tolerances(out.summary, tol);
+  out.summary["samples"] = rows.size();
+  return out;
+}
+
+std::vector<double> checked_times(const Array& times) {
+  const auto t = as_span(times, "times");
+  for (std::size_t k = 0; k < t.size(); ++k)
+    if (!(t[k] >= 0.0) || !std::isfinite(t[k]) || (k > 0 && t[k] < t[k - 1]))
+      invalid("times", "[" + std::to_string(k) + "] = " + py::repr(py::float_(t[k])).cast<std::string>(),
+              "finite times >= 0 in increasing order", "slider");
+  return {t.begin(), t.end()};
+}
+
+template <class B>
+py::dict sample_block(const B& b, const Array& times, const std::string& method, const sl::Tolerances& tol) {
+  const sl::Method m = parse_method(method);
+  const std::vector<double> t = checked_times(times);
+  std::vector<sl::Sample> rows;
+  {
+    py::gil_scoped_release release;
+    with_block(b, [&](const auto& blk) {
+      sl::sample_at(blk, m, tol, t, [&](const sl::Sample& s) { rows.push_back(s); });
+      return 0;
+    });
+  }
+  return columns(rows);
+}
+
+sl::State state_from(const Array& y) {
+  const auto s = as_span(y, "y");
+  if (s.size() != sl::state_size)
+    invalid("y", "an array of " + std::to_string(s.size()) + " values", "4 values (x, v, mu, w)", "slider");
+  return {s[0], s[1], s[2], s[3]};
+}
+
+// rhs, jacobian, initial, validate and slips of a block class.
+template <class B, class C>
+void block_methods(C& c) {
+  c.def("validate", [](const B& b) { with_block(b, [](const auto& blk) { blk.validate(); return 0; }); },
+        "Checks every parameter as solve() does; raises InvalidParameter naming the field.");
+  c.def("slips", [](const B& b) { return with_block(b, [](const auto& blk) { return blk.slips(); }); },
+        "Whether the block leaves the start (else solve() returns status 'no_slip').");
+  c.def("initial",
+        [](const B& b) { return with_block(b, [](const auto& blk) { const sl::State y = blk.initial(); return to_numpy({y.begin(), y.end()}); }); },
+        "The state at the start, [x, v, mu, w] (mu slot: ln theta for rate-and-state).");
+  c.def("rhs",
+        [](const B& b, const Array& y) {
+          const sl::State s = state_from(y);
+          return with_block(b, [&](const auto& blk) {
+            sl::State dy{};
+            blk.rhs(s.data(), dy.data());
+            return to_numpy({dy.begin(), dy.end()});
+          });
+        },
+        py::arg("y"), "d[x, v, mu, w]/ds at the state y.");
+  c.def("jacobian",
+        [](const B& b, const Array& y, double I_eps) {
+          const sl::State s = state_from(y);
+          return with_block(b, [&](const auto& blk) {
+            std::vector<double> J(sl::state_size * sl::state_size);
+            blk.jacobian(s.data(), J.data(), I_eps);
+            py::array_t<double> out({sl::state_size, sl::state_size});
+            std::copy(J.begin(), J.end(), out.mutable_data());
+            return out;
+          });
+        },
+        py::arg("y"), py::arg("I_eps") = 1e-6, "The 4 x 4 Jacobian d(rhs)/dy (row-major, as the solvers use it).");
+}
+
+}  // namespace
+
+void bind_slider(py::module_& m) {
+  py::class_<sl::Tolerances>(m, "Tolerances",
+                             "Tolerances and limits of the numerical methods (error weight rtol |y_i| + atol).")
+      .def(py::init([](double rtol, double atol, long max_steps, double max_time, double jacobian_I_eps) {
+             return sl::Tolerances{rtol, atol, max_steps, max_time, jacobian_I_eps};
+           }),
+           py::arg("rtol") = 1e-8, py::arg("atol") = 1e-12, py::arg("max_steps") = 1'000'000, py::arg("max_time") = 1e3,
+           py::arg("jacobian_I_eps") = 1e-6)
+      .def_readwrite("rtol", &sl::Tolerances::rtol, "relative tolerance, in (0, 1)")
+      .def_readwrite("atol", &sl::Tolerances::atol, "absolute tolerance, > 0")
+      .def_readwrite("max_steps", &sl::Tolerances::max_steps, "accepted steps allowed in one solve, >= 1")
+      .def_readwrite("max_time", &sl::Tolerances::max_time, "give up if not stopped by s = max_time, > 0")
+      .def_readwrite("jacobian_I_eps", &sl::Tolerances::jacobian_I_eps,
+                     "the Jacobian takes dmu_ss/dI at max(I, I_eps), >= 0")
+      .def("validate", &sl::Tolerances::validate, "Raises InvalidParameter (field 'solver.<name>') when out of range.")
+      .def("__repr__", [](const sl::Tolerances& t) {
+        return "Tolerances(rtol=" + py::repr(py::float_(t.rtol)).cast<std::string>() +
+               ", atol=" + py::repr(py::float_(t.atol)).cast<std::string>() + ", max_steps=" + std::to_string(t.max_steps) +
+               ", max_time=" + py::repr(py::float_(t.max_time)).cast<std::string>() +
+               ", jacobian_I_eps=" + py::repr(py::float_(t.jacobian_I_eps)).cast<std::string>() + ")";
+      });
+
+  py::class_<Block> block(m, "SpringBlock",
+                          "One slip of the spring-block (Hatano 2009 eqs. 8-10) in s = Omega t: x' = v, v' = -x - mu, "
+                          "mu' = evolution.rate(mu, steady.mu_ss(kappa v), v), from x = -mu_s, v = v_init, mu = mu_s. "
+                          "The evolution law is in the slider's units (tau as C = Omega tau, D_c in N/(M Omega^2)).");
+  block
+      .def(py::init([](fr::AnySteady steady, fr::AnyEvolution evolution, double mu_s, double kappa, double v_init) {
+             return Block{{steady, evolution}, mu_s, kappa, v_init};
+           }),
+           py::arg("steady") = fr::Constant{}, py::arg("evolution") = fr::LengthFree{}, py::arg("mu_s") = 0.6,
+           py::arg("kappa") = 1.0, py::arg("v_init") = 0.0)
+      .def_property(
+          "steady", [](const Block& b) { return b.law.steady; }, [](Block& b, fr::AnySteady s) { b.law.steady = s; },
+          "the steady law mu_ss(I): Constant, Power or Midi")
+      .def_property(
+          "evolution", [](const Block& b) { return b.law.evolution; },
+          [](Block& b, fr::AnyEvolution e) { b.law.evolution = e; }, "the evolution law: LengthFree, SlipControlled or Mixed")
+      .def_readwrite("law", &Block::law, "both laws as a gouge.friction.Law")
+      .def_readwrite("mu_s", &Block::mu_s, "static friction, the initial mu, >= 0")
+      .def_readwrite("kappa", &Block::kappa, "I = kappa v, > 0")
+      .def_readwrite("v_init", &Block::v_init, "speed at the start, >= 0 (> 0 for a law that does not evolve at rest)")
+      .def_property_readonly("C",
+                             [](const Block& b) -> py::object {
+                               py::dict e = variant_dict(b.law.evolution);
+                               return e.contains("tau") ? py::object(e["tau"]) : py::object(py::none());
+                             },
+                             "C = Omega tau of the evolution law, or None (slip-controlled)")
+      .def("mu_ss", [](const Block& b, const Array& y) {
+             const sl::State s = state_from(y);
+             return with_block(b, [&](const auto& blk) { return blk.mu_ss(s.data()); });
+           }, py::arg("y"), "mu_ss(kappa v) at the state y.")
+      .def("__repr__", [](const Block& b) {
+        return "SpringBlock(steady=" + py::repr(py::cast(b.law.steady)).cast<std::string>() +
+               ", evolution=" + py::repr(py::cast(b.law.evolution)).cast<std::string>() +
+               ", mu_s=" + py::repr(py::float_(b.mu_s)).cast<std::string>() +
+               ", kappa=" + py::repr(py::float_(b.kappa)).cast<std::string>() +
+               ", v_init=" + py::repr(py::float_(b.v_init)).cast<std::string>() + ")";
+      });
+  block_methods<Block>(block);
+
+  py::class_<Driven> driven(m, "DrivenBlock",
+                            "The driven block of stick-slip cycles: the spring's far end moves at v0, x' = v - v0. One "
+                            "slip from the static threshold to the stop; the closed form is not offered.");
+  driven.def(py::init([](const Block& b, double v0) { return Driven{b, v0}; }), py::arg("block"), py::arg("v0"))
+      .def_readwrite("block", &Driven::block, "the SpringBlock")
+      .def_readwrite("v0", &Driven::v0, "load-point velocity in N/(M Omega), >= 0")
+      .def("__repr__", [](const Driven& d) {
+        return "DrivenBlock(block=" + py::repr(py::cast(d.block)).cast<std::string>() +
+               ", v0=" + py::repr(py::float_(d.v0)).cast<std::string>() + ")";
+      });
+  block_methods<Driven>(driven);
+
+  py::class_<RateState> rate_state(
+      m, "RateStateBlock",
+      "The spring-block on rate-and-state friction (regularized mu(v, theta), aging or slip evolution of theta). The "
+      "slip starts from creep at v_init with mu = mu_s and stops when v falls back through v_init; the state's mu "
+      "slot holds ln theta.");
+  rate_state
+      .def(py::init([](const fr::RateStateParams& p, double mu_s, double v_init, StateLaw evolution) {
+             return RateState{p, mu_s, v_init, evolution};
+           }),
+           py::arg("params") = fr::RateStateParams{0.01, 0.015, 1e-3, 1.0, 0.6}, py::arg("mu_s") = 0.7,
+           py::arg("v_init") = 1e-3, py::arg("evolution") = fr::Aging{})
+      .def_readwrite("params", &RateState::p, "the RateStateParams in the slider's units")
+      .def_readwrite("mu_s", &RateState::mu_s, "spring force at the start = mu there, >= 0")
+      .def_readwrite("v_init", &RateState::v_init, "creep speed at the start and the stop, > 0")
+      .def_readwrite("evolution", &RateState::evolution, "Aging() or Slip()")
+      .def("__repr__", [](const RateState& r) {
+        return "RateStateBlock(params=" + py::repr(py::cast(r.p)).cast<std::string>() +
+               ", mu_s=" + py::repr(py::float_(r.mu_s)).cast<std::string>() +
+               ", v_init=" + py::repr(py::float_(r.v_init)).cast<std::string>() +
+               ", evolution=" + py::repr(py::cast(r.evolution)).cast<std::string>() + ")";
+      });
+  block_methods<RateState>(rate_state);
+
+  py::class_<Solution>(m, "Solution",
+                       "What solve() returns: summary (a dict with every field of the C++ Result under the names of "
+                       "`gouge slider`'s summary.json, plus the block and the tolerances) and trajectory (a dict of "
+                       "numpy arrays t, x, v, mu, mu_ss, w on the uniform grid from 0 to the stop).")
+      .def_readonly("summary", &Solution::summary)
+      .def_readonly("trajectory", &Solution::trajectory)
+      .def("__getitem__", [](const Solution& s, const std::string& k) -> py::object {
+             if (!s.summary.contains(k)) throw py::key_error(k);
+             return s.summary[py::str(k)];
+           }, py::arg("key"), "summary[key]")
+      .def("__getattr__", [](const Solution& s, const std::string& k) -> py::object {
+             if (s.trajectory.contains(k)) return s.trajectory[py::str(k)];
+             if (s.summary.contains(k)) return s.summary[py::str(k)];
+             throw py::attribute_error("Solution has no trajectory column or summary key '" + k + "'");
+           })
+      .def("__repr__", [](const Solution& s) {
+        auto get = [&](const char* k) { return py::repr(s.summary[k]).cast<std::string>(); };
+        return "Solution(status=" + get("status") + ", method=" + get("method") + ", stop_time=" + get("stop_time") +
+               ", slip=" + get("slip") + ", v_max=" + get("v_max") + ", mu_min=" + get("mu_min") +
+               ", samples=" + get("samples") + ")";
+      });
+
+  const char* solve_doc =
+      "solve(block, method='cvode-bdf', tolerances=Tolerances(), samples=2001) -> Solution\n\n"
+      "One slip from the start until the block stops (the stop: v falls through 0, or through v_init for "
+      "rate-and-state, located by root finding). method: one of methods(); 'analytic' is the closed form "
+      "(eqs. 11-12: Constant steady law, LengthFree evolution, v_init = 0). samples: trajectory points on the "
+      "uniform grid from 0 to the stop (0: no trajectory). Raises InvalidParameter (bad block, tolerances or "
+      "method) and SolverFailure.";
+  m.def("solve", &solve_block, py::arg("block"), py::arg("method") = "cvode-bdf",
+        py::arg("tolerances") = sl::Tolerances{}, py::arg("samples") = 2001, solve_doc);
+  m.def("solve", &solve_driven, py::arg("block"), py::arg("method") = "cvode-bdf",
+        py::arg("tolerances") = sl::Tolerances{}, py::arg("samples") = 2001);
+  m.def("solve", &solve_rate_state, py::arg("block"), py::arg("method") = "cvode-bdf",
+        py::arg("tolerances") = sl::Tolerances{}, py::arg("samples") = 2001);
+
+  const char* sample_doc =
+      "sample_at(block, times, method='cvode-bdf', tolerances=Tolerances()) -> dict of arrays t, x, v, mu, mu_ss, w\n\n"
+      "The state at each of times (increasing, >= 0), integrated from the start without stop detection (past the "
+      "stop the law's rest extension keeps the ODE defined).";
+  m.def("sample_at", &sample_block<Block>, py::arg("block"), py::arg("times"), py::arg("method") = "cvode-bdf",
+        py::arg("tolerances") = sl::Tolerances{}, sample_doc);
+  m.def("sample_at", &sample_block<Driven>, py::arg("block"), py::arg("times"), py::arg("method") = "cvode-bdf",
+        py::arg("tolerances") = sl::Tolerances{});
+  m.def("sample_at", &sample_block<RateState>, py::arg("block"), py::arg("times"), py::arg("method") = "cvode-bdf",
+        py::arg("tolerances") = sl::Tolerances{});
+
+  m.def(
+      "closed_form",
+      [](const Array& s, double C, double mu_s, double mu_d) {
+        return sample_block(Block{{fr::Constant{mu_d}, fr::LengthFree{C}}, mu_s, 1.0, 0.0}, s, "analytic",
+                            sl::Tolerances{});
+      },
+      py::arg("s"), py::arg("C") = 1.0, py::arg("mu_s") = 0.6, py::arg("mu_d") = 0.3,
+      "The closed form of Hatano 2009 eqs. 11-12 at the times s (increasing, >= 0): mu = mu_d + (mu_s - mu_d) "
+      "e^{-s/C} and the x, v, w that go with it. Returns a dict of arrays t, x, v, mu, mu_ss, w. Its stop is "
+      "solve(SpringBlock(Constant(mu_d), LengthFree(C), mu_s), 'analytic').");
+  m.def("methods", &method_names, "The method names solve() takes: 'analytic', 'cvode-bdf', 'cvode-adams', "
+                                  "'gsl-rk8pd', 'gsl-rkf45', 'gsl-msbdf'.");
+}
+
+}  // namespace gouge::python

@@ -46,9 +46,12 @@ def test_fit_modes_with_checks():
 
 def test_half_relaxation_slip():
     x = np.linspace(0.0, 10.0, 2001)
-    h = an.half_relaxation_slip(x, relaxation(x, 1.0, [(-0.5, 0.5)]), None)
-    assert h.x_half == pytest.approx(0.5 * math.log(2), abs=x[1] - x[0])
-    assert h.y_start == pytest.approx(0.5, abs=1e-3) and h.y_end == pytest.approx(1.0, abs=1e-6)
+    y = relaxation(x, 1.0, [(-0.5, 0.5)])
+    h = an.half_relaxation_slip(x, y, None)
+    # the start level is the mean of the first start_samples (3) samples, the end level that of the last 20 %
+    assert h.y_start == pytest.approx(np.mean(y[:3]), rel=1e-12) and h.y_end == pytest.approx(1.0, abs=1e-6)
+    level = 0.5 * (h.y_start + h.y_end)
+    assert h.x_half == pytest.approx(-0.5 * math.log(2 * (1.0 - level)), abs=x[1] - x[0])
 
 
 def test_power_laws_and_steady_laws():
@@ -66,7 +69,7 @@ def test_power_laws_and_steady_laws():
     with pytest.raises(gouge.FitError):
         an.fit_power_law([1.0], [2.0])
     with pytest.raises(gouge.InvalidParameter) as e:
-        an.fit_power_law(np.ones((2, 2)), np.ones((2, 2)))
+        an.fit_power_law(np.ones((2, 2)), np.ones(4))
     assert e.value.field == "x"
 
 

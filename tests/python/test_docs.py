@@ -1,0 +1,23 @@
+# SPDX-License-Identifier: MIT
+"""The tour of docs/python.md runs: every ```python block, in order, in one namespace, from the source tree."""
+import contextlib
+import io
+import os
+import re
+
+
+def test_the_tour_of_docs_python_md_runs(source_dir):
+    text = (source_dir / "docs" / "python.md").read_text(encoding="utf-8")
+    blocks = re.findall(r"^```python\n(.*?)^```$", text, re.M | re.S)
+    assert len(blocks) >= 5
+    namespace = {}
+    cwd = os.getcwd()
+    os.chdir(source_dir)
+    try:
+        for k, code in enumerate(blocks):
+            with contextlib.redirect_stdout(io.StringIO()) as out:
+                exec(compile(code, f"docs/python.md block {k + 1}", "exec"), namespace)
+            assert out.getvalue(), f"block {k + 1} printed nothing"
+    finally:
+        os.chdir(cwd)
+    assert namespace["e"].field == "friction.phi"

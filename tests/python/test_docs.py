@@ -20,4 +20,4 @@ def test_the_tour_of_docs_python_md_runs(source_dir):
             assert out.getvalue(), f"block {k + 1} printed nothing"
     finally:
         os.chdir(cwd)
-    assert namespace["e"].field == "friction.phi"
+    assert namespace["error"].field == "friction.phi"

@@ -40,6 +40,19 @@ R call_estimator(F&& f) {
   }
 }
 
+// m.name(x, y, sigma=None): a fit of gouge::analysis on arrays (sigma: one standard error per point, or None).
+template <class R>
+void def_fit(py::module_& m, const char* name,
+             R (*fit)(std::span<const double>, std::span<const double>, std::span<const double>), const char* x,
+             const char* y, const char* doc) {
+  m.def(
+      name,
+      [fit, x, y](const Array& xs, const Array& ys, const OptArray& sigma) {
+        return fit(as_span(xs, x), as_span(ys, y), sigma_of(sigma));
+      },
+      py::arg(x), py::arg(y), py::arg("sigma") = py::none(), doc);
+}
+
 }  // namespace
 
 void bind_analysis(py::module_& m) {
@@ -54,11 +67,7 @@ void bind_analysis(py::module_& m) {
       .def_readonly("y_inf", &an::RelaxationFit::y_inf).def_readonly("y_inf_err", &an::RelaxationFit::y_inf_err)
       .def_readonly("D_c", &an::RelaxationFit::D_c).def_readonly("D_c_err", &an::RelaxationFit::D_c_err)
       .def_readonly("quality", &an::RelaxationFit::quality);
-  m.def("fit_relaxation",
-        [](const Array& x, const Array& y, const OptArray& sigma) {
-          return an::fit_relaxation(as_span(x, "x"), as_span(y, "y"), sigma_of(sigma));
-        },
-        py::arg("x"), py::arg("y"), py::arg("sigma") = py::none(),
+  def_fit(m, "fit_relaxation", &an::fit_relaxation, "x", "y",
         "One exponential y = y_inf + (y0 - y_inf) exp(-x/D_c) by Levenberg-Marquardt; sigma: standard error per point "
         "or None (unweighted, errors scaled by the residual variance). Raises FitError.");
 
@@ -70,31 +79,19 @@ void bind_analysis(py::module_& m) {
       .def_readonly("A_slow", &an::TwoRelaxationFit::A_slow).def_readonly("A_slow_err", &an::TwoRelaxationFit::A_slow_err)
       .def_readonly("D_slow", &an::TwoRelaxationFit::D_slow).def_readonly("D_slow_err", &an::TwoRelaxationFit::D_slow_err)
       .def_readonly("quality", &an::TwoRelaxationFit::quality);
-  m.def("fit_two_relaxations",
-        [](const Array& x, const Array& y, const OptArray& sigma) {
-          return an::fit_two_relaxations(as_span(x, "x"), as_span(y, "y"), sigma_of(sigma));
-        },
-        py::arg("x"), py::arg("y"), py::arg("sigma") = py::none(),
+  def_fit(m, "fit_two_relaxations", &an::fit_two_relaxations, "x", "y",
         "Two exponentials by variable projection (a log-log grid of the two scales, then Levenberg-Marquardt).");
 
   py::class_<an::PowerLawFit>(m, "PowerLawFit", "y = A x^a.")
       .def_readonly("A", &an::PowerLawFit::A).def_readonly("A_err", &an::PowerLawFit::A_err)
       .def_readonly("a", &an::PowerLawFit::a).def_readonly("a_err", &an::PowerLawFit::a_err)
       .def_readonly("quality", &an::PowerLawFit::quality);
-  m.def("fit_power_law",
-        [](const Array& x, const Array& y, const OptArray& sigma) {
-          return an::fit_power_law(as_span(x, "x"), as_span(y, "y"), sigma_of(sigma));
-        },
-        py::arg("x"), py::arg("y"), py::arg("sigma") = py::none(), "y = A x^a as a straight line in log-log.");
+  def_fit(m, "fit_power_law", &an::fit_power_law, "x", "y", "y = A x^a as a straight line in log-log.");
 
   py::class_<an::ProportionalFit>(m, "ProportionalFit", "y = A x (weighted least squares).")
       .def_readonly("A", &an::ProportionalFit::A).def_readonly("A_err", &an::ProportionalFit::A_err)
       .def_readonly("quality", &an::ProportionalFit::quality);
-  m.def("fit_proportional",
-        [](const Array& x, const Array& y, const OptArray& sigma) {
-          return an::fit_proportional(as_span(x, "x"), as_span(y, "y"), sigma_of(sigma));
-        },
-        py::arg("x"), py::arg("y"), py::arg("sigma") = py::none(),
+  def_fit(m, "fit_proportional", &an::fit_proportional, "x", "y",
         "y = A x: e.g. c of tau = c (H/d) sqrt(m/(P d)) with x = (H/d) sqrt(m/(P d)).");
 
   py::class_<an::OffsetPowerFit>(m, "OffsetPowerFit", "mu_ss(I) = mu0 + s I^phi (paper eq. 14).")
@@ -102,22 +99,14 @@ void bind_analysis(py::module_& m) {
       .def_readonly("s", &an::OffsetPowerFit::s).def_readonly("s_err", &an::OffsetPowerFit::s_err)
       .def_readonly("phi", &an::OffsetPowerFit::phi).def_readonly("phi_err", &an::OffsetPowerFit::phi_err)
       .def_readonly("quality", &an::OffsetPowerFit::quality);
-  m.def("fit_offset_power",
-        [](const Array& I, const Array& mu, const OptArray& sigma) {
-          return an::fit_offset_power(as_span(I, "I"), as_span(mu, "mu"), sigma_of(sigma));
-        },
-        py::arg("I"), py::arg("mu"), py::arg("sigma") = py::none(), "The steady law mu_ss = mu0 + s I^phi.");
+  def_fit(m, "fit_offset_power", &an::fit_offset_power, "I", "mu", "The steady law mu_ss = mu0 + s I^phi.");
 
   py::class_<an::MidiFit>(m, "MidiFit", "mu_ss(I) = mu_1 + (mu_2 - mu_1) / (1 + I0/I).")
       .def_readonly("mu_1", &an::MidiFit::mu_1).def_readonly("mu_1_err", &an::MidiFit::mu_1_err)
       .def_readonly("mu_2", &an::MidiFit::mu_2).def_readonly("mu_2_err", &an::MidiFit::mu_2_err)
       .def_readonly("I0", &an::MidiFit::I0).def_readonly("I0_err", &an::MidiFit::I0_err)
       .def_readonly("quality", &an::MidiFit::quality);
-  m.def("fit_midi",
-        [](const Array& I, const Array& mu, const OptArray& sigma) {
-          return an::fit_midi(as_span(I, "I"), as_span(mu, "mu"), sigma_of(sigma));
-        },
-        py::arg("I"), py::arg("mu"), py::arg("sigma") = py::none(), "The GDR MiDi law.");
+  def_fit(m, "fit_midi", &an::fit_midi, "I", "mu", "The GDR MiDi law.");
 
   py::class_<an::MeanEstimate>(m, "MeanEstimate", "A mean with its standard error from batch means.")
       .def_readonly("mean", &an::MeanEstimate::mean).def_readonly("std_error", &an::MeanEstimate::std_error)

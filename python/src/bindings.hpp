@@ -5,6 +5,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <charconv>
 #include <span>
 #include <string>
 #include <vector>
@@ -44,6 +45,13 @@ T from_kwargs(const py::kwargs& kw, const std::string& scope) {
     self.attr(k) = v;
   }
   return t;
+}
+
+// The shortest decimal that reads back to v (as Python's repr of a float).
+inline std::string shortest(double v) {
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
 }
 
 // A 1-D view of a; throws InvalidParameter naming `field` when a is not one-dimensional.

@@ -100,8 +100,8 @@ void bind_dem(py::module_& m) {
       .def_readwrite("compress_wall_mass", &dm::Scene::compress_wall_mass, "top-wall mass while compressing")
       .def("validate", [](const dm::Scene& s) { dm::validate(s); }, "Raises InvalidParameter naming the field.")
       .def("__repr__", [](const dm::Scene& s) {
-        return "Scene(L=" + py::repr(py::float_(s.L)).cast<std::string>() + ", H=" + py::repr(py::float_(s.H)).cast<std::string>() +
-               ", P=" + py::repr(py::float_(s.P)).cast<std::string>() + ", V=" + py::repr(py::float_(s.V)).cast<std::string>() +
+        return "Scene(L=" + shortest(s.L) + ", H=" + shortest(s.H) +
+               ", P=" + shortest(s.P) + ", V=" + shortest(s.V) +
                ", seed=" + std::to_string(s.seed) + ", ...)";
       })
       .def_property_readonly("grain_count", [](const dm::Scene& s) { return dm::grain_count(s); },

@@ -97,6 +97,20 @@ void evolution_methods(py::class_<E>& c) {
                           "Whether mu relaxes at v = 0 (a block can then start from rest).");
 }
 
+// A state evolution law of rate-and-state (no parameters of its own: they are the RateStateParams).
+template <class E>
+void state_law_class(py::module_& m, const char* py_name, const char* doc) {
+  py::class_<E>(m, py_name, doc)
+      .def(py::init<>())
+      .def_property_readonly_static("name", [](const py::object&) { return std::string(E::name); })
+      .def("rate",
+           py::vectorize([](const E* e, double V, double theta, const fr::RateStateParams* p) {
+             return e->rate(V, theta, *p);
+           }),
+           py::arg("V"), py::arg("theta"), py::arg("params"), "dtheta/dt at slip rate V and state theta.")
+      .def("__repr__", [py_name](const E&) { return std::string(py_name) + "()"; });
+}
+
 // A law of a variant by name with keyword parameters; unknown names and parameters raise InvalidParameter.
 template <class Variant>
 Variant make_named(const std::string& name, const py::kwargs& params, const char* key) {
@@ -179,30 +193,14 @@ void bind_friction(py::module_& m) {
       .def("mu_ss", py::vectorize([](const fr::RateStateParams* p, double V) { return p->mu_ss(V); }), py::arg("V"),
            "mu_ss = mu* + (a - b) ln(V/V*).")
       .def("__repr__", [](const fr::RateStateParams& p) {
-        return "RateStateParams(a=" + py::repr(py::float_(p.a)).cast<std::string>() +
-               ", b=" + py::repr(py::float_(p.b)).cast<std::string>() +
-               ", D_c=" + py::repr(py::float_(p.D_c)).cast<std::string>() +
-               ", V_star=" + py::repr(py::float_(p.V_star)).cast<std::string>() +
-               ", mu_star=" + py::repr(py::float_(p.mu_star)).cast<std::string>() + ")";
+        return "RateStateParams(a=" + shortest(p.a) +
+               ", b=" + shortest(p.b) +
+               ", D_c=" + shortest(p.D_c) +
+               ", V_star=" + shortest(p.V_star) +
+               ", mu_star=" + shortest(p.mu_star) + ")";
       });
-  py::class_<fr::Aging>(m, "Aging", "Dieterich's aging law dtheta/dt = 1 - V theta / D_c.")
-      .def(py::init<>())
-      .def_property_readonly_static("name", [](const py::object&) { return std::string(fr::Aging::name); })
-      .def("rate",
-           py::vectorize([](const fr::Aging* e, double V, double theta, const fr::RateStateParams* p) {
-             return e->rate(V, theta, *p);
-           }),
-           py::arg("V"), py::arg("theta"), py::arg("params"), "dtheta/dt at slip rate V and state theta.")
-      .def("__repr__", [](const fr::Aging&) { return "Aging()"; });
-  py::class_<fr::Slip>(m, "Slip", "Ruina's slip law dtheta/dt = -(V theta/D_c) ln(V theta/D_c).")
-      .def(py::init<>())
-      .def_property_readonly_static("name", [](const py::object&) { return std::string(fr::Slip::name); })
-      .def("rate",
-           py::vectorize([](const fr::Slip* e, double V, double theta, const fr::RateStateParams* p) {
-             return e->rate(V, theta, *p);
-           }),
-           py::arg("V"), py::arg("theta"), py::arg("params"), "dtheta/dt at slip rate V and state theta.")
-      .def("__repr__", [](const fr::Slip&) { return "Slip()"; });
+  state_law_class<fr::Aging>(m, "Aging", "Dieterich's aging law dtheta/dt = 1 - V theta / D_c.");
+  state_law_class<fr::Slip>(m, "Slip", "Ruina's slip law dtheta/dt = -(V theta/D_c) ln(V theta/D_c).");
 
   // AnyLaw: the run-time choice of a steady law and an evolution law.
   py::class_<fr::AnyLaw>(m, "Law",
@@ -273,10 +271,10 @@ void bind_friction(py::module_& m) {
                         py::arg("time_unit") = n.time_unit);
       })
       .def("__repr__", [](const fr::SliderNumbers& n) {
-        return "SliderNumbers(C=" + py::repr(py::float_(n.C)).cast<std::string>() +
-               ", kappa=" + py::repr(py::float_(n.kappa)).cast<std::string>() +
-               ", length_unit=" + py::repr(py::float_(n.length_unit)).cast<std::string>() +
-               ", time_unit=" + py::repr(py::float_(n.time_unit)).cast<std::string>() + ")";
+        return "SliderNumbers(C=" + shortest(n.C) +
+               ", kappa=" + shortest(n.kappa) +
+               ", length_unit=" + shortest(n.length_unit) +
+               ", time_unit=" + shortest(n.time_unit) + ")";
       });
   m.def("slider_numbers", &fr::slider_numbers, py::arg("M"), py::arg("Omega"), py::arg("N"), py::arg("tau"), py::arg("m"),
         py::arg("d"),

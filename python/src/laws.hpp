@@ -2,17 +2,13 @@
 // Shared by the friction and slider bindings: a law's parameters as a dict and its repr, from its parameter table.
 #pragma once
 
-#include <pybind11/pybind11.h>
-
-#include <charconv>
 #include <string>
 #include <variant>
 
+#include "bindings.hpp"
 #include "gouge/friction/any_law.hpp"
 
 namespace gouge::python {
-
-namespace py = pybind11;
 
 // {"name": ..., <parameter>: value, ...} of a described law.
 template <class L>
@@ -27,13 +23,6 @@ py::dict law_dict(const L& law) {
 template <class Variant>
 py::dict variant_dict(const Variant& v) {
   return std::visit([](const auto& l) { return law_dict(l); }, v);
-}
-
-// The shortest decimal that reads back to v.
-inline std::string shortest(double v) {
-  char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
 }
 
 // "Power(mu0=0.3, s=0.2, phi=0.3)" with the Python class name.

@@ -174,7 +174,42 @@ void check_samples(std::size_t samples) {
   if (samples == 1) invalid("output.samples", "1", "0 (no trajectory) or >= 2", "slider");
 }
 
-Solution solve_block(const Block& b, const std::string& method, const sl::Tolerances& tol, std::size_t samples) {
+// One slip with its trajectory as `gouge slider` writes it, for each kind of block (blk: the concrete block).
+template <class Blk>
+sl::Result run(const Block&, const Blk& blk, sl::Method m, const sl::Tolerances& tol, std::size_t samples,
+               std::vector<sl::Sample>& rows) {
+  if (samples == 0) return sl::solve(blk, m, tol);
+  return sl::solve(blk, m, tol, [&](const sl::Sample& s) { rows.push_back(s); }, samples);
+}
+template <class Blk>
+sl::Result run(const Driven&, const Blk& blk, sl::Method m, const sl::Tolerances& tol, std::size_t samples,
+               std::vector<sl::Sample>& rows) {
+  const sl::Result r = sl::solve(blk, m, tol);
+  if (samples == 0) return r;
+  std::vector<double> times{0.0};
+  const auto inner = inner_grid(r, samples);
+  times.insert(times.end(), inner.begin(), inner.end());
+  sl::sample_at(blk, m, tol, times, [&](const sl::Sample& s) { rows.push_back(s); });
+  if (r.status == sl::Status::stopped)
+    rows.push_back({r.stop_time, r.x_stop, 0.0, r.mu_stop, blk.block.law.mu_ss(0.0), r.work});
+  return r;
+}
+template <class Blk>
+sl::Result run(const RateState& rs, const Blk& blk, sl::Method m, const sl::Tolerances& tol, std::size_t samples,
+               std::vector<sl::Sample>& rows) {
+  const sl::Result r = sl::solve(blk, m, tol);
+  if (samples == 0) return r;
+  const sl::State y0 = blk.initial();
+  rows.push_back({0.0, y0[sl::ix], y0[sl::iv], blk.friction(y0.data()), blk.mu_ss(y0.data()), 0.0});
+  sl::sample_at(blk, m, tol, inner_grid(r, samples), [&](const sl::Sample& s) { rows.push_back(s); });
+  if (r.status == sl::Status::stopped)
+    rows.push_back({r.stop_time, r.x_stop, rs.v_init, r.mu_stop, rs.p.mu_ss(rs.v_init), r.work});
+  return r;
+}
+
+// solve() for any block: the GIL is released while the C++ solver runs.
+template <class B>
+Solution solve_any(const B& b, const std::string& method, const sl::Tolerances& tol, std::size_t samples) {
   const sl::Method m = parse_method(method);
   check_samples(samples);
   std::vector<sl::Sample> rows;
@@ -182,10 +217,7 @@ Solution solve_block(const Block& b, const std::string& method, const sl::Tolera
   {
     py::gil_scoped_release release;
     with_block(b, [&](const auto& blk) {
-      if (samples == 0)
-        r = sl::solve(blk, m, tol);
-      else
-        r = sl::solve(blk, m, tol, [&](const sl::Sample& s) { rows.push_back(s); }, samples);
+      r = run(b, blk, m, tol, samples, rows);
       return 0;
     });
   }
@@ -197,64 +229,11 @@ Solution solve_block(const Block& b, const std::string& method, const sl::Tolera
   return out;
 }
 
-Solution solve_driven(const Driven& d, const std::string& method, const sl::Tolerances& tol, std::size_t samples) {
-  const sl::Method m = parse_method(method);
-  check_samples(samples);
-  std::vector<sl::Sample> rows;
-  sl::Result r;
-  {
-    py::gil_scoped_release release;
-    with_block(d, [&](const auto& blk) {
-      r = sl::solve(blk, m, tol);
-      if (samples == 0) return 0;
-      std::vector<double> times{0.0};
-      const auto inner = inner_grid(r, samples);
-      times.insert(times.end(), inner.begin(), inner.end());
-      sl::sample_at(blk, m, tol, times, [&](const sl::Sample& s) { rows.push_back(s); });
-      if (r.status == sl::Status::stopped)
-        rows.push_back({r.stop_time, r.x_stop, 0.0, r.mu_stop, blk.block.law.mu_ss(0.0), r.work});
-      return 0;
-    });
-  }
-  Solution out{result_dict(r), columns(rows)};
-  add_block(out.summary, d);
-  add_tolerances(out.summary, tol);
-  out.summary["samples"] = rows.size();
-  return out;
-}
-
-Solution solve_rate_state(const RateState& rs, const std::string& method, const sl::Tolerances& tol,
-                          std::size_t samples) {
-  const sl::Method m = parse_method(method);
-  check_samples(samples);
-  std::vector<sl::Sample> rows;
-  sl::Result r;
-  {
-    py::gil_scoped_release release;
-    with_block(rs, [&](const auto& blk) {
-      r = sl::solve(blk, m, tol);
-      if (samples == 0) return 0;
-      const sl::State y0 = blk.initial();
-      rows.push_back({0.0, y0[sl::ix], y0[sl::iv], blk.friction(y0.data()), blk.mu_ss(y0.data()), 0.0});
-      sl::sample_at(blk, m, tol, inner_grid(r, samples), [&](const sl::Sample& s) { rows.push_back(s); });
-      if (r.status == sl::Status::stopped)
-        rows.push_back({r.stop_time, r.x_stop, rs.v_init, r.mu_stop, rs.p.mu_ss(rs.v_init), r.work});
-      return 0;
-    });
-  }
-  Solution out{result_dict(r), columns(rows)};
-  out.summary["mode"] = "single";
-  add_block(out.summary, rs);
-  add_tolerances(out.summary, tol);
-  out.summary["samples"] = rows.size();
-  return out;
-}
-
 std::vector<double> checked_times(const Array& times) {
   const auto t = as_span(times, "times");
   for (std::size_t k = 0; k < t.size(); ++k)
     if (!(t[k] >= 0.0) || !std::isfinite(t[k]) || (k > 0 && t[k] < t[k - 1]))
-      invalid("times", "[" + std::to_string(k) + "] = " + py::repr(py::float_(t[k])).cast<std::string>(),
+      invalid("times", "[" + std::to_string(k) + "] = " + shortest(t[k]),
               "finite times >= 0 in increasing order", "slider");
   return {t.begin(), t.end()};
 }
@@ -333,10 +312,10 @@ void bind_slider(py::module_& m) {
                      "the Jacobian takes dmu_ss/dI at max(I, I_eps), >= 0")
       .def("validate", &sl::Tolerances::validate, "Raises InvalidParameter (field 'solver.<name>') when out of range.")
       .def("__repr__", [](const sl::Tolerances& t) {
-        return "Tolerances(rtol=" + py::repr(py::float_(t.rtol)).cast<std::string>() +
-               ", atol=" + py::repr(py::float_(t.atol)).cast<std::string>() + ", max_steps=" + std::to_string(t.max_steps) +
-               ", max_time=" + py::repr(py::float_(t.max_time)).cast<std::string>() +
-               ", jacobian_I_eps=" + py::repr(py::float_(t.jacobian_I_eps)).cast<std::string>() + ")";
+        return "Tolerances(rtol=" + shortest(t.rtol) +
+               ", atol=" + shortest(t.atol) + ", max_steps=" + std::to_string(t.max_steps) +
+               ", max_time=" + shortest(t.max_time) +
+               ", jacobian_I_eps=" + shortest(t.jacobian_I_eps) + ")";
       });
 
   py::class_<Block> block(m, "SpringBlock",
@@ -372,9 +351,9 @@ void bind_slider(py::module_& m) {
       .def("__repr__", [](const Block& b) {
         return "SpringBlock(steady=" + py::repr(py::cast(b.law.steady)).cast<std::string>() +
                ", evolution=" + py::repr(py::cast(b.law.evolution)).cast<std::string>() +
-               ", mu_s=" + py::repr(py::float_(b.mu_s)).cast<std::string>() +
-               ", kappa=" + py::repr(py::float_(b.kappa)).cast<std::string>() +
-               ", v_init=" + py::repr(py::float_(b.v_init)).cast<std::string>() + ")";
+               ", mu_s=" + shortest(b.mu_s) +
+               ", kappa=" + shortest(b.kappa) +
+               ", v_init=" + shortest(b.v_init) + ")";
       });
   block_methods<Block>(block);
 
@@ -386,7 +365,7 @@ void bind_slider(py::module_& m) {
       .def_readwrite("v0", &Driven::v0, "load-point velocity in N/(M Omega), >= 0")
       .def("__repr__", [](const Driven& d) {
         return "DrivenBlock(block=" + py::repr(py::cast(d.block)).cast<std::string>() +
-               ", v0=" + py::repr(py::float_(d.v0)).cast<std::string>() + ")";
+               ", v0=" + shortest(d.v0) + ")";
       });
   block_methods<Driven>(driven);
 
@@ -407,8 +386,8 @@ void bind_slider(py::module_& m) {
       .def_readwrite("evolution", &RateState::evolution, "Aging() or Slip()")
       .def("__repr__", [](const RateState& r) {
         return "RateStateBlock(params=" + py::repr(py::cast(r.p)).cast<std::string>() +
-               ", mu_s=" + py::repr(py::float_(r.mu_s)).cast<std::string>() +
-               ", v_init=" + py::repr(py::float_(r.v_init)).cast<std::string>() +
+               ", mu_s=" + shortest(r.mu_s) +
+               ", v_init=" + shortest(r.v_init) +
                ", evolution=" + py::repr(py::cast(r.evolution)).cast<std::string>() + ")";
       });
   block_methods<RateState>(rate_state);
@@ -442,11 +421,11 @@ void bind_slider(py::module_& m) {
       "(eqs. 11-12: Constant steady law, LengthFree evolution, v_init = 0). samples: trajectory points on the "
       "uniform grid from 0 to the stop (0: no trajectory). Raises InvalidParameter (bad block, tolerances or "
       "method) and SolverFailure.";
-  m.def("solve", &solve_block, py::arg("block"), py::arg("method") = "cvode-bdf",
+  m.def("solve", &solve_any<Block>, py::arg("block"), py::arg("method") = "cvode-bdf",
         py::arg("tolerances") = sl::Tolerances{}, py::arg("samples") = 2001, solve_doc);
-  m.def("solve", &solve_driven, py::arg("block"), py::arg("method") = "cvode-bdf",
+  m.def("solve", &solve_any<Driven>, py::arg("block"), py::arg("method") = "cvode-bdf",
         py::arg("tolerances") = sl::Tolerances{}, py::arg("samples") = 2001);
-  m.def("solve", &solve_rate_state, py::arg("block"), py::arg("method") = "cvode-bdf",
+  m.def("solve", &solve_any<RateState>, py::arg("block"), py::arg("method") = "cvode-bdf",
         py::arg("tolerances") = sl::Tolerances{}, py::arg("samples") = 2001);
 
   const char* sample_doc =

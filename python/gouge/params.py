@@ -50,7 +50,7 @@ def _error(node, prefix, key, file):
     return float(value)
 
 
-def parse(p, file="<params>"):
+def parse(p, file="<params>", require_model=True):
     """The law of a parsed params.json (a dict); see read()."""
     if not isinstance(p, dict):
         _raise("params", _shown(p), "a JSON object (a params.json of the DEM analysis)", file)
@@ -61,16 +61,18 @@ def parse(p, file="<params>"):
         if not isinstance(rel, dict):
             _raise("relaxation", _shown(rel), '{"model": ..., "c" or "k", "why": ...}', file)
         model = rel.get("model")
-        if model is None or not isinstance(model, str) or model not in MODELS:
+        if model is None and not require_model:
+            pass
+        elif model is None or not isinstance(model, str) or model not in MODELS:
             _raise("relaxation.model", _shown(model), allowed_models, file)
         why = rel.get("why")
         if why is not None and not isinstance(why, str):
             _raise("relaxation.why", _shown(why), "a text (why this model)", file)
         out["schema"] = "relaxation"
-        if model != "slip-controlled":
+        if model in ("time-controlled", "mixed"):
             out["c"] = _number(rel, "relaxation.", "c", True, "tau = c (H/d) sqrt(m/(P d)), eq. 6", file)
             out["c_err"] = _error(rel, "relaxation.", "c_err", file)
-        if model != "time-controlled":
+        if model in ("slip-controlled", "mixed"):
             out["k"] = _number(rel, "relaxation.", "k", True, "D_c = k H", file)
             out["k_err"] = _error(rel, "relaxation.", "k_err", file)
         why = why if why is not None else "(the file gives no reason)"
@@ -92,16 +94,19 @@ def parse(p, file="<params>"):
     out["model"] = model
     out["why"] = why
     out.update(steady)
-    out["evolution"] = EVOLUTION_OF_MODEL[model]
+    out["evolution"] = EVOLUTION_OF_MODEL.get(model)
     return out
 
 
-def read(file):
+def read(file, require_model=True):
     """The friction law a params.json names, as a dict.
 
     Keys: params_file, schema ("relaxation" or "legacy"), model (time-controlled, slip-controlled or mixed),
     evolution (the gouge.friction evolution law's name), why, c and c_err (time-controlled and mixed), k and k_err
     (slip-controlled and mixed), mu0, s, phi and their _err. Errors are None where the file gives none.
+    require_model=False accepts a "relaxation" object whose model is null (an analysis without a verdict on the
+    relaxation, e.g. docs/results/campaign/params.json): model and evolution are then None and only the steady
+    law is read; from_params() refuses such a record.
     Raises OSError when the file cannot be read and gouge.InvalidParameter for a malformed file.
     """
     with open(file, encoding="utf-8") as f:
@@ -110,4 +115,4 @@ def read(file):
         p = json.loads(text)
     except json.JSONDecodeError as e:
         _raise("params", f"'{file}'", f"a JSON file ({e})", file)
-    return parse(p, file)
+    return parse(p, file, require_model)

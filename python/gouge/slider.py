@@ -53,6 +53,8 @@ def from_params(params, *, M, N, d, m, H, P=None, stiffness=None, Omega=None, mu
     C, D_c, kappa, length_unit_m, time_unit_s) and "law_source" (the params read).
     """
     law = _params.read(params) if not isinstance(params, dict) else params
+    if law.get("model") not in _params.MODELS:
+        _invalid("relaxation.model", _params._shown(law.get("model")), ", ".join(f'"{m}"' for m in _params.MODELS))
     M = _positive("block.M", M)
     N = _positive("block.N", N)
     d = _positive("layer.d", d)

@@ -58,6 +58,14 @@ def test_campaign_params_without_a_model_is_refused_like_the_cli(cli, source_dir
     assert '"time-controlled"' in e.value.allowed
     rc, _, err = cli("slider", "examples/scenes/from_params.toml", "--params", file, "--out", tmp_path)
     assert rc == 2 and "relaxation.model" in err and "missing" in err
+    # Its steady law alone, without a relaxation model: read, and refused for a block.
+    steady = params.read(source_dir / file, require_model=False)
+    recorded = json.loads((source_dir / file).read_text())
+    assert (steady["model"], steady["evolution"]) == (None, None) and "c" not in steady
+    assert [steady[k] for k in ("mu0", "s", "phi")] == [recorded[k] for k in ("mu0", "s", "phi")]
+    with pytest.raises(gouge.InvalidParameter) as e:
+        sl.from_params(steady, **FROM_PARAMS)
+    assert e.value.field == "relaxation.model"
 
 
 STEADY = '"mu0": 0.3, "s": 0.2, "phi": 0.3'

@@ -16,6 +16,8 @@ import math
 
 from ._gouge import InvalidParameter
 
+__all__ = ["read", "parse", "MODELS", "EVOLUTION_OF_MODEL"]
+
 MODELS = ("time-controlled", "slip-controlled", "mixed")
 EVOLUTION_OF_MODEL = {"time-controlled": "length-free", "slip-controlled": "slip-controlled", "mixed": "mixed"}
 _STEADY_MEANING = "mu_ss = mu0 + s I^phi, eq. 14"

@@ -231,9 +231,10 @@ void bind_analysis(py::module_& m) {
           return an::cluster_jackknife(n_clusters, est);
         },
         py::arg("n_clusters"), py::arg("estimator"),
-        "estimator(subset: ClusterSubset) -> list of floats, called on all clusters then on each delete-one subset; "
-        "it raises gouge.FitError (or returns NaN for one quantity) when it cannot estimate. Raises FitError for "
-        "n_clusters < 2 or a failed full-sample estimate.");
+        "Delete-one-cluster jackknife: the Python callable estimator(subset) gets a ClusterSubset and returns a list "
+        "of floats; it is called on all clusters, then on each delete-one subset, and raises gouge.FitError (or "
+        "returns NaN for one quantity) when it cannot estimate. Raises FitError for n_clusters < 2 or a failed "
+        "full-sample estimate.");
 
   // Scaling across cases.
   py::class_<an::ScalingPoint>(m, "ScalingPoint", "One case: V2, P, H (DEM units) and its relaxation slip D +- D_err.")

@@ -21,3 +21,25 @@ def test_the_tour_of_docs_python_md_runs(source_dir):
     finally:
         os.chdir(cwd)
     assert namespace["error"].field == "friction.phi"
+
+
+def _described(obj):
+    """The doc without pybind11's signature lines ("name(args) -> type")."""
+    doc = obj.__doc__ or ""
+    lines = [line for line in doc.splitlines() if line.strip() and not re.match(r"^\d*\.?\s*\w+\(.*\)( -> .*)?$", line)]
+    return " ".join(lines).strip()
+
+
+def test_every_public_function_and_class_has_a_docstring():
+    import inspect
+
+    import gouge
+
+    missing = []
+    for module in (gouge, gouge.friction, gouge.slider, gouge.analysis, gouge.dem, gouge.params):
+        assert _described(module), module.__name__
+        for name in getattr(module, "__all__", []):
+            obj = getattr(module, name)
+            if (inspect.isclass(obj) or callable(obj)) and not inspect.ismodule(obj) and not _described(obj):
+                missing.append(f"{module.__name__}.{name}")
+    assert not missing, missing

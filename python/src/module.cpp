@@ -11,12 +11,19 @@ PYBIND11_MODULE(_gouge, m) {
   m.attr("__version__") = std::string(gouge::version);
   m.attr("git_revision") = std::string(gouge::git_revision);
   gp::bind_errors(m);
-  auto friction = m.def_submodule("friction", "Friction laws of gouge::friction, evaluated on numpy arrays.");
+  // Each submodule is re-exported by the package module of the same name (python/gouge/*.py); naming it so gives
+  // its classes the names users import them by (gouge.slider.SpringBlock), in signatures and for pickle.
+  auto named = [&m](const char* name, const char* doc) {
+    auto sub = m.def_submodule(name, doc);
+    sub.attr("__name__") = std::string("gouge.") + name;
+    return sub;
+  };
+  auto friction = named("friction", "Friction laws of gouge::friction, evaluated on numpy arrays.");
   gp::bind_friction(friction);
-  auto slider = m.def_submodule("slider", "The spring-block of gouge::slider: one slip, every method, the closed form.");
+  auto slider = named("slider", "The spring-block of gouge::slider: one slip, every method, the closed form.");
   gp::bind_slider(slider);
-  auto analysis = m.def_submodule("analysis", "The fits of gouge::analysis on numpy arrays.");
+  auto analysis = named("analysis", "The fits of gouge::analysis on numpy arrays.");
   gp::bind_analysis(analysis);
-  auto dem = m.def_submodule("dem", "A small DEM shear cell (gouge::dem::Simulation) for exploring.");
+  auto dem = named("dem", "A small DEM shear cell (gouge::dem::Simulation) for exploring.");
   gp::bind_dem(dem);
 }

@@ -107,8 +107,8 @@ def read(file, require_model=True):
     evolution (the gouge.friction evolution law's name), why, c and c_err (time-controlled and mixed), k and k_err
     (slip-controlled and mixed), mu0, s, phi and their _err. Errors are None where the file gives none.
     require_model=False accepts a "relaxation" object whose model is null (an analysis without a verdict on the
-    relaxation, e.g. docs/results/campaign/params.json): model and evolution are then None and only the steady
-    law is read; from_params() refuses such a record.
+    relaxation, as `gouge fit` writes for a campaign with too few usable cases): model and evolution are then
+    None and only the steady law is read; from_params() refuses such a record.
     Raises OSError when the file cannot be read and gouge.InvalidParameter for a malformed file.
     """
     with open(file, encoding="utf-8") as f:

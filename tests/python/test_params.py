@@ -3,6 +3,7 @@
 law_source record, the same physical block, the same slip), and every malformed file refused with the key the
 CLI names."""
 import json
+import tomllib
 
 import numpy as np
 import pytest
@@ -11,8 +12,30 @@ import gouge
 from gouge import params, slider as sl
 from conftest import read_run
 
-# examples/scenes/from_params.toml in SI, each value times its unit's factor as the CLI computes it.
-FROM_PARAMS = dict(M=2 * 1.0, stiffness=20 * 1e3, N=50 * 1.0, H=5 * 1e-3, P=10 * 1e3, d=1 * 1e-3, m=1.4 * 1e-6)
+# The units of a physical scene and their factors to SI, as `gouge slider` reads them (apps/gouge/slider_cmd.cpp).
+UNITS = {"kg": 1.0, "g": 1e-3, "mg": 1e-6, "N": 1.0, "kN": 1e3, "MN": 1e6, "N/m": 1.0, "kN/m": 1e3, "MN/m": 1e6,
+         "rad/s": 1.0, "1/s": 1.0, "m": 1.0, "cm": 1e-2, "mm": 1e-3, "um": 1e-6, "Pa": 1.0, "kPa": 1e3, "MPa": 1e6,
+         "GPa": 1e9}
+
+
+FROM_PARAMS = dict(M=2.0, stiffness=2e4, N=50.0, H=5e-3, P=1e4, d=1e-3, m=1.4e-6)  # a block of glass beads, SI
+
+
+def physical_block(scene):
+    """from_params' keywords from a physical scene file: each quantity "VALUE UNIT" times its unit's factor."""
+    with open(scene, "rb") as f:
+        t = tomllib.load(f)
+
+    def si(text):
+        value, unit = text.split()
+        return float(value) * UNITS[unit]
+
+    out = {k: si(t["block"][k]) for k in ("M", "N") if k in t["block"]}
+    for k in ("stiffness", "Omega"):
+        if k in t["block"]:
+            out[k] = si(t["block"][k])
+    out.update({k: si(t["layer"][k]) for k in ("H", "P", "d", "m") if k in t["layer"]})
+    return out, t.get("slider", {}).get("mu_s", 0.6)
 
 
 def test_results_params_json_gives_the_clis_block_and_slip(cli, source_dir, tmp_path):
@@ -24,7 +47,8 @@ def test_results_params_json_gives_the_clis_block_and_slip(cli, source_dir, tmp_
     assert summary["law_source"]["params_file"] == file
     for key, value in summary["law_source"].items():
         assert key == "params_file" or law[key] == value, key
-    block, record = sl.from_params(law, mu_s=0.6, **FROM_PARAMS)
+    keywords, mu_s = physical_block(source_dir / "examples/scenes/from_params.toml")
+    block, record = sl.from_params(law, mu_s=mu_s, **keywords)
     for key, value in record["physical"].items():
         assert summary["physical"][key] == value, key
     sol = sl.solve(block, "cvode-bdf", samples=2001)
@@ -50,17 +74,21 @@ def test_legacy_and_relaxation_schemas(tmp_path):
         assert sl.solve(block, samples=0)["status"] == "stopped"
 
 
-def test_campaign_params_without_a_model_is_refused_like_the_cli(cli, source_dir, tmp_path):
-    file = "docs/results/campaign/params.json"
+def test_params_without_a_model_are_refused_like_the_cli(cli, tmp_path):
+    """An analysis without a verdict on the relaxation writes "model": null (`gouge fit` of a campaign with too few
+    usable cases)."""
+    file = tmp_path / "params.json"
+    recorded = {"relaxation": {"measure": "mu.1", "model": None, "why": "too few usable cases"},
+                "mu0": 0.3535455540234702, "s": 0.16394666582472273, "phi": 0.5239646028242201}
+    file.write_text(json.dumps(recorded))
     with pytest.raises(gouge.InvalidParameter) as e:
-        params.read(source_dir / file)
+        params.read(file)
     assert (e.value.field, e.value.value, e.value.scope) == ("relaxation.model", "missing", "params")
     assert '"time-controlled"' in e.value.allowed
-    rc, _, err = cli("slider", "examples/scenes/from_params.toml", "--params", file, "--out", tmp_path)
+    rc, _, err = cli("slider", "examples/scenes/from_params.toml", "--params", file, "--out", tmp_path / "out")
     assert rc == 2 and "relaxation.model" in err and "missing" in err
     # Its steady law alone, without a relaxation model: read, and refused for a block.
-    steady = params.read(source_dir / file, require_model=False)
-    recorded = json.loads((source_dir / file).read_text())
+    steady = params.read(file, require_model=False)
     assert (steady["model"], steady["evolution"]) == (None, None) and "c" not in steady
     assert [steady[k] for k in ("mu0", "s", "phi")] == [recorded[k] for k in ("mu0", "s", "phi")]
     with pytest.raises(gouge.InvalidParameter) as e:

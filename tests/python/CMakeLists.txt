@@ -19,5 +19,5 @@ foreach(part friction slider params analysis dem docs install)
            COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_${part}.py)
   set_tests_properties(python.${part} PROPERTIES ENVIRONMENT "${_env}" LABELS python TIMEOUT 300)
 endforeach()
-# Installing copies the built module: the install test must not run while the build is being linked by another.
+# `cmake --install` writes its manifest into the build tree, as install.consumer's does: never both at once.
 set_tests_properties(python.install PROPERTIES RUN_SERIAL TRUE)

@@ -36,8 +36,12 @@ set(GOUGE_PYTHON_INSTALL_DIR ${_gouge_py_dir} CACHE STRING
     "Directory of the Python package gouge, relative to CMAKE_INSTALL_PREFIX (or absolute)")
 
 # The libraries are static by default; the extension module is a shared object, so they are compiled as
-# position-independent code when the module is built.
+# position-independent code when the module is built. -fno-semantic-interposition keeps GCC's inlining of their
+# global functions as without -fPIC (a static library's symbols are never interposed).
 set_target_properties(gouge_slider gouge_analysis gouge_dem PROPERTIES POSITION_INDEPENDENT_CODE ON)
+foreach(lib gouge_slider gouge_analysis gouge_dem)
+  target_compile_options(${lib} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
+endforeach()
 
 pybind11_add_module(gouge_python MODULE NO_EXTRAS src/module.cpp src/errors.cpp src/friction.cpp src/slider.cpp
                     src/analysis.cpp src/dem.cpp)

@@ -1,6 +1,9 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: MIT
-"""Draws Hatano 2009 Fig. 4 from a `gouge slider` run: (a) mu against v during the slip, (b) v against t.
+"""Draws Hatano 2009 Fig. 4 from a `gouge slider` run: (a) mu against v during the slip, (b) v against time.
+
+Units are the slider's: time Omega t, velocity N/(M Omega), slip N/(M Omega^2). The law's prefactor s of
+mu_ss = mu0 + s I^phi appears only in the title's parameter list, never as time.
 
 Usage: /usr/bin/python3 examples/plot_fig4.py DIR   (reads DIR/trajectory.csv and DIR/summary.json,
 writes DIR/fig4.png). Needs Debian's python3-matplotlib, hence /usr/bin/python3.
@@ -29,7 +32,7 @@ def main(out):
     fig, (ax_a, ax_b) = plt.subplots(1, 2, figsize=(10, 4.2))
     ax_a.plot(v, mu, color="C0", label=r"$\mu$ (transient)")
     ax_a.plot(v, mu_ss, color="C1", ls="--", label=r"$\mu_{ss}(\kappa v)$ (steady)")
-    ax_a.set_xlabel(r"$v = dx/ds$  [$N/(M\Omega)$]")
+    ax_a.set_xlabel(r"$v = dx/d(\Omega t)$  [$N/(M\Omega)$]")
     ax_a.set_ylabel(r"$\mu$")
     ax_a.set_title("(a) friction against slip velocity")
     ax_a.legend(loc="best")
@@ -37,10 +40,11 @@ def main(out):
     ax_b.plot(t, v, color="C0")
     ax_b.axvline(summary["stop_time"], color="0.6", ls=":", lw=1)
     ax_b.plot([summary["t_v_max"]], [summary["v_max"]], "o", color="C3", ms=4,
-              label=f"v_max = {summary['v_max']:.6g} at s = {summary['t_v_max']:.6g}")
-    ax_b.set_xlabel(r"$s = \Omega t$")
-    ax_b.set_ylabel(r"$v$")
-    ax_b.set_title(f"(b) velocity; stop at s = {summary['stop_time']:.6g}, slip = {summary['slip']:.6g}")
+              label=f"v_max = {summary['v_max']:.6g} N/(MΩ) at Ωt = {summary['t_v_max']:.6g}")
+    ax_b.set_xlabel(r"time $\Omega t$")
+    ax_b.set_ylabel(r"$v$  [$N/(M\Omega)$]")
+    ax_b.set_title(f"(b) velocity; stop at Ωt = {summary['stop_time']:.6g}, slip = {summary['slip']:.6g} N/(MΩ²)",
+                   fontsize=10)
     ax_b.legend(loc="best", fontsize=8)
 
     fig.suptitle(title, fontsize=9)

@@ -149,7 +149,7 @@ def main(d):
         a.set_ylabel("height / H")
         a.legend(fontsize=7)
     a.set_title("(c) velocity profile relaxing", fontsize=9)
-    for a, key, label in ((ax[1, 1], "mu", r"$\mu$"), (ax[1, 2], "H", "$H/d$")):
+    for a, key, label, panel in ((ax[1, 1], "mu", r"$\mu$", "(d)"), (ax[1, 2], "H", "$H/d$", "(d')")):
         if wait:
             a.errorbar(wait["x"], wait[key], yerr=wait[key + "_err"], fmt="o-", ms=2.5, lw=0.7,
                        label="mean ± s.e. over realizations")
@@ -159,7 +159,7 @@ def main(d):
             a.axhline(before, color="r", lw=0.8, label=f"{key}_before = {before:.4g} (second half)")
             drift, derr = fit.get(key + "_wait_drift"), fit.get(key + "_wait_drift_err")
             if drift is not None:
-                a.set_title(f"(d) wait at V1 = {fit['V1']:.0e}: {key} drift in the last half "
+                a.set_title(f"{panel} wait at V1 = {fit['V1']:.0e}: {key} drift in the last half "
                             f"{drift:+.2g} ± {derr:.2g}", fontsize=8)
             a.legend(fontsize=7)
         a.set_xlabel("slip at V1 since the wait began $x/d$")

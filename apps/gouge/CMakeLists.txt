@@ -8,7 +8,7 @@ target_link_libraries(gouge_cli_support PUBLIC toml11::toml11 nlohmann_json::nlo
 add_dependencies(gouge_cli_support gouge_version_header)
 
 add_executable(gouge
-  main.cpp
+  main.cpp show_cmd.cpp
   fit_cmd.cpp
   slider_cmd.cpp slider_params.cpp slider_vstep.cpp bench_cmd.cpp
   dem_cmd.cpp dem_scene.cpp dem_output.cpp

@@ -6,6 +6,8 @@
 
 namespace gouge::cli {
 
+class Config;
+
 // `gouge slider`: apps/gouge/slider_cmd.cpp
 void add_slider_command(CLI::App& app);
 // `gouge dem run|...`: apps/gouge/dem_cmd.cpp
@@ -22,5 +24,18 @@ void add_dem_lammps_commands(CLI::App& dem);
 void add_bench_command(CLI::App& app);
 // `gouge fit`: apps/gouge/fit_cmd.cpp
 void add_fit_command(CLI::App& app);
+// `gouge show`: apps/gouge/show_cmd.cpp
+void add_show_command(CLI::App& app);
+
+// The scene keys `gouge slider` reads, for `gouge show` (apps/gouge/slider_cmd.cpp): reads every key of cfg
+// with its type and range checked and rejects unknown keys (InputError).
+void read_slider_scene(Config& cfg);
+
+// Checks of integer options whose messages print the range as the user writes it ("--threads: 0 is not
+// allowed: allowed >= 1"), for ->check().
+CLI::Validator at_least(long lo);
+// --threads, for ->transform(): an integer >= 1; above the processors this process may run on, the count is
+// lowered to theirs with a note on stderr, and the lowered count is what the command uses and records.
+CLI::Validator thread_count();
 
 }  // namespace gouge::cli

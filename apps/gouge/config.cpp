@@ -2,11 +2,22 @@
 // Scene reading: TOML flattening, overrides, typed and range-checked access, unknown-key rejection.
 #include "config.hpp"
 
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
 #include <sstream>
+
+#include <sched.h>
+
+#include <charconv>
+#include <iostream>
+#include <thread>
 
 #include <toml.hpp>
 
+#include "commands.hpp"
 #include "errors.hpp"
 #include "output.hpp"
 
@@ -23,6 +34,23 @@ std::string shown_of(const toml::value& v) {
 }
 
 std::string format_number(double v) { return shortest(v); }
+
+// A TOML file (what names it in messages); InputError if it is missing, a directory, unreadable or not TOML.
+toml::value read_toml_file(const std::filesystem::path& file, const std::string& what) {
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) throw InputError(what + " '" + file.string() + "' does not exist");
+  if (std::filesystem::is_directory(file, ec))
+    throw InputError(what + " '" + file.string() + "' is a directory: give the TOML file in it");
+  std::ifstream is(file, std::ios::binary);
+  if (!is) throw InputError(what + " '" + file.string() + "' cannot be read: " + std::strerror(errno));
+  try {
+    return toml::parse(is, file.string());
+  } catch (const toml::exception& e) {
+    throw InputError(what + " '" + file.string() + "' is not valid TOML: " + e.what());
+  } catch (const std::exception& e) {
+    throw InputError(what + " '" + file.string() + "' cannot be read: " + e.what());
+  }
+}
 
 }  // namespace
 
@@ -72,29 +100,29 @@ Config Config::load(const std::optional<std::filesystem::path>& file, const std:
   };
   if (file) {
     cfg.source_ = file->string();
-    if (!std::filesystem::exists(*file)) throw InputError("scene file '" + file->string() + "' does not exist");
-    try {
-      const toml::value doc = toml::parse(file->string());
-      add(add, "", doc);
-    } catch (const toml::exception& e) {
-      throw InputError("scene file '" + file->string() + "' is not valid TOML: " + e.what());
-    } catch (const std::runtime_error& e) {
-      throw InputError("scene file '" + file->string() + "' cannot be read: " + e.what());
-    }
+    add(add, "", read_toml_file(*file, "scene file"));
   }
+  std::map<std::string, std::string> given;  // key -> its --set text, to refuse a key set twice
   for (const auto& o : overrides) {
     const auto eq = o.find('=');
     if (eq == std::string::npos || eq == 0)
       throw InputError("--set '" + o + "' is not of the form KEY=VALUE (e.g. --set slider.C=0.5)");
     const std::string key = o.substr(0, eq);
     const std::string text = o.substr(eq + 1);
+    if (o.find_first_of("\n\r") != std::string::npos)
+      throw InputError("--set '" + o + "' spans several lines: give one KEY=VALUE per --set");
+    for (const auto& [k, before] : given)
+      if (k == key || k.rfind(key + ".", 0) == 0 || key.rfind(k + ".", 0) == 0)
+        throw InputError("--set '" + o + "' and --set '" + before + "' both set key '" + (k.size() < key.size() ? k : key) +
+                         "': give each key once");
+    given.emplace(key, o);
     toml::value parsed;
     bool ok = false;
     try {
       std::istringstream is("v = " + text);
       const toml::value doc = toml::parse(is, "--set");
       parsed = toml::find(doc, "v");
-      ok = true;
+      ok = doc.as_table().size() == 1;
     } catch (const std::exception&) {
       ok = false;
     }
@@ -131,21 +159,36 @@ void Config::check(const std::string& key, double v, const Range& range, const s
   if (!range.contains(v)) throw out_of_range(key, shown, range.text());
 }
 
-void Config::record(const std::string& key, const nlohmann::json& value) { set_dotted(used_, key, value); }
+void Config::record(const std::string& key, const nlohmann::json& value, const std::string& allowed) {
+  set_dotted(used_, key, value);
+  Resolved& r = resolved_[key];
+  r.value = value;
+  r.given = leaves_.count(key) > 0 || has(key);
+  if (!allowed.empty()) r.allowed = allowed;
+}
+
+void Config::record_default(const std::string& key, const nlohmann::json& fallback, const std::string& allowed) {
+  if (!resolved_.count(key)) record(key, fallback, allowed);
+  resolved_[key].fallback = fallback;
+}
+
+namespace {
+std::string allowed_text(const Range& r) { return r.lo > -1e307 || r.hi < 1e307 ? r.text() : std::string(); }
+}  // namespace
 
 std::optional<double> Config::number(const std::string& key, Range range) {
   const Leaf* leaf = find(key);
   if (!leaf) return std::nullopt;
   if (leaf->kind != "number" && leaf->kind != "integer") wrong_type(key, *leaf, "a number");
   check(key, leaf->number, range, leaf->shown);
-  record(key, leaf->number);
+  record(key, leaf->number, allowed_text(range));
   return leaf->number;
 }
 
 double Config::number(const std::string& key, double fallback, Range range) {
-  if (auto v = number(key, range)) return *v;
-  record(key, fallback);
-  return fallback;
+  const auto v = number(key, range);
+  record_default(key, fallback, allowed_text(range));
+  return v ? *v : fallback;
 }
 
 std::optional<std::int64_t> Config::integer(const std::string& key, Range range) {
@@ -153,14 +196,14 @@ std::optional<std::int64_t> Config::integer(const std::string& key, Range range)
   if (!leaf) return std::nullopt;
   if (leaf->kind != "integer") wrong_type(key, *leaf, "an integer");
   check(key, leaf->number, range, leaf->shown);
-  record(key, leaf->integer);
+  record(key, leaf->integer, allowed_text(range));
   return leaf->integer;
 }
 
 std::int64_t Config::integer(const std::string& key, std::int64_t fallback, Range range) {
-  if (auto v = integer(key, range)) return *v;
-  record(key, fallback);
-  return fallback;
+  const auto v = integer(key, range);
+  record_default(key, fallback, allowed_text(range));
+  return v ? *v : fallback;
 }
 
 std::optional<std::string> Config::string(const std::string& key) {
@@ -172,17 +215,18 @@ std::optional<std::string> Config::string(const std::string& key) {
 }
 
 std::string Config::string(const std::string& key, const std::string& fallback) {
-  if (auto v = string(key)) return *v;
-  record(key, fallback);
-  return fallback;
+  const auto v = string(key);
+  record_default(key, fallback);
+  return v ? *v : fallback;
 }
 
 std::string Config::choice(const std::string& key, const std::string& fallback, const std::vector<std::string>& choices) {
   const std::string v = string(key, fallback);
-  for (const auto& c : choices)
-    if (c == v) return v;
   std::string allowed;
   for (const auto& c : choices) allowed += (allowed.empty() ? "" : ", ") + ("\"" + c + "\"");
+  resolved_[key].allowed = "one of " + allowed;
+  for (const auto& c : choices)
+    if (c == v) return v;
   throw InputError("key '" + key + "' = \"" + v + "\" is not allowed: expected one of " + allowed);
 }
 
@@ -195,9 +239,9 @@ std::optional<bool> Config::boolean(const std::string& key) {
 }
 
 bool Config::boolean(const std::string& key, bool fallback) {
-  if (auto v = boolean(key)) return *v;
-  record(key, fallback);
-  return fallback;
+  const auto v = boolean(key);
+  record_default(key, fallback);
+  return v ? *v : fallback;
 }
 
 std::optional<double> Config::quantity(const std::string& key, const std::map<std::string, double>& units, Range range) {
@@ -234,7 +278,8 @@ std::optional<double> Config::quantity(const std::string& key, const std::map<st
     throw InputError("key '" + key + "' has unit \"" + unit + "\", which is not allowed: expected one of " + allowed);
   const double si = value * it->second;
   check(key, si, range, shown);
-  record(key, nlohmann::json{{"value", value}, {"unit", unit}, {"si", si}});
+  record(key, nlohmann::json{{"value", value}, {"unit", unit}, {"si", si}}, allowed_text(range));
+  resolved_[key].allowed = (resolved_[key].allowed.empty() ? "" : resolved_[key].allowed + " (SI); ") + "units " + allowed;
   return si;
 }
 
@@ -249,6 +294,17 @@ void Config::reject_unknown() const {
       throw InputError("key '" + key + "' = " + leaf.shown + " is not a known key here (see --help for the keys)");
 }
 
+double csv_bytes(double rows, double numbers_per_row) { return rows * numbers_per_row * 18.0; }
+
+void limit_output_size(Config& cfg, double bytes, const std::string& what) {
+  const double limit = cfg.number("output.max_bytes", 1e9, Range::positive());
+  if (!(bytes > limit)) return;
+  char size[32];
+  std::snprintf(size, sizeof size, bytes >= 1e9 ? "%.1f GB" : "%.1f MB", bytes >= 1e9 ? bytes / 1e9 : bytes / 1e6);
+  throw InputError("the outputs would take about " + std::string(size) + " (" + what + "), more than output.max_bytes = " +
+                   shortest(limit) + " bytes: ask for fewer rows, or raise output.max_bytes");
+}
+
 void set_dotted(nlohmann::json& object, const std::string& key, const nlohmann::json& value) {
   nlohmann::json* node = &object;
   std::size_t start = 0;
@@ -261,6 +317,53 @@ void set_dotted(nlohmann::json& object, const std::string& key, const nlohmann::
     node = &(*node)[key.substr(start, dot - start)];
     start = dot + 1;
   }
+}
+
+namespace {
+
+// The integer of an option's text, or an error message.
+std::optional<long> integer_of(const std::string& text) {
+  long v = 0;
+  const auto res = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (res.ec != std::errc() || res.ptr != text.data() + text.size()) return std::nullopt;
+  return v;
+}
+
+// Processors this process may run on (its affinity mask, which a container or taskset narrows).
+long usable_processors() {
+  cpu_set_t set;
+  if (::sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
+}  // namespace
+
+CLI::Validator at_least(long lo) {
+  return CLI::Validator(
+      [lo](std::string& text) -> std::string {
+        const auto v = integer_of(text);
+        if (!v) return text + " is not an integer";
+        if (*v < lo) return text + " is not allowed: allowed >= " + std::to_string(lo);
+        return {};
+      },
+      "INT >= " + std::to_string(lo), "AT_LEAST");
+}
+
+CLI::Validator thread_count() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        const auto v = integer_of(text);
+        if (!v) return text + " is not an integer";
+        if (*v < 1) return text + " is not allowed: allowed >= 1";
+        const long most = usable_processors();
+        if (*v > most) {
+          std::cerr << "gouge: note: --threads " << text << " is more than the " << most
+                    << " processors this process can use: using " << most << "\n";
+          text = std::to_string(most);
+        }
+        return {};
+      },
+      "INT >= 1", "THREADS");
 }
 
 }  // namespace gouge::cli

@@ -60,6 +60,15 @@ class Config {
   void reject_unknown() const;
   // Every key read so far with its value, for the summary's record of parameters used.
   [[nodiscard]] const nlohmann::json& used() const { return used_; }
+  // What `gouge show` prints of one key read so far: the value used, the default (null for a key without one),
+  // whether the scene or --set gave it, and what is allowed ("" where any value of its type is).
+  struct Resolved {
+    nlohmann::json value;
+    nlohmann::json fallback;
+    bool given = false;
+    std::string allowed;
+  };
+  [[nodiscard]] const std::map<std::string, Resolved>& resolved() const { return resolved_; }
   [[nodiscard]] std::string source() const { return source_; }
 
  private:
@@ -74,13 +83,22 @@ class Config {
   const Leaf* find(const std::string& key);
   [[noreturn]] void wrong_type(const std::string& key, const Leaf& leaf, const std::string& expected) const;
   void check(const std::string& key, double v, const Range& range, const std::string& shown) const;
-  void record(const std::string& key, const nlohmann::json& value);
+  void record(const std::string& key, const nlohmann::json& value, const std::string& allowed = "");
+  void record_default(const std::string& key, const nlohmann::json& fallback, const std::string& allowed = "");
 
   std::map<std::string, Leaf> leaves_;
+  std::map<std::string, Resolved> resolved_;
   std::set<std::string> read_;
   nlohmann::json used_ = nlohmann::json::object();
   std::string source_;
 };
+
+// Output size. The bytes of a CSV table of rows x numbers_per_row numbers written as shortest round-trip
+// decimals (about 18 characters each with its separator), for the estimate below.
+[[nodiscard]] double csv_bytes(double rows, double numbers_per_row);
+// Before anything is written: refuses (InputError, exit 2) a scene whose outputs would take more than
+// output.max_bytes (a key of the scene, default 1e9 bytes) with the estimate; what says what was estimated.
+void limit_output_size(Config& cfg, double bytes, const std::string& what);
 
 // Sets a dotted key in a JSON object ("a.b" -> {"a": {"b": v}}).
 void set_dotted(nlohmann::json& object, const std::string& key, const nlohmann::json& value);

@@ -311,7 +311,7 @@ void run_campaign(const CampaignCliOptions& o) {
       if (o.layers && k >= *o.layers) continue;
       todo.push_back({&g, seed});
     }
-  fs::create_directories(out);
+  make_output_dir(out);
   json record = json::array();
   for (const auto& g : groups)
     record.push_back(json{{"name", g.name}, {"layers", g.layers}, {"first_seed", g.first_seed},

@@ -404,7 +404,7 @@ void run_fresh(const DemRunOptions& o) {
   try {
     if (file) atomic_write(dir / "scene.toml", read_text(*file));
     atomic_write(dir / "run.json", info.dump(2) + "\n");
-  } catch (const std::exception& e) {
+  } catch (const std::filesystem::filesystem_error& e) {
     throw InputError("cannot write into output directory '" + dir.string() + "': " + e.what());
   }
   DemRun run(dir, std::move(spec), std::move(cfg), info, o.checkpoint_every.value_or(0));
@@ -463,10 +463,10 @@ void add_dem_command(CLI::App& app) {
   add_scene_options(*run, opts->scene, opts->overrides, "scene file (TOML); see the keys below");
   run->add_option("--out", opts->out, "output directory")->capture_default_str();
   run->add_option("--threads", opts->threads, "OpenMP threads (default: OMP_NUM_THREADS, else 1; see docs/bench-dem.md)")
-      ->check(CLI::PositiveNumber);
+      ->transform(thread_count());
   run->add_option("--checkpoint-every", opts->checkpoint_every,
                   "write DIR/checkpoint.bin atomically every N shear steps (and after the preparation)")
-      ->check(CLI::PositiveNumber);
+      ->check(at_least(1));
   run->add_option("--resume", opts->resume,
                   "continue the unfinished run in DIR from its last checkpoint (same scene, same thread count "
                   "unless --threads); the series equals an uninterrupted run's");

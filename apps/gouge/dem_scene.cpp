@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <map>
 #include <set>
 #include <sstream>
 #include <vector>
@@ -13,6 +14,7 @@
 #include <gouge/dem/steps.hpp>
 
 #include "errors.hpp"
+#include "output.hpp"
 
 namespace gouge::cli {
 
@@ -93,6 +95,30 @@ InputError scene_error(const dem::InvalidParameter& e) {
   return from_invalid(e, key_of_field);
 }
 
+// The same for a scene read from cfg: a grain count derived from the box (geometry.n_grains = 0) is named as
+// derived from the keys the user set, not as a key the user never wrote.
+InputError scene_error(const dem::InvalidParameter& e, const dem::Scene& s, const Config& cfg) {
+  if (e.field() != "n_grains" || s.n_grains != 0) return scene_error(e);
+  std::string set, others;
+  int n_set = 0;
+  for (const char* key : {"geometry.L", "geometry.H", "geometry.packing_fraction"}) {
+    const auto it = cfg.resolved().find(key);
+    if (it == cfg.resolved().end()) continue;  // every one is read before validation
+    const std::string shown = std::string(key) + " = " + shortest(it->second.value.get<double>());
+    if (it->second.given) {
+      set += (set.empty() ? "" : " and ") + ("'" + shown + "'");
+      ++n_set;
+    } else {
+      others += (others.empty() ? "" : ", ") + shown;
+    }
+  }
+  if (n_set == 0) std::swap(set, others), n_set = 3;
+  return InputError((n_set == 1 ? "key " : "keys ") + set + " give" + (n_set == 1 ? "s" : "") + " " + e.value() +
+                    " grains (geometry.n_grains = 0 derives the count as L^2 H packing_fraction / mean grain volume" +
+                    (others.empty() ? "" : ", with " + others) + "): allowed " + e.allowed() +
+                    "; lower the box or give geometry.n_grains");
+}
+
 // Among alternative keys present in cfg, the one overridden on the command line (if exactly one is)
 // wins: the others are marked read and returned as superseded, so `--set run.steps=100` shortens a
 // scene that gives run.strain.
@@ -132,7 +158,7 @@ DemRunSpec read_dem_scene(Config& cfg, bool with_run, const std::vector<std::str
     try {
       dem::validate(s);
     } catch (const dem::InvalidParameter& e) {
-      throw scene_error(e);
+      throw scene_error(e, s, cfg);
     }
     cfg.reject_unknown();
     return spec;
@@ -200,8 +226,19 @@ DemRunSpec read_dem_scene(Config& cfg, bool with_run, const std::vector<std::str
   try {
     dem::validate(s);
   } catch (const dem::InvalidParameter& e) {
-    throw scene_error(e);
+    throw scene_error(e, s, cfg);
   }
+  // Output size, with the target H for a strain length: series rows of 9 numbers, profile rows of 5 per bin,
+  // snapshot lines of about 11 numbers per grain (the gouge and about one layer of wall grains per wall).
+  const double steps = spec.length_kind == RunLength::steps ? spec.length
+                       : spec.length * (spec.length_kind == RunLength::strain ? s.H : 1.0) / (std::abs(s.V) * s.dt);
+  const double grains = static_cast<double>(dem::grain_count(s)) + 2.0 * s.L * s.L;
+  double bytes = 0.0;
+  if (spec.series) bytes += csv_bytes(steps / static_cast<double>(spec.sample_every), 9);
+  if (spec.profile) bytes += csv_bytes(steps / static_cast<double>(spec.profile_every) * static_cast<double>(spec.profile_bins), 5);
+  if (spec.snapshots) bytes += csv_bytes(steps / static_cast<double>(spec.snapshot_every) * grains, 11);
+  limit_output_size(cfg, bytes, "series.csv, profile.csv and snapshots/ over about " + shortest(std::round(steps)) +
+                                    " shear steps of " + shortest(grains) + " grains");
   cfg.reject_unknown();
   return spec;
 }
@@ -276,6 +313,33 @@ std::string dem_keys_help() {
         "Exit codes: 0 done, 2 bad input (nothing written), 3 blow-up or physics failure (the message names the step).\n"
         "Full reference: docs/dem-cli.md\n";
   return os.str();
+}
+
+std::string dem_key_note(const std::string& key) {
+  for (const auto& k : number_keys())
+    if (key == k.key) return k.meaning;
+  static const std::map<std::string, std::string> others = {
+      {"geometry.n_grains", "number of gouge grains (half 0.7 d, half 1 d); 0 = derive from H"},
+      {"numerics.seed", "RNG seed (insertion, wall grains)"},
+      {"contact.sliding_rule", "tangential spring while sliding: the paper's rule or LAMMPS's history truncation"},
+      {"run.strain", "shear strain slip/H0 of the shear phase"},
+      {"run.slip", "slip of the shear phase [d]"},
+      {"run.steps", "time steps of the shear phase"},
+      {"run.sample_every", "series row every this many steps"},
+      {"run.sample_interval", "series row every this time [sqrt(m/k)]"},
+      {"run.transient_strain", "steady-state averages skip slip/H0 below this"},
+      {"output.series", "write series.csv"},
+      {"output.profile", "write profile.csv"},
+      {"output.profile_bins", "layers of profile.csv"},
+      {"output.profile_every", "profile row every this many steps"},
+      {"output.snapshots", "write snapshots/"},
+      {"output.snapshot_every", "snapshot every this many steps"},
+      {"output.snapshot_walls", "snapshots include the wall grains"},
+      {"output.snapshot_format", "snapshot file format"},
+      {"output.max_bytes", "refuse a run whose outputs would exceed this [bytes]"},
+  };
+  const auto it = others.find(key);
+  return it == others.end() ? std::string() : it->second;
 }
 
 void add_scene_options(CLI::App& cmd, std::string& scene, std::vector<std::string>& overrides, const std::string& scene_help) {

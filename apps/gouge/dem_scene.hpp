@@ -55,6 +55,10 @@ nlohmann::json spec_json(const DemRunSpec& spec);
 // The key reference printed by `gouge dem run --help`.
 std::string dem_keys_help();
 
+// What a DEM scene key means, with its unit in brackets ([d], [k/d], [sqrt(m/k)]), for `gouge show`; "" for a
+// key without a note.
+std::string dem_key_note(const std::string& key);
+
 // OpenMP threads of one DEM run: --threads when given, else OMP_NUM_THREADS when set, else 1. One thread by
 // default because on the 2-core reference host two threads were slower than one for the 2 048-grain bench
 // scene (speed-up 0.81 with spinning waits, 0.30 with the passive waits gouge uses; docs/bench-dem.md).

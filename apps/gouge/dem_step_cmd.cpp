@@ -259,7 +259,7 @@ void run_step(const StepCliOptions& cli) {
     if (fs::exists(dir / "fit.json") || fs::exists(dir / "step.checkpoint"))
       throw InputError("--out '" + dir.string() + "' already holds a step run (fit.json or step.checkpoint): use --resume " +
                        dir.string() + " or another --out");
-    fs::create_directories(dir);
+    make_output_dir(dir);
     if (scene_file) fs::copy_file(*scene_file, dir / "scene.toml", fs::copy_options::overwrite_existing);
     atomic_write(dir / "request.json", json{{"scene", cli.scene}, {"overrides", overrides}}.dump(2) + "\n");
   }
@@ -515,7 +515,7 @@ void add_dem_step_command(CLI::App& dem) {
   cmd->add_option("scene", opts->scene, "Scene TOML (dem run keys plus [step] keys)");
   cmd->add_option("--set", opts->overrides, "Override a scene key: KEY=VALUE (repeatable)");
   cmd->add_option("--out", opts->out, "Output directory (default out/step)");
-  cmd->add_option("--threads", opts->threads, "OpenMP threads (default: OMP_NUM_THREADS, else 1; see docs/bench-dem.md)")->check(CLI::Range(1, 1024));
+  cmd->add_option("--threads", opts->threads, "OpenMP threads (default: OMP_NUM_THREADS, else 1; see docs/bench-dem.md)")->transform(thread_count());
   cmd->add_option("--resume", opts->resume, "Continue the interrupted run in DIR");
   cmd->add_flag("--quick", opts->quick,
                  "A small layer and short protocol that show a velocity step in minutes (scene optional, "

@@ -85,7 +85,7 @@ struct Sweep {
 };
 
 Sweep read_sweep(const fs::path& file) {
-  if (!fs::exists(file)) throw InputError("sweep file '" + file.string() + "' does not exist");
+  if (!fs::is_regular_file(file)) throw InputError("sweep file '" + file.string() + "' does not exist or is not a file");
   toml::value doc;
   try {
     doc = toml::parse(file.string());
@@ -257,7 +257,7 @@ void run_sweep(const SweepCliOptions& o) {
   int shard_i = 0, shard_n = 1;
   if (!o.shard.empty()) std::tie(shard_i, shard_n) = parse_shard(o.shard);
   const fs::path out = o.out.empty() ? fs::path("out") / fs::path(o.sweep).stem() : fs::path(o.out);
-  fs::create_directories(out / "cases");
+  make_output_dir(out / "cases");
   atomic_write(out / "sweep.request.json",
                json{{"sweep", o.sweep}, {"scene", sweep.scene.string()}, {"cases", sweep.cases.size()}}.dump(2) + "\n");
   std::vector<const Case*> todo;
@@ -346,7 +346,7 @@ void add_dem_sweep_command(CLI::App& dem) {
   cmd->add_option("sweep", opts->sweep, "Sweep TOML");
   cmd->add_option("--out", opts->out, "Output directory (default out/<sweep name>)");
   cmd->add_option("--jobs", opts->jobs, "Cases run at once (processes)")->check(CLI::Range(1, 256));
-  cmd->add_option("--threads", opts->threads, "OpenMP threads per case (default 1)")->check(CLI::Range(1, 1024));
+  cmd->add_option("--threads", opts->threads, "OpenMP threads per case (default 1)")->transform(thread_count());
   cmd->add_option("--shard", opts->shard, "Run only slice i of n (i/n, 0-based): cases with index % n == i");
   cmd->add_option("--collect", opts->collect, "Gather DIR/cases/*/fit.json into DIR/sweep.csv and exit");
   cmd->footer(sweep_help);

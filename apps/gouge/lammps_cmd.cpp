@@ -507,7 +507,7 @@ void add_dem_lammps_commands(CLI::App& dem) {
                     "scene file (TOML): a `gouge dem run` scene ([run] sets the shear length and sampling; profile "
                     "and snapshots are not exported) or a `gouge dem step` scene ([step] keys)");
   ex->add_option("--out", eo->out, "output directory")->required();
-  ex->add_option("--threads", eo->threads, "OpenMP threads for gouge's preparation")->check(CLI::PositiveNumber);
+  ex->add_option("--threads", eo->threads, "OpenMP threads for gouge's preparation")->transform(thread_count());
   ex->add_option("--np", eo->np, "MPI ranks written into run.sh and README")->capture_default_str();
   ex->add_flag("--overwrite", eo->overwrite, "replace an export already in --out");
   ex->callback([eo] { with_dem_errors("lammps", [&] { run_export(*eo); }); });

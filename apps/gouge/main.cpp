@@ -3,7 +3,9 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
+#include <new>
 
 #include <CLI/CLI.hpp>
 
@@ -49,6 +51,7 @@ int main(int argc, char** argv) {
   add_dem_sweep_command(*app.get_subcommand("dem"));
   add_dem_campaign_command(*app.get_subcommand("dem"));
   add_fit_command(app);
+  add_show_command(app);
   try {
     app.parse(argc, argv);
     if (app.get_subcommands().empty()) {
@@ -63,6 +66,18 @@ int main(int argc, char** argv) {
     return exit_bad_input;
   } catch (const RunFailure& e) {
     std::cerr << "gouge: failure: " << e.what() << "\n";
+    return exit_failure;
+  } catch (const std::filesystem::filesystem_error& e) {  // a file operation no command wrapped: path and reason
+    std::cerr << "gouge: failure: " << e.what() << "\n";
+    return exit_failure;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "gouge: failure: out of memory\n";
+    return exit_failure;
+  } catch (const std::exception& e) {  // any other failure still ends with a message and exit 3, never an abort
+    std::cerr << "gouge: failure: " << e.what() << "\n";
+    return exit_failure;
+  } catch (...) {
+    std::cerr << "gouge: failure: an unknown exception\n";
     return exit_failure;
   }
   return 0;

@@ -4,9 +4,9 @@
 
 #include <charconv>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <memory>
+#include <ostream>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -24,9 +24,21 @@ inline std::string shortest(double v) {
 // Whether a progress line belongs on stderr: it is a terminal and CI is unset or empty.
 [[nodiscard]] bool progress_on_terminal();
 
+// The two ways an output path fails, with the path and the OS's reason:
+//  - it cannot be an output at all (an existing file where a directory is wanted, a directory where a file is
+//    wanted, a directory that cannot be created, a file that cannot be opened): InputError, exit 2;
+//  - writing, syncing or renaming fails once the file is open (a full disk, an I/O error): RunFailure, exit 3.
+// Neither leaves a temporary file behind.
+
+// Creates dir (and its parents) for output; InputError naming what = dir and the reason if it cannot.
+void make_output_dir(const std::filesystem::path& dir, const std::string& what = "output directory");
+
 // Writes text to path atomically: a temporary file beside it, flushed with fsync, then renamed over
-// path (and the directory fsynced), so a reader or a killed run never sees a partial file.
+// path (and the directory fsynced), so a reader or a killed run never sees a partial file. On any failure
+// the temporary file is removed.
 void atomic_write(const std::filesystem::path& path, const std::string& text);
+
+class OutputFile;
 
 // The set of files one command writes into its output directory. Files are streamed to
 // "DIR/.NAME.partial" and renamed to "DIR/NAME" only by commit(); if the command fails (an
@@ -39,7 +51,7 @@ class OutputSet {
   OutputSet& operator=(const OutputSet&) = delete;
   ~OutputSet();
 
-  std::ofstream& open(const std::string& name);
+  std::ostream& open(const std::string& name);
   void write_json(const std::string& name, const nlohmann::json& value);
   // Flushes, fsyncs and renames every open file into place.
   void commit();
@@ -48,7 +60,7 @@ class OutputSet {
 
  private:
   std::filesystem::path dir_;
-  std::map<std::string, std::unique_ptr<std::ofstream>> files_;
+  std::map<std::string, std::unique_ptr<OutputFile>> files_;
   bool committed_ = false;
 };
 

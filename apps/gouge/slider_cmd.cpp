@@ -370,6 +370,8 @@ Scene read_scene(Config& cfg) {
   sc.trajectory = cfg.boolean("output.trajectory", true);
   sc.summary = cfg.boolean("output.summary", true);
   sc.samples = static_cast<std::size_t>(cfg.integer("output.samples", 2001, Range::closed(2, 1e8)));
+  limit_output_size(cfg, sc.trajectory ? csv_bytes(static_cast<double>(std::max<long>(long(sc.samples), 50 * sc.events)), 6) : 0.0,
+                    "trajectory.csv of output.samples rows");
   cfg.reject_unknown();
   return sc;
 }
@@ -680,6 +682,8 @@ void run(const Options& o) {
 }
 
 }  // namespace
+
+void read_slider_scene(Config& cfg) { read_scene(cfg); }
 
 void add_slider_command(CLI::App& app) {
   auto opts = std::make_shared<Options>();

@@ -180,9 +180,10 @@ std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std
     // contact store for a chunk without a packing, else +0.0 and the packed pairs' springs.
     double* __restrict S_d[3] = {buf[PairBuffer::Sdx], buf[PairBuffer::Sdy], buf[PairBuffer::Sdz]};
     if (fresh) {
-        const double* __restrict ds = a.delta[0].data();
+        // element by element: an empty contact store has delta == nullptr, which must not be dereferenced
+        const Eigen::Vector3d* __restrict ds = a.delta;
         for (std::size_t k = m0; k < m1; ++k)
-            for (std::size_t d = 0; d < 3; ++d) S_d[d][k - m0] = ds[3 * k + d];
+            for (std::size_t d = 0; d < 3; ++d) S_d[d][k - m0] = ds[k][d];
     } else {
         for (std::size_t d = 0; d < 3; ++d) std::fill(S_d[d], S_d[d] + (m1 - m0), 0.0);
         for (std::size_t q = 0, nq = a.packed.n[c]; q < nq; ++q)

@@ -4,7 +4,10 @@
 # installed nor exported, and so never hands -Werror or -fsanitize to a project that links gouge.
 add_library(gouge_warnings INTERFACE)
 target_compile_options(gouge_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${GOUGE_WERROR}>:-Werror>)
+# Every sanitizer finding stops the program (-fno-sanitize-recover): UBSan would otherwise print and go on, and the
+# test would pass.
 if(GOUGE_SANITIZE)
-  target_compile_options(gouge_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
-  target_link_options(gouge_warnings INTERFACE -fsanitize=address,undefined)
+  target_compile_options(gouge_warnings INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all
+                                                  -fno-omit-frame-pointer)
+  target_link_options(gouge_warnings INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all)
 endif()

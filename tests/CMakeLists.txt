@@ -1,6 +1,10 @@
 # SPDX-License-Identifier: MIT
 # Catch2 tests, mirroring the modules.
 include(Catch)
+# Catch2's implementation (CATCH_CONFIG_MAIN) is compiled here once, without gouge_warnings: its regex code trips
+# GCC 12's -Wmaybe-uninitialized under the sanitizers, and it is Catch2's code, not ours. The test files, which
+# only include the declarations, keep every warning and -Werror. Every Catch2 test is labelled `fast` (CI runs
+# that label under ASan + UBSan).
 add_library(gouge_test_main STATIC test_main.cpp)
 target_link_libraries(gouge_test_main PUBLIC Catch2::Catch2)
 target_compile_features(gouge_test_main PUBLIC cxx_std_20)

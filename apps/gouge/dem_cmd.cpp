@@ -336,6 +336,9 @@ class DemRun {
     j["parameters"] = cfg_.used();
     j["resolved"] = spec_json(spec_);
     atomic_write(dir_ / "summary.json", j.dump(2) + "\n");
+    auto shown = [&](const char* k) { return j[k].is_number() ? shortest(j[k].get<double>()) : std::string("n/a"); };
+    std::cout << "dem run: mu_mean = " << shown("mu_mean") << ", H_mean = " << shown("H_mean") << ", strain "
+              << shown("strain") << " -> " << dir_.string() << "\n";
   }
 
   fs::path dir_;

@@ -307,6 +307,7 @@ std::string dem_keys_help() {
         "  output.snapshots = false    write snapshots/snap_NNNNNN.vtk (legacy VTK, OVITO/ParaView); with\n"
         "      output.snapshot_every = 10*run.sample_every (steps), output.snapshot_walls = true,\n"
         "      output.snapshot_format = \"vtk\" (or \"xyz\": extended XYZ, snap_NNNNNN.xyz)\n"
+        "  output.max_bytes = 1e9    refuse a run whose outputs would take more (estimated before anything is written)\n"
         "Outputs in DIR: scene.toml + run.json (the inputs, for --resume), series.csv (t,slip,V,mu,H,...; streamed),\n"
         "  profile.csv, snapshots/, checkpoint.bin (with --checkpoint-every), summary.json.\n"
         "  summary.json is written last and atomically: its presence means the run is complete.\n"

@@ -324,7 +324,9 @@ void run_step(const StepCliOptions& cli) {
   } catch (const dem::PhysicsFailure& e) {
     if (show) std::cerr << "\n";
     throw RunFailure(std::string("velocity step, realization ") + std::to_string(records.size() + 1) + ": " + e.what() +
-                     " (completed realizations are kept in " + (dir / "step.checkpoint").string() + ")");
+                     (fs::exists(dir / "step.checkpoint")
+                          ? " (completed realizations are kept in " + (dir / "step.checkpoint").string() + ")"
+                          : std::string(" (before any checkpoint: nothing to resume)")));
   }
   if (show) std::cerr << "\r\033[K";
 

@@ -78,6 +78,7 @@ constexpr const char* key_help = R"(Scene keys (TOML tables; each can also be gi
   output.trajectory      write DIR/trajectory.csv (t,x,v,mu,mu_ss)                  default true
   output.summary         write DIR/summary.json                                     default true
   output.samples         trajectory rows, uniform in s from 0 to the stop          default 2001   >= 2
+  output.max_bytes       refuse a scene whose trajectory would take more bytes     default 1e9    > 0
 Physical scene (instead of slider.C, friction.D_c and friction.kappa; SI units written out, e.g. M = "2 kg"):
   block.M                block mass                        "kg" "g"                               > 0
   block.stiffness        spring stiffness M Omega^2        "N/m" "kN/m" "MN/m"   (or block.Omega)  > 0

@@ -52,7 +52,8 @@ constexpr const char* vstep_help = R"(Scene keys (TOML tables, or --set KEY=VALU
   step.samples        points of each relaxation curve fitted               default 400    >= 10
 --compare runs every evolution law (each with the keys above) into one table.
 Writes DIR/velocity_step.csv (evolution,V1,V2,D_fit,D_fit_err,D_expected,D_fit_over_expected,r_squared)
-and DIR/relaxation.csv (evolution,V2,slip,t,mu), DIR/velocity_step.png if --plot.)";
+and DIR/relaxation.csv (evolution,V2,slip,t,mu), DIR/velocity_step.json (every key used, --compare, version and
+git revision), DIR/velocity_step.png if --plot.)";
 
 // A law of mu (AnyEvolution) relaxing towards the power law.
 struct MuStep {

@@ -1,4 +1,0 @@
-// SPDX-License-Identifier: MIT
-// Catch2 main for the gouge::dem tests.
-#define CATCH_CONFIG_MAIN
-#include <catch2/catch.hpp>

@@ -127,8 +127,7 @@ void add_show_command(CLI::App& app) {
       "Print the resolved scene: every key the command reads, with the value it would use, its default, what is "
       "allowed and its unit, as TOML that can be saved and rerun (the same scene again). Checks the scene as the "
       "command would (exit 2 on bad input) and runs nothing.");
-  cmd->add_option("scene", opts->scene, "scene file (TOML); without it every key takes its default");
-  cmd->add_option("--set", opts->overrides, "override a scene key, KEY=VALUE (repeatable)")->allow_extra_args(false);
+  add_scene_options(*cmd, opts->scene, opts->overrides, "scene file (TOML); without it every key takes its default");
   cmd->add_option("--for", opts->command,
                   "the command the scene is for: \"slider\", \"dem run\" or \"dem step\" (default: from the scene's "
                   "tables: [step] -> dem step, [geometry], [loading], ... -> dem run, else slider)")

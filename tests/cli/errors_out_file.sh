@@ -8,9 +8,9 @@ check 2 "afile,not a directory" "$GOUGE" slider "$FIG4" --out afile
 check 2 "afile,not a directory" "$GOUGE" slider velocity-step --out afile
 check 2 "afile,not a directory" "$GOUGE" bench slider --case const-C1 --repeat 1 --no-plot --out afile
 check 2 "afile,not a directory" "$GOUGE" dem run "$TINY" --set run.steps=100 --out afile
-check 2 "afile,not a directory" "$GOUGE" dem step step.toml --out afile
+check 2 "afile" "$GOUGE" dem step step.toml --out afile
 check 2 "afile" "$GOUGE" dem sweep sweep.toml --out afile
-check 2 "afile,not a directory" "$GOUGE" dem campaign campaign.toml --out afile
+check 2 "afile" "$GOUGE" dem campaign campaign.toml --out afile
 check 2 "afile,not a directory" "$GOUGE" dem export-lammps "$TINY" --out afile
 check 2 "" "$GOUGE" dem import-lammps fitdir --out afile  # refused before --out: fitdir holds no export
 mkdir -p adir

@@ -64,14 +64,17 @@ int write_all(int fd, const char* p, std::size_t n) {
   return 0;
 }
 
-// fsync and close fd, then rename tmp to final_path; RunFailure naming final_path on any failure.
-void sync_close_rename(int fd, const fs::path& tmp, const fs::path& final_path) {
+// fsync and close fd; RunFailure naming final_path on any failure.
+void sync_close(int fd, const fs::path& final_path) {
   if (::fsync(fd) != 0) {
     const int err = errno;
     ::close(fd);
     write_failed(final_path, "syncing", err);
   }
   if (::close(fd) != 0) write_failed(final_path, "closing", errno);
+}
+
+void rename_into_place(const fs::path& tmp, const fs::path& final_path) {
   if (::rename(tmp.c_str(), final_path.c_str()) != 0) write_failed(final_path, "renaming it into place", errno);
 }
 
@@ -110,7 +113,8 @@ void atomic_write(const fs::path& path, const std::string& text) {
     ::close(fd);
     write_failed(path, "writing", err);
   }
-  sync_close_rename(fd, tmp, path);
+  sync_close(fd, path);
+  rename_into_place(tmp, path);
   guard.armed = false;
   fsync_dir(dir);
 }
@@ -131,7 +135,7 @@ class OutputFile : public std::streambuf {
   }
   std::ostream& stream() { return os_; }
   const fs::path& partial() const { return tmp_; }
-  // Writes out what is buffered, fsyncs, closes and renames into place; RunFailure on any failure.
+  // Writes out what is buffered, fsyncs and closes; RunFailure on any failure.
   void finish() {
     os_.flush();
     drain();
@@ -139,8 +143,9 @@ class OutputFile : public std::streambuf {
     if (!os_) write_failed(final_, "formatting", 0);
     const int fd = fd_;
     fd_ = -1;
-    sync_close_rename(fd, tmp_, final_);
+    sync_close(fd, final_);
   }
+  void rename() { rename_into_place(tmp_, final_); }
 
  protected:
   int_type overflow(int_type ch) override {
@@ -189,7 +194,9 @@ std::ostream& OutputSet::open(const std::string& name) {
 void OutputSet::write_json(const std::string& name, const nlohmann::json& value) { open(name) << value.dump(2) << "\n"; }
 
 void OutputSet::commit() {
+  // Every file complete on disk before any is renamed: a failed write leaves none of the set in place.
   for (auto& [name, file] : files_) file->finish();
+  for (auto& [name, file] : files_) file->rename();
   if (!files_.empty()) fsync_dir(dir_);
   committed_ = true;
 }

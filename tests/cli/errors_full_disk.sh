@@ -11,6 +11,7 @@ full() {  # full NAME DIR CMD...: DIR/.NAME.partial is /dev/full
   ln -sf /dev/full "$dir/.$name.partial"
   check 3 "$name,No space left on device" "$@"
   [ ! -e "$dir/$name" ] || fail "$dir/$name exists after a failed write"
+  [ -z "$(ls -A "$dir")" ] || fail "$dir holds $(ls -A "$dir") after a failed write (none of the set may appear)"
 }
 full trajectory.csv s1 "$GOUGE" slider "$FIG4" --out s1
 full summary.json s2 "$GOUGE" slider "$FIG4" --out s2

@@ -292,10 +292,7 @@ void run_campaign(const CampaignCliOptions& o) {
   const experiments::LayerPlan plan = experiments::plan_layers(specs, selected, o.layers, [&](std::size_t g, std::uint64_t seed) {
     return layer_done(layer_path(out, groups[g], seed), groups[g]);
   });
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (ec || !fs::is_directory(out))
-    throw InputError("--out '" + out.string() + "': cannot make it a directory (" + (ec ? ec.message() : "a file is in the way") + ")");
+  make_output_dir(out);
   json record = json::array();
   for (const auto& g : groups)
     record.push_back(json{{"name", g.name}, {"layers", g.spec.layers}, {"first_seed", g.spec.first_seed},

@@ -300,10 +300,7 @@ void run_sweep(const SweepCliOptions& o) {
   if (!o.shard.empty()) std::tie(shard_i, shard_n) = parse_shard(o.shard);
   const Sweep sweep = read_sweep(o.sweep);  // every case checked: nothing is written for a bad sweep
   const fs::path out = o.out.empty() ? fs::path("out") / fs::path(o.sweep).stem() : fs::path(o.out);
-  std::error_code ec;
-  fs::create_directories(out / "cases", ec);
-  if (ec || !fs::is_directory(out / "cases"))
-    throw InputError("--out '" + out.string() + "': cannot make it a directory (" + (ec ? ec.message() : "a file is in the way") + ")");
+  make_output_dir(out / "cases");
   atomic_write(out / "sweep.request.json",
                json{{"sweep", o.sweep}, {"scene", sweep.scene.string()}, {"cases", sweep.cases.size()}}.dump(2) + "\n");
 
@@ -357,7 +354,7 @@ void add_dem_sweep_command(CLI::App& dem) {
   cmd->add_option("sweep", opts->sweep, "Sweep TOML");
   cmd->add_option("--out", opts->out, "Output directory (default out/<sweep name>)");
   cmd->add_option("--jobs", opts->jobs, "Cases run at once (processes)")->check(CLI::Range(1, 256));
-  cmd->add_option("--threads", opts->threads, "OpenMP threads per case (default 1)")->check(CLI::Range(1, 1024));
+  cmd->add_option("--threads", opts->threads, "OpenMP threads per case (default 1)")->transform(thread_count());
   cmd->add_option("--shard", opts->shard, "Run only slice i of n (i/n, 0-based): cases with index % n == i");
   cmd->add_option("--collect", opts->collect, "Gather DIR/cases/*/fit.json into DIR/sweep.csv and exit");
   cmd->footer(sweep_help);

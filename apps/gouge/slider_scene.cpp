@@ -69,6 +69,7 @@ const char* const slider_key_help = R"(Scene keys (TOML tables; each can also be
   output.trajectory      write DIR/trajectory.csv (t,x,v,mu,mu_ss)                  default true
   output.summary         write DIR/summary.json                                     default true
   output.samples         trajectory rows, uniform in s from 0 to the stop          default 2001   >= 2
+  output.max_bytes       refuse a scene whose trajectory would take more bytes     default 1e9    > 0
 Physical scene (instead of slider.C, friction.D_c and friction.kappa; SI units written out, e.g. M = "2 kg"):
   block.M                block mass                        "kg" "g"                               > 0
   block.stiffness        spring stiffness M Omega^2        "N/m" "kN/m" "MN/m"   (or block.Omega)  > 0
@@ -493,6 +494,8 @@ SliderScene read_slider_scene(Config& cfg) {
   sc.trajectory = cfg.boolean("output.trajectory", true);
   sc.summary = cfg.boolean("output.summary", true);
   sc.samples = static_cast<std::size_t>(cfg.integer("output.samples", 2001, Range::closed(2, 1e8)));
+  const double rows = static_cast<double>(std::max<long>(static_cast<long>(sc.samples), cycles ? 50 * sc.events : 0));
+  limit_output_size(cfg, sc.trajectory ? csv_bytes(rows, 6) : 0.0, "trajectory.csv of output.samples rows");
   cfg.reject_unknown();
   return sc;
 }

@@ -38,14 +38,15 @@ set(GOUGE_PYTHON_INSTALL_DIR ${_gouge_py_dir} CACHE STRING
 # The libraries are static by default; the extension module is a shared object, so they are compiled as
 # position-independent code when the module is built. -fno-semantic-interposition keeps GCC's inlining of their
 # global functions as without -fPIC (a static library's symbols are never interposed).
-set_target_properties(gouge_slider gouge_analysis gouge_dem PROPERTIES POSITION_INDEPENDENT_CODE ON)
-foreach(lib gouge_slider gouge_analysis gouge_dem)
+set_target_properties(gouge_slider gouge_analysis gouge_dem gouge_experiments PROPERTIES POSITION_INDEPENDENT_CODE ON)
+foreach(lib gouge_slider gouge_analysis gouge_dem gouge_experiments)
   target_compile_options(${lib} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
 endforeach()
 
 pybind11_add_module(gouge_python MODULE NO_EXTRAS src/module.cpp src/errors.cpp src/friction.cpp src/slider.cpp
                     src/analysis.cpp src/dem.cpp)
-target_link_libraries(gouge_python PRIVATE gouge::friction gouge::slider gouge::analysis gouge::dem gouge_warnings)
+target_link_libraries(gouge_python PRIVATE gouge::friction gouge::slider gouge::analysis gouge::dem gouge::experiments
+                      gouge_warnings)
 target_include_directories(gouge_python PRIVATE ${CMAKE_BINARY_DIR}/generated)  # gouge_version.hpp
 add_dependencies(gouge_python gouge_version_header)
 # The package in the build tree: build/python/gouge/{__init__.py, ..., _gouge.*.so}; PYTHONPATH=build/python.

@@ -231,8 +231,6 @@ void run(const SliderOptions& o) {
 
 }  // namespace
 
-void read_slider_scene(Config& cfg) { read_scene(cfg); }
-
 void add_slider_command(CLI::App& app) {
   auto opts = std::make_shared<SliderOptions>();
   CLI::App* sub = app.add_subcommand(

@@ -10,6 +10,7 @@
 #include "bindings.hpp"
 #include "gouge/dem/scene.hpp"
 #include "gouge/dem/simulation.hpp"
+#include "gouge/experiments/prepare.hpp"
 
 namespace gouge::python {
 
@@ -126,7 +127,7 @@ void bind_dem(py::module_& m) {
            }),
            py::arg("scene"), py::arg("position"), py::arg("radius"), py::arg("velocity") = Array(),
            "Hand-placed grains: position (n, 3), radius (n), velocity (n, 3) or empty.")
-      .def("prepare", [](dm::Simulation& s) { py::gil_scoped_release release; return s.prepare(); },
+      .def("prepare", [](dm::Simulation& s) { py::gil_scoped_release release; return gouge::experiments::prepare(s).settled; },
            "Compress to P until settled (or prepare_max_time), then start the shear at scene.V; True if settled.")
       .def("step", [](dm::Simulation& s, std::int64_t n) { py::gil_scoped_release release; s.step(n); },
            py::arg("n") = 1, "Advance n time steps (velocity Verlet). Raises PhysicsFailure.")

@@ -147,9 +147,10 @@ assert s["law"] == {"name": "power", "mu0": 0.3, "s": 0.2, "phi": 0.3}, s["law"]
 ph = s["physical"]
 if model != "slip-controlled":  # tau = c (H/d) sqrt(m/(P d)) with the scene's H = 5 mm, d = 1 mm, m = 1.4 mg, P = 10 kPa
     tau = 0.9 * 5 * (1.4e-6 / (1e4 * 1e-3)) ** 0.5
-    assert abs(ph["tau_s"] / tau - 1) < 1e-12 and abs(s["C"] / (tau * 100.0) - 1) < 1e-12, (ph, s["C"])
-if model != "time-controlled":  # D_c = k H = 0.25 mm, in the unit N/(M Omega^2) = 50 / 2e4 m = 2.5 mm
-    assert abs(ph["D_c_m"] / 2.5e-4 - 1) < 1e-12 and abs(s["evolution_law"]["D_c"] / 0.1 - 1) < 1e-12, ph
+    Omega = (2e3 / 2.0) ** 0.5  # the scene's spring: 2 kN/m on 2 kg
+    assert abs(ph["tau_s"] / tau - 1) < 1e-12 and abs(s["C"] / (tau * Omega) - 1) < 1e-12, (ph, s["C"])
+if model != "time-controlled":  # D_c = k H = 0.25 mm, in the unit N/(M Omega^2) = 50 / 2e3 m = 25 mm
+    assert abs(ph["D_c_m"] / 2.5e-4 - 1) < 1e-12 and abs(s["evolution_law"]["D_c"] / 0.01 - 1) < 1e-12, ph
 PY
   ;;
 params_legacy)  # the old sweep's fit, written before params.json had a relaxation object

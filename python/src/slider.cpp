@@ -279,7 +279,7 @@ void block_methods(C& c) {
             return to_numpy({dy.begin(), dy.end()});
           });
         },
-        py::arg("y"), "d[x, v, mu, w]/ds at the state y.");
+        py::arg("z"), "d/ds of the offset state z the solvers integrate (z = 0 at the start: slip, v, mu - mu_s, w; see slider/spring_block.hpp).");
   c.def("jacobian",
         [](const B& b, const Array& y, double I_eps) {
           const sl::State s = state_from(y);
@@ -291,7 +291,7 @@ void block_methods(C& c) {
             return out;
           });
         },
-        py::arg("y"), py::arg("I_eps") = 1e-6, "The 4 x 4 Jacobian d(rhs)/dy (row-major, as the solvers use it).");
+        py::arg("z"), py::arg("I_eps") = 1e-6, "The 4 x 4 Jacobian d(rhs)/dz at the offset state z (row-major, as the solvers use it).");
 }
 
 }  // namespace

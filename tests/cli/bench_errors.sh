@@ -11,7 +11,7 @@ stderr_has "--out 'afile' exists and is not a directory"
 expect_rc 2 "$GOUGE" bench slider --out ok --case no-such-case --repeat 1 --no-plot
 stderr_has "no-such-case"
 [ ! -e ok ] || fail "output written for a bad --case"
-expect_rc 3 "$GOUGE" bench slider --out /proc/gouge-bench-test $small
+expect_rc 2 "$GOUGE" bench slider --out /proc/gouge-bench-test $small
 stderr_has "/proc/gouge-bench-test"
 stderr_has "No such file or directory\|Operation not permitted\|Permission denied"
 ! grep -q "terminate called" "$WORK/stderr" || fail "an abort"

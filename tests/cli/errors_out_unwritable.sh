@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # Every command given an output path that cannot be created (under /proc, which refuses new entries even to
-# root): exit 2, the path and the OS's reason named, no abort.
+# root): exit 2 for an output directory, exit 3 for an output file that cannot be written (gouge fit --out), the
+# path and the OS's reason named, no abort.
 . "$(dirname "$0")/errors_lib.sh"
 bad=/proc/gouge_no/out
 check 2 "$bad" "$GOUGE" slider "$FIG4" --out $bad
@@ -11,7 +12,7 @@ check 2 "$bad" "$GOUGE" dem run "$TINY" --set run.steps=100 --out $bad
 check 2 "$bad" "$GOUGE" dem step step.toml --out $bad
 check 2 "$bad" "$GOUGE" dem sweep sweep.toml --out $bad
 check 2 "$bad" "$GOUGE" dem campaign campaign.toml --out $bad
-check 2 "$bad" "$GOUGE" dem export-lammps "$TINY" --out $bad
-check 2 "/proc/gouge_no" "$GOUGE" fit fitdir --tau mu --out $bad/params.json
-check 2 "/proc/x" "$GOUGE" fit fitdir --tau mu --out /proc/x
+check 2 "$bad" "$GOUGE" dem export-lammps "$TINY" --set contact.sliding_rule=linear_history --out $bad
+check 3 "/proc/gouge_no" "$GOUGE" fit fitdir --tau mu --out $bad/params.json  # a file output: failed while writing
+check 3 "/proc/x" "$GOUGE" fit fitdir --tau mu --out /proc/x
 finish

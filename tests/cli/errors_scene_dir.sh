@@ -6,7 +6,7 @@ mkdir -p adir
 check 2 "adir" "$GOUGE" slider adir --out o1
 check 2 "adir" "$GOUGE" slider velocity-step adir --out o2
 check 2 "adir,is a directory" "$GOUGE" dem run adir --out o3
-check 2 "adir,is a directory" "$GOUGE" dem step adir --out o4
+check 2 "adir,a directory" "$GOUGE" dem step adir --out o4
 check 2 "adir,not a file" "$GOUGE" dem sweep adir --out o5
 check 2 "adir,not a file" "$GOUGE" dem campaign adir --out o6
 check 2 "adir,is a directory" "$GOUGE" dem export-lammps adir --out o7

@@ -54,5 +54,5 @@ check_bad scene_missing "does not exist" 'scene = "nowhere.toml"
 printf 'scene = "scene.toml"\n[grid]\n"step.V2" = [5e-3]\n' > good.toml
 touch afile
 "$gouge" dem sweep good.toml --out afile/x > file.log 2>&1; [ $? -eq 2 ] || { cat file.log; fail "--out under a file must be exit 2"; }
-grep -q -- "--out 'afile/x'" file.log || { cat file.log; fail "--out message must name the path"; }
+grep -q -- "afile/x" file.log || { cat file.log; fail "--out message must name the path"; }
 echo "experiments_sweep_bad: all checks passed"

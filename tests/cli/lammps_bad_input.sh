@@ -55,7 +55,7 @@ check_bad "edited"            import-lammps stepexp --out out
 touch afile
 check_bad "--out 'afile' exists and is not a directory" export-lammps "$STEP" --set contact.sliding_rule=linear_history --out afile
 check_bad "--out 'afile' exists and is not a directory" import-lammps stepexp --out afile
-expect_rc 3 "$GOUGE" dem export-lammps "$TINY" --set contact.sliding_rule=linear_history --out /proc/gouge-export-test --threads 1
+expect_rc 2 "$GOUGE" dem export-lammps "$TINY" --set contact.sliding_rule=linear_history --out /proc/gouge-export-test --threads 1
 stderr_has "/proc/gouge-export-test"
 stderr_has "No such file or directory\|Operation not permitted\|Permission denied"
 ! grep -q "terminate called" "$WORK/stderr" || fail "an abort"

@@ -30,7 +30,7 @@ stderr_has "series.lammps"
 [ ! -e exp/series.csv ] && [ ! -e exp/summary.json ] || fail "import wrote output before the LAMMPS run"
 
 LMP=$LMP exp/run.sh || fail "LAMMPS failed: $(tail -5 exp/log.lammps)"
-expect_rc 3 "$GOUGE" dem import-lammps exp --out /proc/gouge-import-test   # no directory can be made there
+expect_rc 2 "$GOUGE" dem import-lammps exp --out /proc/gouge-import-test   # no directory can be made there
 stderr_has "/proc/gouge-import-test"
 [ -z "$(find exp -name '.*.partial')" ] || fail "a .partial file is left in exp"
 expect_rc 0 "$GOUGE" dem import-lammps exp --out imp

@@ -116,7 +116,8 @@ def test_no_slip_and_block_methods():
     b = sl.SpringBlock(**FIG4)
     y = b.initial()
     np.testing.assert_array_equal(y, [-0.6, 0.0, 0.6, 0.0])
-    np.testing.assert_allclose(b.rhs(y), [0.0, 0.0, -(0.6 - 0.3), 0.0], atol=0)
+    # rhs takes the offset state z = y - initial() (slider/spring_block.hpp): the start is z = 0
+    np.testing.assert_allclose(b.rhs(np.zeros(4)), [0.0, 0.0, -(0.6 - 0.3), 0.0], atol=0)
     J = b.jacobian(y)
     assert J.shape == (4, 4) and J[0, 1] == 1.0 and J[1, 0] == -1.0 and J[2, 2] == -1.0
     assert b.C == 1.0 and "SpringBlock(steady=Power(mu0=0.3" in repr(b)

@@ -10,12 +10,12 @@ import numpy as np
 import pytest
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="module")  # one CTest runs one test file
 def source_dir():
     return pathlib.Path(os.environ.get("GOUGE_SOURCE_DIR", pathlib.Path(__file__).resolve().parents[2]))
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="module")  # one CTest runs one test file
 def gouge_exe():
     exe = os.environ.get("GOUGE_EXE", "")
     if not exe:
@@ -34,7 +34,7 @@ class Cli:
         return p.returncode, p.stdout, p.stderr
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="module")  # one CTest runs one test file
 def cli(gouge_exe, source_dir):
     return Cli(gouge_exe, source_dir)
 

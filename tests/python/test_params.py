@@ -50,7 +50,8 @@ def test_results_params_json_gives_the_clis_block_and_slip(cli, source_dir, tmp_
     keywords, mu_s = physical_block(source_dir / "examples/scenes/from_params.toml")
     block, record = sl.from_params(law, mu_s=mu_s, **keywords)
     for key, value in record["physical"].items():
-        assert summary["physical"][key] == value, key
+        # the same unit conversions in C++ and in Python: equal to the last bit or two
+        assert summary["physical"][key] == (pytest.approx(value, rel=1e-15) if isinstance(value, float) else value), key
     sol = sl.solve(block, "cvode-bdf", samples=2001)
     for key in ("stop_time", "slip", "v_max", "mu_min", "law", "evolution_law", "C", "kappa", "steps"):
         assert sol[key] == summary[key], key
@@ -134,8 +135,10 @@ def test_from_params_checks_the_physical_block(source_dir):
     with pytest.raises(gouge.InvalidParameter) as e:
         sl.from_params(law, **{**FROM_PARAMS, "Omega": 100.0})
     assert e.value.field == "block.stiffness"
+    # a time-controlled law needs P for tau (eq. 6): the old sweep's fit
+    time_law = params.read(source_dir / "docs/results/sweep_full/params.json")
     with pytest.raises(gouge.InvalidParameter) as e:
-        sl.from_params(law, **{**FROM_PARAMS, "P": None})
+        sl.from_params(time_law, **{**FROM_PARAMS, "P": None})
     assert (e.value.field, e.value.value) == ("layer.P", "missing")
     with pytest.raises(gouge.InvalidParameter) as e:
         sl.from_params(law, **{**FROM_PARAMS, "m": -1.0})

@@ -10,4 +10,9 @@ if(GOUGE_SANITIZE)
   target_compile_options(gouge_warnings INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all
                                                   -fno-omit-frame-pointer)
   target_link_options(gouge_warnings INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all)
+  # GCC 12's -Wmaybe-uninitialized misfires on ASan-instrumented libstdc++ <regex> (std::function inside
+  # _State): off in this build only, where the sanitizer itself checks uninitialised use.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(gouge_warnings INTERFACE -Wno-maybe-uninitialized)
+  endif()
 endif()

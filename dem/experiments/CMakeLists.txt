@@ -18,6 +18,7 @@ add_library(gouge_experiments
   src/observers.cpp
   src/layer_steps.cpp
   src/campaign.cpp
+  src/branch_origins.cpp
 )
 add_library(gouge::experiments ALIAS gouge_experiments)
 target_compile_features(gouge_experiments PUBLIC cxx_std_20)

@@ -120,3 +120,17 @@ TEST_CASE("run_layers: a failing layer is reported with its job, and no further 
   CHECK(out.failures[0].first.seed == groups[0].first_seed);
   CHECK_THAT(out.failures[0].second, Catch::Contains("overlap"));
 }
+
+TEST_CASE("run_layers: an exception of any type from the events is a reported failure", "[campaign][dem]") {
+  std::vector<ge::LayerGroupSpec> groups(1);
+  groups[0].scene = ge::test::tiny_scene();
+  groups[0].protocol = tiny_protocol();
+  groups[0].layers = 2;
+  const ge::LayerPlan plan = ge::plan_layers(groups, {}, std::nullopt, {});
+  ge::LayerRunEvents events;
+  events.completed = [&](const ge::LayerJob&, int, const ge::LayerRecord&, double) { throw 42; };
+  const ge::LayerRunOutcome out = ge::run_layers(groups, plan.todo, 2, events);
+  CHECK(out.finished == 0);
+  REQUIRE_FALSE(out.failures.empty());
+  CHECK_THAT(out.failures[0].second, Catch::Contains("not a std::exception"));
+}

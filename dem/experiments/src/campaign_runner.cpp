@@ -61,6 +61,10 @@ LayerRunOutcome run_layers(const std::vector<LayerGroupSpec>& groups, const std:
           std::lock_guard<std::mutex> g(lock);
           out.failures.emplace_back(job, e.what());
           failed = true;
+        } catch (...) {  // anything else, from the layer or the caller's events: reported, never std::terminate
+          std::lock_guard<std::mutex> g(lock);
+          out.failures.emplace_back(job, "an exception that is not a std::exception");
+          failed = true;
         }
       },
       [&] { return failed.load(); });

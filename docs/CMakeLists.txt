@@ -16,6 +16,13 @@ if(Python3_Interpreter_FOUND AND GOUGE_BUILD_CLI)
     set_tests_properties(docs.user_guide docs.snippets PROPERTIES LABELS "docs" TIMEOUT 120)
   endif()
 endif()
+# The verdict table of docs/velocity-step.md is the one the committed campaign fit gives (examples/campaign_verdict.py).
+if(Python3_Interpreter_FOUND AND GOUGE_BUILD_TESTS)
+  add_test(NAME docs.verdict
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/campaign_verdict.py
+                   ${PROJECT_SOURCE_DIR}/docs/results/campaign --check ${CMAKE_CURRENT_SOURCE_DIR}/velocity-step.md)
+  set_tests_properties(docs.verdict PROPERTIES LABELS "docs" TIMEOUT 60)
+endif()
 
 find_package(Doxygen QUIET OPTIONAL_COMPONENTS dot)
 if(DOXYGEN_FOUND)
@@ -27,10 +34,8 @@ if(DOXYGEN_FOUND)
     set(GOUGE_DOXYGEN_HAVE_DOT NO)
   endif()
   set(GOUGE_DOXYGEN_INPUT "")
-  foreach(module friction slider analysis dem experiments)
-    if(EXISTS ${PROJECT_SOURCE_DIR}/${module}/include)
-      string(APPEND GOUGE_DOXYGEN_INPUT " \"${PROJECT_SOURCE_DIR}/${module}/include\"")
-    endif()
+  foreach(dir friction slider dem dem/analysis dem/experiments dem/lammps)
+    string(APPEND GOUGE_DOXYGEN_INPUT " \"${PROJECT_SOURCE_DIR}/${dir}/include\"")
   endforeach()
   configure_file(${CMAKE_CURRENT_SOURCE_DIR}/Doxyfile.in ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile @ONLY)
   add_custom_target(docs COMMAND Doxygen::doxygen ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile

@@ -1,7 +1,5 @@
 # SPDX-License-Identifier: MIT
 # End-to-end tests of the gouge executable, one CMake fragment per subcommand family.
 foreach(part slider dem experiments lammps fit bench errors)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}.cmake)
-    include(${CMAKE_CURRENT_SOURCE_DIR}/${part}.cmake)
-  endif()
+  include(${CMAKE_CURRENT_SOURCE_DIR}/${part}.cmake)
 endforeach()

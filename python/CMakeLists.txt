@@ -44,7 +44,7 @@ foreach(lib gouge_slider gouge_analysis gouge_dem gouge_experiments)
 endforeach()
 
 pybind11_add_module(gouge_python MODULE NO_EXTRAS src/module.cpp src/errors.cpp src/friction.cpp src/slider.cpp
-                    src/analysis.cpp src/dem.cpp)
+                    src/scan.cpp src/quasi_static.cpp src/analysis.cpp src/dem.cpp)
 target_link_libraries(gouge_python PRIVATE gouge::friction gouge::slider gouge::analysis gouge::dem gouge::experiments
                       gouge_warnings)
 target_include_directories(gouge_python PRIVATE ${CMAKE_BINARY_DIR}/generated)  # gouge_version.hpp

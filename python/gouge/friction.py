@@ -5,7 +5,8 @@ Steady laws mu_ss(I): Constant(mu_d), Power(mu0, s, phi) (eq. 14), Midi(mu_1, mu
 dmu_ss_dI(I). Evolution laws: LengthFree(tau) (eq. 8), SlipControlled(D_c), Mixed(D_c, tau); methods rate(mu,
 mu_ss, v), drate_dmu(v), drate_dmu_ss(v), drate_dv(mu, mu_ss, v), relaxation_slip(v). Rate-and-state:
 RateStateParams(a, b, D_c, V_star, mu_star) with mu(V, theta), mu_classic, theta_ss, mu_ss, psi; Aging() and
-Slip() with rate(V, theta, params). Law(steady, evolution) is gouge::friction::AnyLaw; make_steady(name, **p) and
+Slip() with rate(V, theta, params) (make_state_evolution(name)); slip_rate(form, a, V_star, mu, psi) inverts
+mu(V, psi) in either form of rate_state_forms(). Law(steady, evolution) is gouge::friction::AnyLaw; make_steady(name, **p) and
 make_evolution(name, **p) build a law by name (steady_names(), evolution_names()). Granular scales:
 relaxation_time (eq. 6), inertial_number, slider_numbers.
 """
@@ -31,10 +32,14 @@ paper_c = _m.paper_c
 relaxation_time = _m.relaxation_time
 inertial_number = _m.inertial_number
 slider_numbers = _m.slider_numbers
+make_state_evolution = _m.make_state_evolution
+rate_state_forms = _m.rate_state_forms
+slip_rate = _m.slip_rate
 
 STEADY_LAWS = (Constant, Power, Midi)
 EVOLUTION_LAWS = (LengthFree, SlipControlled, Mixed)
 
 __all__ = ["Constant", "Power", "Midi", "LengthFree", "SlipControlled", "Mixed", "RateStateParams", "Aging", "Slip",
            "Law", "SliderNumbers", "steady_names", "evolution_names", "make_steady", "make_evolution", "paper_law",
-           "paper_c", "relaxation_time", "inertial_number", "slider_numbers", "STEADY_LAWS", "EVOLUTION_LAWS"]
+           "paper_c", "relaxation_time", "inertial_number", "slider_numbers", "make_state_evolution", "rate_state_forms",
+           "slip_rate", "STEADY_LAWS", "EVOLUTION_LAWS"]

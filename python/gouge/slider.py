@@ -5,7 +5,13 @@ Blocks: SpringBlock(steady, evolution, mu_s, kappa, v_init) (one slip), DrivenBl
 stick-slip cycles), RateStateBlock(params, mu_s, v_init, evolution) (rate-and-state). solve(block, method,
 tolerances, samples) returns a Solution (summary dict + trajectory arrays); sample_at(block, times, ...) the state
 at given times; closed_form(s, C, mu_s, mu_d) eqs. 11-12; methods() the method names; from_params(...) the block a
-params.json and a physical block give (as `gouge slider --params`).
+params.json and a physical block give (as `gouge slider --params`). scan(block, grid | points, method, tolerances)
+solves many slips with one integrator (as `gouge slider scan`), returning a ScanResult of columns.
+
+The friction lab's quasi-static slider (no inertia, dmu/dt = k (V_lp(t) - v)): QuasiStatic(law, k, v_init, load)
+with law RateStateLaw(form, a, mu_star, V_star, states=[StateVariable(law, b, D_c), ...]) or LengthFreeLaw(steady,
+tau, kappa) and load a LoadPoint (velocity_steps(t, V), slide_hold_slide(V, slide, holds)); solve_quasi_static(
+problem, times, method, tolerances) returns a Solution; uniform_times(t_end, dt).
 """
 import math
 
@@ -23,6 +29,17 @@ solve = _m.solve
 sample_at = _m.sample_at
 closed_form = _m.closed_form
 methods = _m.methods
+scan = _m.scan
+ScanResult = _m.ScanResult
+LoadPoint = _m.LoadPoint
+velocity_steps = _m.velocity_steps
+slide_hold_slide = _m.slide_hold_slide
+uniform_times = _m.uniform_times
+StateVariable = _m.StateVariable
+RateStateLaw = _m.RateStateLaw
+LengthFreeLaw = _m.LengthFreeLaw
+QuasiStatic = _m.QuasiStatic
+solve_quasi_static = _m.solve_quasi_static
 
 
 def _invalid(field, value, allowed):
@@ -92,4 +109,6 @@ def from_params(params, *, M, N, d, m, H, P=None, stiffness=None, Omega=None, mu
 
 
 __all__ = ["Tolerances", "SpringBlock", "DrivenBlock", "RateStateBlock", "Solution", "solve", "sample_at",
-           "closed_form", "methods", "from_params"]
+           "closed_form", "methods", "from_params", "scan", "ScanResult", "LoadPoint", "velocity_steps",
+           "slide_hold_slide", "uniform_times", "StateVariable", "RateStateLaw", "LengthFreeLaw", "QuasiStatic",
+           "solve_quasi_static"]

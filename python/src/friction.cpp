@@ -166,6 +166,8 @@ void bind_friction(py::module_& m) {
   evolution_methods(mixed);
   mixed.def("inverse_time", py::vectorize([](const fr::Mixed* e, double v) { return e->inverse_time(v); }),
             py::arg("v"), "g(|v|) = |v| / (D_c + |v| tau) (1/tau for D_c = 0).");
+  mixed.def("dinverse_time", py::vectorize([](const fr::Mixed* e, double v) { return e->dinverse_time(v); }),
+            py::arg("v"), "dg/dv of inverse_time.");
 
   // Rate-and-state.
   py::class_<fr::RateStateParams> rs(m, "RateStateParams",
@@ -201,6 +203,27 @@ void bind_friction(py::module_& m) {
       });
   state_law_class<fr::Aging>(m, "Aging", "Dieterich's aging law dtheta/dt = 1 - V theta / D_c.");
   state_law_class<fr::Slip>(m, "Slip", "Ruina's slip law dtheta/dt = -(V theta/D_c) ln(V theta/D_c).");
+  m.def("make_state_evolution",
+        [](const std::string& name) {
+          if (auto e = fr::make_state_evolution(name)) return *e;
+          invalid("friction.evolution", "\"" + name + "\"", "\"aging\", \"slip\"", "friction");
+        },
+        py::arg("name"), "Aging() or Slip() by name ('aging', 'slip').");
+  m.def("rate_state_forms", [] {
+    std::vector<std::string> out;
+    for (std::string_view n : fr::rate_state_form_names) out.emplace_back(n);
+    return out;
+  }, "The forms of mu(V, psi): 'logarithmic' (psi + a ln(V/V*), as rsfmodel) and 'regularized' (a asinh(...)).");
+  m.def("slip_rate",
+        py::vectorize([](std::string form, double a, double V_star, double mu, double psi) {
+          if (form != fr::rate_state_form_names[0] && form != fr::rate_state_form_names[1])
+            invalid("friction.form", "\"" + form + "\"", "\"logarithmic\", \"regularized\"", "friction");
+          const auto f = form == fr::rate_state_form_names[0] ? fr::RateStateForm::logarithmic : fr::RateStateForm::regularized;
+          return fr::slip_rate(f, a, V_star, mu, psi);
+        }),
+        py::arg("form"), py::arg("a"), py::arg("V_star"), py::arg("mu"), py::arg("psi"),
+        "V with mu(V, psi) = mu in the form ('logarithmic': V* e^{(mu - psi)/a}; 'regularized': the inverse of "
+        "a asinh(V/(2V*) e^{psi/a})), on arrays (broadcast).");
 
   // AnyLaw: the run-time choice of a steady law and an evolution law.
   py::class_<fr::AnyLaw>(m, "Law",

@@ -13,58 +13,12 @@
 #include "gouge/friction/friction.hpp"
 #include "gouge/slider/slider.hpp"
 #include "laws.hpp"
+#include "slider_common.hpp"
 
 namespace gouge::python {
 
 namespace fr = gouge::friction;
 namespace sl = gouge::slider;
-
-namespace {
-
-// The blocks as Python holds them: the law chosen at run time, entering the templated solver by one visit.
-struct Block {
-  fr::AnyLaw law;
-  double mu_s = 0.6, kappa = 1.0, v_init = 0.0;
-};
-struct Driven {
-  Block block;
-  double v0 = 0.0;
-};
-using StateLaw = std::variant<fr::Aging, fr::Slip>;
-struct RateState {
-  fr::RateStateParams p{0.01, 0.015, 1e-3, 1.0, 0.6};
-  double mu_s = 0.7, v_init = 1e-3;
-  StateLaw evolution{fr::Aging{}};
-};
-
-template <class F>
-decltype(auto) with_block(const Block& b, F&& f) {
-  return fr::visit(
-      [&](const auto& law, const auto& evo) {
-        const sl::SpringBlock<std::decay_t<decltype(law)>, std::decay_t<decltype(evo)>> blk{evo, b.mu_s, b.kappa, law,
-                                                                                             b.v_init};
-        return f(blk);
-      },
-      b.law);
-}
-template <class F>
-decltype(auto) with_block(const Driven& d, F&& f) {
-  return with_block(d.block, [&](const auto& blk) {
-    const sl::DrivenBlock<typename std::decay_t<decltype(blk)>::law_type,
-                          typename std::decay_t<decltype(blk)>::evolution_type>
-        driven{blk, d.v0};
-    return f(driven);
-  });
-}
-template <class F>
-decltype(auto) with_block(const RateState& r, F&& f) {
-  return std::visit(
-      [&](const auto& evo) {
-        const sl::RateStateBlock<std::decay_t<decltype(evo)>> blk{r.p, r.mu_s, r.v_init, evo};
-        return f(blk);
-      },
-      r.evolution);
-}
 
 std::vector<std::string> method_names() {
   std::vector<std::string> out;
@@ -113,6 +67,53 @@ void add_tolerances(py::dict& d, const sl::Tolerances& tol) {
   d["units"] = "dimensionless: time s = Omega t, length in N/(M Omega^2), v in N/(M Omega)";
 }
 
+namespace {
+
+// The blocks as Python holds them: the law chosen at run time, entering the templated solver by one visit.
+struct Block {
+  fr::AnyLaw law;
+  double mu_s = 0.6, kappa = 1.0, v_init = 0.0;
+};
+struct Driven {
+  Block block;
+  double v0 = 0.0;
+};
+using StateLaw = std::variant<fr::Aging, fr::Slip>;
+struct RateState {
+  fr::RateStateParams p{0.01, 0.015, 1e-3, 1.0, 0.6};
+  double mu_s = 0.7, v_init = 1e-3;
+  StateLaw evolution{fr::Aging{}};
+};
+
+template <class F>
+decltype(auto) with_block(const Block& b, F&& f) {
+  return fr::visit(
+      [&](const auto& law, const auto& evo) {
+        const sl::SpringBlock<std::decay_t<decltype(law)>, std::decay_t<decltype(evo)>> blk{evo, b.mu_s, b.kappa, law,
+                                                                                             b.v_init};
+        return f(blk);
+      },
+      b.law);
+}
+template <class F>
+decltype(auto) with_block(const Driven& d, F&& f) {
+  return with_block(d.block, [&](const auto& blk) {
+    const sl::DrivenBlock<typename std::decay_t<decltype(blk)>::law_type,
+                          typename std::decay_t<decltype(blk)>::evolution_type>
+        driven{blk, d.v0};
+    return f(driven);
+  });
+}
+template <class F>
+decltype(auto) with_block(const RateState& r, F&& f) {
+  return std::visit(
+      [&](const auto& evo) {
+        const sl::RateStateBlock<std::decay_t<decltype(evo)>> blk{r.p, r.mu_s, r.v_init, evo};
+        return f(blk);
+      },
+      r.evolution);
+}
+
 void add_block(py::dict& d, const Block& b) {
   d["mu_s"] = b.mu_s;
   d["kappa"] = b.kappa;
@@ -155,11 +156,6 @@ py::dict columns(const std::vector<sl::Sample>& samples) {
   return py::dict(py::arg("t") = to_numpy(t), py::arg("x") = to_numpy(x), py::arg("v") = to_numpy(v),
                   py::arg("mu") = to_numpy(mu), py::arg("mu_ss") = to_numpy(mu_ss), py::arg("w") = to_numpy(w));
 }
-
-struct Solution {
-  py::dict summary;
-  py::dict trajectory;
-};
 
 // The uniform grid k stop / (samples - 1), k = 1 .. samples - 2 (the start and the stop are added by the caller).
 std::vector<double> inner_grid(const sl::Result& r, std::size_t samples) {
@@ -408,10 +404,11 @@ void bind_slider(py::module_& m) {
              throw py::attribute_error("Solution has no trajectory column or summary key '" + k + "'");
            })
       .def("__repr__", [](const Solution& s) {
-        auto get = [&](const char* k) { return py::repr(s.summary[k]).cast<std::string>(); };
-        return "Solution(status=" + get("status") + ", method=" + get("method") + ", stop_time=" + get("stop_time") +
-               ", slip=" + get("slip") + ", v_max=" + get("v_max") + ", mu_min=" + get("mu_min") +
-               ", samples=" + get("samples") + ")";
+        std::string out;
+        for (const char* k : {"status", "method", "stop_time", "t_end", "slip", "v_max", "mu_min", "mu_end", "samples"})
+          if (s.summary.contains(k))
+            out += (out.empty() ? "" : ", ") + std::string(k) + "=" + py::repr(s.summary[k]).cast<std::string>();
+        return "Solution(" + out + ")";
       });
 
   const char* solve_doc =
@@ -451,6 +448,8 @@ void bind_slider(py::module_& m) {
       "solve(SpringBlock(Constant(mu_d), LengthFree(C), mu_s), 'analytic').");
   m.def("methods", &method_names, "The method names solve() takes: 'analytic', 'cvode-bdf', 'cvode-adams', "
                                   "'gsl-rk8pd', 'gsl-rkf45', 'gsl-msbdf'.");
+  bind_scan(m);
+  bind_quasi_static(m);
 }
 
 }  // namespace gouge::python

@@ -14,7 +14,7 @@ set(_env PYTHONPATH=${GOUGE_PYTHON_BUILD_DIR} PYTHONDONTWRITEBYTECODE=1 MPLBACKE
          GOUGE_LAW_VALUES=$<TARGET_FILE:gouge_python_law_values> GOUGE_CMAKE=${CMAKE_COMMAND}
          GOUGE_PYTHON_INSTALL_DIR=${GOUGE_PYTHON_INSTALL_DIR} GOUGE_INSTALL_PREFIX=${CMAKE_INSTALL_PREFIX}
          GOUGE_PYTHON=${Python_EXECUTABLE} OMP_NUM_THREADS=1)
-foreach(part friction slider params analysis dem docs install)
+foreach(part friction slider scan quasi_static params analysis dem docs install)
   add_test(NAME python.${part}
            COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_${part}.py)
   set_tests_properties(python.${part} PROPERTIES ENVIRONMENT "${_env}" LABELS python TIMEOUT 300)

@@ -53,6 +53,15 @@ int main() {
       std::printf("aging rate %.17g %.17g %.17g\n", V, theta, fr::Aging{}.rate(V, theta, p));
       std::printf("slip rate %.17g %.17g %.17g\n", V, theta, fr::Slip{}.rate(V, theta, p));
     }
+  for (double v : {0.0, 1e-3, 0.5, 2.0})
+    std::printf("mixed dinverse_time %.17g %.17g\n", v, fr::Mixed{0.02, 2.5}.dinverse_time(v));
+  for (double mu : {0.55, 0.6, 0.7})
+    for (double psi : {0.5, 0.6, 0.75}) {
+      std::printf("logarithmic slip_rate %.17g %.17g %.17g\n", mu, psi,
+                  fr::slip_rate(fr::RateStateForm::logarithmic, 0.01, 1e-3, mu, psi));
+      std::printf("regularized slip_rate %.17g %.17g %.17g\n", mu, psi,
+                  fr::slip_rate(fr::RateStateForm::regularized, 0.01, 1e-3, mu, psi));
+    }
   for (double H : {2.0, 12.0})
     for (double P : {1e-3, 1e-2})
       std::printf("granular relaxation_time %.17g %.17g %.17g\n", H, P, fr::relaxation_time(1.1, H, 1.0, 1.0, P));

@@ -61,6 +61,24 @@ def test_rate_and_state_equal_cpp():
         np.testing.assert_array_equal(law.rate(t[:, 0], t[:, 1], p), t[:, 2])
 
 
+def test_slip_rate_and_mixed_slope_equal_cpp():
+    t = VALUES[("mixed", "dinverse_time")]
+    np.testing.assert_array_equal(fr.Mixed(0.02, 2.5).dinverse_time(t[:, 0]), t[:, 1])
+    for form in fr.rate_state_forms():
+        t = VALUES[(form, "slip_rate")]
+        np.testing.assert_array_equal(fr.slip_rate(form, 0.01, 1e-3, t[:, 0], t[:, 1]), t[:, 2])
+    # slip_rate inverts mu(V, psi): the regularized form is RateStateParams.mu, the logarithmic one mu_classic
+    p = fr.RateStateParams(0.01, 0.015, 1e-3, 1.0, 0.6)
+    V, theta = np.array([1e-3, 0.5, 2.0]), np.array([1e-2, 1.0, 30.0])
+    np.testing.assert_allclose(fr.slip_rate("regularized", p.a, p.V_star, p.mu(V, theta), p.psi(theta)), V, rtol=1e-12)
+    np.testing.assert_allclose(fr.slip_rate("logarithmic", p.a, p.V_star, p.mu_classic(V, theta), p.psi(theta)), V,
+                               rtol=1e-12)
+    assert isinstance(fr.make_state_evolution("slip"), fr.Slip) and fr.rate_state_forms() == ["logarithmic", "regularized"]
+    with pytest.raises(gouge.InvalidParameter) as e:
+        fr.slip_rate("linear", 0.01, 1.0, 0.6, 0.6)
+    assert (e.value.field, e.value.value) == ("friction.form", '"linear"')
+
+
 def test_granular_relaxation_time_equals_cpp():
     t = VALUES[("granular", "relaxation_time")]
     np.testing.assert_array_equal(fr.relaxation_time(1.1, t[:, 0], 1.0, 1.0, t[:, 1]), t[:, 2])

@@ -38,17 +38,12 @@ def holds_and_healing(rows):
     return out
 
 
-def main(out):
+def draw(curves, path, title=None):
+    """The figure of docs/results/slide_hold_slide.png: curves is [(label, t, mu, [(hold, healing), ...]), ...],
+    one per law (t and mu sequences of numbers); writes it to path."""
     fig, (ax_a, ax_b) = plt.subplots(1, 2, figsize=(11, 4.2), gridspec_kw={"width_ratios": [1.6, 1]})
-    for n, (name, label) in enumerate(LAWS):
-        try:
-            rows = read_csv(out / name / "trajectory.csv", header=HEADER)
-        except InputError as e:
-            raise InputError(f"{e} (run `gouge slider examples/scenes/slide_hold_slide*.toml --out {out / name}` first)") from e
-        t = [float(r["t"]) for r in rows]
-        mu = [float(r["mu"]) for r in rows]
+    for n, (label, t, mu, hh) in enumerate(curves):
         ax_a.plot(t, mu, color=f"C{n}", lw=1, label=label)
-        hh = holds_and_healing(rows)
         ax_b.plot([h for h, _ in hh], [d for _, d in hh], "o-", color=f"C{n}", label=label)
     ax_a.set_xlabel("time t [s]")
     ax_a.set_ylabel(r"friction $\mu$")
@@ -60,8 +55,21 @@ def main(out):
     ax_b.set_ylabel(r"healing $\Delta\mu$ = peak $-$ $\mu$ before the hold")
     ax_b.set_title("(b) healing against the hold (a = 0.005, b = 0.01, D_c = 10 um, k = 0.01/um)", fontsize=10)
     ax_b.legend(fontsize=8)
+    if title:
+        fig.suptitle(title, fontsize=9)
     fig.tight_layout()
-    fig.savefig(out / "slide_hold_slide.png", dpi=120)
+    fig.savefig(path, dpi=120)
+
+
+def main(out):
+    curves = []
+    for name, label in LAWS:
+        try:
+            rows = read_csv(out / name / "trajectory.csv", header=HEADER)
+        except InputError as e:
+            raise InputError(f"{e} (run `gouge slider examples/scenes/slide_hold_slide*.toml --out {out / name}` first)") from e
+        curves.append((label, [float(r["t"]) for r in rows], [float(r["mu"]) for r in rows], holds_and_healing(rows)))
+    draw(curves, out / "slide_hold_slide.png")
     print(out / "slide_hold_slide.png")
     return 0
 

@@ -20,15 +20,14 @@ import pathlib
 import re
 import sys
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
 import numpy as np
 
 import gouge
 from gouge import friction as fr
 from gouge import slider as sl
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1]))  # examples/: the CLI's plot script
+from plot_slide_hold_slide import LAWS, draw, holds_and_healing  # noqa: E402  (matplotlib with the Agg backend)
 
 V, slide, holds = 1.0, 100.0, [10.0, 30.0, 100.0, 300.0, 1000.0]
 load = sl.slide_hold_slide(V, slide, holds)
@@ -42,31 +41,22 @@ def rate_state(evolution):
                            states=[sl.StateVariable(evolution, b=0.01, D_c=10.0)])
 
 
-laws = {
-    "aging": ("Dieterich aging", rate_state(fr.Aging())),
-    "slip": ("Ruina slip", rate_state(fr.Slip())),
-    "length-free": ("length-free (eq. 8)", sl.LengthFreeLaw(fr.Power(0.55, 0.05, 0.3), tau=10.0, kappa=1.0)),
-}
+laws = {"aging": rate_state(fr.Aging()), "slip": rate_state(fr.Slip()),
+        "length-free": sl.LengthFreeLaw(fr.Power(0.55, 0.05, 0.3), tau=10.0, kappa=1.0)}
 
 # %% The three runs
 runs = {name: sl.solve_quasi_static(sl.QuasiStatic(law, k=1e-2, v_init=1.0, load=load), times, "cvode-bdf", tol)
-        for name, (_, law) in laws.items()}
+        for name, law in laws.items()}
 for name, sol in runs.items():
     print(name, sol)
 
 
-# %% Healing: the peak on reloading above mu just before each hold
+# %% Healing: the peak on reloading above mu just before each hold (as examples/plot_slide_hold_slide.py reads it
+# from the CLI's trajectory.csv)
 def healing(sol):
-    """(hold, peak - mu before the hold) for each interval with V_lp = 0, from the trajectory arrays."""
-    held = sol.V_lp == 0.0
-    starts = np.flatnonzero(held[1:] & ~held[:-1]) + 1  # first sample of each hold
-    ends = np.flatnonzero(~held[1:] & held[:-1]) + 1    # first sample sliding again
-    out = []
-    for i, j in zip(starts, ends):
-        after = np.flatnonzero(held[j:])
-        k = j + after[0] if len(after) else len(held)
-        out.append((sol.t[j] - sol.t[i], sol.mu[j:k].max() - sol.mu[i - 1]))
-    return np.array(out)
+    """[(hold, peak - mu before the hold), ...] for each interval with V_lp = 0."""
+    rows = [{"t": t, "V_lp": v, "mu": mu} for t, v, mu in zip(sol.t, sol.V_lp, sol.mu)]
+    return np.array(holds_and_healing(rows))
 
 
 heal = {name: healing(sol) for name, sol in runs.items()}
@@ -74,27 +64,11 @@ print("hold  " + "  ".join(f"{n:>11}" for n in heal))
 for row in range(len(holds)):
     print(f"{heal['aging'][row, 0]:4g}  " + "  ".join(f"{h[row, 1]:11.5f}" for h in heal.values()))
 
-# %% The figure
-fig, (ax_a, ax_b) = plt.subplots(1, 2, figsize=(11, 4.2), gridspec_kw={"width_ratios": [1.6, 1]})
-for n, (name, (label, _)) in enumerate(laws.items()):
-    ax_a.plot(runs[name].t, runs[name].mu, color=f"C{n}", lw=1, label=label)
-    ax_b.plot(heal[name][:, 0], heal[name][:, 1], "o-", color=f"C{n}", label=label)
-ax_a.set_xlabel("time t [s]")
-ax_a.set_ylabel(r"friction $\mu$")
-ax_a.set_title("(a) slide at V = 1 um/s, holds of 10, 30, 100, 300, 1000 s", fontsize=10)
-ax_a.legend(fontsize=8)
-ax_b.set_xscale("log")
-ax_b.axhline(0.0, color="0.6", lw=0.8)
-ax_b.set_xlabel("hold time [s]")
-ax_b.set_ylabel(r"healing $\Delta\mu$ = peak $-$ $\mu$ before the hold")
-ax_b.set_title("(b) healing against the hold", fontsize=10)
-ax_b.legend(fontsize=8)
-fig.suptitle("quasi-static slide-hold-slide: a = 0.005, b = 0.01, D_c = 10 um, k = 0.01/um "
-             f"(gouge {gouge.__version__}, cvode-bdf)", fontsize=9)
-fig.tight_layout()
+# %% The figure: docs/results/slide_hold_slide.png's, drawn by the same function
 out = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else "out/python_slide_hold_slide")
 out.mkdir(parents=True, exist_ok=True)
-fig.savefig(out / "slide_hold_slide.png", dpi=120)
+draw([(label, runs[name].t, runs[name].mu, heal[name]) for name, label in LAWS], out / "slide_hold_slide.png",
+     f"quasi-static slide-hold-slide from Python (gouge {gouge.__version__}, cvode-bdf)")
 print(out / "slide_hold_slide.png")
 
 

@@ -90,9 +90,7 @@ Solution solution(const sl::QuasiStatic& q, const sl::QuasiStaticResult& r, cons
   d["restarts"] = r.restarts;
   d["wall_seconds"] = r.wall_seconds;
   d["samples"] = n;
-  d["rtol"] = tol.rtol;
-  d["atol"] = tol.atol;
-  d["max_steps"] = tol.max_steps;
+  add_solver(d, tol);
   d["k"] = q.k;
   d["v_init"] = q.v_init;
   d["units"] = "the caller's: time, length (D_c, slip), velocity = length/time, k in 1/length";

@@ -58,10 +58,14 @@ py::dict result_dict(const sl::Result& r) {
   return d;
 }
 
-void add_tolerances(py::dict& d, const sl::Tolerances& tol) {
+void add_solver(py::dict& d, const sl::Tolerances& tol) {
   d["rtol"] = tol.rtol;
   d["atol"] = tol.atol;
   d["max_steps"] = tol.max_steps;
+}
+
+void add_tolerances(py::dict& d, const sl::Tolerances& tol) {
+  add_solver(d, tol);
   d["max_time"] = tol.max_time;
   d["jacobian_I_eps"] = tol.jacobian_I_eps;
   d["units"] = "dimensionless: time s = Omega t, length in N/(M Omega^2), v in N/(M Omega)";

@@ -17,7 +17,9 @@ std::vector<std::string> method_names();
 slider::Method parse_method(const std::string& text);
 // Every field of the Result under the names of `gouge slider`'s summary.json.
 py::dict result_dict(const slider::Result& r);
-// rtol, atol, max_steps, max_time, jacobian_I_eps and the slider's units, as summary.json has them.
+// rtol, atol and max_steps (the tolerances every mode of `gouge slider` records).
+void add_solver(py::dict& d, const slider::Tolerances& tol);
+// add_solver's, max_time, jacobian_I_eps and the slider's units, as summary.json has them.
 void add_tolerances(py::dict& d, const slider::Tolerances& tol);
 
 // What solve() and solve_quasi_static() return (the Python class Solution, bound in slider.cpp).

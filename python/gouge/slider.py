@@ -3,7 +3,8 @@
 
 Blocks: SpringBlock(steady, evolution, mu_s, kappa, v_init) (one slip), DrivenBlock(block, v0) (one slip of
 stick-slip cycles), RateStateBlock(params, mu_s, v_init, evolution) (rate-and-state). solve(block, method,
-tolerances, samples) returns a Solution (summary dict + trajectory arrays); sample_at(block, times, ...) the state
+tolerances, samples) returns a Solution (summary dict + trajectory arrays); run_cycles(driven, events, ...) driven
+stick-slip cycles (a CyclesResult of events, trajectory, summary); sample_at(block, times, ...) the state
 at given times; closed_form(s, C, mu_s, mu_d) eqs. 11-12; methods() the method names; from_params(...) the block a
 params.json and a physical block give (as `gouge slider --params`). scan(block, grid | points, method, tolerances)
 solves many slips with one integrator (as `gouge slider scan`), returning a ScanResult of columns.
@@ -24,6 +25,8 @@ Tolerances = _m.Tolerances
 SpringBlock = _m.SpringBlock
 DrivenBlock = _m.DrivenBlock
 RateStateBlock = _m.RateStateBlock
+run_cycles = _m.run_cycles
+CyclesResult = _m.CyclesResult
 Solution = _m.Solution
 solve = _m.solve
 sample_at = _m.sample_at
@@ -111,4 +114,4 @@ def from_params(params, *, M, N, d, m, H, P=None, stiffness=None, Omega=None, mu
 __all__ = ["Tolerances", "SpringBlock", "DrivenBlock", "RateStateBlock", "Solution", "solve", "sample_at",
            "closed_form", "methods", "from_params", "scan", "ScanResult", "LoadPoint", "velocity_steps",
            "slide_hold_slide", "uniform_times", "StateVariable", "RateStateLaw", "LengthFreeLaw", "QuasiStatic",
-           "solve_quasi_static"]
+           "solve_quasi_static", "run_cycles", "CyclesResult"]

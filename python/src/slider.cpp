@@ -260,6 +260,62 @@ sl::State state_from(const Array& y) {
   return {s[0], s[1], s[2], s[3]};
 }
 
+// Driven stick-slip cycles as `gouge slider` with slider.mode = "cycles" writes them: events.csv's columns,
+// trajectory.csv's (with slipping) and summary.json's keys.
+struct Cycles {
+  py::dict summary, events, trajectory;
+};
+
+Cycles run_cycles(const Driven& d, long n_events, const std::string& method, const sl::Tolerances& tol,
+                  std::size_t samples_per_event) {
+  const sl::Method m = parse_method(method);
+  if (samples_per_event == 1) invalid("samples_per_event", "1", "0 (no trajectory) or >= 2", "slider");
+  sl::CyclesResult c;
+  {
+    py::gil_scoped_release release;
+    with_block(d, [&](const auto& blk) {
+      c = sl::run_cycles(blk, n_events, m, tol, samples_per_event);
+      return 0;
+    });
+  }
+  Cycles out;
+  std::vector<double> event, t_start, t_end, slip, duration, v_max, stress_drop, mu_min;
+  for (std::size_t k = 0; k < c.events.size(); ++k) {
+    const auto& e = c.events[k];
+    event.push_back(static_cast<double>(k));
+    t_start.push_back(e.t_start);
+    t_end.push_back(e.t_end);
+    slip.push_back(e.slip);
+    duration.push_back(e.duration);
+    v_max.push_back(e.v_max);
+    stress_drop.push_back(e.stress_drop);
+    mu_min.push_back(e.mu_min);
+  }
+  out.events = py::dict(py::arg("event") = to_numpy(event), py::arg("t_start") = to_numpy(t_start),
+                        py::arg("t_end") = to_numpy(t_end), py::arg("slip") = to_numpy(slip),
+                        py::arg("duration") = to_numpy(duration), py::arg("v_max") = to_numpy(v_max),
+                        py::arg("stress_drop") = to_numpy(stress_drop), py::arg("mu_min") = to_numpy(mu_min));
+  out.trajectory = columns(c.trajectory);
+  std::vector<double> slipping(c.slipping.begin(), c.slipping.end());
+  out.trajectory["slipping"] = py::array(to_numpy(slipping)).attr("astype")("bool");
+  py::dict& j = out.summary;
+  j["mode"] = "cycles";
+  j["status"] = c.no_slip ? "no_slip" : "cycles";
+  j["events"] = c.events.size();
+  j["v0"] = d.v0;
+  j["slip"] = c.events.empty() ? 0.0 : c.events[0].slip;
+  if (!c.events.empty()) {
+    j["duration"] = c.events[0].duration;
+    j["stress_drop"] = c.events[0].stress_drop;
+    j["recurrence"] = c.events.size() > 1 ? py::object(py::float_(c.events[1].t_start - c.events[0].t_start)) : py::object(py::none());
+  }
+  add_block(j, d.block);
+  j["method"] = std::string(sl::name(m));
+  add_solver(j, tol);
+  j["units"] = "dimensionless: time s = Omega t, length in N/(M Omega^2), v in N/(M Omega)";
+  return out;
+}
+
 // rhs, jacobian, initial, validate and slips of a block class.
 template <class B, class C>
 void block_methods(C& c) {
@@ -450,6 +506,31 @@ void bind_slider(py::module_& m) {
       "The closed form of Hatano 2009 eqs. 11-12 at the times s (increasing, >= 0): mu = mu_d + (mu_s - mu_d) "
       "e^{-s/C} and the x, v, w that go with it. Returns a dict of arrays t, x, v, mu, mu_ss, w. Its stop is "
       "solve(SpringBlock(Constant(mu_d), LengthFree(C), mu_s), 'analytic').");
+  py::class_<Cycles>(m, "CyclesResult",
+                     "What run_cycles() returns: events (a dict of arrays event, t_start, t_end, slip, duration, v_max, "
+                     "stress_drop, mu_min: the columns of `gouge slider`'s events.csv in cycles mode), trajectory (t, x, "
+                     "v, mu, mu_ss, w and slipping, the samples of each slip and its stop) and summary (summary.json's "
+                     "mode, status, events, v0, slip, duration, stress_drop, recurrence of the first events, the block, "
+                     "method, rtol, atol, max_steps).")
+      .def_readonly("summary", &Cycles::summary)
+      .def_readonly("events", &Cycles::events)
+      .def_readonly("trajectory", &Cycles::trajectory)
+      .def("__getitem__", [](const Cycles& c, const std::string& k) -> py::object {
+             if (!c.summary.contains(k)) throw py::key_error(k);
+             return c.summary[py::str(k)];
+           }, py::arg("key"), "summary[key]")
+      .def("__repr__", [](const Cycles& c) {
+        return "CyclesResult(status=" + py::repr(c.summary["status"]).cast<std::string>() +
+               ", events=" + py::repr(c.summary["events"]).cast<std::string>() +
+               ", slip=" + py::repr(c.summary["slip"]).cast<std::string>() + ")";
+      });
+  m.def("run_cycles", &run_cycles, py::arg("block"), py::arg("events") = 10, py::arg("method") = "cvode-bdf",
+        py::arg("tolerances") = sl::Tolerances{}, py::arg("samples_per_event") = 0,
+        "run_cycles(block, events=10, method='cvode-bdf', tolerances=Tolerances(), samples_per_event=0) -> CyclesResult\n\n"
+        "Driven stick-slip cycles of a DrivenBlock (slider.mode = \"cycles\"): each slip from the static threshold "
+        "until v = 0, then stick while the load point reloads the spring (x' = -v0) until -x = mu_s, and slip again. "
+        "samples_per_event: trajectory points per slip (0: none; `gouge slider` takes max(50, output.samples / "
+        "events)). Raises InvalidParameter (events >= 1, the block) and SolverFailure (v0 too fast for stick-slip).");
   m.def("methods", &method_names, "The method names solve() takes: 'analytic', 'cvode-bdf', 'cvode-adams', "
                                   "'gsl-rk8pd', 'gsl-rkf45', 'gsl-msbdf'.");
   bind_scan(m);

@@ -174,3 +174,42 @@ def test_solver_failure_carries_where_and_why():
         sl.solve(sl.SpringBlock(**FIG4), "cvode-bdf", sl.Tolerances(max_steps=3))
     assert e.value.method == "cvode-bdf" and 0.0 <= e.value.t_reached < 4.0 and e.value.backend_message
     assert isinstance(e.value, RuntimeError)
+
+
+def read_csv_columns(path):
+    import csv
+
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
+
+
+def test_cycles_equal_cli(cli, tmp_path):
+    """examples/scenes/cycles.toml: 5 events of the constant law driven at v0 = 0.01, as `gouge slider` writes them."""
+    import json
+
+    rc, _, err = cli("slider", "examples/scenes/cycles.toml", "--out", tmp_path)
+    assert rc == 0, err
+    events = read_csv_columns(tmp_path / "events.csv")
+    trajectory = read_csv_columns(tmp_path / "trajectory.csv")
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    driven = sl.DrivenBlock(sl.SpringBlock(fr.Constant(0.3), fr.LengthFree(1.0), mu_s=0.6), v0=0.01)
+    c = sl.run_cycles(driven, events=5, method="cvode-bdf", tolerances=sl.Tolerances(rtol=1e-10, atol=1e-14),
+                      samples_per_event=max(50, 2000 // 5))
+    assert list(c.events) == list(events) and list(c.trajectory)[:5] == ["t", "x", "v", "mu", "mu_ss"]
+    for k, v in events.items():
+        np.testing.assert_array_equal(c.events[k], v, err_msg=k)
+    for k in ("t", "x", "v", "mu", "mu_ss"):
+        np.testing.assert_array_equal(c.trajectory[k], trajectory[k], err_msg=k)
+    np.testing.assert_array_equal(c.trajectory["slipping"], trajectory["slipping"] == 1)
+    for key in ("mode", "status", "events", "v0", "slip", "duration", "stress_drop", "recurrence", "mu_s", "kappa",
+                "law", "evolution_law", "method", "rtol", "atol", "max_steps", "units"):
+        assert c[key] == summary[key], key
+    # every slip starts from the same threshold: the cycles repeat, and the first is solve()'s slip of the block
+    np.testing.assert_allclose(c.events["slip"], c.events["slip"][0], rtol=1e-9)
+    assert c.events["slip"][0] == sl.solve(driven, "cvode-bdf", sl.Tolerances(rtol=1e-10, atol=1e-14))["slip"]
+    with pytest.raises(gouge.InvalidParameter) as e:
+        sl.run_cycles(driven, events=0)
+    assert e.value.field == "slider.events"
+    with pytest.raises(gouge.SolverFailure):
+        sl.run_cycles(sl.DrivenBlock(driven.block, v0=10.0), events=2)

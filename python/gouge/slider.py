@@ -31,6 +31,7 @@ Solution = _m.Solution
 solve = _m.solve
 sample_at = _m.sample_at
 closed_form = _m.closed_form
+relaxation_curve = _m.relaxation_curve
 methods = _m.methods
 scan = _m.scan
 ScanResult = _m.ScanResult
@@ -114,4 +115,4 @@ def from_params(params, *, M, N, d, m, H, P=None, stiffness=None, Omega=None, mu
 __all__ = ["Tolerances", "SpringBlock", "DrivenBlock", "RateStateBlock", "Solution", "solve", "sample_at",
            "closed_form", "methods", "from_params", "scan", "ScanResult", "LoadPoint", "velocity_steps",
            "slide_hold_slide", "uniform_times", "StateVariable", "RateStateLaw", "LengthFreeLaw", "QuasiStatic",
-           "solve_quasi_static", "run_cycles", "CyclesResult"]
+           "solve_quasi_static", "run_cycles", "CyclesResult", "relaxation_curve"]

@@ -4,14 +4,17 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
 #include "bindings.hpp"
 #include "gouge/friction/friction.hpp"
 #include "gouge/slider/slider.hpp"
+#include "gouge/slider/velocity_step.hpp"
 #include "laws.hpp"
 #include "slider_common.hpp"
 
@@ -316,6 +319,16 @@ Cycles run_cycles(const Driven& d, long n_events, const std::string& method, con
   return out;
 }
 
+// The imposed slip-rate step V1 -> V2 (velocity_step.hpp) as a dict of arrays slip, t, mu.
+void check_step(double V1, double V2, int samples) {
+  for (auto [field, v] : {std::pair{"V1", V1}, std::pair{"V2", V2}})
+    if (!(v > 0.0) || !std::isfinite(v)) invalid(field, shortest(v), "> 0 (finite)", "slider");
+  if (samples < 2) invalid("samples", std::to_string(samples), ">= 2", "slider");
+}
+py::dict curve_dict(const sl::RelaxationCurve& c) {
+  return py::dict(py::arg("slip") = to_numpy(c.slip), py::arg("t") = to_numpy(c.t), py::arg("mu") = to_numpy(c.mu));
+}
+
 // rhs, jacobian, initial, validate and slips of a block class.
 template <class B, class C>
 void block_methods(C& c) {
@@ -531,6 +544,31 @@ void bind_slider(py::module_& m) {
         "until v = 0, then stick while the load point reloads the spring (x' = -v0) until -x = mu_s, and slip again. "
         "samples_per_event: trajectory points per slip (0: none; `gouge slider` takes max(50, output.samples / "
         "events)). Raises InvalidParameter (events >= 1, the block) and SolverFailure (v0 too fast for stick-slip).");
+  const char* step_doc =
+      "relaxation_curve(steady, evolution, V1, V2, samples=400, kappa=1) -> dict of arrays slip, t, mu\n"
+      "relaxation_curve(params, evolution, V1, V2, samples=400) (rate-and-state: RateStateParams, Aging() or Slip())\n\n"
+      "The imposed slip-rate step V1 -> V2 without a spring (`gouge slider velocity-step`'s relaxation.csv): mu(t) "
+      "from the steady state at V1, by gouge's RK4 (50 substeps per sample) over 12 relaxation times at V2; slip = "
+      "V2 t. A law of mu relaxes towards steady(kappa V2) over relaxation_slip(V2) (tau V2 length-free, eq. 3; D_c "
+      "slip-controlled; D_c + tau V2 mixed); rate-and-state over D_c, mu in the regularized form.";
+  m.def(
+      "relaxation_curve",
+      [](const fr::AnySteady& steady, const fr::AnyEvolution& evolution, double V1, double V2, int samples, double kappa) {
+        check_step(V1, V2, samples);
+        if (!(kappa > 0.0) || !std::isfinite(kappa)) invalid("friction.kappa", shortest(kappa), "> 0 (finite)", "slider");
+        std::visit([](const auto& e) { sl::validate_law(e); }, evolution);
+        return curve_dict(fr::visit([&](const auto& law, const auto& evo) { return sl::relaxation_curve(law, kappa, evo, V1, V2, samples); },
+                                    fr::AnyLaw{steady, evolution}));
+      },
+      py::arg("steady"), py::arg("evolution"), py::arg("V1"), py::arg("V2"), py::arg("samples") = 400,
+      py::arg("kappa") = 1.0, step_doc);
+  m.def(
+      "relaxation_curve",
+      [](const fr::RateStateParams& p, const StateLaw& evolution, double V1, double V2, int samples) {
+        check_step(V1, V2, samples);
+        return curve_dict(std::visit([&](const auto& e) { return sl::relaxation_curve(p, e, V1, V2, samples); }, evolution));
+      },
+      py::arg("params"), py::arg("evolution"), py::arg("V1"), py::arg("V2"), py::arg("samples") = 400);
   m.def("methods", &method_names, "The method names solve() takes: 'analytic', 'cvode-bdf', 'cvode-adams', "
                                   "'gsl-rk8pd', 'gsl-rkf45', 'gsl-msbdf'.");
   bind_scan(m);

@@ -213,3 +213,45 @@ def test_cycles_equal_cli(cli, tmp_path):
     assert e.value.field == "slider.events"
     with pytest.raises(gouge.SolverFailure):
         sl.run_cycles(sl.DrivenBlock(driven.block, v0=10.0), events=2)
+
+
+@pytest.mark.parametrize("evolution", ["mixed", "aging"])
+def test_relaxation_curve_equals_cli(evolution, cli, tmp_path):
+    """`gouge slider velocity-step` at one V2 = 2 (V1 = V2 / 10): its relaxation.csv (every 4th sample of the
+    400 it fits, to 10 significant digits)."""
+    rc, _, err = cli("slider", "velocity-step", "--set", "step.points=1", "--set", "step.V2_min=2", "--set",
+                     "step.V2_max=2", "--set", f'friction.evolution="{evolution}"', "--set", "friction.D_c=0.5",
+                     *(["--set", "friction.tau=0.3"] if evolution == "mixed" else []), "--out", tmp_path)
+    assert rc == 0, err
+    want = read_csv_columns_text(tmp_path / "relaxation.csv")
+    if evolution == "mixed":
+        c = sl.relaxation_curve(fr.Power(0.3, 0.2, 0.3), fr.Mixed(0.5, 0.3), 0.2, 2.0, samples=400, kappa=1.0)
+    else:
+        c = sl.relaxation_curve(fr.RateStateParams(0.01, 0.015, 0.5, 1.0, 0.6), fr.Aging(), 0.2, 2.0, samples=400)
+    assert len(c["mu"]) == 400 and len(want["mu"]) == 100
+    for k in ("slip", "t", "mu"):
+        np.testing.assert_allclose(c[k][::4], want[k], rtol=6e-10, atol=0, err_msg=k)
+
+
+def read_csv_columns_text(path):
+    import csv
+
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    return {k: np.array([float(r[k]) for r in rows]) for k in rows[0] if k != "evolution"}
+
+
+def test_relaxation_curve_of_the_length_free_law_is_eq_3():
+    """mu relaxes as exp(-t/tau) over the slip tau V2 (eq. 3); RK4 with 50 substeps a sample is exact to ~1e-12."""
+    steady = fr.Power(0.3, 0.2, 0.3)
+    c = sl.relaxation_curve(steady, fr.LengthFree(2.0), 0.1, 1.0, samples=101)
+    a, b = steady.mu_ss(0.1), steady.mu_ss(1.0)
+    np.testing.assert_allclose(c["mu"], b + (a - b) * np.exp(-c["t"] / 2.0), rtol=0, atol=1e-12)
+    assert c["t"][-1] == pytest.approx(12 * 2.0) and np.array_equal(c["slip"], 1.0 * c["t"])
+    for kwargs, field in ((dict(V1=0.0, V2=1.0), "V1"), (dict(V1=1.0, V2=-1.0), "V2"), (dict(V1=1, V2=2, samples=1), "samples")):
+        with pytest.raises(gouge.InvalidParameter) as e:
+            sl.relaxation_curve(steady, fr.LengthFree(2.0), **kwargs)
+        assert e.value.field == field
+    with pytest.raises(gouge.InvalidParameter) as e:
+        sl.relaxation_curve(steady, fr.LengthFree(0.0), 0.1, 1.0)
+    assert e.value.field == "slider.C"

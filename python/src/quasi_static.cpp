@@ -53,33 +53,30 @@ std::string evolution_name(const sl::QuasiStatic& q) {
 
 // The trajectory columns of `gouge slider`'s quasi-static trajectory.csv and the keys of its summary.json.
 Solution solution(const sl::QuasiStatic& q, const sl::QuasiStaticResult& r, const sl::Tolerances& tol) {
-  const std::size_t n = r.samples.size();
-  std::vector<double> t(n), V_lp(n), load_point(n), slip(n), mu(n), v(n), theta(n), theta2(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto& s = r.samples[i];
-    t[i] = s.t;
-    V_lp[i] = s.V_lp;
-    load_point[i] = s.load_point;
-    slip[i] = s.slip;
-    mu[i] = s.mu;
-    v[i] = s.v;
-    theta[i] = s.theta[0];
-    theta2[i] = s.theta[1];
-  }
+  using S = sl::QuasiStaticSample;
   Solution out;
-  out.trajectory = py::dict(py::arg("t") = to_numpy(t), py::arg("V_lp") = to_numpy(V_lp),
-                            py::arg("load_point") = to_numpy(load_point), py::arg("slip") = to_numpy(slip),
-                            py::arg("mu") = to_numpy(mu), py::arg("v") = to_numpy(v), py::arg("theta") = to_numpy(theta),
-                            py::arg("theta2") = to_numpy(theta2));
+  out.trajectory = columns_of(r.samples, {{"t", &S::t}, {"V_lp", &S::V_lp}, {"load_point", &S::load_point},
+                                          {"slip", &S::slip}, {"mu", &S::mu}, {"v", &S::v}});
+  const std::size_t n = r.samples.size();
+  std::vector<double> mu(n), v(n), theta(n), theta2(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    mu[i] = r.samples[i].mu;
+    v[i] = r.samples[i].v;
+    theta[i] = r.samples[i].theta[0];
+    theta2[i] = r.samples[i].theta[1];
+  }
+  out.trajectory["theta"] = to_numpy(theta);
+  out.trajectory["theta2"] = to_numpy(theta2);
   py::dict& d = out.summary;
   d["mode"] = "quasi-static";
   d["evolution"] = evolution_name(q);
   d["status"] = "done";
   d["method"] = r.method;
-  d["t_end"] = t.back();
-  d["mu_end"] = mu.back();
-  d["v_end"] = v.back();
-  d["slip"] = slip.back();
+  const S& last = r.samples.back();
+  d["t_end"] = last.t;
+  d["mu_end"] = last.mu;
+  d["v_end"] = last.v;
+  d["slip"] = last.slip;
   d["mu_max"] = *std::max_element(mu.begin(), mu.end());
   d["mu_min"] = *std::min_element(mu.begin(), mu.end());
   d["v_max"] = *std::max_element(v.begin(), v.end());

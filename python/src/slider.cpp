@@ -151,17 +151,8 @@ void add_block(py::dict& d, const RateState& r) {
 
 // Samples as columns: {"t", "x", "v", "mu", "mu_ss", "w"}.
 py::dict columns(const std::vector<sl::Sample>& samples) {
-  std::vector<double> t, x, v, mu, mu_ss, w;
-  for (const auto& s : samples) {
-    t.push_back(s.t);
-    x.push_back(s.x);
-    v.push_back(s.v);
-    mu.push_back(s.mu);
-    mu_ss.push_back(s.mu_ss);
-    w.push_back(s.w);
-  }
-  return py::dict(py::arg("t") = to_numpy(t), py::arg("x") = to_numpy(x), py::arg("v") = to_numpy(v),
-                  py::arg("mu") = to_numpy(mu), py::arg("mu_ss") = to_numpy(mu_ss), py::arg("w") = to_numpy(w));
+  using S = sl::Sample;
+  return columns_of(samples, {{"t", &S::t}, {"x", &S::x}, {"v", &S::v}, {"mu", &S::mu}, {"mu_ss", &S::mu_ss}, {"w", &S::w}});
 }
 
 // The uniform grid k stop / (samples - 1), k = 1 .. samples - 2 (the start and the stop are added by the caller).
@@ -282,22 +273,14 @@ Cycles run_cycles(const Driven& d, long n_events, const std::string& method, con
     });
   }
   Cycles out;
-  std::vector<double> event, t_start, t_end, slip, duration, v_max, stress_drop, mu_min;
-  for (std::size_t k = 0; k < c.events.size(); ++k) {
-    const auto& e = c.events[k];
-    event.push_back(static_cast<double>(k));
-    t_start.push_back(e.t_start);
-    t_end.push_back(e.t_end);
-    slip.push_back(e.slip);
-    duration.push_back(e.duration);
-    v_max.push_back(e.v_max);
-    stress_drop.push_back(e.stress_drop);
-    mu_min.push_back(e.mu_min);
-  }
-  out.events = py::dict(py::arg("event") = to_numpy(event), py::arg("t_start") = to_numpy(t_start),
-                        py::arg("t_end") = to_numpy(t_end), py::arg("slip") = to_numpy(slip),
-                        py::arg("duration") = to_numpy(duration), py::arg("v_max") = to_numpy(v_max),
-                        py::arg("stress_drop") = to_numpy(stress_drop), py::arg("mu_min") = to_numpy(mu_min));
+  std::vector<double> event(c.events.size());
+  for (std::size_t k = 0; k < event.size(); ++k) event[k] = static_cast<double>(k);
+  out.events["event"] = to_numpy(event);
+  using E = sl::SlipEvent;
+  for (auto [k, v] : columns_of(c.events, {{"t_start", &E::t_start}, {"t_end", &E::t_end}, {"slip", &E::slip},
+                                          {"duration", &E::duration}, {"v_max", &E::v_max},
+                                          {"stress_drop", &E::stress_drop}, {"mu_min", &E::mu_min}}))
+    out.events[k] = v;
   out.trajectory = columns(c.trajectory);
   std::vector<double> slipping(c.slipping.begin(), c.slipping.end());
   out.trajectory["slipping"] = py::array(to_numpy(slipping)).attr("astype")("bool");

@@ -3,7 +3,10 @@
 // the tolerances' record, and the binders of the scan and the quasi-static slider (called by bind_slider).
 #pragma once
 
+#include <cstddef>
+#include <initializer_list>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bindings.hpp"
@@ -21,6 +24,18 @@ py::dict result_dict(const slider::Result& r);
 void add_solver(py::dict& d, const slider::Tolerances& tol);
 // add_solver's, max_time, jacobian_I_eps and the slider's units, as summary.json has them.
 void add_tolerances(py::dict& d, const slider::Tolerances& tol);
+
+// A table of structs as columns: {name: numpy array of row.*member, ...} in the order of fields.
+template <class Row>
+py::dict columns_of(const std::vector<Row>& rows, std::initializer_list<std::pair<const char*, double Row::*>> fields) {
+  py::dict out;
+  std::vector<double> v(rows.size());
+  for (const auto& [name, member] : fields) {
+    for (std::size_t i = 0; i < rows.size(); ++i) v[i] = rows[i].*member;
+    out[name] = to_numpy(v);
+  }
+  return out;
+}
 
 // What solve() and solve_quasi_static() return (the Python class Solution, bound in slider.cpp).
 struct Solution {

@@ -4,7 +4,8 @@
 A thin layer over the C++ libraries, with numpy arrays in and out:
 
 - gouge.friction  the friction laws (steady mu_ss(I), evolution dmu/dt, rate-and-state, Law) and granular scales
-- gouge.slider    the spring-block: solve() with every method, sample_at(), closed_form(), from_params()
+- gouge.slider    the spring-block: solve() with every method, sample_at(), closed_form(), from_params(), scan(),
+                  run_cycles(), relaxation_curve(), and the quasi-static slider (solve_quasi_static())
 - gouge.params    reading a params.json of the DEM analysis (docs/results/params.json)
 - gouge.analysis  the fits: relaxations with their checks, jackknife, scaling and the comparison of hypotheses
 - gouge.dem       a small DEM shear cell (Scene, Simulation) for exploring

@@ -3,9 +3,16 @@
 
 Blocks: SpringBlock(steady, evolution, mu_s, kappa, v_init) (one slip), DrivenBlock(block, v0) (one slip of
 stick-slip cycles), RateStateBlock(params, mu_s, v_init, evolution) (rate-and-state). solve(block, method,
-tolerances, samples) returns a Solution (summary dict + trajectory arrays); sample_at(block, times, ...) the state
+tolerances, samples) returns a Solution (summary dict + trajectory arrays); run_cycles(driven, events, ...) driven
+stick-slip cycles (a CyclesResult of events, trajectory, summary); sample_at(block, times, ...) the state
 at given times; closed_form(s, C, mu_s, mu_d) eqs. 11-12; methods() the method names; from_params(...) the block a
-params.json and a physical block give (as `gouge slider --params`).
+params.json and a physical block give (as `gouge slider --params`). scan(block, grid | points, method, tolerances)
+solves many slips with one integrator (as `gouge slider scan`), returning a ScanResult of columns.
+
+The friction lab's quasi-static slider (no inertia, dmu/dt = k (V_lp(t) - v)): QuasiStatic(law, k, v_init, load)
+with law RateStateLaw(form, a, mu_star, V_star, states=[StateVariable(law, b, D_c), ...]) or LengthFreeLaw(steady,
+tau, kappa) and load a LoadPoint (velocity_steps(t, V), slide_hold_slide(V, slide, holds)); solve_quasi_static(
+problem, times, method, tolerances) returns a Solution; uniform_times(t_end, dt).
 """
 import math
 
@@ -18,11 +25,25 @@ Tolerances = _m.Tolerances
 SpringBlock = _m.SpringBlock
 DrivenBlock = _m.DrivenBlock
 RateStateBlock = _m.RateStateBlock
+run_cycles = _m.run_cycles
+CyclesResult = _m.CyclesResult
 Solution = _m.Solution
 solve = _m.solve
 sample_at = _m.sample_at
 closed_form = _m.closed_form
+relaxation_curve = _m.relaxation_curve
 methods = _m.methods
+scan = _m.scan
+ScanResult = _m.ScanResult
+LoadPoint = _m.LoadPoint
+velocity_steps = _m.velocity_steps
+slide_hold_slide = _m.slide_hold_slide
+uniform_times = _m.uniform_times
+StateVariable = _m.StateVariable
+RateStateLaw = _m.RateStateLaw
+LengthFreeLaw = _m.LengthFreeLaw
+QuasiStatic = _m.QuasiStatic
+solve_quasi_static = _m.solve_quasi_static
 
 
 def _invalid(field, value, allowed):
@@ -92,4 +113,6 @@ def from_params(params, *, M, N, d, m, H, P=None, stiffness=None, Omega=None, mu
 
 
 __all__ = ["Tolerances", "SpringBlock", "DrivenBlock", "RateStateBlock", "Solution", "solve", "sample_at",
-           "closed_form", "methods", "from_params"]
+           "closed_form", "methods", "from_params", "scan", "ScanResult", "LoadPoint", "velocity_steps",
+           "slide_hold_slide", "uniform_times", "StateVariable", "RateStateLaw", "LengthFreeLaw", "QuasiStatic",
+           "solve_quasi_static", "run_cycles", "CyclesResult", "relaxation_curve"]

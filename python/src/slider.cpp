@@ -4,20 +4,75 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
 #include "bindings.hpp"
 #include "gouge/friction/friction.hpp"
 #include "gouge/slider/slider.hpp"
+#include "gouge/slider/velocity_step.hpp"
 #include "laws.hpp"
+#include "slider_common.hpp"
 
 namespace gouge::python {
 
 namespace fr = gouge::friction;
 namespace sl = gouge::slider;
+
+std::vector<std::string> method_names() {
+  std::vector<std::string> out;
+  for (auto m : sl::all_methods) out.emplace_back(sl::name(m));
+  return out;
+}
+
+sl::Method parse_method(const std::string& text) {
+  if (auto m = sl::parse_method(text)) return *m;
+  std::string allowed;
+  for (const auto& n : method_names()) allowed += (allowed.empty() ? "\"" : ", \"") + n + "\"";
+  invalid("solver.method", "\"" + text + "\"", allowed, "slider");
+}
+
+// Every field of the Result under the names of `gouge slider`'s summary.json.
+py::dict result_dict(const sl::Result& r) {
+  py::dict d;
+  d["status"] = r.status == sl::Status::stopped ? "stopped" : "no_slip";
+  d["method"] = r.method;
+  d["x0"] = r.x0;
+  d["stop_time"] = r.stop_time;
+  d["x_stop"] = r.x_stop;
+  d["mu_stop"] = r.mu_stop;
+  d["slip"] = r.slip;
+  d["v_max"] = r.v_max;
+  d["t_v_max"] = r.t_v_max;
+  d["mu_min"] = r.mu_min;
+  d["t_mu_min"] = r.t_mu_min;
+  d["work"] = r.work;
+  d["energy_released"] = r.energy_released;
+  d["steps"] = r.steps;
+  d["failed_steps"] = r.failed_steps;
+  d["rhs_evals"] = r.rhs_evals;
+  d["jac_evals"] = r.jac_evals;
+  d["newton_iters"] = r.newton_iters;
+  d["wall_seconds"] = r.wall_seconds;
+  return d;
+}
+
+void add_solver(py::dict& d, const sl::Tolerances& tol) {
+  d["rtol"] = tol.rtol;
+  d["atol"] = tol.atol;
+  d["max_steps"] = tol.max_steps;
+}
+
+void add_tolerances(py::dict& d, const sl::Tolerances& tol) {
+  add_solver(d, tol);
+  d["max_time"] = tol.max_time;
+  d["jacobian_I_eps"] = tol.jacobian_I_eps;
+  d["units"] = "dimensionless: time s = Omega t, length in N/(M Omega^2), v in N/(M Omega)";
+}
 
 namespace {
 
@@ -66,53 +121,6 @@ decltype(auto) with_block(const RateState& r, F&& f) {
       r.evolution);
 }
 
-std::vector<std::string> method_names() {
-  std::vector<std::string> out;
-  for (auto m : sl::all_methods) out.emplace_back(sl::name(m));
-  return out;
-}
-
-sl::Method parse_method(const std::string& text) {
-  if (auto m = sl::parse_method(text)) return *m;
-  std::string allowed;
-  for (const auto& n : method_names()) allowed += (allowed.empty() ? "\"" : ", \"") + n + "\"";
-  invalid("solver.method", "\"" + text + "\"", allowed, "slider");
-}
-
-// Every field of the Result under the names of `gouge slider`'s summary.json.
-py::dict result_dict(const sl::Result& r) {
-  py::dict d;
-  d["status"] = r.status == sl::Status::stopped ? "stopped" : "no_slip";
-  d["method"] = r.method;
-  d["x0"] = r.x0;
-  d["stop_time"] = r.stop_time;
-  d["x_stop"] = r.x_stop;
-  d["mu_stop"] = r.mu_stop;
-  d["slip"] = r.slip;
-  d["v_max"] = r.v_max;
-  d["t_v_max"] = r.t_v_max;
-  d["mu_min"] = r.mu_min;
-  d["t_mu_min"] = r.t_mu_min;
-  d["work"] = r.work;
-  d["energy_released"] = r.energy_released;
-  d["steps"] = r.steps;
-  d["failed_steps"] = r.failed_steps;
-  d["rhs_evals"] = r.rhs_evals;
-  d["jac_evals"] = r.jac_evals;
-  d["newton_iters"] = r.newton_iters;
-  d["wall_seconds"] = r.wall_seconds;
-  return d;
-}
-
-void add_tolerances(py::dict& d, const sl::Tolerances& tol) {
-  d["rtol"] = tol.rtol;
-  d["atol"] = tol.atol;
-  d["max_steps"] = tol.max_steps;
-  d["max_time"] = tol.max_time;
-  d["jacobian_I_eps"] = tol.jacobian_I_eps;
-  d["units"] = "dimensionless: time s = Omega t, length in N/(M Omega^2), v in N/(M Omega)";
-}
-
 void add_block(py::dict& d, const Block& b) {
   d["mu_s"] = b.mu_s;
   d["kappa"] = b.kappa;
@@ -143,23 +151,9 @@ void add_block(py::dict& d, const RateState& r) {
 
 // Samples as columns: {"t", "x", "v", "mu", "mu_ss", "w"}.
 py::dict columns(const std::vector<sl::Sample>& samples) {
-  std::vector<double> t, x, v, mu, mu_ss, w;
-  for (const auto& s : samples) {
-    t.push_back(s.t);
-    x.push_back(s.x);
-    v.push_back(s.v);
-    mu.push_back(s.mu);
-    mu_ss.push_back(s.mu_ss);
-    w.push_back(s.w);
-  }
-  return py::dict(py::arg("t") = to_numpy(t), py::arg("x") = to_numpy(x), py::arg("v") = to_numpy(v),
-                  py::arg("mu") = to_numpy(mu), py::arg("mu_ss") = to_numpy(mu_ss), py::arg("w") = to_numpy(w));
+  using S = sl::Sample;
+  return columns_of(samples, {{"t", &S::t}, {"x", &S::x}, {"v", &S::v}, {"mu", &S::mu}, {"mu_ss", &S::mu_ss}, {"w", &S::w}});
 }
-
-struct Solution {
-  py::dict summary;
-  py::dict trajectory;
-};
 
 // The uniform grid k stop / (samples - 1), k = 1 .. samples - 2 (the start and the stop are added by the caller).
 std::vector<double> inner_grid(const sl::Result& r, std::size_t samples) {
@@ -258,6 +252,64 @@ sl::State state_from(const Array& y) {
   if (s.size() != sl::state_size)
     invalid("y", "an array of " + std::to_string(s.size()) + " values", "4 values (x, v, mu, w)", "slider");
   return {s[0], s[1], s[2], s[3]};
+}
+
+// Driven stick-slip cycles as `gouge slider` with slider.mode = "cycles" writes them: events.csv's columns,
+// trajectory.csv's (with slipping) and summary.json's keys.
+struct Cycles {
+  py::dict summary, events, trajectory;
+};
+
+Cycles run_cycles(const Driven& d, long n_events, const std::string& method, const sl::Tolerances& tol,
+                  std::size_t samples_per_event) {
+  const sl::Method m = parse_method(method);
+  if (samples_per_event == 1) invalid("samples_per_event", "1", "0 (no trajectory) or >= 2", "slider");
+  sl::CyclesResult c;
+  {
+    py::gil_scoped_release release;
+    with_block(d, [&](const auto& blk) {
+      c = sl::run_cycles(blk, n_events, m, tol, samples_per_event);
+      return 0;
+    });
+  }
+  Cycles out;
+  std::vector<double> event(c.events.size());
+  for (std::size_t k = 0; k < event.size(); ++k) event[k] = static_cast<double>(k);
+  out.events["event"] = to_numpy(event);
+  using E = sl::SlipEvent;
+  for (auto [k, v] : columns_of(c.events, {{"t_start", &E::t_start}, {"t_end", &E::t_end}, {"slip", &E::slip},
+                                          {"duration", &E::duration}, {"v_max", &E::v_max},
+                                          {"stress_drop", &E::stress_drop}, {"mu_min", &E::mu_min}}))
+    out.events[k] = v;
+  out.trajectory = columns(c.trajectory);
+  std::vector<double> slipping(c.slipping.begin(), c.slipping.end());
+  out.trajectory["slipping"] = py::array(to_numpy(slipping)).attr("astype")("bool");
+  py::dict& j = out.summary;
+  j["mode"] = "cycles";
+  j["status"] = c.no_slip ? "no_slip" : "cycles";
+  j["events"] = c.events.size();
+  j["v0"] = d.v0;
+  j["slip"] = c.events.empty() ? 0.0 : c.events[0].slip;
+  if (!c.events.empty()) {
+    j["duration"] = c.events[0].duration;
+    j["stress_drop"] = c.events[0].stress_drop;
+    j["recurrence"] = c.events.size() > 1 ? py::object(py::float_(c.events[1].t_start - c.events[0].t_start)) : py::object(py::none());
+  }
+  add_block(j, d.block);
+  j["method"] = std::string(sl::name(m));
+  add_solver(j, tol);
+  j["units"] = "dimensionless: time s = Omega t, length in N/(M Omega^2), v in N/(M Omega)";
+  return out;
+}
+
+// The imposed slip-rate step V1 -> V2 (velocity_step.hpp) as a dict of arrays slip, t, mu.
+void check_step(double V1, double V2, int samples) {
+  for (auto [field, v] : {std::pair{"V1", V1}, std::pair{"V2", V2}})
+    if (!(v > 0.0) || !std::isfinite(v)) invalid(field, shortest(v), "> 0 (finite)", "slider");
+  if (samples < 2) invalid("samples", std::to_string(samples), ">= 2", "slider");
+}
+py::dict curve_dict(const sl::RelaxationCurve& c) {
+  return py::dict(py::arg("slip") = to_numpy(c.slip), py::arg("t") = to_numpy(c.t), py::arg("mu") = to_numpy(c.mu));
 }
 
 // rhs, jacobian, initial, validate and slips of a block class.
@@ -408,10 +460,11 @@ void bind_slider(py::module_& m) {
              throw py::attribute_error("Solution has no trajectory column or summary key '" + k + "'");
            })
       .def("__repr__", [](const Solution& s) {
-        auto get = [&](const char* k) { return py::repr(s.summary[k]).cast<std::string>(); };
-        return "Solution(status=" + get("status") + ", method=" + get("method") + ", stop_time=" + get("stop_time") +
-               ", slip=" + get("slip") + ", v_max=" + get("v_max") + ", mu_min=" + get("mu_min") +
-               ", samples=" + get("samples") + ")";
+        std::string out;
+        for (const char* k : {"status", "method", "stop_time", "t_end", "slip", "v_max", "mu_min", "mu_end", "samples"})
+          if (s.summary.contains(k))
+            out += (out.empty() ? "" : ", ") + std::string(k) + "=" + py::repr(s.summary[k]).cast<std::string>();
+        return "Solution(" + out + ")";
       });
 
   const char* solve_doc =
@@ -449,8 +502,60 @@ void bind_slider(py::module_& m) {
       "The closed form of Hatano 2009 eqs. 11-12 at the times s (increasing, >= 0): mu = mu_d + (mu_s - mu_d) "
       "e^{-s/C} and the x, v, w that go with it. Returns a dict of arrays t, x, v, mu, mu_ss, w. Its stop is "
       "solve(SpringBlock(Constant(mu_d), LengthFree(C), mu_s), 'analytic').");
+  py::class_<Cycles>(m, "CyclesResult",
+                     "What run_cycles() returns: events (a dict of arrays event, t_start, t_end, slip, duration, v_max, "
+                     "stress_drop, mu_min: the columns of `gouge slider`'s events.csv in cycles mode), trajectory (t, x, "
+                     "v, mu, mu_ss, w and slipping, the samples of each slip and its stop) and summary (summary.json's "
+                     "mode, status, events, v0, slip, duration, stress_drop, recurrence of the first events, the block, "
+                     "method, rtol, atol, max_steps).")
+      .def_readonly("summary", &Cycles::summary)
+      .def_readonly("events", &Cycles::events)
+      .def_readonly("trajectory", &Cycles::trajectory)
+      .def("__getitem__", [](const Cycles& c, const std::string& k) -> py::object {
+             if (!c.summary.contains(k)) throw py::key_error(k);
+             return c.summary[py::str(k)];
+           }, py::arg("key"), "summary[key]")
+      .def("__repr__", [](const Cycles& c) {
+        return "CyclesResult(status=" + py::repr(c.summary["status"]).cast<std::string>() +
+               ", events=" + py::repr(c.summary["events"]).cast<std::string>() +
+               ", slip=" + py::repr(c.summary["slip"]).cast<std::string>() + ")";
+      });
+  m.def("run_cycles", &run_cycles, py::arg("block"), py::arg("events") = 10, py::arg("method") = "cvode-bdf",
+        py::arg("tolerances") = sl::Tolerances{}, py::arg("samples_per_event") = 0,
+        "run_cycles(block, events=10, method='cvode-bdf', tolerances=Tolerances(), samples_per_event=0) -> CyclesResult\n\n"
+        "Driven stick-slip cycles of a DrivenBlock (slider.mode = \"cycles\"): each slip from the static threshold "
+        "until v = 0, then stick while the load point reloads the spring (x' = -v0) until -x = mu_s, and slip again. "
+        "samples_per_event: trajectory points per slip (0: none; `gouge slider` takes max(50, output.samples / "
+        "events)). Raises InvalidParameter (events >= 1, the block) and SolverFailure (v0 too fast for stick-slip).");
+  const char* step_doc =
+      "relaxation_curve(steady, evolution, V1, V2, samples=400, kappa=1) -> dict of arrays slip, t, mu\n"
+      "relaxation_curve(params, evolution, V1, V2, samples=400) (rate-and-state: RateStateParams, Aging() or Slip())\n\n"
+      "The imposed slip-rate step V1 -> V2 without a spring (`gouge slider velocity-step`'s relaxation.csv): mu(t) "
+      "from the steady state at V1, by gouge's RK4 (50 substeps per sample) over 12 relaxation times at V2; slip = "
+      "V2 t. A law of mu relaxes towards steady(kappa V2) over relaxation_slip(V2) (tau V2 length-free, eq. 3; D_c "
+      "slip-controlled; D_c + tau V2 mixed); rate-and-state over D_c, mu in the regularized form.";
+  m.def(
+      "relaxation_curve",
+      [](const fr::AnySteady& steady, const fr::AnyEvolution& evolution, double V1, double V2, int samples, double kappa) {
+        check_step(V1, V2, samples);
+        if (!(kappa > 0.0) || !std::isfinite(kappa)) invalid("friction.kappa", shortest(kappa), "> 0 (finite)", "slider");
+        std::visit([](const auto& e) { sl::validate_law(e); }, evolution);
+        return curve_dict(fr::visit([&](const auto& law, const auto& evo) { return sl::relaxation_curve(law, kappa, evo, V1, V2, samples); },
+                                    fr::AnyLaw{steady, evolution}));
+      },
+      py::arg("steady"), py::arg("evolution"), py::arg("V1"), py::arg("V2"), py::arg("samples") = 400,
+      py::arg("kappa") = 1.0, step_doc);
+  m.def(
+      "relaxation_curve",
+      [](const fr::RateStateParams& p, const StateLaw& evolution, double V1, double V2, int samples) {
+        check_step(V1, V2, samples);
+        return curve_dict(std::visit([&](const auto& e) { return sl::relaxation_curve(p, e, V1, V2, samples); }, evolution));
+      },
+      py::arg("params"), py::arg("evolution"), py::arg("V1"), py::arg("V2"), py::arg("samples") = 400);
   m.def("methods", &method_names, "The method names solve() takes: 'analytic', 'cvode-bdf', 'cvode-adams', "
                                   "'gsl-rk8pd', 'gsl-rkf45', 'gsl-msbdf'.");
+  bind_scan(m);
+  bind_quasi_static(m);
 }
 
 }  // namespace gouge::python

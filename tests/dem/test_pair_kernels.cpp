@@ -119,9 +119,9 @@ void check_against_law(detail::Kernel kernel, SlidingRule rule, std::size_t n, i
             const ContactGeometry g =
                 make_geometry(box.minimum_image(s.x[i] - s.x[jj]), s.v[i] - s.v[jj], s.w[i], s.w[jj], s.rad[i], s.rad[jj]);
             const PairResult e = law(g, ref[c], dt);
-            const Vector3d F(buf[detail::PairBuffer::Fx][c], buf[detail::PairBuffer::Fy][c], buf[detail::PairBuffer::Fz][c]);
-            const Vector3d C(buf[detail::PairBuffer::Cx][c], buf[detail::PairBuffer::Cy][c], buf[detail::PairBuffer::Cz][c]);
-            const Vector3d D(buf[detail::PairBuffer::dx][c], buf[detail::PairBuffer::dy][c], buf[detail::PairBuffer::dz][c]);
+            const Vector3d F = buf.force(c);
+            const Vector3d C = buf.arm_cross(c);
+            const Vector3d D(sx[c], sy[c], sz[c]);
             if (!same_bits(F, e.force) || !same_bits(C, e.arm_cross) || !same_bits(D, e.delta)) {
                 // one failure per variant and rule (the other variants are still checked)
                 FAIL_CHECK("n = " << n << ", step " << step << ", contact " << c << " (kind " << c % 6

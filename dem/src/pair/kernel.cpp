@@ -32,6 +32,7 @@ void PairBuffer::reserve(std::size_t pairs) {
     if (pairs > cap_) {
         cap_ = padded(pairs);  // whole vectors (and cache lines) per field
         data_.assign(n_fields * cap_, 0.0);
+        out_.assign(out_stride * cap_, 0.0);
         s_.resize(cap_ + pad);
     }
 }
@@ -151,8 +152,8 @@ void pad_packed(PairBuffer& buf, std::size_t n) noexcept {
 // then points to. If every flag is that of the chunk's last packing (touching), the packed pairs there are the
 // ones a packing would write again (same pairs, same order) and the packing is skipped.
 std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1, PairBuffer& buf) noexcept {
-    // scratch until the kernel writes Fx (a char type may alias the doubles)
-    auto* __restrict flag = reinterpret_cast<std::uint8_t*>(buf[PairBuffer::Fx]);
+    // scratch until the kernel writes Sov (a char type may alias the doubles)
+    auto* __restrict flag = reinterpret_cast<std::uint8_t*>(buf[PairBuffer::Sov]);
     touch_test(p, a, i0, i1, flag);
     const index_t* __restrict row_start = a.row_start;
     const std::size_t c = i0 / chunk_rows;
@@ -223,18 +224,11 @@ template <SlidingRule R>
     const double* __restrict rad = a.rad + row0;
     const std::uint8_t* __restrict B_r = buf.r();
     const index_t* __restrict B_j = buf.j();
-    const double* __restrict P_sx = buf.spring(0);
-    const double* __restrict P_sy = buf.spring(1);
-    const double* __restrict P_sz = buf.spring(2);
-    double* __restrict B_Fx = buf[PairBuffer::Fx];
-    double* __restrict B_Fy = buf[PairBuffer::Fy];
-    double* __restrict B_Fz = buf[PairBuffer::Fz];
-    double* __restrict B_Cx = buf[PairBuffer::Cx];
-    double* __restrict B_Cy = buf[PairBuffer::Cy];
-    double* __restrict B_Cz = buf[PairBuffer::Cz];
-    double* __restrict B_dx = buf[PairBuffer::dx];
-    double* __restrict B_dy = buf[PairBuffer::dy];
-    double* __restrict B_dz = buf[PairBuffer::dz];
+    double* __restrict P_sx = buf.spring(0);
+    double* __restrict P_sy = buf.spring(1);
+    double* __restrict P_sz = buf.spring(2);
+    double* __restrict B_o = buf.out();
+    constexpr std::size_t S = PairBuffer::out_stride;
     const double half_L = p.half_L, L = p.L;
     const pair::Constants<double> law = p.law;
     const std::size_t n_pad = padded(n);  // the caller filled the padding (pad_packed)
@@ -254,15 +248,15 @@ template <SlidingRule R>
                                      pair::spin_arm(Ri, w[3 * i + 2], Rj, w[3 * j + 2])};
         const auto e = pair::evaluate<R>(law, {rx, ry, rz}, vij, arm, Ri, Rj, {P_sx[c], P_sy[c], P_sz[c]});
         const pair::Result<double>& out = e.result;
-        B_dx[c] = out.delta.x;
-        B_dy[c] = out.delta.y;
-        B_dz[c] = out.delta.z;
-        B_Fx[c] = out.force.F.x;
-        B_Fy[c] = out.force.F.y;
-        B_Fz[c] = out.force.F.z;
-        B_Cx[c] = out.force.C.x;
-        B_Cy[c] = out.force.C.y;
-        B_Cz[c] = out.force.C.z;
+        P_sx[c] = out.delta.x;
+        P_sy[c] = out.delta.y;
+        P_sz[c] = out.delta.z;
+        B_o[S * c] = out.force.F.x;
+        B_o[S * c + 1] = out.force.F.y;
+        B_o[S * c + 2] = out.force.F.z;
+        B_o[S * c + 4] = out.force.C.x;
+        B_o[S * c + 5] = out.force.C.y;
+        B_o[S * c + 6] = out.force.C.z;
         h_max = std::max(h_max, out.overlap);
     }
     return h_max;
@@ -321,6 +315,19 @@ struct Columns {
     _mm256_storeu_pd(f.y + c, u.y.v);
     _mm256_storeu_pd(f.z + c, u.z.v);
 }
+// Four pairs' x, y, z lanes as four (x, y, z, 0) rows at q, q + S, q + 2 S, q + 3 S (S = PairBuffer::out_stride).
+[[gnu::target("avx2"), gnu::always_inline]] inline void store_rows(double* __restrict q,
+                                                                   const pair::Vec3<pair::avx2::Lanes>& u) noexcept {
+    constexpr std::size_t S = PairBuffer::out_stride;
+    const __m256d xy_lo = _mm256_unpacklo_pd(u.x.v, u.y.v);  // x0 y0 x2 y2
+    const __m256d xy_hi = _mm256_unpackhi_pd(u.x.v, u.y.v);  // x1 y1 x3 y3
+    const __m256d z_lo = _mm256_unpacklo_pd(u.z.v, _mm256_setzero_pd());  // z0 0 z2 0
+    const __m256d z_hi = _mm256_unpackhi_pd(u.z.v, _mm256_setzero_pd());  // z1 0 z3 0
+    _mm256_storeu_pd(q, _mm256_permute2f128_pd(xy_lo, z_lo, 0x20));
+    _mm256_storeu_pd(q + S, _mm256_permute2f128_pd(xy_hi, z_hi, 0x20));
+    _mm256_storeu_pd(q + 2 * S, _mm256_permute2f128_pd(xy_lo, z_lo, 0x31));
+    _mm256_storeu_pd(q + 3 * S, _mm256_permute2f128_pd(xy_hi, z_hi, 0x31));
+}
 // pair::spin_arm of one pair on its (x, y, z, 0) spins: R_i w_i + R_j w_j
 [[gnu::target("avx2"), gnu::always_inline]] inline __m256d arm(const double* __restrict rad, const double* __restrict w,
                                                                std::size_t i, std::size_t j, __m256i m3) noexcept {
@@ -348,10 +355,10 @@ template <SlidingRule R>
     const double* __restrict rad = a.rad + row0;
     const std::uint8_t* __restrict B_r = buf.r();
     const index_t* __restrict B_j = buf.j();
+    // the springs: old ones in, rotated (pass A), incremented (pass B), on the limit (pass C) in place
     const Columns P_s{buf.spring(0), buf.spring(1), buf.spring(2)};
-    const Columns B_F = columns(buf, PairBuffer::Fx, PairBuffer::Fy, PairBuffer::Fz);
-    const Columns B_C = columns(buf, PairBuffer::Cx, PairBuffer::Cy, PairBuffer::Cz);
-    const Columns B_d = columns(buf, PairBuffer::dx, PairBuffer::dy, PairBuffer::dz);
+    double* __restrict B_o = buf.out();
+    constexpr std::size_t S = PairBuffer::out_stride;
     // scratch: the normals and overlaps (pass A), the sliding pairs' inputs (pass B)
     const Columns S_n = columns(buf, PairBuffer::Snx, PairBuffer::Sny, PairBuffer::Snz);
     const Columns S_t = columns(buf, PairBuffer::Stx, PairBuffer::Sty, PairBuffer::Stz);
@@ -382,7 +389,7 @@ template <SlidingRule R>
         const pair::Normal<Lanes> g = pair::normal_of(r, Ri, Rj);
         store_v3(S_n, c, g.n);
         _mm256_storeu_pd(S_ov + c, g.overlap.v);
-        store_v3(B_d, c, pair::rotate_spring(load_v3(P_s, c), g.n));
+        store_v3(P_s, c, pair::rotate_spring(load_v3(P_s, c), g.n));
         h_max = _mm256_max_pd(g.overlap.v, h_max);  // overlap > h_max ? overlap : h_max, as std::max(h_max, overlap)
     }
     // Pass B: the tangential velocity, the normal force, the increment and the Coulomb test, the sticking side.
@@ -398,7 +405,7 @@ template <SlidingRule R>
         const Vec3<Lanes> nrm = load_v3(S_n, c);
         const pair::Motion<Lanes> m = pair::motion_of(vij, spin, nrm);
         const Lanes f_n = pair::normal_force(law, Lanes(_mm256_loadu_pd(S_ov + c)), m.v_n);
-        const auto t = pair::trial<R>(law, load_v3(B_d, c), m.v_t, f_n);
+        const auto t = pair::trial<R>(law, load_v3(P_s, c), m.v_t, f_n);
         // The pairs that slide (or are NaN) are finished in a last pass: their inputs to the sliding side are kept
         // and their places listed, and the results written here overwritten there.
         if (const unsigned slide = ~pair::avx2::bits(t.stick) & 0xFu; slide != 0) {
@@ -408,10 +415,10 @@ template <SlidingRule R>
             _mm256_storeu_pd(S_fn + c, f_n.v);
             for (unsigned b = slide; b != 0; b &= b - 1) S_list[ns++] = static_cast<index_t>(c + std::countr_zero(b));
         }
-        store_v3(B_d, c, t.delta);
+        store_v3(P_s, c, t.delta);
         const pair::Force<Lanes> total = pair::total(f_n, nrm, pair::spring_force(law, t.delta));
-        store_v3(B_F, c, total.F);
-        store_v3(B_C, c, total.C);
+        store_rows(B_o + S * c, total.F);
+        store_rows(B_o + S * c + 4, total.C);
     }
     // Pass C over the sliding pairs, four at a time (padded with copies of the last): the sliding side.
     for (std::size_t m = ns; ns > 0 && m % 4 != 0; ++m) S_list[m] = S_list[ns - 1];
@@ -420,20 +427,22 @@ template <SlidingRule R>
         const pair::Slide<Lanes> s = pair::slide<R>(law, at3(S_t, l), at3(S_d, l), Lanes(at(S_fmax, l)));
         const pair::Force<Lanes> total = pair::total(Lanes(at(S_fn, l)), at3(S_n, l), s.force);
         alignas(32) double out[9][4];
-        const Columns to[3] = {B_d, B_F, B_C};
         const Vec3<Lanes>* res[3] = {&s.delta, &total.F, &total.C};
         for (int q = 0; q < 3; ++q) {
             _mm256_store_pd(out[3 * q], res[q]->x.v);
             _mm256_store_pd(out[3 * q + 1], res[q]->y.v);
             _mm256_store_pd(out[3 * q + 2], res[q]->z.v);
         }
-        for (int q = 0; q < 3; ++q)
-            for (std::size_t e = 0; e < 4; ++e) {
-                const index_t c = l[e];
-                to[q].x[c] = out[3 * q][e];
-                to[q].y[c] = out[3 * q + 1][e];
-                to[q].z[c] = out[3 * q + 2][e];
+        for (std::size_t e = 0; e < 4; ++e) {
+            const index_t c = l[e];
+            P_s.x[c] = out[0][e];
+            P_s.y[c] = out[1][e];
+            P_s.z[c] = out[2][e];
+            for (std::size_t d = 0; d < 3; ++d) {
+                B_o[S * c + d] = out[3 + d][e];
+                B_o[S * c + 4 + d] = out[6 + d][e];
             }
+        }
     }
     alignas(32) double hm[4];
     _mm256_store_pd(hm, h_max);
@@ -485,27 +494,32 @@ double pair_kernel(const PairParams& p, const PairArrays& a, PairBuffer& buf, st
     return pick(p, a, buf, n);
 }
 
+// Two doubles as one vector (GCC's vector extension: SSE2 on x86-64, a pair of scalars where there is none);
+// +, - act lane by lane, the same IEEE operation as on each double.
+using Lanes2 = double __attribute__((vector_size(16)));
+using Bits2 = std::uint64_t __attribute__((vector_size(16)));
+[[gnu::always_inline]] inline Lanes2 load2(const double* q) noexcept {
+    Lanes2 u;
+    std::memcpy(&u, q, sizeof u);
+    return u;
+}
+[[gnu::always_inline]] inline void store2(double* q, Lanes2 u) noexcept { std::memcpy(q, &u, sizeof u); }
+// u where m is all ones, +0.0 where it is zero
+[[gnu::always_inline]] inline Lanes2 keep2(Lanes2 u, Bits2 m) noexcept {
+    return reinterpret_cast<Lanes2>(reinterpret_cast<Bits2>(u) & m);
+}
+
 template <bool Defer>
 double pair_chunk(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1, PairBuffer& buf,
                   [[maybe_unused]] const Ownership& own, [[maybe_unused]] DeferredPairs& out) {
     const std::size_t n = gather(p, a, i0, i1, buf);
     const double h_max = pair_kernel(p, a, buf, n);
-    const double* __restrict B_Fx = buf[PairBuffer::Fx];
-    const double* __restrict B_Fy = buf[PairBuffer::Fy];
-    const double* __restrict B_Fz = buf[PairBuffer::Fz];
-    const double* __restrict B_Cx = buf[PairBuffer::Cx];
-    const double* __restrict B_Cy = buf[PairBuffer::Cy];
-    const double* __restrict B_Cz = buf[PairBuffer::Cz];
-    const double* __restrict B_dx = buf[PairBuffer::dx];
-    const double* __restrict B_dy = buf[PairBuffer::dy];
-    const double* __restrict B_dz = buf[PairBuffer::dz];
+    const double* __restrict B_o = buf.out();
+    constexpr std::size_t S = PairBuffer::out_stride;
     const index_t* __restrict B_j = buf.j();
     const std::uint8_t* __restrict B_r = buf.r();
     double* __restrict fr = a.f[0].data() + 3 * i0;  // the packed pairs' rows and partners count from i0
     double* __restrict tqr = a.tq[0].data() + 3 * i0;
-    double* __restrict P_sx = buf.spring(0);
-    double* __restrict P_sy = buf.spring(1);
-    double* __restrict P_sz = buf.spring(2);
     // Rows start from zero (no earlier chunk reaches them: partners j > i); then the packed pairs in order. The
     // rows [keep_lo, keep_hi) are another thread's (empty rows: it zeroes them itself).
     const std::size_t z1 = std::clamp<std::size_t>(own.keep_lo, i0, i1), z2 = std::clamp<std::size_t>(own.keep_hi, z1, i1);
@@ -513,32 +527,30 @@ double pair_chunk(const PairParams& p, const PairArrays& a, std::size_t i0, std:
     for (std::size_t q = 3 * (z2 - i0); q < 3 * (i1 - i0); ++q) fr[q] = tqr[q] = 0.0;
     // Row i's sums are carried in registers along its packed pairs (consecutive) and stored after each: the
     // running sum starts from +0.0 at a row's first pair, which is what f[i], tq[i] hold then, so the
-    // operations are those of f[i] += F (and nothing else touches f[i] while its row is visited).
-    double sFx = 0.0, sFy = 0.0, sFz = 0.0, sCx = 0.0, sCy = 0.0, sCz = 0.0;
+    // operations are those of f[i] += F (and nothing else touches f[i] while its row is visited). Each triple
+    // is added as two two-lane vectors, (x, y) and (z, unused), the same IEEE operation in each lane.
+    Lanes2 sF{}, sFz{}, sC{}, sCz{};
     std::size_t prev = ~std::size_t{0};
-    const auto keep = [](double u, std::uint64_t m) noexcept {
-        return std::bit_cast<double>(std::bit_cast<std::uint64_t>(u) & m);
-    };
     for (std::size_t c = 0; c < n; ++c) {
-        const double Fx = B_Fx[c], Fy = B_Fy[c], Fz = B_Fz[c], Cx = B_Cx[c], Cy = B_Cy[c], Cz = B_Cz[c];
+        const double* o = B_o + S * c;
+        const Lanes2 F = load2(o), Fz = load2(o + 2), C = load2(o + 4), Cz = load2(o + 6);
         const std::size_t i = B_r[c], j = B_j[c];  // from i0
-        const std::uint64_t same = i == prev ? ~std::uint64_t{0} : std::uint64_t{0};  // else start from +0.0
+        const Bits2 same = i == prev ? ~Bits2{} : Bits2{};  // else start from +0.0
         prev = i;
-        sFx = keep(sFx, same) + Fx; sFy = keep(sFy, same) + Fy; sFz = keep(sFz, same) + Fz;
-        sCx = keep(sCx, same) + Cx; sCy = keep(sCy, same) + Cy; sCz = keep(sCz, same) + Cz;
-        fr[3 * i] = sFx; fr[3 * i + 1] = sFy; fr[3 * i + 2] = sFz;
-        tqr[3 * i] = sCx; tqr[3 * i + 1] = sCy; tqr[3 * i + 2] = sCz;
+        sF = keep2(sF, same) + F; sFz = keep2(sFz, same) + Fz;
+        sC = keep2(sC, same) + C; sCz = keep2(sCz, same) + Cz;
+        store2(fr + 3 * i, sF); fr[3 * i + 2] = sFz[0];
+        store2(tqr + 3 * i, sC); tqr[3 * i + 2] = sCz[0];
         if (Defer && own.foreign(static_cast<index_t>(i0 + j))) {
             // j is another thread's: its share goes to `out`, in this visiting order, for its owner to apply
             DeferredPairs::Entry& e = *out.push();
-            e.F[0] = Fx; e.F[1] = Fy; e.F[2] = Fz;
-            e.C[0] = Cx; e.C[1] = Cy; e.C[2] = Cz;
+            e.F[0] = o[0]; e.F[1] = o[1]; e.F[2] = o[2];
+            e.C[0] = o[4]; e.C[1] = o[5]; e.C[2] = o[6];
             e.j = static_cast<index_t>(i0 + j);
         } else {
-            fr[3 * j] -= Fx; fr[3 * j + 1] -= Fy; fr[3 * j + 2] -= Fz;
-            tqr[3 * j] += Cx; tqr[3 * j + 1] += Cy; tqr[3 * j + 2] += Cz;
+            store2(fr + 3 * j, load2(fr + 3 * j) - F); fr[3 * j + 2] -= o[2];
+            store2(tqr + 3 * j, load2(tqr + 3 * j) + C); tqr[3 * j + 2] += o[6];
         }
-        P_sx[c] = B_dx[c]; P_sy[c] = B_dy[c]; P_sz[c] = B_dz[c];
     }
     return h_max;
 }

@@ -46,27 +46,40 @@ static_assert(chunk_rows <= 256, "a pair's row within its chunk is stored in a b
 /// The packed pairs are padded to a multiple of this (the widest vector of doubles, AVX-512).
 inline constexpr std::size_t pad = 8;
 
-/// Structure-of-arrays scratch for the touching pairs of one chunk (one per thread).
+/// Scratch for the touching pairs of one chunk (one per thread): the kernel's outputs, pair by pair, and the
+/// AVX2 kernel's scratch, structure of arrays.
 class alignas(64) PairBuffer {  // one cache line of its own per thread (the pointers change per chunk)
 public:
     enum Field : std::size_t {
-        Fx, Fy, Fz, Cx, Cy, Cz, dx, dy, dz,                        // outputs (kernel)
         // scratch of the AVX2 kernel (kernel.cpp): normal and overlap of every pair (from its first pass),
         // inputs of the sliding pairs' last pass; before the kernel, Sdx, Sdy, Sdz hold a repacked chunk's old
-        // springs by list position (gather), and Fx its overlap flags (bytes)
+        // springs by list position (gather), and Sov its overlap flags (bytes)
         Snx, Sny, Snz, Sov, Stx, Sty, Stz, Sdx, Sdy, Sdz, Sfmax, Sfn,
         n_fields
     };
+    /// Doubles per pair in out(): force x, y, z, unused, c x, y, z, unused (one cache line per pair, so that the
+    /// scatter adds each triple as a two-lane and a one-lane operation).
+    static constexpr std::size_t out_stride = 8;
     /// Make room for `pairs` packed pairs (allocates only when growing).
     void reserve(std::size_t pairs);
     [[nodiscard]] double* operator[](Field f) noexcept { return data_.data() + f * cap_; }
+    /// The kernel's results, out_stride doubles per packed pair: pair c's force on i at out()[out_stride c + 0..2],
+    /// its c = -n x F_t at out()[out_stride c + 4..6]. (Its new spring goes to spring(0..2)[c].)
+    [[nodiscard]] double* out() noexcept { return out_.data(); }
+    [[nodiscard]] Eigen::Vector3d force(std::size_t c) const noexcept {
+        return {out_[out_stride * c], out_[out_stride * c + 1], out_[out_stride * c + 2]};
+    }
+    [[nodiscard]] Eigen::Vector3d arm_cross(std::size_t c) const noexcept {
+        return {out_[out_stride * c + 4], out_[out_stride * c + 5], out_[out_stride * c + 6]};
+    }
     /// The packed pairs' list indices k, rows r and partners j, both counted from the chunk's first row row0():
     /// the current chunk's region of the engine's persistent packed lists (PackedLists), set by use_packed.
     [[nodiscard]] index_t* k() noexcept { return pk_; }
     [[nodiscard]] std::uint8_t* r() noexcept { return pr_; }
     [[nodiscard]] std::size_t row0() const noexcept { return row0_; }
     [[nodiscard]] index_t* j() noexcept { return pj_; }
-    /// The packed pairs' springs (x, y, z components), in the same region.
+    /// The packed pairs' springs (x, y, z components), in the same region: the old ones before the kernel, which
+    /// replaces them with the new ones.
     [[nodiscard]] double* spring(std::size_t d) noexcept { return ps_[d]; }
     void use_packed(std::size_t row0, index_t* k, std::uint8_t* r, index_t* j, double* sx, double* sy,
                     double* sz) noexcept {
@@ -79,6 +92,7 @@ public:
 private:
     std::size_t cap_ = 0;
     LineVector<double> data_;  // (whole lines: the other threads' buffers may be the next heap blocks)
+    LineVector<double> out_;
     LineVector<index_t> s_;
     std::size_t row0_ = 0;
     index_t *pk_ = nullptr, *pj_ = nullptr;
@@ -174,7 +188,8 @@ struct Ownership {
 /// foreign partner j (own.foreign(j)) goes to `out` instead of f[j], tq[j] (appended in visiting order); without,
 /// the chunk must have no foreign partner. Returns the largest overlap.
 /// Pass 2, the kernel: the contact law on the n packed pairs of `buf` (its rows and partners, their springs),
-/// writing force, c and the new spring to the buffer's Fx.., Cx.., dx.. fields. Returns the largest overlap.
+/// writing force and c to the buffer's out() and the new spring over the old in spring(). Returns the largest
+/// overlap.
 using Kernel = double (*)(const PairParams&, const PairArrays&, PairBuffer&, std::size_t n) noexcept;
 /// The kernel's compiled variants (portable loop, AVX2, AVX-512VL), each with whether this CPU runs it. They give
 /// the same bits; the force loop uses the last one the CPU runs.

@@ -32,6 +32,8 @@ bool cpu_runs(const std::string& name) {
 #if defined(__GNUC__) && defined(__x86_64__)
     if (name == "avx2") return __builtin_cpu_supports("avx2");
     if (name == "avx512vl") return __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512dq");
+    if (name == "avx512")
+        return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512dq");
 #endif
     return name == "plain";
 }
@@ -158,7 +160,7 @@ TEST_CASE("every compiled pair-kernel variant gives ContactLaw's bits, for both 
     std::vector<std::string> names;
     for (const auto& v : variants) names.emplace_back(v.name);
 #if GOUGE_DEM_AVX2
-    CHECK(names == std::vector<std::string>{"plain", "avx2", "avx512vl"});
+    CHECK(names == std::vector<std::string>{"plain", "avx2", "avx512vl", "avx512"});
 #else
     CHECK(names == std::vector<std::string>{"plain"});
 #endif

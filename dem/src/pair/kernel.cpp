@@ -11,6 +11,7 @@
 
 #if GOUGE_DEM_AVX2
 #include "lanes_avx2.hpp"
+#include "lanes_avx512.hpp"
 
 #include <immintrin.h>
 #endif
@@ -335,6 +336,48 @@ struct Columns {
     return pair::spin_arm(Lanes(rad[i]), Lanes(load3(w + 3 * i, m3)), Lanes(rad[j]), Lanes(load3(w + 3 * j, m3))).v;
 }
 
+// Pass C of the AVX2 and AVX-512 kernels: the sliding side of the ns pairs listed in buf.sliding() (their inputs
+// kept in the S fields by pass B), four at a time (padded with copies of the last); their springs, forces and c
+// overwrite what pass B wrote.
+template <SlidingRule R>
+[[gnu::target("avx2"), gnu::always_inline]] inline void slide_pass(const pair::Constants<pair::avx2::Lanes>& law,
+                                                                   PairBuffer& buf, std::size_t ns) noexcept {
+    using pair::Vec3;
+    using pair::avx2::Lanes;
+    const Columns P_s{buf.spring(0), buf.spring(1), buf.spring(2)};
+    double* __restrict B_o = buf.out();
+    constexpr std::size_t S = PairBuffer::out_stride;
+    const Columns S_n = columns(buf, PairBuffer::Snx, PairBuffer::Sny, PairBuffer::Snz);
+    const Columns S_t = columns(buf, PairBuffer::Stx, PairBuffer::Sty, PairBuffer::Stz);
+    const Columns S_d = columns(buf, PairBuffer::Sdx, PairBuffer::Sdy, PairBuffer::Sdz);
+    double* __restrict S_fmax = buf[PairBuffer::Sfmax];
+    double* __restrict S_fn = buf[PairBuffer::Sfn];
+    index_t* __restrict S_list = buf.sliding();
+    for (std::size_t m = ns; ns > 0 && m % 4 != 0; ++m) S_list[m] = S_list[ns - 1];
+    for (std::size_t m = 0; m < ns; m += 4) {
+        const index_t* l = S_list + m;
+        const pair::Slide<Lanes> s = pair::slide<R>(law, at3(S_t, l), at3(S_d, l), Lanes(at(S_fmax, l)));
+        const pair::Force<Lanes> total = pair::total(Lanes(at(S_fn, l)), at3(S_n, l), s.force);
+        alignas(32) double out[9][4];
+        const Vec3<Lanes>* res[3] = {&s.delta, &total.F, &total.C};
+        for (int q = 0; q < 3; ++q) {
+            _mm256_store_pd(out[3 * q], res[q]->x.v);
+            _mm256_store_pd(out[3 * q + 1], res[q]->y.v);
+            _mm256_store_pd(out[3 * q + 2], res[q]->z.v);
+        }
+        for (std::size_t e = 0; e < 4; ++e) {
+            const index_t c = l[e];
+            P_s.x[c] = out[0][e];
+            P_s.y[c] = out[1][e];
+            P_s.z[c] = out[2][e];
+            for (std::size_t d = 0; d < 3; ++d) {
+                B_o[S * c + d] = out[3 + d][e];
+                B_o[S * c + 4 + d] = out[6 + d][e];
+            }
+        }
+    }
+}
+
 // Pass 2 with AVX2, four pairs at a time: the contact law (pair/law.hpp) on four-lane vectors
 // (pair/lanes_avx2.hpp). The particles' positions, velocities and spins come in as one masked 256-bit load per
 // particle and are transposed (the compiled loop spends most of its time on one scalar load and insert per
@@ -420,30 +463,8 @@ template <SlidingRule R>
         store_rows(B_o + S * c, total.F);
         store_rows(B_o + S * c + 4, total.C);
     }
-    // Pass C over the sliding pairs, four at a time (padded with copies of the last): the sliding side.
-    for (std::size_t m = ns; ns > 0 && m % 4 != 0; ++m) S_list[m] = S_list[ns - 1];
-    for (std::size_t m = 0; m < ns; m += 4) {
-        const index_t* l = S_list + m;
-        const pair::Slide<Lanes> s = pair::slide<R>(law, at3(S_t, l), at3(S_d, l), Lanes(at(S_fmax, l)));
-        const pair::Force<Lanes> total = pair::total(Lanes(at(S_fn, l)), at3(S_n, l), s.force);
-        alignas(32) double out[9][4];
-        const Vec3<Lanes>* res[3] = {&s.delta, &total.F, &total.C};
-        for (int q = 0; q < 3; ++q) {
-            _mm256_store_pd(out[3 * q], res[q]->x.v);
-            _mm256_store_pd(out[3 * q + 1], res[q]->y.v);
-            _mm256_store_pd(out[3 * q + 2], res[q]->z.v);
-        }
-        for (std::size_t e = 0; e < 4; ++e) {
-            const index_t c = l[e];
-            P_s.x[c] = out[0][e];
-            P_s.y[c] = out[1][e];
-            P_s.z[c] = out[2][e];
-            for (std::size_t d = 0; d < 3; ++d) {
-                B_o[S * c + d] = out[3 + d][e];
-                B_o[S * c + 4 + d] = out[6 + d][e];
-            }
-        }
-    }
+    // Pass C over the sliding pairs: the sliding side.
+    slide_pass<R>(law, buf, ns);
     alignas(32) double hm[4];
     _mm256_store_pd(hm, h_max);
     return std::max(std::max(hm[0], hm[1]), std::max(hm[2], hm[3]));
@@ -469,6 +490,161 @@ double pair_kernel_avx512vl(const PairParams& p, const PairArrays& a, PairBuffer
     return p.rule == SlidingRule::paper ? pair_kernel_avx512vl_rule<SlidingRule::paper>(p, a, buf, n)
                                         : pair_kernel_avx512vl_rule<SlidingRule::linear_history>(p, a, buf, n);
 }
+
+// The same law on eight-lane AVX-512 vectors (pair/lanes_avx512.hpp), eight pairs at a time in passes A and B: the
+// rows of eight pairs, (x, y, z, 0) each as in the AVX2 form, are transposed into x, y, z vectors of eight lanes;
+// the radii come by gathers; the results go out as one 512-bit row per pair. Pass C (about one pair in eight
+// slides) is the AVX2 form's. The same operations on the same values, so the same bits.
+#define GOUGE_DEM_AVX512_TARGET gnu::target("avx2,avx512f,avx512vl,avx512dq")
+// GCC 12's AVX-512 intrinsics pass _mm512_undefined_pd() (a self-initialised variable) as the unused pass-through
+// operand of their unmasked forms, which -W(maybe-)uninitialized reports at every inlined use.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
+// Eight (x, y, z, 0) rows into x, y, z vectors of eight lanes.
+[[GOUGE_DEM_AVX512_TARGET, gnu::always_inline]] inline pair::Vec3<pair::avx512::Lanes> transpose8(const __m256d* r) noexcept {
+    const __m512d r01 = _mm512_insertf64x4(_mm512_castpd256_pd512(r[0]), r[1], 1);  // x0 y0 z0 . x1 y1 z1 .
+    const __m512d r23 = _mm512_insertf64x4(_mm512_castpd256_pd512(r[2]), r[3], 1);
+    const __m512d r45 = _mm512_insertf64x4(_mm512_castpd256_pd512(r[4]), r[5], 1);
+    const __m512d r67 = _mm512_insertf64x4(_mm512_castpd256_pd512(r[6]), r[7], 1);
+    const __m512d lo0 = _mm512_unpacklo_pd(r01, r23);  // x0 x2 z0 z2 x1 x3 z1 z3
+    const __m512d hi0 = _mm512_unpackhi_pd(r01, r23);  // y0 y2 . . y1 y3 . .
+    const __m512d lo1 = _mm512_unpacklo_pd(r45, r67);  // x4 x6 z4 z6 x5 x7 z5 z7
+    const __m512d hi1 = _mm512_unpackhi_pd(r45, r67);
+    const __m512i xy = _mm512_setr_epi64(0, 4, 1, 5, 8, 12, 9, 13);
+    const __m512i zz = _mm512_setr_epi64(2, 6, 3, 7, 10, 14, 11, 15);
+    return {_mm512_permutex2var_pd(lo0, xy, lo1), _mm512_permutex2var_pd(hi0, xy, hi1), _mm512_permutex2var_pd(lo0, zz, lo1)};
+}
+// One quantity of eight pairs as the (x, y, z, 0) rows of pairs (0 | 2), (4 | 6), (1 | 3), (5 | 7).
+[[GOUGE_DEM_AVX512_TARGET, gnu::always_inline]] inline void rows8(const pair::Vec3<pair::avx512::Lanes>& u, __m512d* out) noexcept {
+    const __m512d zero = _mm512_setzero_pd();
+    const __m512i even = _mm512_setr_epi64(0, 1, 8, 9, 2, 3, 10, 11), odd = _mm512_setr_epi64(4, 5, 12, 13, 6, 7, 14, 15);
+    const __m512d a = _mm512_unpacklo_pd(u.x.v, u.y.v);  // x0 y0 x2 y2 x4 y4 x6 y6
+    const __m512d b = _mm512_unpackhi_pd(u.x.v, u.y.v);  // x1 y1 x3 y3 ...
+    const __m512d c = _mm512_unpacklo_pd(u.z.v, zero);   // z0 0 z2 0 ...
+    const __m512d d = _mm512_unpackhi_pd(u.z.v, zero);   // z1 0 z3 0 ...
+    out[0] = _mm512_permutex2var_pd(a, even, c);
+    out[1] = _mm512_permutex2var_pd(a, odd, c);
+    out[2] = _mm512_permutex2var_pd(b, even, d);
+    out[3] = _mm512_permutex2var_pd(b, odd, d);
+}
+// Eight pairs' force F and c C as eight rows (Fx, Fy, Fz, 0, Cx, Cy, Cz, 0) at q, q + S, ... (S = out_stride = 8).
+[[GOUGE_DEM_AVX512_TARGET, gnu::always_inline]] inline void store_rows8(double* __restrict q, const pair::Vec3<pair::avx512::Lanes>& F,
+                                                                      const pair::Vec3<pair::avx512::Lanes>& C) noexcept {
+    static_assert(PairBuffer::out_stride == 8, "one 512-bit row per pair");
+    __m512d f[4], t[4];
+    rows8(F, f);
+    rows8(C, t);
+    constexpr std::size_t S = PairBuffer::out_stride;
+    constexpr std::size_t first[4] = {0, 4, 1, 5};  // the pair of each row vector's low half (the high half's is + 2)
+    for (std::size_t h = 0; h < 4; ++h) {
+        _mm512_storeu_pd(q + S * first[h], _mm512_shuffle_f64x2(f[h], t[h], 0x44));
+        _mm512_storeu_pd(q + S * (first[h] + 2), _mm512_shuffle_f64x2(f[h], t[h], 0xEE));
+    }
+}
+[[GOUGE_DEM_AVX512_TARGET, gnu::always_inline]] inline pair::Vec3<pair::avx512::Lanes> load_v8(Columns f, std::size_t c) noexcept {
+    return {_mm512_loadu_pd(f.x + c), _mm512_loadu_pd(f.y + c), _mm512_loadu_pd(f.z + c)};
+}
+[[GOUGE_DEM_AVX512_TARGET, gnu::always_inline]] inline void store_v8(Columns f, std::size_t c,
+                                                                   const pair::Vec3<pair::avx512::Lanes>& u) noexcept {
+    _mm512_storeu_pd(f.x + c, u.x.v);
+    _mm512_storeu_pd(f.y + c, u.y.v);
+    _mm512_storeu_pd(f.z + c, u.z.v);
+}
+[[GOUGE_DEM_AVX512_TARGET, gnu::always_inline]] inline __m512d min_image_avx512(__m512d d, __m512d half_L, __m512d neg_half_L,
+                                                                              __m512d L, __m512d neg_L) noexcept {
+    // as min_image_shift: low = d < -half_L ? -L : +0.0; shift = d > half_L ? L : low; d - shift
+    const __m512d low = _mm512_maskz_mov_pd(_mm512_cmp_pd_mask(d, neg_half_L, _CMP_LT_OQ), neg_L);
+    return _mm512_sub_pd(d, _mm512_mask_blend_pd(_mm512_cmp_pd_mask(d, half_L, _CMP_GT_OQ), low, L));
+}
+
+template <SlidingRule R>
+[[GOUGE_DEM_AVX512_TARGET, gnu::always_inline]] inline double pair_kernel_avx512_body(const PairParams& p,
+        const PairArrays& a, PairBuffer& buf, std::size_t n) noexcept {
+    using pair::Vec3;
+    using L8 = pair::avx512::Lanes;
+    const std::size_t row0 = buf.row0();
+    const double* __restrict x = a.x[0].data() + 3 * row0;
+    const double* __restrict v = a.v[0].data() + 3 * row0;
+    const double* __restrict w = a.w[0].data() + 3 * row0;
+    const double* __restrict rad = a.rad + row0;
+    const std::uint8_t* __restrict B_r = buf.r();
+    const index_t* __restrict B_j = buf.j();
+    const Columns P_s{buf.spring(0), buf.spring(1), buf.spring(2)};
+    double* __restrict B_o = buf.out();
+    constexpr std::size_t S = PairBuffer::out_stride;
+    const Columns S_n = columns(buf, PairBuffer::Snx, PairBuffer::Sny, PairBuffer::Snz);
+    const Columns S_t = columns(buf, PairBuffer::Stx, PairBuffer::Sty, PairBuffer::Stz);
+    const Columns S_d = columns(buf, PairBuffer::Sdx, PairBuffer::Sdy, PairBuffer::Sdz);
+    double* __restrict S_ov = buf[PairBuffer::Sov];
+    double* __restrict S_fmax = buf[PairBuffer::Sfmax];
+    double* __restrict S_fn = buf[PairBuffer::Sfn];
+    index_t* __restrict S_list = buf.sliding();
+    const __m256i m3 = _mm256_setr_epi64x(-1, -1, -1, 0);
+    const __m512d half_L = _mm512_set1_pd(p.half_L), neg_half_L = _mm512_set1_pd(-p.half_L);
+    const __m512d L = _mm512_set1_pd(p.L), neg_L = _mm512_set1_pd(-p.L);
+    const pair::Constants<L8> law = p.law.as<L8>();
+    std::size_t ns = 0;
+    const std::size_t n_pad = padded(n);  // the caller filled the padding (pad_packed): whole vectors of eight
+    __m512d h_max = _mm512_setzero_pd();
+    // Pass A: the normal and overlap, and the spring carried into the tangent plane.
+    for (std::size_t c = 0; c < n_pad; c += 8) {
+        __m256d rows[8];
+        for (std::size_t e = 0; e < 8; ++e)
+            rows[e] = sub(load3(x + 3 * std::size_t{B_r[c + e]}, m3), load3(x + 3 * std::size_t{B_j[c + e]}, m3));
+        Vec3<L8> r = transpose8(rows);
+        r.x = min_image_avx512(r.x.v, half_L, neg_half_L, L, neg_L);
+        r.y = min_image_avx512(r.y.v, half_L, neg_half_L, L, neg_L);
+        const __m256i ii = _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(B_r + c)));
+        const __m256i jj = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(B_j + c));
+        const L8 Ri = _mm512_i32gather_pd(ii, rad, 8);
+        const L8 Rj = _mm512_i32gather_pd(jj, rad, 8);
+        const pair::Normal<L8> g = pair::normal_of(r, Ri, Rj);
+        store_v8(S_n, c, g.n);
+        _mm512_storeu_pd(S_ov + c, g.overlap.v);
+        store_v8(P_s, c, pair::rotate_spring(load_v8(P_s, c), g.n));
+        h_max = _mm512_max_pd(g.overlap.v, h_max);  // overlap > h_max ? overlap : h_max, as std::max(h_max, overlap)
+    }
+    // Pass B: the tangential velocity, the normal force, the increment and the Coulomb test, the sticking side.
+    for (std::size_t c = 0; c < n_pad; c += 8) {
+        __m256d dv[8], arms[8];
+        for (std::size_t e = 0; e < 8; ++e) {
+            const std::size_t i = B_r[c + e], j = B_j[c + e];
+            dv[e] = sub(load3(v + 3 * i, m3), load3(v + 3 * j, m3));
+            arms[e] = arm(rad, w, i, j, m3);
+        }
+        const Vec3<L8> vij = transpose8(dv);
+        const Vec3<L8> spin = transpose8(arms);
+        const Vec3<L8> nrm = load_v8(S_n, c);
+        const pair::Motion<L8> m = pair::motion_of(vij, spin, nrm);
+        const L8 f_n = pair::normal_force(law, L8(_mm512_loadu_pd(S_ov + c)), m.v_n);
+        const auto t = pair::trial<R>(law, load_v8(P_s, c), m.v_t, f_n);
+        // the pairs that slide (or are NaN): inputs kept and places listed for pass C, which overwrites their results
+        if (const unsigned slide = ~pair::avx512::bits(t.stick) & 0xFFu; slide != 0) {
+            store_v8(S_t, c, m.v_t);
+            store_v8(S_d, c, t.delta);
+            _mm512_storeu_pd(S_fmax + c, t.f_max.v);
+            _mm512_storeu_pd(S_fn + c, f_n.v);
+            for (unsigned b = slide; b != 0; b &= b - 1) S_list[ns++] = static_cast<index_t>(c + std::countr_zero(b));
+        }
+        store_v8(P_s, c, t.delta);
+        const pair::Force<L8> total = pair::total(f_n, nrm, pair::spring_force(law, t.delta));
+        store_rows8(B_o + S * c, total.F, total.C);
+    }
+    slide_pass<R>(p.law.as<pair::avx2::Lanes>(), buf, ns);
+    return _mm512_reduce_max_pd(h_max);
+}
+template <SlidingRule R>
+[[GOUGE_DEM_AVX512_TARGET, gnu::flatten, gnu::noinline]] double pair_kernel_avx512_rule(
+        const PairParams& p, const PairArrays& a, PairBuffer& buf, std::size_t n) noexcept {
+    return pair_kernel_avx512_body<R>(p, a, buf, n);
+}
+double pair_kernel_avx512(const PairParams& p, const PairArrays& a, PairBuffer& buf, std::size_t n) noexcept {
+    return p.rule == SlidingRule::paper ? pair_kernel_avx512_rule<SlidingRule::paper>(p, a, buf, n)
+                                        : pair_kernel_avx512_rule<SlidingRule::linear_history>(p, a, buf, n);
+}
+#pragma GCC diagnostic pop
+#undef GOUGE_DEM_AVX512_TARGET
 #endif
 
 std::span<const KernelVariant> kernel_variants() noexcept {
@@ -478,6 +654,9 @@ std::span<const KernelVariant> kernel_variants() noexcept {
         {"avx2", &pair_kernel_avx2, __builtin_cpu_supports("avx2") != 0},
         {"avx512vl", &pair_kernel_avx512vl,
          __builtin_cpu_supports("avx512vl") != 0 && __builtin_cpu_supports("avx512dq") != 0},
+        {"avx512", &pair_kernel_avx512,
+         __builtin_cpu_supports("avx512f") != 0 && __builtin_cpu_supports("avx512vl") != 0 &&
+             __builtin_cpu_supports("avx512dq") != 0},
 #endif
     };
     return all;

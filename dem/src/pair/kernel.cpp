@@ -602,10 +602,12 @@ template <SlidingRule R>
         const pair::Normal<L8> g = pair::normal_of(r, Ri, Rj);
         store_v8(S_n, c, g.n);
         _mm512_storeu_pd(S_ov + c, g.overlap.v);
-        store_v8(P_s, c, pair::rotate_spring(load_v8(P_s, c), g.n));
         h_max = _mm512_max_pd(g.overlap.v, h_max);  // overlap > h_max ? overlap : h_max, as std::max(h_max, overlap)
     }
-    // Pass B: the tangential velocity, the normal force, the increment and the Coulomb test, the sticking side.
+    // Pass A': the spring carried into the tangent plane (its own short loop: the chains of two square roots
+    // and two divisions per pair, one in each pass, overlap across more iterations than in one long body).
+    for (std::size_t c = 0; c < n_pad; c += 8) store_v8(P_s, c, pair::rotate_spring(load_v8(P_s, c), load_v8(S_n, c)));
+    // Pass B: the relative motion (v_n into Sfn, v_t into St: the inputs of the next pass, and of pass C).
     for (std::size_t c = 0; c < n_pad; c += 8) {
         __m256d dv[8], arms[8];
         for (std::size_t e = 0; e < 8; ++e) {
@@ -613,18 +615,21 @@ template <SlidingRule R>
             dv[e] = sub(load3(v + 3 * i, m3), load3(v + 3 * j, m3));
             arms[e] = arm(rad, w, i, j, m3);
         }
-        const Vec3<L8> vij = transpose8(dv);
-        const Vec3<L8> spin = transpose8(arms);
+        const pair::Motion<L8> m = pair::motion_of(transpose8(dv), transpose8(arms), load_v8(S_n, c));
+        _mm512_storeu_pd(S_fn + c, m.v_n.v);
+        store_v8(S_t, c, m.v_t);
+    }
+    // Pass B': the normal force (over v_n in Sfn), the increment and the Coulomb test, the sticking side.
+    for (std::size_t c = 0; c < n_pad; c += 8) {
         const Vec3<L8> nrm = load_v8(S_n, c);
-        const pair::Motion<L8> m = pair::motion_of(vij, spin, nrm);
-        const L8 f_n = pair::normal_force(law, L8(_mm512_loadu_pd(S_ov + c)), m.v_n);
-        const auto t = pair::trial<R>(law, load_v8(P_s, c), m.v_t, f_n);
+        const Vec3<L8> v_t = load_v8(S_t, c);
+        const L8 f_n = pair::normal_force(law, L8(_mm512_loadu_pd(S_ov + c)), L8(_mm512_loadu_pd(S_fn + c)));
+        _mm512_storeu_pd(S_fn + c, f_n.v);
+        const auto t = pair::trial<R>(law, load_v8(P_s, c), v_t, f_n);
         // the pairs that slide (or are NaN): inputs kept and places listed for pass C, which overwrites their results
         if (const unsigned slide = ~pair::avx512::bits(t.stick) & 0xFFu; slide != 0) {
-            store_v8(S_t, c, m.v_t);
             store_v8(S_d, c, t.delta);
             _mm512_storeu_pd(S_fmax + c, t.f_max.v);
-            _mm512_storeu_pd(S_fn + c, f_n.v);
             for (unsigned b = slide; b != 0; b &= b - 1) S_list[ns++] = static_cast<index_t>(c + std::countr_zero(b));
         }
         store_v8(P_s, c, t.delta);
@@ -714,7 +719,8 @@ double pair_chunk(const PairParams& p, const PairArrays& a, std::size_t i0, std:
         const double* o = B_o + S * c;
         const Lanes2 F = load2(o), Fz = load2(o + 2), C = load2(o + 4), Cz = load2(o + 6);
         const std::size_t i = B_r[c], j = B_j[c];  // from i0
-        const Bits2 same = i == prev ? ~Bits2{} : Bits2{};  // else start from +0.0
+        const std::uint64_t m = std::uint64_t{0} - std::uint64_t{i == prev};  // all ones, or zero: start from +0.0
+        const Bits2 same{m, m};  // (computed, not branched on: rows change every second pair or so)
         prev = i;
         sF = keep2(sF, same) + F; sFz = keep2(sFz, same) + Fz;
         sC = keep2(sC, same) + C; sCz = keep2(sCz, same) + Cz;

@@ -16,7 +16,7 @@ void ContactStore::sync_springs(const index_t* row_start, std::size_t n_total) c
         const std::size_t i1 = std::min(n_total, i0 + chunk_rows);
         std::fill(delta.begin() + row_start[i0], delta.begin() + row_start[i1], Vector3d::Zero());
         const std::size_t off = PackedLists::region(packed_k.size(), row_start[i1], c);
-        for (std::size_t q = off; q < off + packed_n[c]; ++q)
+        for (std::size_t q = off; q < off + (packed_n[c] & ~PackedLists::dirty); ++q)
             delta[packed_k[q]] = Vector3d(packed_sx[q], packed_sy[q], packed_sz[q]);
     }
 }

@@ -35,6 +35,7 @@ void PairBuffer::reserve(std::size_t pairs) {
         data_.assign(n_fields * cap_, 0.0);
         out_.assign(out_stride * cap_, 0.0);
         s_.resize(cap_ + pad);
+        live_.resize(cap_);
     }
 }
 
@@ -81,16 +82,23 @@ GOUGE_DEM_CLONES void touch_test_plain(const PairParams& p, const double* __rest
     return _mm256_sub_pd(d, _mm256_blendv_pd(low, L, _mm256_cmp_pd(d, half_L, _CMP_GT_OQ)));
 }
 
+// The low four (eight) bits of a compare mask as four (eight) bytes 0 or 1 (little endian: lane e is byte e).
+inline constexpr auto mask_bytes4 = [] {
+    std::array<std::uint32_t, 16> b{};
+    for (std::uint32_t m = 0; m < 16; ++m)
+        for (std::uint32_t e = 0; e < 4; ++e) b[m] |= ((m >> e) & 1u) << (8 * e);
+    return b;
+}();
+inline constexpr auto mask_bytes8 = [] {
+    std::array<std::uint64_t, 256> b{};
+    for (std::uint64_t m = 0; m < 256; ++m)
+        for (std::uint64_t e = 0; e < 8; ++e) b[m] |= ((m >> e) & 1u) << (8 * e);
+    return b;
+}();
+
 [[gnu::target("avx2")]] std::size_t touch_test_avx2(const PairParams& p, const double* __restrict x,
         const double* __restrict rad, std::size_t r0, const std::uint8_t* __restrict ro, const index_t* __restrict pj,
         std::size_t n, std::uint8_t* __restrict flag) noexcept {
-    // the four lanes' bits of a compare mask as four bytes 0 or 1 (little endian: lane e is byte e)
-    static constexpr auto bytes = [] {
-        std::array<std::uint32_t, 16> b{};
-        for (std::uint32_t m = 0; m < 16; ++m)
-            for (std::uint32_t e = 0; e < 4; ++e) b[m] |= ((m >> e) & 1u) << (8 * e);
-        return b;
-    }();
     const __m256i m3 = _mm256_setr_epi64x(-1, -1, -1, 0);
     const __m256d half_L = _mm256_set1_pd(p.half_L), neg_half_L = _mm256_set1_pd(-p.half_L);
     const __m256d L = _mm256_set1_pd(p.L), neg_L = _mm256_set1_pd(-p.L);
@@ -112,23 +120,26 @@ GOUGE_DEM_CLONES void touch_test_plain(const PairParams& p, const double* __rest
         const __m256d R = _mm256_setr_pd(rad[i0] + rad[j0], rad[i1] + rad[j1], rad[i2] + rad[j2], rad[i3] + rad[j3]);
         const __m256d d2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(rx, rx), _mm256_mul_pd(ry, ry)), _mm256_mul_pd(rz, rz));
         const __m256d t = _mm256_cmp_pd(d2, _mm256_mul_pd(R, R), _CMP_LT_OQ);  // false for NaN too
-        std::memcpy(flag + k, &bytes[static_cast<unsigned>(_mm256_movemask_pd(t))], 4);
+        std::memcpy(flag + k, &mask_bytes4[static_cast<unsigned>(_mm256_movemask_pd(t))], 4);
     }
     return k;
 }
 #endif
 
 // Pass 1a for the rows [i0, i1) (one chunk), picking the AVX2 form where the CPU has it.
-void touch_test(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1, std::uint8_t* flag) noexcept {
-    const std::size_t k0 = a.row_start[i0], n = a.row_start[i1] - k0;
-    const std::uint8_t* ro = a.row_offset + k0;
-    const index_t* pj = a.pj + k0;
+// The n pairs (i0 + ro[q], pj[q]).
+void touch_pairs(const PairParams& p, const PairArrays& a, std::size_t i0, const std::uint8_t* ro, const index_t* pj,
+                 std::size_t n, std::uint8_t* flag) noexcept {
     std::size_t b = 0;
 #if GOUGE_DEM_AVX2
     static const bool avx2 = __builtin_cpu_supports("avx2");
     if (avx2) b = touch_test_avx2(p, a.x[0].data(), a.rad, i0, ro, pj, n, flag);
 #endif
     touch_test_plain(p, a.x[0].data(), a.rad, i0, ro, pj, b, n, flag);
+}
+void touch_test(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1, std::uint8_t* flag) noexcept {
+    const std::size_t k0 = a.row_start[i0];
+    touch_pairs(p, a, i0, a.row_offset + k0, a.pj + k0, a.row_start[i1] - k0, flag);
 }
 
 namespace {
@@ -151,12 +162,30 @@ void pad_packed(PairBuffer& buf, std::size_t n) noexcept {
 // Pass 1: overlap test, then the touching pairs of the chunk [i0, i1) packed into its region of the persistent
 // packed lists (a.packed) in the visiting order (rows descending, ascending j within a row; no branch), which buf
 // then points to. If every flag is that of the chunk's last packing (touching), the packed pairs there are the
-// ones a packing would write again (same pairs, same order) and the packing is skipped.
+// ones a packing would write again (same pairs, same order) and the packing is skipped. A chunk with a clean
+// packing tests only the pairs that did not touch at its packing (a packed pair that stops touching is found by
+// the kernel, and the scatter skips it: the same sums as a packing without it); if none touches now, the packing
+// stands, else the chunk is tested whole and packed again.
 std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1, PairBuffer& buf) noexcept {
     // scratch until the kernel writes Sov (a char type may alias the doubles)
     auto* __restrict flag = reinterpret_cast<std::uint8_t*>(buf[PairBuffer::Sov]);
-    touch_test(p, a, i0, i1, flag);
     const index_t* __restrict row_start = a.row_start;
+    {
+        const std::size_t c = i0 / chunk_rows, m0 = row_start[i0], m1 = row_start[i1];
+        const index_t pn = a.packed.n[c];
+        if (pn != PackedLists::invalid && (pn & PackedLists::dirty) == 0) {
+            const std::size_t off = PackedLists::region(a.packed.length, m1, c), t0 = off + pn + pad;
+            buf.use_packed(i0, a.packed.k + off, a.packed.r + off, a.packed.j + off, a.packed.sx + off,
+                           a.packed.sy + off, a.packed.sz + off);
+            const std::size_t nc = (m1 - m0) - pn;
+            touch_pairs(p, a, i0, a.packed.r + t0, a.packed.j + t0, nc, flag);
+            unsigned any = 0;
+#pragma omp simd reduction(| : any)
+            for (std::size_t q = 0; q < nc; ++q) any |= flag[q];
+            if (any == 0) return pn;
+        }
+    }
+    touch_test(p, a, i0, i1, flag);
     const std::size_t c = i0 / chunk_rows;
     const index_t m0 = row_start[i0], m1 = row_start[i1];
     const std::size_t off = PackedLists::region(a.packed.length, m1, c);
@@ -167,7 +196,7 @@ std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std
     buf.use_packed(i0, B_k, B_r, B_j, P_s[0], P_s[1], P_s[2]);
     std::uint8_t* __restrict touch = a.touching;
     const bool fresh = a.packed.n[c] == PackedLists::invalid;
-    unsigned changed = fresh ? 1 : 0;
+    unsigned changed = fresh || (a.packed.n[c] & PackedLists::dirty) != 0 ? 1 : 0;
     {
         const std::uint8_t* __restrict prev = touch + m0;
         const std::size_t nl = m1 - m0;
@@ -188,11 +217,13 @@ std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std
             for (std::size_t d = 0; d < 3; ++d) S_d[d][k - m0] = ds[k][d];
     } else {
         for (std::size_t d = 0; d < 3; ++d) std::fill(S_d[d], S_d[d] + (m1 - m0), 0.0);
-        for (std::size_t q = 0, nq = a.packed.n[c]; q < nq; ++q)
+        for (std::size_t q = 0, nq = a.packed.n[c] & ~PackedLists::dirty; q < nq; ++q)
             for (std::size_t d = 0; d < 3; ++d) S_d[d][B_k[q] - m0] = P_s[d][q];
     }
-    // A pair that does not touch forgets its spring: only the touching pairs' springs are packed.
-    std::size_t n = 0;
+    // A pair that does not touch forgets its spring: only the touching pairs' springs are packed. The others go
+    // to the end of the region, from its last entry down (their j absolute): they end at n + pad, and the
+    // stray writes of the touching ones at n + pad - 1, past the padding.
+    std::size_t n = 0, last = (m1 - m0) + pad - 1;
     // The visiting order row by row: rows descending, each row's pairs k in list order.
     for (std::size_t i = i1; i-- > i0;) {
         for (index_t k = row_start[i]; k < row_start[i + 1]; ++k) {
@@ -201,8 +232,12 @@ std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std
             B_r[n] = static_cast<std::uint8_t>(i - i0);
             B_j[n] = static_cast<index_t>(pj[k] - i0);
             for (std::size_t d = 0; d < 3; ++d) P_s[d][n] = S_d[d][k - m0];
+            B_k[last] = k;
+            B_r[last] = static_cast<std::uint8_t>(i - i0);
+            B_j[last] = pj[k];
             touch[k] = t;
             n += t;
+            last -= 1u - t;
         }
     }
     pad_packed(buf, n);
@@ -229,6 +264,7 @@ template <SlidingRule R>
     double* __restrict P_sy = buf.spring(1);
     double* __restrict P_sz = buf.spring(2);
     double* __restrict B_o = buf.out();
+    std::uint8_t* __restrict B_live = buf.live();
     constexpr std::size_t S = PairBuffer::out_stride;
     const double half_L = p.half_L, L = p.L;
     const pair::Constants<double> law = p.law;
@@ -248,6 +284,9 @@ template <SlidingRule R>
                                      pair::spin_arm(Ri, w[3 * i + 1], Rj, w[3 * j + 1]),
                                      pair::spin_arm(Ri, w[3 * i + 2], Rj, w[3 * j + 2])};
         const auto e = pair::evaluate<R>(law, {rx, ry, rz}, vij, arm, Ri, Rj, {P_sx[c], P_sy[c], P_sz[c]});
+        const double R_ij = Ri + Rj;
+        const bool touches = (rx * rx + ry * ry) + rz * rz < R_ij * R_ij;  // as the packing's test
+        B_live[c] = touches ? 1 : 0;
         const pair::Result<double>& out = e.result;
         P_sx[c] = out.delta.x;
         P_sy[c] = out.delta.y;
@@ -258,7 +297,7 @@ template <SlidingRule R>
         B_o[S * c + 4] = out.force.C.x;
         B_o[S * c + 5] = out.force.C.y;
         B_o[S * c + 6] = out.force.C.z;
-        h_max = std::max(h_max, out.overlap);
+        h_max = std::max(h_max, touches ? out.overlap : 0.0);  // (h_max >= 0)
     }
     return h_max;
 }
@@ -410,6 +449,7 @@ template <SlidingRule R>
     double* __restrict S_fmax = buf[PairBuffer::Sfmax];
     double* __restrict S_fn = buf[PairBuffer::Sfn];
     index_t* __restrict S_list = buf.sliding();
+    std::uint8_t* __restrict B_live = buf.live();
     const __m256i m3 = _mm256_setr_epi64x(-1, -1, -1, 0);
     const __m256d half_L = _mm256_set1_pd(p.half_L), neg_half_L = _mm256_set1_pd(-p.half_L);
     const __m256d L = _mm256_set1_pd(p.L), neg_L = _mm256_set1_pd(-p.L);
@@ -430,10 +470,14 @@ template <SlidingRule R>
         const Lanes Ri = _mm256_setr_pd(rad[i0], rad[i1], rad[i2], rad[i3]);
         const Lanes Rj = _mm256_setr_pd(rad[j0], rad[j1], rad[j2], rad[j3]);
         const pair::Normal<Lanes> g = pair::normal_of(r, Ri, Rj);
+        const Lanes R_ij = Ri + Rj;
+        const pair::avx2::Mask touches = pair::dot(r, r) < R_ij * R_ij;  // as the packing's test
+        std::memcpy(B_live + c, &mask_bytes4[pair::avx2::bits(touches)], 4);
         store_v3(S_n, c, g.n);
         _mm256_storeu_pd(S_ov + c, g.overlap.v);
         store_v3(P_s, c, pair::rotate_spring(load_v3(P_s, c), g.n));
-        h_max = _mm256_max_pd(g.overlap.v, h_max);  // overlap > h_max ? overlap : h_max, as std::max(h_max, overlap)
+        // overlap > h_max ? overlap : h_max, as std::max(h_max, overlap), over the touching pairs (h_max >= 0)
+        h_max = _mm256_max_pd(_mm256_and_pd(g.overlap.v, touches.m), h_max);
     }
     // Pass B: the tangential velocity, the normal force, the increment and the Coulomb test, the sticking side.
     for (std::size_t c = 0; c < n_pad; c += 4) {
@@ -580,6 +624,7 @@ template <SlidingRule R>
     double* __restrict S_fmax = buf[PairBuffer::Sfmax];
     double* __restrict S_fn = buf[PairBuffer::Sfn];
     index_t* __restrict S_list = buf.sliding();
+    std::uint8_t* __restrict B_live = buf.live();
     const __m256i m3 = _mm256_setr_epi64x(-1, -1, -1, 0);
     const __m512d half_L = _mm512_set1_pd(p.half_L), neg_half_L = _mm512_set1_pd(-p.half_L);
     const __m512d L = _mm512_set1_pd(p.L), neg_L = _mm512_set1_pd(-p.L);
@@ -600,9 +645,13 @@ template <SlidingRule R>
         const L8 Ri = _mm512_i32gather_pd(ii, rad, 8);
         const L8 Rj = _mm512_i32gather_pd(jj, rad, 8);
         const pair::Normal<L8> g = pair::normal_of(r, Ri, Rj);
+        const L8 R_ij = Ri + Rj;
+        const pair::avx512::Mask touches = pair::dot(r, r) < R_ij * R_ij;  // as the packing's test
+        std::memcpy(B_live + c, &mask_bytes8[touches.m], 8);
         store_v8(S_n, c, g.n);
         _mm512_storeu_pd(S_ov + c, g.overlap.v);
-        h_max = _mm512_max_pd(g.overlap.v, h_max);  // overlap > h_max ? overlap : h_max, as std::max(h_max, overlap)
+        // overlap > h_max ? overlap : h_max, as std::max(h_max, overlap), over the touching pairs
+        h_max = _mm512_mask_max_pd(h_max, touches.m, g.overlap.v, h_max);
     }
     // Pass A': the spring carried into the tangent plane (its own short loop: the chains of two square roots
     // and two divisions per pair, one in each pass, overlap across more iterations than in one long body).
@@ -702,6 +751,10 @@ double pair_chunk(const PairParams& p, const PairArrays& a, std::size_t i0, std:
     constexpr std::size_t S = PairBuffer::out_stride;
     const index_t* __restrict B_j = buf.j();
     const std::uint8_t* __restrict B_r = buf.r();
+    const index_t* __restrict B_k = buf.k();
+    double* __restrict P_sx = buf.spring(0);
+    double* __restrict P_sy = buf.spring(1);
+    double* __restrict P_sz = buf.spring(2);
     double* __restrict fr = a.f[0].data() + 3 * i0;  // the packed pairs' rows and partners count from i0
     double* __restrict tqr = a.tq[0].data() + 3 * i0;
     // Rows start from zero (no earlier chunk reaches them: partners j > i); then the packed pairs in order. The
@@ -715,7 +768,17 @@ double pair_chunk(const PairParams& p, const PairArrays& a, std::size_t i0, std:
     // is added as two two-lane vectors, (x, y) and (z, unused), the same IEEE operation in each lane.
     Lanes2 sF{}, sFz{}, sC{}, sCz{};
     std::size_t prev = ~std::size_t{0};
+    const std::uint8_t* __restrict B_live = buf.live();
+    bool stopped = false;
     for (std::size_t c = 0; c < n; ++c) {
+        if (B_live[c] == 0) [[unlikely]] {
+            // it stopped touching since the packing: left out as a packing now would; it forgets its spring, and
+            // the chunk is packed again at its next pass
+            P_sx[c] = P_sy[c] = P_sz[c] = 0.0;
+            a.touching[B_k[c]] = 0;
+            stopped = true;
+            continue;
+        }
         const double* o = B_o + S * c;
         const Lanes2 F = load2(o), Fz = load2(o + 2), C = load2(o + 4), Cz = load2(o + 6);
         const std::size_t i = B_r[c], j = B_j[c];  // from i0
@@ -737,6 +800,7 @@ double pair_chunk(const PairParams& p, const PairArrays& a, std::size_t i0, std:
             store2(tqr + 3 * j, load2(tqr + 3 * j) + C); tqr[3 * j + 2] += o[6];
         }
     }
+    if (stopped) a.packed.n[i0 / chunk_rows] |= PackedLists::dirty;
     return h_max;
 }
 

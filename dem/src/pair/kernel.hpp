@@ -87,6 +87,9 @@ public:
         ps_[0] = sx; ps_[1] = sy; ps_[2] = sz;
     }
     [[nodiscard]] index_t* sliding() noexcept { return s_.data(); }  ///< room for capacity() + pad entries
+    /// Per packed pair, written by the kernel: 1 if it touches (|r|^2 < (R_i + R_j)^2, the overlap test of the
+    /// packing), else 0 (it stopped touching since its chunk was packed: the scatter skips it).
+    [[nodiscard]] std::uint8_t* live() noexcept { return live_.data(); }
     [[nodiscard]] std::size_t capacity() const noexcept { return cap_; }
 
 private:
@@ -94,6 +97,7 @@ private:
     LineVector<double> data_;  // (whole lines: the other threads' buffers may be the next heap blocks)
     LineVector<double> out_;
     LineVector<index_t> s_;
+    LineVector<std::uint8_t> live_;
     std::size_t row0_ = 0;
     index_t *pk_ = nullptr, *pj_ = nullptr;
     std::uint8_t* pr_ = nullptr;
@@ -107,13 +111,19 @@ private:
 /// Chunk c (rows [c chunk_rows, ...)) has a region (region()) of k, r, j: room for its listed pairs plus the padding; n[c] the chunk's packed count, or `invalid` (to be packed). A packed pair
 /// (i, j) is stored counted from the chunk's first row i0 = c chunk_rows: its row as the byte r = i - i0, its
 /// partner as j - i0 (the kernel and the scatter read both every step, from one base pointer per array). The
-/// flags of its last packing are the contact store's `touching` (PairArrays).
+/// flags of its last packing are the contact store's `touching` (PairArrays). The chunk's listed pairs that did not
+/// touch at the packing fill the end of its region (the last m1 - m0 - n entries; behind the padding): their list
+/// index k, row r and absolute partner j, so that a pass tests only them for a new contact, the kernel telling
+/// whether the packed ones still touch.
 /// The springs of a packed chunk's touching pairs live here too, in packing order and one array per component
 /// (sx, sy, sz), so that the kernel reads them in sequence: for such a chunk they, not PairArrays::delta, are the
 /// contact store's springs (the engine writes them back there before anything else reads delta). A chunk without
 /// a packing takes its springs from delta when it is packed.
 struct PackedLists {
     static constexpr index_t invalid = ~index_t{0};
+    /// Set in n[c] (with the count below it) when a packed pair of chunk c stopped touching: the chunk is packed
+    /// again at its next pass.
+    static constexpr index_t dirty = index_t{1} << 30;
     /// Where chunk c (rows [i0, i1), listed pairs [m0, m1)) has its region, of m1 - m0 + pad entries, in lists of
     /// `length` = listed pairs + pad n_chunks entries: from the end, so that the force loop, which visits the
     /// chunks in descending order, reads the packed lists in ascending addresses (one stream per array for the

@@ -173,16 +173,100 @@ std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std
     {
         const std::size_t c = i0 / chunk_rows, m0 = row_start[i0], m1 = row_start[i1];
         const index_t pn = a.packed.n[c];
-        if (pn != PackedLists::invalid && (pn & PackedLists::dirty) == 0) {
-            const std::size_t off = PackedLists::region(a.packed.length, m1, c), t0 = off + pn + pad;
-            buf.use_packed(i0, a.packed.k + off, a.packed.r + off, a.packed.j + off, a.packed.sx + off,
-                           a.packed.sy + off, a.packed.sz + off);
-            const std::size_t nc = (m1 - m0) - pn;
-            touch_pairs(p, a, i0, a.packed.r + t0, a.packed.j + t0, nc, flag);
+        if (pn != PackedLists::invalid) {
+            const std::size_t off = PackedLists::region(a.packed.length, m1, c);
+            index_t* __restrict K = a.packed.k + off;
+            std::uint8_t* __restrict R = a.packed.r + off;
+            index_t* __restrict J = a.packed.j + off;
+            double* __restrict P_s[3] = {a.packed.sx + off, a.packed.sy + off, a.packed.sz + off};
+            buf.use_packed(i0, K, R, J, P_s[0], P_s[1], P_s[2]);
+            std::uint8_t* __restrict touch = a.touching;
+            std::size_t n = pn & ~PackedLists::dirty, nc = (m1 - m0) - n;
+            if ((pn & PackedLists::dirty) != 0) {
+                // Packed pairs stopped touching (the scatter left them out and zeroed their springs, and their
+                // flags): out of the packed pairs, which keep their order, and onto the end of the others.
+                auto* __restrict sk = reinterpret_cast<index_t*>(buf[PairBuffer::Stx]);
+                auto* __restrict sj = reinterpret_cast<index_t*>(buf[PairBuffer::Sty]);
+                auto* __restrict sr = reinterpret_cast<std::uint8_t*>(buf[PairBuffer::Stz]);
+                std::size_t w = 0, out = 0;
+                for (std::size_t q = 0; q < n; ++q) {
+                    if (touch[K[q]] != 0) {
+                        K[w] = K[q]; R[w] = R[q]; J[w] = J[q];
+                        for (std::size_t d = 0; d < 3; ++d) P_s[d][w] = P_s[d][q];
+                        ++w;
+                    } else {
+                        sk[out] = K[q]; sr[out] = R[q]; sj[out] = static_cast<index_t>(J[q] + i0);
+                        ++out;
+                    }
+                }
+                for (std::size_t q = 0; q < nc; ++q) {  // the others move down (w < n)
+                    K[w + pad + q] = K[n + pad + q]; R[w + pad + q] = R[n + pad + q]; J[w + pad + q] = J[n + pad + q];
+                }
+                for (std::size_t q = 0; q < out; ++q) {
+                    K[w + pad + nc + q] = sk[q]; R[w + pad + nc + q] = sr[q]; J[w + pad + nc + q] = sj[q];
+                }
+                n = w;
+                nc += out;
+                pad_packed(buf, n);
+                a.packed.n[c] = static_cast<index_t>(n);
+            }
+            const std::size_t t0 = n + pad;
+            touch_pairs(p, a, i0, R + t0, J + t0, nc, flag);
             unsigned any = 0;
 #pragma omp simd reduction(| : any)
             for (std::size_t q = 0; q < nc; ++q) any |= flag[q];
-            if (any == 0) return pn;
+            if (any == 0) return n;
+            // Pairs started touching: into the packed pairs in the visiting order (rows descending, then list
+            // order), each with a zero spring, as a packing would put them; the others close up behind them.
+            auto* __restrict nk = reinterpret_cast<index_t*>(buf[PairBuffer::Stx]);
+            auto* __restrict nj = reinterpret_cast<index_t*>(buf[PairBuffer::Sty]);
+            auto* __restrict nr = reinterpret_cast<std::uint8_t*>(buf[PairBuffer::Stz]);
+            std::size_t added = 0;
+            for (std::size_t q = 0; q < nc; ++q) {
+                const std::size_t e = t0 + q;
+                if (flag[q] != 0) {
+                    // insertion in visiting order among the few added so far
+                    std::size_t at = added++;
+                    while (at > 0 && (nr[at - 1] < R[e] || (nr[at - 1] == R[e] && nk[at - 1] > K[e]))) {
+                        nk[at] = nk[at - 1]; nr[at] = nr[at - 1]; nj[at] = nj[at - 1];
+                        --at;
+                    }
+                    nk[at] = K[e]; nr[at] = R[e]; nj[at] = static_cast<index_t>(J[e] - i0);
+                    touch[K[e]] = 1;
+                }
+            }
+            // the others that stay, in place order, moved up behind the grown packed pairs (from the end down)
+            {
+                std::size_t dst = n + added + pad + (nc - added);
+                for (std::size_t q = nc; q-- > 0;) {
+                    const std::size_t e = t0 + q;
+                    if (touch[K[e]] == 0) {
+                        --dst;
+                        K[dst] = K[e]; R[dst] = R[e]; J[dst] = J[e];
+                    }
+                }
+            }
+            // merge from the end down: the packed pairs [0, n) and the added ones, both in visiting order
+            {
+                std::size_t u = n, v = added, dst = n + added;
+                while (v > 0) {
+                    const bool take_old = u > 0 && (R[u - 1] < nr[v - 1] || (R[u - 1] == nr[v - 1] && K[u - 1] > nk[v - 1]));
+                    --dst;
+                    if (take_old) {
+                        --u;
+                        K[dst] = K[u]; R[dst] = R[u]; J[dst] = J[u];
+                        for (std::size_t d = 0; d < 3; ++d) P_s[d][dst] = P_s[d][u];
+                    } else {
+                        --v;
+                        K[dst] = nk[v]; R[dst] = nr[v]; J[dst] = nj[v];
+                        for (std::size_t d = 0; d < 3; ++d) P_s[d][dst] = 0.0;
+                    }
+                }
+            }
+            n += added;
+            pad_packed(buf, n);
+            a.packed.n[c] = static_cast<index_t>(n);
+            return n;
         }
     }
     touch_test(p, a, i0, i1, flag);

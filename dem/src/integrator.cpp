@@ -219,6 +219,89 @@ template <EndPass M>
     end = p;
     return m2;
 }
+// The same passes with AVX-512 on whole blocks of eight grains: their 24 components as three 512-bit vectors, R and
+// (dt/2) / I spread over the components by a permute. The same operations on the same values, so the same results
+// (and the largest squared displacement taken over the grains in the same order). Returns that; `end`: where the
+// blocks end (the four-grain blocks take over).
+// GCC 12's AVX-512 intrinsics pass _mm512_undefined_pd() (a self-initialised variable) as the unused pass-through
+// operand of their unmasked forms, which -W(maybe-)uninitialized reports at every inlined use.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
+template <EndPass M>
+[[gnu::target("avx2,avx512f,avx512dq")]] double end_pass_avx512(std::size_t g0, std::size_t g1, double h_inv_m, double dt,
+        const PeriodicBox b, const double* __restrict rad, const double* __restrict h_inv_I, const double* __restrict f,
+        double* __restrict tq, double* __restrict v, double* __restrict w, double* __restrict x,
+        const float* __restrict xb, std::size_t& end) noexcept {
+    const double inf = std::numeric_limits<double>::infinity();
+    const double L = b.L, half = 0.5 * b.L;
+    // per-lane bounds of the three vectors of a block (x y z x y z x y | z x y z x y z x | y z x y z x y z)
+    __m512d lo[3], hi[3], hh[3], neg_hh[3];
+    __m512i grain[3];  // the grain of each lane within the block
+    for (int u = 0; u < 3; ++u) {
+        alignas(64) double l[8], h[8], m[8], nm[8];
+        alignas(64) long long g[8];
+        for (int e = 0; e < 8; ++e) {
+            const bool z = (8 * u + e) % 3 == 2;
+            l[e] = z ? -inf : 0.0;
+            h[e] = z ? inf : L;
+            m[e] = z ? inf : half;
+            nm[e] = -m[e];
+            g[e] = (8 * u + e) / 3;
+        }
+        lo[u] = _mm512_load_pd(l); hi[u] = _mm512_load_pd(h); hh[u] = _mm512_load_pd(m); neg_hh[u] = _mm512_load_pd(nm);
+        grain[u] = _mm512_load_si512(g);
+    }
+    const __m512d Lv = _mm512_set1_pd(L), hm = _mm512_set1_pd(h_inv_m), dtv = _mm512_set1_pd(dt);
+    const __m512d zero = _mm512_setzero_pd();
+    double m2 = 0.0;
+    std::size_t p = g0;
+    for (; p + 8 <= g1; p += 8) {
+        const __m512d r8 = _mm512_loadu_pd(rad + p), h8 = _mm512_loadu_pd(h_inv_I + p);
+        alignas(64) double d2[24];
+        for (int u = 0; u < 3; ++u) {
+            const std::size_t q = 3 * p + 8 * static_cast<std::size_t>(u);
+            const __m512d Rv = _mm512_permutexvar_pd(grain[u], r8), Hv = _mm512_permutexvar_pd(grain[u], h8);
+            __m512d t = _mm512_loadu_pd(tq + q);  // c, or the torque R c (kick_drift)
+            if constexpr (M != EndPass::KickDrift) {
+                t = _mm512_mul_pd(Rv, t);
+                _mm512_storeu_pd(tq + q, t);
+            }
+            const __m512d a = _mm512_mul_pd(hm, _mm512_loadu_pd(f + q)), al = _mm512_mul_pd(Hv, t);
+            __m512d vq = _mm512_add_pd(_mm512_loadu_pd(v + q), a);
+            __m512d wq = _mm512_add_pd(_mm512_loadu_pd(w + q), al);
+            if constexpr (M == EndPass::FinishKickDrift) {  // and the next step's first half kick
+                vq = _mm512_add_pd(vq, a);
+                wq = _mm512_add_pd(wq, al);
+            }
+            _mm512_storeu_pd(v + q, vq);
+            _mm512_storeu_pd(w + q, wq);
+            if constexpr (M != EndPass::FinishKick) {
+                // drift, wrap_near: r >= hi ? r - L : (r < lo ? r + L : r), then r >= hi ? 0 : r
+                const __m512d r0 = _mm512_add_pd(_mm512_loadu_pd(x + q), _mm512_mul_pd(dtv, vq));
+                __m512d r = _mm512_mask_blend_pd(_mm512_cmp_pd_mask(r0, lo[u], _CMP_LT_OQ), r0, _mm512_add_pd(r0, Lv));
+                r = _mm512_mask_blend_pd(_mm512_cmp_pd_mask(r0, hi[u], _CMP_GE_OQ), r, _mm512_sub_pd(r0, Lv));
+                r = _mm512_mask_blend_pd(_mm512_cmp_pd_mask(r, hi[u], _CMP_GE_OQ), r, zero);
+                _mm512_storeu_pd(x + q, r);
+                // minimum image: d > hh ? d - L : (d < -hh ? d + L : d)
+                const __m512d d0 = _mm512_sub_pd(r, _mm512_cvtps_pd(_mm256_loadu_ps(xb + q)));
+                __m512d d = _mm512_mask_blend_pd(_mm512_cmp_pd_mask(d0, neg_hh[u], _CMP_LT_OQ), d0, _mm512_add_pd(d0, Lv));
+                d = _mm512_mask_blend_pd(_mm512_cmp_pd_mask(d0, hh[u], _CMP_GT_OQ), d, _mm512_sub_pd(d0, Lv));
+                _mm512_store_pd(d2 + 8 * u, _mm512_mul_pd(d, d));
+            }
+        }
+        if constexpr (M != EndPass::FinishKick)
+            for (int g = 0; g < 8; ++g) m2 = std::max(m2, (d2[3 * g] + d2[3 * g + 1]) + d2[3 * g + 2]);
+    }
+    end = p;
+    return m2;
+}
+#pragma GCC diagnostic pop
+// Whether the CPU has AVX-512F/DQ (the passes above), checked once.
+bool have_avx512() noexcept {
+    static const bool avx512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq");
+    return avx512;
+}
 // Whether the CPU has AVX2 (the passes above), checked once.
 bool have_avx2() noexcept {
     static const bool avx2 = __builtin_cpu_supports("avx2");
@@ -236,10 +319,14 @@ double kick_drift(std::size_t i0, std::size_t i1, double h_inv_m, double dt, con
     std::size_t p = i0;
     double m2 = 0.0;
 #if GOUGE_DEM_AVX2
+    if (have_avx512())
+        m2 = end_pass_avx512<EndPass::KickDrift>(i0, i1, h_inv_m, dt, b, rad, h_inv_I, f[0].data(),
+                                                 const_cast<double*>(tq[0].data()),  // only read in this mode
+                                                 v[0].data(), w[0].data(), x[0].data(), x_build, p);
     if (have_avx2())
-        m2 = end_pass_avx2<EndPass::KickDrift>(i0, i1, h_inv_m, dt, b, rad, h_inv_I, f[0].data(),
-                                               const_cast<double*>(tq[0].data()),  // only read in this mode
-                                               v[0].data(), w[0].data(), x[0].data(), x_build, p);
+        m2 = std::max(m2, end_pass_avx2<EndPass::KickDrift>(p, i1, h_inv_m, dt, b, rad, h_inv_I, f[0].data(),
+                                                            const_cast<double*>(tq[0].data()),
+                                                            v[0].data(), w[0].data(), x[0].data(), x_build, p));
 #endif
     return std::max(m2, kick_drift_flat(p, i1, h_inv_m, dt, b, v, w, f, tq, h_inv_I3, x, x_build));
 }
@@ -251,8 +338,11 @@ bool finish_direct(std::size_t g0, std::size_t g1, std::size_t w0, std::size_t w
         const double* h_inv_I3, Vector3d* f, Vector3d* tq, Vector3d* v, Vector3d* w) noexcept {
     std::size_t p = g0;
 #if GOUGE_DEM_AVX2
+    if (kick && have_avx512())
+        end_pass_avx512<EndPass::FinishKick>(g0, g1, h_inv_m, 0.0, PeriodicBox{1.0}, rad, h_inv_I, f[0].data(),
+                                             tq[0].data(), v[0].data(), w[0].data(), nullptr, nullptr, p);
     if (kick && have_avx2())
-        end_pass_avx2<EndPass::FinishKick>(g0, g1, h_inv_m, 0.0, PeriodicBox{1.0}, rad, h_inv_I, f[0].data(),
+        end_pass_avx2<EndPass::FinishKick>(p, g1, h_inv_m, 0.0, PeriodicBox{1.0}, rad, h_inv_I, f[0].data(),
                                            tq[0].data(), v[0].data(), w[0].data(), nullptr, nullptr, p);
 #endif
     const bool blocks_finite = forces_finite_in(f[0].data(), g0, p);
@@ -279,8 +369,11 @@ bool finish_kick_drift(std::size_t g0, std::size_t g1, std::size_t w0, std::size
     std::size_t p = g0;
     double m2_blocks = 0.0;
 #if GOUGE_DEM_AVX2
+    if (have_avx512())
+        m2_blocks = end_pass_avx512<EndPass::FinishKickDrift>(g0, g1, h_inv_m, dt, b, rad, h_inv_I, f, tq, v, w, x, xb, p);
     if (have_avx2())
-        m2_blocks = end_pass_avx2<EndPass::FinishKickDrift>(g0, g1, h_inv_m, dt, b, rad, h_inv_I, f, tq, v, w, x, xb, p);
+        m2_blocks = std::max(m2_blocks, end_pass_avx2<EndPass::FinishKickDrift>(p, g1, h_inv_m, dt, b, rad, h_inv_I, f, tq, v,
+                                                                              w, x, xb, p));
 #endif
     m2 = std::max(m2_blocks, finish_kick_drift_flat(p, g1, h_inv_m, dt, b, rad3, h_inv_I3, f, tq, v, w, x, xb));
     return true;

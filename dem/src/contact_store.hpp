@@ -20,7 +20,7 @@ namespace gouge::dem::detail {
 
 struct ContactStore {
     mutable LineVector<Eigen::Vector3d> delta;  ///< tangential spring of pair k (see sync_springs)
-    LineVector<std::uint8_t> touching;          ///< pair k touched at its chunk's last packing (1) or not (0)
+    LineVector<std::uint8_t> touching;          ///< pair k touched at the last force evaluation (1) or not (0)
     std::size_t max_chunk_pairs = 0;            ///< most listed pairs in one chunk of chunk_rows rows
     // The chunks' packed touching pairs, kept between force evaluations (PackedLists; derived, except the springs)
     LineVector<index_t> packed_k, packed_j, packed_n;

@@ -39,11 +39,9 @@ void PairBuffer::reserve(std::size_t pairs) {
     }
 }
 
-// Pass 1a, SIMD: the overlap test of every listed pair of rows [i0, i1), in list order (the minimum image as
-// PeriodicBox::minimum_image's, where d - (+-L) is exactly d -+ L and d - 0 == d). Reads positions and radii only:
-// a pair that stops touching forgets its spring in the packing (gather), which runs whenever a flag changed.
-// The flags (1 or 0) go to flag[k - k0]; the packing stores them as touching, which is therefore also what the
-// chunk's last packing saw.
+// Pass 1a, SIMD: the overlap test of listed pairs (rows i0 + ro[q], partners pj[q]; the minimum image as
+// PeriodicBox::minimum_image's, where d - (+-L) is exactly d -+ L and d - 0 == d). Reads positions and radii only.
+// The flags (1 or 0) go to flag[q]. The kernels test the packed pairs in the same way (pair_kernel_*).
 [[gnu::always_inline]] inline bool touches(const double* __restrict x, const double* __restrict rad, std::size_t i,
                                            std::size_t j, double half_L, double L) noexcept {
     double rx = x[3 * i] - x[3 * j], ry = x[3 * i + 1] - x[3 * j + 1];
@@ -126,8 +124,8 @@ inline constexpr auto mask_bytes8 = [] {
 }
 #endif
 
-// Pass 1a for the rows [i0, i1) (one chunk), picking the AVX2 form where the CPU has it.
-// The n pairs (i0 + ro[q], pj[q]).
+// Pass 1a on the n pairs (i0 + ro[q], pj[q]), picking the AVX2 form where the CPU has it; touch_test: on every
+// listed pair of the rows [i0, i1) (one chunk).
 void touch_pairs(const PairParams& p, const PairArrays& a, std::size_t i0, const std::uint8_t* ro, const index_t* pj,
                  std::size_t n, std::uint8_t* flag) noexcept {
     std::size_t b = 0;
@@ -159,13 +157,13 @@ void pad_packed(PairBuffer& buf, std::size_t n) noexcept {
     }
 }
 
-// Pass 1: overlap test, then the touching pairs of the chunk [i0, i1) packed into its region of the persistent
-// packed lists (a.packed) in the visiting order (rows descending, ascending j within a row; no branch), which buf
-// then points to. If every flag is that of the chunk's last packing (touching), the packed pairs there are the
-// ones a packing would write again (same pairs, same order) and the packing is skipped. A chunk with a clean
-// packing tests only the pairs that did not touch at its packing (a packed pair that stops touching is found by
-// the kernel, and the scatter skips it: the same sums as a packing without it); if none touches now, the packing
-// stands, else the chunk is tested whole and packed again.
+// Pass 1: the touching pairs of the chunk [i0, i1) in its region of the persistent packed lists (a.packed), in the
+// visiting order (rows descending, ascending j within a row), which buf then points to: the packing that an
+// overlap test of every listed pair would make. A chunk with a packing keeps it and tests only its pairs that did
+// not touch (a packed pair that stops touching is found by the kernel, and the scatter leaves it out: the sums of
+// a packing without it; the next pass takes it out of the packing, in order); the pairs that touch now are merged
+// in. A chunk without a packing (after a rebuild or a load) is tested whole and packed (no branch), its springs
+// from the contact store.
 std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std::size_t i1, PairBuffer& buf) noexcept {
     // scratch until the kernel writes Sov (a char type may alias the doubles)
     auto* __restrict flag = reinterpret_cast<std::uint8_t*>(buf[PairBuffer::Sov]);
@@ -279,30 +277,14 @@ std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std
     double* __restrict P_s[3] = {a.packed.sx + off, a.packed.sy + off, a.packed.sz + off};
     buf.use_packed(i0, B_k, B_r, B_j, P_s[0], P_s[1], P_s[2]);
     std::uint8_t* __restrict touch = a.touching;
-    const bool fresh = a.packed.n[c] == PackedLists::invalid;
-    unsigned changed = fresh || (a.packed.n[c] & PackedLists::dirty) != 0 ? 1 : 0;
-    {
-        const std::uint8_t* __restrict prev = touch + m0;
-        const std::size_t nl = m1 - m0;
-#pragma omp simd reduction(| : changed)
-        for (std::size_t q = 0; q < nl; ++q) changed |= static_cast<unsigned>(flag[q] ^ prev[q]);
-    }
-    // Unchanged flags: no pair started or stopped touching since the last packing, so its packed pairs and their
-    // springs (updated in place by the scatter) are what a packing would make.
-    if (changed == 0) return a.packed.n[c];
     const index_t* __restrict pj = a.pj;
-    // Every listed pair's spring, by list position (in the kernel's scratch, free until the kernel): from the
-    // contact store for a chunk without a packing, else +0.0 and the packed pairs' springs.
+    // Every listed pair's spring from the contact store, by list position (in the kernel's scratch, free until the
+    // kernel); element by element: an empty contact store has delta == nullptr, which must not be dereferenced.
     double* __restrict S_d[3] = {buf[PairBuffer::Sdx], buf[PairBuffer::Sdy], buf[PairBuffer::Sdz]};
-    if (fresh) {
-        // element by element: an empty contact store has delta == nullptr, which must not be dereferenced
+    {
         const Eigen::Vector3d* __restrict ds = a.delta;
         for (std::size_t k = m0; k < m1; ++k)
             for (std::size_t d = 0; d < 3; ++d) S_d[d][k - m0] = ds[k][d];
-    } else {
-        for (std::size_t d = 0; d < 3; ++d) std::fill(S_d[d], S_d[d] + (m1 - m0), 0.0);
-        for (std::size_t q = 0, nq = a.packed.n[c] & ~PackedLists::dirty; q < nq; ++q)
-            for (std::size_t d = 0; d < 3; ++d) S_d[d][B_k[q] - m0] = P_s[d][q];
     }
     // A pair that does not touch forgets its spring: only the touching pairs' springs are packed. The others go
     // to the end of the region, from its last entry down (their j absolute): they end at n + pad, and the

@@ -106,23 +106,23 @@ private:
 
 /// The packed touching pairs of every chunk, kept from one force evaluation to the next (owned by the engine,
 /// made at each neighbour-list rebuild). Contacts open and close rarely (about one change per step in the bench
-/// layer's ~4 000), so a chunk whose overlap flags are those of its last packing reuses its packed pairs: the
-/// packing is skipped and the kernel reads the same k, i, j as a fresh packing would write.
-/// Chunk c (rows [c chunk_rows, ...)) has a region (region()) of k, r, j: room for its listed pairs plus the padding; n[c] the chunk's packed count, or `invalid` (to be packed). A packed pair
-/// (i, j) is stored counted from the chunk's first row i0 = c chunk_rows: its row as the byte r = i - i0, its
-/// partner as j - i0 (the kernel and the scatter read both every step, from one base pointer per array). The
-/// flags of its last packing are the contact store's `touching` (PairArrays). The chunk's listed pairs that did not
-/// touch at the packing fill the end of its region (the last m1 - m0 - n entries; behind the padding): their list
-/// index k, row r and absolute partner j, so that a pass tests only them for a new contact, the kernel telling
-/// whether the packed ones still touch.
+/// layer's ~4 000), so a chunk keeps its packing and changes it in place (gather in kernel.cpp): the kernel reads
+/// the same k, i, j as a fresh packing of the current overlaps would write.
+/// Chunk c (rows [c chunk_rows, ...)) has a region (region()) of k, r, j: room for its listed pairs plus the
+/// padding; n[c] the chunk's packed count, or `invalid` (to be packed). A packed pair (i, j) is stored counted from
+/// the chunk's first row i0 = c chunk_rows: its row as the byte r = i - i0, its partner as j - i0 (the kernel and
+/// the scatter read both every step, from one base pointer per array). The chunk's other listed pairs fill the end
+/// of its region (the last m1 - m0 - n entries, behind the padding): their list index k, row r and absolute
+/// partner j, so that a pass tests only them for a new contact, the kernel telling whether the packed ones still
+/// touch. The contact store's `touching` (PairArrays) says which pairs touched at the last force evaluation.
 /// The springs of a packed chunk's touching pairs live here too, in packing order and one array per component
 /// (sx, sy, sz), so that the kernel reads them in sequence: for such a chunk they, not PairArrays::delta, are the
 /// contact store's springs (the engine writes them back there before anything else reads delta). A chunk without
 /// a packing takes its springs from delta when it is packed.
 struct PackedLists {
     static constexpr index_t invalid = ~index_t{0};
-    /// Set in n[c] (with the count below it) when a packed pair of chunk c stopped touching: the chunk is packed
-    /// again at its next pass.
+    /// Set in n[c] (with the count below it) when a packed pair of chunk c stopped touching: its next pass takes
+    /// such pairs (touching 0) out of the packing.
     static constexpr index_t dirty = index_t{1} << 30;
     /// Where chunk c (rows [i0, i1), listed pairs [m0, m1)) has its region, of m1 - m0 + pad entries, in lists of
     /// `length` = listed pairs + pad n_chunks entries: from the end, so that the force loop, which visits the
@@ -151,7 +151,7 @@ struct PairArrays {
     const index_t* pj;
     const std::uint8_t* row_offset;  ///< pair k's row minus its chunk's first row (read instead of pi each step)
     const Eigen::Vector3d* delta;  ///< springs of the chunks without a packing (see PackedLists)
-    std::uint8_t* touching;  ///< contact store: pair touches (1) or not (0), as at its chunk's last packing
+    std::uint8_t* touching;  ///< contact store: pair touched (1) or not (0) at the last force evaluation
     Eigen::Vector3d* f;   ///< per-particle force
     Eigen::Vector3d* tq;  ///< per-particle c sum (torque / R until the engine's finish pass)
     PackedLists packed;   ///< the chunks' packed pairs of the last evaluation (pair_chunk)

@@ -441,6 +441,35 @@ struct Columns {
     return pair::spin_arm(Lanes(rad[i]), Lanes(load3(w + 3 * i, m3)), Lanes(rad[j]), Lanes(load3(w + 3 * j, m3))).v;
 }
 
+// The arrays of the AVX2 and AVX-512 kernels: the particles' (from the chunk's first row, row0, from which the
+// packed pairs' rows and partners count: PackedLists), the packed pairs' and the buffer's. The springs go in old
+// and come out new, in place (rotated, incremented, put on the limit by the passes); the scratch holds the
+// normals and overlaps (first passes) and the sliding pairs' inputs (for pass C).
+struct KernelArrays {
+    const double* __restrict x;
+    const double* __restrict v;
+    const double* __restrict w;
+    const double* __restrict rad;
+    const std::uint8_t* __restrict B_r;
+    const index_t* __restrict B_j;
+    Columns P_s;
+    double* __restrict B_o;
+    Columns S_n, S_t, S_d;
+    double* __restrict S_ov;
+    double* __restrict S_fmax;
+    double* __restrict S_fn;
+    index_t* __restrict S_list;
+    std::uint8_t* __restrict B_live;
+};
+[[gnu::always_inline]] inline KernelArrays kernel_arrays(const PairArrays& a, PairBuffer& buf) noexcept {
+    const std::size_t row0 = buf.row0();
+    return {a.x[0].data() + 3 * row0, a.v[0].data() + 3 * row0, a.w[0].data() + 3 * row0, a.rad + row0, buf.r(), buf.j(),
+            Columns{buf.spring(0), buf.spring(1), buf.spring(2)}, buf.out(),
+            columns(buf, PairBuffer::Snx, PairBuffer::Sny, PairBuffer::Snz),
+            columns(buf, PairBuffer::Stx, PairBuffer::Sty, PairBuffer::Stz),
+            columns(buf, PairBuffer::Sdx, PairBuffer::Sdy, PairBuffer::Sdz), buf[PairBuffer::Sov], buf[PairBuffer::Sfmax],
+            buf[PairBuffer::Sfn], buf.sliding(), buf.live()};
+}
 // Pass C of the AVX2 and AVX-512 kernels: the sliding side of the ns pairs listed in buf.sliding() (their inputs
 // kept in the S fields by pass B), four at a time (padded with copies of the last); their springs, forces and c
 // overwrite what pass B wrote.
@@ -495,27 +524,8 @@ template <SlidingRule R>
         const PairArrays& a, PairBuffer& buf, std::size_t n) noexcept {
     using pair::Vec3;
     using pair::avx2::Lanes;
-    // the packed pairs' rows and partners count from the chunk's first row, row0 (PackedLists)
-    const std::size_t row0 = buf.row0();
-    const double* __restrict x = a.x[0].data() + 3 * row0;
-    const double* __restrict v = a.v[0].data() + 3 * row0;
-    const double* __restrict w = a.w[0].data() + 3 * row0;
-    const double* __restrict rad = a.rad + row0;
-    const std::uint8_t* __restrict B_r = buf.r();
-    const index_t* __restrict B_j = buf.j();
-    // the springs: old ones in, rotated (pass A), incremented (pass B), on the limit (pass C) in place
-    const Columns P_s{buf.spring(0), buf.spring(1), buf.spring(2)};
-    double* __restrict B_o = buf.out();
+    const KernelArrays k = kernel_arrays(a, buf);
     constexpr std::size_t S = PairBuffer::out_stride;
-    // scratch: the normals and overlaps (pass A), the sliding pairs' inputs (pass B)
-    const Columns S_n = columns(buf, PairBuffer::Snx, PairBuffer::Sny, PairBuffer::Snz);
-    const Columns S_t = columns(buf, PairBuffer::Stx, PairBuffer::Sty, PairBuffer::Stz);
-    const Columns S_d = columns(buf, PairBuffer::Sdx, PairBuffer::Sdy, PairBuffer::Sdz);
-    double* __restrict S_ov = buf[PairBuffer::Sov];
-    double* __restrict S_fmax = buf[PairBuffer::Sfmax];
-    double* __restrict S_fn = buf[PairBuffer::Sfn];
-    index_t* __restrict S_list = buf.sliding();
-    std::uint8_t* __restrict B_live = buf.live();
     const __m256i m3 = _mm256_setr_epi64x(-1, -1, -1, 0);
     const __m256d half_L = _mm256_set1_pd(p.half_L), neg_half_L = _mm256_set1_pd(-p.half_L);
     const __m256d L = _mm256_set1_pd(p.L), neg_L = _mm256_set1_pd(-p.L);
@@ -525,53 +535,53 @@ template <SlidingRule R>
     __m256d h_max = _mm256_setzero_pd();
     // Pass A: the normal and overlap, and the spring carried into the tangent plane.
     for (std::size_t c = 0; c < n_pad; c += 4) {
-        const std::size_t i0 = B_r[c], i1 = B_r[c + 1], i2 = B_r[c + 2], i3 = B_r[c + 3];
-        const std::size_t j0 = B_j[c], j1 = B_j[c + 1], j2 = B_j[c + 2], j3 = B_j[c + 3];
-        Vec3<Lanes> r = transpose3(sub(load3(x + 3 * i0, m3), load3(x + 3 * j0, m3)),
-                                   sub(load3(x + 3 * i1, m3), load3(x + 3 * j1, m3)),
-                                   sub(load3(x + 3 * i2, m3), load3(x + 3 * j2, m3)),
-                                   sub(load3(x + 3 * i3, m3), load3(x + 3 * j3, m3)));
+        const std::size_t i0 = k.B_r[c], i1 = k.B_r[c + 1], i2 = k.B_r[c + 2], i3 = k.B_r[c + 3];
+        const std::size_t j0 = k.B_j[c], j1 = k.B_j[c + 1], j2 = k.B_j[c + 2], j3 = k.B_j[c + 3];
+        Vec3<Lanes> r = transpose3(sub(load3(k.x + 3 * i0, m3), load3(k.x + 3 * j0, m3)),
+                                   sub(load3(k.x + 3 * i1, m3), load3(k.x + 3 * j1, m3)),
+                                   sub(load3(k.x + 3 * i2, m3), load3(k.x + 3 * j2, m3)),
+                                   sub(load3(k.x + 3 * i3, m3), load3(k.x + 3 * j3, m3)));
         r.x = min_image_avx2(r.x.v, half_L, neg_half_L, L, neg_L);
         r.y = min_image_avx2(r.y.v, half_L, neg_half_L, L, neg_L);
-        const Lanes Ri = _mm256_setr_pd(rad[i0], rad[i1], rad[i2], rad[i3]);
-        const Lanes Rj = _mm256_setr_pd(rad[j0], rad[j1], rad[j2], rad[j3]);
+        const Lanes Ri = _mm256_setr_pd(k.rad[i0], k.rad[i1], k.rad[i2], k.rad[i3]);
+        const Lanes Rj = _mm256_setr_pd(k.rad[j0], k.rad[j1], k.rad[j2], k.rad[j3]);
         const pair::Normal<Lanes> g = pair::normal_of(r, Ri, Rj);
         const Lanes R_ij = Ri + Rj;
         const pair::avx2::Mask touches = pair::dot(r, r) < R_ij * R_ij;  // as the packing's test
-        std::memcpy(B_live + c, &mask_bytes4[pair::avx2::bits(touches)], 4);
-        store_v3(S_n, c, g.n);
-        _mm256_storeu_pd(S_ov + c, g.overlap.v);
-        store_v3(P_s, c, pair::rotate_spring(load_v3(P_s, c), g.n));
+        std::memcpy(k.B_live + c, &mask_bytes4[pair::avx2::bits(touches)], 4);
+        store_v3(k.S_n, c, g.n);
+        _mm256_storeu_pd(k.S_ov + c, g.overlap.v);
+        store_v3(k.P_s, c, pair::rotate_spring(load_v3(k.P_s, c), g.n));
         // overlap > h_max ? overlap : h_max, as std::max(h_max, overlap), over the touching pairs (h_max >= 0)
         h_max = _mm256_max_pd(_mm256_and_pd(g.overlap.v, touches.m), h_max);
     }
     // Pass B: the tangential velocity, the normal force, the increment and the Coulomb test, the sticking side.
     for (std::size_t c = 0; c < n_pad; c += 4) {
-        const std::size_t i0 = B_r[c], i1 = B_r[c + 1], i2 = B_r[c + 2], i3 = B_r[c + 3];
-        const std::size_t j0 = B_j[c], j1 = B_j[c + 1], j2 = B_j[c + 2], j3 = B_j[c + 3];
-        const Vec3<Lanes> vij = transpose3(sub(load3(v + 3 * i0, m3), load3(v + 3 * j0, m3)),
-                                           sub(load3(v + 3 * i1, m3), load3(v + 3 * j1, m3)),
-                                           sub(load3(v + 3 * i2, m3), load3(v + 3 * j2, m3)),
-                                           sub(load3(v + 3 * i3, m3), load3(v + 3 * j3, m3)));
-        const Vec3<Lanes> spin = transpose3(arm(rad, w, i0, j0, m3), arm(rad, w, i1, j1, m3), arm(rad, w, i2, j2, m3),
-                                            arm(rad, w, i3, j3, m3));
-        const Vec3<Lanes> nrm = load_v3(S_n, c);
+        const std::size_t i0 = k.B_r[c], i1 = k.B_r[c + 1], i2 = k.B_r[c + 2], i3 = k.B_r[c + 3];
+        const std::size_t j0 = k.B_j[c], j1 = k.B_j[c + 1], j2 = k.B_j[c + 2], j3 = k.B_j[c + 3];
+        const Vec3<Lanes> vij = transpose3(sub(load3(k.v + 3 * i0, m3), load3(k.v + 3 * j0, m3)),
+                                           sub(load3(k.v + 3 * i1, m3), load3(k.v + 3 * j1, m3)),
+                                           sub(load3(k.v + 3 * i2, m3), load3(k.v + 3 * j2, m3)),
+                                           sub(load3(k.v + 3 * i3, m3), load3(k.v + 3 * j3, m3)));
+        const Vec3<Lanes> spin = transpose3(arm(k.rad, k.w, i0, j0, m3), arm(k.rad, k.w, i1, j1, m3), arm(k.rad, k.w, i2, j2, m3),
+                                            arm(k.rad, k.w, i3, j3, m3));
+        const Vec3<Lanes> nrm = load_v3(k.S_n, c);
         const pair::Motion<Lanes> m = pair::motion_of(vij, spin, nrm);
-        const Lanes f_n = pair::normal_force(law, Lanes(_mm256_loadu_pd(S_ov + c)), m.v_n);
-        const auto t = pair::trial<R>(law, load_v3(P_s, c), m.v_t, f_n);
+        const Lanes f_n = pair::normal_force(law, Lanes(_mm256_loadu_pd(k.S_ov + c)), m.v_n);
+        const auto t = pair::trial<R>(law, load_v3(k.P_s, c), m.v_t, f_n);
         // The pairs that slide (or are NaN) are finished in a last pass: their inputs to the sliding side are kept
         // and their places listed, and the results written here overwritten there.
         if (const unsigned slide = ~pair::avx2::bits(t.stick) & 0xFu; slide != 0) {
-            store_v3(S_t, c, m.v_t);
-            store_v3(S_d, c, t.delta);
-            _mm256_storeu_pd(S_fmax + c, t.f_max.v);
-            _mm256_storeu_pd(S_fn + c, f_n.v);
-            for (unsigned b = slide; b != 0; b &= b - 1) S_list[ns++] = static_cast<index_t>(c + std::countr_zero(b));
+            store_v3(k.S_t, c, m.v_t);
+            store_v3(k.S_d, c, t.delta);
+            _mm256_storeu_pd(k.S_fmax + c, t.f_max.v);
+            _mm256_storeu_pd(k.S_fn + c, f_n.v);
+            for (unsigned b = slide; b != 0; b &= b - 1) k.S_list[ns++] = static_cast<index_t>(c + std::countr_zero(b));
         }
-        store_v3(P_s, c, t.delta);
+        store_v3(k.P_s, c, t.delta);
         const pair::Force<Lanes> total = pair::total(f_n, nrm, pair::spring_force(law, t.delta));
-        store_rows(B_o + S * c, total.F);
-        store_rows(B_o + S * c + 4, total.C);
+        store_rows(k.B_o + S * c, total.F);
+        store_rows(k.B_o + S * c + 4, total.C);
     }
     // Pass C over the sliding pairs: the sliding side.
     slide_pass<R>(law, buf, ns);
@@ -673,24 +683,8 @@ template <SlidingRule R>
         const PairArrays& a, PairBuffer& buf, std::size_t n) noexcept {
     using pair::Vec3;
     using L8 = pair::avx512::Lanes;
-    const std::size_t row0 = buf.row0();
-    const double* __restrict x = a.x[0].data() + 3 * row0;
-    const double* __restrict v = a.v[0].data() + 3 * row0;
-    const double* __restrict w = a.w[0].data() + 3 * row0;
-    const double* __restrict rad = a.rad + row0;
-    const std::uint8_t* __restrict B_r = buf.r();
-    const index_t* __restrict B_j = buf.j();
-    const Columns P_s{buf.spring(0), buf.spring(1), buf.spring(2)};
-    double* __restrict B_o = buf.out();
+    const KernelArrays k = kernel_arrays(a, buf);
     constexpr std::size_t S = PairBuffer::out_stride;
-    const Columns S_n = columns(buf, PairBuffer::Snx, PairBuffer::Sny, PairBuffer::Snz);
-    const Columns S_t = columns(buf, PairBuffer::Stx, PairBuffer::Sty, PairBuffer::Stz);
-    const Columns S_d = columns(buf, PairBuffer::Sdx, PairBuffer::Sdy, PairBuffer::Sdz);
-    double* __restrict S_ov = buf[PairBuffer::Sov];
-    double* __restrict S_fmax = buf[PairBuffer::Sfmax];
-    double* __restrict S_fn = buf[PairBuffer::Sfn];
-    index_t* __restrict S_list = buf.sliding();
-    std::uint8_t* __restrict B_live = buf.live();
     const __m256i m3 = _mm256_setr_epi64x(-1, -1, -1, 0);
     const __m512d half_L = _mm512_set1_pd(p.half_L), neg_half_L = _mm512_set1_pd(-p.half_L);
     const __m512d L = _mm512_set1_pd(p.L), neg_L = _mm512_set1_pd(-p.L);
@@ -702,54 +696,54 @@ template <SlidingRule R>
     for (std::size_t c = 0; c < n_pad; c += 8) {
         __m256d rows[8];
         for (std::size_t e = 0; e < 8; ++e)
-            rows[e] = sub(load3(x + 3 * std::size_t{B_r[c + e]}, m3), load3(x + 3 * std::size_t{B_j[c + e]}, m3));
+            rows[e] = sub(load3(k.x + 3 * std::size_t{k.B_r[c + e]}, m3), load3(k.x + 3 * std::size_t{k.B_j[c + e]}, m3));
         Vec3<L8> r = transpose8(rows);
         r.x = min_image_avx512(r.x.v, half_L, neg_half_L, L, neg_L);
         r.y = min_image_avx512(r.y.v, half_L, neg_half_L, L, neg_L);
-        const __m256i ii = _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(B_r + c)));
-        const __m256i jj = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(B_j + c));
-        const L8 Ri = _mm512_i32gather_pd(ii, rad, 8);
-        const L8 Rj = _mm512_i32gather_pd(jj, rad, 8);
+        const __m256i ii = _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(k.B_r + c)));
+        const __m256i jj = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(k.B_j + c));
+        const L8 Ri = _mm512_i32gather_pd(ii, k.rad, 8);
+        const L8 Rj = _mm512_i32gather_pd(jj, k.rad, 8);
         const pair::Normal<L8> g = pair::normal_of(r, Ri, Rj);
         const L8 R_ij = Ri + Rj;
         const pair::avx512::Mask touches = pair::dot(r, r) < R_ij * R_ij;  // as the packing's test
-        std::memcpy(B_live + c, &mask_bytes8[touches.m], 8);
-        store_v8(S_n, c, g.n);
-        _mm512_storeu_pd(S_ov + c, g.overlap.v);
+        std::memcpy(k.B_live + c, &mask_bytes8[touches.m], 8);
+        store_v8(k.S_n, c, g.n);
+        _mm512_storeu_pd(k.S_ov + c, g.overlap.v);
         // overlap > h_max ? overlap : h_max, as std::max(h_max, overlap), over the touching pairs
         h_max = _mm512_mask_max_pd(h_max, touches.m, g.overlap.v, h_max);
     }
     // Pass A': the spring carried into the tangent plane (its own short loop: the chains of two square roots
     // and two divisions per pair, one in each pass, overlap across more iterations than in one long body).
-    for (std::size_t c = 0; c < n_pad; c += 8) store_v8(P_s, c, pair::rotate_spring(load_v8(P_s, c), load_v8(S_n, c)));
+    for (std::size_t c = 0; c < n_pad; c += 8) store_v8(k.P_s, c, pair::rotate_spring(load_v8(k.P_s, c), load_v8(k.S_n, c)));
     // Pass B: the relative motion (v_n into Sfn, v_t into St: the inputs of the next pass, and of pass C).
     for (std::size_t c = 0; c < n_pad; c += 8) {
         __m256d dv[8], arms[8];
         for (std::size_t e = 0; e < 8; ++e) {
-            const std::size_t i = B_r[c + e], j = B_j[c + e];
-            dv[e] = sub(load3(v + 3 * i, m3), load3(v + 3 * j, m3));
-            arms[e] = arm(rad, w, i, j, m3);
+            const std::size_t i = k.B_r[c + e], j = k.B_j[c + e];
+            dv[e] = sub(load3(k.v + 3 * i, m3), load3(k.v + 3 * j, m3));
+            arms[e] = arm(k.rad, k.w, i, j, m3);
         }
-        const pair::Motion<L8> m = pair::motion_of(transpose8(dv), transpose8(arms), load_v8(S_n, c));
-        _mm512_storeu_pd(S_fn + c, m.v_n.v);
-        store_v8(S_t, c, m.v_t);
+        const pair::Motion<L8> m = pair::motion_of(transpose8(dv), transpose8(arms), load_v8(k.S_n, c));
+        _mm512_storeu_pd(k.S_fn + c, m.v_n.v);
+        store_v8(k.S_t, c, m.v_t);
     }
     // Pass B': the normal force (over v_n in Sfn), the increment and the Coulomb test, the sticking side.
     for (std::size_t c = 0; c < n_pad; c += 8) {
-        const Vec3<L8> nrm = load_v8(S_n, c);
-        const Vec3<L8> v_t = load_v8(S_t, c);
-        const L8 f_n = pair::normal_force(law, L8(_mm512_loadu_pd(S_ov + c)), L8(_mm512_loadu_pd(S_fn + c)));
-        _mm512_storeu_pd(S_fn + c, f_n.v);
-        const auto t = pair::trial<R>(law, load_v8(P_s, c), v_t, f_n);
+        const Vec3<L8> nrm = load_v8(k.S_n, c);
+        const Vec3<L8> v_t = load_v8(k.S_t, c);
+        const L8 f_n = pair::normal_force(law, L8(_mm512_loadu_pd(k.S_ov + c)), L8(_mm512_loadu_pd(k.S_fn + c)));
+        _mm512_storeu_pd(k.S_fn + c, f_n.v);
+        const auto t = pair::trial<R>(law, load_v8(k.P_s, c), v_t, f_n);
         // the pairs that slide (or are NaN): inputs kept and places listed for pass C, which overwrites their results
         if (const unsigned slide = ~pair::avx512::bits(t.stick) & 0xFFu; slide != 0) {
-            store_v8(S_d, c, t.delta);
-            _mm512_storeu_pd(S_fmax + c, t.f_max.v);
-            for (unsigned b = slide; b != 0; b &= b - 1) S_list[ns++] = static_cast<index_t>(c + std::countr_zero(b));
+            store_v8(k.S_d, c, t.delta);
+            _mm512_storeu_pd(k.S_fmax + c, t.f_max.v);
+            for (unsigned b = slide; b != 0; b &= b - 1) k.S_list[ns++] = static_cast<index_t>(c + std::countr_zero(b));
         }
-        store_v8(P_s, c, t.delta);
+        store_v8(k.P_s, c, t.delta);
         const pair::Force<L8> total = pair::total(f_n, nrm, pair::spring_force(law, t.delta));
-        store_rows8(B_o + S * c, total.F, total.C);
+        store_rows8(k.B_o + S * c, total.F, total.C);
     }
     slide_pass<R>(p.law.as<pair::avx2::Lanes>(), buf, ns);
     return _mm512_reduce_max_pd(h_max);

@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: MIT
 // Internal to the engine (not installed): the pair-force host, three passes over a chunk of neighbour-list rows.
-// (1) gather: minimum-image separation and overlap test of every listed pair; the touching ones are packed
-// (branch-free) in a fixed order with their old springs. (2) kernel: the contact law of pair/law.hpp on the packed
-// pairs, without branches (both sides of every test are computed and selected). (3) scatter: forces and torques
-// into the particles in the engine's fixed summation order, the new springs into the packed lists.
+// (1) gather: the touching pairs packed in a fixed order with their old springs (the chunk's packing kept and
+// changed in place: the overlap test of its other pairs finds new contacts). (2) kernel: the contact law of
+// pair/law.hpp on the packed pairs, without branches (both sides of every test are computed and selected), and
+// whether each still touches. (3) scatter: forces and torques into the particles in the engine's fixed summation
+// order, leaving out the pairs that stopped touching.
 //
 // The law is the one that the public ContactLaw (contact.hpp) evaluates; every kernel variant performs the same
 // IEEE +, -, ×, ÷, √ in the same order (no FMA contraction: the engine is compiled with -ffp-contract=off), so the

@@ -168,17 +168,17 @@ std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std
     // scratch until the kernel writes Sov (a char type may alias the doubles)
     auto* __restrict flag = reinterpret_cast<std::uint8_t*>(buf[PairBuffer::Sov]);
     const index_t* __restrict row_start = a.row_start;
+    const std::size_t c = i0 / chunk_rows, m0 = row_start[i0], m1 = row_start[i1];
+    const std::size_t off = PackedLists::region(a.packed.length, m1, c);
+    index_t* __restrict K = a.packed.k + off;
+    std::uint8_t* __restrict R = a.packed.r + off;
+    index_t* __restrict J = a.packed.j + off;
+    double* __restrict P_s[3] = {a.packed.sx + off, a.packed.sy + off, a.packed.sz + off};
+    buf.use_packed(i0, K, R, J, P_s[0], P_s[1], P_s[2]);
+    std::uint8_t* __restrict touch = a.touching;
     {
-        const std::size_t c = i0 / chunk_rows, m0 = row_start[i0], m1 = row_start[i1];
         const index_t pn = a.packed.n[c];
         if (pn != PackedLists::invalid) {
-            const std::size_t off = PackedLists::region(a.packed.length, m1, c);
-            index_t* __restrict K = a.packed.k + off;
-            std::uint8_t* __restrict R = a.packed.r + off;
-            index_t* __restrict J = a.packed.j + off;
-            double* __restrict P_s[3] = {a.packed.sx + off, a.packed.sy + off, a.packed.sz + off};
-            buf.use_packed(i0, K, R, J, P_s[0], P_s[1], P_s[2]);
-            std::uint8_t* __restrict touch = a.touching;
             std::size_t n = pn & ~PackedLists::dirty, nc = (m1 - m0) - n;
             if ((pn & PackedLists::dirty) != 0) {
                 // Packed pairs stopped touching (the scatter left them out and zeroed their springs, and their
@@ -268,15 +268,6 @@ std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std
         }
     }
     touch_test(p, a, i0, i1, flag);
-    const std::size_t c = i0 / chunk_rows;
-    const index_t m0 = row_start[i0], m1 = row_start[i1];
-    const std::size_t off = PackedLists::region(a.packed.length, m1, c);
-    index_t* __restrict B_k = a.packed.k + off;
-    std::uint8_t* __restrict B_r = a.packed.r + off;
-    index_t* __restrict B_j = a.packed.j + off;
-    double* __restrict P_s[3] = {a.packed.sx + off, a.packed.sy + off, a.packed.sz + off};
-    buf.use_packed(i0, B_k, B_r, B_j, P_s[0], P_s[1], P_s[2]);
-    std::uint8_t* __restrict touch = a.touching;
     const index_t* __restrict pj = a.pj;
     // Every listed pair's spring from the contact store, by list position (in the kernel's scratch, free until the
     // kernel); element by element: an empty contact store has delta == nullptr, which must not be dereferenced.
@@ -294,13 +285,13 @@ std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std
     for (std::size_t i = i1; i-- > i0;) {
         for (index_t k = row_start[i]; k < row_start[i + 1]; ++k) {
             const std::uint8_t t = flag[k - m0];
-            B_k[n] = k;
-            B_r[n] = static_cast<std::uint8_t>(i - i0);
-            B_j[n] = static_cast<index_t>(pj[k] - i0);
+            K[n] = k;
+            R[n] = static_cast<std::uint8_t>(i - i0);
+            J[n] = static_cast<index_t>(pj[k] - i0);
             for (std::size_t d = 0; d < 3; ++d) P_s[d][n] = S_d[d][k - m0];
-            B_k[last] = k;
-            B_r[last] = static_cast<std::uint8_t>(i - i0);
-            B_j[last] = pj[k];
+            K[last] = k;
+            R[last] = static_cast<std::uint8_t>(i - i0);
+            J[last] = pj[k];
             touch[k] = t;
             n += t;
             last -= 1u - t;

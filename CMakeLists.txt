@@ -12,7 +12,7 @@ option(GOUGE_BUILD_BENCH "Build the benchmark programs of bench/ (bench/slider, 
 # The DEM pair kernel (dem/src/pair_forces.*): with GCC on x86-64 ELF it is compiled in one clone per instruction
 # set (AVX-512, AVX2, SSE2) and the widest the CPU has runs; the results are identical in every clone.
 option(GOUGE_DEM_CLONES "DEM pair kernel in per-instruction-set clones (GCC, x86-64); OFF: the plain SSE2 loop" ON)
-# Libraries (gouge::dem, gouge::analysis, gouge::experiments, gouge::slider) are static unless BUILD_SHARED_LIBS.
+# Libraries (gouge::dem, gouge::analysis, gouge::experiments, gouge::lammps, gouge::slider, gouge::io) are static unless BUILD_SHARED_LIBS.
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -43,6 +43,7 @@ add_subdirectory(friction)
 add_subdirectory(slider)
 add_subdirectory(dem)
 if(GOUGE_BUILD_CLI)
+  add_subdirectory(apps/io)
   add_subdirectory(apps/gouge)
 endif()
 if(GOUGE_BUILD_BENCH OR GOUGE_BUILD_CLI)

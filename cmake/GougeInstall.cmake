@@ -16,6 +16,14 @@ set_target_properties(gouge_dem PROPERTIES EXPORT_NAME dem)
 set_target_properties(gouge_experiments PROPERTIES EXPORT_NAME experiments)
 set_target_properties(gouge_lammps PROPERTIES EXPORT_NAME lammps)
 set(_gouge_headers friction slider dem/analysis dem dem/experiments dem/lammps)
+if(TARGET gouge_io)  # built with the command line (GOUGE_BUILD_CLI): it needs toml11 and nlohmann-json
+  list(APPEND _gouge_export gouge_io)
+  set_target_properties(gouge_io PROPERTIES EXPORT_NAME io)
+  list(APPEND _gouge_headers apps/io)
+  set(GOUGE_EXPORTS_IO ON)
+else()
+  set(GOUGE_EXPORTS_IO OFF)
+endif()
 
 install(TARGETS ${_gouge_export} EXPORT gougeTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

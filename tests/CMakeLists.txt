@@ -17,5 +17,8 @@ add_subdirectory(dem)
 add_subdirectory(experiments)
 add_subdirectory(lammps)
 if(GOUGE_BUILD_CLI)
+  add_subdirectory(io)  # gouge::io is built with the command line
+endif()
+if(GOUGE_BUILD_CLI)
   add_subdirectory(cli)  # end-to-end tests of the gouge executable
 endif()

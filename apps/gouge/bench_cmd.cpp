@@ -15,7 +15,7 @@
 #include "dem_scene.hpp"
 #include "errors.hpp"
 #include "gouge/slider/errors.hpp"
-#include "output.hpp"
+#include <gouge/io/output.hpp>
 #include "scripts.hpp"
 #include "work_precision.hpp"
 
@@ -40,7 +40,7 @@ void run_bench(const Options& o) {
   } catch (const slider::InvalidParameter& e) {
     throw InputError(e.field() + " = " + e.value() + " is not allowed: allowed " + e.allowed());
   }
-  OutputSet out(o.out);
+  io::OutputSet out(o.out);
   out.open("work_precision.csv") << r.csv;
   out.open("work_precision.md") << r.markdown;
   out.commit();
@@ -77,7 +77,7 @@ void add_bench_command(CLI::App& app) {
     std::string cl = "gouge bench slider --out " + opts->out + " --repeat " + std::to_string(opts->report.repeat);
     for (const auto& c : opts->report.only) cl += " --case " + c;
     opts->report.command_line = cl;
-    with_dem_errors("bench slider", [&] { run_bench(*opts); });  // a failure while writing: exit 3 with the path
+    with_errors("bench slider", [&] { run_bench(*opts); });  // a failure while writing: exit 3 with the path
   });
 }
 

@@ -6,8 +6,6 @@
 
 namespace gouge::cli {
 
-class Config;
-
 // `gouge slider`: apps/gouge/slider_cmd.cpp
 void add_slider_command(CLI::App& app);
 // `gouge slider scan`: apps/gouge/slider_scan_cmd.cpp (added under the `slider` subcommand)
@@ -36,5 +34,7 @@ CLI::Validator at_least(long lo);
 // --threads, for ->transform(): an integer >= 1; above the processors this process may run on, the count is
 // lowered to theirs with a note on stderr, and the lowered count is what the command uses and records.
 CLI::Validator thread_count();
+// Whether a progress line belongs on stderr: it is a terminal and CI is unset or empty.
+[[nodiscard]] bool progress_on_terminal();
 
 }  // namespace gouge::cli

@@ -22,12 +22,12 @@
 #include <toml.hpp>
 
 #include "commands.hpp"
-#include "config.hpp"
+#include <gouge/io/config.hpp>
 #include "dem_scene.hpp"
 #include "errors.hpp"
 #include "fit_campaign.hpp"
 #include "gouge_version.hpp"
-#include "output.hpp"
+#include <gouge/io/output.hpp>
 
 namespace gouge::cli {
 
@@ -204,7 +204,7 @@ std::vector<Group> read_campaign(const fs::path& file) {
       throw InputError(ctx + e.what());
     }
     out.protocol_record = protocol_json(out.spec.protocol);
-    Config cfg = Config::load(gscene, gset);
+    io::Config cfg = io::Config::load(gscene, gset);
     DemRunSpec spec = read_dem_scene(cfg, false, gset);
     out.spec.scene = spec.scene;
     out.scene_record = scene_json(spec.scene);
@@ -292,12 +292,12 @@ void run_campaign(const CampaignCliOptions& o) {
   const experiments::LayerPlan plan = experiments::plan_layers(specs, selected, o.layers, [&](std::size_t g, std::uint64_t seed) {
     return layer_done(layer_path(out, groups[g], seed), groups[g]);
   });
-  make_output_dir(out);
+  io::make_output_dir(out);
   json record = json::array();
   for (const auto& g : groups)
     record.push_back(json{{"name", g.name}, {"layers", g.spec.layers}, {"first_seed", g.spec.first_seed},
                           {"scene", g.scene_record}, {"protocol", g.protocol_record}});
-  atomic_write(out / "campaign.json",
+  io::atomic_write(out / "campaign.json",
                json{{"campaign", o.campaign}, {"git_revision", gouge::git_revision}, {"groups", record}}.dump(2) + "\n");
 
   const bool show = progress_on_terminal();
@@ -331,7 +331,7 @@ void run_campaign(const CampaignCliOptions& o) {
     running.erase(worker);
     const fs::path path = layer_path(out, groups[job.group], job.seed);
     fs::create_directories(path.parent_path());
-    atomic_write(path, layer_json(groups[job.group], r, seconds).dump() + "\n");
+    io::atomic_write(path, layer_json(groups[job.group], r, seconds).dump() + "\n");
     ++finished;
     if (!show) std::cerr << "[gouge dem campaign] " << tag(job) << " done in " << static_cast<long>(seconds) << " s"
                          << (r.gate.passed ? "" : " (stationarity gate not passed: flagged)") << "\n";
@@ -363,7 +363,7 @@ void add_dem_campaign_command(CLI::App& dem) {
   cmd->add_option("--group", opts->groups, "Run only this group (repeatable)");
   cmd->footer(campaign_help);
   cmd->callback([opts] {
-    with_dem_errors("campaign", [&] { run_campaign(*opts); });
+    with_errors("campaign", [&] { run_campaign(*opts); });
   });
 }
 

@@ -26,12 +26,12 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "config.hpp"
+#include <gouge/io/config.hpp>
 #include "dem_output.hpp"
 #include "dem_scene.hpp"
 #include "errors.hpp"
 #include "gouge_version.hpp"
-#include "output.hpp"
+#include <gouge/io/output.hpp>
 
 namespace gouge::cli {
 
@@ -70,7 +70,7 @@ experiments::ShearRunOptions run_options(const DemRunSpec& spec, std::int64_t ch
 }
 
 // summary.json: the run's numbers, its provenance and every parameter.
-void write_summary(const fs::path& dir, const DemRunSpec& spec, const Config& cfg, const nlohmann::json& info,
+void write_summary(const fs::path& dir, const DemRunSpec& spec, const io::Config& cfg, const nlohmann::json& info,
                    const dem::Simulation& sim, const experiments::ShearRunState& state,
                    const experiments::SteadyShear& steady) {
   const dem::Scene& sc = spec.scene;
@@ -118,11 +118,11 @@ void write_summary(const fs::path& dir, const DemRunSpec& spec, const Config& cf
   j["overrides"] = info.value("overrides", nlohmann::json::array());
   j["parameters"] = cfg.used();
   j["resolved"] = spec_json(spec);
-  atomic_write(dir / "summary.json", j.dump(2) + "\n");
+  io::atomic_write(dir / "summary.json", j.dump(2) + "\n");
 }
 
 // The shear of a prepared (or resumed) layer in DIR, then summary.json and the one-line result.
-void shear(const fs::path& dir, const DemRunSpec& spec, const Config& cfg, const nlohmann::json& info,
+void shear(const fs::path& dir, const DemRunSpec& spec, const io::Config& cfg, const nlohmann::json& info,
            std::int64_t checkpoint_every, dem::Simulation& sim, experiments::ShearRunState& state, bool resumed) {
   const experiments::ShearRunOptions options = run_options(spec, checkpoint_every);
   std::ofstream series, profile;
@@ -140,12 +140,12 @@ void shear(const fs::path& dir, const DemRunSpec& spec, const Config& cfg, const
     std::snprintf(name, sizeof name, "snap_%06lld.%s", static_cast<long long>(index), xyz ? "xyz" : "vtk");
     std::ostringstream os;
     if (xyz) experiments::write_xyz(os, snap); else experiments::write_vtk(os, snap);
-    atomic_write(dir / "snapshots" / name, os.str());
+    io::atomic_write(dir / "snapshots" / name, os.str());
   };
   sinks.checkpoint = [&](const std::string& bytes) {
     if (spec.series) sync_file(series_path);
     if (options.profile_every > 0) sync_file(profile_path);
-    atomic_write(dir / "checkpoint.bin", bytes);
+    io::atomic_write(dir / "checkpoint.bin", bytes);
   };
   if (progress.enabled())
     sinks.progress = [&](const dem::Simulation& s, std::int64_t step, const experiments::ShearRunState& st) {
@@ -182,7 +182,7 @@ void shear(const fs::path& dir, const DemRunSpec& spec, const Config& cfg, const
 }
 
 // Fresh start: prepare (compress to P), then shear.
-void start(const fs::path& dir, const DemRunSpec& spec, const Config& cfg, const nlohmann::json& info,
+void start(const fs::path& dir, const DemRunSpec& spec, const io::Config& cfg, const nlohmann::json& info,
            std::int64_t checkpoint_every, dem::Simulation sim) {
   Progress note;
   if (note.enabled())
@@ -233,7 +233,7 @@ void set_threads(int threads) {
 void run_fresh(const DemRunOptions& o) {
   std::optional<fs::path> file;
   if (!o.scene.empty()) file = o.scene;
-  Config cfg = Config::load(file, o.overrides);
+  io::Config cfg = io::Config::load(file, o.overrides);
   DemRunSpec spec = read_dem_scene(cfg, true, o.overrides);
   const fs::path dir = o.out;
   if (fs::exists(dir / "run.json") && !o.overwrite)
@@ -259,8 +259,8 @@ void run_fresh(const DemRunOptions& o) {
   info["git_revision"] = gouge::git_revision;
   info["has_scene_text"] = file.has_value();
   try {
-    if (file) atomic_write(dir / "scene.toml", read_text(*file));
-    atomic_write(dir / "run.json", info.dump(2) + "\n");
+    if (file) io::atomic_write(dir / "scene.toml", read_text(*file));
+    io::atomic_write(dir / "run.json", info.dump(2) + "\n");
   } catch (const std::filesystem::filesystem_error& e) {
     throw InputError("cannot write into output directory '" + dir.string() + "': " + e.what());
   }
@@ -284,7 +284,7 @@ void run_resume(const DemRunOptions& o) {
   std::optional<fs::path> file;
   if (info.value("has_scene_text", false)) file = dir / "scene.toml";
   const auto overrides = info.value("overrides", std::vector<std::string>{});
-  Config cfg = Config::load(file, overrides);
+  io::Config cfg = io::Config::load(file, overrides);
   DemRunSpec spec = read_dem_scene(cfg, true, overrides);
   const int threads = o.threads.value_or(info.value("threads", 0));
   set_threads(threads);
@@ -334,7 +334,7 @@ void add_dem_command(CLI::App& app) {
   run->add_flag("--overwrite", opts->overwrite, "start afresh in a --out that already holds a run");
   run->footer(dem_keys_help());
   run->callback([opts] {
-    with_dem_errors("dem run", [&] {
+    with_errors("dem run", [&] {
       if (!opts->resume.empty())
         run_resume(*opts);
       else

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // `gouge dem run` writers (see dem_output.hpp).
+#include "commands.hpp"
 #include "dem_output.hpp"
 
 #include <fcntl.h>
@@ -14,7 +15,7 @@
 
 
 #include "errors.hpp"
-#include "output.hpp"
+#include <gouge/io/output.hpp>
 
 namespace gouge::cli {
 

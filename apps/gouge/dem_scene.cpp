@@ -14,7 +14,7 @@
 #include <gouge/dem/steps.hpp>
 
 #include "errors.hpp"
-#include "output.hpp"
+#include <gouge/io/output.hpp>
 
 namespace gouge::cli {
 
@@ -26,42 +26,42 @@ namespace {
 struct NumberKey {
   const char* key;
   double dem::Scene::*field;
-  Range range;
+  io::Range range;
   const char* meaning;
 };
 
 const std::vector<NumberKey>& number_keys() {
   static const std::vector<NumberKey> keys = {
-      {"geometry.L", &dem::Scene::L, Range::at_least(3.0), "box edge in x and y (periodic) [d]"},
-      {"geometry.H", &dem::Scene::H, Range::positive(), "target gouge thickness, sets the grain count if n_grains = 0 [d]"},
-      {"geometry.packing_fraction", &dem::Scene::packing_fraction, Range::positive(),
+      {"geometry.L", &dem::Scene::L, io::Range::at_least(3.0), "box edge in x and y (periodic) [d]"},
+      {"geometry.H", &dem::Scene::H, io::Range::positive(), "target gouge thickness, sets the grain count if n_grains = 0 [d]"},
+      {"geometry.packing_fraction", &dem::Scene::packing_fraction, io::Range::positive(),
        "packing fraction used to derive the grain count from H, also <= 0.74"},
-      {"loading.P", &dem::Scene::P, Range::positive(), "normal pressure on the top wall [k/d]"},
-      {"loading.V", &dem::Scene::V, Range::any(), "x velocity of the top wall during shear [d sqrt(k/m)]"},
-      {"loading.wall_mass", &dem::Scene::wall_mass, Range::positive(), "mass M of the top wall, M H'' = F_z - P L^2 [m]"},
-      {"contact.k", &dem::Scene::k, Range::positive(), "normal spring stiffness [k]"},
-      {"contact.k_t", &dem::Scene::k_t, Range::non_negative(), "tangential spring stiffness [k]"},
-      {"contact.mu_e", &dem::Scene::mu_e, Range::non_negative(), "grain-grain and grain-wall Coulomb coefficient"},
-      {"contact.zeta", &dem::Scene::zeta, Range::non_negative(), "normal viscous damping [sqrt(k m)]"},
-      {"contact.m", &dem::Scene::m, Range::positive(), "mass of every grain [m]"},
-      {"numerics.dt", &dem::Scene::dt, Range::any(), "time step, 0 < dt <= 0.2 (collision time ~2.2) [sqrt(m/k)]"},
-      {"numerics.skin", &dem::Scene::skin, Range::positive(), "Verlet-list skin, also < L/2 - 1 [d]"},
-      {"numerics.max_overlap", &dem::Scene::max_overlap, Range::open(0.0, 1.0),
+      {"loading.P", &dem::Scene::P, io::Range::positive(), "normal pressure on the top wall [k/d]"},
+      {"loading.V", &dem::Scene::V, io::Range::any(), "x velocity of the top wall during shear [d sqrt(k/m)]"},
+      {"loading.wall_mass", &dem::Scene::wall_mass, io::Range::positive(), "mass M of the top wall, M H'' = F_z - P L^2 [m]"},
+      {"contact.k", &dem::Scene::k, io::Range::positive(), "normal spring stiffness [k]"},
+      {"contact.k_t", &dem::Scene::k_t, io::Range::non_negative(), "tangential spring stiffness [k]"},
+      {"contact.mu_e", &dem::Scene::mu_e, io::Range::non_negative(), "grain-grain and grain-wall Coulomb coefficient"},
+      {"contact.zeta", &dem::Scene::zeta, io::Range::non_negative(), "normal viscous damping [sqrt(k m)]"},
+      {"contact.m", &dem::Scene::m, io::Range::positive(), "mass of every grain [m]"},
+      {"numerics.dt", &dem::Scene::dt, io::Range::any(), "time step, 0 < dt <= 0.2 (collision time ~2.2) [sqrt(m/k)]"},
+      {"numerics.skin", &dem::Scene::skin, io::Range::positive(), "Verlet-list skin, also < L/2 - 1 [d]"},
+      {"numerics.max_overlap", &dem::Scene::max_overlap, io::Range::open(0.0, 1.0),
        "blow-up threshold: an overlap beyond this fraction of d stops the run (exit 3)"},
       {"numerics.wall_jitter", &dem::Scene::wall_jitter, {0.0, 0.5, false, true}, "random z offset of wall grains [d]"},
-      {"preparation.insert_packing_fraction", &dem::Scene::insert_packing_fraction, Range::positive(),
+      {"preparation.insert_packing_fraction", &dem::Scene::insert_packing_fraction, io::Range::positive(),
        "packing fraction of the loose random insertion, also <= 0.4"},
-      {"preparation.max_time", &dem::Scene::prepare_max_time, Range::positive(),
+      {"preparation.max_time", &dem::Scene::prepare_max_time, io::Range::positive(),
        "give up compressing after this time [sqrt(m/k)]"},
-      {"preparation.settle_time", &dem::Scene::settle_time, Range::non_negative(),
+      {"preparation.settle_time", &dem::Scene::settle_time, io::Range::non_negative(),
        "settled = criteria hold continuously this long [sqrt(m/k)]"},
-      {"preparation.settle_pressure_tol", &dem::Scene::settle_pressure_tol, Range::positive(),
+      {"preparation.settle_pressure_tol", &dem::Scene::settle_pressure_tol, io::Range::positive(),
        "settled needs |F_z/L^2 - P| < tol P"},
-      {"preparation.settle_kinetic_energy", &dem::Scene::settle_kinetic_energy, Range::positive(),
+      {"preparation.settle_kinetic_energy", &dem::Scene::settle_kinetic_energy, io::Range::positive(),
        "settled needs kinetic energy per grain < this P d^3"},
-      {"preparation.compress_speed_max", &dem::Scene::compress_speed_max, Range::positive(),
+      {"preparation.compress_speed_max", &dem::Scene::compress_speed_max, io::Range::positive(),
        "cap on the top-wall z speed while compressing [d sqrt(k/m)]"},
-      {"preparation.compress_wall_mass", &dem::Scene::compress_wall_mass, Range::positive(),
+      {"preparation.compress_wall_mass", &dem::Scene::compress_wall_mass, io::Range::positive(),
        "top-wall mass while compressing (a light wall settles faster) [m]"},
   };
   return keys;
@@ -88,23 +88,16 @@ std::string format_default(double v) {
   return os.str();
 }
 
-// A parameter error of the engine as the CLI shows it: from its fields, with the engine's field name mapped to
-// the scene key; an error without field data (not one field's range) is shown as the engine words it.
-InputError scene_error(const dem::InvalidParameter& e) {
-  if (e.field().empty()) return InputError(e.what());
-  return from_invalid(e, key_of_field);
-}
-
 // The same for a scene read from cfg: a grain count derived from the box (geometry.n_grains = 0) is named as
 // derived from the keys the user set, not as a key the user never wrote.
-InputError scene_error(const dem::InvalidParameter& e, const dem::Scene& s, const Config& cfg) {
-  if (e.field() != "n_grains" || s.n_grains != 0) return scene_error(e);
+InputError scene_error(const dem::InvalidParameter& e, const dem::Scene& s, const io::Config& cfg) {
+  if (e.field() != "n_grains" || s.n_grains != 0) return cli::scene_error(e);
   std::string set, others;
   int n_set = 0;
   for (const char* key : {"geometry.L", "geometry.H", "geometry.packing_fraction"}) {
     const auto it = cfg.resolved().find(key);
     if (it == cfg.resolved().end()) continue;  // every one is read before validation
-    const std::string shown = std::string(key) + " = " + shortest(it->second.value.get<double>());
+    const std::string shown = std::string(key) + " = " + io::shortest(it->second.value.get<double>());
     if (it->second.given) {
       set += (set.empty() ? "" : " and ") + ("'" + shown + "'");
       ++n_set;
@@ -122,7 +115,7 @@ InputError scene_error(const dem::InvalidParameter& e, const dem::Scene& s, cons
 // Among alternative keys present in cfg, the one overridden on the command line (if exactly one is)
 // wins: the others are marked read and returned as superseded, so `--set run.steps=100` shortens a
 // scene that gives run.strain.
-std::set<std::string> supersede(Config& cfg, const std::vector<std::string>& alternatives,
+std::set<std::string> supersede(io::Config& cfg, const std::vector<std::string>& alternatives,
                                 const std::vector<std::string>& overrides) {
   std::vector<std::string> overridden;
   for (const auto& key : alternatives)
@@ -143,15 +136,20 @@ std::set<std::string> supersede(Config& cfg, const std::vector<std::string>& alt
 
 }  // namespace
 
-DemRunSpec read_dem_scene(Config& cfg, bool with_run, const std::vector<std::string>& overrides) {
+InputError scene_error(const dem::InvalidParameter& e) {
+  if (e.field().empty()) return InputError(e.what());
+  return from_invalid(e, key_of_field);
+}
+
+DemRunSpec read_dem_scene(io::Config& cfg, bool with_run, const std::vector<std::string>& overrides) {
   DemRunSpec spec;
   dem::Scene& s = spec.scene;
   for (const auto& k : number_keys()) s.*k.field = cfg.number(k.key, s.*k.field, k.range);
-  s.n_grains = cfg.integer("geometry.n_grains", s.n_grains, Range::non_negative());
+  s.n_grains = cfg.integer("geometry.n_grains", s.n_grains, io::Range::non_negative());
   s.sliding_rule = *dem::sliding_rule_named(
       cfg.choice("contact.sliding_rule", std::string(dem::name(s.sliding_rule)), {"paper", "linear_history"}));
   s.seed = static_cast<std::uint64_t>(
-      cfg.integer("numerics.seed", static_cast<std::int64_t>(s.seed), Range::non_negative()));
+      cfg.integer("numerics.seed", static_cast<std::int64_t>(s.seed), io::Range::non_negative()));
   s.walls = true;  // a shear run needs both walls
 
   if (!with_run) {  // engine keys only (gouge dem step): [run] and [output] keys are unknown here
@@ -174,13 +172,13 @@ DemRunSpec read_dem_scene(Config& cfg, bool with_run, const std::vector<std::str
                      (lengths == 0 ? "none is given" : "more than one is given"));
   if (has_strain) {
     spec.length_kind = RunLength::strain;
-    spec.length = *cfg.number("run.strain", Range::positive());
+    spec.length = *cfg.number("run.strain", io::Range::positive());
   } else if (has_slip) {
     spec.length_kind = RunLength::slip;
-    spec.length = *cfg.number("run.slip", Range::positive());
+    spec.length = *cfg.number("run.slip", io::Range::positive());
   } else {
     spec.length_kind = RunLength::steps;
-    spec.length = static_cast<double>(*cfg.integer("run.steps", Range::at_least(1)));
+    spec.length = static_cast<double>(*cfg.integer("run.steps", io::Range::at_least(1)));
   }
   if (spec.length_kind != RunLength::steps && s.V != 0.0) {
     // Estimated with the target H (H0 is known only after the preparation); keeps the step count an integer.
@@ -195,26 +193,26 @@ DemRunSpec read_dem_scene(Config& cfg, bool with_run, const std::vector<std::str
   if (given("run.sample_every") && given("run.sample_interval"))
     throw InputError("[run] takes one of sample_every (steps) or sample_interval (time), not both");
   if (given("run.sample_interval")) {
-    const double interval = *cfg.number("run.sample_interval", Range::positive());
+    const double interval = *cfg.number("run.sample_interval", io::Range::positive());
     spec.sample_every = std::max<std::int64_t>(1, dem::steps_for(interval, s.dt));
   } else {
-    spec.sample_every = cfg.integer("run.sample_every", spec.sample_every, Range::at_least(1));
+    spec.sample_every = cfg.integer("run.sample_every", spec.sample_every, io::Range::at_least(1));
   }
-  spec.transient_strain = cfg.number("run.transient_strain", spec.transient_strain, Range::non_negative());
+  spec.transient_strain = cfg.number("run.transient_strain", spec.transient_strain, io::Range::non_negative());
 
   // [output]
   spec.series = cfg.boolean("output.series", true);
   spec.profile = cfg.boolean("output.profile", false);
   if (spec.profile) {
-    spec.profile_bins = cfg.integer("output.profile_bins", spec.profile_bins, Range::closed(1, 10000));
-    spec.profile_every = cfg.integer("output.profile_every", spec.sample_every, Range::at_least(1));
+    spec.profile_bins = cfg.integer("output.profile_bins", spec.profile_bins, io::Range::closed(1, 10000));
+    spec.profile_every = cfg.integer("output.profile_every", spec.sample_every, io::Range::at_least(1));
   } else {
     cfg.accept("output.profile_bins");
     cfg.accept("output.profile_every");
   }
   spec.snapshots = cfg.boolean("output.snapshots", false);
   if (spec.snapshots) {
-    spec.snapshot_every = cfg.integer("output.snapshot_every", 10 * spec.sample_every, Range::at_least(1));
+    spec.snapshot_every = cfg.integer("output.snapshot_every", 10 * spec.sample_every, io::Range::at_least(1));
     spec.snapshot_walls = cfg.boolean("output.snapshot_walls", true);
     spec.snapshot_format = cfg.choice("output.snapshot_format", "vtk", {"vtk", "xyz"});
   } else {
@@ -234,11 +232,11 @@ DemRunSpec read_dem_scene(Config& cfg, bool with_run, const std::vector<std::str
                        : spec.length * (spec.length_kind == RunLength::strain ? s.H : 1.0) / (std::abs(s.V) * s.dt);
   const double grains = static_cast<double>(dem::grain_count(s)) + 2.0 * s.L * s.L;
   double bytes = 0.0;
-  if (spec.series) bytes += csv_bytes(steps / static_cast<double>(spec.sample_every), 9);
-  if (spec.profile) bytes += csv_bytes(steps / static_cast<double>(spec.profile_every) * static_cast<double>(spec.profile_bins), 5);
-  if (spec.snapshots) bytes += csv_bytes(steps / static_cast<double>(spec.snapshot_every) * grains, 11);
-  limit_output_size(cfg, bytes, "series.csv, profile.csv and snapshots/ over about " + shortest(std::round(steps)) +
-                                    " shear steps of " + shortest(grains) + " grains");
+  if (spec.series) bytes += io::csv_bytes(steps / static_cast<double>(spec.sample_every), 9);
+  if (spec.profile) bytes += io::csv_bytes(steps / static_cast<double>(spec.profile_every) * static_cast<double>(spec.profile_bins), 5);
+  if (spec.snapshots) bytes += io::csv_bytes(steps / static_cast<double>(spec.snapshot_every) * grains, 11);
+  io::limit_output_size(cfg, bytes, "series.csv, profile.csv and snapshots/ over about " + io::shortest(std::round(steps)) +
+                                    " shear steps of " + io::shortest(grains) + " grains");
   cfg.reject_unknown();
   return spec;
 }
@@ -255,11 +253,11 @@ std::int64_t shear_steps(const DemRunSpec& spec, double H0) {
 
 nlohmann::json scene_json(const dem::Scene& s) {
   nlohmann::json j;
-  for (const auto& k : number_keys()) set_dotted(j, k.key, s.*k.field);
-  set_dotted(j, "geometry.n_grains", s.n_grains);
-  set_dotted(j, "contact.sliding_rule", std::string(dem::name(s.sliding_rule)));
-  set_dotted(j, "geometry.n_grains_resolved", dem::grain_count(s));
-  set_dotted(j, "numerics.seed", s.seed);
+  for (const auto& k : number_keys()) io::set_dotted(j, k.key, s.*k.field);
+  io::set_dotted(j, "geometry.n_grains", s.n_grains);
+  io::set_dotted(j, "contact.sliding_rule", std::string(dem::name(s.sliding_rule)));
+  io::set_dotted(j, "geometry.n_grains_resolved", dem::grain_count(s));
+  io::set_dotted(j, "numerics.seed", s.seed);
   return j;
 }
 
@@ -348,22 +346,6 @@ void add_scene_options(CLI::App& cmd, std::string& scene, std::vector<std::strin
   cmd.add_option("scene", scene, scene_help);
   cmd.add_option("--set", overrides, "override a scene key, KEY=VALUE (repeatable), e.g. --set loading.P=1e-4")
       ->allow_extra_args(false);
-}
-
-void with_dem_errors(const std::string& context, const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError&) {
-    throw;
-  } catch (const RunFailure&) {
-    throw;
-  } catch (const dem::PhysicsFailure& e) {
-    throw RunFailure(e.what());
-  } catch (const dem::InvalidParameter& e) {
-    throw scene_error(e);
-  } catch (const std::exception& e) {
-    throw RunFailure(context + ": " + e.what());
-  }
 }
 
 }  // namespace gouge::cli

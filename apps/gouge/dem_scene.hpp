@@ -12,7 +12,10 @@
 #include <gouge/dem/scene.hpp>
 #include <nlohmann/json.hpp>
 
-#include "config.hpp"
+#include <gouge/dem/errors.hpp>
+#include <gouge/io/config.hpp>
+
+#include "errors.hpp"
 
 namespace gouge::cli {
 
@@ -43,7 +46,7 @@ struct DemRunSpec {
 // commands that drive the shear themselves (gouge dem step).
 // overrides are the --set KEY=VALUE texts: an overridden run length (run.strain|slip|steps) or sampling
 // key (run.sample_every|sample_interval) supersedes the scene file's alternative instead of clashing.
-DemRunSpec read_dem_scene(Config& cfg, bool with_run = true, const std::vector<std::string>& overrides = {});
+DemRunSpec read_dem_scene(io::Config& cfg, bool with_run = true, const std::vector<std::string>& overrides = {});
 
 // Shear steps of the run given the thickness H0 at the start of shear (used only for a strain length).
 std::int64_t shear_steps(const DemRunSpec& spec, double H0);
@@ -69,9 +72,8 @@ int select_dem_threads(std::optional<int> requested);
 // repeatable --set KEY=VALUE overrides.
 void add_scene_options(CLI::App& cmd, std::string& scene, std::vector<std::string>& overrides, const std::string& scene_help);
 
-// Runs f with the engine's exceptions mapped to the command line's: dem::InvalidParameter -> InputError,
-// dem::PhysicsFailure -> RunFailure, any other std::exception -> RunFailure prefixed by "context: ".
-// InputError and RunFailure pass through.
-void with_dem_errors(const std::string& context, const std::function<void()>& f);
+// A parameter error of the engine as the scene key's: from its fields, the engine's field named as its scene key;
+// an error without field data (not one field's range) as the engine words it.
+InputError scene_error(const dem::InvalidParameter& e);
 
 }  // namespace gouge::cli

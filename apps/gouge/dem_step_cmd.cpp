@@ -25,12 +25,12 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "config.hpp"
+#include <gouge/io/config.hpp>
 #include "dem_scene.hpp"
 #include "dem_step_options.hpp"
 #include "errors.hpp"
 #include "gouge_version.hpp"
-#include "output.hpp"
+#include <gouge/io/output.hpp>
 
 namespace gouge::cli {
 
@@ -131,7 +131,7 @@ void save_checkpoint(const fs::path& dir, const json& state, const dem::Simulati
   const std::string text = state.dump();
   os << step_magic << text.size() << "\n" << text;
   if (sim) sim->save(os);
-  atomic_write(dir / "step.checkpoint", os.str());
+  io::atomic_write(dir / "step.checkpoint", os.str());
 }
 
 // The state of an interrupted run from DIR/step.checkpoint and its wall time so far; a file that is not such a
@@ -252,9 +252,9 @@ void run_step(const StepCliOptions& cli) {
     if (fs::exists(dir / "fit.json") || fs::exists(dir / "step.checkpoint"))
       throw InputError("--out '" + dir.string() + "' already holds a step run (fit.json or step.checkpoint): use --resume " +
                        dir.string() + " or another --out");
-    make_output_dir(dir);
+    io::make_output_dir(dir);
     if (scene_file) fs::copy_file(*scene_file, dir / "scene.toml", fs::copy_options::overwrite_existing);
-    atomic_write(dir / "request.json", json{{"scene", cli.scene}, {"overrides", overrides}}.dump(2) + "\n");
+    io::atomic_write(dir / "request.json", json{{"scene", cli.scene}, {"overrides", overrides}}.dump(2) + "\n");
   }
 
   const auto start = std::chrono::steady_clock::now();
@@ -308,7 +308,7 @@ void run_step(const StepCliOptions& cli) {
   const double tau_guess = state.tau_guess;
 
   const experiments::StepCurve curve = experiments::average(records, options.profile_bins);
-  OutputSet out(dir);
+  io::OutputSet out(dir);
   auto& csv = out.open("step.csv");
   const bool momentum = !curve.mu_bottom.empty();  // extra columns only when measured
   csv << "x,mu,mu_err,H,H_err" << (momentum ? ",mu_bottom,mu_bottom_err,v_mean,v_mean_err" : "") << "\n";
@@ -461,26 +461,26 @@ void run_step(const StepCliOptions& cli) {
 
 }  // namespace
 
-experiments::StepOptions read_step_options(Config& cfg) {
+experiments::StepOptions read_step_options(io::Config& cfg) {
   experiments::StepOptions o;
-  o.V1 = cfg.number("step.V1", o.V1, Range::positive());
-  o.V2 = cfg.number("step.V2", o.V2, Range::positive());
-  o.V_prepare = cfg.number("step.V_prepare", o.V_prepare, Range::positive());
-  o.prepare_strain = cfg.number("step.prepare_strain", o.prepare_strain, Range::non_negative());
-  o.wait_tau = cfg.number("step.wait_tau", o.wait_tau, Range::non_negative());
-  o.tau_coefficient = cfg.number("step.tau_coefficient", o.tau_coefficient, Range::positive());
-  o.record_tau = cfg.number("step.record_tau", o.record_tau, Range::positive());
-  o.samples = static_cast<int>(cfg.integer("step.samples", o.samples, Range::closed(10, 1e6)));
-  o.settle_slip = cfg.number("step.settle_slip", o.settle_slip, Range::non_negative());
+  o.V1 = cfg.number("step.V1", o.V1, io::Range::positive());
+  o.V2 = cfg.number("step.V2", o.V2, io::Range::positive());
+  o.V_prepare = cfg.number("step.V_prepare", o.V_prepare, io::Range::positive());
+  o.prepare_strain = cfg.number("step.prepare_strain", o.prepare_strain, io::Range::non_negative());
+  o.wait_tau = cfg.number("step.wait_tau", o.wait_tau, io::Range::non_negative());
+  o.tau_coefficient = cfg.number("step.tau_coefficient", o.tau_coefficient, io::Range::positive());
+  o.record_tau = cfg.number("step.record_tau", o.record_tau, io::Range::positive());
+  o.samples = static_cast<int>(cfg.integer("step.samples", o.samples, io::Range::closed(10, 1e6)));
+  o.settle_slip = cfg.number("step.settle_slip", o.settle_slip, io::Range::non_negative());
   o.branch = cfg.boolean("step.branch", o.branch);
-  o.ramp_tau = cfg.number("step.ramp_tau", o.ramp_tau, Range::non_negative());
-  o.wait_slip = cfg.number("step.wait_slip", o.wait_slip, Range::non_negative());
-  o.before_samples = static_cast<int>(cfg.integer("step.before_samples", o.before_samples, Range::closed(2, 1e6)));
-  o.log_samples = static_cast<int>(cfg.integer("step.log_samples", o.log_samples, Range::closed(0, 1e5)));
-  o.first_slip = cfg.number("step.first_slip", o.first_slip, Range::positive());
-  o.realizations = static_cast<int>(cfg.integer("step.realizations", o.realizations, Range::closed(1, 1e5)));
+  o.ramp_tau = cfg.number("step.ramp_tau", o.ramp_tau, io::Range::non_negative());
+  o.wait_slip = cfg.number("step.wait_slip", o.wait_slip, io::Range::non_negative());
+  o.before_samples = static_cast<int>(cfg.integer("step.before_samples", o.before_samples, io::Range::closed(2, 1e6)));
+  o.log_samples = static_cast<int>(cfg.integer("step.log_samples", o.log_samples, io::Range::closed(0, 1e5)));
+  o.first_slip = cfg.number("step.first_slip", o.first_slip, io::Range::positive());
+  o.realizations = static_cast<int>(cfg.integer("step.realizations", o.realizations, io::Range::closed(1, 1e5)));
   o.independent_seeds = cfg.boolean("step.independent_seeds", o.independent_seeds);
-  o.profile_bins = static_cast<int>(cfg.integer("step.profile_bins", o.profile_bins, Range::closed(0, 1000)));
+  o.profile_bins = static_cast<int>(cfg.integer("step.profile_bins", o.profile_bins, io::Range::closed(0, 1000)));
   o.momentum_balance = cfg.boolean("step.momentum_balance", o.momentum_balance);
   try {
     experiments::validate(o);
@@ -493,7 +493,7 @@ experiments::StepOptions read_step_options(Config& cfg) {
 ResolvedStep resolve_step_scene(const std::optional<std::filesystem::path>& scene, const std::vector<std::string>& overrides) {
   if (scene && std::filesystem::exists(*scene) && !std::filesystem::is_regular_file(*scene))
     throw InputError("scene file '" + scene->string() + "' is not a file (a directory?): allowed a scene TOML file");
-  ResolvedStep r{Config::load(scene, overrides), {}, {}};
+  ResolvedStep r{io::Config::load(scene, overrides), {}, {}};
   r.options = read_step_options(r.cfg);
   r.spec = read_dem_scene(r.cfg, /*with_run=*/false);  // also rejects unknown keys
   return r;

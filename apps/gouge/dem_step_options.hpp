@@ -9,19 +9,19 @@
 
 #include <gouge/experiments/velocity_step.hpp>
 
-#include "config.hpp"
+#include <gouge/io/config.hpp>
 #include "dem_scene.hpp"
 
 namespace gouge::cli {
 
 // Reads every step.* key with its type and range checked, then experiments::validate (its field named as the
 // key, step.FIELD); throws InputError.
-experiments::StepOptions read_step_options(Config& cfg);
+experiments::StepOptions read_step_options(io::Config& cfg);
 
 // A step scene resolved: the scene file (if any) with the overrides, its [step] keys and its engine keys, every
 // key checked and unknown keys refused (InputError, one message). Touches no file besides the scene.
 struct ResolvedStep {
-  Config cfg;
+  io::Config cfg;
   experiments::StepOptions options;
   DemRunSpec spec;
 };

@@ -29,7 +29,7 @@
 #include "commands.hpp"
 #include "dem_step_options.hpp"
 #include "errors.hpp"
-#include "output.hpp"
+#include <gouge/io/output.hpp>
 
 namespace gouge::cli {
 
@@ -285,7 +285,7 @@ std::size_t collect(const fs::path& dir) {
     }
     os << "\n";
   }
-  atomic_write(dir / "sweep.csv", os.str());
+  io::atomic_write(dir / "sweep.csv", os.str());
   return done.size();
 }
 
@@ -300,8 +300,8 @@ void run_sweep(const SweepCliOptions& o) {
   if (!o.shard.empty()) std::tie(shard_i, shard_n) = parse_shard(o.shard);
   const Sweep sweep = read_sweep(o.sweep);  // every case checked: nothing is written for a bad sweep
   const fs::path out = o.out.empty() ? fs::path("out") / fs::path(o.sweep).stem() : fs::path(o.out);
-  make_output_dir(out / "cases");
-  atomic_write(out / "sweep.request.json",
+  io::make_output_dir(out / "cases");
+  io::atomic_write(out / "sweep.request.json",
                json{{"sweep", o.sweep}, {"scene", sweep.scene.string()}, {"cases", sweep.cases.size()}}.dump(2) + "\n");
 
   CaseProcesses processes(sweep, out, o.threads);

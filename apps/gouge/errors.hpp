@@ -1,40 +1,40 @@
 // SPDX-License-Identifier: MIT
-// The two failure kinds of the command line, their exit codes, and the one format of a bad value.
+// The failure kinds of the command line and their exit codes, and the one mapper of the libraries' exceptions.
 #pragma once
 
+#include <filesystem>
+#include <functional>
 #include <stdexcept>
 #include <string>
+
+#include <gouge/io/errors.hpp>
 
 namespace gouge::cli {
 
 inline constexpr int exit_bad_input = 2;  // a scene, a flag or a value the user can fix
 inline constexpr int exit_failure = 3;    // the solver or the physics failed: where and why
 
-// Bad input: the message names the key, the value and what is allowed.
-struct InputError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+// Bad input: gouge::io's, whose message names the key, the value and what is allowed (and carries them as data).
+using InputError = io::InputError;
+using io::from_invalid;
+using io::out_of_range;
 
 // A solver or physics failure: the message says where (time, step) and why.
 struct RunFailure : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// "key 'KEY' = VALUE is not allowed: allowed ALLOWED": every value a library's validate() refuses is shown
-// from the error's fields (field, value, allowed), never from its message text.
-inline InputError out_of_range(const std::string& key, const std::string& value, const std::string& allowed) {
-  return InputError("key '" + key + "' = " + value + " is not allowed: allowed " + allowed);
-}
+// Runs f with every exception mapped to the command line's two kinds. InputError, RunFailure and io::OutputError
+// pass through; slider's and dem's InvalidParameter -> InputError (from their fields, never their text; dem's field
+// named as its scene key); slider::SolverFailure and dem::PhysicsFailure -> RunFailure; any other exception ->
+// RunFailure "CONTEXT: what" (unchanged with an empty context). With writing_into (the output directory of a
+// writing step), the other exceptions read "writing into 'DIR' failed: " and the reason.
+void with_errors(const std::string& context, const std::function<void()>& f,
+                 const std::filesystem::path* writing_into = nullptr);
 
-// The same for any typed parameter error of the libraries (gouge::slider, gouge::dem), which all carry the
-// field, the value as text and the allowed range; key_of maps the library's field name to the scene key.
-template <class E, class KeyOf>
-InputError from_invalid(const E& e, KeyOf&& key_of) {
-  return out_of_range(key_of(e.field()), e.value(), e.allowed());
-}
-template <class E>
-InputError from_invalid(const E& e) {
-  return out_of_range(e.field(), e.value(), e.allowed());
+// The writing step of a command: with_errors naming the output directory.
+inline void with_output_errors(const std::filesystem::path& dir, const std::function<void()>& f) {
+  with_errors("", f, &dir);
 }
 
 }  // namespace gouge::cli

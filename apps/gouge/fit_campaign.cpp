@@ -17,7 +17,7 @@
 
 #include "errors.hpp"
 #include "gouge_version.hpp"
-#include "output.hpp"
+#include <gouge/io/output.hpp>
 
 namespace gouge::cli {
 
@@ -361,12 +361,12 @@ void run_fit_campaign(const std::string& dir_text, const std::string& out_text) 
     params["mu_ss_fit"] = json{{"error", "fewer than 4 points"}, {"points", steady_json}};
   }
 
-  atomic_write(dir / "analysis.json", json{{"cases", cases}, {"scaling", scaling}, {"steady", steady_json},
+  io::atomic_write(dir / "analysis.json", json{{"cases", cases}, {"scaling", scaling}, {"steady", steady_json},
                                            {"git_revision", gouge::git_revision}}.dump(1) + "\n");
-  atomic_write(dir / "cases.csv", csv.str());
-  atomic_write(dir / "scaling.csv", scsv.str());
+  io::atomic_write(dir / "cases.csv", csv.str());
+  io::atomic_write(dir / "scaling.csv", scsv.str());
   const fs::path out = out_text.empty() ? dir / "params.json" : fs::path(out_text);
-  atomic_write(out, params.dump(2) + "\n");
+  io::atomic_write(out, params.dump(2) + "\n");
   std::cout << "campaign fit: " << a.cases.size() << " cases; relaxation (" << law_measure << "): "
             << (relax["model"].is_null() ? std::string("undetermined") : relax["model"].get<std::string>()) << " -> "
             << out.string() << " (tables: analysis.json, cases.csv, scaling.csv in " << dir.string() << ")\n";

@@ -30,7 +30,7 @@
 #include "errors.hpp"
 #include "fit_campaign.hpp"
 #include "gouge_version.hpp"
-#include "output.hpp"
+#include <gouge/io/output.hpp>
 
 namespace gouge::cli {
 
@@ -277,8 +277,8 @@ json steady_law_json(const analysis::SteadyLawFit& f, json& params, json& flags)
                            {"well_determined", f.well_determined}};
     if (!f.well_determined)
       flags.push_back({{"fit", "mu_ss"}, {"problem", "degenerate"},
-                       {"detail", "mu0 = " + shortest(p.mu0) + " +- " + shortest(p.mu0_err) + ", s = " + shortest(p.s) + " +- " +
-                                      shortest(p.s_err) + ", phi = " + shortest(p.phi) + " +- " + shortest(p.phi_err) +
+                       {"detail", "mu0 = " + io::shortest(p.mu0) + " +- " + io::shortest(p.mu0_err) + ", s = " + io::shortest(p.s) + " +- " +
+                                      io::shortest(p.s_err) + ", phi = " + io::shortest(p.phi) + " +- " + io::shortest(p.phi_err) +
                                       ": a parameter is not known to better than 100 % (too few distinct I)"}});
   } else {
     for (const char* k : {"mu0", "mu0_err", "s", "s_err", "phi", "phi_err"}) params[k] = nullptr;
@@ -297,7 +297,7 @@ json steady_law_json(const analysis::SteadyLawFit& f, json& params, json& flags)
 void write_params(const fs::path& out, const std::string& text) {
   errno = 0;
   try {
-    atomic_write(out, text);
+    io::atomic_write(out, text);
   } catch (const std::exception& e) {
     std::string why = e.what();
     if (errno != 0 && why.find(std::strerror(errno)) == std::string::npos) why += std::string(": ") + std::strerror(errno);
@@ -469,7 +469,7 @@ void add_fit_command(CLI::App& app) {
       "the reason; nothing partial is left).");
   cmd->callback([opts] {
     bool flagged = false;
-    with_dem_errors("fit", [&] { flagged = run_fit(*opts); });
+    with_errors("fit", [&] { flagged = run_fit(*opts); });
     if (flagged) {
       std::cout.flush();
       // The `gouge` entry point maps exceptions to 2 and 3 only; a written, flagged fit ends here.

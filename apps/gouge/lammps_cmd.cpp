@@ -31,13 +31,13 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "config.hpp"
+#include <gouge/io/config.hpp>
 #include "dem_output.hpp"
 #include "dem_scene.hpp"
 #include "dem_step_options.hpp"
 #include "errors.hpp"
 #include "gouge_version.hpp"
-#include "output.hpp"
+#include <gouge/io/output.hpp>
 
 namespace gouge::cli {
 
@@ -116,7 +116,7 @@ std::string readme_text(const json& e, int np) {
 }
 
 // A velocity-step scene has a [step] section; the deck then runs gouge dem step's protocol.
-bool is_step_scene(const Config& cfg, const std::vector<std::string>& overrides) {
+bool is_step_scene(const io::Config& cfg, const std::vector<std::string>& overrides) {
   for (const char* key : {"V1", "V2", "V_prepare", "prepare_strain", "wait_tau", "tau_coefficient", "record_tau", "samples",
                           "settle_slip", "branch", "ramp_tau", "wait_slip", "before_samples", "log_samples", "first_slip",
                           "realizations", "independent_seeds", "profile_bins", "momentum_balance"})
@@ -139,7 +139,7 @@ void check_exportable(const experiments::StepOptions& st) {
 void run_export(const ExportOptions& o) {
   std::optional<fs::path> file;
   if (!o.scene.empty()) file = o.scene;
-  Config cfg = Config::load(file, o.overrides);
+  io::Config cfg = io::Config::load(file, o.overrides);
   const bool step = is_step_scene(cfg, o.overrides);
   std::optional<experiments::StepOptions> st;
   if (step) {
@@ -247,7 +247,7 @@ void run_export(const ExportOptions& o) {
   }
   e["lammps_command"] = lammps::run_command(o.np);
 
-  OutputSet out(dir);
+  io::OutputSet out(dir);
   out.open(deck_name) << deck;
   if (st && file) out.open("scene.toml") << read_all(*file);  // `gouge dem step --refit` reads it after the import
   lammps::write_data(out.open(data_name), sim,
@@ -318,7 +318,7 @@ void run_import_step(const fs::path& dir, const fs::path& out_dir, const json& e
   const auto overrides = e.at("overrides").get<std::vector<std::string>>();
   std::optional<fs::path> scene_file;
   if (fs::exists(dir / "scene.toml")) scene_file = dir / "scene.toml";
-  Config cfg = Config::load(scene_file, overrides);
+  io::Config cfg = io::Config::load(scene_file, overrides);
   const experiments::StepOptions options = read_step_options(cfg);
   const DemRunSpec spec = read_dem_scene(cfg, false, overrides);
   const double tau = st.at("tau_guess").get<double>(), dt = spec.scene.dt;
@@ -366,7 +366,7 @@ void run_import_step(const fs::path& dir, const fs::path& out_dir, const json& e
   std::vector<std::string> refit_overrides = overrides;
   if (options.profile_bins > 0) refit_overrides.push_back("step.profile_bins=0");
 
-  OutputSet out(out_dir);
+  io::OutputSet out(out_dir);
   out.write_json("records.json", rj);
   out.write_json("request.json", json{{"scene", e.at("scene_file")}, {"overrides", refit_overrides}});
   if (scene_file && fs::weakly_canonical(out_dir) != fs::weakly_canonical(dir))
@@ -469,7 +469,7 @@ void run_import(const ImportOptions& o) {
     std::cerr << "gouge dem import-lammps: warning: no sample reached run.transient_strain = " << transient
               << "; the steady-state averages in summary.json are null\n";
 
-  OutputSet out(out_dir);
+  io::OutputSet out(out_dir);
   auto& csv = out.open("series.csv");
   csv << experiments::series_header();
   for (std::size_t r = 0; r < rows.size(); ++r) {
@@ -504,7 +504,7 @@ void add_dem_lammps_commands(CLI::App& dem) {
   ex->add_option("--threads", eo->threads, "OpenMP threads for gouge's preparation")->transform(thread_count());
   ex->add_option("--np", eo->np, "MPI ranks written into run.sh and README")->capture_default_str();
   ex->add_flag("--overwrite", eo->overwrite, "replace an export already in --out");
-  ex->callback([eo] { with_dem_errors("lammps", [&] { run_export(*eo); }); });
+  ex->callback([eo] { with_errors("lammps", [&] { run_export(*eo); }); });
 
   auto io = std::make_shared<ImportOptions>();
   auto* im = dem.add_subcommand(
@@ -517,7 +517,7 @@ void add_dem_lammps_commands(CLI::App& dem) {
       "writes step.csv, wait.csv and fit.json.");
   im->add_option("dir", io->dir, "directory written by export-lammps, after the LAMMPS run")->required();
   im->add_option("--out", io->out, "where the imported files go (default: DIR)");
-  im->callback([io] { with_dem_errors("lammps", [&] { run_import(*io); }); });
+  im->callback([io] { with_errors("lammps", [&] { run_import(*io); }); });
 }
 
 }  // namespace gouge::cli

@@ -12,12 +12,12 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
-#include "config.hpp"
+#include <gouge/io/config.hpp>
 #include "dem_scene.hpp"
 #include "dem_step_options.hpp"
 #include "errors.hpp"
 #include "gouge_version.hpp"
-#include "output.hpp"
+#include <gouge/io/output.hpp>
 #include "slider_scene.hpp"
 
 namespace gouge::cli {
@@ -32,7 +32,7 @@ struct ShowOptions {
 
 // The command a scene is for, from its tables when not given: [step] is `dem step`'s, the DEM's tables are
 // `dem run`'s, anything else is the slider's.
-std::string command_of(const Config& cfg, const std::string& asked) {
+std::string command_of(const io::Config& cfg, const std::string& asked) {
   if (asked != "auto") return asked;
   if (cfg.has("step")) return "dem step";
   for (const char* t : {"geometry", "loading", "contact", "numerics", "preparation", "run"})
@@ -63,21 +63,21 @@ std::string slider_unit(const std::string& key) {
 // a physical quantity ({value, unit, si}) as "VALUE UNIT".
 std::string toml_of(const nlohmann::json& v) {
   if (v.is_object() && v.contains("value") && v.contains("unit"))
-    return nlohmann::json(shortest(v["value"].get<double>()) + " " + v["unit"].get<std::string>()).dump();
+    return nlohmann::json(io::shortest(v["value"].get<double>()) + " " + v["unit"].get<std::string>()).dump();
   if (v.is_number_float()) {
-    std::string s = shortest(v.get<double>());
+    std::string s = io::shortest(v.get<double>());
     if (s.find_first_of(".eEn") == std::string::npos) s += ".0";  // 12 -> 12.0 (n: inf, nan)
     return s;
   }
   return v.dump();  // integers, booleans, strings (JSON's escapes are TOML's)
 }
 
-std::string show(const Config& cfg, const std::string& command) {
+std::string show(const io::Config& cfg, const std::string& command) {
   std::ostringstream os;
   os << "# The resolved scene of `gouge " << command << "` (gouge " << gouge::version << "): every key it reads with the\n"
      << "# value it uses; after each: its default, what is allowed, its unit. Keys left to their default are\n"
      << "# commented out. Rerun it as: gouge " << command << " THIS.toml\n";
-  std::map<std::string, std::vector<std::pair<std::string, const Config::Resolved*>>> tables;
+  std::map<std::string, std::vector<std::pair<std::string, const io::Config::Resolved*>>> tables;
   for (const auto& [key, r] : cfg.resolved()) {
     const auto dot = key.rfind('.');
     tables[dot == std::string::npos ? "" : key.substr(0, dot)].emplace_back(
@@ -104,9 +104,9 @@ std::string show(const Config& cfg, const std::string& command) {
 void run_show(const ShowOptions& o) {
   std::optional<std::filesystem::path> file;
   if (!o.scene.empty()) file = o.scene;
-  Config cfg = Config::load(file, o.overrides);
+  io::Config cfg = io::Config::load(file, o.overrides);
   const std::string command = command_of(cfg, o.command);
-  with_dem_errors("show", [&] {
+  with_errors("show", [&] {
     if (command == "slider") {
       (void)read_slider_scene(cfg);
     } else if (command == "dem step") {

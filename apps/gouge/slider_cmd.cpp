@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "output.hpp"
+#include <gouge/io/output.hpp>
 #include "slider_scene.hpp"
 #include "slider_vstep.hpp"
 
@@ -33,13 +33,13 @@ void add_solver(nlohmann::json& j, const SliderScene& sc) {
   j["max_steps"] = sc.tol.max_steps;
 }
 
-void run_cycles(const SliderOptions& o, const Config& cfg, const SliderScene& sc, const nlohmann::json& law_source) {
+void run_cycles(const SliderOptions& o, const io::Config& cfg, const SliderScene& sc, const nlohmann::json& law_source) {
   if (sc.physical.is_object())
     throw InputError("slider.mode = \"cycles\" takes a dimensionless scene (slider.C, friction.kappa), not block.* / layer.*");
   const std::size_t per_event =
       sc.trajectory ? std::max<std::size_t>(50, sc.samples / static_cast<std::size_t>(sc.events)) : 0;
   sl::CyclesResult c;
-  with_slider_errors([&] {
+  with_errors("", [&] {
     fr::visit(
         [&](const auto& law, const auto& evo) {
           const sl::DrivenBlock<std::decay_t<decltype(law)>, std::decay_t<decltype(evo)>> d{{evo, sc.mu_s, sc.kappa, law, sc.v_init},
@@ -49,24 +49,24 @@ void run_cycles(const SliderOptions& o, const Config& cfg, const SliderScene& sc
         sc.law);
   });
   if (c.no_slip)
-    std::cerr << "gouge slider: the block never starts: mu_s = " << shortest(sc.mu_s)
+    std::cerr << "gouge slider: the block never starts: mu_s = " << io::shortest(sc.mu_s)
               << " <= mu_ss(0), the friction at rest; zero slip, no events\n";
   with_output_errors(o.out, [&] {
-    OutputSet out(o.out);
+    io::OutputSet out(o.out);
     auto& ev = out.open("events.csv");
     ev << "event,t_start,t_end,slip,duration,v_max,stress_drop,mu_min\n";
     for (std::size_t k = 0; k < c.events.size(); ++k) {
       const auto& e = c.events[k];
-      ev << k << ',' << shortest(e.t_start) << ',' << shortest(e.t_end) << ',' << shortest(e.slip) << ','
-         << shortest(e.duration) << ',' << shortest(e.v_max) << ',' << shortest(e.stress_drop) << ',' << shortest(e.mu_min) << '\n';
+      ev << k << ',' << io::shortest(e.t_start) << ',' << io::shortest(e.t_end) << ',' << io::shortest(e.slip) << ','
+         << io::shortest(e.duration) << ',' << io::shortest(e.v_max) << ',' << io::shortest(e.stress_drop) << ',' << io::shortest(e.mu_min) << '\n';
     }
     if (sc.trajectory) {
       auto& os = out.open("trajectory.csv");
       os << "t,x,v,mu,mu_ss,slipping\n";
       for (std::size_t i = 0; i < c.trajectory.size(); ++i) {
         const auto& s = c.trajectory[i];
-        os << shortest(s.t) << ',' << shortest(s.x) << ',' << shortest(s.v) << ',' << shortest(s.mu) << ','
-           << shortest(s.mu_ss) << ',' << (c.slipping[i] ? 1 : 0) << '\n';
+        os << io::shortest(s.t) << ',' << io::shortest(s.x) << ',' << io::shortest(s.v) << ',' << io::shortest(s.mu) << ','
+           << io::shortest(s.mu_ss) << ',' << (c.slipping[i] ? 1 : 0) << '\n';
       }
     }
     if (sc.summary) {
@@ -90,20 +90,20 @@ void run_cycles(const SliderOptions& o, const Config& cfg, const SliderScene& sc
     out.commit();
   });
   std::cout << "gouge slider: " << c.events.size() << " slip events"
-            << (c.events.empty() ? std::string() : ", first slip " + shortest(c.events[0].slip)) << " -> " << o.out << "\n";
+            << (c.events.empty() ? std::string() : ", first slip " + io::shortest(c.events[0].slip)) << " -> " << o.out << "\n";
 }
 
-void run_quasi_static(const SliderOptions& o, const Config& cfg, const SliderScene& sc) {
+void run_quasi_static(const SliderOptions& o, const io::Config& cfg, const SliderScene& sc) {
   sl::QuasiStaticResult r;
-  with_slider_errors([&] { r = sl::solve(sc.quasi_static, sc.times, sc.method, sc.tol); });
+  with_errors("", [&] { r = sl::solve(sc.quasi_static, sc.times, sc.method, sc.tol); });
   with_output_errors(o.out, [&] {
-    OutputSet out(o.out);
+    io::OutputSet out(o.out);
     if (sc.trajectory) {
       auto& os = out.open("trajectory.csv");
       os << "t,V_lp,load_point,slip,mu,v,theta,theta2\n";
       for (const auto& s : r.samples)
-        os << shortest(s.t) << ',' << shortest(s.V_lp) << ',' << shortest(s.load_point) << ',' << shortest(s.slip) << ','
-           << shortest(s.mu) << ',' << shortest(s.v) << ',' << shortest(s.theta[0]) << ',' << shortest(s.theta[1]) << '\n';
+        os << io::shortest(s.t) << ',' << io::shortest(s.V_lp) << ',' << io::shortest(s.load_point) << ',' << io::shortest(s.slip) << ','
+           << io::shortest(s.mu) << ',' << io::shortest(s.v) << ',' << io::shortest(s.theta[0]) << ',' << io::shortest(s.theta[1]) << '\n';
     }
     if (sc.summary) {
       const auto& last = r.samples.back();
@@ -126,14 +126,14 @@ void run_quasi_static(const SliderOptions& o, const Config& cfg, const SliderSce
     out.commit();
   });
   const auto& last = r.samples.back();
-  std::cout << "gouge slider: quasi-static, " << r.samples.size() << " samples to t = " << shortest(last.t)
-            << ": mu = " << shortest(last.mu) << ", v = " << shortest(last.v) << " (" << r.steps << " steps) -> " << o.out << "\n";
+  std::cout << "gouge slider: quasi-static, " << r.samples.size() << " samples to t = " << io::shortest(last.t)
+            << ": mu = " << io::shortest(last.mu) << ", v = " << io::shortest(last.v) << " (" << r.steps << " steps) -> " << o.out << "\n";
 }
 
 void run(const SliderOptions& o) {
   nlohmann::json law_source;
   std::string law_message;
-  Config cfg = load_slider_config(o, {}, law_source, law_message);
+  io::Config cfg = load_slider_config(o, {}, law_source, law_message);
   const SliderScene sc = read_slider_scene(cfg);
   check_out_dir(o.out);
   if (!sc.preset.empty())
@@ -148,7 +148,7 @@ void run(const SliderOptions& o) {
   sl::Result r;
   const auto t0 = std::chrono::steady_clock::now();
   auto keep = [&](const sl::Sample& s) { samples.push_back(s); };
-  with_slider_errors([&] {
+  with_errors("", [&] {
     if (sc.rate_state) {
       auto one = [&](auto evo) {
         const sl::RateStateBlock<decltype(evo)> block{sc.rs, sc.mu_s, sc.v_init, evo};
@@ -174,16 +174,16 @@ void run(const SliderOptions& o) {
                               : sc.v_init == 0.0 ? "mu_ss(0), the friction at rest"
                                                  : "mu_ss(kappa v_init), the steady friction at the start speed";
   if (r.status == sl::Status::no_slip)
-    std::cerr << "gouge slider: the block never starts: mu_s = " << shortest(sc.mu_s) << " <= " << at_rest
+    std::cerr << "gouge slider: the block never starts: mu_s = " << io::shortest(sc.mu_s) << " <= " << at_rest
               << "; zero slip (summary.json status \"no_slip\")\n";
 
   with_output_errors(o.out, [&] {
-    OutputSet out(o.out);
+    io::OutputSet out(o.out);
     if (sc.trajectory) {
       auto& os = out.open("trajectory.csv");
       os << "t,x,v,mu,mu_ss\n";
       for (const auto& s : samples)
-        os << shortest(s.t) << ',' << shortest(s.x) << ',' << shortest(s.v) << ',' << shortest(s.mu) << ',' << shortest(s.mu_ss)
+        os << io::shortest(s.t) << ',' << io::shortest(s.x) << ',' << io::shortest(s.v) << ',' << io::shortest(s.mu) << ',' << io::shortest(s.mu_ss)
            << '\n';
     }
     if (sc.summary) {
@@ -224,8 +224,8 @@ void run(const SliderOptions& o) {
     }
     out.commit();
   });
-  std::cout << "gouge slider: " << sl::status_name(r.status) << ", slip " << shortest(r.slip) << " in s = "
-            << shortest(r.stop_time) << ", v_max " << shortest(r.v_max) << " (" << sl::name(sc.method) << ", " << r.steps
+  std::cout << "gouge slider: " << sl::status_name(r.status) << ", slip " << io::shortest(r.slip) << " in s = "
+            << io::shortest(r.stop_time) << ", v_max " << io::shortest(r.v_max) << " (" << sl::name(sc.method) << ", " << r.steps
             << " steps) -> " << o.out << "\n";
 }
 

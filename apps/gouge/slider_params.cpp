@@ -6,7 +6,7 @@
 #include <string>
 
 #include "errors.hpp"
-#include "output.hpp"
+#include <gouge/io/output.hpp>
 
 namespace gouge::cli {
 
@@ -26,7 +26,7 @@ class Reader {
     if (!node.contains(key) || node[key].is_null()) bad(full, "is missing: allowed a number (" + meaning + ")");
     if (!node[key].is_number()) bad(full, "= " + node[key].dump() + " is not a number: allowed a number (" + meaning + ")");
     const double v = node[key].get<double>();
-    if (positive && !(v > 0.0)) bad(full, "= " + shortest(v) + " is not allowed: allowed > 0 (" + meaning + ")");
+    if (positive && !(v > 0.0)) bad(full, "= " + io::shortest(v) + " is not allowed: allowed > 0 (" + meaning + ")");
     return v;
   }
   // An optional uncertainty: absent, null or a number >= 0.
@@ -99,25 +99,25 @@ ParamsLaw read_params_law(const std::string& file) {
   for (const char* e : {"mu0_err", "s_err", "phi_err"}) out.source[e] = r.error(p, "", e);
   if (p.contains("power_fit") && p["power_fit"].is_object() && p["power_fit"].value("well_determined", true) == false)
     throw InputError("--params '" + file + "': the mu_ss(I) power-law fit is not well determined (power_fit.well_determined "
-                     "= false: mu0 = " + shortest(mu0) + ", s = " + shortest(s) + ", phi = " + shortest(phi) +
+                     "= false: mu0 = " + io::shortest(mu0) + ", s = " + io::shortest(s) + ", phi = " + io::shortest(phi) +
                      "); give friction.* in the scene instead");
   out.source["model"] = model;
   out.source["why"] = why;
   out.source.update({{"mu0", mu0}, {"s", s}, {"phi", phi}});
 
   const std::string evolution = model == "time-controlled" ? "length-free" : model;
-  out.overrides = {"friction.evolution=\"" + evolution + "\"", "friction.law=\"power\"", "friction.mu0=" + shortest(mu0),
-                   "friction.s=" + shortest(s), "friction.phi=" + shortest(phi)};
+  out.overrides = {"friction.evolution=\"" + evolution + "\"", "friction.law=\"power\"", "friction.mu0=" + io::shortest(mu0),
+                   "friction.s=" + io::shortest(s), "friction.phi=" + io::shortest(phi)};
   if (model != "slip-controlled") {
-    out.overrides.push_back("layer.c=" + shortest(c));
-    relaxation_text = "tau = c (H/d) sqrt(m/(P d)) with c = " + shortest(c);
+    out.overrides.push_back("layer.c=" + io::shortest(c));
+    relaxation_text = "tau = c (H/d) sqrt(m/(P d)) with c = " + io::shortest(c);
   }
   if (model != "time-controlled") {
-    out.overrides.push_back("layer.k=" + shortest(k));
-    relaxation_text += std::string(relaxation_text.empty() ? "" : ", ") + "D_c = k H with k = " + shortest(k);
+    out.overrides.push_back("layer.k=" + io::shortest(k));
+    relaxation_text += std::string(relaxation_text.empty() ? "" : ", ") + "D_c = k H with k = " + io::shortest(k);
   }
   out.message = "gouge slider: --params " + file + ": " + model + " relaxation (friction.evolution = \"" + evolution +
-                "\", " + relaxation_text + "), mu_ss = " + shortest(mu0) + " + " + shortest(s) + " I^" + shortest(phi) +
+                "\", " + relaxation_text + "), mu_ss = " + io::shortest(mu0) + " + " + io::shortest(s) + " I^" + io::shortest(phi) +
                 "; why: " + why;
   return out;
 }

@@ -14,7 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "output.hpp"
+#include <gouge/io/output.hpp>
 #include "slider_scene.hpp"
 
 namespace gouge::cli {
@@ -75,18 +75,18 @@ void run_scan(const ScanOptions& o) {
   std::vector<Point> blocks;
   blocks.reserve(points.size());
   SliderScene first;
-  Config first_cfg;
+  io::Config first_cfg;
   nlohmann::json law_source;
   for (std::size_t i = 0; i < points.size(); ++i) {
     std::vector<std::string> sets;
-    for (std::size_t k = 0; k < axes.size(); ++k) sets.push_back(axes[k].key + "=" + shortest(points[i][k]));
+    for (std::size_t k = 0; k < axes.size(); ++k) sets.push_back(axes[k].key + "=" + io::shortest(points[i][k]));
     std::string message;
-    Config cfg = load_slider_config(o.slider, sets, law_source, message);
+    io::Config cfg = load_slider_config(o.slider, sets, law_source, message);
     const SliderScene sc = read_slider_scene(cfg);
     if (sc.mode != SliderScene::Mode::single || sc.rate_state)
       throw InputError("gouge slider scan solves single slips of the laws of mu (slider.mode = \"single\", friction.evolution "
                        "\"length-free\", \"slip-controlled\" or \"mixed\")");
-    with_slider_errors([&] {
+    with_errors("", [&] {
       friction::visit(
           [&](const auto& law, const auto& evo) {
             const sl::SpringBlock<std::decay_t<decltype(law)>, std::decay_t<decltype(evo)>> b{evo, sc.mu_s, sc.kappa, law, sc.v_init};
@@ -106,7 +106,7 @@ void run_scan(const ScanOptions& o) {
   std::vector<sl::Result> results(points.size());
   std::vector<std::string> failures(points.size());
   double wall = 0.0;
-  with_slider_errors([&] {
+  with_errors("", [&] {
     sl::Solver solver(first.method, first.tol);
     const auto t0 = std::chrono::steady_clock::now();
     for (std::size_t i = 0; i < blocks.size(); ++i) {
@@ -122,16 +122,16 @@ void run_scan(const ScanOptions& o) {
   const auto n_failed = std::count_if(failures.begin(), failures.end(), [](const std::string& f) { return !f.empty(); });
 
   with_output_errors(o.slider.out, [&] {
-    OutputSet out(o.slider.out);
+    io::OutputSet out(o.slider.out);
     auto& csv = out.open("scan.csv");
     for (const auto& a : axes) csv << a.key << ',';
     csv << "status";
     for (const auto& f : sl::result_fields) csv << ',' << f.name;
     csv << ",failure\n";
     for (std::size_t i = 0; i < points.size(); ++i) {
-      for (double v : points[i]) csv << shortest(v) << ',';
+      for (double v : points[i]) csv << io::shortest(v) << ',';
       csv << (failures[i].empty() ? sl::status_name(results[i].status) : "failed");
-      for (const auto& f : sl::result_fields) csv << ',' << (failures[i].empty() ? shortest(f.value(results[i])) : "");
+      for (const auto& f : sl::result_fields) csv << ',' << (failures[i].empty() ? io::shortest(f.value(results[i])) : "");
       std::string why = failures[i];
       std::replace(why.begin(), why.end(), '"', '\'');
       csv << ",\"" << why << "\"\n";
@@ -149,8 +149,8 @@ void run_scan(const ScanOptions& o) {
     out.write_json("scan.json", j);
     out.commit();
   });
-  std::cout << "gouge slider scan: " << points.size() << " solves (" << n_failed << " failed) in " << shortest(wall)
-            << " s: " << shortest(rate) << " solves/s -> " << (std::filesystem::path(o.slider.out) / "scan.csv").string() << "\n";
+  std::cout << "gouge slider scan: " << points.size() << " solves (" << n_failed << " failed) in " << io::shortest(wall)
+            << " s: " << io::shortest(rate) << " solves/s -> " << (std::filesystem::path(o.slider.out) / "scan.csv").string() << "\n";
 }
 
 }  // namespace

@@ -12,7 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "config.hpp"
+#include <gouge/io/config.hpp>
 #include "errors.hpp"
 #include "gouge/friction/any_law.hpp"
 #include "gouge/slider/slider.hpp"
@@ -43,7 +43,7 @@ struct SliderScene {
 };
 
 // Reads every key of a slider scene (and rejects unknown ones); InputError names the key, value and allowed.
-[[nodiscard]] SliderScene read_slider_scene(Config& cfg);
+[[nodiscard]] SliderScene read_slider_scene(io::Config& cfg);
 
 struct SliderOptions {
   std::string scene;
@@ -54,49 +54,17 @@ struct SliderOptions {
 
 // The scene's Config: the scene file, then --params' keys, then --set. law_source records --params or the
 // preset for the summary, message is the line saying which law --params built ("" without --params).
-[[nodiscard]] Config load_slider_config(const SliderOptions& o, const std::vector<std::string>& extra_sets,
+[[nodiscard]] io::Config load_slider_config(const SliderOptions& o, const std::vector<std::string>& extra_sets,
                                         nlohmann::json& law_source, std::string& message);
 
 // The law of the summary ("law", "evolution_law", "C", "preset"), the inputs (scene, overrides, parameters,
 // version), and the Result's named fields (gouge::slider::result_fields).
 void add_law(nlohmann::json& j, const SliderScene& sc);
-void add_provenance(nlohmann::json& j, const SliderOptions& o, const Config& cfg, const nlohmann::json& law_source);
+void add_provenance(nlohmann::json& j, const SliderOptions& o, const io::Config& cfg, const nlohmann::json& law_source);
 void add_result(nlohmann::json& j, const slider::Result& r);
-
-// The library's errors as the command line's: InvalidParameter -> InputError (exit 2, from its fields),
-// SolverFailure -> RunFailure (exit 3).
-template <class F>
-void with_slider_errors(F&& f) {
-  try {
-    f();
-  } catch (const slider::InvalidParameter& e) {
-    throw from_invalid(e);
-  } catch (const slider::SolverFailure& e) {
-    throw RunFailure(e.what());
-  }
-}
 
 // --out DIR checked (and created) once the scene is valid, before the solve: an existing non-directory, or a
 // directory that cannot be created or written, is bad input (exit 2) with the path and the system's reason.
 void check_out_dir(const std::filesystem::path& dir);
-
-// Runs the writing step f; a filesystem or stream failure while writing is a RunFailure (exit 3) naming the
-// output directory and the system's reason (the OutputSet removes its partial files as it unwinds).
-template <class F>
-void with_output_errors(const std::filesystem::path& dir, F&& f) {
-  try {
-    f();
-  } catch (const InputError&) {
-    throw;
-  } catch (const RunFailure&) {
-    throw;
-  } catch (const std::filesystem::filesystem_error& e) {
-    throw RunFailure("writing into '" + dir.string() + "' failed: " + e.code().message());
-  } catch (const std::exception& e) {
-    const int err = errno;
-    throw RunFailure("writing into '" + dir.string() + "' failed: " + e.what() +
-                     (err != 0 ? std::string(" (") + std::strerror(err) + ")" : std::string()));
-  }
-}
 
 }  // namespace gouge::cli

@@ -16,13 +16,13 @@
 #include <gouge/analysis/fits.hpp>
 #include <nlohmann/json.hpp>
 
-#include "config.hpp"
+#include <gouge/io/config.hpp>
 #include "errors.hpp"
 #include "gouge/friction/friction.hpp"
 #include "gouge/slider/spring_block.hpp"
 #include "gouge/slider/velocity_step.hpp"
 #include "gouge_version.hpp"
-#include "output.hpp"
+#include <gouge/io/output.hpp>
 #include "scripts.hpp"
 #include "slider_scene.hpp"
 #include "slider_vstep.hpp"
@@ -98,7 +98,7 @@ struct Sweep {
 };
 
 // Every law's parameters from friction.NAME; the ranges are checked by validate_law (gouge::slider).
-Evolution read_evolution(Config& cfg, const std::string& which) {
+Evolution read_evolution(io::Config& cfg, const std::string& which) {
   if (auto evo = fr::make_law<fr::AnyEvolution>(which)) {
     MuStep s;
     s.evolution = *evo;
@@ -108,7 +108,7 @@ Evolution read_evolution(Config& cfg, const std::string& which) {
     s.law.mu0 = cfg.number("friction.mu0", s.law.mu0);
     s.law.s = cfg.number("friction.s", s.law.s);
     s.law.phi = cfg.number("friction.phi", s.law.phi);
-    s.kappa = cfg.number("friction.kappa", s.kappa, Range::positive());
+    s.kappa = cfg.number("friction.kappa", s.kappa, io::Range::positive());
     try {
       sl::validate_law(s.law);
       std::visit([](const auto& e) { sl::validate_law(e); }, s.evolution);
@@ -119,10 +119,10 @@ Evolution read_evolution(Config& cfg, const std::string& which) {
     return s;
   }
   fr::RateStateParams p;
-  p.a = cfg.number("friction.a", 0.01, Range::positive());
-  p.b = cfg.number("friction.b", 0.015, Range::non_negative());
-  p.D_c = cfg.number("friction.D_c", 1.0, Range::positive());
-  p.V_star = cfg.number("friction.V_star", 1.0, Range::positive());
+  p.a = cfg.number("friction.a", 0.01, io::Range::positive());
+  p.b = cfg.number("friction.b", 0.015, io::Range::non_negative());
+  p.D_c = cfg.number("friction.D_c", 1.0, io::Range::positive());
+  p.V_star = cfg.number("friction.V_star", 1.0, io::Range::positive());
   p.mu_star = cfg.number("friction.mu_star", 0.6);
   if (which == "aging") return RateStateStep<fr::Aging>{{}, p};
   return RateStateStep<fr::Slip>{{}, p};
@@ -136,7 +136,7 @@ struct VOptions {
 };
 
 void run_vstep(const VOptions& o) {
-  Config cfg = Config::load(o.scene.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.scene), o.sets);
+  io::Config cfg = io::Config::load(o.scene.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.scene), o.sets);
   std::vector<std::string> all;
   for (std::string_view n : fr::law_names<fr::AnyEvolution>()) all.emplace_back(n);
   all.insert(all.end(), {"aging", "slip"});
@@ -146,17 +146,17 @@ void run_vstep(const VOptions& o) {
   std::vector<Evolution> evos;
   for (const auto& n : names) evos.push_back(read_evolution(cfg, n));
   Sweep sw;
-  sw.ratio = cfg.number("step.ratio", 10.0, Range::positive());
+  sw.ratio = cfg.number("step.ratio", 10.0, io::Range::positive());
   if (sw.ratio == 1.0) throw InputError("key 'step.ratio' = 1 is not allowed: allowed > 0 and != 1 (no step)");
-  sw.V2_min = cfg.number("step.V2_min", 0.01, Range::positive());
-  sw.V2_max = cfg.number("step.V2_max", 100.0, Range::at_least(sw.V2_min));
-  sw.points = static_cast<int>(cfg.integer("step.points", 9, Range::closed(1, 1000)));
-  sw.samples = static_cast<int>(cfg.integer("step.samples", 400, Range::closed(10, 1e6)));
+  sw.V2_min = cfg.number("step.V2_min", 0.01, io::Range::positive());
+  sw.V2_max = cfg.number("step.V2_max", 100.0, io::Range::at_least(sw.V2_min));
+  sw.points = static_cast<int>(cfg.integer("step.points", 9, io::Range::closed(1, 1000)));
+  sw.samples = static_cast<int>(cfg.integer("step.samples", 400, io::Range::closed(10, 1e6)));
   cfg.reject_unknown();
 
   check_out_dir(o.out);
   with_output_errors(o.out, [&] {
-    OutputSet out(o.out);
+    io::OutputSet out(o.out);
     auto& table = out.open("velocity_step.csv");
     table << "evolution,V1,V2,D_fit,D_fit_err,D_expected,D_fit_over_expected,r_squared\n";
     auto& curves = out.open("relaxation.csv");

@@ -8,16 +8,15 @@
 #include <sstream>
 
 #include "gouge/dem/errors.hpp"
+#include "gouge/experiments/shear_output.hpp"
 #include "gouge/lammps/errors.hpp"
 
 namespace gouge::lammps {
 
-std::string number(double v) {
-  if (std::isnan(v)) return "nan";
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
+namespace {
+// Shortest decimal text that reads back as the same double (as LAMMPS reads it, with strtod); "nan" for NaN.
+const auto number = experiments::shortest_text;
+}  // namespace
 
 std::string run_command(int np) {
   return "mpirun -np " + std::to_string(np) + " lmp -in " + deck_file_name + " -log " + log_file_name + " -screen none";

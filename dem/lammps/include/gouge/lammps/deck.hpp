@@ -99,7 +99,4 @@ struct DeckOrigin {
 /// what to run afterwards.
 [[nodiscard]] std::string run_script(int np, const std::string& then);
 
-/// Shortest decimal text that reads back as the same double (as LAMMPS reads it, with strtod); "nan" for NaN.
-[[nodiscard]] std::string number(double v);
-
 }  // namespace gouge::lammps

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Atomic output files.
-#include "output.hpp"
+#include "gouge/io/output.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -10,9 +10,9 @@
 #include <cstring>
 #include <vector>
 
-#include "errors.hpp"
+#include "gouge/io/errors.hpp"
 
-namespace gouge::cli {
+namespace gouge::io {
 
 namespace fs = std::filesystem;
 
@@ -21,7 +21,7 @@ namespace {
 std::string reason(int err) { return err != 0 ? std::strerror(err) : "unknown I/O error"; }
 
 [[noreturn]] void write_failed(const fs::path& path, const std::string& what, int err) {
-  throw RunFailure("writing '" + path.string() + "' failed (" + what + "): " + reason(err));
+  throw OutputError("writing '" + path.string() + "' failed (" + what + "): " + reason(err), path.string(), reason(err));
 }
 
 void fsync_dir(const fs::path& dir) {
@@ -64,7 +64,7 @@ int write_all(int fd, const char* p, std::size_t n) {
   return 0;
 }
 
-// fsync and close fd; RunFailure naming final_path on any failure.
+// fsync and close fd; OutputError naming final_path on any failure.
 void sync_close(int fd, const fs::path& final_path) {
   if (::fsync(fd) != 0) {
     const int err = errno;
@@ -89,11 +89,6 @@ struct RemoveUnlessReleased {
 };
 
 }  // namespace
-
-bool progress_on_terminal() {
-  const char* ci = std::getenv("CI");
-  return ::isatty(STDERR_FILENO) == 1 && (ci == nullptr || *ci == '\0');
-}
 
 void make_output_dir(const fs::path& dir, const std::string& what) {
   std::error_code ec;
@@ -135,7 +130,7 @@ class OutputFile : public std::streambuf {
   }
   std::ostream& stream() { return os_; }
   const fs::path& partial() const { return tmp_; }
-  // Writes out what is buffered, fsyncs and closes; RunFailure on any failure.
+  // Writes out what is buffered, fsyncs and closes; OutputError on any failure.
   void finish() {
     os_.flush();
     drain();
@@ -201,4 +196,4 @@ void OutputSet::commit() {
   committed_ = true;
 }
 
-}  // namespace gouge::cli
+}  // namespace gouge::io

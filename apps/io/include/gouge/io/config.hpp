@@ -12,7 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace gouge::cli {
+namespace gouge::io {
 
 // An allowed range of a number; the text is what the error message shows ("> 0", "in [0, 1]").
 struct Range {
@@ -34,7 +34,7 @@ struct Range {
 class Config {
  public:
   // Reads file (if given) then applies overrides "KEY=VALUE" (VALUE parsed as TOML, else a string).
-  // Throws InputError on a parse error or a malformed override.
+  // Throws InputError on a missing or unreadable file, a parse error or a malformed override.
   static Config load(const std::optional<std::filesystem::path>& file, const std::vector<std::string>& overrides);
 
   [[nodiscard]] bool has(const std::string& key) const;
@@ -103,4 +103,4 @@ void limit_output_size(Config& cfg, double bytes, const std::string& what);
 // Sets a dotted key in a JSON object ("a.b" -> {"a": {"b": v}}).
 void set_dotted(nlohmann::json& object, const std::string& key, const nlohmann::json& value);
 
-}  // namespace gouge::cli
+}  // namespace gouge::io

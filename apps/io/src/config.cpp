@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Scene reading: TOML flattening, overrides, typed and range-checked access, unknown-key rejection.
-#include "config.hpp"
+#include "gouge/io/config.hpp"
 
 #include <cerrno>
 #include <cmath>
@@ -9,19 +9,12 @@
 #include <fstream>
 #include <sstream>
 
-#include <sched.h>
-
-#include <charconv>
-#include <iostream>
-#include <thread>
-
 #include <toml.hpp>
 
-#include "commands.hpp"
-#include "errors.hpp"
-#include "output.hpp"
+#include "gouge/io/errors.hpp"
+#include "gouge/io/output.hpp"
 
-namespace gouge::cli {
+namespace gouge::io {
 
 namespace {
 
@@ -152,7 +145,8 @@ const Config::Leaf* Config::find(const std::string& key) {
 }
 
 void Config::wrong_type(const std::string& key, const Leaf& leaf, const std::string& expected) const {
-  throw InputError("key '" + key + "' = " + leaf.shown + " has the wrong type: expected " + expected);
+  throw InputError("key '" + key + "' = " + leaf.shown + " has the wrong type: expected " + expected, key, leaf.shown,
+                   expected);
 }
 
 void Config::check(const std::string& key, double v, const Range& range, const std::string& shown) const {
@@ -227,7 +221,8 @@ std::string Config::choice(const std::string& key, const std::string& fallback, 
   resolved_[key].allowed = "one of " + allowed;
   for (const auto& c : choices)
     if (c == v) return v;
-  throw InputError("key '" + key + "' = \"" + v + "\" is not allowed: expected one of " + allowed);
+  throw InputError("key '" + key + "' = \"" + v + "\" is not allowed: expected one of " + allowed, key, "\"" + v + "\"",
+                   "one of " + allowed);
 }
 
 std::optional<bool> Config::boolean(const std::string& key) {
@@ -275,7 +270,8 @@ std::optional<double> Config::quantity(const std::string& key, const std::map<st
   }
   const auto it = units.find(unit);
   if (it == units.end())
-    throw InputError("key '" + key + "' has unit \"" + unit + "\", which is not allowed: expected one of " + allowed);
+    throw InputError("key '" + key + "' has unit \"" + unit + "\", which is not allowed: expected one of " + allowed, key,
+                     shown, "units " + allowed);
   const double si = value * it->second;
   check(key, si, range, shown);
   record(key, nlohmann::json{{"value", value}, {"unit", unit}, {"si", si}}, allowed_text(range));
@@ -291,7 +287,8 @@ void Config::accept(const std::string& key) {
 void Config::reject_unknown() const {
   for (const auto& [key, leaf] : leaves_)
     if (!read_.count(key))
-      throw InputError("key '" + key + "' = " + leaf.shown + " is not a known key here (see --help for the keys)");
+      throw InputError("key '" + key + "' = " + leaf.shown + " is not a known key here (see --help for the keys)", key,
+                       leaf.shown, "");
 }
 
 double csv_bytes(double rows, double numbers_per_row) { return rows * numbers_per_row * 18.0; }
@@ -319,51 +316,4 @@ void set_dotted(nlohmann::json& object, const std::string& key, const nlohmann::
   }
 }
 
-namespace {
-
-// The integer of an option's text, or an error message.
-std::optional<long> integer_of(const std::string& text) {
-  long v = 0;
-  const auto res = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (res.ec != std::errc() || res.ptr != text.data() + text.size()) return std::nullopt;
-  return v;
-}
-
-// Processors this process may run on (its affinity mask, which a container or taskset narrows).
-long usable_processors() {
-  cpu_set_t set;
-  if (::sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
-  return std::max(1u, std::thread::hardware_concurrency());
-}
-
-}  // namespace
-
-CLI::Validator at_least(long lo) {
-  return CLI::Validator(
-      [lo](std::string& text) -> std::string {
-        const auto v = integer_of(text);
-        if (!v) return text + " is not an integer";
-        if (*v < lo) return text + " is not allowed: allowed >= " + std::to_string(lo);
-        return {};
-      },
-      "INT >= " + std::to_string(lo), "AT_LEAST");
-}
-
-CLI::Validator thread_count() {
-  return CLI::Validator(
-      [](std::string& text) -> std::string {
-        const auto v = integer_of(text);
-        if (!v) return text + " is not an integer";
-        if (*v < 1) return text + " is not allowed: allowed >= 1";
-        const long most = usable_processors();
-        if (*v > most) {
-          std::cerr << "gouge: note: --threads " << text << " is more than the " << most
-                    << " processors this process can use: using " << most << "\n";
-          text = std::to_string(most);
-        }
-        return {};
-      },
-      "INT >= 1", "THREADS");
-}
-
-}  // namespace gouge::cli
+}  // namespace gouge::io

@@ -2,32 +2,26 @@
 // Output files that appear only when complete: written under a temporary name, renamed at commit.
 #pragma once
 
-#include <charconv>
 #include <filesystem>
 #include <map>
 #include <memory>
 #include <ostream>
 #include <string>
 
+#include <gouge/experiments/shear_output.hpp>
 #include <nlohmann/json.hpp>
 
-namespace gouge::cli {
+namespace gouge::io {
 
-// The shortest decimal that reads back to the same double (0.3, not 0.29999999999999999): every number the
-// command line writes into a CSV or shows in a message.
-inline std::string shortest(double v) {
-  char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
-}
-
-// Whether a progress line belongs on stderr: it is a terminal and CI is unset or empty.
-[[nodiscard]] bool progress_on_terminal();
+// The shortest decimal that reads back to the same double (0.3, not 0.29999999999999999; "nan" for NaN): every
+// number gouge writes into a CSV or shows in a message (one definition, gouge::experiments').
+inline std::string shortest(double v) { return experiments::shortest_text(v); }
 
 // The two ways an output path fails, with the path and the OS's reason:
 //  - it cannot be an output at all (an existing file where a directory is wanted, a directory where a file is
 //    wanted, a directory that cannot be created, a file that cannot be opened): InputError, exit 2;
-//  - writing, syncing or renaming fails once the file is open (a full disk, an I/O error): RunFailure, exit 3.
+//  - writing, syncing or renaming fails once the file is open (a full disk, an I/O error): OutputError (the CLI's
+//    exit 3).
 // Neither leaves a temporary file behind.
 
 // Creates dir (and its parents) for output; InputError naming what = dir and the reason if it cannot.
@@ -64,4 +58,4 @@ class OutputSet {
   bool committed_ = false;
 };
 
-}  // namespace gouge::cli
+}  // namespace gouge::io

@@ -1,0 +1,15 @@
+# SPDX-License-Identifier: MIT
+# gouge::io — the files of gouge: scenes (TOML with --set overrides) read into the libraries' parameter structs,
+# the JSON records and summaries, atomic output sets. The one layer whose job is files (the libraries read and
+# write none); the command line and the Python module read a scene or a params.json through it.
+add_library(gouge_io
+  src/config.cpp
+  src/output.cpp
+)
+add_library(gouge::io ALIAS gouge_io)
+target_compile_features(gouge_io PUBLIC cxx_std_20)
+target_include_directories(gouge_io PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(gouge_io PUBLIC gouge::experiments nlohmann_json::nlohmann_json
+                               PRIVATE toml11::toml11 $<BUILD_INTERFACE:gouge_warnings>)

@@ -22,6 +22,10 @@ if(NOT pybind11_FOUND)
   message(STATUS "gouge: Python module off: pybind11 not found (Debian: apt-get install pybind11-dev)")
   return()
 endif()
+if(NOT TARGET gouge_io)  # gouge.params reads params.json with gouge::io, built with the command line
+  message(STATUS "gouge: Python module off: it needs gouge::io (GOUGE_BUILD_CLI=ON)")
+  return()
+endif()
 message(STATUS "gouge: Python module on: ${Python_EXECUTABLE} ${Python_VERSION}, numpy ${Python_NumPy_VERSION}, "
                "pybind11 ${pybind11_VERSION}")
 
@@ -38,14 +42,14 @@ set(GOUGE_PYTHON_INSTALL_DIR ${_gouge_py_dir} CACHE STRING
 # The libraries are static by default; the extension module is a shared object, so they are compiled as
 # position-independent code when the module is built. -fno-semantic-interposition keeps GCC's inlining of their
 # global functions as without -fPIC (a static library's symbols are never interposed).
-set_target_properties(gouge_slider gouge_analysis gouge_dem gouge_experiments PROPERTIES POSITION_INDEPENDENT_CODE ON)
-foreach(lib gouge_slider gouge_analysis gouge_dem gouge_experiments)
+set_target_properties(gouge_slider gouge_analysis gouge_dem gouge_experiments gouge_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
+foreach(lib gouge_slider gouge_analysis gouge_dem gouge_experiments gouge_io)
   target_compile_options(${lib} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
 endforeach()
 
 pybind11_add_module(gouge_python MODULE NO_EXTRAS src/module.cpp src/errors.cpp src/friction.cpp src/slider.cpp
-                    src/analysis.cpp src/dem.cpp)
-target_link_libraries(gouge_python PRIVATE gouge::friction gouge::slider gouge::analysis gouge::dem gouge::experiments
+                    src/analysis.cpp src/dem.cpp src/params.cpp)
+target_link_libraries(gouge_python PRIVATE gouge::friction gouge::slider gouge::analysis gouge::dem gouge::experiments gouge::io
                       gouge_warnings)
 target_include_directories(gouge_python PRIVATE ${CMAKE_BINARY_DIR}/generated)  # gouge_version.hpp
 add_dependencies(gouge_python gouge_version_header)

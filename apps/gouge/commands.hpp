@@ -2,9 +2,17 @@
 // Each subcommand lives in its own file and registers itself on the top-level CLI11 app.
 #pragma once
 
+#include <string>
+
 #include <CLI/CLI.hpp>
+#include <gouge/io/slider_scene.hpp>
 
 namespace gouge::cli {
+
+// The options of `gouge slider` (and its scan): the scene's sources and --out.
+struct SliderOptions : io::SliderInputs {
+  std::string out = "out/slider";
+};
 
 // `gouge slider`: apps/gouge/slider_cmd.cpp
 void add_slider_command(CLI::App& app);

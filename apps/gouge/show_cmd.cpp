@@ -18,7 +18,7 @@
 #include "errors.hpp"
 #include "gouge_version.hpp"
 #include <gouge/io/output.hpp>
-#include "slider_scene.hpp"
+#include <gouge/io/slider_scene.hpp>
 
 namespace gouge::cli {
 
@@ -108,7 +108,7 @@ void run_show(const ShowOptions& o) {
   const std::string command = command_of(cfg, o.command);
   with_errors("show", [&] {
     if (command == "slider") {
-      (void)read_slider_scene(cfg);
+      (void)io::read_slider_scene(cfg);
     } else if (command == "dem step") {
       read_step_options(cfg);
       read_dem_scene(cfg, /*with_run=*/false);

@@ -12,9 +12,10 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "errors.hpp"
 #include "commands.hpp"
 #include <gouge/io/output.hpp>
-#include "slider_scene.hpp"
+#include <gouge/io/slider_scene.hpp>
 #include "slider_vstep.hpp"
 
 namespace gouge::cli {
@@ -26,14 +27,14 @@ namespace sl = gouge::slider;
 
 constexpr const char* units_note = "dimensionless: time s = Omega t, length in N/(M Omega^2), v in N/(M Omega)";
 
-void add_solver(nlohmann::json& j, const SliderScene& sc) {
+void add_solver(nlohmann::json& j, const io::SliderScene& sc) {
   j["method"] = std::string(sl::name(sc.method));
   j["rtol"] = sc.tol.rtol;
   j["atol"] = sc.tol.atol;
   j["max_steps"] = sc.tol.max_steps;
 }
 
-void run_cycles(const SliderOptions& o, const io::Config& cfg, const SliderScene& sc, const nlohmann::json& law_source) {
+void run_cycles(const SliderOptions& o, const io::Config& cfg, const io::SliderScene& sc, const nlohmann::json& law_source) {
   if (sc.physical.is_object())
     throw InputError("slider.mode = \"cycles\" takes a dimensionless scene (slider.C, friction.kappa), not block.* / layer.*");
   const std::size_t per_event =
@@ -80,11 +81,11 @@ void run_cycles(const SliderOptions& o, const io::Config& cfg, const SliderScene
       }
       j["mu_s"] = sc.mu_s;
       j["kappa"] = sc.kappa;
-      add_law(j, sc);
+      io::add_law(j, sc);
       add_solver(j, sc);
       j["stick_rule"] = "stick while -x < mu_s (x' = -v0, friction reactive mu = -x); re-slip at -x = mu_s with mu = mu_s";
       j["units"] = units_note;
-      add_provenance(j, o, cfg, law_source);
+      io::add_provenance(j, o, cfg, law_source);
       out.write_json("summary.json", j);
     }
     out.commit();
@@ -93,7 +94,7 @@ void run_cycles(const SliderOptions& o, const io::Config& cfg, const SliderScene
             << (c.events.empty() ? std::string() : ", first slip " + io::shortest(c.events[0].slip)) << " -> " << o.out << "\n";
 }
 
-void run_quasi_static(const SliderOptions& o, const io::Config& cfg, const SliderScene& sc) {
+void run_quasi_static(const SliderOptions& o, const io::Config& cfg, const io::SliderScene& sc) {
   sl::QuasiStaticResult r;
   with_errors("", [&] { r = sl::solve(sc.quasi_static, sc.times, sc.method, sc.tol); });
   with_output_errors(o.out, [&] {
@@ -120,7 +121,7 @@ void run_quasi_static(const SliderOptions& o, const io::Config& cfg, const Slide
       j.update({{"mu_max", mu_max}, {"mu_min", mu_min}, {"v_max", v_max}});
       add_solver(j, sc);
       j["units"] = "the scene's: time, length (D_c, slip), velocity = length/time, slider.k in 1/length";
-      add_provenance(j, o, cfg, nullptr);
+      io::add_provenance(j, o, cfg, nullptr);
       out.write_json("summary.json", j);
     }
     out.commit();
@@ -133,16 +134,16 @@ void run_quasi_static(const SliderOptions& o, const io::Config& cfg, const Slide
 void run(const SliderOptions& o) {
   nlohmann::json law_source;
   std::string law_message;
-  io::Config cfg = load_slider_config(o, {}, law_source, law_message);
-  const SliderScene sc = read_slider_scene(cfg);
-  check_out_dir(o.out);
+  io::Config cfg = io::load_slider_config(o, {}, law_source, law_message);
+  const io::SliderScene sc = io::read_slider_scene(cfg);
+  io::check_out_dir(o.out);
   if (!sc.preset.empty())
     law_source = {{"preset", sc.preset},
                   {"why", "friction.preset = \"paper\": Hatano 2009, the length-free law (eq. 8) with c = 1.0 (eq. 6, "
                           "Fig. 3a) and Fig. 4's mu_ss = 0.3 + 0.2 I^0.3 (eq. 14)"}};
   if (!law_message.empty()) std::cout << law_message << "\n";
-  if (sc.mode == SliderScene::Mode::cycles) return run_cycles(o, cfg, sc, law_source);
-  if (sc.mode == SliderScene::Mode::quasi_static) return run_quasi_static(o, cfg, sc);
+  if (sc.mode == io::SliderScene::Mode::cycles) return run_cycles(o, cfg, sc, law_source);
+  if (sc.mode == io::SliderScene::Mode::quasi_static) return run_quasi_static(o, cfg, sc);
 
   std::vector<sl::Sample> samples;
   sl::Result r;
@@ -188,7 +189,7 @@ void run(const SliderOptions& o) {
     }
     if (sc.summary) {
       nlohmann::json j{{"mode", "single"}, {"evolution", sc.evolution}};
-      add_result(j, r);
+      io::add_result(j, r);
       if (r.status == sl::Status::no_slip)
         j["status_reason"] = "mu_s <= " + at_rest + ": the spring force at the start does not exceed it";
       j["v_max_source"] = "root of v' = -x - mu (refined event), not the sample grid";
@@ -197,7 +198,7 @@ void run(const SliderOptions& o) {
       j["kappa"] = sc.kappa;
       j["v_init"] = sc.v_init;
       if (!sc.rate_state) {
-        add_law(j, sc);
+        io::add_law(j, sc);
       } else {
         j["law"] = {{"name", sc.evolution}, {"a", sc.rs.a}, {"b", sc.rs.b}, {"D_c", sc.rs.D_c}, {"V_star", sc.rs.V_star},
                     {"mu_star", sc.rs.mu_star}, {"v_init", sc.v_init},
@@ -219,7 +220,7 @@ void run(const SliderOptions& o) {
         p["v_max_m_per_s"] = r.v_max * L / T;
         j["physical"] = p;
       }
-      add_provenance(j, o, cfg, law_source);
+      io::add_provenance(j, o, cfg, law_source);
       out.write_json("summary.json", j);
     }
     out.commit();
@@ -248,7 +249,7 @@ void add_slider_command(CLI::App& app) {
                   "slip-controlled or mixed, with c and/or k; legacy files: c, time-controlled) and the power law mu0, "
                   "s, phi, and prints which and why; needs a physical scene that does not set these keys itself")
       ->check(CLI::ExistingFile);
-  sub->footer(slider_key_help);
+  sub->footer(io::slider_keys_help());
   add_velocity_step_command(*sub);
   add_slider_scan_command(*sub);
   sub->callback([opts, sub] {

@@ -13,9 +13,10 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "errors.hpp"
 #include "commands.hpp"
 #include <gouge/io/output.hpp>
-#include "slider_scene.hpp"
+#include <gouge/io/slider_scene.hpp>
 
 namespace gouge::cli {
 
@@ -74,16 +75,16 @@ void run_scan(const ScanOptions& o) {
   // Every point's scene is read and checked before anything is solved or written.
   std::vector<Point> blocks;
   blocks.reserve(points.size());
-  SliderScene first;
+  io::SliderScene first;
   io::Config first_cfg;
   nlohmann::json law_source;
   for (std::size_t i = 0; i < points.size(); ++i) {
     std::vector<std::string> sets;
     for (std::size_t k = 0; k < axes.size(); ++k) sets.push_back(axes[k].key + "=" + io::shortest(points[i][k]));
     std::string message;
-    io::Config cfg = load_slider_config(o.slider, sets, law_source, message);
-    const SliderScene sc = read_slider_scene(cfg);
-    if (sc.mode != SliderScene::Mode::single || sc.rate_state)
+    io::Config cfg = io::load_slider_config(o.slider, sets, law_source, message);
+    const io::SliderScene sc = io::read_slider_scene(cfg);
+    if (sc.mode != io::SliderScene::Mode::single || sc.rate_state)
       throw InputError("gouge slider scan solves single slips of the laws of mu (slider.mode = \"single\", friction.evolution "
                        "\"length-free\", \"slip-controlled\" or \"mixed\")");
     with_errors("", [&] {
@@ -101,7 +102,7 @@ void run_scan(const ScanOptions& o) {
       first_cfg = cfg;
     }
   }
-  check_out_dir(o.slider.out);
+  io::check_out_dir(o.slider.out);
 
   std::vector<sl::Result> results(points.size());
   std::vector<std::string> failures(points.size());
@@ -145,7 +146,7 @@ void run_scan(const ScanOptions& o) {
     j["method"] = std::string(sl::name(first.method));
     j["rtol"] = first.tol.rtol;
     j["atol"] = first.tol.atol;
-    add_provenance(j, o.slider, first_cfg, law_source);
+    io::add_provenance(j, o.slider, first_cfg, law_source);
     out.write_json("scan.json", j);
     out.commit();
   });

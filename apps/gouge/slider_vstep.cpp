@@ -24,7 +24,7 @@
 #include "gouge_version.hpp"
 #include <gouge/io/output.hpp>
 #include "scripts.hpp"
-#include "slider_scene.hpp"
+#include <gouge/io/slider_scene.hpp>
 #include "slider_vstep.hpp"
 
 namespace gouge::cli {
@@ -154,7 +154,7 @@ void run_vstep(const VOptions& o) {
   sw.samples = static_cast<int>(cfg.integer("step.samples", 400, io::Range::closed(10, 1e6)));
   cfg.reject_unknown();
 
-  check_out_dir(o.out);
+  io::check_out_dir(o.out);
   with_output_errors(o.out, [&] {
     io::OutputSet out(o.out);
     auto& table = out.open("velocity_step.csv");

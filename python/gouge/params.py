@@ -9,95 +9,44 @@ Two schemas:
 - legacy: no "relaxation" object; the top-level "c" is the time-controlled (length-free) law.
 
 read(file) returns the record `gouge slider` writes as summary.json's "law_source"; a missing or malformed key
-raises gouge.InvalidParameter with field (the key), value and allowed.
+raises gouge.InvalidParameter with field (the key), value and allowed. The rules are gouge::io's
+(gouge/io/params.hpp), the reader of `gouge slider --params`: this module only converts.
 """
 import json
-import math
 
-from ._gouge import InvalidParameter
+from ._gouge import InvalidParameter, parse_params as _parse_params
 
 __all__ = ["read", "parse", "MODELS", "EVOLUTION_OF_MODEL"]
 
 MODELS = ("time-controlled", "slip-controlled", "mixed")
 EVOLUTION_OF_MODEL = {"time-controlled": "length-free", "slip-controlled": "slip-controlled", "mixed": "mixed"}
-_STEADY_MEANING = "mu_ss = mu0 + s I^phi, eq. 14"
-
-
-def _raise(field, value, allowed, file):
-    message = f"params '{file}': {field} = {value} is not allowed: allowed {allowed}"
-    error = InvalidParameter(message)
-    error.field, error.value, error.allowed, error.scope = field, value, allowed, "params"
-    raise error
+_ERRORS = ("c_err", "k_err", "mu0_err", "s_err", "phi_err")
 
 
 def _shown(value):
+    """A value as the errors show it (gouge.slider.from_params names a missing model so)."""
     return "missing" if value is None else json.dumps(value)
 
 
-def _number(node, prefix, key, positive, meaning, file):
-    value = node.get(key)
-    if value is None or isinstance(value, bool) or not isinstance(value, (int, float)):
-        _raise(prefix + key, _shown(value), f"a number ({meaning})", file)
-    if positive and not value > 0:
-        _raise(prefix + key, _shown(value), f"> 0 ({meaning})", file)
-    return float(value)
-
-
-def _error(node, prefix, key, file):
-    value = node.get(key)
-    if value is None:
-        return None
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not value >= 0:
-        _raise(prefix + key, _shown(value), "a number >= 0 or null (a standard error)", file)
-    return float(value)
+def _law(text, file, require_model):
+    """The record gouge::io reads from a params.json's text (the rules are the C++ reader's, written once)."""
+    try:
+        out = json.loads(_parse_params(text, str(file), require_model))
+    except InvalidParameter as e:
+        message = f"params '{file}': {e.field} = {e.value} is not allowed: allowed {e.allowed}"
+        error = InvalidParameter(message)
+        error.field, error.value, error.allowed, error.scope = e.field, e.value, e.allowed, "params"
+        raise error from None
+    for key in _ERRORS:
+        if out.get(key) is not None:
+            out[key] = float(out[key])
+    out["evolution"] = EVOLUTION_OF_MODEL.get(out["model"])
+    return out
 
 
 def parse(p, file="<params>", require_model=True):
     """The law of a parsed params.json (a dict); see read()."""
-    if not isinstance(p, dict):
-        _raise("params", _shown(p), "a JSON object (a params.json of the DEM analysis)", file)
-    out = {"params_file": str(file)}
-    if "relaxation" in p:
-        rel = p["relaxation"]
-        allowed_models = ", ".join(f'"{m}"' for m in MODELS)
-        if not isinstance(rel, dict):
-            _raise("relaxation", _shown(rel), '{"model": ..., "c" or "k", "why": ...}', file)
-        model = rel.get("model")
-        if model is None and not require_model:
-            pass
-        elif model is None or not isinstance(model, str) or model not in MODELS:
-            _raise("relaxation.model", _shown(model), allowed_models, file)
-        why = rel.get("why")
-        if why is not None and not isinstance(why, str):
-            _raise("relaxation.why", _shown(why), "a text (why this model)", file)
-        out["schema"] = "relaxation"
-        if model in ("time-controlled", "mixed"):
-            out["c"] = _number(rel, "relaxation.", "c", True, "tau = c (H/d) sqrt(m/(P d)), eq. 6", file)
-            out["c_err"] = _error(rel, "relaxation.", "c_err", file)
-        if model in ("slip-controlled", "mixed"):
-            out["k"] = _number(rel, "relaxation.", "k", True, "D_c = k H", file)
-            out["k_err"] = _error(rel, "relaxation.", "k_err", file)
-        why = why if why is not None else "(the file gives no reason)"
-    else:
-        model = "time-controlled"
-        why = ("the file has no \"relaxation\" object (the legacy schema): its top-level c is the time-controlled, "
-               "length-free law")
-        out["schema"] = "legacy"
-        out["c"] = _number(p, "", "c", True, "tau = c (H/d) sqrt(m/(P d)), eq. 6", file)
-        out["c_err"] = _error(p, "", "c_err", file)
-    steady = {key: _number(p, "", key, False, _STEADY_MEANING, file) for key in ("mu0", "s", "phi")}
-    for key in ("mu0_err", "s_err", "phi_err"):
-        out[key] = _error(p, "", key, file)
-    fit = p.get("power_fit")
-    if isinstance(fit, dict) and fit.get("well_determined", True) is False:
-        _raise("power_fit.well_determined", "false",
-               f"true: the mu_ss(I) power-law fit (mu0 = {steady['mu0']:g}, s = {steady['s']:g}, "
-               f"phi = {steady['phi']:g}) is not well determined; give the steady law yourself", file)
-    out["model"] = model
-    out["why"] = why
-    out.update(steady)
-    out["evolution"] = EVOLUTION_OF_MODEL.get(model)
-    return out
+    return _law(json.dumps(p), file, require_model)
 
 
 def read(file, require_model=True):
@@ -113,8 +62,4 @@ def read(file, require_model=True):
     """
     with open(file, encoding="utf-8") as f:
         text = f.read()
-    try:
-        p = json.loads(text)
-    except json.JSONDecodeError as e:
-        _raise("params", f"'{file}'", f"a JSON file ({e})", file)
-    return parse(p, file, require_model)
+    return _law(text, file, require_model)

@@ -5,12 +5,17 @@
 #include "bindings.hpp"
 #include "gouge_version.hpp"
 
+namespace gouge::python {
+void bind_params(py::module_& m);  // python/src/params.cpp
+}  // namespace gouge::python
+
 PYBIND11_MODULE(_gouge, m) {
   namespace gp = gouge::python;
   m.doc() = "gouge: friction of granular fault gouge (Hatano 2009) -- the C++ libraries behind the package gouge";
   m.attr("__version__") = std::string(gouge::version);
   m.attr("git_revision") = std::string(gouge::git_revision);
   gp::bind_errors(m);
+  gp::bind_params(m);
   // Each submodule is re-exported by the package module of the same name (python/gouge/*.py); naming it so gives
   // its classes the names users import them by (gouge.slider.SpringBlock), in signatures and for pickle.
   auto named = [&m](const char* name, const char* doc) {

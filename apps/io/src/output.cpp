@@ -6,7 +6,6 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <cstdlib>
 #include <cstring>
 #include <vector>
 
@@ -96,6 +95,16 @@ void make_output_dir(const fs::path& dir, const std::string& what) {
     throw InputError(what + " '" + dir.string() + "' exists and is not a directory");
   fs::create_directories(dir, ec);
   if (ec) throw InputError("cannot create " + what + " '" + dir.string() + "': " + ec.message());
+}
+
+void check_out_dir(const fs::path& dir) {
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw InputError("--out '" + dir.string() + "' is not allowed: it exists and is not a directory");
+  fs::create_directories(dir, ec);
+  if (ec) throw InputError("--out '" + dir.string() + "' cannot be created: " + ec.message());
+  if (::access(dir.c_str(), W_OK | X_OK) != 0)
+    throw InputError("--out '" + dir.string() + "' is not writable: " + std::strerror(errno));
 }
 
 void atomic_write(const fs::path& path, const std::string& text) {

@@ -27,6 +27,10 @@ inline std::string shortest(double v) { return experiments::shortest_text(v); }
 // Creates dir (and its parents) for output; InputError naming what = dir and the reason if it cannot.
 void make_output_dir(const std::filesystem::path& dir, const std::string& what = "output directory");
 
+// --out DIR checked (and created) before a run: an existing non-directory, or a directory that cannot be created
+// or written, is an InputError with the path and the system's reason.
+void check_out_dir(const std::filesystem::path& dir);
+
 // Writes text to path atomically: a temporary file beside it, flushed with fsync, then renamed over
 // path (and the directory fsynced), so a reader or a killed run never sees a partial file. On any failure
 // the temporary file is removed.

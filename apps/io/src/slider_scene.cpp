@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The scene of `gouge slider` and `gouge slider scan` (slider_scene.hpp): keys to the library's structs.
-#include "slider_scene.hpp"
-
-#include <unistd.h>
+#include "gouge/io/slider_scene.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -15,16 +13,18 @@
 
 #include "gouge/friction/granular.hpp"
 #include "gouge_version.hpp"
-#include <gouge/io/output.hpp>
-#include "slider_params.hpp"
+#include "gouge/io/errors.hpp"
+#include "gouge/io/output.hpp"
+#include "gouge/io/params.hpp"
 
-namespace gouge::cli {
+namespace gouge::io {
 
 namespace fr = gouge::friction;
 namespace sl = gouge::slider;
 
 // Ranges are those of the libraries' validate() (gouge::slider), which checks every value once.
-const char* const slider_key_help = R"(Scene keys (TOML tables; each can also be given as --set KEY=VALUE):
+std::string slider_keys_help() {
+  return R"(Scene keys (TOML tables; each can also be given as --set KEY=VALUE):
   slider.C               Omega*tau, relaxation time over the spring's time 1/Omega   default 1      > 0
   slider.mu_s            static friction = mu(0); the spring starts at x = -mu_s   default 0.6    >= 0
   slider.v_init          speed at the start, unit N/(M Omega)        default 0 (1e-3 if mu cannot evolve at rest)
@@ -105,13 +105,14 @@ Quasi-static slider (slider.mode = "quasi-static"; no inertia: mu' = k (V_lp(t) 
   Writes DIR/trajectory.csv (t,V_lp,load_point,slip,mu,v,theta,theta2) and DIR/summary.json.
 Outputs appear only when complete (written as DIR/.NAME.partial, renamed at the end).
 Exit codes: 0 done, 2 bad input (key, value, allowed range), 3 solver failure (time reached, method's message).)";
+}
 
 namespace {
 
 constexpr std::array<const char*, 4> rate_state_only{"friction.a", "friction.b", "friction.V_star", "friction.mu_star"};
 
-double required(io::Config& cfg, const std::string& key, const std::map<std::string, double>& units, const char* what) {
-  const auto v = cfg.quantity(key, units, io::Range::positive());
+double required(Config& cfg, const std::string& key, const std::map<std::string, double>& units, const char* what) {
+  const auto v = cfg.quantity(key, units, Range::positive());
   if (!v) {
     std::string allowed;
     for (const auto& [u, f] : units) allowed += (allowed.empty() ? "\"" : ", \"") + u + "\"";
@@ -120,7 +121,7 @@ double required(io::Config& cfg, const std::string& key, const std::map<std::str
   return *v;
 }
 
-void forbid_with_physical(const io::Config& cfg, const std::string& key) {
+void forbid_with_physical(const Config& cfg, const std::string& key) {
   if (cfg.has(key))
     throw InputError("key '" + key + "' cannot be given in a physical scene (block.* / layer.*): it is derived there");
 }
@@ -136,7 +137,7 @@ struct Physical {
   nlohmann::json record;
 };
 
-Physical read_block(io::Config& cfg) {
+Physical read_block(Config& cfg) {
   forbid_with_physical(cfg, "slider.C");
   forbid_with_physical(cfg, "friction.kappa");
   forbid_with_physical(cfg, "friction.D_c");
@@ -145,8 +146,8 @@ Physical read_block(io::Config& cfg) {
       omega{{"rad/s", 1.0}, {"1/s", 1.0}};
   Physical ph;
   ph.M = required(cfg, "block.M", kg, "block mass");
-  const auto k = cfg.quantity("block.stiffness", stiff, io::Range::positive());
-  const auto W = cfg.quantity("block.Omega", omega, io::Range::positive());
+  const auto k = cfg.quantity("block.stiffness", stiff, Range::positive());
+  const auto W = cfg.quantity("block.Omega", omega, Range::positive());
   if (k && W) throw InputError("keys 'block.stiffness' and 'block.Omega' are both given: give one (Omega = sqrt(stiffness / M))");
   if (!k && !W)
     throw InputError("key 'block.stiffness' (e.g. \"1e4 N/m\") or 'block.Omega' (e.g. \"70 rad/s\") is missing: a physical scene needs one");
@@ -154,7 +155,7 @@ Physical read_block(io::Config& cfg) {
   ph.N = required(cfg, "block.N", newton, "normal load");
   ph.d = required(cfg, "layer.d", metre, "grain diameter");
   ph.m = required(cfg, "layer.m", grain_kg, "grain mass");
-  ph.H = cfg.quantity("layer.H", metre, io::Range::positive());
+  ph.H = cfg.quantity("layer.H", metre, Range::positive());
   ph.record = {{"M_kg", ph.M},   {"Omega_rad_per_s", ph.Omega}, {"stiffness_N_per_m", ph.M * ph.Omega * ph.Omega},
                {"N_N", ph.N},    {"d_m", ph.d},                 {"m_kg", ph.m}};
   if (ph.H) ph.record["H_m"] = *ph.H;
@@ -162,10 +163,10 @@ Physical read_block(io::Config& cfg) {
 }
 
 // tau [s] of a physical scene: layer.tau, or eq. 6 from layer.c, layer.H and layer.P.
-double physical_tau(io::Config& cfg, Physical& ph, double c_default) {
+double physical_tau(Config& cfg, Physical& ph, double c_default) {
   const std::map<std::string, double> second{{"s", 1.0}, {"ms", 1e-3}, {"us", 1e-6}},
       pascal{{"Pa", 1.0}, {"kPa", 1e3}, {"MPa", 1e6}, {"GPa", 1e9}};
-  if (const auto tau = cfg.quantity("layer.tau", second, io::Range::positive())) {
+  if (const auto tau = cfg.quantity("layer.tau", second, Range::positive())) {
     for (const char* key : {"layer.P", "layer.c"})
       if (cfg.has(key))
         throw InputError(std::string("key '") + key + "' cannot be given with 'layer.tau': tau is given directly");
@@ -174,16 +175,16 @@ double physical_tau(io::Config& cfg, Physical& ph, double c_default) {
   }
   if (!ph.H) throw InputError("key 'layer.H' is missing: a physical scene needs the layer thickness (or layer.tau) for tau");
   const double P = required(cfg, "layer.P", pascal, "pressure on the layer (or layer.tau)");
-  const double c = cfg.number("layer.c", c_default, io::Range::positive());
+  const double c = cfg.number("layer.c", c_default, Range::positive());
   ph.record["tau_source"] = "eq. 6: tau = c (H/d) sqrt(m/(P d))";
   ph.record["c"] = c;
   return fr::relaxation_time(c, *ph.H, ph.d, ph.m, P);
 }
 
 // D_c [m] of a physical scene: layer.D_c, or D_c = k H from layer.k.
-double physical_D_c(io::Config& cfg, Physical& ph, const std::string& evolution) {
-  const auto D = cfg.quantity("layer.D_c", metre, io::Range::positive());
-  const auto k = cfg.number("layer.k", io::Range::positive());
+double physical_D_c(Config& cfg, Physical& ph, const std::string& evolution) {
+  const auto D = cfg.quantity("layer.D_c", metre, Range::positive());
+  const auto k = cfg.number("layer.k", Range::positive());
   if (D && k) throw InputError("keys 'layer.D_c' and 'layer.k' are both given: give one (D_c = k H)");
   if (D) {
     ph.record["D_c_source"] = "layer.D_c";
@@ -199,7 +200,7 @@ double physical_D_c(io::Config& cfg, Physical& ph, const std::string& evolution)
 }
 
 // Keys of the other steady laws are a mistake (a typo of the law, usually): named with the law they belong to.
-void reject_other_steady_keys(const io::Config& cfg, const fr::AnySteady& chosen) {
+void reject_other_steady_keys(const Config& cfg, const fr::AnySteady& chosen) {
   std::vector<std::string> own;
   fr::for_each_parameter(chosen, [&](std::string_view n, fr::Dimension, std::string_view, double) { own.emplace_back(n); });
   for (std::string_view other : fr::law_names<fr::AnySteady>()) {
@@ -215,7 +216,7 @@ void reject_other_steady_keys(const io::Config& cfg, const fr::AnySteady& chosen
 }
 
 // The steady law: its name, then each parameter of its table as friction.NAME (default: the law's own).
-fr::AnySteady read_steady(io::Config& cfg) {
+fr::AnySteady read_steady(Config& cfg) {
   std::vector<std::string> names;
   for (std::string_view n : fr::law_names<fr::AnySteady>()) names.emplace_back(n);
   fr::AnySteady law = *fr::make_law<fr::AnySteady>(cfg.choice("friction.law", "constant", names));
@@ -229,7 +230,7 @@ fr::AnySteady read_steady(io::Config& cfg) {
 // The evolution law in the slider's units. Its time parameter tau is C = Omega tau (slider.C, or layer.* in a
 // physical scene); its length parameter D_c is in N/(M Omega^2) (friction.D_c, or layer.D_c / layer.k); any
 // other parameter is friction.NAME in the slider's units.
-fr::AnyEvolution read_evolution(io::Config& cfg, const std::string& name, Physical* ph, double c_default) {
+fr::AnyEvolution read_evolution(Config& cfg, const std::string& name, Physical* ph, double c_default) {
   fr::AnyEvolution law = *fr::make_law<fr::AnyEvolution>(name);
   bool has_time = false, has_length = false;
   fr::for_each_parameter(law, [&](std::string_view n, fr::Dimension dim, std::string_view, double& v) {
@@ -276,7 +277,7 @@ fr::AnyEvolution read_evolution(io::Config& cfg, const std::string& name, Physic
 }
 
 // friction.preset = "paper": the keys the preset fixes may not be given beside it (one source only).
-void check_preset(const io::Config& cfg, const std::string& preset) {
+void check_preset(const Config& cfg, const std::string& preset) {
   for (const char* k : {"friction.law", "friction.evolution", "friction.mu0", "friction.s", "friction.phi", "layer.c"})
     if (cfg.has(k))
       throw InputError(std::string("key '") + k + "' cannot be given with friction.preset = \"" + preset +
@@ -284,13 +285,13 @@ void check_preset(const io::Config& cfg, const std::string& preset) {
                        "and layer.c (drop the preset to set them)");
 }
 
-sl::Method read_method(io::Config& cfg) {
+sl::Method read_method(Config& cfg) {
   std::vector<std::string> names;
   for (auto m : sl::all_methods) names.emplace_back(sl::name(m));
   return *sl::parse_method(cfg.choice("solver.method", "cvode-bdf", names));
 }
 
-void read_tolerances(io::Config& cfg, sl::Tolerances& tol, bool spring_block) {
+void read_tolerances(Config& cfg, sl::Tolerances& tol, bool spring_block) {
   tol.rtol = cfg.number("solver.rtol", tol.rtol);
   tol.atol = cfg.number("solver.atol", tol.atol);
   tol.max_steps = cfg.integer("solver.max_steps", tol.max_steps);
@@ -341,13 +342,13 @@ std::vector<double> read_list(const std::string& key, const std::string& text) {
   return out;
 }
 
-sl::LoadPoint read_load_point(io::Config& cfg) {
+sl::LoadPoint read_load_point(Config& cfg) {
   const bool steps = cfg.has("load_point.steps"), table = cfg.has("load_point.table"), holds = cfg.has("load_point.holds");
   if (steps + table + holds > 1)
     throw InputError("keys 'load_point.steps', 'load_point.table' and 'load_point.holds' are alternatives: give one");
   if (holds) {
-    const double V = cfg.number("load_point.V", 1.0, io::Range::positive());
-    const double slide = cfg.number("load_point.slide", 1.0, io::Range::positive());
+    const double V = cfg.number("load_point.V", 1.0, Range::positive());
+    const double slide = cfg.number("load_point.slide", 1.0, Range::positive());
     return sl::slide_hold_slide(V, slide, read_list("load_point.holds", *cfg.string("load_point.holds")));
   }
   const std::string key = table ? "load_point.table" : "load_point.steps";
@@ -365,7 +366,7 @@ sl::LoadPoint read_load_point(io::Config& cfg) {
 
 // slider.mode = "quasi-static": the law (rate-and-state with one or two states, or the length-free law), the
 // spring, the load point and the output times.
-void read_quasi_static(io::Config& cfg, SliderScene& sc) {
+void read_quasi_static(Config& cfg, SliderScene& sc) {
   sc.mode = SliderScene::Mode::quasi_static;
   sl::QuasiStatic& q = sc.quasi_static;
   sc.evolution = cfg.choice("friction.evolution", "aging", {"aging", "slip", "length-free"});
@@ -403,10 +404,10 @@ void read_quasi_static(io::Config& cfg, SliderScene& sc) {
   q.load = read_load_point(cfg);
   sc.method = read_method(cfg);
   read_tolerances(cfg, sc.tol, false);
-  const double t_end = cfg.number("output.t_end", 40.0, io::Range::positive());
-  const double dt = cfg.number("output.dt", 0.01, io::Range::positive());
+  const double t_end = cfg.number("output.t_end", 40.0, Range::positive());
+  const double dt = cfg.number("output.dt", 0.01, Range::positive());
   if (t_end / dt > 1e7)
-    throw InputError("keys 'output.t_end' / 'output.dt' = " + io::shortest(t_end / dt) + " rows is not allowed: allowed <= 1e7");
+    throw InputError("keys 'output.t_end' / 'output.dt' = " + shortest(t_end / dt) + " rows is not allowed: allowed <= 1e7");
   sc.times = sl::uniform_times(t_end, dt);
   sc.trajectory = cfg.boolean("output.trajectory", true);
   sc.summary = cfg.boolean("output.summary", true);
@@ -415,7 +416,7 @@ void read_quasi_static(io::Config& cfg, SliderScene& sc) {
 
 }  // namespace
 
-SliderScene read_slider_scene(io::Config& cfg) {
+SliderScene read_slider_scene(Config& cfg) {
   SliderScene sc;
   const std::string mode = cfg.choice("slider.mode", "single", {"single", "cycles", "quasi-static"});
   if (mode == "quasi-static") {
@@ -469,8 +470,8 @@ SliderScene read_slider_scene(io::Config& cfg) {
   }
   sc.mu_s = cfg.number("slider.mu_s", 0.6);
   if (cycles) {
-    sc.v0 = cfg.number("slider.v0", 0.01, io::Range::positive());
-    sc.events = cfg.integer("slider.events", 10, io::Range::closed(1, 1e6));
+    sc.v0 = cfg.number("slider.v0", 0.01, Range::positive());
+    sc.events = cfg.integer("slider.events", 10, Range::closed(1, 1e6));
   } else {
     for (const char* k : {"slider.v0", "slider.events"})
       if (cfg.has(k)) throw InputError(std::string("key '") + k + "' needs slider.mode = \"cycles\"");
@@ -493,9 +494,9 @@ SliderScene read_slider_scene(io::Config& cfg) {
   read_tolerances(cfg, sc.tol, true);
   sc.trajectory = cfg.boolean("output.trajectory", true);
   sc.summary = cfg.boolean("output.summary", true);
-  sc.samples = static_cast<std::size_t>(cfg.integer("output.samples", 2001, io::Range::closed(2, 1e8)));
+  sc.samples = static_cast<std::size_t>(cfg.integer("output.samples", 2001, Range::closed(2, 1e8)));
   const double rows = static_cast<double>(std::max<long>(static_cast<long>(sc.samples), cycles ? 50 * sc.events : 0));
-  io::limit_output_size(cfg, sc.trajectory ? io::csv_bytes(rows, 6) : 0.0, "trajectory.csv of output.samples rows");
+  limit_output_size(cfg, sc.trajectory ? csv_bytes(rows, 6) : 0.0, "trajectory.csv of output.samples rows");
   cfg.reject_unknown();
   return sc;
 }
@@ -512,7 +513,7 @@ nlohmann::json law_json(const Variant& law) {
 }  // namespace
 
 // What every summary records of its inputs: scene, overrides, parameters file, every key used, version.
-void add_provenance(nlohmann::json& j, const SliderOptions& o, const io::Config& cfg, const nlohmann::json& law_source) {
+void add_provenance(nlohmann::json& j, const SliderInputs& o, const Config& cfg, const nlohmann::json& law_source) {
   j["scene"] = o.scene.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.scene);
   j["overrides"] = o.sets;
   if (!o.params.empty()) j["params_file"] = o.params;
@@ -525,10 +526,10 @@ void add_provenance(nlohmann::json& j, const SliderOptions& o, const io::Config&
 namespace {
 // --params FILE: the law of the file as scene keys. The scene may not set the same keys itself (one source
 // only), and it must be physical: c and k enter through tau = c (H/d) sqrt(m/(P d)) and D_c = k H.
-ParamsLaw params_law(const SliderOptions& o) {
+ParamsLaw params_law(const SliderInputs& o) {
   ParamsLaw pl = read_params_law(o.params);
-  const io::Config scene = io::Config::load(o.scene.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.scene), {});
-  const io::Config sets = io::Config::load(std::nullopt, o.sets);
+  const Config scene = Config::load(o.scene.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.scene), {});
+  const Config sets = Config::load(std::nullopt, o.sets);
   for (const char* k : {"layer.c", "layer.k", "layer.D_c", "layer.tau", "friction.law", "friction.evolution",
                         "friction.preset", "friction.mu0", "friction.s", "friction.phi", "friction.D_c"}) {
     if (scene.has(k)) throw InputError(std::string("key '") + k + "' is given both by the scene and by --params '" + o.params + "': keep one");
@@ -542,7 +543,7 @@ ParamsLaw params_law(const SliderOptions& o) {
 
 }  // namespace
 
-io::Config load_slider_config(const SliderOptions& o, const std::vector<std::string>& extra_sets, nlohmann::json& law_source,
+Config load_slider_config(const SliderInputs& o, const std::vector<std::string>& extra_sets, nlohmann::json& law_source,
                           std::string& message) {
   std::vector<std::string> sets;
   if (!o.params.empty()) {
@@ -553,7 +554,7 @@ io::Config load_slider_config(const SliderOptions& o, const std::vector<std::str
   }
   sets.insert(sets.end(), o.sets.begin(), o.sets.end());
   sets.insert(sets.end(), extra_sets.begin(), extra_sets.end());
-  return io::Config::load(o.scene.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.scene), sets);
+  return Config::load(o.scene.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.scene), sets);
 }
 
 // The law of the summary: the steady law (name, parameters) under "law", the evolution law under "evolution_law"
@@ -577,14 +578,4 @@ void add_result(nlohmann::json& j, const sl::Result& r) {
   }
 }
 
-void check_out_dir(const std::filesystem::path& dir) {
-  std::error_code ec;
-  if (std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec))
-    throw InputError("--out '" + dir.string() + "' is not allowed: it exists and is not a directory");
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw InputError("--out '" + dir.string() + "' cannot be created: " + ec.message());
-  if (::access(dir.c_str(), W_OK | X_OK) != 0)
-    throw InputError("--out '" + dir.string() + "' is not writable: " + std::strerror(errno));
-}
-
-}  // namespace gouge::cli
+}  // namespace gouge::io

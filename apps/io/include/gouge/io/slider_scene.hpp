@@ -1,26 +1,22 @@
 // SPDX-License-Identifier: MIT
 // The scene of `gouge slider` and `gouge slider scan`: TOML keys to the library's structs (one slip, driven
-// cycles, the quasi-static slider), the summary's record of the law and the inputs, and the error mapping.
+// cycles, the quasi-static slider), with a params.json's law as keys, and the summary's record of the law and the
+// inputs.
 #pragma once
 
-#include <cerrno>
-#include <cstring>
-#include <filesystem>
 #include <string>
-#include <system_error>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
-#include <gouge/io/config.hpp>
-#include "errors.hpp"
 #include "gouge/friction/any_law.hpp"
+#include "gouge/io/config.hpp"
 #include "gouge/slider/slider.hpp"
 
-namespace gouge::cli {
+namespace gouge::io {
 
-// The key table of `gouge slider --help` (CLI11 footer). Keep in step with read_slider_scene() and docs/slider.md.
-extern const char* const slider_key_help;
+// The key table of a slider scene (`gouge slider --help`). Keep in step with read_slider_scene() and docs/slider.md.
+[[nodiscard]] std::string slider_keys_help();
 
 struct SliderScene {
   enum class Mode { single, cycles, quasi_static };
@@ -43,28 +39,25 @@ struct SliderScene {
 };
 
 // Reads every key of a slider scene (and rejects unknown ones); InputError names the key, value and allowed.
-[[nodiscard]] SliderScene read_slider_scene(io::Config& cfg);
+[[nodiscard]] SliderScene read_slider_scene(Config& cfg);
 
-struct SliderOptions {
+// Where a slider scene comes from: the scene file ("" for none), the --set KEY=VALUE overrides, and a params.json
+// of the DEM analysis whose law the scene takes ("" for none).
+struct SliderInputs {
   std::string scene;
   std::vector<std::string> sets;
-  std::string out = "out/slider";
-  std::string params;  // --params params.json of the DEM analysis
+  std::string params;
 };
 
 // The scene's Config: the scene file, then --params' keys, then --set. law_source records --params or the
 // preset for the summary, message is the line saying which law --params built ("" without --params).
-[[nodiscard]] io::Config load_slider_config(const SliderOptions& o, const std::vector<std::string>& extra_sets,
+[[nodiscard]] Config load_slider_config(const SliderInputs& o, const std::vector<std::string>& extra_sets,
                                         nlohmann::json& law_source, std::string& message);
 
 // The law of the summary ("law", "evolution_law", "C", "preset"), the inputs (scene, overrides, parameters,
 // version), and the Result's named fields (gouge::slider::result_fields).
 void add_law(nlohmann::json& j, const SliderScene& sc);
-void add_provenance(nlohmann::json& j, const SliderOptions& o, const io::Config& cfg, const nlohmann::json& law_source);
+void add_provenance(nlohmann::json& j, const SliderInputs& o, const Config& cfg, const nlohmann::json& law_source);
 void add_result(nlohmann::json& j, const slider::Result& r);
 
-// --out DIR checked (and created) once the scene is valid, before the solve: an existing non-directory, or a
-// directory that cannot be created or written, is bad input (exit 2) with the path and the system's reason.
-void check_out_dir(const std::filesystem::path& dir);
-
-}  // namespace gouge::cli
+}  // namespace gouge::io

@@ -12,7 +12,7 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
-#include "dem_scene.hpp"
+#include <gouge/io/dem_scene.hpp>
 #include "errors.hpp"
 #include "gouge/slider/errors.hpp"
 #include <gouge/io/output.hpp>

@@ -2,7 +2,9 @@
 // Each subcommand lives in its own file and registers itself on the top-level CLI11 app.
 #pragma once
 
+#include <optional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <gouge/io/slider_scene.hpp>
@@ -42,6 +44,14 @@ CLI::Validator at_least(long lo);
 // --threads, for ->transform(): an integer >= 1; above the processors this process may run on, the count is
 // lowered to theirs with a note on stderr, and the lowered count is what the command uses and records.
 CLI::Validator thread_count();
+// Shared by the dem subcommands that read a scene (run, export-lammps, show): the positional scene file and the
+// repeatable --set KEY=VALUE overrides.
+void add_scene_options(CLI::App& cmd, std::string& scene, std::vector<std::string>& overrides, const std::string& scene_help);
+// OpenMP threads of one DEM run: --threads when given, else OMP_NUM_THREADS when set, else 1. One thread by
+// default because on the 2-core reference host two threads were slower than one for the 2 048-grain bench
+// scene (speed-up 0.81 with spinning waits, 0.30 with the passive waits gouge uses; docs/bench-dem.md).
+// Sets the OpenMP thread count and returns it.
+int select_dem_threads(std::optional<int> requested);
 // Whether a progress line belongs on stderr: it is a terminal and CI is unset or empty.
 [[nodiscard]] bool progress_on_terminal();
 

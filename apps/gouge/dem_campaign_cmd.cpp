@@ -23,7 +23,7 @@
 
 #include "commands.hpp"
 #include <gouge/io/config.hpp>
-#include "dem_scene.hpp"
+#include <gouge/io/dem_scene.hpp>
 #include "errors.hpp"
 #include "fit_campaign.hpp"
 #include "gouge_version.hpp"
@@ -205,9 +205,9 @@ std::vector<Group> read_campaign(const fs::path& file) {
     }
     out.protocol_record = protocol_json(out.spec.protocol);
     io::Config cfg = io::Config::load(gscene, gset);
-    DemRunSpec spec = read_dem_scene(cfg, false, gset);
+    io::DemRunSpec spec = io::read_dem_scene(cfg, false, gset);
     out.spec.scene = spec.scene;
-    out.scene_record = scene_json(spec.scene);
+    out.scene_record = io::scene_json(spec.scene);
     groups.push_back(std::move(out));
   }
   return groups;

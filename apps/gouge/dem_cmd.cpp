@@ -28,7 +28,7 @@
 #include "commands.hpp"
 #include <gouge/io/config.hpp>
 #include "dem_output.hpp"
-#include "dem_scene.hpp"
+#include <gouge/io/dem_scene.hpp>
 #include "errors.hpp"
 #include "gouge_version.hpp"
 #include <gouge/io/output.hpp>
@@ -56,7 +56,7 @@ std::string read_text(const fs::path& path) {
   return os.str();
 }
 
-experiments::ShearRunOptions run_options(const DemRunSpec& spec, std::int64_t checkpoint_every) {
+experiments::ShearRunOptions run_options(const io::DemRunSpec& spec, std::int64_t checkpoint_every) {
   experiments::ShearRunOptions o;
   o.sample_every = spec.sample_every;
   o.transient_strain = spec.transient_strain;
@@ -70,7 +70,7 @@ experiments::ShearRunOptions run_options(const DemRunSpec& spec, std::int64_t ch
 }
 
 // summary.json: the run's numbers, its provenance and every parameter.
-void write_summary(const fs::path& dir, const DemRunSpec& spec, const io::Config& cfg, const nlohmann::json& info,
+void write_summary(const fs::path& dir, const io::DemRunSpec& spec, const io::Config& cfg, const nlohmann::json& info,
                    const dem::Simulation& sim, const experiments::ShearRunState& state,
                    const experiments::SteadyShear& steady) {
   const dem::Scene& sc = spec.scene;
@@ -87,7 +87,7 @@ void write_summary(const fs::path& dir, const DemRunSpec& spec, const io::Config
   j["wall_particles"] = sim.wall_grains();
   j["steps"] = steps;
   j["prepare_steps"] = state.prepare_steps;
-  j["shear_steps"] = steps - state.shear_start_step;
+  j["io::shear_steps"] = steps - state.shear_start_step;
   j["dt"] = sc.dt;
   j["wall_seconds"] = wall;
   j["prepare_seconds"] = state.prepare_seconds;
@@ -117,12 +117,12 @@ void write_summary(const fs::path& dir, const DemRunSpec& spec, const io::Config
   j["scene_file"] = info.value("scene_file", "");
   j["overrides"] = info.value("overrides", nlohmann::json::array());
   j["parameters"] = cfg.used();
-  j["resolved"] = spec_json(spec);
+  j["resolved"] = io::spec_json(spec);
   io::atomic_write(dir / "summary.json", j.dump(2) + "\n");
 }
 
 // The shear of a prepared (or resumed) layer in DIR, then summary.json and the one-line result.
-void shear(const fs::path& dir, const DemRunSpec& spec, const io::Config& cfg, const nlohmann::json& info,
+void shear(const fs::path& dir, const io::DemRunSpec& spec, const io::Config& cfg, const nlohmann::json& info,
            std::int64_t checkpoint_every, dem::Simulation& sim, experiments::ShearRunState& state, bool resumed) {
   const experiments::ShearRunOptions options = run_options(spec, checkpoint_every);
   std::ofstream series, profile;
@@ -182,7 +182,7 @@ void shear(const fs::path& dir, const DemRunSpec& spec, const io::Config& cfg, c
 }
 
 // Fresh start: prepare (compress to P), then shear.
-void start(const fs::path& dir, const DemRunSpec& spec, const io::Config& cfg, const nlohmann::json& info,
+void start(const fs::path& dir, const io::DemRunSpec& spec, const io::Config& cfg, const nlohmann::json& info,
            std::int64_t checkpoint_every, dem::Simulation sim) {
   Progress note;
   if (note.enabled())
@@ -202,11 +202,11 @@ void start(const fs::path& dir, const DemRunSpec& spec, const io::Config& cfg, c
     std::cerr << "gouge dem run: warning: preparation did not meet the settle criteria within preparation.max_time = "
               << spec.scene.prepare_max_time << "; shearing anyway (summary.json records prepared_settled = false)\n";
   experiments::ShearRunState state =
-      experiments::start_state(sim, prep, seconds, shear_steps(spec, sim.thickness()));
+      experiments::start_state(sim, prep, seconds, io::shear_steps(spec, sim.thickness()));
   shear(dir, spec, cfg, info, checkpoint_every, sim, state, false);
 }
 
-dem::Simulation build(const DemRunSpec& spec) {
+dem::Simulation build(const io::DemRunSpec& spec) {
   try {
     return dem::Simulation(spec.scene);
   } catch (const dem::InvalidParameter& e) {
@@ -234,7 +234,7 @@ void run_fresh(const DemRunOptions& o) {
   std::optional<fs::path> file;
   if (!o.scene.empty()) file = o.scene;
   io::Config cfg = io::Config::load(file, o.overrides);
-  DemRunSpec spec = read_dem_scene(cfg, true, o.overrides);
+  io::DemRunSpec spec = io::read_dem_scene(cfg, true, o.overrides);
   const fs::path dir = o.out;
   if (fs::exists(dir / "run.json") && !o.overwrite)
     throw InputError("output directory '" + dir.string() +
@@ -285,7 +285,7 @@ void run_resume(const DemRunOptions& o) {
   if (info.value("has_scene_text", false)) file = dir / "scene.toml";
   const auto overrides = info.value("overrides", std::vector<std::string>{});
   io::Config cfg = io::Config::load(file, overrides);
-  DemRunSpec spec = read_dem_scene(cfg, true, overrides);
+  io::DemRunSpec spec = io::read_dem_scene(cfg, true, overrides);
   const int threads = o.threads.value_or(info.value("threads", 0));
   set_threads(threads);
   info["threads"] = omp_get_max_threads();
@@ -304,7 +304,7 @@ void run_resume(const DemRunOptions& o) {
   } catch (const dem::CheckpointError& e) {
     throw InputError("--resume refused: '" + ck_file.string() + "' cannot be used: " + e.what());
   }
-  if (scene_json(ck->sim.scene()) != scene_json(spec.scene))
+  if (io::scene_json(ck->sim.scene()) != io::scene_json(spec.scene))
     throw InputError("--resume '" + dir.string() + "': the scene in scene.toml + run.json differs from the checkpoint's "
                      "(edited since the run started?); restore it or start a new run");
   ++ck->state.resumes;
@@ -332,7 +332,7 @@ void add_dem_command(CLI::App& app) {
                   "continue the unfinished run in DIR from its last checkpoint (same scene, same thread count "
                   "unless --threads); the series equals an uninterrupted run's");
   run->add_flag("--overwrite", opts->overwrite, "start afresh in a --out that already holds a run");
-  run->footer(dem_keys_help());
+  run->footer(io::dem_keys_help());
   run->callback([opts] {
     with_errors("dem run", [&] {
       if (!opts->resume.empty())

@@ -26,11 +26,11 @@
 
 #include "commands.hpp"
 #include <gouge/io/config.hpp>
-#include "dem_scene.hpp"
-#include "dem_step_options.hpp"
+#include <gouge/io/dem_scene.hpp>
 #include "errors.hpp"
 #include "gouge_version.hpp"
 #include <gouge/io/output.hpp>
+#include <gouge/io/step_records.hpp>
 
 namespace gouge::cli {
 
@@ -38,8 +38,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-constexpr char step_magic[] = "GOUGE-DEM-STEP-CKPT-1\n";
 
 struct StepCliOptions {
   std::string scene;
@@ -51,38 +49,6 @@ struct StepCliOptions {
   bool quick = false;
 };
 
-const char* step_keys_help =
-    "Velocity-step keys (besides the `gouge dem run` scene keys below, except [run] and [output]):\n"
-    "  step.V1               velocity before the step            default 1e-5, > 0\n"
-    "  step.V2               velocity after the step             default 3e-3, > 0, != V1\n"
-    "  step.V_prepare        preparation shear velocity          default 1e-3, > 0\n"
-    "  step.prepare_strain   preparation shear strain            default 1.0, >= 0\n"
-    "  step.wait_tau         wait at V1 before each step [tau]   default 5, >= 0\n"
-    "  step.settle_slip      after the preparation, slip at V1 [d] default 0, >= 0\n"
-    "  step.branch           each step on a copy; the layer stays at V1 (time origins on one V1 run)\n"
-    "                                                            default false\n"
-    "  step.ramp_tau         drops to V1 as log ramps [tau]      default 0 (a jump), >= 0\n"
-    "  step.wait_slip        and at least this slip at V1 [d]    default 0, >= 0 (wait = max of both)\n"
-    "  step.before_samples   means recorded over the wait        default 20, >= 2 (-> DIR/wait.csv)\n"
-    "  step.tau_coefficient  c of tau_guess = c H sqrt(m/(P d))  default 1.0, > 0\n"
-    "  step.record_tau       recording after the switch [tau]    default 6, > 0\n"
-    "  step.samples          uniform samples per realization     default 120, >= 10\n"
-    "  step.log_samples      plus log-spaced sample edges        default 0, >= 0\n"
-    "  step.first_slip       first log-spaced sample width [d]   default 0.005, > 0\n"
-    "  step.realizations     ensemble size                       default 4, >= 1\n"
-    "  step.independent_seeds  fresh layer (seed + r) per realization instead of successive\n"
-    "                        steps on one layer                  default false\n"
-    "  step.profile_bins     velocity-profile bins (0 = none)    default 0, in [0, 1000]\n"
-    "  step.momentum_balance also record the bottom-wall traction and the grains' mean x velocity\n"
-    "                        (the layer's momentum balance)      default false\n"
-    "Outputs: DIR/step.csv (x,mu,mu_err,H,H_err: ensemble means and standard errors against the slip\n"
-    "after the switch; with step.momentum_balance also mu_bottom,mu_bottom_err,v_mean,v_mean_err: the\n"
-    "bottom-wall traction and the grains' mean x velocity / V2), DIR/fit.json (D_c and tau from mu and\n"
-    "from H, and with step.momentum_balance from mu_bottom and v_mean, with standard errors, the fits'\n"
-    "chi2), DIR/profile.csv (x,z,vx_over_V2) when step.profile_bins > 0. DIR/fit.json appears last: its\n"
-    "presence means the run is complete. DIR/step.checkpoint is written atomically after the\n"
-    "preparation and after every realization; `gouge dem step --resume DIR` continues from it.\n";
-
 // --quick: a small layer and a short protocol that shows a velocity step within minutes on a laptop
 // (L = 6 d, H ≈ 6 d, P = 1e-2, tau_guess ~ 60; V1 = 1e-3 -> V2 = 1e-2, 4 realizations). These keys
 // take precedence over a scene file's; --set takes precedence over them.
@@ -91,120 +57,6 @@ const std::vector<std::string> quick_overrides{
     "step.V1=1e-3",        "step.V2=1e-2",        "step.V_prepare=1e-2", "step.prepare_strain=0.3",
     "step.wait_tau=4",     "step.wait_slip=0.3",  "step.record_tau=6",   "step.samples=40",
     "step.log_samples=20", "step.realizations=4", "step.profile_bins=6"};
-
-json record_to_json(const experiments::StepRecord& r) {
-  json j{{"x", r.x},           {"mu", r.mu},           {"H", r.H},          {"mu_before", r.mu_before},
-         {"H_before", r.H_before}, {"profile", r.profile}, {"wait_x", r.wait_x}, {"wait_mu", r.wait_mu},
-         {"wait_H", r.wait_H}};
-  if (!r.mu_bottom.empty()) {  // optional keys: records without them (older runs, imports) stay valid
-    j["mu_bottom"] = r.mu_bottom;
-    j["v_mean"] = r.v_mean;
-    j["mu_bottom_before"] = r.mu_bottom_before;
-    j["v_mean_before"] = r.v_mean_before;
-  }
-  return j;
-}
-experiments::StepRecord record_from_json(const json& j) {
-  experiments::StepRecord r;
-  r.x = j.at("x").get<std::vector<double>>();
-  r.mu = j.at("mu").get<std::vector<double>>();
-  r.H = j.at("H").get<std::vector<double>>();
-  r.mu_before = j.at("mu_before").get<double>();
-  r.H_before = j.at("H_before").get<double>();
-  for (const json& sample : j.at("profile")) {  // an empty bin is NaN (experiments/observers.hpp), in JSON null
-    auto& bins = r.profile.emplace_back();
-    for (const json& v : sample) bins.push_back(v.is_null() ? std::nan("") : v.get<double>());
-  }
-  r.wait_x = j.value("wait_x", std::vector<double>{});
-  r.wait_mu = j.value("wait_mu", std::vector<double>{});
-  r.wait_H = j.value("wait_H", std::vector<double>{});
-  r.mu_bottom = j.value("mu_bottom", std::vector<double>{});
-  r.v_mean = j.value("v_mean", std::vector<double>{});
-  r.mu_bottom_before = j.value("mu_bottom_before", 0.0);
-  r.v_mean_before = j.value("v_mean_before", 0.0);
-  return r;
-}
-
-// Checkpoint: magic, JSON length, JSON (records, seconds so far), then the engine's own checkpoint.
-void save_checkpoint(const fs::path& dir, const json& state, const dem::Simulation* sim) {
-  std::ostringstream os(std::ios::binary);
-  const std::string text = state.dump();
-  os << step_magic << text.size() << "\n" << text;
-  if (sim) sim->save(os);
-  io::atomic_write(dir / "step.checkpoint", os.str());
-}
-
-// The state of an interrupted run from DIR/step.checkpoint and its wall time so far; a file that is not such a
-// checkpoint, or is damaged, is refused (InputError naming it and what is wrong).
-experiments::StepRunState load_checkpoint(const fs::path& dir, double& seconds) {
-  const fs::path file = dir / "step.checkpoint";
-  const std::string where = "--resume '" + dir.string() + "': " + file.filename().string();
-  std::ifstream is(file, std::ios::binary);
-  if (!is) throw InputError("--resume '" + dir.string() + "': no step.checkpoint in it (nothing to resume)");
-  std::string magic(sizeof(step_magic) - 1, '\0');
-  is.read(magic.data(), static_cast<std::streamsize>(magic.size()));
-  if (magic != step_magic) throw InputError(where + " is not a gouge step checkpoint");
-  std::size_t n = 0;
-  is >> n;
-  is.get();
-  std::error_code ec;
-  const auto size = fs::file_size(file, ec);
-  if (!is || ec || n > size) throw InputError(where + " is truncated or damaged (its record length does not fit the file)");
-  std::string text(n, '\0');
-  is.read(text.data(), static_cast<std::streamsize>(n));
-  experiments::StepRunState state;
-  bool has_sim = false;
-  try {
-    const json j = json::parse(text);
-    for (const auto& r : j.at("records")) state.records.push_back(record_from_json(r));
-    seconds = j.value("wall_seconds", 0.0);
-    state.tau_guess = j.value("tau_guess", 0.0);
-    has_sim = j.value("has_sim", false);
-  } catch (const json::exception& e) {
-    throw InputError(where + " is damaged: its records are not readable (" + e.what() + ")");
-  }
-  if (has_sim) {
-    try {
-      state.layer.emplace(dem::Simulation::load(is));
-    } catch (const dem::CheckpointError& e) {
-      throw InputError(where + ": " + e.what());
-    }
-  }
-  return state;
-}
-
-// One exponential with every parameter (y1, y2 named after the quantity: mu1, mu2 or v1, v2).
-json relaxation_json(const analysis::RelaxationFit& f, bool resolved, const std::string& name) {
-  return {{name + "1", f.y0},         {name + "1_err", f.y0_err}, {name + "2", f.y_inf},
-          {name + "2_err", f.y_inf_err}, {"D_c", f.D_c},         {"D_c_err", f.D_c_err},
-          {"chi2", f.quality.chi2},    {"dof", f.quality.dof},   {"r_squared", f.quality.r_squared},
-          {"resolved", resolved}};
-}
-
-// The two-relaxation fit of mu: every parameter, chi2, and whether each scale is resolved (inside the
-// record, error below 100%, amplitude distinct from zero by 2 sigma).
-json two_json(const experiments::StepFit& f, const experiments::StepCurve& c) {
-  if (!f.mu_two_ok) return nullptr;
-  const auto& t = f.mu_two;
-  const double x_end = c.x.empty() ? 0.0 : c.x.back();
-  return {{"mu2", t.y_inf},           {"mu2_err", t.y_inf_err},    {"A_fast", t.A_fast},
-          {"A_fast_err", t.A_fast_err}, {"D_fast", t.D_fast},       {"D_fast_err", t.D_fast_err},
-          {"A_slow", t.A_slow},         {"A_slow_err", t.A_slow_err}, {"D_slow", t.D_slow},
-          {"D_slow_err", t.D_slow_err}, {"chi2", t.quality.chi2},    {"dof", t.quality.dof},
-          {"r_squared", t.quality.r_squared},
-          {"fast_resolved", !c.x.empty() && experiments::fast_resolved(t, x_end)},
-          {"slow_resolved", !c.x.empty() && experiments::slow_resolved(t, x_end)}};
-}
-
-// Reads a JSON file of a run directory; a file that is not JSON is bad input naming it.
-json read_json(const fs::path& file, const std::string& flag, const std::string& dir) {
-  std::ifstream is(file);
-  try {
-    return json::parse(is);
-  } catch (const json::exception& e) {
-    throw InputError(flag + " '" + dir + "': " + file.filename().string() + " is not readable JSON (" + e.what() + ")");
-  }
-}
 
 // Where a failed run stands: what of it is kept (the checkpoint, if one was written) or that nothing is.
 std::string kept(const fs::path& dir, std::size_t completed, int realizations) {
@@ -231,7 +83,7 @@ void run_step(const StepCliOptions& cli) {
     dir = again;
     if (!fs::exists(dir / "request.json"))
       throw InputError(flag + " '" + dir.string() + "': no request.json in it (not a gouge dem step directory)");
-    request = read_json(dir / "request.json", flag, dir.string());
+    request = io::read_run_json(dir / "request.json", flag, dir.string());
     try {
       overrides = request.at("overrides").get<std::vector<std::string>>();
     } catch (const json::exception& e) {
@@ -243,7 +95,7 @@ void run_step(const StepCliOptions& cli) {
     scene_file = cli.scene;
   }
   if (cli.quick && again.empty()) overrides.insert(overrides.begin(), quick_overrides.begin(), quick_overrides.end());
-  ResolvedStep step = resolve_step_scene(scene_file, overrides);
+  io::ResolvedStep step = io::resolve_step_scene(scene_file, overrides);
   const experiments::StepOptions& options = step.options;
   const dem::Scene& scene = step.spec.scene;
   const int threads = select_dem_threads(cli.threads);
@@ -264,9 +116,9 @@ void run_step(const StepCliOptions& cli) {
   if (!cli.refit.empty()) {  // the recorded realizations of a finished run: average and fit again
     if (!fs::exists(dir / "records.json"))
       throw InputError("--refit '" + dir.string() + "': no records.json in it (a run finished by this version writes it)");
-    const json j = read_json(dir / "records.json", flag, dir.string());
+    const json j = io::read_run_json(dir / "records.json", flag, dir.string());
     try {
-      for (const auto& r : j.at("records")) state.records.push_back(record_from_json(r));
+      for (const auto& r : j.at("records")) state.records.push_back(io::step_record_from_json(r));
       state.tau_guess = j.at("tau_guess").get<double>();
     } catch (const json::exception& e) {
       throw InputError("--refit '" + dir.string() + "': records.json lacks what a record holds (" + e.what() + ")");
@@ -278,15 +130,15 @@ void run_step(const StepCliOptions& cli) {
       throw InputError("--refit '" + dir.string() + "': records.json holds " + std::to_string(state.records.size()) +
                        " realizations, the scene asks for " + std::to_string(options.realizations));
   } else if (!cli.resume.empty() && fs::exists(dir / "step.checkpoint")) {
-    state = load_checkpoint(dir, seconds_before);
+    state = io::load_step_checkpoint(dir, seconds_before);
   }
   auto elapsed = [&] { return seconds_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   const bool show = progress_on_terminal();
   experiments::StepRunEvents events;
   events.checkpoint = [&](const experiments::StepRunState& s) {
     json j{{"records", json::array()}, {"wall_seconds", elapsed()}, {"tau_guess", s.tau_guess}, {"has_sim", s.layer.has_value()}};
-    for (const auto& r : s.records) j["records"].push_back(record_to_json(r));
-    save_checkpoint(dir, j, s.layer ? &*s.layer : nullptr);
+    for (const auto& r : s.records) j["records"].push_back(io::step_record_json(r));
+    io::save_step_checkpoint(dir, j, s.layer ? &*s.layer : nullptr);
   };
   if (show)
     events.progress = [&](experiments::StepPhase phase, const experiments::StepRunState& s) {
@@ -330,7 +182,7 @@ void run_step(const StepCliOptions& cli) {
     rj["records"] = json::array();
     rj["tau_guess"] = tau_guess;
     rj["wall_seconds"] = elapsed();
-    for (const auto& r : records) rj["records"].push_back(record_to_json(r));
+    for (const auto& r : records) rj["records"].push_back(io::step_record_json(r));
     out.write_json("records.json", rj);  // the raw realizations: `gouge dem step --refit DIR` fits them again
   }
   auto& wait_csv = out.open("wait.csv");
@@ -349,7 +201,7 @@ void run_step(const StepCliOptions& cli) {
   // The revision that ran the DEM (a refit keeps it; git_revision is the one that fitted).
   std::string run_revision = gouge::git_revision;
   if (!cli.refit.empty() && fs::exists(dir / "fit.json")) {
-    const json o = read_json(dir / "fit.json", flag, dir.string());
+    const json o = io::read_run_json(dir / "fit.json", flag, dir.string());
     run_revision = o.value("run_git_revision", o.value("git_revision", run_revision));
   }
   const auto nullable = [&](bool ok, double v) { return ok ? json(v) : json(nullptr); };
@@ -400,7 +252,7 @@ void run_step(const StepCliOptions& cli) {
          {"fit_mu_peak", {{"chi2", fit.mu_peak.quality.chi2}, {"dof", fit.mu_peak.quality.dof}, {"r_squared", fit.mu_peak.quality.r_squared},
                           {"mu1", fit.mu_peak.y0}, {"mu2", fit.mu_peak.y_inf}, {"mu2_err", fit.mu_peak.y_inf_err},
                           {"resolved", sum.mu_peak_resolved}}},
-         {"fit_mu_two", two_json(fit, curve)},
+         {"fit_mu_two", io::two_relaxation_json(fit, curve)},
          {"Dc_mu_slow", nullable(two, fit.mu_two.D_slow)},
          {"Dc_mu_slow_err", nullable(two, fit.mu_two.D_slow_err)},
          {"Dc_mu_fast", nullable(two, fit.mu_two.D_fast)},
@@ -411,7 +263,7 @@ void run_step(const StepCliOptions& cli) {
          {"wall_seconds", cli.refit.empty() ? elapsed() : seconds_before},  // the DEM run's cost, also after a refit
          {"threads", threads},
          {"seed", scene.seed},
-         {"scene", scene_json(scene)},
+         {"scene", io::scene_json(scene)},
          {"parameters", step.cfg.used()},
          {"scene_file", again.empty() ? cli.scene : request.value("scene", std::string())},
          {"overrides", overrides},
@@ -427,11 +279,11 @@ void run_step(const StepCliOptions& cli) {
                   {"tau_mu_bottom", nullable(m, fit.mu_bottom.D_c / options.V2)},
                   {"tau_mu_bottom_err", nullable(m, fit.mu_bottom.D_c_err / options.V2)},
                   {"mu_bottom_before", curve.mu_bottom_before},
-                  {"fit_mu_bottom", m ? relaxation_json(fit.mu_bottom, sum.mu_bottom_resolved, "mu") : json(nullptr)},
+                  {"fit_mu_bottom", m ? io::relaxation_json(fit.mu_bottom, sum.mu_bottom_resolved, "mu") : json(nullptr)},
                   {"Dc_v", nullable(m, fit.v_mean.D_c)},
                   {"Dc_v_err", nullable(m, fit.v_mean.D_c_err)},
                   {"v_mean_before", curve.v_mean_before},
-                  {"fit_v_mean", m ? relaxation_json(fit.v_mean, sum.v_mean_resolved, "v") : json(nullptr)}};
+                  {"fit_v_mean", m ? io::relaxation_json(fit.v_mean, sum.v_mean_resolved, "v") : json(nullptr)}};
     j.update(mb);
   }
   // Errors over realizations (delete-one jackknife): they include the correlation along each record and
@@ -461,44 +313,6 @@ void run_step(const StepCliOptions& cli) {
 
 }  // namespace
 
-experiments::StepOptions read_step_options(io::Config& cfg) {
-  experiments::StepOptions o;
-  o.V1 = cfg.number("step.V1", o.V1, io::Range::positive());
-  o.V2 = cfg.number("step.V2", o.V2, io::Range::positive());
-  o.V_prepare = cfg.number("step.V_prepare", o.V_prepare, io::Range::positive());
-  o.prepare_strain = cfg.number("step.prepare_strain", o.prepare_strain, io::Range::non_negative());
-  o.wait_tau = cfg.number("step.wait_tau", o.wait_tau, io::Range::non_negative());
-  o.tau_coefficient = cfg.number("step.tau_coefficient", o.tau_coefficient, io::Range::positive());
-  o.record_tau = cfg.number("step.record_tau", o.record_tau, io::Range::positive());
-  o.samples = static_cast<int>(cfg.integer("step.samples", o.samples, io::Range::closed(10, 1e6)));
-  o.settle_slip = cfg.number("step.settle_slip", o.settle_slip, io::Range::non_negative());
-  o.branch = cfg.boolean("step.branch", o.branch);
-  o.ramp_tau = cfg.number("step.ramp_tau", o.ramp_tau, io::Range::non_negative());
-  o.wait_slip = cfg.number("step.wait_slip", o.wait_slip, io::Range::non_negative());
-  o.before_samples = static_cast<int>(cfg.integer("step.before_samples", o.before_samples, io::Range::closed(2, 1e6)));
-  o.log_samples = static_cast<int>(cfg.integer("step.log_samples", o.log_samples, io::Range::closed(0, 1e5)));
-  o.first_slip = cfg.number("step.first_slip", o.first_slip, io::Range::positive());
-  o.realizations = static_cast<int>(cfg.integer("step.realizations", o.realizations, io::Range::closed(1, 1e5)));
-  o.independent_seeds = cfg.boolean("step.independent_seeds", o.independent_seeds);
-  o.profile_bins = static_cast<int>(cfg.integer("step.profile_bins", o.profile_bins, io::Range::closed(0, 1000)));
-  o.momentum_balance = cfg.boolean("step.momentum_balance", o.momentum_balance);
-  try {
-    experiments::validate(o);
-  } catch (const dem::InvalidParameter& e) {
-    throw from_invalid(e, [](const std::string& field) { return "step." + field; });
-  }
-  return o;
-}
-
-ResolvedStep resolve_step_scene(const std::optional<std::filesystem::path>& scene, const std::vector<std::string>& overrides) {
-  if (scene && std::filesystem::exists(*scene) && !std::filesystem::is_regular_file(*scene))
-    throw InputError("scene file '" + scene->string() + "' is not a file (a directory?): allowed a scene TOML file");
-  ResolvedStep r{io::Config::load(scene, overrides), {}, {}};
-  r.options = read_step_options(r.cfg);
-  r.spec = read_dem_scene(r.cfg, /*with_run=*/false);  // also rejects unknown keys
-  return r;
-}
-
 void add_dem_step_command(CLI::App& dem) {
   auto opts = std::make_shared<StepCliOptions>();
   CLI::App* cmd = dem.add_subcommand("step", "Velocity step V1 -> V2: mu(x) and H(x) after the switch, averaged and fitted");
@@ -511,7 +325,7 @@ void add_dem_step_command(CLI::App& dem) {
                  "A small layer and short protocol that show a velocity step in minutes (scene optional, "
                  "--set overrides it); default --out out/step_quick");
   cmd->add_option("--refit", opts->refit, "Average and fit the recorded realizations of the finished run in DIR again");
-  cmd->footer(std::string(step_keys_help) + "\n" + dem_keys_help());
+  cmd->footer(io::step_keys_help() + "\n" + io::dem_keys_help());
   cmd->callback([opts, cmd] {
     if (opts->quick && cmd->count("--out") == 0) opts->out = "out/step_quick";
     run_step(*opts);

@@ -27,8 +27,8 @@
 #include <toml.hpp>
 
 #include "commands.hpp"
-#include "dem_step_options.hpp"
 #include "errors.hpp"
+#include <gouge/io/dem_scene.hpp>
 #include <gouge/io/output.hpp>
 
 namespace gouge::cli {
@@ -133,7 +133,7 @@ Sweep read_sweep(const fs::path& file) {
   // sweep's bad input, found now rather than when its case would run.
   for (const auto& c : s.cases) {
     try {
-      (void)resolve_step_scene(s.scene, experiments::case_overrides(s.grid, c));
+      (void)io::resolve_step_scene(s.scene, experiments::case_overrides(s.grid, c));
     } catch (const InputError& e) {
       throw InputError("sweep case " + c.id + ": " + e.what());
     }

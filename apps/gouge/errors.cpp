@@ -8,7 +8,7 @@
 #include <gouge/dem/errors.hpp>
 #include <gouge/slider/errors.hpp>
 
-#include "dem_scene.hpp"
+#include <gouge/io/dem_scene.hpp>
 
 namespace gouge::cli {
 
@@ -24,7 +24,7 @@ void with_errors(const std::string& context, const std::function<void()>& f, con
   } catch (const slider::InvalidParameter& e) {
     throw from_invalid(e);
   } catch (const dem::InvalidParameter& e) {
-    throw scene_error(e);
+    throw io::scene_error(e);
   } catch (const slider::SolverFailure& e) {
     throw RunFailure(e.what());
   } catch (const dem::PhysicsFailure& e) {

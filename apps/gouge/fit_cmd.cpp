@@ -26,7 +26,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "dem_scene.hpp"
+#include <gouge/io/dem_scene.hpp>
 #include "errors.hpp"
 #include "fit_campaign.hpp"
 #include "gouge_version.hpp"

@@ -33,8 +33,7 @@
 #include "commands.hpp"
 #include <gouge/io/config.hpp>
 #include "dem_output.hpp"
-#include "dem_scene.hpp"
-#include "dem_step_options.hpp"
+#include <gouge/io/dem_scene.hpp>
 #include "errors.hpp"
 #include "gouge_version.hpp"
 #include <gouge/io/output.hpp>
@@ -100,7 +99,7 @@ std::string readme_text(const json& e, int np) {
     r << "a velocity step V1 = " << num(st.at("V1").get<double>()) << " -> V2 = " << num(st.at("V2").get<double>()) << ", "
       << st.at("realizations").get<std::int64_t>() << " realizations (successive steps on one layer).\n\n";
   } else {
-    r << e.at("shear_steps").get<std::int64_t>() << " shear steps, a sample every " << e.at("sample_every").get<std::int64_t>()
+    r << e.at("io::shear_steps").get<std::int64_t>() << " shear steps, a sample every " << e.at("sample_every").get<std::int64_t>()
       << " steps.\n\n";
   }
   r << "Run (from this directory):\n\n"
@@ -143,14 +142,14 @@ void run_export(const ExportOptions& o) {
   const bool step = is_step_scene(cfg, o.overrides);
   std::optional<experiments::StepOptions> st;
   if (step) {
-    st = read_step_options(cfg);
+    st = io::read_step_options(cfg);
     try {
       experiments::validate(*st);
     } catch (const dem::InvalidParameter& e) {
       throw InputError(e.what());
     }
   }
-  DemRunSpec spec = read_dem_scene(cfg, !step, o.overrides);  // a step scene has no [run] or [output]
+  io::DemRunSpec spec = io::read_dem_scene(cfg, !step, o.overrides);  // a step scene has no [run] or [output]
   if (st) check_exportable(*st);
   const fs::path dir = o.out;
   if (fs::exists(dir) && !fs::is_directory(dir))
@@ -202,7 +201,7 @@ void run_export(const ExportOptions& o) {
   e["scene_file"] = o.scene;
   e["overrides"] = o.overrides;
   e["parameters"] = cfg.used();
-  e["resolved"] = step ? json{{"scene", scene_json(spec.scene)}} : spec_json(spec);
+  e["resolved"] = step ? json{{"scene", io::scene_json(spec.scene)}} : io::spec_json(spec);
   e["grains"] = layer.grains;
   e["bottom_wall_grains"] = layer.bottom_wall_grains;
   e["top_wall_grains"] = layer.top_wall_grains;
@@ -236,9 +235,9 @@ void run_export(const ExportOptions& o) {
     e["thermo_every"] = run.thermo_every;
     deck = lammps::step_deck(layer, run, deck_origin());
   } else {
-    const lammps::ShearRun run = lammps::shear_run(shear_steps(spec, layer.H0), spec.sample_every);
+    const lammps::ShearRun run = lammps::shear_run(io::shear_steps(spec, layer.H0), spec.sample_every);
     total_steps = run.steps;
-    e["shear_steps"] = run.steps;
+    e["io::shear_steps"] = run.steps;
     e["sample_every"] = run.sample_every;
     e["thermo_every"] = run.thermo_every;
     e["transient_strain"] = spec.transient_strain;
@@ -319,8 +318,8 @@ void run_import_step(const fs::path& dir, const fs::path& out_dir, const json& e
   std::optional<fs::path> scene_file;
   if (fs::exists(dir / "scene.toml")) scene_file = dir / "scene.toml";
   io::Config cfg = io::Config::load(scene_file, overrides);
-  const experiments::StepOptions options = read_step_options(cfg);
-  const DemRunSpec spec = read_dem_scene(cfg, false, overrides);
+  const experiments::StepOptions options = io::read_step_options(cfg);
+  const io::DemRunSpec spec = io::read_dem_scene(cfg, false, overrides);
   const double tau = st.at("tau_guess").get<double>(), dt = spec.scene.dt;
   const experiments::StepSchedule s = experiments::step_schedule(options, e.at("H0").get<double>(), tau, dt);
   if (s.wait_steps != st.at("wait_steps").get<std::int64_t>() || s.record_steps != st.at("record_steps").get<std::int64_t>() ||
@@ -405,7 +404,7 @@ void run_import(const ImportOptions& o) {
   if (!fs::exists(series_path))
     throw InputError("'" + series_path.string() + "' does not exist: run the deck first (" + (dir / "run.sh").string() + ")");
 
-  const lammps::ShearRun run{e.at("shear_steps").get<std::int64_t>(), e.at("sample_every").get<std::int64_t>(),
+  const lammps::ShearRun run{e.at("io::shear_steps").get<std::int64_t>(), e.at("sample_every").get<std::int64_t>(),
                              e.at("thermo_every").get<std::int64_t>()};
   const double transient = e.at("transient_strain").get<double>();
   const experiments::ShearLoading loading{e.at("V").get<double>(), e.at("P").get<double>(), e.at("m").get<double>()};
@@ -418,7 +417,7 @@ void run_import(const ImportOptions& o) {
           // dem run also writes the step N itself; up to sample_every - 1 steps of the end are not sampled here).
           throw InputError("'" + series_path.string() + "' ends at step " + std::to_string(x.found) +
                            "; export.json expects samples up to step " + std::to_string(x.expected) +
-                           " of shear_steps = " + std::to_string(run.steps) + " (the LAMMPS run did not finish: see " +
+                           " of io::shear_steps = " + std::to_string(run.steps) + " (the LAMMPS run did not finish: see " +
                            (dir / lammps::log_file_name).string() + ")");
         }
       });
@@ -439,7 +438,7 @@ void run_import(const ImportOptions& o) {
   s["export_git_revision"] = e.at("git_revision");
   s["particles"] = grains;
   s["wall_particles"] = e.at("wall_grains");
-  s["shear_steps"] = run.steps;
+  s["io::shear_steps"] = run.steps;
   s["dt"] = e.at("dt");
   s["mpi_ranks"] = last ? last->procs : 0;
   s["shear_seconds"] = or_null(loop_seconds);

@@ -13,8 +13,7 @@
 
 #include "commands.hpp"
 #include <gouge/io/config.hpp>
-#include "dem_scene.hpp"
-#include "dem_step_options.hpp"
+#include <gouge/io/dem_scene.hpp>
 #include "errors.hpp"
 #include "gouge_version.hpp"
 #include <gouge/io/output.hpp>
@@ -89,9 +88,9 @@ std::string show(const io::Config& cfg, const std::string& command) {
       const std::string key = table.empty() ? leaf : table + "." + leaf;
       std::string note = r->fallback.is_null() ? "no default" : "default " + toml_of(r->fallback);
       if (!r->allowed.empty()) note += "; allowed " + r->allowed;
-      const std::string unit = !r->value.is_number() && !r->value.is_object() ? dem_key_note(key)
+      const std::string unit = !r->value.is_number() && !r->value.is_object() ? io::dem_key_note(key)
                                : command == "slider"                            ? slider_unit(key)
-                                                                                : dem_key_note(key);
+                                                                                : io::dem_key_note(key);
       if (!unit.empty()) note += "; " + unit;
       // A key the scene leaves to its default is shown commented out: the rerun resolves it the same way, and
       // keys that only some choices allow (solver.jacobian_I_eps, not with rate-and-state) are not set by it.
@@ -110,10 +109,10 @@ void run_show(const ShowOptions& o) {
     if (command == "slider") {
       (void)io::read_slider_scene(cfg);
     } else if (command == "dem step") {
-      read_step_options(cfg);
-      read_dem_scene(cfg, /*with_run=*/false);
+      (void)io::read_step_options(cfg);
+      io::read_dem_scene(cfg, /*with_run=*/false);
     } else {
-      read_dem_scene(cfg, /*with_run=*/true, o.overrides);
+      io::read_dem_scene(cfg, /*with_run=*/true, o.overrides);
     }
   });
   std::cout << show(cfg, command);

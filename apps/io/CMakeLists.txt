@@ -7,6 +7,8 @@ add_library(gouge_io
   src/output.cpp
   src/params.cpp
   src/slider_scene.cpp
+  src/dem_scene.cpp
+  src/step_records.cpp
 )
 add_library(gouge::io ALIAS gouge_io)
 target_compile_features(gouge_io PUBLIC cxx_std_20)
@@ -15,5 +17,5 @@ target_include_directories(gouge_io PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_include_directories(gouge_io PRIVATE $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>)  # gouge_version.hpp
 add_dependencies(gouge_io gouge_version_header)
-target_link_libraries(gouge_io PUBLIC gouge::experiments gouge::slider gouge::friction nlohmann_json::nlohmann_json
+target_link_libraries(gouge_io PUBLIC gouge::experiments gouge::analysis gouge::dem gouge::slider gouge::friction nlohmann_json::nlohmann_json
                                PRIVATE toml11::toml11 $<BUILD_INTERFACE:gouge_warnings>)

@@ -1,23 +1,23 @@
 // SPDX-License-Identifier: MIT
-// `gouge dem run` scenes: TOML keys -> dem::Scene + run/output options, checked before any output exists.
+// DEM scenes: TOML keys -> dem::Scene + run/output options (`gouge dem run`) and the [step] keys of a velocity
+// step (`gouge dem step`, `sweep`, `export-lammps`), checked before any output exists.
 #pragma once
 
 #include <cstdint>
-#include <functional>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
-#include <gouge/dem/scene.hpp>
 #include <nlohmann/json.hpp>
 
-#include <gouge/dem/errors.hpp>
-#include <gouge/io/config.hpp>
+#include "gouge/dem/errors.hpp"
+#include "gouge/dem/scene.hpp"
+#include "gouge/experiments/velocity_step.hpp"
+#include "gouge/io/config.hpp"
+#include "gouge/io/errors.hpp"
 
-#include "errors.hpp"
-
-namespace gouge::cli {
+namespace gouge::io {
 
 // How long the shear phase lasts: exactly one of [run] strain, slip, steps.
 enum class RunLength { strain, slip, steps };
@@ -46,7 +46,7 @@ struct DemRunSpec {
 // commands that drive the shear themselves (gouge dem step).
 // overrides are the --set KEY=VALUE texts: an overridden run length (run.strain|slip|steps) or sampling
 // key (run.sample_every|sample_interval) supersedes the scene file's alternative instead of clashing.
-DemRunSpec read_dem_scene(io::Config& cfg, bool with_run = true, const std::vector<std::string>& overrides = {});
+DemRunSpec read_dem_scene(Config& cfg, bool with_run = true, const std::vector<std::string>& overrides = {});
 
 // Shear steps of the run given the thickness H0 at the start of shear (used only for a strain length).
 std::int64_t shear_steps(const DemRunSpec& spec, double H0);
@@ -62,18 +62,25 @@ std::string dem_keys_help();
 // key without a note.
 std::string dem_key_note(const std::string& key);
 
-// OpenMP threads of one DEM run: --threads when given, else OMP_NUM_THREADS when set, else 1. One thread by
-// default because on the 2-core reference host two threads were slower than one for the 2 048-grain bench
-// scene (speed-up 0.81 with spinning waits, 0.30 with the passive waits gouge uses; docs/bench-dem.md).
-// Sets the OpenMP thread count and returns it.
-int select_dem_threads(std::optional<int> requested);
-
-// Shared by the dem subcommands that read a scene (run, export-lammps): the positional scene file and the
-// repeatable --set KEY=VALUE overrides.
-void add_scene_options(CLI::App& cmd, std::string& scene, std::vector<std::string>& overrides, const std::string& scene_help);
-
 // A parameter error of the engine as the scene key's: from its fields, the engine's field named as its scene key;
 // an error without field data (not one field's range) as the engine words it.
-InputError scene_error(const dem::InvalidParameter& e);
+[[nodiscard]] InputError scene_error(const dem::InvalidParameter& e);
 
-}  // namespace gouge::cli
+// The key reference of the [step] keys (`gouge dem step --help`).
+[[nodiscard]] std::string step_keys_help();
+
+// Reads every step.* key with its type and range checked, then experiments::validate (its field named as the
+// key, step.FIELD); throws InputError.
+[[nodiscard]] experiments::StepOptions read_step_options(Config& cfg);
+
+// A step scene resolved: the scene file (if any) with the overrides, its [step] keys and its engine keys, every
+// key checked and unknown keys refused (InputError, one message). Touches no file besides the scene.
+struct ResolvedStep {
+  Config cfg;
+  experiments::StepOptions options;
+  DemRunSpec spec;
+};
+[[nodiscard]] ResolvedStep resolve_step_scene(const std::optional<std::filesystem::path>& scene,
+                                              const std::vector<std::string>& overrides);
+
+}  // namespace gouge::io

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // `gouge dem run` scene keys: one table gives the key, the engine field, the range and the help text.
-#include "dem_scene.hpp"
+#include "gouge/io/dem_scene.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -13,10 +13,9 @@
 #include <gouge/dem/errors.hpp>
 #include <gouge/dem/steps.hpp>
 
-#include "errors.hpp"
-#include <gouge/io/output.hpp>
+#include "gouge/io/output.hpp"
 
-namespace gouge::cli {
+namespace gouge::io {
 
 namespace {
 
@@ -26,42 +25,42 @@ namespace {
 struct NumberKey {
   const char* key;
   double dem::Scene::*field;
-  io::Range range;
+  Range range;
   const char* meaning;
 };
 
 const std::vector<NumberKey>& number_keys() {
   static const std::vector<NumberKey> keys = {
-      {"geometry.L", &dem::Scene::L, io::Range::at_least(3.0), "box edge in x and y (periodic) [d]"},
-      {"geometry.H", &dem::Scene::H, io::Range::positive(), "target gouge thickness, sets the grain count if n_grains = 0 [d]"},
-      {"geometry.packing_fraction", &dem::Scene::packing_fraction, io::Range::positive(),
+      {"geometry.L", &dem::Scene::L, Range::at_least(3.0), "box edge in x and y (periodic) [d]"},
+      {"geometry.H", &dem::Scene::H, Range::positive(), "target gouge thickness, sets the grain count if n_grains = 0 [d]"},
+      {"geometry.packing_fraction", &dem::Scene::packing_fraction, Range::positive(),
        "packing fraction used to derive the grain count from H, also <= 0.74"},
-      {"loading.P", &dem::Scene::P, io::Range::positive(), "normal pressure on the top wall [k/d]"},
-      {"loading.V", &dem::Scene::V, io::Range::any(), "x velocity of the top wall during shear [d sqrt(k/m)]"},
-      {"loading.wall_mass", &dem::Scene::wall_mass, io::Range::positive(), "mass M of the top wall, M H'' = F_z - P L^2 [m]"},
-      {"contact.k", &dem::Scene::k, io::Range::positive(), "normal spring stiffness [k]"},
-      {"contact.k_t", &dem::Scene::k_t, io::Range::non_negative(), "tangential spring stiffness [k]"},
-      {"contact.mu_e", &dem::Scene::mu_e, io::Range::non_negative(), "grain-grain and grain-wall Coulomb coefficient"},
-      {"contact.zeta", &dem::Scene::zeta, io::Range::non_negative(), "normal viscous damping [sqrt(k m)]"},
-      {"contact.m", &dem::Scene::m, io::Range::positive(), "mass of every grain [m]"},
-      {"numerics.dt", &dem::Scene::dt, io::Range::any(), "time step, 0 < dt <= 0.2 (collision time ~2.2) [sqrt(m/k)]"},
-      {"numerics.skin", &dem::Scene::skin, io::Range::positive(), "Verlet-list skin, also < L/2 - 1 [d]"},
-      {"numerics.max_overlap", &dem::Scene::max_overlap, io::Range::open(0.0, 1.0),
+      {"loading.P", &dem::Scene::P, Range::positive(), "normal pressure on the top wall [k/d]"},
+      {"loading.V", &dem::Scene::V, Range::any(), "x velocity of the top wall during shear [d sqrt(k/m)]"},
+      {"loading.wall_mass", &dem::Scene::wall_mass, Range::positive(), "mass M of the top wall, M H'' = F_z - P L^2 [m]"},
+      {"contact.k", &dem::Scene::k, Range::positive(), "normal spring stiffness [k]"},
+      {"contact.k_t", &dem::Scene::k_t, Range::non_negative(), "tangential spring stiffness [k]"},
+      {"contact.mu_e", &dem::Scene::mu_e, Range::non_negative(), "grain-grain and grain-wall Coulomb coefficient"},
+      {"contact.zeta", &dem::Scene::zeta, Range::non_negative(), "normal viscous damping [sqrt(k m)]"},
+      {"contact.m", &dem::Scene::m, Range::positive(), "mass of every grain [m]"},
+      {"numerics.dt", &dem::Scene::dt, Range::any(), "time step, 0 < dt <= 0.2 (collision time ~2.2) [sqrt(m/k)]"},
+      {"numerics.skin", &dem::Scene::skin, Range::positive(), "Verlet-list skin, also < L/2 - 1 [d]"},
+      {"numerics.max_overlap", &dem::Scene::max_overlap, Range::open(0.0, 1.0),
        "blow-up threshold: an overlap beyond this fraction of d stops the run (exit 3)"},
       {"numerics.wall_jitter", &dem::Scene::wall_jitter, {0.0, 0.5, false, true}, "random z offset of wall grains [d]"},
-      {"preparation.insert_packing_fraction", &dem::Scene::insert_packing_fraction, io::Range::positive(),
+      {"preparation.insert_packing_fraction", &dem::Scene::insert_packing_fraction, Range::positive(),
        "packing fraction of the loose random insertion, also <= 0.4"},
-      {"preparation.max_time", &dem::Scene::prepare_max_time, io::Range::positive(),
+      {"preparation.max_time", &dem::Scene::prepare_max_time, Range::positive(),
        "give up compressing after this time [sqrt(m/k)]"},
-      {"preparation.settle_time", &dem::Scene::settle_time, io::Range::non_negative(),
+      {"preparation.settle_time", &dem::Scene::settle_time, Range::non_negative(),
        "settled = criteria hold continuously this long [sqrt(m/k)]"},
-      {"preparation.settle_pressure_tol", &dem::Scene::settle_pressure_tol, io::Range::positive(),
+      {"preparation.settle_pressure_tol", &dem::Scene::settle_pressure_tol, Range::positive(),
        "settled needs |F_z/L^2 - P| < tol P"},
-      {"preparation.settle_kinetic_energy", &dem::Scene::settle_kinetic_energy, io::Range::positive(),
+      {"preparation.settle_kinetic_energy", &dem::Scene::settle_kinetic_energy, Range::positive(),
        "settled needs kinetic energy per grain < this P d^3"},
-      {"preparation.compress_speed_max", &dem::Scene::compress_speed_max, io::Range::positive(),
+      {"preparation.compress_speed_max", &dem::Scene::compress_speed_max, Range::positive(),
        "cap on the top-wall z speed while compressing [d sqrt(k/m)]"},
-      {"preparation.compress_wall_mass", &dem::Scene::compress_wall_mass, io::Range::positive(),
+      {"preparation.compress_wall_mass", &dem::Scene::compress_wall_mass, Range::positive(),
        "top-wall mass while compressing (a light wall settles faster) [m]"},
   };
   return keys;
@@ -90,14 +89,14 @@ std::string format_default(double v) {
 
 // The same for a scene read from cfg: a grain count derived from the box (geometry.n_grains = 0) is named as
 // derived from the keys the user set, not as a key the user never wrote.
-InputError scene_error(const dem::InvalidParameter& e, const dem::Scene& s, const io::Config& cfg) {
-  if (e.field() != "n_grains" || s.n_grains != 0) return cli::scene_error(e);
+InputError scene_error(const dem::InvalidParameter& e, const dem::Scene& s, const Config& cfg) {
+  if (e.field() != "n_grains" || s.n_grains != 0) return io::scene_error(e);
   std::string set, others;
   int n_set = 0;
   for (const char* key : {"geometry.L", "geometry.H", "geometry.packing_fraction"}) {
     const auto it = cfg.resolved().find(key);
     if (it == cfg.resolved().end()) continue;  // every one is read before validation
-    const std::string shown = std::string(key) + " = " + io::shortest(it->second.value.get<double>());
+    const std::string shown = std::string(key) + " = " + shortest(it->second.value.get<double>());
     if (it->second.given) {
       set += (set.empty() ? "" : " and ") + ("'" + shown + "'");
       ++n_set;
@@ -115,7 +114,7 @@ InputError scene_error(const dem::InvalidParameter& e, const dem::Scene& s, cons
 // Among alternative keys present in cfg, the one overridden on the command line (if exactly one is)
 // wins: the others are marked read and returned as superseded, so `--set run.steps=100` shortens a
 // scene that gives run.strain.
-std::set<std::string> supersede(io::Config& cfg, const std::vector<std::string>& alternatives,
+std::set<std::string> supersede(Config& cfg, const std::vector<std::string>& alternatives,
                                 const std::vector<std::string>& overrides) {
   std::vector<std::string> overridden;
   for (const auto& key : alternatives)
@@ -141,15 +140,15 @@ InputError scene_error(const dem::InvalidParameter& e) {
   return from_invalid(e, key_of_field);
 }
 
-DemRunSpec read_dem_scene(io::Config& cfg, bool with_run, const std::vector<std::string>& overrides) {
+DemRunSpec read_dem_scene(Config& cfg, bool with_run, const std::vector<std::string>& overrides) {
   DemRunSpec spec;
   dem::Scene& s = spec.scene;
   for (const auto& k : number_keys()) s.*k.field = cfg.number(k.key, s.*k.field, k.range);
-  s.n_grains = cfg.integer("geometry.n_grains", s.n_grains, io::Range::non_negative());
+  s.n_grains = cfg.integer("geometry.n_grains", s.n_grains, Range::non_negative());
   s.sliding_rule = *dem::sliding_rule_named(
       cfg.choice("contact.sliding_rule", std::string(dem::name(s.sliding_rule)), {"paper", "linear_history"}));
   s.seed = static_cast<std::uint64_t>(
-      cfg.integer("numerics.seed", static_cast<std::int64_t>(s.seed), io::Range::non_negative()));
+      cfg.integer("numerics.seed", static_cast<std::int64_t>(s.seed), Range::non_negative()));
   s.walls = true;  // a shear run needs both walls
 
   if (!with_run) {  // engine keys only (gouge dem step): [run] and [output] keys are unknown here
@@ -172,13 +171,13 @@ DemRunSpec read_dem_scene(io::Config& cfg, bool with_run, const std::vector<std:
                      (lengths == 0 ? "none is given" : "more than one is given"));
   if (has_strain) {
     spec.length_kind = RunLength::strain;
-    spec.length = *cfg.number("run.strain", io::Range::positive());
+    spec.length = *cfg.number("run.strain", Range::positive());
   } else if (has_slip) {
     spec.length_kind = RunLength::slip;
-    spec.length = *cfg.number("run.slip", io::Range::positive());
+    spec.length = *cfg.number("run.slip", Range::positive());
   } else {
     spec.length_kind = RunLength::steps;
-    spec.length = static_cast<double>(*cfg.integer("run.steps", io::Range::at_least(1)));
+    spec.length = static_cast<double>(*cfg.integer("run.steps", Range::at_least(1)));
   }
   if (spec.length_kind != RunLength::steps && s.V != 0.0) {
     // Estimated with the target H (H0 is known only after the preparation); keeps the step count an integer.
@@ -193,26 +192,26 @@ DemRunSpec read_dem_scene(io::Config& cfg, bool with_run, const std::vector<std:
   if (given("run.sample_every") && given("run.sample_interval"))
     throw InputError("[run] takes one of sample_every (steps) or sample_interval (time), not both");
   if (given("run.sample_interval")) {
-    const double interval = *cfg.number("run.sample_interval", io::Range::positive());
+    const double interval = *cfg.number("run.sample_interval", Range::positive());
     spec.sample_every = std::max<std::int64_t>(1, dem::steps_for(interval, s.dt));
   } else {
-    spec.sample_every = cfg.integer("run.sample_every", spec.sample_every, io::Range::at_least(1));
+    spec.sample_every = cfg.integer("run.sample_every", spec.sample_every, Range::at_least(1));
   }
-  spec.transient_strain = cfg.number("run.transient_strain", spec.transient_strain, io::Range::non_negative());
+  spec.transient_strain = cfg.number("run.transient_strain", spec.transient_strain, Range::non_negative());
 
   // [output]
   spec.series = cfg.boolean("output.series", true);
   spec.profile = cfg.boolean("output.profile", false);
   if (spec.profile) {
-    spec.profile_bins = cfg.integer("output.profile_bins", spec.profile_bins, io::Range::closed(1, 10000));
-    spec.profile_every = cfg.integer("output.profile_every", spec.sample_every, io::Range::at_least(1));
+    spec.profile_bins = cfg.integer("output.profile_bins", spec.profile_bins, Range::closed(1, 10000));
+    spec.profile_every = cfg.integer("output.profile_every", spec.sample_every, Range::at_least(1));
   } else {
     cfg.accept("output.profile_bins");
     cfg.accept("output.profile_every");
   }
   spec.snapshots = cfg.boolean("output.snapshots", false);
   if (spec.snapshots) {
-    spec.snapshot_every = cfg.integer("output.snapshot_every", 10 * spec.sample_every, io::Range::at_least(1));
+    spec.snapshot_every = cfg.integer("output.snapshot_every", 10 * spec.sample_every, Range::at_least(1));
     spec.snapshot_walls = cfg.boolean("output.snapshot_walls", true);
     spec.snapshot_format = cfg.choice("output.snapshot_format", "vtk", {"vtk", "xyz"});
   } else {
@@ -232,11 +231,11 @@ DemRunSpec read_dem_scene(io::Config& cfg, bool with_run, const std::vector<std:
                        : spec.length * (spec.length_kind == RunLength::strain ? s.H : 1.0) / (std::abs(s.V) * s.dt);
   const double grains = static_cast<double>(dem::grain_count(s)) + 2.0 * s.L * s.L;
   double bytes = 0.0;
-  if (spec.series) bytes += io::csv_bytes(steps / static_cast<double>(spec.sample_every), 9);
-  if (spec.profile) bytes += io::csv_bytes(steps / static_cast<double>(spec.profile_every) * static_cast<double>(spec.profile_bins), 5);
-  if (spec.snapshots) bytes += io::csv_bytes(steps / static_cast<double>(spec.snapshot_every) * grains, 11);
-  io::limit_output_size(cfg, bytes, "series.csv, profile.csv and snapshots/ over about " + io::shortest(std::round(steps)) +
-                                    " shear steps of " + io::shortest(grains) + " grains");
+  if (spec.series) bytes += csv_bytes(steps / static_cast<double>(spec.sample_every), 9);
+  if (spec.profile) bytes += csv_bytes(steps / static_cast<double>(spec.profile_every) * static_cast<double>(spec.profile_bins), 5);
+  if (spec.snapshots) bytes += csv_bytes(steps / static_cast<double>(spec.snapshot_every) * grains, 11);
+  limit_output_size(cfg, bytes, "series.csv, profile.csv and snapshots/ over about " + shortest(std::round(steps)) +
+                                    " shear steps of " + shortest(grains) + " grains");
   cfg.reject_unknown();
   return spec;
 }
@@ -253,11 +252,11 @@ std::int64_t shear_steps(const DemRunSpec& spec, double H0) {
 
 nlohmann::json scene_json(const dem::Scene& s) {
   nlohmann::json j;
-  for (const auto& k : number_keys()) io::set_dotted(j, k.key, s.*k.field);
-  io::set_dotted(j, "geometry.n_grains", s.n_grains);
-  io::set_dotted(j, "contact.sliding_rule", std::string(dem::name(s.sliding_rule)));
-  io::set_dotted(j, "geometry.n_grains_resolved", dem::grain_count(s));
-  io::set_dotted(j, "numerics.seed", s.seed);
+  for (const auto& k : number_keys()) set_dotted(j, k.key, s.*k.field);
+  set_dotted(j, "geometry.n_grains", s.n_grains);
+  set_dotted(j, "contact.sliding_rule", std::string(dem::name(s.sliding_rule)));
+  set_dotted(j, "geometry.n_grains_resolved", dem::grain_count(s));
+  set_dotted(j, "numerics.seed", s.seed);
   return j;
 }
 
@@ -342,10 +341,76 @@ std::string dem_key_note(const std::string& key) {
   return it == others.end() ? std::string() : it->second;
 }
 
-void add_scene_options(CLI::App& cmd, std::string& scene, std::vector<std::string>& overrides, const std::string& scene_help) {
-  cmd.add_option("scene", scene, scene_help);
-  cmd.add_option("--set", overrides, "override a scene key, KEY=VALUE (repeatable), e.g. --set loading.P=1e-4")
-      ->allow_extra_args(false);
+std::string step_keys_help() {
+  return
+    "Velocity-step keys (besides the `gouge dem run` scene keys below, except [run] and [output]):\n"
+    "  step.V1               velocity before the step            default 1e-5, > 0\n"
+    "  step.V2               velocity after the step             default 3e-3, > 0, != V1\n"
+    "  step.V_prepare        preparation shear velocity          default 1e-3, > 0\n"
+    "  step.prepare_strain   preparation shear strain            default 1.0, >= 0\n"
+    "  step.wait_tau         wait at V1 before each step [tau]   default 5, >= 0\n"
+    "  step.settle_slip      after the preparation, slip at V1 [d] default 0, >= 0\n"
+    "  step.branch           each step on a copy; the layer stays at V1 (time origins on one V1 run)\n"
+    "                                                            default false\n"
+    "  step.ramp_tau         drops to V1 as log ramps [tau]      default 0 (a jump), >= 0\n"
+    "  step.wait_slip        and at least this slip at V1 [d]    default 0, >= 0 (wait = max of both)\n"
+    "  step.before_samples   means recorded over the wait        default 20, >= 2 (-> DIR/wait.csv)\n"
+    "  step.tau_coefficient  c of tau_guess = c H sqrt(m/(P d))  default 1.0, > 0\n"
+    "  step.record_tau       recording after the switch [tau]    default 6, > 0\n"
+    "  step.samples          uniform samples per realization     default 120, >= 10\n"
+    "  step.log_samples      plus log-spaced sample edges        default 0, >= 0\n"
+    "  step.first_slip       first log-spaced sample width [d]   default 0.005, > 0\n"
+    "  step.realizations     ensemble size                       default 4, >= 1\n"
+    "  step.independent_seeds  fresh layer (seed + r) per realization instead of successive\n"
+    "                        steps on one layer                  default false\n"
+    "  step.profile_bins     velocity-profile bins (0 = none)    default 0, in [0, 1000]\n"
+    "  step.momentum_balance also record the bottom-wall traction and the grains' mean x velocity\n"
+    "                        (the layer's momentum balance)      default false\n"
+    "Outputs: DIR/step.csv (x,mu,mu_err,H,H_err: ensemble means and standard errors against the slip\n"
+    "after the switch; with step.momentum_balance also mu_bottom,mu_bottom_err,v_mean,v_mean_err: the\n"
+    "bottom-wall traction and the grains' mean x velocity / V2), DIR/fit.json (D_c and tau from mu and\n"
+    "from H, and with step.momentum_balance from mu_bottom and v_mean, with standard errors, the fits'\n"
+    "chi2), DIR/profile.csv (x,z,vx_over_V2) when step.profile_bins > 0. DIR/fit.json appears last: its\n"
+    "presence means the run is complete. DIR/step.checkpoint is written atomically after the\n"
+    "preparation and after every realization; `gouge dem step --resume DIR` continues from it.\n";
 }
 
-}  // namespace gouge::cli
+experiments::StepOptions read_step_options(Config& cfg) {
+  experiments::StepOptions o;
+  o.V1 = cfg.number("step.V1", o.V1, Range::positive());
+  o.V2 = cfg.number("step.V2", o.V2, Range::positive());
+  o.V_prepare = cfg.number("step.V_prepare", o.V_prepare, Range::positive());
+  o.prepare_strain = cfg.number("step.prepare_strain", o.prepare_strain, Range::non_negative());
+  o.wait_tau = cfg.number("step.wait_tau", o.wait_tau, Range::non_negative());
+  o.tau_coefficient = cfg.number("step.tau_coefficient", o.tau_coefficient, Range::positive());
+  o.record_tau = cfg.number("step.record_tau", o.record_tau, Range::positive());
+  o.samples = static_cast<int>(cfg.integer("step.samples", o.samples, Range::closed(10, 1e6)));
+  o.settle_slip = cfg.number("step.settle_slip", o.settle_slip, Range::non_negative());
+  o.branch = cfg.boolean("step.branch", o.branch);
+  o.ramp_tau = cfg.number("step.ramp_tau", o.ramp_tau, Range::non_negative());
+  o.wait_slip = cfg.number("step.wait_slip", o.wait_slip, Range::non_negative());
+  o.before_samples = static_cast<int>(cfg.integer("step.before_samples", o.before_samples, Range::closed(2, 1e6)));
+  o.log_samples = static_cast<int>(cfg.integer("step.log_samples", o.log_samples, Range::closed(0, 1e5)));
+  o.first_slip = cfg.number("step.first_slip", o.first_slip, Range::positive());
+  o.realizations = static_cast<int>(cfg.integer("step.realizations", o.realizations, Range::closed(1, 1e5)));
+  o.independent_seeds = cfg.boolean("step.independent_seeds", o.independent_seeds);
+  o.profile_bins = static_cast<int>(cfg.integer("step.profile_bins", o.profile_bins, Range::closed(0, 1000)));
+  o.momentum_balance = cfg.boolean("step.momentum_balance", o.momentum_balance);
+  try {
+    experiments::validate(o);
+  } catch (const dem::InvalidParameter& e) {
+    throw from_invalid(e, [](const std::string& field) { return "step." + field; });
+  }
+  return o;
+}
+
+ResolvedStep resolve_step_scene(const std::optional<std::filesystem::path>& scene, const std::vector<std::string>& overrides) {
+  if (scene && std::filesystem::exists(*scene) && !std::filesystem::is_regular_file(*scene))
+    throw InputError("scene file '" + scene->string() + "' is not a file (a directory?): allowed a scene TOML file");
+  ResolvedStep r{Config::load(scene, overrides), {}, {}};
+  r.options = read_step_options(r.cfg);
+  r.spec = read_dem_scene(r.cfg, /*with_run=*/false);  // also rejects unknown keys
+  return r;
+}
+
+}  // namespace gouge::io

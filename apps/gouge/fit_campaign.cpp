@@ -17,6 +17,7 @@
 
 #include "errors.hpp"
 #include "gouge_version.hpp"
+#include <gouge/io/campaign.hpp>
 #include <gouge/io/output.hpp>
 
 namespace gouge::cli {
@@ -30,107 +31,6 @@ using nlohmann::json;
 constexpr const char* law_measure = "mu.1";
 
 json finite(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
-
-experiments::Trace trace_from(const json& j) {
-  experiments::Trace t;
-  t.x = j.at("x").get<std::vector<double>>();
-  t.t = j.at("t").get<std::vector<double>>();
-  t.mu_top = j.at("mu_top").get<std::vector<double>>();
-  t.mu_bottom = j.at("mu_bottom").get<std::vector<double>>();
-  t.mu = j.at("mu").get<std::vector<double>>();
-  t.H = j.at("H").get<std::vector<double>>();
-  t.v = j.at("v").get<std::vector<double>>();
-  const std::size_t n = t.x.size();
-  for (const auto* v : {&t.t, &t.mu_top, &t.mu_bottom, &t.mu, &t.H, &t.v})
-    if (v->size() != n) throw std::runtime_error("a trace's columns differ in length");
-  return t;
-}
-experiments::GateResult gate_from(const json& j) {
-  experiments::GateResult g;
-  g.passed = j.at("passed").get<bool>();
-  g.extensions = j.at("extensions").get<int>();
-  g.window_slip = j.at("window_slip").get<double>();
-  g.drift_H = j.at("drift_H").get<double>();
-  g.drift_H_err = j.at("drift_H_err").get<double>();
-  g.drift_mu = j.at("drift_mu").get<double>();
-  g.drift_mu_err = j.at("drift_mu_err").get<double>();
-  return g;
-}
-experiments::LayerRecord layer_from(const json& j) {
-  experiments::LayerRecord r;
-  r.seed = j.at("seed").get<std::uint64_t>();
-  r.grains = j.at("grains").get<std::size_t>();
-  r.H_prepared = j.at("H_prepared").get<double>();
-  r.gate = gate_from(j.at("gate"));
-  r.v1 = trace_from(j.at("v1"));
-  for (const auto& o : j.at("origins")) {
-    experiments::OriginRecord org;
-    org.slip = o.at("slip").get<double>();
-    org.H_before = o.at("H_before").get<double>();
-    org.mu_top_before = o.at("mu_top_before").get<double>();
-    org.mu_bottom_before = o.at("mu_bottom_before").get<double>();
-    org.mu_before = o.at("mu_before").get<double>();
-    org.v_before = o.at("v_before").get<double>();
-    org.drift = gate_from(o.at("drift"));
-    for (const auto& b : o.at("branches")) {
-      experiments::BranchRecord br;
-      br.V2 = b.at("V2").get<double>();
-      br.window_slip = b.at("window_slip").get<double>();
-      br.after = trace_from(b.at("after"));
-      org.branches.push_back(std::move(br));
-    }
-    r.origins.push_back(std::move(org));
-  }
-  return r;
-}
-
-json read_json(const fs::path& p) {
-  std::ifstream is(p);
-  if (!is) throw InputError("cannot read '" + p.string() + "'");
-  try {
-    return json::parse(is);
-  } catch (const std::exception& e) {
-    throw InputError("'" + p.string() + "' is not valid JSON: " + e.what());
-  }
-}
-
-std::vector<experiments::LayerGroup> read_groups(const fs::path& dir, json& provenance) {
-  const json campaign = read_json(dir / "campaign.json");
-  std::vector<experiments::LayerGroup> groups;
-  for (const auto& g : campaign.at("groups")) {
-    experiments::LayerGroup lg;
-    lg.name = g.at("name").get<std::string>();
-    const json& sc = g.at("scene");
-    lg.scene.P = sc.at("loading").at("P").get<double>();
-    lg.scene.L = sc.at("geometry").at("L").get<double>();
-    lg.scene.H = sc.at("geometry").at("H").get<double>();
-    lg.scene.m = sc.at("contact").at("m").get<double>();
-    const json& pr = g.at("protocol");
-    lg.protocol.V1 = pr.at("V1").get<double>();
-    lg.protocol.V2 = pr.at("V2").get<std::vector<double>>();
-    json files = json::array();
-    const int layers = g.at("layers").get<int>();
-    const auto first = g.at("first_seed").get<std::uint64_t>();
-    for (int k = 0; k < layers; ++k) {
-      const fs::path p = dir / lg.name / ("layer_" + std::to_string(first + static_cast<std::uint64_t>(k)) + ".json");
-      if (!fs::exists(p)) continue;  // not run yet
-      const json j = read_json(p);
-      if (normalized_scene(j.value("scene", json())) != normalized_scene(sc) || j.value("protocol", json()) != pr)
-        throw InputError("layer file '" + p.string() + "' was made with another scene or protocol than campaign.json says");
-      try {
-        lg.layers.push_back(layer_from(j));
-      } catch (const std::exception& e) {
-        throw InputError("layer file '" + p.string() + "' is not a layer record: " + e.what());
-      }
-      files.push_back(json{{"file", fs::relative(p, dir).string()}, {"git_revision", j.value("git_revision", "")},
-                           {"wall_seconds", j.value("wall_seconds", 0.0)}});
-    }
-    provenance[lg.name] = files;
-    if (!lg.layers.empty()) groups.push_back(std::move(lg));
-  }
-  if (groups.empty()) throw InputError("campaign '" + dir.string() + "' has no finished layer yet");
-  return groups;
-}
 
 json mode_fit_json(const std::optional<analysis::ModeFit>& f) {
   if (!f) return nullptr;
@@ -175,17 +75,10 @@ json jackknife_json(const std::optional<analysis::JackknifeResult>& j, const std
 
 }  // namespace
 
-nlohmann::json normalized_scene(nlohmann::json scene) {
-  if (scene.contains("contact") && !scene["contact"].contains("sliding_rule")) scene["contact"]["sliding_rule"] = "paper";
-  return scene;
-}
-
-bool is_campaign_dir(const std::string& dir) { return fs::exists(fs::path(dir) / "campaign.json"); }
-
 void run_fit_campaign(const std::string& dir_text, const std::string& out_text) {
   const fs::path dir = dir_text;
   json provenance = json::object();
-  const std::vector<experiments::LayerGroup> groups = read_groups(dir, provenance);
+  const std::vector<experiments::LayerGroup> groups = io::read_campaign_layers(dir, provenance);
   const experiments::CaseAnalysisOptions options;
   const experiments::CampaignAnalysis a = experiments::analyse_campaign(groups, options);
   const auto& names = experiments::measure_names();

@@ -29,6 +29,7 @@
 #include <gouge/io/dem_scene.hpp>
 #include "errors.hpp"
 #include "fit_campaign.hpp"
+#include <gouge/io/campaign.hpp>
 #include "gouge_version.hpp"
 #include <gouge/io/output.hpp>
 
@@ -310,7 +311,7 @@ bool run_fit(const FitCliOptions& o) {
   const fs::path out = o.out.empty() ? fs::path(o.dir) / "params.json" : fs::path(o.out);
   if (fs::is_directory(out))
     throw InputError("--out '" + out.string() + "' is a directory: give the parameter file's name, e.g. " + (out / "params.json").string());
-  if (is_campaign_dir(o.dir)) {
+  if (io::is_campaign_dir(o.dir)) {
     run_fit_campaign(o.dir, o.out);
     return false;
   }

@@ -87,7 +87,7 @@ void write_summary(const fs::path& dir, const io::DemRunSpec& spec, const io::Co
   j["wall_particles"] = sim.wall_grains();
   j["steps"] = steps;
   j["prepare_steps"] = state.prepare_steps;
-  j["io::shear_steps"] = steps - state.shear_start_step;
+  j["shear_steps"] = steps - state.shear_start_step;
   j["dt"] = sc.dt;
   j["wall_seconds"] = wall;
   j["prepare_seconds"] = state.prepare_seconds;

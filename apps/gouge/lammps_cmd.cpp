@@ -37,6 +37,7 @@
 #include "errors.hpp"
 #include "gouge_version.hpp"
 #include <gouge/io/output.hpp>
+#include <gouge/io/step_records.hpp>
 
 namespace gouge::cli {
 
@@ -99,7 +100,7 @@ std::string readme_text(const json& e, int np) {
     r << "a velocity step V1 = " << num(st.at("V1").get<double>()) << " -> V2 = " << num(st.at("V2").get<double>()) << ", "
       << st.at("realizations").get<std::int64_t>() << " realizations (successive steps on one layer).\n\n";
   } else {
-    r << e.at("io::shear_steps").get<std::int64_t>() << " shear steps, a sample every " << e.at("sample_every").get<std::int64_t>()
+    r << e.at("shear_steps").get<std::int64_t>() << " shear steps, a sample every " << e.at("sample_every").get<std::int64_t>()
       << " steps.\n\n";
   }
   r << "Run (from this directory):\n\n"
@@ -237,7 +238,7 @@ void run_export(const ExportOptions& o) {
   } else {
     const lammps::ShearRun run = lammps::shear_run(io::shear_steps(spec, layer.H0), spec.sample_every);
     total_steps = run.steps;
-    e["io::shear_steps"] = run.steps;
+    e["shear_steps"] = run.steps;
     e["sample_every"] = run.sample_every;
     e["thermo_every"] = run.thermo_every;
     e["transient_strain"] = spec.transient_strain;
@@ -351,16 +352,7 @@ void run_import_step(const fs::path& dir, const fs::path& out_dir, const json& e
           {"import_git_revision", gouge::git_revision},
           {"H0", e.at("H0")},
           {"prepared_settled", e.at("prepared_settled")}};
-  for (const auto& rec : records)
-    rj["records"].push_back({{"x", rec.x},
-                             {"mu", rec.mu},
-                             {"H", rec.H},
-                             {"mu_before", rec.mu_before},
-                             {"H_before", rec.H_before},
-                             {"profile", rec.profile},
-                             {"wait_x", rec.wait_x},
-                             {"wait_mu", rec.wait_mu},
-                             {"wait_H", rec.wait_H}});
+  for (const auto& rec : records) rj["records"].push_back(io::step_record_json(rec));  // no momentum balance here
   // The refit reads the scene and these overrides again; no velocity profiles were recorded.
   std::vector<std::string> refit_overrides = overrides;
   if (options.profile_bins > 0) refit_overrides.push_back("step.profile_bins=0");
@@ -404,7 +396,7 @@ void run_import(const ImportOptions& o) {
   if (!fs::exists(series_path))
     throw InputError("'" + series_path.string() + "' does not exist: run the deck first (" + (dir / "run.sh").string() + ")");
 
-  const lammps::ShearRun run{e.at("io::shear_steps").get<std::int64_t>(), e.at("sample_every").get<std::int64_t>(),
+  const lammps::ShearRun run{e.at("shear_steps").get<std::int64_t>(), e.at("sample_every").get<std::int64_t>(),
                              e.at("thermo_every").get<std::int64_t>()};
   const double transient = e.at("transient_strain").get<double>();
   const experiments::ShearLoading loading{e.at("V").get<double>(), e.at("P").get<double>(), e.at("m").get<double>()};
@@ -417,7 +409,7 @@ void run_import(const ImportOptions& o) {
           // dem run also writes the step N itself; up to sample_every - 1 steps of the end are not sampled here).
           throw InputError("'" + series_path.string() + "' ends at step " + std::to_string(x.found) +
                            "; export.json expects samples up to step " + std::to_string(x.expected) +
-                           " of io::shear_steps = " + std::to_string(run.steps) + " (the LAMMPS run did not finish: see " +
+                           " of shear_steps = " + std::to_string(run.steps) + " (the LAMMPS run did not finish: see " +
                            (dir / lammps::log_file_name).string() + ")");
         }
       });
@@ -438,7 +430,7 @@ void run_import(const ImportOptions& o) {
   s["export_git_revision"] = e.at("git_revision");
   s["particles"] = grains;
   s["wall_particles"] = e.at("wall_grains");
-  s["io::shear_steps"] = run.steps;
+  s["shear_steps"] = run.steps;
   s["dt"] = e.at("dt");
   s["mpi_ranks"] = last ? last->procs : 0;
   s["shear_seconds"] = or_null(loop_seconds);

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Installed-package check: the Fig. 4 slip with cvode-bdf against gsl-rk8pd, a fit, and a DEM scene.
+// Installed-package check: the Fig. 4 slip with cvode-bdf against gsl-rk8pd, a fit, a DEM scene, and (with the
+// command line installed) a scene and a params.json read by gouge::io.
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -9,6 +10,10 @@
 #include <gouge/slider/slider.hpp>
 #ifdef HAVE_GOUGE_DEM
 #include <gouge/dem/scene.hpp>
+#endif
+#ifdef HAVE_GOUGE_IO
+#include <gouge/io/params.hpp>
+#include <gouge/io/slider_scene.hpp>
 #endif
 
 int main() {
@@ -31,6 +36,14 @@ int main() {
   gouge::dem::Scene scene;
   gouge::dem::validate(scene);
   std::printf("DEM default scene: %lld grains\n", static_cast<long long>(gouge::dem::grain_count(scene)));
+#endif
+#ifdef HAVE_GOUGE_IO
+  // A slider scene and a params.json read as the command line reads them (gouge::io, installed with the CLI).
+  gouge::io::Config cfg = gouge::io::Config::load(std::nullopt, {"friction.law=\"power\"", "slider.C=1"});
+  const gouge::io::SliderScene sc = gouge::io::read_slider_scene(cfg);
+  const auto law = gouge::io::parse_params_law(R"({"c": 1.0, "mu0": 0.3, "s": 0.2, "phi": 0.3})", "p.json");
+  if (sc.mu_s != 0.6 || law.source["model"] != "time-controlled") return 1;
+  std::printf("gouge::io: a slider scene and a params.json read\n");
 #endif
   std::printf("consumer: ok\n");
   return 0;

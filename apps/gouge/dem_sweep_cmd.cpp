@@ -24,11 +24,11 @@
 #include <gouge/dem/errors.hpp>
 #include <gouge/experiments/sweep.hpp>
 #include <nlohmann/json.hpp>
-#include <toml.hpp>
 
 #include "commands.hpp"
 #include "errors.hpp"
 #include <gouge/io/dem_scene.hpp>
+#include <gouge/io/sweep.hpp>
 #include <gouge/io/output.hpp>
 
 namespace gouge::cli {
@@ -47,100 +47,6 @@ struct SweepCliOptions {
   std::string collect;
 };
 
-const char* sweep_help =
-    "Sweep file (TOML):\n"
-    "  scene = \"path.toml\"      the base step scene, relative to the sweep file (required)\n"
-    "  [grid]                    one array per scene key to vary; the cases are their Cartesian product,\n"
-    "    \"step.V2\" = [1e-3, 3e-3]   e.g. also \"loading.P\", \"geometry.H\", \"numerics.seed\"\n"
-    "  [set]                     scene keys fixed for the whole sweep (optional)\n"
-    "  order = [\"geometry.H\", ...]  the grid keys from slowest- to fastest-varying (optional; cases run in\n"
-    "                            index order, so list the costly axis first to finish the cheap cases first)\n"
-    "A key is either varied ([grid]) or fixed ([set]), not both. Every case's scene is checked before anything\n"
-    "is written: a bad value in any case is exit 2 naming the case and the key, and leaves no DIR behind.\n"
-    "Each case runs `gouge dem step` in DIR/cases/<id>/ (log in log.txt); a case is done when its\n"
-    "fit.json exists, so rerunning the sweep skips finished cases and resumes interrupted ones from their\n"
-    "checkpoint. --shard i/n runs the cases with index % n == i (i from 0), e.g. one per array task of a\n"
-    "Slurm job; `gouge dem sweep --collect DIR` then writes DIR/sweep.csv from every finished case.\n"
-    "Without --shard, sweep.csv is written when all cases are done.\n";
-
-std::string toml_text(const toml::value& v) {
-  std::ostringstream os;
-  os << v;
-  std::string s = os.str();
-  while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
-  return s;
-}
-
-struct Sweep {
-  fs::path scene;
-  experiments::SweepGrid grid;
-  std::vector<experiments::SweepCase> cases;
-};
-
-// A sweep library's refusal as the sweep file's key.
-InputError sweep_error(const dem::InvalidParameter& e) {
-  return e.field().empty() ? InputError(e.what()) : from_invalid(e);
-}
-
-Sweep read_sweep(const fs::path& file) {
-  if (!fs::is_regular_file(file)) throw InputError("sweep file '" + file.string() + "' does not exist or is not a file");
-  toml::value doc;
-  try {
-    doc = toml::parse(file.string());
-  } catch (const std::exception& e) {
-    throw InputError("sweep file '" + file.string() + "' is not valid TOML: " + e.what());
-  }
-  Sweep s;
-  std::vector<std::string> order;
-  for (const auto& [key, value] : doc.as_table()) {
-    if (key == "scene") {
-      if (!value.is_string()) throw InputError("key 'scene' = " + toml_text(value) + " must be a string (a scene path)");
-      s.scene = file.parent_path() / value.as_string().str;
-      if (!fs::is_regular_file(s.scene))
-        throw InputError("key 'scene' = \"" + value.as_string().str + "\": '" + s.scene.string() +
-                         (fs::exists(s.scene) ? "' is not a file (a directory?)" : "' does not exist"));
-    } else if (key == "grid") {
-      if (!value.is_table()) throw InputError("key 'grid' must be a table of arrays");
-      for (const auto& [k, arr] : value.as_table()) {
-        if (!arr.is_array() || arr.as_array().empty())
-          throw InputError("key 'grid.\"" + k + "\"' = " + toml_text(arr) + " must be a non-empty array of values");
-        experiments::SweepAxis axis{k, {}};
-        for (const auto& v : arr.as_array()) axis.values.push_back(toml_text(v));
-        s.grid.axes.push_back(std::move(axis));
-      }
-    } else if (key == "set") {
-      if (!value.is_table()) throw InputError("key 'set' must be a table of scene keys");
-      for (const auto& [k, v] : value.as_table()) s.grid.fixed.emplace_back(k, toml_text(v));
-    } else if (key == "order") {
-      if (!value.is_array()) throw InputError("key 'order' = " + toml_text(value) + " must be an array of grid keys");
-      for (const auto& v : value.as_array()) {
-        if (!v.is_string()) throw InputError("key 'order' = " + toml_text(value) + " must be an array of grid keys (strings)");
-        order.push_back(v.as_string().str);
-      }
-    } else {
-      throw InputError("key '" + key + "' is not a known sweep key (allowed: scene, grid, set, order)");
-    }
-  }
-  if (s.scene.empty()) throw InputError("key 'scene' is missing: a sweep needs its base step scene");
-  if (s.grid.axes.empty()) throw InputError("key 'grid' is missing or empty: a sweep needs at least one axis");
-  try {
-    s.grid.axes = experiments::order_axes(std::move(s.grid.axes), order);
-    s.cases = experiments::expand(s.grid);
-  } catch (const dem::InvalidParameter& e) {
-    throw sweep_error(e);
-  }
-  // Every case's scene resolved and checked before anything is written: a bad value anywhere is the
-  // sweep's bad input, found now rather than when its case would run.
-  for (const auto& c : s.cases) {
-    try {
-      (void)io::resolve_step_scene(s.scene, experiments::case_overrides(s.grid, c));
-    } catch (const InputError& e) {
-      throw InputError("sweep case " + c.id + ": " + e.what());
-    }
-  }
-  return s;
-}
-
 std::pair<int, int> parse_shard(const std::string& text) {
   const auto slash = text.find('/');
   try {
@@ -156,7 +62,7 @@ std::pair<int, int> parse_shard(const std::string& text) {
 // The `gouge dem step` processes of a sweep: one per case, its output in its log.txt.
 class CaseProcesses {
  public:
-  CaseProcesses(const Sweep& sweep, fs::path out, int threads)
+  CaseProcesses(const io::Sweep& sweep, fs::path out, int threads)
       : sweep_(sweep), out_(std::move(out)), threads_(threads), self_(fs::read_symlink("/proc/self/exe")) {
     for (char** e = environ; *e != nullptr; ++e)
       if (std::string(*e).rfind("CI=", 0) != 0) env_.emplace_back(*e);
@@ -218,7 +124,7 @@ class CaseProcesses {
   }
 
  private:
-  const Sweep& sweep_;
+  const io::Sweep& sweep_;
   fs::path out_;
   int threads_;
   fs::path self_;
@@ -298,7 +204,7 @@ void run_sweep(const SweepCliOptions& o) {
   if (o.sweep.empty()) throw InputError("a sweep file is required (or --collect DIR)");
   int shard_i = 0, shard_n = 1;
   if (!o.shard.empty()) std::tie(shard_i, shard_n) = parse_shard(o.shard);
-  const Sweep sweep = read_sweep(o.sweep);  // every case checked: nothing is written for a bad sweep
+  const io::Sweep sweep = io::read_sweep(o.sweep);  // every case checked: nothing is written for a bad sweep
   const fs::path out = o.out.empty() ? fs::path("out") / fs::path(o.sweep).stem() : fs::path(o.out);
   io::make_output_dir(out / "cases");
   io::atomic_write(out / "sweep.request.json",
@@ -357,7 +263,7 @@ void add_dem_sweep_command(CLI::App& dem) {
   cmd->add_option("--threads", opts->threads, "OpenMP threads per case (default 1)")->transform(thread_count());
   cmd->add_option("--shard", opts->shard, "Run only slice i of n (i/n, 0-based): cases with index % n == i");
   cmd->add_option("--collect", opts->collect, "Gather DIR/cases/*/fit.json into DIR/sweep.csv and exit");
-  cmd->footer(sweep_help);
+  cmd->footer(io::sweep_help());
   cmd->callback([opts] { run_sweep(*opts); });
 }
 

@@ -10,6 +10,7 @@ add_library(gouge_io
   src/dem_scene.cpp
   src/step_records.cpp
   src/campaign.cpp
+  src/sweep.cpp
 )
 add_library(gouge::io ALIAS gouge_io)
 target_compile_features(gouge_io PUBLIC cxx_std_20)

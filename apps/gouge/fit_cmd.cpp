@@ -30,6 +30,7 @@
 #include "errors.hpp"
 #include "fit_campaign.hpp"
 #include <gouge/io/campaign.hpp>
+#include <gouge/io/fit_inputs.hpp>
 #include "gouge_version.hpp"
 #include <gouge/io/output.hpp>
 
@@ -51,86 +52,6 @@ struct FitCliOptions {
   std::vector<std::string> steady;  // `gouge dem run` directories: steady shear at one V each
 };
 
-json parse_json_file(const fs::path& file, const std::string& what) {
-  std::ifstream is(file);
-  if (!is) throw InputError(what + ": cannot read '" + file.string() + "'");
-  try {
-    return json::parse(is);
-  } catch (const json::exception& e) {
-    throw InputError(what + ": '" + file.string() + "' is not valid JSON: " + e.what());
-  }
-}
-
-// A CSV cell as a number; a cell that is not one is bad input naming the file and line.
-double cell_number(const std::string& cell, const fs::path& file, std::size_t line) {
-  std::size_t used = 0;
-  double v = 0.0;
-  try {
-    v = std::stod(cell, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != cell.size())
-    throw InputError("'" + file.string() + "' line " + std::to_string(line) + ": '" + cell + "' is not a number");
-  return v;
-}
-
-std::vector<std::string> split_csv_line(const std::string& line) {
-  std::vector<std::string> cells;
-  std::stringstream ls(line);
-  for (std::string c; std::getline(ls, c, ',');) cells.push_back(c);
-  return cells;
-}
-
-// A steady shear run (`gouge dem run`): mu_ss at I = V/H sqrt(m/(P d)) from summary.json; its error is the
-// batch-means standard error (10 batches) of mu over the steady part of series.csv (strain >=
-// transient_strain), because successive samples are correlated.
-struct SteadyRun {
-  analysis::SteadyPoint point;
-  json provenance;
-};
-SteadyRun read_steady(const fs::path& dir) {
-  const std::string what = "--steady '" + dir.string() + "'";
-  if (!fs::exists(dir / "summary.json")) throw InputError(what + ": no summary.json in it (a finished `gouge dem run` directory)");
-  const json j = parse_json_file(dir / "summary.json", what);
-  SteadyRun run;
-  try {
-    if (!j.value("complete", false)) throw InputError(what + ": the run is not complete");
-    run.point.I = j.at("inertial_number").get<double>();
-    run.point.mu = j.at("mu_mean").get<double>();
-  } catch (const json::exception& e) {
-    throw InputError(what + ": summary.json lacks a number: " + e.what());
-  }
-  const double transient = j.value("transient_strain", 0.0);
-  const fs::path series = dir / "series.csv";
-  std::ifstream cs(series);
-  if (!cs) throw InputError(what + ": cannot read '" + series.string() + "'");
-  std::string line;
-  std::getline(cs, line);
-  const std::vector<std::string> header = split_csv_line(line);
-  const auto col = [&](const char* name) {
-    const auto it = std::find(header.begin(), header.end(), name);
-    if (it == header.end()) throw InputError(what + ": series.csv has no '" + name + "' column");
-    return static_cast<std::size_t>(it - header.begin());
-  };
-  const std::size_t i_mu = col("mu"), i_strain = col("strain");
-  std::vector<double> mu;
-  for (std::size_t n = 2; std::getline(cs, line); ++n) {
-    std::vector<double> v;
-    for (const std::string& c : split_csv_line(line)) v.push_back(cell_number(c, series, n));
-    if (v.size() > std::max(i_mu, i_strain) && v[i_strain] >= transient) mu.push_back(v[i_mu]);
-  }
-  try {
-    run.point.mu_err = analysis::batch_mean(mu, 10).std_error;
-  } catch (const analysis::FitError& e) {
-    throw InputError(what + ": " + e.what());
-  }
-  run.provenance = {{"dir", dir.string()}, {"I", run.point.I}, {"mu", run.point.mu}, {"mu_err", run.point.mu_err}};
-  for (const char* k : {"scene_file", "overrides", "seed", "git_revision", "gouge_version", "slip"})
-    if (j.contains(k)) run.provenance[k] = j[k];
-  return run;
-}
-
 // Where tau and D_c come from: the columns of sweep.csv for each relaxation that is fitted.
 struct TauSource {
   std::string name, dc, tau, meaning;
@@ -144,46 +65,8 @@ const std::vector<TauSource> tau_sources{
 // What every source needs besides its own columns.
 const std::vector<std::string> state_columns{"V2", "P", "H_target", "H2", "H2_err"};
 
-struct Row {
-  std::string id;
-  std::map<std::string, double> v;
-  double at(const std::string& k) const {
-    const auto it = v.find(k);
-    return it == v.end() ? NAN : it->second;
-  }
-};
-struct Table {
-  std::set<std::string> columns;
-  std::vector<Row> rows;
-};
-
-Table read_table(const fs::path& file) {
-  if (!fs::exists(file)) throw InputError("'" + file.string() + "' does not exist: run `gouge dem sweep` (or --collect) first");
-  std::ifstream is(file);
-  if (!is) throw InputError("cannot read '" + file.string() + "'");
-  std::string line;
-  std::getline(is, line);
-  const std::vector<std::string> header = split_csv_line(line);
-  if (header.empty() || header[0] != "case") throw InputError("'" + file.string() + "' is not a gouge sweep table (no 'case' column)");
-  Table t;
-  t.columns.insert(header.begin(), header.end());
-  for (std::size_t n = 2; std::getline(is, line); ++n) {
-    if (line.empty()) continue;
-    Row r;
-    const std::vector<std::string> cells = split_csv_line(line);
-    for (std::size_t k = 0; k < cells.size(); ++k) {
-      if (k == 0)
-        r.id = cells[k];
-      else if (k < header.size() && !cells[k].empty())
-        r.v[header[k]] = cell_number(cells[k], file, n);
-    }
-    t.rows.push_back(r);
-  }
-  return t;
-}
-
 // The columns of names the table lacks.
-std::vector<std::string> missing_columns(const Table& t, const std::vector<std::string>& names) {
+std::vector<std::string> missing_columns(const io::SweepTable& t, const std::vector<std::string>& names) {
   std::vector<std::string> missing;
   for (const std::string& n : names)
     if (!t.columns.count(n)) missing.push_back(n);
@@ -197,7 +80,7 @@ std::string joined(const std::vector<std::string>& v, const std::string& sep) {
 }
 
 // Refuses a table that lacks a column the chosen source (or every fit) needs, naming the sources it serves.
-void require_source_columns(const Table& t, const TauSource& src, const fs::path& file) {
+void require_source_columns(const io::SweepTable& t, const TauSource& src, const fs::path& file) {
   if (const auto m = missing_columns(t, state_columns); !m.empty())
     throw InputError("'" + file.string() + "' has no column '" + m.front() + "' (every fit needs " + joined(state_columns, ", ") + ")");
   const auto m = missing_columns(t, src.columns());
@@ -323,12 +206,12 @@ bool run_fit(const FitCliOptions& o) {
   const auto src_it = std::find_if(tau_sources.begin(), tau_sources.end(), [&](const TauSource& t) { return t.name == o.tau; });
   if (src_it == tau_sources.end()) throw InputError("--tau '" + o.tau + "' is not a tau source (allowed: mu_peak, mu_slow, H, mu)");
   const fs::path dir = o.dir, table_file = dir / "sweep.csv";
-  Table table = read_table(table_file);
-  std::vector<Row>& rows = table.rows;
+  io::SweepTable table = io::read_sweep_table(table_file);
+  std::vector<io::SweepRow>& rows = table.rows;
   if (rows.empty()) throw InputError("'" + table_file.string() + "' has no finished cases");
   require_source_columns(table, *src_it, table_file);
   json params, flags = json::array();
-  const bool all_jk = std::all_of(rows.begin(), rows.end(), [](const Row& r) { return std::isfinite(r.at("jk_Dc_H_err")); });
+  const bool all_jk = std::all_of(rows.begin(), rows.end(), [](const io::SweepRow& r) { return std::isfinite(r.at("jk_Dc_H_err")); });
   if (o.errors == "jackknife" && !all_jk)
     throw InputError("--errors 'jackknife': some cases of '" + table_file.string() +
                      "' have no jackknife errors (jk_Dc_H_err; refit them with `gouge dem step --refit` and --collect again)");
@@ -336,7 +219,7 @@ bool run_fit(const FitCliOptions& o) {
   json missing = json::object();
   // One source's relaxation of a row, with the jackknife's D_c error where it weights the fits (NaN where a
   // subset's fit failed: the case drops out of that source).
-  const auto relaxation = [&](const Row& r, const TauSource& src) {
+  const auto relaxation = [&](const io::SweepRow& r, const TauSource& src) {
     const analysis::Relaxation own{r.at(src.dc), r.at(src.dc + "_err"), r.at(src.tau), r.at(src.tau + "_err")};
     return jackknife ? analysis::with_slip_error(own, r.at("V2"), r.at("jk_" + src.dc + "_err")) : own;
   };
@@ -390,7 +273,7 @@ bool run_fit(const FitCliOptions& o) {
   std::vector<analysis::SteadyPoint> points;
   std::vector<std::string> source;
   for (const auto& d : o.steady) {
-    const SteadyRun run = read_steady(d);
+    const io::SteadyRun run = io::read_steady_run(d);
     source.push_back("steady run " + d);
     points.push_back(run.point);
     steady_runs.push_back(run.provenance);
@@ -414,7 +297,7 @@ bool run_fit(const FitCliOptions& o) {
     json run{{"case", r.id}};
     const fs::path fit_json = dir / "cases" / r.id / "fit.json";
     if (fs::exists(fit_json)) {
-      const json j = parse_json_file(fit_json, "case '" + r.id + "'");
+      const json j = io::read_json_for(fit_json, "case '" + r.id + "'");
       for (const char* k : {"scene_file", "overrides", "seed", "git_revision", "gouge_version", "realizations", "wall_seconds"})
         if (j.contains(k)) run[k] = j[k];
     }

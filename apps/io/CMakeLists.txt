@@ -11,6 +11,7 @@ add_library(gouge_io
   src/step_records.cpp
   src/campaign.cpp
   src/sweep.cpp
+  src/fit_inputs.cpp
 )
 add_library(gouge::io ALIAS gouge_io)
 target_compile_features(gouge_io PUBLIC cxx_std_20)

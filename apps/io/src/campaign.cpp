@@ -9,6 +9,8 @@
 
 #include <toml.hpp>
 
+#include "toml_text.hpp"
+
 #include "gouge/dem/errors.hpp"
 #include "gouge/io/config.hpp"
 #include "gouge/io/dem_scene.hpp"
@@ -74,22 +76,14 @@ std::string campaign_help() {
 
 namespace {
 
-std::string shown(const toml::value& v) {
-  std::ostringstream os;
-  os << v;
-  std::string s = os.str();
-  while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
-  return s;
-}
-
 double number_of(const toml::value& v, const std::string& key) {
   if (v.is_floating()) return v.as_floating();
   if (v.is_integer()) return static_cast<double>(v.as_integer());
-  throw InputError("campaign key '" + key + "' = " + shown(v) + ": allowed a number");
+  throw InputError("campaign key '" + key + "' = " + detail::toml_text(v) + ": allowed a number");
 }
 int integer_of(const toml::value& v, const std::string& key) {
   if (!v.is_integer() || v.as_integer() < -1000000000 || v.as_integer() > 1000000000)
-    throw InputError("campaign key '" + key + "' = " + shown(v) + ": allowed a whole number");
+    throw InputError("campaign key '" + key + "' = " + detail::toml_text(v) + ": allowed a whole number");
   return static_cast<int>(v.as_integer());
 }
 
@@ -117,7 +111,7 @@ void apply_protocol(experiments::LayerProtocol& p, const toml::value& t, const s
       *jt->second = integer_of(v, key);
     } else if (k == "V2") {
       if (!v.is_array() || v.as_array().empty())
-        throw InputError("campaign key '" + key + "' = " + shown(v) + ": allowed a non-empty array of velocities");
+        throw InputError("campaign key '" + key + "' = " + detail::toml_text(v) + ": allowed a non-empty array of velocities");
       p.V2.clear();
       for (const auto& e : v.as_array()) p.V2.push_back(number_of(e, key));
     } else {
@@ -141,10 +135,10 @@ json protocol_json(const experiments::LayerProtocol& p) {
 namespace {
 
 std::vector<std::string> string_array(const toml::value& v, const std::string& key) {
-  if (!v.is_array()) throw InputError("campaign key '" + key + "' = " + shown(v) + ": allowed an array of \"KEY=VALUE\" strings");
+  if (!v.is_array()) throw InputError("campaign key '" + key + "' = " + detail::toml_text(v) + ": allowed an array of \"KEY=VALUE\" strings");
   std::vector<std::string> out;
   for (const auto& e : v.as_array()) {
-    if (!e.is_string()) throw InputError("campaign key '" + key + "' = " + shown(v) + ": allowed an array of \"KEY=VALUE\" strings");
+    if (!e.is_string()) throw InputError("campaign key '" + key + "' = " + detail::toml_text(v) + ": allowed an array of \"KEY=VALUE\" strings");
     out.push_back(e.as_string().str);
   }
   return out;
@@ -166,7 +160,7 @@ std::vector<CampaignGroup> read_campaign(const fs::path& file) {
   experiments::LayerProtocol defaults;
   for (const auto& [k, v] : doc.as_table()) {
     if (k == "scene") {
-      if (!v.is_string()) throw InputError("campaign key 'scene' = " + shown(v) + ": allowed a file name");
+      if (!v.is_string()) throw InputError("campaign key 'scene' = " + detail::toml_text(v) + ": allowed a file name");
       scene = base / v.as_string().str;
     } else if (k == "set") {
       set = string_array(v, "set");
@@ -199,7 +193,7 @@ std::vector<CampaignGroup> read_campaign(const fs::path& file) {
     out.spec.first_seed = static_cast<std::uint64_t>(seed);
     std::optional<fs::path> gscene = scene;
     if (g.contains("scene")) {
-      if (!g.at("scene").is_string()) throw InputError("campaign key '" + ctx + "scene' = " + shown(g.at("scene")) + ": allowed a file name");
+      if (!g.at("scene").is_string()) throw InputError("campaign key '" + ctx + "scene' = " + detail::toml_text(g.at("scene")) + ": allowed a file name");
       gscene = base / g.at("scene").as_string().str;
     }
     std::vector<std::string> gset = set;

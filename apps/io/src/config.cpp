@@ -11,20 +11,14 @@
 
 #include <toml.hpp>
 
+#include "toml_text.hpp"
+
 #include "gouge/io/errors.hpp"
 #include "gouge/io/output.hpp"
 
 namespace gouge::io {
 
 namespace {
-
-std::string shown_of(const toml::value& v) {
-  std::ostringstream os;
-  os << v;
-  std::string s = os.str();
-  while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
-  return s;
-}
 
 std::string format_number(double v) { return shortest(v); }
 
@@ -71,7 +65,7 @@ Config Config::load(const std::optional<std::filesystem::path>& file, const std:
       return;
     }
     Leaf leaf;
-    leaf.shown = shown_of(v);
+    leaf.shown = detail::toml_text(v);
     if (v.is_floating()) {
       leaf.kind = "number";
       leaf.number = v.as_floating();

@@ -6,6 +6,8 @@
 
 #include <toml.hpp>
 
+#include "toml_text.hpp"
+
 #include "gouge/dem/errors.hpp"
 #include "gouge/io/dem_scene.hpp"
 #include "gouge/io/errors.hpp"
@@ -34,15 +36,6 @@ std::string sweep_help() {
 
 namespace {
 
-std::string toml_text(const toml::value& v) {
-  std::ostringstream os;
-  os << v;
-  std::string s = os.str();
-  while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
-  return s;
-}
-
-
 // A sweep library's refusal as the sweep file's key.
 InputError sweep_error(const dem::InvalidParameter& e) {
   return e.field().empty() ? InputError(e.what()) : from_invalid(e);
@@ -62,7 +55,7 @@ Sweep read_sweep(const fs::path& file) {
   std::vector<std::string> order;
   for (const auto& [key, value] : doc.as_table()) {
     if (key == "scene") {
-      if (!value.is_string()) throw InputError("key 'scene' = " + toml_text(value) + " must be a string (a scene path)");
+      if (!value.is_string()) throw InputError("key 'scene' = " + detail::toml_text(value) + " must be a string (a scene path)");
       s.scene = file.parent_path() / value.as_string().str;
       if (!fs::is_regular_file(s.scene))
         throw InputError("key 'scene' = \"" + value.as_string().str + "\": '" + s.scene.string() +
@@ -71,18 +64,18 @@ Sweep read_sweep(const fs::path& file) {
       if (!value.is_table()) throw InputError("key 'grid' must be a table of arrays");
       for (const auto& [k, arr] : value.as_table()) {
         if (!arr.is_array() || arr.as_array().empty())
-          throw InputError("key 'grid.\"" + k + "\"' = " + toml_text(arr) + " must be a non-empty array of values");
+          throw InputError("key 'grid.\"" + k + "\"' = " + detail::toml_text(arr) + " must be a non-empty array of values");
         experiments::SweepAxis axis{k, {}};
-        for (const auto& v : arr.as_array()) axis.values.push_back(toml_text(v));
+        for (const auto& v : arr.as_array()) axis.values.push_back(detail::toml_text(v));
         s.grid.axes.push_back(std::move(axis));
       }
     } else if (key == "set") {
       if (!value.is_table()) throw InputError("key 'set' must be a table of scene keys");
-      for (const auto& [k, v] : value.as_table()) s.grid.fixed.emplace_back(k, toml_text(v));
+      for (const auto& [k, v] : value.as_table()) s.grid.fixed.emplace_back(k, detail::toml_text(v));
     } else if (key == "order") {
-      if (!value.is_array()) throw InputError("key 'order' = " + toml_text(value) + " must be an array of grid keys");
+      if (!value.is_array()) throw InputError("key 'order' = " + detail::toml_text(value) + " must be an array of grid keys");
       for (const auto& v : value.as_array()) {
-        if (!v.is_string()) throw InputError("key 'order' = " + toml_text(value) + " must be an array of grid keys (strings)");
+        if (!v.is_string()) throw InputError("key 'order' = " + detail::toml_text(value) + " must be an array of grid keys (strings)");
         order.push_back(v.as_string().str);
       }
     } else {

@@ -12,9 +12,10 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "errors.hpp"
 #include "commands.hpp"
-#include "output.hpp"
-#include "slider_scene.hpp"
+#include <gouge/io/output.hpp>
+#include <gouge/io/slider_scene.hpp>
 #include "slider_vstep.hpp"
 
 namespace gouge::cli {
@@ -26,20 +27,20 @@ namespace sl = gouge::slider;
 
 constexpr const char* units_note = "dimensionless: time s = Omega t, length in N/(M Omega^2), v in N/(M Omega)";
 
-void add_solver(nlohmann::json& j, const SliderScene& sc) {
+void add_solver(nlohmann::json& j, const io::SliderScene& sc) {
   j["method"] = std::string(sl::name(sc.method));
   j["rtol"] = sc.tol.rtol;
   j["atol"] = sc.tol.atol;
   j["max_steps"] = sc.tol.max_steps;
 }
 
-void run_cycles(const SliderOptions& o, const Config& cfg, const SliderScene& sc, const nlohmann::json& law_source) {
+void run_cycles(const SliderOptions& o, const io::Config& cfg, const io::SliderScene& sc, const nlohmann::json& law_source) {
   if (sc.physical.is_object())
     throw InputError("slider.mode = \"cycles\" takes a dimensionless scene (slider.C, friction.kappa), not block.* / layer.*");
   const std::size_t per_event =
       sc.trajectory ? std::max<std::size_t>(50, sc.samples / static_cast<std::size_t>(sc.events)) : 0;
   sl::CyclesResult c;
-  with_slider_errors([&] {
+  with_errors("", [&] {
     fr::visit(
         [&](const auto& law, const auto& evo) {
           const sl::DrivenBlock<std::decay_t<decltype(law)>, std::decay_t<decltype(evo)>> d{{evo, sc.mu_s, sc.kappa, law, sc.v_init},
@@ -49,24 +50,24 @@ void run_cycles(const SliderOptions& o, const Config& cfg, const SliderScene& sc
         sc.law);
   });
   if (c.no_slip)
-    std::cerr << "gouge slider: the block never starts: mu_s = " << shortest(sc.mu_s)
+    std::cerr << "gouge slider: the block never starts: mu_s = " << io::shortest(sc.mu_s)
               << " <= mu_ss(0), the friction at rest; zero slip, no events\n";
   with_output_errors(o.out, [&] {
-    OutputSet out(o.out);
+    io::OutputSet out(o.out);
     auto& ev = out.open("events.csv");
     ev << "event,t_start,t_end,slip,duration,v_max,stress_drop,mu_min\n";
     for (std::size_t k = 0; k < c.events.size(); ++k) {
       const auto& e = c.events[k];
-      ev << k << ',' << shortest(e.t_start) << ',' << shortest(e.t_end) << ',' << shortest(e.slip) << ','
-         << shortest(e.duration) << ',' << shortest(e.v_max) << ',' << shortest(e.stress_drop) << ',' << shortest(e.mu_min) << '\n';
+      ev << k << ',' << io::shortest(e.t_start) << ',' << io::shortest(e.t_end) << ',' << io::shortest(e.slip) << ','
+         << io::shortest(e.duration) << ',' << io::shortest(e.v_max) << ',' << io::shortest(e.stress_drop) << ',' << io::shortest(e.mu_min) << '\n';
     }
     if (sc.trajectory) {
       auto& os = out.open("trajectory.csv");
       os << "t,x,v,mu,mu_ss,slipping\n";
       for (std::size_t i = 0; i < c.trajectory.size(); ++i) {
         const auto& s = c.trajectory[i];
-        os << shortest(s.t) << ',' << shortest(s.x) << ',' << shortest(s.v) << ',' << shortest(s.mu) << ','
-           << shortest(s.mu_ss) << ',' << (c.slipping[i] ? 1 : 0) << '\n';
+        os << io::shortest(s.t) << ',' << io::shortest(s.x) << ',' << io::shortest(s.v) << ',' << io::shortest(s.mu) << ','
+           << io::shortest(s.mu_ss) << ',' << (c.slipping[i] ? 1 : 0) << '\n';
       }
     }
     if (sc.summary) {
@@ -80,30 +81,30 @@ void run_cycles(const SliderOptions& o, const Config& cfg, const SliderScene& sc
       }
       j["mu_s"] = sc.mu_s;
       j["kappa"] = sc.kappa;
-      add_law(j, sc);
+      io::add_law(j, sc);
       add_solver(j, sc);
       j["stick_rule"] = "stick while -x < mu_s (x' = -v0, friction reactive mu = -x); re-slip at -x = mu_s with mu = mu_s";
       j["units"] = units_note;
-      add_provenance(j, o, cfg, law_source);
+      io::add_provenance(j, o, cfg, law_source);
       out.write_json("summary.json", j);
     }
     out.commit();
   });
   std::cout << "gouge slider: " << c.events.size() << " slip events"
-            << (c.events.empty() ? std::string() : ", first slip " + shortest(c.events[0].slip)) << " -> " << o.out << "\n";
+            << (c.events.empty() ? std::string() : ", first slip " + io::shortest(c.events[0].slip)) << " -> " << o.out << "\n";
 }
 
-void run_quasi_static(const SliderOptions& o, const Config& cfg, const SliderScene& sc) {
+void run_quasi_static(const SliderOptions& o, const io::Config& cfg, const io::SliderScene& sc) {
   sl::QuasiStaticResult r;
-  with_slider_errors([&] { r = sl::solve(sc.quasi_static, sc.times, sc.method, sc.tol); });
+  with_errors("", [&] { r = sl::solve(sc.quasi_static, sc.times, sc.method, sc.tol); });
   with_output_errors(o.out, [&] {
-    OutputSet out(o.out);
+    io::OutputSet out(o.out);
     if (sc.trajectory) {
       auto& os = out.open("trajectory.csv");
       os << "t,V_lp,load_point,slip,mu,v,theta,theta2\n";
       for (const auto& s : r.samples)
-        os << shortest(s.t) << ',' << shortest(s.V_lp) << ',' << shortest(s.load_point) << ',' << shortest(s.slip) << ','
-           << shortest(s.mu) << ',' << shortest(s.v) << ',' << shortest(s.theta[0]) << ',' << shortest(s.theta[1]) << '\n';
+        os << io::shortest(s.t) << ',' << io::shortest(s.V_lp) << ',' << io::shortest(s.load_point) << ',' << io::shortest(s.slip) << ','
+           << io::shortest(s.mu) << ',' << io::shortest(s.v) << ',' << io::shortest(s.theta[0]) << ',' << io::shortest(s.theta[1]) << '\n';
     }
     if (sc.summary) {
       const auto& last = r.samples.back();
@@ -120,35 +121,35 @@ void run_quasi_static(const SliderOptions& o, const Config& cfg, const SliderSce
       j.update({{"mu_max", mu_max}, {"mu_min", mu_min}, {"v_max", v_max}});
       add_solver(j, sc);
       j["units"] = "the scene's: time, length (D_c, slip), velocity = length/time, slider.k in 1/length";
-      add_provenance(j, o, cfg, nullptr);
+      io::add_provenance(j, o, cfg, nullptr);
       out.write_json("summary.json", j);
     }
     out.commit();
   });
   const auto& last = r.samples.back();
-  std::cout << "gouge slider: quasi-static, " << r.samples.size() << " samples to t = " << shortest(last.t)
-            << ": mu = " << shortest(last.mu) << ", v = " << shortest(last.v) << " (" << r.steps << " steps) -> " << o.out << "\n";
+  std::cout << "gouge slider: quasi-static, " << r.samples.size() << " samples to t = " << io::shortest(last.t)
+            << ": mu = " << io::shortest(last.mu) << ", v = " << io::shortest(last.v) << " (" << r.steps << " steps) -> " << o.out << "\n";
 }
 
 void run(const SliderOptions& o) {
   nlohmann::json law_source;
   std::string law_message;
-  Config cfg = load_slider_config(o, {}, law_source, law_message);
-  const SliderScene sc = read_slider_scene(cfg);
-  check_out_dir(o.out);
+  io::Config cfg = io::load_slider_config(o, {}, law_source, law_message);
+  const io::SliderScene sc = io::read_slider_scene(cfg);
+  io::check_out_dir(o.out);
   if (!sc.preset.empty())
     law_source = {{"preset", sc.preset},
                   {"why", "friction.preset = \"paper\": Hatano 2009, the length-free law (eq. 8) with c = 1.0 (eq. 6, "
                           "Fig. 3a) and Fig. 4's mu_ss = 0.3 + 0.2 I^0.3 (eq. 14)"}};
   if (!law_message.empty()) std::cout << law_message << "\n";
-  if (sc.mode == SliderScene::Mode::cycles) return run_cycles(o, cfg, sc, law_source);
-  if (sc.mode == SliderScene::Mode::quasi_static) return run_quasi_static(o, cfg, sc);
+  if (sc.mode == io::SliderScene::Mode::cycles) return run_cycles(o, cfg, sc, law_source);
+  if (sc.mode == io::SliderScene::Mode::quasi_static) return run_quasi_static(o, cfg, sc);
 
   std::vector<sl::Sample> samples;
   sl::Result r;
   const auto t0 = std::chrono::steady_clock::now();
   auto keep = [&](const sl::Sample& s) { samples.push_back(s); };
-  with_slider_errors([&] {
+  with_errors("", [&] {
     if (sc.rate_state) {
       auto one = [&](auto evo) {
         const sl::RateStateBlock<decltype(evo)> block{sc.rs, sc.mu_s, sc.v_init, evo};
@@ -174,21 +175,21 @@ void run(const SliderOptions& o) {
                               : sc.v_init == 0.0 ? "mu_ss(0), the friction at rest"
                                                  : "mu_ss(kappa v_init), the steady friction at the start speed";
   if (r.status == sl::Status::no_slip)
-    std::cerr << "gouge slider: the block never starts: mu_s = " << shortest(sc.mu_s) << " <= " << at_rest
+    std::cerr << "gouge slider: the block never starts: mu_s = " << io::shortest(sc.mu_s) << " <= " << at_rest
               << "; zero slip (summary.json status \"no_slip\")\n";
 
   with_output_errors(o.out, [&] {
-    OutputSet out(o.out);
+    io::OutputSet out(o.out);
     if (sc.trajectory) {
       auto& os = out.open("trajectory.csv");
       os << "t,x,v,mu,mu_ss\n";
       for (const auto& s : samples)
-        os << shortest(s.t) << ',' << shortest(s.x) << ',' << shortest(s.v) << ',' << shortest(s.mu) << ',' << shortest(s.mu_ss)
+        os << io::shortest(s.t) << ',' << io::shortest(s.x) << ',' << io::shortest(s.v) << ',' << io::shortest(s.mu) << ',' << io::shortest(s.mu_ss)
            << '\n';
     }
     if (sc.summary) {
       nlohmann::json j{{"mode", "single"}, {"evolution", sc.evolution}};
-      add_result(j, r);
+      io::add_result(j, r);
       if (r.status == sl::Status::no_slip)
         j["status_reason"] = "mu_s <= " + at_rest + ": the spring force at the start does not exceed it";
       j["v_max_source"] = "root of v' = -x - mu (refined event), not the sample grid";
@@ -197,7 +198,7 @@ void run(const SliderOptions& o) {
       j["kappa"] = sc.kappa;
       j["v_init"] = sc.v_init;
       if (!sc.rate_state) {
-        add_law(j, sc);
+        io::add_law(j, sc);
       } else {
         j["law"] = {{"name", sc.evolution}, {"a", sc.rs.a}, {"b", sc.rs.b}, {"D_c", sc.rs.D_c}, {"V_star", sc.rs.V_star},
                     {"mu_star", sc.rs.mu_star}, {"v_init", sc.v_init},
@@ -219,13 +220,13 @@ void run(const SliderOptions& o) {
         p["v_max_m_per_s"] = r.v_max * L / T;
         j["physical"] = p;
       }
-      add_provenance(j, o, cfg, law_source);
+      io::add_provenance(j, o, cfg, law_source);
       out.write_json("summary.json", j);
     }
     out.commit();
   });
-  std::cout << "gouge slider: " << sl::status_name(r.status) << ", slip " << shortest(r.slip) << " in s = "
-            << shortest(r.stop_time) << ", v_max " << shortest(r.v_max) << " (" << sl::name(sc.method) << ", " << r.steps
+  std::cout << "gouge slider: " << sl::status_name(r.status) << ", slip " << io::shortest(r.slip) << " in s = "
+            << io::shortest(r.stop_time) << ", v_max " << io::shortest(r.v_max) << " (" << sl::name(sc.method) << ", " << r.steps
             << " steps) -> " << o.out << "\n";
 }
 
@@ -248,7 +249,7 @@ void add_slider_command(CLI::App& app) {
                   "slip-controlled or mixed, with c and/or k; legacy files: c, time-controlled) and the power law mu0, "
                   "s, phi, and prints which and why; needs a physical scene that does not set these keys itself")
       ->check(CLI::ExistingFile);
-  sub->footer(slider_key_help);
+  sub->footer(io::slider_keys_help());
   add_velocity_step_command(*sub);
   add_slider_scan_command(*sub);
   sub->callback([opts, sub] {

@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The scene of `gouge slider` and `gouge slider scan` (slider_scene.hpp): keys to the library's structs.
-#include "slider_scene.hpp"
-
-#include <unistd.h>
+#include "gouge/io/slider_scene.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -15,16 +13,18 @@
 
 #include "gouge/friction/granular.hpp"
 #include "gouge_version.hpp"
-#include "output.hpp"
-#include "slider_params.hpp"
+#include "gouge/io/errors.hpp"
+#include "gouge/io/output.hpp"
+#include "gouge/io/params.hpp"
 
-namespace gouge::cli {
+namespace gouge::io {
 
 namespace fr = gouge::friction;
 namespace sl = gouge::slider;
 
 // Ranges are those of the libraries' validate() (gouge::slider), which checks every value once.
-const char* const slider_key_help = R"(Scene keys (TOML tables; each can also be given as --set KEY=VALUE):
+std::string slider_keys_help() {
+  return R"(Scene keys (TOML tables; each can also be given as --set KEY=VALUE):
   slider.C               Omega*tau, relaxation time over the spring's time 1/Omega   default 1      > 0
   slider.mu_s            static friction = mu(0); the spring starts at x = -mu_s   default 0.6    >= 0
   slider.v_init          speed at the start, unit N/(M Omega)        default 0 (1e-3 if mu cannot evolve at rest)
@@ -105,6 +105,7 @@ Quasi-static slider (slider.mode = "quasi-static"; no inertia: mu' = k (V_lp(t) 
   Writes DIR/trajectory.csv (t,V_lp,load_point,slip,mu,v,theta,theta2) and DIR/summary.json.
 Outputs appear only when complete (written as DIR/.NAME.partial, renamed at the end).
 Exit codes: 0 done, 2 bad input (key, value, allowed range), 3 solver failure (time reached, method's message).)";
+}
 
 namespace {
 
@@ -512,7 +513,7 @@ nlohmann::json law_json(const Variant& law) {
 }  // namespace
 
 // What every summary records of its inputs: scene, overrides, parameters file, every key used, version.
-void add_provenance(nlohmann::json& j, const SliderOptions& o, const Config& cfg, const nlohmann::json& law_source) {
+void add_provenance(nlohmann::json& j, const SliderInputs& o, const Config& cfg, const nlohmann::json& law_source) {
   j["scene"] = o.scene.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.scene);
   j["overrides"] = o.sets;
   if (!o.params.empty()) j["params_file"] = o.params;
@@ -525,7 +526,7 @@ void add_provenance(nlohmann::json& j, const SliderOptions& o, const Config& cfg
 namespace {
 // --params FILE: the law of the file as scene keys. The scene may not set the same keys itself (one source
 // only), and it must be physical: c and k enter through tau = c (H/d) sqrt(m/(P d)) and D_c = k H.
-ParamsLaw params_law(const SliderOptions& o) {
+ParamsLaw params_law(const SliderInputs& o) {
   ParamsLaw pl = read_params_law(o.params);
   const Config scene = Config::load(o.scene.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.scene), {});
   const Config sets = Config::load(std::nullopt, o.sets);
@@ -542,7 +543,7 @@ ParamsLaw params_law(const SliderOptions& o) {
 
 }  // namespace
 
-Config load_slider_config(const SliderOptions& o, const std::vector<std::string>& extra_sets, nlohmann::json& law_source,
+Config load_slider_config(const SliderInputs& o, const std::vector<std::string>& extra_sets, nlohmann::json& law_source,
                           std::string& message) {
   std::vector<std::string> sets;
   if (!o.params.empty()) {
@@ -577,14 +578,4 @@ void add_result(nlohmann::json& j, const sl::Result& r) {
   }
 }
 
-void check_out_dir(const std::filesystem::path& dir) {
-  std::error_code ec;
-  if (std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec))
-    throw InputError("--out '" + dir.string() + "' is not allowed: it exists and is not a directory");
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw InputError("--out '" + dir.string() + "' cannot be created: " + ec.message());
-  if (::access(dir.c_str(), W_OK | X_OK) != 0)
-    throw InputError("--out '" + dir.string() + "' is not writable: " + std::strerror(errno));
-}
-
-}  // namespace gouge::cli
+}  // namespace gouge::io

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // `gouge dem run` scene keys: one table gives the key, the engine field, the range and the help text.
-#include "dem_scene.hpp"
+#include "gouge/io/dem_scene.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -13,10 +13,9 @@
 #include <gouge/dem/errors.hpp>
 #include <gouge/dem/steps.hpp>
 
-#include "errors.hpp"
-#include "output.hpp"
+#include "gouge/io/output.hpp"
 
-namespace gouge::cli {
+namespace gouge::io {
 
 namespace {
 
@@ -88,17 +87,10 @@ std::string format_default(double v) {
   return os.str();
 }
 
-// A parameter error of the engine as the CLI shows it: from its fields, with the engine's field name mapped to
-// the scene key; an error without field data (not one field's range) is shown as the engine words it.
-InputError scene_error(const dem::InvalidParameter& e) {
-  if (e.field().empty()) return InputError(e.what());
-  return from_invalid(e, key_of_field);
-}
-
 // The same for a scene read from cfg: a grain count derived from the box (geometry.n_grains = 0) is named as
 // derived from the keys the user set, not as a key the user never wrote.
 InputError scene_error(const dem::InvalidParameter& e, const dem::Scene& s, const Config& cfg) {
-  if (e.field() != "n_grains" || s.n_grains != 0) return scene_error(e);
+  if (e.field() != "n_grains" || s.n_grains != 0) return io::scene_error(e);
   std::string set, others;
   int n_set = 0;
   for (const char* key : {"geometry.L", "geometry.H", "geometry.packing_fraction"}) {
@@ -142,6 +134,11 @@ std::set<std::string> supersede(Config& cfg, const std::vector<std::string>& alt
 }
 
 }  // namespace
+
+InputError scene_error(const dem::InvalidParameter& e) {
+  if (e.field().empty()) return InputError(e.what());
+  return from_invalid(e, key_of_field);
+}
 
 DemRunSpec read_dem_scene(Config& cfg, bool with_run, const std::vector<std::string>& overrides) {
   DemRunSpec spec;
@@ -344,26 +341,76 @@ std::string dem_key_note(const std::string& key) {
   return it == others.end() ? std::string() : it->second;
 }
 
-void add_scene_options(CLI::App& cmd, std::string& scene, std::vector<std::string>& overrides, const std::string& scene_help) {
-  cmd.add_option("scene", scene, scene_help);
-  cmd.add_option("--set", overrides, "override a scene key, KEY=VALUE (repeatable), e.g. --set loading.P=1e-4")
-      ->allow_extra_args(false);
+std::string step_keys_help() {
+  return
+    "Velocity-step keys (besides the `gouge dem run` scene keys below, except [run] and [output]):\n"
+    "  step.V1               velocity before the step            default 1e-5, > 0\n"
+    "  step.V2               velocity after the step             default 3e-3, > 0, != V1\n"
+    "  step.V_prepare        preparation shear velocity          default 1e-3, > 0\n"
+    "  step.prepare_strain   preparation shear strain            default 1.0, >= 0\n"
+    "  step.wait_tau         wait at V1 before each step [tau]   default 5, >= 0\n"
+    "  step.settle_slip      after the preparation, slip at V1 [d] default 0, >= 0\n"
+    "  step.branch           each step on a copy; the layer stays at V1 (time origins on one V1 run)\n"
+    "                                                            default false\n"
+    "  step.ramp_tau         drops to V1 as log ramps [tau]      default 0 (a jump), >= 0\n"
+    "  step.wait_slip        and at least this slip at V1 [d]    default 0, >= 0 (wait = max of both)\n"
+    "  step.before_samples   means recorded over the wait        default 20, >= 2 (-> DIR/wait.csv)\n"
+    "  step.tau_coefficient  c of tau_guess = c H sqrt(m/(P d))  default 1.0, > 0\n"
+    "  step.record_tau       recording after the switch [tau]    default 6, > 0\n"
+    "  step.samples          uniform samples per realization     default 120, >= 10\n"
+    "  step.log_samples      plus log-spaced sample edges        default 0, >= 0\n"
+    "  step.first_slip       first log-spaced sample width [d]   default 0.005, > 0\n"
+    "  step.realizations     ensemble size                       default 4, >= 1\n"
+    "  step.independent_seeds  fresh layer (seed + r) per realization instead of successive\n"
+    "                        steps on one layer                  default false\n"
+    "  step.profile_bins     velocity-profile bins (0 = none)    default 0, in [0, 1000]\n"
+    "  step.momentum_balance also record the bottom-wall traction and the grains' mean x velocity\n"
+    "                        (the layer's momentum balance)      default false\n"
+    "Outputs: DIR/step.csv (x,mu,mu_err,H,H_err: ensemble means and standard errors against the slip\n"
+    "after the switch; with step.momentum_balance also mu_bottom,mu_bottom_err,v_mean,v_mean_err: the\n"
+    "bottom-wall traction and the grains' mean x velocity / V2), DIR/fit.json (D_c and tau from mu and\n"
+    "from H, and with step.momentum_balance from mu_bottom and v_mean, with standard errors, the fits'\n"
+    "chi2), DIR/profile.csv (x,z,vx_over_V2) when step.profile_bins > 0. DIR/fit.json appears last: its\n"
+    "presence means the run is complete. DIR/step.checkpoint is written atomically after the\n"
+    "preparation and after every realization; `gouge dem step --resume DIR` continues from it.\n";
 }
 
-void with_dem_errors(const std::string& context, const std::function<void()>& f) {
+experiments::StepOptions read_step_options(Config& cfg) {
+  experiments::StepOptions o;
+  o.V1 = cfg.number("step.V1", o.V1, Range::positive());
+  o.V2 = cfg.number("step.V2", o.V2, Range::positive());
+  o.V_prepare = cfg.number("step.V_prepare", o.V_prepare, Range::positive());
+  o.prepare_strain = cfg.number("step.prepare_strain", o.prepare_strain, Range::non_negative());
+  o.wait_tau = cfg.number("step.wait_tau", o.wait_tau, Range::non_negative());
+  o.tau_coefficient = cfg.number("step.tau_coefficient", o.tau_coefficient, Range::positive());
+  o.record_tau = cfg.number("step.record_tau", o.record_tau, Range::positive());
+  o.samples = static_cast<int>(cfg.integer("step.samples", o.samples, Range::closed(10, 1e6)));
+  o.settle_slip = cfg.number("step.settle_slip", o.settle_slip, Range::non_negative());
+  o.branch = cfg.boolean("step.branch", o.branch);
+  o.ramp_tau = cfg.number("step.ramp_tau", o.ramp_tau, Range::non_negative());
+  o.wait_slip = cfg.number("step.wait_slip", o.wait_slip, Range::non_negative());
+  o.before_samples = static_cast<int>(cfg.integer("step.before_samples", o.before_samples, Range::closed(2, 1e6)));
+  o.log_samples = static_cast<int>(cfg.integer("step.log_samples", o.log_samples, Range::closed(0, 1e5)));
+  o.first_slip = cfg.number("step.first_slip", o.first_slip, Range::positive());
+  o.realizations = static_cast<int>(cfg.integer("step.realizations", o.realizations, Range::closed(1, 1e5)));
+  o.independent_seeds = cfg.boolean("step.independent_seeds", o.independent_seeds);
+  o.profile_bins = static_cast<int>(cfg.integer("step.profile_bins", o.profile_bins, Range::closed(0, 1000)));
+  o.momentum_balance = cfg.boolean("step.momentum_balance", o.momentum_balance);
   try {
-    f();
-  } catch (const InputError&) {
-    throw;
-  } catch (const RunFailure&) {
-    throw;
-  } catch (const dem::PhysicsFailure& e) {
-    throw RunFailure(e.what());
+    experiments::validate(o);
   } catch (const dem::InvalidParameter& e) {
-    throw scene_error(e);
-  } catch (const std::exception& e) {
-    throw RunFailure(context + ": " + e.what());
+    throw from_invalid(e, [](const std::string& field) { return "step." + field; });
   }
+  return o;
 }
 
-}  // namespace gouge::cli
+ResolvedStep resolve_step_scene(const std::optional<std::filesystem::path>& scene, const std::vector<std::string>& overrides) {
+  if (scene && std::filesystem::exists(*scene) && !std::filesystem::is_regular_file(*scene))
+    throw InputError("scene file '" + scene->string() + "' is not a file (a directory?): allowed a scene TOML file");
+  ResolvedStep r{Config::load(scene, overrides), {}, {}};
+  r.options = read_step_options(r.cfg);
+  r.spec = read_dem_scene(r.cfg, /*with_run=*/false);  // also rejects unknown keys
+  return r;
+}
+
+}  // namespace gouge::io

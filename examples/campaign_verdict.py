@@ -21,7 +21,8 @@ The verdicts follow fixed rules, the same whatever the numbers come out as (erro
   * "mu and H relax over the same D_c": k of hypothesis B (D = k H) for mu.1 against H.1; holds when within
     each other, partly when both measures accept B but the k differ, does not hold otherwise.
   * "c = 1.0 +- 0.1": c of hypothesis A per measure against 1 with 0.1 added in quadrature to its error;
-    it counts only where A is not rejected (a c of a rejected law is not a measurement).
+    it counts only where A is not rejected (a c of a rejected law is not a measurement) and its error is at most
+    0.25 (else "not constrained").
   * "L does not matter": per measure, D of every L != 10 case against the L = 10 case of the same P, target H
     and V2; holds when every such pair is within, does not hold when one is not, not measured without pairs.
   * "mu_ss = mu0 + s I^phi, phi ≈ 0.3": not resolved when s is within 0 (no rate dependence measured);
@@ -82,7 +83,7 @@ def ab_text(s):
             f"B {'rejected' if B['rejected'] else 'not rejected'} (p = {B['p']:.2g}, k = {pm(B['value'], B['err'])})")
 
 
-LABEL = {"mu.1": "μ (walls' mean), one mode", "H.1": "H, one mode", "H.half": "H, half-relaxation slip",
+LABEL = {"mu.1": "μ, one mode", "H.1": "H, one mode", "H.half": "H, half-relaxation slip",
          "mu.half": "μ, half-relaxation slip", "v.1": "velocity profile, one mode", "v.half": "velocity profile, x½"}
 
 
@@ -165,11 +166,15 @@ def main():
         if A["rejected"]:
             texts.append(f"{m}: A rejected (p = {A['p']:.1g}), its c = {pm(A['value'], A['err'])} is not a measurement")
             continue
+        if A["err"] > LOOSE:
+            texts.append(f"{m}: c = {pm(A['value'], A['err'])} (not constrained)")
+            continue
         (ok if within(A["value"], math.hypot(A["err"], 0.1), 1.0) else bad).append(m)
         texts.append(f"{m}: c = {pm(A['value'], A['err'])}")
     verdict = "not measured" if not ok and not bad else ("holds" if not bad else ("does not hold" if not ok else "partly"))
     if not ok and not bad and texts:
-        verdict = "does not hold (A rejected for every measure)"
+        verdict = ("does not hold (A rejected for every measure)" if all("rejected" in t for t in texts)
+                   else "not constrained")
     rows.append(("c = 1.0 ± 0.1 (eq. 6)", verdict, "; ".join(texts)))
 
     rows.append(length_row(analysis))
@@ -227,7 +232,7 @@ def length_row(analysis):
             if not a or not b or not a["usable"] or not b["usable"]:
                 continue
             ea, eb = a["D_err_jackknife"], b["D_err_jackknife"]
-            if not (math.isfinite(ea) and math.isfinite(eb)):
+            if ea is None or eb is None or not (math.isfinite(ea) and math.isfinite(eb)):  # fewer than 3 layers
                 continue
             err = math.hypot(ea, eb)
             ok = within(a["D"] - b["D"], err, 0.0)

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 // `gouge fit DIR` on a velocity-step campaign (`gouge dem campaign`): reads DIR/campaign.json and every layer
 // file, runs gouge::experiments::analyse_campaign, and writes DIR/analysis.json, DIR/cases.csv,
-// DIR/scaling.csv and the parameter file (params.json: the relaxation law the data support and mu_ss(I)).
+// DIR/scaling.csv (or into --tables) and the parameter file (params.json: the relaxation law the data support and
+// mu_ss(I)). `gouge fit SWEEP --origins-as-layers --out DIR`: the same analysis on a branched sweep's cases, each
+// case's time origins as pseudo-layers (experiments::origins_as_layers).
 #include "fit_campaign.hpp"
 
 #include <algorithm>
@@ -12,12 +14,16 @@
 #include <sstream>
 
 #include <gouge/analysis/fits.hpp>
+#include <gouge/dem/errors.hpp>
+#include <gouge/experiments/branch_origins.hpp>
 #include <gouge/experiments/campaign.hpp>
 #include <nlohmann/json.hpp>
 
 #include "errors.hpp"
 #include "gouge_version.hpp"
 #include <gouge/io/campaign.hpp>
+#include <gouge/io/dem_scene.hpp>
+#include <gouge/io/step_records.hpp>
 #include <gouge/io/output.hpp>
 
 namespace gouge::cli {
@@ -75,11 +81,14 @@ json jackknife_json(const std::optional<analysis::JackknifeResult>& j, const std
 
 }  // namespace
 
-void run_fit_campaign(const std::string& dir_text, const std::string& out_text) {
-  const fs::path dir = dir_text;
-  json provenance = json::object();
-  const std::vector<experiments::LayerGroup> groups = io::read_campaign_layers(dir, provenance);
-  const experiments::CaseAnalysisOptions options;
+namespace {
+
+// What the fit of a set of layer groups writes: tables_dir/{analysis.json, cases.csv, scaling.csv} and the
+// parameter file out. source names the command; observable says what "mu" is in these records.
+void write_layer_fit(const std::vector<experiments::LayerGroup>& groups, const json& provenance,
+                     const experiments::CaseAnalysisOptions& options, const fs::path& tables_dir, const fs::path& out,
+                     const std::string& source, const std::string& provenance_key, const std::string& observable) {
+  const fs::path& dir = tables_dir;
   const experiments::CampaignAnalysis a = experiments::analyse_campaign(groups, options);
   const auto& names = experiments::measure_names();
 
@@ -202,9 +211,9 @@ void run_fit_campaign(const std::string& dir_text, const std::string& out_text) 
     I.push_back(p.I), mu.push_back(p.mu), mu_err.push_back(p.mu_err);
   }
 
-  json params{{"source", "gouge fit " + dir.string()}, {"git_revision", gouge::git_revision}, {"campaign", provenance}};
+  json params{{"source", source}, {"git_revision", gouge::git_revision}, {provenance_key, provenance}};
   // The relaxation law: the verdict of the pre-registered measure.
-  json relax{{"measure", law_measure}, {"observable", "mu (mean of the two walls), fitted past max(0.05 d, 2 D_v)"}};
+  json relax{{"measure", law_measure}, {"observable", observable}};
   const auto law = std::find_if(a.scaling.begin(), a.scaling.end(), [](const auto& s) { return s.measure == law_measure; });
   if (law != a.scaling.end() && law->hypotheses) {
     const auto& h = *law->hypotheses;
@@ -258,11 +267,80 @@ void run_fit_campaign(const std::string& dir_text, const std::string& out_text) 
                                            {"git_revision", gouge::git_revision}}.dump(1) + "\n");
   io::atomic_write(dir / "cases.csv", csv.str());
   io::atomic_write(dir / "scaling.csv", scsv.str());
-  const fs::path out = out_text.empty() ? dir / "params.json" : fs::path(out_text);
   io::atomic_write(out, params.dump(2) + "\n");
-  std::cout << "campaign fit: " << a.cases.size() << " cases; relaxation (" << law_measure << "): "
+  std::cout << "layer fit: " << a.cases.size() << " cases; relaxation (" << law_measure << "): "
             << (relax["model"].is_null() ? std::string("undetermined") : relax["model"].get<std::string>()) << " -> "
             << out.string() << " (tables: analysis.json, cases.csv, scaling.csv in " << dir.string() << ")\n";
+}
+
+}  // namespace
+
+void run_fit_campaign(const std::string& dir_text, const std::string& out_text, const std::string& tables_text) {
+  const fs::path dir = dir_text;
+  const fs::path tables = tables_text.empty() ? dir : fs::path(tables_text);
+  io::make_output_dir(tables, "--tables");
+  json provenance = json::object();
+  const std::vector<experiments::LayerGroup> groups = io::read_campaign_layers(dir, provenance);
+  write_layer_fit(groups, provenance, experiments::CaseAnalysisOptions{}, tables,
+                  out_text.empty() ? dir / "params.json" : fs::path(out_text), "gouge fit " + dir.string(), "campaign",
+                  "mu (mean of the two walls), fitted past max(0.05 d, 2 D_v)");
+}
+
+void run_fit_origins(const std::string& dir_text, const std::string& out_text) {
+  const fs::path dir = dir_text, cases = dir / "cases";
+  if (out_text.empty())
+    throw InputError("--origins-as-layers needs --out DIR: the directory for analysis.json, cases.csv, scaling.csv and "
+                     "params.json");
+  if (!fs::is_directory(cases))
+    throw InputError("'" + dir.string() + "' has no cases/ folder: --origins-as-layers reads a `gouge dem sweep` "
+                     "directory whose cases were run with step.branch = true");
+  std::vector<fs::path> case_dirs;
+  for (const auto& e : fs::directory_iterator(cases))
+    if (e.is_directory() && fs::exists(e.path() / "records.json")) case_dirs.push_back(e.path());
+  std::sort(case_dirs.begin(), case_dirs.end());
+  if (case_dirs.empty()) throw InputError("'" + cases.string() + "' holds no case with records.json");
+  std::vector<experiments::LayerGroup> groups;
+  json list = json::array();
+  for (const fs::path& c : case_dirs) {
+    const json request = io::read_json_file(c / "request.json");
+    std::vector<std::string> overrides;
+    try {
+      overrides = request.at("overrides").get<std::vector<std::string>>();
+    } catch (const json::exception& e) {
+      throw InputError("'" + (c / "request.json").string() + "': no list 'overrides' (" + e.what() + ")");
+    }
+    const io::ResolvedStep step = io::resolve_step_scene(c / "scene.toml", overrides);
+    experiments::BranchRun run;
+    run.name = c.filename().string();
+    run.scene = step.spec.scene;
+    run.options = step.options;
+    const json records = io::read_json_file(c / "records.json");
+    try {
+      for (const auto& r : records.at("records")) run.records.push_back(io::step_record_from_json(r));
+    } catch (const json::exception& e) {
+      throw InputError("'" + (c / "records.json").string() + "': not a step record file (" + e.what() + ")");
+    }
+    try {
+      groups.push_back(experiments::origins_as_layers(run));
+    } catch (const dem::InvalidParameter& e) {
+      throw InputError("case '" + run.name + "': " + e.what());
+    }
+    list.push_back(json{{"case", run.name}, {"overrides", overrides}, {"origins", run.records.size()},
+                        {"run_git_revision", records.value("git_revision", request.value("git_revision", ""))}});
+  }
+  const fs::path out = out_text;
+  io::make_output_dir(out, "--out");
+  const json provenance{
+      {"sweep", dir.string()},
+      {"cases", list},
+      {"replicates",
+       "pseudo-layers: the time origins of one layer per case (0.5 d of slip apart on one run at V1; H decorrelates over "
+       "about 1 d), not independent layers. Every error over them, and the window check built on those errors, "
+       "understates the scatter between independent layers (by 2-3 times on these records)."}};
+  experiments::CaseAnalysisOptions options;
+  options.stationarity.window_slip = 0.0;  // each pseudo-layer's gate is the correlated test over the waits before it
+  write_layer_fit(groups, provenance, options, out, out / "params.json", "gouge fit " + dir.string() + " --origins-as-layers",
+                  "origins_as_layers", "mu (the top wall: these records have no bottom-wall traction), fitted past max(0.05 d, 2 D_v)");
 }
 
 }  // namespace gouge::cli

@@ -50,6 +50,8 @@ struct FitCliOptions {
   std::string tau = "mu_slow";
   std::string errors = "auto";
   std::vector<std::string> steady;  // `gouge dem run` directories: steady shear at one V each
+  std::string tables;               // campaign fits: where analysis.json, cases.csv, scaling.csv go (default DIR)
+  bool origins_as_layers = false;   // a branched sweep through the campaign analysis (--out is a directory)
 };
 
 // Where tau and D_c come from: the columns of sweep.csv for each relaxation that is fitted.
@@ -191,11 +193,17 @@ void write_params(const fs::path& out, const std::string& text) {
 
 // Returns whether a fit is flagged.
 bool run_fit(const FitCliOptions& o) {
+  if (o.origins_as_layers) {
+    run_fit_origins(o.dir, o.out);
+    return false;
+  }
+  if (!o.tables.empty() && !io::is_campaign_dir(o.dir))
+    throw InputError("--tables '" + o.tables + "': only a campaign directory (holding campaign.json) has tables to write");
   const fs::path out = o.out.empty() ? fs::path(o.dir) / "params.json" : fs::path(o.out);
   if (fs::is_directory(out))
     throw InputError("--out '" + out.string() + "' is a directory: give the parameter file's name, e.g. " + (out / "params.json").string());
   if (io::is_campaign_dir(o.dir)) {
-    run_fit_campaign(o.dir, o.out);
+    run_fit_campaign(o.dir, o.out, o.tables);
     return false;
   }
   // Which errors weight the fits: the relaxation fits' own (per-sample weights, samples independent) or the
@@ -333,6 +341,12 @@ void add_fit_command(CLI::App& app) {
   cmd->add_option("--tau", opts->tau,
                   "Relaxation behind a, b, h, c: mu_slow (default), mu_peak, H or mu; a table without its columns "
                   "(tau_slow, Dc_mu_slow, ...) is refused, naming the sources it has");
+  cmd->add_option("--tables", opts->tables,
+                  "A campaign's fit: the directory for analysis.json, cases.csv and scaling.csv (default DIR itself)");
+  cmd->add_flag("--origins-as-layers", opts->origins_as_layers,
+                "A sweep of branched velocity steps through the campaign analysis, each case's time origins as "
+                "pseudo-layers (correlated: its errors understate); --out DIR gets analysis.json, cases.csv, "
+                "scaling.csv and params.json");
   cmd->add_option("--errors", opts->errors,
                   "Errors weighting the fits: jackknife (over each case's realizations), fit (the relaxation fits' own) or "
                   "auto (default: jackknife when every case has it)");

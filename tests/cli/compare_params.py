@@ -4,12 +4,14 @@
 # of COMMITTED must be in NEW with the same value: strings, booleans, nulls and list lengths equal, numbers
 # within a relative 1e-9 (the fits are deterministic; this allows for the last digits of another libm). Keys
 # the committed file predates may be added. Aside: provenance.date, provenance.git_revision,
-# provenance.gouge_version (the revision stamps) and provenance.sweep_table (the path the table was read from).
+# provenance.gouge_version and git_revision (the revision stamps) and provenance.sweep_table (the path the table
+# was read from).
 # Exit 0 when reproduced, else 1 with every difference listed.
 import json
 import sys
 
-ASIDE = {"/provenance/date", "/provenance/git_revision", "/provenance/gouge_version", "/provenance/sweep_table"}
+ASIDE = {"/provenance/date", "/provenance/git_revision", "/provenance/gouge_version", "/provenance/sweep_table",
+         "/git_revision"}
 REL = 1e-9
 
 

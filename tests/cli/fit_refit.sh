@@ -44,6 +44,23 @@ assert round(b["a"], 2) == 0.69 and round(b["a_err"], 2) == 0.02, (b["a"], b["a_
 assert round(b["c"], 3) == 0.119 and round(b["c_err"], 3) == 0.002, (b["c"], b["c_err"])
 PY
 
+# The campaign: its params.json, with the tables written to the scratch directory (--tables), never into the
+# committed folder; the tables reproduce the committed ones. The branched full sweep through the same analysis
+# (--origins-as-layers): sweep_full/origins/params.json.
+before=$(git -C "$SRC" status --porcelain -- "$R/campaign" 2>/dev/null)
+expect_rc 0 "$GOUGE" fit "$R/campaign" --tables "$W/campaign_tables" --out "$W/campaign.json"
+cmp_params "$R/params.json" "$W/campaign.json"
+/usr/bin/python3 tests/cli/compare_params.py "$R/campaign/analysis.json" "$W/campaign_tables/analysis.json" \
+  || fail "the campaign's analysis.json is not reproduced"
+cmp -s "$R/campaign/scaling.csv" "$W/campaign_tables/scaling.csv" || fail "the campaign's scaling.csv is not reproduced"
+[ "$(git -C "$SRC" status --porcelain -- "$R/campaign" 2>/dev/null)" = "$before" ] || fail "the refit wrote into $R/campaign"
+expect_rc 0 "$GOUGE" fit "$R/sweep_full" --origins-as-layers --out "$W/origins"
+cmp_params "$R/sweep_full/origins/params.json" "$W/origins/params.json"
+expect_rc 2 "$GOUGE" fit "$R/sweep_full" --origins-as-layers
+stderr_has "--origins-as-layers needs --out DIR"
+expect_rc 2 "$GOUGE" fit "$R/sweep_full" --tables "$W/t"
+stderr_has "only a campaign directory"
+
 # The comparison itself fails on a changed number, a missing key and a changed string.
 /usr/bin/python3 - "$W/full.json" "$W" <<'PY' || fail "making the altered files"
 import json, sys

@@ -432,17 +432,20 @@ CampaignAnalysis analyse_campaign(const std::vector<LayerGroup>& groups, const C
 
 std::vector<SteadyPoint> steady_points(const std::vector<LayerGroup>& groups, const CampaignAnalysis& a) {
   std::vector<SteadyPoint> out;
+  // A point needs a standard error over layers that means something: at least min_layers layers, as a case's
+  // jackknife does (with two, the error is one difference and can come out 10 times too small).
+  constexpr std::size_t min_layers = 3;
   // Before the step: the pre-step state of the origins that entered the group's first case.
   for (const auto& g : groups)
     for (const auto& c : a.cases)
-      if (c.curve.group == g.name && c.curve.layers.size() >= 2) {
+      if (c.curve.group == g.name && c.curve.layers.size() >= min_layers) {
         const CaseCurve& k = c.curve;
         out.push_back({k.V1 * std::sqrt(k.m / k.P) / k.H, k.mu_before, k.mu_before_err, g.name + " before"});
         break;
       }
   for (const auto& c : a.cases) {
     const CaseCurve& k = c.curve;
-    if (k.layers.size() < 2 || k.x.empty()) continue;
+    if (k.layers.size() < min_layers || k.x.empty()) continue;
     const double from = k.x.back() * 0.8;
     double s = 0.0, e = 0.0;
     int n = 0;

@@ -135,6 +135,7 @@ struct CampaignAnalysis {
 
 // The steady law mu_ss(I) = mu0 + s I^phi (eq. 14) from the pre-step states (I1 of every group) and the
 // end of every record (I2: the mean mu over the last fifth of the window), I = V sqrt(m/(P d)) / H.
+// Only cases averaged over at least 3 layers give a point.
 struct SteadyPoint {
   double I = 0.0, mu = 0.0, mu_err = 0.0;
   std::string source;  // "group before" or "group V2=... end"

@@ -268,7 +268,7 @@ void write_layer_fit(const std::vector<experiments::LayerGroup>& groups, const j
   io::atomic_write(dir / "cases.csv", csv.str());
   io::atomic_write(dir / "scaling.csv", scsv.str());
   io::atomic_write(out, params.dump(2) + "\n");
-  std::cout << "layer fit: " << a.cases.size() << " cases; relaxation (" << law_measure << "): "
+  std::cout << (provenance_key == "campaign" ? "campaign fit: " : "origins-as-layers fit: ") << a.cases.size() << " cases; relaxation (" << law_measure << "): "
             << (relax["model"].is_null() ? std::string("undetermined") : relax["model"].get<std::string>()) << " -> "
             << out.string() << " (tables: analysis.json, cases.csv, scaling.csv in " << dir.string() << ")\n";
 }

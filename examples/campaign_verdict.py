@@ -180,7 +180,14 @@ def main():
     rows.append(length_row(analysis))
 
     s, s_err, phi, phi_err = params.get("s"), params.get("s_err"), params.get("phi"), params.get("phi_err")
-    if s is None:
+    fit = params.get("mu_ss_fit") or {}
+    if s is None and fit.get("points"):
+        pts = fit["points"]
+        Is, mus = [p["I"] for p in pts], [p["mu"] for p in pts]
+        rows.append(("μ_ss = μ0 + s I^φ (eq. 14), φ ≈ 0.3", "not resolved",
+                     f"{len(pts)} points over I = {min(Is):.1g} … {max(Is):.1g} with μ = {min(mus):.3f} … "
+                     f"{max(mus):.3f}: the fit failed ({fit.get('error', 'no reason given')})"))
+    elif s is None:
         rows.append(("μ_ss = μ0 + s I^φ (eq. 14), φ ≈ 0.3", "not measured", "no steady-law fit in params.json"))
     else:
         Is = [p["I"] for p in analysis.get("steady", [])]

@@ -27,6 +27,11 @@ std::string case_name(const CaseCurve& c) {
   return os.str();
 }
 
+bool determined(const analysis::Flags& f) {
+  using analysis::Flag;
+  return !f.has(Flag::at_bound) && !f.has(Flag::unresolved) && !f.has(Flag::wrong_sign);
+}
+
 void add_measure(CaseAnalysis& a, const std::string& name, const std::optional<analysis::ModeFit>& f, std::size_t mode) {
   Measure m;
   m.name = name;
@@ -35,6 +40,7 @@ void add_measure(CaseAnalysis& a, const std::string& name, const std::optional<a
     m.D = f->modes[mode].D;
     m.D_err = f->modes[mode].D_err;
     m.usable = analysis::usable(*f);
+    m.determined = determined(f->flags);
     m.reasons = analysis::describe(*f);
     for (const auto& r : f->refits) {
       if (r.fraction >= 1.0) continue;
@@ -55,6 +61,7 @@ void add_half(CaseAnalysis& a, const std::string& name, const std::optional<anal
     m.D = h->x_half;
     m.D_err = h->x_half_err;
     m.usable = !h->flags.any();
+    m.determined = determined(h->flags);
     m.reasons = analysis::describe(h->flags);
   } else {
     m.reasons = "the half-relaxation slip could not be measured";
@@ -302,6 +309,7 @@ CampaignAnalysis analyse_campaign(const std::vector<LayerGroup>& groups, const C
       std::vector<std::vector<double>> reps;
       std::vector<std::vector<Measure>> rep_measures;  // for the window check
       std::vector<double> err(nm, nan);
+      std::vector<std::string> undetermined(nm);  // per measure: the deletions whose fit left D undetermined
       const std::vector<int> used = a.curve.layers;
       if (used.size() >= 3) {
         for (std::size_t k = 0; k < used.size(); ++k) {
@@ -313,8 +321,19 @@ CampaignAnalysis analyse_campaign(const std::vector<LayerGroup>& groups, const C
           try {
             const CaseAnalysis r =
                 analyse_case(average_case(g, V2, keep, o.stationarity), o, o.jackknife_window_check);
-            for (std::size_t m = 0; m < nm; ++m)
-              if (r.measures[m].ok) d[m] = r.measures[m].D, ms[m] = r.measures[m];
+            for (std::size_t m = 0; m < nm; ++m) {
+              if (r.measures[m].ok) ms[m] = r.measures[m];
+              // The spread of replicates at a search bound or without a significant amplitude says nothing
+              // about the error of D: such a case has no jackknife error.
+              if (r.measures[m].determined) {
+                d[m] = r.measures[m].D;
+              } else if (r.measures[m].ok) {
+                std::ostringstream os;
+                os << (undetermined[m].empty() ? "" : " and ") << "of the layer of seed "
+                   << g.layers[static_cast<std::size_t>(used[k])].seed << " (D = " << r.measures[m].D << ")";
+                undetermined[m] += os.str();
+              }
+            }
           } catch (const analysis::FitError&) {
           }
           reps.push_back(d);
@@ -334,6 +353,13 @@ CampaignAnalysis analyse_campaign(const std::vector<LayerGroup>& groups, const C
       if (o.jackknife_window_check) jackknife_window_check(a, rep_measures, o);
       refs.push_back({gi, V2});
       replicate.push_back(std::move(reps));
+      for (std::size_t m = 0; m < nm; ++m) {
+        if (undetermined[m].empty()) continue;
+        Measure& me = a.measures[m];
+        me.usable = false;
+        me.reasons += std::string(me.reasons.empty() ? "" : "; ") + "unstable: the deletion " + undetermined[m] +
+                      " leaves the fit at a bound or unresolved or of the wrong sign: no jackknife error over layers";
+      }
       out.jackknife_err.push_back(err);
       out.cases.push_back(std::move(a));
     }

@@ -69,6 +69,9 @@ struct Measure {
   double D = 0.0, D_err = 0.0;
   bool ok = false;          // the fit could be done at all
   bool usable = false;      // and raised no flag
+  // The scale is determined: no at_bound, unresolved or wrong_sign flag (window_limited and bad_chi2 may be
+  // set). A layer-deletion replicate must be determined for the case's jackknife error to mean anything.
+  bool determined = false;
   std::string reasons;
   // Mode fits: the same mode refitted on the first window_fractions of the window (NaN where the refit
   // failed), the material of the window check.
@@ -123,8 +126,8 @@ struct MeasureScaling {
 
 struct CampaignAnalysis {
   std::vector<CaseAnalysis> cases;
-  // Per case and measure: the jackknife error over the case's layers (NaN where a deletion failed or
-  // fewer than 3 layers), and the replicates' count.
+  // Per case and measure: the jackknife error over the case's layers; NaN with fewer than 3 layers, where a
+  // deletion's fit failed, or where it left D undetermined (the measure is then unusable: "unstable: ...").
   std::vector<std::vector<double>> jackknife_err;
   std::vector<MeasureScaling> scaling;  // one per measure_names()
 };

@@ -6,7 +6,7 @@ add_executable(gouge
   fit_cmd.cpp
   slider_cmd.cpp slider_scan_cmd.cpp slider_vstep.cpp bench_cmd.cpp
   dem_cmd.cpp dem_output.cpp
-  dem_step_cmd.cpp dem_sweep_cmd.cpp dem_campaign_cmd.cpp fit_campaign.cpp lammps_cmd.cpp)
+  dem_step_cmd.cpp dem_sweep_cmd.cpp dem_campaign_cmd.cpp lammps_cmd.cpp)
 target_link_libraries(gouge PRIVATE gouge::io CLI11::CLI11 toml11::toml11 gouge::analysis gouge::slider gouge_bench_slider gouge::dem
                                     gouge::experiments gouge::lammps gouge_warnings)
 target_include_directories(gouge PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)

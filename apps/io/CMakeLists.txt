@@ -13,6 +13,7 @@ add_library(gouge_io
   src/sweep.cpp
   src/fit_inputs.cpp
 )
+target_sources(gouge_io PRIVATE src/fit_sweep.cpp src/fit_layers.cpp src/sweep_run.cpp src/campaign_run.cpp)
 add_library(gouge::io ALIAS gouge_io)
 target_compile_features(gouge_io PUBLIC cxx_std_20)
 target_include_directories(gouge_io PUBLIC

@@ -1,40 +1,27 @@
 // SPDX-License-Identifier: MIT
-// `gouge fit DIR` on a velocity-step campaign (`gouge dem campaign`): reads DIR/campaign.json and every layer
-// file, runs gouge::experiments::analyse_campaign, and writes DIR/analysis.json, DIR/cases.csv,
-// DIR/scaling.csv (or into --tables) and the parameter file (params.json: the relaxation law the data support and
-// mu_ss(I)). `gouge fit SWEEP --origins-as-layers --out DIR`: the same analysis on a branched sweep's cases, each
-// case's time origins as pseudo-layers (experiments::origins_as_layers).
-#include "fit_campaign.hpp"
+// The campaign analysis of layers written as analysis.json, cases.csv, scaling.csv and params.json (fit_layers.hpp).
+#include "gouge/io/fit_layers.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <iostream>
 #include <sstream>
 
-#include <gouge/analysis/fits.hpp>
-#include <gouge/dem/errors.hpp>
-#include <gouge/experiments/branch_origins.hpp>
-#include <gouge/experiments/campaign.hpp>
-#include <nlohmann/json.hpp>
-
-#include "errors.hpp"
+#include "gouge/analysis/fit_outcomes.hpp"
+#include "gouge/dem/errors.hpp"
+#include "gouge/experiments/branch_origins.hpp"
+#include "gouge/io/campaign.hpp"
+#include "gouge/io/dem_scene.hpp"
+#include "gouge/io/errors.hpp"
+#include "gouge/io/output.hpp"
+#include "gouge/io/step_records.hpp"
 #include "gouge_version.hpp"
-#include <gouge/io/campaign.hpp>
-#include <gouge/io/dem_scene.hpp>
-#include <gouge/io/step_records.hpp>
-#include <gouge/io/output.hpp>
 
-namespace gouge::cli {
+namespace gouge::io {
 
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-// The measure whose verdict becomes the slider's relaxation law: mu (the walls' mean) past 2 D_v, one mode.
-constexpr const char* law_measure = "mu.1";
 
 json finite(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
@@ -78,22 +65,30 @@ json jackknife_json(const std::optional<analysis::JackknifeResult>& j, const std
   out["failed"] = j->failed;
   return out;
 }
+// A number as scaling.csv writes it (6 significant digits); empty when absent.
+std::string cell(const std::optional<double>& v) {
+  if (!v) return "";
+  std::ostringstream os;
+  os.precision(6);
+  os << *v;
+  return os.str();
+}
+// The jackknife error of the quantity named want (names: the jackknife's quantities in order).
+std::optional<double> jk_error(const std::optional<analysis::JackknifeResult>& j, const std::vector<std::string>& names,
+                               const std::string& want) {
+  if (j)
+    for (std::size_t i = 0; i < names.size() && i < j->error.size(); ++i)
+      if (names[i] == want && j->error[i]) return *j->error[i];
+  return std::nullopt;
+}
+std::optional<double> value_of(const std::optional<analysis::Estimate>& e) {
+  return e ? std::optional<double>(e->value) : std::nullopt;
+}
 
-}  // namespace
-
-namespace {
-
-// What the fit of a set of layer groups writes: tables_dir/{analysis.json, cases.csv, scaling.csv} and the
-// parameter file out. source names the command; observable says what "mu" is in these records.
-void write_layer_fit(const std::vector<experiments::LayerGroup>& groups, const json& provenance,
-                     const experiments::CaseAnalysisOptions& options, const fs::path& tables_dir, const fs::path& out,
-                     const std::string& source, const std::string& provenance_key, const std::string& observable) {
-  const fs::path& dir = tables_dir;
-  const experiments::CampaignAnalysis a = experiments::analyse_campaign(groups, options);
+// Per case: the curve's provenance and every measure with its fit error and jackknife error.
+void write_cases(const experiments::CampaignAnalysis& a, json& cases, std::string& text) {
   const auto& names = experiments::measure_names();
-
-  // Per case: the curve's provenance and every measure with its fit error and jackknife error.
-  json cases = json::array();
+  cases = json::array();
   std::ostringstream csv;
   csv.precision(10);
   csv << "group,V1,V2,P,L,H,H_err,layers,origins,measure,D,D_err_fit,D_err_jackknife,usable,reasons\n";
@@ -134,13 +129,17 @@ void write_layer_fit(const std::vector<experiments::LayerGroup>& groups, const j
                                        {"v_half", half_json(c.v_half)}}},
                          {"curve", curve}});
   }
+  text = csv.str();
+}
 
-  // Across cases, per measure.
-  json scaling = json::object();
+// Across cases, per measure.
+void write_scaling(const experiments::CampaignAnalysis& a, json& scaling, std::string& text) {
+  scaling = json::object();
   std::ostringstream scsv;
   scsv.precision(10);
   scsv << "measure,points,a,a_err_jk,b,b_err_jk,h,h_err_jk,joint_chi2,joint_dof,c_A,c_A_err_jk,chi2_A,dof_A,p_A,"
           "k_B,k_B_err_jk,chi2_B,dof_B,p_B,k_mixed,c_mixed,chi2_mixed,dof_mixed,p_mixed,verdict\n";
+  const std::vector<std::string> hn{"c_A", "k_B", "k_mixed", "c_mixed"};
   for (const auto& s : a.scaling) {
     json points = json::array();
     for (std::size_t i = 0; i < s.points.size(); ++i)
@@ -162,135 +161,112 @@ void write_layer_fit(const std::vector<experiments::LayerGroup>& groups, const j
                                  {"F_vs_A", h.F_vs_A}, {"p_F_vs_A", h.p_F_vs_A}, {"F_vs_B", h.F_vs_B},
                                  {"p_F_vs_B", h.p_F_vs_B}, {"verdict", analysis::verdict_name(h.verdict)},
                                  {"explanation", h.explanation},
-                                 {"jackknife_err", jackknife_json(s.hypotheses_jackknife, {"c_A", "k_B", "k_mixed", "c_mixed"})}};
+                                 {"jackknife_err", jackknife_json(s.hypotheses_jackknife, hn)}};
     }
     scaling[s.measure] = entry;
-    auto jk = [&](const std::optional<analysis::JackknifeResult>& j, const std::vector<std::string>& nm, const std::string& want) -> std::string {
-      if (!j) return "";
-      for (std::size_t i = 0; i < nm.size() && i < j->error.size(); ++i)
-        if (nm[i] == want && j->error[i]) {
-          std::ostringstream os;
-          os.precision(6);
-          os << *j->error[i];
-          return os.str();
-        }
-      return "";
-    };
-    auto est = [](const std::optional<analysis::Estimate>& e) -> std::string {
-      if (!e) return "";
-      std::ostringstream os;
-      os.precision(6);
-      os << e->value;
-      return os.str();
-    };
+    const auto jk = [&](const std::string& want) { return cell(jk_error(s.joint_jackknife, joint_names, want)); };
+    const auto hjk = [&](const std::string& want) { return cell(jk_error(s.hypotheses_jackknife, hn, want)); };
     scsv << s.measure << "," << s.points.size() << ",";
     if (s.joint)
-      scsv << est(s.joint->a) << "," << jk(s.joint_jackknife, joint_names, "a") << "," << est(s.joint->b) << ","
-           << jk(s.joint_jackknife, joint_names, "b") << "," << est(s.joint->h) << "," << jk(s.joint_jackknife, joint_names, "h")
-           << "," << s.joint->chi2 << "," << s.joint->dof << ",";
+      scsv << cell(value_of(s.joint->a)) << "," << jk("a") << "," << cell(value_of(s.joint->b)) << "," << jk("b") << ","
+           << cell(value_of(s.joint->h)) << "," << jk("h") << "," << s.joint->chi2 << "," << s.joint->dof << ",";
     else
       scsv << ",,,,,,,,";
     if (s.hypotheses) {
       const auto& h = *s.hypotheses;
-      const std::vector<std::string> hn{"c_A", "k_B", "k_mixed", "c_mixed"};
-      scsv << h.A.values[0].value << "," << jk(s.hypotheses_jackknife, hn, "c_A") << "," << h.A.chi2 << "," << h.A.dof << ","
-           << h.A.p_value << "," << h.B.values[0].value << "," << jk(s.hypotheses_jackknife, hn, "k_B") << "," << h.B.chi2
-           << "," << h.B.dof << "," << h.B.p_value << "," << h.mixed.values[0].value << "," << h.mixed.values[1].value << ","
-           << h.mixed.chi2 << "," << h.mixed.dof << "," << h.mixed.p_value << "," << analysis::verdict_name(h.verdict) << "\n";
+      scsv << h.A.values[0].value << "," << hjk("c_A") << "," << h.A.chi2 << "," << h.A.dof << "," << h.A.p_value << ","
+           << h.B.values[0].value << "," << hjk("k_B") << "," << h.B.chi2 << "," << h.B.dof << "," << h.B.p_value << ","
+           << h.mixed.values[0].value << "," << h.mixed.values[1].value << "," << h.mixed.chi2 << "," << h.mixed.dof << ","
+           << h.mixed.p_value << "," << analysis::verdict_name(h.verdict) << "\n";
     } else {
       scsv << ",,,,,,,,,,,,,,,\n";
     }
   }
+  text = scsv.str();
+}
 
-  // The steady law mu_ss(I) = mu0 + s I^phi (eq. 14).
-  const std::vector<experiments::SteadyPoint> steady = experiments::steady_points(groups, a);
-  json steady_json = json::array();
-  std::vector<double> I, mu, mu_err;
-  for (const auto& p : steady) {
-    steady_json.push_back(json{{"I", p.I}, {"mu", p.mu}, {"mu_err", p.mu_err}, {"source", p.source}});
-    I.push_back(p.I), mu.push_back(p.mu), mu_err.push_back(p.mu_err);
-  }
-
-  json params{{"source", source}, {"git_revision", gouge::git_revision}, {provenance_key, provenance}};
-  // The relaxation law: the verdict of the pre-registered measure.
+// The relaxation law: the verdict of the pre-registered measure.
+json relaxation_json(const experiments::CampaignAnalysis& a, const std::string& observable) {
   json relax{{"measure", law_measure}, {"observable", observable}};
   const auto law = std::find_if(a.scaling.begin(), a.scaling.end(), [](const auto& s) { return s.measure == law_measure; });
-  if (law != a.scaling.end() && law->hypotheses) {
-    const auto& h = *law->hypotheses;
-    const std::string v(analysis::verdict_name(h.verdict));
-    relax["verdict"] = v;
-    relax["explanation"] = h.explanation;
-    relax["chi2"] = json{{"A", h.A.chi2}, {"B", h.B.chi2}, {"mixed", h.mixed.chi2}};
-    relax["dof"] = json{{"A", h.A.dof}, {"B", h.B.dof}, {"mixed", h.mixed.dof}};
-    relax["p_value"] = json{{"A", h.A.p_value}, {"B", h.B.p_value}, {"mixed", h.mixed.p_value}};
-    auto jkerr = [&](std::size_t i, double fallback) {
-      return law->hypotheses_jackknife && i < law->hypotheses_jackknife->error.size() && law->hypotheses_jackknife->error[i]
-                 ? *law->hypotheses_jackknife->error[i]
-                 : fallback;
-    };
-    if (v == "time_controlled") {
-      relax["model"] = "time-controlled";
-      relax["c"] = h.A.values[0].value, relax["c_err"] = jkerr(0, h.A.values[0].err);
-      relax["why"] = "the slip-controlled hypothesis is rejected and the time-controlled one is not: " + h.explanation;
-    } else if (v == "slip_controlled") {
-      relax["model"] = "slip-controlled";
-      relax["k"] = h.B.values[0].value, relax["k_err"] = jkerr(1, h.B.values[0].err);
-      relax["why"] = "the time-controlled hypothesis is rejected and the slip-controlled one is not: " + h.explanation;
-    } else {
-      // mixed, indistinguishable or none: the two-term law, which contains both, with both coefficients fitted.
-      relax["model"] = "mixed";
-      relax["k"] = h.mixed.values[0].value, relax["k_err"] = jkerr(2, h.mixed.values[0].err);
-      relax["c"] = h.mixed.values[1].value, relax["c_err"] = jkerr(3, h.mixed.values[1].err);
-      relax["why"] = "verdict '" + v + "': the two-term law D = k H + c V2 H sqrt(m/(P d)) with both coefficients fitted (" +
-                     h.explanation + ")";
-    }
-  } else {
+  const bool tested = law != a.scaling.end() && law->hypotheses;
+  const analysis::RelaxationLaw r = analysis::relaxation_law(tested ? law->hypotheses : std::nullopt,
+                                                             tested ? law->hypotheses_jackknife : std::nullopt, law_measure);
+  relax["why"] = r.why;
+  if (!tested) {
     relax["model"] = nullptr;
-    relax["why"] = "too few usable cases of " + std::string(law_measure) + " to test the hypotheses";
+    return relax;
   }
-  params["relaxation"] = relax;
-  if (I.size() >= 4) {
-    try {
-      const analysis::OffsetPowerFit f = analysis::fit_offset_power(I, mu, mu_err);
-      params["mu0"] = f.mu0, params["mu0_err"] = f.mu0_err;
-      params["s"] = f.s, params["s_err"] = f.s_err;
-      params["phi"] = f.phi, params["phi_err"] = f.phi_err;
-      params["mu_ss_fit"] = json{{"chi2", f.quality.chi2}, {"dof", f.quality.dof}, {"points", steady_json}};
-    } catch (const analysis::FitError& e) {
-      params["mu_ss_fit"] = json{{"error", e.what()}, {"points", steady_json}};
-    }
-  } else {
-    params["mu_ss_fit"] = json{{"error", "fewer than 4 points"}, {"points", steady_json}};
-  }
-
-  io::atomic_write(dir / "analysis.json", json{{"cases", cases}, {"scaling", scaling}, {"steady", steady_json},
-                                           {"git_revision", gouge::git_revision}}.dump(1) + "\n");
-  io::atomic_write(dir / "cases.csv", csv.str());
-  io::atomic_write(dir / "scaling.csv", scsv.str());
-  io::atomic_write(out, params.dump(2) + "\n");
-  std::cout << (provenance_key == "campaign" ? "campaign fit: " : "origins-as-layers fit: ") << a.cases.size() << " cases; relaxation (" << law_measure << "): "
-            << (relax["model"].is_null() ? std::string("undetermined") : relax["model"].get<std::string>()) << " -> "
-            << out.string() << " (tables: analysis.json, cases.csv, scaling.csv in " << dir.string() << ")\n";
+  const auto& h = *law->hypotheses;
+  relax["verdict"] = r.verdict;
+  relax["explanation"] = h.explanation;
+  relax["chi2"] = json{{"A", h.A.chi2}, {"B", h.B.chi2}, {"mixed", h.mixed.chi2}};
+  relax["dof"] = json{{"A", h.A.dof}, {"B", h.B.dof}, {"mixed", h.mixed.dof}};
+  relax["p_value"] = json{{"A", h.A.p_value}, {"B", h.B.p_value}, {"mixed", h.mixed.p_value}};
+  relax["model"] = r.model;
+  if (r.c) relax["c"] = r.c->value, relax["c_err"] = r.c->err;
+  if (r.k) relax["k"] = r.k->value, relax["k_err"] = r.k->err;
+  return relax;
 }
 
 }  // namespace
 
-void run_fit_campaign(const std::string& dir_text, const std::string& out_text, const std::string& tables_text) {
-  const fs::path dir = dir_text;
-  const fs::path tables = tables_text.empty() ? dir : fs::path(tables_text);
-  io::make_output_dir(tables, "--tables");
-  json provenance = json::object();
-  const std::vector<experiments::LayerGroup> groups = io::read_campaign_layers(dir, provenance);
-  write_layer_fit(groups, provenance, experiments::CaseAnalysisOptions{}, tables,
-                  out_text.empty() ? dir / "params.json" : fs::path(out_text), "gouge fit " + dir.string(), "campaign",
-                  "mu (mean of the two walls), fitted past max(0.05 d, 2 D_v)");
+LayerFitTables layer_fit_tables(const std::vector<experiments::LayerGroup>& groups, const experiments::CampaignAnalysis& a,
+                                const LayerFitSource& source) {
+  LayerFitTables t;
+  json cases, scaling;
+  write_cases(a, cases, t.cases_csv);
+  write_scaling(a, scaling, t.scaling_csv);
+  // The steady law mu_ss(I) = mu0 + s I^phi (eq. 14).
+  json steady_json = json::array();
+  std::vector<analysis::SteadyPoint> points;
+  for (const auto& p : experiments::steady_points(groups, a)) {
+    steady_json.push_back(json{{"I", p.I}, {"mu", p.mu}, {"mu_err", p.mu_err}, {"source", p.source}});
+    points.push_back({p.I, p.mu, p.mu_err});
+  }
+  t.params = json{{"source", source.source}, {"git_revision", gouge::git_revision}, {source.provenance_key, source.provenance}};
+  t.params["relaxation"] = relaxation_json(a, source.observable);
+  const analysis::SteadyPowerOutcome power = analysis::fit_steady_power(points);
+  if (const auto& f = power.fit) {
+    t.params["mu0"] = f->mu0, t.params["mu0_err"] = f->mu0_err;
+    t.params["s"] = f->s, t.params["s_err"] = f->s_err;
+    t.params["phi"] = f->phi, t.params["phi_err"] = f->phi_err;
+    t.params["mu_ss_fit"] = json{{"chi2", f->quality.chi2}, {"dof", f->quality.dof}, {"points", steady_json}};
+  } else {
+    t.params["mu_ss_fit"] = json{{"error", power.error}, {"points", steady_json}};
+  }
+  t.analysis = json{{"cases", cases}, {"scaling", scaling}, {"steady", steady_json}, {"git_revision", gouge::git_revision}};
+  return t;
 }
 
-void run_fit_origins(const std::string& dir_text, const std::string& out_text) {
-  const fs::path dir = dir_text, cases = dir / "cases";
-  if (out_text.empty())
-    throw InputError("--origins-as-layers needs --out DIR: the directory for analysis.json, cases.csv, scaling.csv and "
-                     "params.json");
+std::string write_layer_fit(const std::vector<experiments::LayerGroup>& groups, const experiments::CaseAnalysisOptions& options,
+                            const LayerFitSource& source, const fs::path& dir, const fs::path& out) {
+  const experiments::CampaignAnalysis a = experiments::analyse_campaign(groups, options);
+  const LayerFitTables t = layer_fit_tables(groups, a, source);
+  atomic_write(dir / "analysis.json", t.analysis.dump(1) + "\n");
+  atomic_write(dir / "cases.csv", t.cases_csv);
+  atomic_write(dir / "scaling.csv", t.scaling_csv);
+  atomic_write(out, t.params.dump(2) + "\n");
+  const json& model = t.params["relaxation"]["model"];
+  return std::string(source.provenance_key == "campaign" ? "campaign fit: " : "origins-as-layers fit: ") +
+         std::to_string(a.cases.size()) + " cases; relaxation (" + law_measure +
+         "): " + (model.is_null() ? std::string("undetermined") : model.get<std::string>()) + " -> " + out.string() +
+         " (tables: analysis.json, cases.csv, scaling.csv in " + dir.string() + ")";
+}
+
+std::string fit_campaign_dir(const fs::path& dir, const fs::path& out, const fs::path& tables_dir) {
+  const fs::path tables = tables_dir.empty() ? dir : tables_dir;
+  make_output_dir(tables, "--tables");
+  json provenance = json::object();
+  const std::vector<experiments::LayerGroup> groups = read_campaign_layers(dir, provenance);
+  return write_layer_fit(groups, experiments::CaseAnalysisOptions{},
+                         {"gouge fit " + dir.string(), "campaign", provenance,
+                          "mu (mean of the two walls), fitted past max(0.05 d, 2 D_v)"},
+                         tables, out.empty() ? dir / "params.json" : out);
+}
+
+std::vector<experiments::LayerGroup> read_origins_layers(const fs::path& dir, json& list) {
+  const fs::path cases = dir / "cases";
   if (!fs::is_directory(cases))
     throw InputError("'" + dir.string() + "' has no cases/ folder: --origins-as-layers reads a `gouge dem sweep` "
                      "directory whose cases were run with step.branch = true");
@@ -300,23 +276,23 @@ void run_fit_origins(const std::string& dir_text, const std::string& out_text) {
   std::sort(case_dirs.begin(), case_dirs.end());
   if (case_dirs.empty()) throw InputError("'" + cases.string() + "' holds no case with records.json");
   std::vector<experiments::LayerGroup> groups;
-  json list = json::array();
+  list = json::array();
   for (const fs::path& c : case_dirs) {
-    const json request = io::read_json_file(c / "request.json");
+    const json request = read_json_file(c / "request.json");
     std::vector<std::string> overrides;
     try {
       overrides = request.at("overrides").get<std::vector<std::string>>();
     } catch (const json::exception& e) {
       throw InputError("'" + (c / "request.json").string() + "': no list 'overrides' (" + e.what() + ")");
     }
-    const io::ResolvedStep step = io::resolve_step_scene(c / "scene.toml", overrides);
+    const ResolvedStep step = resolve_step_scene(c / "scene.toml", overrides);
     experiments::BranchRun run;
     run.name = c.filename().string();
     run.scene = step.spec.scene;
     run.options = step.options;
-    const json records = io::read_json_file(c / "records.json");
+    const json records = read_json_file(c / "records.json");
     try {
-      for (const auto& r : records.at("records")) run.records.push_back(io::step_record_from_json(r));
+      for (const auto& r : records.at("records")) run.records.push_back(step_record_from_json(r));
     } catch (const json::exception& e) {
       throw InputError("'" + (c / "records.json").string() + "': not a step record file (" + e.what() + ")");
     }
@@ -328,8 +304,16 @@ void run_fit_origins(const std::string& dir_text, const std::string& out_text) {
     list.push_back(json{{"case", run.name}, {"overrides", overrides}, {"origins", run.records.size()},
                         {"run_git_revision", records.value("git_revision", request.value("git_revision", ""))}});
   }
-  const fs::path out = out_text;
-  io::make_output_dir(out, "--out");
+  return groups;
+}
+
+std::string fit_origins_dir(const fs::path& dir, const fs::path& out) {
+  if (out.empty())
+    throw InputError("--origins-as-layers needs --out DIR: the directory for analysis.json, cases.csv, scaling.csv and "
+                     "params.json");
+  json list;
+  const std::vector<experiments::LayerGroup> groups = read_origins_layers(dir, list);
+  make_output_dir(out, "--out");
   const json provenance{
       {"sweep", dir.string()},
       {"cases", list},
@@ -339,8 +323,10 @@ void run_fit_origins(const std::string& dir_text, const std::string& out_text) {
        "understates the scatter between independent layers (by 2-3 times on these records)."}};
   experiments::CaseAnalysisOptions options;
   options.stationarity.window_slip = 0.0;  // each pseudo-layer's gate is the correlated test over the waits before it
-  write_layer_fit(groups, provenance, options, out, out / "params.json", "gouge fit " + dir.string() + " --origins-as-layers",
-                  "origins_as_layers", "mu (the top wall: these records have no bottom-wall traction), fitted past max(0.05 d, 2 D_v)");
+  return write_layer_fit(groups, options,
+                         {"gouge fit " + dir.string() + " --origins-as-layers", "origins_as_layers", provenance,
+                          "mu (the top wall: these records have no bottom-wall traction), fitted past max(0.05 d, 2 D_v)"},
+                         out, out / "params.json");
 }
 
-}  // namespace gouge::cli
+}  // namespace gouge::io

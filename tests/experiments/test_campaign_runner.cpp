@@ -24,25 +24,6 @@ std::vector<std::pair<std::size_t, std::uint64_t>> pairs(const std::vector<ge::L
   for (const auto& j : jobs) out.emplace_back(j.group, j.seed);
   return out;
 }
-// A layer protocol that runs in about a second on the tiny layer.
-ge::LayerProtocol tiny_protocol() {
-  ge::LayerProtocol p;
-  p.V1 = 1e-3;
-  p.V_prepare = 1e-2;
-  p.prepare_strain = 0.1;
-  p.settle_slip = 0.1;
-  p.gate_slip = 0.1;
-  p.gate_batches = 4;
-  p.max_extensions = 0;
-  p.trace_slip = 0.02;
-  p.V2 = {1e-2};
-  p.before_slip = 0.05;
-  p.record_slip = 0.05;
-  p.record_time = 0.0;
-  p.log_per_decade = 2;
-  p.uniform_samples = 3;
-  return p;
-}
 }  // namespace
 
 TEST_CASE("plan_layers: interleaved across groups, finished layers counted, a cap per group", "[campaign]") {
@@ -70,7 +51,7 @@ TEST_CASE("plan_layers: interleaved across groups, finished layers counted, a ca
 TEST_CASE("run_layers: every job completed once, the same records on one worker or two", "[campaign][dem]") {
   std::vector<ge::LayerGroupSpec> groups(1);
   groups[0].scene = ge::test::tiny_scene();
-  groups[0].protocol = tiny_protocol();
+  groups[0].protocol = ge::test::tiny_protocol();
   groups[0].layers = 2;
   groups[0].first_seed = 5;
   const ge::LayerPlan plan = ge::plan_layers(groups, {}, std::nullopt, {});
@@ -107,7 +88,7 @@ TEST_CASE("run_layers: a failing layer is reported with its job, and no further 
   std::vector<ge::LayerGroupSpec> groups(1);
   groups[0].scene = ge::test::tiny_scene();
   groups[0].scene.P = 1.0;  // the compression blows up
-  groups[0].protocol = tiny_protocol();
+  groups[0].protocol = ge::test::tiny_protocol();
   groups[0].layers = 3;
   const ge::LayerPlan plan = ge::plan_layers(groups, {}, std::nullopt, {});
   int completed = 0;
@@ -124,7 +105,7 @@ TEST_CASE("run_layers: a failing layer is reported with its job, and no further 
 TEST_CASE("run_layers: an exception of any type from the events is a reported failure", "[campaign][dem]") {
   std::vector<ge::LayerGroupSpec> groups(1);
   groups[0].scene = ge::test::tiny_scene();
-  groups[0].protocol = tiny_protocol();
+  groups[0].protocol = ge::test::tiny_protocol();
   groups[0].layers = 2;
   const ge::LayerPlan plan = ge::plan_layers(groups, {}, std::nullopt, {});
   ge::LayerRunEvents events;

@@ -139,24 +139,12 @@ TEST_CASE("validate(LayerProtocol) names the field", "[layer]") {
 
 TEST_CASE("run_layer: a real layer sheared straight after the compression is refused by the gate", "[layer][dem]") {
   gouge::dem::Scene scene = ge::test::tiny_scene();
-  ge::LayerProtocol p;
-  p.V1 = 1e-3;
+  ge::LayerProtocol p = ge::test::tiny_protocol();
   p.V_prepare = 1e-3;
   p.prepare_strain = 0.0;  // no pre-shear: the compressed packing dilates under shear
-  p.settle_slip = 0.3;
-  p.gate_slip = 0.3;
-  p.gate_batches = 6;
-  p.trace_slip = 0.02;
-  p.max_extensions = 0;
-  p.extend_slip = 0.1;
-  p.V2 = {3e-3, 1e-2};
-  p.origins = 2;
-  p.origin_spacing = 0.1;
-  p.before_slip = 0.1;
-  p.record_slip = 0.2;
-  p.record_time = 0.0;
-  p.log_per_decade = 4;
-  p.uniform_samples = 5;
+  p.settle_slip = p.gate_slip = 0.3, p.gate_batches = 6, p.extend_slip = 0.1;
+  p.V2 = {3e-3, 1e-2}, p.origins = 2, p.origin_spacing = 0.1;
+  p.before_slip = 0.1, p.record_slip = 0.2, p.log_per_decade = 4, p.uniform_samples = 5;
   std::vector<std::string> phases;
   const ge::LayerRecord r = ge::run_layer(scene, p, [&](const ge::LayerProgress& s) {
     if (phases.empty() || phases.back() != s.phase) phases.push_back(s.phase);
@@ -193,25 +181,14 @@ namespace {
 ge::LayerGroup synthetic_group(const std::string& name, double P, double V1, std::vector<double> V2s, int layers,
                                std::uint64_t seed) {
   constexpr double H = 12.0, k_H = 0.1, c_v = 0.25, dH = 0.1;
-  ge::LayerGroup g;
-  g.name = name;
-  g.scene.P = P;
-  g.scene.H = H;
-  g.protocol.V1 = V1;
-  g.protocol.V2 = V2s;
-  g.protocol.first_slip = 0.002;
-  g.protocol.log_per_decade = 15;
-  g.protocol.uniform_samples = 40;
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> n01(0.0, 1.0);
+  ge::LayerGroup g = ge::test::synthetic_group(name, P, H, V1, V2s, 15);
+  ge::test::Normal n01(seed);
   for (int l = 0; l < layers; ++l) {
-    ge::LayerRecord r;
-    r.seed = seed + static_cast<std::uint64_t>(l);
-    r.gate.passed = true;
+    ge::LayerRecord r = ge::test::passed_layer(seed + static_cast<std::uint64_t>(l));
     for (int o = 0; o < 2; ++o) {
       ge::OriginRecord org;
-      org.H_before = H + 0.05 * n01(rng);
-      org.mu_before = org.mu_top_before = org.mu_bottom_before = 0.34 + 0.01 * n01(rng);
+      org.H_before = H + 0.05 * n01();
+      org.mu_before = org.mu_top_before = org.mu_bottom_before = 0.34 + 0.01 * n01();
       org.v_before = 0.5;
       for (double V2 : V2s) {
         ge::BranchRecord b;
@@ -220,18 +197,18 @@ ge::LayerGroup synthetic_group(const std::string& name, double P, double V1, std
         b.window_slip = std::max(8.0, 15.0 * H / std::sqrt(P) * V2);
         const auto lengths = ge::record_sample_steps(g.protocol, b.window_slip, V2, 0.05);
         double edge = 0.0;
-        const double offset = 0.005 * n01(rng);
+        const double offset = 0.005 * n01();
         for (auto len : lengths) {
           const double x = edge + 0.5 * len * V2 * 0.05;
           edge += len * V2 * 0.05;
           b.after.x.push_back(x);
           b.after.t.push_back(x / V2);
-          b.after.H.push_back(org.H_before + dH * (1.0 - std::exp(-x / (k_H * H))) + offset + 0.004 * n01(rng));
-          const double mu = 0.36 + 0.05 * std::exp(-x / Dv) + 0.004 * n01(rng);
+          b.after.H.push_back(org.H_before + dH * (1.0 - std::exp(-x / (k_H * H))) + offset + 0.004 * n01());
+          const double mu = 0.36 + 0.05 * std::exp(-x / Dv) + 0.004 * n01();
           b.after.mu.push_back(mu);
           b.after.mu_top.push_back(mu);
           b.after.mu_bottom.push_back(mu);
-          b.after.v.push_back(0.5 - (0.5 - 0.5 * V1 / V2) * std::exp(-x / Dv) + 0.01 * n01(rng));
+          b.after.v.push_back(0.5 - (0.5 - 0.5 * V1 / V2) * std::exp(-x / Dv) + 0.01 * n01());
         }
         org.branches.push_back(std::move(b));
       }
@@ -304,36 +281,25 @@ namespace {
 ge::LayerGroup mu_group(const std::string& name, int layers, std::uint64_t seed, double D_mu, double A_creep,
                         double x_creep, double noise) {
   constexpr double corr_slip = 0.3;
-  ge::LayerGroup g;
-  g.name = name;
-  g.scene.P = 1e-2;
-  g.scene.H = 12.0;
-  g.protocol.V1 = 1e-4;
-  g.protocol.V2 = {1e-3, 3e-3, 1e-2};
-  g.protocol.first_slip = 0.002;
-  g.protocol.log_per_decade = 20;
-  g.protocol.uniform_samples = 40;
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> n01(0.0, 1.0);
+  ge::LayerGroup g = ge::test::synthetic_group(name, 1e-2, 12.0, 1e-4, {1e-3, 3e-3, 1e-2}, 20);
+  ge::test::Normal n01(seed);
   for (int l = 0; l < layers; ++l) {
-    ge::LayerRecord r;
-    r.seed = seed + static_cast<std::uint64_t>(l);
-    r.gate.passed = true;
+    ge::LayerRecord r = ge::test::passed_layer(seed + static_cast<std::uint64_t>(l));
     ge::OriginRecord org;
     org.H_before = 12.0;
-    org.mu_before = org.mu_top_before = org.mu_bottom_before = 0.35 + 0.005 * n01(rng);
+    org.mu_before = org.mu_top_before = org.mu_bottom_before = 0.35 + 0.005 * n01();
     org.v_before = 0.5;
     for (double V2 : g.protocol.V2) {
       ge::BranchRecord b;
       b.V2 = V2;
       b.window_slip = 8.0;
       const auto lengths = ge::record_sample_steps(g.protocol, b.window_slip, V2, 0.05);
-      double edge = 0.0, e = n01(rng), x_prev = 0.0;
+      double edge = 0.0, e = n01(), x_prev = 0.0;
       for (auto len : lengths) {
         const double x = edge + 0.5 * len * V2 * 0.05;
         edge += len * V2 * 0.05;
         const double rho = std::exp(-(x - x_prev) / corr_slip);
-        e = rho * e + std::sqrt(1.0 - rho * rho) * n01(rng);
+        e = rho * e + std::sqrt(1.0 - rho * rho) * n01();
         x_prev = x;
         b.after.x.push_back(x);
         b.after.t.push_back(x / V2);

@@ -40,15 +40,14 @@ TEST_CASE("step options are validated with the field named", "[experiments]") {
 TEST_CASE("ensemble of synthetic steps: average, standard error, and the fitted tau", "[experiments]") {
   // Records of mu(x) = 0.5 + 0.1 exp(-x / D_c) + noise, H(x) = 12 - 0.2 exp(-x / D_c) + noise.
   const double V2 = 3e-3, tau = 400.0, D_c = tau * V2, noise_mu = 0.02, noise_H = 0.01;
-  std::mt19937_64 rng(2024);
-  std::normal_distribution<double> g(0.0, 1.0);
+  test::Normal g(2024);
   std::vector<StepRecord> records(16);
   for (auto& r : records) {
     for (int k = 0; k < 100; ++k) {
       const double x = (k + 0.5) * 6 * D_c / 100;
       r.x.push_back(x);
-      r.mu.push_back(0.5 + 0.1 * std::exp(-x / D_c) + noise_mu * g(rng));
-      r.H.push_back(12.0 - 0.2 * std::exp(-x / D_c) + noise_H * g(rng));
+      r.mu.push_back(0.5 + 0.1 * std::exp(-x / D_c) + noise_mu * g());
+      r.H.push_back(12.0 - 0.2 * std::exp(-x / D_c) + noise_H * g());
     }
     r.mu_before = 0.45;
     r.H_before = 11.8;
@@ -88,20 +87,19 @@ TEST_CASE("jackknife over realizations: the error includes the spread between re
   // ~1/n, up to terms of second order in the spread).
   const std::size_t n = 12;
   const double D = 1.0;
-  std::mt19937_64 rng(77);
-  std::normal_distribution<double> g(0.0, 1.0);
+  test::Normal g(77);
   std::vector<StepRecord> records(n);
   std::vector<double> Ds;
   for (auto& r : records) {
-    const double Di = D * (1.0 + 0.2 * g(rng));
+    const double Di = D * (1.0 + 0.2 * g());
     Ds.push_back(Di);
     r.mu_before = 0.3;
     r.H_before = 11.9;
     for (int k = 0; k < 120; ++k) {
       const double x = (k + 0.5) * 8 * D / 120;
       r.x.push_back(x);
-      r.mu.push_back(0.4 + 0.2 * std::exp(-x / Di) + 1e-4 * g(rng));
-      r.H.push_back(12.0 - 0.1 * std::exp(-x / Di) + 1e-4 * g(rng));
+      r.mu.push_back(0.4 + 0.2 * std::exp(-x / Di) + 1e-4 * g());
+      r.H.push_back(12.0 - 0.1 * std::exp(-x / Di) + 1e-4 * g());
     }
   }
   double mean = 0.0, ss = 0.0;
@@ -128,17 +126,16 @@ TEST_CASE("jackknife over realizations: the error includes the spread between re
 TEST_CASE("per-realization offsets common to a record do not enter the ensemble error", "[experiments]") {
   // Every realization has its own thickness offset (here +-0.5 d, far above the 0.01 d noise); its
   // pre-step mean carries the same offset, so referencing removes it.
-  std::mt19937_64 rng(5);
-  std::normal_distribution<double> g(0.0, 1.0);
+  test::Normal g(5);
   std::vector<StepRecord> records(10);
   for (auto& r : records) {
-    const double offset = 0.5 * g(rng);
+    const double offset = 0.5 * g();
     r.H_before = 12.0 + offset;
     r.mu_before = 0.4;
     for (int k = 0; k < 50; ++k) {
       r.x.push_back(0.1 * (k + 0.5));
-      r.H.push_back(12.0 + offset + 0.1 * (1 - std::exp(-r.x.back())) + 0.01 * g(rng));
-      r.mu.push_back(0.45 + 0.01 * g(rng));
+      r.H.push_back(12.0 + offset + 0.1 * (1 - std::exp(-r.x.back())) + 0.01 * g());
+      r.mu.push_back(0.45 + 0.01 * g());
     }
   }
   const StepCurve c = average(records, 0);
@@ -222,8 +219,7 @@ TEST_CASE("branch: the step runs on a copy and the layer stays on its V1 run", "
 TEST_CASE("mu from the peak: the elastic rise after the switch is left out of the relaxation fit", "[experiments]") {
   // mu rises linearly from 0.40 to 0.60 over x < 0.02, then relaxes to 0.45 with D_c = 0.3 (noise 0.01).
   const double D_c = 0.3, x_rise = 0.02;
-  std::mt19937_64 rng(11);
-  std::normal_distribution<double> g(0.0, 1.0);
+  test::Normal g(11);
   std::vector<StepRecord> records(12);
   std::vector<double> xs;
   for (int j = 0; j < 20; ++j) xs.push_back(0.002 * std::pow(3.0 / 0.002, j / 19.0));
@@ -233,8 +229,8 @@ TEST_CASE("mu from the peak: the elastic rise after the switch is left out of th
     for (double x : xs) {
       const double m = x < x_rise ? 0.40 + 0.20 * x / x_rise : 0.45 + 0.15 * std::exp(-(x - x_rise) / D_c);
       r.x.push_back(x);
-      r.mu.push_back(m + 0.01 * g(rng));
-      r.H.push_back(6.0 + 0.05 * (1 - std::exp(-x / 1.0)) + 0.005 * g(rng));
+      r.mu.push_back(m + 0.01 * g());
+      r.H.push_back(6.0 + 0.05 * (1 - std::exp(-x / 1.0)) + 0.005 * g());
     }
     r.mu_before = 0.40;
     r.H_before = 6.0;
@@ -307,11 +303,10 @@ TEST_CASE("step.momentum_balance: mu_bottom and v_mean only when asked, mu and H
 TEST_CASE("the momentum-balance curves: averaged and fitted when every record has them", "[experiments]") {
   // mu_bottom(x) = 0.40 - 0.05 exp(-x / 2) (rises, as the layer's friction may), v_mean(x) = 0.5 - 0.4
   // exp(-x / 0.8); each record offset by its own pre-step mean, which referencing removes.
-  std::mt19937_64 rng(11);
-  std::normal_distribution<double> g(0.0, 1.0);
+  test::Normal g(11);
   std::vector<StepRecord> records(12);
   for (auto& r : records) {
-    const double offset = 0.03 * g(rng);
+    const double offset = 0.03 * g();
     r.mu_before = 0.35;
     r.H_before = 12.0;
     r.mu_bottom_before = 0.35 + offset;
@@ -319,10 +314,10 @@ TEST_CASE("the momentum-balance curves: averaged and fitted when every record ha
     for (int k = 0; k < 80; ++k) {
       const double x = 0.1 * (k + 0.5);
       r.x.push_back(x);
-      r.mu.push_back(0.4 + 0.3 * std::exp(-x / 0.3) + 0.01 * g(rng));
-      r.H.push_back(12.0 + 0.1 * (1 - std::exp(-x / 2)) + 0.005 * g(rng));
-      r.mu_bottom.push_back(0.40 + offset - 0.05 * std::exp(-x / 2) + 0.01 * g(rng));
-      r.v_mean.push_back(0.5 - 0.4 * std::exp(-x / 0.8) + 0.01 * g(rng));
+      r.mu.push_back(0.4 + 0.3 * std::exp(-x / 0.3) + 0.01 * g());
+      r.H.push_back(12.0 + 0.1 * (1 - std::exp(-x / 2)) + 0.005 * g());
+      r.mu_bottom.push_back(0.40 + offset - 0.05 * std::exp(-x / 2) + 0.01 * g());
+      r.v_mean.push_back(0.5 - 0.4 * std::exp(-x / 0.8) + 0.01 * g());
     }
   }
   const StepCurve c = average(records, 0);

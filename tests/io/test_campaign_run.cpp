@@ -8,14 +8,13 @@
 
 #include "gouge/io/campaign_run.hpp"
 #include "gouge/io/errors.hpp"
+#include "scratch.hpp"
 
 using namespace gouge;
 namespace fs = std::filesystem;
 
 TEST_CASE("plan_campaign: groups checked, finished layers found, campaign.json and layer files", "[io][campaign_run]") {
-  const auto dir = fs::temp_directory_path() / "gouge_test_io_campaign_run";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = io::test::scratch_dir("campaign_run");
   std::ofstream(dir / "layer.toml") << "[geometry]\nL = 5\nH = 4\n[loading]\nP = 1e-2\n";
   std::ofstream(dir / "c.toml") << "scene = \"layer.toml\"\n[protocol]\nV1 = 1e-3\n"
                                 << "[[group]]\nname = \"g\"\nV2 = [1e-2]\nlayers = 3\nfirst_seed = 7\n"

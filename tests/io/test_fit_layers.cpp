@@ -10,6 +10,7 @@
 
 #include "gouge/io/errors.hpp"
 #include "gouge/io/fit_layers.hpp"
+#include "scratch.hpp"
 
 using namespace gouge;
 namespace fs = std::filesystem;
@@ -90,9 +91,7 @@ TEST_CASE("layer_fit_tables: a case's measures in cases.csv, the verdict in scal
 }
 
 TEST_CASE("fit_origins_dir: --out is required, the directory must be a branched sweep", "[io][fit_layers]") {
-  const fs::path dir = fs::temp_directory_path() / "gouge_test_io_fit_layers_origins";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = io::test::scratch_dir("fit_layers_origins");
   CHECK_THROWS_WITH(io::fit_origins_dir(dir, ""), Catch::StartsWith("--origins-as-layers needs --out DIR"));
   CHECK_THROWS_WITH(io::fit_origins_dir(dir, dir / "out"), Catch::Contains("has no cases/ folder"));
   fs::create_directories(dir / "cases" / "c0");

@@ -11,6 +11,7 @@
 
 #include "gouge/io/errors.hpp"
 #include "gouge/io/fit_sweep.hpp"
+#include "scratch.hpp"
 
 using namespace gouge;
 namespace fs = std::filesystem;
@@ -24,8 +25,7 @@ double mu_ss(double I) { return 0.35 + 0.8 * std::pow(I, 0.6); }
 // Six cases over (P, H) in {(0.01, 6), (0.02, 6), (0.01, 8)} and V2 in {0.01, 0.03}; with_slow = false leaves
 // out the columns of mu_slow (and mu_peak, mu), as in tables made before them.
 fs::path sweep_dir(const std::string& name, bool with_slow = true) {
-  const auto dir = fs::temp_directory_path() / ("gouge_test_io_fit_sweep_" + name);
-  fs::remove_all(dir);
+  const fs::path dir = io::test::scratch_dir("fit_sweep_" + name);
   fs::create_directories(dir / "cases" / "k0");
   std::ofstream(dir / "cases" / "k0" / "fit.json") << R"({"seed": 7, "git_revision": "abc", "unrelated": 1})";
   std::ofstream csv(dir / "sweep.csv");

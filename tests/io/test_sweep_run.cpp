@@ -9,18 +9,14 @@
 
 #include "gouge/io/errors.hpp"
 #include "gouge/io/sweep_run.hpp"
+#include "scratch.hpp"
 
 using namespace gouge;
 namespace fs = std::filesystem;
 
 namespace {
 
-fs::path fresh(const std::string& name) {
-  const auto dir = fs::temp_directory_path() / ("gouge_test_io_sweep_run_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path fresh(const std::string& name) { return io::test::scratch_dir("sweep_run_" + name); }
 
 std::string text(const fs::path& p) {
   std::ifstream is(p);

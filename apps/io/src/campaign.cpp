@@ -147,13 +147,7 @@ std::vector<std::string> string_array(const toml::value& v, const std::string& k
 }  // namespace
 
 std::vector<CampaignGroup> read_campaign(const fs::path& file) {
-  if (!fs::is_regular_file(file)) throw InputError("campaign file '" + file.string() + "' does not exist or is not a file");
-  toml::value doc;
-  try {
-    doc = toml::parse(file.string());
-  } catch (const std::exception& e) {
-    throw InputError("campaign file '" + file.string() + "' is not valid TOML: " + e.what());
-  }
+  const toml::value doc = detail::parse_toml_file(file, "campaign");
   const fs::path base = file.parent_path();
   std::optional<fs::path> scene;
   std::vector<std::string> set;

@@ -44,13 +44,7 @@ InputError sweep_error(const dem::InvalidParameter& e) {
 }  // namespace
 
 Sweep read_sweep(const fs::path& file) {
-  if (!fs::is_regular_file(file)) throw InputError("sweep file '" + file.string() + "' does not exist or is not a file");
-  toml::value doc;
-  try {
-    doc = toml::parse(file.string());
-  } catch (const std::exception& e) {
-    throw InputError("sweep file '" + file.string() + "' is not valid TOML: " + e.what());
-  }
+  const toml::value doc = detail::parse_toml_file(file, "sweep");
   Sweep s;
   std::vector<std::string> order;
   for (const auto& [key, value] : doc.as_table()) {

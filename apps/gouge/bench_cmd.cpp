@@ -1,18 +1,13 @@
 // SPDX-License-Identifier: MIT
-// `gouge bench slider`: parses the options of the work-precision report (bench/slider/work_precision.hpp, the
-// library the bench program slider_work_precision runs too), writes DIR/work_precision.csv and .md, and
-// draws DIR/work_precision.png through examples/plot_work_precision.py.
+// `gouge bench slider`: the options of the work-precision report (bench/slider/work_precision.hpp, the library the
+// bench program slider_work_precision runs too), DIR/work_precision.csv and .md, and DIR/work_precision.png drawn
+// by examples/plot_work_precision.py.
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <string>
-#include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "commands.hpp"
-#include <gouge/io/dem_scene.hpp>
 #include "errors.hpp"
 #include "gouge/slider/errors.hpp"
 #include <gouge/io/output.hpp>
@@ -23,6 +18,13 @@ namespace gouge::cli {
 
 namespace {
 
+constexpr const char* slider_help =
+    "Work-precision report of the spring-block solvers: every case (constant mu_d at C = 1e-4, 1, 1e4; Fig. 4; "
+    "phi = 0.1; stiff power law C = 1e-4) x method (cvode-bdf, cvode-adams, gsl-rk8pd, gsl-rkf45, gsl-msbdf, "
+    "rk4-fixed) x rtol 1e-3 ... 1e-12 (atol = 1e-4 rtol). Writes DIR/work_precision.csv, DIR/work_precision.md and "
+    "DIR/work_precision.png (the PNG needs /usr/bin/python3 with matplotlib). The bench program "
+    "slider_work_precision (bench/slider) runs the same report.";
+
 struct Options {
   std::string out = "out/bench_slider";
   bool plot = true;
@@ -30,10 +32,11 @@ struct Options {
   bench::WorkPrecisionOptions report;
 };
 
-void run_bench(const Options& o) {
+void run_bench(Options& o) {
   namespace fs = std::filesystem;
   if (fs::exists(o.out) && !fs::is_directory(o.out))
     throw InputError("--out '" + o.out + "' exists and is not a directory: give a directory for work_precision.*");
+  o.report.command_line = bench::command_line("gouge bench slider", o.out, o.report);
   bench::WorkPrecisionReport r;
   try {
     r = bench::run_work_precision(o.report, std::cerr);
@@ -46,39 +49,26 @@ void run_bench(const Options& o) {
   out.commit();
   std::cout << r.markdown;
   if (!o.plot) return;
-  if (!fs::exists(o.plot_script) || !fs::exists("/usr/bin/python3")) {
-    std::cerr << "bench slider: no plot (" << o.plot_script << " or /usr/bin/python3 missing); the CSV is written\n";
-    return;
-  }
   const std::string cmd = "/usr/bin/python3 '" + o.plot_script + "' '" + out.dir().string() + "'";
-  if (std::system(cmd.c_str()) != 0) std::cerr << "bench slider: the plot failed (" << cmd << "); the CSV is written\n";
+  if (!fs::exists(o.plot_script) || !fs::exists("/usr/bin/python3"))
+    std::cerr << "bench slider: no plot (" << o.plot_script << " or /usr/bin/python3 missing); the CSV is written\n";
+  else if (std::system(cmd.c_str()) != 0)
+    std::cerr << "bench slider: the plot failed (" << cmd << "); the CSV is written\n";
 }
 
 }  // namespace
 
 void add_bench_command(CLI::App& app) {
-  CLI::App* bench = app.add_subcommand("bench", "Benchmarks: `gouge bench slider` (work-precision report).");
-  bench->require_subcommand(1);
-  auto opts = std::make_shared<Options>();
-  CLI::App* sub = bench->add_subcommand(
-      "slider",
-      "Work-precision report of the spring-block solvers: every case (constant mu_d at C = 1e-4, 1, 1e4; Fig. 4; "
-      "phi = 0.1; stiff power law C = 1e-4) x method (cvode-bdf, cvode-adams, gsl-rk8pd, gsl-rkf45, gsl-msbdf, "
-      "rk4-fixed) x rtol 1e-3 ... 1e-12 (atol = 1e-4 rtol). Writes DIR/work_precision.csv, DIR/work_precision.md and "
-      "DIR/work_precision.png (the PNG needs /usr/bin/python3 with matplotlib). The bench program "
-      "slider_work_precision (bench/slider) runs the same report.");
-  sub->add_option("--out", opts->out, "output directory (created if missing)")->capture_default_str();
-  sub->add_option("--repeat", opts->report.repeat, "solves timed per point; the median is reported (>= 1)")
-      ->capture_default_str();
-  sub->add_option("--case", opts->report.only, "only these cases (repeatable)");
-  sub->add_flag("!--no-plot", opts->plot, "do not draw the PNG");
-  sub->add_option("--plot-script", opts->plot_script, "the plotting script")->capture_default_str();
-  sub->callback([opts] {
-    std::string cl = "gouge bench slider --out " + opts->out + " --repeat " + std::to_string(opts->report.repeat);
-    for (const auto& c : opts->report.only) cl += " --case " + c;
-    opts->report.command_line = cl;
-    with_errors("bench slider", [&] { run_bench(*opts); });  // a failure while writing: exit 3 with the path
-  });
+  CLI::App& bench = *app.add_subcommand("bench", "Benchmarks: `gouge bench slider` (work-precision report).");
+  bench.require_subcommand(1);
+  auto o = std::make_shared<Options>();
+  CLI::App& sub = *bench.add_subcommand("slider", slider_help);
+  sub.add_option("--out", o->out, "output directory (created if missing)")->capture_default_str();
+  sub.add_option("--repeat", o->report.repeat, "solves timed per point; the median is reported (>= 1)")->capture_default_str();
+  sub.add_option("--case", o->report.only, "only these cases (repeatable)");
+  sub.add_flag("!--no-plot", o->plot, "do not draw the PNG");
+  sub.add_option("--plot-script", o->plot_script, "the plotting script")->capture_default_str();
+  sub.callback([o] { with_errors("bench slider", [&] { run_bench(*o); }); });  // writing fails: exit 3 with the path
 }
 
 }  // namespace gouge::cli

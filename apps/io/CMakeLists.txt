@@ -12,6 +12,11 @@ add_library(gouge_io
   src/campaign.cpp
   src/sweep.cpp
   src/fit_inputs.cpp
+  src/lammps_export.cpp
+  src/lammps_import.cpp
+  src/scene_show.cpp
+  src/appended_output.cpp
+  src/run_progress.cpp
 )
 add_library(gouge::io ALIAS gouge_io)
 target_compile_features(gouge_io PUBLIC cxx_std_20)
@@ -22,3 +27,4 @@ target_include_directories(gouge_io PRIVATE $<BUILD_INTERFACE:${CMAKE_BINARY_DIR
 add_dependencies(gouge_io gouge_version_header)
 target_link_libraries(gouge_io PUBLIC gouge::experiments gouge::analysis gouge::dem gouge::slider gouge::friction nlohmann_json::nlohmann_json
                                PRIVATE toml11::toml11 $<BUILD_INTERFACE:gouge_warnings>)
+target_link_libraries(gouge_io PRIVATE gouge::lammps)  # the LAMMPS deck directory (lammps_export.hpp)

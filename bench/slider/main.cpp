@@ -50,8 +50,7 @@ int main(int argc, char** argv) {
       return usage();
     }
   }
-  o.command_line = "slider_work_precision --out " + out + " --repeat " + std::to_string(o.repeat);
-  for (const auto& c : o.only) o.command_line += " --case " + c;
+  o.command_line = gouge::bench::command_line("slider_work_precision", out, o);
   gouge::bench::WorkPrecisionReport report;
   try {
     report = gouge::bench::run_work_precision(o, std::cerr);

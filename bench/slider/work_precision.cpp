@@ -272,6 +272,12 @@ std::string loadavg() {
 
 }  // namespace
 
+std::string command_line(const std::string& program, const std::string& out, const WorkPrecisionOptions& o) {
+  std::string line = program + " --out " + out + " --repeat " + std::to_string(o.repeat);
+  for (const auto& c : o.only) line += " --case " + c;
+  return line;
+}
+
 std::vector<std::string> case_names() {
   std::vector<std::string> out;
   for (const auto& c : cases()) out.push_back(c.name);

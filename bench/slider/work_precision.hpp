@@ -24,6 +24,10 @@ struct WorkPrecisionReport {
   std::string markdown;  // work_precision.md: references, targets, failures, machine load
 };
 
+// The command line that makes the report with these options: "PROGRAM --out OUT --repeat N [--case NAME]...".
+[[nodiscard]] std::string command_line(const std::string& program, const std::string& out,
+                                       const WorkPrecisionOptions& options);
+
 // The cases of the report, in order.
 [[nodiscard]] std::vector<std::string> case_names();
 

@@ -8,6 +8,7 @@ add_library(gouge_lammps
   src/table.cpp
   src/log.cpp
   src/import.cpp
+  src/readme.cpp
 )
 add_library(gouge::lammps ALIAS gouge_lammps)
 target_compile_features(gouge_lammps PUBLIC cxx_std_20)

@@ -7,4 +7,5 @@
 #include "gouge/lammps/errors.hpp"
 #include "gouge/lammps/import.hpp"
 #include "gouge/lammps/log.hpp"
+#include "gouge/lammps/readme.hpp"
 #include "gouge/lammps/table.hpp"

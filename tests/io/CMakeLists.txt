@@ -3,3 +3,6 @@
 add_executable(test_io test_config.cpp test_output.cpp test_slider_scene.cpp test_dem_scene.cpp test_campaign.cpp test_sweep.cpp test_fit_inputs.cpp)
 target_link_libraries(test_io PRIVATE gouge::io gouge_test_main gouge_warnings)
 catch_discover_tests(test_io TEST_PREFIX "io: " PROPERTIES LABELS fast)
+# The LAMMPS deck directories, the resolved scene of `gouge show`, and a running shear's files and progress line.
+target_sources(test_io PRIVATE test_lammps_export.cpp test_scene_show.cpp test_appended_output.cpp test_run_progress.cpp)
+target_link_libraries(test_io PRIVATE ZLIB::ZLIB)  # the CRC-32 a resumed file is checked by

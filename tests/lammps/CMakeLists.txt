@@ -5,3 +5,4 @@ add_executable(test_lammps test_data_file.cpp test_deck.cpp test_readers.cpp)
 target_include_directories(test_lammps PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../experiments)  # tiny_layer.hpp
 target_link_libraries(test_lammps PRIVATE gouge::lammps gouge::friction gouge_test_main gouge_warnings)
 catch_discover_tests(test_lammps TEST_PREFIX "lammps: " PROPERTIES LABELS fast)
+target_sources(test_lammps PRIVATE test_readme.cpp)  # the README of a deck directory

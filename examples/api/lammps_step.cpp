@@ -11,11 +11,11 @@
 // 3. gouge's engine runs the deck's protocol with the same counts. Its per-step slip, mu, H go through the text
 //    LAMMPS's `fix ave/time` writes ("step slip mu H", 17 digits), lammps::read_phase reads them back and
 //    experiments::record_from_steps bins them: the path `gouge dem import-lammps` takes for LAMMPS's files.
-// With --out DIR the deck and the data file are also written to DIR: (cd DIR && lmp -in in.gouge) runs the
-// step in LAMMPS (Debian's `lammps`), which writes DIR/wait_1.lammps and DIR/record_1.lammps.
+// With --out DIR the deck, the data file and the README are also written to DIR: (cd DIR && lmp -in in.gouge) runs
+// the step in LAMMPS (Debian's `lammps`), which writes DIR/wait_1.lammps and DIR/record_1.lammps.
 //
 // Check: the deck's counts are experiments::wait_steps and the sum of experiments::sample_steps; the data
-// file has every grain at its position bit for bit; the record has 10 samples, the last at the slip of the
+// file has every grain at its position bit for bit; the README gives the mpirun line; the record has 10 samples, the last at the slip of the
 // record less half a sample; before the step mu is in (0.05, 0.8) and H within 10 % of H0; after the switch
 // to the 10 times faster V2 mu rises above its level before by more than 0.05 within the first three samples
 // (the direct effect; 0.26 here).
@@ -94,13 +94,14 @@ int main(int argc, char** argv) {
 
   // [snippet:export]
   gouge::dem::Simulation sim(scene);
-  ex::prepare(sim);                                      // compression to P: the packing both engines shear
+  const bool settled = ex::prepare(sim).settled;         // compression to P: the packing both engines shear
   const lmp::Layer layer = lmp::layer_of(sim);
   const lmp::StepRun run = lmp::step_run(sim, o);        // the schedule: gouge::experiments::step_schedule
   const std::string deck = lmp::step_deck(layer, run);   // in.gouge
   std::ostringstream data;
   lmp::write_data(data, sim, "tiny layer, prepared by gouge");  // data.gouge
   // [/snippet:export]
+  const std::string readme = lmp::step_readme(layer, run, {"examples/api/lammps_step", settled, 4, "read wait_1.lammps"});
   const ex::StepSchedule& s = run.schedule;
   std::printf("prepared %zu grains, H0 = %.4f; deck: %lld + %lld steps, then %lld + %lld per realization\n", layer.grains,
               layer.H0, static_cast<long long>(s.prepare_steps), static_cast<long long>(s.settle_steps),
@@ -108,6 +109,7 @@ int main(int argc, char** argv) {
   if (!out_dir.empty()) {
     std::ofstream(out_dir + "/in.gouge") << deck;
     std::ofstream(out_dir + "/" + lmp::data_file_name) << data.str();
+    std::ofstream(out_dir + "/README") << readme;
   }
 
   bool ok = true;
@@ -126,6 +128,7 @@ int main(int argc, char** argv) {
   bool same = file.atoms.size() == sim.grains() + sim.wall_grains();
   for (std::size_t p = 0; same && p < file.atoms.size(); ++p) same = file.atoms[p].x == sim.positions()[p];
   check(same, "the data file holds the prepared packing bit for bit");
+  check(readme.find("    " + lmp::run_command(4) + "\n") != std::string::npos, "the README gives the mpirun line");
 
   // The deck's protocol on gouge's engine: preparation shear, settle at V1, wait, switch to V2 and record.
   sim.set_wall_velocity(o.V_prepare);

@@ -7,7 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
+#include <iterator>
 
 #include "gouge/io/appended_output.hpp"
 #include "gouge/io/errors.hpp"
@@ -18,9 +18,7 @@ namespace {
 
 std::string text_of(const fs::path& p) {
   std::ifstream in(p);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 }  // namespace

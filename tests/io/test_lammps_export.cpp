@@ -7,7 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
+#include <iterator>
 
 #include <nlohmann/json.hpp>
 
@@ -34,9 +34,7 @@ json json_of(const fs::path& p) {
 
 std::string text_of(const fs::path& p) {
   std::ifstream in(p);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 // The tiny layer of the CLI tests (about 80 grains, a compression of 300 time units) at P with a sliding rule.

@@ -12,6 +12,8 @@
 #include <gouge/dem/scene.hpp>
 #endif
 #ifdef HAVE_GOUGE_IO
+#include <gouge/io/errors.hpp>
+#include <gouge/io/lammps_export.hpp>
 #include <gouge/io/params.hpp>
 #include <gouge/io/slider_scene.hpp>
 #endif
@@ -44,6 +46,12 @@ int main() {
   const auto law = gouge::io::parse_params_law(R"({"c": 1.0, "mu0": 0.3, "s": 0.2, "phi": 0.3})", "p.json");
   if (sc.mu_s != 0.6 || law.source["model"] != "time-controlled") return 1;
   std::printf("gouge::io: a slider scene and a params.json read\n");
+  try {  // the LAMMPS import (gouge::io over gouge::lammps, linked through the installed targets)
+    (void)gouge::io::import_lammps("no-such-export", {});
+    return 1;
+  } catch (const gouge::io::InputError& e) {
+    std::printf("gouge::io: import_lammps refuses a missing directory: %s\n", e.what());
+  }
 #endif
   std::printf("consumer: ok\n");
   return 0;

@@ -64,7 +64,8 @@ void add_bench_command(CLI::App& app) {
   auto o = std::make_shared<Options>();
   CLI::App& sub = *bench.add_subcommand("slider", slider_help);
   sub.add_option("--out", o->out, "output directory (created if missing)")->capture_default_str();
-  sub.add_option("--repeat", o->report.repeat, "solves timed per point; the median is reported (>= 1)")->capture_default_str();
+  sub.add_option("--repeat", o->report.repeat, "solves timed per point; the median is reported (>= 1)")
+      ->capture_default_str();
   sub.add_option("--case", o->report.only, "only these cases (repeatable)");
   sub.add_flag("!--no-plot", o->plot, "do not draw the PNG");
   sub.add_option("--plot-script", o->plot_script, "the plotting script")->capture_default_str();

@@ -42,7 +42,7 @@ struct ImportOptions {
   std::string dir, out;
 };
 
-io::Notes notes(const char* command) {
+io::LammpsNotes notes(const char* command) {
   return [command](const std::string& note) { std::cerr << "gouge dem " << command << ": " << note << "\n"; };
 }
 
@@ -65,8 +65,8 @@ void run_import(const ImportOptions& o) {
               << " -> " << io::shortest(x.V2) << " -> " << (x.out / "records.json").string()
               << "\n  then: gouge dem step --refit " << x.out.string() << "   # step.csv, fit.json\n";
   else
-    std::cout << "gouge dem import-lammps: " << x.count  << " samples -> " << (x.out / "series.csv").string() << "; mu_mean = " << x.mu_mean
-              << ", H_mean = " << x.H_mean << "\n";
+    std::cout << "gouge dem import-lammps: " << x.count << " samples -> " << (x.out / "series.csv").string()
+              << "; mu_mean = " << x.mu_mean << ", H_mean = " << x.H_mean << "\n";
 }
 
 }  // namespace

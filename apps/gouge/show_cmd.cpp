@@ -26,7 +26,8 @@ struct ShowOptions {
 };
 
 void run_show(const ShowOptions& o) {
-  io::Config cfg = io::Config::load(o.scene.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.scene), o.overrides);
+  io::Config cfg = io::Config::load(o.scene.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.scene),
+                                    o.overrides);
   const std::string command = io::scene_command(cfg, o.command);
   with_errors("show", [&] { io::read_scene_for(cfg, command, o.overrides); });
   std::cout << io::resolved_toml(cfg, command, gouge::version);

@@ -35,7 +35,8 @@ TEST_CASE("appended output: fresh, resumed and refused", "[io]") {
   gouge::io::sync_file(file);
   const std::string kept = "a,b\n";
   const gouge::experiments::AppendedOutput recorded{
-      kept.size(), static_cast<std::uint32_t>(crc32(0, reinterpret_cast<const Bytef*>(kept.data()), static_cast<uInt>(kept.size())))};
+      kept.size(),
+      static_cast<std::uint32_t>(crc32(0, reinterpret_cast<const Bytef*>(kept.data()), static_cast<uInt>(kept.size())))};
   {
     std::ofstream out = gouge::io::open_appended(file, &recorded);  // drops "1,2\n", written after the checkpoint
     out << "3,4\n";
@@ -49,4 +50,3 @@ TEST_CASE("appended output: fresh, resumed and refused", "[io]") {
   CHECK_THROWS_AS(gouge::io::sync_file(dir / "missing.csv"), gouge::io::OutputError);
   fs::remove_all(dir);
 }
-

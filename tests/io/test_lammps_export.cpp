@@ -16,8 +16,8 @@
 #include "gouge/io/lammps_export.hpp"
 
 namespace fs = std::filesystem;
-using nlohmann::json;
 using gouge::io::InputError;
+using nlohmann::json;
 
 namespace {
 
@@ -56,8 +56,11 @@ void write_series(const fs::path& file, const json& e, std::int64_t last, bool b
   const double dt = e.at("dt").get<double>(), V = e.at("V").get<double>(), H0 = e.at("H0").get<double>();
   for (std::int64_t k = 0, n = 0; k <= last; k += e.at("sample_every").get<std::int64_t>(), ++n) {
     const double t = static_cast<double>(k) * dt;
-    s << k << ' ' << t << ' ' << V * t << ' ' << V << ' ' << (blow_up && n == 2 ? "nan" : n % 2 ? "0.31" : "0.3") << " 3 "
-      << V * t / H0 << " 4 1e-6\n";
+    s << k << ' ' << t << ' ' << V * t << ' ' << V << ' '
+      << (blow_up && n == 2 ? "nan"
+          : n % 2           ? "0.31"
+                            : "0.3")
+      << " 3 " << V * t / H0 << " 4 1e-6\n";
   }
 }
 
@@ -157,10 +160,11 @@ TEST_CASE("lammps export: what a deck does not run is refused by its key, before
 
 TEST_CASE("lammps export: a velocity step's phases read back into records.json", "[io][lammps]") {
   const auto dir = fresh_dir("step");
-  const auto x = gouge::io::export_lammps(tiny(dir, {"step.V1=1e-3", "step.V2=1e-2", "step.V_prepare=1e-2",
-                                                     "step.prepare_strain=0.2", "step.wait_tau=0.5", "step.record_tau=1.0",
-                                                     "step.samples=10", "step.realizations=1"},
-                                          "linear_history", "1e-2"));
+  const auto x = gouge::io::export_lammps(
+      tiny(dir,
+           {"step.V1=1e-3", "step.V2=1e-2", "step.V_prepare=1e-2", "step.prepare_strain=0.2", "step.wait_tau=0.5",
+            "step.record_tau=1.0", "step.samples=10", "step.realizations=1"},
+           "linear_history", "1e-2"));
   CHECK(x.realizations == 1);
   const json e = json_of(dir / "export.json");
   REQUIRE(e["kind"] == "velocity-step");

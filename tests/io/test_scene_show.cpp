@@ -43,8 +43,8 @@ TEST_CASE("scene show: the resolved DEM scene, given keys set and defaults comme
   CHECK(t.rfind("# The resolved scene of `gouge dem run` (gouge 9.9.9)", 0) == 0);
   CHECK(t.find("\n[geometry]\n") != std::string::npos);
   CHECK(t.find("\nL = 6.0  # default ") != std::string::npos);
-  CHECK(t.find("[d]") != std::string::npos);          // a DEM length carries its unit
-  CHECK(t.find("\n# H = ") != std::string::npos);     // left to its default: commented out
+  CHECK(t.find("[d]") != std::string::npos);       // a DEM length carries its unit
+  CHECK(t.find("\n# H = ") != std::string::npos);  // left to its default: commented out
   CHECK(t.find("\nsteps = 300  # no default; allowed >= 1") != std::string::npos);
 }
 

@@ -48,7 +48,7 @@ struct Plan {
   DemRunSpec spec;
 };
 
-Plan plan(const LammpsExportRequest& r, const Notes& notes) {
+Plan plan(const LammpsExportRequest& r, const LammpsNotes& notes) {
   std::optional<fs::path> file;
   if (!r.scene.empty()) file = r.scene;
   Plan p{Config::load(file, r.overrides), std::nullopt, {}};
@@ -89,11 +89,13 @@ Plan plan(const LammpsExportRequest& r, const Notes& notes) {
                       "add a LAMMPS dump to ") +
           lammps::deck_file_name + " for snapshots)");
   if (p.step && p.step->profile_bins > 0)
-    notes("note: step.profile_bins is not exported (the deck records mu and H only); the imported run has no velocity "
-          "profiles");
+    notes(
+        "note: step.profile_bins is not exported (the deck records mu and H only); the imported run has no velocity "
+        "profiles");
   if (p.step && p.step->momentum_balance)
-    notes("note: step.momentum_balance is not exported (the deck records mu and H only); the imported run has no "
-          "mu_bottom or v_mean");
+    notes(
+        "note: step.momentum_balance is not exported (the deck records mu and H only); the imported run has no "
+        "mu_bottom or v_mean");
   return p;
 }
 
@@ -108,11 +110,12 @@ std::string read_all(const fs::path& p) {
 
 std::string lammps_then_text(bool step, const std::string& dir) {
   if (step)
-    return "gouge dem import-lammps " + dir + " && gouge dem step --refit " + dir + "   # records.json -> step.csv, fit.json";
+    return "gouge dem import-lammps " + dir + " && gouge dem step --refit " + dir +
+           "   # records.json -> step.csv, fit.json";
   return "gouge dem import-lammps " + dir + "   # series.csv (t,slip,V,mu,H,...), summary.json";
 }
 
-LammpsExport export_lammps(const LammpsExportRequest& r, const Notes& notes) {
+LammpsExport export_lammps(const LammpsExportRequest& r, const LammpsNotes& notes) {
   const Plan p = plan(r, notes);
   const dem::Scene& scene = p.spec.scene;
   const bool step = p.step.has_value();

@@ -85,8 +85,8 @@ LammpsImport import_step(const fs::path& dir, const fs::path& out_dir, const jso
   const DemRunSpec spec = read_dem_scene(cfg, false, overrides);
   const double tau = st.at("tau_guess").get<double>(), dt = spec.scene.dt;
   const experiments::StepSchedule s = experiments::step_schedule(options, e.at("H0").get<double>(), tau, dt);
-  if (s.wait_steps != st.at("wait_steps").get<std::int64_t>() || s.record_steps != st.at("record_steps").get<std::int64_t>() ||
-      s.realizations != st.at("realizations").get<int>())
+  if (s.wait_steps != st.at("wait_steps").get<std::int64_t>() ||
+      s.record_steps != st.at("record_steps").get<std::int64_t>() || s.realizations != st.at("realizations").get<int>())
     throw InputError("'" + (dir / "scene.toml").string() + "' with the export's overrides gives " +
                      std::to_string(s.realizations) + " realizations of " + std::to_string(s.wait_steps) + " + " +
                      std::to_string(s.record_steps) + " steps; export.json has " + st.at("realizations").dump() + " of " +
@@ -151,10 +151,10 @@ json shear_summary(const json& e, const lammps::ShearRun& run, const lammps::She
   s["dt"] = e.at("dt");
   s["mpi_ranks"] = last ? last->procs : 0;
   s["shear_seconds"] = or_null(loop_seconds);
-  s["shear_particle_steps_per_second"] =
-      std::isfinite(loop_seconds) && loop_seconds > 0
-          ? json(static_cast<double>(grains) * static_cast<double>(run.steps) / loop_seconds)
-          : json(nullptr);
+  s["shear_particle_steps_per_second"] = std::isfinite(loop_seconds) && loop_seconds > 0
+                                             ? json(static_cast<double>(grains) * static_cast<double>(run.steps) /
+                                                    loop_seconds)
+                                             : json(nullptr);
   s["contacts_per_particle"] = or_null(ss.contacts_per_particle.mean);
   s["mu_mean"] = or_null(ss.mu.mean);
   s["mu_std"] = or_null(ss.mu.std);
@@ -178,14 +178,15 @@ json shear_summary(const json& e, const lammps::ShearRun& run, const lammps::She
 
 }  // namespace
 
-LammpsImport import_lammps(const fs::path& dir, const fs::path& out, const Notes& notes) {
+LammpsImport import_lammps(const fs::path& dir, const fs::path& out, const LammpsNotes& notes) {
   const fs::path out_dir = out.empty() ? dir : out;
   const fs::path manifest = dir / lammps_export_file_name;
   if (!fs::is_directory(dir)) throw InputError("import-lammps DIR = '" + dir.string() + "' is not a directory");
   if (fs::exists(out_dir) && !fs::is_directory(out_dir))
     throw InputError("--out '" + out_dir.string() + "' exists and is not a directory");
   if (!fs::exists(manifest))
-    throw InputError("'" + manifest.string() + "' does not exist: DIR must be a directory written by `gouge dem export-lammps`");
+    throw InputError("'" + manifest.string() +
+                     "' does not exist: DIR must be a directory written by `gouge dem export-lammps`");
   json e;
   try {
     e = json::parse(read_all(manifest));
@@ -198,14 +199,15 @@ LammpsImport import_lammps(const fs::path& dir, const fs::path& out, const Notes
   if (e.value("kind", "shear") == "velocity-step") return import_step(dir, out_dir, e);
   const fs::path series_path = dir / lammps::series_file_name;
   if (!fs::exists(series_path))
-    throw InputError("'" + series_path.string() + "' does not exist: run the deck first (" + (dir / "run.sh").string() + ")");
+    throw InputError("'" + series_path.string() + "' does not exist: run the deck first (" + (dir / "run.sh").string() +
+                     ")");
 
   const lammps::ShearRun run{e.at("shear_steps").get<std::int64_t>(), e.at("sample_every").get<std::int64_t>(),
                              e.at("thermo_every").get<std::int64_t>()};
   const double transient = e.at("transient_strain").get<double>();
   const experiments::ShearLoading loading{e.at("V").get<double>(), e.at("P").get<double>(), e.at("m").get<double>()};
-  const lammps::ShearImport imp =
-      read_lammps_file(series_path, "t slip V mu H strain contacts_per_particle kinetic_energy", [&](std::istream& in) {
+  const lammps::ShearImport imp = read_lammps_file(
+      series_path, "t slip V mu H strain contacts_per_particle kinetic_energy", [&](std::istream& in) {
         try {
           return lammps::import_shear(in, run, loading, transient);
         } catch (const lammps::IncompleteOutput& x) {
@@ -232,8 +234,8 @@ LammpsImport import_lammps(const fs::path& dir, const fs::path& out, const Notes
   const auto num = experiments::shortest_text;
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const auto& v = rows[r];
-    csv << num(v[0]) << ',' << num(v[1]) << ',' << num(v[2]) << ',' << num(v[3]) << ',' << num(v[4]) << ','
-        << num(v[5]) << ',' << imp.series.step[r] << ',' << num(v[6]) << ',' << num(v[7]) << '\n';
+    csv << num(v[0]) << ',' << num(v[1]) << ',' << num(v[2]) << ',' << num(v[3]) << ',' << num(v[4]) << ',' << num(v[5])
+        << ',' << imp.series.step[r] << ',' << num(v[6]) << ',' << num(v[7]) << '\n';
   }
   files.write_json("summary.json", s);
   files.commit();

@@ -21,8 +21,8 @@ void RunProgress::show(const char* line, bool force) {
 void RunProgress::prepare(const experiments::PrepareStatus& s) {
   if (!enabled_) return;
   char line[256];
-  std::snprintf(line, sizeof line, " preparing: t %.0f/%.0f  F_z/(P L^2) %.4f  KE/P %.2g  settled windows %lld/%lld",
-                s.time, s.max_time, s.pressure_ratio, s.kinetic_energy, static_cast<long long>(s.good_windows),
+  std::snprintf(line, sizeof line, " preparing: t %.0f/%.0f  F_z/(P L^2) %.4f  KE/P %.2g  settled windows %lld/%lld", s.time,
+                s.max_time, s.pressure_ratio, s.kinetic_energy, static_cast<long long>(s.good_windows),
                 static_cast<long long>(s.needed_windows + 1));
   show(line, false);
 }
@@ -40,8 +40,8 @@ void RunProgress::shear(const dem::Simulation& sim, std::int64_t step, const exp
   const double eta = rate > 0 ? static_cast<double>(total - step) / rate : 0.0;
   char line[256];
   std::snprintf(line, sizeof line, " step %lld/%lld  slip %.4g  strain %.3g  mu %.4f  H %.3f  rate %.0f steps/s  ETA %.0f s",
-                static_cast<long long>(step), static_cast<long long>(total), sim.slip(), sim.slip() / state.H0,
-                sim.mu(), sim.thickness(), rate, eta);
+                static_cast<long long>(step), static_cast<long long>(total), sim.slip(), sim.slip() / state.H0, sim.mu(),
+                sim.thickness(), rate, eta);
   show(line, step == total);
 }
 

@@ -17,7 +17,7 @@ namespace gouge::io {
 inline constexpr const char* lammps_export_file_name = "export.json";
 
 // Notes and warnings for the user ("note: ...", "warning: ..."), handed over as they arise.
-using Notes = std::function<void(const std::string&)>;
+using LammpsNotes = std::function<void(const std::string&)>;
 
 struct LammpsExportRequest {
   std::string scene;                   // the scene file; "" for every key at its default
@@ -38,22 +38,23 @@ struct LammpsExport {
 // Reads the scene (a velocity step when it has [step] keys), refuses what a deck does not run (InputError naming
 // the key), prepares the layer (experiments::prepare; dem::PhysicsFailure "DEM preparation blew up: ..."), writes
 // the directory atomically and removes what an earlier import or run left there. OpenMP threads: the caller's.
-LammpsExport export_lammps(const LammpsExportRequest& request, const Notes& notes = {});
+LammpsExport export_lammps(const LammpsExportRequest& request, const LammpsNotes& notes = {});
 
 // What to run in dir after LAMMPS: the import, and for a velocity step the refit.
 [[nodiscard]] std::string lammps_then_text(bool step, const std::string& dir);
 
 struct LammpsImport {
-  bool step = false;           // a velocity step: records.json; else a shear: series.csv and summary.json
-  std::size_t count = 0;       // realizations, or samples
-  double V1 = 0.0, V2 = 0.0;   // of a velocity step
-  std::string mu_mean, H_mean; // of a shear: the steady means as summary.json has them ("null" without samples)
-  std::filesystem::path out;   // where records.json, or series.csv, was written
+  bool step = false;            // a velocity step: records.json; else a shear: series.csv and summary.json
+  std::size_t count = 0;        // realizations, or samples
+  double V1 = 0.0, V2 = 0.0;    // of a velocity step
+  std::string mu_mean, H_mean;  // of a shear: the steady means as summary.json has them ("null" without samples)
+  std::filesystem::path out;    // where records.json, or series.csv, was written
 };
 
 // Reads dir (export.json, log.lammps, series.lammps or wait_R/record_R.lammps) and writes into out (dir when
 // empty). A missing, malformed or cut-short file is an InputError naming it; a non-finite value in the series is a
 // dem::PhysicsFailure (the run blew up).
-LammpsImport import_lammps(const std::filesystem::path& dir, const std::filesystem::path& out, const Notes& notes = {});
+LammpsImport import_lammps(const std::filesystem::path& dir, const std::filesystem::path& out,
+                           const LammpsNotes& notes = {});
 
 }  // namespace gouge::io

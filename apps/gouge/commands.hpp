@@ -20,6 +20,11 @@ struct SliderOptions : io::SliderInputs {
 void add_slider_command(CLI::App& app);
 // `gouge slider scan`: apps/gouge/slider_scan_cmd.cpp (added under the `slider` subcommand)
 void add_slider_scan_command(CLI::App& slider);
+// `gouge slider velocity-step`: apps/gouge/slider_vstep.cpp (added under the `slider` subcommand)
+CLI::App* add_velocity_step_command(CLI::App& slider);
+// The options every slider command shares: the scene file (positional, existing), --set and --out (slider_cmd.cpp).
+void add_slider_inputs(CLI::App& cmd, SliderOptions& o, const std::string& scene_help, const std::string& set_help,
+                       const std::string& out_help);
 // `gouge dem run|...`: apps/gouge/dem_cmd.cpp
 void add_dem_command(CLI::App& app);
 // `gouge dem step`: apps/gouge/dem_step_cmd.cpp (added under the `dem` subcommand)

@@ -12,6 +12,8 @@ add_library(gouge_io
   src/campaign.cpp
   src/sweep.cpp
   src/fit_inputs.cpp
+  src/slider_outputs.cpp
+  src/slider_velocity_step.cpp
 )
 add_library(gouge::io ALIAS gouge_io)
 target_compile_features(gouge_io PUBLIC cxx_std_20)

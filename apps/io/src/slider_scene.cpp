@@ -427,11 +427,8 @@ SliderScene read_slider_scene(Config& cfg) {
   const bool cycles = sc.mode == SliderScene::Mode::cycles;
   sc.preset = cfg.choice("friction.preset", "", {"", "paper"});
   if (!sc.preset.empty()) check_preset(cfg, sc.preset);
-  std::vector<std::string> evolutions;
-  for (std::string_view n : fr::law_names<fr::AnyEvolution>()) evolutions.emplace_back(n);
-  evolutions.insert(evolutions.end(), {"aging", "slip"});
-  sc.evolution = sc.preset.empty() ? cfg.choice("friction.evolution", "length-free", evolutions) : "length-free";
-  sc.rate_state = sc.evolution == "aging" || sc.evolution == "slip";
+  sc.evolution = sc.preset.empty() ? cfg.choice("friction.evolution", "length-free", fr::evolution_names()) : "length-free";
+  sc.rate_state = fr::make_state_evolution(sc.evolution).has_value();
   if (sc.rate_state) {
     for (const char* k : {"slider.C", "friction.kappa", "friction.law", "block", "layer", "solver.jacobian_I_eps"})
       if (cfg.has(k))

@@ -14,8 +14,10 @@
 #include <string_view>
 #include <utility>
 #include <variant>
+#include <vector>
 
 #include "gouge/friction/evolution.hpp"
+#include "gouge/friction/rate_state.hpp"
 #include "gouge/friction/steady.hpp"
 
 namespace gouge::friction {
@@ -80,6 +82,15 @@ template <class Variant>
 std::string quoted_names() {
   std::string out;
   for (std::string_view n : law_names<Variant>()) out += (out.empty() ? "\"" : ", \"") + std::string(n) + "\"";
+  return out;
+}
+
+// Every evolution law's name, for a choice by name: the laws of mu (AnyEvolution: "length-free",
+// "slip-controlled", "mixed"), then the state laws of rate-and-state (AnyStateEvolution: "aging", "slip").
+inline std::vector<std::string> evolution_names() {
+  std::vector<std::string> out;
+  for (std::string_view n : law_names<AnyEvolution>()) out.emplace_back(n);
+  for (std::string_view n : law_names<AnyStateEvolution>()) out.emplace_back(n);
   return out;
 }
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "gouge/friction/any_law.hpp"
+#include "gouge/slider/any_block.hpp"
 #include "gouge/slider/solve.hpp"
 
 namespace gouge::slider {
@@ -34,6 +35,7 @@ class Solver {
         },
         law);
   }
+  Result solve(const AnyBlock& b) { return solve(b.law, b.mu_s, b.kappa, b.v_init); }
   [[nodiscard]] Method method() const { return method_; }
   [[nodiscard]] const Tolerances& tolerances() const { return tol_; }
 
@@ -108,16 +110,17 @@ struct ScanResult {
   [[nodiscard]] double solves_per_second() const { return wall_seconds > 0 ? static_cast<double>(rows.size()) / wall_seconds : 0; }
 };
 
-// Solves block_of(point) for every point of the grid with one Solver. block_of returns any SpringBlock.
-template <class BlockOf>
-ScanResult scan(const std::vector<std::vector<double>>& points, Solver& solver, BlockOf&& block_of) {
+namespace detail {
+// The rows of a scan: block_at(i) is the block of points[i].
+template <class BlockAt>
+ScanResult scan_rows(const std::vector<std::vector<double>>& points, Solver& solver, BlockAt&& block_at) {
   ScanResult out;
   out.rows.reserve(points.size());
   const auto t0 = std::chrono::steady_clock::now();
-  for (const auto& p : points) {
-    ScanRow row{p, {}, {}};
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    ScanRow row{points[i], {}, {}};
     try {
-      row.result = solver.solve(block_of(p));
+      row.result = solver.solve(block_at(i));
     } catch (const SolverFailure& e) {
       row.result.method = std::string(name(solver.method()));
       row.failure = e.what();
@@ -126,6 +129,22 @@ ScanResult scan(const std::vector<std::vector<double>>& points, Solver& solver, 
   }
   out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
+}
+}  // namespace detail
+
+// Solves block_of(point) for every point of the grid with one Solver. block_of returns any SpringBlock or an
+// AnyBlock.
+template <class BlockOf>
+ScanResult scan(const std::vector<std::vector<double>>& points, Solver& solver, BlockOf&& block_of) {
+  return detail::scan_rows(points, solver, [&](std::size_t i) { return block_of(points[i]); });
+}
+
+// Solves blocks[i], the block of points[i], for every point with one Solver (blocks read and checked before).
+inline ScanResult scan(const std::vector<std::vector<double>>& points, const std::vector<AnyBlock>& blocks,
+                       Solver& solver) {
+  if (blocks.size() != points.size())
+    throw InvalidParameter("blocks", std::to_string(blocks.size()), "one block per point (" + std::to_string(points.size()) + ")");
+  return detail::scan_rows(points, solver, [&](std::size_t i) -> const AnyBlock& { return blocks[i]; });
 }
 
 }  // namespace gouge::slider

@@ -2,6 +2,7 @@
 // Umbrella header for gouge::slider.
 #pragma once
 
+#include "gouge/slider/any_block.hpp"
 #include "gouge/slider/cycles.hpp"
 #include "gouge/slider/errors.hpp"
 #include "gouge/slider/quasi_static.hpp"

@@ -14,6 +14,8 @@ add_library(gouge_io
   src/fit_inputs.cpp
   src/slider_outputs.cpp
   src/slider_velocity_step.cpp
+  src/step_run_outputs.cpp
+  src/shear_run_outputs.cpp
 )
 add_library(gouge::io ALIAS gouge_io)
 target_compile_features(gouge_io PUBLIC cxx_std_20)

@@ -60,6 +60,14 @@ ShearRunState start_state(const dem::Simulation& sim, const Preparation& prepara
   return s;
 }
 
+ShearRunState prepare_shear(dem::Simulation& sim, const std::function<std::int64_t(double H0)>& steps_of,
+                            const PrepareProgress& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Preparation prep = prepare(sim, progress);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return start_state(sim, prep, seconds, steps_of(sim.thickness()));
+}
+
 SteadyShear steady_result(const ShearRunState& state, const ShearRunOptions& options, const dem::Scene& scene) {
   const SteadyShearAverage avg(options.transient_strain, state.H0, state.steady);
   return avg.result({scene.V, scene.P, scene.m});

@@ -116,4 +116,13 @@ StepSummary summarize_step(const std::vector<StepRecord>& records, const StepCur
   return s;
 }
 
+StepAnalysis analyse_step(const std::vector<StepRecord>& records, const StepCurve& curve, const StepOptions& options,
+                          const dem::Scene& scene, double tau_guess) {
+  StepAnalysis a;
+  a.fit = fit_step(curve, options.V2, tau_guess);
+  a.summary = summarize_step(records, curve, a.fit, options, scene);
+  a.jackknife = jackknife_step(records, options.V2, tau_guess);
+  return a;
+}
+
 }  // namespace gouge::experiments

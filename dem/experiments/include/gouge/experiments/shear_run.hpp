@@ -62,6 +62,12 @@ struct ShearRunState {
 [[nodiscard]] ShearRunState start_state(const dem::Simulation& sim, const Preparation& preparation,
                                         double prepare_seconds, std::int64_t total_shear_steps);
 
+/// Prepares sim (prepare(sim, progress)) and returns the state at the start of shear (start_state), with the
+/// preparation's wall time measured and total_shear_steps = steps_of(H0) for the thickness H0 it reached.
+/// Throws dem::PhysicsFailure from the preparation.
+[[nodiscard]] ShearRunState prepare_shear(dem::Simulation& sim, const std::function<std::int64_t(double H0)>& steps_of,
+                                          const PrepareProgress& progress = {});
+
 /// Where the run's outputs go. Streams are appended to and flushed before every checkpoint; a stream in a failed
 /// state stops the run with std::runtime_error.
 struct ShearRunSinks {

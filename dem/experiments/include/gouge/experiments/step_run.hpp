@@ -92,4 +92,15 @@ struct StepSummary {
 [[nodiscard]] StepSummary summarize_step(const std::vector<StepRecord>& records, const StepCurve& curve,
                                          const StepFit& fit, const StepOptions& options, const dem::Scene& scene);
 
+// A finished run's analysis of its averaged curve (curve = average(records, options.profile_bins)): the fits
+// (fit_step), the summary's numbers (summarize_step) and the errors over realizations (jackknife_step), with the
+// run's tau_guess. Throws analysis::FitError when the fit of the curve fails.
+struct StepAnalysis {
+  StepFit fit;
+  StepSummary summary;
+  StepJackknife jackknife;
+};
+[[nodiscard]] StepAnalysis analyse_step(const std::vector<StepRecord>& records, const StepCurve& curve,
+                                        const StepOptions& options, const dem::Scene& scene, double tau_guess);
+
 }  // namespace gouge::experiments

@@ -3,6 +3,7 @@
 // that continues byte for byte, and the checks that refuse a damaged checkpoint or output.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <sstream>
 
 #include "gouge/dem/errors.hpp"
@@ -154,4 +155,27 @@ TEST_CASE("prepare: progress after every window, then the shear starts at V with
   } catch (const dem::InvalidParameter& e) {
     CHECK(e.field() == "walls");
   }
+}
+
+TEST_CASE("prepare_shear: the prepared layer's state at the start of shear, its length from the thickness reached",
+          "[experiments]") {
+  dem::Simulation sim(tiny_scene());
+  dem::Simulation twin(tiny_scene());
+  double H_seen = 0.0;
+  int statuses = 0;
+  const ShearRunState s = prepare_shear(
+      sim, [&](double H0) { return static_cast<std::int64_t>(std::ceil(100.0 * (H_seen = H0))); },
+      [&](const PrepareStatus&) { ++statuses; });
+  const Preparation p = prepare(twin);  // the same preparation alone
+  CHECK(H_seen == sim.thickness());
+  CHECK(s.H0 == sim.thickness());
+  CHECK(s.total_shear_steps == static_cast<std::int64_t>(std::ceil(100.0 * sim.thickness())));
+  CHECK(s.shear_start_step == sim.steps());
+  CHECK(s.prepare_steps == p.steps);
+  CHECK(s.settled == p.settled);
+  CHECK(s.prepare_seconds > 0.0);
+  CHECK(s.wall_seconds == s.prepare_seconds);
+  CHECK(s.done == -1);
+  CHECK(statuses > 0);
+  CHECK_THROWS_AS(prepare_shear(twin, [](double) { return std::int64_t{0}; }), dem::InvalidParameter);  // N >= 1
 }

@@ -165,3 +165,33 @@ TEST_CASE("summarize_step: errors over realizations, the wait's drift, the inert
   CHECK_FALSE(s.H_resolved);
   CHECK_FALSE(s.mu_bottom_resolved);  // no momentum balance
 }
+
+TEST_CASE("analyse_step: the fits, the summary and the jackknife of one call, as each alone", "[experiments]") {
+  // Two synthetic realizations of one exponential, mu = 0.6 - 0.1 exp(-x / 0.5), H = 10 + exp(-x / 2), with a
+  // small offset each: the fit finds D_c(mu) = 0.5.
+  std::vector<StepRecord> records(2);
+  for (int r = 0; r < 2; ++r) {
+    for (int k = 0; k < 40; ++k) {
+      const double x = 0.1 * k;
+      records[r].x.push_back(x);
+      records[r].mu.push_back(0.6 - 0.1 * std::exp(-x / 0.5) + 1e-3 * (r - 0.5) * std::cos(3.0 * k));
+      records[r].H.push_back(10.0 + std::exp(-x / 2.0) + 1e-3 * (r - 0.5) * std::sin(2.0 * k));
+    }
+    records[r].mu_before = 0.5;
+    records[r].H_before = 11.0;
+  }
+  StepOptions o;
+  o.V1 = 1e-4;
+  o.V2 = 1e-2;
+  dem::Scene scene;
+  const StepCurve curve = average(records, 0);
+  const StepAnalysis a = analyse_step(records, curve, o, scene, 50.0);
+  const StepFit fit = fit_step(curve, o.V2, 50.0);
+  CHECK(a.fit.mu.D_c == fit.mu.D_c);
+  CHECK(a.fit.mu.D_c == Approx(0.5).epsilon(0.02));
+  CHECK(a.summary.I2 == summarize_step(records, curve, fit, o, scene).I2);
+  CHECK(a.jackknife.realizations == 2);
+  CHECK_FALSE(a.jackknife.Dc_mu_err);  // needs 3 or more
+  StepCurve empty;
+  CHECK_THROWS_AS(analyse_step({}, empty, o, scene, 50.0), analysis::FitError);
+}

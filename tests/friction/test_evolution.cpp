@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "gouge/friction/any_law.hpp"
 
@@ -174,4 +175,14 @@ TEST_CASE("AnyLaw: every law by name, visited once", "[friction][any_law]") {
   CHECK(law_name(paper.evolution) == "length-free");
   CHECK(std::get<Power>(paper.steady).mu_ss(1.0) == Approx(0.5));
   CHECK(paper_c == 1.0);
+}
+
+TEST_CASE("evolution_names: every law of mu, then the state laws of rate-and-state", "[friction][any_law]") {
+  const std::vector<std::string> names = evolution_names();
+  REQUIRE(names.size() == 5);
+  CHECK(names[0] == "length-free");
+  CHECK(names[2] == "mixed");
+  CHECK(names[3] == "aging");
+  CHECK(names[4] == "slip");
+  for (const auto& n : names) CHECK((make_law<AnyEvolution>(n).has_value() != make_state_evolution(n).has_value()));
 }

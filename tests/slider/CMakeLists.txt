@@ -15,3 +15,4 @@ add_test(NAME "slider: a law without validate_law is a compile error naming it"
          COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target slider_law_without_validate)
 set_tests_properties("slider: a law without validate_law is a compile error naming it" PROPERTIES
                      PASS_REGULAR_EXPRESSION "no validate_law\\(const Law&\\) found")
+target_sources(test_slider PRIVATE test_any_block.cpp)

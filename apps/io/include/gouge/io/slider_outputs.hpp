@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gouge/io/config.hpp"
+#include "gouge/io/errors.hpp"
 #include "gouge/io/output.hpp"
 #include "gouge/io/slider_scene.hpp"
 #include "gouge/slider/slider.hpp"

@@ -9,6 +9,7 @@
 
 #include "gouge/analysis/fits.hpp"
 #include "gouge/io/config.hpp"
+#include "gouge/io/errors.hpp"
 #include "gouge/slider/velocity_step.hpp"
 
 namespace gouge::io {

@@ -15,6 +15,7 @@
 #include "gouge/experiments/step_run.hpp"
 #include "gouge/experiments/velocity_step.hpp"
 #include "gouge/io/config.hpp"
+#include "gouge/io/errors.hpp"
 #include "gouge/io/output.hpp"
 
 namespace gouge::io {

@@ -42,8 +42,10 @@ struct DemRunOptions {
 };
 
 // The shear of a prepared (or resumed) layer in DIR, then summary.json and the one-line result.
-void shear(const fs::path& dir, const io::DemRunSpec& spec, const io::Config& cfg, const nlohmann::json& info,
-           std::int64_t checkpoint_every, dem::Simulation& sim, experiments::ShearRunState& state, bool resumed) {
+void shear(const io::ShearRunDir& r, std::int64_t checkpoint_every, dem::Simulation& sim, experiments::ShearRunState& state,
+           bool resumed) {
+  const fs::path& dir = r.dir;
+  const io::DemRunSpec& spec = r.spec;
   const experiments::ShearRunOptions options = io::shear_run_options(spec, checkpoint_every);
   std::ofstream series, profile;
   const fs::path series_path = dir / "series.csv", profile_path = dir / "profile.csv";
@@ -78,7 +80,7 @@ void shear(const fs::path& dir, const io::DemRunSpec& spec, const io::Config& cf
   if (steady.mu.n == 0)
     std::cerr << "gouge dem run: warning: no sample reached run.transient_strain = " << spec.transient_strain
               << " (final strain " << strain << "); the steady-state averages in summary.json are null\n";
-  io::atomic_write(dir / "summary.json", io::shear_summary_json(spec, cfg, info, sim, state, steady).dump(2) + "\n");
+  io::atomic_write(dir / "summary.json", io::shear_summary_json(spec, r.cfg, r.request.info, sim, state, steady).dump(2) + "\n");
   io::finish_shear_dir(dir);
   auto g4 = [](double v) {  // four significant digits: a line to read (summary.json has every digit)
     char b[32];
@@ -92,8 +94,8 @@ void shear(const fs::path& dir, const io::DemRunSpec& spec, const io::Config& cf
 }
 
 // Fresh start: prepare (compress to P), then shear.
-void start(const fs::path& dir, const io::DemRunSpec& spec, const io::Config& cfg, const nlohmann::json& info,
-           std::int64_t checkpoint_every, dem::Simulation sim) {
+void start(const io::ShearRunDir& r, std::int64_t checkpoint_every, dem::Simulation sim) {
+  const io::DemRunSpec& spec = r.spec;
   Progress note;
   if (note.enabled())
     std::cerr << "gouge dem run: preparing " << sim.grains() << " grains (compressing to P = " << spec.scene.P << ")...\n";
@@ -109,7 +111,7 @@ void start(const fs::path& dir, const io::DemRunSpec& spec, const io::Config& cf
   if (!state.settled)
     std::cerr << "gouge dem run: warning: preparation did not meet the settle criteria within preparation.max_time = "
               << spec.scene.prepare_max_time << "; shearing anyway (summary.json records prepared_settled = false)\n";
-  shear(dir, spec, cfg, info, checkpoint_every, sim, state, false);
+  shear(r, checkpoint_every, sim, state, false);
 }
 
 dem::Simulation build(const io::DemRunSpec& spec) {
@@ -121,33 +123,24 @@ dem::Simulation build(const io::DemRunSpec& spec) {
 }
 
 void run(const DemRunOptions& o) {
-  const bool resume = !o.resume.empty();
-  if (resume && (!o.scene.empty() || !o.overrides.empty()))
-    throw InputError("--resume DIR takes the scene and overrides saved in DIR; do not give SCENE.toml or --set");
-  const fs::path dir = resume ? o.resume : o.out;
-  io::ShearRunRequest request{nlohmann::json::object(), std::nullopt, o.overrides};
-  if (resume) request = io::read_shear_request(dir);
-  else if (!o.scene.empty()) request.scene_file = o.scene;
-  io::Config cfg = io::Config::load(request.scene_file, request.overrides);
-  const io::DemRunSpec spec = io::read_dem_scene(cfg, true, request.overrides);
-  if (!resume) io::check_shear_out(dir, o.overwrite);
-  const int threads = o.threads.value_or(request.info.value("threads", 0));
+  io::ShearRunDir r = io::open_shear_run(o.scene, o.overrides, o.out, o.resume, o.overwrite);
+  const int threads = o.threads.value_or(r.request.info.value("threads", 0));
   select_dem_threads(threads > 0 ? std::optional<int>(threads) : std::nullopt);
-  const std::int64_t every = o.checkpoint_every.value_or(request.info.value("checkpoint_every", std::int64_t{0}));
-  if (!resume) {
-    dem::Simulation sim = build(spec);  // grain insertion can still refuse the scene: before any output
-    request.info = io::shear_run_info(o.scene, o.overrides, omp_get_max_threads(), every, request.scene_file.has_value());
-    io::start_shear_dir(dir, request.scene_file, request.info);
-    return start(dir, spec, cfg, request.info, every, std::move(sim));
+  const std::int64_t every = o.checkpoint_every.value_or(r.request.info.value("checkpoint_every", std::int64_t{0}));
+  if (!r.resume) {
+    dem::Simulation sim = build(r.spec);  // grain insertion can still refuse the scene: before any output
+    r.request.info = io::shear_run_info(o.scene, o.overrides, omp_get_max_threads(), every, r.request.scene_file.has_value());
+    io::start_shear_dir(r.dir, r.request.scene_file, r.request.info);
+    return start(r, every, std::move(sim));
   }
-  request.info["threads"] = omp_get_max_threads();
-  std::optional<experiments::ShearCheckpoint> ck = io::read_shear_checkpoint(dir, spec.scene);
+  r.request.info["threads"] = omp_get_max_threads();
+  std::optional<experiments::ShearCheckpoint> ck = io::read_shear_checkpoint(r.dir, r.spec.scene);
   if (!ck) {  // killed before the first checkpoint: start again from the beginning in the same directory
-    std::cerr << "gouge dem run: no checkpoint in '" << dir.string() << "'; restarting the run from the beginning\n";
-    return start(dir, spec, cfg, request.info, every, build(spec));
+    std::cerr << "gouge dem run: no checkpoint in '" << r.dir.string() << "'; restarting the run from the beginning\n";
+    return start(r, every, build(r.spec));
   }
   ++ck->state.resumes;
-  shear(dir, spec, cfg, request.info, every, ck->sim, ck->state, true);
+  shear(r, every, ck->sim, ck->state, true);
 }
 
 }  // namespace

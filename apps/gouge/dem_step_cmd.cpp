@@ -14,7 +14,6 @@
 #include <gouge/analysis/fits.hpp>
 #include <gouge/experiments/step_run.hpp>
 #include <gouge/io/dem_scene.hpp>
-#include <gouge/io/step_records.hpp>
 #include <gouge/io/step_run_outputs.hpp>
 
 #include "commands.hpp"
@@ -38,24 +37,12 @@ struct StepCliOptions {
 };
 
 void run_step(const StepCliOptions& cli) {
-  const std::string& again = !cli.refit.empty() ? cli.refit : cli.resume;  // an existing run directory
-  const std::string flag = cli.refit.empty() ? "--resume" : "--refit";
-  if (!cli.resume.empty() && !cli.refit.empty()) throw InputError("--resume and --refit exclude each other");
-  const fs::path dir = again.empty() ? fs::path(cli.out) : fs::path(again);
-  io::StepRequest request{cli.scene, cli.overrides, std::nullopt};
-  if (!again.empty()) request = io::read_step_request(dir, flag);
-  else if (!cli.scene.empty()) request.scene_file = cli.scene;
-  const auto& quick = io::quick_step_overrides();
-  if (cli.quick && again.empty()) request.overrides.insert(request.overrides.begin(), quick.begin(), quick.end());
-  const io::ResolvedStep step = io::resolve_step_scene(request.scene_file, request.overrides);
-  const experiments::StepOptions& options = step.options;
+  io::StepRunDir r = io::open_step_run(cli.scene, cli.overrides, cli.out, cli.resume, cli.refit, cli.quick);
   const int threads = select_dem_threads(cli.threads);
-  if (again.empty()) io::start_step_dir(dir, request);
-
   const auto start = std::chrono::steady_clock::now();
-  io::StepRecords run;  // a refit: the recorded realizations of a finished run, averaged and fitted again
-  if (!cli.refit.empty()) run = io::read_step_records(dir, options.realizations);
-  else if (!cli.resume.empty() && fs::exists(dir / "step.checkpoint")) run.state = io::load_step_checkpoint(dir, run.wall_seconds);
+  const fs::path& dir = r.dir;
+  const experiments::StepOptions& options = r.step.options;
+  io::StepRecords& run = r.run;  // a refit: the recorded realizations of a finished run, averaged and fitted again
   auto elapsed = [&] { return run.wall_seconds + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   const bool show = progress_on_terminal();
   experiments::StepRunEvents events;
@@ -70,7 +57,7 @@ void run_step(const StepCliOptions& cli) {
       std::cerr << std::flush;
     };
   try {
-    experiments::run_realizations(step.spec.scene, options, run.state, events);
+    experiments::run_realizations(r.step.spec.scene, options, run.state, events);
   } catch (const experiments::StepRunFailure& e) {
     if (show) std::cerr << "\n";
     throw RunFailure(std::string(e.what()) + " (" + io::step_checkpoint_note(dir, run.state.records.size(), options.realizations) + ")");
@@ -84,15 +71,15 @@ void run_step(const StepCliOptions& cli) {
   if (cli.refit.empty()) out.write_json("records.json", io::step_records_json(run.state, elapsed(), run.extra));
   experiments::StepAnalysis a;
   try {
-    a = experiments::analyse_step(run.state.records, curve, options, step.spec.scene, run.state.tau_guess);
+    a = experiments::analyse_step(run.state.records, curve, options, r.step.spec.scene, run.state.tau_guess);
   } catch (const analysis::FitError& e) {
     out.commit();  // the averaged curves are complete data; only the fit failed
     throw RunFailure(std::string("velocity step fit: ") + e.what() + " (step.csv is written; fit.json is not)");
   }
-  const io::StepProvenance from{cli.refit.empty() ? elapsed() : run.wall_seconds, threads, &step.cfg, request.scene,
-                                request.overrides, cli.refit.empty() ? gouge::git_revision : io::step_run_revision(dir, flag),
+  const io::StepProvenance from{cli.refit.empty() ? elapsed() : run.wall_seconds, threads, &r.step.cfg, r.request.scene,
+                                r.request.overrides, cli.refit.empty() ? gouge::git_revision : io::step_run_revision(dir, "--refit"),
                                 run.extra.value("engine", nlohmann::json())};
-  out.write_json("fit.json", io::step_fit_json(curve, a, options, step.spec.scene, from));
+  out.write_json("fit.json", io::step_fit_json(curve, a, options, r.step.spec.scene, from));
   out.commit();
   std::error_code ec;
   fs::remove(dir / "step.checkpoint", ec);

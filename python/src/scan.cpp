@@ -265,12 +265,7 @@ void bind_scan(py::module_& m) {
       .def_readonly("method", &ScanTable::method)
       .def_readonly("tolerances", &ScanTable::tolerances)
       .def("keys", [](const ScanTable& s) { return s.columns.attr("keys")(); }, "the column names, in order")
-      .def("__getitem__",
-           [](const ScanTable& s, const std::string& k) -> py::object {
-             if (!s.columns.contains(k)) throw py::key_error(k);
-             return s.columns[py::str(k)];
-           },
-           py::arg("key"), "columns[key]")
+      .def("__getitem__", &dict_item<ScanTable, &ScanTable::columns>, py::arg("key"), "columns[key]")
       .def("__len__", [](const ScanTable& s) { return s.solves; })
       .def("__repr__", [](const ScanTable& s) {
         return "ScanResult(solves=" + std::to_string(s.solves) + ", failed=" + std::to_string(s.failed) +

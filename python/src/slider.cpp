@@ -450,10 +450,7 @@ void bind_slider(py::module_& m) {
                        "numpy arrays t, x, v, mu, mu_ss, w on the uniform grid from 0 to the stop).")
       .def_readonly("summary", &Solution::summary)
       .def_readonly("trajectory", &Solution::trajectory)
-      .def("__getitem__", [](const Solution& s, const std::string& k) -> py::object {
-             if (!s.summary.contains(k)) throw py::key_error(k);
-             return s.summary[py::str(k)];
-           }, py::arg("key"), "summary[key]")
+      .def("__getitem__", &dict_item<Solution, &Solution::summary>, py::arg("key"), "summary[key]")
       .def("__getattr__", [](const Solution& s, const std::string& k) -> py::object {
              if (s.trajectory.contains(k)) return s.trajectory[py::str(k)];
              if (s.summary.contains(k)) return s.summary[py::str(k)];
@@ -511,10 +508,7 @@ void bind_slider(py::module_& m) {
       .def_readonly("summary", &Cycles::summary)
       .def_readonly("events", &Cycles::events)
       .def_readonly("trajectory", &Cycles::trajectory)
-      .def("__getitem__", [](const Cycles& c, const std::string& k) -> py::object {
-             if (!c.summary.contains(k)) throw py::key_error(k);
-             return c.summary[py::str(k)];
-           }, py::arg("key"), "summary[key]")
+      .def("__getitem__", &dict_item<Cycles, &Cycles::summary>, py::arg("key"), "summary[key]")
       .def("__repr__", [](const Cycles& c) {
         return "CyclesResult(status=" + py::repr(c.summary["status"]).cast<std::string>() +
                ", events=" + py::repr(c.summary["events"]).cast<std::string>() +

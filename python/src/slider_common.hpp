@@ -37,6 +37,13 @@ py::dict columns_of(const std::vector<Row>& rows, std::initializer_list<std::pai
   return out;
 }
 
+// The __getitem__ of a result class: (obj.*dict)[key], KeyError for a key it does not hold.
+template <class T, py::dict T::*dict>
+py::object dict_item(const T& obj, const std::string& key) {
+  if (!(obj.*dict).contains(key)) throw py::key_error(key);
+  return (obj.*dict)[py::str(key)];
+}
+
 // What solve() and solve_quasi_static() return (the Python class Solution, bound in slider.cpp).
 struct Solution {
   py::dict summary;

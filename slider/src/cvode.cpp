@@ -25,18 +25,12 @@ namespace gouge::slider::detail {
 
 namespace {
 
-struct UserData {
-  const System* sys;
-  double I_eps;
-  long rhs_evals = 0;
-  long jac_evals = 0;
+struct UserData : CountedSystem {
   std::string last_message;  // from CVODE's error handler
 };
 
 int rhs_fn(realtype /*t*/, N_Vector y, N_Vector dy, void* user) {
-  auto* u = static_cast<UserData*>(user);
-  u->sys->rhs(u->sys->ctx, N_VGetArrayPointer(y), N_VGetArrayPointer(dy));
-  ++u->rhs_evals;
+  static_cast<UserData*>(user)->rhs(N_VGetArrayPointer(y), N_VGetArrayPointer(dy));
   return 0;
 }
 
@@ -49,8 +43,7 @@ int root_fn(realtype /*t*/, N_Vector y, realtype* g, void* user) {
 int jac_fn(realtype /*t*/, N_Vector y, N_Vector /*fy*/, SUNMatrix J, void* user, N_Vector, N_Vector, N_Vector) {
   auto* u = static_cast<UserData*>(user);
   double j[state_size * state_size];
-  u->sys->jac(u->sys->ctx, N_VGetArrayPointer(y), j, u->I_eps);
-  ++u->jac_evals;
+  u->jac(N_VGetArrayPointer(y), j);
   for (std::size_t r = 0; r < state_size; ++r)
     for (std::size_t c = 0; c < state_size; ++c)
       SM_ELEMENT_D(J, static_cast<sunindextype>(r), static_cast<sunindextype>(c)) = j[r * state_size + c];
@@ -65,7 +58,7 @@ void error_handler(int /*code*/, const char* module, const char* function, char*
 // A CVODE integrator set up for the block; every return code checked.
 class Cvode {
  public:
-  Cvode(const System& sys, Method m, const Tolerances& tol, bool roots) : method_(name(m)), data_{&sys, tol.jacobian_I_eps, 0, 0, {}} {
+  Cvode(const System& sys, Method m, const Tolerances& tol, bool roots) : method_(name(m)), data_{{&sys, tol.jacobian_I_eps, 0, 0}, {}} {
     SUNContext ctx = nullptr;
     if (SUNContext_Create(nullptr, &ctx) != 0) fail(0.0, "SUNContext_Create failed");
     ctx_.reset(ctx);

@@ -14,6 +14,22 @@ namespace gouge::slider::detail {
 // g2 = mu'    rising through 0: a minimum of mu (mu' < 0 at the start of every slip); mu' is dy[imu] for the
 //             length-free blocks and the chain rule through (v, ln theta) for rate-and-state.
 inline constexpr int n_events = 3;
+
+// The block's System with the count of its evaluations: what each backend hands its C callbacks.
+struct CountedSystem {
+  const System* sys = nullptr;
+  double I_eps = 0.0;  // Tolerances::jacobian_I_eps
+  long rhs_evals = 0;
+  long jac_evals = 0;
+  void rhs(const double* y, double* dy) {
+    sys->rhs(sys->ctx, y, dy);
+    ++rhs_evals;
+  }
+  void jac(const double* y, double* J) {  // row-major J[i * state_size + j] = df_i/dy_j
+    sys->jac(sys->ctx, y, J, I_eps);
+    ++jac_evals;
+  }
+};
 inline constexpr std::array<int, n_events> event_direction{-1, -1, +1};
 
 inline std::array<double, n_events> event_values(const System& sys, const double* y, long& rhs_evals) {

@@ -20,25 +20,16 @@ namespace gouge::slider::detail {
 
 namespace {
 
-struct Data {
-  const System* sys;
-  double I_eps;
-  long rhs_evals = 0;
-  long jac_evals = 0;
-};
+using Data = CountedSystem;
 
 int rhs_fn(double /*t*/, const double y[], double dy[], void* p) {
-  auto* d = static_cast<Data*>(p);
-  d->sys->rhs(d->sys->ctx, y, dy);
-  ++d->rhs_evals;
+  static_cast<Data*>(p)->rhs(y, dy);
   return GSL_SUCCESS;
 }
 
 int jac_fn(double /*t*/, const double y[], double* dfdy, double dfdt[], void* p) {
-  auto* d = static_cast<Data*>(p);
-  d->sys->jac(d->sys->ctx, y, dfdy, d->I_eps);  // GSL wants row-major dfdy[i * dim + j] = df_i/dy_j
+  static_cast<Data*>(p)->jac(y, dfdy);  // GSL wants row-major dfdy[i * dim + j] = df_i/dy_j, as the System gives
   for (std::size_t i = 0; i < state_size; ++i) dfdt[i] = 0.0;  // autonomous
-  ++d->jac_evals;
   return GSL_SUCCESS;
 }
 

@@ -8,25 +8,12 @@
 
 #include "gouge/io/errors.hpp"
 #include "gouge/io/output.hpp"
+#include "files.hpp"
 
 namespace fs = std::filesystem;
 
-namespace {
-
-std::string text_of(const fs::path& p) {
-  std::ifstream is(p);
-  std::ostringstream os;
-  os << is.rdbuf();
-  return os.str();
-}
-
-fs::path fresh_dir(const std::string& name) {
-  const auto dir = fs::temp_directory_path() / ("gouge_test_io_" + name);
-  fs::remove_all(dir);
-  return dir;
-}
-
-}  // namespace
+using gouge::io::test::fresh_dir;
+using gouge::io::test::text_of;
 
 TEST_CASE("output: an OutputSet's files appear at commit, none before", "[io]") {
   const auto dir = fresh_dir("commit");

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 
+#include "files.hpp"
 #include "gouge/io/shear_run_outputs.hpp"
 #include "gouge/io/step_records.hpp"
 #include "gouge/io/step_run_outputs.hpp"
@@ -18,18 +19,10 @@ namespace ex = gouge::experiments;
 namespace fs = std::filesystem;
 using nlohmann::json;
 
+using gouge::io::test::fresh_dir;
+using gouge::io::test::text_of;
+
 namespace {
-std::string text(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("gouge_test_io_" + name);
-  fs::remove_all(d);
-  return d;
-}
 gouge::dem::Scene tiny_scene() {
   gouge::dem::Scene s;
   s.L = 4.0;
@@ -50,13 +43,13 @@ TEST_CASE("shear run directory: run options, run.json, a new run's checks, a res
   io::Config plain = io::Config::load(std::nullopt, {"run.steps=10"});
   CHECK(io::shear_run_options(io::read_dem_scene(plain), 0).profile_every == 0);  // no profile asked for
 
-  const fs::path dir = scratch("shear_dir");
+  const fs::path dir = fresh_dir("shear_dir");
   CHECK_NOTHROW(io::check_shear_out(dir, false));
   const fs::path scene = fs::temp_directory_path() / "gouge_test_io_shear_scene.toml";
   std::ofstream(scene) << "[geometry]\nL = 4.0\n";
   const json info = io::shear_run_info(scene.string(), {"run.steps=100"}, 2, 50, true);
   io::start_shear_dir(dir, scene, info);
-  CHECK(text(dir / "scene.toml") == "[geometry]\nL = 4.0\n");
+  CHECK(text_of(dir / "scene.toml") == "[geometry]\nL = 4.0\n");
   CHECK_THROWS_AS(io::check_shear_out(dir, false), io::InputError);  // holds a run
   CHECK_NOTHROW(io::check_shear_out(dir, true));
   const io::ShearRunRequest r = io::read_shear_request(dir);
@@ -86,7 +79,7 @@ TEST_CASE("shear run: the checkpoint read back for its scene only; snapshots and
   state.done = 0;
   state.wall_seconds = 2.0;
   state.prepare_seconds = 0.5;
-  const fs::path dir = scratch("shear_ck");
+  const fs::path dir = fresh_dir("shear_ck");
   fs::create_directories(dir);
   std::ostringstream os(std::ios::binary);
   ex::save_checkpoint(os, state, sim);
@@ -120,7 +113,7 @@ TEST_CASE("shear run: the checkpoint read back for its scene only; snapshots and
 
 TEST_CASE("step run directory: request, records and checkpoint written and read back; the refusals", "[io][dem]") {
   CHECK(io::quick_step_overrides().size() == 15);
-  const fs::path dir = scratch("step_dir");
+  const fs::path dir = fresh_dir("step_dir");
   const io::StepRequest req{"", {"step.samples=12"}, std::nullopt};
   io::start_step_dir(dir, req);
   const io::StepRequest back = io::read_step_request(dir, "--resume");
@@ -161,14 +154,14 @@ TEST_CASE("step outputs: the curves' columns with and without the momentum balan
   c.mu = c.mu_err = c.H = c.H_err = {1.0, 2.0};
   c.wait_x = c.wait_mu = c.wait_mu_err = c.wait_H = c.wait_H_err = {3.0};
   c.realizations = 2;
-  const fs::path dir = scratch("step_out");
+  const fs::path dir = fresh_dir("step_out");
   {
     io::OutputSet out(dir);
     io::write_step_curves(out, c, 0);
     out.commit();
   }
-  CHECK(text(dir / "step.csv") == "x,mu,mu_err,H,H_err\n0.5,1,1,1,1\n1.5,2,2,2,2\n");
-  CHECK(text(dir / "wait.csv") == "x,mu,mu_err,H,H_err\n3,3,3,3,3\n");
+  CHECK(text_of(dir / "step.csv") == "x,mu,mu_err,H,H_err\n0.5,1,1,1,1\n1.5,2,2,2,2\n");
+  CHECK(text_of(dir / "wait.csv") == "x,mu,mu_err,H,H_err\n3,3,3,3,3\n");
   CHECK_FALSE(fs::exists(dir / "profile.csv"));
   ex::StepAnalysis a;
   a.fit.mu.D_c = 0.4;
@@ -199,6 +192,39 @@ TEST_CASE("step outputs: the curves' columns with and without the momentum balan
     io::write_step_curves(out, c, 0);
     out.commit();
   }
-  CHECK(text(dir / "step.csv").rfind("x,mu,mu_err,H,H_err,mu_bottom,mu_bottom_err,v_mean,v_mean_err\n", 0) == 0);
+  CHECK(text_of(dir / "step.csv").rfind("x,mu,mu_err,H,H_err,mu_bottom,mu_bottom_err,v_mean,v_mean_err\n", 0) == 0);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("open_shear_run and open_step_run: a new run, a run to continue, and their refusals", "[io][dem]") {
+  const fs::path dir = fresh_dir("open_runs");
+  const std::vector<std::string> sets{"geometry.L=4", "geometry.H=3", "run.steps=10"};
+  io::ShearRunDir r = io::open_shear_run("", sets, dir.string(), "", false);
+  CHECK_FALSE(r.resume);
+  CHECK(r.dir == dir);
+  CHECK(r.spec.scene.L == 4.0);
+  CHECK_FALSE(fs::exists(dir));  // nothing is written
+  io::start_shear_dir(dir, std::nullopt, io::shear_run_info("", sets, 1, 0, false));
+  CHECK_THROWS_WITH(io::open_shear_run("", sets, dir.string(), "", false), Catch::Contains("already holds a dem run"));
+  const io::ShearRunDir again = io::open_shear_run("", {}, "", dir.string(), false);
+  CHECK(again.resume);
+  CHECK(again.request.overrides == sets);
+  CHECK(again.spec.scene.H == 3.0);
+  CHECK_THROWS_WITH(io::open_shear_run("", {"run.steps=5"}, "", dir.string(), false), Catch::Contains("do not give"));
+  fs::remove_all(dir);
+
+  const std::vector<std::string> step_sets{"loading.V=1e-3", "step.settle_slip=0.1"};
+  CHECK_THROWS_WITH(io::open_step_run("", step_sets, dir.string(), "a", "b", false), Catch::Contains("exclude each other"));
+  const io::StepRunDir s = io::open_step_run("", step_sets, dir.string(), "", "", true);
+  CHECK(s.request.overrides.size() == io::quick_step_overrides().size() + 2);
+  CHECK(s.request.overrides.front() == io::quick_step_overrides().front());  // --quick's keys, then --set's
+  CHECK(s.step.options.realizations == 4);  // --quick's
+  CHECK(s.step.options.settle_slip == 0.1);
+  CHECK(fs::exists(dir / "request.json"));
+  CHECK(s.run.state.records.empty());
+  const io::StepRunDir resumed = io::open_step_run("", {}, "", dir.string(), "", false);  // no checkpoint yet
+  CHECK(resumed.dir == dir);
+  CHECK(resumed.request.overrides == s.request.overrides);
+  CHECK_THROWS_WITH(io::open_step_run("", {}, "", "", dir.string(), false), Catch::Contains("no records.json"));  // --refit
   fs::remove_all(dir);
 }

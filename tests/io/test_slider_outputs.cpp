@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 
+#include "files.hpp"
 #include "gouge/io/slider_outputs.hpp"
 #include "gouge/io/slider_velocity_step.hpp"
 
@@ -15,19 +16,11 @@ namespace io = gouge::io;
 namespace sl = gouge::slider;
 namespace fs = std::filesystem;
 
+using gouge::io::test::fresh_dir;
+using gouge::io::test::text_of;
+
 namespace {
-std::string text(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
-std::string first_line(const fs::path& p) { return text(p).substr(0, text(p).find('\n')); }
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("gouge_test_io_" + name);
-  fs::remove_all(d);
-  return d;
-}
+std::string first_line(const fs::path& p) { return text_of(p).substr(0, text_of(p).find('\n')); }
 }  // namespace
 
 TEST_CASE("scan axes: KEY=v1,v2,... with every malformed or unscannable --grid named", "[io][slider]") {
@@ -67,13 +60,13 @@ TEST_CASE("scan scenes: every point read and checked before a solve; scan.csv an
   sl::Solver solver(scenes.first.method, scenes.first.tol);
   sl::ScanResult r = sl::scan(scenes.points, scenes.blocks, solver);
   r.rows[2].failure = "a \"quoted\" reason";
-  const fs::path dir = scratch("scan");
+  const fs::path dir = fresh_dir("scan");
   io::write_scan(dir, axes, r, scenes, inputs);
-  const std::string csv = text(dir / "scan.csv");
+  const std::string csv = text_of(dir / "scan.csv");
   CHECK(first_line(dir / "scan.csv").rfind("slider.C,slider.mu_s,status,stop_time,slip,", 0) == 0);
   CHECK(csv.find("2,0.5,failed,") != std::string::npos);
   CHECK(csv.find("\"a 'quoted' reason\"") != std::string::npos);
-  const auto j = nlohmann::json::parse(text(dir / "scan.json"));
+  const auto j = nlohmann::json::parse(text_of(dir / "scan.json"));
   CHECK(j["solves"] == 4);
   CHECK(j["failed"] == 1);
   CHECK(j["grid"]["slider.C"] == std::vector<double>{0.5, 2.0});
@@ -91,12 +84,12 @@ TEST_CASE("one slip and cycles: the scene's blocks, their texts and files", "[io
   CHECK_THROWS_AS(io::rate_state_block_of(sc), io::InputError);  // length-free is not rate-and-state
   std::vector<sl::Sample> trajectory;
   const sl::Result r = sl::solve(block, sc.method, sc.tol, &trajectory, sc.samples);
-  const fs::path dir = scratch("single");
+  const fs::path dir = fresh_dir("single");
   const io::SliderInputs inputs{"", {"friction.law=\"power\""}, ""};
   const nlohmann::json law_source;
   io::write_single(dir, sc, r, trajectory, 0.5, {inputs, cfg, law_source});
   CHECK(first_line(dir / "trajectory.csv") == "t,x,v,mu,mu_ss");
-  const auto j = nlohmann::json::parse(text(dir / "summary.json"));
+  const auto j = nlohmann::json::parse(text_of(dir / "summary.json"));
   CHECK(j["mode"] == "single");
   CHECK(j["status"] == "stopped");
   CHECK(j["slip"] == r.slip);
@@ -108,10 +101,10 @@ TEST_CASE("one slip and cycles: the scene's blocks, their texts and files", "[io
   const io::SliderScene cyc = io::read_slider_scene(ccfg);
   CHECK(io::samples_per_event(cyc) == 2001 / 3);
   const sl::CyclesResult c = sl::run_cycles(io::block_of(cyc), cyc.v0, cyc.events, cyc.method, cyc.tol, 0);
-  const fs::path cdir = scratch("cycles");
+  const fs::path cdir = fresh_dir("cycles");
   io::write_cycles(cdir, cyc, c, {inputs, ccfg, law_source});
   CHECK(first_line(cdir / "events.csv") == "event,t_start,t_end,slip,duration,v_max,stress_drop,mu_min");
-  const auto cj = nlohmann::json::parse(text(cdir / "summary.json"));
+  const auto cj = nlohmann::json::parse(text_of(cdir / "summary.json"));
   CHECK(cj["events"] == 3);
   CHECK(cj["recurrence"] == Approx(c.events[1].t_start - c.events[0].t_start));
   fs::remove_all(dir);
@@ -144,16 +137,16 @@ TEST_CASE("velocity-step scene and files: one law or all, the sweep's keys check
     const auto fit = gouge::analysis::fit_relaxation(p.curve.slip, p.curve.mu);
     rows.push_back({"length-free", std::move(p), fit});
   }
-  const fs::path dir = scratch("vstep");
+  const fs::path dir = fresh_dir("vstep");
   io::write_velocity_step(dir, rows, cfg, false);
   CHECK(first_line(dir / "velocity_step.csv") == "evolution,V1,V2,D_fit,D_fit_err,D_expected,D_fit_over_expected,r_squared");
-  std::istringstream table(text(dir / "velocity_step.csv"));
+  std::istringstream table(text_of(dir / "velocity_step.csv"));
   std::string header, row;
   std::getline(table, header);
   std::getline(table, row);
   CHECK(row.rfind("length-free,0.001,0.01,", 0) == 0);
   CHECK(rows[0].fit.D_c / rows[0].point.D_expected == Approx(1.0).epsilon(0.01));  // D_c = tau V2 (eq. 3)
-  CHECK(nlohmann::json::parse(text(dir / "velocity_step.json"))["compare"] == false);
+  CHECK(nlohmann::json::parse(text_of(dir / "velocity_step.json"))["compare"] == false);
   CHECK(io::velocity_step_keys_help().find("step.ratio") != std::string::npos);
   fs::remove_all(dir);
 }

@@ -83,6 +83,24 @@ ShearRunRequest read_shear_request(const fs::path& dir) {
   return r;
 }
 
+ShearRunDir open_shear_run(const std::string& scene, const std::vector<std::string>& overrides, const std::string& out,
+                           const std::string& resume, bool overwrite) {
+  ShearRunDir r;
+  r.resume = !resume.empty();
+  if (r.resume && (!scene.empty() || !overrides.empty()))
+    throw InputError("--resume DIR takes the scene and overrides saved in DIR; do not give SCENE.toml or --set");
+  r.dir = r.resume ? resume : out;
+  r.request = {json::object(), std::nullopt, overrides};
+  if (r.resume)
+    r.request = read_shear_request(r.dir);
+  else if (!scene.empty())
+    r.request.scene_file = scene;
+  r.cfg = Config::load(r.request.scene_file, r.request.overrides);
+  r.spec = read_dem_scene(r.cfg, true, r.request.overrides);
+  if (!r.resume) check_shear_out(r.dir, overwrite);
+  return r;
+}
+
 std::optional<experiments::ShearCheckpoint> read_shear_checkpoint(const fs::path& dir, const dem::Scene& scene) {
   const fs::path file = dir / "checkpoint.bin";
   if (!fs::exists(file)) return std::nullopt;

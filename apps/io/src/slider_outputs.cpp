@@ -36,6 +36,12 @@ std::ostream& row(std::ostream& os, std::initializer_list<double> values) {
   return os;
 }
 
+// summary.json with the inputs every summary records.
+void write_summary(OutputSet& out, json& j, const SliderProvenance& from, const json& law_source) {
+  add_provenance(j, from.inputs, from.cfg, law_source);
+  out.write_json("summary.json", j);
+}
+
 }  // namespace
 
 sl::AnyBlock block_of(const SliderScene& sc) { return {sc.law, sc.mu_s, sc.kappa, sc.v_init}; }
@@ -103,8 +109,7 @@ void write_single(const std::filesystem::path& dir, const SliderScene& sc, const
       p["v_max_m_per_s"] = r.v_max * L / T;
       j["physical"] = p;
     }
-    add_provenance(j, from.inputs, from.cfg, from.law_source);
-    out.write_json("summary.json", j);
+    write_summary(out, j, from, from.law_source);
   }
   out.commit();
 }
@@ -141,8 +146,7 @@ void write_cycles(const std::filesystem::path& dir, const SliderScene& sc, const
     add_solver(j, sc);
     j["stick_rule"] = "stick while -x < mu_s (x' = -v0, friction reactive mu = -x); re-slip at -x = mu_s with mu = mu_s";
     j["units"] = units_note;
-    add_provenance(j, from.inputs, from.cfg, from.law_source);
-    out.write_json("summary.json", j);
+    write_summary(out, j, from, from.law_source);
   }
   out.commit();
 }
@@ -170,8 +174,7 @@ void write_quasi_static(const std::filesystem::path& dir, const SliderScene& sc,
     j.update({{"mu_max", mu_max}, {"mu_min", mu_min}, {"v_max", v_max}});
     add_solver(j, sc);
     j["units"] = "the scene's: time, length (D_c, slip), velocity = length/time, slider.k in 1/length";
-    add_provenance(j, from.inputs, from.cfg, nullptr);
-    out.write_json("summary.json", j);
+    write_summary(out, j, from, nullptr);
   }
   out.commit();
 }

@@ -77,6 +77,28 @@ StepRecords read_step_records(const fs::path& dir, int realizations) {
   return out;
 }
 
+StepRunDir open_step_run(const std::string& scene, const std::vector<std::string>& overrides, const std::string& out,
+                         const std::string& resume, const std::string& refit, bool quick) {
+  const std::string& again = !refit.empty() ? refit : resume;  // an existing run directory
+  const std::string flag = refit.empty() ? "--resume" : "--refit";
+  if (!resume.empty() && !refit.empty()) throw InputError("--resume and --refit exclude each other");
+  const fs::path dir = again.empty() ? fs::path(out) : fs::path(again);
+  StepRequest request{scene, overrides, std::nullopt};
+  if (!again.empty())
+    request = read_step_request(dir, flag);
+  else if (!scene.empty())
+    request.scene_file = scene;
+  const auto& keys = quick_step_overrides();
+  if (quick && again.empty()) request.overrides.insert(request.overrides.begin(), keys.begin(), keys.end());
+  StepRunDir r{dir, request, resolve_step_scene(request.scene_file, request.overrides), {}};
+  if (again.empty()) start_step_dir(dir, r.request);
+  if (!refit.empty())
+    r.run = read_step_records(dir, r.step.options.realizations);
+  else if (!resume.empty() && fs::exists(dir / "step.checkpoint"))
+    r.run.state = load_step_checkpoint(dir, r.run.wall_seconds);
+  return r;
+}
+
 void save_step_checkpoint(const fs::path& dir, const experiments::StepRunState& state, double wall_seconds) {
   json j = step_records_json(state, wall_seconds);
   j["has_sim"] = state.layer.has_value();

@@ -42,6 +42,18 @@ struct ShearRunRequest {
   std::vector<std::string> overrides;
 };
 [[nodiscard]] ShearRunRequest read_shear_request(const std::filesystem::path& dir);
+// A run directory opened for a new run (in out; refused where one is, unless overwrite) or to continue one (resume,
+// which takes the scene and overrides the run recorded: none may be given), its scene read and checked. Nothing is
+// written. InputError for every refusal.
+struct ShearRunDir {
+  std::filesystem::path dir;
+  bool resume = false;
+  ShearRunRequest request;  // a new run's info is empty until start_shear_dir
+  Config cfg;
+  DemRunSpec spec;
+};
+[[nodiscard]] ShearRunDir open_shear_run(const std::string& scene, const std::vector<std::string>& overrides,
+                                         const std::string& out, const std::string& resume, bool overwrite);
 // The run's checkpoint (DIR/checkpoint.bin), nullopt if there is none yet. InputError if it cannot be used or
 // holds another scene than `scene` (edited since the run started).
 [[nodiscard]] std::optional<experiments::ShearCheckpoint> read_shear_checkpoint(const std::filesystem::path& dir,

@@ -15,6 +15,7 @@
 #include "gouge/experiments/step_run.hpp"
 #include "gouge/experiments/velocity_step.hpp"
 #include "gouge/io/config.hpp"
+#include "gouge/io/dem_scene.hpp"
 #include "gouge/io/errors.hpp"
 #include "gouge/io/output.hpp"
 
@@ -50,6 +51,21 @@ struct StepRecords {
   nlohmann::json extra = nlohmann::json::object();
 };
 [[nodiscard]] StepRecords read_step_records(const std::filesystem::path& dir, int realizations);
+
+// A run directory opened for a new run (in out: the scene file and the overrides, with --quick's keys before them),
+// to continue (resume: its request and its checkpoint, if one was written) or to fit again (refit: its request and
+// records): the directory, the request, the resolved scene and what was recorded so far (nothing for a new run).
+// InputError for every refusal (resume and refit together, a directory that is not a step run, a new run where
+// one is, a scene key out of range).
+struct StepRunDir {
+  std::filesystem::path dir;
+  StepRequest request;
+  ResolvedStep step;
+  StepRecords run;
+};
+[[nodiscard]] StepRunDir open_step_run(const std::string& scene, const std::vector<std::string>& overrides,
+                                       const std::string& out, const std::string& resume, const std::string& refit,
+                                       bool quick);
 
 // DIR/step.checkpoint of a run in progress (save_step_checkpoint of the records, the wall time and the layer).
 void save_step_checkpoint(const std::filesystem::path& dir, const experiments::StepRunState& state, double wall_seconds);

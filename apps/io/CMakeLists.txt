@@ -17,8 +17,15 @@ add_library(gouge_io
   src/scene_show.cpp
   src/appended_output.cpp
   src/run_progress.cpp
+  src/slider_outputs.cpp
+  src/slider_velocity_step.cpp
+  src/step_run_outputs.cpp
+  src/shear_run_outputs.cpp
+  src/fit_sweep.cpp
+  src/fit_layers.cpp
+  src/sweep_run.cpp
+  src/campaign_run.cpp
 )
-target_sources(gouge_io PRIVATE src/fit_sweep.cpp src/fit_layers.cpp src/sweep_run.cpp src/campaign_run.cpp)
 add_library(gouge::io ALIAS gouge_io)
 target_compile_features(gouge_io PUBLIC cxx_std_20)
 target_include_directories(gouge_io PUBLIC

@@ -539,7 +539,7 @@ template <SlidingRule R>
         const pair::Normal<Lanes> g = pair::normal_of(r, Ri, Rj);
         const Lanes R_ij = Ri + Rj;
         const pair::avx2::Mask touches = pair::dot(r, r) < R_ij * R_ij;  // as the packing's test
-        std::memcpy(k.B_live + c, &mask_bytes4[pair::avx2::bits(touches)], 4);
+        std::memcpy(k.B_live + c, &mask_bytes4[bits(touches)], 4);
         store_v3(k.S_n, c, g.n);
         _mm256_storeu_pd(k.S_ov + c, g.overlap.v);
         store_v3(k.P_s, c, pair::rotate_spring(load_v3(k.P_s, c), g.n));
@@ -562,7 +562,7 @@ template <SlidingRule R>
         const auto t = pair::trial<R>(law, load_v3(k.P_s, c), m.v_t, f_n);
         // The pairs that slide (or are NaN) are finished in a last pass: their inputs to the sliding side are kept
         // and their places listed, and the results written here overwritten there.
-        if (const unsigned slide = ~pair::avx2::bits(t.stick) & 0xFu; slide != 0) {
+        if (const unsigned slide = ~bits(t.stick) & 0xFu; slide != 0) {
             store_v3(k.S_t, c, m.v_t);
             store_v3(k.S_d, c, t.delta);
             _mm256_storeu_pd(k.S_fmax + c, t.f_max.v);
@@ -727,7 +727,7 @@ template <SlidingRule R>
         _mm512_storeu_pd(k.S_fn + c, f_n.v);
         const auto t = pair::trial<R>(law, load_v8(k.P_s, c), v_t, f_n);
         // the pairs that slide (or are NaN): inputs kept and places listed for pass C, which overwrites their results
-        if (const unsigned slide = ~pair::avx512::bits(t.stick) & 0xFFu; slide != 0) {
+        if (const unsigned slide = ~bits(t.stick) & 0xFFu; slide != 0) {
             store_v8(k.S_d, c, t.delta);
             _mm512_storeu_pd(k.S_fmax + c, t.f_max.v);
             for (unsigned b = slide; b != 0; b &= b - 1) k.S_list[ns++] = static_cast<index_t>(c + std::countr_zero(b));

@@ -1,43 +1,43 @@
 // SPDX-License-Identifier: MIT
-// Internal to the engine (not installed): four doubles in one AVX2 register as a lane type of the contact law
-// (pair/law.hpp), for the hand-written kernels of pair/kernel.cpp. Each operation is the one IEEE instruction of
-// the double lane's (negation as a sign flip, select as a blend), so the law gives the same bits in either.
-//
-// The functions carry the AVX2 target but are not always_inline: the law's templates have no target, and GCC
-// inlines a target-specific function into them only once they sit inside a caller of that target. The kernels
-// that use these lanes are therefore [[gnu::flatten]], which inlines the law and these operations into them.
+// Internal to the engine (not installed): AVX2 as an instruction set of the lane types (pair/lanes.hpp): four
+// doubles in a 256-bit register, comparisons as masks with every bit of a lane set, selects as blends. For the
+// hand-written kernels of pair/kernel.cpp and the integrator's passes (integrator.cpp).
 #pragma once
+
+#include "lanes.hpp"
 
 #include <immintrin.h>
 
 namespace gouge::dem::pair::avx2 {
 
-/// The result of a comparison: every bit of a lane set where it holds.
-struct Mask {
-    __m256d m;
+struct Isa {
+    using Reg = __m256d;
+    using MaskReg = __m256d;
+    static constexpr std::size_t width = 4;
+    static constexpr int lt = _CMP_LT_OQ, le = _CMP_LE_OQ, gt = _CMP_GT_OQ, ge = _CMP_GE_OQ;
 };
-/// Four lanes of doubles.
-struct Lanes {
-    __m256d v;
-    Lanes() = default;
-    [[gnu::target("avx2")]] Lanes(__m256d u) noexcept : v(u) {}           // NOLINT: a register is a lane vector
-    [[gnu::target("avx2")]] explicit Lanes(double d) noexcept : v(_mm256_set1_pd(d)) {}
-};
+using Lanes = simd::Lanes<Isa>;
+using Mask = simd::Mask<Isa>;
 
-[[gnu::target("avx2")]] inline Lanes operator+(Lanes a, Lanes b) noexcept { return _mm256_add_pd(a.v, b.v); }
-[[gnu::target("avx2")]] inline Lanes operator-(Lanes a, Lanes b) noexcept { return _mm256_sub_pd(a.v, b.v); }
-[[gnu::target("avx2")]] inline Lanes operator*(Lanes a, Lanes b) noexcept { return _mm256_mul_pd(a.v, b.v); }
-[[gnu::target("avx2")]] inline Lanes operator/(Lanes a, Lanes b) noexcept { return _mm256_div_pd(a.v, b.v); }
-[[gnu::target("avx2")]] inline Lanes operator-(Lanes a) noexcept { return _mm256_xor_pd(a.v, _mm256_set1_pd(-0.0)); }
-[[gnu::target("avx2")]] inline Mask operator<(Lanes a, Lanes b) noexcept { return {_mm256_cmp_pd(a.v, b.v, _CMP_LT_OQ)}; }
-[[gnu::target("avx2")]] inline Mask operator<=(Lanes a, Lanes b) noexcept { return {_mm256_cmp_pd(a.v, b.v, _CMP_LE_OQ)}; }
-[[gnu::target("avx2")]] inline Mask operator>(Lanes a, Lanes b) noexcept { return {_mm256_cmp_pd(a.v, b.v, _CMP_GT_OQ)}; }
+[[gnu::target("avx2")]] inline Lanes broadcast(Isa, double d) noexcept { return _mm256_set1_pd(d); }
+template <int P>
+[[gnu::target("avx2")]] inline Mask compare(Lanes a, Lanes b) noexcept { return {_mm256_cmp_pd(a.v, b.v, P)}; }
 [[gnu::target("avx2")]] inline Mask operator|(Mask a, Mask b) noexcept { return {_mm256_or_pd(a.m, b.m)}; }
 [[gnu::target("avx2")]] inline Lanes sqrt(Lanes a) noexcept { return _mm256_sqrt_pd(a.v); }
 [[gnu::target("avx2")]] inline Lanes select(Mask m, Lanes if_true, Lanes if_false) noexcept {
     return _mm256_blendv_pd(if_false.v, if_true.v, m.m);
 }
+/// u where the mask holds, +0.0 elsewhere (select(m, u, 0.0) in one instruction).
+[[gnu::target("avx2")]] inline Lanes keep(Mask m, Lanes u) noexcept { return _mm256_and_pd(u.v, m.m); }
 /// The lanes where a mask holds, as the low four bits.
 [[gnu::target("avx2")]] inline unsigned bits(Mask m) noexcept { return static_cast<unsigned>(_mm256_movemask_pd(m.m)); }
+/// Four floats from q, widened.
+[[gnu::target("avx2")]] inline Lanes widen(const float* q) noexcept { return _mm256_cvtps_pd(_mm_loadu_ps(q)); }
+/// Register U of a block of four grains' values g (one per grain) spread over their 12 components (x y z per
+/// grain): grains (0 0 0 1), (1 1 2 2), (2 3 3 3).
+template <int U>
+[[gnu::target("avx2")]] inline Lanes spread3(Lanes g) noexcept {
+    return _mm256_permute4x64_pd(g.v, U == 0 ? 0x40 : U == 1 ? 0xA5 : 0xFE);
+}
 
 }  // namespace gouge::dem::pair::avx2

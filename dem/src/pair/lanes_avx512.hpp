@@ -1,43 +1,52 @@
 // SPDX-License-Identifier: MIT
-// Internal to the engine (not installed): eight doubles in one AVX-512 register as a lane type of the contact law
-// (pair/law.hpp), for the eight-lane kernel of pair/kernel.cpp. Each operation is the one IEEE instruction of the
-// double lane's (negation as a sign flip, select as a masked blend), so the law gives the same bits in either.
-// As in lanes_avx2.hpp, the kernel that uses these lanes is [[gnu::flatten]] (GCC inlines a target-specific
-// function into the law's templates only inside a caller of that target).
+// Internal to the engine (not installed): AVX-512 as an instruction set of the lane types (pair/lanes.hpp): eight
+// doubles in a 512-bit register, comparisons as one mask bit per lane, selects as masked blends. For the
+// eight-lane kernel of pair/kernel.cpp and the integrator's passes (integrator.cpp).
 #pragma once
+
+#include "lanes.hpp"
 
 #include <immintrin.h>
 
 namespace gouge::dem::pair::avx512 {
 
-/// The result of a comparison: one bit per lane.
-struct Mask {
-    __mmask8 m;
+struct Isa {
+    using Reg = __m512d;
+    using MaskReg = __mmask8;
+    static constexpr std::size_t width = 8;
+    static constexpr int lt = _CMP_LT_OQ, le = _CMP_LE_OQ, gt = _CMP_GT_OQ, ge = _CMP_GE_OQ;
 };
-/// Eight lanes of doubles.
-struct Lanes {
-    __m512d v;
-    Lanes() = default;
-    [[gnu::target("avx512f")]] Lanes(__m512d u) noexcept : v(u) {}           // NOLINT: a register is a lane vector
-    [[gnu::target("avx512f")]] explicit Lanes(double d) noexcept : v(_mm512_set1_pd(d)) {}
-};
+using Lanes = simd::Lanes<Isa>;
+using Mask = simd::Mask<Isa>;
 
-[[gnu::target("avx512f")]] inline Lanes operator+(Lanes a, Lanes b) noexcept { return _mm512_add_pd(a.v, b.v); }
-[[gnu::target("avx512f")]] inline Lanes operator-(Lanes a, Lanes b) noexcept { return _mm512_sub_pd(a.v, b.v); }
-[[gnu::target("avx512f")]] inline Lanes operator*(Lanes a, Lanes b) noexcept { return _mm512_mul_pd(a.v, b.v); }
-[[gnu::target("avx512f")]] inline Lanes operator/(Lanes a, Lanes b) noexcept { return _mm512_div_pd(a.v, b.v); }
-[[gnu::target("avx512f,avx512dq")]] inline Lanes operator-(Lanes a) noexcept {
-    return _mm512_xor_pd(a.v, _mm512_set1_pd(-0.0));
-}
-[[gnu::target("avx512f")]] inline Mask operator<(Lanes a, Lanes b) noexcept { return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_LT_OQ)}; }
-[[gnu::target("avx512f")]] inline Mask operator<=(Lanes a, Lanes b) noexcept { return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_LE_OQ)}; }
-[[gnu::target("avx512f")]] inline Mask operator>(Lanes a, Lanes b) noexcept { return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_GT_OQ)}; }
-[[gnu::target("avx512f")]] inline Mask operator|(Mask a, Mask b) noexcept { return {static_cast<__mmask8>(a.m | b.m)}; }
+// GCC 12's AVX-512 intrinsics pass _mm512_undefined_pd() (a self-initialised variable) as the unused pass-through
+// operand of their unmasked forms, which -W(maybe-)uninitialized reports at every inlined use.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
+[[gnu::target("avx512f")]] inline Lanes broadcast(Isa, double d) noexcept { return _mm512_set1_pd(d); }
+template <int P>
+[[gnu::target("avx512f")]] inline Mask compare(Lanes a, Lanes b) noexcept { return {_mm512_cmp_pd_mask(a.v, b.v, P)}; }
+inline Mask operator|(Mask a, Mask b) noexcept { return {static_cast<__mmask8>(a.m | b.m)}; }
 [[gnu::target("avx512f")]] inline Lanes sqrt(Lanes a) noexcept { return _mm512_sqrt_pd(a.v); }
 [[gnu::target("avx512f")]] inline Lanes select(Mask m, Lanes if_true, Lanes if_false) noexcept {
     return _mm512_mask_blend_pd(m.m, if_false.v, if_true.v);
 }
+/// u where the mask holds, +0.0 elsewhere (select(m, u, 0.0) in one instruction).
+[[gnu::target("avx512f")]] inline Lanes keep(Mask m, Lanes u) noexcept { return _mm512_maskz_mov_pd(m.m, u.v); }
 /// The lanes where a mask holds, as the low eight bits.
-[[gnu::target("avx512f")]] inline unsigned bits(Mask m) noexcept { return static_cast<unsigned>(m.m); }
+inline unsigned bits(Mask m) noexcept { return m.m; }
+/// Eight floats from q, widened.
+[[gnu::target("avx512f")]] inline Lanes widen(const float* q) noexcept { return _mm512_cvtps_pd(_mm256_loadu_ps(q)); }
+/// Register U of a block of eight grains' values g (one per grain) spread over their 24 components (x y z per
+/// grain): grains (0 0 0 1 1 1 2 2), (2 3 3 3 4 4 4 5), (5 5 6 6 6 7 7 7).
+template <int U>
+[[gnu::target("avx512f")]] inline Lanes spread3(Lanes g) noexcept {
+    const __m512i grain = U == 0   ? _mm512_setr_epi64(0, 0, 0, 1, 1, 1, 2, 2)
+                          : U == 1 ? _mm512_setr_epi64(2, 3, 3, 3, 4, 4, 4, 5)
+                                   : _mm512_setr_epi64(5, 5, 6, 6, 6, 7, 7, 7);
+    return _mm512_permutexvar_pd(grain, g.v);
+}
+#pragma GCC diagnostic pop
 
 }  // namespace gouge::dem::pair::avx512

@@ -9,7 +9,8 @@
 #include <limits>
 
 #if GOUGE_DEM_AVX2
-#include <immintrin.h>
+#include "pair/lanes_avx2.hpp"
+#include "pair/lanes_avx512.hpp"
 #endif
 
 namespace gouge::dem::detail {
@@ -142,159 +143,95 @@ GOUGE_DEM_CLONES double finish_kick_drift_flat(std::size_t g0, std::size_t g1, d
     });
 }
 
+enum class EndPass { FinishKickDrift, KickDrift, FinishKick };
 #if GOUGE_DEM_AVX2
 // The grains' loops of the integrator's three passes (finish_kick_drift, kick_drift, finish_direct with its kick)
-// on whole blocks of four grains [g0, g0 + 4 floor((g1 - g0) / 4)), with AVX2: their 12 components as three
-// vectors, and R and (dt/2) / I read once per grain (rad, h_inv_I: 16 bytes per grain instead of the 48 of rad3
-// and h_inv_I3; these passes stream every grain's data each step) and spread over the components by a permute.
-// Every operation is that of the flat loops (and drift_blocks'), in the same order, the selects as blends of
-// identically computed values, so the same results. Returns the largest squared displacement (0 without the
-// drift); `end`: where the blocks end.
-enum class EndPass { FinishKickDrift, KickDrift, FinishKick };
-template <EndPass M>
-[[gnu::target("avx2")]] double end_pass_avx2(std::size_t g0, std::size_t g1, double h_inv_m, double dt,
+// on whole blocks of G grains [g0, g0 + G floor((g1 - g0) / G)) in lanes V of G doubles (pair/lanes.hpp): a
+// block's 3 G components as three registers, and R and (dt/2) / I read once per grain (rad, h_inv_I: 16 bytes per
+// grain instead of the 48 of rad3 and h_inv_I3; these passes stream every grain's data each step) and spread over
+// the components. Every operation is that of the flat loops (and drift_blocks'), in the same order, the selects as
+// blends of identically computed values, so the same results (and the largest squared displacement taken over
+// the grains in the same order). Returns that (0 without the drift); `end`: where the blocks end.
+template <class V, EndPass M>
+inline double end_pass(std::size_t g0, std::size_t g1, double h_inv_m, double dt,
         const PeriodicBox b, const double* __restrict rad, const double* __restrict h_inv_I, const double* __restrict f,
         double* __restrict tq, double* __restrict v, double* __restrict w, double* __restrict x,
         const float* __restrict xb, std::size_t& end) noexcept {
+    constexpr std::size_t G = V::width;
     const double inf = std::numeric_limits<double>::infinity();
     const double L = b.L, half = 0.5 * b.L;
-    // per-lane bounds of the three vectors of a block (x y z x | y z x y | z x y z), as in drift_blocks
-    __m256d lo[3], hi[3], hh[3], neg_hh[3];
-    for (int u = 0; u < 3; ++u) {
-        alignas(32) double l[4], h[4], m[4], nm[4];
-        for (int e = 0; e < 4; ++e) {
-            const bool z = (4 * u + e) % 3 == 2;
+    // per-lane bounds of the three registers of a block (x y z x | y z x y | z x y z for four grains), as in
+    // drift_blocks
+    V lo[3], hi[3], hh[3], neg_hh[3];
+    for (std::size_t u = 0; u < 3; ++u) {
+        double l[G], h[G], m[G], nm[G];
+        for (std::size_t e = 0; e < G; ++e) {
+            const bool z = (G * u + e) % 3 == 2;
             l[e] = z ? -inf : 0.0;
             h[e] = z ? inf : L;
             m[e] = z ? inf : half;
             nm[e] = -m[e];
         }
-        lo[u] = _mm256_load_pd(l); hi[u] = _mm256_load_pd(h); hh[u] = _mm256_load_pd(m); neg_hh[u] = _mm256_load_pd(nm);
+        lo[u] = V::load(l); hi[u] = V::load(h); hh[u] = V::load(m); neg_hh[u] = V::load(nm);
     }
-    const __m256d Lv = _mm256_set1_pd(L), hm = _mm256_set1_pd(h_inv_m), dtv = _mm256_set1_pd(dt);
-    const __m256d zero = _mm256_setzero_pd();
+    const V Lv(L), hm(h_inv_m), dtv(dt), zero(0.0);
     double m2 = 0.0;
     std::size_t p = g0;
-    for (; p + 4 <= g1; p += 4) {
-        const __m256d r4 = _mm256_loadu_pd(rad + p), h4 = _mm256_loadu_pd(h_inv_I + p);
-        // lanes (0 0 0 1), (1 1 2 2), (2 3 3 3) of the four grains
-        const __m256d Rv[3] = {_mm256_permute4x64_pd(r4, 0x40), _mm256_permute4x64_pd(r4, 0xA5),
-                               _mm256_permute4x64_pd(r4, 0xFE)};
-        const __m256d Hv[3] = {_mm256_permute4x64_pd(h4, 0x40), _mm256_permute4x64_pd(h4, 0xA5),
-                               _mm256_permute4x64_pd(h4, 0xFE)};
-        alignas(32) double d2[12];
-        for (int u = 0; u < 3; ++u) {
-            const std::size_t q = 3 * p + 4 * static_cast<std::size_t>(u);
-            __m256d t = _mm256_loadu_pd(tq + q);  // c, or the torque R c (kick_drift)
+    for (; p + G <= g1; p += G) {
+        const V rg = V::load(rad + p), hg = V::load(h_inv_I + p);
+        const V Rv[3] = {spread3<0>(rg), spread3<1>(rg), spread3<2>(rg)};
+        const V Hv[3] = {spread3<0>(hg), spread3<1>(hg), spread3<2>(hg)};
+        double d2[3 * G];
+        for (std::size_t u = 0; u < 3; ++u) {
+            const std::size_t q = 3 * p + G * u;
+            V t = V::load(tq + q);  // c, or the torque R c (kick_drift)
             if constexpr (M != EndPass::KickDrift) {
-                t = _mm256_mul_pd(Rv[u], t);
-                _mm256_storeu_pd(tq + q, t);
+                t = Rv[u] * t;
+                t.store(tq + q);
             }
-            const __m256d a = _mm256_mul_pd(hm, _mm256_loadu_pd(f + q)), al = _mm256_mul_pd(Hv[u], t);
-            __m256d vq = _mm256_add_pd(_mm256_loadu_pd(v + q), a);
-            __m256d wq = _mm256_add_pd(_mm256_loadu_pd(w + q), al);
+            const V a = hm * V::load(f + q), al = Hv[u] * t;
+            V vq = V::load(v + q) + a;
+            V wq = V::load(w + q) + al;
             if constexpr (M == EndPass::FinishKickDrift) {  // and the next step's first half kick
-                vq = _mm256_add_pd(vq, a);
-                wq = _mm256_add_pd(wq, al);
+                vq = vq + a;
+                wq = wq + al;
             }
-            _mm256_storeu_pd(v + q, vq);
-            _mm256_storeu_pd(w + q, wq);
+            vq.store(v + q);
+            wq.store(w + q);
             if constexpr (M != EndPass::FinishKick) {
                 // drift, wrap_near: r >= hi ? r - L : (r < lo ? r + L : r), then r >= hi ? 0 : r
-                __m256d r = _mm256_add_pd(_mm256_loadu_pd(x + q), _mm256_mul_pd(dtv, vq));
-                r = _mm256_blendv_pd(_mm256_blendv_pd(r, _mm256_add_pd(r, Lv), _mm256_cmp_pd(r, lo[u], _CMP_LT_OQ)),
-                                     _mm256_sub_pd(r, Lv), _mm256_cmp_pd(r, hi[u], _CMP_GE_OQ));
-                r = _mm256_blendv_pd(r, zero, _mm256_cmp_pd(r, hi[u], _CMP_GE_OQ));
-                _mm256_storeu_pd(x + q, r);
+                const V r0 = V::load(x + q) + dtv * vq;
+                V r = select(r0 >= hi[u], r0 - Lv, select(r0 < lo[u], r0 + Lv, r0));
+                r = select(r >= hi[u], zero, r);
+                r.store(x + q);
                 // minimum image: d > hh ? d - L : (d < -hh ? d + L : d)
-                __m256d d = _mm256_sub_pd(r, _mm256_cvtps_pd(_mm_loadu_ps(xb + q)));
-                d = _mm256_blendv_pd(_mm256_blendv_pd(d, _mm256_add_pd(d, Lv), _mm256_cmp_pd(d, neg_hh[u], _CMP_LT_OQ)),
-                                     _mm256_sub_pd(d, Lv), _mm256_cmp_pd(d, hh[u], _CMP_GT_OQ));
-                _mm256_store_pd(d2 + 4 * u, _mm256_mul_pd(d, d));
+                const V d0 = r - widen(typename V::Set{}, xb + q);
+                const V d = select(d0 > hh[u], d0 - Lv, select(d0 < neg_hh[u], d0 + Lv, d0));
+                (d * d).store(d2 + G * u);
             }
         }
         if constexpr (M != EndPass::FinishKick)
-            for (int g = 0; g < 4; ++g) m2 = std::max(m2, (d2[3 * g] + d2[3 * g + 1]) + d2[3 * g + 2]);
+            for (std::size_t g = 0; g < G; ++g) m2 = std::max(m2, (d2[3 * g] + d2[3 * g + 1]) + d2[3 * g + 2]);
     }
     end = p;
     return m2;
 }
-// The same passes with AVX-512 on whole blocks of eight grains: their 24 components as three 512-bit vectors, R and
-// (dt/2) / I spread over the components by a permute. The same operations on the same values, so the same results
-// (and the largest squared displacement taken over the grains in the same order). Returns that; `end`: where the
-// blocks end (the four-grain blocks take over).
+template <EndPass M>
+[[gnu::target("avx2"), gnu::flatten]] double end_pass_avx2(std::size_t g0, std::size_t g1, double h_inv_m, double dt,
+        const PeriodicBox b, const double* rad, const double* h_inv_I, const double* f, double* tq, double* v,
+        double* w, double* x, const float* xb, std::size_t& end) noexcept {
+    return end_pass<pair::avx2::Lanes, M>(g0, g1, h_inv_m, dt, b, rad, h_inv_I, f, tq, v, w, x, xb, end);
+}
 // GCC 12's AVX-512 intrinsics pass _mm512_undefined_pd() (a self-initialised variable) as the unused pass-through
 // operand of their unmasked forms, which -W(maybe-)uninitialized reports at every inlined use.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #pragma GCC diagnostic ignored "-Wuninitialized"
 template <EndPass M>
-[[gnu::target("avx2,avx512f,avx512dq")]] double end_pass_avx512(std::size_t g0, std::size_t g1, double h_inv_m, double dt,
-        const PeriodicBox b, const double* __restrict rad, const double* __restrict h_inv_I, const double* __restrict f,
-        double* __restrict tq, double* __restrict v, double* __restrict w, double* __restrict x,
-        const float* __restrict xb, std::size_t& end) noexcept {
-    const double inf = std::numeric_limits<double>::infinity();
-    const double L = b.L, half = 0.5 * b.L;
-    // per-lane bounds of the three vectors of a block (x y z x y z x y | z x y z x y z x | y z x y z x y z)
-    __m512d lo[3], hi[3], hh[3], neg_hh[3];
-    __m512i grain[3];  // the grain of each lane within the block
-    for (int u = 0; u < 3; ++u) {
-        alignas(64) double l[8], h[8], m[8], nm[8];
-        alignas(64) long long g[8];
-        for (int e = 0; e < 8; ++e) {
-            const bool z = (8 * u + e) % 3 == 2;
-            l[e] = z ? -inf : 0.0;
-            h[e] = z ? inf : L;
-            m[e] = z ? inf : half;
-            nm[e] = -m[e];
-            g[e] = (8 * u + e) / 3;
-        }
-        lo[u] = _mm512_load_pd(l); hi[u] = _mm512_load_pd(h); hh[u] = _mm512_load_pd(m); neg_hh[u] = _mm512_load_pd(nm);
-        grain[u] = _mm512_load_si512(g);
-    }
-    const __m512d Lv = _mm512_set1_pd(L), hm = _mm512_set1_pd(h_inv_m), dtv = _mm512_set1_pd(dt);
-    const __m512d zero = _mm512_setzero_pd();
-    double m2 = 0.0;
-    std::size_t p = g0;
-    for (; p + 8 <= g1; p += 8) {
-        const __m512d r8 = _mm512_loadu_pd(rad + p), h8 = _mm512_loadu_pd(h_inv_I + p);
-        alignas(64) double d2[24];
-        for (int u = 0; u < 3; ++u) {
-            const std::size_t q = 3 * p + 8 * static_cast<std::size_t>(u);
-            const __m512d Rv = _mm512_permutexvar_pd(grain[u], r8), Hv = _mm512_permutexvar_pd(grain[u], h8);
-            __m512d t = _mm512_loadu_pd(tq + q);  // c, or the torque R c (kick_drift)
-            if constexpr (M != EndPass::KickDrift) {
-                t = _mm512_mul_pd(Rv, t);
-                _mm512_storeu_pd(tq + q, t);
-            }
-            const __m512d a = _mm512_mul_pd(hm, _mm512_loadu_pd(f + q)), al = _mm512_mul_pd(Hv, t);
-            __m512d vq = _mm512_add_pd(_mm512_loadu_pd(v + q), a);
-            __m512d wq = _mm512_add_pd(_mm512_loadu_pd(w + q), al);
-            if constexpr (M == EndPass::FinishKickDrift) {  // and the next step's first half kick
-                vq = _mm512_add_pd(vq, a);
-                wq = _mm512_add_pd(wq, al);
-            }
-            _mm512_storeu_pd(v + q, vq);
-            _mm512_storeu_pd(w + q, wq);
-            if constexpr (M != EndPass::FinishKick) {
-                // drift, wrap_near: r >= hi ? r - L : (r < lo ? r + L : r), then r >= hi ? 0 : r
-                const __m512d r0 = _mm512_add_pd(_mm512_loadu_pd(x + q), _mm512_mul_pd(dtv, vq));
-                __m512d r = _mm512_mask_blend_pd(_mm512_cmp_pd_mask(r0, lo[u], _CMP_LT_OQ), r0, _mm512_add_pd(r0, Lv));
-                r = _mm512_mask_blend_pd(_mm512_cmp_pd_mask(r0, hi[u], _CMP_GE_OQ), r, _mm512_sub_pd(r0, Lv));
-                r = _mm512_mask_blend_pd(_mm512_cmp_pd_mask(r, hi[u], _CMP_GE_OQ), r, zero);
-                _mm512_storeu_pd(x + q, r);
-                // minimum image: d > hh ? d - L : (d < -hh ? d + L : d)
-                const __m512d d0 = _mm512_sub_pd(r, _mm512_cvtps_pd(_mm256_loadu_ps(xb + q)));
-                __m512d d = _mm512_mask_blend_pd(_mm512_cmp_pd_mask(d0, neg_hh[u], _CMP_LT_OQ), d0, _mm512_add_pd(d0, Lv));
-                d = _mm512_mask_blend_pd(_mm512_cmp_pd_mask(d0, hh[u], _CMP_GT_OQ), d, _mm512_sub_pd(d0, Lv));
-                _mm512_store_pd(d2 + 8 * u, _mm512_mul_pd(d, d));
-            }
-        }
-        if constexpr (M != EndPass::FinishKick)
-            for (int g = 0; g < 8; ++g) m2 = std::max(m2, (d2[3 * g] + d2[3 * g + 1]) + d2[3 * g + 2]);
-    }
-    end = p;
-    return m2;
+[[gnu::target("avx2,avx512f,avx512dq"), gnu::flatten]] double end_pass_avx512(std::size_t g0, std::size_t g1,
+        double h_inv_m, double dt, const PeriodicBox b, const double* rad, const double* h_inv_I, const double* f,
+        double* tq, double* v, double* w, double* x, const float* xb, std::size_t& end) noexcept {
+    return end_pass<pair::avx512::Lanes, M>(g0, g1, h_inv_m, dt, b, rad, h_inv_I, f, tq, v, w, x, xb, end);
 }
 #pragma GCC diagnostic pop
 // Whether the CPU has AVX-512F/DQ (the passes above), checked once.
@@ -309,42 +246,47 @@ bool have_avx2() noexcept {
 }
 #endif
 
-}  // namespace
-
-// The integrator's passes over grains [g0, g1): the AVX2 blocks where the CPU has them, the flat loops for the rest.
-// Arguments as in kick_drift_flat and finish_direct_flat, plus rad and h_inv_I (per grain).
-double kick_drift(std::size_t i0, std::size_t i1, double h_inv_m, double dt, const PeriodicBox b,
-        [[maybe_unused]] const double* rad, [[maybe_unused]] const double* h_inv_I, Vector3d* v, Vector3d* w,
-        const Vector3d* f, const Vector3d* tq, const double* h_inv_I3, Vector3d* x, const float* x_build) noexcept {
-    std::size_t p = i0;
+// Pass M over the whole blocks of grains [g0, g1) that the CPU's widest lanes take: blocks of eight grains with
+// AVX-512, then of four with AVX2 (none without). Returns the largest squared displacement of their grains (0
+// without the drift or the blocks); `end`: where the blocks end, the flat loops take over.
+template <EndPass M>
+double end_pass_blocks([[maybe_unused]] std::size_t g0, [[maybe_unused]] std::size_t g1,
+        [[maybe_unused]] double h_inv_m, [[maybe_unused]] double dt, [[maybe_unused]] const PeriodicBox b,
+        [[maybe_unused]] const double* rad, [[maybe_unused]] const double* h_inv_I, [[maybe_unused]] const double* f,
+        [[maybe_unused]] double* tq, [[maybe_unused]] double* v, [[maybe_unused]] double* w,
+        [[maybe_unused]] double* x, [[maybe_unused]] const float* xb, std::size_t& end) noexcept {
+    end = g0;
     double m2 = 0.0;
 #if GOUGE_DEM_AVX2
-    if (have_avx512())
-        m2 = end_pass_avx512<EndPass::KickDrift>(i0, i1, h_inv_m, dt, b, rad, h_inv_I, f[0].data(),
-                                                 const_cast<double*>(tq[0].data()),  // only read in this mode
-                                                 v[0].data(), w[0].data(), x[0].data(), x_build, p);
-    if (have_avx2())
-        m2 = std::max(m2, end_pass_avx2<EndPass::KickDrift>(p, i1, h_inv_m, dt, b, rad, h_inv_I, f[0].data(),
-                                                            const_cast<double*>(tq[0].data()),
-                                                            v[0].data(), w[0].data(), x[0].data(), x_build, p));
+    if (have_avx512()) m2 = end_pass_avx512<M>(g0, g1, h_inv_m, dt, b, rad, h_inv_I, f, tq, v, w, x, xb, end);
+    if (have_avx2()) m2 = std::max(m2, end_pass_avx2<M>(end, g1, h_inv_m, dt, b, rad, h_inv_I, f, tq, v, w, x, xb, end));
 #endif
+    return m2;
+}
+
+}  // namespace
+
+// The integrator's passes over grains [g0, g1): the SIMD blocks where the CPU has them, the flat loops for the rest.
+// Arguments as in kick_drift_flat and finish_direct_flat, plus rad and h_inv_I (per grain).
+double kick_drift(std::size_t i0, std::size_t i1, double h_inv_m, double dt, const PeriodicBox b, const double* rad,
+        const double* h_inv_I, Vector3d* v, Vector3d* w, const Vector3d* f, const Vector3d* tq, const double* h_inv_I3,
+        Vector3d* x, const float* x_build) noexcept {
+    std::size_t p = i0;
+    const double m2 = end_pass_blocks<EndPass::KickDrift>(i0, i1, h_inv_m, dt, b, rad, h_inv_I, f[0].data(),
+                                                          const_cast<double*>(tq[0].data()),  // only read in this pass
+                                                          v[0].data(), w[0].data(), x[0].data(), x_build, p);
     return std::max(m2, kick_drift_flat(p, i1, h_inv_m, dt, b, v, w, f, tq, h_inv_I3, x, x_build));
 }
 GOUGE_DEM_CLONES bool forces_finite_in(const double* f, std::size_t i0, std::size_t i1) noexcept {
     return forces_finite(f, i0, i1);
 }
 bool finish_direct(std::size_t g0, std::size_t g1, std::size_t w0, std::size_t w1, bool kick, double h_inv_m,
-        [[maybe_unused]] const double* rad, [[maybe_unused]] const double* h_inv_I, const double* rad3,
-        const double* h_inv_I3, Vector3d* f, Vector3d* tq, Vector3d* v, Vector3d* w) noexcept {
+        const double* rad, const double* h_inv_I, const double* rad3, const double* h_inv_I3, Vector3d* f,
+        Vector3d* tq, Vector3d* v, Vector3d* w) noexcept {
     std::size_t p = g0;
-#if GOUGE_DEM_AVX2
-    if (kick && have_avx512())
-        end_pass_avx512<EndPass::FinishKick>(g0, g1, h_inv_m, 0.0, PeriodicBox{1.0}, rad, h_inv_I, f[0].data(),
+    if (kick)
+        end_pass_blocks<EndPass::FinishKick>(g0, g1, h_inv_m, 0.0, PeriodicBox{1.0}, rad, h_inv_I, f[0].data(),
                                              tq[0].data(), v[0].data(), w[0].data(), nullptr, nullptr, p);
-    if (kick && have_avx2())
-        end_pass_avx2<EndPass::FinishKick>(p, g1, h_inv_m, 0.0, PeriodicBox{1.0}, rad, h_inv_I, f[0].data(),
-                                           tq[0].data(), v[0].data(), w[0].data(), nullptr, nullptr, p);
-#endif
     const bool blocks_finite = forces_finite_in(f[0].data(), g0, p);
     return finish_direct_flat(p, g1, w0, w1, kick, h_inv_m, rad3, h_inv_I3, f, tq, v, w) && blocks_finite;
 }
@@ -355,8 +297,7 @@ bool finish_direct(std::size_t g0, std::size_t g1, std::size_t w0, std::size_t w
 // x += dt v. The operations of finish_direct followed by kick_drift, in the same order, so the same results.
 // Returns false if a force is not finite (then nothing is kicked or moved); m2 as kick_drift's result.
 bool finish_kick_drift(std::size_t g0, std::size_t g1, std::size_t w0, std::size_t w1, double h_inv_m, double dt,
-        const PeriodicBox b, [[maybe_unused]] const double* rad, [[maybe_unused]] const double* h_inv_I,
-        const double* rad3, const double* h_inv_I3,
+        const PeriodicBox b, const double* rad, const double* h_inv_I, const double* rad3, const double* h_inv_I3,
         const Vector3d* fo_, Vector3d* to_, Vector3d* vo_, Vector3d* wo_, Vector3d* x_, const float* x_build,
         double& m2) noexcept {
     const double* f = fo_[0].data();
@@ -367,14 +308,8 @@ bool finish_kick_drift(std::size_t g0, std::size_t g1, std::size_t w0, std::size
     double* x = x_[0].data();
     const float* xb = x_build;
     std::size_t p = g0;
-    double m2_blocks = 0.0;
-#if GOUGE_DEM_AVX2
-    if (have_avx512())
-        m2_blocks = end_pass_avx512<EndPass::FinishKickDrift>(g0, g1, h_inv_m, dt, b, rad, h_inv_I, f, tq, v, w, x, xb, p);
-    if (have_avx2())
-        m2_blocks = std::max(m2_blocks, end_pass_avx2<EndPass::FinishKickDrift>(p, g1, h_inv_m, dt, b, rad, h_inv_I, f, tq, v,
-                                                                              w, x, xb, p));
-#endif
+    const double m2_blocks = end_pass_blocks<EndPass::FinishKickDrift>(g0, g1, h_inv_m, dt, b, rad, h_inv_I, f, tq, v,
+                                                                       w, x, xb, p);
     m2 = std::max(m2_blocks, finish_kick_drift_flat(p, g1, h_inv_m, dt, b, rad3, h_inv_I3, f, tq, v, w, x, xb));
     return true;
 }

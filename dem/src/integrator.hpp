@@ -9,7 +9,8 @@
 // same scheme (walls.hpp).
 //
 // Every pass is a flat loop over the components (a SIMD loop without shuffles), compiled as clones for AVX2 and
-// plain x86-64, with hand-written AVX2 blocks of four grains where the CPU has AVX2; all give the same bits.
+// plain x86-64, and one loop over blocks of grains written once for the SIMD lane types (pair/lanes.hpp), run on
+// blocks of eight grains with AVX-512 and of four with AVX2 where the CPU has them; all give the same bits.
 #pragma once
 
 #include <gouge/dem/box.hpp>

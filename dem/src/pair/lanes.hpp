@@ -28,6 +28,7 @@ struct Mask {
 /// Isa::width doubles in one register.
 template <class Isa>
 struct Lanes {
+    using Set = Isa;
     using Reg = typename Isa::Reg;
     static constexpr std::size_t width = Isa::width;
     Reg v;

@@ -32,7 +32,7 @@ template <int P>
 /// The lanes where a mask holds, as the low four bits.
 [[gnu::target("avx2")]] inline unsigned bits(Mask m) noexcept { return static_cast<unsigned>(_mm256_movemask_pd(m.m)); }
 /// Four floats from q, widened.
-[[gnu::target("avx2")]] inline Lanes widen(const float* q) noexcept { return _mm256_cvtps_pd(_mm_loadu_ps(q)); }
+[[gnu::target("avx2")]] inline Lanes widen(Isa, const float* q) noexcept { return _mm256_cvtps_pd(_mm_loadu_ps(q)); }
 /// Register U of a block of four grains' values g (one per grain) spread over their 12 components (x y z per
 /// grain): grains (0 0 0 1), (1 1 2 2), (2 3 3 3).
 template <int U>

@@ -37,7 +37,7 @@ inline Mask operator|(Mask a, Mask b) noexcept { return {static_cast<__mmask8>(a
 /// The lanes where a mask holds, as the low eight bits.
 inline unsigned bits(Mask m) noexcept { return m.m; }
 /// Eight floats from q, widened.
-[[gnu::target("avx512f")]] inline Lanes widen(const float* q) noexcept { return _mm512_cvtps_pd(_mm256_loadu_ps(q)); }
+[[gnu::target("avx512f")]] inline Lanes widen(Isa, const float* q) noexcept { return _mm512_cvtps_pd(_mm256_loadu_ps(q)); }
 /// Register U of a block of eight grains' values g (one per grain) spread over their 24 components (x y z per
 /// grain): grains (0 0 0 1 1 1 2 2), (2 3 3 3 4 4 4 5), (5 5 6 6 6 7 7 7).
 template <int U>

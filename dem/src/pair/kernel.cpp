@@ -73,13 +73,6 @@ GOUGE_DEM_CLONES void touch_test_plain(const PairParams& p, const double* __rest
 // x, y, z vectors. The compiler turns touch_loop's indexed reads into one scalar load and insert per
 // double, the loop's bottleneck. Same IEEE operations, so the same flags. Returns where the plain loop takes
 // over (the last n mod 4 pairs).
-// min_image_shift: low = d < -half_L ? -L : 0; shift = d > half_L ? L : low; d - shift
-[[gnu::target("avx2"), gnu::always_inline]] inline __m256d min_image_avx2(__m256d d, __m256d half_L, __m256d neg_half_L,
-                                                                          __m256d L, __m256d neg_L) noexcept {
-    const __m256d low = _mm256_and_pd(_mm256_cmp_pd(d, neg_half_L, _CMP_LT_OQ), neg_L);
-    return _mm256_sub_pd(d, _mm256_blendv_pd(low, L, _mm256_cmp_pd(d, half_L, _CMP_GT_OQ)));
-}
-
 // The low four (eight) bits of a compare mask as four (eight) bytes 0 or 1 (little endian: lane e is byte e).
 inline constexpr auto mask_bytes4 = [] {
     std::array<std::uint32_t, 16> b{};
@@ -94,12 +87,11 @@ inline constexpr auto mask_bytes8 = [] {
     return b;
 }();
 
-[[gnu::target("avx2")]] std::size_t touch_test_avx2(const PairParams& p, const double* __restrict x,
+[[gnu::target("avx2"), gnu::flatten]] std::size_t touch_test_avx2(const PairParams& p, const double* __restrict x,
         const double* __restrict rad, std::size_t r0, const std::uint8_t* __restrict ro, const index_t* __restrict pj,
         std::size_t n, std::uint8_t* __restrict flag) noexcept {
     const __m256i m3 = _mm256_setr_epi64x(-1, -1, -1, 0);
-    const __m256d half_L = _mm256_set1_pd(p.half_L), neg_half_L = _mm256_set1_pd(-p.half_L);
-    const __m256d L = _mm256_set1_pd(p.L), neg_L = _mm256_set1_pd(-p.L);
+    const pair::simd::MinimumImage<pair::avx2::Lanes> image(p.half_L, p.L);
     std::size_t k = 0;
     for (; k + 4 <= n; k += 4) {
         const std::size_t i0 = r0 + ro[k], i1 = r0 + ro[k + 1], i2 = r0 + ro[k + 2], i3 = r0 + ro[k + 3];
@@ -112,8 +104,8 @@ inline constexpr auto mask_bytes8 = [] {
         const __m256d t1 = _mm256_unpackhi_pd(r0, r1);  // r0.y r1.y . .
         const __m256d t2 = _mm256_unpacklo_pd(r2, r3);
         const __m256d t3 = _mm256_unpackhi_pd(r2, r3);
-        const __m256d rx = min_image_avx2(_mm256_permute2f128_pd(t0, t2, 0x20), half_L, neg_half_L, L, neg_L);
-        const __m256d ry = min_image_avx2(_mm256_permute2f128_pd(t1, t3, 0x20), half_L, neg_half_L, L, neg_L);
+        const __m256d rx = image(_mm256_permute2f128_pd(t0, t2, 0x20)).v;
+        const __m256d ry = image(_mm256_permute2f128_pd(t1, t3, 0x20)).v;
         const __m256d rz = _mm256_permute2f128_pd(t0, t2, 0x31);
         const __m256d R = _mm256_setr_pd(rad[i0] + rad[j0], rad[i1] + rad[j1], rad[i2] + rad[j2], rad[i3] + rad[j3]);
         const __m256d d2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(rx, rx), _mm256_mul_pd(ry, ry)), _mm256_mul_pd(rz, rz));
@@ -461,6 +453,19 @@ struct KernelArrays {
             columns(buf, PairBuffer::Sdx, PairBuffer::Sdy, PairBuffer::Sdz), buf[PairBuffer::Sov], buf[PairBuffer::Sfmax],
             buf[PairBuffer::Sfn], buf.sliding(), buf.live()};
 }
+// What the AVX2 and AVX-512 kernels take in lanes V once per chunk: their arrays, the box's minimum image and the
+// law's constants.
+template <class V>
+struct KernelInputs {
+    KernelArrays k;
+    pair::simd::MinimumImage<V> image;
+    pair::Constants<V> law;
+};
+template <class V>
+[[gnu::always_inline]] inline KernelInputs<V> kernel_inputs(const PairParams& p, const PairArrays& a,
+                                                            PairBuffer& buf) noexcept {
+    return {kernel_arrays(a, buf), {p.half_L, p.L}, p.law.as<V>()};
+}
 // Pass C of the AVX2 and AVX-512 kernels: the sliding side of the ns pairs listed in buf.sliding() (their inputs
 // kept in the S fields by pass B), four at a time (padded with copies of the last); their springs, forces and c
 // overwrite what pass B wrote.
@@ -515,12 +520,9 @@ template <SlidingRule R>
         const PairArrays& a, PairBuffer& buf, std::size_t n) noexcept {
     using pair::Vec3;
     using pair::avx2::Lanes;
-    const KernelArrays k = kernel_arrays(a, buf);
+    const auto [k, image, law] = kernel_inputs<Lanes>(p, a, buf);
     constexpr std::size_t S = PairBuffer::out_stride;
     const __m256i m3 = _mm256_setr_epi64x(-1, -1, -1, 0);
-    const __m256d half_L = _mm256_set1_pd(p.half_L), neg_half_L = _mm256_set1_pd(-p.half_L);
-    const __m256d L = _mm256_set1_pd(p.L), neg_L = _mm256_set1_pd(-p.L);
-    const pair::Constants<Lanes> law = p.law.as<Lanes>();
     std::size_t ns = 0;
     const std::size_t n_pad = padded(n);  // the caller filled the padding (pad_packed)
     __m256d h_max = _mm256_setzero_pd();
@@ -532,8 +534,8 @@ template <SlidingRule R>
                                    sub(load3(k.x + 3 * i1, m3), load3(k.x + 3 * j1, m3)),
                                    sub(load3(k.x + 3 * i2, m3), load3(k.x + 3 * j2, m3)),
                                    sub(load3(k.x + 3 * i3, m3), load3(k.x + 3 * j3, m3)));
-        r.x = min_image_avx2(r.x.v, half_L, neg_half_L, L, neg_L);
-        r.y = min_image_avx2(r.y.v, half_L, neg_half_L, L, neg_L);
+        r.x = image(r.x);
+        r.y = image(r.y);
         const Lanes Ri = _mm256_setr_pd(k.rad[i0], k.rad[i1], k.rad[i2], k.rad[i3]);
         const Lanes Rj = _mm256_setr_pd(k.rad[j0], k.rad[j1], k.rad[j2], k.rad[j3]);
         const pair::Normal<Lanes> g = pair::normal_of(r, Ri, Rj);
@@ -662,24 +664,14 @@ double pair_kernel_avx512vl(const PairParams& p, const PairArrays& a, PairBuffer
     _mm512_storeu_pd(f.y + c, u.y.v);
     _mm512_storeu_pd(f.z + c, u.z.v);
 }
-[[GOUGE_DEM_AVX512_TARGET, gnu::always_inline]] inline __m512d min_image_avx512(__m512d d, __m512d half_L, __m512d neg_half_L,
-                                                                              __m512d L, __m512d neg_L) noexcept {
-    // as min_image_shift: low = d < -half_L ? -L : +0.0; shift = d > half_L ? L : low; d - shift
-    const __m512d low = _mm512_maskz_mov_pd(_mm512_cmp_pd_mask(d, neg_half_L, _CMP_LT_OQ), neg_L);
-    return _mm512_sub_pd(d, _mm512_mask_blend_pd(_mm512_cmp_pd_mask(d, half_L, _CMP_GT_OQ), low, L));
-}
-
 template <SlidingRule R>
 [[GOUGE_DEM_AVX512_TARGET, gnu::always_inline]] inline double pair_kernel_avx512_body(const PairParams& p,
         const PairArrays& a, PairBuffer& buf, std::size_t n) noexcept {
     using pair::Vec3;
     using L8 = pair::avx512::Lanes;
-    const KernelArrays k = kernel_arrays(a, buf);
+    const auto [k, image, law] = kernel_inputs<L8>(p, a, buf);
     constexpr std::size_t S = PairBuffer::out_stride;
     const __m256i m3 = _mm256_setr_epi64x(-1, -1, -1, 0);
-    const __m512d half_L = _mm512_set1_pd(p.half_L), neg_half_L = _mm512_set1_pd(-p.half_L);
-    const __m512d L = _mm512_set1_pd(p.L), neg_L = _mm512_set1_pd(-p.L);
-    const pair::Constants<L8> law = p.law.as<L8>();
     std::size_t ns = 0;
     const std::size_t n_pad = padded(n);  // the caller filled the padding (pad_packed): whole vectors of eight
     __m512d h_max = _mm512_setzero_pd();
@@ -689,8 +681,8 @@ template <SlidingRule R>
         for (std::size_t e = 0; e < 8; ++e)
             rows[e] = sub(load3(k.x + 3 * std::size_t{k.B_r[c + e]}, m3), load3(k.x + 3 * std::size_t{k.B_j[c + e]}, m3));
         Vec3<L8> r = transpose8(rows);
-        r.x = min_image_avx512(r.x.v, half_L, neg_half_L, L, neg_L);
-        r.y = min_image_avx512(r.y.v, half_L, neg_half_L, L, neg_L);
+        r.x = image(r.x);
+        r.y = image(r.y);
         const __m256i ii = _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(k.B_r + c)));
         const __m256i jj = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(k.B_j + c));
         const L8 Ri = _mm512_i32gather_pd(ii, k.rad, 8);

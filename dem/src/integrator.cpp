@@ -246,11 +246,11 @@ bool have_avx2() noexcept {
 }
 #endif
 
-// Pass M over the whole blocks of grains [g0, g1) that the CPU's widest lanes take: blocks of eight grains with
-// AVX-512, then of four with AVX2 (none without). Returns the largest squared displacement of their grains (0
+// Pass M over the whole blocks of grains [g0, g1) that `lanes` takes (widest: blocks of eight grains with AVX-512,
+// then of four with AVX2, where the CPU has them). Returns the largest squared displacement of their grains (0
 // without the drift or the blocks); `end`: where the blocks end, the flat loops take over.
 template <EndPass M>
-double end_pass_blocks([[maybe_unused]] std::size_t g0, [[maybe_unused]] std::size_t g1,
+double end_pass_blocks([[maybe_unused]] BlockLanes lanes, [[maybe_unused]] std::size_t g0, [[maybe_unused]] std::size_t g1,
         [[maybe_unused]] double h_inv_m, [[maybe_unused]] double dt, [[maybe_unused]] const PeriodicBox b,
         [[maybe_unused]] const double* rad, [[maybe_unused]] const double* h_inv_I, [[maybe_unused]] const double* f,
         [[maybe_unused]] double* tq, [[maybe_unused]] double* v, [[maybe_unused]] double* w,
@@ -258,8 +258,11 @@ double end_pass_blocks([[maybe_unused]] std::size_t g0, [[maybe_unused]] std::si
     end = g0;
     double m2 = 0.0;
 #if GOUGE_DEM_AVX2
-    if (have_avx512()) m2 = end_pass_avx512<M>(g0, g1, h_inv_m, dt, b, rad, h_inv_I, f, tq, v, w, x, xb, end);
-    if (have_avx2()) m2 = std::max(m2, end_pass_avx2<M>(end, g1, h_inv_m, dt, b, rad, h_inv_I, f, tq, v, w, x, xb, end));
+    const bool widest = lanes == BlockLanes::widest;
+    if ((widest || lanes == BlockLanes::avx512) && have_avx512())
+        m2 = end_pass_avx512<M>(g0, g1, h_inv_m, dt, b, rad, h_inv_I, f, tq, v, w, x, xb, end);
+    if ((widest || lanes == BlockLanes::avx2) && have_avx2())
+        m2 = std::max(m2, end_pass_avx2<M>(end, g1, h_inv_m, dt, b, rad, h_inv_I, f, tq, v, w, x, xb, end));
 #endif
     return m2;
 }
@@ -270,9 +273,9 @@ double end_pass_blocks([[maybe_unused]] std::size_t g0, [[maybe_unused]] std::si
 // Arguments as in kick_drift_flat and finish_direct_flat, plus rad and h_inv_I (per grain).
 double kick_drift(std::size_t i0, std::size_t i1, double h_inv_m, double dt, const PeriodicBox b, const double* rad,
         const double* h_inv_I, Vector3d* v, Vector3d* w, const Vector3d* f, const Vector3d* tq, const double* h_inv_I3,
-        Vector3d* x, const float* x_build) noexcept {
+        Vector3d* x, const float* x_build, BlockLanes lanes) noexcept {
     std::size_t p = i0;
-    const double m2 = end_pass_blocks<EndPass::KickDrift>(i0, i1, h_inv_m, dt, b, rad, h_inv_I, f[0].data(),
+    const double m2 = end_pass_blocks<EndPass::KickDrift>(lanes, i0, i1, h_inv_m, dt, b, rad, h_inv_I, f[0].data(),
                                                           const_cast<double*>(tq[0].data()),  // only read in this pass
                                                           v[0].data(), w[0].data(), x[0].data(), x_build, p);
     return std::max(m2, kick_drift_flat(p, i1, h_inv_m, dt, b, v, w, f, tq, h_inv_I3, x, x_build));
@@ -282,10 +285,10 @@ GOUGE_DEM_CLONES bool forces_finite_in(const double* f, std::size_t i0, std::siz
 }
 bool finish_direct(std::size_t g0, std::size_t g1, std::size_t w0, std::size_t w1, bool kick, double h_inv_m,
         const double* rad, const double* h_inv_I, const double* rad3, const double* h_inv_I3, Vector3d* f,
-        Vector3d* tq, Vector3d* v, Vector3d* w) noexcept {
+        Vector3d* tq, Vector3d* v, Vector3d* w, BlockLanes lanes) noexcept {
     std::size_t p = g0;
     if (kick)
-        end_pass_blocks<EndPass::FinishKick>(g0, g1, h_inv_m, 0.0, PeriodicBox{1.0}, rad, h_inv_I, f[0].data(),
+        end_pass_blocks<EndPass::FinishKick>(lanes, g0, g1, h_inv_m, 0.0, PeriodicBox{1.0}, rad, h_inv_I, f[0].data(),
                                              tq[0].data(), v[0].data(), w[0].data(), nullptr, nullptr, p);
     const bool blocks_finite = forces_finite_in(f[0].data(), g0, p);
     return finish_direct_flat(p, g1, w0, w1, kick, h_inv_m, rad3, h_inv_I3, f, tq, v, w) && blocks_finite;
@@ -299,7 +302,7 @@ bool finish_direct(std::size_t g0, std::size_t g1, std::size_t w0, std::size_t w
 bool finish_kick_drift(std::size_t g0, std::size_t g1, std::size_t w0, std::size_t w1, double h_inv_m, double dt,
         const PeriodicBox b, const double* rad, const double* h_inv_I, const double* rad3, const double* h_inv_I3,
         const Vector3d* fo_, Vector3d* to_, Vector3d* vo_, Vector3d* wo_, Vector3d* x_, const float* x_build,
-        double& m2) noexcept {
+        double& m2, BlockLanes lanes) noexcept {
     const double* f = fo_[0].data();
     double* tq = to_[0].data();
     if (!finish_check(g0, g1, w0, w1, rad3, f, tq)) return false;
@@ -308,8 +311,8 @@ bool finish_kick_drift(std::size_t g0, std::size_t g1, std::size_t w0, std::size
     double* x = x_[0].data();
     const float* xb = x_build;
     std::size_t p = g0;
-    const double m2_blocks = end_pass_blocks<EndPass::FinishKickDrift>(g0, g1, h_inv_m, dt, b, rad, h_inv_I, f, tq, v,
-                                                                       w, x, xb, p);
+    const double m2_blocks = end_pass_blocks<EndPass::FinishKickDrift>(lanes, g0, g1, h_inv_m, dt, b, rad, h_inv_I, f,
+                                                                       tq, v, w, x, xb, p);
     m2 = std::max(m2_blocks, finish_kick_drift_flat(p, g1, h_inv_m, dt, b, rad3, h_inv_I3, f, tq, v, w, x, xb));
     return true;
 }

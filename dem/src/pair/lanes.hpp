@@ -3,9 +3,9 @@
 // (pair/law.hpp), written once for every instruction set. An instruction set is a tag type Isa in its own
 // namespace with the register and mask types (Reg, MaskReg) and the lane count (width), beside the few functions
 // whose instructions differ between sets, found by argument-dependent lookup: broadcast, compare<predicate>, the
-// mask's |, sqrt, select, keep, bits (lanes_avx2.hpp, lanes_avx512.hpp). Each operation is the one IEEE
-// instruction of the double lane's (negation as a sign flip, select as a blend), so the law gives the same bits in
-// every lane type.
+// mask's |, sqrt, select, keep, bits, and for the integrator's passes widen and spread3 (lanes_avx2.hpp,
+// lanes_avx512.hpp). Each operation is the one IEEE instruction of the double lane's (negation as a sign flip,
+// select as a blend), so the law gives the same bits in every lane type.
 //
 // +, -, × and ÷ here are GCC's vector operators on the register type (which is what the intrinsics _mm256_add_pd,
 // _mm512_add_pd, ... are), loads and stores unaligned copies. No function here carries a target, and the
@@ -13,6 +13,8 @@
 // into a caller of that target. The kernels and passes that use these lanes are therefore [[gnu::flatten]]
 // functions of the instruction set's target, which inline the law, these operations and the set's into them.
 #pragma once
+
+#include <immintrin.h>  // the comparison predicates _CMP_*
 
 #include <cstddef>
 #include <cstring>
@@ -76,22 +78,23 @@ inline Lanes<Isa> operator-(const Lanes<Isa>& a) noexcept {
     r.v = -a.v;
     return r;
 }
-// The ordered, non-signalling comparisons (false where a lane is NaN), as the double lane's.
+// The ordered, non-signalling comparisons (false where a lane is NaN), as the double lane's; compare<P> takes
+// the predicate of the AVX comparison instructions.
 template <class Isa>
 inline Mask<Isa> operator<(const Lanes<Isa>& a, const Lanes<Isa>& b) noexcept {
-    return compare<Isa::lt>(a, b);
+    return compare<_CMP_LT_OQ>(a, b);
 }
 template <class Isa>
 inline Mask<Isa> operator<=(const Lanes<Isa>& a, const Lanes<Isa>& b) noexcept {
-    return compare<Isa::le>(a, b);
+    return compare<_CMP_LE_OQ>(a, b);
 }
 template <class Isa>
 inline Mask<Isa> operator>(const Lanes<Isa>& a, const Lanes<Isa>& b) noexcept {
-    return compare<Isa::gt>(a, b);
+    return compare<_CMP_GT_OQ>(a, b);
 }
 template <class Isa>
 inline Mask<Isa> operator>=(const Lanes<Isa>& a, const Lanes<Isa>& b) noexcept {
-    return compare<Isa::ge>(a, b);
+    return compare<_CMP_GE_OQ>(a, b);
 }
 
 /// The minimum image of separations along a periodic axis of length L, as PeriodicBox::minimum_image:

@@ -14,7 +14,6 @@ struct Isa {
     using Reg = __m512d;
     using MaskReg = __mmask8;
     static constexpr std::size_t width = 8;
-    static constexpr int lt = _CMP_LT_OQ, le = _CMP_LE_OQ, gt = _CMP_GT_OQ, ge = _CMP_GE_OQ;
 };
 using Lanes = simd::Lanes<Isa>;
 using Mask = simd::Mask<Isa>;

@@ -2,7 +2,7 @@
 // The grain contact law, written once for any lane type: Hookean normal spring with viscous damping and the
 // Cundall–Strack tangential spring with a Coulomb limit (Hatano 2009, Model section; Cundall & Strack 1979).
 // The public ContactLaw (contact.hpp) evaluates it on doubles; the engine's pair kernels evaluate it on the
-// packed touching pairs, on doubles in a SIMD loop and on four-lane vectors (dem/src/pair/lanes_avx2.hpp).
+// packed touching pairs, on doubles in a SIMD loop and on vectors of four or eight lanes (dem/src/pair/lanes.hpp).
 //
 // Sign conventions (all quantities "on grain i from grain j"):
 //   r = r_i - r_j (minimum image), n = r/|r| from j to i, overlap h = R_i + R_j - |r| > 0 in contact.

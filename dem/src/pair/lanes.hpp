@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Internal to the engine (not installed): the doubles of one SIMD register as a lane type of the contact law
 // (pair/law.hpp), written once for every instruction set. An instruction set is a tag type Isa in its own
-// namespace with the register and mask types (Reg, MaskReg) and the lane count (width), beside the few functions
+// namespace with the register and mask types (Reg, MaskReg), beside the few functions
 // whose instructions differ between sets, found by argument-dependent lookup: broadcast, compare<predicate>, the
 // mask's |, sqrt, select, keep, bits, and for the integrator's passes widen and spread3 (lanes_avx2.hpp,
 // lanes_avx512.hpp). Each operation is the one IEEE instruction of the double lane's (negation as a sign flip,
@@ -32,7 +32,7 @@ template <class Isa>
 struct Lanes {
     using Set = Isa;
     using Reg = typename Isa::Reg;
-    static constexpr std::size_t width = Isa::width;
+    static constexpr std::size_t width = sizeof(Reg) / sizeof(double);
     Reg v;
     Lanes() = default;
     Lanes(const Reg& u) noexcept : v(u) {}  // NOLINT: a register is a lane vector

@@ -13,7 +13,6 @@ namespace gouge::dem::pair::avx2 {
 struct Isa {
     using Reg = __m256d;
     using MaskReg = __m256d;
-    static constexpr std::size_t width = 4;
 };
 using Lanes = simd::Lanes<Isa>;
 using Mask = simd::Mask<Isa>;

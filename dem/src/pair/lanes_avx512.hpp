@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
-// Internal to the engine (not installed): AVX-512 as an instruction set of the lane types (pair/lanes.hpp): eight
-// doubles in a 512-bit register, comparisons as one mask bit per lane, selects as masked blends. For the
-// eight-lane kernel of pair/kernel.cpp and the integrator's passes (integrator.cpp).
+// Internal to the engine (not installed): the lane type of pair/lanes.hpp on AVX-512F, eight doubles a register.
+// A comparison yields a mask register (__mmask8, one bit a lane), a select is a masked blend and keep a zeroing
+// move. Used by the eight-lane pair kernel (pair/kernel.cpp) and the integrator's blocks of eight grains.
 #pragma once
 
 #include "lanes.hpp"
@@ -13,7 +13,6 @@ namespace gouge::dem::pair::avx512 {
 struct Isa {
     using Reg = __m512d;
     using MaskReg = __mmask8;
-    static constexpr std::size_t width = 8;
 };
 using Lanes = simd::Lanes<Isa>;
 using Mask = simd::Mask<Isa>;

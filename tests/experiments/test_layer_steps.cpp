@@ -4,6 +4,7 @@
 // layers whose relaxations are known (time-controlled velocity profile, slip-controlled dilation).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <random>
@@ -278,8 +279,10 @@ namespace {
 // One group whose mu relaxes by one exponential over the slip D_mu (any V2), from mu_ss + A to mu_ss, plus
 // a creep that never levels off, -A_creep ln(1 + x / x_creep) (0 for none), with noise correlated along the slip (AR(1) over
 // corr_slip, as the DEM's mu fluctuates) and a per-record offset. H and v are flat.
+// `amplitude`, `D_of`: the mode's amplitude and scale per layer (empty: 0.03 and D_mu for every layer).
 ge::LayerGroup mu_group(const std::string& name, int layers, std::uint64_t seed, double D_mu, double A_creep,
-                        double x_creep, double noise) {
+                        double x_creep, double noise, const std::vector<double>& amplitude = {},
+                        const std::vector<double>& D_of = {}) {
   constexpr double corr_slip = 0.3;
   ge::LayerGroup g = ge::test::synthetic_group(name, 1e-2, 12.0, 1e-4, {1e-3, 3e-3, 1e-2}, 20);
   ge::test::Normal n01(seed);
@@ -304,7 +307,9 @@ ge::LayerGroup mu_group(const std::string& name, int layers, std::uint64_t seed,
         b.after.x.push_back(x);
         b.after.t.push_back(x / V2);
         b.after.H.push_back(12.0);
-        const double mu = org.mu_before + 0.03 * std::exp(-x / D_mu) - A_creep * std::log1p(x / x_creep) + noise * e;
+        const double A = amplitude.empty() ? 0.03 : amplitude[static_cast<std::size_t>(l)];
+        const double D = D_of.empty() ? D_mu : D_of[static_cast<std::size_t>(l)];
+        const double mu = org.mu_before + A * std::exp(-x / D) - A_creep * std::log1p(x / x_creep) + noise * e;
         b.after.mu.push_back(mu);
         b.after.mu_top.push_back(mu);
         b.after.mu_bottom.push_back(mu);
@@ -351,4 +356,43 @@ TEST_CASE("the window check by the jackknife over layers: few false alarms, a cr
   // -0.03 ln(1 + x / 0.5) beside the mode: the one-mode D moves by ~25 % when the window is halved.
   const int jk_true = window_alarms(true, trials, 0.03, 0.5, 0.002);
   CHECK(jk_true >= 15);  // of 18
+}
+
+// A relaxation carried by one layer of three, beside a slow drift (D = 1000 d) in the other two: the average is
+// resolved, but without that layer the fit runs to its search bound, so the spread of the deletions says
+// nothing about D's error. The case must be left out as unstable (no jackknife error), while the same case with
+// the mode in every layer keeps its error.
+TEST_CASE("analyse_campaign: a case whose layer deletions leave the fit undetermined has no jackknife error",
+          "[layer][campaign]") {
+  const auto mu1 = [](const ge::CampaignAnalysis& a, double V2, double& jk) -> const ge::Measure& {
+    for (std::size_t c = 0; c < a.cases.size(); ++c)
+      if (a.cases[c].curve.V2 == V2)
+        for (std::size_t m = 0; m < a.cases[c].measures.size(); ++m)
+          if (a.cases[c].measures[m].name == "mu.1") {
+            jk = a.jackknife_err[c][m];
+            return a.cases[c].measures[m];
+          }
+    FAIL("no mu.1 measure at V2 = " << V2);
+    throw;
+  };
+  double jk = 0.0;
+  ge::CaseAnalysisOptions o;
+  o.stationarity.window_slip = 0.0;  // the synthetic layers have no trace at V1
+  const ge::CampaignAnalysis one =
+      ge::analyse_campaign({mu_group("one", 3, 11, 1.0, 0.0, 1.0, 0.001, {0.06, 0.5, 0.5}, {1.0, 1000.0, 1000.0})}, o);
+  const ge::Measure& m1 = mu1(one, 3e-3, jk);
+  INFO(m1.reasons);
+  CHECK_FALSE(m1.usable);
+  CHECK(m1.reasons.find("unstable: the deletion of the layer of seed 11 ") != std::string::npos);
+  CHECK(std::isnan(jk));
+  const auto& s1 = scaling_of(one, "mu.1");
+  CHECK(std::none_of(s1.point_cases.begin(), s1.point_cases.end(), [](const std::string& c) { return c == "one V2=0.003"; }));
+
+  const ge::CampaignAnalysis all =
+      ge::analyse_campaign({mu_group("all", 3, 11, 1.0, 0.0, 1.0, 0.001, {0.02, 0.02, 0.02})}, o);
+  const ge::Measure& m3 = mu1(all, 3e-3, jk);
+  CHECK(m3.determined);
+  CHECK(m3.reasons.find("unstable") == std::string::npos);
+  CHECK(std::isfinite(jk));
+  CHECK(jk > 0.0);
 }

@@ -64,6 +64,13 @@ void run_campaign(const CampaignCliOptions& o) {
                          << (r.gate.passed ? "" : " (stationarity gate not passed: flagged)") << "\n";
     print();
   };
+  events.resume = [&](const experiments::LayerJob& job) { return io::resume_point(run, job); };
+  events.checkpoint = [&](const experiments::LayerJob& job, const experiments::LayerCheckpoint& c, double seconds) {
+    io::write_checkpoint(run, job, c, seconds);
+  };
+  for (const auto& [tag, c] : run.resume)
+    std::cerr << "[gouge dem campaign] " << tag << " resumes from its checkpoint (" << c.progress.phase << ", "
+              << static_cast<long>(c.seconds) << " s of work kept)\n";
   const experiments::LayerRunOutcome result = experiments::run_layers(run.specs, plan.todo, o.jobs, events);
   if (show) std::cerr << "\n";
   if (!result.failures.empty())

@@ -175,6 +175,95 @@ TEST_CASE("run_layer: a real layer sheared straight after the compression is ref
 
 namespace {
 
+// Whether two layer records are the same to the bit.
+bool same_trace(const ge::Trace& a, const ge::Trace& b) {
+  return a.x == b.x && a.t == b.t && a.mu_top == b.mu_top && a.mu_bottom == b.mu_bottom && a.mu == b.mu &&
+         a.H == b.H && a.v == b.v;
+}
+bool same_gate(const ge::GateResult& a, const ge::GateResult& b) {
+  return a.passed == b.passed && a.extensions == b.extensions && a.window_slip == b.window_slip &&
+         a.drift_H == b.drift_H && a.drift_H_err == b.drift_H_err && a.drift_mu == b.drift_mu &&
+         a.drift_mu_err == b.drift_mu_err;
+}
+bool same_record(const ge::LayerRecord& a, const ge::LayerRecord& b) {
+  if (a.seed != b.seed || a.grains != b.grains || a.H_prepared != b.H_prepared || !same_gate(a.gate, b.gate) ||
+      !same_trace(a.v1, b.v1) || a.origins.size() != b.origins.size())
+    return false;
+  for (std::size_t o = 0; o < a.origins.size(); ++o) {
+    const ge::OriginRecord &x = a.origins[o], &y = b.origins[o];
+    if (x.slip != y.slip || x.H_before != y.H_before || x.mu_top_before != y.mu_top_before ||
+        x.mu_bottom_before != y.mu_bottom_before || x.mu_before != y.mu_before || x.v_before != y.v_before ||
+        !same_gate(x.drift, y.drift) || x.branches.size() != y.branches.size())
+      return false;
+    for (std::size_t k = 0; k < x.branches.size(); ++k)
+      if (x.branches[k].V2 != y.branches[k].V2 || x.branches[k].window_slip != y.branches[k].window_slip ||
+          !same_trace(x.branches[k].after, y.branches[k].after))
+        return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE("run_layer: resumed from any of its checkpoints, a layer records what the uninterrupted run records",
+          "[layer][dem]") {
+  using Stage = ge::LayerCheckpoint::Stage;
+  const gouge::dem::Scene scene = ge::test::tiny_scene();
+  ge::LayerProtocol p = ge::test::tiny_protocol();
+  p.V2 = {3e-3, 1e-2}, p.origins = 2, p.origin_spacing = 0.04;
+  std::int64_t planned = 0;
+  const ge::LayerRecord plain = ge::run_layer(scene, p, [&](const ge::LayerProgress& s) { planned = s.planned; });
+  std::vector<ge::LayerCheckpoint> saved;
+  const ge::LayerRecord with = ge::run_layer(scene, p, {}, {nullptr, [&](const ge::LayerCheckpoint& c) {
+                                                              saved.push_back(c);
+                                                            }});
+  CHECK(same_record(plain, with));  // taking checkpoints does not perturb the run
+  // The end of the pre-shear, origin 0 before and after each branch, origin 1 before its branches and after its
+  // first (not after the layer's last branch).
+  REQUIRE(saved.size() == 6);
+  CHECK(saved[0].stage == Stage::pre_sheared);
+  const std::vector<std::pair<int, std::size_t>> where{{0, 0}, {0, 1}, {0, 2}, {1, 0}, {1, 1}};
+  for (std::size_t k = 1; k < saved.size(); ++k) {
+    CHECK(saved[k].stage == Stage::at_origin);
+    CHECK(saved[k].origin == where[k - 1].first);
+    CHECK(saved[k].branches == where[k - 1].second);
+    CHECK(saved[k].progress.done <= saved[k].progress.planned);
+  }
+  for (std::size_t k = 0; k < saved.size(); ++k) {
+    const ge::LayerCheckpoint& c = saved[k];
+    std::int64_t done = 0, planned_resumed = 0;
+    std::vector<ge::LayerCheckpoint> again;
+    const ge::LayerRecord resumed = ge::run_layer(
+        scene, p,
+        [&](const ge::LayerProgress& s) {
+          done = s.done;
+          planned_resumed = s.planned;
+        },
+        {&c, [&](const ge::LayerCheckpoint& n) { again.push_back(n); }});
+    CHECK(same_record(plain, resumed));
+    CHECK(done == planned_resumed);  // the progress continues where it was and ends complete
+    CHECK(planned_resumed == planned);
+    CHECK(again.size() == saved.size() - k - 1);  // the checkpoints after this one, again
+  }
+
+  SECTION("a checkpoint of another layer, or one that does not fit the protocol, is refused") {
+    ge::LayerCheckpoint other = saved[2];
+    other.record.seed += 1;
+    CHECK_THROWS_AS(ge::run_layer(scene, p, {}, {&other, {}}), gouge::dem::CheckpointError);
+    ge::LayerCheckpoint short_of_origins = saved[4];
+    short_of_origins.record.origins.pop_back();
+    CHECK_THROWS_AS(ge::run_layer(scene, p, {}, {&short_of_origins, {}}), gouge::dem::CheckpointError);
+    ge::LayerProtocol fewer = p;
+    fewer.V2 = {1e-2, 3e-3};
+    CHECK_THROWS_AS(ge::run_layer(scene, fewer, {}, {&saved[2], {}}), gouge::dem::CheckpointError);
+    ge::LayerCheckpoint cut = saved[1];
+    cut.engine.resize(cut.engine.size() / 2);
+    CHECK_THROWS_AS(ge::run_layer(scene, p, {}, {&cut, {}}), gouge::dem::CheckpointError);
+  }
+}
+
+namespace {
+
 // A synthetic campaign: groups at two pressures, three V2 each, `layers` layers with two origins. After the
 // switch H rises by dH (1 - exp(-x / (k_H H))) (slip-controlled), v rises from V1/(2 V2) to 0.5 over
 // D_v = c_v V2 H / sqrt(P) (time-controlled), mu relaxes from mu_peak to mu_ss over D_v; each layer adds a

@@ -3,6 +3,8 @@
 #include "gouge/io/campaign.hpp"
 
 #include <fstream>
+#include <iomanip>
+#include <iterator>
 #include <map>
 #include <set>
 #include <sstream>
@@ -15,6 +17,7 @@
 #include "gouge/io/config.hpp"
 #include "gouge/io/dem_scene.hpp"
 #include "gouge/io/errors.hpp"
+#include "gouge/io/output.hpp"
 #include "gouge_version.hpp"
 
 namespace gouge::io {
@@ -25,6 +28,19 @@ using nlohmann::json;
 namespace {
 
 constexpr const char* layer_format = "gouge-layer-steps-1";
+constexpr const char* checkpoint_format = "gouge-layer-checkpoint-1";
+
+// FNV-1a, 64 bits, as 16 hex digits: the checksum of a checkpoint's engine state.
+std::string fnv1a_hex(const std::string& bytes) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (const char c : bytes) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 1099511628211ull;
+  }
+  std::ostringstream os;
+  os << std::hex << std::setw(16) << std::setfill('0') << h;
+  return os.str();
+}
 
 // One group: its name and records beside what the runner needs (scene, protocol, layers, first seed).
 
@@ -71,7 +87,9 @@ std::string campaign_help() {
     "  uniform_samples 40, trace_slip 0.05 [d]                                             record\n"
     "Outputs: DIR/campaign.json (the resolved groups), DIR/GROUP/layer_SEED.json (one per finished layer,\n"
     "written atomically). Rerunning the same command skips finished layers; a layer file made with another\n"
-    "scene or protocol is refused. A killed run loses at most the layers that were running.\n";
+    "scene or protocol is refused. A running layer checkpoints DIR/GROUP/layer_SEED.resume (atomically, at the\n"
+    "end of its pre-shear, at each time origin and after each branch; removed when its file is written): a\n"
+    "killed run resumes it from there and records what the uninterrupted run records.\n";
 }
 
 namespace {
@@ -258,6 +276,87 @@ fs::path layer_path(const fs::path& out, const CampaignGroup& g, std::uint64_t s
   return out / g.name / ("layer_" + std::to_string(seed) + ".json");
 }
 
+namespace {
+
+// Whether a layer record (layer_json) was made with g's scene and protocol.
+bool same_group(const json& layer, const CampaignGroup& g) {
+  return normalized_scene(layer.value("scene", json())) == normalized_scene(g.scene_record) &&
+         layer.value("protocol", json()) == g.protocol_record;
+}
+
+}  // namespace
+
+fs::path checkpoint_path(const fs::path& out, const CampaignGroup& g, std::uint64_t seed) {
+  return out / g.name / ("layer_" + std::to_string(seed) + ".resume");
+}
+
+void write_layer_checkpoint(const fs::path& path, const CampaignGroup& g, const experiments::LayerCheckpoint& c,
+                            double seconds) {
+  using Stage = experiments::LayerCheckpoint::Stage;
+  const json head{{"format", checkpoint_format},
+                  {"layer", layer_json(g, c.record, seconds)},
+                  {"stage", c.stage == Stage::pre_sheared ? "pre_sheared" : "at_origin"},
+                  {"origin", c.origin},
+                  {"branches", c.branches},
+                  {"settle_slip", c.settle_slip},
+                  {"settle_time", c.settle_time},
+                  {"progress", {{"phase", c.progress.phase}, {"done", c.progress.done}, {"planned", c.progress.planned}}},
+                  {"engine_bytes", c.engine.size()},
+                  {"engine_fnv1a", fnv1a_hex(c.engine)}};
+  atomic_write(path, head.dump() + "\n" + c.engine);
+}
+
+experiments::LayerCheckpoint read_layer_checkpoint(const fs::path& path, const CampaignGroup& g, std::uint64_t seed) {
+  using Stage = experiments::LayerCheckpoint::Stage;
+  const std::string name = "layer checkpoint '" + path.string() + "'";
+  const std::string remedy = ": delete it to run that layer from its start";
+  std::ifstream is(path, std::ios::binary);
+  if (!is) throw InputError(name + " cannot be read" + remedy);
+  experiments::LayerCheckpoint c;
+  try {
+    std::string line;
+    if (!std::getline(is, line)) throw std::runtime_error("it is empty");
+    const json head = json::parse(line);
+    if (head.at("format").get<std::string>() != checkpoint_format)
+      throw std::runtime_error("its format is not " + std::string(checkpoint_format));
+    const json& layer = head.at("layer");
+    if (!same_group(layer, g))
+      throw InputError(name + " was made with another scene or protocol than group " + g.name + " of this campaign" +
+                       remedy);
+    c.record = layer_from_json(layer);
+    c.seconds = layer.at("wall_seconds").get<double>();
+    const std::string stage = head.at("stage").get<std::string>();
+    if (stage != "pre_sheared" && stage != "at_origin") throw std::runtime_error("stage '" + stage + "' is not known");
+    c.stage = stage == "pre_sheared" ? Stage::pre_sheared : Stage::at_origin;
+    c.origin = head.at("origin").get<int>();
+    c.branches = head.at("branches").get<std::size_t>();
+    c.settle_slip = head.at("settle_slip").get<double>();
+    c.settle_time = head.at("settle_time").get<double>();
+    const json& progress = head.at("progress");
+    c.progress = {progress.at("phase").get<std::string>(), progress.at("done").get<std::int64_t>(),
+                  progress.at("planned").get<std::int64_t>()};
+    c.engine.assign(std::istreambuf_iterator<char>(is), std::istreambuf_iterator<char>());
+    const auto bytes = head.at("engine_bytes").get<std::size_t>();
+    if (c.engine.size() != bytes)
+      throw std::runtime_error("its engine state has " + std::to_string(c.engine.size()) + " bytes, its header says " +
+                               std::to_string(bytes));
+    if (fnv1a_hex(c.engine) != head.at("engine_fnv1a").get<std::string>())
+      throw std::runtime_error("its engine state's checksum is not its header's");
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw InputError(name + " is damaged (" + e.what() + ")" + remedy);
+  }
+  dem::Scene scene = g.spec.scene;
+  scene.seed = seed;
+  try {
+    experiments::check_resumable(c, scene, g.spec.protocol);
+  } catch (const dem::CheckpointError& e) {
+    throw InputError(name + " does not fit group " + g.name + " (" + e.what() + ")" + remedy);
+  }
+  return c;
+}
+
 // Whether a finished layer file exists for (g, seed); refuses one made with another scene or protocol.
 bool layer_done(const fs::path& path, const CampaignGroup& g) {
   if (!fs::exists(path)) return false;
@@ -269,8 +368,7 @@ bool layer_done(const fs::path& path, const CampaignGroup& g) {
     throw InputError("layer file '" + path.string() + "' is not readable JSON (" + e.what() +
                      "); move it away to run that layer again");
   }
-  if (j.value("format", "") != layer_format || normalized_scene(j.value("scene", json())) != normalized_scene(g.scene_record) ||
-      j.value("protocol", json()) != g.protocol_record)
+  if (j.value("format", "") != layer_format || !same_group(j, g))
     throw InputError("layer file '" + path.string() + "' was made with another scene or protocol than group " + g.name +
                      " of this campaign; use another --out or move it away");
   return true;

@@ -17,7 +17,7 @@ using nlohmann::json;
 
 CampaignRun plan_campaign(const std::string& campaign_file, const fs::path& out, const std::vector<std::string>& names,
                           std::optional<int> max_layers) {
-  CampaignRun run{read_campaign(campaign_file), {}, {}, out};
+  CampaignRun run{read_campaign(campaign_file), {}, {}, out, {}};
   for (const auto& name : names)
     if (std::none_of(run.groups.begin(), run.groups.end(), [&](const CampaignGroup& g) { return g.name == name; }))
       throw InputError("--group '" + name + "' is not a group of " + campaign_file);
@@ -29,6 +29,16 @@ CampaignRun plan_campaign(const std::string& campaign_file, const fs::path& out,
   run.plan = experiments::plan_layers(run.specs, selected, max_layers, [&](std::size_t g, std::uint64_t seed) {
     return layer_done(layer_path(out, run.groups[g], seed), run.groups[g]);
   });
+  for (const auto& job : run.plan.todo) {
+    const CampaignGroup& g = run.groups[job.group];
+    if (const fs::path c = checkpoint_path(out, g, job.seed); fs::exists(c))
+      run.resume.emplace(layer_tag(run, job), read_layer_checkpoint(c, g, job.seed));
+  }
+  for (const auto& g : run.groups)  // a checkpoint beside a finished layer is left from a run killed in between
+    for (int k = 0; k < g.spec.layers; ++k) {
+      const std::uint64_t seed = g.spec.first_seed + static_cast<std::uint64_t>(k);
+      if (fs::exists(layer_path(out, g, seed))) fs::remove(checkpoint_path(out, g, seed));
+    }
   make_output_dir(out);
   json record = json::array();
   for (const auto& g : run.groups)
@@ -48,6 +58,18 @@ void write_layer(const CampaignRun& run, const experiments::LayerJob& job, const
   const fs::path path = layer_path(run.out, run.groups[job.group], job.seed);
   fs::create_directories(path.parent_path());
   atomic_write(path, layer_json(run.groups[job.group], record, seconds).dump() + "\n");
+  fs::remove(checkpoint_path(run.out, run.groups[job.group], job.seed));
+}
+
+const experiments::LayerCheckpoint* resume_point(const CampaignRun& run, const experiments::LayerJob& job) {
+  const auto it = run.resume.find(layer_tag(run, job));
+  return it == run.resume.end() ? nullptr : &it->second;
+}
+
+void write_checkpoint(const CampaignRun& run, const experiments::LayerJob& job,
+                      const experiments::LayerCheckpoint& checkpoint, double seconds) {
+  write_layer_checkpoint(checkpoint_path(run.out, run.groups[job.group], job.seed), run.groups[job.group], checkpoint,
+                         seconds);
 }
 
 std::size_t layers_remaining(const CampaignRun& run) {

@@ -49,11 +49,28 @@ LayerRunOutcome run_layers(const std::vector<LayerGroupSpec>& groups, const std:
           dem::Scene scene = groups.at(job.group).scene;
           scene.seed = job.seed;
           const auto t0 = std::chrono::steady_clock::now();
-          const LayerRecord r = run_layer(scene, groups[job.group].protocol, [&](const LayerProgress& p) {
+          LayerCheckpoints checkpoints;
+          if (events.resume) {
             std::lock_guard<std::mutex> g(lock);
-            if (events.progress) events.progress(job, worker, p);
-          });
-          const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            checkpoints.resume = events.resume(job);
+          }
+          const double before = checkpoints.resume ? checkpoints.resume->seconds : 0.0;
+          auto elapsed = [&] {
+            return before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          };
+          if (events.checkpoint)
+            checkpoints.save = [&](const LayerCheckpoint& c) {
+              std::lock_guard<std::mutex> g(lock);
+              events.checkpoint(job, c, elapsed());
+            };
+          const LayerRecord r = run_layer(
+              scene, groups[job.group].protocol,
+              [&](const LayerProgress& p) {
+                std::lock_guard<std::mutex> g(lock);
+                if (events.progress) events.progress(job, worker, p);
+              },
+              checkpoints);
+          const double seconds = elapsed();
           std::lock_guard<std::mutex> g(lock);
           if (events.completed) events.completed(job, worker, r, seconds);
           ++out.finished;

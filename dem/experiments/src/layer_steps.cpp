@@ -52,7 +52,8 @@ class TraceBuilder {
     out_.H.push_back(H / k);
     out_.v.push_back(v / k / V_);
   }
-  void start(const dem::Simulation& sim) { slip0_ = sim.slip(), time0_ = sim.time(); }
+  void start(const dem::Simulation& sim) { start(sim.slip(), sim.time()); }
+  void start(double slip, double time) { slip0_ = slip, time0_ = time; }
 
  private:
   Trace& out_;
@@ -232,59 +233,135 @@ GateResult stationarity_correlated(const Trace& tr, double end, double window_sl
   return g;
 }
 
-LayerRecord run_layer(const dem::Scene& scene, const LayerProtocol& p, const LayerObserver& progress) {
+namespace {
+
+// The pre-step means of the origin reached now, at `slip` from the settle's start.
+OriginRecord origin_before(const LayerRecord& rec, const LayerProtocol& p, double slip, const GateResult& drift) {
+  OriginRecord origin;
+  origin.slip = slip;
+  origin.H_before = tail_mean(rec.v1, rec.v1.H, p.before_slip);
+  origin.mu_top_before = tail_mean(rec.v1, rec.v1.mu_top, p.before_slip);
+  origin.mu_bottom_before = tail_mean(rec.v1, rec.v1.mu_bottom, p.before_slip);
+  origin.mu_before = tail_mean(rec.v1, rec.v1.mu, p.before_slip);
+  origin.v_before = tail_mean(rec.v1, rec.v1.v, p.before_slip);
+  origin.drift = drift;
+  return origin;
+}
+
+void require_checkpoint(bool ok, const std::string& what) {
+  if (!ok) throw dem::CheckpointError("layer checkpoint: " + what);
+}
+
+dem::Simulation engine_of(const LayerCheckpoint& c) {
+  std::istringstream is(c.engine, std::ios::in | std::ios::binary);
+  return dem::Simulation::load(is);
+}
+
+}  // namespace
+
+void check_resumable(const LayerCheckpoint& c, const dem::Scene& scene, const LayerProtocol& p) {
+  require_checkpoint(c.record.seed == scene.seed, "it is of the layer of seed " + std::to_string(c.record.seed) +
+                                                      ", not of seed " + std::to_string(scene.seed));
+  require_checkpoint(!c.engine.empty(), "it has no engine state");
+  if (c.stage == LayerCheckpoint::Stage::pre_sheared) {
+    require_checkpoint(c.record.origins.empty() && c.record.v1.x.empty(), "a pre-shear checkpoint with records");
+    return;
+  }
+  require_checkpoint(c.origin >= 0 && c.origin < p.origins, "origin " + std::to_string(c.origin) + " of a protocol of " +
+                                                                std::to_string(p.origins) + " origins");
+  require_checkpoint(c.record.origins.size() == static_cast<std::size_t>(c.origin) + 1,
+                     "origin " + std::to_string(c.origin) + " with " + std::to_string(c.record.origins.size()) +
+                         " origins recorded");
+  const auto& branches = c.record.origins.back().branches;
+  require_checkpoint(c.branches == branches.size() && c.branches <= p.V2.size(),
+                     std::to_string(c.branches) + " branches done of " + std::to_string(p.V2.size()) + " with " +
+                         std::to_string(branches.size()) + " recorded");
+  for (std::size_t b = 0; b < branches.size(); ++b)
+    require_checkpoint(branches[b].V2 == p.V2[b], "a branch to V2 = " + std::to_string(branches[b].V2) +
+                                                      " where the protocol has " + std::to_string(p.V2[b]));
+}
+
+LayerRecord run_layer(const dem::Scene& scene, const LayerProtocol& p, const LayerObserver& progress,
+                      const LayerCheckpoints& checkpoints) {
   validate(p);
   dem::validate(scene);
+  const LayerCheckpoint* from = checkpoints.resume;
+  if (from) check_resumable(*from, scene, p);
   const double dt = scene.dt;
-  LayerRecord rec;
-  rec.seed = scene.seed;
-  LayerProgress state{"prepare", 0, 0};
+  const bool fresh = from == nullptr;
+  const bool settled = from && from->stage == LayerCheckpoint::Stage::at_origin;
+  dem::Simulation sim = fresh ? dem::Simulation(scene) : engine_of(*from);
+  LayerRecord rec = fresh ? LayerRecord{} : from->record;
+  LayerProgress state = fresh ? LayerProgress{"prepare", 0, 0} : from->progress;
+  double settle_start = settled ? from->settle_slip : 0.0, settle_time = settled ? from->settle_time : 0.0;
+  auto save = [&](LayerCheckpoint::Stage stage, int origin, std::size_t branches) {
+    if (!checkpoints.save) return;
+    LayerCheckpoint c;
+    c.stage = stage, c.origin = origin, c.branches = branches;
+    c.settle_slip = settle_start, c.settle_time = settle_time;
+    c.progress = state;
+    c.record = rec;
+    std::ostringstream os(std::ios::out | std::ios::binary);
+    sim.save(os);
+    c.engine = std::move(os).str();
+    checkpoints.save(c);
+  };
   if (progress) progress(state);
-  dem::Simulation sim(scene);
-  prepare(sim);
-  rec.grains = sim.grains();
-  rec.H_prepared = sim.thickness();
 
-  state.phase = "pre-shear";
-  const std::int64_t pre = steps_for(p.prepare_strain * sim.thickness() / p.V_prepare, dt);
-  state.planned = pre + steps_for((p.settle_slip + (p.origins - 1) * p.origin_spacing) / p.V1, dt);
-  if (progress) progress(state);
-  sim.set_wall_velocity(p.V_prepare);
-  for (std::int64_t done = 0; done < pre;) {  // in pieces, for progress
-    const std::int64_t n = std::min<std::int64_t>(pre - done, 20000);
-    sim.step(n);
-    done += n, state.done += n;
+  if (fresh) {
+    rec.seed = scene.seed;
+    prepare(sim);
+    rec.grains = sim.grains();
+    rec.H_prepared = sim.thickness();
+    state.phase = "pre-shear";
+    const std::int64_t pre = steps_for(p.prepare_strain * sim.thickness() / p.V_prepare, dt);
+    state.planned = pre + steps_for((p.settle_slip + (p.origins - 1) * p.origin_spacing) / p.V1, dt);
     if (progress) progress(state);
+    sim.set_wall_velocity(p.V_prepare);
+    for (std::int64_t done = 0; done < pre;) {  // in pieces, for progress
+      const std::int64_t n = std::min<std::int64_t>(pre - done, 20000);
+      sim.step(n);
+      done += n, state.done += n;
+      if (progress) progress(state);
+    }
+    save(LayerCheckpoint::Stage::pre_sheared, 0, 0);
   }
 
-  state.phase = "settle";
-  sim.set_wall_velocity(p.V1);
   TraceBuilder v1(rec.v1, p.V1);
-  v1.start(sim);
-  const double settle_start = sim.slip();
-  shear_at_v1(sim, p, p.settle_slip, v1, progress, state);
-  rec.gate = stationarity(rec.v1, p.gate_slip, p.gate_batches, p.gate_sigma);
-  while (!rec.gate.passed && rec.gate.extensions < p.max_extensions) {
-    state.phase = "gate";
-    state.planned += steps_for(p.extend_slip / p.V1, dt);
-    shear_at_v1(sim, p, p.extend_slip, v1, progress, state);
-    const int ext = rec.gate.extensions + 1;
+  int first_origin = 0;
+  std::size_t first_branch = 0;
+  if (settled) {
+    v1.start(settle_start, settle_time);
+    first_origin = from->origin, first_branch = from->branches;
+  } else {
+    state.phase = "settle";
+    sim.set_wall_velocity(p.V1);
+    v1.start(sim);
+    settle_start = sim.slip(), settle_time = sim.time();
+    shear_at_v1(sim, p, p.settle_slip, v1, progress, state);
     rec.gate = stationarity(rec.v1, p.gate_slip, p.gate_batches, p.gate_sigma);
-    rec.gate.extensions = ext;
+    while (!rec.gate.passed && rec.gate.extensions < p.max_extensions) {
+      state.phase = "gate";
+      state.planned += steps_for(p.extend_slip / p.V1, dt);
+      shear_at_v1(sim, p, p.extend_slip, v1, progress, state);
+      const int ext = rec.gate.extensions + 1;
+      rec.gate = stationarity(rec.v1, p.gate_slip, p.gate_batches, p.gate_sigma);
+      rec.gate.extensions = ext;
+    }
+    rec.origins.push_back(origin_before(rec, p, sim.slip() - settle_start, rec.gate));
+    save(LayerCheckpoint::Stage::at_origin, 0, 0);
   }
 
-  for (int o = 0; o < p.origins; ++o) {
-    state.phase = "settle";
-    if (o > 0) shear_at_v1(sim, p, p.origin_spacing, v1, progress, state);
-    OriginRecord origin;
-    origin.slip = sim.slip() - settle_start;
-    origin.H_before = tail_mean(rec.v1, rec.v1.H, p.before_slip);
-    origin.mu_top_before = tail_mean(rec.v1, rec.v1.mu_top, p.before_slip);
-    origin.mu_bottom_before = tail_mean(rec.v1, rec.v1.mu_bottom, p.before_slip);
-    origin.mu_before = tail_mean(rec.v1, rec.v1.mu, p.before_slip);
-    origin.v_before = tail_mean(rec.v1, rec.v1.v, p.before_slip);
-    origin.drift = o == 0 ? rec.gate : stationarity(rec.v1, p.gate_slip, p.gate_batches, p.gate_sigma);
-    for (double V2 : p.V2) {
+  for (int o = first_origin; o < p.origins; ++o) {
+    if (o > first_origin) {
+      state.phase = "settle";
+      shear_at_v1(sim, p, p.origin_spacing, v1, progress, state);
+      rec.origins.push_back(origin_before(rec, p, sim.slip() - settle_start,
+                                          stationarity(rec.v1, p.gate_slip, p.gate_batches, p.gate_sigma)));
+      save(LayerCheckpoint::Stage::at_origin, o, 0);
+    }
+    for (std::size_t b = o == first_origin ? first_branch : 0; b < p.V2.size(); ++b) {
+      const double V2 = p.V2[b];
       BranchRecord br;
       br.V2 = V2;
       br.window_slip = record_window_slip(p, scene, scene.H, V2);  // the target H: one grid for all layers
@@ -305,9 +382,10 @@ LayerRecord run_layer(const dem::Scene& scene, const LayerProtocol& p, const Lay
         state.done += n;
         if (progress) progress(state);
       }
-      origin.branches.push_back(std::move(br));
+      rec.origins.back().branches.push_back(std::move(br));
+      const bool last = o + 1 == p.origins && b + 1 == p.V2.size();
+      if (!last) save(LayerCheckpoint::Stage::at_origin, o, b + 1);
     }
-    rec.origins.push_back(std::move(origin));
   }
   state.phase = "done";
   if (progress) progress(state);

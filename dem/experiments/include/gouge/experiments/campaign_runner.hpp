@@ -44,10 +44,15 @@ struct LayerPlan {
                                     const std::function<bool(std::size_t group, std::uint64_t seed)>& finished);
 
 // The callbacks of a run, each called under the runner's lock (one at a time) from the worker that ran the
-// layer. completed stores the record (an exception from it fails that layer like an engine failure).
+// layer. completed stores the record (an exception from it fails that layer like an engine failure). A killed
+// run resumes through the other two: resume gives a layer's last checkpoint when there is one (the pointer must
+// stay valid until the layer ends), checkpoint stores each new one with the wall time spent on the layer so far
+// (seconds counts the time before the resumed checkpoint too, as does completed's).
 struct LayerRunEvents {
   std::function<void(const LayerJob&, int worker, const LayerProgress&)> progress;
   std::function<void(const LayerJob&, int worker, const LayerRecord&, double seconds)> completed;
+  std::function<const LayerCheckpoint*(const LayerJob&)> resume;
+  std::function<void(const LayerJob&, const LayerCheckpoint&, double seconds)> checkpoint;
 };
 
 struct LayerRunOutcome {

@@ -5,6 +5,7 @@
 // layers are honest; the time origins on one layer are not independent and are averaged within it.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -126,9 +127,37 @@ using LayerObserver = std::function<void(const LayerProgress&)>;
 // independent, which they are not when the correlation slip exceeds a batch.
 [[nodiscard]] GateResult stationarity_correlated(const Trace& trace, double end, double window_slip, double sigma);
 
-// Prepares a new layer from scene (scene.seed), gates it and records every origin and branch.
-// Throws dem::InvalidParameter for a bad protocol and dem::PhysicsFailure when the engine fails.
+// Where a layer in progress stands, so that a killed run resumes where it was and records exactly what the
+// uninterrupted run records: the engine's checkpoint of the layer (dem::Simulation::save), the record so far and
+// the protocol's position. run_layer takes one at the end of the pre-shear, at every time origin (its pre-step
+// means taken) and after every branch but the layer's last.
+struct LayerCheckpoint {
+  enum class Stage { pre_sheared, at_origin };
+  Stage stage = Stage::pre_sheared;
+  int origin = 0;            // at_origin: the origin being recorded; it is record.origins.back()
+  std::size_t branches = 0;  // at_origin: its branches recorded so far (record.origins.back().branches)
+  double settle_slip = 0.0, settle_time = 0.0;  // at_origin: the layer's slip and time when the settle began
+  LayerProgress progress;
+  LayerRecord record;
+  std::string engine;        // the layer's dem::Simulation::save
+  double seconds = 0.0;      // the wall time spent on the layer before this point (the runner's, not run_layer's)
+};
+
+// A layer's checkpoints: resume (when set) is where the run starts; save (when set) receives every new one.
+struct LayerCheckpoints {
+  const LayerCheckpoint* resume = nullptr;
+  std::function<void(const LayerCheckpoint&)> save;
+};
+
+// Throws dem::CheckpointError unless run_layer can continue the checkpoint under this scene (its seed) and
+// protocol (its origins and V2s); the engine state itself is checked when it is loaded.
+void check_resumable(const LayerCheckpoint& checkpoint, const dem::Scene& scene, const LayerProtocol& protocol);
+
+// Prepares a new layer from scene (scene.seed), gates it and records every origin and branch; or continues
+// one from checkpoints.resume. Throws dem::InvalidParameter for a bad protocol, dem::CheckpointError for a
+// checkpoint that is not of this layer and protocol (check_resumable) or whose engine state is damaged, and
+// dem::PhysicsFailure when the engine fails.
 [[nodiscard]] LayerRecord run_layer(const dem::Scene& scene, const LayerProtocol& protocol,
-                                    const LayerObserver& progress = {});
+                                    const LayerObserver& progress = {}, const LayerCheckpoints& checkpoints = {});
 
 }  // namespace gouge::experiments

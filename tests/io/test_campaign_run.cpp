@@ -139,7 +139,7 @@ TEST_CASE("campaign checkpoints: a killed layer resumes and records what the uni
     refused(bytes.substr(0, bytes.size() - 10), "bytes, its header says");
     std::string flipped = bytes;
     flipped[flipped.size() - 100] = static_cast<char>(flipped[flipped.size() - 100] ^ 0x10);
-    refused(flipped, "checksum");
+    refused(flipped, "CRC-32");
     refused("{\"format\": \"gouge", "is damaged");
     refused("", "it is empty");
     std::ofstream(resume, std::ios::binary) << bytes;

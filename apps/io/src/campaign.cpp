@@ -3,7 +3,6 @@
 #include "gouge/io/campaign.hpp"
 
 #include <fstream>
-#include <iomanip>
 #include <iterator>
 #include <map>
 #include <set>
@@ -14,6 +13,7 @@
 #include "toml_text.hpp"
 
 #include "gouge/dem/errors.hpp"
+#include "gouge/dem/simulation.hpp"
 #include "gouge/io/config.hpp"
 #include "gouge/io/dem_scene.hpp"
 #include "gouge/io/errors.hpp"
@@ -30,17 +30,6 @@ namespace {
 constexpr const char* layer_format = "gouge-layer-steps-1";
 constexpr const char* checkpoint_format = "gouge-layer-checkpoint-1";
 
-// FNV-1a, 64 bits, as 16 hex digits: the checksum of a checkpoint's engine state.
-std::string fnv1a_hex(const std::string& bytes) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (const char c : bytes) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 1099511628211ull;
-  }
-  std::ostringstream os;
-  os << std::hex << std::setw(16) << std::setfill('0') << h;
-  return os.str();
-}
 
 // One group: its name and records beside what the runner needs (scene, protocol, layers, first seed).
 
@@ -301,8 +290,7 @@ void write_layer_checkpoint(const fs::path& path, const CampaignGroup& g, const 
                   {"settle_slip", c.settle_slip},
                   {"settle_time", c.settle_time},
                   {"progress", {{"phase", c.progress.phase}, {"done", c.progress.done}, {"planned", c.progress.planned}}},
-                  {"engine_bytes", c.engine.size()},
-                  {"engine_fnv1a", fnv1a_hex(c.engine)}};
+                  {"engine_bytes", c.engine.size()}};
   atomic_write(path, head.dump() + "\n" + c.engine);
 }
 
@@ -340,8 +328,8 @@ experiments::LayerCheckpoint read_layer_checkpoint(const fs::path& path, const C
     if (c.engine.size() != bytes)
       throw std::runtime_error("its engine state has " + std::to_string(c.engine.size()) + " bytes, its header says " +
                                std::to_string(bytes));
-    if (fnv1a_hex(c.engine) != head.at("engine_fnv1a").get<std::string>())
-      throw std::runtime_error("its engine state's checksum is not its header's");
+    std::istringstream engine(c.engine, std::ios::in | std::ios::binary);
+    (void)dem::Simulation::load(engine);  // every count checked, the payload's CRC-32 against its header's
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {

@@ -173,8 +173,8 @@ public:
     /// Binary, versioned, complete (scene, all particle state, walls, contact store, counters). A loaded
     /// simulation continues bit-identically to the uninterrupted one (same thread count; in practice any).
     void save(std::ostream& out) const;
-    /// Throws CheckpointError on a bad stream: every count and index is checked against the sizes before use. (A
-    /// flipped bit in a value that stays valid is not detected: a checksum is the business of whoever stores the file.)
+    /// Throws CheckpointError on a bad stream: every count and index is checked against the sizes before use, and
+    /// the payload against the CRC-32 in its header (streams of versions 1 to 3 have none).
     [[nodiscard]] static Simulation load(std::istream& in);
 
     [[nodiscard]] const Scene& scene() const noexcept;

@@ -44,14 +44,14 @@ struct CampaignGroup {
 // The checkpoint of a layer in progress, DIR/GROUP/layer_SEED.resume beside its record to be: written atomically at
 // every point run_layer can resume from and removed once the layer's record is written. One JSON line (format
 // "gouge-layer-checkpoint-1": the record so far as layer_json with the wall time so far, the protocol's position,
-// the engine state's size and FNV-1a hash), then the engine's binary checkpoint (dem::Simulation::save).
+// the engine state's size), then the engine's binary checkpoint (dem::Simulation::save, with its own CRC-32).
 [[nodiscard]] std::filesystem::path checkpoint_path(const std::filesystem::path& out, const CampaignGroup& g,
                                                     std::uint64_t seed);
 void write_layer_checkpoint(const std::filesystem::path& path, const CampaignGroup& g,
                             const experiments::LayerCheckpoint& checkpoint, double seconds);
 // A checkpoint read back for the layer of g and seed (its seconds: the wall time spent on the layer before it).
-// InputError naming the file when it is damaged (truncated, not the format, an engine state whose size or hash
-// differs from the header's), was made with another scene or protocol, or does not fit the protocol
+// InputError naming the file when it is damaged (truncated, not the format, an engine state of another size than
+// the header's or that dem::Simulation::load refuses), was made with another scene or protocol, or does not fit the protocol
 // (experiments::check_resumable): the message says to delete it, which runs that layer from its start.
 [[nodiscard]] experiments::LayerCheckpoint read_layer_checkpoint(const std::filesystem::path& path,
                                                                  const CampaignGroup& g, std::uint64_t seed);

@@ -45,6 +45,22 @@ PY
 [ "$(head -1 a/step.csv)" = "x,mu,mu_err,H,H_err" ] || fail "refit step.csv header: $(head -1 a/step.csv)"
 /usr/bin/python3 -c "import json,sys; j=json.load(open(sys.argv[1])); assert not {'Dc_mu_bottom','fit_v_mean','Dc_v','mu_bottom_before'} & set(j)" a/fit.json || fail "refit: momentum keys should be absent"
 
+# 1b. --quick with --set: the user's value of a preset key replaces the preset's (step.realizations=4 ->
+# 2, the layer made tiny), the preset's other keys stay (step.profile_bins=6); a key the user sets twice is refused.
+"$gouge" dem step --quick --set step.realizations=2 --set geometry.L=4 --set geometry.H=3 --set preparation.max_time=600 \
+  --set preparation.settle_time=10 --set step.V1=1e-4 --set step.prepare_strain=0.2 --set step.wait_tau=1 \
+  --set step.record_tau=3 --set step.samples=12 --out q --threads 1 > q.log 2>&1 || { cat q.log; fail "--quick with --set"; }
+/usr/bin/python3 - q/fit.json q/request.json <<'PY' || fail "--quick with --set: the user's keys must win"
+import json, sys
+j, r = (json.load(open(p)) for p in sys.argv[1:3])
+assert j["realizations"] == 2, j["realizations"]
+p = j["parameters"]
+assert p["step"]["samples"] == 12 and p["step"]["profile_bins"] == 6 and p["geometry"]["L"] == 4, p
+assert "step.realizations=4" not in r["overrides"] and r["overrides"].count("step.realizations=2") == 1, r
+PY
+"$gouge" dem step --quick --set step.realizations=2 --set step.realizations=3 --out q2 > q2.log 2>&1; rc=$?
+[ $rc -eq 2 ] && grep -q "both set key 'step.realizations'" q2.log && [ ! -e q2 ] || { cat q2.log; fail "--quick: a key set twice by --set: exit $rc"; }
+
 # 2. Bad input: one message naming the key, exit 2, nothing written.
 check_bad() {  # expected-substring, args...
   local want=$1; shift

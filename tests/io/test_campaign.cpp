@@ -49,6 +49,19 @@ TEST_CASE("campaign: groups with the base scene, the overrides and the protocol"
   fs::remove_all(dir);
 }
 
+TEST_CASE("campaign: a group's set replaces the campaign's set of the same key and keeps the others", "[io]") {
+  const auto dir = campaign_dir("groupset", "V1 = 1e-3\n");
+  std::ofstream(dir / "c.toml", std::ios::app)
+      << "[[group]]\nname = \"h\"\nV2 = [1e-2]\nset = [\"loading.P=3e-2\", \"geometry.L=6\"]\n";
+  const auto groups = io::read_campaign(dir / "c.toml");
+  REQUIRE(groups.size() == 2);
+  CHECK(groups[0].spec.scene.P == 2e-2);
+  CHECK(groups[1].spec.scene.P == 3e-2);
+  CHECK(groups[1].spec.scene.L == 6.0);
+  CHECK(groups[0].spec.scene.L == 5.0);
+  fs::remove_all(dir);
+}
+
 TEST_CASE("campaign: an unknown protocol key is refused naming it", "[io]") {
   const auto dir = campaign_dir("bad", "settle_slipp = 1\n");
   try {

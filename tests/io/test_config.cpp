@@ -5,6 +5,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "gouge/io/config.hpp"
 #include "gouge/io/errors.hpp"
@@ -72,6 +74,22 @@ TEST_CASE("config: wrong types, unknown keys, bad overrides and choices are refu
   CHECK_THROWS_AS(Config::load(std::nullopt, {"x=1", "x=2"}), InputError);
   CHECK_THROWS_AS(Config::load(std::filesystem::path("/nonexistent/scene.toml"), {}), InputError);
   CHECK_THROWS_AS(Config::load(scene_file("bad", "x = = 1\n"), {}), InputError);
+}
+
+TEST_CASE("config: a preset's keys give way to the user's overrides of the same key, a table or a key below", "[io]") {
+  using gouge::io::with_preset;
+  const std::vector<std::string> preset{"step.V1=1e-3", "step.realizations=4", "geometry.L=6", "loading.P=1e-2"};
+  CHECK(with_preset(preset, {}) == preset);
+  CHECK(with_preset(preset, {"step.realizations=2", "geometry={ L = 4 }", "loading.P.unit=x"}) ==
+        std::vector<std::string>{"step.V1=1e-3", "step.realizations=2", "geometry={ L = 4 }", "loading.P.unit=x"});
+  CHECK(with_preset(preset, {"step.V=1"}) == std::vector<std::string>{"step.V1=1e-3", "step.realizations=4", "geometry.L=6",
+                                                                       "loading.P=1e-2", "step.V=1"});  // not a prefix key
+  Config cfg = Config::load(std::nullopt, with_preset(preset, {"step.realizations=2"}));
+  CHECK(cfg.integer("step.realizations", 0) == 2);
+  CHECK(cfg.number("step.V1", 0.0) == 1e-3);
+  // The user's own key given twice stays an error of Config::load.
+  CHECK_THROWS_AS(Config::load(std::nullopt, with_preset(preset, {"step.realizations=2", "step.realizations=3"})),
+                  InputError);
 }
 
 TEST_CASE("config: quantities in SI from a string or a table, with the unit checked", "[io]") {

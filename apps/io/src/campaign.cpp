@@ -62,7 +62,8 @@ std::string campaign_help() {
     "  set = [\"KEY=VALUE\", ...]  scene overrides for every group\n"
     "  [protocol]                 layer-protocol keys for every group (below)\n"
     "  [[group]]                  one or more: name (letters, digits, _ -), layers (>= 1), first_seed (>= 0),\n"
-    "                             and optionally scene, set (appended), and any protocol key (overrides)\n"
+    "                             and optionally scene, set (after the campaign's: a key in both takes the\n"
+    "                             group's value), and any protocol key (overrides)\n"
     "Protocol keys (DEM units; docs/velocity-step.md):\n"
     "  V_prepare 3e-3, prepare_strain 1, V1 1e-4, settle_slip 3 [d]     preparation, then at V1\n"
     "  gate_slip 1 [d], gate_batches 10, gate_sigma 2, extend_slip 1 [d], max_extensions 2   stationarity gate\n"
@@ -190,9 +191,8 @@ std::vector<CampaignGroup> read_campaign(const fs::path& file) {
       if (!g.at("scene").is_string()) throw InputError("campaign key '" + ctx + "scene' = " + detail::toml_text(g.at("scene")) + ": allowed a file name");
       gscene = base / g.at("scene").as_string().str;
     }
-    std::vector<std::string> gset = set;
-    if (g.contains("set"))
-      for (auto& s : string_array(g.at("set"), ctx + "set")) gset.push_back(s);
+    // The group's set after the campaign's: a key both give takes the group's value.
+    const std::vector<std::string> gset = g.contains("set") ? with_preset(set, string_array(g.at("set"), ctx + "set")) : set;
     out.spec.protocol = defaults;
     apply_protocol(out.spec.protocol, g, ctx, group_keys);
     try {

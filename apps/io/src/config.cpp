@@ -39,7 +39,26 @@ toml::value read_toml_file(const std::filesystem::path& file, const std::string&
   }
 }
 
+// Whether two dotted keys name the same value, or one a table holding the other ("step" and "step.V1").
+bool keys_overlap(const std::string& a, const std::string& b) {
+  return a == b || a.rfind(b + ".", 0) == 0 || b.rfind(a + ".", 0) == 0;
+}
+
+// The key of an override "KEY=VALUE" (the whole text if it has no '=').
+std::string override_key(const std::string& o) { return o.substr(0, o.find('=')); }
+
 }  // namespace
+
+std::vector<std::string> with_preset(const std::vector<std::string>& preset, const std::vector<std::string>& overrides) {
+  std::vector<std::string> out;
+  for (const auto& p : preset) {
+    bool replaced = false;
+    for (const auto& o : overrides) replaced = replaced || keys_overlap(override_key(p), override_key(o));
+    if (!replaced) out.push_back(p);
+  }
+  out.insert(out.end(), overrides.begin(), overrides.end());
+  return out;
+}
 
 bool Range::contains(double v) const {
   if (!std::isfinite(v)) return false;
@@ -99,7 +118,7 @@ Config Config::load(const std::optional<std::filesystem::path>& file, const std:
     if (o.find_first_of("\n\r") != std::string::npos)
       throw InputError("--set '" + o + "' spans several lines: give one KEY=VALUE per --set");
     for (const auto& [k, before] : given)
-      if (k == key || k.rfind(key + ".", 0) == 0 || key.rfind(k + ".", 0) == 0)
+      if (keys_overlap(k, key))
         throw InputError("--set '" + o + "' and --set '" + before + "' both set key '" + (k.size() < key.size() ? k : key) +
                          "': give each key once");
     given.emplace(key, o);

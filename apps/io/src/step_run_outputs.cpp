@@ -88,8 +88,7 @@ StepRunDir open_step_run(const std::string& scene, const std::vector<std::string
     request = read_step_request(dir, flag);
   else if (!scene.empty())
     request.scene_file = scene;
-  const auto& keys = quick_step_overrides();
-  if (quick && again.empty()) request.overrides.insert(request.overrides.begin(), keys.begin(), keys.end());
+  if (quick && again.empty()) request.overrides = with_preset(quick_step_overrides(), request.overrides);
   StepRunDir r{dir, request, resolve_step_scene(request.scene_file, request.overrides), {}};
   if (again.empty()) start_step_dir(dir, r.request);
   if (!refit.empty())

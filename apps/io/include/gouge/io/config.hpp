@@ -29,6 +29,12 @@ struct Range {
   static Range any() { return {}; }
 };
 
+// A preset's overrides and the user's --set texts as one list for Config::load: each preset KEY=VALUE whose key the
+// user sets (the same key, a table above it or a key below it) is left out, so the user's value wins; the rest of
+// the preset comes first, then the user's overrides as given (a key the user sets twice stays an error of load).
+[[nodiscard]] std::vector<std::string> with_preset(const std::vector<std::string>& preset,
+                                                   const std::vector<std::string>& overrides);
+
 // Flattened scene: every leaf of the TOML document under its dotted key ("slider.C"). Keys that are
 // read are marked; reject_unknown() names the first key nobody asked for (a typo, usually).
 class Config {

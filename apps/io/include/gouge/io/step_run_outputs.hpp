@@ -22,7 +22,8 @@
 namespace gouge::io {
 
 // --quick: a small layer and a short protocol that shows a velocity step within minutes on a laptop (L = 6 d,
-// H ≈ 6 d, P = 1e-2, tau_guess ~ 60; V1 = 1e-3 -> V2 = 1e-2, 4 realizations), as overrides that go before --set.
+// H ≈ 6 d, P = 1e-2, tau_guess ~ 60; V1 = 1e-3 -> V2 = 1e-2, 4 realizations), as overrides before the user's --set;
+// a --set of one of these keys replaces it (with_preset).
 [[nodiscard]] const std::vector<std::string>& quick_step_overrides();
 
 // What a run was asked for: the scene file as given ("" for none), the overrides, and the scene file to read
@@ -52,11 +53,11 @@ struct StepRecords {
 };
 [[nodiscard]] StepRecords read_step_records(const std::filesystem::path& dir, int realizations);
 
-// A run directory opened for a new run (in out: the scene file and the overrides, with --quick's keys before them),
-// to continue (resume: its request and its checkpoint, if one was written) or to fit again (refit: its request and
-// records): the directory, the request, the resolved scene and what was recorded so far (nothing for a new run).
-// InputError for every refusal (resume and refit together, a directory that is not a step run, a new run where
-// one is, a scene key out of range).
+// A run directory opened for a new run (in out: the scene file and the overrides, with --quick's keys before them
+// but for those the overrides set), to continue (resume: its request and its checkpoint, if one was written) or to
+// fit again (refit: its request and records): the directory, the request, the resolved scene and what was recorded
+// so far (nothing for a new run). InputError for every refusal (resume and refit together, a directory that is not
+// a step run, a new run where one is, a scene key out of range).
 struct StepRunDir {
   std::filesystem::path dir;
   StepRequest request;

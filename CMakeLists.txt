@@ -37,6 +37,7 @@ if(GOUGE_BUILD_TESTS)
 endif()
 
 include(GougeWarnings)
+include(GougeLibrary)
 include(GougeVersion)
 
 add_subdirectory(friction)

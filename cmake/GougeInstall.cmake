@@ -7,19 +7,12 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-# gouge_warnings is not exported: every library links it as $<BUILD_INTERFACE:...> (GougeWarnings.cmake).
-set(_gouge_export gouge_friction gouge_slider gouge_analysis gouge_dem gouge_experiments gouge_lammps)
-set_target_properties(gouge_friction PROPERTIES EXPORT_NAME friction)
-set_target_properties(gouge_slider PROPERTIES EXPORT_NAME slider)
-set_target_properties(gouge_analysis PROPERTIES EXPORT_NAME analysis)
-set_target_properties(gouge_dem PROPERTIES EXPORT_NAME dem)
-set_target_properties(gouge_experiments PROPERTIES EXPORT_NAME experiments)
-set_target_properties(gouge_lammps PROPERTIES EXPORT_NAME lammps)
-set(_gouge_headers friction slider dem/analysis dem dem/experiments dem/lammps)
-if(TARGET gouge_io)  # built with the command line (GOUGE_BUILD_CLI): it needs toml11 and nlohmann-json
-  list(APPEND _gouge_export gouge_io)
-  set_target_properties(gouge_io PROPERTIES EXPORT_NAME io)
-  list(APPEND _gouge_headers apps/io)
+# The libraries of gouge_add_library (GougeLibrary.cmake), each with the folder of its include/. gouge_warnings is
+# not exported: every library links it as $<BUILD_INTERFACE:...> (GougeWarnings.cmake).
+get_property(_gouge_export GLOBAL PROPERTY GOUGE_LIBRARIES)
+get_property(_gouge_headers GLOBAL PROPERTY GOUGE_LIBRARY_DIRS)
+# gouge::io is built with the command line (GOUGE_BUILD_CLI): it needs toml11 and nlohmann-json.
+if(TARGET gouge_io)
   set(GOUGE_EXPORTS_IO ON)
 else()
   set(GOUGE_EXPORTS_IO OFF)

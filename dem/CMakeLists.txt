@@ -5,7 +5,7 @@ add_subdirectory(analysis)
 add_subdirectory(experiments)
 add_subdirectory(lammps)
 
-add_library(gouge_dem
+gouge_add_library(dem SOURCES
   src/scene.cpp
   src/simulation.cpp
   src/step.cpp
@@ -18,17 +18,10 @@ add_library(gouge_dem
   src/integrator.cpp
   src/pair/kernel.cpp
   src/parallel/schedule.cpp
+  PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
+  PRIVATE ZLIB::ZLIB  # zlib's crc32: the checkpoints' checksum (src/checkpoint.cpp), never in a public header
 )
-add_library(gouge::dem ALIAS gouge_dem)
-target_compile_features(gouge_dem PUBLIC cxx_std_20)
 target_include_directories(gouge_dem PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_include_directories(gouge_dem PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
-target_link_libraries(gouge_dem PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
-target_link_libraries(gouge_dem PRIVATE $<BUILD_INTERFACE:gouge_warnings>)
-# zlib's crc32: the checkpoints' checksum (src/checkpoint.cpp), never in a public header.
-target_link_libraries(gouge_dem PRIVATE ZLIB::ZLIB)
 # GOUGE_DEM_CLONES (top level) selects the pair kernel's instruction-set clones (dem/src/isa.hpp).
 target_compile_definitions(gouge_dem PRIVATE $<$<NOT:$<BOOL:${GOUGE_DEM_CLONES}>>:GOUGE_DEM_NO_CLONES>)
 # Eigen at -O0 is ~100x slower than optimised code, which makes Debug runs of the physics tests take

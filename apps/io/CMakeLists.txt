@@ -2,7 +2,7 @@
 # gouge::io — the files of gouge: scenes (TOML with --set overrides) read into the libraries' parameter structs,
 # the JSON records and summaries, atomic output sets. The one layer whose job is files (the libraries read and
 # write none); the command line and the Python module read a scene or a params.json through it.
-add_library(gouge_io
+gouge_add_library(io SOURCES
   src/config.cpp
   src/output.cpp
   src/params.cpp
@@ -25,14 +25,9 @@ add_library(gouge_io
   src/fit_layers.cpp
   src/sweep_run.cpp
   src/campaign_run.cpp
+  PUBLIC gouge::experiments gouge::analysis gouge::dem gouge::slider gouge::friction nlohmann_json::nlohmann_json
+  PRIVATE toml11::toml11
+          gouge::lammps  # the LAMMPS deck directory (lammps_export.hpp)
 )
-add_library(gouge::io ALIAS gouge_io)
-target_compile_features(gouge_io PUBLIC cxx_std_20)
-target_include_directories(gouge_io PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
 target_include_directories(gouge_io PRIVATE $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>)  # gouge_version.hpp
 add_dependencies(gouge_io gouge_version_header)
-target_link_libraries(gouge_io PUBLIC gouge::experiments gouge::analysis gouge::dem gouge::slider gouge::friction nlohmann_json::nlohmann_json
-                               PRIVATE toml11::toml11 $<BUILD_INTERFACE:gouge_warnings>)
-target_link_libraries(gouge_io PRIVATE gouge::lammps)  # the LAMMPS deck directory (lammps_export.hpp)

@@ -5,7 +5,7 @@
 # averages, and the velocity-profile and snapshot observers. Kept out of gouge::dem so that the engine
 # depends on Eigen and OpenMP only, and the fits (GSL) stay in gouge::analysis. gouge::friction (header-only)
 # gives the granular scales (the inertial number).
-add_library(gouge_experiments
+gouge_add_library(experiments SOURCES
   src/velocity_step.cpp
   src/step_run.cpp
   src/step_schedule.cpp
@@ -19,12 +19,7 @@ add_library(gouge_experiments
   src/layer_steps.cpp
   src/campaign.cpp
   src/branch_origins.cpp
+  PUBLIC gouge::dem gouge::analysis
+  # zlib's crc32: the run checkpoints' checksum and the CRC of the outputs a run appends to (src/shear_run.cpp).
+  PRIVATE gouge::friction ZLIB::ZLIB
 )
-add_library(gouge::experiments ALIAS gouge_experiments)
-target_compile_features(gouge_experiments PUBLIC cxx_std_20)
-target_include_directories(gouge_experiments PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
-target_link_libraries(gouge_experiments PUBLIC gouge::dem gouge::analysis PRIVATE gouge::friction $<BUILD_INTERFACE:gouge_warnings>)
-# zlib's crc32: the run checkpoints' checksum and the CRC of the outputs a run appends to (src/shear_run.cpp).
-target_link_libraries(gouge_experiments PRIVATE ZLIB::ZLIB)

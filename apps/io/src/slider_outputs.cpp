@@ -17,14 +17,9 @@ using nlohmann::json;
 
 namespace {
 
+// The units of a summary's numbers: the spring-block's (single slips, cycles) and the scene's (quasi-static).
 constexpr const char* units_note = "dimensionless: time s = Omega t, length in N/(M Omega^2), v in N/(M Omega)";
-
-void add_solver(json& j, const SliderScene& sc) {
-  j["method"] = std::string(sl::name(sc.method));
-  j["rtol"] = sc.tol.rtol;
-  j["atol"] = sc.tol.atol;
-  j["max_steps"] = sc.tol.max_steps;
-}
+constexpr const char* scene_units_note = "the scene's: time, length (D_c, slip), velocity = length/time, slider.k in 1/length";
 
 // One CSV row of numbers as shortest round-trip decimals (without its line end).
 std::ostream& row(std::ostream& os, std::initializer_list<double> values) {
@@ -36,8 +31,15 @@ std::ostream& row(std::ostream& os, std::initializer_list<double> values) {
   return os;
 }
 
-// summary.json with the inputs every summary records.
-void write_summary(OutputSet& out, json& j, const SliderProvenance& from, const json& law_source) {
+// summary.json: j with what every summary records, the solver (method and tolerances), the units of its numbers
+// and the inputs.
+void write_summary(OutputSet& out, json& j, const SliderScene& sc, const char* units, const SliderProvenance& from,
+                   const json& law_source) {
+  j["method"] = std::string(sl::name(sc.method));
+  j["rtol"] = sc.tol.rtol;
+  j["atol"] = sc.tol.atol;
+  j["max_steps"] = sc.tol.max_steps;
+  j["units"] = units;
   add_provenance(j, from.inputs, from.cfg, law_source);
   out.write_json("summary.json", j);
 }
@@ -96,11 +98,9 @@ void write_single(const std::filesystem::path& dir, const SliderScene& sc, const
       j["C"] = nullptr;
       j["kappa"] = nullptr;
     }
-    add_solver(j, sc);
     j["max_time"] = sc.tol.max_time;
     j["jacobian_I_eps"] = sc.tol.jacobian_I_eps;
     j["samples"] = sc.trajectory ? static_cast<long>(trajectory.size()) : 0L;
-    j["units"] = units_note;
     if (!sc.physical.is_null()) {
       json p = sc.physical;
       const double L = p["length_unit_m"], T = p["time_unit_s"];
@@ -109,7 +109,7 @@ void write_single(const std::filesystem::path& dir, const SliderScene& sc, const
       p["v_max_m_per_s"] = r.v_max * L / T;
       j["physical"] = p;
     }
-    write_summary(out, j, from, from.law_source);
+    write_summary(out, j, sc, units_note, from, from.law_source);
   }
   out.commit();
 }
@@ -143,10 +143,8 @@ void write_cycles(const std::filesystem::path& dir, const SliderScene& sc, const
     j["mu_s"] = sc.mu_s;
     j["kappa"] = sc.kappa;
     add_law(j, sc);
-    add_solver(j, sc);
     j["stick_rule"] = "stick while -x < mu_s (x' = -v0, friction reactive mu = -x); re-slip at -x = mu_s with mu = mu_s";
-    j["units"] = units_note;
-    write_summary(out, j, from, from.law_source);
+    write_summary(out, j, sc, units_note, from, from.law_source);
   }
   out.commit();
 }
@@ -172,9 +170,7 @@ void write_quasi_static(const std::filesystem::path& dir, const SliderScene& sc,
       v_max = std::max(v_max, s.v);
     }
     j.update({{"mu_max", mu_max}, {"mu_min", mu_min}, {"v_max", v_max}});
-    add_solver(j, sc);
-    j["units"] = "the scene's: time, length (D_c, slip), velocity = length/time, slider.k in 1/length";
-    write_summary(out, j, from, nullptr);
+    write_summary(out, j, sc, scene_units_note, from, nullptr);
   }
   out.commit();
 }

@@ -6,10 +6,9 @@ against V2 for each evolution law, (b) the relaxation curves mu(slip) at the sma
 Usage: /usr/bin/python3 examples/plot_velocity_step.py DIR   (reads DIR/velocity_step.csv and
 DIR/relaxation.csv, writes DIR/velocity_step.png). Needs python3-matplotlib.
 """
-import os
 import sys
 
-from plotting import plt, read_csv, run
+from plotting import plt, read_csv, run, save_png
 
 
 def main(out):
@@ -40,9 +39,7 @@ def main(out):
     b.legend(fontsize=7)
     b.grid(True, lw=0.3)
     fig.tight_layout()
-    tmp = out / ".velocity_step.png.partial"
-    fig.savefig(tmp, dpi=110, format="png")
-    os.replace(tmp, out / "velocity_step.png")
+    save_png(fig, out / "velocity_step.png", dpi=110)
     return 0
 
 

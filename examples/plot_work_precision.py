@@ -7,10 +7,9 @@ Usage: /usr/bin/python3 examples/plot_work_precision.py DIR   (reads DIR/work_pr
 DIR/work_precision.png). Needs Debian's python3-matplotlib, hence /usr/bin/python3.
 """
 import math
-import os
 import sys
 
-from plotting import plt, read_csv, run
+from plotting import plt, read_csv, run, save_png
 
 
 def main(out):
@@ -43,9 +42,7 @@ def main(out):
     fig.legend(list(handles.values()), list(handles.keys()), loc="lower center", ncol=len(handles), fontsize=8)
     fig.suptitle("gouge bench slider: work-precision (error = max of stop-time, slip and trajectory errors)")
     fig.tight_layout(rect=(0, 0.04, 1, 1))
-    tmp = out / ".work_precision.png.partial"
-    fig.savefig(tmp, dpi=110, format="png")
-    os.replace(tmp, out / "work_precision.png")
+    save_png(fig, out / "work_precision.png", dpi=110)
     return 0
 
 

@@ -1,11 +1,13 @@
 # SPDX-License-Identifier: MIT
 """Shared start of the examples/plot_*.py scripts: the headless matplotlib backend, the one-argument
-command line (`plot_X.py DIR`) and reading a run's CSV and JSON outputs with one clear message.
+command line (`plot_X.py DIR`), reading a run's CSV and JSON outputs with one clear message, and writing a PNG
+whole or not at all.
 
 Each script is run as `/usr/bin/python3 examples/plot_X.py DIR`, so this module is found next to it.
 """
 import csv
 import json
+import os
 import sys
 from pathlib import Path
 
@@ -44,6 +46,14 @@ def read_json(path):
         return json.loads(Path(path).read_text())
     except (OSError, ValueError) as e:
         raise InputError(f"{path}: {e}") from e
+
+
+def save_png(fig, path, dpi):
+    """fig as the PNG path, whole or not at all: written beside it as .NAME.partial, then renamed."""
+    path = Path(path)
+    tmp = path.with_name(f".{path.name}.partial")
+    fig.savefig(tmp, dpi=dpi, format="png")
+    os.replace(tmp, path)
 
 
 def run(name, main, argv, doc):

@@ -39,6 +39,18 @@ def val(r, k):
     return v if isinstance(v, float) and math.isfinite(v) else float("nan")
 
 
+def finish(fig, ax, path, xlabel, ylabel, log_y=True):
+    """ax on log axes (x, and y unless log_y is False) with its labels and legend; fig written to path."""
+    ax.set_xscale("log")
+    if log_y:
+        ax.set_yscale("log")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=130)
+
+
 def main(d):
     d = Path(d)
     rows = rows_of(d / "sweep.csv")
@@ -100,13 +112,7 @@ def main(d):
             k = sum(t * math.sqrt(p) for t, p in zip(taus, ps)) / len(ps)
             pl = [min(ps) / 2, max(ps) * 2]
             ax.plot(pl, [k / math.sqrt(p) for p in pl], "--", lw=0.8, color=color, label=rf"$\tau P^{{1/2}}$ = {k:.3g} (H ≈ {h:g})")
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    ax.set_xlabel("P")
-    ax.set_ylabel(rf"$\tau = D_c / V_2$ (from {LABEL})")
-    ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(d / "fig3a.png", dpi=130)
+    finish(fig, ax, d / "fig3a.png", "P", rf"$\tau = D_c / V_2$ (from {LABEL})")
 
     # Fig. 3b: D_c / H against V2 sqrt(m/(P d^3))
     fig, ax = plt.subplots(figsize=(4.6, 3.8))
@@ -120,13 +126,7 @@ def main(d):
     c = params.get("c") or 1.0
     xl = [min(allx) / 1.5, max(allx) * 1.5]
     ax.plot(xl, [c * x for x in xl], "k-", lw=0.8, label=rf"$D_c/H = c\,V_2\sqrt{{m/Pd^3}}$, c = {c:.3g}")
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    ax.set_xlabel(r"$V_2 \sqrt{m/(P d^3)}$")
-    ax.set_ylabel(rf"$D_c / H$ (from {LABEL})")
-    ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(d / "fig3b.png", dpi=130)
+    finish(fig, ax, d / "fig3b.png", r"$V_2 \sqrt{m/(P d^3)}$", rf"$D_c / H$ (from {LABEL})")
 
     # mu_ss(I)
     fig, ax = plt.subplots(figsize=(4.6, 3.8))
@@ -148,12 +148,7 @@ def main(d):
             ax.plot(Is, [m["mu_1"] + (m["mu_2"] - m["mu_1"]) / (1 + m["I0"] / I) for I in Is], "g--", label="GDR MiDi fit")
     if params.get("power_fit", {}).get("well_determined") is False:
         ax.set_title("power-law fit NOT well determined", fontsize=8)
-    ax.set_xscale("log")
-    ax.set_xlabel("I")
-    ax.set_ylabel(r"$\mu_{ss}$")
-    ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(d / "mu_ss.png", dpi=130)
+    finish(fig, ax, d / "mu_ss.png", "I", r"$\mu_{ss}$", log_y=False)
     for f in ("fig2.png", "fig3a.png", "fig3b.png", "mu_ss.png"):
         print(d / f)
 

@@ -44,11 +44,14 @@ TEST_CASE("output: an OutputSet that unwinds removes its partial files", "[io]")
   fs::remove_all(dir);
 }
 
-TEST_CASE("output: atomic_write replaces a file whole; an unusable path is an InputError", "[io]") {
+TEST_CASE("output: atomic_write replaces a file whole, read_file reads it back; an unusable path is an InputError", "[io]") {
   const auto dir = fresh_dir("atomic");
   gouge::io::atomic_write(dir / "f.txt", "one\n");
   gouge::io::atomic_write(dir / "f.txt", "two\n");
   CHECK(text_of(dir / "f.txt") == "two\n");
+  gouge::io::atomic_write(dir / "bytes", std::string("a\0b\r\n", 5));
+  CHECK(gouge::io::read_file(dir / "bytes") == std::string("a\0b\r\n", 5));  // every byte, as written
+  CHECK(gouge::io::read_file(dir / "absent").empty());
   std::ofstream(dir / "plain") << "a file";
   CHECK_THROWS_AS(gouge::io::make_output_dir(dir / "plain"), gouge::io::InputError);
   CHECK_THROWS_AS(gouge::io::atomic_write(dir / "plain" / "g.txt", "x"), gouge::io::InputError);

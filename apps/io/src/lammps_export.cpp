@@ -5,7 +5,6 @@
 #include "gouge/io/lammps_export.hpp"
 
 #include <algorithm>
-#include <fstream>
 #include <optional>
 #include <sstream>
 
@@ -97,13 +96,6 @@ Plan plan(const LammpsExportRequest& r, const LammpsNotes& notes) {
         "note: step.momentum_balance is not exported (the deck records mu and H only); the imported run has no "
         "mu_bottom or v_mean");
   return p;
-}
-
-std::string read_all(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
 }
 
 }  // namespace
@@ -199,7 +191,7 @@ LammpsExport export_lammps(const LammpsExportRequest& r, const LammpsNotes& note
   const fs::path& dir = r.out;
   OutputSet out(dir);
   out.open(lammps::deck_file_name) << deck;
-  if (step && !r.scene.empty()) out.open("scene.toml") << read_all(r.scene);  // `gouge dem step --refit` reads it
+  if (step && !r.scene.empty()) out.open("scene.toml") << read_file(r.scene);  // `gouge dem step --refit` reads it
   lammps::write_data(out.open(lammps::data_file_name), sim,
                      "gouge dem export-lammps: prepared packing; types 1 gouge grain, 2 bottom wall, 3 top wall");
   out.open("run.sh") << lammps::run_script(r.np, lammps_then_text(step, "\"$(dirname \"$0\")\""));

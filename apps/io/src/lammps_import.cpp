@@ -25,13 +25,6 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-std::string read_all(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
-
 lammps::Log read_log(const fs::path& p) {
   std::ifstream in(p);
   return lammps::read_log(in);
@@ -123,7 +116,7 @@ LammpsImport import_step(const fs::path& dir, const fs::path& out_dir, const jso
   out.write_json("records.json", rj);
   out.write_json("request.json", json{{"scene", e.at("scene_file")}, {"overrides", refit_overrides}});
   if (scene_file && fs::weakly_canonical(out_dir) != fs::weakly_canonical(dir))
-    out.open("scene.toml") << read_all(*scene_file);
+    out.open("scene.toml") << read_file(*scene_file);
   std::error_code ec;
   for (const char* stale : {"fit.json", "step.csv", "wait.csv", "profile.csv", "step.checkpoint"})
     fs::remove(out_dir / stale, ec);  // they belong to another run: the refit writes them afresh
@@ -189,7 +182,7 @@ LammpsImport import_lammps(const fs::path& dir, const fs::path& out, const Lammp
                      "' does not exist: DIR must be a directory written by `gouge dem export-lammps`");
   json e;
   try {
-    e = json::parse(read_all(manifest));
+    e = json::parse(read_file(manifest));
   } catch (const json::exception& ex) {
     throw InputError("'" + manifest.string() + "' is not valid JSON: " + ex.what());
   }

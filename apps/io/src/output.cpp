@@ -7,6 +7,8 @@
 
 #include <cerrno>
 #include <cstring>
+#include <fstream>
+#include <sstream>
 #include <vector>
 
 #include "gouge/io/errors.hpp"
@@ -105,6 +107,13 @@ void check_out_dir(const fs::path& dir) {
   if (ec) throw InputError("--out '" + dir.string() + "' cannot be created: " + ec.message());
   if (::access(dir.c_str(), W_OK | X_OK) != 0)
     throw InputError("--out '" + dir.string() + "' is not writable: " + std::strerror(errno));
+}
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
 }
 
 void atomic_write(const fs::path& path, const std::string& text) {

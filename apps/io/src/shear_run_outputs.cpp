@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 
 #include "gouge/dem/errors.hpp"
@@ -17,15 +16,6 @@ namespace gouge::io {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-namespace {
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
-}  // namespace
 
 experiments::ShearRunOptions shear_run_options(const DemRunSpec& spec, std::int64_t checkpoint_every) {
   experiments::ShearRunOptions o;
@@ -61,7 +51,7 @@ void start_shear_dir(const fs::path& dir, const std::optional<fs::path>& scene_f
   for (const char* stale : {"summary.json", "checkpoint.bin", "series.csv", "profile.csv"}) fs::remove(dir / stale, ec);
   fs::remove_all(dir / "snapshots", ec);
   try {
-    if (scene_file) atomic_write(dir / "scene.toml", read_text(*scene_file));
+    if (scene_file) atomic_write(dir / "scene.toml", read_file(*scene_file));
     atomic_write(dir / "run.json", info.dump(2) + "\n");
   } catch (const fs::filesystem_error& e) {
     throw InputError("cannot write into output directory '" + dir.string() + "': " + e.what());
@@ -74,7 +64,7 @@ ShearRunRequest read_shear_request(const fs::path& dir) {
   if (fs::exists(dir / "summary.json")) throw InputError(where + "the run is already complete (summary.json exists)");
   ShearRunRequest r;
   try {
-    r.info = json::parse(read_text(dir / "run.json"));
+    r.info = json::parse(read_file(dir / "run.json"));
   } catch (const json::exception& e) {
     throw InputError(where + "run.json is not valid JSON: " + e.what());
   }
@@ -104,7 +94,7 @@ ShearRunDir open_shear_run(const std::string& scene, const std::vector<std::stri
 std::optional<experiments::ShearCheckpoint> read_shear_checkpoint(const fs::path& dir, const dem::Scene& scene) {
   const fs::path file = dir / "checkpoint.bin";
   if (!fs::exists(file)) return std::nullopt;
-  std::istringstream in(read_text(file), std::ios::binary);
+  std::istringstream in(read_file(file), std::ios::binary);
   std::optional<experiments::ShearCheckpoint> ck;
   try {
     ck.emplace(experiments::read_checkpoint(in));

@@ -31,6 +31,9 @@ void make_output_dir(const std::filesystem::path& dir, const std::string& what =
 // or written, is an InputError with the path and the system's reason.
 void check_out_dir(const std::filesystem::path& dir);
 
+// The bytes of the file at path, "" if it cannot be opened (for files a caller has checked or written).
+[[nodiscard]] std::string read_file(const std::filesystem::path& path);
+
 // Writes text to path atomically: a temporary file beside it, flushed with fsync, then renamed over
 // path (and the directory fsynced), so a reader or a killed run never sees a partial file. On any failure
 // the temporary file is removed.

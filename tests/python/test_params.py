@@ -12,7 +12,7 @@ import gouge
 from gouge import params, slider as sl
 from conftest import read_run
 
-# The units of a physical scene and their factors to SI, as `gouge slider` reads them (apps/gouge/slider_cmd.cpp).
+# The units of a physical scene and their factors to SI, as `gouge slider` reads them (apps/io/src/slider_scene.cpp).
 UNITS = {"kg": 1.0, "g": 1e-3, "mg": 1e-6, "N": 1.0, "kN": 1e3, "MN": 1e6, "N/m": 1.0, "kN/m": 1e3, "MN/m": 1e6,
          "rad/s": 1.0, "1/s": 1.0, "m": 1.0, "cm": 1e-2, "mm": 1e-3, "um": 1e-6, "Pa": 1.0, "kPa": 1e3, "MPa": 1e6,
          "GPa": 1e9}

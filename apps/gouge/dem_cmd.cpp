@@ -118,7 +118,7 @@ dem::Simulation build(const io::DemRunSpec& spec) {
   try {
     return dem::Simulation(spec.scene);
   } catch (const dem::InvalidParameter& e) {
-    throw InputError(std::string("the scene cannot be built: ") + e.what());
+    throw io::with_context("the scene cannot be built: ", e);
   }
 }
 

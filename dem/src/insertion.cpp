@@ -75,9 +75,9 @@ void insert_grains(const Scene& scene, const PeriodicBox& box, std::mt19937_64& 
             }
         }
         if (!placed)
-            throw InvalidParameter("Scene.insert_packing_fraction = " + std::to_string(scene.insert_packing_fraction) +
-                                   ": random insertion failed to place grain " + std::to_string(p) +
-                                   "; allowed: a looser insert_packing_fraction (e.g. <= 0.3)");
+            throw InvalidParameter("insert_packing_fraction", scene.insert_packing_fraction,
+                                   "a looser packing (e.g. <= 0.3): random insertion failed to place grain " +
+                                       std::to_string(p));
     }
     // Spatial order (z, y, x cells) for cache locality of the force loop; radii travel with positions.
     std::vector<std::size_t> order(P.n_grain);
@@ -99,16 +99,18 @@ void insert_grains(const Scene& scene, const PeriodicBox& box, std::mt19937_64& 
 
 void take_grains(const Scene& scene, const PeriodicBox& box, const GrainState& g, Particles& P, Walls& walls) {
     const std::size_t n = g.position.size();
-    auto bad = [](const std::string& what) {
-        throw InvalidParameter("GrainState." + what);
+    auto bad = [](const std::string& field, const std::string& value, const std::string& allowed) {
+        throw InvalidParameter(field, value, allowed, "GrainState");
     };
-    if (n == 0) bad("position is empty; allowed: at least one grain");
-    if (g.radius.size() != n) bad("radius has " + std::to_string(g.radius.size()) + " entries; allowed: " + std::to_string(n));
-    if (!g.velocity.empty() && g.velocity.size() != n) bad("velocity size mismatch; allowed: 0 or " + std::to_string(n));
+    const std::string entries = std::to_string(n) + " entries";
+    if (n == 0) bad("position", "no entries", "at least one grain");
+    if (g.radius.size() != n) bad("radius", std::to_string(g.radius.size()) + " entries", entries);
+    if (!g.velocity.empty() && g.velocity.size() != n)
+        bad("velocity", std::to_string(g.velocity.size()) + " entries", "none or " + entries);
     if (!g.angular_velocity.empty() && g.angular_velocity.size() != n)
-        bad("angular_velocity size mismatch; allowed: 0 or " + std::to_string(n));
+        bad("angular_velocity", std::to_string(g.angular_velocity.size()) + " entries", "none or " + entries);
     for (double r : g.radius)
-        if (!(r > 0.0 && r <= 0.5)) bad("radius = " + std::to_string(r) + "; allowed: 0 < radius <= 0.5 d");
+        if (!(r > 0.0 && r <= 0.5)) throw InvalidParameter("radius", r, "0 < radius <= 0.5 d", "GrainState");
     P.n_grain = n;
     P.x.resize(n);
     P.rad.assign(g.radius.begin(), g.radius.end());

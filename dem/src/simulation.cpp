@@ -77,7 +77,7 @@ Phase Simulation::phase() const noexcept { return impl_->phase; }
 double Simulation::slip() const noexcept { return impl_->walls.top_X - impl_->walls.slip_origin; }
 double Simulation::wall_velocity() const noexcept { return impl_->walls.V_x; }
 void Simulation::set_wall_velocity(double V) {
-    if (!std::isfinite(V)) throw InvalidParameter("wall velocity V = " + std::to_string(V) + " is invalid; allowed: finite");
+    if (!std::isfinite(V)) throw InvalidParameter("V", V, "finite", "wall velocity");
     impl_->walls.V_x = V;
     for (std::size_t p = impl_->parts.top_begin(); p < impl_->parts.n_total; ++p) impl_->parts.v[p].x() = V;
 }

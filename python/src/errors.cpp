@@ -80,12 +80,9 @@ void bind_errors(py::module_& m) {
             py::dict(py::arg("method") = e.method(), py::arg("t_reached") = e.t_reached(),
                      py::arg("backend_message") = e.backend_message()));
     } catch (const dem::InvalidParameter& e) {
-      // what() is "<scope>.<field> = ..."; the scope is what precedes ".<field> =".
-      const std::string what = e.what();
-      const std::size_t at = e.field().empty() ? std::string::npos : what.find("." + e.field() + " = ");
       raise(invalid_type, e.what(),
             py::dict(py::arg("field") = e.field(), py::arg("value") = e.value(), py::arg("allowed") = e.allowed(),
-                     py::arg("scope") = at == std::string::npos ? std::string() : what.substr(0, at)));
+                     py::arg("scope") = e.scope()));
     } catch (const dem::PhysicsFailure& e) {
       raise(physics_type, e.what(), py::dict());
     } catch (const dem::CheckpointError& e) {

@@ -127,12 +127,27 @@ TEST_CASE("stationarity_correlated: correlated fluctuations are not a drift; a d
 }
 
 TEST_CASE("validate(LayerProtocol) names the field", "[layer]") {
+  // The field, the value and the allowed range as data (a caller formats them), and in what().
+  const auto refused = [](const ge::LayerProtocol& p) {
+    try {
+      ge::validate(p);
+    } catch (const gouge::dem::InvalidParameter& e) {
+      CHECK(e.scope() == "LayerProtocol");
+      CHECK(std::string(e.what()) == "LayerProtocol." + e.field() + " = " + e.value() + " is invalid; allowed: " + e.allowed());
+      return e;
+    }
+    FAIL("validate accepted the protocol");
+    return gouge::dem::InvalidParameter("");
+  };
   ge::LayerProtocol p;
   p.V2 = {p.V1};
-  CHECK_THROWS_WITH(ge::validate(p), Catch::Contains("'V2'") && Catch::Contains("!= V1"));
+  const auto v2 = refused(p);
+  CHECK(v2.field() == "V2");
+  CHECK(v2.value() == "1e-04");  // the shortest text that reads back to V1
+  CHECK(v2.allowed().find("!= V1") != std::string::npos);
   p = {};
   p.gate_slip = p.settle_slip + 1.0;
-  CHECK_THROWS_WITH(ge::validate(p), Catch::Contains("'gate_slip'"));
+  CHECK(refused(p).field() == "gate_slip");
   p = {};
   p.V2.clear();
   CHECK_THROWS_AS(ge::validate(p), gouge::dem::InvalidParameter);

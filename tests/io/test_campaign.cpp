@@ -73,6 +73,20 @@ TEST_CASE("campaign: an unknown protocol key is refused naming it", "[io]") {
   fs::remove_all(dir);
 }
 
+TEST_CASE("campaign: a protocol value out of range names the group, with the key, value and range as data", "[io]") {
+  const auto dir = campaign_dir("range", "V1 = 1e-2\n");  // the group's V2 holds 1e-2 = V1
+  try {
+    (void)io::read_campaign(dir / "c.toml");
+    FAIL("no InputError");
+  } catch (const io::InputError& e) {
+    CHECK(e.key() == "V2");
+    CHECK(e.value() == "0.01");
+    CHECK(e.allowed().find("!= V1") != std::string::npos);
+    CHECK(std::string(e.what()) == "group g: layer protocol 'V2' = 0.01 is out of range: allowed " + e.allowed());
+  }
+  fs::remove_all(dir);
+}
+
 TEST_CASE("campaign: a layer record round trip, and the finished layers of a directory", "[io]") {
   const auto dir = campaign_dir("layers", "V1 = 1e-3\n");
   const auto groups = io::read_campaign(dir / "c.toml");

@@ -198,7 +198,8 @@ std::vector<CampaignGroup> read_campaign(const fs::path& file) {
     try {
       experiments::validate(out.spec.protocol);
     } catch (const dem::InvalidParameter& e) {
-      throw InputError(ctx + e.what());
+      throw InputError(ctx + "layer protocol '" + e.field() + "' = " + e.value() + " is out of range: allowed " + e.allowed(),
+                       e.field(), e.value(), e.allowed());
     }
     out.protocol_record = protocol_json(out.spec.protocol);
     Config cfg = Config::load(gscene, gset);

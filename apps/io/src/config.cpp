@@ -261,11 +261,13 @@ std::optional<double> Config::quantity(const std::string& key, const std::map<st
     const Leaf* leaf = find(key);
     if (leaf->kind != "string")
       throw InputError("key '" + key + "' = " + leaf->shown + " has no unit: write it as \"<number> <unit>\" with unit one of " +
-                       allowed + " (or as {value = ..., unit = \"...\"})");
+                           allowed + " (or as {value = ..., unit = \"...\"})",
+                       key, leaf->shown, "\"<number> <unit>\" with unit one of " + allowed);
     std::istringstream is(leaf->text);
     std::string rest;
     if (!(is >> value) || !(is >> unit) || (is >> rest))
-      throw InputError("key '" + key + "' = " + leaf->shown + " is not \"<number> <unit>\" with unit one of " + allowed);
+      throw InputError("key '" + key + "' = " + leaf->shown + " is not \"<number> <unit>\" with unit one of " + allowed, key,
+                       leaf->shown, "\"<number> <unit>\" with unit one of " + allowed);
     shown = leaf->shown;
   } else if (has(key)) {
     const auto v = number(key + ".value");

@@ -299,7 +299,7 @@ std::vector<experiments::LayerGroup> read_origins_layers(const fs::path& dir, js
     try {
       groups.push_back(experiments::origins_as_layers(run));
     } catch (const dem::InvalidParameter& e) {
-      throw InputError("case '" + run.name + "': " + e.what());
+      throw with_context("case '" + run.name + "': ", e);
     }
     list.push_back(json{{"case", run.name}, {"overrides", overrides}, {"origins", run.records.size()},
                         {"run_git_revision", records.value("git_revision", request.value("git_revision", ""))}});

@@ -57,7 +57,7 @@ Plan plan(const LammpsExportRequest& r, const LammpsNotes& notes) {
     try {
       experiments::validate(*p.step);
     } catch (const dem::InvalidParameter& e) {
-      throw InputError(e.what());
+      throw with_context("", e);
     }
   }
   p.spec = read_dem_scene(p.cfg, !step, r.overrides);  // a step scene has no [run] or [output]
@@ -115,7 +115,7 @@ LammpsExport export_lammps(const LammpsExportRequest& r, const LammpsNotes& note
     try {
       return dem::Simulation(scene);
     } catch (const dem::InvalidParameter& e) {
-      throw InputError(std::string("the scene cannot be built: ") + e.what());
+      throw with_context("the scene cannot be built: ", e);
     }
   }();
   bool settled = false;

@@ -51,7 +51,8 @@ sl::AnyBlock block_of(const SliderScene& sc) { return {sc.law, sc.mu_s, sc.kappa
 sl::AnyRateStateBlock rate_state_block_of(const SliderScene& sc) {
   const auto evolution = fr::make_state_evolution(sc.evolution);
   if (!evolution)
-    throw InputError("key 'friction.evolution' = \"" + sc.evolution + "\" is not a rate-and-state law: allowed \"aging\", \"slip\"");
+    throw InputError("key 'friction.evolution' = \"" + sc.evolution + "\" is not a rate-and-state law: allowed \"aging\", \"slip\"",
+                     "friction.evolution", "\"" + sc.evolution + "\"", "\"aging\", \"slip\"");
   return {sc.rs, sc.mu_s, sc.v_init, *evolution};
 }
 

@@ -317,10 +317,11 @@ std::vector<std::pair<double, double>> read_pairs(const std::string& key, const 
       out.emplace_back(t, v);
     } catch (const std::exception&) {
       throw InputError("key '" + key + "' = \"" + text + "\" is not allowed: allowed \"t0:V0, t1:V1, ...\" (times and "
-                       "velocities as numbers; \"" + item + "\" is not)");
+                       "velocities as numbers; \"" + item + "\" is not)",
+                       key, "\"" + text + "\"", "\"t0:V0, t1:V1, ...\" with numbers");
     }
   }
-  if (out.empty()) throw InputError("key '" + key + "' is empty: allowed \"t0:V0, t1:V1, ...\"");
+  if (out.empty()) throw InputError("key '" + key + "' is empty: allowed \"t0:V0, t1:V1, ...\"", key, "\"\"", "\"t0:V0, t1:V1, ...\"");
   return out;
 }
 

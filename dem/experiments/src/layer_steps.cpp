@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sstream>
 
 #include "gouge/dem/errors.hpp"
 #include "gouge/dem/steps.hpp"
@@ -19,10 +18,7 @@ namespace {
 using dem::steps_for;  // the one time-to-steps rule (gouge/dem/steps.hpp)
 
 void require(bool ok, const char* field, double value, const char* allowed) {
-  if (ok) return;
-  std::ostringstream os;
-  os << "layer protocol '" << field << "' = " << value << " is out of range: allowed " << allowed;
-  throw dem::InvalidParameter(os.str());
+  if (!ok) throw dem::InvalidParameter(field, value, allowed, "LayerProtocol");
 }
 
 bool finite_positive(double v) { return std::isfinite(v) && v > 0.0; }

@@ -12,7 +12,7 @@
 namespace gouge::experiments {
 
 VelocityProfile velocity_profile(const dem::Simulation& sim, int bins) {
-  if (bins < 1) throw dem::InvalidParameter("velocity_profile: bins = " + std::to_string(bins) + " is out of range: allowed >= 1");
+  if (bins < 1) throw dem::InvalidParameter("bins", bins, ">= 1", "velocity_profile");
   const auto nb = static_cast<std::size_t>(bins);
   VelocityProfile p;
   p.H = sim.thickness();
@@ -40,7 +40,7 @@ VelocityProfile velocity_profile(const dem::Simulation& sim, int bins) {
 
 VelocityProfileObserver::VelocityProfileObserver(int bins, double t0) : bins_(bins), t0_(t0) {
   if (bins < 1)
-    throw dem::InvalidParameter("VelocityProfileObserver: bins = " + std::to_string(bins) + " is out of range: allowed >= 1");
+    throw dem::InvalidParameter("bins", bins, ">= 1", "VelocityProfileObserver");
 }
 
 void VelocityProfileObserver::operator()(const dem::Simulation& sim) {

@@ -78,11 +78,14 @@ void run_shear(dem::Simulation& sim, ShearRunState& state, const ShearRunOptions
   const bool profile = o.profile_every > 0, snapshots = o.snapshot_every > 0, checkpoints = o.checkpoint_every > 0;
   if ((o.series && sinks.series == nullptr) || (profile && sinks.profile == nullptr) ||
       (snapshots && !sinks.snapshot) || (checkpoints && !sinks.checkpoint))
-    throw dem::InvalidParameter("run_shear: an output the options ask for has no sink in ShearRunSinks");
+    throw dem::InvalidParameter("sinks", "an output without its sink", "a sink for every output the options ask for",
+                                "run_shear");
   const std::int64_t N = state.total_shear_steps;
   if (N < 1 || state.done < -1 || state.done > N || !(state.H0 > 0.0))
-    throw dem::InvalidParameter("run_shear: the state is not one of a run (total_shear_steps >= 1, -1 <= done <= "
-                                "total_shear_steps, H0 > 0)");
+    throw dem::InvalidParameter("state",
+                                "total_shear_steps = " + std::to_string(N) + ", done = " + std::to_string(state.done) +
+                                    ", H0 = " + std::to_string(state.H0),
+                                "total_shear_steps >= 1, -1 <= done <= total_shear_steps, H0 > 0", "run_shear");
   const auto t_start = std::chrono::steady_clock::now();
   const double wall_before = state.wall_seconds;
   auto wall_now = [&] {

@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <limits>
-#include <sstream>
 #include <vector>
 
 #include "gouge/analysis/fits.hpp"
@@ -18,10 +17,7 @@ namespace {
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
 void require(bool ok, const char* field, double value, const char* allowed) {
-  if (ok) return;
-  std::ostringstream os;
-  os << "steady shear: '" << field << "' = " << value << " is out of range: allowed " << allowed;
-  throw dem::InvalidParameter(os.str());
+  if (!ok) throw dem::InvalidParameter(field, value, allowed, "steady shear");
 }
 
 void check(const ShearLoading& l) {

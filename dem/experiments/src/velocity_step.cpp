@@ -234,12 +234,12 @@ StepRecord record_from_steps(const StepOptions& o, double tau, double dt, const 
   for (std::int64_t l : lengths) na += l;
   auto check = [](const StepSeries& s, std::int64_t steps, const char* phase) {
     const auto want = static_cast<std::size_t>(steps) + 1;
-    if (s.slip.size() != want || s.mu.size() != want || s.H.size() != want) {
-      std::ostringstream os;
-      os << "record_from_steps: the " << phase << " has " << s.slip.size() << " slip, " << s.mu.size() << " mu, "
-         << s.H.size() << " H values; allowed: " << want << " of each (the start and " << steps << " steps)";
-      throw dem::InvalidParameter(os.str());
-    }
+    if (s.slip.size() != want || s.mu.size() != want || s.H.size() != want)
+      throw dem::InvalidParameter(std::string(phase) + ".slip/mu/H",
+                                  std::to_string(s.slip.size()) + "/" + std::to_string(s.mu.size()) + "/" +
+                                      std::to_string(s.H.size()) + " values",
+                                  std::to_string(want) + " of each (the start and " + std::to_string(steps) + " steps)",
+                                  "record_from_steps");
   };
   check(wait, nw, "wait at V1");
   check(after, na, "record after the switch");
@@ -323,7 +323,9 @@ StepCurve average(const std::vector<StepRecord>& records, int profile_bins) {
   const double r = static_cast<double>(records.size());
   c.realizations = static_cast<int>(records.size());
   for (const auto& rec : records)
-    if (rec.x.size() != n) throw dem::InvalidParameter("average: records have different sample counts");
+    if (rec.x.size() != n)
+      throw dem::InvalidParameter("records.x", std::to_string(rec.x.size()) + " samples",
+                                  std::to_string(n) + " samples in every record (as in the first)", "average");
   c.x.assign(n, 0.0);
   for (const auto& rec : records)
     for (std::size_t k = 0; k < n; ++k) c.x[k] += rec.x[k] / r;

@@ -59,9 +59,8 @@ Layer layer_of(const dem::Simulation& sim) {
 }
 
 ShearRun shear_run(std::int64_t steps, std::int64_t sample_every) {
-  if (steps < 0) throw dem::InvalidParameter("shear_run: steps = " + std::to_string(steps) + " is out of range: allowed >= 0");
-  if (sample_every < 1)
-    throw dem::InvalidParameter("shear_run: sample_every = " + std::to_string(sample_every) + " is out of range: allowed >= 1");
+  if (steps < 0) throw dem::InvalidParameter("steps", std::to_string(steps), ">= 0", "shear_run");
+  if (sample_every < 1) throw dem::InvalidParameter("sample_every", std::to_string(sample_every), ">= 1", "shear_run");
   return {steps, sample_every, std::max<std::int64_t>(sample_every, steps / 100 / sample_every * sample_every)};
 }
 

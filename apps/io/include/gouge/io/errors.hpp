@@ -40,6 +40,13 @@ template <class E>
   return out_of_range(e.field(), e.value(), e.allowed());
 }
 
+// A library's parameter error as it stands, after a context ("the scene cannot be built: "), with its field, value
+// and allowed range as data.
+template <class E>
+[[nodiscard]] InputError with_context(const std::string& context, const E& e) {
+  return {context + e.what(), e.field(), e.value(), e.allowed()};
+}
+
 // Writing an output failed once it was open (a full disk, an I/O error): the path and the OS's reason.
 class OutputError : public std::runtime_error {
  public:

@@ -9,8 +9,9 @@ option(GOUGE_BUILD_TESTS "Build the Catch2 test suite (the CLI's tests only with
 option(GOUGE_BUILD_CLI "Build the gouge command line (needs CLI11, toml11 and nlohmann-json); OFF builds the libraries alone" ON)
 option(GOUGE_BUILD_PYTHON "Build the Python module gouge (python/) when pybind11, numpy and the Python headers are found" ON)
 option(GOUGE_BUILD_BENCH "Build the benchmark programs of bench/ (bench/slider, bench/dem_vs_lammps, bench/team_wait)" ON)
-# The DEM pair kernel (dem/src/pair_forces.*): with GCC on x86-64 ELF it is compiled in one clone per instruction
-# set (AVX-512, AVX2, SSE2) and the widest the CPU has runs; the results are identical in every clone.
+# The DEM pair kernel and the integrator's loops (dem/src/pair/kernel.cpp, dem/src/isa.hpp): with GCC on x86-64 ELF
+# they are compiled in one clone per instruction set (AVX-512, AVX2, SSE2) and the widest the CPU has runs; the
+# results are identical in every clone.
 option(GOUGE_DEM_CLONES "DEM pair kernel in per-instruction-set clones (GCC, x86-64); OFF: the plain SSE2 loop" ON)
 # Libraries (gouge::dem, gouge::analysis, gouge::experiments, gouge::lammps, gouge::slider, gouge::io) are static unless BUILD_SHARED_LIBS.
 

@@ -42,7 +42,6 @@ void add_fit_command(CLI::App& app);
 // `gouge show`: apps/gouge/show_cmd.cpp
 void add_show_command(CLI::App& app);
 
-
 // Checks of integer options whose messages print the range as the user writes it ("--threads: 0 is not
 // allowed: allowed >= 1"), for ->check().
 CLI::Validator at_least(long lo);
@@ -51,7 +50,8 @@ CLI::Validator at_least(long lo);
 CLI::Validator thread_count();
 // Shared by the dem subcommands that read a scene (run, export-lammps, show): the positional scene file and the
 // repeatable --set KEY=VALUE overrides.
-void add_scene_options(CLI::App& cmd, std::string& scene, std::vector<std::string>& overrides, const std::string& scene_help);
+void add_scene_options(CLI::App& cmd, std::string& scene, std::vector<std::string>& overrides,
+                       const std::string& scene_help);
 // OpenMP threads of one DEM run: --threads when given, else OMP_NUM_THREADS when set, else 1. One thread by
 // default because on the 2-core reference host two threads were slower than one for the 2 048-grain bench
 // scene (speed-up 0.81 with spinning waits, 0.30 with the passive waits gouge uses; docs/bench-dem.md).

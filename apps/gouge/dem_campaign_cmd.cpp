@@ -52,7 +52,8 @@ void run_campaign(const CampaignCliOptions& o) {
   events.progress = [&](const experiments::LayerJob& job, int worker, const experiments::LayerProgress& p) {
     std::ostringstream s;
     s << io::layer_tag(run, job) << " " << p.phase;
-    if (p.planned > 0) s << " " << static_cast<int>(100.0 * static_cast<double>(p.done) / static_cast<double>(p.planned)) << "%";
+    if (p.planned > 0)
+      s << " " << static_cast<int>(100.0 * static_cast<double>(p.done) / static_cast<double>(p.planned)) << "%";
     running[worker] = s.str();
     print();
   };
@@ -60,8 +61,9 @@ void run_campaign(const CampaignCliOptions& o) {
     running.erase(worker);
     io::write_layer(run, job, r, seconds);
     ++finished;
-    if (!show) std::cerr << "[gouge dem campaign] " << io::layer_tag(run, job) << " done in " << static_cast<long>(seconds) << " s"
-                         << (r.gate.passed ? "" : " (stationarity gate not passed: flagged)") << "\n";
+    if (!show)
+      std::cerr << "[gouge dem campaign] " << io::layer_tag(run, job) << " done in " << static_cast<long>(seconds) << " s"
+                << (r.gate.passed ? "" : " (stationarity gate not passed: flagged)") << "\n";
     print();
   };
   const experiments::LayerRunOutcome result = experiments::run_layers(run.specs, plan.todo, o.jobs, events);
@@ -69,8 +71,8 @@ void run_campaign(const CampaignCliOptions& o) {
   if (!result.failures.empty())
     throw RunFailure("campaign layer " + io::layer_tag(run, result.failures.front().first) + ": " +
                      result.failures.front().second + " (finished layers are kept in " + out.string() + ")");
-  std::cout << "campaign: " << result.finished << " layers run, " << plan.done << " already done, " << io::layers_remaining(run)
-            << " still to run -> " << out.string() << "\n";
+  std::cout << "campaign: " << result.finished << " layers run, " << plan.done << " already done, "
+            << io::layers_remaining(run) << " still to run -> " << out.string() << "\n";
 }
 
 }  // namespace

@@ -60,12 +60,15 @@ void shear(const io::ShearRunDir& r, std::int64_t checkpoint_every, dem::Simulat
   experiments::ShearRunSinks sinks;
   sinks.series = &series;
   sinks.profile = &profile;
-  sinks.snapshot = [&](const experiments::Snapshot& snap, std::int64_t index) { io::write_snapshot(dir, spec, snap, index); };
+  sinks.snapshot = [&](const experiments::Snapshot& snap, std::int64_t index) {
+    io::write_snapshot(dir, spec, snap, index);
+  };
   sinks.checkpoint = [&](const std::string& bytes) {
     sync();
     io::atomic_write(dir / "checkpoint.bin", bytes);
   };
-  if (progress.enabled()) sinks.progress = [&](const auto& s, std::int64_t step, const auto& st) { progress.shear(s, step, st); };
+  if (progress.enabled())
+    sinks.progress = [&](const auto& s, std::int64_t step, const auto& st) { progress.shear(s, step, st); };
   try {
     experiments::run_shear(sim, state, options, sinks);
   } catch (const experiments::ShearFailure& e) {
@@ -80,7 +83,8 @@ void shear(const io::ShearRunDir& r, std::int64_t checkpoint_every, dem::Simulat
   if (steady.mu.n == 0)
     std::cerr << "gouge dem run: warning: no sample reached run.transient_strain = " << spec.transient_strain
               << " (final strain " << strain << "); the steady-state averages in summary.json are null\n";
-  io::atomic_write(dir / "summary.json", io::shear_summary_json(spec, r.cfg, r.request.info, sim, state, steady).dump(2) + "\n");
+  io::atomic_write(dir / "summary.json",
+                   io::shear_summary_json(spec, r.cfg, r.request.info, sim, state, steady).dump(2) + "\n");
   io::finish_shear_dir(dir);
   auto g4 = [](double v) {  // four significant digits: a line to read (summary.json has every digit)
     char b[32];
@@ -101,8 +105,9 @@ void start(const io::ShearRunDir& r, std::int64_t checkpoint_every, dem::Simulat
     std::cerr << "gouge dem run: preparing " << sim.grains() << " grains (compressing to P = " << spec.scene.P << ")...\n";
   experiments::ShearRunState state;
   try {
-    state = experiments::prepare_shear(sim, [&](double H0) { return io::shear_steps(spec, H0); },
-                                       [&](const experiments::PrepareStatus& s) { note.prepare(s); });
+    state = experiments::prepare_shear(
+        sim, [&](double H0) { return io::shear_steps(spec, H0); },
+        [&](const experiments::PrepareStatus& s) { note.prepare(s); });
   } catch (const dem::PhysicsFailure& e) {
     note.finish();
     throw RunFailure(std::string("DEM run blew up during preparation: ") + e.what());
@@ -129,7 +134,8 @@ void run(const DemRunOptions& o) {
   const std::int64_t every = o.checkpoint_every.value_or(r.request.info.value("checkpoint_every", std::int64_t{0}));
   if (!r.resume) {
     dem::Simulation sim = build(r.spec);  // grain insertion can still refuse the scene: before any output
-    r.request.info = io::shear_run_info(o.scene, o.overrides, omp_get_max_threads(), every, r.request.scene_file.has_value());
+    r.request.info = io::shear_run_info(o.scene, o.overrides, omp_get_max_threads(), every,
+                                        r.request.scene_file.has_value());
     io::start_shear_dir(r.dir, r.request.scene_file, r.request.info);
     return start(r, every, std::move(sim));
   }
@@ -147,8 +153,10 @@ void run(const DemRunOptions& o) {
 
 int select_dem_threads(std::optional<int> requested) {
   int threads = 1;
-  if (requested) threads = *requested;
-  else if (const char* env = std::getenv("OMP_NUM_THREADS"); env != nullptr && *env != '\0') threads = omp_get_max_threads();
+  if (requested)
+    threads = *requested;
+  else if (const char* env = std::getenv("OMP_NUM_THREADS"); env != nullptr && *env != '\0')
+    threads = omp_get_max_threads();
   omp_set_num_threads(threads);
   return threads;
 }
@@ -165,8 +173,9 @@ void add_dem_command(CLI::App& app) {
   run_cmd->add_option("--out", opts->out, "output directory")->capture_default_str();
   run_cmd->add_option("--threads", opts->threads, "OpenMP threads (default: OMP_NUM_THREADS, else 1; see docs/bench-dem.md)")
       ->transform(thread_count());
-  run_cmd->add_option("--checkpoint-every", opts->checkpoint_every,
-                      "write DIR/checkpoint.bin atomically every N shear steps (and after the preparation)")
+  run_cmd
+      ->add_option("--checkpoint-every", opts->checkpoint_every,
+                   "write DIR/checkpoint.bin atomically every N shear steps (and after the preparation)")
       ->check(at_least(1));
   run_cmd->add_option("--resume", opts->resume,
                       "continue the unfinished run in DIR from its last checkpoint (same scene, same thread count "

@@ -43,7 +43,9 @@ void run_step(const StepCliOptions& cli) {
   const fs::path& dir = r.dir;
   const experiments::StepOptions& options = r.step.options;
   io::StepRecords& run = r.run;  // a refit: the recorded realizations of a finished run, averaged and fitted again
-  auto elapsed = [&] { return run.wall_seconds + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  auto elapsed = [&] {
+    return run.wall_seconds + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
   const bool show = progress_on_terminal();
   experiments::StepRunEvents events;
   events.checkpoint = [&](const experiments::StepRunState& s) { io::save_step_checkpoint(dir, s, elapsed()); };
@@ -60,7 +62,8 @@ void run_step(const StepCliOptions& cli) {
     experiments::run_realizations(r.step.spec.scene, options, run.state, events);
   } catch (const experiments::StepRunFailure& e) {
     if (show) std::cerr << "\n";
-    throw RunFailure(std::string(e.what()) + " (" + io::step_checkpoint_note(dir, run.state.records.size(), options.realizations) + ")");
+    throw RunFailure(std::string(e.what()) + " (" +
+                     io::step_checkpoint_note(dir, run.state.records.size(), options.realizations) + ")");
   }
   if (show) std::cerr << "\r\033[K";
 
@@ -76,17 +79,21 @@ void run_step(const StepCliOptions& cli) {
     out.commit();  // the averaged curves are complete data; only the fit failed
     throw RunFailure(std::string("velocity step fit: ") + e.what() + " (step.csv is written; fit.json is not)");
   }
-  const io::StepProvenance from{cli.refit.empty() ? elapsed() : run.wall_seconds, threads, &r.step.cfg, r.request.scene,
-                                r.request.overrides, cli.refit.empty() ? gouge::git_revision : io::step_run_revision(dir, "--refit"),
+  const io::StepProvenance from{cli.refit.empty() ? elapsed() : run.wall_seconds,
+                                threads,
+                                &r.step.cfg,
+                                r.request.scene,
+                                r.request.overrides,
+                                cli.refit.empty() ? gouge::git_revision : io::step_run_revision(dir, "--refit"),
                                 run.extra.value("engine", nlohmann::json())};
   out.write_json("fit.json", io::step_fit_json(curve, a, options, r.step.spec.scene, from));
   out.commit();
   std::error_code ec;
   fs::remove(dir / "step.checkpoint", ec);
   const experiments::StepFit& fit = a.fit;
-  std::cout << "velocity step " << options.V1 << " -> " << options.V2 << ": D_c(mu) = " << fit.mu.D_c << " +- " << fit.mu.D_c_err
-            << ", D_c(H) = " << fit.H.D_c << " +- " << fit.H.D_c_err << ", tau = " << fit.tau_mu << " +- " << fit.tau_mu_err
-            << " (" << curve.realizations << " realizations) -> " << (dir / "fit.json").string() << "\n";
+  std::cout << "velocity step " << options.V1 << " -> " << options.V2 << ": D_c(mu) = " << fit.mu.D_c << " +- "
+            << fit.mu.D_c_err << ", D_c(H) = " << fit.H.D_c << " +- " << fit.H.D_c_err << ", tau = " << fit.tau_mu << " +- "
+            << fit.tau_mu_err << " (" << curve.realizations << " realizations) -> " << (dir / "fit.json").string() << "\n";
   if (a.jackknife.Dc_mu_err && a.jackknife.Dc_H_err)
     std::cout << "  errors over realizations (jackknife): D_c(mu) +- " << *a.jackknife.Dc_mu_err << ", D_c(H) +- "
               << *a.jackknife.Dc_H_err << "\n";
@@ -100,11 +107,12 @@ void add_dem_step_command(CLI::App& dem) {
   cmd->add_option("scene", opts->scene, "Scene TOML (dem run keys plus [step] keys)");
   cmd->add_option("--set", opts->overrides, "Override a scene key: KEY=VALUE (repeatable)");
   cmd->add_option("--out", opts->out, "Output directory (default out/step)");
-  cmd->add_option("--threads", opts->threads, "OpenMP threads (default: OMP_NUM_THREADS, else 1; see docs/bench-dem.md)")->transform(thread_count());
+  cmd->add_option("--threads", opts->threads, "OpenMP threads (default: OMP_NUM_THREADS, else 1; see docs/bench-dem.md)")
+      ->transform(thread_count());
   cmd->add_option("--resume", opts->resume, "Continue the interrupted run in DIR");
   cmd->add_flag("--quick", opts->quick,
-                 "A small layer and short protocol that show a velocity step in minutes (scene optional, "
-                 "--set overrides it); default --out out/step_quick");
+                "A small layer and short protocol that show a velocity step in minutes (scene optional, "
+                "--set overrides it); default --out out/step_quick");
   cmd->add_option("--refit", opts->refit, "Average and fit the recorded realizations of the finished run in DIR again");
   cmd->footer(io::step_keys_help() + "\n" + io::dem_keys_help());
   cmd->callback([opts, cmd] {

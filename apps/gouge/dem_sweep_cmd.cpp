@@ -45,16 +45,18 @@ void run_sweep(SweepCliOptions o) {
     if (!skipped) skipped = p.done;
     const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const std::size_t finished = p.done - *skipped;
-    std::cerr << (show ? "\r\033[K" : "") << "[gouge dem sweep] done " << p.done << "/" << p.total << ", running " << p.running
-              << ", failed " << p.failed << ", elapsed " << static_cast<long>(t) << " s";
+    std::cerr << (show ? "\r\033[K" : "") << "[gouge dem sweep] done " << p.done << "/" << p.total << ", running "
+              << p.running << ", failed " << p.failed << ", elapsed " << static_cast<long>(t) << " s";
     if (finished > 0)
-      std::cerr << ", ETA " << static_cast<long>(t / static_cast<double>(finished) * static_cast<double>(p.total - p.done)) << " s";
+      std::cerr << ", ETA " << static_cast<long>(t / static_cast<double>(finished) * static_cast<double>(p.total - p.done))
+                << " s";
     std::cerr << (show ? "" : "\n") << std::flush;
   };
   const experiments::SweepOutcome result = io::run_sweep_cases(sweep, o.sweep, out, o.run, progress);
   if (show) std::cerr << "\n";
   const auto log_of = [&](const experiments::SweepCase& c) { return out / "cases" / c.id / "log.txt"; };
-  if (result.stopped) throw InputError("sweep case " + result.fatal_case.id + ": " + io::last_log_line(log_of(result.fatal_case)));
+  if (result.stopped)
+    throw InputError("sweep case " + result.fatal_case.id + ": " + io::last_log_line(log_of(result.fatal_case)));
   if (!result.failed.empty()) {
     std::string list;
     for (const auto& [c, code] : result.failed)

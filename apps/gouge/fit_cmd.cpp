@@ -28,9 +28,9 @@ constexpr int exit_fit_flagged = 4;
 
 struct FitCliOptions {
   std::string dir, out;
-  io::SweepFitRequest sweep;        // --tau, --errors, --steady (dir set from DIR)
-  std::string tables;               // campaign fits: where analysis.json, cases.csv, scaling.csv go (default DIR)
-  bool origins_as_layers = false;   // a branched sweep through the campaign analysis (--out is a directory)
+  io::SweepFitRequest sweep;       // --tau, --errors, --steady (dir set from DIR)
+  std::string tables;              // campaign fits: where analysis.json, cases.csv, scaling.csv go (default DIR)
+  bool origins_as_layers = false;  // a branched sweep through the campaign analysis (--out is a directory)
 };
 
 // Returns whether a fit is flagged.
@@ -45,7 +45,8 @@ bool run_fit(FitCliOptions o) {
     throw InputError("--tables '" + o.tables + "': only a campaign directory (holding campaign.json) has tables to write");
   const fs::path out = o.out.empty() ? fs::path(dir) / "params.json" : fs::path(o.out);
   if (fs::is_directory(out))
-    throw InputError("--out '" + out.string() + "' is a directory: give the parameter file's name, e.g. " + (out / "params.json").string());
+    throw InputError("--out '" + out.string() + "' is a directory: give the parameter file's name, e.g. " +
+                     (out / "params.json").string());
   if (io::is_campaign_dir(dir)) {
     std::cout << io::fit_campaign_dir(dir, o.out, o.tables) << "\n";
     return false;
@@ -53,7 +54,8 @@ bool run_fit(FitCliOptions o) {
   const io::SweepFit fit = io::fit_sweep_dir(o.sweep);
   io::write_params(out, fit.params);
   std::cout << io::sweep_fit_summary(fit.params, out) << "\n";
-  for (const auto& f : fit.flags) std::cerr << "gouge fit: flagged: " << f.fit << " " << f.problem << ": " << f.detail << "\n";
+  for (const auto& f : fit.flags)
+    std::cerr << "gouge fit: flagged: " << f.fit << " " << f.problem << ": " << f.detail << "\n";
   return !fit.flags.empty();
 }
 
@@ -64,7 +66,8 @@ void add_fit_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("fit", "Fit the scaling laws and mu_ss(I) from a sweep directory into params.json");
   cmd->add_option("dir", opts->dir, "Sweep output directory (holding sweep.csv and cases/)")->required();
   cmd->add_option("--out", opts->out, "Parameter file to write (default DIR/params.json)");
-  cmd->add_option("--steady", opts->sweep.steady, "A `gouge dem run` directory (steady shear at one V) adding a mu_ss(I) point; repeatable");
+  cmd->add_option("--steady", opts->sweep.steady,
+                  "A `gouge dem run` directory (steady shear at one V) adding a mu_ss(I) point; repeatable");
   cmd->add_option("--tau", opts->sweep.tau,
                   "Relaxation behind a, b, h, c: mu_slow (default), mu_peak, H or mu; a table without its columns "
                   "(tau_slow, Dc_mu_slow, ...) is refused, naming the sources it has");

@@ -66,7 +66,8 @@ CLI::Validator thread_count() {
       "INT >= 1", "THREADS");
 }
 
-void add_scene_options(CLI::App& cmd, std::string& scene, std::vector<std::string>& overrides, const std::string& scene_help) {
+void add_scene_options(CLI::App& cmd, std::string& scene, std::vector<std::string>& overrides,
+                       const std::string& scene_help) {
   cmd.add_option("scene", scene, scene_help);
   cmd.add_option("--set", overrides, "override a scene key, KEY=VALUE (repeatable), e.g. --set loading.P=1e-4")
       ->allow_extra_args(false);

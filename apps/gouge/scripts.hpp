@@ -19,14 +19,14 @@ namespace gouge::cli {
 /// PREFIX/DATADIR/gouge/examples/`name`, which `cmake --install` writes) if it is there, else in the source tree
 /// that this binary was built from (a build-tree binary).
 inline std::string example_script(const std::string& name) {
-    std::error_code ec;
-    const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-    if (!ec) {
-        const std::filesystem::path installed =
-            exe.parent_path().parent_path() / GOUGE_INSTALL_DATADIR / "gouge" / "examples" / name;
-        if (std::filesystem::is_regular_file(installed, ec)) return installed.string();
-    }
-    return std::string(GOUGE_SOURCE_DIR) + "/examples/" + name;
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const std::filesystem::path installed = exe.parent_path().parent_path() / GOUGE_INSTALL_DATADIR / "gouge" / "examples" /
+                                            name;
+    if (std::filesystem::is_regular_file(installed, ec)) return installed.string();
+  }
+  return std::string(GOUGE_SOURCE_DIR) + "/examples/" + name;
 }
 
 }  // namespace gouge::cli

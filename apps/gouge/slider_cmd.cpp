@@ -31,22 +31,26 @@ void run(const SliderOptions& o) {
   if (!law_message.empty()) std::cout << law_message << "\n";
   if (sc.mode == io::SliderScene::Mode::cycles) {
     if (sc.physical.is_object())
-      throw InputError("slider.mode = \"cycles\" takes a dimensionless scene (slider.C, friction.kappa), not block.* / layer.*");
+      throw InputError(
+          "slider.mode = \"cycles\" takes a dimensionless scene (slider.C, friction.kappa), not block.* / layer.*");
     sl::CyclesResult c;
-    with_errors("", [&] { c = sl::run_cycles(io::block_of(sc), sc.v0, sc.events, sc.method, sc.tol, io::samples_per_event(sc)); });
+    with_errors(
+        "", [&] { c = sl::run_cycles(io::block_of(sc), sc.v0, sc.events, sc.method, sc.tol, io::samples_per_event(sc)); });
     if (c.no_slip)
       std::cerr << "gouge slider: the block never starts: mu_s = " << io::shortest(sc.mu_s)
                 << " <= mu_ss(0), the friction at rest; zero slip, no events\n";
     with_output_errors(o.out, [&] { io::write_cycles(o.out, sc, c, from); });
     std::cout << "gouge slider: " << c.events.size() << " slip events"
-              << (c.events.empty() ? std::string() : ", first slip " + io::shortest(c.events[0].slip)) << " -> " << o.out << "\n";
+              << (c.events.empty() ? std::string() : ", first slip " + io::shortest(c.events[0].slip)) << " -> " << o.out
+              << "\n";
   } else if (sc.mode == io::SliderScene::Mode::quasi_static) {
     sl::QuasiStaticResult r;
     with_errors("", [&] { r = sl::solve(sc.quasi_static, sc.times, sc.method, sc.tol); });
     with_output_errors(o.out, [&] { io::write_quasi_static(o.out, sc, r, from); });
     const auto& last = r.samples.back();
     std::cout << "gouge slider: quasi-static, " << r.samples.size() << " samples to t = " << io::shortest(last.t)
-              << ": mu = " << io::shortest(last.mu) << ", v = " << io::shortest(last.v) << " (" << r.steps << " steps) -> " << o.out << "\n";
+              << ": mu = " << io::shortest(last.mu) << ", v = " << io::shortest(last.v) << " (" << r.steps << " steps) -> "
+              << o.out << "\n";
   } else {
     std::vector<sl::Sample> samples;
     sl::Result r;
@@ -61,9 +65,9 @@ void run(const SliderOptions& o) {
       std::cerr << "gouge slider: the block never starts: mu_s = " << io::shortest(sc.mu_s) << " <= " << io::at_rest_text(sc)
                 << "; zero slip (summary.json status \"no_slip\")\n";
     with_output_errors(o.out, [&] { io::write_single(o.out, sc, r, samples, wall_total, from); });
-    std::cout << "gouge slider: " << sl::status_name(r.status) << ", slip " << io::shortest(r.slip) << " in s = "
-              << io::shortest(r.stop_time) << ", v_max " << io::shortest(r.v_max) << " (" << sl::name(sc.method) << ", "
-              << r.steps << " steps) -> " << o.out << "\n";
+    std::cout << "gouge slider: " << sl::status_name(r.status) << ", slip " << io::shortest(r.slip)
+              << " in s = " << io::shortest(r.stop_time) << ", v_max " << io::shortest(r.v_max) << " ("
+              << sl::name(sc.method) << ", " << r.steps << " steps) -> " << o.out << "\n";
   }
 }
 
@@ -86,7 +90,8 @@ void add_slider_command(CLI::App& app) {
       "DIR/trajectory.csv and DIR/summary.json (`gouge slider --help` lists every scene key; friction.preset = "
       "\"paper\" is the paper's law).");
   add_slider_inputs(*sub, *opts, "scene file (TOML); without it every key takes its default",
-                    "override a scene key, KEY=VALUE (VALUE in TOML syntax), repeatable", "output directory (created if missing)");
+                    "override a scene key, KEY=VALUE (VALUE in TOML syntax), repeatable",
+                    "output directory (created if missing)");
   sub->add_option("--params", opts->params,
                   "params.json of the DEM analysis: builds the law it names (relaxation.model time-controlled, "
                   "slip-controlled or mixed, with c and/or k; legacy files: c, time-controlled) and the power law mu0, "

@@ -37,8 +37,8 @@ void run_scan(const ScanOptions& o) {
   with_output_errors(o.slider.out, [&] { io::write_scan(o.slider.out, axes, r, scenes, o.slider); });
   long failed = 0;
   for (const auto& row : r.rows) failed += row.failure.empty() ? 0 : 1;
-  std::cout << "gouge slider scan: " << r.rows.size() << " solves (" << failed << " failed) in " << io::shortest(r.wall_seconds)
-            << " s: " << io::shortest(r.solves_per_second()) << " solves/s -> "
+  std::cout << "gouge slider scan: " << r.rows.size() << " solves (" << failed << " failed) in "
+            << io::shortest(r.wall_seconds) << " s: " << io::shortest(r.solves_per_second()) << " solves/s -> "
             << (std::filesystem::path(o.slider.out) / "scan.csv").string() << "\n";
 }
 
@@ -54,7 +54,8 @@ void add_slider_scan_command(CLI::App& slider) {
       "(solves per second, provenance). The scene keys are those of `gouge slider --help`.");
   sub->add_option("--grid", opts->grid, "KEY=v1,v2,...: a scene key and its values, repeatable (one axis each)")
       ->allow_extra_args(false);
-  add_slider_inputs(*sub, opts->slider, "scene file (TOML)", "override a scene key, KEY=VALUE, repeatable", "output directory");
+  add_slider_inputs(*sub, opts->slider, "scene file (TOML)", "override a scene key, KEY=VALUE, repeatable",
+                    "output directory");
   sub->add_option("--params", opts->slider.params, "params.json of the DEM analysis (as for `gouge slider`)")
       ->check(CLI::ExistingFile);
   sub->callback([opts] { run_scan(*opts); });

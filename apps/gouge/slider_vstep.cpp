@@ -35,7 +35,8 @@ void run_vstep(const VOptions& o) {
   std::vector<io::VelocityStepRow> rows;
   for (const auto& law : sc.laws)
     for (auto& p : slider::velocity_step_sweep(law, sc.sweep)) {
-      io::VelocityStepRow& row = rows.emplace_back(io::VelocityStepRow{std::string(slider::law_name(law)), std::move(p), {}});
+      io::VelocityStepRow& row = rows.emplace_back(
+          io::VelocityStepRow{std::string(slider::law_name(law)), std::move(p), {}});
       try {
         row.fit = analysis::fit_relaxation(row.point.curve.slip, row.point.curve.mu);
       } catch (const analysis::FitError& e) {

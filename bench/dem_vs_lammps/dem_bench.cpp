@@ -79,17 +79,39 @@ double to_double(const std::string& key, const std::string& v) {
 }
 
 void set_scene_key(Scene& s, const std::string& key, const std::string& value) {
-    const std::map<std::string, double*> dbl = {
-        {"L", &s.L}, {"H", &s.H}, {"packing_fraction", &s.packing_fraction}, {"P", &s.P}, {"V", &s.V},
-        {"wall_mass", &s.wall_mass}, {"k", &s.k}, {"k_t", &s.k_t}, {"mu_e", &s.mu_e}, {"zeta", &s.zeta},
-        {"m", &s.m}, {"dt", &s.dt}, {"skin", &s.skin}, {"max_overlap", &s.max_overlap},
-        {"wall_jitter", &s.wall_jitter}, {"insert_packing_fraction", &s.insert_packing_fraction},
-        {"prepare_max_time", &s.prepare_max_time}, {"settle_time", &s.settle_time},
-        {"settle_pressure_tol", &s.settle_pressure_tol}, {"settle_kinetic_energy", &s.settle_kinetic_energy},
-        {"compress_speed_max", &s.compress_speed_max}};
-    if (auto it = dbl.find(key); it != dbl.end()) { *it->second = to_double(key, value); return; }
-    if (key == "n_grains") { s.n_grains = static_cast<std::int64_t>(to_double(key, value)); return; }
-    if (key == "seed") { s.seed = static_cast<std::uint64_t>(to_double(key, value)); return; }
+    const std::map<std::string, double*> dbl = {{"L", &s.L},
+                                                {"H", &s.H},
+                                                {"packing_fraction", &s.packing_fraction},
+                                                {"P", &s.P},
+                                                {"V", &s.V},
+                                                {"wall_mass", &s.wall_mass},
+                                                {"k", &s.k},
+                                                {"k_t", &s.k_t},
+                                                {"mu_e", &s.mu_e},
+                                                {"zeta", &s.zeta},
+                                                {"m", &s.m},
+                                                {"dt", &s.dt},
+                                                {"skin", &s.skin},
+                                                {"max_overlap", &s.max_overlap},
+                                                {"wall_jitter", &s.wall_jitter},
+                                                {"insert_packing_fraction", &s.insert_packing_fraction},
+                                                {"prepare_max_time", &s.prepare_max_time},
+                                                {"settle_time", &s.settle_time},
+                                                {"settle_pressure_tol", &s.settle_pressure_tol},
+                                                {"settle_kinetic_energy", &s.settle_kinetic_energy},
+                                                {"compress_speed_max", &s.compress_speed_max}};
+    if (auto it = dbl.find(key); it != dbl.end()) {
+        *it->second = to_double(key, value);
+        return;
+    }
+    if (key == "n_grains") {
+        s.n_grains = static_cast<std::int64_t>(to_double(key, value));
+        return;
+    }
+    if (key == "seed") {
+        s.seed = static_cast<std::uint64_t>(to_double(key, value));
+        return;
+    }
     usage("unknown scene key '" + key + "'");
 }
 
@@ -116,9 +138,7 @@ std::uint64_t state_hash(const Simulation& sim) {
 }
 
 // The wall clock (seconds since the epoch), so that runs in different processes can be set side by side.
-double unix_seconds() {
-    return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
+double unix_seconds() { return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count(); }
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -154,7 +174,8 @@ int cmd_prepare(const std::vector<std::string>& args) {
     Scene scene;
     std::string out;
     int threads = 0;
-    parse_options(args, {{"--out", text_into(out)}, {"--threads", number_into(threads)},
+    parse_options(args, {{"--out", text_into(out)},
+                         {"--threads", number_into(threads)},
                          {"--set", [&](const std::string&, const std::string& kv) {
                               const auto eq = kv.find('=');
                               if (eq == std::string::npos) usage("--set needs KEY=VALUE, got '" + kv + "'");
@@ -198,11 +219,10 @@ int cmd_prepare(const std::vector<std::string>& args) {
       << ",\n  \"dt\": " << s.dt << ",\n  \"skin\": " << s.skin << ",\n  \"k\": " << s.k << ",\n  \"k_t\": " << s.k_t
       << ",\n  \"mu_e\": " << s.mu_e << ",\n  \"zeta\": " << s.zeta << ",\n  \"wall_mass\": " << s.wall_mass
       << ",\n  \"seed\": " << s.seed << ",\n  \"H0\": " << sim.thickness() << ",\n  \"top_wall_z\": " << sim.top_wall_z()
-      << ",\n  \"top_grain_mean_z\": " << z_top_mean
-      << ",\n  \"H_offset_from_top_mean_z\": " << sim.thickness() - z_top_mean << ",\n  \"mu0\": " << sim.mu()
-      << ",\n  \"contacts_per_particle0\": " << sim.contacts_per_particle() << "\n}\n";
-    std::cout << "prepared " << ng << " grains + " << nw << " wall grains in " << t_prepare << " s ("
-              << sim.steps() << " steps, settled=" << settled << "), H0 = " << sim.thickness() << "\n";
+      << ",\n  \"top_grain_mean_z\": " << z_top_mean << ",\n  \"H_offset_from_top_mean_z\": " << sim.thickness() - z_top_mean
+      << ",\n  \"mu0\": " << sim.mu() << ",\n  \"contacts_per_particle0\": " << sim.contacts_per_particle() << "\n}\n";
+    std::cout << "prepared " << ng << " grains + " << nw << " wall grains in " << t_prepare << " s (" << sim.steps()
+              << " steps, settled=" << settled << "), H0 = " << sim.thickness() << "\n";
     return 0;
 }
 
@@ -239,10 +259,15 @@ int cmd_shear(const std::vector<std::string>& args) {
     std::int64_t steps = 0, sample = 10, block = 1000;
     int threads = 1;
     double dt = 0.0, start_at = 0.0, warm_up_ms = 0.0;
-    parse_options(args, {{"--checkpoint", text_into(checkpoint)}, {"--steps", number_into(steps)},
-                         {"--threads", number_into(threads)}, {"--sample", number_into(sample)},
-                         {"--block", number_into(block)}, {"--dt", number_into(dt)}, {"--series", text_into(series)},
-                         {"--save", text_into(save)}, {"--start-at", number_into(start_at)},
+    parse_options(args, {{"--checkpoint", text_into(checkpoint)},
+                         {"--steps", number_into(steps)},
+                         {"--threads", number_into(threads)},
+                         {"--sample", number_into(sample)},
+                         {"--block", number_into(block)},
+                         {"--dt", number_into(dt)},
+                         {"--series", text_into(series)},
+                         {"--save", text_into(save)},
+                         {"--start-at", number_into(start_at)},
                          {"--warm-up-ms", number_into(warm_up_ms)}});
     if (checkpoint.empty() || steps <= 0) usage("shear needs --checkpoint FILE and --steps N > 0");
     if (!(warm_up_ms >= 0.0 && warm_up_ms <= 10000.0)) usage("--warm-up-ms: allowed 0 to 10000");
@@ -292,7 +317,8 @@ int cmd_shear(const std::vector<std::string>& args) {
     };
     const std::int64_t rebuilds0 = sim.neighbour_rebuilds();
     if (start_at > 0.0) {
-        if (unix_seconds() > start_at) usage("--start-at " + std::to_string(start_at) + " had passed when the loop was ready");
+        if (unix_seconds() > start_at)
+            usage("--start-at " + std::to_string(start_at) + " had passed when the loop was ready");
         std::this_thread::sleep_until(std::chrono::system_clock::time_point(
             std::chrono::duration_cast<std::chrono::system_clock::duration>(std::chrono::duration<double>(start_at))));
     }
@@ -321,10 +347,11 @@ int cmd_shear(const std::vector<std::string>& args) {
               << ", \"particle_steps_per_second\": " << ps << ", \"block_steps\": " << block
               << ", \"min_block_seconds\": " << (n_rows ? min_block : wall)
               << ", \"loop_start_unix\": " << std::setprecision(17) << unix0 << ", \"loop_end_unix\": " << unix1
-              << std::setprecision(10) << ", \"contacts_per_particle\": " << (n_rows ? cpa_sum / static_cast<double>(n_rows) : sim.contacts_per_particle())
+              << std::setprecision(10) << ", \"contacts_per_particle\": "
+              << (n_rows ? cpa_sum / static_cast<double>(n_rows) : sim.contacts_per_particle())
               << ", \"neighbour_rebuilds\": " << sim.neighbour_rebuilds() - rebuilds0 << ", \"slip\": " << sim.slip()
-              << ", \"final_H\": " << sim.thickness() << ", \"state_hash\": \"" << std::hex << state_hash(sim)
-              << std::dec << "\"}\n";
+              << ", \"final_H\": " << sim.thickness() << ", \"state_hash\": \"" << std::hex << state_hash(sim) << std::dec
+              << "\"}\n";
     return 0;
 }
 
@@ -335,9 +362,12 @@ int cmd_walls(const std::vector<std::string>& args) {
     std::string checkpoint;
     std::int64_t steps = 0, rounds = 3;
     int threads = 1;
-    parse_options(args, {{"--checkpoint", text_into(checkpoint)}, {"--steps", number_into(steps)},
-                         {"--threads", number_into(threads)}, {"--rounds", number_into(rounds)}});
-    if (checkpoint.empty() || steps <= 0 || rounds < 1) usage("walls needs --checkpoint FILE, --steps N > 0, --rounds R >= 1");
+    parse_options(args, {{"--checkpoint", text_into(checkpoint)},
+                         {"--steps", number_into(steps)},
+                         {"--threads", number_into(threads)},
+                         {"--rounds", number_into(rounds)}});
+    if (checkpoint.empty() || steps <= 0 || rounds < 1)
+        usage("walls needs --checkpoint FILE, --steps N > 0, --rounds R >= 1");
     omp_set_num_threads(threads);
     std::cout.precision(10);
     for (std::int64_t r = 0; r < rounds; ++r) {
@@ -352,9 +382,12 @@ int cmd_walls(const std::vector<std::string>& args) {
                     H += sim.thickness();
                 }
             } else {
-                sim.run_probed(steps, [&](const Simulation& s) {
-                    for (const gouge::dem::WallProbe& p : s.probes()) mu += p.mu, H += p.thickness;
-                }, 1000);
+                sim.run_probed(
+                    steps,
+                    [&](const Simulation& s) {
+                        for (const gouge::dem::WallProbe& p : s.probes()) mu += p.mu, H += p.thickness;
+                    },
+                    1000);
             }
             const double wall = seconds_since(t0);
             std::cout << "{\"way\": \"" << way << "\", \"round\": " << r << ", \"threads\": " << threads

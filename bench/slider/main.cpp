@@ -55,8 +55,8 @@ int main(int argc, char** argv) {
   try {
     report = gouge::bench::run_work_precision(o, std::cerr);
   } catch (const gouge::slider::InvalidParameter& e) {
-    std::cerr << "slider_work_precision: " << e.field() << " = " << e.value() << " is not allowed: allowed "
-              << e.allowed() << "\n";
+    std::cerr << "slider_work_precision: " << e.field() << " = " << e.value() << " is not allowed: allowed " << e.allowed()
+              << "\n";
     return 2;
   }
   fs::create_directories(out);

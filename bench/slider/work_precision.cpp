@@ -69,8 +69,8 @@ struct Traj {
 struct Reference {
   sl::Result r;
   Traj traj;
-  std::string source;   // "analytic" or "gsl-rk8pd at ..., confirmed by ..."
-  double agreement = 0; // error of the confirming run against the reference (0 for analytic)
+  std::string source;    // "analytic" or "gsl-rk8pd at ..., confirmed by ..."
+  double agreement = 0;  // error of the confirming run against the reference (0 for analytic)
 };
 
 struct Errors {
@@ -187,11 +187,12 @@ Reference reference(const Block& b) {
     looser.rtol = 1e-12;
     looser.atol = 1e-16;
     const double self = errors_of(sl::solve(b, sl::Method::gsl_rk8pd, looser),
-                                  sample_entry(b, Entry{sl::Method::gsl_rk8pd}, looser, g), ref).total();
+                                  sample_entry(b, Entry{sl::Method::gsl_rk8pd}, looser, g), ref)
+                            .total();
     std::ostringstream os;
     os << "gsl-rk8pd at rtol = 1e-13, atol = 1e-17 (tightest run of the Runge-Kutta family); confirmed by "
-       << sl::name(second) << " (linear multistep family) at rtol = 1e-13, atol = 1e-17 to error "
-       << std::setprecision(2) << std::scientific << ref.agreement << "; gsl-rk8pd at rtol = 1e-12 differs by " << self;
+       << sl::name(second) << " (linear multistep family) at rtol = 1e-13, atol = 1e-17 to error " << std::setprecision(2)
+       << std::scientific << ref.agreement << "; gsl-rk8pd at rtol = 1e-12 differs by " << self;
     ref.source = os.str();
   }
   return ref;
@@ -341,12 +342,14 @@ WorkPrecisionReport run_work_precision(const WorkPrecisionOptions& o, std::ostre
      << "atol = " << atol_over_rtol << " rtol; rk4-fixed uses the fixed step h = rtol^(1/4).  \n";
   md << "Error = max(relative error of the stop time, relative error of the slip, trajectory error); the trajectory "
         "error is the max over x - x0, v, mu of |y - y_ref| / max|y_ref| (per component), at the first "
-        << grid_points - 1 << " of " << grid_points << " points uniform on [0, reference stop] (equal times) and at "
+     << grid_points - 1 << " of " << grid_points
+     << " points uniform on [0, reference stop] (equal times) and at "
         "the stop (x_stop, mu_stop at each run's own stop). The CSV column err_at_ref_stop_time is the same measure "
         "at the fixed time s = reference stop, which the error does not include (it is the stop-time error times "
         "|mu'| there; see docs/slider.md).\n\n";
   md << "## References\n\n";
-  for (std::size_t k = 0; k < refs.size(); ++k) md << "* `" << refs[k].first << "` (" << whats[k] << "): " << refs[k].second << "\n";
+  for (std::size_t k = 0; k < refs.size(); ++k)
+    md << "* `" << refs[k].first << "` (" << whats[k] << "): " << refs[k].second << "\n";
   md << "\n## Targets\n\n";
   md << "| case | cvode-bdf error at rtol 1e-10 (stop time, slip, trajectory) | <= 1e-8? | largest rtol where cvode-bdf "
         "reaches 1e-8 | cheapest method to error <= 1e-6 | its rtol | its wall time [us] |\n";
@@ -375,8 +378,8 @@ WorkPrecisionReport run_work_precision(const WorkPrecisionOptions& o, std::ostre
       std::ostringstream os;
       os << std::setprecision(3) << "One complete slip event of the Fig. 4 case at error <= 1e-6 costs " << best->wall * 1e6
          << " us (" << best->method << " at rtol " << num(best->rtol) << ", error " << num(best->err.total()) << ", "
-         << best->steps << " steps, " << best->rhs << " rhs evaluations); target < 50 us: "
-         << (best->wall * 1e6 < 50 ? "met" : "**not met**") << ".";
+         << best->steps << " steps, " << best->rhs
+         << " rhs evaluations); target < 50 us: " << (best->wall * 1e6 < 50 ? "met" : "**not met**") << ".";
       fig4_line = os.str();
     }
   }

@@ -12,9 +12,9 @@
 namespace gouge::bench {
 
 struct WorkPrecisionOptions {
-  int repeat = 51;                 // solves timed per point, the median reported, >= 1
-  std::vector<std::string> only;   // the cases to run (names of case_names()); empty: all
-  std::string command_line;        // the command that made the report, recorded in it
+  int repeat = 51;                // solves timed per point, the median reported, >= 1
+  std::vector<std::string> only;  // the cases to run (names of case_names()); empty: all
+  std::string command_line;       // the command that made the report, recorded in it
   // Throws gouge::slider::InvalidParameter (field "--repeat" or "--case") for a bad option.
   void validate() const;
 };

@@ -25,8 +25,8 @@
 
 namespace gouge::dem {
 
-using Eigen::Vector3d;
 using detail::index_t;
+using Eigen::Vector3d;
 
 // ------------------------------------------------------------------------------------ checkpoint ----
 namespace {
@@ -47,8 +47,7 @@ std::uint32_t crc32_of(std::uint32_t crc, const char* data, std::size_t n) {
     constexpr std::size_t piece = std::size_t{1} << 30;  // zlib takes a uInt length
     for (std::size_t done = 0; done < n;) {
         const std::size_t take = std::min(piece, n - done);
-        crc = static_cast<std::uint32_t>(
-            ::crc32(crc, reinterpret_cast<const Bytef*>(data + done), static_cast<uInt>(take)));
+        crc = static_cast<std::uint32_t>(::crc32(crc, reinterpret_cast<const Bytef*>(data + done), static_cast<uInt>(take)));
         done += take;
     }
     return crc;
@@ -84,8 +83,8 @@ void get_vec(std::istream& in, std::vector<T, A>& v, const char* what, std::uint
     std::uint64_t n = 0;
     get(in, n, what);
     if (most == 0 ? n != expected : n > most)
-        refuse(std::string(what) + " has " + std::to_string(n) + " entries; allowed: " +
-               (most == 0 ? std::to_string(expected) : "at most " + std::to_string(most)));
+        refuse(std::string(what) + " has " + std::to_string(n) +
+               " entries; allowed: " + (most == 0 ? std::to_string(expected) : "at most " + std::to_string(most)));
     constexpr std::uint64_t piece = std::uint64_t{1} << 16;
     v.clear();
     for (std::uint64_t done = 0; done < n;) {
@@ -109,10 +108,31 @@ void require_finite(double x, const char* what) {
 
 template <class Io, class S>
 void scene_fields(Io&& io, S& s, std::uint32_t version) {
-    io(s.L); io(s.H); io(s.n_grains); io(s.packing_fraction); io(s.walls); io(s.P); io(s.V); io(s.wall_mass);
-    io(s.k); io(s.k_t); io(s.mu_e); io(s.zeta); io(s.m); io(s.dt); io(s.skin); io(s.seed); io(s.max_overlap);
-    io(s.wall_jitter); io(s.insert_packing_fraction); io(s.prepare_max_time); io(s.settle_time);
-    io(s.settle_pressure_tol); io(s.settle_kinetic_energy); io(s.compress_speed_max); io(s.compress_wall_mass);
+    io(s.L);
+    io(s.H);
+    io(s.n_grains);
+    io(s.packing_fraction);
+    io(s.walls);
+    io(s.P);
+    io(s.V);
+    io(s.wall_mass);
+    io(s.k);
+    io(s.k_t);
+    io(s.mu_e);
+    io(s.zeta);
+    io(s.m);
+    io(s.dt);
+    io(s.skin);
+    io(s.seed);
+    io(s.max_overlap);
+    io(s.wall_jitter);
+    io(s.insert_packing_fraction);
+    io(s.prepare_max_time);
+    io(s.settle_time);
+    io(s.settle_pressure_tol);
+    io(s.settle_kinetic_energy);
+    io(s.compress_speed_max);
+    io(s.compress_wall_mass);
     if (version >= 3) io(s.sliding_rule);
 }
 
@@ -125,9 +145,8 @@ std::uint64_t body_bytes(std::uint64_t n, std::uint64_t nw, std::uint64_t pairs)
     constexpr std::uint64_t len = sizeof(std::uint64_t), v3 = sizeof(Vector3d);
     const std::uint64_t fixed = scene + 3 * len + 7 * sizeof(double) + 1 + sizeof(std::int64_t) + sizeof(double) +
                                 2 * sizeof(double) + sizeof(std::int64_t);
-    return fixed + 5 * (len + v3 * n) + (len + sizeof(double) * n) + (len + v3 * nw) +
-           (len + sizeof(index_t) * (n + 1)) + 2 * (len + sizeof(index_t) * pairs) + (len + v3 * pairs) +
-           (len + sizeof(std::uint8_t) * pairs) + (len + v3 * n);
+    return fixed + 5 * (len + v3 * n) + (len + sizeof(double) * n) + (len + v3 * nw) + (len + sizeof(index_t) * (n + 1)) +
+           2 * (len + sizeof(index_t) * pairs) + (len + v3 * pairs) + (len + sizeof(std::uint8_t) * pairs) + (len + v3 * n);
 }
 }  // namespace
 
@@ -135,14 +154,34 @@ void Simulation::save(std::ostream& out) const {
     const Impl& s = *impl_;
     std::ostringstream o(std::ios::binary);
     scene_fields([&](const auto& f) { put(o, f); }, s.scene, body_version);
-    put<std::uint64_t>(o, s.parts.n_grain); put<std::uint64_t>(o, s.parts.n_bottom); put<std::uint64_t>(o, s.parts.n_top);
-    put(o, s.walls.top_X); put(o, s.walls.top_Z); put(o, s.walls.top_Vz); put(o, s.walls.V_x); put(o, s.walls.slip_origin);
-    put(o, s.walls.F_x); put(o, s.walls.F_z); put(o, static_cast<std::uint8_t>(s.phase)); put(o, s.step_count); put(o, s.t);
-    put(o, s.walls.top_X_build); put(o, s.walls.top_Z_build); put(o, s.list.rebuilds);
-    put_vec(o, s.parts.x); put_vec(o, s.parts.v); put_vec(o, s.parts.w); put_vec(o, s.parts.f); put_vec(o, s.parts.tq);
-    put_vec(o, s.parts.rad); put_vec(o, s.walls.local);
+    put<std::uint64_t>(o, s.parts.n_grain);
+    put<std::uint64_t>(o, s.parts.n_bottom);
+    put<std::uint64_t>(o, s.parts.n_top);
+    put(o, s.walls.top_X);
+    put(o, s.walls.top_Z);
+    put(o, s.walls.top_Vz);
+    put(o, s.walls.V_x);
+    put(o, s.walls.slip_origin);
+    put(o, s.walls.F_x);
+    put(o, s.walls.F_z);
+    put(o, static_cast<std::uint8_t>(s.phase));
+    put(o, s.step_count);
+    put(o, s.t);
+    put(o, s.walls.top_X_build);
+    put(o, s.walls.top_Z_build);
+    put(o, s.list.rebuilds);
+    put_vec(o, s.parts.x);
+    put_vec(o, s.parts.v);
+    put_vec(o, s.parts.w);
+    put_vec(o, s.parts.f);
+    put_vec(o, s.parts.tq);
+    put_vec(o, s.parts.rad);
+    put_vec(o, s.walls.local);
     s.store.sync_springs(s.list.row_start.data(), s.parts.n_total);
-    put_vec(o, s.list.row_start); put_vec(o, s.list.pi); put_vec(o, s.list.pj); put_vec(o, s.store.delta);
+    put_vec(o, s.list.row_start);
+    put_vec(o, s.list.pi);
+    put_vec(o, s.list.pj);
+    put_vec(o, s.store.delta);
     put_vec(o, s.store.touching);
     {
         std::vector<Vector3d> xb(s.parts.n_total);  // stored as doubles (the format of version 2; exact)
@@ -151,13 +190,17 @@ void Simulation::save(std::ostream& out) const {
         put_vec(o, xb);
     }
     const std::string body = std::move(o).str();
-    Header h{body.size(), s.parts.n_grain, s.parts.n_bottom, s.parts.n_top, s.list.pj.size(),
-             crc32_of(0, body.data(), body.size())};
+    Header h{body.size(),   s.parts.n_grain,  s.parts.n_bottom,
+             s.parts.n_top, s.list.pj.size(), crc32_of(0, body.data(), body.size())};
     if (h.payload_bytes != body_bytes(s.parts.n_total, h.n_bottom + h.n_top, h.pairs))
         throw std::logic_error("Simulation::save: the payload's length does not match body_bytes()");
     out.write(magic, sizeof magic);
     put(out, checkpoint_version);
-    put(out, h.payload_bytes); put(out, h.n_grain); put(out, h.n_bottom); put(out, h.n_top); put(out, h.pairs);
+    put(out, h.payload_bytes);
+    put(out, h.n_grain);
+    put(out, h.n_bottom);
+    put(out, h.n_top);
+    put(out, h.pairs);
     put(out, h.crc);
     out.write(body.data(), static_cast<std::streamsize>(body.size()));
     if (!out) throw CheckpointError("checkpoint write failed");
@@ -180,21 +223,35 @@ Simulation Simulation::load(std::istream& in) {
         Impl& s = *impl;
         detail::Particles& P = s.parts;
         std::uint64_t ng = 0, nb = 0, nt = 0;
-        get(in, ng, "the grain count"); get(in, nb, "the bottom-wall count"); get(in, nt, "the top-wall count");
+        get(in, ng, "the grain count");
+        get(in, nb, "the bottom-wall count");
+        get(in, nt, "the top-wall count");
         // validate() allows at most 1e8 grains; the walls are floor(L)^2 grains each, or none
-        const std::uint64_t per_wall = scene.walls ? static_cast<std::uint64_t>(std::floor(scene.L)) * static_cast<std::uint64_t>(std::floor(scene.L)) : 0;
+        const std::uint64_t per_wall = scene.walls ? static_cast<std::uint64_t>(std::floor(scene.L)) *
+                                                         static_cast<std::uint64_t>(std::floor(scene.L))
+                                                   : 0;
         if (ng < 1 || ng > 100'000'000) refuse("grain count " + std::to_string(ng) + "; allowed: 1 to 1e8");
         if (nb != per_wall || nt != per_wall)
-            refuse("wall grains " + std::to_string(nb) + " + " + std::to_string(nt) + "; allowed: " +
-                   std::to_string(per_wall) + " per wall for L = " + std::to_string(scene.L));
-        P.n_grain = ng; P.n_bottom = nb; P.n_top = nt; P.n_total = ng + nb + nt;
+            refuse("wall grains " + std::to_string(nb) + " + " + std::to_string(nt) +
+                   "; allowed: " + std::to_string(per_wall) + " per wall for L = " + std::to_string(scene.L));
+        P.n_grain = ng;
+        P.n_bottom = nb;
+        P.n_top = nt;
+        P.n_total = ng + nb + nt;
         const std::uint64_t n = P.n_total;
         std::uint8_t phase = 0;
-        get(in, s.walls.top_X, "the wall state"); get(in, s.walls.top_Z, "the wall state");
-        get(in, s.walls.top_Vz, "the wall state"); get(in, s.walls.V_x, "the wall state");
-        get(in, s.walls.slip_origin, "the wall state"); get(in, s.walls.F_x, "the wall state");
-        get(in, s.walls.F_z, "the wall state"); get(in, phase, "the phase"); get(in, s.step_count, "the step count");
-        get(in, s.t, "the time"); get(in, s.walls.top_X_build, "the wall state"); get(in, s.walls.top_Z_build, "the wall state");
+        get(in, s.walls.top_X, "the wall state");
+        get(in, s.walls.top_Z, "the wall state");
+        get(in, s.walls.top_Vz, "the wall state");
+        get(in, s.walls.V_x, "the wall state");
+        get(in, s.walls.slip_origin, "the wall state");
+        get(in, s.walls.F_x, "the wall state");
+        get(in, s.walls.F_z, "the wall state");
+        get(in, phase, "the phase");
+        get(in, s.step_count, "the step count");
+        get(in, s.t, "the time");
+        get(in, s.walls.top_X_build, "the wall state");
+        get(in, s.walls.top_Z_build, "the wall state");
         get(in, s.list.rebuilds, "the rebuild count");
         if (phase > 2) refuse("phase " + std::to_string(phase) + "; allowed: 0, 1, 2");
         s.phase = static_cast<Phase>(phase);
@@ -202,9 +259,13 @@ Simulation Simulation::load(std::istream& in) {
         for (const double q : {s.walls.top_X, s.walls.top_Z, s.walls.top_Vz, s.walls.V_x, s.walls.slip_origin, s.walls.F_x,
                                s.walls.F_z, s.t, s.walls.top_X_build, s.walls.top_Z_build})
             require_finite(q, "a wall or time value");
-        get_vec(in, P.x, "the positions", n); get_vec(in, P.v, "the velocities", n);
-        get_vec(in, P.w, "the angular velocities", n); get_vec(in, P.f, "the forces", n); get_vec(in, P.tq, "the torques", n);
-        get_vec(in, P.rad, "the radii", n); get_vec(in, s.walls.local, "the wall grains", nb + nt);
+        get_vec(in, P.x, "the positions", n);
+        get_vec(in, P.v, "the velocities", n);
+        get_vec(in, P.w, "the angular velocities", n);
+        get_vec(in, P.f, "the forces", n);
+        get_vec(in, P.tq, "the torques", n);
+        get_vec(in, P.rad, "the radii", n);
+        get_vec(in, s.walls.local, "the wall grains", nb + nt);
         // the pairs: each particle lists fewer partners than there are particles
         const std::uint64_t most_pairs = n * (n - 1) / 2 + 1;
         get_vec(in, s.list.row_start, "the neighbour list's rows", n + 1);
@@ -213,20 +274,29 @@ Simulation Simulation::load(std::istream& in) {
         get_vec(in, s.list.pj, "the neighbour list's partners", np);
         get_vec(in, s.store.delta, "the springs", np);
         std::vector<Vector3d> pf, pc;  // version 1 only: read and dropped
-        if (version == 1) { get_vec(in, pf, "the pair forces", np); get_vec(in, pc, "the pair torques", np); }
+        if (version == 1) {
+            get_vec(in, pf, "the pair forces", np);
+            get_vec(in, pc, "the pair torques", np);
+        }
         get_vec(in, s.store.touching, "the contact flags", np);
         std::vector<Vector3d> xb;
         get_vec(in, xb, "the positions at the last rebuild", n);
         // the values: finite, the grains in the box, radii as built
-        require_finite(P.x, "position"); require_finite(P.v, "velocity"); require_finite(P.w, "angular velocity");
-        require_finite(P.f, "force"); require_finite(P.tq, "torque"); require_finite(s.walls.local, "wall grain");
-        require_finite(s.store.delta, "spring"); require_finite(xb, "position at the last rebuild");
+        require_finite(P.x, "position");
+        require_finite(P.v, "velocity");
+        require_finite(P.w, "angular velocity");
+        require_finite(P.f, "force");
+        require_finite(P.tq, "torque");
+        require_finite(s.walls.local, "wall grain");
+        require_finite(s.store.delta, "spring");
+        require_finite(xb, "position at the last rebuild");
         for (std::size_t p = 0; p < n; ++p) {
             if (!(P.x[p].x() >= 0.0 && P.x[p].x() < scene.L && P.x[p].y() >= 0.0 && P.x[p].y() < scene.L))
                 refuse("position " + std::to_string(p) + " outside [0, L) in x or y");
             const double r = P.rad[p];
             if (p < ng ? !(r > 0.0 && r <= 0.5) : r != detail::wall_radius)
-                refuse("radius " + std::to_string(p) + " = " + std::to_string(r) + "; allowed: (0, 0.5] for grains, 0.5 for walls");
+                refuse("radius " + std::to_string(p) + " = " + std::to_string(r) +
+                       "; allowed: (0, 0.5] for grains, 0.5 for walls");
         }
         // the neighbour list: rows ascending from 0 to the pair count, each row's partners above it, ascending, and no
         // wall-wall pair; the flags 0 or 1, a pair that does not touch without a spring
@@ -263,16 +333,22 @@ Simulation Simulation::load(std::istream& in) {
                               std::to_string(checkpoint_version));
     if (version < 4) return Simulation(read_body(in, version));
     Header h;
-    get(in, h.payload_bytes, "the header"); get(in, h.n_grain, "the header"); get(in, h.n_bottom, "the header");
-    get(in, h.n_top, "the header"); get(in, h.pairs, "the header"); get(in, h.crc, "the header");
+    get(in, h.payload_bytes, "the header");
+    get(in, h.n_grain, "the header");
+    get(in, h.n_bottom, "the header");
+    get(in, h.n_top, "the header");
+    get(in, h.pairs, "the header");
+    get(in, h.crc, "the header");
     // validate() allows at most 1e8 grains; walls of floor(L)^2 grains each, L < 1e4 (so far below 2^32)
-    if (h.n_grain < 1 || h.n_grain > 100'000'000) refuse("header: grain count " + std::to_string(h.n_grain) + "; allowed: 1 to 1e8");
+    if (h.n_grain < 1 || h.n_grain > 100'000'000)
+        refuse("header: grain count " + std::to_string(h.n_grain) + "; allowed: 1 to 1e8");
     if (h.n_bottom != h.n_top || h.n_bottom > 100'000'000)
         refuse("header: wall grains " + std::to_string(h.n_bottom) + " + " + std::to_string(h.n_top) +
                "; allowed: equal counts up to 1e8");
     const std::uint64_t n = h.n_grain + h.n_bottom + h.n_top;
-    if (h.pairs > n * (n - 1) / 2) refuse("header: " + std::to_string(h.pairs) + " pairs of " + std::to_string(n) +
-                                          " particles; allowed: at most n (n - 1) / 2");
+    if (h.pairs > n * (n - 1) / 2)
+        refuse("header: " + std::to_string(h.pairs) + " pairs of " + std::to_string(n) +
+               " particles; allowed: at most n (n - 1) / 2");
     const std::uint64_t expected = body_bytes(n, h.n_bottom + h.n_top, h.pairs);
     if (h.payload_bytes != expected)
         refuse("header: payload of " + std::to_string(h.payload_bytes) + " bytes; the counts in the header need " +
@@ -285,8 +361,9 @@ Simulation Simulation::load(std::istream& in) {
         const std::uint64_t take = std::min(piece, h.payload_bytes - done);
         payload.resize(done + take);
         in.read(payload.data() + done, static_cast<std::streamsize>(take));
-        if (!in) refuse("truncated: the payload has " + std::to_string(done + static_cast<std::uint64_t>(in.gcount())) +
-                        " of " + std::to_string(h.payload_bytes) + " bytes");
+        if (!in)
+            refuse("truncated: the payload has " + std::to_string(done + static_cast<std::uint64_t>(in.gcount())) + " of " +
+                   std::to_string(h.payload_bytes) + " bytes");
         crc = crc32_of(crc, payload.data() + done, take);
         done += take;
     }
@@ -298,7 +375,5 @@ Simulation Simulation::load(std::istream& in) {
         refuse("the payload's counts differ from the header's");
     return Simulation(std::move(impl));
 }
-
-
 
 }  // namespace gouge::dem

@@ -26,7 +26,7 @@ struct ContactStore {
     LineVector<index_t> packed_k, packed_j, packed_n;
     LineVector<std::uint8_t> packed_r;                   ///< rows of the packed pairs minus their chunk's first row
     LineVector<double> packed_sx, packed_sy, packed_sz;  ///< their springs (state: see delta)
-    LineVector<std::uint8_t> row_offset;  ///< pair k's row minus its chunk's first row (derived, not state)
+    LineVector<std::uint8_t> row_offset;                 ///< pair k's row minus its chunk's first row (derived, not state)
     // The history of the previous list during a rebuild (swapped with delta and touching)
     LineVector<Eigen::Vector3d> old_delta;
     LineVector<std::uint8_t> old_touching;
@@ -53,8 +53,8 @@ struct ContactStore {
     }
     /// The packed lists as the force loop sees them.
     [[nodiscard]] PackedLists packed() noexcept {
-        return {packed_k.data(), packed_r.data(), packed_j.data(), packed_n.data(), packed_sx.data(), packed_sy.data(),
-                packed_sz.data(), packed_k.size()};
+        return {packed_k.data(),  packed_r.data(),  packed_j.data(),  packed_n.data(),
+                packed_sx.data(), packed_sy.data(), packed_sz.data(), packed_k.size()};
     }
 };
 

@@ -129,8 +129,8 @@ struct Simulation::Impl {
     // One thread's part of `steps` steps. `forces_first`: the current step's drift and rebuild check are done.
     // on_step() runs on the last thread after each step (the others may already be in the next one's drift).
     // `sampler` (may be null): the call's observer, `base` steps of the call done before these.
-    TeamResult team_steps(std::size_t tid, std::size_t T, std::int64_t steps, bool forces_first,
-                          StepHook on_step, Sampler* sampler, std::int64_t base) noexcept;
+    TeamResult team_steps(std::size_t tid, std::size_t T, std::int64_t steps, bool forces_first, StepHook on_step,
+                          Sampler* sampler, std::int64_t base) noexcept;
 
     // The rest of a step whose team stopped for a rebuild after threads first, ..., T - 1 did their rows with the
     // old list (valid: see team_steps), on one thread with the new list: the handed-over pairs of those threads

@@ -64,7 +64,10 @@ void insert_grains(const Scene& scene, const PeriodicBox& box, std::mt19937_64& 
                         const std::size_t jx = (ix + nc + dx) % nc, jy = (iy + nc + dy) % nc;
                         for (index_t q : grid[(static_cast<std::size_t>(jz) * nc + jy) * nc + jx]) {
                             const double s = R + P.rad[q];
-                            if (box.minimum_image(r - P.x[q]).squaredNorm() < s * s) { ok = false; break; }
+                            if (box.minimum_image(r - P.x[q]).squaredNorm() < s * s) {
+                                ok = false;
+                                break;
+                            }
                         }
                     }
             }
@@ -75,9 +78,9 @@ void insert_grains(const Scene& scene, const PeriodicBox& box, std::mt19937_64& 
             }
         }
         if (!placed)
-            throw InvalidParameter("insert_packing_fraction", scene.insert_packing_fraction,
-                                   "a looser packing (e.g. <= 0.3): random insertion failed to place grain " +
-                                       std::to_string(p));
+            throw InvalidParameter(
+                "insert_packing_fraction", scene.insert_packing_fraction,
+                "a looser packing (e.g. <= 0.3): random insertion failed to place grain " + std::to_string(p));
     }
     // Spatial order (z, y, x cells) for cache locality of the force loop; radii travel with positions.
     std::vector<std::size_t> order(P.n_grain);
@@ -91,7 +94,10 @@ void insert_grains(const Scene& scene, const PeriodicBox& box, std::mt19937_64& 
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
     LineVector<Vector3d> xs(P.n_grain);
     LineVector<double> rs(P.n_grain);
-    for (std::size_t p = 0; p < P.n_grain; ++p) { xs[p] = P.x[order[p]]; rs[p] = P.rad[order[p]]; }
+    for (std::size_t p = 0; p < P.n_grain; ++p) {
+        xs[p] = P.x[order[p]];
+        rs[p] = P.rad[order[p]];
+    }
     P.x = std::move(xs);
     P.rad = std::move(rs);
     place(scene, box, rng, z_hi + wall_radius + scene.wall_jitter, P, walls);

@@ -27,7 +27,8 @@ constexpr double wall_radius = 0.5;  // wall grains have diameter d = 1
 // writes v, which is therefore not a restrict pointer here).
 template <class Kick>
 [[gnu::always_inline]] inline double drift_blocks(std::size_t i0, std::size_t i1, double dt, const PeriodicBox b,
-        const double* v, double* __restrict x, const float* __restrict xb, Kick&& kick) noexcept {
+                                                  const double* v, double* __restrict x, const float* __restrict xb,
+                                                  Kick&& kick) noexcept {
     const double L = b.L, half = 0.5 * b.L;
     // One component: drift, wrap into [lo, hi) and minimum image (|d| <= hh); for z the bounds are infinite,
     // so that neither ever applies there (for x, y: lo = 0, hi = L, hh = L/2).
@@ -70,8 +71,8 @@ template <class Kick>
 // at once (h_inv_I3 holds (dt/2) / I of each grain once per component), then drift_blocks. Same operations as
 // v += (h/m) f, w += (h/I) tq, x += dt v, PeriodicBox::wrap_near and minimum_image.
 GOUGE_DEM_CLONES double kick_drift_flat(std::size_t i0, std::size_t i1, double h_inv_m, double dt, const PeriodicBox b,
-        Vector3d* v_, Vector3d* w_, const Vector3d* f_, const Vector3d* tq_, const double* __restrict h_inv_I3,
-        Vector3d* x_, const float* x_build) noexcept {
+                                        Vector3d* v_, Vector3d* w_, const Vector3d* f_, const Vector3d* tq_,
+                                        const double* __restrict h_inv_I3, Vector3d* x_, const float* x_build) noexcept {
     double* __restrict v = v_[0].data();
     double* __restrict w = w_[0].data();
     const double* __restrict f = f_[0].data();
@@ -100,8 +101,8 @@ GOUGE_DEM_CLONES double kick_drift_flat(std::size_t i0, std::size_t i1, double h
 // (vectorises without shuffles): torque = R c, finiteness check, second half kick of the grains (if kick). rad3
 // and h_inv_I3 hold R and (dt/2) / I once per component. Returns false if a force is not finite.
 GOUGE_DEM_CLONES bool finish_direct_flat(std::size_t g0, std::size_t g1, std::size_t w0, std::size_t w1, bool kick,
-        double h_inv_m, const double* __restrict rad3, const double* __restrict h_inv_I3, Vector3d* fo_, Vector3d* to_,
-        Vector3d* vo_, Vector3d* wo_) noexcept {
+                                         double h_inv_m, const double* __restrict rad3, const double* __restrict h_inv_I3,
+                                         Vector3d* fo_, Vector3d* to_, Vector3d* vo_, Vector3d* wo_) noexcept {
     const double* __restrict f = fo_[0].data();
     double* __restrict tq = to_[0].data();
     double* __restrict v = vo_[0].data();
@@ -121,7 +122,8 @@ GOUGE_DEM_CLONES bool finish_direct_flat(std::size_t g0, std::size_t g1, std::si
 
 // The end-of-step pass's first part (finish_kick_drift): are the forces finite, and the walls' torques.
 GOUGE_DEM_CLONES bool finish_check(std::size_t g0, std::size_t g1, std::size_t w0, std::size_t w1,
-        const double* __restrict rad3, const double* __restrict f, double* __restrict tq) noexcept {
+                                   const double* __restrict rad3, const double* __restrict f,
+                                   double* __restrict tq) noexcept {
     if (!forces_finite(f, g0, g1) || !forces_finite(f, w0, w1)) return false;
     scale_torques(tq, rad3, 3 * w0, 3 * w1);
     return true;
@@ -129,8 +131,10 @@ GOUGE_DEM_CLONES bool finish_check(std::size_t g0, std::size_t g1, std::size_t w
 
 // The grains' part of finish_kick_drift on the per-component copies rad3, h_inv_I3 (blocks of eight grains).
 GOUGE_DEM_CLONES double finish_kick_drift_flat(std::size_t g0, std::size_t g1, double h_inv_m, double dt,
-        const PeriodicBox b, const double* __restrict rad3, const double* __restrict h_inv_I3, const double* __restrict f,
-        double* __restrict tq, double* v, double* __restrict w, double* __restrict x, const float* __restrict xb) noexcept {
+                                               const PeriodicBox b, const double* __restrict rad3,
+                                               const double* __restrict h_inv_I3, const double* __restrict f,
+                                               double* __restrict tq, double* v, double* __restrict w, double* __restrict x,
+                                               const float* __restrict xb) noexcept {
     return drift_blocks(g0, g1, dt, b, v, x, xb, [&](std::size_t q0, std::size_t q1) noexcept {
 #pragma omp simd
         for (std::size_t q = q0; q < q1; ++q) {
@@ -153,10 +157,10 @@ enum class EndPass { FinishKickDrift, KickDrift, FinishKick };
 // blends of identically computed values, so the same results (and the largest squared displacement taken over
 // the grains in the same order). Returns that (0 without the drift); `end`: where the blocks end.
 template <class V, EndPass M>
-inline double end_pass(std::size_t g0, std::size_t g1, double h_inv_m, double dt,
-        const PeriodicBox b, const double* __restrict rad, const double* __restrict h_inv_I, const double* __restrict f,
-        double* __restrict tq, double* __restrict v, double* __restrict w, double* __restrict x,
-        const float* __restrict xb, std::size_t& end) noexcept {
+inline double end_pass(std::size_t g0, std::size_t g1, double h_inv_m, double dt, const PeriodicBox b,
+                       const double* __restrict rad, const double* __restrict h_inv_I, const double* __restrict f,
+                       double* __restrict tq, double* __restrict v, double* __restrict w, double* __restrict x,
+                       const float* __restrict xb, std::size_t& end) noexcept {
     constexpr std::size_t G = V::width;
     const double inf = std::numeric_limits<double>::infinity();
     const double L = b.L, half = 0.5 * b.L;
@@ -172,7 +176,10 @@ inline double end_pass(std::size_t g0, std::size_t g1, double h_inv_m, double dt
             m[e] = z ? inf : half;
             nm[e] = -m[e];
         }
-        lo[u] = V::load(l); hi[u] = V::load(h); hh[u] = V::load(m); neg_hh[u] = V::load(nm);
+        lo[u] = V::load(l);
+        hi[u] = V::load(h);
+        hh[u] = V::load(m);
+        neg_hh[u] = V::load(nm);
     }
     const V Lv(L), hm(h_inv_m), dtv(dt), zero(0.0);
     double m2 = 0.0;
@@ -218,8 +225,9 @@ inline double end_pass(std::size_t g0, std::size_t g1, double h_inv_m, double dt
 }
 template <EndPass M>
 [[gnu::target("avx2"), gnu::flatten]] double end_pass_avx2(std::size_t g0, std::size_t g1, double h_inv_m, double dt,
-        const PeriodicBox b, const double* rad, const double* h_inv_I, const double* f, double* tq, double* v,
-        double* w, double* x, const float* xb, std::size_t& end) noexcept {
+                                                           const PeriodicBox b, const double* rad, const double* h_inv_I,
+                                                           const double* f, double* tq, double* v, double* w, double* x,
+                                                           const float* xb, std::size_t& end) noexcept {
     return end_pass<pair::avx2::Lanes, M>(g0, g1, h_inv_m, dt, b, rad, h_inv_I, f, tq, v, w, x, xb, end);
 }
 // GCC 12's AVX-512 intrinsics pass _mm512_undefined_pd() (a self-initialised variable) as the unused pass-through
@@ -228,9 +236,9 @@ template <EndPass M>
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #pragma GCC diagnostic ignored "-Wuninitialized"
 template <EndPass M>
-[[gnu::target("avx2,avx512f,avx512dq"), gnu::flatten]] double end_pass_avx512(std::size_t g0, std::size_t g1,
-        double h_inv_m, double dt, const PeriodicBox b, const double* rad, const double* h_inv_I, const double* f,
-        double* tq, double* v, double* w, double* x, const float* xb, std::size_t& end) noexcept {
+[[gnu::target("avx2,avx512f,avx512dq"), gnu::flatten]] double end_pass_avx512(
+    std::size_t g0, std::size_t g1, double h_inv_m, double dt, const PeriodicBox b, const double* rad, const double* h_inv_I,
+    const double* f, double* tq, double* v, double* w, double* x, const float* xb, std::size_t& end) noexcept {
     return end_pass<pair::avx512::Lanes, M>(g0, g1, h_inv_m, dt, b, rad, h_inv_I, f, tq, v, w, x, xb, end);
 }
 #pragma GCC diagnostic pop
@@ -251,10 +259,11 @@ bool have_avx2() noexcept {
 // without the drift or the blocks); `end`: where the blocks end, the flat loops take over.
 template <EndPass M>
 double end_pass_blocks([[maybe_unused]] BlockLanes lanes, [[maybe_unused]] std::size_t g0, [[maybe_unused]] std::size_t g1,
-        [[maybe_unused]] double h_inv_m, [[maybe_unused]] double dt, [[maybe_unused]] const PeriodicBox b,
-        [[maybe_unused]] const double* rad, [[maybe_unused]] const double* h_inv_I, [[maybe_unused]] const double* f,
-        [[maybe_unused]] double* tq, [[maybe_unused]] double* v, [[maybe_unused]] double* w,
-        [[maybe_unused]] double* x, [[maybe_unused]] const float* xb, std::size_t& end) noexcept {
+                       [[maybe_unused]] double h_inv_m, [[maybe_unused]] double dt, [[maybe_unused]] const PeriodicBox b,
+                       [[maybe_unused]] const double* rad, [[maybe_unused]] const double* h_inv_I,
+                       [[maybe_unused]] const double* f, [[maybe_unused]] double* tq, [[maybe_unused]] double* v,
+                       [[maybe_unused]] double* w, [[maybe_unused]] double* x, [[maybe_unused]] const float* xb,
+                       std::size_t& end) noexcept {
     end = g0;
     double m2 = 0.0;
 #if GOUGE_DEM_AVX2
@@ -272,8 +281,8 @@ double end_pass_blocks([[maybe_unused]] BlockLanes lanes, [[maybe_unused]] std::
 // The integrator's passes over grains [g0, g1): the SIMD blocks where the CPU has them, the flat loops for the rest.
 // Arguments as in kick_drift_flat and finish_direct_flat, plus rad and h_inv_I (per grain).
 double kick_drift(std::size_t i0, std::size_t i1, double h_inv_m, double dt, const PeriodicBox b, const double* rad,
-        const double* h_inv_I, Vector3d* v, Vector3d* w, const Vector3d* f, const Vector3d* tq, const double* h_inv_I3,
-        Vector3d* x, const float* x_build, BlockLanes lanes) noexcept {
+                  const double* h_inv_I, Vector3d* v, Vector3d* w, const Vector3d* f, const Vector3d* tq,
+                  const double* h_inv_I3, Vector3d* x, const float* x_build, BlockLanes lanes) noexcept {
     std::size_t p = i0;
     const double m2 = end_pass_blocks<EndPass::KickDrift>(lanes, i0, i1, h_inv_m, dt, b, rad, h_inv_I, f[0].data(),
                                                           const_cast<double*>(tq[0].data()),  // only read in this pass
@@ -284,8 +293,8 @@ GOUGE_DEM_CLONES bool forces_finite_in(const double* f, std::size_t i0, std::siz
     return forces_finite(f, i0, i1);
 }
 bool finish_direct(std::size_t g0, std::size_t g1, std::size_t w0, std::size_t w1, bool kick, double h_inv_m,
-        const double* rad, const double* h_inv_I, const double* rad3, const double* h_inv_I3, Vector3d* f,
-        Vector3d* tq, Vector3d* v, Vector3d* w, BlockLanes lanes) noexcept {
+                   const double* rad, const double* h_inv_I, const double* rad3, const double* h_inv_I3, Vector3d* f,
+                   Vector3d* tq, Vector3d* v, Vector3d* w, BlockLanes lanes) noexcept {
     std::size_t p = g0;
     if (kick)
         end_pass_blocks<EndPass::FinishKick>(lanes, g0, g1, h_inv_m, 0.0, PeriodicBox{1.0}, rad, h_inv_I, f[0].data(),
@@ -300,9 +309,9 @@ bool finish_direct(std::size_t g0, std::size_t g1, std::size_t w0, std::size_t w
 // x += dt v. The operations of finish_direct followed by kick_drift, in the same order, so the same results.
 // Returns false if a force is not finite (then nothing is kicked or moved); m2 as kick_drift's result.
 bool finish_kick_drift(std::size_t g0, std::size_t g1, std::size_t w0, std::size_t w1, double h_inv_m, double dt,
-        const PeriodicBox b, const double* rad, const double* h_inv_I, const double* rad3, const double* h_inv_I3,
-        const Vector3d* fo_, Vector3d* to_, Vector3d* vo_, Vector3d* wo_, Vector3d* x_, const float* x_build,
-        double& m2, BlockLanes lanes) noexcept {
+                       const PeriodicBox b, const double* rad, const double* h_inv_I, const double* rad3,
+                       const double* h_inv_I3, const Vector3d* fo_, Vector3d* to_, Vector3d* vo_, Vector3d* wo_,
+                       Vector3d* x_, const float* x_build, double& m2, BlockLanes lanes) noexcept {
     const double* f = fo_[0].data();
     double* tq = to_[0].data();
     if (!finish_check(g0, g1, w0, w1, rad3, f, tq)) return false;
@@ -311,8 +320,8 @@ bool finish_kick_drift(std::size_t g0, std::size_t g1, std::size_t w0, std::size
     double* x = x_[0].data();
     const float* xb = x_build;
     std::size_t p = g0;
-    const double m2_blocks = end_pass_blocks<EndPass::FinishKickDrift>(lanes, g0, g1, h_inv_m, dt, b, rad, h_inv_I, f,
-                                                                       tq, v, w, x, xb, p);
+    const double m2_blocks = end_pass_blocks<EndPass::FinishKickDrift>(lanes, g0, g1, h_inv_m, dt, b, rad, h_inv_I, f, tq, v,
+                                                                       w, x, xb, p);
     m2 = std::max(m2_blocks, finish_kick_drift_flat(p, g1, h_inv_m, dt, b, rad3, h_inv_I3, f, tq, v, w, x, xb));
     return true;
 }

@@ -39,17 +39,16 @@ double kick_drift(std::size_t i0, std::size_t i1, double h_inv_m, double dt, Per
 /// finiteness of the forces, and (if kick) the second half kick of the grains. rad3: R per component. Returns
 /// false if a force is not finite.
 bool finish_direct(std::size_t g0, std::size_t g1, std::size_t w0, std::size_t w1, bool kick, double h_inv_m,
-                   const double* rad, const double* h_inv_I, const double* rad3, const double* h_inv_I3,
-                   Eigen::Vector3d* f, Eigen::Vector3d* tq, Eigen::Vector3d* v, Eigen::Vector3d* w,
+                   const double* rad, const double* h_inv_I, const double* rad3, const double* h_inv_I3, Eigen::Vector3d* f,
+                   Eigen::Vector3d* tq, Eigen::Vector3d* v, Eigen::Vector3d* w,
                    BlockLanes lanes = BlockLanes::widest) noexcept;
 
 /// finish_direct with the kick, then, if the forces are finite, the next step's kick_drift, in one pass over the
 /// grains (the same operations in the same order). Returns false if a force is not finite (then nothing is kicked
 /// or moved); m2: as kick_drift's result.
 bool finish_kick_drift(std::size_t g0, std::size_t g1, std::size_t w0, std::size_t w1, double h_inv_m, double dt,
-                       PeriodicBox b, const double* rad, const double* h_inv_I, const double* rad3,
-                       const double* h_inv_I3, const Eigen::Vector3d* f, Eigen::Vector3d* tq, Eigen::Vector3d* v,
-                       Eigen::Vector3d* w, Eigen::Vector3d* x, const float* x_build, double& m2,
-                       BlockLanes lanes = BlockLanes::widest) noexcept;
+                       PeriodicBox b, const double* rad, const double* h_inv_I, const double* rad3, const double* h_inv_I3,
+                       const Eigen::Vector3d* f, Eigen::Vector3d* tq, Eigen::Vector3d* v, Eigen::Vector3d* w,
+                       Eigen::Vector3d* x, const float* x_build, double& m2, BlockLanes lanes = BlockLanes::widest) noexcept;
 
 }  // namespace gouge::dem::detail

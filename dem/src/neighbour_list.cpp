@@ -25,7 +25,10 @@ void NeighbourList::rebuild(const Particles& P, const PeriodicBox& box, double s
     const double L = box.L;
     const auto ncx = static_cast<std::size_t>(std::max(1.0, std::floor(L / cut_min)));
     double z_min = std::numeric_limits<double>::infinity(), z_max = -z_min;
-    for (std::size_t p = 0; p < P.n_total; ++p) { z_min = std::min(z_min, P.x[p].z()); z_max = std::max(z_max, P.x[p].z()); }
+    for (std::size_t p = 0; p < P.n_total; ++p) {
+        z_min = std::min(z_min, P.x[p].z());
+        z_max = std::max(z_max, P.x[p].z());
+    }
     if (!std::isfinite(z_min) || !std::isfinite(z_max))
         throw PhysicsFailure("step " + std::to_string(step) +
                              ": non-finite particle position; likely cause: time step dt too large for k/m");

@@ -23,8 +23,8 @@ struct Particles {
     // Every array here that the time-stepping team touches each step is whole cache lines (LineAllocator).
     LineVector<Eigen::Vector3d> x, v, w, f, tq;  ///< position (x, y in [0, L)), velocity, spin, force, torque
     LineVector<double> rad, inv_inertia;         ///< radius; 1/I of the grains, 0 for wall grains
-    LineVector<double> rad3, h_inv_I3;  ///< R and (dt/2) / I once per component (the integrator's flat loops)
-    LineVector<double> h_inv_I;         ///< (dt/2) / I per grain (the integrator's AVX2 blocks)
+    LineVector<double> rad3, h_inv_I3;           ///< R and (dt/2) / I once per component (the integrator's flat loops)
+    LineVector<double> h_inv_I;                  ///< (dt/2) / I per grain (the integrator's AVX2 blocks)
 
     [[nodiscard]] bool is_wall(std::size_t p) const noexcept { return p >= n_grain; }
     [[nodiscard]] std::size_t top_begin() const noexcept { return n_grain + n_bottom; }

@@ -11,9 +11,7 @@
 namespace gouge::dem {
 namespace {
 
-[[noreturn]] void fail(const char* field, double value, const char* range) {
-    throw InvalidParameter(field, value, range);
-}
+[[noreturn]] void fail(const char* field, double value, const char* range) { throw InvalidParameter(field, value, range); }
 
 void require(bool ok, const char* field, double value, const char* range) {
     if (!ok || !std::isfinite(value)) fail(field, value, range);
@@ -46,8 +44,7 @@ void validate(const Scene& s) {
     require(s.prepare_max_time > 0.0, "prepare_max_time", s.prepare_max_time, "prepare_max_time > 0");
     require(s.settle_time >= 0.0, "settle_time", s.settle_time, "settle_time >= 0");
     require(s.settle_pressure_tol > 0.0, "settle_pressure_tol", s.settle_pressure_tol, "settle_pressure_tol > 0");
-    require(s.settle_kinetic_energy > 0.0, "settle_kinetic_energy", s.settle_kinetic_energy,
-            "settle_kinetic_energy > 0");
+    require(s.settle_kinetic_energy > 0.0, "settle_kinetic_energy", s.settle_kinetic_energy, "settle_kinetic_energy > 0");
     require(s.compress_speed_max > 0.0, "compress_speed_max", s.compress_speed_max, "compress_speed_max > 0");
     require(s.compress_wall_mass > 0.0, "compress_wall_mass", s.compress_wall_mass, "compress_wall_mass > 0 (m)");
     if (grain_count(s) > 100'000'000)

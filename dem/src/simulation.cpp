@@ -36,12 +36,9 @@ Simulation::Simulation(Simulation&&) noexcept = default;
 Simulation& Simulation::operator=(Simulation&&) noexcept = default;
 Simulation::~Simulation() = default;
 
-void Simulation::step(std::int64_t n) {
-    impl_->advance(n, StepHook{});
-}
+void Simulation::step(std::int64_t n) { impl_->advance(n, StepHook{}); }
 
-std::int64_t Simulation::run_observed(std::int64_t n, std::int64_t every, ObserverCall call, void* observer,
-                                      bool probe) {
+std::int64_t Simulation::run_observed(std::int64_t n, std::int64_t every, ObserverCall call, void* observer, bool probe) {
     if (n <= 0) return 0;
     Impl& m = *impl_;
     auto* log = probe ? &m.probe_log : nullptr;
@@ -57,8 +54,8 @@ std::int64_t Simulation::run_observed(std::int64_t n, std::int64_t every, Observ
         // on the last thread, after each step's wall force and wall kick (no other thread writes what these read);
         // at most `every` records between two observer calls, so no allocation
         auto record = [this, &m]() noexcept {
-            m.probe_log.push_back({steps(), time(), slip(), wall_velocity(), wall_force_x(), wall_force_z(),
-                                   thickness(), mu()});
+            m.probe_log.push_back(
+                {steps(), time(), slip(), wall_velocity(), wall_force_x(), wall_force_z(), thickness(), mu()});
         };
         done = m.advance(n, StepHook::of(record), &sampler);
     } else {
@@ -100,9 +97,7 @@ void Simulation::begin_shear(double V) {
 double Simulation::wall_velocity_z() const noexcept { return impl_->walls.top_Vz; }
 double Simulation::wall_force_x() const noexcept { return impl_->walls.F_x; }
 double Simulation::wall_force_z() const noexcept { return impl_->walls.F_z; }
-double Simulation::mu() const noexcept {
-    return -impl_->walls.F_x / (impl_->scene.P * impl_->scene.L * impl_->scene.L);
-}
+double Simulation::mu() const noexcept { return -impl_->walls.F_x / (impl_->scene.P * impl_->scene.L * impl_->scene.L); }
 double Simulation::thickness() const noexcept { return impl_->scene.walls ? impl_->walls.top_Z - 1.0 : 0.0; }
 double Simulation::top_wall_z() const noexcept { return impl_->walls.top_Z; }
 double Simulation::bottom_wall_z() const noexcept { return 0.0; }
@@ -131,7 +126,8 @@ std::vector<ContactRecord> Simulation::contacts() const {
     const Impl& s = *impl_;
     s.store.sync_springs(s.list.row_start.data(), s.parts.n_total);
     std::vector<ContactRecord> out(s.list.pj.size());
-    for (std::size_t k = 0; k < s.list.pj.size(); ++k) out[k] = ContactRecord{s.list.pi[k], s.list.pj[k], s.store.delta[k], s.store.touching[k] != 0};
+    for (std::size_t k = 0; k < s.list.pj.size(); ++k)
+        out[k] = ContactRecord{s.list.pi[k], s.list.pj[k], s.store.delta[k], s.store.touching[k] != 0};
     return out;
 }
 

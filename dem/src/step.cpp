@@ -22,8 +22,8 @@
 
 namespace gouge::dem {
 
-using Eigen::Vector3d;
 using detail::index_t;
+using Eigen::Vector3d;
 
 Simulation::Impl::Impl(const Scene& s) : scene(s) {
     validate(scene);
@@ -38,9 +38,9 @@ void Simulation::Impl::rebuild() {
 }
 
 detail::PairArrays Simulation::Impl::pair_arrays() noexcept {
-    return {parts.x.data(), parts.v.data(), parts.w.data(), parts.rad.data(), list.row_start.data(), list.pj.data(), store.row_offset.data(),
-            store.delta.data(), store.touching.data(), parts.f.data(), parts.tq.data(),
-            store.packed()};
+    return {parts.x.data(),        parts.v.data(), parts.w.data(),          parts.rad.data(),
+            list.row_start.data(), list.pj.data(), store.row_offset.data(), store.delta.data(),
+            store.touching.data(), parts.f.data(), parts.tq.data(),         store.packed()};
 }
 
 double Simulation::Impl::pair_rows(std::size_t tid, std::size_t T, std::uint32_t phase) noexcept {
@@ -91,8 +91,9 @@ double Simulation::Impl::pair_rows(std::size_t tid, std::size_t T, std::uint32_t
 bool Simulation::Impl::finish_rows(std::size_t tid, bool kick) noexcept {
     const double h = 0.5 * scene.dt;
     const detail::Plan& pl = team.plans[tid];
-    return detail::finish_direct(pl.g0, pl.g1, pl.w0, pl.w1, kick, h * (1.0 / scene.m), parts.rad.data(), parts.h_inv_I.data(),
-                         parts.rad3.data(), parts.h_inv_I3.data(), parts.f.data(), parts.tq.data(), parts.v.data(), parts.w.data());
+    return detail::finish_direct(pl.g0, pl.g1, pl.w0, pl.w1, kick, h * (1.0 / scene.m), parts.rad.data(),
+                                 parts.h_inv_I.data(), parts.rad3.data(), parts.h_inv_I3.data(), parts.f.data(),
+                                 parts.tq.data(), parts.v.data(), parts.w.data());
 }
 
 void Simulation::Impl::check_forces(std::size_t T, std::uint32_t q) const {
@@ -103,9 +104,8 @@ void Simulation::Impl::check_forces(std::size_t T, std::uint32_t q) const {
         finite = finite && team.slots[u].finite[q];
     }
     if (!finite || !std::isfinite(h_max))
-        throw PhysicsFailure("step " + std::to_string(step_count) +
-                             ": non-finite force; likely cause: time step dt = " + std::to_string(scene.dt) +
-                             " too large for k/m, or pressure P too high");
+        throw PhysicsFailure("step " + std::to_string(step_count) + ": non-finite force; likely cause: time step dt = " +
+                             std::to_string(scene.dt) + " too large for k/m, or pressure P too high");
     if (h_max > scene.max_overlap) {
         std::ostringstream os;
         os << "step " << step_count << ": overlap h = " << h_max << " d exceeds max_overlap = " << scene.max_overlap
@@ -155,8 +155,9 @@ void Simulation::Impl::end_step_walls(StepHook on_step) noexcept {
 // not depend on when the list is made), and advance() finishes the step on one thread (finish_step_alone).
 // The rebuild steps and the results are those of one thread (rebuild when anything moved more than skin/2).
 
-Simulation::Impl::TeamResult Simulation::Impl::team_steps(std::size_t tid, std::size_t T, std::int64_t steps, bool forces_first,
-                      StepHook on_step, Sampler* sampler, std::int64_t base) noexcept {
+Simulation::Impl::TeamResult Simulation::Impl::team_steps(std::size_t tid, std::size_t T, std::int64_t steps,
+                                                          bool forces_first, StepHook on_step, Sampler* sampler,
+                                                          std::int64_t base) noexcept {
     using clock = std::chrono::steady_clock;
     const double dt = scene.dt, h = 0.5 * dt, inv_m = 1.0 / scene.m;
     const bool last = tid + 1 == T;
@@ -171,14 +172,16 @@ Simulation::Impl::TeamResult Simulation::Impl::team_steps(std::size_t tid, std::
         mark = now;
         waited = 0.0;
     };
-    auto stop_for = [](detail::Verdict say) { return say == detail::Verdict::Failure ? TeamExit::Failure : TeamExit::Rebuild; };
+    auto stop_for = [](detail::Verdict say) {
+        return say == detail::Verdict::Failure ? TeamExit::Failure : TeamExit::Rebuild;
+    };
     std::uint32_t phases = 0;  // force phases in this region (the same count on every thread)
     bool drifted = false;      // this block's grains are kicked and moved for the coming step
     double m2_drifted = 0.0;   // and their largest squared displacement since the last rebuild
     for (std::int64_t k = 0;;) {
         const std::uint32_t q = phases & 1, next = phases + 1, qn = next & 1;
         const bool counted = forces_first;  // advance() counted this step (after its rebuild)
-        double m2 = 0.0;  // forces_first: nothing moved since the rebuild
+        double m2 = 0.0;                    // forces_first: nothing moved since the rebuild
         if (!forces_first) {
             if (k == steps) {
                 count_busy();
@@ -186,9 +189,9 @@ Simulation::Impl::TeamResult Simulation::Impl::team_steps(std::size_t tid, std::
             }
             // the grains' kick and drift: done by the last step's fused end-of-step pass, if there was one
             m2 = drifted ? m2_drifted
-                         : detail::kick_drift(team.plans[tid].g0, team.plans[tid].g1, h * inv_m, dt, box, parts.rad.data(), parts.h_inv_I.data(),
-                                      parts.v.data(), parts.w.data(), parts.f.data(), parts.tq.data(), parts.h_inv_I3.data(), parts.x.data(),
-                                      list.x_build.data());
+                         : detail::kick_drift(team.plans[tid].g0, team.plans[tid].g1, h * inv_m, dt, box, parts.rad.data(),
+                                              parts.h_inv_I.data(), parts.v.data(), parts.w.data(), parts.f.data(),
+                                              parts.tq.data(), parts.h_inv_I3.data(), parts.x.data(), list.x_build.data());
             drifted = false;
             if (last) {
                 walls.kick(scene, phase, h);
@@ -213,9 +216,9 @@ Simulation::Impl::TeamResult Simulation::Impl::team_steps(std::size_t tid, std::
                 m2_rows = std::max(m2_rows, team.slots[u].m2[qn]);
             }
             if (tid == 0) {
-                const detail::Verdict say = !forces_ok(T, q)               ? detail::Verdict::Failure  // the last step's forces
-                                    : !(m2_rows <= list.rebuild_limit2) ? detail::Verdict::Rebuild
-                                                                   : detail::Verdict::Go;
+                const detail::Verdict say = !forces_ok(T, q) ? detail::Verdict::Failure  // the last step's forces
+                                            : !(m2_rows <= list.rebuild_limit2) ? detail::Verdict::Rebuild
+                                                                                : detail::Verdict::Go;
                 me.verdict[qn] = say;
                 detail::publish(me.verdict_given, next);
                 if (say != detail::Verdict::Go) {
@@ -242,9 +245,9 @@ Simulation::Impl::TeamResult Simulation::Impl::team_steps(std::size_t tid, std::
         const bool fuse = k + 1 < steps && !observe;
         const detail::Plan& pl = team.plans[tid];
         auto end_pass = [&](std::size_t g0, std::size_t g1, std::size_t w0, std::size_t w1, double& m2_out) {
-            return detail::finish_kick_drift(g0, g1, w0, w1, h * inv_m, dt, box, parts.rad.data(), parts.h_inv_I.data(), parts.rad3.data(),
-                                     parts.h_inv_I3.data(), parts.f.data(), parts.tq.data(), parts.v.data(), parts.w.data(), parts.x.data(),
-                                     list.x_build.data(), m2_out);
+            return detail::finish_kick_drift(g0, g1, w0, w1, h * inv_m, dt, box, parts.rad.data(), parts.h_inv_I.data(),
+                                             parts.rad3.data(), parts.h_inv_I3.data(), parts.f.data(), parts.tq.data(),
+                                             parts.v.data(), parts.w.data(), parts.x.data(), list.x_build.data(), m2_out);
         };
         bool early_ok = true;  // the grains that no earlier thread reads, finished before the handed-over pairs
         double m2_early = 0.0;
@@ -261,9 +264,11 @@ Simulation::Impl::TeamResult Simulation::Impl::team_steps(std::size_t tid, std::
                     // No earlier thread reads this block's part of the mirror any more in this step; the next
                     // drift's copy writes it: ask for those lines while applying the pairs.
                     for (const auto& [a, b] : pl.mirror)
-                        for (const auto* m : {&team.xm, &team.vm, &team.wm}) detail::prefetch_for_write(m->data() + a, m->data() + b);
+                        for (const auto* m : {&team.xm, &team.vm, &team.wm})
+                            detail::prefetch_for_write(m->data() + a, m->data() + b);
                 }
-                detail::apply_deferred(team.deferred[u], team.split[tid], team.split[tid + 1], parts.f.data(), parts.tq.data());
+                detail::apply_deferred(team.deferred[u], team.split[tid], team.split[tid + 1], parts.f.data(),
+                                       parts.tq.data());
             }
         }
         if (last && !counted) {  // the step goes ahead (T > 1: thread 0 said so)
@@ -314,7 +319,8 @@ void Simulation::Impl::finish_step_alone(std::size_t T, std::size_t first, std::
     // the bottom-wall grains, if the first thread owned them: no later thread zeroes their empty rows
     for (std::size_t q = 3 * std::size_t{team.plans[0].own.own_lo}; q < 3 * std::size_t{team.plans[0].own.own_hi}; ++q)
         fo[q] = to[q] = 0.0;
-    for (std::size_t u = T - 1; u-- > first;) detail::apply_deferred(team.deferred[u], 0, parts.n_total, parts.f.data(), parts.tq.data());
+    for (std::size_t u = T - 1; u-- > first;)
+        detail::apply_deferred(team.deferred[u], 0, parts.n_total, parts.f.data(), parts.tq.data());
     double h_max = 0.0;
     for (std::size_t u = first; u < T; ++u) h_max = std::max(h_max, team.slots[u].h_max[done_parity]);
     const detail::PairParams pp(law, box, scene.dt);
@@ -329,8 +335,9 @@ void Simulation::Impl::finish_step_alone(std::size_t T, std::size_t first, std::
     }
     const double h = 0.5 * scene.dt;
     team.slots[0].h_max[0] = h_max;
-    team.slots[0].finite[0] = detail::finish_direct(0, parts.n_grain, parts.n_grain, parts.n_total, true, h / scene.m, parts.rad.data(), parts.h_inv_I.data(),
-                                       parts.rad3.data(), parts.h_inv_I3.data(), parts.f.data(), parts.tq.data(), parts.v.data(), parts.w.data());
+    team.slots[0].finite[0] = detail::finish_direct(
+        0, parts.n_grain, parts.n_grain, parts.n_total, true, h / scene.m, parts.rad.data(), parts.h_inv_I.data(),
+        parts.rad3.data(), parts.h_inv_I3.data(), parts.f.data(), parts.tq.data(), parts.v.data(), parts.w.data());
     end_step_walls(on_step);
     check_forces(1, 0);
 }
@@ -351,7 +358,7 @@ std::int64_t Simulation::Impl::advance(std::int64_t n, StepHook on_step, Sampler
         TeamResult r;
         if (T > 1) {
             bool full_team = true;
-#pragma omp parallel num_threads(static_cast<int>(T))
+#pragma omp parallel num_threads(static_cast <int>(T))
             {
                 const auto tid = static_cast<std::size_t>(omp_get_thread_num());
                 if (static_cast<std::size_t>(omp_get_num_threads()) != T) {

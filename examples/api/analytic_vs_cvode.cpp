@@ -32,12 +32,14 @@ int main() {
   tol.rtol = 1e-10;
   tol.atol = 1e-13;
   std::vector<gs::Sample> a, c;
-  const gs::Result ra = gs::solve(block, gs::Method::analytic, tol, [&](const gs::Sample& s) { a.push_back(s); }, 50);
-  const gs::Result rc = gs::solve(block, gs::Method::cvode_bdf, tol, [&](const gs::Sample& s) { c.push_back(s); }, 50);
+  const gs::Result ra = gs::solve(
+      block, gs::Method::analytic, tol, [&](const gs::Sample& s) { a.push_back(s); }, 50);
+  const gs::Result rc = gs::solve(
+      block, gs::Method::cvode_bdf, tol, [&](const gs::Sample& s) { c.push_back(s); }, 50);
   // [/snippet:both]
   std::printf("analytic : stop s = %.12f, slip = %.12f, mu_stop = %.12f\n", ra.stop_time, ra.slip, ra.mu_stop);
-  std::printf("cvode-bdf: stop s = %.12f, slip = %.12f, mu_stop = %.12f (%ld steps)\n", rc.stop_time, rc.slip,
-              rc.mu_stop, rc.steps);
+  std::printf("cvode-bdf: stop s = %.12f, slip = %.12f, mu_stop = %.12f (%ld steps)\n", rc.stop_time, rc.slip, rc.mu_stop,
+              rc.steps);
   // The two sample grids differ slightly (each is uniform up to its own stop time): compare at CVODE's times
   // against the closed form evaluated there.
   double dx = 0.0, dmu = 0.0;
@@ -49,8 +51,8 @@ int main() {
     dmu = std::max(dmu, std::abs(s.mu - mu));
   }
   const double dstop = std::abs(ra.stop_time - rc.stop_time), dslip = std::abs(ra.slip - rc.slip);
-  std::printf("difference: stop %.2e, slip %.2e, mu_stop %.2e, max |x| %.2e and |mu| %.2e on %zu samples\n", dstop,
-              dslip, std::abs(ra.mu_stop - rc.mu_stop), dx, dmu, c.size());
+  std::printf("difference: stop %.2e, slip %.2e, mu_stop %.2e, max |x| %.2e and |mu| %.2e on %zu samples\n", dstop, dslip,
+              std::abs(ra.mu_stop - rc.mu_stop), dx, dmu, c.size());
   const bool ok = a.size() == 50 && c.size() == 50 && dstop < 1e-7 && dslip < 1e-7 &&
                   std::abs(ra.mu_stop - rc.mu_stop) < 1e-7 && dx < 1e-7 && dmu < 1e-7 && ra.stop_time > 0;
   std::printf(ok ? "analytic_vs_cvode: ok\n" : "analytic_vs_cvode: WRONG ANSWER\n");

@@ -27,7 +27,7 @@
 // [snippet:observer]
 // Any callable taking const gouge::dem::Simulation& is an observer.
 struct MeanFriction {
-  double t0 = 0.0;         // time at the start of shear
+  double t0 = 0.0;  // time at the start of shear
   long n = 0;
   double mu_sum = 0.0, H_sum = 0.0, worst_slip_error = 0.0;
   void operator()(const gouge::dem::Simulation& sim) {
@@ -60,8 +60,7 @@ int main(int argc, char** argv) {
   sim.run(steps, obs, every);  // the observer is held by reference: obs has the results
   // [/snippet:run]
   const double mu = obs.mu_sum / static_cast<double>(obs.n), H = obs.H_sum / static_cast<double>(obs.n);
-  std::printf("%ld observations: <mu> = %.4f, <H> = %.4f, max |slip - V t| = %.2e\n", obs.n, mu, H,
-              obs.worst_slip_error);
+  std::printf("%ld observations: <mu> = %.4f, <H> = %.4f, max |slip - V t| = %.2e\n", obs.n, mu, H, obs.worst_slip_error);
   const bool ok = obs.n == steps / every && obs.worst_slip_error < 1e-9 && mu > 0.05 && mu < 0.8 &&
                   std::abs(H - H0) < 0.1 * H0;
   std::printf(ok ? "dem_observer: ok\n" : "dem_observer: WRONG ANSWER\n");

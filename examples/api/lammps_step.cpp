@@ -62,7 +62,8 @@ std::string run_phase(gouge::dem::Simulation& sim, double V, std::int64_t n) {
   t << "# Time-averaged data for fix phase\n# TimeStep v_slip v_mu v_H\n";
   const auto row = [&] { t << sim.steps() << ' ' << sim.slip() - x0 << ' ' << sim.mu() << ' ' << sim.thickness() << '\n'; };
   row();
-  sim.run(n, [&](const gouge::dem::Simulation&) { row(); }, 1);
+  sim.run(
+      n, [&](const gouge::dem::Simulation&) { row(); }, 1);
   return t.str();
 }
 
@@ -94,10 +95,10 @@ int main(int argc, char** argv) {
 
   // [snippet:export]
   gouge::dem::Simulation sim(scene);
-  const bool settled = ex::prepare(sim).settled;         // compression to P: the packing both engines shear
+  const bool settled = ex::prepare(sim).settled;  // compression to P: the packing both engines shear
   const lmp::Layer layer = lmp::layer_of(sim);
-  const lmp::StepRun run = lmp::step_run(sim, o);        // the schedule: gouge::experiments::step_schedule
-  const std::string deck = lmp::step_deck(layer, run);   // in.gouge
+  const lmp::StepRun run = lmp::step_run(sim, o);       // the schedule: gouge::experiments::step_schedule
+  const std::string deck = lmp::step_deck(layer, run);  // in.gouge
   std::ostringstream data;
   lmp::write_data(data, sim, "tiny layer, prepared by gouge");  // data.gouge
   // [/snippet:export]
@@ -136,7 +137,7 @@ int main(int argc, char** argv) {
   sim.set_wall_velocity(o.V1);
   sim.step(s.settle_steps);
   // [snippet:import]
-  std::istringstream wait_text(run_phase(sim, o.V1, s.wait_steps));     // as LAMMPS writes wait_1.lammps
+  std::istringstream wait_text(run_phase(sim, o.V1, s.wait_steps));      // as LAMMPS writes wait_1.lammps
   std::istringstream record_text(run_phase(sim, o.V2, s.record_steps));  // and record_1.lammps
   const ex::StepSeries wait = lmp::read_phase(wait_text, s.wait_steps);
   const ex::StepSeries after = lmp::read_phase(record_text, s.record_steps);
@@ -144,12 +145,13 @@ int main(int argc, char** argv) {
   // [/snippet:import]
 
   const double peak = *std::max_element(rec.mu.begin(), rec.mu.begin() + 3);
-  std::printf("before the step: mu = %.4f, H = %.4f; after: peak mu = %.4f, mu at the end = %.4f, H = %.4f\n",
-              rec.mu_before, rec.H_before, peak, rec.mu.back(), rec.H.back());
+  std::printf("before the step: mu = %.4f, H = %.4f; after: peak mu = %.4f, mu at the end = %.4f, H = %.4f\n", rec.mu_before,
+              rec.H_before, peak, rec.mu.back(), rec.H.back());
   const double record_slip = o.V2 * scene.dt * static_cast<double>(s.record_steps);
   const double last_half = 0.5 * o.V2 * scene.dt * static_cast<double>(s.samples.back());
   check(rec.x.size() == 10, "10 samples");
-  check(std::abs(rec.x.back() - (record_slip - last_half)) < 1e-9, "the last sample at the record's slip less half a sample");
+  check(std::abs(rec.x.back() - (record_slip - last_half)) < 1e-9,
+        "the last sample at the record's slip less half a sample");
   check(rec.mu_before > 0.05 && rec.mu_before < 0.8, "mu before the step in (0.05, 0.8)");
   check(std::abs(rec.H_before - layer.H0) < 0.1 * layer.H0, "H before the step within 10 % of H0");
   check(peak > rec.mu_before + 0.05, "mu rises after the switch to the faster V2");

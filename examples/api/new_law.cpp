@@ -67,12 +67,13 @@ int main() {
   const double balance = r.work - r.energy_released;
   std::printf("energy balance: work - released = %.2e\n", balance);
 
-  bool ok = r.status == gs::Status::stopped && diff < 1e-7 && std::abs(r.slip - p.slip) < 1e-7 &&
-            std::abs(balance) < 1e-7;
+  bool ok = r.status == gs::Status::stopped && diff < 1e-7 && std::abs(r.slip - p.slip) < 1e-7 && std::abs(balance) < 1e-7;
   // While it slips, 0.3 <= mu_ss <= 0.3 + 0.2 kappa v_max < 0.5, so the slip lies between those of the constant
   // laws mu_d = 0.5 (more friction, shorter) and mu_d = 0.3 (longer), both from the closed form (eqs. 11-12).
-  const gs::Result lo = gs::solve(gs::SpringBlock<gouge::friction::Constant>{1.0, 0.6, 1.0, {0.3}}, gs::Method::analytic, tol);
-  const gs::Result hi = gs::solve(gs::SpringBlock<gouge::friction::Constant>{1.0, 0.6, 1.0, {0.5}}, gs::Method::analytic, tol);
+  const gs::Result lo = gs::solve(gs::SpringBlock<gouge::friction::Constant>{1.0, 0.6, 1.0, {0.3}}, gs::Method::analytic,
+                                  tol);
+  const gs::Result hi = gs::solve(gs::SpringBlock<gouge::friction::Constant>{1.0, 0.6, 1.0, {0.5}}, gs::Method::analytic,
+                                  tol);
   ok = ok && 0.3 + 0.2 * r.v_max < 0.5 && r.slip < lo.slip && r.slip > hi.slip;
   std::printf("slip bracket: %.6f (mu_ss = 0.5) < %.6f < %.6f (mu_ss = 0.3)\n", hi.slip, r.slip, lo.slip);
   std::printf(ok ? "new_law: ok\n" : "new_law: WRONG ANSWER\n");

@@ -32,23 +32,24 @@ int main() {
   auto grain_mass = [&](double d) { return rho * std::numbers::pi * d * d * d / 6.0; };
 
   // [snippet:tau]
-  const double P = 100e6, d = 10e-6, H = 1e-2;  // Pa, m, m
-  const double m = grain_mass(d);               // kg
+  const double P = 100e6, d = 10e-6, H = 1e-2;            // Pa, m, m
+  const double m = grain_mass(d);                         // kg
   const double tau = gf::relaxation_time(c, H, d, m, P);  // s
   // A fault patch of 1 m^2 carrying N = P * 1 m^2, Omega = 1 rad/s (a slip lasting seconds) and the block
   // mass M = N / (Omega^2 * 1 m) that makes the slider's length unit N/(M Omega^2) one metre.
   const double N = P * 1.0, Omega = 1.0, M = N / (Omega * Omega * 1.0);
   const gf::SliderNumbers sn = gf::slider_numbers(M, Omega, N, tau, m, d);
   // [/snippet:tau]
-  std::printf("seismogenic: m = %.3g kg, tau = %.3g s, D_c(V = 1 m/s) = %.3g m, C = %.3g, kappa = %.3g, "
-              "length unit N/(M Omega^2) = %.3g m\n",
-              m, tau, tau * 1.0, sn.C, sn.kappa, sn.length_unit);
+  std::printf(
+      "seismogenic: m = %.3g kg, tau = %.3g s, D_c(V = 1 m/s) = %.3g m, C = %.3g, kappa = %.3g, "
+      "length unit N/(M Omega^2) = %.3g m\n",
+      m, tau, tau * 1.0, sn.C, sn.kappa, sn.length_unit);
 
   const double d_lab = 100e-6, P_lab = 10e6, H_lab = 1e-3;
   const double tau_lab = gf::relaxation_time(c, H_lab, d_lab, grain_mass(d_lab), P_lab);
   const double I_lab = gf::inertial_number(/*V=*/1e-3, H_lab, d_lab, grain_mass(d_lab), P_lab);
-  std::printf("laboratory:  m = %.3g kg, tau = %.3g s, D_c(V = 1 mm/s) = %.3g m, I(V = 1 mm/s) = %.3g\n",
-              grain_mass(d_lab), tau_lab, tau_lab * 1e-3, I_lab);
+  std::printf("laboratory:  m = %.3g kg, tau = %.3g s, D_c(V = 1 mm/s) = %.3g m, I(V = 1 mm/s) = %.3g\n", grain_mass(d_lab),
+              tau_lab, tau_lab * 1e-3, I_lab);
 
   const bool order_tau = std::lround(std::log10(tau)) == -4;
   const bool order_C = std::lround(std::log10(sn.C)) == -4;

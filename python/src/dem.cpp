@@ -99,14 +99,16 @@ void bind_dem(py::module_& m) {
       .def_readwrite("settle_kinetic_energy", &dm::Scene::settle_kinetic_energy, "kinetic energy per grain < this P d^3")
       .def_readwrite("compress_speed_max", &dm::Scene::compress_speed_max, "top-wall z speed cap while compressing")
       .def_readwrite("compress_wall_mass", &dm::Scene::compress_wall_mass, "top-wall mass while compressing")
-      .def("validate", [](const dm::Scene& s) { dm::validate(s); }, "Raises InvalidParameter naming the field.")
-      .def("__repr__", [](const dm::Scene& s) {
-        return "Scene(L=" + shortest(s.L) + ", H=" + shortest(s.H) +
-               ", P=" + shortest(s.P) + ", V=" + shortest(s.V) +
-               ", seed=" + std::to_string(s.seed) + ", ...)";
-      })
-      .def_property_readonly("grain_count", [](const dm::Scene& s) { return dm::grain_count(s); },
-                             "the number of gouge grains the scene produces");
+      .def(
+          "validate", [](const dm::Scene& s) { dm::validate(s); }, "Raises InvalidParameter naming the field.")
+      .def("__repr__",
+           [](const dm::Scene& s) {
+             return "Scene(L=" + shortest(s.L) + ", H=" + shortest(s.H) + ", P=" + shortest(s.P) + ", V=" + shortest(s.V) +
+                    ", seed=" + std::to_string(s.seed) + ", ...)";
+           })
+      .def_property_readonly(
+          "grain_count", [](const dm::Scene& s) { return dm::grain_count(s); },
+          "the number of gouge grains the scene produces");
 
   py::class_<dm::Simulation>(m, "Simulation",
                              "A DEM shear cell (gouge::dem::Simulation): Simulation(scene) inserts the grains at "
@@ -127,22 +129,33 @@ void bind_dem(py::module_& m) {
            }),
            py::arg("scene"), py::arg("position"), py::arg("radius"), py::arg("velocity") = Array(),
            "Hand-placed grains: position (n, 3), radius (n), velocity (n, 3) or empty.")
-      .def("prepare", [](dm::Simulation& s) { py::gil_scoped_release release; return gouge::experiments::prepare(s).settled; },
-           "Compress to P until settled (or prepare_max_time), then start the shear at scene.V; True if settled.")
-      .def("step", [](dm::Simulation& s, std::int64_t n) { py::gil_scoped_release release; s.step(n); },
-           py::arg("n") = 1, "Advance n time steps (velocity Verlet). Raises PhysicsFailure.")
+      .def(
+          "prepare",
+          [](dm::Simulation& s) {
+            py::gil_scoped_release release;
+            return gouge::experiments::prepare(s).settled;
+          },
+          "Compress to P until settled (or prepare_max_time), then start the shear at scene.V; True if settled.")
+      .def(
+          "step",
+          [](dm::Simulation& s, std::int64_t n) {
+            py::gil_scoped_release release;
+            s.step(n);
+          },
+          py::arg("n") = 1, "Advance n time steps (velocity Verlet). Raises PhysicsFailure.")
       .def("run", &run_series, py::arg("n"), py::arg("every") = 1,
            "Advance n steps and return the wall series (dict of arrays step, time, slip, mu, H, wall_force_x, "
            "wall_force_z, kinetic_energy), one row every `every` steps and after the last.")
       .def_property_readonly("time", &dm::Simulation::time)
       .def_property_readonly("steps", &dm::Simulation::steps)
-      .def_property_readonly("phase", [](const dm::Simulation& s) {
-             switch (s.phase()) {
-               case dm::Phase::Compressing: return "compressing";
-               case dm::Phase::Shearing: return "shearing";
-               default: return "created";
-             }
-           })
+      .def_property_readonly("phase",
+                             [](const dm::Simulation& s) {
+                               switch (s.phase()) {
+                                 case dm::Phase::Compressing: return "compressing";
+                                 case dm::Phase::Shearing: return "shearing";
+                                 default: return "created";
+                               }
+                             })
       .def_property_readonly("slip", &dm::Simulation::slip, "top-wall x displacement since the shear started")
       .def_property("wall_velocity", &dm::Simulation::wall_velocity, &dm::Simulation::set_wall_velocity,
                     "the imposed top-wall x velocity (set it for a velocity step)")
@@ -156,44 +169,54 @@ void bind_dem(py::module_& m) {
       .def_property_readonly("grains", &dm::Simulation::grains, "gouge grains: rows [0, grains) of the arrays")
       .def_property_readonly("wall_grains", &dm::Simulation::wall_grains, "bottom then top wall grains, after them")
       .def_property_readonly("bottom_wall_grains", &dm::Simulation::bottom_wall_grains)
-      .def_property_readonly("positions", [](const dm::Simulation& s) { return vectors(s.positions()); },
-                             "(n, 3) array, x and y wrapped to [0, L)")
+      .def_property_readonly(
+          "positions", [](const dm::Simulation& s) { return vectors(s.positions()); },
+          "(n, 3) array, x and y wrapped to [0, L)")
       .def_property_readonly("velocities", [](const dm::Simulation& s) { return vectors(s.velocities()); })
       .def_property_readonly("angular_velocities", [](const dm::Simulation& s) { return vectors(s.angular_velocities()); })
       .def_property_readonly("forces", [](const dm::Simulation& s) { return vectors(s.forces()); })
       .def_property_readonly("torques", [](const dm::Simulation& s) { return vectors(s.torques()); })
-      .def_property_readonly("radii", [](const dm::Simulation& s) {
-             const auto r = s.radii();
-             return to_numpy({r.begin(), r.end()});
-           })
+      .def_property_readonly("radii",
+                             [](const dm::Simulation& s) {
+                               const auto r = s.radii();
+                               return to_numpy({r.begin(), r.end()});
+                             })
       .def_property_readonly("kinetic_energy", &dm::Simulation::kinetic_energy, "gouge grains only")
       .def_property_readonly("contacts_per_particle", &dm::Simulation::contacts_per_particle)
       .def_property_readonly("neighbour_rebuilds", &dm::Simulation::neighbour_rebuilds)
-      .def("contacts", [](const dm::Simulation& s) {
-             const auto c = s.contacts();
-             std::vector<double> i, j, touching;
-             std::vector<Eigen::Vector3d> delta;
-             for (const auto& r : c) {
-               i.push_back(static_cast<double>(r.i));
-               j.push_back(static_cast<double>(r.j));
-               touching.push_back(r.touching ? 1.0 : 0.0);
-               delta.push_back(r.delta);
-             }
-             return py::dict(py::arg("i") = to_numpy(i).attr("astype")("int64"),
-                             py::arg("j") = to_numpy(j).attr("astype")("int64"),
-                             py::arg("touching") = to_numpy(touching).attr("astype")("bool"),
-                             py::arg("delta") = vectors(delta));
-           }, "The contact store: dict of arrays i, j, touching, delta (n, 3).")
+      .def(
+          "contacts",
+          [](const dm::Simulation& s) {
+            const auto c = s.contacts();
+            std::vector<double> i, j, touching;
+            std::vector<Eigen::Vector3d> delta;
+            for (const auto& r : c) {
+              i.push_back(static_cast<double>(r.i));
+              j.push_back(static_cast<double>(r.j));
+              touching.push_back(r.touching ? 1.0 : 0.0);
+              delta.push_back(r.delta);
+            }
+            return py::dict(
+                py::arg("i") = to_numpy(i).attr("astype")("int64"), py::arg("j") = to_numpy(j).attr("astype")("int64"),
+                py::arg("touching") = to_numpy(touching).attr("astype")("bool"), py::arg("delta") = vectors(delta));
+          },
+          "The contact store: dict of arrays i, j, touching, delta (n, 3).")
       .def_property_readonly("scene", &dm::Simulation::scene)
-      .def("save", [](const dm::Simulation& s) {
-             std::ostringstream os;
-             s.save(os);
-             return py::bytes(os.str());
-           }, "The checkpoint as bytes (complete: a loaded simulation continues bit-identically).")
-      .def_static("load", [](const py::bytes& b) {
-             std::istringstream is{std::string(b)};
-             return dm::Simulation::load(is);
-           }, py::arg("checkpoint"), "A simulation from save()'s bytes. Raises CheckpointError.");
+      .def(
+          "save",
+          [](const dm::Simulation& s) {
+            std::ostringstream os;
+            s.save(os);
+            return py::bytes(os.str());
+          },
+          "The checkpoint as bytes (complete: a loaded simulation continues bit-identically).")
+      .def_static(
+          "load",
+          [](const py::bytes& b) {
+            std::istringstream is{std::string(b)};
+            return dm::Simulation::load(is);
+          },
+          py::arg("checkpoint"), "A simulation from save()'s bytes. Raises CheckpointError.");
 }
 
 }  // namespace gouge::python

@@ -42,9 +42,9 @@ PyObject* fit_error_type() { return fit_type; }
 
 void invalid(const std::string& field, const std::string& value, const std::string& allowed, const std::string& scope) {
   const std::string what = field + " = " + value + " is not allowed: allowed " + allowed;
-  raise(invalid_type, what.c_str(),
-        py::dict(py::arg("field") = field, py::arg("value") = value, py::arg("allowed") = allowed,
-                 py::arg("scope") = scope));
+  raise(
+      invalid_type, what.c_str(),
+      py::dict(py::arg("field") = field, py::arg("value") = value, py::arg("allowed") = allowed, py::arg("scope") = scope));
   throw py::error_already_set();
 }
 

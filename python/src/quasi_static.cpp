@@ -55,8 +55,9 @@ std::string evolution_name(const sl::QuasiStatic& q) {
 Solution solution(const sl::QuasiStatic& q, const sl::QuasiStaticResult& r, const sl::Tolerances& tol) {
   using S = sl::QuasiStaticSample;
   Solution out;
-  out.trajectory = columns_of(r.samples, {{"t", &S::t}, {"V_lp", &S::V_lp}, {"load_point", &S::load_point},
-                                          {"slip", &S::slip}, {"mu", &S::mu}, {"v", &S::v}});
+  out.trajectory = columns_of(
+      r.samples,
+      {{"t", &S::t}, {"V_lp", &S::V_lp}, {"load_point", &S::load_point}, {"slip", &S::slip}, {"mu", &S::mu}, {"v", &S::v}});
   const std::size_t n = r.samples.size();
   std::vector<double> mu(n), v(n), theta(n), theta2(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -122,26 +123,37 @@ void bind_quasi_static(py::module_& m) {
       .def("validate", &sl::LoadPoint::validate, "Raises InvalidParameter (load_point.t, load_point.V).")
       .def("velocity", py::vectorize([](const sl::LoadPoint* l, double t) { return l->velocity(t); }), py::arg("t"),
            "V_lp at the times t (array or scalar).")
-      .def("displacement", py::vectorize([](const sl::LoadPoint* l, double t) { return l->displacement(t); }),
-           py::arg("t"), "The load point's displacement int_0^t V_lp dt (exact).")
-      .def("break_points", [](const sl::LoadPoint& l, double t_end) { return to_numpy(l.break_points(t_end)); },
-           py::arg("t_end"), "The times in (0, t_end) where V_lp or its slope jumps (the integrator restarts there).")
+      .def("displacement", py::vectorize([](const sl::LoadPoint* l, double t) { return l->displacement(t); }), py::arg("t"),
+           "The load point's displacement int_0^t V_lp dt (exact).")
+      .def(
+          "break_points", [](const sl::LoadPoint& l, double t_end) { return to_numpy(l.break_points(t_end)); },
+          py::arg("t_end"), "The times in (0, t_end) where V_lp or its slope jumps (the integrator restarts there).")
       .def("__repr__", [](const sl::LoadPoint& l) {
         return "LoadPoint(t=" + repr_of(l.t) + ", V=" + repr_of(l.V) + ", kind='" + kind_name(l.kind) + "')";
       });
-  m.def("velocity_steps",
-        [](const Array& t, const Array& V) { return sl::velocity_steps(vector_of(t, "load_point.t"), vector_of(V, "load_point.V")); },
-        py::arg("t"), py::arg("V"), "LoadPoint(t, V, 'steps'): V[i] from t[i] on (t[0] = 0).");
-  m.def("slide_hold_slide",
-        [](double V, double slide, const Array& holds) { return sl::slide_hold_slide(V, slide, vector_of(holds, "load_point.holds")); },
-        py::arg("V"), py::arg("slide"), py::arg("holds"),
-        "Slide at V for `slide`, then for each hold h: hold (V_lp = 0) for h and slide for `slide` again.");
-  m.def("uniform_times", [](double t_end, double dt) { return to_numpy(sl::uniform_times(t_end, dt)); },
-        py::arg("t_end"), py::arg("dt"),
-        "0, dt, 2 dt, ... up to t_end (t_end included when a multiple of dt, to 1e-9 dt): output.t_end, output.dt.");
+  m.def(
+      "velocity_steps",
+      [](const Array& t, const Array& V) {
+        return sl::velocity_steps(vector_of(t, "load_point.t"), vector_of(V, "load_point.V"));
+      },
+      py::arg("t"), py::arg("V"), "LoadPoint(t, V, 'steps'): V[i] from t[i] on (t[0] = 0).");
+  m.def(
+      "slide_hold_slide",
+      [](double V, double slide, const Array& holds) {
+        return sl::slide_hold_slide(V, slide, vector_of(holds, "load_point.holds"));
+      },
+      py::arg("V"), py::arg("slide"), py::arg("holds"),
+      "Slide at V for `slide`, then for each hold h: hold (V_lp = 0) for h and slide for `slide` again.");
+  m.def(
+      "uniform_times", [](double t_end, double dt) { return to_numpy(sl::uniform_times(t_end, dt)); }, py::arg("t_end"),
+      py::arg("dt"),
+      "0, dt, 2 dt, ... up to t_end (t_end included when a multiple of dt, to 1e-9 dt): output.t_end, output.dt.");
 
-  py::class_<sl::StateVariable>(m, "StateVariable", "One state variable theta of rate-and-state friction: its law, b and D_c.")
-      .def(py::init([](fr::AnyStateEvolution law, double b, double D_c) { return sl::StateVariable{law, b, D_c}; }),
+  py::class_<sl::StateVariable>(m, "StateVariable",
+                                "One state variable theta of rate-and-state friction: its law, b and D_c.")
+      .def(py::init([](fr::AnyStateEvolution law, double b, double D_c) {
+             return sl::StateVariable{law, b, D_c};
+           }),
            py::arg("law") = fr::Aging{}, py::arg("b") = 0.01, py::arg("D_c") = 10.0)
       .def_readwrite("law", &sl::StateVariable::law, "gouge.friction.Aging() or Slip()")
       .def_readwrite("b", &sl::StateVariable::b, "evolution effect, >= 0")
@@ -154,9 +166,10 @@ void bind_quasi_static(py::module_& m) {
                                "Rate-and-state friction of the quasi-static slider: mu = psi + a ln(v/V*) "
                                "('logarithmic', as rsfmodel) or a asinh(v/(2V*) e^{psi/a}) ('regularized'), psi = mu* "
                                "+ sum_i b_i ln(V* theta_i/D_c,i), one or two state variables.")
-      .def(py::init([](const std::string& form, double a, double mu_star, double V_star, std::vector<sl::StateVariable> states) {
-             return sl::RateStateLaw{parse_form(form), a, mu_star, V_star, std::move(states)};
-           }),
+      .def(py::init(
+               [](const std::string& form, double a, double mu_star, double V_star, std::vector<sl::StateVariable> states) {
+                 return sl::RateStateLaw{parse_form(form), a, mu_star, V_star, std::move(states)};
+               }),
            py::arg("form") = "logarithmic", py::arg("a") = 0.005, py::arg("mu_star") = 0.6, py::arg("V_star") = 1.0,
            py::arg("states") = std::vector<sl::StateVariable>{sl::StateVariable{}})
       .def_property(
@@ -175,13 +188,16 @@ void bind_quasi_static(py::module_& m) {
   py::class_<sl::LengthFreeLaw>(m, "LengthFreeLaw",
                                 "The length-free law on the quasi-static slider (Hatano 2009 eq. 8): dmu/dt = -(mu - "
                                 "mu_ss(kappa v))/tau, v fixed by the balance with k (V_lp - v).")
-      .def(py::init([](fr::AnySteady steady, double tau, double kappa) { return sl::LengthFreeLaw{steady, tau, kappa}; }),
+      .def(py::init([](fr::AnySteady steady, double tau, double kappa) {
+             return sl::LengthFreeLaw{steady, tau, kappa};
+           }),
            py::arg("steady") = fr::Constant{0.6}, py::arg("tau") = 1.0, py::arg("kappa") = 1.0)
       .def_readwrite("steady", &sl::LengthFreeLaw::steady, "the steady law mu_ss(I): Constant, Power or Midi")
       .def_readwrite("tau", &sl::LengthFreeLaw::tau, "relaxation time [time], > 0")
       .def_readwrite("kappa", &sl::LengthFreeLaw::kappa, "I = kappa v [time/length], > 0")
       .def("__repr__", [](const sl::LengthFreeLaw& l) {
-        return "LengthFreeLaw(steady=" + repr_of(l.steady) + ", tau=" + shortest(l.tau) + ", kappa=" + shortest(l.kappa) + ")";
+        return "LengthFreeLaw(steady=" + repr_of(l.steady) + ", tau=" + shortest(l.tau) + ", kappa=" + shortest(l.kappa) +
+               ")";
       });
 
   py::class_<sl::QuasiStatic>(m, "QuasiStatic",

@@ -110,8 +110,7 @@ Points read_points(const py::object& grid, const py::object& points) {
       columns.push_back(values_of(v, out.keys.back()));
       if (columns.back().size() != columns.front().size())
         invalid("points", "\"" + out.keys.back() + "\" with " + std::to_string(columns.back().size()) + " values",
-                "as many values as \"" + out.keys.front() + "\" (" + std::to_string(columns.front().size()) + ")",
-                "slider");
+                "as many values as \"" + out.keys.front() + "\" (" + std::to_string(columns.front().size()) + ")", "slider");
     }
     if (columns.empty() || columns.front().empty())
       invalid("points", std::string(py::repr(points)), "at least one parameter set", "slider");
@@ -160,8 +159,7 @@ py::object numpy_strings(const std::vector<std::string>& v) {
 }
 
 template <class Law, class Evo>
-ScanTable run_scan(const sl::SpringBlock<Law, Evo>& base, const Points& pts, sl::Method method,
-                   const sl::Tolerances& tol) {
+ScanTable run_scan(const sl::SpringBlock<Law, Evo>& base, const Points& pts, sl::Method method, const sl::Tolerances& tol) {
   using B = sl::SpringBlock<Law, Evo>;
   const auto all = slots<Law, Evo>();
   std::vector<const Slot<Law, Evo>*> used;
@@ -170,8 +168,7 @@ ScanTable run_scan(const sl::SpringBlock<Law, Evo>& base, const Points& pts, sl:
     for (const auto& s : all)
       for (const auto& n : s.names)
         if (n == key) found = &s;
-    if (!found)
-      invalid(pts.argument, "\"" + key + "\"", "a parameter of this block: " + slot_list(all), "slider");
+    if (!found) invalid(pts.argument, "\"" + key + "\"", "a parameter of this block: " + slot_list(all), "slider");
     for (std::size_t k = 0; k < used.size(); ++k)
       if (used[k] == found)
         invalid(pts.argument, "\"" + pts.keys[k] + "\" and \"" + key + "\"", "one key per parameter", "slider");
@@ -264,12 +261,13 @@ void bind_scan(py::module_& m) {
       .def_readonly("solves_per_second", &ScanTable::solves_per_second)
       .def_readonly("method", &ScanTable::method)
       .def_readonly("tolerances", &ScanTable::tolerances)
-      .def("keys", [](const ScanTable& s) { return s.columns.attr("keys")(); }, "the column names, in order")
+      .def(
+          "keys", [](const ScanTable& s) { return s.columns.attr("keys")(); }, "the column names, in order")
       .def("__getitem__", &dict_item<ScanTable, &ScanTable::columns>, py::arg("key"), "columns[key]")
       .def("__len__", [](const ScanTable& s) { return s.solves; })
       .def("__repr__", [](const ScanTable& s) {
-        return "ScanResult(solves=" + std::to_string(s.solves) + ", failed=" + std::to_string(s.failed) +
-               ", method='" + s.method + "', solves_per_second=" + shortest(s.solves_per_second) + ")";
+        return "ScanResult(solves=" + std::to_string(s.solves) + ", failed=" + std::to_string(s.failed) + ", method='" +
+               s.method + "', solves_per_second=" + shortest(s.solves_per_second) + ")";
       });
 
   m.def("scan", &scan, py::arg("block"), py::arg("grid") = py::none(), py::kw_only(), py::arg("points") = py::none(),

@@ -97,7 +97,7 @@ decltype(auto) with_block(const Block& b, F&& f) {
   return fr::visit(
       [&](const auto& law, const auto& evo) {
         const sl::SpringBlock<std::decay_t<decltype(law)>, std::decay_t<decltype(evo)>> blk{evo, b.mu_s, b.kappa, law,
-                                                                                             b.v_init};
+                                                                                            b.v_init};
         return f(blk);
       },
       b.law);
@@ -142,9 +142,8 @@ void add_block(py::dict& d, const RateState& r) {
   d["mu_s"] = r.mu_s;
   d["v_init"] = r.v_init;
   d["evolution"] = std::visit([](const auto& e) { return std::string(e.name); }, r.evolution);
-  d["law"] = py::dict(py::arg("name") = d["evolution"], py::arg("a") = r.p.a, py::arg("b") = r.p.b,
-                      py::arg("D_c") = r.p.D_c, py::arg("V_star") = r.p.V_star, py::arg("mu_star") = r.p.mu_star,
-                      py::arg("v_init") = r.v_init);
+  d["law"] = py::dict(py::arg("name") = d["evolution"], py::arg("a") = r.p.a, py::arg("b") = r.p.b, py::arg("D_c") = r.p.D_c,
+                      py::arg("V_star") = r.p.V_star, py::arg("mu_star") = r.p.mu_star, py::arg("v_init") = r.v_init);
   d["C"] = py::none();
   d["kappa"] = py::none();
 }
@@ -173,7 +172,8 @@ template <class Blk>
 sl::Result run(const Block&, const Blk& blk, sl::Method m, const sl::Tolerances& tol, std::size_t samples,
                std::vector<sl::Sample>& rows) {
   if (samples == 0) return sl::solve(blk, m, tol);
-  return sl::solve(blk, m, tol, [&](const sl::Sample& s) { rows.push_back(s); }, samples);
+  return sl::solve(
+      blk, m, tol, [&](const sl::Sample& s) { rows.push_back(s); }, samples);
 }
 template <class Blk>
 sl::Result run(const Driven&, const Blk& blk, sl::Method m, const sl::Tolerances& tol, std::size_t samples,
@@ -227,8 +227,7 @@ std::vector<double> checked_times(const Array& times) {
   const auto t = as_span(times, "times");
   for (std::size_t k = 0; k < t.size(); ++k)
     if (!(t[k] >= 0.0) || !std::isfinite(t[k]) || (k > 0 && t[k] < t[k - 1]))
-      invalid("times", "[" + std::to_string(k) + "] = " + shortest(t[k]),
-              "finite times >= 0 in increasing order", "slider");
+      invalid("times", "[" + std::to_string(k) + "] = " + shortest(t[k]), "finite times >= 0 in increasing order", "slider");
   return {t.begin(), t.end()};
 }
 
@@ -277,9 +276,13 @@ Cycles run_cycles(const Driven& d, long n_events, const std::string& method, con
   for (std::size_t k = 0; k < event.size(); ++k) event[k] = static_cast<double>(k);
   out.events["event"] = to_numpy(event);
   using E = sl::SlipEvent;
-  for (auto [k, v] : columns_of(c.events, {{"t_start", &E::t_start}, {"t_end", &E::t_end}, {"slip", &E::slip},
-                                          {"duration", &E::duration}, {"v_max", &E::v_max},
-                                          {"stress_drop", &E::stress_drop}, {"mu_min", &E::mu_min}}))
+  for (auto [k, v] : columns_of(c.events, {{"t_start", &E::t_start},
+                                           {"t_end", &E::t_end},
+                                           {"slip", &E::slip},
+                                           {"duration", &E::duration},
+                                           {"v_max", &E::v_max},
+                                           {"stress_drop", &E::stress_drop},
+                                           {"mu_min", &E::mu_min}}))
     out.events[k] = v;
   out.trajectory = columns(c.trajectory);
   std::vector<double> slipping(c.slipping.begin(), c.slipping.end());
@@ -293,7 +296,8 @@ Cycles run_cycles(const Driven& d, long n_events, const std::string& method, con
   if (!c.events.empty()) {
     j["duration"] = c.events[0].duration;
     j["stress_drop"] = c.events[0].stress_drop;
-    j["recurrence"] = c.events.size() > 1 ? py::object(py::float_(c.events[1].t_start - c.events[0].t_start)) : py::object(py::none());
+    j["recurrence"] = c.events.size() > 1 ? py::object(py::float_(c.events[1].t_start - c.events[0].t_start))
+                                          : py::object(py::none());
   }
   add_block(j, d.block);
   j["method"] = std::string(sl::name(m));
@@ -315,35 +319,54 @@ py::dict curve_dict(const sl::RelaxationCurve& c) {
 // rhs, jacobian, initial, validate and slips of a block class.
 template <class B, class C>
 void block_methods(C& c) {
-  c.def("validate", [](const B& b) { with_block(b, [](const auto& blk) { blk.validate(); return 0; }); },
-        "Checks every parameter as solve() does; raises InvalidParameter naming the field.");
-  c.def("slips", [](const B& b) { return with_block(b, [](const auto& blk) { return blk.slips(); }); },
-        "Whether the block leaves the start (else solve() returns status 'no_slip').");
-  c.def("initial",
-        [](const B& b) { return with_block(b, [](const auto& blk) { const sl::State y = blk.initial(); return to_numpy({y.begin(), y.end()}); }); },
-        "The state at the start, [x, v, mu, w] (mu slot: ln theta for rate-and-state).");
-  c.def("rhs",
-        [](const B& b, const Array& y) {
-          const sl::State s = state_from(y);
-          return with_block(b, [&](const auto& blk) {
-            sl::State dy{};
-            blk.rhs(s.data(), dy.data());
-            return to_numpy({dy.begin(), dy.end()});
-          });
-        },
-        py::arg("z"), "d/ds of the offset state z the solvers integrate (z = 0 at the start: slip, v, mu - mu_s, w; see slider/spring_block.hpp).");
-  c.def("jacobian",
-        [](const B& b, const Array& y, double I_eps) {
-          const sl::State s = state_from(y);
-          return with_block(b, [&](const auto& blk) {
-            std::vector<double> J(sl::state_size * sl::state_size);
-            blk.jacobian(s.data(), J.data(), I_eps);
-            py::array_t<double> out({sl::state_size, sl::state_size});
-            std::copy(J.begin(), J.end(), out.mutable_data());
-            return out;
-          });
-        },
-        py::arg("z"), py::arg("I_eps") = 1e-6, "The 4 x 4 Jacobian d(rhs)/dz at the offset state z (row-major, as the solvers use it).");
+  c.def(
+      "validate",
+      [](const B& b) {
+        with_block(b, [](const auto& blk) {
+          blk.validate();
+          return 0;
+        });
+      },
+      "Checks every parameter as solve() does; raises InvalidParameter naming the field.");
+  c.def(
+      "slips", [](const B& b) { return with_block(b, [](const auto& blk) { return blk.slips(); }); },
+      "Whether the block leaves the start (else solve() returns status 'no_slip').");
+  c.def(
+      "initial",
+      [](const B& b) {
+        return with_block(b, [](const auto& blk) {
+          const sl::State y = blk.initial();
+          return to_numpy({y.begin(), y.end()});
+        });
+      },
+      "The state at the start, [x, v, mu, w] (mu slot: ln theta for rate-and-state).");
+  c.def(
+      "rhs",
+      [](const B& b, const Array& y) {
+        const sl::State s = state_from(y);
+        return with_block(b, [&](const auto& blk) {
+          sl::State dy{};
+          blk.rhs(s.data(), dy.data());
+          return to_numpy({dy.begin(), dy.end()});
+        });
+      },
+      py::arg("z"),
+      "d/ds of the offset state z the solvers integrate (z = 0 at the start: slip, v, mu - mu_s, w; see "
+      "slider/spring_block.hpp).");
+  c.def(
+      "jacobian",
+      [](const B& b, const Array& y, double I_eps) {
+        const sl::State s = state_from(y);
+        return with_block(b, [&](const auto& blk) {
+          std::vector<double> J(sl::state_size * sl::state_size);
+          blk.jacobian(s.data(), J.data(), I_eps);
+          py::array_t<double> out({sl::state_size, sl::state_size});
+          std::copy(J.begin(), J.end(), out.mutable_data());
+          return out;
+        });
+      },
+      py::arg("z"), py::arg("I_eps") = 1e-6,
+      "The 4 x 4 Jacobian d(rhs)/dz at the offset state z (row-major, as the solvers use it).");
 }
 
 }  // namespace
@@ -364,9 +387,8 @@ void bind_slider(py::module_& m) {
                      "the Jacobian takes dmu_ss/dI at max(I, I_eps), >= 0")
       .def("validate", &sl::Tolerances::validate, "Raises InvalidParameter (field 'solver.<name>') when out of range.")
       .def("__repr__", [](const sl::Tolerances& t) {
-        return "Tolerances(rtol=" + shortest(t.rtol) +
-               ", atol=" + shortest(t.atol) + ", max_steps=" + std::to_string(t.max_steps) +
-               ", max_time=" + shortest(t.max_time) +
+        return "Tolerances(rtol=" + shortest(t.rtol) + ", atol=" + shortest(t.atol) +
+               ", max_steps=" + std::to_string(t.max_steps) + ", max_time=" + shortest(t.max_time) +
                ", jacobian_I_eps=" + shortest(t.jacobian_I_eps) + ")";
       });
 
@@ -385,39 +407,44 @@ void bind_slider(py::module_& m) {
           "the steady law mu_ss(I): Constant, Power or Midi")
       .def_property(
           "evolution", [](const Block& b) { return b.law.evolution; },
-          [](Block& b, fr::AnyEvolution e) { b.law.evolution = e; }, "the evolution law: LengthFree, SlipControlled or Mixed")
+          [](Block& b, fr::AnyEvolution e) { b.law.evolution = e; },
+          "the evolution law: LengthFree, SlipControlled or Mixed")
       .def_readwrite("law", &Block::law, "both laws as a gouge.friction.Law")
       .def_readwrite("mu_s", &Block::mu_s, "static friction, the initial mu, >= 0")
       .def_readwrite("kappa", &Block::kappa, "I = kappa v, > 0")
       .def_readwrite("v_init", &Block::v_init, "speed at the start, >= 0 (> 0 for a law that does not evolve at rest)")
-      .def_property_readonly("C",
-                             [](const Block& b) -> py::object {
-                               py::dict e = variant_dict(b.law.evolution);
-                               return e.contains("tau") ? py::object(e["tau"]) : py::object(py::none());
-                             },
-                             "C = Omega tau of the evolution law, or None (slip-controlled)")
-      .def("mu_ss", [](const Block& b, const Array& y) {
-             const sl::State s = state_from(y);
-             return with_block(b, [&](const auto& blk) { return blk.mu_ss(s.data()); });
-           }, py::arg("y"), "mu_ss(kappa v) at the state y.")
+      .def_property_readonly(
+          "C",
+          [](const Block& b) -> py::object {
+            py::dict e = variant_dict(b.law.evolution);
+            return e.contains("tau") ? py::object(e["tau"]) : py::object(py::none());
+          },
+          "C = Omega tau of the evolution law, or None (slip-controlled)")
+      .def(
+          "mu_ss",
+          [](const Block& b, const Array& y) {
+            const sl::State s = state_from(y);
+            return with_block(b, [&](const auto& blk) { return blk.mu_ss(s.data()); });
+          },
+          py::arg("y"), "mu_ss(kappa v) at the state y.")
       .def("__repr__", [](const Block& b) {
         return "SpringBlock(steady=" + py::repr(py::cast(b.law.steady)).cast<std::string>() +
-               ", evolution=" + py::repr(py::cast(b.law.evolution)).cast<std::string>() +
-               ", mu_s=" + shortest(b.mu_s) +
-               ", kappa=" + shortest(b.kappa) +
-               ", v_init=" + shortest(b.v_init) + ")";
+               ", evolution=" + py::repr(py::cast(b.law.evolution)).cast<std::string>() + ", mu_s=" + shortest(b.mu_s) +
+               ", kappa=" + shortest(b.kappa) + ", v_init=" + shortest(b.v_init) + ")";
       });
   block_methods<Block>(block);
 
   py::class_<Driven> driven(m, "DrivenBlock",
                             "The driven block of stick-slip cycles: the spring's far end moves at v0, x' = v - v0. One "
                             "slip from the static threshold to the stop; the closed form is not offered.");
-  driven.def(py::init([](const Block& b, double v0) { return Driven{b, v0}; }), py::arg("block"), py::arg("v0"))
+  driven.def(py::init([](const Block& b, double v0) {
+               return Driven{b, v0};
+             }),
+             py::arg("block"), py::arg("v0"))
       .def_readwrite("block", &Driven::block, "the SpringBlock")
       .def_readwrite("v0", &Driven::v0, "load-point velocity in N/(M Omega), >= 0")
       .def("__repr__", [](const Driven& d) {
-        return "DrivenBlock(block=" + py::repr(py::cast(d.block)).cast<std::string>() +
-               ", v0=" + shortest(d.v0) + ")";
+        return "DrivenBlock(block=" + py::repr(py::cast(d.block)).cast<std::string>() + ", v0=" + shortest(d.v0) + ")";
       });
   block_methods<Driven>(driven);
 
@@ -437,10 +464,8 @@ void bind_slider(py::module_& m) {
       .def_readwrite("v_init", &RateState::v_init, "creep speed at the start and the stop, > 0")
       .def_readwrite("evolution", &RateState::evolution, "Aging() or Slip()")
       .def("__repr__", [](const RateState& r) {
-        return "RateStateBlock(params=" + py::repr(py::cast(r.p)).cast<std::string>() +
-               ", mu_s=" + shortest(r.mu_s) +
-               ", v_init=" + shortest(r.v_init) +
-               ", evolution=" + py::repr(py::cast(r.evolution)).cast<std::string>() + ")";
+        return "RateStateBlock(params=" + py::repr(py::cast(r.p)).cast<std::string>() + ", mu_s=" + shortest(r.mu_s) +
+               ", v_init=" + shortest(r.v_init) + ", evolution=" + py::repr(py::cast(r.evolution)).cast<std::string>() + ")";
       });
   block_methods<RateState>(rate_state);
 
@@ -451,7 +476,8 @@ void bind_slider(py::module_& m) {
       .def_readonly("summary", &Solution::summary)
       .def_readonly("trajectory", &Solution::trajectory)
       .def("__getitem__", &dict_item<Solution, &Solution::summary>, py::arg("key"), "summary[key]")
-      .def("__getattr__", [](const Solution& s, const std::string& k) -> py::object {
+      .def("__getattr__",
+           [](const Solution& s, const std::string& k) -> py::object {
              if (s.trajectory.contains(k)) return s.trajectory[py::str(k)];
              if (s.summary.contains(k)) return s.summary[py::str(k)];
              throw py::attribute_error("Solution has no trajectory column or summary key '" + k + "'");
@@ -492,8 +518,7 @@ void bind_slider(py::module_& m) {
   m.def(
       "closed_form",
       [](const Array& s, double C, double mu_s, double mu_d) {
-        return sample_block(Block{{fr::Constant{mu_d}, fr::LengthFree{C}}, mu_s, 1.0, 0.0}, s, "analytic",
-                            sl::Tolerances{});
+        return sample_block(Block{{fr::Constant{mu_d}, fr::LengthFree{C}}, mu_s, 1.0, 0.0}, s, "analytic", sl::Tolerances{});
       },
       py::arg("s"), py::arg("C") = 1.0, py::arg("mu_s") = 0.6, py::arg("mu_d") = 0.3,
       "The closed form of Hatano 2009 eqs. 11-12 at the times s (increasing, >= 0): mu = mu_d + (mu_s - mu_d) "
@@ -534,8 +559,9 @@ void bind_slider(py::module_& m) {
         check_step(V1, V2, samples);
         if (!(kappa > 0.0) || !std::isfinite(kappa)) invalid("friction.kappa", shortest(kappa), "> 0 (finite)", "slider");
         std::visit([](const auto& e) { sl::validate_law(e); }, evolution);
-        return curve_dict(fr::visit([&](const auto& law, const auto& evo) { return sl::relaxation_curve(law, kappa, evo, V1, V2, samples); },
-                                    fr::AnyLaw{steady, evolution}));
+        return curve_dict(fr::visit(
+            [&](const auto& law, const auto& evo) { return sl::relaxation_curve(law, kappa, evo, V1, V2, samples); },
+            fr::AnyLaw{steady, evolution}));
       },
       py::arg("steady"), py::arg("evolution"), py::arg("V1"), py::arg("V2"), py::arg("samples") = 400,
       py::arg("kappa") = 1.0, step_doc);
@@ -546,8 +572,9 @@ void bind_slider(py::module_& m) {
         return curve_dict(std::visit([&](const auto& e) { return sl::relaxation_curve(p, e, V1, V2, samples); }, evolution));
       },
       py::arg("params"), py::arg("evolution"), py::arg("V1"), py::arg("V2"), py::arg("samples") = 400);
-  m.def("methods", &method_names, "The method names solve() takes: 'analytic', 'cvode-bdf', 'cvode-adams', "
-                                  "'gsl-rk8pd', 'gsl-rkf45', 'gsl-msbdf'.");
+  m.def("methods", &method_names,
+        "The method names solve() takes: 'analytic', 'cvode-bdf', 'cvode-adams', "
+        "'gsl-rk8pd', 'gsl-rkf45', 'gsl-msbdf'.");
   bind_scan(m);
   bind_quasi_static(m);
 }

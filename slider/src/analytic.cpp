@@ -22,9 +22,10 @@ namespace {
 struct Closed {
   double C, mu_s, mu_d, A, D;
   explicit Closed(const ClosedFormBlock& b)
-      : C(b.evolution.tau), mu_s(b.mu_s), mu_d(b.law.mu_d), A(b.mu_s - b.law.mu_d), D(1.0 + b.evolution.tau * b.evolution.tau) {}
+      : C(b.evolution.tau), mu_s(b.mu_s), mu_d(b.law.mu_d), A(b.mu_s - b.law.mu_d),
+        D(1.0 + b.evolution.tau * b.evolution.tau) {}
   [[nodiscard]] double em(double s) const { return std::expm1(-s / C); }  // e^{-s/C} - 1
-  [[nodiscard]] double omc(double s) const {                               // 1 - cos s
+  [[nodiscard]] double omc(double s) const {                              // 1 - cos s
     const double h = std::sin(0.5 * s);
     return 2.0 * h * h;
   }

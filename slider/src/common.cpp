@@ -56,7 +56,9 @@ class Workspace {
     if (cvode_) delete_workspace(cvode_);
     if (gsl_) delete_workspace(gsl_);
   }
-  Result run(const System& sys) { return cvode_ ? run_cvode(*cvode_, sys, method_, tol_) : run_gsl(*gsl_, sys, method_, tol_); }
+  Result run(const System& sys) {
+    return cvode_ ? run_cvode(*cvode_, sys, method_, tol_) : run_gsl(*gsl_, sys, method_, tol_);
+  }
   [[nodiscard]] Method method() const { return method_; }
 
  private:

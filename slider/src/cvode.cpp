@@ -58,7 +58,8 @@ void error_handler(int /*code*/, const char* module, const char* function, char*
 // A CVODE integrator set up for the block; every return code checked.
 class Cvode {
  public:
-  Cvode(const System& sys, Method m, const Tolerances& tol, bool roots) : method_(name(m)), data_{{&sys, tol.jacobian_I_eps, 0, 0}, {}} {
+  Cvode(const System& sys, Method m, const Tolerances& tol, bool roots)
+      : method_(name(m)), data_{{&sys, tol.jacobian_I_eps, 0, 0}, {}} {
     SUNContext ctx = nullptr;
     if (SUNContext_Create(nullptr, &ctx) != 0) fail(0.0, "SUNContext_Create failed");
     ctx_.reset(ctx);
@@ -215,8 +216,9 @@ Result run_cvode_impl(Cvode& cv, const System& sys, Method m, const Tolerances& 
     auto state_at = [&](double tau) { return tau == t ? y : cv.dense(tau); };
     // CVODE's root finder reports a fall of v between step ends; a dip between two positive ends is
     // caught here (see stop_in_step) on CVODE's interpolant.
-    double ts = flag == CV_ROOT_RETURN ? t : stop_in_step(sys, t_prev, t, g_prev, g, state_at, r.rhs_evals,
-                                                                           rest_level(r, tol, sys));
+    double ts = flag == CV_ROOT_RETURN
+                    ? t
+                    : stop_in_step(sys, t_prev, t, g_prev, g, state_at, r.rhs_evals, rest_level(r, tol, sys));
     const bool stopped = ts <= t;
     for (int i = 1; i < sys.n_events; ++i) {
       const auto k = static_cast<std::size_t>(i);

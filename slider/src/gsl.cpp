@@ -182,8 +182,7 @@ Result run_gsl_impl(Gsl& g, const System& sys, Method m, const Tolerances& tol) 
   double t = 0.0;
   auto ev = event_values(sys, y.data(), g.data().rhs_evals);
   for (;;) {
-    if (t >= tol.max_time)
-      g.fail(t, "the block had not stopped by s = solver.max_time = " + std::to_string(tol.max_time));
+    if (t >= tol.max_time) g.fail(t, "the block had not stopped by s = solver.max_time = " + std::to_string(tol.max_time));
     const State y_prev = y;
     const double t_prev = t;
     const auto ev_prev = ev;

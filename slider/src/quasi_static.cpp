@@ -36,7 +36,8 @@ void LoadPoint::validate() const {
     throw InvalidParameter("load_point.V", std::to_string(V.size()) + " values",
                            "one velocity per time of load_point.t (" + std::to_string(t.size()) + " times, >= 1)");
   require_sorted(t, "load_point.t", true);
-  if (kind == Kind::steps) detail::require(t[0] == 0.0, "load_point.t", t[0], "t[0] = 0 for steps (V[0] holds from the start)");
+  if (kind == Kind::steps)
+    detail::require(t[0] == 0.0, "load_point.t", t[0], "t[0] = 0 for steps (V[0] holds from the start)");
   for (double v : V) detail::require(v >= 0.0 && std::isfinite(v), "load_point.V", v, ">= 0 (finite)");
 }
 
@@ -95,7 +96,8 @@ std::vector<double> uniform_times(double t_end, double dt) {
 
 void QuasiStatic::validate() const {
   detail::require(k > 0.0 && std::isfinite(k), "slider.k", k, "> 0 (finite)");
-  detail::require(v_init > 0.0 && std::isfinite(v_init), "slider.v_init", v_init, "> 0 (finite): steady sliding at the start");
+  detail::require(v_init > 0.0 && std::isfinite(v_init), "slider.v_init", v_init,
+                  "> 0 (finite): steady sliding at the start");
   load.validate();
   if (const auto* rs = std::get_if<RateStateLaw>(&law)) {
     detail::require(rs->a > 0.0 && std::isfinite(rs->a), "friction.a", rs->a, "> 0 (finite)");
@@ -140,7 +142,8 @@ class Model {
 
   // The slider velocity at state y (and the length-free balance's V_lp at time t).
   [[nodiscard]] double velocity(double t, const double* y) const {
-    if (const auto* rs = std::get_if<RateStateLaw>(&p_.law)) return friction::slip_rate(rs->form, rs->a, rs->V_star, y[0], psi(*rs, y));
+    if (const auto* rs = std::get_if<RateStateLaw>(&p_.law))
+      return friction::slip_rate(rs->form, rs->a, rs->V_star, y[0], psi(*rs, y));
     const auto& lf = std::get<LengthFreeLaw>(p_.law);
     return std::visit([&](const auto& steady) { return balance(lf, steady, y[0], V_lp(t)); }, lf.steady);
   }
@@ -275,7 +278,8 @@ class CvodeIntegrator final : public Integrator {
   }
   void advance(double tout, double* y) override {
     const long remaining = tol_.max_steps - steps_ - current_steps();
-    if (remaining <= 0) fail(method_, tout, "the step budget solver.max_steps = " + std::to_string(tol_.max_steps) + " is used up");
+    if (remaining <= 0)
+      fail(method_, tout, "the step budget solver.max_steps = " + std::to_string(tol_.max_steps) + " is used up");
     check(CVodeSetMaxNumSteps(mem_.get(), remaining), "CVodeSetMaxNumSteps");
     double t = 0.0;
     const int flag = CVode(mem_.get(), tout, y_.get(), &t, CV_NORMAL);
@@ -363,7 +367,8 @@ class GslIntegrator final : public Integrator {
   }
   void advance(double tout, double* y) override {
     const long remaining = tol_.max_steps - steps_ - static_cast<long>(driver_->e->count);
-    if (remaining <= 0) fail(method_, t_, "the step budget solver.max_steps = " + std::to_string(tol_.max_steps) + " is used up");
+    if (remaining <= 0)
+      fail(method_, t_, "the step budget solver.max_steps = " + std::to_string(tol_.max_steps) + " is used up");
     gsl_odeiv2_driver_set_nmax(driver_.get(), static_cast<unsigned long>(remaining));
     if (tout > t_) {
       const int s = gsl_odeiv2_driver_apply(driver_.get(), &t_, tout, y_);
@@ -407,12 +412,12 @@ class GslIntegrator final : public Integrator {
 
 }  // namespace
 
-QuasiStaticResult solve(const QuasiStatic& problem, const std::vector<double>& times, Method method,
-                        const Tolerances& tol) {
+QuasiStaticResult solve(const QuasiStatic& problem, const std::vector<double>& times, Method method, const Tolerances& tol) {
   problem.validate();
   tol.validate();
   if (method == Method::analytic)
-    throw InvalidParameter("solver.method", "\"analytic\"", "a numerical method for the quasi-static slider (it has no closed form)");
+    throw InvalidParameter("solver.method", "\"analytic\"",
+                           "a numerical method for the quasi-static slider (it has no closed form)");
   if (times.empty()) throw InvalidParameter("output.times", "none", "at least one output time");
   require_sorted(times, "output.times", false);
   const auto wall0 = std::chrono::steady_clock::now();

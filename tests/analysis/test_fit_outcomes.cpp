@@ -32,7 +32,8 @@ TEST_CASE("steady_law_flag: degenerate with the numbers, unresolved with the rea
   ga::SteadyLawFit f;
   f.points = 5;
   f.power = ga::OffsetPowerFit{};
-  f.power->mu0 = 0.3, f.power->mu0_err = 0.5, f.power->s = 1.0, f.power->s_err = 0.25, f.power->phi = 0.5, f.power->phi_err = 0.1;
+  f.power->mu0 = 0.3, f.power->mu0_err = 0.5, f.power->s = 1.0, f.power->s_err = 0.25, f.power->phi = 0.5,
+  f.power->phi_err = 0.1;
   f.well_determined = true;
   CHECK_FALSE(ga::steady_law_flag(f));
   f.well_determined = false;
@@ -40,7 +41,8 @@ TEST_CASE("steady_law_flag: degenerate with the numbers, unresolved with the rea
   REQUIRE(degenerate);
   CHECK(degenerate->problem == "degenerate");
   CHECK(degenerate->detail ==
-        "mu0 = 0.3 +- 0.5, s = 1 +- 0.25, phi = 0.5 +- 0.1: a parameter is not known to better than 100 % (too few distinct I)");
+        "mu0 = 0.3 +- 0.5, s = 1 +- 0.25, phi = 0.5 +- 0.1: a parameter is not known to better than 100 % (too few distinct "
+        "I)");
   f.power.reset();
   f.power_error = "did not converge";
   const auto unresolved = ga::steady_law_flag(f);

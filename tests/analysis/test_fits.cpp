@@ -202,7 +202,7 @@ TEST_CASE("two-relaxation fit: the slow scale's error bar is its true spread", "
   const auto [m_err, s_err] = spread(slow_err);
   (void)s_err;
   CHECK(std::abs(m_slow - 1.5) < 4 * s_slow / std::sqrt(trials));  // unbiased
-  CHECK(m_err == Approx(s_slow).epsilon(0.2));                      // error bar = spread
-  CHECK(within / double(trials) == Approx(0.683).margin(0.09));      // 1-sigma coverage
+  CHECK(m_err == Approx(s_slow).epsilon(0.2));                     // error bar = spread
+  CHECK(within / double(trials) == Approx(0.683).margin(0.09));    // 1-sigma coverage
   CHECK(within_fast / double(trials) == Approx(0.683).margin(0.09));
 }

@@ -49,8 +49,7 @@ std::vector<std::vector<double>> clustered(std::mt19937_64& rng, int n_clusters,
 }
 }  // namespace
 
-TEST_CASE("cluster jackknife covers the truth 68 % of the time where a per-member error does not",
-          "[analysis][jackknife]") {
+TEST_CASE("cluster jackknife covers the truth 68 % of the time where a per-member error does not", "[analysis][jackknife]") {
   std::mt19937_64 rng(314);
   const double truth = 3.0;
   const int trials = 400, n = 20, members = 10;

@@ -87,9 +87,8 @@ TEST_CASE("pipeline: per-case fits with layer errors, then the hypotheses and th
     std::iota(all.begin(), all.end(), 0);
     const ModeFit full = fit_case(c, all);
     REQUIRE(usable(full));  // or record describe(full) and leave the case out
-    const JackknifeResult jk = cluster_jackknife(c.layers(), [&](const ClusterSubset& s) {
-      return std::vector<double>{fit_case(c, s.indices).modes[0].D};
-    });
+    const JackknifeResult jk = cluster_jackknife(
+        c.layers(), [&](const ClusterSubset& s) { return std::vector<double>{fit_case(c, s.indices).modes[0].D}; });
     points.push_back({c.V2, c.P, c.H, jk.estimate[0], jk.error[0].value(), c.layer_ids});
   }
 

@@ -101,9 +101,9 @@ TEST_CASE("fit_modes: one mode, the error bar is the spread over 200 noisy fits"
   INFO("D mean " << s.mean << " spread " << s.sd << ", mean reported error " << e.mean << " (ratio " << e.mean / s.sd
                  << "), usable " << usable_fits << "/" << trials);
   CHECK(std::abs(s.mean - D) < 4.0 * s.sd / std::sqrt(trials));  // unbiased within 4 standard errors of the mean
-  CHECK(e.mean == Approx(s.sd).epsilon(0.25));                     // reported error = spread within 25 %
-  CHECK(within_4 == trials);                                       // every fit within 4 of its stated errors
-  CHECK(usable_fits >= 0.95 * trials);                             // a clean long record is not flagged
+  CHECK(e.mean == Approx(s.sd).epsilon(0.25));                   // reported error = spread within 25 %
+  CHECK(within_4 == trials);                                     // every fit within 4 of its stated errors
+  CHECK(usable_fits >= 0.95 * trials);                           // a clean long record is not flagged
 }
 
 TEST_CASE("fit_modes: two modes (H rising in two stages), both error bars are the spreads", "[analysis][relaxation]") {

@@ -72,8 +72,8 @@ TEST_CASE("joint power law: errors from the covariance are the spread over 200 n
   }
   for (int k = 0; k < 3; ++k) {
     const double mean = sum[k] / trials, sd = std::sqrt((sum2[k] - trials * mean * mean) / (trials - 1));
-    INFO("exponent " << k << ": mean " << mean << ", spread " << sd << ", reported " << err[k] << " (ratio "
-                     << err[k] / sd << "), coverage " << cover[k] / double(trials));
+    INFO("exponent " << k << ": mean " << mean << ", spread " << sd << ", reported " << err[k] << " (ratio " << err[k] / sd
+                     << "), coverage " << cover[k] / double(trials));
     CHECK(std::abs(mean - truth[k]) < 4.0 * sd / std::sqrt(trials));
     CHECK(err[k] == Approx(sd).epsilon(0.25));
     CHECK(cover[k] / double(trials) == Approx(0.683).margin(0.09));
@@ -98,8 +98,7 @@ TEST_CASE("joint power law: an exponent whose variable never changes is reported
   CHECK(f.notes[0].find("b not identifiable") != std::string::npos);
 }
 
-TEST_CASE("joint power law: variables changed together, too few points or bad values are refused",
-          "[analysis][scaling]") {
+TEST_CASE("joint power law: variables changed together, too few points or bad values are refused", "[analysis][scaling]") {
   std::vector<ScalingPoint> pts;
   for (double V2 : {0.01, 0.02, 0.05, 0.1})
     for (double H : {20.0, 40.0}) pts.push_back({V2, 10.0 * V2, H, V2 * H, 0.05 * V2 * H, {}});
@@ -229,7 +228,8 @@ TEST_CASE("scaling_jackknife: layers left out one at a time, points refitted or 
       ScalingPoint p = pts[i];
       p.D = 0.0;
       for (int l = 0; l < layers; ++l)
-        if (p.clusters[static_cast<std::size_t>(l)] != left_out) p.D += per_layer[i][static_cast<std::size_t>(l)] / (layers - 1);
+        if (p.clusters[static_cast<std::size_t>(l)] != left_out)
+          p.D += per_layer[i][static_cast<std::size_t>(l)] / (layers - 1);
       p.D_err *= std::sqrt(layers / (layers - 1.0));
       return p;
     };
@@ -246,8 +246,8 @@ TEST_CASE("scaling_jackknife: layers left out one at a time, points refitted or 
   CHECK(ratio == Approx(1.0).epsilon(0.15));
 
   // A point measured on one layer alone is dropped when that layer is left out.
-  std::vector<ScalingPoint> pts{{0.01, 0.002, 30, 3.0, 0.1, {0, 1}}, {0.03, 0.002, 30, 9.0, 0.3, {2}},
-                                {0.1, 0.008, 30, 17.0, 0.5, {3, 4}}};
+  std::vector<ScalingPoint> pts{
+      {0.01, 0.002, 30, 3.0, 0.1, {0, 1}}, {0.03, 0.002, 30, 9.0, 0.3, {2}}, {0.1, 0.008, 30, 17.0, 0.5, {3, 4}}};
   const auto rest = without_cluster(pts, 2, [](std::size_t, int) -> std::optional<ScalingPoint> { return std::nullopt; });
   CHECK(rest.size() == 2);
   CHECK(cluster_ids(pts) == std::vector<int>{0, 1, 2, 3, 4});

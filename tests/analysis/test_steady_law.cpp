@@ -63,8 +63,8 @@ TEST_CASE("steady law: without errors the fit is unweighted; too few points fail
 TEST_CASE("step steady points: after then before per step, unmeasured ones left out", "[analysis][steady_law]") {
   const std::vector<StepSteadyStates> steps{
       {1e-4, 0.30, 0.01, 1e-3, 0.35, 0.02},  // both
-      {NAN, 0.0, 0.0, 2e-3, 0.36, 0.03},      // after only
-      {3e-4, 0.31, 0.04, 0.0, 0.0, 0.0},      // before only
+      {NAN, 0.0, 0.0, 2e-3, 0.36, 0.03},     // after only
+      {3e-4, 0.31, 0.04, 0.0, 0.0, 0.0},     // before only
   };
   const std::vector<StepSteadyPoint> p = step_steady_points(steps);
   REQUIRE(p.size() == 4);

@@ -48,7 +48,7 @@ TEST_CASE("group exponents: each group's power law, combined; groups without two
     pts.push_back({1.0, 0.0, x, 2.0 * std::pow(x, 0.5), 0.01 * 2.0 * std::pow(x, 0.5)});
     pts.push_back({2.0, 0.0, x, 3.0 * std::pow(x, 0.7), 0.02 * 3.0 * std::pow(x, 0.7)});
   }
-  pts.push_back({3.0, 0.0, 5.0, 1.0, 0.1});   // one x only: no group
+  pts.push_back({3.0, 0.0, 5.0, 1.0, 0.1});    // one x only: no group
   pts.push_back({1.0, 0.0, 16.0, -1.0, 0.1});  // y <= 0: left out of its group
   const ExponentFit e = fit_group_exponent(pts);
   REQUIRE(e.groups.size() == 2);

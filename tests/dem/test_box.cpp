@@ -4,8 +4,8 @@
 
 #include <catch2/catch.hpp>
 
-using gouge::dem::PeriodicBox;
 using Eigen::Vector3d;
+using gouge::dem::PeriodicBox;
 
 TEST_CASE("minimum image across each periodic face and corner", "[box]") {
     const PeriodicBox box{10.0};
@@ -34,6 +34,5 @@ TEST_CASE("wrapping maps into the interval from 0 to L", "[box]") {
     CHECK(r.x() == Approx(9.0));
     CHECK(r.y() == Approx(3.0));
     CHECK(r.z() == -7.0);
-    for (double c : {-3.25, -1e-18, 0.0, 4.5, 9.999, 10.0, 12.5})
-        CHECK(box.wrap_near(c) == box.wrap(c));
+    for (double c : {-3.25, -1e-18, 0.0, 4.5, 9.999, 10.0, 12.5}) CHECK(box.wrap_near(c) == box.wrap(c));
 }

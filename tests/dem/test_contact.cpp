@@ -71,7 +71,7 @@ TEST_CASE("oblique contact: stick then slip at exactly mu_e |F_n| and re-stick o
     const double k = 1.0, k_t = 0.2, mu_e = 0.6, dt = 0.05, h = 0.01, u = 1e-3;
     const ContactLaw law{HookeanNormal{k, 1.0}, CundallStrack{k_t, mu_e}};
     const ContactGeometry g = stacked(h, Vector3d(u, 0.0, 0.0), Vector3d::Zero());  // v_n = 0: F_n = k h
-    const double cap = mu_e * k * h;                                                 // 0.006
+    const double cap = mu_e * k * h;                                                // 0.006
     const int n_stick = static_cast<int>(std::floor(cap / (k_t * u * dt)));         // 600
     Vector3d delta = Vector3d::Zero();
     int first_slide = -1;
@@ -127,7 +127,7 @@ TEST_CASE("a sphere rolling without slip on a wall grain has v_t = 0 and the spr
             work += (r.force - r.f_n * g.n).dot(g.v_t) * 0.05;
             delta = r.delta;
         }
-        CHECK(delta.norm() < 1e-16);       // 1000 steps at rounding-level v_t; sliding would give 0.5
+        CHECK(delta.norm() < 1e-16);  // 1000 steps at rounding-level v_t; sliding would give 0.5
         CHECK(std::abs(work) < 1e-30);
         // The formula as printed in the paper, r'_ij - n(n·r'_ij) + (R_i w_i + R_j w_j)/(R_i + R_j) × r_ij,
         // does not vanish for rolling: it reports a slip of 2u (checked to make sure the test can tell).
@@ -170,13 +170,12 @@ TEST_CASE("sliding rules: a spring at the limit turned against a new slip direct
     const Vector3d grown = old + dt * Vector3d(u, 0.0, 0.0);
     CHECK(lammps.sliding);
     CHECK(lammps.force.norm() == Approx(cap).epsilon(1e-14));
-    CHECK((lammps.force + cap * grown.normalized()).norm() < 1e-16);        // along -Delta
+    CHECK((lammps.force + cap * grown.normalized()).norm() < 1e-16);          // along -Delta
     CHECK((lammps.delta - (cap / k_t) * grown.normalized()).norm() < 1e-15);  // on the limit
-    CHECK((lammps.force + k_t * lammps.delta).norm() < 1e-17);               // F_t = -k_t Delta
+    CHECK((lammps.force + k_t * lammps.delta).norm() < 1e-17);                // F_t = -k_t Delta
 }
 
-TEST_CASE("sliding rules agree under a steady one-way slip",
-          "[contact]") {
+TEST_CASE("sliding rules agree under a steady one-way slip", "[contact]") {
     const double k = 1.0, k_t = 0.2, mu_e = 0.6, dt = 0.05, h = 0.01, u = 1e-3;
     const ContactLaw paper{HookeanNormal{k, 1.0}, CundallStrack{k_t, mu_e, SlidingRule::paper}};
     const ContactLaw lammps{HookeanNormal{k, 1.0}, CundallStrack{k_t, mu_e, SlidingRule::linear_history}};

@@ -172,17 +172,16 @@ TEST_CASE("every block pass of the integrator gives the scalar step's bits", "[i
                 {
                     State s = start, ref = start;
                     const double m2 = detail::kick_drift(0, g, s.h_inv_m, s.dt, s.box, s.rad.data(), s.h_inv_I.data(),
-                                                         s.v.data(), s.w.data(), s.f.data(), s.tq.data(),
-                                                         s.h_inv_I3.data(), s.x.data(), s.x_build.data(), lanes);
+                                                         s.v.data(), s.w.data(), s.f.data(), s.tq.data(), s.h_inv_I3.data(),
+                                                         s.x.data(), s.x_build.data(), lanes);
                     CHECK(same_bits(m2, reference_kick_drift(ref)));
                     check_same(s, ref);
                     CHECK(m2 > 0.1 * s.box.L * s.box.L);  // the grains far from their rebuild position count
                 }
                 for (const bool kick : {true, false}) {
                     State s = start, ref = start;
-                    CHECK(detail::finish_direct(0, g, g, n, kick, s.h_inv_m, s.rad.data(), s.h_inv_I.data(),
-                                                s.rad3.data(), s.h_inv_I3.data(), s.f.data(), s.tq.data(), s.v.data(),
-                                                s.w.data(), lanes));
+                    CHECK(detail::finish_direct(0, g, g, n, kick, s.h_inv_m, s.rad.data(), s.h_inv_I.data(), s.rad3.data(),
+                                                s.h_inv_I3.data(), s.f.data(), s.tq.data(), s.v.data(), s.w.data(), lanes));
                     reference_finish(ref, kick);
                     check_same(s, ref);
                 }
@@ -190,8 +189,8 @@ TEST_CASE("every block pass of the integrator gives the scalar step's bits", "[i
                     State s = start, ref = start;
                     double m2 = -1.0;
                     CHECK(detail::finish_kick_drift(0, g, g, n, s.h_inv_m, s.dt, s.box, s.rad.data(), s.h_inv_I.data(),
-                                                    s.rad3.data(), s.h_inv_I3.data(), s.f.data(), s.tq.data(),
-                                                    s.v.data(), s.w.data(), s.x.data(), s.x_build.data(), m2, lanes));
+                                                    s.rad3.data(), s.h_inv_I3.data(), s.f.data(), s.tq.data(), s.v.data(),
+                                                    s.w.data(), s.x.data(), s.x_build.data(), m2, lanes));
                     CHECK(same_bits(m2, reference_finish_kick_drift(ref)));
                     check_same(s, ref);
                 }
@@ -200,15 +199,14 @@ TEST_CASE("every block pass of the integrator gives the scalar step's bits", "[i
                     State s = start;
                     s.f[bad].y() = std::numeric_limits<double>::quiet_NaN();
                     CHECK_FALSE(detail::finish_direct(0, g, g, n, true, s.h_inv_m, s.rad.data(), s.h_inv_I.data(),
-                                                      s.rad3.data(), s.h_inv_I3.data(), s.f.data(), s.tq.data(),
-                                                      s.v.data(), s.w.data(), lanes));
+                                                      s.rad3.data(), s.h_inv_I3.data(), s.f.data(), s.tq.data(), s.v.data(),
+                                                      s.w.data(), lanes));
                     State t = start;
                     t.f[bad].z() = std::numeric_limits<double>::infinity();
                     double m2 = 0.0;
-                    CHECK_FALSE(detail::finish_kick_drift(0, g, g, n, t.h_inv_m, t.dt, t.box, t.rad.data(),
-                                                          t.h_inv_I.data(), t.rad3.data(), t.h_inv_I3.data(), t.f.data(),
-                                                          t.tq.data(), t.v.data(), t.w.data(), t.x.data(),
-                                                          t.x_build.data(), m2, lanes));
+                    CHECK_FALSE(detail::finish_kick_drift(0, g, g, n, t.h_inv_m, t.dt, t.box, t.rad.data(), t.h_inv_I.data(),
+                                                          t.rad3.data(), t.h_inv_I3.data(), t.f.data(), t.tq.data(),
+                                                          t.v.data(), t.w.data(), t.x.data(), t.x_build.data(), m2, lanes));
                     CHECK(same_bits(t.x, start.x));  // nothing moved
                 }
             }

@@ -66,16 +66,33 @@ struct Contacts {
             Vector3d vi = Vector3d::Zero(), wi = Vector3d::Zero(), wj = Vector3d::Zero(), d0 = Vector3d::Zero();
             switch (c % 6) {
                 case 0: vi = 2e-3 * t; break;
-                case 1: vi = 0.2 * t + 1e-3 * nrm; wj = 0.1 * unit(); break;
-                case 2: vi = -5e-3 * t; d0 = 0.05 * t; break;
-                case 3: vi = 0.3 * nrm + 1e-2 * t; d0 = 0.02 * t; break;
+                case 1:
+                    vi = 0.2 * t + 1e-3 * nrm;
+                    wj = 0.1 * unit();
+                    break;
+                case 2:
+                    vi = -5e-3 * t;
+                    d0 = 0.05 * t;
+                    break;
+                case 3:
+                    vi = 0.3 * nrm + 1e-2 * t;
+                    d0 = 0.02 * t;
+                    break;
                 case 4: d0 = 0.5 * t; break;
-                case 5: wi = (1e-2 / Ri) * nrm.cross(t); vi = 1e-2 * t; wj = 0.05 * unit(); break;
+                case 5:
+                    wi = (1e-2 / Ri) * nrm.cross(t);
+                    vi = 1e-2 * t;
+                    wj = 0.05 * unit();
+                    break;
             }
-            x.push_back(xi); x.push_back(xj);
-            v.push_back(vi); v.push_back(Vector3d::Zero());
-            w.push_back(wi); w.push_back(wj);
-            rad.push_back(Ri); rad.push_back(Rj);
+            x.push_back(xi);
+            x.push_back(xj);
+            v.push_back(vi);
+            v.push_back(Vector3d::Zero());
+            w.push_back(wi);
+            w.push_back(wj);
+            rad.push_back(Ri);
+            rad.push_back(Rj);
             delta.push_back(d0);
         }
     }
@@ -112,14 +129,16 @@ void check_against_law(detail::Kernel kernel, SlidingRule rule, std::size_t n, i
     for (int step = 0; step < steps; ++step) {
         for (std::size_t c = 0; c < cap; ++c) {  // the kernel's own springs of the last step
             const Vector3d& d = carried[std::min(c, n - 1)];
-            sx[c] = d.x(); sy[c] = d.y(); sz[c] = d.z();
+            sx[c] = d.x();
+            sy[c] = d.y();
+            sz[c] = d.z();
         }
         const double h_max = kernel(p, a, buf, n);
         double h_ref = 0.0;
         for (std::size_t c = 0; c < n; ++c) {
             const std::size_t i = 2 * c, jj = 2 * c + 1;
-            const ContactGeometry g =
-                make_geometry(box.minimum_image(s.x[i] - s.x[jj]), s.v[i] - s.v[jj], s.w[i], s.w[jj], s.rad[i], s.rad[jj]);
+            const ContactGeometry g = make_geometry(box.minimum_image(s.x[i] - s.x[jj]), s.v[i] - s.v[jj], s.w[i], s.w[jj],
+                                                    s.rad[i], s.rad[jj]);
             const PairResult e = law(g, ref[c], dt);
             const Vector3d F = buf.force(c);
             const Vector3d C = buf.arm_cross(c);
@@ -172,7 +191,8 @@ TEST_CASE("every compiled pair-kernel variant gives ContactLaw's bits, for both 
         }
         for (const SlidingRule rule : {SlidingRule::paper, SlidingRule::linear_history}) {
             SECTION(std::string(v.name) + ", " + std::string(name(rule))) {
-                for (const std::size_t n : {std::size_t{1}, std::size_t{5}, std::size_t{37}}) check_against_law(v.kernel, rule, n, 40);
+                for (const std::size_t n : {std::size_t{1}, std::size_t{5}, std::size_t{37}})
+                    check_against_law(v.kernel, rule, n, 40);
             }
         }
     }

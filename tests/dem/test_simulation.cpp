@@ -128,7 +128,7 @@ TEST_CASE("head-on collision: restitution equals the clamped damped-oscillator v
         const double e2 = collide(zeta, 0.001);
         INFO("zeta " << zeta << " exact " << e_exact << " e(dt=0.002) " << e1 << " e(dt=0.001) " << e2);
         CHECK(e2 == Approx(e_exact).epsilon(1e-3));
-        CHECK(std::abs(e2 - e_exact) < std::abs(e1 - e_exact) + 1e-9);  // converges with dt
+        CHECK(std::abs(e2 - e_exact) < std::abs(e1 - e_exact) + 1e-9);      // converges with dt
         CHECK(std::abs(e2 - e_unclamped) > 20.0 * std::abs(e2 - e_exact));  // the clamp matters
     }
 }
@@ -151,7 +151,7 @@ TEST_CASE("pair forces across each periodic face and corner equal the in-box for
             // i.e. stored wrapped on the opposite side. |r_01| = 0.748 < 0.85.
             const Vector3d a(sx == 0 ? 5.0 : (sx > 0 ? 9.9 : 0.1), sy == 0 ? 5.0 : (sy > 0 ? 9.9 : 0.1), 5.0);
             const Vector3d sep(sx == 0 ? 0.6 : 0.6 * sx, sy == 0 ? 0.4 : 0.4 * sy, 0.2);
-            const auto [f, t] = forces(a, a + sep);                             // crosses the boundary
+            const auto [f, t] = forces(a, a + sep);                                        // crosses the boundary
             const auto [f_in, t_in] = forces(Vector3d(5, 5, 5), Vector3d(5, 5, 5) + sep);  // same pair inside
             INFO("face/corner " << sx << "," << sy);
             REQUIRE(f_in.norm() > 1e-2);
@@ -226,7 +226,8 @@ TEST_CASE("contact history survives neighbour-list rebuilds", "[simulation]") {
     const auto after = sim.contacts();
     for (const auto& c : before) {
         if (!c.touching) continue;
-        const auto it = std::find_if(after.begin(), after.end(), [&](const ContactRecord& r) { return r.i == c.i && r.j == c.j; });
+        const auto it = std::find_if(after.begin(), after.end(),
+                                     [&](const ContactRecord& r) { return r.i == c.i && r.j == c.j; });
         REQUIRE(it != after.end());
         CHECK(it->delta == c.delta);
     }
@@ -278,7 +279,8 @@ TEST_CASE("the sliding rule reaches the engine and its checkpoints", "[simulatio
     Simulation lammps = sheared(SlidingRule::linear_history);
     CHECK(lammps.scene().sliding_rule == SlidingRule::linear_history);
     bool differ = false;
-    for (std::size_t p = 0; p < paper.positions().size(); ++p) differ = differ || paper.positions()[p] != lammps.positions()[p];
+    for (std::size_t p = 0; p < paper.positions().size(); ++p)
+        differ = differ || paper.positions()[p] != lammps.positions()[p];
     CHECK(differ);
     // a checkpoint keeps the rule: the loaded run continues as the original
     std::stringstream buf(std::ios::in | std::ios::out | std::ios::binary);
@@ -397,7 +399,11 @@ TEST_CASE("trajectories do not depend on the number of OpenMP threads", "[simula
     SECTION("switching the thread count mid-run") {
         Simulation sim(ts.s, ts.g);
         sim.set_wall_velocity(0.1);
-        for (int threads : {2, 1, 3, 2}) with_threads(threads, [&] { sim.step(10); return 0; });
+        for (int threads : {2, 1, 3, 2})
+            with_threads(threads, [&] {
+                sim.step(10);
+                return 0;
+            });
         require_same_state(one, sim);
     }
     SECTION("long enough for the engine to move the block boundaries (by measured times)") {
@@ -414,7 +420,8 @@ TEST_CASE("trajectories do not depend on the number of OpenMP threads", "[simula
             return with_threads(threads, [&] {
                 Simulation sim(ts.s, ts.g);
                 sim.set_wall_velocity(0.1);
-                sim.run(300, [](const Simulation&) {}, 10);
+                sim.run(
+                    300, [](const Simulation&) {}, 10);
                 return sim;
             });
         };
@@ -462,7 +469,8 @@ TEST_CASE("trajectories do not depend on the number of OpenMP threads", "[simula
                 sim.set_wall_velocity(0.0);
                 const std::int64_t r0 = sim.neighbour_rebuilds();
                 std::vector<std::int64_t> seen;
-                sim.run(60, [&](const Simulation& s) { seen.push_back(s.steps() + 1000 * s.neighbour_rebuilds()); }, 5);
+                sim.run(
+                    60, [&](const Simulation& s) { seen.push_back(s.steps() + 1000 * s.neighbour_rebuilds()); }, 5);
                 REQUIRE(sim.neighbour_rebuilds() - r0 >= 2);
                 REQUIRE(seen.size() == 12);  // after steps 5, 10, ..., 55 (15, 30, 45: finished alone) and 60
                 return std::pair{std::move(sim), seen};
@@ -496,7 +504,8 @@ TEST_CASE("trajectories do not depend on the number of OpenMP threads", "[simula
                 Simulation sim(ts.s, ts.g);
                 sim.set_wall_velocity(0.1);
                 std::vector<std::vector<double>> seen;
-                CHECK(sim.run(40, [&](const Simulation& s) { seen.push_back(trace(s)); }, 3) == 40);
+                CHECK(sim.run(
+                          40, [&](const Simulation& s) { seen.push_back(trace(s)); }, 3) == 40);
                 INFO("threads " << threads);
                 CHECK(seen == expected);
                 require_same_state(one, sim);
@@ -506,12 +515,24 @@ TEST_CASE("trajectories do not depend on the number of OpenMP threads", "[simula
     }
     SECTION("run_probed records every step's wall state as one thread stepping by one reads it") {
         auto read = [](const Simulation& s) {
-            return std::vector<double>{static_cast<double>(s.steps()), s.time(), s.slip(), s.wall_velocity(),
-                                       s.wall_force_x(), s.wall_force_z(), s.thickness(), s.mu()};
+            return std::vector<double>{static_cast<double>(s.steps()),
+                                       s.time(),
+                                       s.slip(),
+                                       s.wall_velocity(),
+                                       s.wall_force_x(),
+                                       s.wall_force_z(),
+                                       s.thickness(),
+                                       s.mu()};
         };
         auto as_vector = [](const WallProbe& p) {
-            return std::vector<double>{static_cast<double>(p.step), p.time, p.slip, p.wall_velocity, p.wall_force_x,
-                                       p.wall_force_z, p.thickness, p.mu};
+            return std::vector<double>{static_cast<double>(p.step),
+                                       p.time,
+                                       p.slip,
+                                       p.wall_velocity,
+                                       p.wall_force_x,
+                                       p.wall_force_z,
+                                       p.thickness,
+                                       p.mu};
         };
         std::vector<std::vector<double>> expected;  // one thread, one step at a time
         {
@@ -528,11 +549,14 @@ TEST_CASE("trajectories do not depend on the number of OpenMP threads", "[simula
                 sim.set_wall_velocity(0.1);
                 std::vector<std::vector<double>> seen;
                 std::vector<std::size_t> sizes;
-                CHECK(sim.run_probed(40, [&](const Simulation& s) {
-                    sizes.push_back(s.probes().size());
-                    for (const WallProbe& p : s.probes()) seen.push_back(as_vector(p));
-                    CHECK(s.probes().back().step == s.steps());  // the newest is the state the observer sees
-                }, 7) == 40);
+                CHECK(sim.run_probed(
+                          40,
+                          [&](const Simulation& s) {
+                              sizes.push_back(s.probes().size());
+                              for (const WallProbe& p : s.probes()) seen.push_back(as_vector(p));
+                              CHECK(s.probes().back().step == s.steps());  // the newest is the state the observer sees
+                          },
+                          7) == 40);
                 INFO("threads " << threads);
                 CHECK(seen == expected);
                 CHECK(sizes == std::vector<std::size_t>{7, 7, 7, 7, 7, 5});
@@ -549,7 +573,8 @@ TEST_CASE("trajectories do not depend on the number of OpenMP threads", "[simula
             thrown.set_wall_velocity(0.1);
             const std::int64_t s0 = stopped.steps();
             int calls = 0;
-            CHECK(stopped.run(40, [&](const Simulation&) { return ++calls < 4; }, 5) == 20);
+            CHECK(stopped.run(
+                      40, [&](const Simulation&) { return ++calls < 4; }, 5) == 20);
             CHECK(calls == 4);
             CHECK(stopped.steps() == s0 + 20);
             calls = 0;
@@ -559,7 +584,9 @@ TEST_CASE("trajectories do not depend on the number of OpenMP threads", "[simula
             CHECK_THROWS_WITH(thrown.run(40, throws, 4), "observer failed");
             CHECK(thrown.steps() == s0 + 12);  // stopped after the step it was called for
             Simulation nested(ts.s, ts.g);
-            CHECK_THROWS_AS(nested.run(10, [&](const Simulation&) { nested.step(1); }, 5), std::logic_error);
+            CHECK_THROWS_AS(nested.run(
+                                10, [&](const Simulation&) { nested.step(1); }, 5),
+                            std::logic_error);
             CHECK(nested.steps() == s0 + 5);
             stopped.step(20);
             thrown.step(28);
@@ -624,7 +651,7 @@ TEST_CASE("a blow-up on several threads names the same step and overlap as on on
     auto failure = [&](int threads) {
         return with_threads(threads, [&] {
             Simulation sim(ts.s, ts.g);
-            sim.step(15);                // an ordinary start
+            sim.step(15);                 // an ordinary start
             sim.set_wall_velocity(20.0);  // then the top wall rams the grains (d/2 per step sideways)
             try {
                 sim.step(200);

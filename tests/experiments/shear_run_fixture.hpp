@@ -54,8 +54,8 @@ struct RunOutputs {
 };
 
 // Runs state on sim with the streams starting from `series` and `profile` (a resume's files, already truncated).
-inline RunOutputs run_tiny(dem::Simulation& sim, ShearRunState state, const ShearRunOptions& o,
-                           std::string series = {}, std::string profile = {}) {
+inline RunOutputs run_tiny(dem::Simulation& sim, ShearRunState state, const ShearRunOptions& o, std::string series = {},
+                           std::string profile = {}) {
   RunOutputs r;
   std::ostringstream s(std::move(series), std::ios::binary | std::ios::ate);
   std::ostringstream p(std::move(profile), std::ios::binary | std::ios::ate);
@@ -67,9 +67,7 @@ inline RunOutputs run_tiny(dem::Simulation& sim, ShearRunState state, const Shea
     write_vtk(os, snap);
     r.snapshots[index] = os.str();
   };
-  sinks.checkpoint = [&](const std::string& bytes) {
-    r.checkpoints.push_back({bytes, s.str().size(), p.str().size()});
-  };
+  sinks.checkpoint = [&](const std::string& bytes) { r.checkpoints.push_back({bytes, s.str().size(), p.str().size()}); };
   run_shear(sim, state, o, sinks);
   r.series = s.str();
   r.profile = p.str();

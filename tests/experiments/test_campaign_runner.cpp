@@ -31,8 +31,8 @@ TEST_CASE("plan_layers: interleaved across groups, finished layers counted, a ca
   const auto none = [](std::size_t, std::uint64_t) { return false; };
   const ge::LayerPlan all = ge::plan_layers(groups, {}, std::nullopt, none);
   CHECK(all.done == 0);
-  CHECK(pairs(all.todo) == std::vector<std::pair<std::size_t, std::uint64_t>>{
-                               {0, 100}, {1, 200}, {2, 300}, {0, 101}, {2, 301}, {0, 102}});
+  CHECK(pairs(all.todo) ==
+        std::vector<std::pair<std::size_t, std::uint64_t>>{{0, 100}, {1, 200}, {2, 300}, {0, 101}, {2, 301}, {0, 102}});
   // Finished layers are done, also those past the cap; the cap leaves the rest for a later run.
   const auto some = [](std::size_t g, std::uint64_t seed) { return (g == 0 && seed == 102) || (g == 2 && seed == 300); };
   const ge::LayerPlan capped = ge::plan_layers(groups, {}, 1, some);

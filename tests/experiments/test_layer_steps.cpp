@@ -60,8 +60,8 @@ TEST_CASE("record_window_slip: the larger of the slip and the time rule", "[laye
   ge::LayerProtocol p;  // 8 d, 15 H sqrt(m/(P d))
   gouge::dem::Scene s;
   s.P = 1e-2;
-  CHECK(ge::record_window_slip(p, s, 12.0, 1e-3) == Approx(8.0));            // 15 * 12 * 10 * 1e-3 = 1.8
-  CHECK(ge::record_window_slip(p, s, 12.0, 1e-2) == Approx(18.0));           // 15 * 12 * 10 * 1e-2
+  CHECK(ge::record_window_slip(p, s, 12.0, 1e-3) == Approx(8.0));   // 15 * 12 * 10 * 1e-3 = 1.8
+  CHECK(ge::record_window_slip(p, s, 12.0, 1e-2) == Approx(18.0));  // 15 * 12 * 10 * 1e-2
   s.P = 1e-3;
   CHECK(ge::record_window_slip(p, s, 12.0, 3e-3) == Approx(15.0 * 12.0 * std::sqrt(1e3) * 3e-3));
 }
@@ -133,7 +133,8 @@ TEST_CASE("validate(LayerProtocol) names the field", "[layer]") {
       ge::validate(p);
     } catch (const gouge::dem::InvalidParameter& e) {
       CHECK(e.scope() == "LayerProtocol");
-      CHECK(std::string(e.what()) == "LayerProtocol." + e.field() + " = " + e.value() + " is invalid; allowed: " + e.allowed());
+      CHECK(std::string(e.what()) ==
+            "LayerProtocol." + e.field() + " = " + e.value() + " is invalid; allowed: " + e.allowed());
       return e;
     }
     FAIL("validate accepted the protocol");
@@ -244,9 +245,8 @@ const ge::MeasureScaling& scaling_of(const ge::CampaignAnalysis& a, const std::s
 }  // namespace
 
 TEST_CASE("analyse_campaign tells a slip-controlled H from a time-controlled velocity profile", "[layer][campaign]") {
-  const std::vector<ge::LayerGroup> groups{
-      synthetic_group("hi", 1e-2, 1e-4, {1e-3, 3e-3, 1e-2}, 6, 11),
-      synthetic_group("lo", 1e-3, 3e-5, {3e-4, 1e-3, 3e-3}, 6, 101)};
+  const std::vector<ge::LayerGroup> groups{synthetic_group("hi", 1e-2, 1e-4, {1e-3, 3e-3, 1e-2}, 6, 11),
+                                           synthetic_group("lo", 1e-3, 3e-5, {3e-4, 1e-3, 3e-3}, 6, 101)};
   ge::CaseAnalysisOptions options;
   options.stationarity.window_slip = 0.0;  // synthetic layers carry no V1 trace: every origin enters
   const ge::CampaignAnalysis a = ge::analyse_campaign(groups, options);
@@ -295,9 +295,8 @@ namespace {
 // a creep that never levels off, -A_creep ln(1 + x / x_creep) (0 for none), with noise correlated along the slip (AR(1) over
 // corr_slip, as the DEM's mu fluctuates) and a per-record offset. H and v are flat.
 // `amplitude`, `D_of`: the mode's amplitude and scale per layer (empty: 0.03 and D_mu for every layer).
-ge::LayerGroup mu_group(const std::string& name, int layers, std::uint64_t seed, double D_mu, double A_creep,
-                        double x_creep, double noise, const std::vector<double>& amplitude = {},
-                        const std::vector<double>& D_of = {}) {
+ge::LayerGroup mu_group(const std::string& name, int layers, std::uint64_t seed, double D_mu, double A_creep, double x_creep,
+                        double noise, const std::vector<double>& amplitude = {}, const std::vector<double>& D_of = {}) {
   constexpr double corr_slip = 0.3;
   ge::LayerGroup g = ge::test::synthetic_group(name, 1e-2, 12.0, 1e-4, {1e-3, 3e-3, 1e-2}, 20);
   ge::test::Normal n01(seed);
@@ -346,8 +345,8 @@ int window_alarms(bool jackknife, int trials, double A_creep, double x_creep, do
     ge::CaseAnalysisOptions o;
     o.stationarity.window_slip = 0.0;
     o.jackknife_window_check = jackknife;
-    const ge::CampaignAnalysis a =
-        ge::analyse_campaign({mu_group("mu", 10, 7919 * static_cast<std::uint64_t>(t) + 3, 1.5, A_creep, x_creep, noise)}, o);
+    const ge::CampaignAnalysis a = ge::analyse_campaign(
+        {mu_group("mu", 10, 7919 * static_cast<std::uint64_t>(t) + 3, 1.5, A_creep, x_creep, noise)}, o);
     for (const auto& c : a.cases)
       for (const auto& m : c.measures)
         if (m.name == "mu.1" && m.reasons.find("of the window") != std::string::npos &&
@@ -393,18 +392,19 @@ TEST_CASE("analyse_campaign: a case whose layer deletions leave the fit undeterm
   double jk = 0.0;
   ge::CaseAnalysisOptions o;
   o.stationarity.window_slip = 0.0;  // the synthetic layers have no trace at V1
-  const ge::CampaignAnalysis one =
-      ge::analyse_campaign({mu_group("one", 3, 11, 1.0, 0.0, 1.0, 0.001, {0.06, 0.5, 0.5}, {1.0, 1000.0, 1000.0})}, o);
+  const ge::CampaignAnalysis one = ge::analyse_campaign(
+      {mu_group("one", 3, 11, 1.0, 0.0, 1.0, 0.001, {0.06, 0.5, 0.5}, {1.0, 1000.0, 1000.0})}, o);
   const ge::Measure& m1 = mu1(one, 3e-3, jk);
   INFO(m1.reasons);
   CHECK_FALSE(m1.usable);
   CHECK(m1.reasons.find("unstable: the deletion of the layer of seed 11 ") != std::string::npos);
   CHECK(std::isnan(jk));
   const auto& s1 = scaling_of(one, "mu.1");
-  CHECK(std::none_of(s1.point_cases.begin(), s1.point_cases.end(), [](const std::string& c) { return c == "one V2=0.003"; }));
+  CHECK(
+      std::none_of(s1.point_cases.begin(), s1.point_cases.end(), [](const std::string& c) { return c == "one V2=0.003"; }));
 
-  const ge::CampaignAnalysis all =
-      ge::analyse_campaign({mu_group("all", 3, 11, 1.0, 0.0, 1.0, 0.001, {0.02, 0.02, 0.02})}, o);
+  const ge::CampaignAnalysis all = ge::analyse_campaign({mu_group("all", 3, 11, 1.0, 0.0, 1.0, 0.001, {0.02, 0.02, 0.02})},
+                                                        o);
   const ge::Measure& m3 = mu1(all, 3e-3, jk);
   CHECK(m3.determined);
   CHECK(m3.reasons.find("unstable") == std::string::npos);

@@ -30,9 +30,9 @@ const RunOutputs& checkpointed() {
 TEST_CASE("shear run: a header, a row at every sample, profiles and snapshots at their intervals", "[experiments]") {
   const RunOutputs& r = plain();
   CHECK(r.series.rfind(series_header(), 0) == 0);
-  CHECK(lines(r.series) == 1 + tiny_run_steps / 10 + 1);              // header, steps 0, 10, ..., 300
-  CHECK(lines(r.profile) == 1 + 4 * (tiny_run_steps / 40 + 1));       // header, 4 bins at 0, 40, ..., 280
-  CHECK(r.snapshots.size() == 3);                                     // 0, 120, 240
+  CHECK(lines(r.series) == 1 + tiny_run_steps / 10 + 1);         // header, steps 0, 10, ..., 300
+  CHECK(lines(r.profile) == 1 + 4 * (tiny_run_steps / 40 + 1));  // header, 4 bins at 0, 40, ..., 280
+  CHECK(r.snapshots.size() == 3);                                // 0, 120, 240
   CHECK(r.end.done == tiny_run_steps);
   CHECK(r.end.series.bytes == r.series.size());
   CHECK(r.end.steady.mu.n > 0);

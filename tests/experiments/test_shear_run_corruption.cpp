@@ -21,9 +21,7 @@ enum class Damage { truncate, flip, swap };
 std::string damaged(std::string s, Damage d, std::mt19937_64& rng) {
   auto pos = [&](std::size_t n) { return std::uniform_int_distribution<std::size_t>(0, n - 1)(rng); };
   switch (d) {
-    case Damage::truncate:
-      s.resize(pos(s.size()));
-      break;
+    case Damage::truncate: s.resize(pos(s.size())); break;
     case Damage::flip: {
       const std::size_t bytes = 1 + pos(8), at = pos(s.size());
       for (std::size_t b = 0; b < bytes && at + b < s.size(); ++b)
@@ -65,7 +63,8 @@ void check_resume(const RunOutputs& full, const std::string& ck, std::optional<s
 
 }  // namespace
 
-TEST_CASE("shear run corruption: damaged checkpoints and outputs are refused or resume exactly", "[experiments][corruption]") {
+TEST_CASE("shear run corruption: damaged checkpoints and outputs are refused or resume exactly",
+          "[experiments][corruption]") {
   const RunOutputs full = fresh_tiny(100);
   REQUIRE(full.checkpoints.size() == 3);
   std::mt19937_64 rng(20261224);
@@ -88,7 +87,7 @@ TEST_CASE("shear run corruption: damaged checkpoints and outputs are refused or 
   INFO("checkpoint damages: " << ck_tally.refused << " refused, " << ck_tally.identical << " identical; outputs: "
                               << out_tally.refused << " refused, " << out_tally.identical << " identical");
   CHECK(ck_tally.refused + ck_tally.identical == 300);
-  CHECK(ck_tally.refused > 250);      // a damaged checkpoint is nearly always refused (CRC-32)
-  CHECK(out_tally.refused > 50);      // damages inside the recorded prefix
-  CHECK(out_tally.identical > 50);    // damages past it are truncated away
+  CHECK(ck_tally.refused > 250);    // a damaged checkpoint is nearly always refused (CRC-32)
+  CHECK(out_tally.refused > 50);    // damages inside the recorded prefix
+  CHECK(out_tally.identical > 50);  // damages past it are truncated away
 }

@@ -16,8 +16,11 @@ using namespace gouge;
 using namespace gouge::experiments;
 
 TEST_CASE("steady shear: samples past the transient only, population std, no error below 20 samples", "[experiments]") {
-  const std::vector<ShearSample> s = {{0.0, 9.0, 9.0, 9.0}, {0.05, 9.0, 9.0, 9.0},  // transient
-                                      {0.1, 0.3, 3.0, 4.0}, {0.2, 0.5, 3.2, 4.0}, {0.3, 0.4, 3.1, 4.0}};
+  const std::vector<ShearSample> s = {{0.0, 9.0, 9.0, 9.0},
+                                      {0.05, 9.0, 9.0, 9.0},  // transient
+                                      {0.1, 0.3, 3.0, 4.0},
+                                      {0.2, 0.5, 3.2, 4.0},
+                                      {0.3, 0.4, 3.1, 4.0}};
   SteadyShearOptions o;
   o.transient_strain = 0.1;
   const ShearLoading load{-1e-3, 1e-3, 1.0};  // the sign of V does not enter I

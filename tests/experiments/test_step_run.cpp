@@ -85,8 +85,7 @@ TEST_CASE("run_realizations with independent seeds: a fresh layer per realizatio
   CHECK(s.records[0].H_before != s.records[1].H_before);  // different packings
 }
 
-TEST_CASE("run_realizations: an engine failure says where, and the state keeps what was completed",
-          "[experiments][dem]") {
+TEST_CASE("run_realizations: an engine failure says where, and the state keeps what was completed", "[experiments][dem]") {
   dem::Scene scene = test::tiny_scene();
   scene.P = 1.0;  // overlaps beyond max_overlap during the compression
   StepOptions o = test::tiny_step();

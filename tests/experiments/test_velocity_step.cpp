@@ -110,8 +110,8 @@ TEST_CASE("jackknife over realizations: the error includes the spread between re
   const StepJackknife jk = jackknife_step(records, 1.0, 1.0);
   REQUIRE(jk.Dc_mu_err);
   REQUIRE(jk.Dc_H_err);
-  INFO("sd(D_i)/sqrt(n) " << expected << "; jackknife " << *jk.Dc_mu_err << ", " << *jk.Dc_H_err << "; fit "
-                          << f.mu.D_c_err << ", " << f.H.D_c_err);
+  INFO("sd(D_i)/sqrt(n) " << expected << "; jackknife " << *jk.Dc_mu_err << ", " << *jk.Dc_H_err << "; fit " << f.mu.D_c_err
+                          << ", " << f.H.D_c_err);
   CHECK(*jk.Dc_mu_err == Approx(expected).epsilon(0.2));
   CHECK(*jk.Dc_H_err == Approx(expected).epsilon(0.2));
   CHECK(*jk.Dc_mu_err > 5 * f.mu.D_c_err);
@@ -256,7 +256,8 @@ TEST_CASE("momentum balance: top- and bottom-wall tractions differ by the layer'
   const double PL2 = scene.P * scene.L * scene.L, N = static_cast<double>(sim.grains());
   // The top wall alone: the sum of the forces on its grains is wall_force_x().
   double f_top = 0.0;
-  for (std::size_t p = sim.grains() + sim.bottom_wall_grains(); p < sim.grains() + sim.wall_grains(); ++p) f_top += sim.forces()[p].x();
+  for (std::size_t p = sim.grains() + sim.bottom_wall_grains(); p < sim.grains() + sim.wall_grains(); ++p)
+    f_top += sim.forces()[p].x();
   CHECK(f_top == Approx(sim.wall_force_x()).epsilon(1e-9));
   sim.set_wall_velocity(3e-2);  // a step: the layer accelerates
   const double v0 = mean_grain_velocity_x(sim);
@@ -284,7 +285,7 @@ TEST_CASE("step.momentum_balance: mu_bottom and v_mean only when asked, mu and H
   std::stringstream state(std::ios::in | std::ios::out | std::ios::binary);
   layer.save(state);
   dem::Simulation copy = dem::Simulation::load(state);  // the engine's checkpoint continues bit-identically
-  const StepRecord off = record_step(layer, o, tau);  // the default: not recorded
+  const StepRecord off = record_step(layer, o, tau);    // the default: not recorded
   CHECK(off.mu_bottom.empty());
   CHECK(off.v_mean.empty());
   CHECK(off.mu_bottom_before == 0.0);

@@ -16,11 +16,17 @@ namespace {
 template <class E>
 E sample_law();
 template <>
-LengthFree sample_law<LengthFree>() { return {2.0}; }
+LengthFree sample_law<LengthFree>() {
+  return {2.0};
+}
 template <>
-SlipControlled sample_law<SlipControlled>() { return {0.05}; }
+SlipControlled sample_law<SlipControlled>() {
+  return {0.05};
+}
 template <>
-Mixed sample_law<Mixed>() { return {0.05, 2.0}; }
+Mixed sample_law<Mixed>() {
+  return {0.05, 2.0};
+}
 
 // The rate's partial derivatives by central differences.
 template <class E>

@@ -14,11 +14,17 @@ namespace {
 template <class L>
 L sample_law();
 template <>
-Constant sample_law<Constant>() { return {0.45}; }
+Constant sample_law<Constant>() {
+  return {0.45};
+}
 template <>
-Power sample_law<Power>() { return {0.3, 0.2, 0.3}; }
+Power sample_law<Power>() {
+  return {0.3, 0.2, 0.3};
+}
 template <>
-Midi sample_law<Midi>() { return {0.38, 0.64, 0.279}; }
+Midi sample_law<Midi>() {
+  return {0.38, 0.64, 0.279};
+}
 }  // namespace
 
 TEMPLATE_TEST_CASE("steady law slope matches a central difference", "[friction]", Constant, Power, Midi) {
@@ -30,8 +36,7 @@ TEMPLATE_TEST_CASE("steady law slope matches a central difference", "[friction]"
   }
 }
 
-TEMPLATE_TEST_CASE("steady law is finite, continuous at rest and flat below I = 0", "[friction]", Constant, Power,
-                   Midi) {
+TEMPLATE_TEST_CASE("steady law is finite, continuous at rest and flat below I = 0", "[friction]", Constant, Power, Midi) {
   const TestType law = sample_law<TestType>();
   const double rest = law.mu_ss(0.0);
   for (double I : {-1.0, -1e-300, -0.0, 0.0}) {

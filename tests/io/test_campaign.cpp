@@ -20,8 +20,8 @@ fs::path campaign_dir(const std::string& name, const std::string& protocol) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   std::ofstream(dir / "layer.toml") << "[geometry]\nL = 5\nH = 4\n[loading]\nP = 1e-2\n";
-  std::ofstream(dir / "c.toml") << "scene = \"layer.toml\"\nset = [\"loading.P=2e-2\"]\n[protocol]\n" << protocol
-                                << "[[group]]\nname = \"g\"\nV2 = [1e-2, 3e-2]\nlayers = 2\nfirst_seed = 7\n";
+  std::ofstream(dir / "c.toml") << "scene = \"layer.toml\"\nset = [\"loading.P=2e-2\"]\n[protocol]\n"
+                                << protocol << "[[group]]\nname = \"g\"\nV2 = [1e-2, 3e-2]\nlayers = 2\nfirst_seed = 7\n";
   return dir;
 }
 
@@ -111,8 +111,11 @@ TEST_CASE("campaign: a layer record round trip, and the finished layers of a dir
   const fs::path out = dir / "out";
   CHECK_FALSE(io::layer_done(io::layer_path(out, groups[0], 7), groups[0]));
   nlohmann::json campaign{{"groups", nlohmann::json::array()}};
-  campaign["groups"].push_back({{"name", "g"}, {"scene", groups[0].scene_record}, {"protocol", groups[0].protocol_record},
-                                {"layers", 2}, {"first_seed", 7}});
+  campaign["groups"].push_back({{"name", "g"},
+                                {"scene", groups[0].scene_record},
+                                {"protocol", groups[0].protocol_record},
+                                {"layers", 2},
+                                {"first_seed", 7}});
   io::atomic_write(out / "campaign.json", campaign.dump());
   io::atomic_write(io::layer_path(out, groups[0], 7), j.dump());
   CHECK(io::layer_done(io::layer_path(out, groups[0], 7), groups[0]));

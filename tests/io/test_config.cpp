@@ -83,7 +83,7 @@ TEST_CASE("config: a preset's keys give way to the user's overrides of the same 
   CHECK(with_preset(preset, {"step.realizations=2", "geometry={ L = 4 }", "loading.P.unit=x"}) ==
         std::vector<std::string>{"step.V1=1e-3", "step.realizations=2", "geometry={ L = 4 }", "loading.P.unit=x"});
   CHECK(with_preset(preset, {"step.V=1"}) == std::vector<std::string>{"step.V1=1e-3", "step.realizations=4", "geometry.L=6",
-                                                                       "loading.P=1e-2", "step.V=1"});  // not a prefix key
+                                                                      "loading.P=1e-2", "step.V=1"});  // not a prefix key
   Config cfg = Config::load(std::nullopt, with_preset(preset, {"step.realizations=2"}));
   CHECK(cfg.integer("step.realizations", 0) == 2);
   CHECK(cfg.number("step.V1", 0.0) == 1e-3);

@@ -14,8 +14,8 @@
 using namespace gouge;
 
 TEST_CASE("dem scene: keys into the engine's scene, run length and outputs", "[io]") {
-  io::Config cfg = io::Config::load(std::nullopt, {"geometry.L=6", "loading.P=2e-3", "run.strain=0.5",
-                                                   "output.profile=true"});
+  io::Config cfg = io::Config::load(std::nullopt,
+                                    {"geometry.L=6", "loading.P=2e-3", "run.strain=0.5", "output.profile=true"});
   const io::DemRunSpec spec = io::read_dem_scene(cfg);
   CHECK(spec.scene.L == 6.0);
   CHECK(spec.scene.P == 2e-3);
@@ -84,8 +84,8 @@ TEST_CASE("step checkpoint: written and read back; a damaged one is an InputErro
   r.x = {0.0};
   r.mu = {0.3};
   r.H = {10.0};
-  nlohmann::json state{{"records", {io::step_record_json(r)}}, {"wall_seconds", 12.5}, {"tau_guess", 30.0},
-                       {"has_sim", false}};
+  nlohmann::json state{
+      {"records", {io::step_record_json(r)}}, {"wall_seconds", 12.5}, {"tau_guess", 30.0}, {"has_sim", false}};
   io::save_step_checkpoint(dir, state, nullptr);
   double seconds = 0.0;
   const experiments::StepRunState back = io::load_step_checkpoint(dir, seconds);

@@ -38,7 +38,8 @@ TEST_CASE("layer_fit_tables: without cases or a verdict, the law is undetermined
   CHECK_FALSE(t.params.contains("mu0"));
 }
 
-TEST_CASE("layer_fit_tables: a case's measures in cases.csv, the verdict in scaling.csv and params.json", "[io][fit_layers]") {
+TEST_CASE("layer_fit_tables: a case's measures in cases.csv, the verdict in scaling.csv and params.json",
+          "[io][fit_layers]") {
   const auto& names = experiments::measure_names();
   experiments::CampaignAnalysis a;
   experiments::CaseAnalysis c;

@@ -32,7 +32,8 @@ fs::path sweep_dir(const std::string& name, bool with_slow = true) {
   csv.precision(17);
   csv << "case,V2,P,H_target,H2,H2_err,Dc_H,Dc_H_err,tau_H,tau_H_err,I1,mu_before,mu_before_err,I2,mu2,mu2_err";
   if (with_slow)
-    csv << ",Dc_mu_slow,Dc_mu_slow_err,tau_slow,tau_slow_err,Dc_mu_peak,Dc_mu_peak_err,tau_peak,tau_peak_err,Dc_mu,Dc_mu_err,tau,tau_err";
+    csv << ",Dc_mu_slow,Dc_mu_slow_err,tau_slow,tau_slow_err,Dc_mu_peak,Dc_mu_peak_err,tau_peak,tau_peak_err,Dc_mu,Dc_mu_"
+           "err,tau,tau_err";
   csv << "\n";
   int k = 0;
   for (const auto& [P, H] : {std::pair{0.01, 6.0}, {0.02, 6.0}, {0.01, 8.0}})
@@ -107,8 +108,10 @@ TEST_CASE("fit_sweep_dir: --tau, --errors and the table's columns refused naming
   io::SweepFitRequest r;
   r.dir = dir;
   const std::string file = (dir / "sweep.csv").string();
-  CHECK(message_of(r) == "--tau mu_slow needs the column 'Dc_mu_slow' (the slower of two relaxations fitted to mu from its "
-                         "peak on), which '" + file + "' lacks: --tau H works with this table");
+  CHECK(message_of(r) ==
+        "--tau mu_slow needs the column 'Dc_mu_slow' (the slower of two relaxations fitted to mu from its "
+        "peak on), which '" +
+            file + "' lacks: --tau H works with this table");
   r.tau = "H";
   CHECK(io::fit_sweep_dir(r).params["tau_source"] == "H");
   r.errors = "jackknife";

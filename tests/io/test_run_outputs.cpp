@@ -119,7 +119,8 @@ TEST_CASE("step run directory: request, records and checkpoint written and read 
   const io::StepRequest back = io::read_step_request(dir, "--resume");
   CHECK(back.overrides == req.overrides);
   CHECK_FALSE(back.scene_file);
-  CHECK_THROWS_WITH(io::read_step_request(dir / "x", "--refit"), Catch::Contains("--refit") && Catch::Contains("no request.json"));
+  CHECK_THROWS_WITH(io::read_step_request(dir / "x", "--refit"),
+                    Catch::Contains("--refit") && Catch::Contains("no request.json"));
 
   ex::StepRunState state;
   state.tau_guess = 30.0;
@@ -218,7 +219,7 @@ TEST_CASE("open_shear_run and open_step_run: a new run, a run to continue, and t
   const io::StepRunDir s = io::open_step_run("", step_sets, dir.string(), "", "", true);
   CHECK(s.request.overrides.size() == io::quick_step_overrides().size() + 2);
   CHECK(s.request.overrides.front() == io::quick_step_overrides().front());  // --quick's keys, then --set's
-  CHECK(s.step.options.realizations == 4);  // --quick's
+  CHECK(s.step.options.realizations == 4);                                   // --quick's
   CHECK(s.step.options.settle_slip == 0.1);
   CHECK(fs::exists(dir / "request.json"));
   CHECK(s.run.state.records.empty());

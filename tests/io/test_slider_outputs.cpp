@@ -55,8 +55,9 @@ TEST_CASE("scan scenes: every point read and checked before a solve; scan.csv an
   CHECK(std::get<gouge::friction::LengthFree>(scenes.blocks[3].law.evolution).tau == 2.0);
   CHECK(scenes.first.method == sl::Method::cvode_bdf);
   CHECK_THROWS_AS(io::read_scan_scenes(inputs, io::read_scan_axes({"slider.C=0,1"}, inputs.sets)), io::InputError);
-  CHECK_THROWS_AS(io::read_scan_scenes({"", {"friction.evolution=\"aging\""}, ""}, io::read_scan_axes({"slider.mu_s=0.7"}, {})),
-                  io::InputError);  // rate-and-state is not scanned
+  CHECK_THROWS_AS(
+      io::read_scan_scenes({"", {"friction.evolution=\"aging\""}, ""}, io::read_scan_axes({"slider.mu_s=0.7"}, {})),
+      io::InputError);  // rate-and-state is not scanned
   sl::Solver solver(scenes.first.method, scenes.first.tol);
   sl::ScanResult r = sl::scan(scenes.points, scenes.blocks, solver);
   r.rows[2].failure = "a \"quoted\" reason";

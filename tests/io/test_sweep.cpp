@@ -24,9 +24,10 @@ fs::path sweep_dir(const std::string& name, const std::string& sweep) {
 }  // namespace
 
 TEST_CASE("sweep: the grid's cases in the given order with the fixed keys", "[io]") {
-  const auto dir = sweep_dir("read", "scene = \"step.toml\"\norder = [\"loading.P\", \"step.V2\"]\n"
-                                     "[grid]\n\"step.V2\" = [1e-3, 3e-3]\n\"loading.P\" = [1e-3, 1e-2]\n"
-                                     "[set]\n\"step.realizations\" = 2\n");
+  const auto dir = sweep_dir("read",
+                             "scene = \"step.toml\"\norder = [\"loading.P\", \"step.V2\"]\n"
+                             "[grid]\n\"step.V2\" = [1e-3, 3e-3]\n\"loading.P\" = [1e-3, 1e-2]\n"
+                             "[set]\n\"step.realizations\" = 2\n");
   const gouge::io::Sweep s = gouge::io::read_sweep(dir / "sweep.toml");
   CHECK(s.scene == dir / "step.toml");
   REQUIRE(s.grid.axes.size() == 2);

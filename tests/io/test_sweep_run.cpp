@@ -86,12 +86,13 @@ TEST_CASE("run_sweep_cases: a process per case, its log, resume, failures and a 
   // The stand-in for `gouge dem step`: records its arguments and CI, writes fit.json unless a case's value says
   // otherwise (V2=3: exit 3; V2=2: exit 2, the fatal status).
   const fs::path exe = dir / "fake_gouge.sh";
-  std::ofstream(exe) << "#!/bin/sh\n"
-                        "out=''; prev=''\n"
-                        "for a in \"$@\"; do [ \"$prev\" = --out ] || [ \"$prev\" = --resume ] && out=$a; prev=$a; done\n"
-                        "echo \"$* CI=$CI\" > \"$out/args.txt\"\n"
-                        "case \"$*\" in *V2=3*) echo 'gouge: failure: blew up'; exit 3;; *V2=2*) echo 'gouge: error: bad'; exit 2;; esac\n"
-                        "echo '{}' > \"$out/fit.json\"\n";
+  std::ofstream(exe)
+      << "#!/bin/sh\n"
+         "out=''; prev=''\n"
+         "for a in \"$@\"; do [ \"$prev\" = --out ] || [ \"$prev\" = --resume ] && out=$a; prev=$a; done\n"
+         "echo \"$* CI=$CI\" > \"$out/args.txt\"\n"
+         "case \"$*\" in *V2=3*) echo 'gouge: failure: blew up'; exit 3;; *V2=2*) echo 'gouge: error: bad'; exit 2;; esac\n"
+         "echo '{}' > \"$out/fit.json\"\n";
   fs::permissions(exe, fs::perms::owner_all);
   io::Sweep sweep;
   sweep.scene = dir / "step.toml";

@@ -9,14 +9,14 @@
 
 namespace mylab {
 struct Unchecked {
-    static constexpr std::string_view name = "unchecked";
-    [[nodiscard]] double mu_ss(double) const { return 0.3; }
-    [[nodiscard]] double dmu_ss_dI(double) const { return 0.0; }
+  static constexpr std::string_view name = "unchecked";
+  [[nodiscard]] double mu_ss(double) const { return 0.3; }
+  [[nodiscard]] double dmu_ss_dI(double) const { return 0.0; }
 };
 static_assert(gouge::friction::SteadyLaw<Unchecked>);
 }  // namespace mylab
 
 void validate_unchecked() {
-    const gouge::slider::SpringBlock<mylab::Unchecked> block{};
-    block.validate();
+  const gouge::slider::SpringBlock<mylab::Unchecked> block{};
+  block.validate();
 }

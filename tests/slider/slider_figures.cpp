@@ -18,8 +18,8 @@ namespace {
 
 void errors() {
   std::printf("# mu_s = 0.6, mu_d = 0.3, rtol = 1e-8, atol = 1e-12; errors against the closed form on 2001 samples\n");
-  std::printf("%-12s %8s %12s %12s %12s %12s %12s %8s %9s\n", "method", "C", "stop", "|d stop|", "max|dx|",
-              "max|dv|", "max|dmu|", "steps", "rhs");
+  std::printf("%-12s %8s %12s %12s %12s %12s %12s %8s %9s\n", "method", "C", "stop", "|d stop|", "max|dx|", "max|dv|",
+              "max|dmu|", "steps", "rhs");
   Tolerances tol;
   tol.rtol = 1e-8;
   tol.atol = 1e-12;
@@ -29,12 +29,15 @@ void errors() {
     for (Method m : all_methods) {
       if (m == Method::analytic) continue;
       double ex = 0, ev = 0, emu = 0;
-      const Result r = solve(b, m, tol, [&](const Sample& s) {
-        const State y = detail::analytic_state(b, s.t);
-        ex = std::max(ex, std::abs(s.x - y[ix]));
-        ev = std::max(ev, std::abs(s.v - y[iv]));
-        emu = std::max(emu, std::abs(s.mu - y[imu]));
-      }, 2001);
+      const Result r = solve(
+          b, m, tol,
+          [&](const Sample& s) {
+            const State y = detail::analytic_state(b, s.t);
+            ex = std::max(ex, std::abs(s.x - y[ix]));
+            ev = std::max(ev, std::abs(s.v - y[iv]));
+            emu = std::max(emu, std::abs(s.mu - y[imu]));
+          },
+          2001);
       std::printf("%-12s %8.0e %12.9f %12.3e %12.3e %12.3e %12.3e %8ld %9ld\n", std::string(name(m)).c_str(), C,
                   ra.stop_time, std::abs(r.stop_time - ra.stop_time), ex, ev, emu, r.steps, r.rhs_evals);
     }
@@ -45,8 +48,8 @@ SpringBlock<Power> fig4_block() { return {1.0, 0.6, 1.0, Power{0.3, 0.2, 0.3}}; 
 
 void fig4() {
   std::printf("# Fig. 4: C = 1, mu_s = 0.6, kappa = 1, mu0 = 0.3, s = 0.2, phi = 0.3\n");
-  std::printf("%-12s %8s %18s %18s %18s %18s %8s %9s\n", "method", "rtol", "stop_time", "slip", "v_max", "mu_min",
-              "steps", "rhs");
+  std::printf("%-12s %8s %18s %18s %18s %18s %8s %9s\n", "method", "rtol", "stop_time", "slip", "v_max", "mu_min", "steps",
+              "rhs");
   for (double rtol : {1e-6, 1e-8, 1e-10}) {
     for (Method m : all_methods) {
       if (m == Method::analytic) continue;
@@ -54,38 +57,39 @@ void fig4() {
       tol.rtol = rtol;
       tol.atol = rtol * 1e-4;
       const Result r = solve(fig4_block(), m, tol);
-      std::printf("%-12s %8.0e %18.12f %18.12f %18.12f %18.12f %8ld %9ld\n", std::string(name(m)).c_str(), rtol,
-                  r.stop_time, r.slip, r.v_max, r.mu_min, r.steps, r.rhs_evals);
+      std::printf("%-12s %8.0e %18.12f %18.12f %18.12f %18.12f %8ld %9ld\n", std::string(name(m)).c_str(), rtol, r.stop_time,
+                  r.slip, r.v_max, r.mu_min, r.steps, r.rhs_evals);
     }
   }
 }
 
 void ieps() {
-  std::printf("# Jacobian I_eps study, Fig. 4 case, cvode-bdf and gsl-msbdf at rtol = 1e-8, atol = 1e-12;\n"
-              "# reference: cvode-bdf at rtol = 1e-12, atol = 1e-16, I_eps = 1e-6 (default)\n");
+  std::printf(
+      "# Jacobian I_eps study, Fig. 4 case, cvode-bdf and gsl-msbdf at rtol = 1e-8, atol = 1e-12;\n"
+      "# reference: cvode-bdf at rtol = 1e-12, atol = 1e-16, I_eps = 1e-6 (default)\n");
   Tolerances ref_tol;
   ref_tol.rtol = 1e-12;
   ref_tol.atol = 1e-16;
   std::printf("%-12s %6s %8s %12s %12s %12s %8s %8s %8s %9s %8s\n", "method", "C", "I_eps", "|d stop|", "|d slip|",
               "|d v_max|", "steps", "fails", "newton", "rhs", "jac");
   for (double C : {1.0, 1e-2}) {
-  auto blk = fig4_block();
-  blk.evolution.tau = C;
-  const Result ref = solve(blk, Method::cvode_bdf, ref_tol);
-  for (Method m : {Method::cvode_bdf, Method::gsl_msbdf}) {
-    for (double e : {0.0, 1e-12, 1e-9, 1e-6, 1e-3, 1e-1}) {
-      Tolerances tol;
-      tol.jacobian_I_eps = e;
-      try {
-        const Result r = solve(blk, m, tol);
-        std::printf("%-12s %6.0e %8.0e %12.3e %12.3e %12.3e %8ld %8ld %8ld %9ld %8ld\n", std::string(name(m)).c_str(), C, e,
-                    std::abs(r.stop_time - ref.stop_time), std::abs(r.slip - ref.slip), std::abs(r.v_max - ref.v_max),
-                    r.steps, r.failed_steps, r.newton_iters, r.rhs_evals, r.jac_evals);
-      } catch (const SolverFailure& f) {
-        std::printf("%-12s %8.0e failed: %s\n", std::string(name(m)).c_str(), e, f.what());
+    auto blk = fig4_block();
+    blk.evolution.tau = C;
+    const Result ref = solve(blk, Method::cvode_bdf, ref_tol);
+    for (Method m : {Method::cvode_bdf, Method::gsl_msbdf}) {
+      for (double e : {0.0, 1e-12, 1e-9, 1e-6, 1e-3, 1e-1}) {
+        Tolerances tol;
+        tol.jacobian_I_eps = e;
+        try {
+          const Result r = solve(blk, m, tol);
+          std::printf("%-12s %6.0e %8.0e %12.3e %12.3e %12.3e %8ld %8ld %8ld %9ld %8ld\n", std::string(name(m)).c_str(), C,
+                      e, std::abs(r.stop_time - ref.stop_time), std::abs(r.slip - ref.slip), std::abs(r.v_max - ref.v_max),
+                      r.steps, r.failed_steps, r.newton_iters, r.rhs_evals, r.jac_evals);
+        } catch (const SolverFailure& f) {
+          std::printf("%-12s %8.0e failed: %s\n", std::string(name(m)).c_str(), e, f.what());
+        }
       }
     }
-  }
   }
 }
 

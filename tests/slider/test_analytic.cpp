@@ -61,7 +61,8 @@ TEST_CASE("C -> 0: stop at s = pi with slip 2 (mu_s - mu_d)", "[slider][analytic
   }
 }
 
-TEST_CASE("C -> infinity: mu stays at mu_s, stop approaches 2 pi, slip vanishes like 2 pi A / C", "[slider][analytic][limits]") {
+TEST_CASE("C -> infinity: mu stays at mu_s, stop approaches 2 pi, slip vanishes like 2 pi A / C",
+          "[slider][analytic][limits]") {
   for (double C : {1e4, 1e6}) {
     const Result r = solve(block(C), Method::analytic, Tolerances{});
     // Root of (1 - cos s) - (s - sin s)/C near 2 pi: s = 2 pi - sqrt(4 pi / C) (leading order).

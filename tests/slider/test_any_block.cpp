@@ -34,7 +34,8 @@ TEST_CASE("AnyBlock: solve, validate and cycles are those of the concrete Spring
   CHECK_THROWS_AS(sl::validate(bad, sl::Method::cvode_bdf), sl::InvalidParameter);
   // Driven cycles: the DrivenBlock's events.
   const sl::CyclesResult cyc = sl::run_cycles(any, 0.01, 3, sl::Method::cvode_bdf, tol, 0);
-  const sl::CyclesResult ref = sl::run_cycles(sl::DrivenBlock<fr::Power, fr::LengthFree>{block, 0.01}, 3, sl::Method::cvode_bdf, tol, 0);
+  const sl::CyclesResult ref = sl::run_cycles(sl::DrivenBlock<fr::Power, fr::LengthFree>{block, 0.01}, 3,
+                                              sl::Method::cvode_bdf, tol, 0);
   REQUIRE(cyc.events.size() == 3);
   CHECK(cyc.events[2].t_start == ref.events[2].t_start);
   CHECK(cyc.events[2].slip == ref.events[2].slip);
@@ -45,9 +46,10 @@ TEST_CASE("AnyRateStateBlock: the evolution law chosen by name solves as RateSta
   for (const char* name : {"aging", "slip"}) {
     const sl::AnyRateStateBlock any{p, 0.7, 1e-3, *fr::make_state_evolution(name)};
     const sl::Result a = sl::solve(any, sl::Method::cvode_bdf, sl::Tolerances{});
-    const sl::Result b = std::string(name) == "aging"
-                             ? sl::solve(sl::RateStateBlock<fr::Aging>{p, 0.7, 1e-3, {}}, sl::Method::cvode_bdf, sl::Tolerances{})
-                             : sl::solve(sl::RateStateBlock<fr::Slip>{p, 0.7, 1e-3, {}}, sl::Method::cvode_bdf, sl::Tolerances{});
+    const sl::Result b = std::string(name) == "aging" ? sl::solve(sl::RateStateBlock<fr::Aging>{p, 0.7, 1e-3, {}},
+                                                                  sl::Method::cvode_bdf, sl::Tolerances{})
+                                                      : sl::solve(sl::RateStateBlock<fr::Slip>{p, 0.7, 1e-3, {}},
+                                                                  sl::Method::cvode_bdf, sl::Tolerances{});
     CHECK(a.slip == b.slip);
     CHECK(a.v_max == b.v_max);
   }
@@ -63,7 +65,8 @@ TEST_CASE("scan over blocks: one row per block, as single solves; a failure is k
   for (std::size_t i = 0; i < 3; ++i) {
     CHECK(r.rows[i].point == points[i]);
     CHECK(r.rows[i].failure.empty());
-    CHECK(r.rows[i].result.slip == Approx(sl::solve(blocks[i], sl::Method::cvode_bdf, sl::Tolerances{}).slip).epsilon(1e-12));
+    CHECK(r.rows[i].result.slip ==
+          Approx(sl::solve(blocks[i], sl::Method::cvode_bdf, sl::Tolerances{}).slip).epsilon(1e-12));
   }
   sl::Tolerances few;
   few.max_steps = 5;
@@ -75,7 +78,8 @@ TEST_CASE("scan over blocks: one row per block, as single solves; a failure is k
   CHECK_THROWS_AS(sl::scan(points, blocks, solver), sl::InvalidParameter);
 }
 
-TEST_CASE("velocity_step_sweep: V2 log-spaced, V1 = V2 / ratio, each law's curve and expected slip", "[slider][velocity_step]") {
+TEST_CASE("velocity_step_sweep: V2 log-spaced, V1 = V2 / ratio, each law's curve and expected slip",
+          "[slider][velocity_step]") {
   sl::StepSweep sw;
   sw.ratio = 10.0;
   sw.V2_min = 0.1;

@@ -17,9 +17,7 @@ struct Closed {
   SpringBlock<Constant> b;
   double v0;
   [[nodiscard]] double u(double s) const { return detail::analytic_state(b, s)[iv] + v0 * (1.0 - std::cos(s)); }
-  [[nodiscard]] double D(double s) const {
-    return detail::analytic_state(b, s)[ix] + b.mu_s + v0 * (s - std::sin(s));
-  }
+  [[nodiscard]] double D(double s) const { return detail::analytic_state(b, s)[ix] + b.mu_s + v0 * (s - std::sin(s)); }
   [[nodiscard]] double stop() const {  // the first fall of u through 0 after the start
     double a = 0.1;
     while (u(a + 0.01) > 0.0) a += 0.01;

@@ -74,8 +74,10 @@ TEST_CASE("a method that cannot do the law", "[slider][errors]") {
 }
 
 TEST_CASE("too few samples", "[slider][errors]") {
-  CHECK(field_of([&] { (void)solve(good, Method::cvode_bdf, Tolerances{}, [](const Sample&) {}, 1); }) ==
-        "output.samples");
+  CHECK(field_of([&] {
+          (void)solve(
+              good, Method::cvode_bdf, Tolerances{}, [](const Sample&) {}, 1);
+        }) == "output.samples");
 }
 
 TEST_CASE("step budget exhausted: SolverFailure with the time reached and the backend's message", "[slider][errors]") {

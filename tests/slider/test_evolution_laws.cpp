@@ -25,13 +25,17 @@ namespace {
 template <class E>
 SpringBlock<Power, E> sample_block();
 template <>
-SpringBlock<Power, LengthFree> sample_block<LengthFree>() { return {LengthFree{1.0}, 0.6, 1.0, Power{0.3, 0.2, 0.3}, 0.0}; }
+SpringBlock<Power, LengthFree> sample_block<LengthFree>() {
+  return {LengthFree{1.0}, 0.6, 1.0, Power{0.3, 0.2, 0.3}, 0.0};
+}
 template <>
 SpringBlock<Power, SlipControlled> sample_block<SlipControlled>() {
   return {SlipControlled{0.05}, 0.6, 1.0, Power{0.3, 0.2, 0.3}, 1e-3};
 }
 template <>
-SpringBlock<Power, Mixed> sample_block<Mixed>() { return {Mixed{0.05, 1.0}, 0.6, 1.0, Power{0.3, 0.2, 0.3}, 1e-3}; }
+SpringBlock<Power, Mixed> sample_block<Mixed>() {
+  return {Mixed{0.05, 1.0}, 0.6, 1.0, Power{0.3, 0.2, 0.3}, 1e-3};
+}
 
 Tolerances tolerances(double rtol) {
   Tolerances t;
@@ -86,7 +90,8 @@ TEMPLATE_TEST_CASE("every method on every evolution law agrees with a tight refe
   CHECK(std::abs(r.work - (r.energy_released + 0.5 * b.v_init * b.v_init)) <= bound(tol, r.work));
   // The trajectory samples follow the same law: mu stays between mu_ss's and mu_s while v > 0.
   std::vector<Sample> s;
-  (void)solve(b, m, tol, [&](const Sample& p) { s.push_back(p); }, 201);
+  (void)solve(
+      b, m, tol, [&](const Sample& p) { s.push_back(p); }, 201);
   REQUIRE(s.size() == 201);
   for (const auto& p : s) {
     CHECK(p.mu <= b.mu_s + bound(tol, 1.0));
@@ -158,10 +163,13 @@ TEST_CASE("a law that does not evolve at rest needs a start speed; the closed fo
   CHECK(field_of([&] { (void)solve(sc, Method::analytic, Tolerances{}); }) == "solver.method");
   const SpringBlock<Constant> moving{LengthFree{1.0}, 0.6, 1.0, Constant{0.3}, 1e-3};
   CHECK(field_of([&] { (void)solve(moving, Method::analytic, Tolerances{}); }) == "solver.method");
-  CHECK(field_of([&] { (void)solve(SpringBlock<Power, SlipControlled>{SlipControlled{0.0}, 0.6, 1.0, Power{}, 1e-3},
-                                   Method::cvode_bdf, Tolerances{}); }) == "friction.D_c");
-  CHECK(field_of([&] { (void)solve(SpringBlock<Power, Mixed>{Mixed{0.0, 0.0}, 0.6, 1.0, Power{}, 1e-3},
-                                   Method::cvode_bdf, Tolerances{}); }) == "slider.C");
+  CHECK(field_of([&] {
+          (void)solve(SpringBlock<Power, SlipControlled>{SlipControlled{0.0}, 0.6, 1.0, Power{}, 1e-3}, Method::cvode_bdf,
+                      Tolerances{});
+        }) == "friction.D_c");
+  CHECK(field_of([&] {
+          (void)solve(SpringBlock<Power, Mixed>{Mixed{0.0, 0.0}, 0.6, 1.0, Power{}, 1e-3}, Method::cvode_bdf, Tolerances{});
+        }) == "slider.C");
   // Above the critical stiffness (D_c > mu_s - mu_d) the started block decelerates at once and stops after a
   // slip of the order of v_init: stable sliding, not an instability.
   const SpringBlock<Constant, SlipControlled> stiff{SlipControlled{1.0}, 0.6, 1.0, Constant{0.3}, 1e-3};

@@ -76,8 +76,8 @@ TEST_CASE("C from 1e-8 to 1e8: the closed form to tolerance, or a clear failure"
     }
   }
   // What must happen, by regime (docs/slider.md, "Which method where"):
-  if (C <= 1e4) CHECK(attempt(b, Method::cvode_bdf, quick()).solved);   // BDF solves the stiff and the soft end
-  if (C <= 1e-6) {                                                          // explicit RK: out of step budget
+  if (C <= 1e4) CHECK(attempt(b, Method::cvode_bdf, quick()).solved);  // BDF solves the stiff and the soft end
+  if (C <= 1e-6) {                                                     // explicit RK: out of step budget
     const Outcome o = attempt(b, Method::gsl_rk8pd, quick());
     CHECK(!o.solved);
     CHECK(o.failure.find("max_steps") != std::string::npos);
@@ -94,7 +94,7 @@ TEST_CASE("tiny slips: C from 1e-8 to 1e8 at rtol 1e-8 and the default atol matc
   const double S = detail::slip_scale(b);
   CHECK(S <= 2.0 * (b.mu_s - b.law.mu_d));
   CHECK(S >= 0.1 * a.slip);  // S estimates the slip
-  Tolerances t;  // rtol 1e-8, atol 1e-12: the defaults
+  Tolerances t;              // rtol 1e-8, atol 1e-12: the defaults
   std::vector<Method> methods{Method::cvode_bdf, Method::cvode_adams, Method::gsl_msbdf};
   if (C >= 1e-4) methods.insert(methods.end(), {Method::gsl_rk8pd, Method::gsl_rkf45});  // explicit: not stiff
   for (Method m : methods) {

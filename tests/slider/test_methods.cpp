@@ -71,7 +71,8 @@ TEST_CASE("samples: uniform grid from 0 to the stop, v > 0 inside, the last one 
   INFO("method " << name(m));
   const SpringBlock<Power> b{1.0, 0.6, 1.0, Power{0.3, 0.2, 0.3}};
   std::vector<Sample> s;
-  const Result r = solve(b, m, Tolerances{}, [&](const Sample& x) { s.push_back(x); }, 101);
+  const Result r = solve(
+      b, m, Tolerances{}, [&](const Sample& x) { s.push_back(x); }, 101);
   REQUIRE(s.size() == 101);
   CHECK(s.front().t == 0.0);
   CHECK(s.front().x == -0.6);

@@ -40,16 +40,19 @@ bool almost_equal_8(double actual, double desired) { return std::abs(actual - de
 
 template <class F>
 std::size_t arg_max(const std::vector<QuasiStaticSample>& s, F f) {
-  return static_cast<std::size_t>(std::max_element(s.begin(), s.end(), [&](const auto& a, const auto& b) { return f(a) < f(b); }) - s.begin());
+  return static_cast<std::size_t>(
+      std::max_element(s.begin(), s.end(), [&](const auto& a, const auto& b) { return f(a) < f(b); }) - s.begin());
 }
 template <class F>
 std::size_t arg_min(const std::vector<QuasiStaticSample>& s, F f) {
-  return static_cast<std::size_t>(std::min_element(s.begin(), s.end(), [&](const auto& a, const auto& b) { return f(a) < f(b); }) - s.begin());
+  return static_cast<std::size_t>(
+      std::min_element(s.begin(), s.end(), [&](const auto& a, const auto& b) { return f(a) < f(b); }) - s.begin());
 }
 
 }  // namespace
 
-TEST_CASE("rsfmodel's velocity step, t = 0 ... 40 by 0.01: its extremes and their indices to 8 digits", "[slider][quasi-static]") {
+TEST_CASE("rsfmodel's velocity step, t = 0 ... 40 by 0.01: its extremes and their indices to 8 digits",
+          "[slider][quasi-static]") {
   const Method m = GENERATE(Method::cvode_bdf, Method::cvode_adams, Method::gsl_msbdf, Method::gsl_rk8pd);
   INFO("method " << name(m));
   const std::vector<double> times = uniform_times(40.0, 0.01);
@@ -76,12 +79,12 @@ TEST_CASE("rsfmodel's velocity step, t = 0 ... 40 by 0.01: its extremes and thei
 }
 
 TEST_CASE("rsfmodel's velocity step, t = 0 ... 40 by 1: the friction it publishes to 8 digits", "[slider][quasi-static]") {
-  const std::vector<double> mu_true{
-      0.6,        0.6,        0.6,        0.6,        0.6,        0.6,        0.6,        0.6,        0.6,
-      0.6,        0.6,        0.60720485, 0.60186637, 0.5840091,  0.58563096, 0.58899543, 0.58998186, 0.58879751,
-      0.58803412, 0.58825653, 0.58858313, 0.58860319, 0.58848625, 0.58844431, 0.58847472, 0.58849913, 0.58849522,
-      0.58848506, 0.58848348, 0.58848674, 0.5884883,  0.58848756, 0.58848677, 0.5884868,  0.58848711, 0.58848718,
-      0.5884871,  0.58848704, 0.58848706, 0.58848708, 0.58848708};
+  const std::vector<double> mu_true{0.6,        0.6,        0.6,        0.6,        0.6,        0.6,        0.6,
+                                    0.6,        0.6,        0.6,        0.6,        0.60720485, 0.60186637, 0.5840091,
+                                    0.58563096, 0.58899543, 0.58998186, 0.58879751, 0.58803412, 0.58825653, 0.58858313,
+                                    0.58860319, 0.58848625, 0.58844431, 0.58847472, 0.58849913, 0.58849522, 0.58848506,
+                                    0.58848348, 0.58848674, 0.5884883,  0.58848756, 0.58848677, 0.5884868,  0.58848711,
+                                    0.58848718, 0.5884871,  0.58848704, 0.58848706, 0.58848708, 0.58848708};
   const QuasiStaticResult r = solve(rsfmodel_case(), uniform_times(40.0, 1.0), Method::cvode_bdf, tight());
   REQUIRE(r.samples.size() == mu_true.size());
   for (std::size_t i = 0; i < mu_true.size(); ++i) {
@@ -155,7 +158,8 @@ TEST_CASE("quasi-static length-free law, constant mu_ss: the closed form of the 
   CHECK(p.samples.back().v == Approx(3.0).epsilon(1e-6));
 }
 
-TEST_CASE("quasi-static slide-hold-slide: aging heals during the hold, the peak grows with ln(hold)", "[slider][quasi-static]") {
+TEST_CASE("quasi-static slide-hold-slide: aging heals during the hold, the peak grows with ln(hold)",
+          "[slider][quasi-static]") {
   QuasiStatic q = rsfmodel_case();
   q.load = slide_hold_slide(1.0, 50.0, {10.0, 100.0, 1000.0});
   const auto& lp = q.load;

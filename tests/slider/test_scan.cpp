@@ -12,8 +12,8 @@ using namespace gouge::slider;
 namespace fr = gouge::friction;
 
 TEST_CASE("scan: a reused integrator gives the fresh solve's answer, every method", "[slider][scan]") {
-  const Method m = GENERATE(Method::analytic, Method::cvode_bdf, Method::cvode_adams, Method::gsl_rk8pd,
-                            Method::gsl_rkf45, Method::gsl_msbdf);
+  const Method m = GENERATE(Method::analytic, Method::cvode_bdf, Method::cvode_adams, Method::gsl_rk8pd, Method::gsl_rkf45,
+                            Method::gsl_msbdf);
   INFO("method " << name(m));
   Tolerances t;
   Solver solver(m, t);
@@ -34,8 +34,8 @@ TEST_CASE("scan: a reused integrator gives the fresh solve's answer, every metho
 TEST_CASE("scan: the run-time law, every steady and evolution law through one solver", "[slider][scan]") {
   Solver solver(Method::cvode_bdf, Tolerances{});
   for (const fr::AnySteady& steady : {fr::AnySteady{fr::Constant{0.4}}, fr::AnySteady{fr::Power{0.3, 0.2, 0.3}}})
-    for (const fr::AnyEvolution& evo :
-         {fr::AnyEvolution{fr::LengthFree{1.0}}, fr::AnyEvolution{fr::SlipControlled{0.1}}, fr::AnyEvolution{fr::Mixed{0.1, 1.0}}}) {
+    for (const fr::AnyEvolution& evo : {fr::AnyEvolution{fr::LengthFree{1.0}}, fr::AnyEvolution{fr::SlipControlled{0.1}},
+                                        fr::AnyEvolution{fr::Mixed{0.1, 1.0}}}) {
       const fr::AnyLaw law{steady, evo};
       const double v_init = std::holds_alternative<fr::LengthFree>(evo) ? 0.0 : 1e-3;
       const Result reused = solver.solve(law, 0.6, 1.0, v_init);

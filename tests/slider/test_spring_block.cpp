@@ -16,15 +16,21 @@ namespace {
 template <class L>
 SpringBlock<L> sample_block();
 template <>
-SpringBlock<Constant> sample_block<Constant>() { return {0.7, 0.6, 1.3, Constant{0.3}}; }
+SpringBlock<Constant> sample_block<Constant>() {
+  return {0.7, 0.6, 1.3, Constant{0.3}};
+}
 template <>
-SpringBlock<Power> sample_block<Power>() { return {0.7, 0.6, 1.3, Power{0.3, 0.2, 0.3}}; }
+SpringBlock<Power> sample_block<Power>() {
+  return {0.7, 0.6, 1.3, Power{0.3, 0.2, 0.3}};
+}
 template <>
-SpringBlock<Midi> sample_block<Midi>() { return {0.7, 0.6, 1.3, Midi{0.38, 0.64, 0.279}}; }
+SpringBlock<Midi> sample_block<Midi>() {
+  return {0.7, 0.6, 1.3, Midi{0.38, 0.64, 0.279}};
+}
 }  // namespace
 
-TEMPLATE_TEST_CASE("rhs and Jacobian are finite for v <= 0 and for the tiniest v > 0", "[slider][block]", Constant,
-                   Power, Midi) {
+TEMPLATE_TEST_CASE("rhs and Jacobian are finite for v <= 0 and for the tiniest v > 0", "[slider][block]", Constant, Power,
+                   Midi) {
   const auto b = sample_block<TestType>();
   for (double v : {-1.0, -1e-300, 0.0, 1e-300, 1e-12, 1e-3, 1.0}) {
     for (double I_eps : {0.0, 1e-6}) {
@@ -53,8 +59,8 @@ TEST_CASE("the Jacobian bound: slope taken at I_eps below it, exact above", "[sl
   CHECK(J[imu * 4 + iv] == 0.0);  // rest extension: mu_ss flat for I <= 0
 }
 
-TEMPLATE_TEST_CASE("Jacobian matches central differences of the rhs away from I = 0", "[slider][block]", Constant,
-                   Power, Midi) {
+TEMPLATE_TEST_CASE("Jacobian matches central differences of the rhs away from I = 0", "[slider][block]", Constant, Power,
+                   Midi) {
   const auto b = sample_block<TestType>();
   const double y[4] = {0.2, 0.2, -0.15, 0.05};
   double J[16];

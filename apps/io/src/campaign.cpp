@@ -56,23 +56,22 @@ experiments::GateResult gate_from(const json& j) {
 }  // namespace
 
 std::string campaign_help() {
-  return
-    "Campaign file (TOML):\n"
-    "  scene = \"FILE\"            base scene (engine keys of `gouge dem run`), relative to the campaign file\n"
-    "  set = [\"KEY=VALUE\", ...]  scene overrides for every group\n"
-    "  [protocol]                 layer-protocol keys for every group (below)\n"
-    "  [[group]]                  one or more: name (letters, digits, _ -), layers (>= 1), first_seed (>= 0),\n"
-    "                             and optionally scene, set (after the campaign's: a key in both takes the\n"
-    "                             group's value), and any protocol key (overrides)\n"
-    "Protocol keys (DEM units; docs/velocity-step.md):\n"
-    "  V_prepare 3e-3, prepare_strain 1, V1 1e-4, settle_slip 3 [d]     preparation, then at V1\n"
-    "  gate_slip 1 [d], gate_batches 10, gate_sigma 2, extend_slip 1 [d], max_extensions 2   stationarity gate\n"
-    "  V2 = [1e-3, ...], origins 1, origin_spacing 1 [d], before_slip 0.5 [d]                steps\n"
-    "  record_slip 8 [d], record_time 15 [H sqrt(m/(P d))], first_slip 0.002 [d], log_per_decade 20,\n"
-    "  uniform_samples 40, trace_slip 0.05 [d]                                             record\n"
-    "Outputs: DIR/campaign.json (the resolved groups), DIR/GROUP/layer_SEED.json (one per finished layer,\n"
-    "written atomically). Rerunning the same command skips finished layers; a layer file made with another\n"
-    "scene or protocol is refused. A killed run loses at most the layers that were running.\n";
+  return "Campaign file (TOML):\n"
+         "  scene = \"FILE\"            base scene (engine keys of `gouge dem run`), relative to the campaign file\n"
+         "  set = [\"KEY=VALUE\", ...]  scene overrides for every group\n"
+         "  [protocol]                 layer-protocol keys for every group (below)\n"
+         "  [[group]]                  one or more: name (letters, digits, _ -), layers (>= 1), first_seed (>= 0),\n"
+         "                             and optionally scene, set (after the campaign's: a key in both takes the\n"
+         "                             group's value), and any protocol key (overrides)\n"
+         "Protocol keys (DEM units; docs/velocity-step.md):\n"
+         "  V_prepare 3e-3, prepare_strain 1, V1 1e-4, settle_slip 3 [d]     preparation, then at V1\n"
+         "  gate_slip 1 [d], gate_batches 10, gate_sigma 2, extend_slip 1 [d], max_extensions 2   stationarity gate\n"
+         "  V2 = [1e-3, ...], origins 1, origin_spacing 1 [d], before_slip 0.5 [d]                steps\n"
+         "  record_slip 8 [d], record_time 15 [H sqrt(m/(P d))], first_slip 0.002 [d], log_per_decade 20,\n"
+         "  uniform_samples 40, trace_slip 0.05 [d]                                             record\n"
+         "Outputs: DIR/campaign.json (the resolved groups), DIR/GROUP/layer_SEED.json (one per finished layer,\n"
+         "written atomically). Rerunning the same command skips finished layers; a layer file made with another\n"
+         "scene or protocol is refused. A killed run loses at most the layers that were running.\n";
 }
 
 namespace {
@@ -112,7 +111,8 @@ void apply_protocol(experiments::LayerProtocol& p, const toml::value& t, const s
       *jt->second = integer_of(v, key);
     } else if (k == "V2") {
       if (!v.is_array() || v.as_array().empty())
-        throw InputError("campaign key '" + key + "' = " + detail::toml_text(v) + ": allowed a non-empty array of velocities");
+        throw InputError("campaign key '" + key + "' = " + detail::toml_text(v) +
+                         ": allowed a non-empty array of velocities");
       p.V2.clear();
       for (const auto& e : v.as_array()) p.V2.push_back(number_of(e, key));
     } else {
@@ -124,22 +124,37 @@ void apply_protocol(experiments::LayerProtocol& p, const toml::value& t, const s
 }  // namespace
 
 json protocol_json(const experiments::LayerProtocol& p) {
-  return json{{"V_prepare", p.V_prepare},     {"prepare_strain", p.prepare_strain}, {"V1", p.V1},
-              {"settle_slip", p.settle_slip}, {"gate_slip", p.gate_slip},           {"gate_batches", p.gate_batches},
-              {"gate_sigma", p.gate_sigma},   {"extend_slip", p.extend_slip},       {"max_extensions", p.max_extensions},
-              {"V2", p.V2},                   {"origins", p.origins},               {"origin_spacing", p.origin_spacing},
-              {"before_slip", p.before_slip}, {"record_slip", p.record_slip},       {"record_time", p.record_time},
-              {"first_slip", p.first_slip},   {"log_per_decade", p.log_per_decade}, {"uniform_samples", p.uniform_samples},
+  return json{{"V_prepare", p.V_prepare},
+              {"prepare_strain", p.prepare_strain},
+              {"V1", p.V1},
+              {"settle_slip", p.settle_slip},
+              {"gate_slip", p.gate_slip},
+              {"gate_batches", p.gate_batches},
+              {"gate_sigma", p.gate_sigma},
+              {"extend_slip", p.extend_slip},
+              {"max_extensions", p.max_extensions},
+              {"V2", p.V2},
+              {"origins", p.origins},
+              {"origin_spacing", p.origin_spacing},
+              {"before_slip", p.before_slip},
+              {"record_slip", p.record_slip},
+              {"record_time", p.record_time},
+              {"first_slip", p.first_slip},
+              {"log_per_decade", p.log_per_decade},
+              {"uniform_samples", p.uniform_samples},
               {"trace_slip", p.trace_slip}};
 }
 
 namespace {
 
 std::vector<std::string> string_array(const toml::value& v, const std::string& key) {
-  if (!v.is_array()) throw InputError("campaign key '" + key + "' = " + detail::toml_text(v) + ": allowed an array of \"KEY=VALUE\" strings");
+  if (!v.is_array())
+    throw InputError("campaign key '" + key + "' = " + detail::toml_text(v) + ": allowed an array of \"KEY=VALUE\" strings");
   std::vector<std::string> out;
   for (const auto& e : v.as_array()) {
-    if (!e.is_string()) throw InputError("campaign key '" + key + "' = " + detail::toml_text(v) + ": allowed an array of \"KEY=VALUE\" strings");
+    if (!e.is_string())
+      throw InputError("campaign key '" + key + "' = " + detail::toml_text(v) +
+                       ": allowed an array of \"KEY=VALUE\" strings");
     out.push_back(e.as_string().str);
   }
   return out;
@@ -178,17 +193,21 @@ std::vector<CampaignGroup> read_campaign(const fs::path& file) {
       throw InputError("campaign: a [[group]] lacks its name (allowed: letters, digits, _ and -)");
     out.name = g.at("name").as_string().str;
     const std::string ctx = "group " + out.name + ": ";
-    if (out.name.empty() || out.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") != std::string::npos)
-      throw InputError("campaign key 'group.name' = \"" + out.name + "\": allowed letters, digits, _ and - (it names a folder)");
+    if (out.name.empty() ||
+        out.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") != std::string::npos)
+      throw InputError("campaign key 'group.name' = \"" + out.name +
+                       "\": allowed letters, digits, _ and - (it names a folder)");
     if (!names.insert(out.name).second) throw InputError("campaign key 'group.name' = \"" + out.name + "\" appears twice");
     out.spec.layers = g.contains("layers") ? integer_of(g.at("layers"), ctx + "layers") : 1;
-    if (out.spec.layers < 1 || out.spec.layers > 100000) throw InputError("campaign key '" + ctx + "layers' = " + std::to_string(out.spec.layers) + ": allowed [1, 100000]");
+    if (out.spec.layers < 1 || out.spec.layers > 100000)
+      throw InputError("campaign key '" + ctx + "layers' = " + std::to_string(out.spec.layers) + ": allowed [1, 100000]");
     const int seed = g.contains("first_seed") ? integer_of(g.at("first_seed"), ctx + "first_seed") : 1;
     if (seed < 0) throw InputError("campaign key '" + ctx + "first_seed' = " + std::to_string(seed) + ": allowed >= 0");
     out.spec.first_seed = static_cast<std::uint64_t>(seed);
     std::optional<fs::path> gscene = scene;
     if (g.contains("scene")) {
-      if (!g.at("scene").is_string()) throw InputError("campaign key '" + ctx + "scene' = " + detail::toml_text(g.at("scene")) + ": allowed a file name");
+      if (!g.at("scene").is_string())
+        throw InputError("campaign key '" + ctx + "scene' = " + detail::toml_text(g.at("scene")) + ": allowed a file name");
       gscene = base / g.at("scene").as_string().str;
     }
     // The group's set after the campaign's: a key both give takes the group's value.
@@ -198,8 +217,9 @@ std::vector<CampaignGroup> read_campaign(const fs::path& file) {
     try {
       experiments::validate(out.spec.protocol);
     } catch (const dem::InvalidParameter& e) {
-      throw InputError(ctx + "layer protocol '" + e.field() + "' = " + e.value() + " is out of range: allowed " + e.allowed(),
-                       e.field(), e.value(), e.allowed());
+      throw InputError(
+          ctx + "layer protocol '" + e.field() + "' = " + e.value() + " is out of range: allowed " + e.allowed(), e.field(),
+          e.value(), e.allowed());
     }
     out.protocol_record = protocol_json(out.spec.protocol);
     Config cfg = Config::load(gscene, gset);
@@ -214,13 +234,13 @@ std::vector<CampaignGroup> read_campaign(const fs::path& file) {
 namespace {
 
 json trace_json(const experiments::Trace& t) {
-  return json{{"x", t.x},   {"t", t.t}, {"mu_top", t.mu_top}, {"mu_bottom", t.mu_bottom},
-              {"mu", t.mu}, {"H", t.H}, {"v", t.v}};
+  return json{{"x", t.x}, {"t", t.t}, {"mu_top", t.mu_top}, {"mu_bottom", t.mu_bottom}, {"mu", t.mu},
+              {"H", t.H}, {"v", t.v}};
 }
 json gate_json(const experiments::GateResult& g) {
-  return json{{"passed", g.passed},   {"extensions", g.extensions},     {"window_slip", g.window_slip},
-              {"drift_H", g.drift_H}, {"drift_H_err", g.drift_H_err},   {"drift_mu", g.drift_mu},
-              {"drift_mu_err", g.drift_mu_err}};
+  return json{
+      {"passed", g.passed},           {"extensions", g.extensions}, {"window_slip", g.window_slip},  {"drift_H", g.drift_H},
+      {"drift_H_err", g.drift_H_err}, {"drift_mu", g.drift_mu},     {"drift_mu_err", g.drift_mu_err}};
 }
 
 }  // namespace
@@ -270,7 +290,8 @@ bool layer_done(const fs::path& path, const CampaignGroup& g) {
     throw InputError("layer file '" + path.string() + "' is not readable JSON (" + e.what() +
                      "); move it away to run that layer again");
   }
-  if (j.value("format", "") != layer_format || normalized_scene(j.value("scene", json())) != normalized_scene(g.scene_record) ||
+  if (j.value("format", "") != layer_format ||
+      normalized_scene(j.value("scene", json())) != normalized_scene(g.scene_record) ||
       j.value("protocol", json()) != g.protocol_record)
     throw InputError("layer file '" + path.string() + "' was made with another scene or protocol than group " + g.name +
                      " of this campaign; use another --out or move it away");
@@ -343,7 +364,8 @@ std::vector<experiments::LayerGroup> read_campaign_layers(const fs::path& dir, j
       } catch (const std::exception& e) {
         throw InputError("layer file '" + p.string() + "' is not a layer record: " + e.what());
       }
-      files.push_back(json{{"file", fs::relative(p, dir).string()}, {"git_revision", j.value("git_revision", "")},
+      files.push_back(json{{"file", fs::relative(p, dir).string()},
+                           {"git_revision", j.value("git_revision", "")},
                            {"wall_seconds", j.value("wall_seconds", 0.0)}});
     }
     provenance[lg.name] = files;

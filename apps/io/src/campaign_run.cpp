@@ -32,8 +32,11 @@ CampaignRun plan_campaign(const std::string& campaign_file, const fs::path& out,
   make_output_dir(out);
   json record = json::array();
   for (const auto& g : run.groups)
-    record.push_back(json{{"name", g.name}, {"layers", g.spec.layers}, {"first_seed", g.spec.first_seed},
-                          {"scene", g.scene_record}, {"protocol", g.protocol_record}});
+    record.push_back(json{{"name", g.name},
+                          {"layers", g.spec.layers},
+                          {"first_seed", g.spec.first_seed},
+                          {"scene", g.scene_record},
+                          {"protocol", g.protocol_record}});
   atomic_write(out / "campaign.json",
                json{{"campaign", campaign_file}, {"git_revision", gouge::git_revision}, {"groups", record}}.dump(2) + "\n");
   return run;

@@ -260,8 +260,9 @@ std::optional<double> Config::quantity(const std::string& key, const std::map<st
   if (leaves_.count(key)) {
     const Leaf* leaf = find(key);
     if (leaf->kind != "string")
-      throw InputError("key '" + key + "' = " + leaf->shown + " has no unit: write it as \"<number> <unit>\" with unit one of " +
-                           allowed + " (or as {value = ..., unit = \"...\"})",
+      throw InputError("key '" + key + "' = " + leaf->shown +
+                           " has no unit: write it as \"<number> <unit>\" with unit one of " + allowed +
+                           " (or as {value = ..., unit = \"...\"})",
                        key, leaf->shown, "\"<number> <unit>\" with unit one of " + allowed);
     std::istringstream is(leaf->text);
     std::string rest;

@@ -227,15 +227,18 @@ DemRunSpec read_dem_scene(Config& cfg, bool with_run, const std::vector<std::str
   }
   // Output size, with the target H for a strain length: series rows of 9 numbers, profile rows of 5 per bin,
   // snapshot lines of about 11 numbers per grain (the gouge and about one layer of wall grains per wall).
-  const double steps = spec.length_kind == RunLength::steps ? spec.length
-                       : spec.length * (spec.length_kind == RunLength::strain ? s.H : 1.0) / (std::abs(s.V) * s.dt);
+  const double steps = spec.length_kind == RunLength::steps
+                           ? spec.length
+                           : spec.length * (spec.length_kind == RunLength::strain ? s.H : 1.0) / (std::abs(s.V) * s.dt);
   const double grains = static_cast<double>(dem::grain_count(s)) + 2.0 * s.L * s.L;
   double bytes = 0.0;
   if (spec.series) bytes += csv_bytes(steps / static_cast<double>(spec.sample_every), 9);
-  if (spec.profile) bytes += csv_bytes(steps / static_cast<double>(spec.profile_every) * static_cast<double>(spec.profile_bins), 5);
+  if (spec.profile)
+    bytes += csv_bytes(steps / static_cast<double>(spec.profile_every) * static_cast<double>(spec.profile_bins), 5);
   if (spec.snapshots) bytes += csv_bytes(steps / static_cast<double>(spec.snapshot_every) * grains, 11);
-  limit_output_size(cfg, bytes, "series.csv, profile.csv and snapshots/ over about " + shortest(std::round(steps)) +
-                                    " shear steps of " + shortest(grains) + " grains");
+  limit_output_size(cfg, bytes,
+                    "series.csv, profile.csv and snapshots/ over about " + shortest(std::round(steps)) + " shear steps of " +
+                        shortest(grains) + " grains");
   cfg.reject_unknown();
   return spec;
 }
@@ -262,9 +265,11 @@ nlohmann::json scene_json(const dem::Scene& s) {
 
 nlohmann::json spec_json(const DemRunSpec& spec) {
   nlohmann::json j = scene_json(spec.scene);
-  const char* kind = spec.length_kind == RunLength::strain ? "strain" : spec.length_kind == RunLength::slip ? "slip" : "steps";
+  const char* kind = spec.length_kind == RunLength::strain ? "strain"
+                     : spec.length_kind == RunLength::slip ? "slip"
+                                                           : "steps";
   j["run"] = {{kind, spec.length_kind == RunLength::steps ? nlohmann::json(static_cast<std::int64_t>(spec.length))
-                                                         : nlohmann::json(spec.length)},
+                                                          : nlohmann::json(spec.length)},
               {"sample_every", spec.sample_every},
               {"sample_interval", static_cast<double>(spec.sample_every) * spec.scene.dt},
               {"transient_strain", spec.transient_strain}};
@@ -293,7 +298,9 @@ std::string dem_keys_help() {
     if (std::string(k.key) == "geometry.packing_fraction")
       os << "  geometry.n_grains = 0    number of gouge grains (half 0.7 d, half 1 d); 0 = derive from H; allowed >= 0\n";
   }
-  os << "  contact.sliding_rule = \"paper\"    at the Coulomb cap: \"paper\" (Hatano 2009: the spring grows only while sticking, kept at the cap while sliding) or \"linear_history\" (LAMMPS gran/hooke/history: it always grows, then is shortened to the cap)\n"
+  os << "  contact.sliding_rule = \"paper\"    at the Coulomb cap: \"paper\" (Hatano 2009: the spring grows only while "
+        "sticking, kept at the cap while sliding) or \"linear_history\" (LAMMPS gran/hooke/history: it always grows, then "
+        "is shortened to the cap)\n"
         "  numerics.seed = 1    RNG seed (insertion, wall grains); allowed >= 0\n"
         "  run.strain | run.slip | run.steps    run length of the shear phase (exactly one): shear strain slip/H0\n"
         "      (H0 = thickness after preparation), slip [d], or time steps; the preparation always runs first\n"
@@ -342,37 +349,36 @@ std::string dem_key_note(const std::string& key) {
 }
 
 std::string step_keys_help() {
-  return
-    "Velocity-step keys (besides the `gouge dem run` scene keys below, except [run] and [output]):\n"
-    "  step.V1               velocity before the step            default 1e-5, > 0\n"
-    "  step.V2               velocity after the step             default 3e-3, > 0, != V1\n"
-    "  step.V_prepare        preparation shear velocity          default 1e-3, > 0\n"
-    "  step.prepare_strain   preparation shear strain            default 1.0, >= 0\n"
-    "  step.wait_tau         wait at V1 before each step [tau]   default 5, >= 0\n"
-    "  step.settle_slip      after the preparation, slip at V1 [d] default 0, >= 0\n"
-    "  step.branch           each step on a copy; the layer stays at V1 (time origins on one V1 run)\n"
-    "                                                            default false\n"
-    "  step.ramp_tau         drops to V1 as log ramps [tau]      default 0 (a jump), >= 0\n"
-    "  step.wait_slip        and at least this slip at V1 [d]    default 0, >= 0 (wait = max of both)\n"
-    "  step.before_samples   means recorded over the wait        default 20, >= 2 (-> DIR/wait.csv)\n"
-    "  step.tau_coefficient  c of tau_guess = c H sqrt(m/(P d))  default 1.0, > 0\n"
-    "  step.record_tau       recording after the switch [tau]    default 6, > 0\n"
-    "  step.samples          uniform samples per realization     default 120, >= 10\n"
-    "  step.log_samples      plus log-spaced sample edges        default 0, >= 0\n"
-    "  step.first_slip       first log-spaced sample width [d]   default 0.005, > 0\n"
-    "  step.realizations     ensemble size                       default 4, >= 1\n"
-    "  step.independent_seeds  fresh layer (seed + r) per realization instead of successive\n"
-    "                        steps on one layer                  default false\n"
-    "  step.profile_bins     velocity-profile bins (0 = none)    default 0, in [0, 1000]\n"
-    "  step.momentum_balance also record the bottom-wall traction and the grains' mean x velocity\n"
-    "                        (the layer's momentum balance)      default false\n"
-    "Outputs: DIR/step.csv (x,mu,mu_err,H,H_err: ensemble means and standard errors against the slip\n"
-    "after the switch; with step.momentum_balance also mu_bottom,mu_bottom_err,v_mean,v_mean_err: the\n"
-    "bottom-wall traction and the grains' mean x velocity / V2), DIR/fit.json (D_c and tau from mu and\n"
-    "from H, and with step.momentum_balance from mu_bottom and v_mean, with standard errors, the fits'\n"
-    "chi2), DIR/profile.csv (x,z,vx_over_V2) when step.profile_bins > 0. DIR/fit.json appears last: its\n"
-    "presence means the run is complete. DIR/step.checkpoint is written atomically after the\n"
-    "preparation and after every realization; `gouge dem step --resume DIR` continues from it.\n";
+  return "Velocity-step keys (besides the `gouge dem run` scene keys below, except [run] and [output]):\n"
+         "  step.V1               velocity before the step            default 1e-5, > 0\n"
+         "  step.V2               velocity after the step             default 3e-3, > 0, != V1\n"
+         "  step.V_prepare        preparation shear velocity          default 1e-3, > 0\n"
+         "  step.prepare_strain   preparation shear strain            default 1.0, >= 0\n"
+         "  step.wait_tau         wait at V1 before each step [tau]   default 5, >= 0\n"
+         "  step.settle_slip      after the preparation, slip at V1 [d] default 0, >= 0\n"
+         "  step.branch           each step on a copy; the layer stays at V1 (time origins on one V1 run)\n"
+         "                                                            default false\n"
+         "  step.ramp_tau         drops to V1 as log ramps [tau]      default 0 (a jump), >= 0\n"
+         "  step.wait_slip        and at least this slip at V1 [d]    default 0, >= 0 (wait = max of both)\n"
+         "  step.before_samples   means recorded over the wait        default 20, >= 2 (-> DIR/wait.csv)\n"
+         "  step.tau_coefficient  c of tau_guess = c H sqrt(m/(P d))  default 1.0, > 0\n"
+         "  step.record_tau       recording after the switch [tau]    default 6, > 0\n"
+         "  step.samples          uniform samples per realization     default 120, >= 10\n"
+         "  step.log_samples      plus log-spaced sample edges        default 0, >= 0\n"
+         "  step.first_slip       first log-spaced sample width [d]   default 0.005, > 0\n"
+         "  step.realizations     ensemble size                       default 4, >= 1\n"
+         "  step.independent_seeds  fresh layer (seed + r) per realization instead of successive\n"
+         "                        steps on one layer                  default false\n"
+         "  step.profile_bins     velocity-profile bins (0 = none)    default 0, in [0, 1000]\n"
+         "  step.momentum_balance also record the bottom-wall traction and the grains' mean x velocity\n"
+         "                        (the layer's momentum balance)      default false\n"
+         "Outputs: DIR/step.csv (x,mu,mu_err,H,H_err: ensemble means and standard errors against the slip\n"
+         "after the switch; with step.momentum_balance also mu_bottom,mu_bottom_err,v_mean,v_mean_err: the\n"
+         "bottom-wall traction and the grains' mean x velocity / V2), DIR/fit.json (D_c and tau from mu and\n"
+         "from H, and with step.momentum_balance from mu_bottom and v_mean, with standard errors, the fits'\n"
+         "chi2), DIR/profile.csv (x,z,vx_over_V2) when step.profile_bins > 0. DIR/fit.json appears last: its\n"
+         "presence means the run is complete. DIR/step.checkpoint is written atomically after the\n"
+         "preparation and after every realization; `gouge dem step --resume DIR` continues from it.\n";
 }
 
 experiments::StepOptions read_step_options(Config& cfg) {
@@ -404,7 +410,8 @@ experiments::StepOptions read_step_options(Config& cfg) {
   return o;
 }
 
-ResolvedStep resolve_step_scene(const std::optional<std::filesystem::path>& scene, const std::vector<std::string>& overrides) {
+ResolvedStep resolve_step_scene(const std::optional<std::filesystem::path>& scene,
+                                const std::vector<std::string>& overrides) {
   if (scene && std::filesystem::exists(*scene) && !std::filesystem::is_regular_file(*scene))
     throw InputError("scene file '" + scene->string() + "' is not a file (a directory?): allowed a scene TOML file");
   ResolvedStep r{Config::load(scene, overrides), {}, {}};

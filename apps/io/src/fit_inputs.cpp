@@ -51,7 +51,8 @@ json read_json_for(const fs::path& file, const std::string& what) {
 
 SteadyRun read_steady_run(const fs::path& dir) {
   const std::string what = "--steady '" + dir.string() + "'";
-  if (!fs::exists(dir / "summary.json")) throw InputError(what + ": no summary.json in it (a finished `gouge dem run` directory)");
+  if (!fs::exists(dir / "summary.json"))
+    throw InputError(what + ": no summary.json in it (a finished `gouge dem run` directory)");
   const json j = read_json_for(dir / "summary.json", what);
   SteadyRun run;
   try {
@@ -92,13 +93,15 @@ SteadyRun read_steady_run(const fs::path& dir) {
 }
 
 SweepTable read_sweep_table(const fs::path& file) {
-  if (!fs::exists(file)) throw InputError("'" + file.string() + "' does not exist: run `gouge dem sweep` (or --collect) first");
+  if (!fs::exists(file))
+    throw InputError("'" + file.string() + "' does not exist: run `gouge dem sweep` (or --collect) first");
   std::ifstream is(file);
   if (!is) throw InputError("cannot read '" + file.string() + "'");
   std::string line;
   std::getline(is, line);
   const std::vector<std::string> header = split_csv_line(line);
-  if (header.empty() || header[0] != "case") throw InputError("'" + file.string() + "' is not a gouge sweep table (no 'case' column)");
+  if (header.empty() || header[0] != "case")
+    throw InputError("'" + file.string() + "' is not a gouge sweep table (no 'case' column)");
   SweepTable t;
   t.columns.insert(header.begin(), header.end());
   for (std::size_t n = 2; std::getline(is, line); ++n) {

@@ -35,16 +35,30 @@ json mode_fit_json(const std::optional<analysis::ModeFit>& f) {
     for (const auto& m : r.modes) rm.push_back(json{{"D", m.D}, {"D_err", m.D_err}});
     refits.push_back(json{{"fraction", r.fraction}, {"window", r.window}, {"ok", r.ok}, {"modes", rm}});
   }
-  return json{{"modes", modes},         {"y_inf", f->y_inf},       {"y_inf_err", f->y_inf_err}, {"y0", f->y0},
-              {"chi2", f->chi2},        {"dof", f->dof},           {"chi2_dof", f->chi2_dof},   {"p_value", f->p_value},
-              {"x_lo", f->x_lo},        {"x_hi", f->x_hi},         {"refits", refits},
-              {"flags", analysis::flag_names(f->flags)}, {"reasons", f->flags.reasons}};
+  return json{{"modes", modes},
+              {"y_inf", f->y_inf},
+              {"y_inf_err", f->y_inf_err},
+              {"y0", f->y0},
+              {"chi2", f->chi2},
+              {"dof", f->dof},
+              {"chi2_dof", f->chi2_dof},
+              {"p_value", f->p_value},
+              {"x_lo", f->x_lo},
+              {"x_hi", f->x_hi},
+              {"refits", refits},
+              {"flags", analysis::flag_names(f->flags)},
+              {"reasons", f->flags.reasons}};
 }
 json half_json(const std::optional<analysis::HalfRelaxation>& h) {
   if (!h) return nullptr;
-  return json{{"x_half", h->x_half}, {"x_half_err", h->x_half_err}, {"y_start", h->y_start}, {"y_end", h->y_end},
-              {"end_slope", h->end_slope}, {"end_slope_err", h->end_slope_err},
-              {"flags", analysis::flag_names(h->flags)}, {"reasons", h->flags.reasons}};
+  return json{{"x_half", h->x_half},
+              {"x_half_err", h->x_half_err},
+              {"y_start", h->y_start},
+              {"y_end", h->y_end},
+              {"end_slope", h->end_slope},
+              {"end_slope_err", h->end_slope_err},
+              {"flags", analysis::flag_names(h->flags)},
+              {"reasons", h->flags.reasons}};
 }
 json estimate(const std::optional<analysis::Estimate>& e) {
   return e ? json{{"value", e->value}, {"err", e->err}} : json(nullptr);
@@ -53,8 +67,8 @@ json hypothesis_json(const analysis::HypothesisFit& h) {
   json values = json::object();
   for (std::size_t i = 0; i < h.parameters.size(); ++i)
     values[h.parameters[i]] = json{{"value", h.values[i].value}, {"err", h.values[i].err}};
-  return json{{"formula", h.formula}, {"values", values}, {"chi2", h.chi2}, {"dof", h.dof},
-              {"p_value", h.p_value}, {"rejected", h.rejected}};
+  return json{{"formula", h.formula}, {"values", values},     {"chi2", h.chi2},
+              {"dof", h.dof},         {"p_value", h.p_value}, {"rejected", h.rejected}};
 }
 json jackknife_json(const std::optional<analysis::JackknifeResult>& j, const std::vector<std::string>& names) {
   if (!j) return nullptr;
@@ -98,34 +112,59 @@ void write_cases(const experiments::CampaignAnalysis& a, json& cases, std::strin
     json measures = json::object();
     for (std::size_t m = 0; m < names.size(); ++m) {
       const auto& me = c.measures[m];
-      measures[names[m]] = json{{"D", me.ok ? json(me.D) : json(nullptr)}, {"D_err_fit", me.ok ? json(me.D_err) : json(nullptr)},
-                                {"D_err_jackknife", finite(a.jackknife_err[ci][m])}, {"usable", me.usable},
+      measures[names[m]] = json{{"D", me.ok ? json(me.D) : json(nullptr)},
+                                {"D_err_fit", me.ok ? json(me.D_err) : json(nullptr)},
+                                {"D_err_jackknife", finite(a.jackknife_err[ci][m])},
+                                {"usable", me.usable},
                                 {"reasons", me.reasons}};
       std::string reasons = me.reasons;
       for (char& ch : reasons)
         if (ch == ',' || ch == '\n') ch = ';';
       csv << k.group << "," << k.V1 << "," << k.V2 << "," << k.P << "," << k.L << "," << k.H << "," << k.H_err << ","
           << k.layers.size() << "," << k.origins << "," << names[m] << ",";
-      if (me.ok) csv << me.D << "," << me.D_err;
-      else csv << ",";
+      if (me.ok)
+        csv << me.D << "," << me.D_err;
+      else
+        csv << ",";
       csv << ",";
       if (std::isfinite(a.jackknife_err[ci][m])) csv << a.jackknife_err[ci][m];
       csv << "," << (me.usable ? 1 : 0) << ",\"" << reasons << "\"\n";
     }
-    json curve{{"x", k.x},           {"t", k.t},         {"H", k.H_curve.y},   {"H_err", k.H_curve.err},
-               {"mu", k.mu.y},       {"mu_err", k.mu.err}, {"mu_top", k.mu_top.y}, {"mu_top_err", k.mu_top.err},
-               {"mu_bottom", k.mu_bottom.y}, {"mu_bottom_err", k.mu_bottom.err}, {"v", k.v.y}, {"v_err", k.v.err}};
-    cases.push_back(json{{"group", k.group},       {"V1", k.V1},
-                         {"V2", k.V2},             {"P", k.P},
-                         {"L", k.L},               {"H_target", k.H_target},
-                         {"H", k.H},               {"H_err", k.H_err},
-                         {"mu_before", k.mu_before}, {"mu_before_err", k.mu_before_err},
-                         {"layers", k.layers},     {"origins", k.origins},
-                         {"excluded", k.excluded}, {"failures", c.failures},
-                         {"mu_x_min", c.mu_x_min}, {"measures", measures},
-                         {"fits", json{{"H1", mode_fit_json(c.H1)}, {"H2", mode_fit_json(c.H2)}, {"mu1", mode_fit_json(c.mu1)},
-                                       {"mu2", mode_fit_json(c.mu2)}, {"v1", mode_fit_json(c.v1)},
-                                       {"H_half", half_json(c.H_half)}, {"mu_half", half_json(c.mu_half)},
+    json curve{{"x", k.x},
+               {"t", k.t},
+               {"H", k.H_curve.y},
+               {"H_err", k.H_curve.err},
+               {"mu", k.mu.y},
+               {"mu_err", k.mu.err},
+               {"mu_top", k.mu_top.y},
+               {"mu_top_err", k.mu_top.err},
+               {"mu_bottom", k.mu_bottom.y},
+               {"mu_bottom_err", k.mu_bottom.err},
+               {"v", k.v.y},
+               {"v_err", k.v.err}};
+    cases.push_back(json{{"group", k.group},
+                         {"V1", k.V1},
+                         {"V2", k.V2},
+                         {"P", k.P},
+                         {"L", k.L},
+                         {"H_target", k.H_target},
+                         {"H", k.H},
+                         {"H_err", k.H_err},
+                         {"mu_before", k.mu_before},
+                         {"mu_before_err", k.mu_before_err},
+                         {"layers", k.layers},
+                         {"origins", k.origins},
+                         {"excluded", k.excluded},
+                         {"failures", c.failures},
+                         {"mu_x_min", c.mu_x_min},
+                         {"measures", measures},
+                         {"fits", json{{"H1", mode_fit_json(c.H1)},
+                                       {"H2", mode_fit_json(c.H2)},
+                                       {"mu1", mode_fit_json(c.mu1)},
+                                       {"mu2", mode_fit_json(c.mu2)},
+                                       {"v1", mode_fit_json(c.v1)},
+                                       {"H_half", half_json(c.H_half)},
+                                       {"mu_half", half_json(c.mu_half)},
                                        {"v_half", half_json(c.v_half)}}},
                          {"curve", curve}});
   }
@@ -143,23 +182,34 @@ void write_scaling(const experiments::CampaignAnalysis& a, json& scaling, std::s
   for (const auto& s : a.scaling) {
     json points = json::array();
     for (std::size_t i = 0; i < s.points.size(); ++i)
-      points.push_back(json{{"case", s.point_cases[i]}, {"V2", s.points[i].V2}, {"P", s.points[i].P},
-                            {"H", s.points[i].H}, {"D", s.points[i].D}, {"D_err", s.points[i].D_err}});
+      points.push_back(json{{"case", s.point_cases[i]},
+                            {"V2", s.points[i].V2},
+                            {"P", s.points[i].P},
+                            {"H", s.points[i].H},
+                            {"D", s.points[i].D},
+                            {"D_err", s.points[i].D_err}});
     json entry{{"points", points}, {"excluded", s.excluded}, {"failures", s.failures}, {"notes", s.notes}};
     std::vector<std::string> joint_names{"ln_C"};
     if (s.joint) {
       for (const char* n : {"a", "b", "h"})
-        if ((n[0] == 'a' && s.joint->a) || (n[0] == 'b' && s.joint->b) || (n[0] == 'h' && s.joint->h)) joint_names.push_back(n);
-      entry["joint"] = json{{"C", s.joint->C}, {"C_err", s.joint->C_err}, {"a", estimate(s.joint->a)},
-                            {"b", estimate(s.joint->b)}, {"h", estimate(s.joint->h)}, {"chi2", s.joint->chi2},
-                            {"dof", s.joint->dof}, {"p_value", s.joint->p_value}, {"notes", s.joint->notes},
-                            {"jackknife_err", jackknife_json(s.joint_jackknife, joint_names)}};
+        if ((n[0] == 'a' && s.joint->a) || (n[0] == 'b' && s.joint->b) || (n[0] == 'h' && s.joint->h))
+          joint_names.push_back(n);
+      entry["joint"] = json{{"C", s.joint->C},           {"C_err", s.joint->C_err},
+                            {"a", estimate(s.joint->a)}, {"b", estimate(s.joint->b)},
+                            {"h", estimate(s.joint->h)}, {"chi2", s.joint->chi2},
+                            {"dof", s.joint->dof},       {"p_value", s.joint->p_value},
+                            {"notes", s.joint->notes},   {"jackknife_err", jackknife_json(s.joint_jackknife, joint_names)}};
     }
     if (s.hypotheses) {
       const auto& h = *s.hypotheses;
-      entry["hypotheses"] = json{{"A", hypothesis_json(h.A)}, {"B", hypothesis_json(h.B)}, {"mixed", hypothesis_json(h.mixed)},
-                                 {"F_vs_A", h.F_vs_A}, {"p_F_vs_A", h.p_F_vs_A}, {"F_vs_B", h.F_vs_B},
-                                 {"p_F_vs_B", h.p_F_vs_B}, {"verdict", analysis::verdict_name(h.verdict)},
+      entry["hypotheses"] = json{{"A", hypothesis_json(h.A)},
+                                 {"B", hypothesis_json(h.B)},
+                                 {"mixed", hypothesis_json(h.mixed)},
+                                 {"F_vs_A", h.F_vs_A},
+                                 {"p_F_vs_A", h.p_F_vs_A},
+                                 {"F_vs_B", h.F_vs_B},
+                                 {"p_F_vs_B", h.p_F_vs_B},
+                                 {"verdict", analysis::verdict_name(h.verdict)},
                                  {"explanation", h.explanation},
                                  {"jackknife_err", jackknife_json(s.hypotheses_jackknife, hn)}};
     }
@@ -224,7 +274,8 @@ LayerFitTables layer_fit_tables(const std::vector<experiments::LayerGroup>& grou
     steady_json.push_back(json{{"I", p.I}, {"mu", p.mu}, {"mu_err", p.mu_err}, {"source", p.source}});
     points.push_back({p.I, p.mu, p.mu_err});
   }
-  t.params = json{{"source", source.source}, {"git_revision", gouge::git_revision}, {source.provenance_key, source.provenance}};
+  t.params = json{
+      {"source", source.source}, {"git_revision", gouge::git_revision}, {source.provenance_key, source.provenance}};
   t.params["relaxation"] = relaxation_json(a, source.observable);
   const analysis::SteadyPowerOutcome power = analysis::fit_steady_power(points);
   if (const auto& f = power.fit) {
@@ -239,8 +290,9 @@ LayerFitTables layer_fit_tables(const std::vector<experiments::LayerGroup>& grou
   return t;
 }
 
-std::string write_layer_fit(const std::vector<experiments::LayerGroup>& groups, const experiments::CaseAnalysisOptions& options,
-                            const LayerFitSource& source, const fs::path& dir, const fs::path& out) {
+std::string write_layer_fit(const std::vector<experiments::LayerGroup>& groups,
+                            const experiments::CaseAnalysisOptions& options, const LayerFitSource& source,
+                            const fs::path& dir, const fs::path& out) {
   const experiments::CampaignAnalysis a = experiments::analyse_campaign(groups, options);
   const LayerFitTables t = layer_fit_tables(groups, a, source);
   atomic_write(dir / "analysis.json", t.analysis.dump(1) + "\n");
@@ -259,16 +311,17 @@ std::string fit_campaign_dir(const fs::path& dir, const fs::path& out, const fs:
   make_output_dir(tables, "--tables");
   json provenance = json::object();
   const std::vector<experiments::LayerGroup> groups = read_campaign_layers(dir, provenance);
-  return write_layer_fit(groups, experiments::CaseAnalysisOptions{},
-                         {"gouge fit " + dir.string(), "campaign", provenance,
-                          "mu (mean of the two walls), fitted past max(0.05 d, 2 D_v)"},
-                         tables, out.empty() ? dir / "params.json" : out);
+  return write_layer_fit(
+      groups, experiments::CaseAnalysisOptions{},
+      {"gouge fit " + dir.string(), "campaign", provenance, "mu (mean of the two walls), fitted past max(0.05 d, 2 D_v)"},
+      tables, out.empty() ? dir / "params.json" : out);
 }
 
 std::vector<experiments::LayerGroup> read_origins_layers(const fs::path& dir, json& list) {
   const fs::path cases = dir / "cases";
   if (!fs::is_directory(cases))
-    throw InputError("'" + dir.string() + "' has no cases/ folder: --origins-as-layers reads a `gouge dem sweep` "
+    throw InputError("'" + dir.string() +
+                     "' has no cases/ folder: --origins-as-layers reads a `gouge dem sweep` "
                      "directory whose cases were run with step.branch = true");
   std::vector<fs::path> case_dirs;
   for (const auto& e : fs::directory_iterator(cases))
@@ -301,7 +354,9 @@ std::vector<experiments::LayerGroup> read_origins_layers(const fs::path& dir, js
     } catch (const dem::InvalidParameter& e) {
       throw with_context("case '" + run.name + "': ", e);
     }
-    list.push_back(json{{"case", run.name}, {"overrides", overrides}, {"origins", run.records.size()},
+    list.push_back(json{{"case", run.name},
+                        {"overrides", overrides},
+                        {"origins", run.records.size()},
                         {"run_git_revision", records.value("git_revision", request.value("git_revision", ""))}});
   }
   return groups;
@@ -309,8 +364,9 @@ std::vector<experiments::LayerGroup> read_origins_layers(const fs::path& dir, js
 
 std::string fit_origins_dir(const fs::path& dir, const fs::path& out) {
   if (out.empty())
-    throw InputError("--origins-as-layers needs --out DIR: the directory for analysis.json, cases.csv, scaling.csv and "
-                     "params.json");
+    throw InputError(
+        "--origins-as-layers needs --out DIR: the directory for analysis.json, cases.csv, scaling.csv and "
+        "params.json");
   json list;
   const std::vector<experiments::LayerGroup> groups = read_origins_layers(dir, list);
   make_output_dir(out, "--out");

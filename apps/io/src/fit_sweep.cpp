@@ -44,8 +44,14 @@ json group_json(const analysis::ExponentFit& e, const char* key1, const char* ke
   json detail = json::array();
   for (const analysis::GroupExponent& g : e.groups) {
     if (g.fit)
-      detail.push_back({{key1, g.key1}, {key2, g.key2}, {"exponent", g.fit->a}, {"exponent_err", number_or_null(g.exponent_err)},
-                        {"prefactor", g.fit->A}, {"points", g.points}, {"chi2", g.fit->quality.chi2}, {"dof", g.fit->quality.dof}});
+      detail.push_back({{key1, g.key1},
+                        {key2, g.key2},
+                        {"exponent", g.fit->a},
+                        {"exponent_err", number_or_null(g.exponent_err)},
+                        {"prefactor", g.fit->A},
+                        {"points", g.points},
+                        {"chi2", g.fit->quality.chi2},
+                        {"dof", g.fit->quality.dof}});
     else
       detail.push_back({{key1, g.key1}, {key2, g.key2}, {"error", g.error}});
   }
@@ -71,7 +77,8 @@ json scaling_json(const analysis::SweepScaling& f) {
     p["c"] = f.c.fit->A;
     p["c_err"] = number_or_null(f.c.fit->A_err);
     p["c_err_scaled"] = number_or_null(f.c.fit->A_err * f.c.scale);
-    p["c_fit"] = {{"chi2", f.c.fit->quality.chi2}, {"dof", f.c.fit->quality.dof}, {"weighted", f.c.weighted}, {"points", f.c.points}};
+    p["c_fit"] = {
+        {"chi2", f.c.fit->quality.chi2}, {"dof", f.c.fit->quality.dof}, {"weighted", f.c.weighted}, {"points", f.c.points}};
   } else {
     p["c"] = p["c_err"] = p["c_err_scaled"] = nullptr;
     p["c_fit"] = {{"error", f.c.error}};
@@ -100,8 +107,14 @@ json steady_law_json(const analysis::SteadyLawFit& f, json& params, std::vector<
   }
   if (const auto flag = analysis::steady_law_flag(f)) flags.push_back(*flag);
   if (f.midi)
-    return {{"mu_1", f.midi->mu_1}, {"mu_1_err", f.midi->mu_1_err}, {"mu_2", f.midi->mu_2},     {"mu_2_err", f.midi->mu_2_err},
-            {"I0", f.midi->I0},     {"I0_err", f.midi->I0_err},     {"chi2", f.midi->quality.chi2}, {"dof", f.midi->quality.dof},
+    return {{"mu_1", f.midi->mu_1},
+            {"mu_1_err", f.midi->mu_1_err},
+            {"mu_2", f.midi->mu_2},
+            {"mu_2_err", f.midi->mu_2_err},
+            {"I0", f.midi->I0},
+            {"I0_err", f.midi->I0_err},
+            {"chi2", f.midi->quality.chi2},
+            {"dof", f.midi->quality.dof},
             {"weighted", f.weighted}};
   return {{"error", f.midi_error}};
 }
@@ -116,7 +129,9 @@ json flags_json(const std::vector<analysis::FitFlag>& flags) {
 
 const std::vector<TauSource>& tau_sources() {
   static const std::vector<TauSource> sources{
-      {"mu_peak", "Dc_mu_peak", "tau_peak", "mu relaxing from its peak after the switch (single exponential, paper eq. 1, the elastic rise before the peak excluded)"},
+      {"mu_peak", "Dc_mu_peak", "tau_peak",
+       "mu relaxing from its peak after the switch (single exponential, paper eq. 1, the elastic rise before the peak "
+       "excluded)"},
       {"mu_slow", "Dc_mu_slow", "tau_slow", "the slower of two relaxations fitted to mu from its peak on"},
       {"H", "Dc_H", "tau_H", "the relaxation of the layer thickness H (single exponential, paper eq. 2)"},
       {"mu", "Dc_mu", "tau", "a single exponential fitted to mu (paper eq. 1), fast drop included"}};
@@ -125,15 +140,17 @@ const std::vector<TauSource>& tau_sources() {
 
 void require_source_columns(const SweepTable& t, const TauSource& src, const fs::path& file) {
   if (const auto m = missing_columns(t, state_columns); !m.empty())
-    throw InputError("'" + file.string() + "' has no column '" + m.front() + "' (every fit needs " + joined(state_columns, ", ") + ")");
+    throw InputError("'" + file.string() + "' has no column '" + m.front() + "' (every fit needs " +
+                     joined(state_columns, ", ") + ")");
   const auto m = missing_columns(t, src.columns());
   if (m.empty()) return;
   std::vector<std::string> usable;
   for (const TauSource& s : tau_sources())
     if (missing_columns(t, s.columns()).empty()) usable.push_back(s.name);
-  throw InputError("--tau " + src.name + " needs the column '" + m.front() + "' (" + src.meaning + "), which '" + file.string() +
-                   "' lacks: " + (usable.empty() ? "no --tau source works with this table"
-                                                 : "--tau " + joined(usable, " or --tau ") + " works with this table"));
+  throw InputError("--tau " + src.name + " needs the column '" + m.front() + "' (" + src.meaning + "), which '" +
+                   file.string() + "' lacks: " +
+                   (usable.empty() ? "no --tau source works with this table"
+                                   : "--tau " + joined(usable, " or --tau ") + " works with this table"));
 }
 
 SweepFit fit_sweep_dir(const SweepFitRequest& o) {
@@ -144,7 +161,8 @@ SweepFit fit_sweep_dir(const SweepFitRequest& o) {
     throw InputError("--errors '" + o.errors + "' is not allowed (allowed: auto, fit, jackknife)");
   const auto& sources = tau_sources();
   const auto src_it = std::find_if(sources.begin(), sources.end(), [&](const TauSource& t) { return t.name == o.tau; });
-  if (src_it == sources.end()) throw InputError("--tau '" + o.tau + "' is not a tau source (allowed: mu_peak, mu_slow, H, mu)");
+  if (src_it == sources.end())
+    throw InputError("--tau '" + o.tau + "' is not a tau source (allowed: mu_peak, mu_slow, H, mu)");
   const fs::path& dir = o.dir;
   const fs::path table_file = dir / "sweep.csv";
   const SweepTable table = read_sweep_table(table_file);
@@ -153,10 +171,12 @@ SweepFit fit_sweep_dir(const SweepFitRequest& o) {
   require_source_columns(table, *src_it, table_file);
   SweepFit out;
   json& params = out.params;
-  const bool all_jk = std::all_of(rows.begin(), rows.end(), [](const SweepRow& r) { return std::isfinite(r.at("jk_Dc_H_err")); });
+  const bool all_jk = std::all_of(rows.begin(), rows.end(),
+                                  [](const SweepRow& r) { return std::isfinite(r.at("jk_Dc_H_err")); });
   if (o.errors == "jackknife" && !all_jk)
-    throw InputError("--errors 'jackknife': some cases of '" + table_file.string() +
-                     "' have no jackknife errors (jk_Dc_H_err; refit them with `gouge dem step --refit` and --collect again)");
+    throw InputError(
+        "--errors 'jackknife': some cases of '" + table_file.string() +
+        "' have no jackknife errors (jk_Dc_H_err; refit them with `gouge dem step --refit` and --collect again)");
   const bool jackknife = o.errors == "jackknife" || (o.errors == "auto" && all_jk);
   json missing = json::object();
   // One source's relaxation of a row, with the jackknife's D_c error where it weights the fits (NaN where a
@@ -188,8 +208,8 @@ SweepFit fit_sweep_dir(const SweepFitRequest& o) {
     by_source[src.name] = p;
   }
   const json& chosen = by_source[src_it->name];
-  for (const char* k : {"a", "a_err", "b", "b_err", "h", "h_err", "c", "c_err", "a_err_scaled", "b_err_scaled", "h_err_scaled",
-                        "c_err_scaled", "a_groups", "b_groups", "h_groups", "c_fit"})
+  for (const char* k : {"a", "a_err", "b", "b_err", "h", "h_err", "c", "c_err", "a_err_scaled", "b_err_scaled",
+                        "h_err_scaled", "c_err_scaled", "a_groups", "b_groups", "h_groups", "c_fit"})
     params[k] = chosen[k];
   params["tau_source"] = src_it->name;
   params["tau_source_meaning"] = src_it->meaning;
@@ -241,7 +261,8 @@ SweepFit fit_sweep_dir(const SweepFitRequest& o) {
     const fs::path fit_json = dir / "cases" / r.id / "fit.json";
     if (fs::exists(fit_json)) {
       const json j = read_json_for(fit_json, "case '" + r.id + "'");
-      for (const char* k : {"scene_file", "overrides", "seed", "git_revision", "gouge_version", "realizations", "wall_seconds"})
+      for (const char* k :
+           {"scene_file", "overrides", "seed", "git_revision", "gouge_version", "realizations", "wall_seconds"})
         if (j.contains(k)) run[k] = j[k];
     }
     runs.push_back(run);
@@ -249,19 +270,25 @@ SweepFit fit_sweep_dir(const SweepFitRequest& o) {
   const std::time_t now = std::time(nullptr);
   char date[32];
   std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-  params["provenance"] = {{"sweep_table", table_file.string()}, {"runs", runs}, {"steady_runs", steady_runs}, {"date", date},
-                          {"git_revision", gouge::git_revision}, {"gouge_version", gouge::version},
+  params["provenance"] = {{"sweep_table", table_file.string()},
+                          {"runs", runs},
+                          {"steady_runs", steady_runs},
+                          {"date", date},
+                          {"git_revision", gouge::git_revision},
+                          {"gouge_version", gouge::version},
                           {"units", "DEM units d = k = m = 1 (c uses d = m = 1)"}};
   params["flags"] = flags_json(out.flags);
   return out;
 }
 
 std::string sweep_fit_summary(const json& params, const fs::path& out) {
-  const auto show = [&](const char* k) { return params[k].is_null() ? std::string("n/a") : std::to_string(params[k].get<double>()); };
-  return "c = " + show("c") + " +- " + show("c_err") + " (c_H = " + show("c_H") + " +- " + show("c_H_err") + "), a = " + show("a") +
-         " +- " + show("a_err") + ", b = " + show("b") + " +- " + show("b_err") + ", h = " + show("h") + " +- " + show("h_err") +
-         ", mu0 = " + show("mu0") + ", s = " + show("s") + ", phi = " + show("phi") + " (tau from " +
-         params["tau_source"].get<std::string>() + ") -> " + out.string();
+  const auto show = [&](const char* k) {
+    return params[k].is_null() ? std::string("n/a") : std::to_string(params[k].get<double>());
+  };
+  return "c = " + show("c") + " +- " + show("c_err") + " (c_H = " + show("c_H") + " +- " + show("c_H_err") +
+         "), a = " + show("a") + " +- " + show("a_err") + ", b = " + show("b") + " +- " + show("b_err") +
+         ", h = " + show("h") + " +- " + show("h_err") + ", mu0 = " + show("mu0") + ", s = " + show("s") +
+         ", phi = " + show("phi") + " (tau from " + params["tau_source"].get<std::string>() + ") -> " + out.string();
 }
 
 void write_params(const fs::path& out, const json& params) {

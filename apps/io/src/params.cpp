@@ -76,8 +76,8 @@ ParamsLaw parse_params_law(const std::string& text, const std::string& file, boo
                      std::string("a JSON file (") + e.what() + ")");
   }
   if (!p.is_object())
-    throw InputError("--params '" + file + "' is not a JSON object (a params.json of the DEM analysis)", "params",
-                     p.dump(), "a JSON object (a params.json of the DEM analysis)");
+    throw InputError("--params '" + file + "' is not a JSON object (a params.json of the DEM analysis)", "params", p.dump(),
+                     "a JSON object (a params.json of the DEM analysis)");
   const Reader r(file);
 
   ParamsLaw out;
@@ -88,7 +88,8 @@ ParamsLaw parse_params_law(const std::string& text, const std::string& file, boo
   if (p.contains("relaxation")) {
     const auto& rel = p["relaxation"];
     const std::string rel_allowed = "{\"model\": ..., \"c\" or \"k\", \"why\": ...}";
-    if (!rel.is_object()) r.bad("relaxation", "= " + rel.dump() + " is not an object: allowed " + rel_allowed, rel.dump(), rel_allowed);
+    if (!rel.is_object())
+      r.bad("relaxation", "= " + rel.dump() + " is not an object: allowed " + rel_allowed, rel.dump(), rel_allowed);
     const std::string models = "\"time-controlled\", \"slip-controlled\", \"mixed\"", allowed = "allowed " + models;
     const bool absent = !rel.contains("model") || rel["model"].is_null();
     if (absent && require_model) r.bad("relaxation.model", "is missing: " + allowed, "missing", models);
@@ -116,8 +117,9 @@ ParamsLaw parse_params_law(const std::string& text, const std::string& file, boo
     }
   } else {
     model = "time-controlled";
-    why = "the file has no \"relaxation\" object (the legacy schema): its top-level c is the time-controlled, "
-          "length-free law";
+    why =
+        "the file has no \"relaxation\" object (the legacy schema): its top-level c is the time-controlled, "
+        "length-free law";
     c = r.number(p, "", "c", true, "tau = c (H/d) sqrt(m/(P d)), eq. 6");
     out.source["schema"] = "legacy";
     out.source["c"] = c;
@@ -129,12 +131,14 @@ ParamsLaw parse_params_law(const std::string& text, const std::string& file, boo
   for (const char* e : {"mu0_err", "s_err", "phi_err"}) out.source[e] = r.error(p, "", e);
   if (p.contains("power_fit") && p["power_fit"].is_object() && p["power_fit"].contains("well_determined") &&
       p["power_fit"]["well_determined"] == false)
-    throw InputError("--params '" + file + "': the mu_ss(I) power-law fit is not well determined (power_fit.well_determined "
-                     "= false: mu0 = " + shortest(mu0) + ", s = " + shortest(s) + ", phi = " + shortest(phi) +
-                     "); give friction.* in the scene instead",
+    throw InputError("--params '" + file +
+                         "': the mu_ss(I) power-law fit is not well determined (power_fit.well_determined "
+                         "= false: mu0 = " +
+                         shortest(mu0) + ", s = " + shortest(s) + ", phi = " + shortest(phi) +
+                         "); give friction.* in the scene instead",
                      "power_fit.well_determined", "false",
-                     "true: the mu_ss(I) power-law fit (mu0 = " + general(mu0) + ", s = " + general(s) + ", phi = " +
-                         general(phi) + ") is not well determined; give the steady law yourself");
+                     "true: the mu_ss(I) power-law fit (mu0 = " + general(mu0) + ", s = " + general(s) +
+                         ", phi = " + general(phi) + ") is not well determined; give the steady law yourself");
   out.source["model"] = model;
   out.source["why"] = why;
   out.source.update({{"mu0", mu0}, {"s", s}, {"phi", phi}});

@@ -32,8 +32,12 @@ experiments::ShearRunOptions shear_run_options(const DemRunSpec& spec, std::int6
 
 json shear_run_info(const std::string& scene, const std::vector<std::string>& overrides, int threads,
                     std::int64_t checkpoint_every, bool has_scene_text) {
-  return {{"scene_file", scene},          {"overrides", overrides},         {"threads", threads},
-          {"checkpoint_every", checkpoint_every}, {"gouge_version", gouge::version}, {"git_revision", gouge::git_revision},
+  return {{"scene_file", scene},
+          {"overrides", overrides},
+          {"threads", threads},
+          {"checkpoint_every", checkpoint_every},
+          {"gouge_version", gouge::version},
+          {"git_revision", gouge::git_revision},
           {"has_scene_text", has_scene_text}};
 }
 
@@ -41,7 +45,8 @@ void check_shear_out(const fs::path& dir, bool overwrite) {
   if (fs::exists(dir / "run.json") && !overwrite)
     throw InputError("output directory '" + dir.string() +
                      "' already holds a dem run: continue it with --resume, pass --overwrite, or choose another --out");
-  if (fs::exists(dir) && !fs::is_directory(dir)) throw InputError("--out '" + dir.string() + "' exists and is not a directory");
+  if (fs::exists(dir) && !fs::is_directory(dir))
+    throw InputError("--out '" + dir.string() + "' exists and is not a directory");
 }
 
 void start_shear_dir(const fs::path& dir, const std::optional<fs::path>& scene_file, const json& info) {
@@ -102,7 +107,8 @@ std::optional<experiments::ShearCheckpoint> read_shear_checkpoint(const fs::path
     throw InputError("--resume refused: '" + file.string() + "' cannot be used: " + e.what());
   }
   if (scene_json(ck->sim.scene()) != scene_json(scene))
-    throw InputError("--resume '" + dir.string() + "': the scene in scene.toml + run.json differs from the checkpoint's "
+    throw InputError("--resume '" + dir.string() +
+                     "': the scene in scene.toml + run.json differs from the checkpoint's "
                      "(edited since the run started?); restore it or start a new run");
   return ck;
 }

@@ -19,7 +19,8 @@ namespace {
 
 // The units of a summary's numbers: the spring-block's (single slips, cycles) and the scene's (quasi-static).
 constexpr const char* units_note = "dimensionless: time s = Omega t, length in N/(M Omega^2), v in N/(M Omega)";
-constexpr const char* scene_units_note = "the scene's: time, length (D_c, slip), velocity = length/time, slider.k in 1/length";
+constexpr const char* scene_units_note =
+    "the scene's: time, length (D_c, slip), velocity = length/time, slider.k in 1/length";
 
 // One CSV row of numbers as shortest round-trip decimals (without its line end).
 std::ostream& row(std::ostream& os, std::initializer_list<double> values) {
@@ -51,8 +52,9 @@ sl::AnyBlock block_of(const SliderScene& sc) { return {sc.law, sc.mu_s, sc.kappa
 sl::AnyRateStateBlock rate_state_block_of(const SliderScene& sc) {
   const auto evolution = fr::make_state_evolution(sc.evolution);
   if (!evolution)
-    throw InputError("key 'friction.evolution' = \"" + sc.evolution + "\" is not a rate-and-state law: allowed \"aging\", \"slip\"",
-                     "friction.evolution", "\"" + sc.evolution + "\"", "\"aging\", \"slip\"");
+    throw InputError(
+        "key 'friction.evolution' = \"" + sc.evolution + "\" is not a rate-and-state law: allowed \"aging\", \"slip\"",
+        "friction.evolution", "\"" + sc.evolution + "\"", "\"aging\", \"slip\"");
   return {sc.rs, sc.mu_s, sc.v_init, *evolution};
 }
 
@@ -61,16 +63,17 @@ std::size_t samples_per_event(const SliderScene& sc) {
 }
 
 std::string at_rest_text(const SliderScene& sc) {
-  return sc.rate_state        ? "mu_ss(v_init), the steady friction at the creep speed"
-         : sc.v_init == 0.0   ? "mu_ss(0), the friction at rest"
-                              : "mu_ss(kappa v_init), the steady friction at the start speed";
+  return sc.rate_state      ? "mu_ss(v_init), the steady friction at the creep speed"
+         : sc.v_init == 0.0 ? "mu_ss(0), the friction at rest"
+                            : "mu_ss(kappa v_init), the steady friction at the start speed";
 }
 
 json law_source_of(const SliderScene& sc, const json& params_source) {
   if (sc.preset.empty()) return params_source;
   return {{"preset", sc.preset},
-          {"why", "friction.preset = \"paper\": Hatano 2009, the length-free law (eq. 8) with c = 1.0 (eq. 6, "
-                  "Fig. 3a) and Fig. 4's mu_ss = 0.3 + 0.2 I^0.3 (eq. 14)"}};
+          {"why",
+           "friction.preset = \"paper\": Hatano 2009, the length-free law (eq. 8) with c = 1.0 (eq. 6, "
+           "Fig. 3a) and Fig. 4's mu_ss = 0.3 + 0.2 I^0.3 (eq. 14)"}};
 }
 
 void write_single(const std::filesystem::path& dir, const SliderScene& sc, const sl::Result& r,
@@ -92,10 +95,16 @@ void write_single(const std::filesystem::path& dir, const SliderScene& sc, const
     if (!sc.rate_state) {
       add_law(j, sc);
     } else {
-      j["law"] = {{"name", sc.evolution}, {"a", sc.rs.a}, {"b", sc.rs.b}, {"D_c", sc.rs.D_c}, {"V_star", sc.rs.V_star},
-                  {"mu_star", sc.rs.mu_star}, {"v_init", sc.v_init},
-                  {"form", "mu = a asinh(v/(2 V*) exp((mu* + b ln(V* theta/D_c))/a)); start: creep at v_init with "
-                           "mu = mu_s; stop: v falls through v_init"}};
+      j["law"] = {{"name", sc.evolution},
+                  {"a", sc.rs.a},
+                  {"b", sc.rs.b},
+                  {"D_c", sc.rs.D_c},
+                  {"V_star", sc.rs.V_star},
+                  {"mu_star", sc.rs.mu_star},
+                  {"v_init", sc.v_init},
+                  {"form",
+                   "mu = a asinh(v/(2 V*) exp((mu* + b ln(V* theta/D_c))/a)); start: creep at v_init with "
+                   "mu = mu_s; stop: v falls through v_init"}};
       j["C"] = nullptr;
       j["kappa"] = nullptr;
     }
@@ -160,10 +169,19 @@ void write_quasi_static(const std::filesystem::path& dir, const SliderScene& sc,
   }
   if (sc.summary) {
     const auto& last = r.samples.back();
-    json j{{"mode", "quasi-static"}, {"evolution", sc.evolution}, {"status", "done"},
-           {"t_end", last.t}, {"mu_end", last.mu}, {"v_end", last.v}, {"slip", last.slip},
-           {"steps", r.steps}, {"failed_steps", r.failed_steps}, {"rhs_evals", r.rhs_evals},
-           {"restarts", r.restarts}, {"wall_seconds", r.wall_seconds}, {"samples", r.samples.size()}};
+    json j{{"mode", "quasi-static"},
+           {"evolution", sc.evolution},
+           {"status", "done"},
+           {"t_end", last.t},
+           {"mu_end", last.mu},
+           {"v_end", last.v},
+           {"slip", last.slip},
+           {"steps", r.steps},
+           {"failed_steps", r.failed_steps},
+           {"rhs_evals", r.rhs_evals},
+           {"restarts", r.restarts},
+           {"wall_seconds", r.wall_seconds},
+           {"samples", r.samples.size()}};
     double mu_max = r.samples[0].mu, mu_min = r.samples[0].mu, v_max = r.samples[0].v;
     for (const auto& s : r.samples) {
       mu_max = std::max(mu_max, s.mu);
@@ -198,9 +216,11 @@ std::vector<sl::ScanAxis> read_scan_axes(const std::vector<std::string>& grid, c
     }
     if (!seen.insert(a.key).second) throw InputError("--grid key '" + a.key + "' is given twice: give one --grid per key");
     for (const auto& s : sets)
-      if (s.rfind(a.key + "=", 0) == 0) throw InputError("key '" + a.key + "' is given both by --grid and by --set: keep one");
+      if (s.rfind(a.key + "=", 0) == 0)
+        throw InputError("key '" + a.key + "' is given both by --grid and by --set: keep one");
     if (a.key.rfind("solver.", 0) == 0 || a.key.rfind("output.", 0) == 0 || a.key == "slider.mode")
-      throw InputError("--grid key '" + a.key + "' cannot be scanned: a scan keeps one method, one set of tolerances "
+      throw InputError("--grid key '" + a.key +
+                       "' cannot be scanned: a scan keeps one method, one set of tolerances "
                        "and one mode for every solve (one integrator); scan the block's and the law's keys");
     axes.push_back(std::move(a));
   }
@@ -215,7 +235,8 @@ ScanScenes read_scan_scenes(const SliderInputs& inputs, const std::vector<sl::Sc
   } catch (const sl::InvalidParameter& e) {
     throw from_invalid(e);
   }
-  if (s.points.size() > 10'000'000) throw InputError("the grid has " + std::to_string(s.points.size()) + " points: allowed <= 1e7");
+  if (s.points.size() > 10'000'000)
+    throw InputError("the grid has " + std::to_string(s.points.size()) + " points: allowed <= 1e7");
   s.blocks.reserve(s.points.size());
   for (std::size_t i = 0; i < s.points.size(); ++i) {
     std::vector<std::string> sets;
@@ -224,8 +245,9 @@ ScanScenes read_scan_scenes(const SliderInputs& inputs, const std::vector<sl::Sc
     Config cfg = load_slider_config(inputs, sets, s.law_source, message);
     SliderScene sc = read_slider_scene(cfg);
     if (sc.mode != SliderScene::Mode::single || sc.rate_state)
-      throw InputError("gouge slider scan solves single slips of the laws of mu (slider.mode = \"single\", friction.evolution "
-                       "\"length-free\", \"slip-controlled\" or \"mixed\")");
+      throw InputError(
+          "gouge slider scan solves single slips of the laws of mu (slider.mode = \"single\", friction.evolution "
+          "\"length-free\", \"slip-controlled\" or \"mixed\")");
     s.blocks.push_back(block_of(sc));
     try {
       sl::validate(s.blocks.back(), sc.method);
@@ -259,8 +281,11 @@ void write_scan(const std::filesystem::path& dir, const std::vector<sl::ScanAxis
     std::replace(why.begin(), why.end(), '"', '\'');
     csv << ",\"" << why << "\"\n";
   }
-  json j{{"command", "gouge slider scan"}, {"solves", r.rows.size()}, {"failed", failed},
-         {"wall_seconds", r.wall_seconds}, {"solves_per_second", r.solves_per_second()},
+  json j{{"command", "gouge slider scan"},
+         {"solves", r.rows.size()},
+         {"failed", failed},
+         {"wall_seconds", r.wall_seconds},
+         {"solves_per_second", r.solves_per_second()},
          {"timing", "the solve loop alone, one integrator reinitialised per solve (scenes read before)"}};
   json grid = json::object();
   for (const auto& a : axes) grid[a.key] = a.values;

@@ -148,16 +148,23 @@ Physical read_block(Config& cfg) {
   ph.M = required(cfg, "block.M", kg, "block mass");
   const auto k = cfg.quantity("block.stiffness", stiff, Range::positive());
   const auto W = cfg.quantity("block.Omega", omega, Range::positive());
-  if (k && W) throw InputError("keys 'block.stiffness' and 'block.Omega' are both given: give one (Omega = sqrt(stiffness / M))");
+  if (k && W)
+    throw InputError("keys 'block.stiffness' and 'block.Omega' are both given: give one (Omega = sqrt(stiffness / M))");
   if (!k && !W)
-    throw InputError("key 'block.stiffness' (e.g. \"1e4 N/m\") or 'block.Omega' (e.g. \"70 rad/s\") is missing: a physical scene needs one");
+    throw InputError(
+        "key 'block.stiffness' (e.g. \"1e4 N/m\") or 'block.Omega' (e.g. \"70 rad/s\") is missing: a physical scene needs "
+        "one");
   ph.Omega = W ? *W : std::sqrt(*k / ph.M);
   ph.N = required(cfg, "block.N", newton, "normal load");
   ph.d = required(cfg, "layer.d", metre, "grain diameter");
   ph.m = required(cfg, "layer.m", grain_kg, "grain mass");
   ph.H = cfg.quantity("layer.H", metre, Range::positive());
-  ph.record = {{"M_kg", ph.M},   {"Omega_rad_per_s", ph.Omega}, {"stiffness_N_per_m", ph.M * ph.Omega * ph.Omega},
-               {"N_N", ph.N},    {"d_m", ph.d},                 {"m_kg", ph.m}};
+  ph.record = {{"M_kg", ph.M},
+               {"Omega_rad_per_s", ph.Omega},
+               {"stiffness_N_per_m", ph.M * ph.Omega * ph.Omega},
+               {"N_N", ph.N},
+               {"d_m", ph.d},
+               {"m_kg", ph.m}};
   if (ph.H) ph.record["H_m"] = *ph.H;
   return ph;
 }
@@ -316,12 +323,15 @@ std::vector<std::pair<double, double>> read_pairs(const std::string& key, const 
         throw std::invalid_argument("trailing text");
       out.emplace_back(t, v);
     } catch (const std::exception&) {
-      throw InputError("key '" + key + "' = \"" + text + "\" is not allowed: allowed \"t0:V0, t1:V1, ...\" (times and "
-                       "velocities as numbers; \"" + item + "\" is not)",
+      throw InputError("key '" + key + "' = \"" + text +
+                           "\" is not allowed: allowed \"t0:V0, t1:V1, ...\" (times and "
+                           "velocities as numbers; \"" +
+                           item + "\" is not)",
                        key, "\"" + text + "\"", "\"t0:V0, t1:V1, ...\" with numbers");
     }
   }
-  if (out.empty()) throw InputError("key '" + key + "' is empty: allowed \"t0:V0, t1:V1, ...\"", key, "\"\"", "\"t0:V0, t1:V1, ...\"");
+  if (out.empty())
+    throw InputError("key '" + key + "' is empty: allowed \"t0:V0, t1:V1, ...\"", key, "\"\"", "\"t0:V0, t1:V1, ...\"");
   return out;
 }
 
@@ -379,9 +389,10 @@ void read_quasi_static(Config& cfg, SliderScene& sc) {
     q.law = lf;
   } else {
     sl::RateStateLaw rs;
-    const std::vector<std::string> forms{std::string(fr::rate_state_form_names[0]), std::string(fr::rate_state_form_names[1])};
+    const std::vector<std::string> forms{std::string(fr::rate_state_form_names[0]),
+                                         std::string(fr::rate_state_form_names[1])};
     rs.form = cfg.choice("friction.form", "logarithmic", forms) == "logarithmic" ? fr::RateStateForm::logarithmic
-                                                                                  : fr::RateStateForm::regularized;
+                                                                                 : fr::RateStateForm::regularized;
     rs.a = cfg.number("friction.a", rs.a);
     rs.mu_star = cfg.number("friction.mu_star", rs.mu_star);
     rs.V_star = cfg.number("friction.V_star", rs.V_star);
@@ -393,7 +404,8 @@ void read_quasi_static(Config& cfg, SliderScene& sc) {
       s2.law = *fr::make_state_evolution(cfg.choice("friction.evolution2", sc.evolution, {"aging", "slip"}));
       const auto b2 = cfg.number("friction.b2");
       const auto D2 = cfg.number("friction.D_c2");
-      if (!b2 || !D2) throw InputError("keys 'friction.b2' and 'friction.D_c2' go together: a second state variable needs both");
+      if (!b2 || !D2)
+        throw InputError("keys 'friction.b2' and 'friction.D_c2' go together: a second state variable needs both");
       s2.b = *b2;
       s2.D_c = *D2;
       rs.states.push_back(s2);
@@ -444,8 +456,7 @@ SliderScene read_slider_scene(Config& cfg) {
     sc.v_init = cfg.number("slider.v_init", 1e-3);
   } else {
     for (const char* k : rate_state_only)
-      if (cfg.has(k))
-        throw InputError(std::string("key '") + k + "' needs friction.evolution = \"aging\" or \"slip\"");
+      if (cfg.has(k)) throw InputError(std::string("key '") + k + "' needs friction.evolution = \"aging\" or \"slip\"");
     const bool physical = cfg.has("block") || cfg.has("layer");
     Physical ph;
     if (physical) ph = read_block(cfg);
@@ -487,8 +498,9 @@ SliderScene read_slider_scene(Config& cfg) {
                      "\": the closed form (eqs. 11-12) needs friction.law = \"constant\"; use one of the numerical methods "
                      "(\"cvode-bdf\", \"cvode-adams\", \"gsl-rk8pd\", \"gsl-rkf45\", \"gsl-msbdf\")");
   if (cycles && sc.method == sl::Method::analytic)
-    throw InputError("key 'solver.method' = \"analytic\" is not allowed with slider.mode = \"cycles\": the closed form "
-                     "(eqs. 11-12) has no load-point drive; use a numerical method (\"cvode-bdf\", ...)");
+    throw InputError(
+        "key 'solver.method' = \"analytic\" is not allowed with slider.mode = \"cycles\": the closed form "
+        "(eqs. 11-12) has no load-point drive; use a numerical method (\"cvode-bdf\", ...)");
   read_tolerances(cfg, sc.tol, true);
   sc.trajectory = cfg.boolean("output.trajectory", true);
   sc.summary = cfg.boolean("output.summary", true);
@@ -498,7 +510,6 @@ SliderScene read_slider_scene(Config& cfg) {
   cfg.reject_unknown();
   return sc;
 }
-
 
 namespace {
 // A law as JSON: its name and each parameter of its table.
@@ -530,12 +541,16 @@ ParamsLaw params_law(const SliderInputs& o) {
   const Config sets = Config::load(std::nullopt, o.sets);
   for (const char* k : {"layer.c", "layer.k", "layer.D_c", "layer.tau", "friction.law", "friction.evolution",
                         "friction.preset", "friction.mu0", "friction.s", "friction.phi", "friction.D_c"}) {
-    if (scene.has(k)) throw InputError(std::string("key '") + k + "' is given both by the scene and by --params '" + o.params + "': keep one");
-    if (sets.has(k)) throw InputError(std::string("key '") + k + "' is given both by --set and by --params '" + o.params + "': keep one");
+    if (scene.has(k))
+      throw InputError(std::string("key '") + k + "' is given both by the scene and by --params '" + o.params +
+                       "': keep one");
+    if (sets.has(k))
+      throw InputError(std::string("key '") + k + "' is given both by --set and by --params '" + o.params + "': keep one");
   }
   if (!scene.has("block.M") || !scene.has("layer.H"))
-    throw InputError("--params needs a physical scene (block.M, block.N, block.stiffness or block.Omega, layer.H, layer.P, "
-                     "layer.d, layer.m): c and k enter through tau = c (H/d) sqrt(m/(P d)) and D_c = k H");
+    throw InputError(
+        "--params needs a physical scene (block.M, block.N, block.stiffness or block.Omega, layer.H, layer.P, "
+        "layer.d, layer.m): c and k enter through tau = c (H/d) sqrt(m/(P d)) and D_c = k H");
   return pl;
 }
 
@@ -569,7 +584,8 @@ void add_result(nlohmann::json& j, const sl::Result& r) {
   j["status"] = std::string(sl::status_name(r.status));
   for (const auto& f : sl::result_fields) {
     const double v = f.value(r);
-    if (f.name == "steps" || f.name == "failed_steps" || f.name == "rhs_evals" || f.name == "jac_evals" || f.name == "newton_iters")
+    if (f.name == "steps" || f.name == "failed_steps" || f.name == "rhs_evals" || f.name == "jac_evals" ||
+        f.name == "newton_iters")
       j[std::string(f.name)] = static_cast<long>(v);
     else
       j[std::string(f.name)] = v;

@@ -20,8 +20,14 @@ constexpr char step_magic[] = "GOUGE-DEM-STEP-CKPT-1\n";
 }  // namespace
 
 json step_record_json(const experiments::StepRecord& r) {
-  json j{{"x", r.x},           {"mu", r.mu},           {"H", r.H},          {"mu_before", r.mu_before},
-         {"H_before", r.H_before}, {"profile", r.profile}, {"wait_x", r.wait_x}, {"wait_mu", r.wait_mu},
+  json j{{"x", r.x},
+         {"mu", r.mu},
+         {"H", r.H},
+         {"mu_before", r.mu_before},
+         {"H_before", r.H_before},
+         {"profile", r.profile},
+         {"wait_x", r.wait_x},
+         {"wait_mu", r.wait_mu},
          {"wait_H", r.wait_H}};
   if (!r.mu_bottom.empty()) {  // optional keys: records without them (older runs, imports) stay valid
     j["mu_bottom"] = r.mu_bottom;
@@ -102,9 +108,15 @@ experiments::StepRunState load_step_checkpoint(const fs::path& dir, double& seco
 
 // One exponential with every parameter (y1, y2 named after the quantity: mu1, mu2 or v1, v2).
 json relaxation_json(const analysis::RelaxationFit& f, bool resolved, const std::string& name) {
-  return {{name + "1", f.y0},         {name + "1_err", f.y0_err}, {name + "2", f.y_inf},
-          {name + "2_err", f.y_inf_err}, {"D_c", f.D_c},         {"D_c_err", f.D_c_err},
-          {"chi2", f.quality.chi2},    {"dof", f.quality.dof},   {"r_squared", f.quality.r_squared},
+  return {{name + "1", f.y0},
+          {name + "1_err", f.y0_err},
+          {name + "2", f.y_inf},
+          {name + "2_err", f.y_inf_err},
+          {"D_c", f.D_c},
+          {"D_c_err", f.D_c_err},
+          {"chi2", f.quality.chi2},
+          {"dof", f.quality.dof},
+          {"r_squared", f.quality.r_squared},
           {"resolved", resolved}};
 }
 
@@ -114,10 +126,18 @@ json two_relaxation_json(const experiments::StepFit& f, const experiments::StepC
   if (!f.mu_two_ok) return nullptr;
   const auto& t = f.mu_two;
   const double x_end = c.x.empty() ? 0.0 : c.x.back();
-  return {{"mu2", t.y_inf},           {"mu2_err", t.y_inf_err},    {"A_fast", t.A_fast},
-          {"A_fast_err", t.A_fast_err}, {"D_fast", t.D_fast},       {"D_fast_err", t.D_fast_err},
-          {"A_slow", t.A_slow},         {"A_slow_err", t.A_slow_err}, {"D_slow", t.D_slow},
-          {"D_slow_err", t.D_slow_err}, {"chi2", t.quality.chi2},    {"dof", t.quality.dof},
+  return {{"mu2", t.y_inf},
+          {"mu2_err", t.y_inf_err},
+          {"A_fast", t.A_fast},
+          {"A_fast_err", t.A_fast_err},
+          {"D_fast", t.D_fast},
+          {"D_fast_err", t.D_fast_err},
+          {"A_slow", t.A_slow},
+          {"A_slow_err", t.A_slow_err},
+          {"D_slow", t.D_slow},
+          {"D_slow_err", t.D_slow_err},
+          {"chi2", t.quality.chi2},
+          {"dof", t.quality.dof},
           {"r_squared", t.quality.r_squared},
           {"fast_resolved", !c.x.empty() && experiments::fast_resolved(t, x_end)},
           {"slow_resolved", !c.x.empty() && experiments::slow_resolved(t, x_end)}};

@@ -129,12 +129,14 @@ void write_step_curves(OutputSet& out, const experiments::StepCurve& c, int prof
     auto& prof = out.open("profile.csv");
     prof << "x,z,vx_over_V2\n";
     for (std::size_t k = 0; k < c.profile.size(); ++k)
-      for (std::size_t b = 0; b < c.profile_z.size(); ++b) prof << c.x[k] << ',' << c.profile_z[b] << ',' << c.profile[k][b] << '\n';
+      for (std::size_t b = 0; b < c.profile_z.size(); ++b)
+        prof << c.x[k] << ',' << c.profile_z[b] << ',' << c.profile[k][b] << '\n';
   }
   auto& wait = out.open("wait.csv");
   wait << "x,mu,mu_err,H,H_err\n";
   for (std::size_t k = 0; k < c.wait_x.size(); ++k)
-    wait << c.wait_x[k] << ',' << c.wait_mu[k] << ',' << c.wait_mu_err[k] << ',' << c.wait_H[k] << ',' << c.wait_H_err[k] << '\n';
+    wait << c.wait_x[k] << ',' << c.wait_mu[k] << ',' << c.wait_mu_err[k] << ',' << c.wait_H[k] << ',' << c.wait_H_err[k]
+         << '\n';
 }
 
 std::string step_run_revision(const fs::path& dir, const std::string& flag) {
@@ -151,11 +153,23 @@ json step_fit_json(const experiments::StepCurve& curve, const experiments::StepA
   const auto quality = [](const analysis::FitQuality& q, bool resolved) {
     return json{{"chi2", q.chi2}, {"dof", q.dof}, {"r_squared", q.r_squared}, {"resolved", resolved}};
   };
-  json j{{"V1", options.V1}, {"V2", options.V2}, {"P", scene.P}, {"H", fit.H.y_inf}, {"tau_guess", fit.tau_guess},
-         {"mu_before", curve.mu_before}, {"H_before", curve.H_before}, {"wait_slip", sum.wait_slip}, {"I1", sum.I1},
-         {"I2", sum.I2}, {"realizations", curve.realizations}, {"x_peak", fit.x_peak}, {"mu_peak", fit.mu_peak.y0},
-         {"fit_mu", quality(fit.mu.quality, sum.mu_resolved)}, {"fit_H", quality(fit.H.quality, sum.H_resolved)},
-         {"fit_mu_two", two_relaxation_json(fit, curve)}, {"weighted", curve.realizations > 1}};
+  json j{{"V1", options.V1},
+         {"V2", options.V2},
+         {"P", scene.P},
+         {"H", fit.H.y_inf},
+         {"tau_guess", fit.tau_guess},
+         {"mu_before", curve.mu_before},
+         {"H_before", curve.H_before},
+         {"wait_slip", sum.wait_slip},
+         {"I1", sum.I1},
+         {"I2", sum.I2},
+         {"realizations", curve.realizations},
+         {"x_peak", fit.x_peak},
+         {"mu_peak", fit.mu_peak.y0},
+         {"fit_mu", quality(fit.mu.quality, sum.mu_resolved)},
+         {"fit_H", quality(fit.H.quality, sum.H_resolved)},
+         {"fit_mu_two", two_relaxation_json(fit, curve)},
+         {"weighted", curve.realizations > 1}};
   // Each value beside its error, KEY and KEY_err.
   const auto pair = [&](const std::string& key, double value, double err) {
     j[key] = value;
@@ -178,14 +192,23 @@ json step_fit_json(const experiments::StepCurve& curve, const experiments::StepA
   j["fit_mu_peak"] = quality(fit.mu_peak.quality, sum.mu_peak_resolved);
   j["fit_mu_peak"].update({{"mu1", fit.mu_peak.y0}, {"mu2", fit.mu_peak.y_inf}, {"mu2_err", fit.mu_peak.y_inf_err}});
   const bool two = fit.mu_two_ok;
-  for (const auto& [key, value] : {std::pair{"Dc_mu_slow", fit.mu_two.D_slow}, {"Dc_mu_slow_err", fit.mu_two.D_slow_err},
-                                   {"Dc_mu_fast", fit.mu_two.D_fast}, {"Dc_mu_fast_err", fit.mu_two.D_fast_err},
-                                   {"tau_slow", fit.tau_mu_slow}, {"tau_slow_err", fit.tau_mu_slow_err}})
+  for (const auto& [key, value] : {std::pair{"Dc_mu_slow", fit.mu_two.D_slow},
+                                   {"Dc_mu_slow_err", fit.mu_two.D_slow_err},
+                                   {"Dc_mu_fast", fit.mu_two.D_fast},
+                                   {"Dc_mu_fast_err", fit.mu_two.D_fast_err},
+                                   {"tau_slow", fit.tau_mu_slow},
+                                   {"tau_slow_err", fit.tau_mu_slow_err}})
     j[key] = nullable(two, value);
-  j.update({{"wall_seconds", from.wall_seconds}, {"threads", from.threads}, {"seed", scene.seed},
-            {"scene", scene_json(scene)}, {"parameters", from.cfg ? from.cfg->used() : json::object()},
-            {"scene_file", from.scene_file}, {"overrides", from.overrides}, {"gouge_version", gouge::version},
-            {"git_revision", gouge::git_revision}, {"run_git_revision", from.run_revision}});
+  j.update({{"wall_seconds", from.wall_seconds},
+            {"threads", from.threads},
+            {"seed", scene.seed},
+            {"scene", scene_json(scene)},
+            {"parameters", from.cfg ? from.cfg->used() : json::object()},
+            {"scene_file", from.scene_file},
+            {"overrides", from.overrides},
+            {"gouge_version", gouge::version},
+            {"git_revision", gouge::git_revision},
+            {"run_git_revision", from.run_revision}});
   // The momentum balance (step.momentum_balance; on a refit, whenever the records have it): its keys only when
   // measured.
   const bool momentum = !curve.mu_bottom.empty();
@@ -206,9 +229,12 @@ json step_fit_json(const experiments::StepCurve& curve, const experiments::StepA
   // spread between realizations that the fit's per-sample weights leave out.
   const experiments::StepJackknife& jk = a.jackknife;
   const auto opt = [](const std::optional<double>& e) { return e ? json(*e) : json(nullptr); };
-  j["jackknife"] = {{"realizations", jk.realizations},       {"Dc_mu_err", opt(jk.Dc_mu_err)},
-                    {"Dc_H_err", opt(jk.Dc_H_err)},           {"Dc_mu_peak_err", opt(jk.Dc_mu_peak_err)},
-                    {"Dc_mu_slow_err", opt(jk.Dc_mu_slow_err)}, {"mu2_err", opt(jk.mu2_err)},
+  j["jackknife"] = {{"realizations", jk.realizations},
+                    {"Dc_mu_err", opt(jk.Dc_mu_err)},
+                    {"Dc_H_err", opt(jk.Dc_H_err)},
+                    {"Dc_mu_peak_err", opt(jk.Dc_mu_peak_err)},
+                    {"Dc_mu_slow_err", opt(jk.Dc_mu_slow_err)},
+                    {"mu2_err", opt(jk.mu2_err)},
                     {"H2_err", opt(jk.H2_err)}};
   if (momentum) {
     j["jackknife"]["Dc_mu_bottom_err"] = opt(jk.Dc_mu_bottom_err);

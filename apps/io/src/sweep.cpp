@@ -17,29 +17,26 @@ namespace gouge::io {
 namespace fs = std::filesystem;
 
 std::string sweep_help() {
-  return
-    "Sweep file (TOML):\n"
-    "  scene = \"path.toml\"      the base step scene, relative to the sweep file (required)\n"
-    "  [grid]                    one array per scene key to vary; the cases are their Cartesian product,\n"
-    "    \"step.V2\" = [1e-3, 3e-3]   e.g. also \"loading.P\", \"geometry.H\", \"numerics.seed\"\n"
-    "  [set]                     scene keys fixed for the whole sweep (optional)\n"
-    "  order = [\"geometry.H\", ...]  the grid keys from slowest- to fastest-varying (optional; cases run in\n"
-    "                            index order, so list the costly axis first to finish the cheap cases first)\n"
-    "A key is either varied ([grid]) or fixed ([set]), not both. Every case's scene is checked before anything\n"
-    "is written: a bad value in any case is exit 2 naming the case and the key, and leaves no DIR behind.\n"
-    "Each case runs `gouge dem step` in DIR/cases/<id>/ (log in log.txt); a case is done when its\n"
-    "fit.json exists, so rerunning the sweep skips finished cases and resumes interrupted ones from their\n"
-    "checkpoint. --shard i/n runs the cases with index % n == i (i from 0), e.g. one per array task of a\n"
-    "Slurm job; `gouge dem sweep --collect DIR` then writes DIR/sweep.csv from every finished case.\n"
-    "Without --shard, sweep.csv is written when all cases are done.\n";
+  return "Sweep file (TOML):\n"
+         "  scene = \"path.toml\"      the base step scene, relative to the sweep file (required)\n"
+         "  [grid]                    one array per scene key to vary; the cases are their Cartesian product,\n"
+         "    \"step.V2\" = [1e-3, 3e-3]   e.g. also \"loading.P\", \"geometry.H\", \"numerics.seed\"\n"
+         "  [set]                     scene keys fixed for the whole sweep (optional)\n"
+         "  order = [\"geometry.H\", ...]  the grid keys from slowest- to fastest-varying (optional; cases run in\n"
+         "                            index order, so list the costly axis first to finish the cheap cases first)\n"
+         "A key is either varied ([grid]) or fixed ([set]), not both. Every case's scene is checked before anything\n"
+         "is written: a bad value in any case is exit 2 naming the case and the key, and leaves no DIR behind.\n"
+         "Each case runs `gouge dem step` in DIR/cases/<id>/ (log in log.txt); a case is done when its\n"
+         "fit.json exists, so rerunning the sweep skips finished cases and resumes interrupted ones from their\n"
+         "checkpoint. --shard i/n runs the cases with index % n == i (i from 0), e.g. one per array task of a\n"
+         "Slurm job; `gouge dem sweep --collect DIR` then writes DIR/sweep.csv from every finished case.\n"
+         "Without --shard, sweep.csv is written when all cases are done.\n";
 }
 
 namespace {
 
 // A sweep library's refusal as the sweep file's key.
-InputError sweep_error(const dem::InvalidParameter& e) {
-  return e.field().empty() ? InputError(e.what()) : from_invalid(e);
-}
+InputError sweep_error(const dem::InvalidParameter& e) { return e.field().empty() ? InputError(e.what()) : from_invalid(e); }
 
 }  // namespace
 
@@ -49,7 +46,8 @@ Sweep read_sweep(const fs::path& file) {
   std::vector<std::string> order;
   for (const auto& [key, value] : doc.as_table()) {
     if (key == "scene") {
-      if (!value.is_string()) throw InputError("key 'scene' = " + detail::toml_text(value) + " must be a string (a scene path)");
+      if (!value.is_string())
+        throw InputError("key 'scene' = " + detail::toml_text(value) + " must be a string (a scene path)");
       s.scene = file.parent_path() / value.as_string().str;
       if (!fs::is_regular_file(s.scene))
         throw InputError("key 'scene' = \"" + value.as_string().str + "\": '" + s.scene.string() +
@@ -67,9 +65,11 @@ Sweep read_sweep(const fs::path& file) {
       if (!value.is_table()) throw InputError("key 'set' must be a table of scene keys");
       for (const auto& [k, v] : value.as_table()) s.grid.fixed.emplace_back(k, detail::toml_text(v));
     } else if (key == "order") {
-      if (!value.is_array()) throw InputError("key 'order' = " + detail::toml_text(value) + " must be an array of grid keys");
+      if (!value.is_array())
+        throw InputError("key 'order' = " + detail::toml_text(value) + " must be an array of grid keys");
       for (const auto& v : value.as_array()) {
-        if (!v.is_string()) throw InputError("key 'order' = " + detail::toml_text(value) + " must be an array of grid keys (strings)");
+        if (!v.is_string())
+          throw InputError("key 'order' = " + detail::toml_text(value) + " must be an array of grid keys (strings)");
         order.push_back(v.as_string().str);
       }
     } else {

@@ -23,7 +23,8 @@ inline std::string toml_text(const toml::value& v) {
 // A TOML file of the given kind ("campaign", "sweep"); InputError "KIND file 'FILE' does not exist or is not a
 // file" or "... is not valid TOML: why".
 inline toml::value parse_toml_file(const std::filesystem::path& file, const std::string& kind) {
-  if (!std::filesystem::is_regular_file(file)) throw InputError(kind + " file '" + file.string() + "' does not exist or is not a file");
+  if (!std::filesystem::is_regular_file(file))
+    throw InputError(kind + " file '" + file.string() + "' does not exist or is not a file");
   try {
     return toml::parse(file.string());
   } catch (const std::exception& e) {

@@ -38,7 +38,7 @@ struct ExponentialFit {
   double chi2 = 0.0;        // weighted sum of squared residuals (plain sum when unweighted)
   int dof = 0;              // points - 2 modes - 1
   double r_squared = 0.0;
-  ScaleRange range;         // the interval the scales were searched in
+  ScaleRange range;  // the interval the scales were searched in
 };
 
 // Variable projection over log D on a grid inside `range` (400 points for one mode, 60 x 60 with

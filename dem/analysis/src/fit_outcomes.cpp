@@ -81,8 +81,8 @@ RelaxationLaw relaxation_law(const std::optional<HypothesisComparison>& comparis
     law.model = "mixed";
     law.k = with_error(2, h.mixed.values[0]);
     law.c = with_error(3, h.mixed.values[1]);
-    law.why = "verdict '" + law.verdict + "': the two-term law D = k H + c V2 H sqrt(m/(P d)) with both coefficients fitted (" +
-              h.explanation + ")";
+    law.why = "verdict '" + law.verdict +
+              "': the two-term law D = k H + c V2 H sqrt(m/(P d)) with both coefficients fitted (" + h.explanation + ")";
   }
   return law;
 }

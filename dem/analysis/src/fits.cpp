@@ -117,7 +117,8 @@ NonlinearResult<P> nonlinear_fit(std::span<const double> x, std::span<const doub
   gsl_error_handler_t* old_handler = gsl_set_error_handler_off();
   int status = gsl_multifit_nlinear_winit(&p_view.vector, &w_view.vector, &fdf, w.get());
   int info = 0;
-  if (status == GSL_SUCCESS) status = gsl_multifit_nlinear_driver(2000, 1e-12, 1e-12, 1e-12, nullptr, nullptr, &info, w.get());
+  if (status == GSL_SUCCESS)
+    status = gsl_multifit_nlinear_driver(2000, 1e-12, 1e-12, 1e-12, nullptr, nullptr, &info, w.get());
   gsl_set_error_handler(old_handler);
   if (status != GSL_SUCCESS)
     throw FitError(std::string(what) + ": the nonlinear fit did not converge (" + gsl_strerror(status) + ")");
@@ -208,8 +209,8 @@ void check_sizes(std::span<const double> x, std::span<const double> y, std::span
                  const char* what) {
   if (x.size() != y.size()) throw FitError(std::string(what) + ": x and y have different lengths");
   if (!sigma.empty() && sigma.size() != y.size()) throw FitError(std::string(what) + ": sigma has the wrong length");
-  if (x.size() < p) throw FitError(std::string(what) + ": needs at least " + std::to_string(p) + " points, got " +
-                                   std::to_string(x.size()));
+  if (x.size() < p)
+    throw FitError(std::string(what) + ": needs at least " + std::to_string(p) + " points, got " + std::to_string(x.size()));
   for (double s : sigma)
     if (!(s > 0.0) || !std::isfinite(s)) throw FitError(std::string(what) + ": every sigma must be positive and finite");
   for (std::size_t i = 0; i < x.size(); ++i)
@@ -554,7 +555,8 @@ MeanEstimate batch_mean(std::span<const double> series, int n_batches) {
   std::vector<double> means(static_cast<std::size_t>(n_batches));
   for (int b = 0; b < n_batches; ++b) {
     const auto first = series.begin() + static_cast<std::ptrdiff_t>(b * per);
-    means[static_cast<std::size_t>(b)] = std::accumulate(first, first + static_cast<std::ptrdiff_t>(per), 0.0) / static_cast<double>(per);
+    means[static_cast<std::size_t>(b)] = std::accumulate(first, first + static_cast<std::ptrdiff_t>(per), 0.0) /
+                                         static_cast<double>(per);
   }
   const double n = static_cast<double>(series.size());
   out.mean = std::accumulate(series.begin(), series.end(), 0.0) / n;

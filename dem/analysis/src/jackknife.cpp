@@ -11,8 +11,7 @@
 namespace gouge::analysis {
 
 JackknifeResult cluster_jackknife(int n_clusters, const ClusterEstimator& estimator) {
-  if (n_clusters < 2)
-    throw FitError("cluster_jackknife: needs at least 2 clusters, got " + std::to_string(n_clusters));
+  if (n_clusters < 2) throw FitError("cluster_jackknife: needs at least 2 clusters, got " + std::to_string(n_clusters));
   if (!estimator) throw FitError("cluster_jackknife: no estimator");
   const auto n = static_cast<std::size_t>(n_clusters);
   ClusterSubset subset;

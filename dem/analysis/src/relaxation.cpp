@@ -19,7 +19,6 @@ namespace {
 
 using detail::num;
 
-
 std::string percent(double f) { return num(100.0 * f) + " %"; }
 
 void require(bool ok, const char* what, const std::string& message) {
@@ -65,8 +64,7 @@ void validate(const ModeFitOptions& o, int modes) {
   require(!o.x_min || !o.x_max || *o.x_min < *o.x_max, w, "x_min must be below x_max");
   require(!o.D_min || *o.D_min > 0.0, w, "D_min must be positive");
   require(!o.D_min || !o.D_max || *o.D_min < *o.D_max, w, "D_min must be below D_max");
-  for (double f : o.window_fractions)
-    require(f > 0.0 && f < 1.0, w, "window_fractions must lie in (0, 1), got " + num(f));
+  for (double f : o.window_fractions) require(f > 0.0 && f < 1.0, w, "window_fractions must lie in (0, 1), got " + num(f));
   require(o.window_sigmas >= 0.0, w, "window_sigmas must be >= 0, got " + num(o.window_sigmas));
   require(o.window_rel_tol >= 0.0, w, "window_rel_tol must be >= 0, got " + num(o.window_rel_tol));
   require(o.max_window_fraction > 0.0, w, "max_window_fraction must be positive, got " + num(o.max_window_fraction));
@@ -74,7 +72,8 @@ void validate(const ModeFitOptions& o, int modes) {
   require(o.amplitude_sigmas >= 0.0, w, "amplitude_sigmas must be >= 0, got " + num(o.amplitude_sigmas));
   require(o.min_mode_ratio >= 1.0, w, "min_mode_ratio must be >= 1, got " + num(o.min_mode_ratio));
   require(o.max_chi2_dof > 0.0, w, "max_chi2_dof must be positive, got " + num(o.max_chi2_dof));
-  require(o.bound_rel_tol >= 0.0 && o.bound_rel_tol < 1.0, w, "bound_rel_tol must lie in [0, 1), got " + num(o.bound_rel_tol));
+  require(o.bound_rel_tol >= 0.0 && o.bound_rel_tol < 1.0, w,
+          "bound_rel_tol must lie in [0, 1), got " + num(o.bound_rel_tol));
 }
 
 std::string mode_label(const ModeFit& f, std::size_t i) {
@@ -94,12 +93,12 @@ void check(ModeFit& f, const ModeFitOptions& o) {
       f.flags.raise(Flag::at_bound, name + " = " + num(m.D) + " at the upper search bound " + num(f.D_upper));
     // window_limited: the scale against the window
     if (m.D > o.max_window_fraction * f.window)
-      f.flags.raise(Flag::window_limited, name + " = " + num(m.D) + " exceeds " + num(o.max_window_fraction) +
-                                              " of the window " + num(f.window));
+      f.flags.raise(Flag::window_limited,
+                    name + " = " + num(m.D) + " exceeds " + num(o.max_window_fraction) + " of the window " + num(f.window));
     // unresolved
     if (!(m.D_err <= o.max_rel_err * m.D))
-      f.flags.raise(Flag::unresolved, name + " relative error " + percent(m.D_err / m.D) + " above " +
-                                          percent(o.max_rel_err));
+      f.flags.raise(Flag::unresolved,
+                    name + " relative error " + percent(m.D_err / m.D) + " above " + percent(o.max_rel_err));
     if (!(std::abs(m.A) > o.amplitude_sigmas * m.A_err))
       f.flags.raise(Flag::unresolved, "amplitude of " + name + " " + num(m.A) + " +- " + num(m.A_err) +
                                           " not significant at " + num(o.amplitude_sigmas) + " sigma");
@@ -118,8 +117,8 @@ void check(ModeFit& f, const ModeFitOptions& o) {
       // The total change y_inf - y0 = -(A_fast + A_slow); a mode contributes -A_i.
       const double total = -(fast.A + slow.A);
       const bool slow_opposite = (-slow.A > 0.0) != (total > 0.0);
-      f.flags.raise(Flag::wrong_sign, std::string(slow_opposite ? "slow" : "fast") + " mode (A = " +
-                                          num(slow_opposite ? slow.A : fast.A) +
+      f.flags.raise(Flag::wrong_sign, std::string(slow_opposite ? "slow" : "fast") +
+                                          " mode (A = " + num(slow_opposite ? slow.A : fast.A) +
                                           ") runs against the total change " + num(total) + " of a monotone relaxation");
     }
   }
@@ -130,8 +129,8 @@ void check(ModeFit& f, const ModeFitOptions& o) {
   for (const WindowRefit& r : f.refits) {
     if (r.fraction >= 1.0 || !o.window_refit_flags) continue;
     if (!r.ok) {
-      f.flags.raise(Flag::window_limited, "refit on the first " + percent(r.fraction) + " of the window failed (" +
-                                              r.error + ")");
+      f.flags.raise(Flag::window_limited,
+                    "refit on the first " + percent(r.fraction) + " of the window failed (" + r.error + ")");
       continue;
     }
     for (std::size_t i = 0; i < f.modes.size(); ++i) {
@@ -139,9 +138,9 @@ void check(ModeFit& f, const ModeFitOptions& o) {
       const double diff = std::abs(part.D - full.D);
       const double combined = std::hypot(part.D_err, full.D_err);
       if (diff > o.window_sigmas * combined && diff > o.window_rel_tol * full.D)
-        f.flags.raise(Flag::window_limited, mode_label(f, i) + " on the first " + percent(r.fraction) +
-                                                " of the window " + num(part.D) + " +- " + num(part.D_err) +
-                                                " against " + num(full.D) + " +- " + num(full.D_err) + " on all of it");
+        f.flags.raise(Flag::window_limited, mode_label(f, i) + " on the first " + percent(r.fraction) + " of the window " +
+                                                num(part.D) + " +- " + num(part.D_err) + " against " + num(full.D) + " +- " +
+                                                num(full.D_err) + " on all of it");
     }
   }
 }
@@ -270,8 +269,8 @@ HalfRelaxation half_relaxation_slip(std::span<const double> x, std::span<const d
   if (weighted)
     for (std::size_t i = 0; i < m; ++i) we[i] = 1.0 / (s.sigma[first_end + i] * s.sigma[first_end + i]);
   double c0, c1, cov00, cov01, cov11, chi2;
-  gsl_fit_wlinear(s.x.data() + first_end, 1, we.data(), 1, s.y.data() + first_end, 1, m, &c0, &c1, &cov00, &cov01,
-                  &cov11, &chi2);
+  gsl_fit_wlinear(s.x.data() + first_end, 1, we.data(), 1, s.y.data() + first_end, 1, m, &c0, &c1, &cov00, &cov01, &cov11,
+                  &chi2);
   const double sw = std::accumulate(we.begin(), we.end(), 0.0);
   h.y_end = 0.0;
   for (std::size_t i = 0; i < m; ++i) h.y_end += we[i] * s.y[first_end + i] / sw;
@@ -310,8 +309,8 @@ HalfRelaxation half_relaxation_slip(std::span<const double> x, std::span<const d
   if (i == 0) {
     h.x_half = s.x[0];
     h.x_half_err = 0.0;
-    h.flags.raise(Flag::unresolved, "the first sample (x = " + num(s.x[0]) +
-                                        ") is already past the half level: x_half is below the grid");
+    h.flags.raise(Flag::unresolved,
+                  "the first sample (x = " + num(s.x[0]) + ") is already past the half level: x_half is below the grid");
   } else {
     const double x0 = s.x[i - 1], x1 = s.x[i], y0 = s.y[i - 1], y1 = s.y[i];
     const double t = (half - y0) / (y1 - y0);
@@ -322,15 +321,15 @@ HalfRelaxation half_relaxation_slip(std::span<const double> x, std::span<const d
   }
 
   if (!(std::abs(change) > o.amplitude_sigmas * std::hypot(h.y_start_err, h.y_end_err)))
-    h.flags.raise(Flag::unresolved, "the change " + num(change) + " is not significant at " + num(o.amplitude_sigmas) +
-                                        " sigma");
+    h.flags.raise(Flag::unresolved,
+                  "the change " + num(change) + " is not significant at " + num(o.amplitude_sigmas) + " sigma");
   if (std::abs(h.end_slope) > o.slope_sigmas * h.end_slope_err)
     h.flags.raise(Flag::window_limited, "the end level still drifts: slope " + num(h.end_slope) + " +- " +
                                             num(h.end_slope_err) + " over the last " + percent(o.end_fraction) +
                                             " of the window");
   if (h.x_half - s.x.front() > o.max_window_fraction * h.window)
-    h.flags.raise(Flag::window_limited, "x_half = " + num(h.x_half) + " beyond " + num(o.max_window_fraction) +
-                                            " of the window " + num(h.window));
+    h.flags.raise(Flag::window_limited,
+                  "x_half = " + num(h.x_half) + " beyond " + num(o.max_window_fraction) + " of the window " + num(h.window));
   return h;
 }
 

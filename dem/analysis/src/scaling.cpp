@@ -23,7 +23,6 @@ namespace {
 
 using detail::num;
 
-
 void validate(std::span<const ScalingPoint> points, std::size_t min_points, const char* what) {
   if (points.size() < min_points)
     throw FitError(std::string(what) + ": needs at least " + std::to_string(min_points) + " points, got " +
@@ -98,8 +97,8 @@ LinearResult weighted_linear(const std::vector<double>& X, const std::vector<dou
 
 double chi2_q(double chi2, int dof) { return dof > 0 ? gsl_cdf_chisq_Q(chi2, dof) : 1.0; }
 
-HypothesisFit linear_hypothesis(std::span<const ScalingPoint> points, double alpha, const char* name,
-                                const char* formula, const std::vector<std::string>& parameters,
+HypothesisFit linear_hypothesis(std::span<const ScalingPoint> points, double alpha, const char* name, const char* formula,
+                                const std::vector<std::string>& parameters,
                                 const std::function<std::vector<double>(const ScalingPoint&)>& regressors,
                                 const char* what) {
   const std::size_t p = parameters.size();
@@ -194,14 +193,15 @@ JointPowerLawFit fit_joint_power_law(std::span<const ScalingPoint> points) {
 double time_controlled_slip(const ScalingPoint& p) { return p.V2 * p.H / std::sqrt(p.P); }
 
 HypothesisFit fit_time_controlled(std::span<const ScalingPoint> points, double alpha) {
-  return linear_hypothesis(points, alpha, "A", "D = c V2 H / sqrt(P)", {"c"},
-                           [](const ScalingPoint& p) { return std::vector<double>{time_controlled_slip(p)}; },
-                           "fit_time_controlled");
+  return linear_hypothesis(
+      points, alpha, "A", "D = c V2 H / sqrt(P)", {"c"},
+      [](const ScalingPoint& p) { return std::vector<double>{time_controlled_slip(p)}; }, "fit_time_controlled");
 }
 
 HypothesisFit fit_slip_controlled(std::span<const ScalingPoint> points, double alpha) {
-  return linear_hypothesis(points, alpha, "B", "D = k H", {"k"},
-                           [](const ScalingPoint& p) { return std::vector<double>{p.H}; }, "fit_slip_controlled");
+  return linear_hypothesis(
+      points, alpha, "B", "D = k H", {"k"}, [](const ScalingPoint& p) { return std::vector<double>{p.H}; },
+      "fit_slip_controlled");
 }
 
 HypothesisFit fit_mixed(std::span<const ScalingPoint> points, double alpha) {
@@ -214,9 +214,12 @@ HypothesisFit fit_mixed(std::span<const ScalingPoint> points, double alpha) {
     throw FitError(std::string(what) + ": V2 / sqrt(P) = " + num(r0) +
                    " at every point, so A (D = c V2 H / sqrt(P)) and B (D = k H) are the same model up to the "
                    "constant; vary V2 or P");
-  return linear_hypothesis(points, alpha, "mixed", "D = k H + c V2 H / sqrt(P)", {"k", "c"},
-                           [](const ScalingPoint& p) { return std::vector<double>{p.H, time_controlled_slip(p)}; },
-                           what);
+  return linear_hypothesis(
+      points, alpha, "mixed", "D = k H + c V2 H / sqrt(P)", {"k", "c"},
+      [](const ScalingPoint& p) {
+        return std::vector<double>{p.H, time_controlled_slip(p)};
+      },
+      what);
 }
 
 std::string_view verdict_name(Verdict v) {
@@ -255,12 +258,13 @@ HypothesisComparison compare_hypotheses(std::span<const ScalingPoint> points, co
   else
     c.verdict = mixed_ok ? Verdict::mixed : Verdict::none;
 
-  std::string e = std::string(verdict_name(c.verdict)) + " at alpha = " + num(c.alpha) + ". " + describe_fit(c.A) +
-                  "; " + describe_fit(c.B) + "; " + describe_fit(c.mixed) + ". F-test mixed vs A: F = " +
-                  num(c.F_vs_A) + ", p = " + num(c.p_F_vs_A) + (improves_A ? " (the slip term helps)" : "") +
+  std::string e = std::string(verdict_name(c.verdict)) + " at alpha = " + num(c.alpha) + ". " + describe_fit(c.A) + "; " +
+                  describe_fit(c.B) + "; " + describe_fit(c.mixed) + ". F-test mixed vs A: F = " + num(c.F_vs_A) +
+                  ", p = " + num(c.p_F_vs_A) + (improves_A ? " (the slip term helps)" : "") +
                   "; mixed vs B: F = " + num(c.F_vs_B) + ", p = " + num(c.p_F_vs_B) +
                   (improves_B ? " (the time term helps)" : "") + ".";
-  if (c.verdict == Verdict::indistinguishable) e += " Both one-term hypotheses describe the data: it cannot tell them apart.";
+  if (c.verdict == Verdict::indistinguishable)
+    e += " Both one-term hypotheses describe the data: it cannot tell them apart.";
   if (c.verdict == Verdict::mixed)
     for (std::size_t j = 0; j < 2; ++j)
       if (c.mixed.values[j].value < 0.0)

@@ -31,8 +31,8 @@ SteadyLawFit fit_steady_law(std::span<const SteadyPoint> points) {
   const std::span<const double> w = out.weighted ? std::span<const double>(s) : std::span<const double>{};
   try {
     const OffsetPowerFit& f = out.power.emplace(fit_offset_power(I, mu, w));
-    out.well_determined =
-        std::abs(f.mu0_err) < std::abs(f.mu0) && std::abs(f.s_err) < std::abs(f.s) && std::abs(f.phi_err) < std::abs(f.phi);
+    out.well_determined = std::abs(f.mu0_err) < std::abs(f.mu0) && std::abs(f.s_err) < std::abs(f.s) &&
+                          std::abs(f.phi_err) < std::abs(f.phi);
   } catch (const FitError& e) {
     out.power.reset();
     out.power_error = e.what();

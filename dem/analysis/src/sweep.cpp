@@ -9,7 +9,6 @@
 #include <tuple>
 #include <utility>
 
-
 namespace gouge::analysis {
 
 Relaxation with_slip_error(const Relaxation& r, double V2, double D_c_err) {

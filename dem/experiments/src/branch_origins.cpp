@@ -32,13 +32,14 @@ double profile_mean(const std::vector<double>& bins) {
 void check_record(const StepRecord& r, std::size_t k) {
   const std::string where = "records[" + std::to_string(k) + "]";
   if (r.x.empty() || r.mu.size() != r.x.size() || r.H.size() != r.x.size())
-    throw dem::InvalidParameter(where + ".x/mu/H", std::to_string(r.x.size()) + "/" + std::to_string(r.mu.size()) +
-                                                       "/" + std::to_string(r.H.size()),
-                                "non-empty arrays of one length", "BranchRun");
+    throw dem::InvalidParameter(
+        where + ".x/mu/H", std::to_string(r.x.size()) + "/" + std::to_string(r.mu.size()) + "/" + std::to_string(r.H.size()),
+        "non-empty arrays of one length", "BranchRun");
   if (r.wait_mu.size() != r.wait_x.size() || r.wait_H.size() != r.wait_x.size())
-    throw dem::InvalidParameter(where + ".wait_x/wait_mu/wait_H", std::to_string(r.wait_x.size()) + "/" +
-                                    std::to_string(r.wait_mu.size()) + "/" + std::to_string(r.wait_H.size()),
-                                "arrays of one length", "BranchRun");
+    throw dem::InvalidParameter(
+        where + ".wait_x/wait_mu/wait_H",
+        std::to_string(r.wait_x.size()) + "/" + std::to_string(r.wait_mu.size()) + "/" + std::to_string(r.wait_H.size()),
+        "arrays of one length", "BranchRun");
   if (!r.profile.empty() && r.profile.size() != r.x.size())
     throw dem::InvalidParameter(where + ".profile", std::to_string(r.profile.size()) + " samples",
                                 "none or one per sample (" + std::to_string(r.x.size()) + ")", "BranchRun");

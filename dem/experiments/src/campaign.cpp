@@ -108,9 +108,9 @@ void jackknife_window_check(CaseAnalysis& a, const std::vector<std::vector<Measu
       const double sd = std::sqrt((n - 1.0) / n * ss);
       const double delta = me.refit_D[f] - me.D;
       if (std::abs(delta) > o.window_sigmas * sd && std::abs(delta) > o.fit.window_rel_tol * me.D)
-        why << (why.str().empty() ? "" : "; ") << "window_limited: " << part << " " << me.refit_D[f]
-            << " against " << me.D << " on all of it: the difference " << delta << " +- " << sd
-            << " (jackknife over layers) exceeds " << o.window_sigmas << " sigma";
+        why << (why.str().empty() ? "" : "; ") << "window_limited: " << part << " " << me.refit_D[f] << " against " << me.D
+            << " on all of it: the difference " << delta << " +- " << sd << " (jackknife over layers) exceeds "
+            << o.window_sigmas << " sigma";
     }
     if (!why.str().empty()) {
       me.usable = false;
@@ -123,8 +123,8 @@ void jackknife_window_check(CaseAnalysis& a, const std::vector<std::vector<Measu
 }  // namespace
 
 const std::vector<std::string>& measure_names() {
-  static const std::vector<std::string> names{"H.1",  "H.2.fast", "H.2.slow", "mu.1",   "mu.2.fast",
-                                              "mu.2.slow", "v.1", "H.half",   "mu.half", "v.half"};
+  static const std::vector<std::string> names{"H.1",       "H.2.fast", "H.2.slow", "mu.1",    "mu.2.fast",
+                                              "mu.2.slow", "v.1",      "H.half",   "mu.half", "v.half"};
   return names;
 }
 
@@ -175,7 +175,8 @@ CaseCurve average_case(const LayerGroup& g, double V2, const std::vector<int>& u
       if (t.x.size() != c.x.size())
         throw analysis::FitError("case " + g.name + ": the layers' sample grids differ (another protocol?)");
       const std::size_t k = t.x.size();
-      if (m.H.empty()) m.H.assign(k, 0.0), m.mu.assign(k, 0.0), m.mu_top.assign(k, 0.0), m.mu_bottom.assign(k, 0.0), m.v.assign(k, 0.0);
+      if (m.H.empty())
+        m.H.assign(k, 0.0), m.mu.assign(k, 0.0), m.mu_top.assign(k, 0.0), m.mu_bottom.assign(k, 0.0), m.v.assign(k, 0.0);
       for (std::size_t i = 0; i < k; ++i) {
         m.H[i] += t.H[i] - org.H_before;
         m.mu[i] += t.mu[i] - org.mu_before;
@@ -319,8 +320,7 @@ CampaignAnalysis analyse_campaign(const std::vector<LayerGroup>& groups, const C
           std::vector<double> d(nm, nan);
           std::vector<Measure> ms(nm);
           try {
-            const CaseAnalysis r =
-                analyse_case(average_case(g, V2, keep, o.stationarity), o, o.jackknife_window_check);
+            const CaseAnalysis r = analyse_case(average_case(g, V2, keep, o.stationarity), o, o.jackknife_window_check);
             for (std::size_t m = 0; m < nm; ++m) {
               if (r.measures[m].ok) ms[m] = r.measures[m];
               // The spread of replicates at a search bound or without a significant amplitude says nothing
@@ -374,8 +374,10 @@ CampaignAnalysis analyse_campaign(const std::vector<LayerGroup>& groups, const C
       const Measure& me = a.measures[m];
       const double jk = out.jackknife_err[ci][m];
       std::ostringstream why;
-      if (!me.usable) why << (me.reasons.empty() ? std::string("not measured") : me.reasons);
-      else if (!std::isfinite(jk)) why << "no jackknife error (fewer than 3 layers, or a deletion's fit failed)";
+      if (!me.usable)
+        why << (me.reasons.empty() ? std::string("not measured") : me.reasons);
+      else if (!std::isfinite(jk))
+        why << "no jackknife error (fewer than 3 layers, or a deletion's fit failed)";
       if (!why.str().empty()) {
         s.excluded.push_back(case_name(a.curve) + ": " + why.str());
         continue;

@@ -33,12 +33,15 @@ class TraceBuilder {
     if (n <= 0) return;
     const double x0 = sim.slip() - slip0_, t0 = sim.time() - time0_;
     double top = 0.0, bottom = 0.0, H = 0.0, v = 0.0;
-    sim.run(n, [&](const dem::Simulation& s) {
-      top += s.mu();
-      bottom += bottom_wall_mu(s);
-      H += s.thickness();
-      v += mean_grain_velocity_x(s);
-    }, 1);
+    sim.run(
+        n,
+        [&](const dem::Simulation& s) {
+          top += s.mu();
+          bottom += bottom_wall_mu(s);
+          H += s.thickness();
+          v += mean_grain_velocity_x(s);
+        },
+        1);
     const double k = static_cast<double>(n);
     out_.x.push_back(0.5 * (x0 + sim.slip() - slip0_));
     out_.t.push_back(0.5 * (t0 + sim.time() - time0_));
@@ -89,8 +92,7 @@ void validate(const LayerProtocol& p) {
   require(std::isfinite(p.prepare_strain) && p.prepare_strain >= 0, "prepare_strain", p.prepare_strain, ">= 0");
   require(finite_positive(p.V1), "V1", p.V1, "> 0");
   require(finite_positive(p.settle_slip), "settle_slip", p.settle_slip, "> 0");
-  require(finite_positive(p.gate_slip) && p.gate_slip <= p.settle_slip, "gate_slip", p.gate_slip,
-          "in (0, settle_slip]");
+  require(finite_positive(p.gate_slip) && p.gate_slip <= p.settle_slip, "gate_slip", p.gate_slip, "in (0, settle_slip]");
   require(p.gate_batches >= 4, "gate_batches", p.gate_batches, ">= 4");
   require(finite_positive(p.gate_sigma), "gate_sigma", p.gate_sigma, "> 0");
   require(finite_positive(p.extend_slip), "extend_slip", p.extend_slip, "> 0");
@@ -106,11 +108,9 @@ void validate(const LayerProtocol& p) {
           "in (0, settle_slip]");
   require(finite_positive(p.record_slip), "record_slip", p.record_slip, "> 0");
   require(std::isfinite(p.record_time) && p.record_time >= 0, "record_time", p.record_time, ">= 0");
-  require(finite_positive(p.first_slip) && p.first_slip < p.record_slip, "first_slip", p.first_slip,
-          "in (0, record_slip)");
+  require(finite_positive(p.first_slip) && p.first_slip < p.record_slip, "first_slip", p.first_slip, "in (0, record_slip)");
   require(p.log_per_decade >= 1 && p.log_per_decade <= 1000, "log_per_decade", p.log_per_decade, "in [1, 1000]");
-  require(p.uniform_samples >= 1 && p.uniform_samples <= 100000, "uniform_samples", p.uniform_samples,
-          "in [1, 100000]");
+  require(p.uniform_samples >= 1 && p.uniform_samples <= 100000, "uniform_samples", p.uniform_samples, "in [1, 100000]");
   require(finite_positive(p.trace_slip) && p.trace_slip <= p.gate_slip / p.gate_batches, "trace_slip", p.trace_slip,
           "in (0, gate_slip / gate_batches]");
 }

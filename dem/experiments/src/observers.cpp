@@ -39,8 +39,7 @@ VelocityProfile velocity_profile(const dem::Simulation& sim, int bins) {
 }
 
 VelocityProfileObserver::VelocityProfileObserver(int bins, double t0) : bins_(bins), t0_(t0) {
-  if (bins < 1)
-    throw dem::InvalidParameter("bins", bins, ">= 1", "VelocityProfileObserver");
+  if (bins < 1) throw dem::InvalidParameter("bins", bins, ">= 1", "VelocityProfileObserver");
 }
 
 void VelocityProfileObserver::operator()(const dem::Simulation& sim) {

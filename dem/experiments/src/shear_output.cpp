@@ -22,8 +22,8 @@ std::string series_row(const dem::Simulation& sim, double t, std::int64_t step, 
   std::string r;
   r.reserve(200);
   r += f(t) + ',' + f(slip) + ',' + f(sim.wall_velocity()) + ',' + f(sim.mu()) + ',' + f(sim.thickness()) + ',' +
-       f(slip / H0) + ',' + std::to_string(step) + ',' + f(sim.contacts_per_particle()) + ',' +
-       f(sim.kinetic_energy()) + '\n';
+       f(slip / H0) + ',' + std::to_string(step) + ',' + f(sim.contacts_per_particle()) + ',' + f(sim.kinetic_energy()) +
+       '\n';
   return r;
 }
 
@@ -42,9 +42,8 @@ void write_vtk(std::ostream& os, const Snapshot& s) {
   const auto &x = s.x, &v = s.v, &w = s.w;
   const auto old = os.precision(9);
   os << "# vtk DataFile Version 3.0\n"
-     << "gouge dem snapshot t=" << shortest_text(s.t) << " slip=" << shortest_text(s.slip)
-     << " H=" << shortest_text(s.H) << " L=" << shortest_text(s.L) << "\nASCII\nDATASET POLYDATA\nPOINTS " << n
-     << " double\n";
+     << "gouge dem snapshot t=" << shortest_text(s.t) << " slip=" << shortest_text(s.slip) << " H=" << shortest_text(s.H)
+     << " L=" << shortest_text(s.L) << "\nASCII\nDATASET POLYDATA\nPOINTS " << n << " double\n";
   for (std::size_t p = 0; p < n; ++p) os << x[p].x() << ' ' << x[p].y() << ' ' << x[p].z() << '\n';
   os << "VERTICES " << n << ' ' << 2 * n << '\n';
   for (std::size_t p = 0; p < n; ++p) os << "1 " << p << '\n';
@@ -69,9 +68,9 @@ void write_xyz(std::ostream& os, const Snapshot& s) {
      << "Properties=species:S:1:pos:R:3:velo:R:3:omega:R:3:radius:R:1 Time=" << shortest_text(s.t)
      << " slip=" << shortest_text(s.slip) << " H=" << shortest_text(s.H) << "\n";
   for (std::size_t p = 0; p < n; ++p)
-    os << "GBT"[static_cast<int>(s.kind[p])] << ' ' << x[p].x() << ' ' << x[p].y() << ' ' << x[p].z() << ' '
-       << v[p].x() << ' ' << v[p].y() << ' ' << v[p].z() << ' ' << w[p].x() << ' ' << w[p].y() << ' ' << w[p].z()
-       << ' ' << s.r[p] << '\n';
+    os << "GBT"[static_cast<int>(s.kind[p])] << ' ' << x[p].x() << ' ' << x[p].y() << ' ' << x[p].z() << ' ' << v[p].x()
+       << ' ' << v[p].y() << ' ' << v[p].z() << ' ' << w[p].x() << ' ' << w[p].y() << ' ' << w[p].z() << ' ' << s.r[p]
+       << '\n';
   os.precision(old);
 }
 

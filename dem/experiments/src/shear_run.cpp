@@ -37,8 +37,7 @@ void require(bool ok, const char* field, double value, const char* allowed) {
 
 void validate(const ShearRunOptions& o) {
   require(o.sample_every >= 1, "sample_every", static_cast<double>(o.sample_every), ">= 1");
-  require(std::isfinite(o.transient_strain) && o.transient_strain >= 0.0, "transient_strain", o.transient_strain,
-          ">= 0");
+  require(std::isfinite(o.transient_strain) && o.transient_strain >= 0.0, "transient_strain", o.transient_strain, ">= 0");
   require(o.profile_every >= 0, "profile_every", static_cast<double>(o.profile_every), ">= 0");
   require(o.profile_every == 0 || o.profile_bins >= 1, "profile_bins", o.profile_bins, ">= 1");
   require(o.snapshot_every >= 0, "snapshot_every", static_cast<double>(o.snapshot_every), ">= 0");
@@ -76,8 +75,8 @@ SteadyShear steady_result(const ShearRunState& state, const ShearRunOptions& opt
 void run_shear(dem::Simulation& sim, ShearRunState& state, const ShearRunOptions& o, const ShearRunSinks& sinks) {
   validate(o);
   const bool profile = o.profile_every > 0, snapshots = o.snapshot_every > 0, checkpoints = o.checkpoint_every > 0;
-  if ((o.series && sinks.series == nullptr) || (profile && sinks.profile == nullptr) ||
-      (snapshots && !sinks.snapshot) || (checkpoints && !sinks.checkpoint))
+  if ((o.series && sinks.series == nullptr) || (profile && sinks.profile == nullptr) || (snapshots && !sinks.snapshot) ||
+      (checkpoints && !sinks.checkpoint))
     throw dem::InvalidParameter("sinks", "an output without its sink", "a sink for every output the options ask for",
                                 "run_shear");
   const std::int64_t N = state.total_shear_steps;
@@ -157,16 +156,16 @@ void run_shear(dem::Simulation& sim, ShearRunState& state, const ShearRunOptions
     }
     // The rest in one call, whose threads stay together: `reached` runs between two of its steps.
     if (state.done < N)
-      sim.run(N - state.done, [&](const dem::Simulation& s) { reached(s, s.steps() - state.shear_start_step); },
-              every);
+      sim.run(
+          N - state.done, [&](const dem::Simulation& s) { reached(s, s.steps() - state.shear_start_step); }, every);
   } catch (const dem::PhysicsFailure& e) {
     try {
       flush();
     } catch (const std::runtime_error&) {  // the blow-up is what the caller must hear of
     }
     std::ostringstream os;
-    os << "during shear (shear step " << sim.steps() - state.shear_start_step << " of " << N << ", slip "
-       << sim.slip() << "): " << e.what();
+    os << "during shear (shear step " << sim.steps() - state.shear_start_step << " of " << N << ", slip " << sim.slip()
+       << "): " << e.what();
     throw ShearFailure(os.str(), sim.steps() - state.shear_start_step, N, sim.slip());
   }
   flush();
@@ -195,10 +194,25 @@ void get(std::istream& in, T& v, const char* what) {
 // The run state's fields, in the order of the file.
 template <class Io, class S>
 void state_fields(Io&& io, S& s) {
-  io(s.shear_start_step); io(s.total_shear_steps); io(s.done); io(s.H0);
-  io(s.series.bytes); io(s.series.crc); io(s.profile.bytes); io(s.profile.crc); io(s.snapshots);
-  for (auto* m : {&s.steady.mu, &s.steady.H, &s.steady.contacts_per_particle}) { io(m->n); io(m->mean); io(m->m2); }
-  io(s.wall_seconds); io(s.prepare_seconds); io(s.prepare_steps); io(s.settled); io(s.resumes);
+  io(s.shear_start_step);
+  io(s.total_shear_steps);
+  io(s.done);
+  io(s.H0);
+  io(s.series.bytes);
+  io(s.series.crc);
+  io(s.profile.bytes);
+  io(s.profile.crc);
+  io(s.snapshots);
+  for (auto* m : {&s.steady.mu, &s.steady.H, &s.steady.contacts_per_particle}) {
+    io(m->n);
+    io(m->mean);
+    io(m->m2);
+  }
+  io(s.wall_seconds);
+  io(s.prepare_seconds);
+  io(s.prepare_steps);
+  io(s.settled);
+  io(s.resumes);
 }
 
 std::uint64_t state_bytes() {
@@ -275,8 +289,8 @@ ShearCheckpoint read_checkpoint(std::istream& in) {
         s);
   }
   const bool finite = std::isfinite(s.H0) && std::isfinite(s.wall_seconds) && std::isfinite(s.prepare_seconds);
-  if (s.total_shear_steps < 1 || s.done < 0 || s.done > s.total_shear_steps || s.shear_start_step < 0 ||
-      s.snapshots < 0 || s.prepare_steps < 0 || s.resumes < 0 || !finite || !(s.H0 > 0.0) || s.wall_seconds < 0.0)
+  if (s.total_shear_steps < 1 || s.done < 0 || s.done > s.total_shear_steps || s.shear_start_step < 0 || s.snapshots < 0 ||
+      s.prepare_steps < 0 || s.resumes < 0 || !finite || !(s.H0 > 0.0) || s.wall_seconds < 0.0)
     refuse("the run state's counts do not fit together (shear steps " + std::to_string(s.done) + " of " +
            std::to_string(s.total_shear_steps) + ")");
   for (const RunningMean* r : {&s.steady.mu, &s.steady.H, &s.steady.contacts_per_particle})

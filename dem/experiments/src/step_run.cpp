@@ -16,8 +16,8 @@ std::uint64_t realization_seed(std::uint64_t scene_seed, const StepOptions& o, i
 const char* phase_name(StepPhase phase) { return phase == StepPhase::preparing ? "preparation" : "recording"; }
 
 StepRunFailure::StepRunFailure(int realization, StepPhase phase, const std::string& why)
-    : dem::PhysicsFailure("velocity step, realization " + std::to_string(realization) + ", " + phase_name(phase) +
-                          ": " + why),
+    : dem::PhysicsFailure("velocity step, realization " + std::to_string(realization) + ", " + phase_name(phase) + ": " +
+                          why),
       realization_(realization), phase_(phase), why_(why) {}
 
 void run_realizations(const dem::Scene& scene, const StepOptions& o, StepRunState& state, const StepRunEvents& events) {

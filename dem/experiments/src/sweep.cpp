@@ -40,8 +40,8 @@ void validate(const SweepGrid& grid) {
     if (axis == grid.axes.end()) continue;
     std::string values = "[";
     for (const auto& v : axis->values) values += (values.size() > 1 ? ", " : "") + v;
-    throw dem::InvalidParameter("grid." + key, values + "]", "a key in [grid] or in [set], not in both (set." + key +
-                                " = " + value + ")", "sweep");
+    throw dem::InvalidParameter("grid." + key, values + "]",
+                                "a key in [grid] or in [set], not in both (set." + key + " = " + value + ")", "sweep");
   }
 }
 

@@ -53,14 +53,17 @@ void drop_to(dem::Simulation& sim, double V, std::int64_t ramp_steps) {
 template <class PerStep>
 void steps_with_walls(dem::Simulation& sim, std::int64_t n, bool per_grain, PerStep&& per_step) {
   if (per_grain) {
-    sim.run(n, [&](const dem::Simulation& s) { per_step(s.mu(), s.thickness(), &s); }, 1);
+    sim.run(
+        n, [&](const dem::Simulation& s) { per_step(s.mu(), s.thickness(), &s); }, 1);
     return;
   }
   constexpr std::int64_t piece = 1000;  // probes kept between two calls of the observer
-  sim.run_probed(n, [&](const dem::Simulation& s) {
-    for (const dem::WallProbe& p : s.probes())
-      per_step(p.mu, p.thickness, static_cast<const dem::Simulation*>(nullptr));
-  }, std::min(n, piece));
+  sim.run_probed(
+      n,
+      [&](const dem::Simulation& s) {
+        for (const dem::WallProbe& p : s.probes()) per_step(p.mu, p.thickness, static_cast<const dem::Simulation*>(nullptr));
+      },
+      std::min(n, piece));
 }
 
 // The record after the switch on `sim` (the layer or its copy): V2, then the samples.
@@ -235,11 +238,10 @@ StepRecord record_from_steps(const StepOptions& o, double tau, double dt, const 
   auto check = [](const StepSeries& s, std::int64_t steps, const char* phase) {
     const auto want = static_cast<std::size_t>(steps) + 1;
     if (s.slip.size() != want || s.mu.size() != want || s.H.size() != want)
-      throw dem::InvalidParameter(std::string(phase) + ".slip/mu/H",
-                                  std::to_string(s.slip.size()) + "/" + std::to_string(s.mu.size()) + "/" +
-                                      std::to_string(s.H.size()) + " values",
-                                  std::to_string(want) + " of each (the start and " + std::to_string(steps) + " steps)",
-                                  "record_from_steps");
+      throw dem::InvalidParameter(
+          std::string(phase) + ".slip/mu/H",
+          std::to_string(s.slip.size()) + "/" + std::to_string(s.mu.size()) + "/" + std::to_string(s.H.size()) + " values",
+          std::to_string(want) + " of each (the start and " + std::to_string(steps) + " steps)", "record_from_steps");
   };
   check(wait, nw, "wait at V1");
   check(after, na, "record after the switch");
@@ -334,35 +336,45 @@ StepCurve average(const std::vector<StepRecord>& records, int profile_bins) {
   // common to the whole record. The curve is mean(y_r(x) - y_before_r) + mean(y_before); its standard
   // error is that of the referenced records.
   const auto none = [](const StepRecord&) { return 0.0; };
-  c.mu_before = ensemble(records, n, [](const StepRecord& rec) -> const std::vector<double>& { return rec.mu; },
-                         [](const StepRecord& rec) { return rec.mu_before; }, c.mu, c.mu_err);
-  c.H_before = ensemble(records, n, [](const StepRecord& rec) -> const std::vector<double>& { return rec.H; },
-                        [](const StepRecord& rec) { return rec.H_before; }, c.H, c.H_err);
+  c.mu_before = ensemble(
+      records, n, [](const StepRecord& rec) -> const std::vector<double>& { return rec.mu; },
+      [](const StepRecord& rec) { return rec.mu_before; }, c.mu, c.mu_err);
+  c.H_before = ensemble(
+      records, n, [](const StepRecord& rec) -> const std::vector<double>& { return rec.H; },
+      [](const StepRecord& rec) { return rec.H_before; }, c.H, c.H_err);
   // The wait traces: plain means and standard errors over realizations (not referenced: they are what
   // shows whether mu and H are stationary before the switch).
   const std::size_t nw = records.front().wait_x.size();
-  if (nw > 0 && std::all_of(records.begin(), records.end(), [nw](const StepRecord& rec) { return rec.wait_x.size() == nw; })) {
+  if (nw > 0 &&
+      std::all_of(records.begin(), records.end(), [nw](const StepRecord& rec) { return rec.wait_x.size() == nw; })) {
     c.wait_x.assign(nw, 0.0);
     for (const auto& rec : records)
       for (std::size_t k = 0; k < nw; ++k) c.wait_x[k] += rec.wait_x[k] / r;
-    ensemble(records, nw, [](const StepRecord& rec) -> const std::vector<double>& { return rec.wait_mu; }, none,
-             c.wait_mu, c.wait_mu_err);
-    ensemble(records, nw, [](const StepRecord& rec) -> const std::vector<double>& { return rec.wait_H; }, none,
-             c.wait_H, c.wait_H_err);
+    ensemble(
+        records, nw, [](const StepRecord& rec) -> const std::vector<double>& { return rec.wait_mu; }, none, c.wait_mu,
+        c.wait_mu_err);
+    ensemble(
+        records, nw, [](const StepRecord& rec) -> const std::vector<double>& { return rec.wait_H; }, none, c.wait_H,
+        c.wait_H_err);
   }
   // The momentum balance, if every record has it (records made before it was measured do not).
-  if (std::all_of(records.begin(), records.end(), [n](const StepRecord& rec) { return rec.mu_bottom.size() == n && rec.v_mean.size() == n; }) && n > 0) {
-    c.mu_bottom_before = ensemble(records, n, [](const StepRecord& rec) -> const std::vector<double>& { return rec.mu_bottom; },
-                                  [](const StepRecord& rec) { return rec.mu_bottom_before; }, c.mu_bottom, c.mu_bottom_err);
-    ensemble(records, n, [](const StepRecord& rec) -> const std::vector<double>& { return rec.v_mean; }, none, c.v_mean,
-             c.v_mean_err);
+  if (std::all_of(records.begin(), records.end(),
+                  [n](const StepRecord& rec) { return rec.mu_bottom.size() == n && rec.v_mean.size() == n; }) &&
+      n > 0) {
+    c.mu_bottom_before = ensemble(
+        records, n, [](const StepRecord& rec) -> const std::vector<double>& { return rec.mu_bottom; },
+        [](const StepRecord& rec) { return rec.mu_bottom_before; }, c.mu_bottom, c.mu_bottom_err);
+    ensemble(
+        records, n, [](const StepRecord& rec) -> const std::vector<double>& { return rec.v_mean; }, none, c.v_mean,
+        c.v_mean_err);
     for (const auto& rec : records) c.v_mean_before += rec.v_mean_before / r;
   }
   if (profile_bins > 0 && !records.front().profile.empty()) {
     c.profile.assign(n, std::vector<double>(static_cast<std::size_t>(profile_bins), 0.0));
     for (const auto& rec : records)
       for (std::size_t k = 0; k < n; ++k)
-        for (int b = 0; b < profile_bins; ++b) c.profile[k][static_cast<std::size_t>(b)] += rec.profile[k][static_cast<std::size_t>(b)] / r;
+        for (int b = 0; b < profile_bins; ++b)
+          c.profile[k][static_cast<std::size_t>(b)] += rec.profile[k][static_cast<std::size_t>(b)] / r;
     for (int b = 0; b < profile_bins; ++b) c.profile_z.push_back((b + 0.5) / profile_bins);
   }
   return c;
@@ -377,8 +389,10 @@ StepFit fit_step(const StepCurve& curve, double V2, double tau_guess) {
   const bool weighted = curve.realizations > 1 &&
                         std::all_of(curve.mu_err.begin(), curve.mu_err.end(), [](double e) { return e > 0; }) &&
                         std::all_of(curve.H_err.begin(), curve.H_err.end(), [](double e) { return e > 0; });
-  f.mu = analysis::fit_relaxation(curve.x, curve.mu, weighted ? std::span<const double>(curve.mu_err) : std::span<const double>{});
-  f.H = analysis::fit_relaxation(curve.x, curve.H, weighted ? std::span<const double>(curve.H_err) : std::span<const double>{});
+  f.mu = analysis::fit_relaxation(curve.x, curve.mu,
+                                  weighted ? std::span<const double>(curve.mu_err) : std::span<const double>{});
+  f.H = analysis::fit_relaxation(curve.x, curve.H,
+                                 weighted ? std::span<const double>(curve.H_err) : std::span<const double>{});
   // The peak of mu within the first fifth of the record: the end of the elastic loading after the switch.
   std::size_t k_peak = 0;
   const double x_end = curve.x.empty() ? 0.0 : curve.x.back();
@@ -399,11 +413,14 @@ StepFit fit_step(const StepCurve& curve, double V2, double tau_guess) {
     f.mu_two_ok = false;  // reported as null; the single-exponential fits stand
   }
   if (!curve.mu_bottom.empty()) {
-    const bool w = weighted && std::all_of(curve.mu_bottom_err.begin(), curve.mu_bottom_err.end(), [](double e) { return e > 0; }) &&
+    const bool w = weighted &&
+                   std::all_of(curve.mu_bottom_err.begin(), curve.mu_bottom_err.end(), [](double e) { return e > 0; }) &&
                    std::all_of(curve.v_mean_err.begin(), curve.v_mean_err.end(), [](double e) { return e > 0; });
     try {
-      f.mu_bottom = analysis::fit_relaxation(curve.x, curve.mu_bottom, w ? std::span<const double>(curve.mu_bottom_err) : std::span<const double>{});
-      f.v_mean = analysis::fit_relaxation(curve.x, curve.v_mean, w ? std::span<const double>(curve.v_mean_err) : std::span<const double>{});
+      f.mu_bottom = analysis::fit_relaxation(curve.x, curve.mu_bottom,
+                                             w ? std::span<const double>(curve.mu_bottom_err) : std::span<const double>{});
+      f.v_mean = analysis::fit_relaxation(curve.x, curve.v_mean,
+                                          w ? std::span<const double>(curve.v_mean_err) : std::span<const double>{});
       f.has_momentum = true;
     } catch (const analysis::FitError&) {
       f.has_momentum = false;  // reported as null; the fits of mu and H stand

@@ -35,13 +35,13 @@ void write_data(std::ostream& out, const dem::Simulation& sim, std::string_view 
     const double diam = 2.0 * r[p];
     const double mass = type == 3 ? m_top : s.m;
     const double density = mass / (std::numbers::pi / 6.0 * diam * diam * diam);
-    out << p + 1 << ' ' << type << ' ' << diam << ' ' << density << ' ' << x[p].x() << ' ' << x[p].y() << ' '
-        << x[p].z() << '\n';
+    out << p + 1 << ' ' << type << ' ' << diam << ' ' << density << ' ' << x[p].x() << ' ' << x[p].y() << ' ' << x[p].z()
+        << '\n';
   }
   out << "\nVelocities\n\n";
   for (std::size_t p = 0; p < n; ++p)
-    out << p + 1 << ' ' << v[p].x() << ' ' << v[p].y() << ' ' << v[p].z() << ' ' << w[p].x() << ' ' << w[p].y()
-        << ' ' << w[p].z() << '\n';
+    out << p + 1 << ' ' << v[p].x() << ' ' << v[p].y() << ' ' << v[p].z() << ' ' << w[p].x() << ' ' << w[p].y() << ' '
+        << w[p].z() << '\n';
   out.precision(precision);
 }
 
@@ -97,13 +97,20 @@ DataFile read_data(std::istream& in) {
       std::vector<std::string> tok;
       for (std::string t; ls >> t;) tok.push_back(t);
       try {
-        if (tok.size() == 2 && tok[1] == "atoms") atoms = std::stoll(tok[0]);
-        else if (tok.size() == 3 && tok[1] == "atom" && tok[2] == "types") d.atom_types = std::stoi(tok[0]);
-        else if (tok.size() == 4 && tok[2] == "xlo") d.xlo = std::stod(tok[0]), d.xhi = std::stod(tok[1]);
-        else if (tok.size() == 4 && tok[2] == "ylo") d.ylo = std::stod(tok[0]), d.yhi = std::stod(tok[1]);
-        else if (tok.size() == 4 && tok[2] == "zlo") d.zlo = std::stod(tok[0]), d.zhi = std::stod(tok[1]);
-        else throw DataFileError(line_no, "header line '" + s + "' is not known here (allowed: N atoms, N atom types, "
-                                          "LO HI xlo xhi | ylo yhi | zlo zhi)");
+        if (tok.size() == 2 && tok[1] == "atoms")
+          atoms = std::stoll(tok[0]);
+        else if (tok.size() == 3 && tok[1] == "atom" && tok[2] == "types")
+          d.atom_types = std::stoi(tok[0]);
+        else if (tok.size() == 4 && tok[2] == "xlo")
+          d.xlo = std::stod(tok[0]), d.xhi = std::stod(tok[1]);
+        else if (tok.size() == 4 && tok[2] == "ylo")
+          d.ylo = std::stod(tok[0]), d.yhi = std::stod(tok[1]);
+        else if (tok.size() == 4 && tok[2] == "zlo")
+          d.zlo = std::stod(tok[0]), d.zhi = std::stod(tok[1]);
+        else
+          throw DataFileError(line_no, "header line '" + s +
+                                           "' is not known here (allowed: N atoms, N atom types, "
+                                           "LO HI xlo xhi | ylo yhi | zlo zhi)");
       } catch (const std::logic_error&) {
         throw DataFileError(line_no, "malformed header line '" + s + "'");
       }
@@ -112,14 +119,16 @@ DataFile read_data(std::istream& in) {
       double x = 0, y = 0, z = 0;
       parse(s, line_no, "Atoms", a.id, a.type, a.diameter, a.density, x, y, z);
       a.x = {x, y, z};
-      if (!index.emplace(a.id, d.atoms.size()).second) throw DataFileError(line_no, "atom id " + std::to_string(a.id) + " appears twice");
+      if (!index.emplace(a.id, d.atoms.size()).second)
+        throw DataFileError(line_no, "atom id " + std::to_string(a.id) + " appears twice");
       d.atoms.push_back(a);
     } else {
       std::int64_t id = 0;
       double vx = 0, vy = 0, vz = 0, wx = 0, wy = 0, wz = 0;
       parse(s, line_no, "Velocities", id, vx, vy, vz, wx, wy, wz);
       const auto it = index.find(id);
-      if (it == index.end()) throw DataFileError(line_no, "a velocity for atom id " + std::to_string(id) + ", which has no Atoms line");
+      if (it == index.end())
+        throw DataFileError(line_no, "a velocity for atom id " + std::to_string(id) + ", which has no Atoms line");
       d.atoms[it->second].v = {vx, vy, vz};
       d.atoms[it->second].w = {wx, wy, wz};
       ++velocities;
@@ -127,8 +136,8 @@ DataFile read_data(std::istream& in) {
   }
   if (atoms < 0) throw DataFileError(0, "no 'N atoms' line in the header");
   if (static_cast<std::int64_t>(d.atoms.size()) != atoms)
-    throw DataFileError(0, "the header says " + std::to_string(atoms) + " atoms, the Atoms section has " +
-                               std::to_string(d.atoms.size()));
+    throw DataFileError(
+        0, "the header says " + std::to_string(atoms) + " atoms, the Atoms section has " + std::to_string(d.atoms.size()));
   if (velocities != 0 && velocities != d.atoms.size())
     throw DataFileError(0, "the Velocities section has " + std::to_string(velocities) + " lines for " +
                                std::to_string(d.atoms.size()) + " atoms");

@@ -33,10 +33,8 @@ std::string run_script(int np, const std::string& then) {
     << "NP=${NP:-" << np << "}\n"
     << "LMP=${LMP:-lmp}\n"
     << "if [ \"$NP\" -gt 1 ]; then\n"
-    << "  exec mpirun -np \"$NP\" \"$LMP\"" << lmp
-    << "else\n"
-    << "  exec \"$LMP\"" << lmp
-    << "fi\n";
+    << "  exec mpirun -np \"$NP\" \"$LMP\"" << lmp << "else\n"
+    << "  exec \"$LMP\"" << lmp << "fi\n";
   return r.str();
 }
 
@@ -192,7 +190,8 @@ std::string shear_deck(const Layer& l, const ShearRun& run, const DeckOrigin& or
   std::ostringstream d;
   d << deck_header(origin, std::string("Shears the packing gouge prepared (") + data_file_name +
                                ": type 1 gouge grains, 2 bottom wall, 3 top wall,\n# velocities included) with gouge's "
-                               "contact model; writes " + series_file_name + " (one row per sample),\n#")
+                               "contact model; writes " +
+                               series_file_name + " (one row per sample),\n#")
     << "variable        steps index " << run.steps << "            # shear steps\n"
     << "variable        sample index " << run.sample_every << "           # sample every\n"
     << model_variables(l, run.thermo_every) << system_text() << "\n"

@@ -53,17 +53,18 @@ void PairBuffer::reserve(std::size_t pairs) {
 }
 
 // The chunk's listed pairs [b, n) (numbered from its first one): rows i0 + ro, partners pj.
-[[gnu::always_inline]] inline void touch_loop(const PairParams& p, const double* __restrict x,
-        const double* __restrict rad, std::size_t i0, const std::uint8_t* __restrict ro, const index_t* __restrict pj,
-        std::size_t b, std::size_t n, std::uint8_t* __restrict flag) noexcept {
+[[gnu::always_inline]] inline void touch_loop(const PairParams& p, const double* __restrict x, const double* __restrict rad,
+                                              std::size_t i0, const std::uint8_t* __restrict ro,
+                                              const index_t* __restrict pj, std::size_t b, std::size_t n,
+                                              std::uint8_t* __restrict flag) noexcept {
     const double half_L = p.half_L, L = p.L;
 #pragma omp simd
     for (std::size_t k = b; k < n; ++k) flag[k] = touches(x, rad, i0 + ro[k], pj[k], half_L, L) ? 1 : 0;
 }
 
 GOUGE_DEM_CLONES void touch_test_plain(const PairParams& p, const double* __restrict x, const double* __restrict rad,
-        std::size_t i0, const std::uint8_t* __restrict ro, const index_t* __restrict pj, std::size_t b, std::size_t n,
-        std::uint8_t* __restrict flag) noexcept {
+                                       std::size_t i0, const std::uint8_t* __restrict ro, const index_t* __restrict pj,
+                                       std::size_t b, std::size_t n, std::uint8_t* __restrict flag) noexcept {
     touch_loop(p, x, rad, i0, ro, pj, b, n, flag);
 }
 
@@ -88,8 +89,10 @@ inline constexpr auto mask_bytes8 = [] {
 }();
 
 [[gnu::target("avx2"), gnu::flatten]] std::size_t touch_test_avx2(const PairParams& p, const double* __restrict x,
-        const double* __restrict rad, std::size_t r0, const std::uint8_t* __restrict ro, const index_t* __restrict pj,
-        std::size_t n, std::uint8_t* __restrict flag) noexcept {
+                                                                  const double* __restrict rad, std::size_t r0,
+                                                                  const std::uint8_t* __restrict ro,
+                                                                  const index_t* __restrict pj, std::size_t n,
+                                                                  std::uint8_t* __restrict flag) noexcept {
     const __m256i m3 = _mm256_setr_epi64x(-1, -1, -1, 0);
     const pair::simd::MinimumImage<pair::avx2::Lanes> image(p.half_L, p.L);
     std::size_t k = 0;
@@ -181,19 +184,27 @@ std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std
                 std::size_t w = 0, out = 0;
                 for (std::size_t q = 0; q < n; ++q) {
                     if (touch[K[q]] != 0) {
-                        K[w] = K[q]; R[w] = R[q]; J[w] = J[q];
+                        K[w] = K[q];
+                        R[w] = R[q];
+                        J[w] = J[q];
                         for (std::size_t d = 0; d < 3; ++d) P_s[d][w] = P_s[d][q];
                         ++w;
                     } else {
-                        sk[out] = K[q]; sr[out] = R[q]; sj[out] = static_cast<index_t>(J[q] + i0);
+                        sk[out] = K[q];
+                        sr[out] = R[q];
+                        sj[out] = static_cast<index_t>(J[q] + i0);
                         ++out;
                     }
                 }
                 for (std::size_t q = 0; q < nc; ++q) {  // the others move down (w < n)
-                    K[w + pad + q] = K[n + pad + q]; R[w + pad + q] = R[n + pad + q]; J[w + pad + q] = J[n + pad + q];
+                    K[w + pad + q] = K[n + pad + q];
+                    R[w + pad + q] = R[n + pad + q];
+                    J[w + pad + q] = J[n + pad + q];
                 }
                 for (std::size_t q = 0; q < out; ++q) {
-                    K[w + pad + nc + q] = sk[q]; R[w + pad + nc + q] = sr[q]; J[w + pad + nc + q] = sj[q];
+                    K[w + pad + nc + q] = sk[q];
+                    R[w + pad + nc + q] = sr[q];
+                    J[w + pad + nc + q] = sj[q];
                 }
                 n = w;
                 nc += out;
@@ -218,10 +229,14 @@ std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std
                     // insertion in visiting order among the few added so far
                     std::size_t at = added++;
                     while (at > 0 && (nr[at - 1] < R[e] || (nr[at - 1] == R[e] && nk[at - 1] > K[e]))) {
-                        nk[at] = nk[at - 1]; nr[at] = nr[at - 1]; nj[at] = nj[at - 1];
+                        nk[at] = nk[at - 1];
+                        nr[at] = nr[at - 1];
+                        nj[at] = nj[at - 1];
                         --at;
                     }
-                    nk[at] = K[e]; nr[at] = R[e]; nj[at] = static_cast<index_t>(J[e] - i0);
+                    nk[at] = K[e];
+                    nr[at] = R[e];
+                    nj[at] = static_cast<index_t>(J[e] - i0);
                     touch[K[e]] = 1;
                 }
             }
@@ -232,7 +247,9 @@ std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std
                     const std::size_t e = t0 + q;
                     if (touch[K[e]] == 0) {
                         --dst;
-                        K[dst] = K[e]; R[dst] = R[e]; J[dst] = J[e];
+                        K[dst] = K[e];
+                        R[dst] = R[e];
+                        J[dst] = J[e];
                     }
                 }
             }
@@ -244,11 +261,15 @@ std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std
                     --dst;
                     if (take_old) {
                         --u;
-                        K[dst] = K[u]; R[dst] = R[u]; J[dst] = J[u];
+                        K[dst] = K[u];
+                        R[dst] = R[u];
+                        J[dst] = J[u];
                         for (std::size_t d = 0; d < 3; ++d) P_s[d][dst] = P_s[d][u];
                     } else {
                         --v;
-                        K[dst] = nk[v]; R[dst] = nr[v]; J[dst] = nj[v];
+                        K[dst] = nk[v];
+                        R[dst] = nr[v];
+                        J[dst] = nj[v];
                         for (std::size_t d = 0; d < 3; ++d) P_s[d][dst] = 0.0;
                     }
                 }
@@ -300,7 +321,7 @@ std::size_t gather(const PairParams& p, const PairArrays& a, std::size_t i0, std
 // branch a select. Returns the largest overlap.
 template <SlidingRule R>
 [[gnu::always_inline]] inline double pair_kernel_plain_body(const PairParams& p, const PairArrays& a, PairBuffer& buf,
-                                                           std::size_t n) noexcept {
+                                                            std::size_t n) noexcept {
     // the packed pairs' rows and partners count from the chunk's first row, row0 (PackedLists)
     const std::size_t row0 = buf.row0();
     const double* __restrict x = a.x[0].data() + 3 * row0;
@@ -369,7 +390,8 @@ double pair_kernel_plain(const PairParams& p, const PairArrays& a, PairBuffer& b
 }
 // Four (x, y, z, .) vectors of four pairs into x, y, z vectors of the pairs.
 [[gnu::target("avx2"), gnu::always_inline]] inline pair::Vec3<pair::avx2::Lanes> transpose3(__m256d r0, __m256d r1,
-                                                                                          __m256d r2, __m256d r3) noexcept {
+                                                                                            __m256d r2,
+                                                                                            __m256d r3) noexcept {
     const __m256d t0 = _mm256_unpacklo_pd(r0, r1);  // r0.x r1.x r0.z r1.z
     const __m256d t1 = _mm256_unpackhi_pd(r0, r1);  // r0.y r1.y . .
     const __m256d t2 = _mm256_unpacklo_pd(r2, r3);
@@ -408,8 +430,8 @@ struct Columns {
 [[gnu::target("avx2"), gnu::always_inline]] inline void store_rows(double* __restrict q,
                                                                    const pair::Vec3<pair::avx2::Lanes>& u) noexcept {
     constexpr std::size_t S = PairBuffer::out_stride;
-    const __m256d xy_lo = _mm256_unpacklo_pd(u.x.v, u.y.v);  // x0 y0 x2 y2
-    const __m256d xy_hi = _mm256_unpackhi_pd(u.x.v, u.y.v);  // x1 y1 x3 y3
+    const __m256d xy_lo = _mm256_unpacklo_pd(u.x.v, u.y.v);               // x0 y0 x2 y2
+    const __m256d xy_hi = _mm256_unpackhi_pd(u.x.v, u.y.v);               // x1 y1 x3 y3
     const __m256d z_lo = _mm256_unpacklo_pd(u.z.v, _mm256_setzero_pd());  // z0 0 z2 0
     const __m256d z_hi = _mm256_unpackhi_pd(u.z.v, _mm256_setzero_pd());  // z1 0 z3 0
     _mm256_storeu_pd(q, _mm256_permute2f128_pd(xy_lo, z_lo, 0x20));
@@ -446,12 +468,22 @@ struct KernelArrays {
 };
 [[gnu::always_inline]] inline KernelArrays kernel_arrays(const PairArrays& a, PairBuffer& buf) noexcept {
     const std::size_t row0 = buf.row0();
-    return {a.x[0].data() + 3 * row0, a.v[0].data() + 3 * row0, a.w[0].data() + 3 * row0, a.rad + row0, buf.r(), buf.j(),
-            Columns{buf.spring(0), buf.spring(1), buf.spring(2)}, buf.out(),
+    return {a.x[0].data() + 3 * row0,
+            a.v[0].data() + 3 * row0,
+            a.w[0].data() + 3 * row0,
+            a.rad + row0,
+            buf.r(),
+            buf.j(),
+            Columns{buf.spring(0), buf.spring(1), buf.spring(2)},
+            buf.out(),
             columns(buf, PairBuffer::Snx, PairBuffer::Sny, PairBuffer::Snz),
             columns(buf, PairBuffer::Stx, PairBuffer::Sty, PairBuffer::Stz),
-            columns(buf, PairBuffer::Sdx, PairBuffer::Sdy, PairBuffer::Sdz), buf[PairBuffer::Sov], buf[PairBuffer::Sfmax],
-            buf[PairBuffer::Sfn], buf.sliding(), buf.live()};
+            columns(buf, PairBuffer::Sdx, PairBuffer::Sdy, PairBuffer::Sdz),
+            buf[PairBuffer::Sov],
+            buf[PairBuffer::Sfmax],
+            buf[PairBuffer::Sfn],
+            buf.sliding(),
+            buf.live()};
 }
 // What the AVX2 and AVX-512 kernels take in lanes V once per chunk: their arrays, the box's minimum image and the
 // law's constants.
@@ -516,8 +548,8 @@ template <SlidingRule R>
 // side, then the sliding side for only the pairs that slide (~13 %). The same operations on the same values
 // as the plain loop, so the same bits. The packed pairs are padded to a multiple of 8 (pad_packed): no remainder.
 template <SlidingRule R>
-[[gnu::target("avx2"), gnu::always_inline]] inline double pair_kernel_avx2_body(const PairParams& p,
-        const PairArrays& a, PairBuffer& buf, std::size_t n) noexcept {
+[[gnu::target("avx2"), gnu::always_inline]] inline double pair_kernel_avx2_body(const PairParams& p, const PairArrays& a,
+                                                                                PairBuffer& buf, std::size_t n) noexcept {
     using pair::Vec3;
     using pair::avx2::Lanes;
     const auto [k, image, law] = kernel_inputs<Lanes>(p, a, buf);
@@ -530,10 +562,9 @@ template <SlidingRule R>
     for (std::size_t c = 0; c < n_pad; c += 4) {
         const std::size_t i0 = k.B_r[c], i1 = k.B_r[c + 1], i2 = k.B_r[c + 2], i3 = k.B_r[c + 3];
         const std::size_t j0 = k.B_j[c], j1 = k.B_j[c + 1], j2 = k.B_j[c + 2], j3 = k.B_j[c + 3];
-        Vec3<Lanes> r = transpose3(sub(load3(k.x + 3 * i0, m3), load3(k.x + 3 * j0, m3)),
-                                   sub(load3(k.x + 3 * i1, m3), load3(k.x + 3 * j1, m3)),
-                                   sub(load3(k.x + 3 * i2, m3), load3(k.x + 3 * j2, m3)),
-                                   sub(load3(k.x + 3 * i3, m3), load3(k.x + 3 * j3, m3)));
+        Vec3<Lanes> r = transpose3(
+            sub(load3(k.x + 3 * i0, m3), load3(k.x + 3 * j0, m3)), sub(load3(k.x + 3 * i1, m3), load3(k.x + 3 * j1, m3)),
+            sub(load3(k.x + 3 * i2, m3), load3(k.x + 3 * j2, m3)), sub(load3(k.x + 3 * i3, m3), load3(k.x + 3 * j3, m3)));
         r.x = image(r.x);
         r.y = image(r.y);
         const Lanes Ri = _mm256_setr_pd(k.rad[i0], k.rad[i1], k.rad[i2], k.rad[i3]);
@@ -552,12 +583,11 @@ template <SlidingRule R>
     for (std::size_t c = 0; c < n_pad; c += 4) {
         const std::size_t i0 = k.B_r[c], i1 = k.B_r[c + 1], i2 = k.B_r[c + 2], i3 = k.B_r[c + 3];
         const std::size_t j0 = k.B_j[c], j1 = k.B_j[c + 1], j2 = k.B_j[c + 2], j3 = k.B_j[c + 3];
-        const Vec3<Lanes> vij = transpose3(sub(load3(k.v + 3 * i0, m3), load3(k.v + 3 * j0, m3)),
-                                           sub(load3(k.v + 3 * i1, m3), load3(k.v + 3 * j1, m3)),
-                                           sub(load3(k.v + 3 * i2, m3), load3(k.v + 3 * j2, m3)),
-                                           sub(load3(k.v + 3 * i3, m3), load3(k.v + 3 * j3, m3)));
-        const Vec3<Lanes> spin = transpose3(arm(k.rad, k.w, i0, j0, m3), arm(k.rad, k.w, i1, j1, m3), arm(k.rad, k.w, i2, j2, m3),
-                                            arm(k.rad, k.w, i3, j3, m3));
+        const Vec3<Lanes> vij = transpose3(
+            sub(load3(k.v + 3 * i0, m3), load3(k.v + 3 * j0, m3)), sub(load3(k.v + 3 * i1, m3), load3(k.v + 3 * j1, m3)),
+            sub(load3(k.v + 3 * i2, m3), load3(k.v + 3 * j2, m3)), sub(load3(k.v + 3 * i3, m3), load3(k.v + 3 * j3, m3)));
+        const Vec3<Lanes> spin = transpose3(arm(k.rad, k.w, i0, j0, m3), arm(k.rad, k.w, i1, j1, m3),
+                                            arm(k.rad, k.w, i2, j2, m3), arm(k.rad, k.w, i3, j3, m3));
         const Vec3<Lanes> nrm = load_v3(k.S_n, c);
         const pair::Motion<Lanes> m = pair::motion_of(vij, spin, nrm);
         const Lanes f_n = pair::normal_force(law, Lanes(_mm256_loadu_pd(k.S_ov + c)), m.v_n);
@@ -584,8 +614,8 @@ template <SlidingRule R>
 }
 // One function per rule (each flattened on its own, so that neither shares registers with the other's body).
 template <SlidingRule R>
-[[gnu::target("avx2"), gnu::flatten, gnu::noinline]] double pair_kernel_avx2_rule(const PairParams& p,
-        const PairArrays& a, PairBuffer& buf, std::size_t n) noexcept {
+[[gnu::target("avx2"), gnu::flatten, gnu::noinline]] double pair_kernel_avx2_rule(const PairParams& p, const PairArrays& a,
+                                                                                  PairBuffer& buf, std::size_t n) noexcept {
     return pair_kernel_avx2_body<R>(p, a, buf, n);
 }
 double pair_kernel_avx2(const PairParams& p, const PairArrays& a, PairBuffer& buf, std::size_t n) noexcept {
@@ -596,7 +626,7 @@ double pair_kernel_avx2(const PairParams& p, const PairArrays& a, PairBuffer& bu
 // operations, so the same results.
 template <SlidingRule R>
 [[gnu::target("avx2,avx512f,avx512vl,avx512dq"), gnu::flatten, gnu::noinline]] double pair_kernel_avx512vl_rule(
-        const PairParams& p, const PairArrays& a, PairBuffer& buf, std::size_t n) noexcept {
+    const PairParams& p, const PairArrays& a, PairBuffer& buf, std::size_t n) noexcept {
     return pair_kernel_avx2_body<R>(p, a, buf, n);
 }
 double pair_kernel_avx512vl(const PairParams& p, const PairArrays& a, PairBuffer& buf, std::size_t n) noexcept {
@@ -615,7 +645,8 @@ double pair_kernel_avx512vl(const PairParams& p, const PairArrays& a, PairBuffer
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #pragma GCC diagnostic ignored "-Wuninitialized"
 // Eight (x, y, z, 0) rows into x, y, z vectors of eight lanes.
-[[GOUGE_DEM_AVX512_TARGET, gnu::always_inline]] inline pair::Vec3<pair::avx512::Lanes> transpose8(const __m256d* r) noexcept {
+[[GOUGE_DEM_AVX512_TARGET, gnu::always_inline]] inline pair::Vec3<pair::avx512::Lanes> transpose8(
+    const __m256d* r) noexcept {
     const __m512d r01 = _mm512_insertf64x4(_mm512_castpd256_pd512(r[0]), r[1], 1);  // x0 y0 z0 . x1 y1 z1 .
     const __m512d r23 = _mm512_insertf64x4(_mm512_castpd256_pd512(r[2]), r[3], 1);
     const __m512d r45 = _mm512_insertf64x4(_mm512_castpd256_pd512(r[4]), r[5], 1);
@@ -626,10 +657,12 @@ double pair_kernel_avx512vl(const PairParams& p, const PairArrays& a, PairBuffer
     const __m512d hi1 = _mm512_unpackhi_pd(r45, r67);
     const __m512i xy = _mm512_setr_epi64(0, 4, 1, 5, 8, 12, 9, 13);
     const __m512i zz = _mm512_setr_epi64(2, 6, 3, 7, 10, 14, 11, 15);
-    return {_mm512_permutex2var_pd(lo0, xy, lo1), _mm512_permutex2var_pd(hi0, xy, hi1), _mm512_permutex2var_pd(lo0, zz, lo1)};
+    return {_mm512_permutex2var_pd(lo0, xy, lo1), _mm512_permutex2var_pd(hi0, xy, hi1),
+            _mm512_permutex2var_pd(lo0, zz, lo1)};
 }
 // One quantity of eight pairs as the (x, y, z, 0) rows of pairs (0 | 2), (4 | 6), (1 | 3), (5 | 7).
-[[GOUGE_DEM_AVX512_TARGET, gnu::always_inline]] inline void rows8(const pair::Vec3<pair::avx512::Lanes>& u, __m512d* out) noexcept {
+[[GOUGE_DEM_AVX512_TARGET, gnu::always_inline]] inline void rows8(const pair::Vec3<pair::avx512::Lanes>& u,
+                                                                  __m512d* out) noexcept {
     const __m512d zero = _mm512_setzero_pd();
     const __m512i even = _mm512_setr_epi64(0, 1, 8, 9, 2, 3, 10, 11), odd = _mm512_setr_epi64(4, 5, 12, 13, 6, 7, 14, 15);
     const __m512d a = _mm512_unpacklo_pd(u.x.v, u.y.v);  // x0 y0 x2 y2 x4 y4 x6 y6
@@ -642,8 +675,9 @@ double pair_kernel_avx512vl(const PairParams& p, const PairArrays& a, PairBuffer
     out[3] = _mm512_permutex2var_pd(b, odd, d);
 }
 // Eight pairs' force F and c C as eight rows (Fx, Fy, Fz, 0, Cx, Cy, Cz, 0) at q, q + S, ... (S = out_stride = 8).
-[[GOUGE_DEM_AVX512_TARGET, gnu::always_inline]] inline void store_rows8(double* __restrict q, const pair::Vec3<pair::avx512::Lanes>& F,
-                                                                      const pair::Vec3<pair::avx512::Lanes>& C) noexcept {
+[[GOUGE_DEM_AVX512_TARGET, gnu::always_inline]] inline void store_rows8(double* __restrict q,
+                                                                        const pair::Vec3<pair::avx512::Lanes>& F,
+                                                                        const pair::Vec3<pair::avx512::Lanes>& C) noexcept {
     static_assert(PairBuffer::out_stride == 8, "one 512-bit row per pair");
     __m512d f[4], t[4];
     rows8(F, f);
@@ -655,18 +689,20 @@ double pair_kernel_avx512vl(const PairParams& p, const PairArrays& a, PairBuffer
         _mm512_storeu_pd(q + S * (first[h] + 2), _mm512_shuffle_f64x2(f[h], t[h], 0xEE));
     }
 }
-[[GOUGE_DEM_AVX512_TARGET, gnu::always_inline]] inline pair::Vec3<pair::avx512::Lanes> load_v8(Columns f, std::size_t c) noexcept {
+[[GOUGE_DEM_AVX512_TARGET, gnu::always_inline]] inline pair::Vec3<pair::avx512::Lanes> load_v8(Columns f,
+                                                                                               std::size_t c) noexcept {
     return {_mm512_loadu_pd(f.x + c), _mm512_loadu_pd(f.y + c), _mm512_loadu_pd(f.z + c)};
 }
 [[GOUGE_DEM_AVX512_TARGET, gnu::always_inline]] inline void store_v8(Columns f, std::size_t c,
-                                                                   const pair::Vec3<pair::avx512::Lanes>& u) noexcept {
+                                                                     const pair::Vec3<pair::avx512::Lanes>& u) noexcept {
     _mm512_storeu_pd(f.x + c, u.x.v);
     _mm512_storeu_pd(f.y + c, u.y.v);
     _mm512_storeu_pd(f.z + c, u.z.v);
 }
 template <SlidingRule R>
 [[GOUGE_DEM_AVX512_TARGET, gnu::always_inline]] inline double pair_kernel_avx512_body(const PairParams& p,
-        const PairArrays& a, PairBuffer& buf, std::size_t n) noexcept {
+                                                                                      const PairArrays& a, PairBuffer& buf,
+                                                                                      std::size_t n) noexcept {
     using pair::Vec3;
     using L8 = pair::avx512::Lanes;
     const auto [k, image, law] = kernel_inputs<L8>(p, a, buf);
@@ -732,8 +768,9 @@ template <SlidingRule R>
     return _mm512_reduce_max_pd(h_max);
 }
 template <SlidingRule R>
-[[GOUGE_DEM_AVX512_TARGET, gnu::flatten, gnu::noinline]] double pair_kernel_avx512_rule(
-        const PairParams& p, const PairArrays& a, PairBuffer& buf, std::size_t n) noexcept {
+[[GOUGE_DEM_AVX512_TARGET, gnu::flatten, gnu::noinline]] double pair_kernel_avx512_rule(const PairParams& p,
+                                                                                        const PairArrays& a, PairBuffer& buf,
+                                                                                        std::size_t n) noexcept {
     return pair_kernel_avx512_body<R>(p, a, buf, n);
 }
 double pair_kernel_avx512(const PairParams& p, const PairArrays& a, PairBuffer& buf, std::size_t n) noexcept {
@@ -824,23 +861,33 @@ double pair_chunk(const PairParams& p, const PairArrays& a, std::size_t i0, std:
         }
         const double* o = B_o + S * c;
         const Lanes2 F = load2(o), Fz = load2(o + 2), C = load2(o + 4), Cz = load2(o + 6);
-        const std::size_t i = B_r[c], j = B_j[c];  // from i0
+        const std::size_t i = B_r[c], j = B_j[c];                             // from i0
         const std::uint64_t m = std::uint64_t{0} - std::uint64_t{i == prev};  // all ones, or zero: start from +0.0
         const Bits2 same{m, m};  // (computed, not branched on: rows change every second pair or so)
         prev = i;
-        sF = keep2(sF, same) + F; sFz = keep2(sFz, same) + Fz;
-        sC = keep2(sC, same) + C; sCz = keep2(sCz, same) + Cz;
-        store2(fr + 3 * i, sF); fr[3 * i + 2] = sFz[0];
-        store2(tqr + 3 * i, sC); tqr[3 * i + 2] = sCz[0];
+        sF = keep2(sF, same) + F;
+        sFz = keep2(sFz, same) + Fz;
+        sC = keep2(sC, same) + C;
+        sCz = keep2(sCz, same) + Cz;
+        store2(fr + 3 * i, sF);
+        fr[3 * i + 2] = sFz[0];
+        store2(tqr + 3 * i, sC);
+        tqr[3 * i + 2] = sCz[0];
         if (Defer && own.foreign(static_cast<index_t>(i0 + j))) {
             // j is another thread's: its share goes to `out`, in this visiting order, for its owner to apply
             DeferredPairs::Entry& e = *out.push();
-            e.F[0] = o[0]; e.F[1] = o[1]; e.F[2] = o[2];
-            e.C[0] = o[4]; e.C[1] = o[5]; e.C[2] = o[6];
+            e.F[0] = o[0];
+            e.F[1] = o[1];
+            e.F[2] = o[2];
+            e.C[0] = o[4];
+            e.C[1] = o[5];
+            e.C[2] = o[6];
             e.j = static_cast<index_t>(i0 + j);
         } else {
-            store2(fr + 3 * j, load2(fr + 3 * j) - F); fr[3 * j + 2] -= o[2];
-            store2(tqr + 3 * j, load2(tqr + 3 * j) + C); tqr[3 * j + 2] += o[6];
+            store2(fr + 3 * j, load2(fr + 3 * j) - F);
+            fr[3 * j + 2] -= o[2];
+            store2(tqr + 3 * j, load2(tqr + 3 * j) + C);
+            tqr[3 * j + 2] += o[6];
         }
     }
     if (stopped) a.packed.n[i0 / chunk_rows] |= PackedLists::dirty;
@@ -856,8 +903,12 @@ void apply_deferred(const detail::DeferredPairs& d, std::size_t j0, std::size_t 
     for (const detail::DeferredPairs::Entry& e : d) {
         const std::size_t j = e.j;
         if (j < j0 || j >= j1) continue;
-        f[3 * j] -= e.F[0]; f[3 * j + 1] -= e.F[1]; f[3 * j + 2] -= e.F[2];
-        tq[3 * j] += e.C[0]; tq[3 * j + 1] += e.C[1]; tq[3 * j + 2] += e.C[2];
+        f[3 * j] -= e.F[0];
+        f[3 * j + 1] -= e.F[1];
+        f[3 * j + 2] -= e.F[2];
+        tq[3 * j] += e.C[0];
+        tq[3 * j + 1] += e.C[1];
+        tq[3 * j + 2] += e.C[2];
     }
 }
 

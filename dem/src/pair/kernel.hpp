@@ -24,7 +24,6 @@
 #include <span>
 #include <vector>
 
-
 namespace gouge::dem::detail {
 
 /// What the kernels read besides the arrays: the box and the law's constants (packed by the law) and rule.
@@ -55,7 +54,18 @@ public:
         // scratch of the AVX2 kernel (kernel.cpp): normal and overlap of every pair (from its first pass),
         // inputs of the sliding pairs' last pass; before the kernel, Sdx, Sdy, Sdz hold a repacked chunk's old
         // springs by list position (gather), and Sov its overlap flags (bytes)
-        Snx, Sny, Snz, Sov, Stx, Sty, Stz, Sdx, Sdy, Sdz, Sfmax, Sfn,
+        Snx,
+        Sny,
+        Snz,
+        Sov,
+        Stx,
+        Sty,
+        Stz,
+        Sdx,
+        Sdy,
+        Sdz,
+        Sfmax,
+        Sfn,
         n_fields
     };
     /// Doubles per pair in out(): force x, y, z, unused, c x, y, z, unused (one cache line per pair, so that the
@@ -82,10 +92,14 @@ public:
     /// The packed pairs' springs (x, y, z components), in the same region: the old ones before the kernel, which
     /// replaces them with the new ones.
     [[nodiscard]] double* spring(std::size_t d) noexcept { return ps_[d]; }
-    void use_packed(std::size_t row0, index_t* k, std::uint8_t* r, index_t* j, double* sx, double* sy,
-                    double* sz) noexcept {
-        row0_ = row0; pk_ = k; pr_ = r; pj_ = j;
-        ps_[0] = sx; ps_[1] = sy; ps_[2] = sz;
+    void use_packed(std::size_t row0, index_t* k, std::uint8_t* r, index_t* j, double* sx, double* sy, double* sz) noexcept {
+        row0_ = row0;
+        pk_ = k;
+        pr_ = r;
+        pj_ = j;
+        ps_[0] = sx;
+        ps_[1] = sy;
+        ps_[2] = sz;
     }
     [[nodiscard]] index_t* sliding() noexcept { return s_.data(); }  ///< room for capacity() + pad entries
     /// Per packed pair, written by the kernel: 1 if it touches (|r|^2 < (R_i + R_j)^2, the overlap test of the
@@ -151,11 +165,11 @@ struct PairArrays {
     const index_t* row_start;
     const index_t* pj;
     const std::uint8_t* row_offset;  ///< pair k's row minus its chunk's first row (read instead of pi each step)
-    const Eigen::Vector3d* delta;  ///< springs of the chunks without a packing (see PackedLists)
-    std::uint8_t* touching;  ///< contact store: pair touched (1) or not (0) at the last force evaluation
-    Eigen::Vector3d* f;   ///< per-particle force
-    Eigen::Vector3d* tq;  ///< per-particle c sum (torque / R until the engine's finish pass)
-    PackedLists packed;   ///< the chunks' packed pairs of the last evaluation (pair_chunk)
+    const Eigen::Vector3d* delta;    ///< springs of the chunks without a packing (see PackedLists)
+    std::uint8_t* touching;          ///< contact store: pair touched (1) or not (0) at the last force evaluation
+    Eigen::Vector3d* f;              ///< per-particle force
+    Eigen::Vector3d* tq;             ///< per-particle c sum (torque / R until the engine's finish pass)
+    PackedLists packed;              ///< the chunks' packed pairs of the last evaluation (pair_chunk)
 };
 
 /// The pairs of a thread's rows whose partner j is another (later) thread's, with their force and c, in the
@@ -169,7 +183,9 @@ public:
         index_t j;    ///< the partner (its owner applies the entry)
     };
     /// Room for `pairs` entries (allocates only when growing): the listed pairs of a thread with a foreign partner.
-    void reserve(std::size_t pairs) { if (pairs > e_.size()) e_.resize(pairs); }
+    void reserve(std::size_t pairs) {
+        if (pairs > e_.size()) e_.resize(pairs);
+    }
     void clear() noexcept { n_ = 0; }
     [[nodiscard]] Entry* push() noexcept { return &e_[n_++]; }
     [[nodiscard]] const Entry* begin() const noexcept { return e_.data(); }

@@ -19,7 +19,9 @@ using Mask = simd::Mask<Isa>;
 
 [[gnu::target("avx2")]] inline Lanes broadcast(Isa, double d) noexcept { return _mm256_set1_pd(d); }
 template <int P>
-[[gnu::target("avx2")]] inline Mask compare(Lanes a, Lanes b) noexcept { return {_mm256_cmp_pd(a.v, b.v, P)}; }
+[[gnu::target("avx2")]] inline Mask compare(Lanes a, Lanes b) noexcept {
+    return {_mm256_cmp_pd(a.v, b.v, P)};
+}
 [[gnu::target("avx2")]] inline Mask operator|(Mask a, Mask b) noexcept { return {_mm256_or_pd(a.m, b.m)}; }
 [[gnu::target("avx2")]] inline Lanes sqrt(Lanes a) noexcept { return _mm256_sqrt_pd(a.v); }
 [[gnu::target("avx2")]] inline Lanes select(Mask m, Lanes if_true, Lanes if_false) noexcept {

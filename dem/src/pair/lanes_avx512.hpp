@@ -24,7 +24,9 @@ using Mask = simd::Mask<Isa>;
 #pragma GCC diagnostic ignored "-Wuninitialized"
 [[gnu::target("avx512f")]] inline Lanes broadcast(Isa, double d) noexcept { return _mm512_set1_pd(d); }
 template <int P>
-[[gnu::target("avx512f")]] inline Mask compare(Lanes a, Lanes b) noexcept { return {_mm512_cmp_pd_mask(a.v, b.v, P)}; }
+[[gnu::target("avx512f")]] inline Mask compare(Lanes a, Lanes b) noexcept {
+    return {_mm512_cmp_pd_mask(a.v, b.v, P)};
+}
 inline Mask operator|(Mask a, Mask b) noexcept { return {static_cast<__mmask8>(a.m | b.m)}; }
 [[gnu::target("avx512f")]] inline Lanes sqrt(Lanes a) noexcept { return _mm512_sqrt_pd(a.v); }
 [[gnu::target("avx512f")]] inline Lanes select(Mask m, Lanes if_true, Lanes if_false) noexcept {

@@ -23,11 +23,13 @@ struct LineAllocator {
     LineAllocator(const LineAllocator<U>&) noexcept {}  // NOLINT: converting, as the standard allocators
     [[nodiscard]] T* allocate(std::size_t n) {
         if (n > (static_cast<std::size_t>(-1) - line) / sizeof(T)) throw std::bad_array_new_length();
-        return static_cast<T*>(::operator new(bytes(n), std::align_val_t{line}));
+        return static_cast<T*>(::operator new (bytes(n), std::align_val_t{line}));
     }
-    void deallocate(T* p, std::size_t n) noexcept { ::operator delete(p, bytes(n), std::align_val_t{line}); }
+    void deallocate(T* p, std::size_t n) noexcept { ::operator delete (p, bytes(n), std::align_val_t{line}); }
     template <class U>
-    bool operator==(const LineAllocator<U>&) const noexcept { return true; }
+    bool operator==(const LineAllocator<U>&) const noexcept {
+        return true;
+    }
 
 private:
     static std::size_t bytes(std::size_t n) noexcept { return (n * sizeof(T) + line - 1) / line * line; }

@@ -27,7 +27,6 @@ std::size_t Schedule::team_size(const NeighbourList& N, const Particles& P) cons
 #endif
 }
 
-
 // Blocks for T threads: kept from the last call (balanced by rebalance()) if T is the same, else whole
 // chunks with about equal numbers of listed pairs. Scratch for T threads (allocates only when something
 // grew) and fresh counters.
@@ -92,8 +91,10 @@ void Schedule::make_plans(std::size_t T, const NeighbourList& N, const Particles
         pl.g0 = std::min(split[u], P.n_grain);
         pl.g1 = std::min(split[u + 1], P.n_grain);
         pl.w0 = pl.w1 = 0;
-        if (last) pl.w0 = bottom0 ? nb1 : nb0, pl.w1 = P.n_total;
-        else if (bottom0 && u == 0) pl.w0 = nb0, pl.w1 = nb1;
+        if (last)
+            pl.w0 = bottom0 ? nb1 : nb0, pl.w1 = P.n_total;
+        else if (bottom0 && u == 0)
+            pl.w0 = nb0, pl.w1 = nb1;
         pl.publish_after = Plan::none;
         pl.partners.clear();
         std::size_t foreign = 0;
@@ -142,10 +143,13 @@ void Schedule::plan_mirror(std::size_t T, bool bottom0, const NeighbourList& N, 
     bool read_bottom = false, read_top = false;
     const std::size_t nb0 = P.n_grain, nb1 = P.n_grain + P.n_bottom;
     auto note = [&](std::size_t p, std::size_t reader) {
-        if (p >= nb1) read_top = true;
-        else if (p >= nb0) read_bottom = true;
+        if (p >= nb1)
+            read_top = true;
+        else if (p >= nb0)
+            read_bottom = true;
         else {
-            const std::size_t o = static_cast<std::size_t>(std::upper_bound(split.begin(), split.end(), p) - split.begin()) - 1;
+            const std::size_t o = static_cast<std::size_t>(std::upper_bound(split.begin(), split.end(), p) - split.begin()) -
+                                  1;
             (o == reader ? self[o] : other[o]).add(p);
         }
     };
@@ -192,8 +196,7 @@ void Schedule::rebalance(std::size_t T, std::size_t n_grain) noexcept {
         if (!(Pa + Pb > 0.0) || chunks < 2.0) continue;
         const double per_chunk = (Pa + Pb) / chunks;
         // moving one chunk across changes Pa - Pb by about 2 per_chunk
-        const auto shift = std::clamp<std::ptrdiff_t>(std::lround((Pa - Pb) / (2.0 * per_chunk)), -max_shift,
-                                                      max_shift);
+        const auto shift = std::clamp<std::ptrdiff_t>(std::lround((Pa - Pb) / (2.0 * per_chunk)), -max_shift, max_shift);
         const auto lo = static_cast<std::ptrdiff_t>(split[u - 1]);
         const auto hi = static_cast<std::ptrdiff_t>(std::min(split[u + 1], last_block_start(n_grain)));
         const auto b = static_cast<std::ptrdiff_t>(split[u]) - shift * static_cast<std::ptrdiff_t>(chunk_rows);

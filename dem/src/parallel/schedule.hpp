@@ -36,15 +36,15 @@ enum class Verdict : std::uint32_t { Go, Rebuild, Failure };
 /// count: a value of phase p is read by the other threads after the counter that announces it, and the thread
 /// writes phase p + 2's only after waits that order it behind those reads (see Simulation::Impl::team_steps).
 struct alignas(64) TeamSlot {
-    std::atomic<std::uint32_t> drifted{0};        ///< force phases whose drift (and m2) this thread has done
-    std::atomic<std::uint32_t> pairs_done{0};     ///< force phases whose foreign pairs it has published
-    std::atomic<std::uint32_t> verdict_given{0};  ///< thread 0's: force phases whose verdict it has given
-    std::atomic<int> cpu{-1};                     ///< where the thread ran at its last step's start (wait_for)
-    double m2[2] = {0.0, 0.0};                    ///< largest squared displacement since the rebuild (own grains)
-    double h_max[2] = {0.0, 0.0};                 ///< largest overlap of a force phase (own rows)
-    bool finite[2] = {true, true};                ///< own forces of a force phase finite
+    std::atomic<std::uint32_t> drifted{0};            ///< force phases whose drift (and m2) this thread has done
+    std::atomic<std::uint32_t> pairs_done{0};         ///< force phases whose foreign pairs it has published
+    std::atomic<std::uint32_t> verdict_given{0};      ///< thread 0's: force phases whose verdict it has given
+    std::atomic<int> cpu{-1};                         ///< where the thread ran at its last step's start (wait_for)
+    double m2[2] = {0.0, 0.0};                        ///< largest squared displacement since the rebuild (own grains)
+    double h_max[2] = {0.0, 0.0};                     ///< largest overlap of a force phase (own rows)
+    bool finite[2] = {true, true};                    ///< own forces of a force phase finite
     Verdict verdict[2] = {Verdict::Go, Verdict::Go};  ///< thread 0's: the team's verdict on a force phase
-    double busy_seconds = 0.0;                    ///< time not spent waiting, since the last rebalance
+    double busy_seconds = 0.0;                        ///< time not spent waiting, since the last rebalance
 };
 
 /// What thread t owns and does besides its block (made by make_plans() for a list and a split of the blocks).

@@ -17,8 +17,14 @@ struct PeriodicBox {
     /// [-L/2, L/2]. Exact for |d_x|, |d_y| < 1.5 L (positions are wrapped every step, so |d| < L).
     [[nodiscard]] Eigen::Vector3d minimum_image(Eigen::Vector3d d) const noexcept {
         const double half = 0.5 * L;
-        if (d.x() > half) d.x() -= L; else if (d.x() < -half) d.x() += L;
-        if (d.y() > half) d.y() -= L; else if (d.y() < -half) d.y() += L;
+        if (d.x() > half)
+            d.x() -= L;
+        else if (d.x() < -half)
+            d.x() += L;
+        if (d.y() > half)
+            d.y() -= L;
+        else if (d.y() < -half)
+            d.y() += L;
         return d;
     }
 
@@ -30,8 +36,10 @@ struct PeriodicBox {
 
     /// Map a coordinate that is at most one box length outside [0, L) back into it (after a time step).
     [[nodiscard]] double wrap_near(double c) const noexcept {
-        if (c >= L) c -= L;
-        else if (c < 0.0) c += L;
+        if (c >= L)
+            c -= L;
+        else if (c < 0.0)
+            c += L;
         return c >= L ? 0.0 : c;  // c = -tiny + L rounds to L
     }
 

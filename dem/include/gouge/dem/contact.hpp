@@ -25,12 +25,12 @@ namespace gouge::dem {
 
 /// Geometry and kinematics of one contact, computed once and passed by const reference to every kernel.
 struct ContactGeometry {
-    Eigen::Vector3d n = Eigen::Vector3d::UnitZ();  ///< unit normal, from j to i
-    double overlap = 0.0;                          ///< h = R_i + R_j - |r_ij|; > 0 in contact
-    double v_n = 0.0;                              ///< n·(v_i - v_j); negative while approaching
-    Eigen::Vector3d v_t = Eigen::Vector3d::Zero(); ///< tangential relative velocity of the contact points
-    double R_i = 0.5;                              ///< radius of i
-    double R_j = 0.5;                              ///< radius of j
+    Eigen::Vector3d n = Eigen::Vector3d::UnitZ();   ///< unit normal, from j to i
+    double overlap = 0.0;                           ///< h = R_i + R_j - |r_ij|; > 0 in contact
+    double v_n = 0.0;                               ///< n·(v_i - v_j); negative while approaching
+    Eigen::Vector3d v_t = Eigen::Vector3d::Zero();  ///< tangential relative velocity of the contact points
+    double R_i = 0.5;                               ///< radius of i
+    double R_j = 0.5;                               ///< radius of j
 };
 
 namespace pair {
@@ -42,8 +42,8 @@ namespace pair {
 /// Build the geometry of a contact from the minimum-image separation r_ij = r_i - r_j (|r_ij| > 0),
 /// the relative velocity v_ij = v_i - v_j, the angular velocities and the radii.
 [[nodiscard]] inline ContactGeometry make_geometry(const Eigen::Vector3d& r_ij, const Eigen::Vector3d& v_ij,
-                                                   const Eigen::Vector3d& w_i, const Eigen::Vector3d& w_j,
-                                                   double R_i, double R_j) noexcept {
+                                                   const Eigen::Vector3d& w_i, const Eigen::Vector3d& w_j, double R_i,
+                                                   double R_j) noexcept {
     const pair::Normal<double> nrm = pair::normal_of(pair::lanes_of(r_ij), R_i, R_j);
     const pair::Vec3<double> arm{pair::spin_arm(R_i, w_i.x(), R_j, w_j.x()), pair::spin_arm(R_i, w_i.y(), R_j, w_j.y()),
                                  pair::spin_arm(R_i, w_i.z(), R_j, w_j.z())};
@@ -85,7 +85,7 @@ struct HookeanNormal {
 struct TangentialResult {
     Eigen::Vector3d force = Eigen::Vector3d::Zero();  ///< tangential force on i
     Eigen::Vector3d delta = Eigen::Vector3d::Zero();  ///< updated spring displacement (store it back)
-    bool sliding = false;                              ///< true when the force sits on the Coulomb cap
+    bool sliding = false;                             ///< true when the force sits on the Coulomb cap
 };
 
 /// Cundall–Strack tangential law (Hatano 2009), with the sliding rule of `rule` (SlidingRule, pair/law.hpp).
@@ -100,8 +100,8 @@ struct CundallStrack {
     double mu_e = 0.6;  ///< Coulomb coefficient
     SlidingRule rule = SlidingRule::paper;
 
-    [[nodiscard]] TangentialResult operator()(const ContactGeometry& g, const Eigen::Vector3d& delta_old,
-                                              double f_n, double dt) const noexcept {
+    [[nodiscard]] TangentialResult operator()(const ContactGeometry& g, const Eigen::Vector3d& delta_old, double f_n,
+                                              double dt) const noexcept {
         return rule == SlidingRule::paper ? step<SlidingRule::paper>(g, delta_old, f_n, dt)
                                           : step<SlidingRule::linear_history>(g, delta_old, f_n, dt);
     }
@@ -129,10 +129,10 @@ private:
 
 /// Result of the full contact law for one pair.
 struct PairResult {
-    Eigen::Vector3d force = Eigen::Vector3d::Zero();   ///< total force on i (on j: minus this)
-    Eigen::Vector3d arm_cross = Eigen::Vector3d::Zero(); ///< c = -n × F_t: torque on i is R_i c, on j R_j c
-    Eigen::Vector3d delta = Eigen::Vector3d::Zero();   ///< updated tangential spring
-    double f_n = 0.0;                                  ///< normal force magnitude (>= 0)
+    Eigen::Vector3d force = Eigen::Vector3d::Zero();      ///< total force on i (on j: minus this)
+    Eigen::Vector3d arm_cross = Eigen::Vector3d::Zero();  ///< c = -n × F_t: torque on i is R_i c, on j R_j c
+    Eigen::Vector3d delta = Eigen::Vector3d::Zero();      ///< updated tangential spring
+    double f_n = 0.0;                                     ///< normal force magnitude (>= 0)
     bool sliding = false;
 };
 

@@ -42,10 +42,10 @@ struct GrainState {
 
 /// One entry of the contact store (a pair in the neighbour list with its tangential history).
 struct ContactRecord {
-    std::size_t i = 0;                                 ///< particle index (i < j)
-    std::size_t j = 0;                                 ///< particle index
-    Eigen::Vector3d delta = Eigen::Vector3d::Zero();   ///< tangential spring displacement
-    bool touching = false;                             ///< overlap > 0 at the last force evaluation
+    std::size_t i = 0;                                ///< particle index (i < j)
+    std::size_t j = 0;                                ///< particle index
+    Eigen::Vector3d delta = Eigen::Vector3d::Zero();  ///< tangential spring displacement
+    bool touching = false;                            ///< overlap > 0 at the last force evaluation
 };
 
 /// The top wall's state after one time step, as run_probed records it (the same values as the accessors of the
@@ -63,9 +63,9 @@ struct WallProbe {
 
 /// Phase of a simulation.
 enum class Phase : std::uint8_t {
-    Created = 0,     ///< after construction (loose grains)
-    Compressing = 1, ///< after begin_compression(): the top wall free in z under P
-    Shearing = 2,    ///< after begin_shear(): top wall moves at wall_velocity()
+    Created = 0,      ///< after construction (loose grains)
+    Compressing = 1,  ///< after begin_compression(): the top wall free in z under P
+    Shearing = 2,     ///< after begin_shear(): top wall moves at wall_velocity()
 };
 
 /// A DEM shear cell. Particle storage (every per-particle span below): indices [0, grains()) are gouge
@@ -126,15 +126,15 @@ public:
     [[nodiscard]] std::span<const WallProbe> probes() const noexcept;
 
     // --- time ----------------------------------------------------------------------------------------
-    [[nodiscard]] double time() const noexcept;          ///< simulated time since construction
-    [[nodiscard]] std::int64_t steps() const noexcept;   ///< steps since construction
+    [[nodiscard]] double time() const noexcept;         ///< simulated time since construction
+    [[nodiscard]] std::int64_t steps() const noexcept;  ///< steps since construction
     [[nodiscard]] Phase phase() const noexcept;
 
     // --- top wall ------------------------------------------------------------------------------------
-    [[nodiscard]] double slip() const noexcept;          ///< top-wall x displacement since shear start
-    [[nodiscard]] double wall_velocity() const noexcept; ///< imposed top-wall x velocity
-    void set_wall_velocity(double V);                    ///< change it (velocity steps); must be finite
-    [[nodiscard]] double wall_velocity_z() const noexcept; ///< top-wall z velocity (dH/dt)
+    [[nodiscard]] double slip() const noexcept;             ///< top-wall x displacement since shear start
+    [[nodiscard]] double wall_velocity() const noexcept;    ///< imposed top-wall x velocity
+    void set_wall_velocity(double V);                       ///< change it (velocity steps); must be finite
+    [[nodiscard]] double wall_velocity_z() const noexcept;  ///< top-wall z velocity (dH/dt)
     /// Force the grains exert on the top wall, x component (negative while shearing at V > 0).
     [[nodiscard]] double wall_force_x() const noexcept;
     /// Force the grains exert on the top wall, z component (positive = pushing the wall up; ≈ P L^2 settled).
@@ -144,8 +144,8 @@ public:
     /// Gouge thickness H = Z_top - Z_bottom - d, with Z the centre planes of the wall grains: the distance
     /// between the planes through the inner surfaces (bottom tops, top bottoms) of the wall grains. 0 without walls.
     [[nodiscard]] double thickness() const noexcept;
-    [[nodiscard]] double top_wall_z() const noexcept;    ///< Z_top, centre plane of the top wall grains
-    [[nodiscard]] double bottom_wall_z() const noexcept; ///< Z_bottom (= 0)
+    [[nodiscard]] double top_wall_z() const noexcept;     ///< Z_top, centre plane of the top wall grains
+    [[nodiscard]] double bottom_wall_z() const noexcept;  ///< Z_bottom (= 0)
 
     // --- particles -----------------------------------------------------------------------------------
     [[nodiscard]] std::size_t grains() const noexcept;       ///< gouge grains
@@ -157,7 +157,7 @@ public:
     [[nodiscard]] std::span<const double> radii() const noexcept;
     [[nodiscard]] std::span<const Eigen::Vector3d> forces() const noexcept;   ///< total force at the last evaluation
     [[nodiscard]] std::span<const Eigen::Vector3d> torques() const noexcept;  ///< total torque at the last evaluation
-    [[nodiscard]] double kinetic_energy() const noexcept;   ///< translational + rotational, gouge grains only
+    [[nodiscard]] double kinetic_energy() const noexcept;  ///< translational + rotational, gouge grains only
 
     // --- contacts ------------------------------------------------------------------------------------
     /// Mean number of touching contacts per gouge grain (2 × grain-grain + grain-wall contacts) / grains().
@@ -166,7 +166,7 @@ public:
     /// keeps with its packed pairs back into the store: do not call these two on one Simulation from two threads
     /// at once.
     [[nodiscard]] std::vector<ContactRecord> contacts() const;
-    void rebuild_neighbours();                                    ///< force a neighbour-list rebuild now
+    void rebuild_neighbours();  ///< force a neighbour-list rebuild now
     [[nodiscard]] std::int64_t neighbour_rebuilds() const noexcept;
 
     // --- checkpoint ----------------------------------------------------------------------------------

@@ -74,8 +74,7 @@ struct SlipControlled {
   [[nodiscard]] double relaxation_slip(double /*v*/) const { return D_c; }
 
   static constexpr auto parameters() {
-    return std::array{
-        Parameter<SlipControlled>{"D_c", &SlipControlled::D_c, Dimension::length, "relaxation slip, > 0"}};
+    return std::array{Parameter<SlipControlled>{"D_c", &SlipControlled::D_c, Dimension::length, "relaxation slip, > 0"}};
   }
 };
 

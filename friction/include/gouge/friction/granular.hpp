@@ -34,8 +34,7 @@ struct SliderNumbers {
 
 // M [kg] block mass, Omega [rad/s] spring angular frequency sqrt(stiffness / M), N [N] normal load,
 // tau [s] relaxation time, m [kg] grain mass, d [m] grain diameter.
-[[nodiscard]] inline SliderNumbers slider_numbers(double M, double Omega, double N, double tau, double m,
-                                                  double d) {
+[[nodiscard]] inline SliderNumbers slider_numbers(double M, double Omega, double N, double tau, double m, double d) {
   return {Omega * tau, std::sqrt(N * m / d) / (M * Omega), N / (M * Omega * Omega), 1.0 / Omega};
 }
 

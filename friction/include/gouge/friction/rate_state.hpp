@@ -20,11 +20,11 @@ namespace gouge::friction {
 // which is odd in V, finite at V = 0 (mu = 0: no rate, no resistance beyond what the state holds) and
 // equal to the classical form to relative order exp(-2 mu/a) (about 1e-52 for mu = 0.6, a = 0.01).
 struct RateStateParams {
-  double a = 0.01;        // direct effect [-], > 0
-  double b = 0.015;       // evolution effect [-], >= 0
-  double D_c = 1e-5;      // characteristic slip distance [length], > 0
-  double V_star = 1e-6;   // reference slip rate [length / time], > 0
-  double mu_star = 0.6;   // friction at steady sliding at V* [-]
+  double a = 0.01;       // direct effect [-], > 0
+  double b = 0.015;      // evolution effect [-], >= 0
+  double D_c = 1e-5;     // characteristic slip distance [length], > 0
+  double V_star = 1e-6;  // reference slip rate [length / time], > 0
+  double mu_star = 0.6;  // friction at steady sliding at V* [-]
 
   [[nodiscard]] double psi(double theta) const { return mu_star + b * std::log(V_star * theta / D_c); }
   // Classical form (V > 0, theta > 0).

@@ -50,9 +50,7 @@ struct Power {
   double phi = 0.3;  // exponent [-], > 0
 
   [[nodiscard]] double mu_ss(double I) const { return I > 0.0 ? mu0 + s * std::pow(I, phi) : mu0; }
-  [[nodiscard]] double dmu_ss_dI(double I) const {
-    return I > 0.0 ? s * phi * std::pow(I, phi - 1.0) : 0.0;
-  }
+  [[nodiscard]] double dmu_ss_dI(double I) const { return I > 0.0 ? s * phi * std::pow(I, phi - 1.0) : 0.0; }
 
   static constexpr auto parameters() {
     return std::array{Parameter<Power>{"mu0", &Power::mu0, Dimension::none, "mu_ss at I -> 0, >= 0"},
@@ -71,12 +69,8 @@ struct Midi {
   double mu_2 = 0.64;  // friction at I -> infinity [-]
   double I0 = 0.279;   // crossover inertial number [-], > 0
 
-  [[nodiscard]] double mu_ss(double I) const {
-    return I > 0.0 ? mu_1 + (mu_2 - mu_1) * I / (I + I0) : mu_1;
-  }
-  [[nodiscard]] double dmu_ss_dI(double I) const {
-    return I > 0.0 ? (mu_2 - mu_1) * I0 / ((I + I0) * (I + I0)) : 0.0;
-  }
+  [[nodiscard]] double mu_ss(double I) const { return I > 0.0 ? mu_1 + (mu_2 - mu_1) * I / (I + I0) : mu_1; }
+  [[nodiscard]] double dmu_ss_dI(double I) const { return I > 0.0 ? (mu_2 - mu_1) * I0 / ((I + I0) * (I + I0)) : 0.0; }
 
   static constexpr auto parameters() {
     return std::array{Parameter<Midi>{"mu_1", &Midi::mu_1, Dimension::none, "mu_ss at I -> 0, >= 0"},

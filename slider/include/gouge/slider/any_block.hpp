@@ -47,21 +47,24 @@ decltype(auto) visit_block(F&& f, const AnyBlock& b) {
 template <class F>
 decltype(auto) visit_block(F&& f, const AnyRateStateBlock& b) {
   return std::visit(
-      [&](const auto& evo) { return f(RateStateBlock<std::decay_t<decltype(evo)>>{b.p, b.mu_s, b.v_init, evo}); },
+      [&](const auto& evo) {
+        return f(RateStateBlock<std::decay_t<decltype(evo)>>{b.p, b.mu_s, b.v_init, evo});
+      },
       b.evolution);
 }
 
 // One slip of either block; with trajectory given, also its `samples` points uniform in s from the start to the
 // stop (solve's observer form). Throws InvalidParameter and SolverFailure as solve does.
 template <class Block>
-  requires std::same_as<Block, AnyBlock> || std::same_as<Block, AnyRateStateBlock>
-Result solve(const Block& block, Method method, const Tolerances& tol, std::vector<Sample>* trajectory = nullptr,
-             std::size_t samples = 0) {
+requires std::same_as<Block, AnyBlock> || std::same_as<Block, AnyRateStateBlock> Result
+solve(const Block& block, Method method, const Tolerances& tol, std::vector<Sample>* trajectory = nullptr,
+      std::size_t samples = 0) {
   return visit_block(
       [&](const auto& b) {
         if (trajectory == nullptr) return solve(b, method, tol);
         trajectory->reserve(trajectory->size() + samples);
-        return solve(b, method, tol, [&](const Sample& s) { trajectory->push_back(s); }, samples);
+        return solve(
+            b, method, tol, [&](const Sample& s) { trajectory->push_back(s); }, samples);
       },
       block);
 }
@@ -82,9 +85,10 @@ inline CyclesResult run_cycles(const AnyBlock& block, double v0, long n_events, 
                                std::size_t samples_per_event) {
   return visit_block(
       [&](const auto& b) {
-        return run_cycles(DrivenBlock<typename std::decay_t<decltype(b)>::law_type,
-                                      typename std::decay_t<decltype(b)>::evolution_type>{b, v0},
-                          n_events, method, tol, samples_per_event);
+        return run_cycles(
+            DrivenBlock<typename std::decay_t<decltype(b)>::law_type, typename std::decay_t<decltype(b)>::evolution_type>{
+                b, v0},
+            n_events, method, tol, samples_per_event);
       },
       block);
 }

@@ -47,13 +47,15 @@ CyclesResult run_cycles(const DrivenBlock<Law, Evo>& d, long n_events, Method me
     }
     if (r.x_stop <= -mu_s)
       throw SolverFailure(m, t0 + r.stop_time,
-                          "slider.v0 = " + detail::show(d.v0) + " is too fast for stick-slip: at the stop the spring force " +
-                              detail::show(-r.x_stop) + " is not below mu_s = " + detail::show(mu_s) +
-                              ", so the block would re-slip at once");
+                          "slider.v0 = " + detail::show(d.v0) +
+                              " is too fast for stick-slip: at the stop the spring force " + detail::show(-r.x_stop) +
+                              " is not below mu_s = " + detail::show(mu_s) + ", so the block would re-slip at once");
     if (r.x_stop >= mu_s)
       throw SolverFailure(m, t0 + r.stop_time,
-                          "slider.v0 = " + detail::show(d.v0) + " is too fast for stick-slip: the overshoot leaves the "
-                              "spring pushing back with " + detail::show(r.x_stop) + " >= mu_s = " + detail::show(mu_s) +
+                          "slider.v0 = " + detail::show(d.v0) +
+                              " is too fast for stick-slip: the overshoot leaves the "
+                              "spring pushing back with " +
+                              detail::show(r.x_stop) + " >= mu_s = " + detail::show(mu_s) +
                               ", so the block would slip backwards (not modelled); lower slider.v0");
     out.events.push_back({t0, t0 + r.stop_time, r.slip, r.stop_time, r.v_max, r.x_stop + mu_s, r.mu_min});
     if (samples_per_event >= 2) {

@@ -12,8 +12,8 @@ namespace gouge::slider {
 class InvalidParameter : public std::invalid_argument {
  public:
   InvalidParameter(std::string field, std::string value, std::string allowed)
-      : std::invalid_argument(field + " = " + value + " is not allowed: allowed " + allowed),
-        field_(std::move(field)), value_(std::move(value)), allowed_(std::move(allowed)) {}
+      : std::invalid_argument(field + " = " + value + " is not allowed: allowed " + allowed), field_(std::move(field)),
+        value_(std::move(value)), allowed_(std::move(allowed)) {}
   [[nodiscard]] const std::string& field() const { return field_; }
   [[nodiscard]] const std::string& value() const { return value_; }
   [[nodiscard]] const std::string& allowed() const { return allowed_; }

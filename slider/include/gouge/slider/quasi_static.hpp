@@ -59,16 +59,16 @@ struct StateVariable {
 
 struct RateStateLaw {
   friction::RateStateForm form = friction::RateStateForm::logarithmic;
-  double a = 0.005;                  // direct effect [-], > 0
-  double mu_star = 0.6;              // mu at steady sliding at V* [-]
-  double V_star = 1.0;               // reference velocity [length / time], > 0
+  double a = 0.005;                                    // direct effect [-], > 0
+  double mu_star = 0.6;                                // mu at steady sliding at V* [-]
+  double V_star = 1.0;                                 // reference velocity [length / time], > 0
   std::vector<StateVariable> states{StateVariable{}};  // one or two
 };
 
 struct LengthFreeLaw {
   friction::AnySteady steady = friction::Constant{0.6};  // mu_ss(I)
-  double tau = 1.0;    // relaxation time [time], > 0
-  double kappa = 1.0;  // I = kappa v [time / length], > 0
+  double tau = 1.0;                                      // relaxation time [time], > 0
+  double kappa = 1.0;                                    // I = kappa v [time / length], > 0
 };
 
 using QuasiStaticLaw = std::variant<RateStateLaw, LengthFreeLaw>;

@@ -63,9 +63,7 @@ struct RateStateBlock {
   [[nodiscard]] State physical(const double* z) const { return {-mu_s + z[ix], v_init + z[iv], z[imu], z[iw]}; }
   // Compared in mu with a margin of 1e-12 mu_s, so that a start exactly at steady state (up to the rounding
   // of the inversion for theta0) is no slip rather than an unstable equilibrium held until max_time.
-  [[nodiscard]] bool slips() const {
-    return p.b > 0.0 && mu_s > p.mu(v_init, p.theta_ss(v_init)) + 1e-12 * std::abs(mu_s);
-  }
+  [[nodiscard]] bool slips() const { return p.b > 0.0 && mu_s > p.mu(v_init, p.theta_ss(v_init)) + 1e-12 * std::abs(mu_s); }
 
   [[nodiscard]] double friction(const double* z) const { return p.mu(v_init + z[iv], std::exp(z[imu])); }
   // dmu/ds along the solution, given the state and its rhs dy: with z = v/(2V*) e^{psi/a}, mu = a asinh z,
@@ -131,9 +129,9 @@ Result solve(const RateStateBlock<E>& block, Method method, const Tolerances& to
 // As above, then hands the observer `samples` (>= 2) points uniform in s from the start to the stop (the
 // stop's v is v_init by definition), integrated in a second pass of the same method and tolerances.
 template <friction::StateEvolution E, class Observer>
-  requires std::invocable<Observer&, const Sample&>
-Result solve(const RateStateBlock<E>& block, Method method, const Tolerances& tol, Observer&& observer,
-             std::size_t samples) {
+requires std::invocable<Observer&, const Sample&> Result solve(const RateStateBlock<E>& block, Method method,
+                                                               const Tolerances& tol, Observer&& observer,
+                                                               std::size_t samples) {
   if (samples < 2) throw InvalidParameter("output.samples", std::to_string(samples), ">= 2");
   const Result r = solve(block, method, tol);
   const State z0 = block.ode_start();

@@ -95,7 +95,8 @@ Result solve_rk4(const Block& b, double h, const Tolerances& tol) {
   auto vel = [&](const State& z) { return b.physical(z.data())[iv]; };  // the physical speed
   for (;;) {
     if (r.steps >= tol.max_steps)
-      throw SolverFailure(rk4_name, t, "the step budget solver.max_steps = " + std::to_string(tol.max_steps) + " is used up");
+      throw SolverFailure(rk4_name, t,
+                          "the step budget solver.max_steps = " + std::to_string(tol.max_steps) + " is used up");
     if (t >= tol.max_time)
       throw SolverFailure(rk4_name, t, "the block had not stopped by s = solver.max_time = " + std::to_string(tol.max_time));
     const State yp = y;

@@ -19,7 +19,8 @@ namespace gouge::slider {
 // A solver that keeps its integrator across solves of one method and tolerances.
 class Solver {
  public:
-  Solver(Method method, const Tolerances& tol) : method_(method), tol_(tol), workspace_(detail::make_workspace(method, tol)) {}
+  Solver(Method method, const Tolerances& tol)
+      : method_(method), tol_(tol), workspace_(detail::make_workspace(method, tol)) {}
 
   // As solve(block, method, tolerances), on this solver's integrator.
   template <friction::SteadyLaw Law, friction::EvolutionLaw Evo>
@@ -30,8 +31,8 @@ class Solver {
   Result solve(const friction::AnyLaw& law, double mu_s, double kappa, double v_init) {
     return friction::visit(
         [&](const auto& steady, const auto& evo) {
-          return solve(SpringBlock<std::decay_t<decltype(steady)>, std::decay_t<decltype(evo)>>{evo, mu_s, kappa, steady,
-                                                                                                v_init});
+          return solve(
+              SpringBlock<std::decay_t<decltype(steady)>, std::decay_t<decltype(evo)>>{evo, mu_s, kappa, steady, v_init});
         },
         law);
   }
@@ -107,7 +108,9 @@ struct ScanRow {
 struct ScanResult {
   std::vector<ScanRow> rows;
   double wall_seconds = 0;  // of the solves alone
-  [[nodiscard]] double solves_per_second() const { return wall_seconds > 0 ? static_cast<double>(rows.size()) / wall_seconds : 0; }
+  [[nodiscard]] double solves_per_second() const {
+    return wall_seconds > 0 ? static_cast<double>(rows.size()) / wall_seconds : 0;
+  }
 };
 
 namespace detail {
@@ -140,10 +143,10 @@ ScanResult scan(const std::vector<std::vector<double>>& points, Solver& solver, 
 }
 
 // Solves blocks[i], the block of points[i], for every point with one Solver (blocks read and checked before).
-inline ScanResult scan(const std::vector<std::vector<double>>& points, const std::vector<AnyBlock>& blocks,
-                       Solver& solver) {
+inline ScanResult scan(const std::vector<std::vector<double>>& points, const std::vector<AnyBlock>& blocks, Solver& solver) {
   if (blocks.size() != points.size())
-    throw InvalidParameter("blocks", std::to_string(blocks.size()), "one block per point (" + std::to_string(points.size()) + ")");
+    throw InvalidParameter("blocks", std::to_string(blocks.size()),
+                           "one block per point (" + std::to_string(points.size()) + ")");
   return detail::scan_rows(points, solver, [&](std::size_t i) -> const AnyBlock& { return blocks[i]; });
 }
 

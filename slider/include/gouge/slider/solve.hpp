@@ -61,11 +61,11 @@ template <friction::SteadyLaw Law, friction::EvolutionLaw Evo = friction::Length
 // solved to rtol like a slip of 0.3, and slips of order 1 and larger keep atol as an absolute tolerance.
 // (ln theta of rate-and-state, O(1) by construction, keeps atol itself.)
 struct Tolerances {
-  double rtol = 1e-8;           // relative tolerance [-], > 0
-  double atol = 1e-12;          // absolute tolerance [-], > 0, in units of min(1, the slip scale S) (above)
-  long max_steps = 1'000'000;   // accepted steps allowed in one solve, >= 1
-  double max_time = 1e3;        // give up if the block has not stopped by s = max_time, > 0
-  double jacobian_I_eps = 1e-6; // the Jacobian's slope dmu_ss/dI is taken at max(I, I_eps) for I > 0, >= 0
+  double rtol = 1e-8;            // relative tolerance [-], > 0
+  double atol = 1e-12;           // absolute tolerance [-], > 0, in units of min(1, the slip scale S) (above)
+  long max_steps = 1'000'000;    // accepted steps allowed in one solve, >= 1
+  double max_time = 1e3;         // give up if the block has not stopped by s = max_time, > 0
+  double jacobian_I_eps = 1e-6;  // the Jacobian's slope dmu_ss/dI is taken at max(I, I_eps) for I > 0, >= 0
   void validate() const;
 };
 
@@ -82,18 +82,18 @@ enum class Status {
 struct Result {
   Status status = Status::stopped;
   std::string method;
-  double x0 = 0;           // x(0) = -mu_s
-  double stop_time = 0;    // s at the first return of v to 0 after the start (root of v)
+  double x0 = 0;         // x(0) = -mu_s
+  double stop_time = 0;  // s at the first return of v to 0 after the start (root of v)
   double x_stop = 0, mu_stop = 0;
-  double slip = 0;         // x(stop) - x(0)
-  double v_max = 0, t_v_max = 0;    // at the root of v' = -x - mu (event, refined; not the sample grid)
-  double mu_min = 0, t_mu_min = 0;  // min of mu at the roots of mu' and at the stop
-  double work = 0;                  // frictional work int mu v ds (state w at the stop)
-  double energy_released = 0;       // (x0^2 - x_stop^2) / 2; equals work exactly
-  long steps = 0, failed_steps = 0; // accepted steps and rejected attempts (error test or convergence)
-  long rhs_evals = 0, jac_evals = 0;// every rhs call (incl. event functions and refinement), Jacobian calls
-  long newton_iters = 0;            // CVODE's nonlinear (Newton) iterations; 0 for GSL, which does not count them
-  double wall_seconds = 0;          // of the solve proper (not of the sampling pass)
+  double slip = 0;                    // x(stop) - x(0)
+  double v_max = 0, t_v_max = 0;      // at the root of v' = -x - mu (event, refined; not the sample grid)
+  double mu_min = 0, t_mu_min = 0;    // min of mu at the roots of mu' and at the stop
+  double work = 0;                    // frictional work int mu v ds (state w at the stop)
+  double energy_released = 0;         // (x0^2 - x_stop^2) / 2; equals work exactly
+  long steps = 0, failed_steps = 0;   // accepted steps and rejected attempts (error test or convergence)
+  long rhs_evals = 0, jac_evals = 0;  // every rhs call (incl. event functions and refinement), Jacobian calls
+  long newton_iters = 0;              // CVODE's nonlinear (Newton) iterations; 0 for GSL, which does not count them
+  double wall_seconds = 0;            // of the solve proper (not of the sampling pass)
 };
 
 namespace detail {
@@ -152,16 +152,17 @@ System make_system(const Block& b) {
   if constexpr (requires { Block::n_events; }) events = Block::n_events;
   double v_stop = 0.0;
   if constexpr (requires { b.stop_speed(); }) v_stop = b.stop_speed();
-  System sys{&b,
-          [](const void* c, const double* y, double* dy) { static_cast<const Block*>(c)->rhs(y, dy); },
-          [](const void* c, const double* y, double* J, double e) { static_cast<const Block*>(c)->jacobian(y, J, e); },
-          b.ode_start(),
-          [](const void* c, const double* z) { return static_cast<const Block*>(c)->physical(z); },
-          [](const void* c, const double* y) { return mu_of(*static_cast<const Block*>(c), y); },
-          [](const void* c, const double* y, const double* dy) { return mu_rate_of(*static_cast<const Block*>(c), y, dy); },
-          b.initial()[iv] - v_stop,
-          {},
-          events};
+  System sys{
+      &b,
+      [](const void* c, const double* y, double* dy) { static_cast<const Block*>(c)->rhs(y, dy); },
+      [](const void* c, const double* y, double* J, double e) { static_cast<const Block*>(c)->jacobian(y, J, e); },
+      b.ode_start(),
+      [](const void* c, const double* z) { return static_cast<const Block*>(c)->physical(z); },
+      [](const void* c, const double* y) { return mu_of(*static_cast<const Block*>(c), y); },
+      [](const void* c, const double* y, const double* dy) { return mu_rate_of(*static_cast<const Block*>(c), y, dy); },
+      b.initial()[iv] - v_stop,
+      {},
+      events};
   const double S = slip_scale(b);
   sys.atol_scale = {S, S, S, S};
   if constexpr (requires { b.stop_speed(); }) sys.atol_scale[imu] = 1.0;  // ln theta: whole, O(1)
@@ -262,9 +263,9 @@ Result solve(const SpringBlock<Law, Evo>& block, Method method, const Tolerances
 // pass of the same method and tolerances, through dense output (CVODE) or by stepping to the grid
 // times (GSL); the Result's counts are of the first pass. Observer: callable with (const Sample&).
 template <friction::SteadyLaw Law, friction::EvolutionLaw Evo, class Observer>
-  requires std::invocable<Observer&, const Sample&>
-Result solve(const SpringBlock<Law, Evo>& block, Method method, const Tolerances& tol, Observer&& observer,
-             std::size_t samples) {
+requires std::invocable<Observer&, const Sample&> Result solve(const SpringBlock<Law, Evo>& block, Method method,
+                                                               const Tolerances& tol, Observer&& observer,
+                                                               std::size_t samples) {
   if (samples < 2) throw InvalidParameter("output.samples", std::to_string(samples), ">= 2");
   Result r = solve(block, method, tol);
   auto emit = [&](double t, const double* z) {
@@ -328,7 +329,7 @@ Result solve(const DrivenBlock<Law, Evo>& driven, Method method, const Tolerance
 // the trajectory of driven cycles. Block: SpringBlock or DrivenBlock; the analytic method (SpringBlock
 // of the constant law only) evaluates the closed form. Observer: callable with (const Sample&).
 template <class Block, class Observer>
-  requires std::invocable<Observer&, const Sample&>
+requires std::invocable<Observer&, const Sample&>
 void sample_at(const Block& block, Method method, const Tolerances& tol, const std::vector<double>& times,
                Observer&& observer) {
   block.validate();

@@ -70,7 +70,9 @@ using State = std::array<double, state_size>;
 
 namespace detail {
 template <class L>
-concept Validated = requires(const L& l) { validate_law(l); };
+concept Validated = requires(const L& l) {
+  validate_law(l);
+};
 }  // namespace detail
 
 // Hatano 2009 eqs. 9-10 in s = Omega t with the evolution law (eq. 8 for the length-free law, with its 1/tau
@@ -135,9 +137,7 @@ struct SpringBlock {
 
   // The block slips if the spring force exceeds the steady friction at the start speed, mu_s > mu_ss(kappa
   // v_init), and it can leave the start: from rest only if mu evolves there (mu'(0) < 0, so v'' > 0).
-  [[nodiscard]] bool slips() const {
-    return mu_s > law.mu_ss(kappa * v_init) && (v_init > 0.0 || evolves_at_rest());
-  }
+  [[nodiscard]] bool slips() const { return mu_s > law.mu_ss(kappa * v_init) && (v_init > 0.0 || evolves_at_rest()); }
 
   [[nodiscard]] double mu_ss(const double* z) const { return law.mu_ss(kappa * (v_init + z[iv])); }
 

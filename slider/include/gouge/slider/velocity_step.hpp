@@ -116,8 +116,9 @@ struct StepPoint {
 [[nodiscard]] inline std::vector<StepPoint> velocity_step_sweep(const StepLaw& law, const StepSweep& sweep) {
   std::vector<StepPoint> out;
   for (int k = 0; k < sweep.points; ++k) {
-    const double V2 = sweep.points == 1 ? sweep.V2_min
-                                        : sweep.V2_min * std::pow(sweep.V2_max / sweep.V2_min, double(k) / (sweep.points - 1));
+    const double V2 = sweep.points == 1
+                          ? sweep.V2_min
+                          : sweep.V2_min * std::pow(sweep.V2_max / sweep.V2_min, double(k) / (sweep.points - 1));
     const double V1 = V2 / sweep.ratio;
     out.push_back({V1, V2, relaxation_curve(law, V1, V2, sweep.samples), relaxation_slip(law, V2)});
   }

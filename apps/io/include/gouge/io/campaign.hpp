@@ -58,6 +58,6 @@ struct CampaignGroup {
 // skipped); provenance gets each group's layer files with their revision and wall time. InputError for a layer made
 // with another scene or protocol, an unreadable record, or a campaign without any finished layer.
 [[nodiscard]] std::vector<experiments::LayerGroup> read_campaign_layers(const std::filesystem::path& dir,
-                                                                       nlohmann::json& provenance);
+                                                                        nlohmann::json& provenance);
 
 }  // namespace gouge::io

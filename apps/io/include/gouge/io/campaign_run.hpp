@@ -16,9 +16,9 @@
 namespace gouge::io {
 
 struct CampaignRun {
-  std::vector<CampaignGroup> groups;              // every group of the campaign file
+  std::vector<CampaignGroup> groups;               // every group of the campaign file
   std::vector<experiments::LayerGroupSpec> specs;  // their specs, for experiments::run_layers
-  experiments::LayerPlan plan;                    // the layers to run now and those already done
+  experiments::LayerPlan plan;                     // the layers to run now and those already done
   std::filesystem::path out;
 };
 

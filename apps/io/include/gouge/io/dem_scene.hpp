@@ -27,15 +27,15 @@ enum class RunLength { strain, slip, steps };
 struct DemRunSpec {
   dem::Scene scene;
   RunLength length_kind = RunLength::steps;
-  double length = 0.0;             // strain (slip/H0), slip [d] or steps, per length_kind
-  std::int64_t sample_every = 100; // series row every this many shear steps
-  double transient_strain = 0.0;   // steady-state averages use samples with slip/H0 >= this
+  double length = 0.0;              // strain (slip/H0), slip [d] or steps, per length_kind
+  std::int64_t sample_every = 100;  // series row every this many shear steps
+  double transient_strain = 0.0;    // steady-state averages use samples with slip/H0 >= this
   bool series = true;
   bool profile = false;
   std::int64_t profile_bins = 10;
   std::int64_t profile_every = 0;  // shear steps; 0 until resolved (= sample_every)
   bool snapshots = false;
-  std::int64_t snapshot_every = 0; // shear steps; 0 until resolved (= 10·sample_every)
+  std::int64_t snapshot_every = 0;  // shear steps; 0 until resolved (= 10·sample_every)
   bool snapshot_walls = true;
   std::string snapshot_format = "vtk";  // "vtk" (legacy VTK) or "xyz" (extended XYZ)
 };

@@ -53,7 +53,7 @@ struct LayerFitTables {
 // (experiments::origins_as_layers), sorted by name; cases gets each case's name, overrides, origins and revision.
 // InputError for a directory that is not such a sweep or an unreadable record.
 [[nodiscard]] std::vector<experiments::LayerGroup> read_origins_layers(const std::filesystem::path& dir,
-                                                                      nlohmann::json& cases);
+                                                                       nlohmann::json& cases);
 
 // The origins-as-layers fit of the sweep in dir into out/{analysis.json, cases.csv, scaling.csv, params.json} (the
 // provenance says the pseudo-layers are correlated; out is created as --out). InputError for an empty out.

@@ -29,9 +29,9 @@ struct TauSource {
 void require_source_columns(const SweepTable& table, const TauSource& source, const std::filesystem::path& file);
 
 struct SweepFitRequest {
-  std::filesystem::path dir;       // holding sweep.csv and cases/
-  std::string tau = "mu_slow";     // the source of the top-level a, b, h, c (a TauSource name)
-  std::string errors = "auto";     // fit, jackknife or auto (the jackknife when every case has it)
+  std::filesystem::path dir;        // holding sweep.csv and cases/
+  std::string tau = "mu_slow";      // the source of the top-level a, b, h, c (a TauSource name)
+  std::string errors = "auto";      // fit, jackknife or auto (the jackknife when every case has it)
   std::vector<std::string> steady;  // `gouge dem run` directories: a steady point each
 };
 

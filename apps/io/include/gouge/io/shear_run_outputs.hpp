@@ -24,8 +24,8 @@ namespace gouge::io {
 
 // run.json of a new run: the scene file as given, the overrides, the threads, the checkpoint interval, whether the
 // scene's text is kept (scene.toml), the version and the git revision.
-[[nodiscard]] nlohmann::json shear_run_info(const std::string& scene, const std::vector<std::string>& overrides,
-                                            int threads, std::int64_t checkpoint_every, bool has_scene_text);
+[[nodiscard]] nlohmann::json shear_run_info(const std::string& scene, const std::vector<std::string>& overrides, int threads,
+                                            std::int64_t checkpoint_every, bool has_scene_text);
 // Before a new run in DIR (nothing is written): InputError if DIR holds a run (run.json) and overwrite is false, or
 // is not a directory.
 void check_shear_out(const std::filesystem::path& dir, bool overwrite);

@@ -47,7 +47,8 @@ struct SliderProvenance {
 void write_single(const std::filesystem::path& dir, const SliderScene& sc, const slider::Result& r,
                   const std::vector<slider::Sample>& trajectory, double wall_total, const SliderProvenance& from);
 // Driven cycles: events.csv, trajectory.csv (t,x,v,mu,mu_ss,slipping) and summary.json.
-void write_cycles(const std::filesystem::path& dir, const SliderScene& sc, const slider::CyclesResult& c, const SliderProvenance& from);
+void write_cycles(const std::filesystem::path& dir, const SliderScene& sc, const slider::CyclesResult& c,
+                  const SliderProvenance& from);
 // The quasi-static slider: trajectory.csv (t,V_lp,load_point,slip,mu,v,theta,theta2) and summary.json.
 void write_quasi_static(const std::filesystem::path& dir, const SliderScene& sc, const slider::QuasiStaticResult& r,
                         const SliderProvenance& from);

@@ -30,8 +30,8 @@ struct SliderScene {
   slider::Tolerances tol;
   bool trajectory = true, summary = true;
   std::size_t samples = 2001;
-  double v0 = 0.0;  // cycles
-  long events = 0;  // cycles
+  double v0 = 0.0;                   // cycles
+  long events = 0;                   // cycles
   slider::QuasiStatic quasi_static;  // quasi-static
   std::vector<double> times;         // quasi-static output times
   std::string preset;                // "" or "paper"

@@ -34,6 +34,7 @@ void save_step_checkpoint(const std::filesystem::path& dir, const nlohmann::json
 [[nodiscard]] nlohmann::json two_relaxation_json(const experiments::StepFit& f, const experiments::StepCurve& c);
 
 // A JSON file of a run directory; a file that is not JSON is an InputError naming flag, dir and the file.
-[[nodiscard]] nlohmann::json read_run_json(const std::filesystem::path& file, const std::string& flag, const std::string& dir);
+[[nodiscard]] nlohmann::json read_run_json(const std::filesystem::path& file, const std::string& flag,
+                                           const std::string& dir);
 
 }  // namespace gouge::io

@@ -45,8 +45,8 @@ struct SweepProcessOptions {
 // `EXE dem step` with the case's overrides (or --resume DIR where DIR/step.checkpoint and request.json are there)
 // and CI=1 in its environment; a fatal status ends the running cases (SIGTERM). progress is called as the
 // runner's progress.
-[[nodiscard]] experiments::SweepOutcome run_sweep_cases(const Sweep& sweep, const std::string& sweep_file,
-                                                        const std::filesystem::path& out, const SweepProcessOptions& options,
-                                                        const std::function<void(const experiments::SweepProgress&)>& progress);
+[[nodiscard]] experiments::SweepOutcome run_sweep_cases(
+    const Sweep& sweep, const std::string& sweep_file, const std::filesystem::path& out, const SweepProcessOptions& options,
+    const std::function<void(const experiments::SweepProgress&)>& progress);
 
 }  // namespace gouge::io

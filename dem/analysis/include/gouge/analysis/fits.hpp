@@ -21,10 +21,10 @@ struct FitError : std::runtime_error {
 // chi2 / dof near 1 says the model and the error bars agree. Without sigmas, the covariance is
 // scaled by chi2 / dof (the residual variance), the usual unweighted estimate.
 struct FitQuality {
-  double chi2 = 0.0;      // sum of weighted squared residuals
-  int dof = 0;            // points minus parameters
-  double r_squared = 0.0; // 1 - SS_res / SS_tot (unweighted)
-  int iterations = 0;     // nonlinear fits only
+  double chi2 = 0.0;       // sum of weighted squared residuals
+  int dof = 0;             // points minus parameters
+  double r_squared = 0.0;  // 1 - SS_res / SS_tot (unweighted)
+  int iterations = 0;      // nonlinear fits only
 };
 
 // y(x) = y_inf + (y_0 - y_inf) exp(-x / D_c): paper eqs. 1-2 with y_0 = mu_1, y_inf = mu_2.

@@ -34,8 +34,8 @@ struct JackknifeResult {
   // Empty (std::nullopt) when the quantity failed for any deletion: an error from fewer deletions
   // would be silently too small.
   std::vector<std::optional<double>> mean, error, bias_corrected;
-  int failed = 0;                  // deletions for which the estimator threw FitError
-  std::vector<int> failed_per_quantity;  // deletions (thrown or NaN) per quantity
+  int failed = 0;                               // deletions for which the estimator threw FitError
+  std::vector<int> failed_per_quantity;         // deletions (thrown or NaN) per quantity
   std::vector<std::vector<double>> replicates;  // theta_(i) per deletion i (NaN where it failed)
   // Jackknife covariance (n - 1)/n sum_i (theta_(i) - bar)(theta_(i) - bar)^T, row-major; NaN in the
   // rows and columns of quantities that failed.

@@ -19,14 +19,15 @@ namespace gouge::analysis {
 
 // A doubt about a fitted scale. The values are bits of Flags::bits.
 enum class Flag : std::uint32_t {
-  window_limited = 1u << 0,  // the record, not the data, sets the scale (unstable under a shorter window, or D > window fraction)
-  at_bound = 1u << 1,        // a scale sits at its search bound: the optimum is outside the searched range
+  window_limited =
+      1u << 0,         // the record, not the data, sets the scale (unstable under a shorter window, or D > window fraction)
+  at_bound = 1u << 1,  // a scale sits at its search bound: the optimum is outside the searched range
   unresolved = 1u << 2,      // a scale's relative error too large, an amplitude not significant, or two modes not separated
   bad_chi2 = 1u << 3,        // chi2/dof above the limit: the model does not describe the curve within its errors
   wrong_sign = 1u << 4,      // a monotone relaxation fitted with modes of opposite direction
   non_stationary = 1u << 5,  // set by the caller: the state before the step failed its stationarity gate
 };
-inline constexpr Flag all_flags[] = {Flag::window_limited, Flag::at_bound,  Flag::unresolved,
+inline constexpr Flag all_flags[] = {Flag::window_limited, Flag::at_bound,   Flag::unresolved,
                                      Flag::bad_chi2,       Flag::wrong_sign, Flag::non_stationary};
 
 // "window_limited", "at_bound", ...: the flag's name as in the enum (and in JSON output).
@@ -55,11 +56,11 @@ struct Mode {
 
 // A refit of the same model on the first `fraction` of the fit window.
 struct WindowRefit {
-  double fraction = 1.0;       // of the window length
-  double window = 0.0;         // the refit's window length (units of x)
-  bool ok = false;             // false: the refit could not be done (too few points, FitError); see error
-  std::vector<Mode> modes;     // D ascending, as in the full fit
-  std::string error;           // the FitError's message when !ok
+  double fraction = 1.0;    // of the window length
+  double window = 0.0;      // the refit's window length (units of x)
+  bool ok = false;          // false: the refit could not be done (too few points, FitError); see error
+  std::vector<Mode> modes;  // D ascending, as in the full fit
+  std::string error;        // the FitError's message when !ok
 };
 
 struct ModeFitOptions {
@@ -114,8 +115,8 @@ struct ModeFit {
   double chi2_dof = 0.0;
   double p_value = 1.0;  // P(chi2' > chi2) for dof degrees of freedom (weighted fits; 1 when unweighted)
   bool weighted = false;
-  int points = 0;                   // points in the fit range
-  double x_lo = 0.0, x_hi = 0.0;    // the fit range's extreme x; window = x_hi - x_lo
+  int points = 0;                 // points in the fit range
+  double x_lo = 0.0, x_hi = 0.0;  // the fit range's extreme x; window = x_hi - x_lo
   double window = 0.0;
   double D_lower = 0.0, D_upper = 0.0;  // the scales' search range
   std::vector<WindowRefit> refits;      // on each window fraction (then the full window, fraction 1)
@@ -143,12 +144,12 @@ struct HalfRelaxationOptions {
   std::optional<double> x_min, x_max;  // range of the record used (unset: all)
   std::optional<double> y0;            // start level; unset: the mean of the first start_samples samples
   int start_samples = 3;
-  double end_fraction = 0.2;           // end level: the mean over the last end_fraction of the window
-  double slope_sigmas = 2.0;           // the end level still drifts when its slope is significant at this many sigma
+  double end_fraction = 0.2;  // end level: the mean over the last end_fraction of the window
+  double slope_sigmas = 2.0;  // the end level still drifts when its slope is significant at this many sigma
   // x_half beyond this fraction of the window is not measured: ln 2 / 3, the x_half of an exponential
   // whose D is a third of the window (the limit fit_modes uses).
   double max_window_fraction = 0.23104906018664842;
-  double amplitude_sigmas = 2.0;       // the change |y_end - y_start| must exceed this many of its errors
+  double amplitude_sigmas = 2.0;  // the change |y_end - y_start| must exceed this many of its errors
 };
 
 // The slip at which y has covered half of its change from the start level to the end level, by
@@ -167,7 +168,6 @@ struct HalfRelaxation {
 };
 // Throws FitError when the range holds fewer than start_samples + 3 points, no change or no crossing.
 [[nodiscard]] HalfRelaxation half_relaxation_slip(std::span<const double> x, std::span<const double> y,
-                                                  std::span<const double> sigma,
-                                                  const HalfRelaxationOptions& options = {});
+                                                  std::span<const double> sigma, const HalfRelaxationOptions& options = {});
 
 }  // namespace gouge::analysis

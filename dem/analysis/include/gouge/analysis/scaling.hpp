@@ -19,11 +19,11 @@ namespace gouge::analysis {
 
 // One case: the step's parameters and the relaxation slip measured on it. DEM units (d = m = k = 1).
 struct ScalingPoint {
-  double V2 = 0.0;            // wall velocity after the step (d sqrt(k/m))
-  double P = 0.0;             // normal pressure (k/d in 2D: force per unit length)
-  double H = 0.0;             // layer thickness (d)
+  double V2 = 0.0;              // wall velocity after the step (d sqrt(k/m))
+  double P = 0.0;               // normal pressure (k/d in 2D: force per unit length)
+  double H = 0.0;               // layer thickness (d)
   double D = 0.0, D_err = 0.0;  // relaxation slip scale and its standard error (d), D_err > 0
-  std::vector<int> clusters;  // ids of the independent layers D was measured on
+  std::vector<int> clusters;    // ids of the independent layers D was measured on
 };
 
 struct Estimate {
@@ -38,8 +38,8 @@ struct Estimate {
 // which is then the prefactor at that value), and a note says so. Variables that vary together
 // (collinear logs, e.g. V2 and P changed in proportion) cannot be separated: FitError.
 struct JointPowerLawFit {
-  double C = 0.0, C_err = 0.0;      // C_err = C * err(ln C)
-  std::optional<Estimate> a, b, h;  // exponents of V2, P, H; empty: not identifiable
+  double C = 0.0, C_err = 0.0;          // C_err = C * err(ln C)
+  std::optional<Estimate> a, b, h;      // exponents of V2, P, H; empty: not identifiable
   std::vector<std::string> parameters;  // "ln_C" then the identified of "a", "b", "h", the covariance's order
   std::vector<double> covariance;       // row-major
   double chi2 = 0.0;
@@ -64,8 +64,8 @@ struct HypothesisFit {
   double chi2 = 0.0;
   int dof = 0;
   double chi2_dof = 0.0;
-  double p_value = 1.0;  // P(chi2' > chi2 | dof): the probability of a chi2 this large if the model is right
-  double aic = 0.0;      // chi2 + 2 * parameters (for reference; the verdict uses p-values and F-tests)
+  double p_value = 1.0;   // P(chi2' > chi2 | dof): the probability of a chi2 this large if the model is right
+  double aic = 0.0;       // chi2 + 2 * parameters (for reference; the verdict uses p-values and F-tests)
   bool rejected = false;  // p_value < alpha
 };
 

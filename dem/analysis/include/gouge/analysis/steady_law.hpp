@@ -43,7 +43,7 @@ struct SteadyLawFit {
   std::size_t points = 0;
   /// Enough points to fit (steady_law_min_points); with fewer, neither form is fitted and the errors say why.
   [[nodiscard]] bool measured() const noexcept { return points >= steady_law_min_points; }
-  bool weighted = false;  // every mu_err is usable (finite, > 0); otherwise both fits are unweighted
+  bool weighted = false;                // every mu_err is usable (finite, > 0); otherwise both fits are unweighted
   std::optional<OffsetPowerFit> power;  // mu0 + s I^phi; empty when the fit failed (power_error says why)
   std::string power_error;
   /// Every parameter of the power law known to better than 100 %: with few distinct I, mu0, s and phi trade

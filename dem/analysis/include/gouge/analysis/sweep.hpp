@@ -55,8 +55,8 @@ struct SweepCase {
 
 /// y ∝ x^e fitted in one group (the points sharing both keys).
 struct GroupExponent {
-  double key1 = 0.0, key2 = 0.0;  // the group's keys
-  std::optional<PowerLawFit> fit;  // empty when the fit failed
+  double key1 = 0.0, key2 = 0.0;       // the group's keys
+  std::optional<PowerLawFit> fit;      // empty when the fit failed
   double exponent_err = not_measured;  // fit->a_err, NaN for an unweighted fit through two points (no residual)
   std::size_t points = 0;
   std::string error;  // why the fit failed
@@ -99,9 +99,9 @@ struct PrefactorFit {
 
 /// The scaling of one relaxation over a sweep.
 struct SweepScaling {
-  ExponentFit a;  // D_c ∝ V2^a per (P, H_target) (paper: a = 1, eq. 7)
-  ExponentFit b;  // tau ∝ P^b per H_target over the states (paper: b = -1/2, eq. 4); key2 = 1
-  ExponentFit h;  // tau ∝ H2^h per P over the states (paper: h = 1, eq. 5); key2 = 1
+  ExponentFit a;   // D_c ∝ V2^a per (P, H_target) (paper: a = 1, eq. 7)
+  ExponentFit b;   // tau ∝ P^b per H_target over the states (paper: b = -1/2, eq. 4); key2 = 1
+  ExponentFit h;   // tau ∝ H2^h per P over the states (paper: h = 1, eq. 5); key2 = 1
   PrefactorFit c;  // eq. 6 (paper: c = 1.0 +- 0.1)
 };
 [[nodiscard]] SweepScaling fit_sweep_scaling(std::span<const SweepCase> cases);

@@ -38,11 +38,11 @@ struct Series {
 struct CaseCurve {
   std::string group;
   double V1 = 0.0, V2 = 0.0, P = 0.0, L = 0.0, H_target = 0.0, m = 1.0;  // scene units
-  double H = 0.0, H_err = 0.0;                // mean pre-step thickness over layers
-  double mu_before = 0.0, mu_before_err = 0.0;  // mean pre-step mu (walls' mean) over layers
-  int origins = 0;                            // per layer
-  std::vector<int> layers;                    // indices into LayerGroup::layers that entered
-  std::vector<std::string> excluded;          // layers left out and why (the gate)
+  double H = 0.0, H_err = 0.0;                                           // mean pre-step thickness over layers
+  double mu_before = 0.0, mu_before_err = 0.0;                           // mean pre-step mu (walls' mean) over layers
+  int origins = 0;                                                       // per layer
+  std::vector<int> layers;                                               // indices into LayerGroup::layers that entered
+  std::vector<std::string> excluded;                                     // layers left out and why (the gate)
   std::vector<double> x, t;
   Series H_curve, mu, mu_top, mu_bottom, v;
 };
@@ -67,8 +67,8 @@ struct StationarityOptions {
 struct Measure {
   std::string name;
   double D = 0.0, D_err = 0.0;
-  bool ok = false;          // the fit could be done at all
-  bool usable = false;      // and raised no flag
+  bool ok = false;      // the fit could be done at all
+  bool usable = false;  // and raised no flag
   // The scale is determined: no at_bound, unresolved or wrong_sign flag (window_limited and bad_chi2 may be
   // set). A layer-deletion replicate must be determined for the case's jackknife error to mean anything.
   bool determined = false;
@@ -90,7 +90,7 @@ struct CaseAnalysisOptions {
   // along the slip, understate that difference's scatter. false: the fits' own check (fit.window_sigmas).
   bool jackknife_window_check = true;
   double window_sigmas = 2.0;
-  StationarityOptions stationarity;      // which origins enter a case
+  StationarityOptions stationarity;  // which origins enter a case
 };
 
 struct CaseAnalysis {
@@ -120,8 +120,8 @@ struct MeasureScaling {
   std::optional<analysis::JackknifeResult> joint_jackknife;  // of (ln C, a, b, h as identified)
   std::optional<analysis::HypothesisComparison> hypotheses;
   std::optional<analysis::JackknifeResult> hypotheses_jackknife;  // of (c of A, k of B, k and c of mixed)
-  std::vector<std::string> failures;           // fits across cases that could not be done
-  std::vector<std::string> notes;              // choices made for this measure's fits (e.g. h not fitted)
+  std::vector<std::string> failures;                              // fits across cases that could not be done
+  std::vector<std::string> notes;                                 // choices made for this measure's fits (e.g. h not fitted)
 };
 
 struct CampaignAnalysis {

@@ -20,7 +20,7 @@ namespace gouge::experiments {
 struct LayerGroupSpec {
   dem::Scene scene;  // its seed is replaced by each layer's
   LayerProtocol protocol;
-  int layers = 1;    // >= 1
+  int layers = 1;  // >= 1
   std::uint64_t first_seed = 1;
 };
 
@@ -51,8 +51,8 @@ struct LayerRunEvents {
 };
 
 struct LayerRunOutcome {
-  std::size_t finished = 0;                                  // layers run and completed
-  std::vector<std::pair<LayerJob, std::string>> failures;    // the layers that failed and why
+  std::size_t finished = 0;                                // layers run and completed
+  std::vector<std::pair<LayerJob, std::string>> failures;  // the layers that failed and why
 };
 
 // Runs the jobs on min(workers, jobs) threads, each layer on one OpenMP thread (the workers are the

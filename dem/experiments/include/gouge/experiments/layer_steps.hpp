@@ -19,21 +19,21 @@ namespace gouge::experiments {
 struct LayerProtocol {
   // Preparation: experiments::prepare (random insertion, compression to P), shear at V_prepare for
   // prepare_strain (slip / H), then at V1 for settle_slip.
-  double V_prepare = 3e-3;       // > 0
-  double prepare_strain = 1.0;   // >= 0
-  double V1 = 1e-4;              // > 0
-  double settle_slip = 3.0;      // slip at V1 before the gate [d], > 0
+  double V_prepare = 3e-3;      // > 0
+  double prepare_strain = 1.0;  // >= 0
+  double V1 = 1e-4;             // > 0
+  double settle_slip = 3.0;     // slip at V1 before the gate [d], > 0
 
   // Stationarity gate: over the last gate_slip of slip at V1, cut into gate_batches contiguous batches, the
   // drift of H and of mu (the two walls' mean) is the fitted slope of the batch means times gate_slip, its
   // error the slope's standard error from the batch scatter; the layer passes when both |drift| <=
   // gate_sigma * error. A failing layer is sheared extend_slip more and tested again, at most
   // max_extensions times; after that it is recorded with gate.passed = false (flagged, not hidden).
-  double gate_slip = 1.0;        // (0, settle_slip]
-  int gate_batches = 10;         // >= 4
-  double gate_sigma = 2.0;       // > 0
-  double extend_slip = 1.0;      // > 0
-  int max_extensions = 2;        // >= 0
+  double gate_slip = 1.0;    // (0, settle_slip]
+  int gate_batches = 10;     // >= 4
+  double gate_sigma = 2.0;   // > 0
+  double extend_slip = 1.0;  // > 0
+  int max_extensions = 2;    // >= 0
 
   // Steps: at each of `origins` time origins on the V1 run (origin_spacing of slip at V1 apart), one copy
   // of the layer per V2 is switched to V2 and recorded; the layer itself stays at V1.
@@ -47,13 +47,13 @@ struct LayerProtocol {
   // has the same sample grid), so that a slip-controlled and a
   // time-controlled relaxation both complete. Samples are means over slip intervals whose edges are the
   // union of log-spaced edges from first_slip (log_per_decade per decade) and uniform_samples uniform ones.
-  double record_slip = 8.0;      // [d], > 0
-  double record_time = 15.0;     // [H sqrt(m/(P d))], >= 0
-  double first_slip = 0.002;     // [d], > 0
-  int log_per_decade = 20;       // >= 1
-  int uniform_samples = 40;      // >= 1
+  double record_slip = 8.0;   // [d], > 0
+  double record_time = 15.0;  // [H sqrt(m/(P d))], >= 0
+  double first_slip = 0.002;  // [d], > 0
+  int log_per_decade = 20;    // >= 1
+  int uniform_samples = 40;   // >= 1
 
-  double trace_slip = 0.05;      // the run at V1 is kept as means over this slip [d], > 0
+  double trace_slip = 0.05;  // the run at V1 is kept as means over this slip [d], > 0
 };
 
 // Throws dem::InvalidParameter naming the field, its value and the allowed range.
@@ -69,8 +69,8 @@ struct Trace {
 
 struct GateResult {
   bool passed = false;
-  int extensions = 0;           // how many times the layer was sheared extend_slip more
-  double window_slip = 0.0;     // the slip the drifts were measured over
+  int extensions = 0;                         // how many times the layer was sheared extend_slip more
+  double window_slip = 0.0;                   // the slip the drifts were measured over
   double drift_H = 0.0, drift_H_err = 0.0;    // [d] over the window
   double drift_mu = 0.0, drift_mu_err = 0.0;  // over the window
 };
@@ -78,24 +78,24 @@ struct GateResult {
 // One step: the record after the switch on a copy of the layer.
 struct BranchRecord {
   double V2 = 0.0;
-  double window_slip = 0.0;     // max(record_slip, record_time H sqrt(m/(P d)) V2)
+  double window_slip = 0.0;  // max(record_slip, record_time H sqrt(m/(P d)) V2)
   Trace after;
 };
 
 // A time origin: the pre-step state (means over the last before_slip at V1) and one branch per V2.
 struct OriginRecord {
-  double slip = 0.0;            // slip at V1 since the settle began, at the switch
+  double slip = 0.0;  // slip at V1 since the settle began, at the switch
   double H_before = 0.0, mu_top_before = 0.0, mu_bottom_before = 0.0, mu_before = 0.0, v_before = 0.0;
-  GateResult drift;             // the gate's test over the last gate_slip before this origin
+  GateResult drift;  // the gate's test over the last gate_slip before this origin
   std::vector<BranchRecord> branches;
 };
 
 struct LayerRecord {
   std::uint64_t seed = 0;
   std::size_t grains = 0;
-  double H_prepared = 0.0;      // after the compression
-  GateResult gate;              // the gate before the first origin
-  Trace v1;                     // the whole run at V1 from the start of the settle (trace_slip means)
+  double H_prepared = 0.0;  // after the compression
+  GateResult gate;          // the gate before the first origin
+  Trace v1;                 // the whole run at V1 from the start of the settle (trace_slip means)
   std::vector<OriginRecord> origins;
 };
 
@@ -112,8 +112,8 @@ using LayerObserver = std::function<void(const LayerProgress&)>;
 
 // The sample lengths in steps of a record of window_slip at V2: the union of the log-spaced and uniform edges,
 // each rounded to a whole step (dem steps of scene.dt), duplicates removed.
-[[nodiscard]] std::vector<std::int64_t> record_sample_steps(const LayerProtocol& protocol, double window_slip,
-                                                            double V2, double dt);
+[[nodiscard]] std::vector<std::int64_t> record_sample_steps(const LayerProtocol& protocol, double window_slip, double V2,
+                                                            double dt);
 
 // The stationarity test of the gate on a trace (its last window_slip of slip).
 [[nodiscard]] GateResult stationarity(const Trace& trace, double window_slip, int batches, double sigma);

@@ -55,11 +55,11 @@ enum class ParticleKind : std::uint8_t { grain = 0, bottom_wall = 1, top_wall = 
 /// A copy of the particles' state: the gouge grains, then (with walls) the bottom-wall and the top-wall
 /// grains, in the engine's order.
 struct Snapshot {
-  double t = 0.0;           // time given by the caller [sqrt(m/k)]
-  double slip = 0.0;        // top-wall slip since the start of shear [d]
-  double H = 0.0;           // thickness [d]
-  double L = 0.0;           // periodic cell edge in x and y [d]
-  double top_wall_z = 0.0;  // centre plane of the top-wall grains [d]
+  double t = 0.0;                        // time given by the caller [sqrt(m/k)]
+  double slip = 0.0;                     // top-wall slip since the start of shear [d]
+  double H = 0.0;                        // thickness [d]
+  double L = 0.0;                        // periodic cell edge in x and y [d]
+  double top_wall_z = 0.0;               // centre plane of the top-wall grains [d]
   std::vector<Eigen::Vector3d> x, v, w;  // positions [d], velocities [d sqrt(k/m)], angular velocities [sqrt(k/m)]
   std::vector<double> r;                 // radii [d]
   std::vector<ParticleKind> kind;

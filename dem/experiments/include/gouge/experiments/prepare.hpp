@@ -14,11 +14,11 @@ namespace gouge::experiments {
 
 /// Where a compression stands, after each window of 10 time units.
 struct PrepareStatus {
-  double time = 0.0;              // compression time so far [sqrt(m/k)]
-  double max_time = 0.0;          // Scene::prepare_max_time [sqrt(m/k)]
-  double pressure_ratio = 0.0;    // window mean of F_z / (P L^2) [-]; settled needs |ratio - 1| < settle_pressure_tol
-  double kinetic_energy = 0.0;    // kinetic energy per grain / (P d^3) [-]; settled needs < settle_kinetic_energy
-  std::int64_t good_windows = 0;  // consecutive windows that met both criteria
+  double time = 0.0;                // compression time so far [sqrt(m/k)]
+  double max_time = 0.0;            // Scene::prepare_max_time [sqrt(m/k)]
+  double pressure_ratio = 0.0;      // window mean of F_z / (P L^2) [-]; settled needs |ratio - 1| < settle_pressure_tol
+  double kinetic_energy = 0.0;      // kinetic energy per grain / (P d^3) [-]; settled needs < settle_kinetic_energy
+  std::int64_t good_windows = 0;    // consecutive windows that met both criteria
   std::int64_t needed_windows = 0;  // settled after more than this many
 };
 
@@ -26,9 +26,9 @@ struct PrepareStatus {
 using PrepareProgress = std::function<void(const PrepareStatus&)>;
 
 struct Preparation {
-  bool settled = false;      // the criteria held for settle_time before prepare_max_time
-  std::int64_t steps = 0;    // time steps the compression took
-  double time = 0.0;         // compression time [sqrt(m/k)]
+  bool settled = false;    // the criteria held for settle_time before prepare_max_time
+  std::int64_t steps = 0;  // time steps the compression took
+  double time = 0.0;       // compression time [sqrt(m/k)]
 };
 
 /// Compress sim to P: top wall free in z (Simulation::begin_compression: x velocity 0, mass compress_wall_mass,

@@ -22,13 +22,13 @@ namespace gouge::experiments {
 
 /// What a run records and how often (intervals in shear steps, counted from the start of shear).
 struct ShearRunOptions {
-  std::int64_t sample_every = 100;  // a series row and a steady-average sample every this many steps; >= 1
-  double transient_strain = 0.0;    // samples with |slip| / H0 >= this enter the steady averages [-]; >= 0
-  bool series = true;               // write the series (ShearRunSinks::series)
-  int profile_bins = 10;            // bins of the velocity profile; >= 1 when profile_every > 0
-  std::int64_t profile_every = 0;   // a velocity profile every this many steps; 0: none
-  std::int64_t snapshot_every = 0;  // a snapshot every this many steps; 0: none
-  bool snapshot_walls = true;       // snapshots include the wall grains
+  std::int64_t sample_every = 100;    // a series row and a steady-average sample every this many steps; >= 1
+  double transient_strain = 0.0;      // samples with |slip| / H0 >= this enter the steady averages [-]; >= 0
+  bool series = true;                 // write the series (ShearRunSinks::series)
+  int profile_bins = 10;              // bins of the velocity profile; >= 1 when profile_every > 0
+  std::int64_t profile_every = 0;     // a velocity profile every this many steps; 0: none
+  std::int64_t snapshot_every = 0;    // a snapshot every this many steps; 0: none
+  bool snapshot_walls = true;         // snapshots include the wall grains
   std::int64_t checkpoint_every = 0;  // a checkpoint every this many steps (and at step 0); 0: none
 };
 
@@ -53,14 +53,14 @@ struct ShearRunState {
   double wall_seconds = 0.0;           // preparation and shear so far (of a resumed run: up to its checkpoint) [s]
   double prepare_seconds = 0.0;        // [s]
   std::int64_t prepare_steps = 0;
-  bool settled = false;                // the preparation met its criteria
-  std::int64_t resumes = 0;            // times the run was continued from a checkpoint
+  bool settled = false;      // the preparation met its criteria
+  std::int64_t resumes = 0;  // times the run was continued from a checkpoint
 };
 
 /// The state at the start of shear of a layer just prepared (prepare(sim) returned `preparation` after
 /// prepare_seconds of wall time): N = total_shear_steps >= 1.
-[[nodiscard]] ShearRunState start_state(const dem::Simulation& sim, const Preparation& preparation,
-                                        double prepare_seconds, std::int64_t total_shear_steps);
+[[nodiscard]] ShearRunState start_state(const dem::Simulation& sim, const Preparation& preparation, double prepare_seconds,
+                                        std::int64_t total_shear_steps);
 
 /// Prepares sim (prepare(sim, progress)) and returns the state at the start of shear (start_state), with the
 /// preparation's wall time measured and total_shear_steps = steps_of(H0) for the thickness H0 it reached.
@@ -104,12 +104,10 @@ class ShearFailure : public dem::PhysicsFailure {
 /// when s is a multiple of sample_every or s = N, a profile and a snapshot at their multiples. On return state
 /// holds the end of the run (its steady sums and wall time). Trajectories do not depend on the intervals.
 /// Throws ShearFailure on a blow-up.
-void run_shear(dem::Simulation& sim, ShearRunState& state, const ShearRunOptions& options,
-               const ShearRunSinks& sinks);
+void run_shear(dem::Simulation& sim, ShearRunState& state, const ShearRunOptions& options, const ShearRunSinks& sinks);
 
 /// The steady-shear averages of a state (mu, H, contacts and the inertial number).
-[[nodiscard]] SteadyShear steady_result(const ShearRunState& state, const ShearRunOptions& options,
-                                        const dem::Scene& scene);
+[[nodiscard]] SteadyShear steady_result(const ShearRunState& state, const ShearRunOptions& options, const dem::Scene& scene);
 
 /// A run checkpoint: a header (magic, format version, the lengths of its two parts and their CRC-32), the run
 /// state, then the engine's checkpoint (Simulation::save, itself checksummed).

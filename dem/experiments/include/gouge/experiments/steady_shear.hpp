@@ -46,8 +46,8 @@ struct SteadyShear {
 };
 
 struct SteadyShearOptions {
-  double transient_strain = 0.0;          // samples with strain >= this are steady [-], >= 0
-  int batches = 10;                       // batch means for the errors, >= 2
+  double transient_strain = 0.0;            // samples with strain >= this are steady [-], >= 0
+  int batches = 10;                         // batch means for the errors, >= 2
   std::int64_t min_samples_for_error = 20;  // fewer samples: no error, >= batches
 };
 

@@ -83,14 +83,14 @@ struct StepSummary {
   // of the third quarter (the second half is what mu_before averages); mean and standard error over
   // realizations. A drift within its error says the layer had reached its V1 state before the switch.
   MeanError mu_wait_drift, H_wait_drift;
-  double wait_slip = 0.0;  // the slip of the wait at V1 [d]
+  double wait_slip = 0.0;     // the slip of the wait at V1 [d]
   double I1 = 0.0, I2 = 0.0;  // inertial numbers before (H_before) and after (H2 of the fit) the switch
   bool mu_resolved = false, H_resolved = false, mu_peak_resolved = false;
   bool mu_bottom_resolved = false, v_mean_resolved = false;  // with the momentum balance
 };
 
-[[nodiscard]] StepSummary summarize_step(const std::vector<StepRecord>& records, const StepCurve& curve,
-                                         const StepFit& fit, const StepOptions& options, const dem::Scene& scene);
+[[nodiscard]] StepSummary summarize_step(const std::vector<StepRecord>& records, const StepCurve& curve, const StepFit& fit,
+                                         const StepOptions& options, const dem::Scene& scene);
 
 // A finished run's analysis of its averaged curve (curve = average(records, options.profile_bins)): the fits
 // (fit_step), the summary's numbers (summarize_step) and the errors over realizations (jackknife_step), with the

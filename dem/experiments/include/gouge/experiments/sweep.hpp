@@ -55,11 +55,11 @@ struct SweepProgress {
 // How the pool runs cases. Every callback is called under the pool's lock (one at a time) except run, which is
 // called from the pool's threads at once for up to `jobs` cases.
 struct SweepRunner {
-  std::function<bool(const SweepCase&)> finished;   // its result exists (resume); asked again before each start,
-                                                    // since another shard may have finished it meanwhile
-  std::function<int(const SweepCase&)> run;         // runs the case to its end: its status, 0 for success
-  std::function<bool(int status)> fatal;            // a failure that stops the sweep (say, bad input)
-  std::function<void()> stop;                       // called once after a fatal failure: end the running cases
+  std::function<bool(const SweepCase&)> finished;      // its result exists (resume); asked again before each start,
+                                                       // since another shard may have finished it meanwhile
+  std::function<int(const SweepCase&)> run;            // runs the case to its end: its status, 0 for success
+  std::function<bool(int status)> fatal;               // a failure that stops the sweep (say, bad input)
+  std::function<void()> stop;                          // called once after a fatal failure: end the running cases
   std::function<void(const SweepProgress&)> progress;  // at the start and after each case
 };
 
@@ -67,8 +67,8 @@ struct SweepOutcome {
   std::size_t skipped = 0;   // finished before the sweep started
   std::size_t finished = 0;  // ended during the sweep (including failures, and cases another process finished)
   std::vector<std::pair<SweepCase, int>> failed;  // with their status, in the order they ended
-  bool stopped = false;      // a fatal failure stopped the sweep
-  SweepCase fatal_case;      // the first fatal case and its status, if stopped
+  bool stopped = false;                           // a fatal failure stopped the sweep
+  SweepCase fatal_case;                           // the first fatal case and its status, if stopped
   int fatal_status = 0;
 };
 

@@ -17,8 +17,8 @@ namespace gouge::experiments {
 
 // Plain parameters, DEM units (d = k = m = 1). Validated by validate().
 struct StepOptions {
-  double V1 = 1e-5;              // velocity before the step [d sqrt(k/m)], > 0 (the paper's V1)
-  double V2 = 3e-3;              // velocity after the step, > 0, != V1
+  double V1 = 1e-5;  // velocity before the step [d sqrt(k/m)], > 0 (the paper's V1)
+  double V2 = 3e-3;  // velocity after the step, > 0, != V1
   // Preparation (documented faster route than shearing at V1 from the start; see docs/velocity-step.md):
   // shear at V_prepare for prepare_strain, then drop to V1 and wait wait_tau estimated relaxation times.
   double V_prepare = 1e-3;       // > 0
@@ -37,16 +37,16 @@ struct StepOptions {
                                  // mu_before, H_before are the means over its second half
   double tau_coefficient = 1.0;  // c in the estimate tau_guess = c H sqrt(m/(P d)) (paper: 1.0 +- 0.1), > 0
   // Recording after the switch:
-  double record_tau = 6.0;       // record for this many tau_guess (slip = record_tau * tau_guess * V2), > 0
-  int samples = 120;             // samples per realization, uniform in slip (x = 0 is the switch), >= 10
-  int log_samples = 0;           // plus this many log-spaced sample edges from first_slip to the end of
-                                 // the record (0 = uniform only), >= 0: resolves the fast transient
-  double first_slip = 0.005;     // width of the first log-spaced sample [d], > 0
-  int realizations = 4;          // >= 1; successive steps on one layer (time origins) or fresh seeds
+  double record_tau = 6.0;         // record for this many tau_guess (slip = record_tau * tau_guess * V2), > 0
+  int samples = 120;               // samples per realization, uniform in slip (x = 0 is the switch), >= 10
+  int log_samples = 0;             // plus this many log-spaced sample edges from first_slip to the end of
+                                   // the record (0 = uniform only), >= 0: resolves the fast transient
+  double first_slip = 0.005;       // width of the first log-spaced sample [d], > 0
+  int realizations = 4;            // >= 1; successive steps on one layer (time origins) or fresh seeds
   bool independent_seeds = false;  // true: every realization prepares a new layer from seed + r
-  int profile_bins = 0;          // > 0: record the layer-resolved mean v_x at each sample (Fig. 1c)
-  bool momentum_balance = false;  // true: also record, every step, the bottom-wall traction and the
-                                  // grains' mean x velocity (StepRecord::mu_bottom, v_mean)
+  int profile_bins = 0;            // > 0: record the layer-resolved mean v_x at each sample (Fig. 1c)
+  bool momentum_balance = false;   // true: also record, every step, the bottom-wall traction and the
+                                   // grains' mean x velocity (StepRecord::mu_bottom, v_mean)
 };
 
 void validate(const StepOptions& options);  // throws dem::InvalidParameter naming field, value, range
@@ -54,9 +54,9 @@ void validate(const StepOptions& options);  // throws dem::InvalidParameter nami
 // One recorded step: samples at slip x[k] after the switch.
 struct StepRecord {
   std::vector<double> x, mu, H;
-  double mu_before = 0.0, H_before = 0.0;  // means over the second half of the wait at V1
+  double mu_before = 0.0, H_before = 0.0;       // means over the second half of the wait at V1
   std::vector<double> wait_x, wait_mu, wait_H;  // the wait at V1: slip since it began (bin midpoints), means
-  std::vector<std::vector<double>> profile;  // [sample][bin] mean v_x / V2, if profile_bins > 0
+  std::vector<std::vector<double>> profile;     // [sample][bin] mean v_x / V2, if profile_bins > 0
   // The layer's momentum balance (empty unless options.momentum_balance, and in records made before it
   // was measured): per sample, the
   // mean over the sample of the bottom-wall traction mu_bottom = F_x(grains on the bottom wall)/(P L^2)
@@ -75,8 +75,8 @@ struct StepRecord {
 struct StepCurve {
   std::vector<double> x, mu, mu_err, H, H_err;
   std::vector<double> wait_x, wait_mu, wait_mu_err, wait_H, wait_H_err;  // the wait at V1, averaged
-  std::vector<std::vector<double>> profile;  // averaged, if recorded
-  std::vector<double> profile_z;             // bin centres as a fraction of H, if recorded
+  std::vector<std::vector<double>> profile;                              // averaged, if recorded
+  std::vector<double> profile_z;                                         // bin centres as a fraction of H, if recorded
   int realizations = 0;
   double mu_before = 0.0, H_before = 0.0;
   // The momentum balance, if every record has it (else empty): mu_bottom referenced like mu; v_mean
@@ -95,11 +95,11 @@ struct StepFit {
   analysis::RelaxationFit mu_peak;
   double tau_mu_peak = 0.0, tau_mu_peak_err = 0.0;  // D_c(mu from the peak) / V2
   analysis::TwoRelaxationFit mu_two;
-  bool mu_two_ok = false;                 // false if that fit could not be done (too few points, ...)
+  bool mu_two_ok = false;                           // false if that fit could not be done (too few points, ...)
   double tau_mu_slow = 0.0, tau_mu_slow_err = 0.0;  // D_slow(mu) / V2
-  double tau_mu = 0.0, tau_mu_err = 0.0;  // D_c(mu) / V2
-  double tau_H = 0.0, tau_H_err = 0.0;    // D_c(H) / V2
-  double tau_guess = 0.0;                 // the estimate used to size the run
+  double tau_mu = 0.0, tau_mu_err = 0.0;            // D_c(mu) / V2
+  double tau_H = 0.0, tau_H_err = 0.0;              // D_c(H) / V2
+  double tau_guess = 0.0;                           // the estimate used to size the run
   // If the curve has the momentum balance: one exponential on the whole record for the bottom-wall
   // traction (the layer's friction without the inertia of its acceleration) and for the mean grain
   // velocity (the relaxation of the velocity profile, the paper's mechanism, as one number).

@@ -98,8 +98,8 @@ template <class T>
 
 template <class T>
 struct Motion {
-    T v_n;       ///< n·(v_i - v_j), < 0 approaching
-    Vec3<T> v_t; ///< tangential relative velocity of the contact points
+    T v_n;        ///< n·(v_i - v_j), < 0 approaching
+    Vec3<T> v_t;  ///< tangential relative velocity of the contact points
 };
 /// v_n and v_t from v = v_i - v_j, arm = R_i w_i + R_j w_j and the normal.
 template <class T>
@@ -205,9 +205,8 @@ struct Result {
     T overlap;
 };
 template <SlidingRule R, class T>
-[[gnu::always_inline]] inline auto evaluate(const Constants<T>& c, const Vec3<T>& r, const Vec3<T>& v,
-                                            const Vec3<T>& arm, const T& R_i, const T& R_j,
-                                            const Vec3<T>& delta_old) noexcept {
+[[gnu::always_inline]] inline auto evaluate(const Constants<T>& c, const Vec3<T>& r, const Vec3<T>& v, const Vec3<T>& arm,
+                                            const T& R_i, const T& R_j, const Vec3<T>& delta_old) noexcept {
     const Normal<T> g = normal_of(r, R_i, R_j);
     const Motion<T> m = motion_of(v, arm, g.n);
     const T f_n = normal_force(c, g.overlap, m.v_n);

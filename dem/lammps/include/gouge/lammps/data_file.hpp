@@ -30,9 +30,9 @@ void write_data(std::ostream& out, const dem::Simulation& sim, std::string_view 
 struct DataFile {
   struct Atom {
     std::int64_t id = 0;
-    int type = 0;            // 1 gouge grain, 2 bottom wall, 3 top wall
-    double diameter = 0.0;   // [d]
-    double density = 0.0;    // mass / (pi/6 diameter^3) [m/d^3]
+    int type = 0;           // 1 gouge grain, 2 bottom wall, 3 top wall
+    double diameter = 0.0;  // [d]
+    double density = 0.0;   // mass / (pi/6 diameter^3) [m/d^3]
     Eigen::Vector3d x = Eigen::Vector3d::Zero(), v = Eigen::Vector3d::Zero(), w = Eigen::Vector3d::Zero();
   };
   std::string title;

@@ -20,9 +20,9 @@
 namespace gouge::lammps {
 
 /// The files a deck reads and writes, relative to the directory LAMMPS runs in.
-inline constexpr const char* deck_file_name = "in.gouge";       // the deck itself
-inline constexpr const char* log_file_name = "log.lammps";      // LAMMPS's log (read_log)
-inline constexpr const char* data_file_name = "data.gouge";     // read: the prepared packing
+inline constexpr const char* deck_file_name = "in.gouge";         // the deck itself
+inline constexpr const char* log_file_name = "log.lammps";        // LAMMPS's log (read_log)
+inline constexpr const char* data_file_name = "data.gouge";       // read: the prepared packing
 inline constexpr const char* series_file_name = "series.lammps";  // written by the shear deck
 /// Written by the step deck for realization r = 1, 2, ...: "step slip mu H" per step.
 [[nodiscard]] std::string wait_file_name(int r);
@@ -46,9 +46,9 @@ struct Layer {
 
 /// A shear at the scene's V for `steps` steps, sampled every `sample_every` steps.
 struct ShearRun {
-  std::int64_t steps = 0;          // shear steps, >= 0
-  std::int64_t sample_every = 100; // fix ave/time writes a row on every multiple, >= 1
-  std::int64_t thermo_every = 100; // LAMMPS's thermo output interval, >= 1
+  std::int64_t steps = 0;           // shear steps, >= 0
+  std::int64_t sample_every = 100;  // fix ave/time writes a row on every multiple, >= 1
+  std::int64_t thermo_every = 100;  // LAMMPS's thermo output interval, >= 1
   /// fix ave/time writes on multiples of sample_every only: the last row is at this step.
   [[nodiscard]] std::int64_t last_sample() const noexcept { return steps / sample_every * sample_every; }
 };
@@ -82,7 +82,7 @@ void check_exportable(const experiments::StepOptions& options);
 
 /// Who wrote the deck and what reads its output back, for the deck's header comment.
 struct DeckOrigin {
-  std::string writer = "gouge::lammps";          // "written by <writer>."
+  std::string writer = "gouge::lammps";              // "written by <writer>."
   std::string reader = "gouge::lammps::read_table";  // "read back by <reader>."
 };
 

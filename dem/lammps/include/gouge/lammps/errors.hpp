@@ -19,8 +19,8 @@ struct Error : std::runtime_error {
 /// A row of a LAMMPS table (fix ave/time output) with the wrong number of values after the step.
 struct TableError : Error {
   TableError(std::size_t line, std::size_t values, std::size_t expected)
-      : Error("line " + std::to_string(line) + " has " + std::to_string(values) + " values after the step; allowed: " +
-              std::to_string(expected)),
+      : Error("line " + std::to_string(line) + " has " + std::to_string(values) +
+              " values after the step; allowed: " + std::to_string(expected)),
         line(line), values(values), expected(expected) {}
   std::size_t line;      // 1-based line number in the table text
   std::size_t values;    // values found after the step
@@ -59,7 +59,8 @@ struct StepSequenceError : Error {
 /// Something a LAMMPS deck does not do: the field that asks for it, its value, what is allowed and why.
 struct Unsupported : Error {
   Unsupported(const std::string& kind, std::string field_, std::string value_, std::string allowed_, std::string reason_)
-      : Error(kind + " '" + field_ + "' = " + value_ + " is not exported to LAMMPS: allowed " + allowed_ + " (" + reason_ + ")"),
+      : Error(kind + " '" + field_ + "' = " + value_ + " is not exported to LAMMPS: allowed " + allowed_ + " (" + reason_ +
+              ")"),
         field(std::move(field_)), value(std::move(value_)), allowed(std::move(allowed_)), reason(std::move(reason_)) {}
   std::string field, value, allowed, reason;
 };

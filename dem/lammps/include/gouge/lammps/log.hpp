@@ -12,20 +12,20 @@ namespace gouge::lammps {
 
 /// One `run` of a deck as its log shows it.
 struct ThermoRun {
-  std::vector<std::string> columns;       // the thermo header ("Step", "Time", "v_mu", ...)
-  std::vector<std::vector<double>> rows;  // the thermo lines, columns.size() numbers each
-  bool finished = false;                  // its "Loop time of ..." line was found
+  std::vector<std::string> columns;                                // the thermo header ("Step", "Time", "v_mu", ...)
+  std::vector<std::vector<double>> rows;                           // the thermo lines, columns.size() numbers each
+  bool finished = false;                                           // its "Loop time of ..." line was found
   double loop_seconds = std::numeric_limits<double>::quiet_NaN();  // wall time of the run loop [s]
-  int procs = 0;                          // MPI ranks
-  std::int64_t steps = 0;                 // steps of the run
+  int procs = 0;                                                   // MPI ranks
+  std::int64_t steps = 0;                                          // steps of the run
   std::int64_t atoms = 0;
 };
 
 struct Log {
-  std::string version;         // "29 Sep 2021 - Update 2", from the first line "LAMMPS (...)"
-  std::vector<ThermoRun> runs;  // in the order of the deck's run commands
-  [[nodiscard]] double total_seconds() const;       // loop times of the finished runs
-  [[nodiscard]] std::int64_t total_steps() const;   // steps of the finished runs
+  std::string version;                                   // "29 Sep 2021 - Update 2", from the first line "LAMMPS (...)"
+  std::vector<ThermoRun> runs;                           // in the order of the deck's run commands
+  [[nodiscard]] double total_seconds() const;            // loop times of the finished runs
+  [[nodiscard]] std::int64_t total_steps() const;        // steps of the finished runs
   [[nodiscard]] const ThermoRun* last_finished() const;  // nullptr if none finished
 };
 

@@ -10,8 +10,8 @@
 namespace gouge::lammps {
 
 struct Table {
-  std::vector<std::int64_t> step;          // the first column
-  std::vector<std::vector<double>> rows;   // the values after it, `columns` per row
+  std::vector<std::int64_t> step;         // the first column
+  std::vector<std::vector<double>> rows;  // the values after it, `columns` per row
 };
 
 /// Reads a table with `columns` values after the step. A value that is not a number reads as NaN (LAMMPS

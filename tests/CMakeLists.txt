@@ -22,3 +22,17 @@ endif()
 if(GOUGE_BUILD_CLI)
   add_subdirectory(cli)  # end-to-end tests of the gouge executable
 endif()
+
+# `format`: the C++ sources follow .clang-format (cmake/check_format.cmake). Registered only where clang-format 14
+# is found (Debian 12's package clang-format): another version formats some constructs differently.
+find_program(GOUGE_CLANG_FORMAT NAMES clang-format-14 clang-format DOC "clang-format 14, for the test format")
+if(GOUGE_CLANG_FORMAT)
+  execute_process(COMMAND ${GOUGE_CLANG_FORMAT} --version OUTPUT_VARIABLE _gouge_clang_format_version ERROR_QUIET)
+  if(_gouge_clang_format_version MATCHES "version 14\\.")
+    find_package(Git QUIET)
+    add_test(NAME format
+             COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${GOUGE_CLANG_FORMAT} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                     -DGIT=${GIT_EXECUTABLE} -P ${PROJECT_SOURCE_DIR}/cmake/check_format.cmake)
+    set_tests_properties(format PROPERTIES LABELS "format" TIMEOUT 300)
+  endif()
+endif()

@@ -42,9 +42,9 @@ PyObject* fit_error_type() { return fit_type; }
 
 void invalid(const std::string& field, const std::string& value, const std::string& allowed, const std::string& scope) {
   const std::string what = field + " = " + value + " is not allowed: allowed " + allowed;
-  raise(invalid_type, what.c_str(),
-        py::dict(py::arg("field") = field, py::arg("value") = value, py::arg("allowed") = allowed,
-                 py::arg("scope") = scope));
+  raise(
+      invalid_type, what.c_str(),
+      py::dict(py::arg("field") = field, py::arg("value") = value, py::arg("allowed") = allowed, py::arg("scope") = scope));
   throw py::error_already_set();
 }
 
@@ -80,12 +80,9 @@ void bind_errors(py::module_& m) {
             py::dict(py::arg("method") = e.method(), py::arg("t_reached") = e.t_reached(),
                      py::arg("backend_message") = e.backend_message()));
     } catch (const dem::InvalidParameter& e) {
-      // what() is "<scope>.<field> = ..."; the scope is what precedes ".<field> =".
-      const std::string what = e.what();
-      const std::size_t at = e.field().empty() ? std::string::npos : what.find("." + e.field() + " = ");
       raise(invalid_type, e.what(),
             py::dict(py::arg("field") = e.field(), py::arg("value") = e.value(), py::arg("allowed") = e.allowed(),
-                     py::arg("scope") = at == std::string::npos ? std::string() : what.substr(0, at)));
+                     py::arg("scope") = e.scope()));
     } catch (const dem::PhysicsFailure& e) {
       raise(physics_type, e.what(), py::dict());
     } catch (const dem::CheckpointError& e) {

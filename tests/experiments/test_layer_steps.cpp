@@ -60,8 +60,8 @@ TEST_CASE("record_window_slip: the larger of the slip and the time rule", "[laye
   ge::LayerProtocol p;  // 8 d, 15 H sqrt(m/(P d))
   gouge::dem::Scene s;
   s.P = 1e-2;
-  CHECK(ge::record_window_slip(p, s, 12.0, 1e-3) == Approx(8.0));            // 15 * 12 * 10 * 1e-3 = 1.8
-  CHECK(ge::record_window_slip(p, s, 12.0, 1e-2) == Approx(18.0));           // 15 * 12 * 10 * 1e-2
+  CHECK(ge::record_window_slip(p, s, 12.0, 1e-3) == Approx(8.0));   // 15 * 12 * 10 * 1e-3 = 1.8
+  CHECK(ge::record_window_slip(p, s, 12.0, 1e-2) == Approx(18.0));  // 15 * 12 * 10 * 1e-2
   s.P = 1e-3;
   CHECK(ge::record_window_slip(p, s, 12.0, 3e-3) == Approx(15.0 * 12.0 * std::sqrt(1e3) * 3e-3));
 }
@@ -127,12 +127,28 @@ TEST_CASE("stationarity_correlated: correlated fluctuations are not a drift; a d
 }
 
 TEST_CASE("validate(LayerProtocol) names the field", "[layer]") {
+  // The field, the value and the allowed range as data (a caller formats them), and in what().
+  const auto refused = [](const ge::LayerProtocol& p) {
+    try {
+      ge::validate(p);
+    } catch (const gouge::dem::InvalidParameter& e) {
+      CHECK(e.scope() == "LayerProtocol");
+      CHECK(std::string(e.what()) ==
+            "LayerProtocol." + e.field() + " = " + e.value() + " is invalid; allowed: " + e.allowed());
+      return e;
+    }
+    FAIL("validate accepted the protocol");
+    return gouge::dem::InvalidParameter("");
+  };
   ge::LayerProtocol p;
   p.V2 = {p.V1};
-  CHECK_THROWS_WITH(ge::validate(p), Catch::Contains("'V2'") && Catch::Contains("!= V1"));
+  const auto v2 = refused(p);
+  CHECK(v2.field() == "V2");
+  CHECK(v2.value() == "1e-04");  // the shortest text that reads back to V1
+  CHECK(v2.allowed().find("!= V1") != std::string::npos);
   p = {};
   p.gate_slip = p.settle_slip + 1.0;
-  CHECK_THROWS_WITH(ge::validate(p), Catch::Contains("'gate_slip'"));
+  CHECK(refused(p).field() == "gate_slip");
   p = {};
   p.V2.clear();
   CHECK_THROWS_AS(ge::validate(p), gouge::dem::InvalidParameter);
@@ -177,13 +193,12 @@ namespace {
 
 // Whether two layer records are the same to the bit.
 bool same_trace(const ge::Trace& a, const ge::Trace& b) {
-  return a.x == b.x && a.t == b.t && a.mu_top == b.mu_top && a.mu_bottom == b.mu_bottom && a.mu == b.mu &&
-         a.H == b.H && a.v == b.v;
+  return a.x == b.x && a.t == b.t && a.mu_top == b.mu_top && a.mu_bottom == b.mu_bottom && a.mu == b.mu && a.H == b.H &&
+         a.v == b.v;
 }
 bool same_gate(const ge::GateResult& a, const ge::GateResult& b) {
-  return a.passed == b.passed && a.extensions == b.extensions && a.window_slip == b.window_slip &&
-         a.drift_H == b.drift_H && a.drift_H_err == b.drift_H_err && a.drift_mu == b.drift_mu &&
-         a.drift_mu_err == b.drift_mu_err;
+  return a.passed == b.passed && a.extensions == b.extensions && a.window_slip == b.window_slip && a.drift_H == b.drift_H &&
+         a.drift_H_err == b.drift_H_err && a.drift_mu == b.drift_mu && a.drift_mu_err == b.drift_mu_err;
 }
 bool same_record(const ge::LayerRecord& a, const ge::LayerRecord& b) {
   if (a.seed != b.seed || a.grains != b.grains || a.H_prepared != b.H_prepared || !same_gate(a.gate, b.gate) ||
@@ -214,9 +229,8 @@ TEST_CASE("run_layer: resumed from any of its checkpoints, a layer records what 
   std::int64_t planned = 0;
   const ge::LayerRecord plain = ge::run_layer(scene, p, [&](const ge::LayerProgress& s) { planned = s.planned; });
   std::vector<ge::LayerCheckpoint> saved;
-  const ge::LayerRecord with = ge::run_layer(scene, p, {}, {nullptr, [&](const ge::LayerCheckpoint& c) {
-                                                              saved.push_back(c);
-                                                            }});
+  const ge::LayerRecord with = ge::run_layer(scene, p, {},
+                                             {nullptr, [&](const ge::LayerCheckpoint& c) { saved.push_back(c); }});
   CHECK(same_record(plain, with));  // taking checkpoints does not perturb the run
   // The end of the pre-shear, origin 0 before and after each branch, origin 1 before its branches and after its
   // first (not after the layer's last branch).
@@ -233,13 +247,12 @@ TEST_CASE("run_layer: resumed from any of its checkpoints, a layer records what 
     const ge::LayerCheckpoint& c = saved[k];
     std::int64_t done = 0, planned_resumed = 0;
     std::vector<ge::LayerCheckpoint> again;
-    const ge::LayerRecord resumed = ge::run_layer(
-        scene, p,
-        [&](const ge::LayerProgress& s) {
-          done = s.done;
-          planned_resumed = s.planned;
-        },
-        {&c, [&](const ge::LayerCheckpoint& n) { again.push_back(n); }});
+    const ge::LayerRecord resumed = ge::run_layer(scene, p,
+                                                  [&](const ge::LayerProgress& s) {
+                                                    done = s.done;
+                                                    planned_resumed = s.planned;
+                                                  },
+                                                  {&c, [&](const ge::LayerCheckpoint& n) { again.push_back(n); }});
     CHECK(same_record(plain, resumed));
     CHECK(done == planned_resumed);  // the progress continues where it was and ends complete
     CHECK(planned_resumed == planned);
@@ -318,9 +331,8 @@ const ge::MeasureScaling& scaling_of(const ge::CampaignAnalysis& a, const std::s
 }  // namespace
 
 TEST_CASE("analyse_campaign tells a slip-controlled H from a time-controlled velocity profile", "[layer][campaign]") {
-  const std::vector<ge::LayerGroup> groups{
-      synthetic_group("hi", 1e-2, 1e-4, {1e-3, 3e-3, 1e-2}, 6, 11),
-      synthetic_group("lo", 1e-3, 3e-5, {3e-4, 1e-3, 3e-3}, 6, 101)};
+  const std::vector<ge::LayerGroup> groups{synthetic_group("hi", 1e-2, 1e-4, {1e-3, 3e-3, 1e-2}, 6, 11),
+                                           synthetic_group("lo", 1e-3, 3e-5, {3e-4, 1e-3, 3e-3}, 6, 101)};
   ge::CaseAnalysisOptions options;
   options.stationarity.window_slip = 0.0;  // synthetic layers carry no V1 trace: every origin enters
   const ge::CampaignAnalysis a = ge::analyse_campaign(groups, options);
@@ -369,9 +381,8 @@ namespace {
 // a creep that never levels off, -A_creep ln(1 + x / x_creep) (0 for none), with noise correlated along the slip (AR(1) over
 // corr_slip, as the DEM's mu fluctuates) and a per-record offset. H and v are flat.
 // `amplitude`, `D_of`: the mode's amplitude and scale per layer (empty: 0.03 and D_mu for every layer).
-ge::LayerGroup mu_group(const std::string& name, int layers, std::uint64_t seed, double D_mu, double A_creep,
-                        double x_creep, double noise, const std::vector<double>& amplitude = {},
-                        const std::vector<double>& D_of = {}) {
+ge::LayerGroup mu_group(const std::string& name, int layers, std::uint64_t seed, double D_mu, double A_creep, double x_creep,
+                        double noise, const std::vector<double>& amplitude = {}, const std::vector<double>& D_of = {}) {
   constexpr double corr_slip = 0.3;
   ge::LayerGroup g = ge::test::synthetic_group(name, 1e-2, 12.0, 1e-4, {1e-3, 3e-3, 1e-2}, 20);
   ge::test::Normal n01(seed);
@@ -420,8 +431,8 @@ int window_alarms(bool jackknife, int trials, double A_creep, double x_creep, do
     ge::CaseAnalysisOptions o;
     o.stationarity.window_slip = 0.0;
     o.jackknife_window_check = jackknife;
-    const ge::CampaignAnalysis a =
-        ge::analyse_campaign({mu_group("mu", 10, 7919 * static_cast<std::uint64_t>(t) + 3, 1.5, A_creep, x_creep, noise)}, o);
+    const ge::CampaignAnalysis a = ge::analyse_campaign(
+        {mu_group("mu", 10, 7919 * static_cast<std::uint64_t>(t) + 3, 1.5, A_creep, x_creep, noise)}, o);
     for (const auto& c : a.cases)
       for (const auto& m : c.measures)
         if (m.name == "mu.1" && m.reasons.find("of the window") != std::string::npos &&
@@ -467,18 +478,19 @@ TEST_CASE("analyse_campaign: a case whose layer deletions leave the fit undeterm
   double jk = 0.0;
   ge::CaseAnalysisOptions o;
   o.stationarity.window_slip = 0.0;  // the synthetic layers have no trace at V1
-  const ge::CampaignAnalysis one =
-      ge::analyse_campaign({mu_group("one", 3, 11, 1.0, 0.0, 1.0, 0.001, {0.06, 0.5, 0.5}, {1.0, 1000.0, 1000.0})}, o);
+  const ge::CampaignAnalysis one = ge::analyse_campaign(
+      {mu_group("one", 3, 11, 1.0, 0.0, 1.0, 0.001, {0.06, 0.5, 0.5}, {1.0, 1000.0, 1000.0})}, o);
   const ge::Measure& m1 = mu1(one, 3e-3, jk);
   INFO(m1.reasons);
   CHECK_FALSE(m1.usable);
   CHECK(m1.reasons.find("unstable: the deletion of the layer of seed 11 ") != std::string::npos);
   CHECK(std::isnan(jk));
   const auto& s1 = scaling_of(one, "mu.1");
-  CHECK(std::none_of(s1.point_cases.begin(), s1.point_cases.end(), [](const std::string& c) { return c == "one V2=0.003"; }));
+  CHECK(
+      std::none_of(s1.point_cases.begin(), s1.point_cases.end(), [](const std::string& c) { return c == "one V2=0.003"; }));
 
-  const ge::CampaignAnalysis all =
-      ge::analyse_campaign({mu_group("all", 3, 11, 1.0, 0.0, 1.0, 0.001, {0.02, 0.02, 0.02})}, o);
+  const ge::CampaignAnalysis all = ge::analyse_campaign({mu_group("all", 3, 11, 1.0, 0.0, 1.0, 0.001, {0.02, 0.02, 0.02})},
+                                                        o);
   const ge::Measure& m3 = mu1(all, 3e-3, jk);
   CHECK(m3.determined);
   CHECK(m3.reasons.find("unstable") == std::string::npos);

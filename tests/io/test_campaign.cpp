@@ -20,8 +20,8 @@ fs::path campaign_dir(const std::string& name, const std::string& protocol) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   std::ofstream(dir / "layer.toml") << "[geometry]\nL = 5\nH = 4\n[loading]\nP = 1e-2\n";
-  std::ofstream(dir / "c.toml") << "scene = \"layer.toml\"\nset = [\"loading.P=2e-2\"]\n[protocol]\n" << protocol
-                                << "[[group]]\nname = \"g\"\nV2 = [1e-2, 3e-2]\nlayers = 2\nfirst_seed = 7\n";
+  std::ofstream(dir / "c.toml") << "scene = \"layer.toml\"\nset = [\"loading.P=2e-2\"]\n[protocol]\n"
+                                << protocol << "[[group]]\nname = \"g\"\nV2 = [1e-2, 3e-2]\nlayers = 2\nfirst_seed = 7\n";
   return dir;
 }
 
@@ -49,6 +49,19 @@ TEST_CASE("campaign: groups with the base scene, the overrides and the protocol"
   fs::remove_all(dir);
 }
 
+TEST_CASE("campaign: a group's set replaces the campaign's set of the same key and keeps the others", "[io]") {
+  const auto dir = campaign_dir("groupset", "V1 = 1e-3\n");
+  std::ofstream(dir / "c.toml", std::ios::app)
+      << "[[group]]\nname = \"h\"\nV2 = [1e-2]\nset = [\"loading.P=3e-2\", \"geometry.L=6\"]\n";
+  const auto groups = io::read_campaign(dir / "c.toml");
+  REQUIRE(groups.size() == 2);
+  CHECK(groups[0].spec.scene.P == 2e-2);
+  CHECK(groups[1].spec.scene.P == 3e-2);
+  CHECK(groups[1].spec.scene.L == 6.0);
+  CHECK(groups[0].spec.scene.L == 5.0);
+  fs::remove_all(dir);
+}
+
 TEST_CASE("campaign: an unknown protocol key is refused naming it", "[io]") {
   const auto dir = campaign_dir("bad", "settle_slipp = 1\n");
   try {
@@ -56,6 +69,20 @@ TEST_CASE("campaign: an unknown protocol key is refused naming it", "[io]") {
     FAIL("no InputError");
   } catch (const io::InputError& e) {
     CHECK(std::string(e.what()).find("settle_slipp") != std::string::npos);
+  }
+  fs::remove_all(dir);
+}
+
+TEST_CASE("campaign: a protocol value out of range names the group, with the key, value and range as data", "[io]") {
+  const auto dir = campaign_dir("range", "V1 = 1e-2\n");  // the group's V2 holds 1e-2 = V1
+  try {
+    (void)io::read_campaign(dir / "c.toml");
+    FAIL("no InputError");
+  } catch (const io::InputError& e) {
+    CHECK(e.key() == "V2");
+    CHECK(e.value() == "0.01");
+    CHECK(e.allowed().find("!= V1") != std::string::npos);
+    CHECK(std::string(e.what()) == "group g: layer protocol 'V2' = 0.01 is out of range: allowed " + e.allowed());
   }
   fs::remove_all(dir);
 }
@@ -84,8 +111,11 @@ TEST_CASE("campaign: a layer record round trip, and the finished layers of a dir
   const fs::path out = dir / "out";
   CHECK_FALSE(io::layer_done(io::layer_path(out, groups[0], 7), groups[0]));
   nlohmann::json campaign{{"groups", nlohmann::json::array()}};
-  campaign["groups"].push_back({{"name", "g"}, {"scene", groups[0].scene_record}, {"protocol", groups[0].protocol_record},
-                                {"layers", 2}, {"first_seed", 7}});
+  campaign["groups"].push_back({{"name", "g"},
+                                {"scene", groups[0].scene_record},
+                                {"protocol", groups[0].protocol_record},
+                                {"layers", 2},
+                                {"first_seed", 7}});
   io::atomic_write(out / "campaign.json", campaign.dump());
   io::atomic_write(io::layer_path(out, groups[0], 7), j.dump());
   CHECK(io::layer_done(io::layer_path(out, groups[0], 7), groups[0]));

@@ -116,7 +116,7 @@ TEST_CASE("campaign checkpoints: a killed layer resumes and records what the uni
     CHECK(from->seconds >= 0.0);
     CHECK(run_with_checkpoints(again, -1, written).finished == 1);
     CHECK(written == 6 - kill_after);  // of the layer's 6 (run_layer's test), those after the resumed one
-    CHECK_FALSE(fs::exists(resume));  // removed with the layer's file written
+    CHECK_FALSE(fs::exists(resume));   // removed with the layer's file written
     const experiments::LayerRecord resumed = io::layer_from_json(io::read_json_file(layer));
     CHECK(io::layer_json(run.groups[0], resumed, 0.0) == io::layer_json(run.groups[0], plain, 0.0));
     fs::remove(layer);

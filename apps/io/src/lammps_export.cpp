@@ -5,7 +5,6 @@
 #include "gouge/io/lammps_export.hpp"
 
 #include <algorithm>
-#include <fstream>
 #include <optional>
 #include <sstream>
 
@@ -58,7 +57,7 @@ Plan plan(const LammpsExportRequest& r, const LammpsNotes& notes) {
     try {
       experiments::validate(*p.step);
     } catch (const dem::InvalidParameter& e) {
-      throw InputError(e.what());
+      throw with_context("", e);
     }
   }
   p.spec = read_dem_scene(p.cfg, !step, r.overrides);  // a step scene has no [run] or [output]
@@ -99,13 +98,6 @@ Plan plan(const LammpsExportRequest& r, const LammpsNotes& notes) {
   return p;
 }
 
-std::string read_all(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
-
 }  // namespace
 
 std::string lammps_then_text(bool step, const std::string& dir) {
@@ -123,7 +115,7 @@ LammpsExport export_lammps(const LammpsExportRequest& r, const LammpsNotes& note
     try {
       return dem::Simulation(scene);
     } catch (const dem::InvalidParameter& e) {
-      throw InputError(std::string("the scene cannot be built: ") + e.what());
+      throw with_context("the scene cannot be built: ", e);
     }
   }();
   bool settled = false;
@@ -199,7 +191,7 @@ LammpsExport export_lammps(const LammpsExportRequest& r, const LammpsNotes& note
   const fs::path& dir = r.out;
   OutputSet out(dir);
   out.open(lammps::deck_file_name) << deck;
-  if (step && !r.scene.empty()) out.open("scene.toml") << read_all(r.scene);  // `gouge dem step --refit` reads it
+  if (step && !r.scene.empty()) out.open("scene.toml") << read_file(r.scene);  // `gouge dem step --refit` reads it
   lammps::write_data(out.open(lammps::data_file_name), sim,
                      "gouge dem export-lammps: prepared packing; types 1 gouge grain, 2 bottom wall, 3 top wall");
   out.open("run.sh") << lammps::run_script(r.np, lammps_then_text(step, "\"$(dirname \"$0\")\""));

@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 
 #include "gouge/dem/errors.hpp"
@@ -17,15 +16,6 @@ namespace gouge::io {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-namespace {
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
-}  // namespace
 
 experiments::ShearRunOptions shear_run_options(const DemRunSpec& spec, std::int64_t checkpoint_every) {
   experiments::ShearRunOptions o;
@@ -42,8 +32,12 @@ experiments::ShearRunOptions shear_run_options(const DemRunSpec& spec, std::int6
 
 json shear_run_info(const std::string& scene, const std::vector<std::string>& overrides, int threads,
                     std::int64_t checkpoint_every, bool has_scene_text) {
-  return {{"scene_file", scene},          {"overrides", overrides},         {"threads", threads},
-          {"checkpoint_every", checkpoint_every}, {"gouge_version", gouge::version}, {"git_revision", gouge::git_revision},
+  return {{"scene_file", scene},
+          {"overrides", overrides},
+          {"threads", threads},
+          {"checkpoint_every", checkpoint_every},
+          {"gouge_version", gouge::version},
+          {"git_revision", gouge::git_revision},
           {"has_scene_text", has_scene_text}};
 }
 
@@ -51,7 +45,8 @@ void check_shear_out(const fs::path& dir, bool overwrite) {
   if (fs::exists(dir / "run.json") && !overwrite)
     throw InputError("output directory '" + dir.string() +
                      "' already holds a dem run: continue it with --resume, pass --overwrite, or choose another --out");
-  if (fs::exists(dir) && !fs::is_directory(dir)) throw InputError("--out '" + dir.string() + "' exists and is not a directory");
+  if (fs::exists(dir) && !fs::is_directory(dir))
+    throw InputError("--out '" + dir.string() + "' exists and is not a directory");
 }
 
 void start_shear_dir(const fs::path& dir, const std::optional<fs::path>& scene_file, const json& info) {
@@ -61,7 +56,7 @@ void start_shear_dir(const fs::path& dir, const std::optional<fs::path>& scene_f
   for (const char* stale : {"summary.json", "checkpoint.bin", "series.csv", "profile.csv"}) fs::remove(dir / stale, ec);
   fs::remove_all(dir / "snapshots", ec);
   try {
-    if (scene_file) atomic_write(dir / "scene.toml", read_text(*scene_file));
+    if (scene_file) atomic_write(dir / "scene.toml", read_file(*scene_file));
     atomic_write(dir / "run.json", info.dump(2) + "\n");
   } catch (const fs::filesystem_error& e) {
     throw InputError("cannot write into output directory '" + dir.string() + "': " + e.what());
@@ -74,7 +69,7 @@ ShearRunRequest read_shear_request(const fs::path& dir) {
   if (fs::exists(dir / "summary.json")) throw InputError(where + "the run is already complete (summary.json exists)");
   ShearRunRequest r;
   try {
-    r.info = json::parse(read_text(dir / "run.json"));
+    r.info = json::parse(read_file(dir / "run.json"));
   } catch (const json::exception& e) {
     throw InputError(where + "run.json is not valid JSON: " + e.what());
   }
@@ -104,7 +99,7 @@ ShearRunDir open_shear_run(const std::string& scene, const std::vector<std::stri
 std::optional<experiments::ShearCheckpoint> read_shear_checkpoint(const fs::path& dir, const dem::Scene& scene) {
   const fs::path file = dir / "checkpoint.bin";
   if (!fs::exists(file)) return std::nullopt;
-  std::istringstream in(read_text(file), std::ios::binary);
+  std::istringstream in(read_file(file), std::ios::binary);
   std::optional<experiments::ShearCheckpoint> ck;
   try {
     ck.emplace(experiments::read_checkpoint(in));
@@ -112,7 +107,8 @@ std::optional<experiments::ShearCheckpoint> read_shear_checkpoint(const fs::path
     throw InputError("--resume refused: '" + file.string() + "' cannot be used: " + e.what());
   }
   if (scene_json(ck->sim.scene()) != scene_json(scene))
-    throw InputError("--resume '" + dir.string() + "': the scene in scene.toml + run.json differs from the checkpoint's "
+    throw InputError("--resume '" + dir.string() +
+                     "': the scene in scene.toml + run.json differs from the checkpoint's "
                      "(edited since the run started?); restore it or start a new run");
   return ck;
 }

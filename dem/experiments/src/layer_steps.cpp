@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sstream>
 
 #include "gouge/dem/errors.hpp"
 #include "gouge/dem/steps.hpp"
@@ -19,10 +18,7 @@ namespace {
 using dem::steps_for;  // the one time-to-steps rule (gouge/dem/steps.hpp)
 
 void require(bool ok, const char* field, double value, const char* allowed) {
-  if (ok) return;
-  std::ostringstream os;
-  os << "layer protocol '" << field << "' = " << value << " is out of range: allowed " << allowed;
-  throw dem::InvalidParameter(os.str());
+  if (!ok) throw dem::InvalidParameter(field, value, allowed, "LayerProtocol");
 }
 
 bool finite_positive(double v) { return std::isfinite(v) && v > 0.0; }
@@ -37,12 +33,15 @@ class TraceBuilder {
     if (n <= 0) return;
     const double x0 = sim.slip() - slip0_, t0 = sim.time() - time0_;
     double top = 0.0, bottom = 0.0, H = 0.0, v = 0.0;
-    sim.run(n, [&](const dem::Simulation& s) {
-      top += s.mu();
-      bottom += bottom_wall_mu(s);
-      H += s.thickness();
-      v += mean_grain_velocity_x(s);
-    }, 1);
+    sim.run(
+        n,
+        [&](const dem::Simulation& s) {
+          top += s.mu();
+          bottom += bottom_wall_mu(s);
+          H += s.thickness();
+          v += mean_grain_velocity_x(s);
+        },
+        1);
     const double k = static_cast<double>(n);
     out_.x.push_back(0.5 * (x0 + sim.slip() - slip0_));
     out_.t.push_back(0.5 * (t0 + sim.time() - time0_));
@@ -94,8 +93,7 @@ void validate(const LayerProtocol& p) {
   require(std::isfinite(p.prepare_strain) && p.prepare_strain >= 0, "prepare_strain", p.prepare_strain, ">= 0");
   require(finite_positive(p.V1), "V1", p.V1, "> 0");
   require(finite_positive(p.settle_slip), "settle_slip", p.settle_slip, "> 0");
-  require(finite_positive(p.gate_slip) && p.gate_slip <= p.settle_slip, "gate_slip", p.gate_slip,
-          "in (0, settle_slip]");
+  require(finite_positive(p.gate_slip) && p.gate_slip <= p.settle_slip, "gate_slip", p.gate_slip, "in (0, settle_slip]");
   require(p.gate_batches >= 4, "gate_batches", p.gate_batches, ">= 4");
   require(finite_positive(p.gate_sigma), "gate_sigma", p.gate_sigma, "> 0");
   require(finite_positive(p.extend_slip), "extend_slip", p.extend_slip, "> 0");
@@ -111,11 +109,9 @@ void validate(const LayerProtocol& p) {
           "in (0, settle_slip]");
   require(finite_positive(p.record_slip), "record_slip", p.record_slip, "> 0");
   require(std::isfinite(p.record_time) && p.record_time >= 0, "record_time", p.record_time, ">= 0");
-  require(finite_positive(p.first_slip) && p.first_slip < p.record_slip, "first_slip", p.first_slip,
-          "in (0, record_slip)");
+  require(finite_positive(p.first_slip) && p.first_slip < p.record_slip, "first_slip", p.first_slip, "in (0, record_slip)");
   require(p.log_per_decade >= 1 && p.log_per_decade <= 1000, "log_per_decade", p.log_per_decade, "in [1, 1000]");
-  require(p.uniform_samples >= 1 && p.uniform_samples <= 100000, "uniform_samples", p.uniform_samples,
-          "in [1, 100000]");
+  require(p.uniform_samples >= 1 && p.uniform_samples <= 100000, "uniform_samples", p.uniform_samples, "in [1, 100000]");
   require(finite_positive(p.trace_slip) && p.trace_slip <= p.gate_slip / p.gate_batches, "trace_slip", p.trace_slip,
           "in (0, gate_slip / gate_batches]");
 }
@@ -267,11 +263,11 @@ void check_resumable(const LayerCheckpoint& c, const dem::Scene& scene, const La
     require_checkpoint(c.record.origins.empty() && c.record.v1.x.empty(), "a pre-shear checkpoint with records");
     return;
   }
-  require_checkpoint(c.origin >= 0 && c.origin < p.origins, "origin " + std::to_string(c.origin) + " of a protocol of " +
-                                                                std::to_string(p.origins) + " origins");
-  require_checkpoint(c.record.origins.size() == static_cast<std::size_t>(c.origin) + 1,
-                     "origin " + std::to_string(c.origin) + " with " + std::to_string(c.record.origins.size()) +
-                         " origins recorded");
+  require_checkpoint(c.origin >= 0 && c.origin < p.origins,
+                     "origin " + std::to_string(c.origin) + " of a protocol of " + std::to_string(p.origins) + " origins");
+  require_checkpoint(
+      c.record.origins.size() == static_cast<std::size_t>(c.origin) + 1,
+      "origin " + std::to_string(c.origin) + " with " + std::to_string(c.record.origins.size()) + " origins recorded");
   const auto& branches = c.record.origins.back().branches;
   require_checkpoint(c.branches == branches.size() && c.branches <= p.V2.size(),
                      std::to_string(c.branches) + " branches done of " + std::to_string(p.V2.size()) + " with " +
@@ -356,8 +352,8 @@ LayerRecord run_layer(const dem::Scene& scene, const LayerProtocol& p, const Lay
     if (o > first_origin) {
       state.phase = "settle";
       shear_at_v1(sim, p, p.origin_spacing, v1, progress, state);
-      rec.origins.push_back(origin_before(rec, p, sim.slip() - settle_start,
-                                          stationarity(rec.v1, p.gate_slip, p.gate_batches, p.gate_sigma)));
+      rec.origins.push_back(
+          origin_before(rec, p, sim.slip() - settle_start, stationarity(rec.v1, p.gate_slip, p.gate_batches, p.gate_sigma)));
       save(LayerCheckpoint::Stage::at_origin, o, 0);
     }
     for (std::size_t b = o == first_origin ? first_branch : 0; b < p.V2.size(); ++b) {

@@ -33,10 +33,8 @@ std::string run_script(int np, const std::string& then) {
     << "NP=${NP:-" << np << "}\n"
     << "LMP=${LMP:-lmp}\n"
     << "if [ \"$NP\" -gt 1 ]; then\n"
-    << "  exec mpirun -np \"$NP\" \"$LMP\"" << lmp
-    << "else\n"
-    << "  exec \"$LMP\"" << lmp
-    << "fi\n";
+    << "  exec mpirun -np \"$NP\" \"$LMP\"" << lmp << "else\n"
+    << "  exec \"$LMP\"" << lmp << "fi\n";
   return r.str();
 }
 
@@ -59,9 +57,8 @@ Layer layer_of(const dem::Simulation& sim) {
 }
 
 ShearRun shear_run(std::int64_t steps, std::int64_t sample_every) {
-  if (steps < 0) throw dem::InvalidParameter("shear_run: steps = " + std::to_string(steps) + " is out of range: allowed >= 0");
-  if (sample_every < 1)
-    throw dem::InvalidParameter("shear_run: sample_every = " + std::to_string(sample_every) + " is out of range: allowed >= 1");
+  if (steps < 0) throw dem::InvalidParameter("steps", std::to_string(steps), ">= 0", "shear_run");
+  if (sample_every < 1) throw dem::InvalidParameter("sample_every", std::to_string(sample_every), ">= 1", "shear_run");
   return {steps, sample_every, std::max<std::int64_t>(sample_every, steps / 100 / sample_every * sample_every)};
 }
 
@@ -193,7 +190,8 @@ std::string shear_deck(const Layer& l, const ShearRun& run, const DeckOrigin& or
   std::ostringstream d;
   d << deck_header(origin, std::string("Shears the packing gouge prepared (") + data_file_name +
                                ": type 1 gouge grains, 2 bottom wall, 3 top wall,\n# velocities included) with gouge's "
-                               "contact model; writes " + series_file_name + " (one row per sample),\n#")
+                               "contact model; writes " +
+                               series_file_name + " (one row per sample),\n#")
     << "variable        steps index " << run.steps << "            # shear steps\n"
     << "variable        sample index " << run.sample_every << "           # sample every\n"
     << model_variables(l, run.thermo_every) << system_text() << "\n"

@@ -53,8 +53,8 @@ void write_layer_checkpoint(const std::filesystem::path& path, const CampaignGro
 // InputError naming the file when it is damaged (truncated, not the format, an engine state of another size than
 // the header's or that dem::Simulation::load refuses), was made with another scene or protocol, or does not fit the protocol
 // (experiments::check_resumable): the message says to delete it, which runs that layer from its start.
-[[nodiscard]] experiments::LayerCheckpoint read_layer_checkpoint(const std::filesystem::path& path,
-                                                                 const CampaignGroup& g, std::uint64_t seed);
+[[nodiscard]] experiments::LayerCheckpoint read_layer_checkpoint(const std::filesystem::path& path, const CampaignGroup& g,
+                                                                 std::uint64_t seed);
 
 // A layer record read back; throws on missing keys or columns of different lengths.
 [[nodiscard]] experiments::LayerRecord layer_from_json(const nlohmann::json& j);
@@ -73,6 +73,6 @@ void write_layer_checkpoint(const std::filesystem::path& path, const CampaignGro
 // skipped); provenance gets each group's layer files with their revision and wall time. InputError for a layer made
 // with another scene or protocol, an unreadable record, or a campaign without any finished layer.
 [[nodiscard]] std::vector<experiments::LayerGroup> read_campaign_layers(const std::filesystem::path& dir,
-                                                                       nlohmann::json& provenance);
+                                                                        nlohmann::json& provenance);
 
 }  // namespace gouge::io

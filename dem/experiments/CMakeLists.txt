@@ -20,6 +20,5 @@ gouge_add_library(experiments SOURCES
   src/campaign.cpp
   src/branch_origins.cpp
   PUBLIC gouge::dem gouge::analysis
-  # zlib's crc32: the run checkpoints' checksum and the CRC of the outputs a run appends to (src/shear_run.cpp).
-  PRIVATE gouge::friction ZLIB::ZLIB
+  PRIVATE gouge::friction
 )

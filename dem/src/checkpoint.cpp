@@ -5,6 +5,7 @@
 // (no header, no checksum) are still read.
 #include <gouge/dem/simulation.hpp>
 
+#include <gouge/dem/checksum.hpp>
 #include <gouge/dem/errors.hpp>
 
 #include "engine.hpp"
@@ -28,6 +29,16 @@ namespace gouge::dem {
 using detail::index_t;
 using Eigen::Vector3d;
 
+std::uint32_t checksum(std::uint32_t crc, const char* data, std::size_t n) {
+    constexpr std::size_t piece = std::size_t{1} << 30;  // zlib takes a uInt length
+    for (std::size_t done = 0; done < n;) {
+        const std::size_t take = std::min(piece, n - done);
+        crc = static_cast<std::uint32_t>(::crc32(crc, reinterpret_cast<const Bytef*>(data + done), static_cast<uInt>(take)));
+        done += take;
+    }
+    return crc;
+}
+
 // ------------------------------------------------------------------------------------ checkpoint ----
 namespace {
 constexpr char magic[8] = {'G', 'O', 'U', 'G', 'E', 'D', 'E', 'M'};
@@ -42,16 +53,6 @@ struct Header {
     std::uint64_t payload_bytes = 0, n_grain = 0, n_bottom = 0, n_top = 0, pairs = 0;
     std::uint32_t crc = 0;  // zlib's crc32 of the payload
 };
-
-std::uint32_t crc32_of(std::uint32_t crc, const char* data, std::size_t n) {
-    constexpr std::size_t piece = std::size_t{1} << 30;  // zlib takes a uInt length
-    for (std::size_t done = 0; done < n;) {
-        const std::size_t take = std::min(piece, n - done);
-        crc = static_cast<std::uint32_t>(::crc32(crc, reinterpret_cast<const Bytef*>(data + done), static_cast<uInt>(take)));
-        done += take;
-    }
-    return crc;
-}
 
 template <class T>
 void put(std::ostream& o, const T& v) {
@@ -191,7 +192,7 @@ void Simulation::save(std::ostream& out) const {
     }
     const std::string body = std::move(o).str();
     Header h{body.size(),   s.parts.n_grain,  s.parts.n_bottom,
-             s.parts.n_top, s.list.pj.size(), crc32_of(0, body.data(), body.size())};
+             s.parts.n_top, s.list.pj.size(), checksum(0, body.data(), body.size())};
     if (h.payload_bytes != body_bytes(s.parts.n_total, h.n_bottom + h.n_top, h.pairs))
         throw std::logic_error("Simulation::save: the payload's length does not match body_bytes()");
     out.write(magic, sizeof magic);
@@ -364,7 +365,7 @@ Simulation Simulation::load(std::istream& in) {
         if (!in)
             refuse("truncated: the payload has " + std::to_string(done + static_cast<std::uint64_t>(in.gcount())) + " of " +
                    std::to_string(h.payload_bytes) + " bytes");
-        crc = crc32_of(crc, payload.data() + done, take);
+        crc = checksum(crc, payload.data() + done, take);
         done += take;
     }
     if (crc != h.crc) refuse("the payload's CRC-32 does not match the header's (the file was changed or damaged)");

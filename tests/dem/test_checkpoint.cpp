@@ -3,6 +3,7 @@
 // fit, and, behind the checksum (files resealed with a valid CRC, as a hand-made file would be), corrupt counts
 // and neighbour-list indices. A refused file throws CheckpointError naming what is wrong; none may crash the
 // loader. Files of format 3 (no header) still load.
+#include <gouge/dem/checksum.hpp>
 #include <gouge/dem/simulation.hpp>
 
 #include <catch2/catch.hpp>
@@ -75,6 +76,17 @@ std::string with(std::string file, std::size_t at, T value) {
 }
 
 }  // namespace
+
+TEST_CASE("checksum is the standard CRC-32, continues across pieces and agrees with zlib", "[checkpoint]") {
+    const std::string check = "123456789";  // the catalogue's check string of CRC-32
+    CHECK(checksum(0, check.data(), check.size()) == 0xCBF43926u);
+    CHECK(checksum(0, nullptr, 0) == 0u);
+    const std::string text = saved(small_run());
+    const std::uint32_t whole = checksum(0, text.data(), text.size());
+    for (const std::size_t cut : {std::size_t{0}, std::size_t{1}, text.size() / 3, text.size() - 1, text.size()})
+        CHECK(checksum(checksum(0, text.data(), cut), text.data() + cut, text.size() - cut) == whole);
+    CHECK(whole == ::crc32(0, reinterpret_cast<const Bytef*>(text.data()), static_cast<uInt>(text.size())));
+}
 
 TEST_CASE("a checkpoint loads back, and every truncation of it is refused", "[checkpoint]") {
     const Simulation sim = small_run();

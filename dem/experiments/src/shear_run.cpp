@@ -11,23 +11,12 @@
 #include <ostream>
 #include <sstream>
 
-#include <zlib.h>
-
+#include "gouge/dem/checksum.hpp"
 #include "gouge/experiments/shear_output.hpp"
 
 namespace gouge::experiments {
 
 namespace {
-
-std::uint32_t crc_update(std::uint32_t crc, const char* data, std::size_t n) {
-  constexpr std::size_t piece = std::size_t{1} << 30;  // zlib takes a uInt length
-  for (std::size_t done = 0; done < n;) {
-    const std::size_t take = std::min(piece, n - done);
-    crc = static_cast<std::uint32_t>(::crc32(crc, reinterpret_cast<const Bytef*>(data + done), static_cast<uInt>(take)));
-    done += take;
-  }
-  return crc;
-}
 
 void require(bool ok, const char* field, double value, const char* allowed) {
   if (!ok) throw dem::InvalidParameter(field, value, allowed, "ShearRunOptions");
@@ -95,7 +84,7 @@ void run_shear(dem::Simulation& sim, ShearRunState& state, const ShearRunOptions
   auto append = [](std::ostream& os, AppendedOutput& rec, const std::string& text) {
     os.write(text.data(), static_cast<std::streamsize>(text.size()));
     rec.bytes += text.size();
-    rec.crc = crc_update(rec.crc, text.data(), text.size());
+    rec.crc = dem::checksum(rec.crc, text.data(), text.size());
   };
   auto flush = [&] {
     for (std::ostream* os : {o.series ? sinks.series : nullptr, profile ? sinks.profile : nullptr}) {
@@ -229,7 +218,7 @@ void save_checkpoint(std::ostream& out, const ShearRunState& state, const dem::S
   state_fields([&](const auto& f) { put(st, f); }, state);
   sim.save(eng);
   const std::string a = std::move(st).str(), b = std::move(eng).str();
-  const std::uint32_t crc = crc_update(crc_update(0, a.data(), a.size()), b.data(), b.size());
+  const std::uint32_t crc = dem::checksum(dem::checksum(0, a.data(), a.size()), b.data(), b.size());
   out.write(run_magic, sizeof run_magic);
   put(out, run_version);
   put<std::uint64_t>(out, a.size());
@@ -270,7 +259,7 @@ ShearCheckpoint read_checkpoint(std::istream& in) {
     done += take;
   }
   if (in.peek() != std::char_traits<char>::eof()) refuse("bytes after the end the header announces");
-  if (crc_update(0, data.data(), data.size()) != crc)
+  if (dem::checksum(0, data.data(), data.size()) != crc)
     refuse("the CRC-32 does not match the header's (the file was changed or damaged)");
   ShearRunState s;
   {
@@ -317,7 +306,7 @@ std::uint64_t verify_output(std::istream* in, const AppendedOutput& recorded, co
     const auto take = static_cast<std::streamsize>(std::min<std::uint64_t>(buf.size(), recorded.bytes - done));
     in->read(buf.data(), take);
     const auto got = static_cast<std::uint64_t>(in->gcount());
-    crc = crc_update(crc, buf.data(), got);
+    crc = dem::checksum(crc, buf.data(), got);
     done += got;
     if (got < static_cast<std::uint64_t>(take)) break;
   }

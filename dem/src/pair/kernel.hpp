@@ -38,8 +38,8 @@ struct PairParams {
 /// Rows per chunk: the unit of work of the force loop (and of the thread schedule). A chunk's packed pairs
 /// (~4 touching pairs per row, 24 doubles each) stay in L1. The blocks of a team are whole chunks, so a chunk is
 /// also the step by which rebalance() can move the work between threads: 32 rows are ~1.5 % of the bench layer's
-/// work (64 rows: 3 %, so up to 1.5 % of a step lost to imbalance), and one thread is no slower with them
-/// (docs/results/dem_vs_lammps/throughput_s10/chunk32_*.log).
+/// work (64 rows: 3 %, so up to 1.5 % of a step lost to imbalance), and one thread is no slower with them (an
+/// interleaved A/B of the bench scene, bench/dem_vs_lammps/ab, 32 against 64 rows).
 inline constexpr std::size_t chunk_rows = 32;
 static_assert(chunk_rows <= 256, "a pair's row within its chunk is stored in a byte (PairArrays::row_offset)");
 

@@ -12,8 +12,8 @@ namespace gouge::dem::detail {
 /// Allocator of whole cache lines: an array shares no line with another heap block. A std::vector's block would
 /// otherwise begin or end on a line that holds the neighbouring block's end or start: e.g. the top wall's grains in
 /// one array, which the last thread of a team writes every step, beside grain 0's in the next, which the first
-/// thread reads. A line that two cores use, one of them writing, travels between them at every use (~80 ns here:
-/// docs/results/dem_vs_lammps/throughput_s12/migratory.log).
+/// thread reads. A line that two cores use, one of them writing, travels between them at every use (~80 ns on
+/// the 2-vCPU benchmark host).
 template <class T>
 struct LineAllocator {
     using value_type = T;

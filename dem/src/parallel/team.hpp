@@ -28,8 +28,8 @@ namespace gouge::dem::detail {
 /// Longest a waiter spins before it sleeps. Long enough for the usual imbalance between the threads' phases (a
 /// few µs per step: the team runs as a pipeline, see Simulation::Impl::team_steps), short enough that a waiter
 /// whose partner was descheduled gives its core away quickly. On the 2-vCPU benchmark host 20, 50 and 100 µs give
-/// the same two-thread loops within the host's noise and 1000 µs makes them ~18 % slower
-/// (docs/results/dem_vs_lammps/throughput_s9/spin.log, throughput_s11/ab_spin*.log).
+/// the same two-thread loops within the host's noise and 1000 µs makes them ~18 % slower (interleaved A/B runs,
+/// bench/dem_vs_lammps/ab).
 inline constexpr std::chrono::microseconds spin_budget{20};
 
 /// The CPU the calling thread runs on, or -1 where the system does not tell (glibc: a read of the thread's rseq
@@ -51,9 +51,8 @@ inline int current_cpu() noexcept {
 /// Wait until `cell` holds `want` (acquire): spin up to spin_budget, then sleep until a notify. `writer_cpu` (may
 /// be null): where the thread that will write `cell` last said it runs; if that is this thread's CPU, the spin
 /// ends (checked every 64 spins, ~3 µs). With both threads of a two-thread team on one vCPU, a step takes 1.05 times
-/// as long as on one thread with this check and 1.46 times without it
-/// (docs/results/dem_vs_lammps/throughput_s10/coloc.log). Returns the time waited in seconds (0 without reading the clock if
-/// `cell` already holds `want`).
+/// as long as on one thread with this check and 1.46 times without it. Returns the time waited in seconds (0
+/// without reading the clock if `cell` already holds `want`).
 inline double wait_for(const std::atomic<std::uint32_t>& cell, std::uint32_t want,
                        const std::atomic<int>* writer_cpu = nullptr) noexcept {
     std::uint32_t seen = cell.load(std::memory_order_acquire);

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "gouge/dem/errors.hpp"
+#include "gouge/dem/steps.hpp"
 
 namespace gouge::experiments {
 
@@ -16,7 +17,7 @@ Preparation prepare(dem::Simulation& sim, const PrepareProgress& progress) {
   const double t0 = sim.time();
   sim.begin_compression();
   const double PL2 = sc.P * sc.L * sc.L;
-  const auto window = std::max<std::int64_t>(1, std::llround(10.0 / sc.dt));  // 10 time units
+  const auto window = std::max<std::int64_t>(1, dem::steps_for(10.0, sc.dt));  // 10 time units
   const auto needed = static_cast<std::int64_t>(std::ceil(sc.settle_time / 10.0));
   std::int64_t good_windows = 0;
   bool settled = false;

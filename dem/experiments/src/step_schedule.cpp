@@ -3,24 +3,18 @@
 #include "gouge/experiments/step_schedule.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <numeric>
 
-namespace gouge::experiments {
+#include "gouge/dem/steps.hpp"
 
-namespace {
-// As velocity_step.cpp rounds a duration: the nearest whole step, at least none.
-std::int64_t steps_for_time(double time, double dt) {
-  return std::max<std::int64_t>(0, static_cast<std::int64_t>(std::llround(time / dt)));
-}
-}  // namespace
+namespace gouge::experiments {
 
 StepSchedule step_schedule(const StepOptions& o, double H0, double tau, double dt) {
   validate(o);
   StepSchedule s;
   s.tau = tau;
-  s.prepare_steps = steps_for_time(o.prepare_strain * H0 / o.V_prepare, dt);
-  s.settle_steps = steps_for_time(std::max(o.wait_tau * tau, o.settle_slip / o.V1), dt);
+  s.prepare_steps = dem::steps_for(o.prepare_strain * H0 / o.V_prepare, dt);
+  s.settle_steps = dem::steps_for(std::max(o.wait_tau * tau, o.settle_slip / o.V1), dt);
   s.wait_steps = wait_steps(o, tau, dt);
   s.samples = sample_steps(o, tau, dt);
   s.record_steps = std::accumulate(s.samples.begin(), s.samples.end(), std::int64_t{0});

@@ -21,8 +21,6 @@ void require(bool ok, const char* field, double value, const char* allowed) {
   if (!ok) throw dem::InvalidParameter(field, value, allowed, "step");
 }
 
-std::int64_t steps_for_time(double time, double dt) { return dem::steps_for(time, dt); }
-
 // Layer-resolved mean v_x of the gouge grains in units of V (observers.hpp: NaN in an empty bin).
 std::vector<double> velocity_profile(const dem::Simulation& sim, int bins, double V) {
   std::vector<double> vx = experiments::velocity_profile(sim, bins).vx;
@@ -119,15 +117,15 @@ dem::Simulation prepare_steady(const dem::Scene& scene, const StepOptions& o) {
   prepare(sim);
   sim.set_wall_velocity(o.V_prepare);
   const double slip = o.prepare_strain * sim.thickness();
-  sim.step(steps_for_time(slip / o.V_prepare, scene.dt));
+  sim.step(dem::steps_for(slip / o.V_prepare, scene.dt));
   const double tau = tau_guess(sim, o);
-  drop_to(sim, o.V1, steps_for_time(o.ramp_tau * tau, scene.dt));
-  sim.step(steps_for_time(std::max(o.wait_tau * tau, o.settle_slip / o.V1), scene.dt));
+  drop_to(sim, o.V1, dem::steps_for(o.ramp_tau * tau, scene.dt));
+  sim.step(dem::steps_for(std::max(o.wait_tau * tau, o.settle_slip / o.V1), scene.dt));
   return sim;
 }
 
 std::int64_t wait_steps(const StepOptions& o, double tau, double dt) {
-  return steps_for_time(std::max(o.wait_tau * tau, o.wait_slip / o.V1), dt);
+  return dem::steps_for(std::max(o.wait_tau * tau, o.wait_slip / o.V1), dt);
 }
 
 std::vector<std::int64_t> sample_steps(const StepOptions& o, double tau, double dt) {
@@ -198,7 +196,7 @@ StepRecord record_step(dem::Simulation& sim, const StepOptions& o, double tau) {
   }
   dem::Simulation& run = copy ? *copy : sim;
   recording(run, o, tau, rec);
-  if (!o.branch) drop_to(sim, o.V1, steps_for_time(o.ramp_tau * tau, dt));
+  if (!o.branch) drop_to(sim, o.V1, dem::steps_for(o.ramp_tau * tau, dt));
   return rec;
 }
 

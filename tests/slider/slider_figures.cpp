@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "gouge/slider/slider.hpp"
+#include "helpers.hpp"
 
 using namespace gouge::slider;
 using gouge::friction::Constant;
@@ -26,20 +27,11 @@ void errors() {
   for (double C : {1e-4, 1e-2, 1.0, 1e2, 1e4}) {
     const SpringBlock<Constant> b{C, 0.6, 1.0, Constant{0.3}};
     const Result ra = solve(b, Method::analytic, tol);
-    for (Method m : all_methods) {
-      if (m == Method::analytic) continue;
-      double ex = 0, ev = 0, emu = 0;
-      const Result r = solve(
-          b, m, tol,
-          [&](const Sample& s) {
-            const State y = detail::analytic_state(b, s.t);
-            ex = std::max(ex, std::abs(s.x - y[ix]));
-            ev = std::max(ev, std::abs(s.v - y[iv]));
-            emu = std::max(emu, std::abs(s.mu - y[imu]));
-          },
-          2001);
+    for (Method m : slider_test::numerical_methods()) {
+      slider_test::ClosedFormError e;
+      const Result r = slider_test::solve_against_closed_form(b, m, tol, 2001, e);
       std::printf("%-12s %8.0e %12.9f %12.3e %12.3e %12.3e %12.3e %8ld %9ld\n", std::string(name(m)).c_str(), C,
-                  ra.stop_time, std::abs(r.stop_time - ra.stop_time), ex, ev, emu, r.steps, r.rhs_evals);
+                  ra.stop_time, std::abs(r.stop_time - ra.stop_time), e.x, e.v, e.mu, r.steps, r.rhs_evals);
     }
   }
 }

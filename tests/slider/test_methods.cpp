@@ -23,25 +23,15 @@ TEST_CASE("every method matches the closed form along the trajectory and at the 
   tol.rtol = rtol;
   tol.atol = rtol * 1e-4;
   const Result exact = solve(b, Method::analytic, tol);
-  double ex = 0, ev = 0, emu = 0;
-  std::size_t n = 0;
-  const Result r = solve(
-      b, m, tol,
-      [&](const Sample& s) {
-        const State y = detail::analytic_state(b, s.t);
-        ex = std::max(ex, std::abs(s.x - y[ix]));
-        ev = std::max(ev, std::abs(s.v - y[iv]));
-        emu = std::max(emu, std::abs(s.mu - y[imu]));
-        ++n;
-      },
-      501);
+  slider_test::ClosedFormError e;
+  const Result r = slider_test::solve_against_closed_form(b, m, tol, 501, e);
   REQUIRE(r.status == Status::stopped);
-  CHECK(n == 501);
+  CHECK(e.samples == 501);
   // One error scale for x and v: the oscillator rotates errors between them (v' = -x - mu), so the
   // global error of v is of the size of x's, mu_s, even when v itself is much smaller (large C).
-  CHECK(ex <= bound(tol, b.mu_s));
-  CHECK(ev <= bound(tol, b.mu_s));
-  CHECK(emu <= bound(tol, b.mu_s));
+  CHECK(e.x <= bound(tol, b.mu_s));
+  CHECK(e.v <= bound(tol, b.mu_s));
+  CHECK(e.mu <= bound(tol, b.mu_s));
   // The stop is a root of v: an error dv in v moves it by dv / |v'(stop)|.
   const double a_stop = std::abs(-exact.x_stop - exact.mu_stop);
   CHECK(std::abs(r.stop_time - exact.stop_time) <= bound(tol, b.mu_s) / a_stop);
